@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.22)
+project(foresight VERSION 0.1.0 LANGUAGES CXX)
+
+# Foresight: a framework in which obstacle predictors and UAV trajectory planners are plugins,
+# loaded at run time and wired by a pipeline YAML. See docs/architecture.md.
+
+option(FORESIGHT_BUILD_TESTS "Build the GoogleTest suites and register them with CTest" ON)
+option(FORESIGHT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(FORESIGHT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+include(GNUInstallDirs)
+# Where installed plugins live, relative to the install prefix. The `foresight` program finds
+# them relative to its own location (bin/../lib/foresight/plugins), in the build tree as installed.
+set(FORESIGHT_PLUGIN_INSTALL_SUBDIR "${CMAKE_INSTALL_LIBDIR}/foresight/plugins")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(FORESIGHT_PLUGIN_BUILD_DIR "${CMAKE_BINARY_DIR}/${FORESIGHT_PLUGIN_INSTALL_SUBDIR}")
+
+if(FORESIGHT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
+find_package(CLI11 2.1 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(muparser REQUIRED)
+find_package(Threads REQUIRED)
+if(FORESIGHT_BUILD_TESTS)
+  find_package(GTest 1.12 REQUIRED)
+  enable_testing()
+  include(GoogleTest)
+endif()
+if(FORESIGHT_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+# Warnings are errors in our own code; third-party headers come in as SYSTEM includes.
+add_library(foresight_warnings INTERFACE)
+target_compile_options(foresight_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual
+                       -Wconversion -Wno-sign-conversion -Werror)
+
+include(cmake/ForesightTesting.cmake)
+
+add_subdirectory(sdk)
+# foresight_add_plugin() is the same function the installed ForesightSDK package provides.
+set(FORESIGHT_SDK_TARGET Foresight::sdk)
+include(cmake/ForesightPlugin.cmake)
+add_subdirectory(framework)
+add_subdirectory(plugins)
+if(FORESIGHT_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+
+include(cmake/ForesightInstall.cmake)

@@ -1,0 +1,1 @@
+# Installation: the SDK headers and CMake package ForesightSDK, the program and the plugins.

@@ -1,0 +1,18 @@
+# framework/: the host. Each folder is one static library with the dependencies it names; none of
+# them links a plugin. Dependency order (a module uses only those before it):
+#   world    simulated obstacle motion, the paper's layout       (sdk, muparser)
+#   tracking track manager of Algorithm 1, perception gate      (sdk)
+#   comm     comm bus between agents: delay, drops               (sdk)
+#   metrics  the paper's run metrics, forecast accuracy          (sdk)
+#   loader   Boost.DLL plugin loading, manifest checks           (sdk, Boost)
+#   config   pipeline YAML -> PipelineSpec, param validation     (sdk, yaml-cpp, world specs)
+#   runtime  pipeline builder, clocks, the run loop, commit      (all of the above)
+#   cli      the `foresight` program                             (runtime, CLI11)
+add_subdirectory(world)
+add_subdirectory(tracking)
+add_subdirectory(comm)
+add_subdirectory(metrics)
+add_subdirectory(loader)
+add_subdirectory(config)
+add_subdirectory(runtime)
+add_subdirectory(cli)

@@ -1,0 +1,1 @@
+# framework/cli: filled in by its implementation.

@@ -1,0 +1,1 @@
+# framework/comm: filled in by its implementation.

@@ -1,0 +1,1 @@
+# framework/config: filled in by its implementation.

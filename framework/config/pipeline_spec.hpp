@@ -1,0 +1,117 @@
+// PipelineSpec: a pipeline YAML file, parsed and checked for structure, before any plugin loads.
+//
+// load_pipeline() checks every key it knows (unknown keys are errors naming the closest known
+// one), types, ranges, required keys and cross-references (an agent's predictor must name a
+// defined instance). Plugin parameters cannot be checked until the plugin's schema is known, so
+// they are kept raw, with their locations, and converted by params_for() once it is.
+// docs/config-reference.md documents every key.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/config_error.hpp"
+#include "foresight/geometry.hpp"
+#include "foresight/params.hpp"
+#include "world/layout.hpp"
+#include "world/obstacle_spec.hpp"
+
+namespace foresight {
+
+/// A plugin parameter as written: a scalar (one item) or a list of scalars.
+struct RawParam {
+  bool is_list = false;
+  std::vector<std::string> items;
+  SourceLocation where;
+};
+
+struct PluginInstanceSpec {
+  std::string instance;  ///< the YAML name of this instance
+  std::string plugin;    ///< the plugin name (lower_snake)
+  std::string library;   ///< optional explicit library path (resolved against the file's directory)
+  std::map<std::string, RawParam> params;
+  SourceLocation where;  ///< of the instance's mapping
+};
+
+struct ClockSpec {
+  enum class Mode { sim, realtime };
+  Mode mode = Mode::sim;
+  double step = 0.01;          ///< s
+  double max_duration = 60.0;  ///< s
+};
+
+struct PlanningSpec {
+  enum class Latency { fixed, measured };
+  Latency latency = Latency::fixed;
+  double fixed_latency = 0.05;  ///< s charged per replan in fixed mode
+  double budget = 0.5;          ///< s of wall time given to plan() as its deadline
+};
+
+struct LayoutPlacement {
+  CrossingLayoutSpec layout;
+  std::string agent;  ///< whose route the obstacles cross (default: the first agent)
+};
+
+struct WorldSpec {
+  std::optional<LayoutPlacement> layout;
+  std::vector<ObstacleSpec> obstacles;
+  std::vector<AxisAlignedBox> static_boxes;
+  SourceLocation where;
+};
+
+struct CommSpec {
+  double delay = 0.0;
+  double delay_jitter = 0.0;
+  double drop_rate = 0.0;
+};
+
+struct AgentSpec {
+  std::string name;
+  Vec3 start = Vec3::Zero();
+  Vec3 goal = Vec3::Zero();
+  double radius = 0.15;
+  double perception_range = 10.0;
+  double grace_period = 1.0;
+  double goal_tolerance = 0.15;
+  double replan_period = 0.1;
+  std::string predictor;  ///< instance name in `predictors`
+  std::string planner;    ///< instance name in `planners`
+  SourceLocation where;
+};
+
+struct MetricsSpec {
+  std::vector<double> lookaheads{0.5, 1.0, 2.0};
+};
+
+struct PipelineSpec {
+  std::string path;       ///< the file as given
+  std::string directory;  ///< its directory: relative paths in it resolve against this
+  std::uint64_t seed = 1;
+  std::vector<std::string> plugin_paths;  ///< resolved to absolute paths
+  ClockSpec clock;
+  PlanningSpec planning;
+  std::optional<WorldSpec> world;
+  PluginInstanceSpec sensing;
+  std::vector<PluginInstanceSpec> predictors;  ///< in file order
+  std::vector<PluginInstanceSpec> planners;
+  std::vector<PluginInstanceSpec> outputs;
+  CommSpec comm;
+  std::vector<AgentSpec> agents;
+  MetricsSpec metrics;
+};
+
+/// Parses and checks `path`; throws ConfigError listing every problem found.
+PipelineSpec load_pipeline(const std::string& path);
+
+/// The same, from text (for tests); `name` stands in for the file name in diagnostics.
+PipelineSpec parse_pipeline(const std::string& yaml_text, const std::string& name,
+                            const std::string& directory);
+
+/// Converts an instance's raw parameters with the plugin's schema (types, ranges, unknown names
+/// with suggestions, required ones, defaults); throws ConfigError with every problem's location.
+Params params_for(const PluginInstanceSpec& instance, const ParamSchema& schema);
+
+}  // namespace foresight

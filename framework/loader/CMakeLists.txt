@@ -1,0 +1,1 @@
+# framework/loader: filled in by its implementation.

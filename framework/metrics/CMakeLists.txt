@@ -1,0 +1,1 @@
+# framework/metrics: filled in by its implementation.

@@ -1,0 +1,1 @@
+# framework/runtime: filled in by its implementation.

@@ -1,0 +1,1 @@
+# framework/tracking: filled in by its implementation.

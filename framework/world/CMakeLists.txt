@@ -1,0 +1,1 @@
+# framework/world: filled in by its implementation.

@@ -1,0 +1,37 @@
+// World: the simulated world's obstacles and their true motion; the GroundTruth that sim_mocap
+// measures and the oracle forecasts with, and that the metrics check collisions against.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "foresight/ground_truth.hpp"
+#include "world/motion.hpp"
+#include "world/obstacle_spec.hpp"
+
+namespace foresight {
+
+class World final : public GroundTruth {
+ public:
+  struct Obstacle {
+    ObstacleId id = 0;
+    Vec3 half_extent = Vec3::Zero();
+    std::unique_ptr<Motion> motion;
+  };
+
+  /// Throws std::invalid_argument on duplicate ids or a missing motion.
+  explicit World(std::vector<Obstacle> obstacles);
+
+  std::size_t obstacle_count() const override;
+  ObstacleTruth obstacle(std::size_t index, double t) const override;
+  std::optional<std::size_t> index_of(ObstacleId id) const override;
+
+ private:
+  std::vector<Obstacle> obstacles_;
+};
+
+/// Builds every spec's motion; errors name the obstacle id and the problem.
+World build_world(const std::vector<ObstacleSpec>& specs, const std::string& base_directory);
+
+}  // namespace foresight

@@ -1,0 +1,1 @@
+# plugins/outputs/run_log: filled in by its implementation.

@@ -1,0 +1,1 @@
+# plugins/planners/direct: filled in by its implementation.

@@ -1,0 +1,1 @@
+# plugins/predictors/hold_last: filled in by its implementation.

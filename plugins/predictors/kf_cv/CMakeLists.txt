@@ -1,0 +1,1 @@
+# plugins/predictors/kf_cv: filled in by its implementation.

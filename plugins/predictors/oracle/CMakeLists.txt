@@ -1,0 +1,1 @@
+# plugins/predictors/oracle: filled in by its implementation.

@@ -1,0 +1,2 @@
+add_subdirectory(sim_mocap)
+add_subdirectory(replay)

@@ -1,0 +1,1 @@
+# plugins/sensing/replay: filled in by its implementation.

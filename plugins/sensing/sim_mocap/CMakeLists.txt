@@ -1,0 +1,1 @@
+# plugins/sensing/sim_mocap: filled in by its implementation.

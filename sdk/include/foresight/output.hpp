@@ -1,0 +1,68 @@
+// Output: receives what happens in a run (truth, measurements, forecasts, plans, metrics) and
+// writes or streams it: run logs, Crazyswarm files and setpoint streams, plots.
+//
+// Calls arrive in run order from the runtime thread: begin_run, then per step on_step and, when an
+// agent replans, on_forecasts and on_plan; finally end_run with the metrics.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "foresight/agent_state.hpp"
+#include "foresight/forecast.hpp"
+#include "foresight/ground_truth.hpp"
+#include "foresight/measurement.hpp"
+#include "foresight/planner.hpp"
+#include "foresight/plugin.hpp"
+#include "foresight/run_metrics.hpp"
+#include "foresight/trajectory.hpp"
+
+namespace foresight {
+
+struct AgentDescription {
+  std::string name;
+  double radius = 0.0;
+  Vec3 start = Vec3::Zero();
+  Vec3 goal = Vec3::Zero();
+  std::string predictor;  ///< instance names from the pipeline YAML
+  std::string planner;
+};
+
+struct RunInfo {
+  std::uint64_t seed = 0;
+  std::string config_path;
+  double step = 0.0;  ///< s between on_step calls
+  std::vector<AgentDescription> agents;
+};
+
+struct StepRecord {
+  double time = 0.0;
+  std::vector<AgentState> agents;          ///< true vehicle states
+  std::vector<ObstacleTruth> obstacles;    ///< true obstacle states; empty outside simulation
+  std::vector<Measurement> measurements;   ///< taken since the previous step, before gating
+};
+
+struct PlanRecord {
+  double time = 0.0;     ///< when planning started
+  AgentIndex agent = 0;
+  PlanStatus status = PlanStatus::infeasible;
+  bool committed = false;
+  double commit_time = 0.0;
+  std::string reason;    ///< why it was not committed
+  Trajectory trajectory; ///< the candidate (empty when there was none)
+};
+
+class Output : public Plugin {
+ public:
+  static constexpr PluginKind kKind = PluginKind::output;
+  PluginKind kind() const final { return kKind; }
+  virtual void begin_run(const RunInfo& info) { (void)info; }
+  virtual void on_step(const StepRecord& step) { (void)step; }
+  virtual void on_forecasts(double time, AgentIndex agent, const std::vector<Forecast>& forecasts) {
+    (void)time; (void)agent; (void)forecasts;
+  }
+  virtual void on_plan(const PlanRecord& plan) { (void)plan; }
+  virtual void end_run(const RunMetrics& metrics) { (void)metrics; }
+};
+
+}  // namespace foresight

@@ -1,0 +1,69 @@
+// Plugin: what every plugin kind shares: its parameter schema and the nav2-style lifecycle.
+//
+// Lifecycle, in order, possibly repeated:
+//   configure(params, context)  validate the combination of parameters, allocate; may throw
+//                               ConfigurationError. Called once per run (per seed).
+//   activate()                  start threads or sockets; the plugin is now in use.
+//   deactivate()                stop them, keep state.
+//   cleanup()                   free everything; configure() may be called again afterwards.
+// New optional methods get default bodies, so existing plugins keep building (and the ABI version
+// is bumped, see version.hpp).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "foresight/params.hpp"
+
+namespace foresight {
+
+class GroundTruth;
+
+enum class PluginKind { predictor, planner, sensing, output };
+
+inline const char* to_string(PluginKind kind) {
+  switch (kind) {
+    case PluginKind::predictor: return "predictor";
+    case PluginKind::planner: return "planner";
+    case PluginKind::sensing: return "sensing";
+    case PluginKind::output: return "output";
+  }
+  return "?";
+}
+
+enum class LogLevel { debug, info, warning, error };
+
+/// Host-owned sink for a plugin's messages.
+class Logger {
+ public:
+  virtual ~Logger() = default;
+  virtual void log(LogLevel level, const std::string& message) = 0;
+};
+
+/// What the host tells a plugin when configuring it.
+struct PluginContext {
+  std::string instance_name;          ///< the name this instance has in the pipeline YAML
+  std::uint64_t seed = 0;             ///< for anything random; derived from the run seed and the instance role
+  const GroundTruth* world = nullptr; ///< the simulated world's truth; nullptr outside simulation
+  Logger* logger = nullptr;           ///< never nullptr when the host configures a plugin
+  std::string base_directory;         ///< relative file paths in parameters are relative to this
+  std::string output_directory;       ///< where this run's files go (outputs write here)
+};
+
+class Plugin {
+ public:
+  Plugin() = default;
+  Plugin(const Plugin&) = delete;
+  Plugin& operator=(const Plugin&) = delete;
+  virtual ~Plugin() = default;
+
+  virtual PluginKind kind() const = 0;
+  /// The parameters this plugin accepts; the host validates the YAML against it.
+  virtual ParamSchema parameters() const = 0;
+  virtual void configure(const Params& params, const PluginContext& context) = 0;
+  virtual void activate() {}
+  virtual void deactivate() {}
+  virtual void cleanup() {}
+};
+
+}  // namespace foresight

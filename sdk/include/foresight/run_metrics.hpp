@@ -1,0 +1,72 @@
+// RunMetrics: what one run measured, with the paper's definitions (docs/benchmarks.md has them
+// exactly). The host computes it; outputs receive it at the end of the run.
+//
+// Everything here is a function of the config and the seed, byte-for-byte reproducible, except
+// `compute_latency`, which is the wall-clock time plan() took on this machine.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace foresight {
+
+struct LatencySummary {
+  std::size_t count = 0;
+  double mean = 0.0;
+  double median = 0.0;
+  double p99 = 0.0;
+  double max = 0.0;
+};
+
+struct AgentMetrics {
+  std::string name;
+  bool reached_goal = false;
+  bool success = false;  ///< reached the goal with no collision with an obstacle or an agent
+  double navigation_duration = std::numeric_limits<double>::quiet_NaN();  ///< s, start to goal
+  double path_length = 0.0;                                               ///< m, until the goal
+  double mean_velocity = std::numeric_limits<double>::quiet_NaN();        ///< path_length / duration
+  double min_obstacle_separation = std::numeric_limits<double>::infinity();  ///< centre to centre, m
+  double min_obstacle_clearance = std::numeric_limits<double>::infinity();   ///< surface to surface, m
+  double time_in_collision = 0.0;  ///< s in contact with any obstacle
+  int obstacle_collisions = 0;     ///< distinct contacts (an obstacle touching the agent once = 1)
+  double min_agent_separation = std::numeric_limits<double>::infinity();  ///< centre to centre, m
+  int agent_collisions = 0;
+  int replans = 0;          ///< plan() calls
+  int replan_failures = 0;  ///< plans without a solution, late, rejected or discontinuous
+  int commits = 0;
+  LatencySummary replan_latency;   ///< s, as charged on the run's clock (fixed or measured)
+  LatencySummary compute_latency;  ///< s of wall time inside plan(); machine-dependent
+};
+
+/// Forecast error against truth at fixed look-ahead times, over every forecast made in the run.
+struct ForecastAccuracy {
+  std::vector<double> lookahead;     ///< s after the forecast's start
+  std::vector<double> rmse;          ///< m, position RMSE at each look-ahead (NaN: no samples)
+  std::vector<std::size_t> samples;  ///< forecasts whose horizon reached that look-ahead
+};
+
+struct TrackingCounts {
+  std::size_t measurements = 0;  ///< measurements that passed some agent's perception gate
+  std::size_t accepted = 0;
+  std::size_t reinitialised = 0;
+  std::size_t rejected_invalid = 0;
+  std::size_t rejected_outlier = 0;
+  std::size_t rejected_out_of_order = 0;
+  std::size_t tracks_created = 0;
+  std::size_t tracks_dropped = 0;
+};
+
+struct RunMetrics {
+  std::uint64_t seed = 0;
+  double duration = 0.0;   ///< s of run time simulated (or flown)
+  bool success = false;    ///< every agent succeeded
+  bool timed_out = false;  ///< the run hit its time limit before every agent reached its goal
+  std::vector<AgentMetrics> agents;
+  ForecastAccuracy forecast;
+  TrackingCounts tracking;
+};
+
+}  // namespace foresight
