@@ -1,1 +1,2 @@
-# tests/: integration suites; filled in below.
+# tests/: integration suites (each subfolder is one concern). Unit tests live beside the code.
+add_subdirectory(loader)

@@ -66,6 +66,9 @@ class PluginRegistry {
 
   const std::vector<PluginInfo>& plugins() const { return plugins_; }
   const std::vector<LoadProblem>& problems() const { return problems_; }
+  /// Plugins not used because an earlier directory (or an explicit library) offers the same name.
+  const std::vector<PluginInfo>& shadowed() const { return shadowed_; }
+  const std::vector<std::string>& searched() const { return searched_; }
   const PluginInfo* find(const std::string& name) const;
 
   /// A new instance of plugin `name`, which must be of `kind`. Throws UnknownPluginError (with the
@@ -81,6 +84,8 @@ class PluginRegistry {
  private:
   void add_library(const std::shared_ptr<LoadedLibrary>& library, bool shadow_existing,
                    std::vector<std::string>* names_in_directory);
+  bool is_loaded(const std::string& path) const;
+  std::string unknown_plugin_message(PluginKind kind, const std::string& name) const;
 
   struct Entry {
     PluginInfo info;
@@ -91,6 +96,9 @@ class PluginRegistry {
   std::vector<Entry> entries_;
   std::vector<PluginInfo> plugins_;
   std::vector<LoadProblem> problems_;
+  std::vector<PluginInfo> shadowed_;
+  std::vector<std::string> shadowed_libraries_;  // loaded, but every plugin in them shadowed
+  std::vector<std::string> searched_;
 };
 
 /// The plugin search path: the pipeline's plugin_paths, then FORESIGHT_PLUGIN_PATH (colon

@@ -12,7 +12,9 @@
 
 namespace foresight {
 
-class ConfigurationError : public std::runtime_error {
+// Default visibility: plugins are built with -fvisibility=hidden, and the host must recognise the
+// type when it catches it at the boundary.
+class __attribute__((visibility("default"))) ConfigurationError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

@@ -21,6 +21,7 @@
 #include <type_traits>
 
 #include "foresight/agent_state.hpp"
+#include "foresight/errors.hpp"
 #include "foresight/forecast.hpp"
 #include "foresight/measurement.hpp"
 #include "foresight/output.hpp"
