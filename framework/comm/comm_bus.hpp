@@ -5,9 +5,17 @@
 // (fixed plus a uniform random part) and its own drop draw. Draws come from the seed and the
 // (sender, receiver) pair only, so a run is reproducible and two pipelines with the same seed see
 // the same channel.
+//
+// Each (sender, receiver) pair has its own std::mt19937_64, seeded by a splitmix64 mix of (seed,
+// sender, receiver); a draw in [0, 1) is (x >> 11) * 2^-53, which, unlike
+// std::uniform_real_distribution, is the same with every standard library. Every copy consumes
+// exactly two draws (drop, then jitter) whether or not it is dropped, so the k-th message of a
+// pair sees the same draws under any drop rate or delay: A/B runs share their channel noise.
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <random>
 #include <vector>
 
 #include "foresight/planner.hpp"
@@ -15,8 +23,8 @@
 namespace foresight {
 
 struct CommOptions {
-  double delay = 0.0;         ///< s added to every message
-  double delay_jitter = 0.0;  ///< s, an extra delay uniform in [0, delay_jitter]
+  double delay = 0.0;         ///< s added to every message, >= 0
+  double delay_jitter = 0.0;  ///< s, an extra delay uniform in [0, delay_jitter), >= 0
   double drop_rate = 0.0;     ///< probability that one copy of a message is lost, in [0, 1]
 };
 
@@ -28,15 +36,36 @@ struct CommCounts {
 
 class CommBus {
  public:
+  /// Throws std::invalid_argument for no agents or options out of range (naming the field).
   CommBus(std::size_t agent_count, CommOptions options, std::uint64_t seed);
 
   /// Sends `message` (sender, trajectory, commit flag, sent_time filled in) to every other agent.
+  /// Throws std::invalid_argument when the sender is not an agent or sent_time is not finite.
   void broadcast(const SharedTrajectory& message);
 
-  /// Messages for `receiver` that have arrived by `now`, in arrival order, with received_time set.
+  /// Messages for `receiver` that have arrived by `now`, in arrival order (equal arrival times in
+  /// send order), with received_time set to the arrival time.
   std::vector<SharedTrajectory> deliver(AgentIndex receiver, double now);
 
   const CommCounts& counts() const { return counts_; }
+
+ private:
+  struct InFlight {
+    double arrival = 0.0;
+    std::uint64_t sequence = 0;  ///< broadcast number: orders equal arrival times
+    std::shared_ptr<const SharedTrajectory> message;
+  };
+
+  std::size_t checked_agent(AgentIndex agent, const char* role) const;
+  std::mt19937_64& channel(std::size_t sender, std::size_t receiver);
+
+  std::size_t agent_count_;
+  CommOptions options_;
+  std::uint64_t seed_;
+  std::uint64_t next_sequence_ = 0;
+  std::vector<std::unique_ptr<std::mt19937_64>> channels_;  ///< [sender * n + receiver], lazily made
+  std::vector<std::vector<InFlight>> in_flight_;            ///< per receiver, a min-heap on arrival
+  CommCounts counts_;
 };
 
 }  // namespace foresight

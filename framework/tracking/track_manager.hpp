@@ -7,8 +7,13 @@
 // dropped when a measurement places the obstacle outside r_p (the obstacle left D_i(t)), or when
 // the obstacle has not been measured for longer than the grace period (missed measurements).
 //
+// Only a measurement the filter used (accepted or reinitialised) renews a track's grace period: a
+// filter that rejects everything it is given has lost its obstacle, so it is dropped after the grace
+// period and the next admitted measurement starts a fresh one.
+//
 // Filters are created by a plugin, so the manager keeps the predictor (and through it the plugin
-// library) alive for as long as any filter exists.
+// library) alive for as long as any filter exists. Exceptions thrown by the predictor or its
+// filters propagate unchanged: the runtime translates them at its plugin boundary.
 #pragma once
 
 #include <map>
@@ -21,16 +26,23 @@
 namespace foresight {
 
 struct TrackManagerOptions {
-  double perception_range = 10.0;  ///< r_p (m)
-  double grace_period = 1.0;       ///< s without a measurement before a track is dropped
+  double perception_range = 10.0;  ///< r_p (m), > 0
+  double grace_period = 1.0;       ///< s without a used measurement before a track is dropped, >= 0
 };
 
 class TrackManager {
  public:
+  /// Throws std::invalid_argument for a null predictor or options out of range.
   TrackManager(std::shared_ptr<Predictor> predictor, TrackManagerOptions options);
 
   /// Feeds one batch of measurements (in time order) as seen by an agent at `agent_position`,
   /// then drops tracks not measured since now - grace_period.
+  ///
+  /// Counting: a measurement with a defect (measurement_defect) counts as rejected_invalid and is
+  /// otherwise ignored; it is never gated, so it is not in `measurements`. A valid one outside r_p
+  /// is not counted (it only ends its obstacle's track, if any). A valid one inside r_p counts in
+  /// `measurements` and in exactly one outcome: the first of a track counts as accepted (it
+  /// initialised the filter), the others by their UpdateResult.
   void process(const std::vector<Measurement>& batch, const Vec3& agent_position, double now);
 
   /// The forecast of every live track from `now` on, ordered by obstacle id; `out` is reused.
@@ -42,8 +54,12 @@ class TrackManager {
  private:
   struct Track {
     std::unique_ptr<TrackFilter> filter;
-    double last_measured = 0.0;
+    double last_measured = 0.0;  ///< time of the last measurement the filter used
   };
+
+  void admit(const Measurement& measurement);
+  void count(UpdateResult result);
+  void drop_unmeasured_since(double time);
 
   std::shared_ptr<Predictor> predictor_;  // declared first: outlives every filter in tracks_
   TrackManagerOptions options_;

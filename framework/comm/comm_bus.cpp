@@ -1,0 +1,112 @@
+#include "comm/comm_bus.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace foresight {
+
+namespace {
+
+/// Sebastiano Vigna's splitmix64 finaliser: a bijective mix with good avalanche, so nearby
+/// (seed, sender, receiver) triples give unrelated generator seeds.
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+/// Uniform in [0, 1) from the top 53 bits: identical on every standard library.
+double uniform01(std::mt19937_64& generator) {
+  return static_cast<double>(generator() >> 11) * 0x1.0p-53;
+}
+
+void check_non_negative(double value, const char* field) {
+  if (!(std::isfinite(value) && value >= 0.0))
+    throw std::invalid_argument(std::string("CommBus: ") + field +
+                                " must be a finite value >= 0 s, got " + std::to_string(value));
+}
+
+/// Heap order for std::push_heap/pop_heap: the earliest arrival (then the earliest send) on top.
+struct ArrivesLater {
+  template <typename InFlight>
+  bool operator()(const InFlight& a, const InFlight& b) const {
+    if (a.arrival != b.arrival) return a.arrival > b.arrival;
+    return a.sequence > b.sequence;
+  }
+};
+
+}  // namespace
+
+CommBus::CommBus(std::size_t agent_count, CommOptions options, std::uint64_t seed)
+    : agent_count_(agent_count),
+      options_(options),
+      seed_(seed),
+      channels_(agent_count * agent_count),
+      in_flight_(agent_count) {
+  if (agent_count == 0) throw std::invalid_argument("CommBus: agent_count must be at least 1");
+  check_non_negative(options.delay, "delay");
+  check_non_negative(options.delay_jitter, "delay_jitter");
+  if (!(options.drop_rate >= 0.0 && options.drop_rate <= 1.0))
+    throw std::invalid_argument("CommBus: drop_rate must be in [0, 1], got " +
+                                std::to_string(options.drop_rate));
+}
+
+std::size_t CommBus::checked_agent(AgentIndex agent, const char* role) const {
+  if (agent < 0 || static_cast<std::size_t>(agent) >= agent_count_)
+    throw std::invalid_argument(std::string("CommBus: ") + role + " " + std::to_string(agent) +
+                                " is not an agent index in [0, " + std::to_string(agent_count_) +
+                                ")");
+  return static_cast<std::size_t>(agent);
+}
+
+std::mt19937_64& CommBus::channel(std::size_t sender, std::size_t receiver) {
+  std::unique_ptr<std::mt19937_64>& generator = channels_[sender * agent_count_ + receiver];
+  if (generator == nullptr) {
+    const std::uint64_t mixed = splitmix64(splitmix64(splitmix64(seed_) ^ sender) ^ receiver);
+    generator = std::make_unique<std::mt19937_64>(mixed);
+  }
+  return *generator;
+}
+
+void CommBus::broadcast(const SharedTrajectory& message) {
+  const std::size_t sender = checked_agent(message.agent, "sender");
+  if (!std::isfinite(message.sent_time))
+    throw std::invalid_argument("CommBus: sent_time of agent " + std::to_string(message.agent) +
+                                "'s message is not finite");
+  const auto shared = std::make_shared<const SharedTrajectory>(message);
+  const std::uint64_t sequence = next_sequence_++;
+  for (std::size_t receiver = 0; receiver < agent_count_; ++receiver) {
+    if (receiver == sender) continue;
+    ++counts_.sent;
+    std::mt19937_64& generator = channel(sender, receiver);
+    const double drop_draw = uniform01(generator);
+    const double jitter_draw = uniform01(generator);
+    if (drop_draw < options_.drop_rate) {
+      ++counts_.dropped;
+      continue;
+    }
+    const double arrival = message.sent_time + options_.delay + jitter_draw * options_.delay_jitter;
+    std::vector<InFlight>& queue = in_flight_[receiver];
+    queue.push_back(InFlight{arrival, sequence, shared});
+    std::push_heap(queue.begin(), queue.end(), ArrivesLater{});
+  }
+}
+
+std::vector<SharedTrajectory> CommBus::deliver(AgentIndex receiver, double now) {
+  std::vector<InFlight>& queue = in_flight_[checked_agent(receiver, "receiver")];
+  if (!std::isfinite(now)) throw std::invalid_argument("CommBus::deliver: now is not finite");
+  std::vector<SharedTrajectory> arrived;
+  while (!queue.empty() && queue.front().arrival <= now) {
+    std::pop_heap(queue.begin(), queue.end(), ArrivesLater{});
+    arrived.push_back(*queue.back().message);
+    arrived.back().received_time = queue.back().arrival;
+    queue.pop_back();
+  }
+  counts_.delivered += arrived.size();
+  return arrived;
+}
+
+}  // namespace foresight

@@ -1,0 +1,187 @@
+#include "comm/comm_bus.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace foresight {
+namespace {
+
+constexpr std::uint64_t kSeed = 20240611;
+
+SharedTrajectory message_from(AgentIndex sender, double sent_time) {
+  SharedTrajectory m;
+  m.agent = sender;
+  m.radius = 0.15;
+  m.trajectory = Trajectory::hold(sent_time, Vec3(sender, 0, 0));
+  m.committed = true;
+  m.sent_time = sent_time;
+  return m;
+}
+
+std::vector<double> latencies_of_pair_0_to_1(CommBus& bus, int messages, bool with_other_traffic) {
+  std::vector<double> latencies;
+  for (int k = 0; k < messages; ++k) {
+    const double t = 0.1 * k;
+    if (with_other_traffic) bus.broadcast(message_from(2, t));
+    bus.broadcast(message_from(0, t));
+    for (const SharedTrajectory& m : bus.deliver(1, t + 100.0))
+      if (m.agent == 0) latencies.push_back(m.received_time - m.sent_time);
+  }
+  return latencies;
+}
+
+TEST(CommBus, ZeroDelayDeliversAtTheSendTime) {
+  CommBus bus(2, {}, kSeed);
+  bus.broadcast(message_from(0, 1.5));
+  const std::vector<SharedTrajectory> got = bus.deliver(1, 1.5);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].agent, 0);
+  EXPECT_EQ(got[0].received_time, 1.5);
+  EXPECT_TRUE(got[0].committed);
+  EXPECT_EQ(got[0].trajectory.position(2.0), Vec3(0, 0, 0));
+  EXPECT_TRUE(bus.deliver(1, 1.5).empty()) << "a message is delivered once";
+}
+
+TEST(CommBus, FixedDelayArrivesExactlyThen) {
+  CommBus bus(2, {0.25, 0.0, 0.0}, kSeed);
+  bus.broadcast(message_from(1, 1.0));
+  EXPECT_TRUE(bus.deliver(0, 1.2499).empty());
+  const std::vector<SharedTrajectory> got = bus.deliver(0, 1.25);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].received_time, 1.25);
+  EXPECT_EQ(got[0].sent_time, 1.0);
+}
+
+TEST(CommBus, SenderNeverReceivesItsOwnMessage) {
+  CommBus bus(3, {}, kSeed);
+  bus.broadcast(message_from(1, 0.0));
+  EXPECT_TRUE(bus.deliver(1, 10.0).empty());
+  EXPECT_EQ(bus.deliver(0, 10.0).size(), 1u);
+  EXPECT_EQ(bus.deliver(2, 10.0).size(), 1u);
+  EXPECT_EQ(bus.counts().sent, 2u);
+  EXPECT_EQ(bus.counts().delivered, 2u);
+}
+
+TEST(CommBus, JitterStaysInBoundsAndIsDeterministicPerSeed) {
+  const CommOptions options{0.1, 0.05, 0.0};
+  CommBus bus(3, options, kSeed);
+  const std::vector<double> latencies = latencies_of_pair_0_to_1(bus, 2000, false);
+  ASSERT_EQ(latencies.size(), 2000u);
+  double sum = 0.0;
+  for (double latency : latencies) {
+    EXPECT_GE(latency, 0.1 - 1e-12);
+    EXPECT_LT(latency, 0.15 + 1e-12);
+    sum += latency;
+  }
+  // Mean of U[0.1, 0.15): 0.125 with sd 0.05/sqrt(12) per draw; 99.9% band over 2000 draws.
+  const double band = 3.29 * 0.05 / std::sqrt(12.0) / std::sqrt(2000.0);
+  EXPECT_NEAR(sum / 2000.0, 0.125, band) << "seed " << kSeed;
+
+  CommBus same(3, options, kSeed);
+  EXPECT_EQ(latencies_of_pair_0_to_1(same, 2000, false), latencies) << "seed " << kSeed;
+  CommBus other(3, options, kSeed + 1);
+  EXPECT_NE(latencies_of_pair_0_to_1(other, 2000, false), latencies) << "seed " << kSeed + 1;
+}
+
+TEST(CommBus, PairDrawsDoNotDependOnOtherTraffic) {
+  const CommOptions options{0.1, 0.05, 0.2};
+  CommBus quiet(3, options, kSeed);
+  CommBus busy(3, options, kSeed);
+  EXPECT_EQ(latencies_of_pair_0_to_1(quiet, 500, false), latencies_of_pair_0_to_1(busy, 500, true))
+      << "seed " << kSeed;
+}
+
+TEST(CommBus, DropRateMatchesItsProbability) {
+  const double p = 0.3;
+  const int broadcasts = 10000;
+  CommBus bus(3, {0.0, 0.0, p}, kSeed);
+  for (int k = 0; k < broadcasts; ++k) bus.broadcast(message_from(k % 3, 0.01 * k));
+  const double copies = 2.0 * broadcasts;
+  // Binomial(copies, p): 99.9% two-sided normal band.
+  const double band = 3.29 * std::sqrt(copies * p * (1.0 - p));
+  EXPECT_NEAR(static_cast<double>(bus.counts().dropped), copies * p, band) << "seed " << kSeed;
+  EXPECT_EQ(bus.counts().sent, 2u * broadcasts);
+
+  std::size_t delivered = 0;
+  for (AgentIndex receiver = 0; receiver < 3; ++receiver)
+    delivered += bus.deliver(receiver, 1e9).size();
+  EXPECT_EQ(delivered, bus.counts().delivered);
+  EXPECT_EQ(bus.counts().delivered + bus.counts().dropped, bus.counts().sent);
+}
+
+TEST(CommBus, DropRateExtremesAreExact) {
+  CommBus never(2, {0.0, 0.0, 0.0}, kSeed);
+  CommBus always(2, {0.0, 0.0, 1.0}, kSeed);
+  for (int k = 0; k < 1000; ++k) {
+    never.broadcast(message_from(0, k));
+    always.broadcast(message_from(0, k));
+  }
+  EXPECT_EQ(never.counts().dropped, 0u);
+  EXPECT_EQ(always.counts().dropped, 1000u);
+  EXPECT_TRUE(always.deliver(1, 1e9).empty());
+}
+
+TEST(CommBus, DeliversInArrivalOrderThenSendOrder) {
+  CommBus jittery(2, {0.0, 1.0, 0.0}, kSeed);
+  for (int k = 0; k < 200; ++k) jittery.broadcast(message_from(0, 0.01 * k));
+  const std::vector<SharedTrajectory> got = jittery.deliver(1, 100.0);
+  ASSERT_EQ(got.size(), 200u);
+  bool some_overtaking = false;
+  for (std::size_t i = 1; i < got.size(); ++i) {
+    EXPECT_LE(got[i - 1].received_time, got[i].received_time);
+    some_overtaking = some_overtaking || got[i].sent_time < got[i - 1].sent_time;
+  }
+  EXPECT_TRUE(some_overtaking) << "jitter 1 s over 2 s of sends must reorder; seed " << kSeed;
+
+  // Equal arrival times: send order.
+  CommBus fixed(3, {0.5, 0.0, 0.0}, kSeed);
+  fixed.broadcast(message_from(2, 1.0));
+  fixed.broadcast(message_from(1, 1.0));
+  const std::vector<SharedTrajectory> tied = fixed.deliver(0, 1.5);
+  ASSERT_EQ(tied.size(), 2u);
+  EXPECT_EQ(tied[0].agent, 2);
+  EXPECT_EQ(tied[1].agent, 1);
+}
+
+TEST(CommBus, OnlyMessagesArrivedByNowAreDelivered) {
+  CommBus bus(2, {0.3, 0.0, 0.0}, kSeed);
+  bus.broadcast(message_from(0, 0.0));
+  bus.broadcast(message_from(0, 0.5));
+  ASSERT_EQ(bus.deliver(1, 0.5).size(), 1u);
+  EXPECT_TRUE(bus.deliver(1, 0.7).empty());
+  EXPECT_EQ(bus.deliver(1, 0.8).size(), 1u);
+}
+
+void expect_invalid(const std::function<void()>& action, const std::string& mentions) {
+  try {
+    action();
+    ADD_FAILURE() << "expected std::invalid_argument mentioning '" << mentions << "'";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find(mentions), std::string::npos) << error.what();
+  }
+}
+
+TEST(CommBus, RejectsBadOptionsAndIndices) {
+  expect_invalid([] { CommBus(2, {-0.1, 0.0, 0.0}, kSeed); }, "delay");
+  expect_invalid([] { CommBus(2, {0.0, -1.0, 0.0}, kSeed); }, "delay_jitter");
+  expect_invalid([] { CommBus(2, {std::nan(""), 0.0, 0.0}, kSeed); }, "delay");
+  expect_invalid([] { CommBus(2, {0.0, 0.0, 1.5}, kSeed); }, "drop_rate");
+  expect_invalid([] { CommBus(2, {0.0, 0.0, std::nan("")}, kSeed); }, "drop_rate");
+  expect_invalid([] { CommBus(0, {}, kSeed); }, "agent_count");
+  CommBus bus(2, {}, kSeed);
+  expect_invalid([&] { bus.broadcast(message_from(2, 0.0)); }, "sender 2");
+  expect_invalid([&] { bus.broadcast(message_from(-1, 0.0)); }, "sender -1");
+  SharedTrajectory undated = message_from(0, 0.0);
+  undated.sent_time = std::nan("");
+  expect_invalid([&] { bus.broadcast(undated); }, "sent_time");
+  expect_invalid([&] { bus.deliver(5, 0.0); }, "receiver 5");
+}
+
+}  // namespace
+}  // namespace foresight
