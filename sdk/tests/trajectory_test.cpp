@@ -55,6 +55,23 @@ TEST(Trajectory, SpliceCutsThePieceAndAppendsTheTail) {
   EXPECT_THROW(base.spliced(1.0, tail), std::invalid_argument);
 }
 
+TEST(Trajectory, SpliceAfterTheEndMakesTheRestExplicit) {
+  const Trajectory base({cubic_piece(0.0)});
+  const Trajectory tail = Trajectory::hold(3.0, base.position(2.0));
+  const Trajectory spliced = base.spliced(3.0, tail);
+  ASSERT_EQ(spliced.pieces().size(), 3u);
+  EXPECT_DOUBLE_EQ(spliced.pieces()[1].start_time, 2.0);
+  EXPECT_DOUBLE_EQ(spliced.pieces()[1].duration, 1.0);
+  EXPECT_EQ(spliced.position(2.5), base.position(2.0));
+  EXPECT_EQ(spliced.largest_jump(0), 0.0);
+}
+
+TEST(Trajectory, SpliceBeforeTheStartReplacesEverything) {
+  const Trajectory base({cubic_piece(5.0)});
+  const Trajectory tail = Trajectory::hold(1.0, Vec3::Zero());
+  EXPECT_EQ(base.spliced(1.0, tail).pieces().size(), 1u);
+}
+
 TEST(Trajectory, MeasuresJumpsAtJoins) {
   const Trajectory continuous_in_time({cubic_piece(0.0), cubic_piece(2.0)});
   // At the join x jumps from 49 back to 1 and y from -2^7 back to 0; the larger is y's.

@@ -121,7 +121,9 @@ class Trajectory {
   }
 
   /// This trajectory up to `t`, followed by `tail` (which must start at `t`). The piece that
-  /// contains t is cut at t; pieces after t are dropped.
+  /// contains t is cut at t; pieces after t are dropped. A tail that starts after this trajectory
+  /// ends is preceded by an explicit constant piece (the rest the trajectory was holding); one that
+  /// starts before this trajectory begins replaces it entirely.
   Trajectory spliced(double t, const Trajectory& tail) const {
     if (tail.empty()) throw std::invalid_argument("Trajectory::spliced: empty tail");
     if (std::abs(tail.start_time() - t) > kTimeTolerance)
@@ -134,9 +136,14 @@ class Trajectory {
       pieces.push_back(piece);
       if (piece.end_time() > t) pieces.back().duration = t - piece.start_time;
     }
-    // Splicing before this trajectory starts, or exactly at its end, leaves a time gap or
-    // nothing; the tail then defines the whole future.
-    if (!pieces.empty() && std::abs(pieces.back().end_time() - t) > kTimeTolerance) pieces.clear();
+    if (!pieces.empty() && pieces.back().end_time() < t - kTimeTolerance) {
+      TrajectoryPiece rest;
+      rest.start_time = pieces.back().end_time();
+      rest.duration = t - rest.start_time;
+      rest.position.col(0) = boundary_position(t);
+      rest.yaw(0) = detail::polynomial_derivative(pieces.back().yaw, pieces.back().duration, 0);
+      pieces.push_back(rest);
+    }
     for (TrajectoryPiece piece : tail.pieces_) {
       if (!pieces.empty()) piece.start_time = pieces.back().end_time();
       pieces.push_back(piece);
