@@ -3,9 +3,11 @@
 // route at the moment the agent gets there.
 //
 // Encounter points are stratified along the route between first_fraction and last_fraction; the
-// moment the agent reaches one is estimated from a trapezoidal speed profile (nominal_speed,
-// nominal_acceleration, from rest). Each obstacle is then phased so that it is at that point, plus
-// a random offset of at most `jitter` metres, at that moment.
+// moment the agent reaches one is estimated from a nominal speed profile (from rest, accelerating
+// at nominal_acceleration up to nominal_speed, then cruising). Each obstacle is then phased so that
+// it is at that point, plus a random offset of at most `jitter` metres, at that moment.
+// docs/world.md gives the algorithm and the order of the random draws; the same seed gives the same
+// layout on any standard library.
 #pragma once
 
 #include <cstdint>
@@ -23,16 +25,21 @@ struct CrossingLayoutSpec {
   Vec3 half_extent = Vec3::Constant(0.15);
   double first_fraction = 0.2;
   double last_fraction = 0.8;
-  double jitter = 0.3;               ///< m, maximum offset of the crossing point from the route
-  double nominal_speed = 10.0;       ///< m/s, the agent's expected cruise speed
-  double nominal_acceleration = 20.0;  ///< m/s^2
-  double max_heading_deviation = 0.35; ///< rad, straight line: heading is opposite the agent's +- this
+  double jitter = 0.3;                  ///< m, maximum offset of the crossing point from the route
+  double nominal_speed = 10.0;          ///< m/s, the agent's expected cruise speed
+  double nominal_acceleration = 20.0;   ///< m/s^2
+  double max_heading_deviation = 0.35;  ///< rad, straight line: reverse of the route +- this
   ObstacleId first_id = 1;
 };
 
-/// Seconds after departure at which an agent with the nominal profile has covered `distance`.
+/// Seconds after departure at which an agent with the nominal profile has covered `distance`: from
+/// rest it accelerates at `acceleration` up to `speed`, then cruises, so the time is
+/// sqrt(2 d / a) while d <= v^2 / (2 a) and v / a + (d - v^2 / (2 a)) / v after. Throws
+/// std::invalid_argument for a negative distance or a non-positive speed or acceleration.
 double nominal_arrival_time(double distance, double speed, double acceleration);
 
+/// Throws std::invalid_argument naming the field (count, first_fraction, motion, ...) when the
+/// layout, start, goal or start_time cannot be used.
 std::vector<ObstacleSpec> crossing_layout(const CrossingLayoutSpec& layout, const Vec3& start,
                                           const Vec3& goal, double start_time, std::uint64_t seed);
 

@@ -16,14 +16,18 @@ namespace foresight {
 enum class MotionKind { straight, sinusoid, vertical_wave, trefoil, samples, expression };
 
 inline constexpr const char* kMotionKindNames[] = {"straight", "sinusoid", "vertical_wave",
-                                                   "trefoil", "samples", "expression"};
+                                                   "trefoil",  "samples",  "expression"};
+
+inline const char* motion_kind_name(MotionKind kind) {
+  return kMotionKindNames[static_cast<int>(kind)];
+}
 
 /// Shape of the paper's periodic motions. Defaults are ours (the paper gives no numbers).
 struct MotionShape {
   double sinusoid_amplitude = 1.0;   ///< A of eq. 5 (m), oscillation along world z
   double sinusoid_wavelength = 8.0;  ///< m of travel per oscillation (sets omega against B)
   double vertical_amplitude = 1.5;   ///< A of eq. 7 (m)
-  double trefoil_scale = 1.0;        ///< eq. 6 multiplied by this (the unit curve spans about 6 m)
+  double trefoil_scale = 1.0;        ///< eq. 6 times this (the unit knot spans 5.5 x 5.1 x 2 m)
 };
 
 struct ObstacleSpec {
@@ -32,12 +36,12 @@ struct ObstacleSpec {
   MotionKind kind = MotionKind::straight;
 
   // The paper's four motions.
-  double speed = 1.0;           ///< mean speed along the path (m/s), > 0
-  Vec3 anchor = Vec3::Zero();   ///< straight/vertical_wave: position at anchor_time; sinusoid: the
-                                ///< centre-line point at anchor_time; trefoil: the knot's centre
+  double speed = 1.0;          ///< mean speed along the path (m/s), > 0; unused by the last two
+  Vec3 anchor = Vec3::Zero();  ///< straight/vertical_wave: position at anchor_time; sinusoid: the
+                               ///< centre-line point at anchor_time; trefoil: the knot's centre
   double anchor_time = 0.0;
-  Vec3 heading = Vec3::UnitX(); ///< straight and sinusoid: direction of travel (normalised on use)
-  double phase = 0.0;           ///< rad: phi of eqs. 5-7; the trefoil's curve parameter at anchor_time
+  Vec3 heading = Vec3::UnitX();  ///< straight and sinusoid: direction of travel (normalised on use)
+  double phase = 0.0;  ///< rad: phi of eqs. 5-7; the trefoil's curve parameter at anchor_time
   MotionShape shape;
 
   // samples: CSV with header t,x,y,z, strictly increasing t, interpolated by a C2 cubic spline.

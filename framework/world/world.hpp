@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "foresight/ground_truth.hpp"
@@ -20,15 +21,18 @@ class World final : public GroundTruth {
     std::unique_ptr<Motion> motion;
   };
 
-  /// Throws std::invalid_argument on duplicate ids or a missing motion.
+  /// Throws std::invalid_argument on duplicate ids, a missing motion or a negative or non-finite
+  /// half_extent.
   explicit World(std::vector<Obstacle> obstacles);
 
   std::size_t obstacle_count() const override;
+  /// Throws std::out_of_range for an index >= obstacle_count().
   ObstacleTruth obstacle(std::size_t index, double t) const override;
   std::optional<std::size_t> index_of(ObstacleId id) const override;
 
  private:
   std::vector<Obstacle> obstacles_;
+  std::unordered_map<ObstacleId, std::size_t> index_by_id_;
 };
 
 /// Builds every spec's motion; errors name the obstacle id and the problem.

@@ -1,0 +1,67 @@
+#include "world/world.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "world/number_text.hpp"
+
+namespace foresight {
+namespace {
+
+void check_obstacle(const World::Obstacle& obstacle) {
+  const std::string name = "obstacle " + std::to_string(obstacle.id);
+  if (!obstacle.motion) throw std::invalid_argument(name + " has no motion");
+  if (!obstacle.half_extent.allFinite() || (obstacle.half_extent.array() < 0.0).any()) {
+    throw std::invalid_argument(name + ": size must be finite and >= 0 on every axis (got " +
+                                detail::number_text(2.0 * obstacle.half_extent) + ")");
+  }
+}
+
+}  // namespace
+
+World::World(std::vector<Obstacle> obstacles) : obstacles_(std::move(obstacles)) {
+  for (std::size_t index = 0; index < obstacles_.size(); ++index) {
+    check_obstacle(obstacles_[index]);
+    const auto [existing, inserted] = index_by_id_.emplace(obstacles_[index].id, index);
+    if (!inserted) {
+      throw std::invalid_argument("duplicate obstacle id " + std::to_string(obstacles_[index].id) +
+                                  " (obstacles #" + std::to_string(existing->second + 1) +
+                                  " and #" + std::to_string(index + 1) + ")");
+    }
+  }
+}
+
+std::size_t World::obstacle_count() const { return obstacles_.size(); }
+
+ObstacleTruth World::obstacle(std::size_t index, double t) const {
+  if (index >= obstacles_.size()) {
+    throw std::out_of_range("World::obstacle: index " + std::to_string(index) + " is not below " +
+                            std::to_string(obstacles_.size()));
+  }
+  const Obstacle& obstacle = obstacles_[index];
+  return ObstacleTruth{obstacle.id, obstacle.motion->position(t), obstacle.motion->velocity(t),
+                       obstacle.half_extent};
+}
+
+std::optional<std::size_t> World::index_of(ObstacleId id) const {
+  const auto found = index_by_id_.find(id);
+  if (found == index_by_id_.end()) return std::nullopt;
+  return found->second;
+}
+
+World build_world(const std::vector<ObstacleSpec>& specs, const std::string& base_directory) {
+  std::vector<World::Obstacle> obstacles;
+  obstacles.reserve(specs.size());
+  for (const ObstacleSpec& spec : specs) {
+    try {
+      obstacles.push_back({spec.id, spec.half_extent, make_motion(spec, base_directory)});
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument("obstacle " + std::to_string(spec.id) + ": " + error.what());
+    }
+  }
+  return World(std::move(obstacles));
+}
+
+}  // namespace foresight

@@ -1,0 +1,85 @@
+// World: the GroundTruth over built motions, ids and the errors of build_world.
+#include "world/world.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace foresight {
+namespace {
+
+using ::testing::HasSubstr;
+
+ObstacleSpec straight(ObstacleId id, const Vec3& anchor) {
+  ObstacleSpec spec;
+  spec.id = id;
+  spec.kind = MotionKind::straight;
+  spec.speed = 2.0;
+  spec.anchor = anchor;
+  spec.heading = Vec3::UnitY();
+  spec.half_extent = Vec3(0.1, 0.2, 0.3);
+  return spec;
+}
+
+std::string rejection(const std::vector<ObstacleSpec>& specs) {
+  try {
+    build_world(specs, "");
+  } catch (const std::invalid_argument& error) {
+    return error.what();
+  }
+  ADD_FAILURE() << "accepted";
+  return {};
+}
+
+TEST(World, ReportsEachObstacleTruth) {
+  const World world =
+      build_world({straight(7, Vec3(1.0, 0.0, 0.0)), straight(3, Vec3::Zero())}, "");
+  ASSERT_EQ(world.obstacle_count(), 2u);
+  const ObstacleTruth truth = world.obstacle(0, 1.5);
+  EXPECT_EQ(truth.id, 7);
+  EXPECT_EQ(truth.position, Vec3(1.0, 3.0, 0.0));
+  EXPECT_EQ(truth.velocity, Vec3(0.0, 2.0, 0.0));
+  EXPECT_EQ(truth.half_extent, Vec3(0.1, 0.2, 0.3));
+  EXPECT_EQ(world.obstacle(1, 0.0).id, 3);
+}
+
+TEST(World, FindsIndicesById) {
+  const World world = build_world({straight(7, Vec3::Zero()), straight(3, Vec3::Zero())}, "");
+  EXPECT_EQ(world.index_of(7), std::optional<std::size_t>(0));
+  EXPECT_EQ(world.index_of(3), std::optional<std::size_t>(1));
+  EXPECT_EQ(world.index_of(4), std::nullopt);
+}
+
+TEST(World, RejectsAnIndexOutOfRange) {
+  const World world = build_world({straight(1, Vec3::Zero())}, "");
+  EXPECT_THROW(world.obstacle(1, 0.0), std::out_of_range);
+}
+
+TEST(World, RejectsDuplicateIds) {
+  EXPECT_THAT(
+      rejection({straight(7, Vec3::Zero()), straight(2, Vec3::Zero()), straight(7, Vec3::Ones())}),
+      HasSubstr("duplicate obstacle id 7 (obstacles #1 and #3)"));
+}
+
+TEST(World, NamesTheObstacleOfABadSpec) {
+  ObstacleSpec spec = straight(4, Vec3::Zero());
+  spec.speed = -1.0;
+  EXPECT_THAT(rejection({straight(1, Vec3::Zero()), spec}),
+              HasSubstr("obstacle 4: straight motion: speed must be finite and > 0 (got -1)"));
+}
+
+TEST(World, RejectsAMissingMotionOrANegativeSize) {
+  std::vector<World::Obstacle> without_motion(1);
+  without_motion[0].id = 2;
+  EXPECT_THAT(
+      [&] { World world(std::move(without_motion)); },
+      ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("obstacle 2 has no motion")));
+  ObstacleSpec spec = straight(5, Vec3::Zero());
+  spec.half_extent.x() = -0.1;
+  EXPECT_THAT(rejection({spec}), HasSubstr("obstacle 5: size must be finite and >= 0"));
+}
+
+}  // namespace
+}  // namespace foresight
