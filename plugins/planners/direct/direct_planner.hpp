@@ -1,0 +1,29 @@
+// DirectPlanner (plugin `direct`): a minimum-jerk flight straight to the goal that ignores every
+// obstacle and every other agent. It is the floor of each benchmark: what a planner achieves with
+// no avoidance at all.
+//
+// plan() starts from the committed trajectory at problem.earliest_start (position, velocity and
+// acceleration there, so the candidate is C2-continuous where the host splices it) and flies the
+// quintic of minimum_jerk.hpp to rest at the goal, over the shortest duration within v_max and
+// a_max. It costs a few dozen peak evaluations of a quintic: microseconds. The candidate keeps the
+// committed yaw at the start; direct does not plan yaw.
+#pragma once
+
+#include "foresight/planner.hpp"
+#include "minimum_jerk.hpp"
+
+namespace foresight {
+
+class DirectPlanner final : public Planner {
+ public:
+  ParamSchema parameters() const override;
+  void configure(const Params& params, const PluginContext& context) override;
+  PlanResult plan(const PlanningProblem& problem, const Deadline& deadline) override;
+
+  const KinematicLimits& limits() const { return limits_; }
+
+ private:
+  KinematicLimits limits_;
+};
+
+}  // namespace foresight
