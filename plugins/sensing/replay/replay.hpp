@@ -1,0 +1,37 @@
+// Replay (plugin `replay`): obstacle measurements from a recorded CSV file (replay_file.hpp), for
+// re-running a flight's perception offline or feeding a recording into a simulation.
+//
+// configure() reads and checks the whole file, so a bad recording fails before the run starts.
+// poll(now) delivers the rows with time in (t_prev, now], in file order. Each measurement
+// carries the covariance diag(variance) (empty `variance`: zero, i.e. unknown, so predictors use
+// their configured R) and the half-extent size / 2, both from the parameters, since the file
+// records positions only. A world is not needed and not used.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "foresight/sensing.hpp"
+
+namespace foresight {
+
+class Replay final : public Sensing {
+ public:
+  ParamSchema parameters() const override;
+  /// Throws ConfigurationError naming file:line for any defect of the file.
+  void configure(const Params& params, const PluginContext& context) override;
+  /// Throws std::invalid_argument when `now` is not finite.
+  void poll(double now, std::vector<Measurement>& out) override;
+
+  /// The file configure() read, after resolving it against the base directory.
+  const std::string& path() const { return path_; }
+  std::size_t size() const { return measurements_.size(); }
+
+ private:
+  std::string path_;
+  std::vector<Measurement> measurements_;
+  std::size_t next_ = 0;  ///< the first measurement not yet delivered
+};
+
+}  // namespace foresight
