@@ -1,1 +1,6 @@
-# framework/cli: filled in by its implementation.
+# framework/cli: the `foresight` program (CLI11). Depends on: runtime.
+add_executable(foresight main.cpp run_report.cpp)
+target_include_directories(foresight PRIVATE "${PROJECT_SOURCE_DIR}/framework")
+target_link_libraries(foresight PRIVATE foresight_runtime CLI11::CLI11 spdlog::spdlog fmt::fmt Boost::filesystem
+                      foresight_warnings)
+install(TARGETS foresight RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -1,0 +1,114 @@
+// alpha_beta: a third-party predictor written against the Foresight SDK alone.
+//
+// An alpha-beta tracker per axis: after predicting x and v to the measurement's time, the
+// residual r corrects them by x += alpha r and v += (beta / dt) r. It has no covariance of its
+// own, so its forecasts inflate obstacles by a fixed `margin` that grows at `margin_growth` m/s
+// of look-ahead: the uncertainty a user accepts for a filter this simple.
+#include <foresight/manifest.hpp>
+
+#include <cmath>
+
+namespace example {
+
+using foresight::Forecast;
+using foresight::Measurement;
+using foresight::ParamSchema;
+using foresight::ParamSpec;
+using foresight::UpdateOutcome;
+using foresight::UpdateResult;
+using foresight::Vec3;
+
+struct AlphaBetaSettings {
+  double alpha = 0.5;
+  double beta = 0.1;
+  double horizon = 2.0;
+  double step = 0.1;
+  double margin = 0.1;
+  double margin_growth = 0.2;
+};
+
+class AlphaBetaFilter final : public foresight::TrackFilter {
+ public:
+  AlphaBetaFilter(const AlphaBetaSettings& settings, const Measurement& first)
+      : settings_(settings), time_(first.time), position_(first.position), half_extent_(first.half_extent),
+        obstacle_(first.obstacle) {}
+
+  UpdateOutcome update(const Measurement& m) override {
+    if (foresight::measurement_defect(m) != nullptr) return {UpdateResult::rejected_invalid};
+    if (m.time <= time_) return {UpdateResult::rejected_out_of_order};
+    const double dt = m.time - time_;
+    const Vec3 predicted = position_ + velocity_ * dt;
+    const Vec3 residual = m.position - predicted;
+    position_ = predicted + settings_.alpha * residual;
+    velocity_ += (settings_.beta / dt) * residual;
+    time_ = m.time;
+    half_extent_ = m.half_extent;
+    return {UpdateResult::accepted};
+  }
+
+  void forecast(double now, Forecast& out) const override {
+    const auto steps = static_cast<std::size_t>(std::ceil(settings_.horizon / settings_.step));
+    out.obstacle = obstacle_;
+    out.start_time = now;
+    out.step = settings_.step;
+    out.half_extent = half_extent_;
+    out.margin = settings_.margin;
+    out.means.resize(steps + 1);
+    out.covariances.resize(steps + 1);
+    for (std::size_t k = 0; k <= steps; ++k) {
+      const double ahead = now - time_ + static_cast<double>(k) * settings_.step;
+      out.means[k] = position_ + velocity_ * ahead;
+      const double spread = settings_.margin_growth * static_cast<double>(k) * settings_.step;
+      out.covariances[k] = foresight::Mat3::Identity() * spread * spread;
+    }
+  }
+
+  foresight::TrackEstimate estimate() const override {
+    foresight::TrackEstimate estimate;
+    estimate.time = time_;
+    estimate.state << position_, velocity_;
+    return estimate;
+  }
+
+ private:
+  AlphaBetaSettings settings_;
+  double time_;
+  Vec3 position_;
+  Vec3 velocity_ = Vec3::Zero();
+  Vec3 half_extent_;
+  foresight::ObstacleId obstacle_;
+};
+
+class AlphaBetaPredictor final : public foresight::Predictor {
+ public:
+  ParamSchema parameters() const override {
+    return {ParamSpec::real("alpha", 0.5, "position correction gain").greater_than(0.0).at_most(1.0),
+            ParamSpec::real("beta", 0.1, "velocity correction gain").greater_than(0.0).at_most(2.0),
+            ParamSpec::real("horizon", 2.0, "forecast horizon").greater_than(0.0).at_most(60.0).in("s"),
+            ParamSpec::real("step", 0.1, "forecast grid step").greater_than(0.0).at_most(1.0).in("s"),
+            ParamSpec::real("margin", 0.1, "inflation at the forecast's start").at_least(0.0).in("m"),
+            ParamSpec::real("margin_growth", 0.2, "standard deviation added per second of look-ahead")
+                .at_least(0.0)
+                .in("m/s")};
+  }
+
+  void configure(const foresight::Params& params, const foresight::PluginContext&) override {
+    settings_ = {params.real("alpha"), params.real("beta"), params.real("horizon"),
+                 params.real("step"),  params.real("margin"), params.real("margin_growth")};
+    // Kalata's stability region of the alpha-beta tracker: 0 < alpha, 0 < beta < 4 - 2 alpha.
+    if (settings_.beta >= 4.0 - 2.0 * settings_.alpha)
+      throw foresight::ConfigurationError("beta must be below 4 - 2 alpha for a stable tracker");
+  }
+
+  std::unique_ptr<foresight::TrackFilter> create_filter(const Measurement& first) override {
+    return std::make_unique<AlphaBetaFilter>(settings_, first);
+  }
+
+ private:
+  AlphaBetaSettings settings_;
+};
+
+}  // namespace example
+
+FORESIGHT_PLUGIN_LIBRARY(FORESIGHT_PLUGIN(example::AlphaBetaPredictor, "alpha_beta", "1.0.0",
+                                          "Alpha-beta tracker with constant-velocity forecasts (example plugin)"))

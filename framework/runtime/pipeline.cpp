@@ -1,0 +1,182 @@
+#include "runtime/pipeline.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <set>
+
+#include "loader/boundary.hpp"
+#include "runtime/seeds.hpp"
+#include "world/layout.hpp"
+
+namespace foresight {
+namespace {
+
+class SpdlogLogger final : public Logger {
+ public:
+  explicit SpdlogLogger(std::string who) : who_(std::move(who)) {}
+  void log(LogLevel level, const std::string& message) override {
+    spdlog::log(to_spdlog(level), "{}: {}", who_, message);
+  }
+
+ private:
+  static spdlog::level::level_enum to_spdlog(LogLevel level) {
+    switch (level) {
+      case LogLevel::debug: return spdlog::level::debug;
+      case LogLevel::info: return spdlog::level::info;
+      case LogLevel::warning: return spdlog::level::warn;
+      case LogLevel::error: return spdlog::level::err;
+    }
+    return spdlog::level::info;
+  }
+  std::string who_;
+};
+
+SourceLocation key_location(const SourceLocation& where, const std::string& key) {
+  SourceLocation location = where;
+  location.key = where.key.empty() ? key : where.key + "." + key;
+  return location;
+}
+
+/// Creates and configures plugin instances, collecting every problem instead of stopping.
+class Builder {
+ public:
+  Builder(const PipelineSpec& spec, PluginRegistry& registry, const Pipeline& pipeline)
+      : spec_(spec), registry_(registry), pipeline_(pipeline) {}
+
+  template <typename Interface>
+  Instance<Interface> make(const PluginInstanceSpec& instance, const std::string& owner, const std::string& role) {
+    Instance<Interface> made;
+    made.who = std::string(to_string(Interface::kKind)) + " '" + instance.instance + "' (" + instance.plugin + ")" + owner;
+    const bool report = reported_.insert(std::string(to_string(Interface::kKind)) + "/" + instance.instance).second;
+    auto fail = [&](const SourceLocation& where, const std::string& message) {
+      if (report) problems_.push_back({where, message});
+      return Instance<Interface>{};
+    };
+    if (!instance.library.empty()) {
+      try {
+        registry_.load_library(instance.library);
+      } catch (const LoadError& error) {
+        return fail(key_location(instance.where, "library"), error.what());
+      }
+    }
+    try {
+      made.plugin = registry_.create_as<Interface>(instance.plugin);
+    } catch (const std::runtime_error& error) {
+      return fail(key_location(instance.where, "plugin"), error.what());
+    }
+    Params params;
+    try {
+      const ParamSchema schema = call_plugin(made.who, "parameters()", [&] { return made.plugin->parameters(); });
+      params = params_for(instance, schema);
+    } catch (const ConfigError& error) {
+      if (report) problems_.insert(problems_.end(), error.diagnostics().begin(), error.diagnostics().end());
+      return Instance<Interface>{};
+    } catch (const PluginError& error) {
+      return fail(instance.where, error.what());
+    }
+    made.logger = std::make_shared<SpdlogLogger>(made.who);
+    PluginContext context;
+    context.instance_name = instance.instance;
+    context.seed = derive_seed(pipeline_.seed, role);
+    context.world = pipeline_.world.get();
+    context.logger = made.logger.get();
+    context.base_directory = spec_.directory;
+    context.output_directory = pipeline_.output_directory;
+    try {
+      call_plugin(made.who, "configure()", [&] { made.plugin->configure(params, context); });
+    } catch (const PluginError& error) {
+      return fail(instance.where, error.what());
+    }
+    return made;
+  }
+
+  void add_problem(Diagnostic diagnostic) { problems_.push_back(std::move(diagnostic)); }
+  const std::vector<Diagnostic>& problems() const { return problems_; }
+
+ private:
+  const PipelineSpec& spec_;
+  PluginRegistry& registry_;
+  const Pipeline& pipeline_;
+  std::vector<Diagnostic> problems_;
+  std::set<std::string> reported_;  // each instance's problems once, however many agents use it
+};
+
+const PluginInstanceSpec& instance_named(const std::vector<PluginInstanceSpec>& instances, const std::string& name) {
+  for (const PluginInstanceSpec& instance : instances)
+    if (instance.instance == name) return instance;
+  // load_pipeline() has checked every reference, so this is a programming error.
+  throw std::logic_error("pipeline: undefined instance '" + name + "'");
+}
+
+template <typename Interface, typename Operation>
+void for_each_instance(Pipeline& pipeline, const char* operation, Operation&& apply) {
+  auto call = [&](auto& instance) {
+    if (instance.plugin) call_plugin(instance.who, operation, [&] { apply(*instance.plugin); });
+  };
+  call(pipeline.sensing);
+  for (AgentPlugins& agent : pipeline.agents) {
+    call(agent.predictor);
+    call(agent.planner);
+  }
+  for (Instance<Output>& output : pipeline.outputs) call(output);
+}
+
+}  // namespace
+
+std::vector<ObstacleSpec> world_obstacles(const PipelineSpec& spec, std::uint64_t seed) {
+  std::vector<ObstacleSpec> obstacles;
+  if (!spec.world) return obstacles;
+  if (const auto& placement = spec.world->layout) {
+    auto agent = spec.agents.begin();
+    if (!placement->agent.empty())
+      agent = std::find_if(spec.agents.begin(), spec.agents.end(),
+                           [&](const AgentSpec& a) { return a.name == placement->agent; });
+    obstacles = crossing_layout(placement->layout, agent->start, agent->goal, 0.0, derive_seed(seed, "world"));
+  }
+  obstacles.insert(obstacles.end(), spec.world->obstacles.begin(), spec.world->obstacles.end());
+  return obstacles;
+}
+
+Pipeline build_pipeline(const PipelineSpec& spec, PluginRegistry& registry, const RunOptions& options) {
+  Pipeline pipeline;
+  pipeline.spec = spec;
+  pipeline.seed = options.seed.value_or(spec.seed);
+  pipeline.output_directory = options.output_directory;
+  Builder builder(spec, registry, pipeline);
+  if (spec.world) {
+    try {
+      pipeline.world = std::make_unique<World>(build_world(world_obstacles(spec, pipeline.seed), spec.directory));
+    } catch (const std::invalid_argument& error) {
+      builder.add_problem({spec.world->where, error.what()});
+    }
+  }
+  pipeline.sensing = builder.make<Sensing>(spec.sensing, "", "sensing");
+  for (std::size_t i = 0; i < spec.agents.size(); ++i) {
+    const AgentSpec& agent = spec.agents[i];
+    const std::string owner = " of agent " + agent.name;
+    AgentPlugins plugins;
+    plugins.predictor = builder.make<Predictor>(instance_named(spec.predictors, agent.predictor), owner,
+                                                "predictor/" + std::to_string(i));
+    plugins.planner = builder.make<Planner>(instance_named(spec.planners, agent.planner), owner,
+                                            "planner/" + std::to_string(i));
+    pipeline.agents.push_back(std::move(plugins));
+  }
+  for (const PluginInstanceSpec& output : spec.outputs)
+    pipeline.outputs.push_back(builder.make<Output>(output, "", "output/" + output.instance));
+  if (!builder.problems().empty()) throw ConfigError(builder.problems());
+  return pipeline;
+}
+
+void Pipeline::activate() {
+  for_each_instance<Plugin>(*this, "activate()", [](Plugin& plugin) { plugin.activate(); });
+}
+
+void Pipeline::deactivate() {
+  for_each_instance<Plugin>(*this, "deactivate()", [](Plugin& plugin) { plugin.deactivate(); });
+}
+
+void Pipeline::cleanup() {
+  for_each_instance<Plugin>(*this, "cleanup()", [](Plugin& plugin) { plugin.cleanup(); });
+}
+
+}  // namespace foresight

@@ -1,0 +1,70 @@
+// Pipeline: a pipeline file made real for one run: the simulated world, and every plugin instance
+// loaded, its parameters validated against its schema, and configured.
+//
+// Each agent gets its own predictor and planner objects, even when agents name the same instance
+// in the YAML (the instance is a named configuration; agents plan in a decentralised way). The
+// sensing source and the outputs are shared by the run.
+//
+// build_pipeline() reports every problem it finds as one ConfigError with file and line: unknown
+// plugins (with the closest name), parameters that do not fit the schema, world specs that cannot
+// be built, and plugins that refuse their configuration.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/pipeline_spec.hpp"
+#include "foresight/output.hpp"
+#include "foresight/planner.hpp"
+#include "foresight/predictor.hpp"
+#include "foresight/sensing.hpp"
+#include "loader/plugin_registry.hpp"
+#include "world/world.hpp"
+
+namespace foresight {
+
+struct RunOptions {
+  std::optional<std::uint64_t> seed;  ///< overrides the file's seed
+  std::string output_directory;       ///< where outputs write this run's files
+};
+
+/// A configured plugin object with the names to report it by. The logger it was given lives as
+/// long as the object.
+template <typename Interface>
+struct Instance {
+  std::string who;  ///< e.g. "predictor 'pof' (kf_cv) of agent uav0"
+  std::shared_ptr<Logger> logger;
+  std::shared_ptr<Interface> plugin;
+};
+
+struct AgentPlugins {
+  Instance<Predictor> predictor;
+  Instance<Planner> planner;
+};
+
+struct Pipeline {
+  PipelineSpec spec;
+  std::uint64_t seed = 0;
+  std::string output_directory;
+  std::unique_ptr<World> world;  ///< null when the file has no world section
+  Instance<Sensing> sensing;
+  std::vector<AgentPlugins> agents;  ///< in the order of spec.agents
+  std::vector<Instance<Output>> outputs;
+
+  /// nav2 lifecycle over every instance; failures are PluginError naming the instance.
+  void activate();
+  void deactivate();
+  void cleanup();
+};
+
+/// Loads, validates and configures everything `spec` names. Explicit `library:` paths are loaded
+/// into `registry` first. Throws ConfigError (every problem, with locations).
+Pipeline build_pipeline(const PipelineSpec& spec, PluginRegistry& registry, const RunOptions& options);
+
+/// The obstacle specs of the world section, the seeded layout included (for the given run seed).
+std::vector<ObstacleSpec> world_obstacles(const PipelineSpec& spec, std::uint64_t seed);
+
+}  // namespace foresight

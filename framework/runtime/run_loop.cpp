@@ -1,0 +1,303 @@
+#include "runtime/run_loop.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <optional>
+
+#include "comm/comm_bus.hpp"
+#include "loader/boundary.hpp"
+#include "metrics/run_metrics_recorder.hpp"
+#include "runtime/clock.hpp"
+#include "runtime/commit_check.hpp"
+#include "runtime/seeds.hpp"
+#include "tracking/track_manager.hpp"
+
+namespace foresight {
+namespace {
+
+/// A plan whose result becomes available (and is committed or refused) at commit_time.
+struct PendingPlan {
+  double started = 0.0;
+  double commit_time = 0.0;
+  double charged_latency = 0.0;
+  double compute_seconds = 0.0;
+  PlanResult result;
+  std::vector<SharedTrajectory> arrived;  ///< received while the plan was in flight
+};
+
+struct AgentRun {
+  AgentRun(const AgentSpec& agent_spec, AgentPlugins& agent_plugins)
+      : spec(agent_spec),
+        plugins(agent_plugins),
+        tracks(agent_plugins.predictor.plugin, {agent_spec.perception_range, agent_spec.grace_period}),
+        committed(Trajectory::hold(0.0, agent_spec.start)),
+        flown(committed) {}
+
+  const AgentSpec& spec;
+  AgentPlugins& plugins;
+  TrackManager tracks;
+  Trajectory committed;  ///< from about now on
+  Trajectory flown;      ///< every committed piece as spliced together
+  double next_replan = 0.0;
+  std::optional<PendingPlan> pending;
+  PlanningProblem problem;  ///< reused across replans
+  std::map<AgentIndex, SharedTrajectory> committed_of_others;
+  std::map<AgentIndex, SharedTrajectory> candidates_of_others;
+  double last_compute_seconds = 0.0;
+};
+
+AgentState state_on(const Trajectory& trajectory, AgentIndex agent, double t) {
+  const TrajectoryPoint point = trajectory.at(t);
+  AgentState state;
+  state.agent = agent;
+  state.time = t;
+  state.position = point.position;
+  state.velocity = point.velocity;
+  state.acceleration = point.acceleration;
+  state.yaw = point.yaw;
+  return state;
+}
+
+class RunLoop {
+ public:
+  explicit RunLoop(Pipeline& pipeline)
+      : pipeline_(pipeline),
+        spec_(pipeline.spec),
+        step_(spec_.clock.step),
+        clock_(make_clock(spec_.clock)),
+        comm_(spec_.agents.size(), {spec_.comm.delay, spec_.comm.delay_jitter, spec_.comm.drop_rate},
+              derive_seed(pipeline.seed, "comm")),
+        metrics_(metrics_setup(spec_), spec_.metrics.lookaheads, 0.0) {
+    for (std::size_t i = 0; i < spec_.agents.size(); ++i) agents_.emplace_back(spec_.agents[i], pipeline.agents[i]);
+    for (const AgentRun& agent : agents_) motions_.push_back(agent.committed);
+  }
+
+  RunMetrics run() {
+    begin();
+    const auto last_step = static_cast<long>(std::ceil(spec_.clock.max_duration / step_ - 1e-9));
+    bool timed_out = false;
+    double t = 0.0;
+    for (long k = 0;; ++k) {
+      t = static_cast<double>(k) * step_;
+      clock_->wait_until(t);
+      process_instant(t);
+      if (metrics_.all_reached_goal()) break;
+      if (k >= last_step) {
+        timed_out = true;
+        break;
+      }
+      metrics_.record_interval(t, t + step_, motions_, pipeline_.world.get());
+    }
+    return finish(t, timed_out);
+  }
+
+ private:
+  static std::vector<AgentMetricsSetup> metrics_setup(const PipelineSpec& spec) {
+    std::vector<AgentMetricsSetup> setup;
+    for (const AgentSpec& agent : spec.agents) setup.push_back({agent.name, agent.radius, agent.goal, agent.goal_tolerance});
+    return setup;
+  }
+
+  void begin() {
+    RunInfo info;
+    info.seed = pipeline_.seed;
+    info.config_path = spec_.path;
+    info.step = step_;
+    for (const AgentSpec& agent : spec_.agents)
+      info.agents.push_back({agent.name, agent.radius, agent.start, agent.goal, agent.predictor, agent.planner});
+    for (auto& output : pipeline_.outputs)
+      call_plugin(output.who, "begin_run()", [&] { output.plugin->begin_run(info); });
+    for (std::size_t i = 0; i < agents_.size(); ++i) broadcast(static_cast<AgentIndex>(i), agents_[i].committed, true, 0.0);
+  }
+
+  void process_instant(double t) {
+    measurements_.clear();
+    call_plugin(pipeline_.sensing.who, "poll()", [&] { pipeline_.sensing.plugin->poll(t, measurements_); });
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+      AgentRun& agent = agents_[i];
+      receive(static_cast<AgentIndex>(i), agent, t);
+      const Vec3 position = agent.committed.position(t);
+      call_plugin(agent.plugins.predictor.who, "a track update",
+                  [&] { agent.tracks.process(measurements_, position, t); });
+    }
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+      AgentRun& agent = agents_[i];
+      if (agent.pending && agent.pending->commit_time <= t + kTimeEpsilon) commit(static_cast<AgentIndex>(i), agent, t);
+      if (!agent.pending && !metrics_.reached_goal(static_cast<AgentIndex>(i)) && t >= agent.next_replan - kTimeEpsilon)
+        replan(static_cast<AgentIndex>(i), agent, t);
+    }
+    emit_step(t);
+  }
+
+  void receive(AgentIndex index, AgentRun& agent, double t) {
+    for (SharedTrajectory& message : comm_.deliver(index, t)) {
+      if (agent.pending) agent.pending->arrived.push_back(message);
+      if (message.committed) {
+        agent.candidates_of_others.erase(message.agent);
+        agent.committed_of_others[message.agent] = std::move(message);
+      } else {
+        agent.candidates_of_others[message.agent] = std::move(message);
+      }
+    }
+  }
+
+  void replan(AgentIndex index, AgentRun& agent, double t) {
+    const bool fixed = spec_.planning.latency == PlanningSpec::Latency::fixed;
+    const double expected_latency = fixed ? spec_.planning.fixed_latency : agent.last_compute_seconds;
+    PlanningProblem& problem = agent.problem;
+    problem.agent = index;
+    problem.now = t;
+    problem.earliest_start = on_grid(t + expected_latency);
+    problem.state = state_on(agent.committed, index, t);
+    problem.committed = agent.committed.without_past(t);
+    problem.goal = agent.spec.goal;
+    problem.radius = agent.spec.radius;
+    agent.tracks.forecasts(t, problem.obstacles);
+    problem.others.clear();
+    for (const auto& [sender, message] : agent.committed_of_others) problem.others.push_back(message);
+    for (const auto& [sender, message] : agent.candidates_of_others) problem.others.push_back(message);
+    problem.static_boxes = spec_.world ? spec_.world->static_boxes : std::vector<AxisAlignedBox>{};
+    for (auto& output : pipeline_.outputs)
+      call_plugin(output.who, "on_forecasts()", [&] { output.plugin->on_forecasts(t, index, problem.obstacles); });
+    if (pipeline_.world) metrics_.record_forecasts(problem.obstacles, *pipeline_.world);
+
+    PendingPlan pending;
+    pending.started = t;
+    const auto wall_start = std::chrono::steady_clock::now();
+    try {
+      pending.result = call_plugin(agent.plugins.planner.who, "plan()", [&] {
+        return agent.plugins.planner.plugin->plan(problem, Deadline::in_seconds(spec_.planning.budget));
+      });
+    } catch (const PluginError& error) {
+      pending.result = PlanResult{PlanStatus::crash, Trajectory(), {}, error.what()};
+    }
+    pending.compute_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    agent.last_compute_seconds = pending.compute_seconds;
+    pending.charged_latency = fixed ? spec_.planning.fixed_latency : pending.compute_seconds;
+    pending.commit_time = on_grid(t + pending.charged_latency);
+    agent.pending = std::move(pending);
+    agent.next_replan = t + agent.spec.replan_period;
+    if (agent.pending->commit_time <= t + kTimeEpsilon) commit(index, agent, t);
+  }
+
+  void commit(AgentIndex index, AgentRun& agent, double t) {
+    PendingPlan pending = std::move(*agent.pending);
+    agent.pending.reset();
+    const PlanResult& result = pending.result;
+    std::string refusal;
+    if (!has_solution(result.status)) {
+      refusal = std::string("no solution (") + to_string(result.status) + ")" +
+                (result.message.empty() ? "" : ": " + result.message);
+    } else {
+      broadcast(index, result.trajectory, false, t);
+      refusal = validation_refusal(agent, result.trajectory, pending.arrived);
+      if (refusal.empty()) refusal = commit_refusal(agent.committed, result.trajectory, pending.commit_time);
+    }
+    if (refusal.empty()) {
+      const double start = result.trajectory.start_time();
+      agent.committed = agent.committed.without_past(t).spliced(start, result.trajectory);
+      agent.flown = agent.flown.spliced(start, result.trajectory);
+      motions_[static_cast<std::size_t>(index)] = agent.committed;
+      broadcast(index, agent.committed, true, t);
+    }
+    metrics_.record_replan(index, pending.charged_latency, pending.compute_seconds, refusal.empty());
+    PlanRecord record;
+    record.time = pending.started;
+    record.agent = index;
+    record.status = result.status;
+    record.committed = refusal.empty();
+    record.commit_time = pending.commit_time;
+    record.reason = refusal;
+    record.trajectory = result.trajectory;
+    for (auto& output : pipeline_.outputs) call_plugin(output.who, "on_plan()", [&] { output.plugin->on_plan(record); });
+  }
+
+  std::string validation_refusal(AgentRun& agent, const Trajectory& candidate,
+                                 const std::vector<SharedTrajectory>& arrived) {
+    try {
+      const Validation validation = call_plugin(agent.plugins.planner.who, "validate()", [&] {
+        return agent.plugins.planner.plugin->validate(agent.problem, candidate, arrived);
+      });
+      return validation.accepted ? std::string() : "rejected by the planner's validation: " + validation.reason;
+    } catch (const PluginError& error) {
+      return std::string("validation failed: ") + error.what();
+    }
+  }
+
+  void broadcast(AgentIndex index, const Trajectory& trajectory, bool committed, double t) {
+    SharedTrajectory message;
+    message.agent = index;
+    message.radius = spec_.agents[static_cast<std::size_t>(index)].radius;
+    message.trajectory = trajectory;
+    message.committed = committed;
+    message.sent_time = t;
+    comm_.broadcast(message);
+  }
+
+  void emit_step(double t) {
+    if (pipeline_.outputs.empty()) return;
+    StepRecord record;
+    record.time = t;
+    for (std::size_t i = 0; i < agents_.size(); ++i) record.agents.push_back(state_on(agents_[i].committed, static_cast<AgentIndex>(i), t));
+    if (pipeline_.world)
+      for (std::size_t j = 0; j < pipeline_.world->obstacle_count(); ++j) record.obstacles.push_back(pipeline_.world->obstacle(j, t));
+    record.measurements = measurements_;
+    for (auto& output : pipeline_.outputs) call_plugin(output.who, "on_step()", [&] { output.plugin->on_step(record); });
+  }
+
+  RunMetrics finish(double t, bool timed_out) {
+    TrackingCounts tracking;
+    for (const AgentRun& agent : agents_) {
+      const TrackingCounts& c = agent.tracks.counts();
+      tracking.measurements += c.measurements;
+      tracking.accepted += c.accepted;
+      tracking.reinitialised += c.reinitialised;
+      tracking.rejected_invalid += c.rejected_invalid;
+      tracking.rejected_outlier += c.rejected_outlier;
+      tracking.rejected_out_of_order += c.rejected_out_of_order;
+      tracking.tracks_created += c.tracks_created;
+      tracking.tracks_dropped += c.tracks_dropped;
+    }
+    RunMetrics metrics = metrics_.finish(t, timed_out, tracking, pipeline_.seed);
+    for (auto& output : pipeline_.outputs) call_plugin(output.who, "end_run()", [&] { output.plugin->end_run(metrics); });
+    return metrics;
+  }
+
+  /// The first step time at or after t.
+  double on_grid(double t) const { return std::ceil(t / step_ - 1e-9) * step_; }
+
+  static constexpr double kTimeEpsilon = 1e-9;
+
+  Pipeline& pipeline_;
+  const PipelineSpec& spec_;
+  const double step_;
+  std::unique_ptr<Clock> clock_;
+  CommBus comm_;
+  RunMetricsRecorder metrics_;
+  std::vector<AgentRun> agents_;
+  std::vector<Trajectory> motions_;  ///< each agent's committed trajectory, for the metrics
+  std::vector<Measurement> measurements_;
+};
+
+}  // namespace
+
+RunMetrics run_pipeline(Pipeline& pipeline) {
+  pipeline.activate();
+  try {
+    RunMetrics metrics = RunLoop(pipeline).run();
+    pipeline.deactivate();
+    pipeline.cleanup();
+    return metrics;
+  } catch (...) {
+    try {
+      pipeline.deactivate();
+      pipeline.cleanup();
+    } catch (const PluginError&) {
+      // The run's own failure is the one worth reporting.
+    }
+    throw;
+  }
+}
+
+}  // namespace foresight

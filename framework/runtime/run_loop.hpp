@@ -1,0 +1,27 @@
+// The run loop: one run of a pipeline, from activate() to cleanup().
+//
+// Run time advances in fixed steps (clock.step). At each step time t, in this order:
+//   1. sensing: the source's measurements taken up to t;
+//   2. comm: each agent receives the trajectories that have reached it by t;
+//   3. perception and tracking: each agent's perception gate and track manager (Algorithm 1);
+//   4. commits due at t: the second phase of the two-phase commit (validate, check, splice,
+//      broadcast) for plans whose latency has elapsed;
+//   5. replans due at t: forecasts from every track, plan(), and the commit scheduled at
+//      t + latency (rounded up to a step), where latency is fixed or the measured compute time;
+//   6. outputs: the step's truth and measurements;
+//   7. metrics over [t, t + step].
+// The run ends when every agent has reached its goal or at max_duration (timed out). Vehicles
+// track their committed trajectory exactly (simulation).
+#pragma once
+
+#include "foresight/run_metrics.hpp"
+#include "runtime/pipeline.hpp"
+
+namespace foresight {
+
+/// Runs `pipeline` once. Plugin failures during the run propagate as PluginError (after the
+/// pipeline has been deactivated and cleaned up); a planner that throws inside plan() is a failed
+/// replan (status crash), not a failed run.
+RunMetrics run_pipeline(Pipeline& pipeline);
+
+}  // namespace foresight
