@@ -29,7 +29,7 @@ struct CommOptions {
 };
 
 struct CommCounts {
-  std::size_t sent = 0;       ///< copies (one per receiver)
+  std::size_t sent = 0;  ///< copies (one per receiver)
   std::size_t dropped = 0;
   std::size_t delivered = 0;
 };
@@ -63,8 +63,10 @@ class CommBus {
   CommOptions options_;
   std::uint64_t seed_;
   std::uint64_t next_sequence_ = 0;
-  std::vector<std::unique_ptr<std::mt19937_64>> channels_;  ///< [sender * n + receiver], lazily made
-  std::vector<std::vector<InFlight>> in_flight_;            ///< per receiver, a min-heap on arrival
+  /// The generator of each (sender, receiver) pair at [sender * agent_count + receiver], made on
+  /// first use.
+  std::vector<std::unique_ptr<std::mt19937_64>> channels_;
+  std::vector<std::vector<InFlight>> in_flight_;  ///< per receiver, a min-heap on arrival
   CommCounts counts_;
 };
 

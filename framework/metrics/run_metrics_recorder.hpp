@@ -4,9 +4,14 @@
 // Collision detection is exact in space (sphere against box) and refined in time: an interval
 // whose end-point clearances could hide a contact, given how far agent and obstacle can move in it,
 // is subdivided until the relative motion per sub-interval is below 1 mm, so a fast obstacle never
-// passes through the agent between two simulation steps unnoticed.
+// passes through the agent between two simulation steps unnoticed (metrics/contact_scan.hpp).
+//
+// The recorder is fed contiguous intervals [t0, t1] from start_time on; collisions and separations
+// count over everything recorded (also after an agent reached its goal and hovers there), the path
+// length only until the goal.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -26,26 +31,67 @@ struct AgentMetricsSetup {
 
 class RunMetricsRecorder {
  public:
+  /// Throws std::invalid_argument for no agents, a radius <= 0, a non-finite goal, a negative
+  /// tolerance or look-ahead, or a non-finite start time (the message names the field).
   RunMetricsRecorder(std::vector<AgentMetricsSetup> agents, std::vector<double> lookaheads,
                      double start_time);
 
   /// Accounts for [t0, t1]: agents move along `motions` (each valid over the interval), obstacles
-  /// as `world` says (nullptr: no obstacle truth, e.g. replay).
+  /// as `world` says (nullptr: no obstacle truth, e.g. replay). t0 must be where the previous
+  /// interval ended (start_time for the first), so no time is skipped or counted twice; throws
+  /// std::invalid_argument otherwise, or for a motion count that is not the agent count.
   void record_interval(double t0, double t1, const std::vector<Trajectory>& motions,
                        const GroundTruth* world);
 
-  /// Forecast error against truth at each look-ahead the forecast's horizon reaches.
+  /// Forecast error against truth at each look-ahead the forecast's horizon reaches. A forecast
+  /// that cannot be scored (no grid, a step <= 0, an obstacle id the world does not know) is
+  /// skipped and counted in unscored_forecasts().
   void record_forecasts(const std::vector<Forecast>& forecasts, const GroundTruth& world);
 
   /// One replan of `agent`: the latency charged on the run clock, the wall time spent, and whether
   /// it ended in a commit.
-  void record_replan(AgentIndex agent, double charged_latency, double compute_seconds, bool committed);
+  void record_replan(AgentIndex agent, double charged_latency, double compute_seconds,
+                     bool committed);
 
   bool reached_goal(AgentIndex agent) const;
   bool all_reached_goal() const;
+  std::size_t unscored_forecasts() const { return unscored_forecasts_; }
 
   RunMetrics finish(double end_time, bool timed_out, const TrackingCounts& tracking,
                     std::uint64_t seed) const;
+
+ private:
+  struct AgentRecord {
+    AgentMetricsSetup setup;
+    AgentMetrics metrics;
+    double goal_time = 0.0;      ///< valid once metrics.reached_goal
+    std::vector<char> touching;  ///< per obstacle index, at the end of the last interval
+    std::vector<double> charged_latency;
+    std::vector<double> compute_latency;
+  };
+
+  struct AgentPairRecord {
+    std::size_t first = 0;
+    std::size_t second = 0;
+    bool touching = false;
+    double min_separation = 0.0;
+  };
+
+  void record_goal_and_path(AgentRecord& agent, const Trajectory& motion, double t0, double t1);
+  void record_obstacles(AgentRecord& agent, const Trajectory& motion, double t0, double t1,
+                        const GroundTruth& world);
+  void record_agent_pair(AgentPairRecord& pair, const std::vector<Trajectory>& motions, double t0,
+                         double t1);
+  std::size_t checked_agent(AgentIndex agent) const;
+
+  std::vector<AgentRecord> agents_;
+  std::vector<AgentPairRecord> pairs_;
+  std::vector<double> lookaheads_;
+  std::vector<double> squared_error_sums_;
+  std::vector<std::size_t> error_samples_;
+  std::size_t unscored_forecasts_ = 0;
+  double start_time_;
+  double recorded_until_;
 };
 
 }  // namespace foresight

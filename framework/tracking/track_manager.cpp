@@ -12,8 +12,9 @@ namespace {
 
 void check_options(const TrackManagerOptions& options) {
   if (!(std::isfinite(options.perception_range) && options.perception_range > 0.0))
-    throw std::invalid_argument("TrackManager: perception_range must be a finite value > 0 m, got " +
-                                std::to_string(options.perception_range));
+    throw std::invalid_argument(
+        "TrackManager: perception_range must be a finite value > 0 m, got " +
+        std::to_string(options.perception_range));
   if (!(std::isfinite(options.grace_period) && options.grace_period >= 0.0))
     throw std::invalid_argument("TrackManager: grace_period must be a finite value >= 0 s, got " +
                                 std::to_string(options.grace_period));
@@ -36,8 +37,7 @@ void TrackManager::process(const std::vector<Measurement>& batch, const Vec3& ag
   // A non-finite agent position would make every distance NaN and so pass no gate silently.
   if (!agent_position.allFinite())
     throw std::invalid_argument("TrackManager::process: the agent position is not finite");
-  if (!std::isfinite(now))
-    throw std::invalid_argument("TrackManager::process: now is not finite");
+  if (!std::isfinite(now)) throw std::invalid_argument("TrackManager::process: now is not finite");
 
   for (const Measurement& measurement : batch) {
     if (measurement_defect(measurement) != nullptr) {
@@ -69,17 +69,22 @@ void TrackManager::admit(const Measurement& measurement) {
   }
   Track& track = found->second;
   const UpdateResult result = track.filter->update(measurement).result;
-  count(result);
+  ++counter(result);
   if (is_used(result)) track.last_measured = std::max(track.last_measured, measurement.time);
 }
 
-void TrackManager::count(UpdateResult result) {
+std::size_t& TrackManager::counter(UpdateResult result) {
   switch (result) {
-    case UpdateResult::accepted: ++counts_.accepted; return;
-    case UpdateResult::reinitialised: ++counts_.reinitialised; return;
-    case UpdateResult::rejected_invalid: ++counts_.rejected_invalid; return;
-    case UpdateResult::rejected_outlier: ++counts_.rejected_outlier; return;
-    case UpdateResult::rejected_out_of_order: ++counts_.rejected_out_of_order; return;
+    case UpdateResult::accepted:
+      return counts_.accepted;
+    case UpdateResult::reinitialised:
+      return counts_.reinitialised;
+    case UpdateResult::rejected_invalid:
+      return counts_.rejected_invalid;
+    case UpdateResult::rejected_outlier:
+      return counts_.rejected_outlier;
+    case UpdateResult::rejected_out_of_order:
+      return counts_.rejected_out_of_order;
   }
   throw std::runtime_error("TrackManager: a filter returned an unknown UpdateResult " +
                            std::to_string(static_cast<int>(result)));

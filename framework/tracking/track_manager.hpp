@@ -8,8 +8,8 @@
 // the obstacle has not been measured for longer than the grace period (missed measurements).
 //
 // Only a measurement the filter used (accepted or reinitialised) renews a track's grace period: a
-// filter that rejects everything it is given has lost its obstacle, so it is dropped after the grace
-// period and the next admitted measurement starts a fresh one.
+// filter that rejects everything it is given has lost its obstacle, so it is dropped after the
+// grace period and the next admitted measurement starts a fresh one.
 //
 // Filters are created by a plugin, so the manager keeps the predictor (and through it the plugin
 // library) alive for as long as any filter exists. Exceptions thrown by the predictor or its
@@ -58,7 +58,7 @@ class TrackManager {
   };
 
   void admit(const Measurement& measurement);
-  void count(UpdateResult result);
+  std::size_t& counter(UpdateResult result);
   void drop_unmeasured_since(double time);
 
   std::shared_ptr<Predictor> predictor_;  // declared first: outlives every filter in tracks_

@@ -15,8 +15,8 @@ struct FakeLedger {
   int live_filters = 0;
   int filters_created = 0;
   int filters_alive_when_predictor_died = -1;
-  std::vector<ObstacleId> updated;              // obstacle of every update() call, in order
-  std::deque<UpdateResult> scripted_outcomes;   // consumed by update(); accepted when empty
+  std::vector<ObstacleId> updated;             // obstacle of every update() call, in order
+  std::deque<UpdateResult> scripted_outcomes;  // consumed by update(); accepted when empty
 };
 
 class FakeFilter final : public TrackFilter {
@@ -193,7 +193,7 @@ TEST_F(TrackManagerTest, InvalidMeasurementsAreCountedAndNeverCreateATrack) {
 
 TEST_F(TrackManagerTest, EveryUpdateOutcomeIsCounted) {
   manager.process({at(3, 0.0, Vec3(5, 0, 0))}, origin, 0.0);
-  ledger->scripted_outcomes = {UpdateResult::accepted, UpdateResult::reinitialised,
+  ledger->scripted_outcomes = {UpdateResult::accepted,         UpdateResult::reinitialised,
                                UpdateResult::rejected_invalid, UpdateResult::rejected_outlier,
                                UpdateResult::rejected_outlier, UpdateResult::rejected_out_of_order};
   std::vector<Measurement> batch;

@@ -1,0 +1,307 @@
+#include "metrics/run_metrics_recorder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "metrics/contact_scan.hpp"
+
+namespace foresight {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+/// Relative slack when checking that intervals are contiguous, and that a look-ahead lies inside
+/// a forecast's horizon (start + k * step may round a few ulps past end_time()).
+constexpr double kTimeSlack = 1e-9;
+/// Longest sub-interval of the path-length quadrature (s).
+constexpr double kPathQuadratureStep = 0.01;
+
+[[noreturn]] void invalid(const std::string& what) {
+  throw std::invalid_argument("RunMetricsRecorder: " + what);
+}
+
+bool same_time(double a, double b) { return std::abs(a - b) <= kTimeSlack * (1.0 + std::abs(a)); }
+
+void check_setup(const AgentMetricsSetup& agent, std::size_t index) {
+  const std::string where = "agent " + std::to_string(index) + " ('" + agent.name + "'): ";
+  if (!(std::isfinite(agent.radius) && agent.radius > 0.0))
+    invalid(where + "radius must be finite and > 0, got " + std::to_string(agent.radius));
+  if (!agent.goal.allFinite()) invalid(where + "goal is not finite");
+  if (!(std::isfinite(agent.goal_tolerance) && agent.goal_tolerance >= 0.0))
+    invalid(where + "goal_tolerance must be finite and >= 0, got " +
+            std::to_string(agent.goal_tolerance));
+}
+
+/// Integral of |velocity| over [a, b]: 5-point Gauss-Legendre on sub-intervals of at most
+/// kPathQuadratureStep that never straddle a piece boundary, so each integrand is smooth.
+double arc_length(const Trajectory& motion, double a, double b) {
+  static constexpr double kNodes[5] = {-0.9061798459386640, -0.5384693101056831, 0.0,
+                                       0.5384693101056831, 0.9061798459386640};
+  static constexpr double kWeights[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                         0.4786286704993665, 0.2369268850561891};
+  std::vector<double> cuts{a};
+  for (const TrajectoryPiece& piece : motion.pieces())
+    if (piece.start_time > a && piece.start_time < b) cuts.push_back(piece.start_time);
+  cuts.push_back(b);
+
+  double length = 0.0;
+  for (std::size_t c = 1; c < cuts.size(); ++c) {
+    const double span = cuts[c] - cuts[c - 1];
+    const auto parts = static_cast<int>(std::max(1.0, std::ceil(span / kPathQuadratureStep)));
+    const double h = span / parts;
+    for (int p = 0; p < parts; ++p) {
+      const double centre = cuts[c - 1] + (p + 0.5) * h;
+      for (int k = 0; k < 5; ++k)
+        length += 0.5 * h * kWeights[k] * motion.derivative(centre + 0.5 * h * kNodes[k], 1).norm();
+    }
+  }
+  return length;
+}
+
+/// The value of nearest rank `percent` in `sorted`: the smallest value with at least percent % of
+/// the values at or below it, i.e. sorted[ceil(n * percent / 100) - 1].
+double nearest_rank(const std::vector<double>& sorted, std::size_t percent) {
+  const std::size_t rank = std::max<std::size_t>(1, (sorted.size() * percent + 99) / 100);
+  return sorted[rank - 1];
+}
+
+LatencySummary summarize(std::vector<double> values) {
+  LatencySummary summary;
+  summary.count = values.size();
+  if (values.empty()) {
+    summary.mean = summary.median = summary.p99 = summary.max = kNaN;
+    return summary;
+  }
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  summary.mean = sum / static_cast<double>(values.size());
+  std::sort(values.begin(), values.end());
+  summary.median = nearest_rank(values, 50);
+  summary.p99 = nearest_rank(values, 99);
+  summary.max = values.back();
+  return summary;
+}
+
+/// Runs one contact scan, naming the pair in any error.
+template <typename Describe>
+void scan_pair(const detail::RelativeMotion& motion, const detail::ContactShape& shape, double t0,
+               double t1, detail::ScanMinima minima, std::vector<detail::TimeInterval>& contacts,
+               Describe describe) {
+  contacts.clear();
+  try {
+    detail::scan_contacts(motion, shape, t0, t1, minima, contacts);
+  } catch (const std::invalid_argument& error) {
+    invalid(describe() + ": " + error.what());
+  }
+}
+
+}  // namespace
+
+RunMetricsRecorder::RunMetricsRecorder(std::vector<AgentMetricsSetup> agents,
+                                       std::vector<double> lookaheads, double start_time)
+    : lookaheads_(std::move(lookaheads)),
+      squared_error_sums_(lookaheads_.size(), 0.0),
+      error_samples_(lookaheads_.size(), 0),
+      start_time_(start_time),
+      recorded_until_(start_time) {
+  if (agents.empty()) invalid("no agents");
+  if (!std::isfinite(start_time)) invalid("start_time is not finite");
+  for (std::size_t k = 0; k < lookaheads_.size(); ++k)
+    if (!(std::isfinite(lookaheads_[k]) && lookaheads_[k] >= 0.0))
+      invalid("lookaheads[" + std::to_string(k) + "] must be finite and >= 0 s, got " +
+              std::to_string(lookaheads_[k]));
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    check_setup(agents[i], i);
+    AgentRecord record;
+    record.metrics.name = agents[i].name;
+    record.setup = std::move(agents[i]);
+    agents_.push_back(std::move(record));
+  }
+  for (std::size_t i = 0; i < agents_.size(); ++i)
+    for (std::size_t j = i + 1; j < agents_.size(); ++j)
+      pairs_.push_back(AgentPairRecord{i, j, false, kInfinity});
+}
+
+std::size_t RunMetricsRecorder::checked_agent(AgentIndex agent) const {
+  if (agent < 0 || static_cast<std::size_t>(agent) >= agents_.size())
+    invalid("agent index " + std::to_string(agent) + " is not in [0, " +
+            std::to_string(agents_.size()) + ")");
+  return static_cast<std::size_t>(agent);
+}
+
+void RunMetricsRecorder::record_interval(double t0, double t1,
+                                         const std::vector<Trajectory>& motions,
+                                         const GroundTruth* world) {
+  if (!std::isfinite(t0) || !std::isfinite(t1) || t1 < t0)
+    invalid("interval [" + std::to_string(t0) + ", " + std::to_string(t1) +
+            "] is not a finite, ordered interval");
+  if (!same_time(t0, recorded_until_))
+    invalid("interval starts at " + std::to_string(t0) + " s but the recording reached " +
+            std::to_string(recorded_until_) + " s; intervals must be contiguous");
+  if (motions.size() != agents_.size())
+    invalid(std::to_string(motions.size()) + " motions for " + std::to_string(agents_.size()) +
+            " agents");
+  for (std::size_t i = 0; i < motions.size(); ++i)
+    if (motions[i].empty()) invalid("the motion of agent " + std::to_string(i) + " is empty");
+
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    record_goal_and_path(agents_[i], motions[i], t0, t1);
+    if (world != nullptr) record_obstacles(agents_[i], motions[i], t0, t1, *world);
+  }
+  for (AgentPairRecord& pair : pairs_) record_agent_pair(pair, motions, t0, t1);
+  recorded_until_ = t1;
+}
+
+void RunMetricsRecorder::record_goal_and_path(AgentRecord& agent, const Trajectory& motion,
+                                              double t0, double t1) {
+  if (agent.metrics.reached_goal) return;
+  const Vec3 goal = agent.setup.goal;
+  const detail::RelativeMotion to_goal = [&motion, goal](double t) {
+    return detail::RelativeState{motion.position(t) - goal, motion.derivative(t, 1)};
+  };
+  std::vector<detail::TimeInterval> inside;
+  scan_pair(to_goal, {Vec3::Zero(), agent.setup.goal_tolerance}, t0, t1, {}, inside,
+            [&] { return "agent '" + agent.setup.name + "' on its way to the goal"; });
+  if (inside.empty()) {
+    agent.metrics.path_length += arc_length(motion, t0, t1);
+    return;
+  }
+  agent.goal_time = inside.front().begin;
+  agent.metrics.path_length += arc_length(motion, t0, agent.goal_time);
+  agent.metrics.reached_goal = true;
+  agent.metrics.navigation_duration = agent.goal_time - start_time_;
+  agent.metrics.mean_velocity = agent.metrics.navigation_duration > 0.0
+                                    ? agent.metrics.path_length / agent.metrics.navigation_duration
+                                    : kNaN;
+}
+
+void RunMetricsRecorder::record_obstacles(AgentRecord& agent, const Trajectory& motion, double t0,
+                                          double t1, const GroundTruth& world) {
+  const std::size_t count = world.obstacle_count();
+  agent.touching.resize(count, 0);
+  std::vector<detail::TimeInterval> pair_contacts;
+  std::vector<detail::TimeInterval> all_contacts;
+  for (std::size_t j = 0; j < count; ++j) {
+    const detail::RelativeMotion relative = [&motion, &world, j](double t) {
+      const ObstacleTruth truth = world.obstacle(j, t);
+      return detail::RelativeState{motion.position(t) - truth.position,
+                                   motion.derivative(t, 1) - truth.velocity};
+    };
+    const detail::ContactShape shape{world.obstacle(j, t0).half_extent, agent.setup.radius};
+    const detail::ScanMinima minima{&agent.metrics.min_obstacle_separation,
+                                    &agent.metrics.min_obstacle_clearance};
+    scan_pair(relative, shape, t0, t1, minima, pair_contacts, [&] {
+      return "agent '" + agent.setup.name + "' and obstacle " +
+             std::to_string(world.obstacle(j, t0).id);
+    });
+    agent.metrics.obstacle_collisions +=
+        detail::new_contacts(pair_contacts, t0, agent.touching[j] != 0);
+    agent.touching[j] = !pair_contacts.empty() && pair_contacts.back().end >= t1;
+    all_contacts.insert(all_contacts.end(), pair_contacts.begin(), pair_contacts.end());
+  }
+  agent.metrics.time_in_collision += detail::union_length(std::move(all_contacts));
+}
+
+void RunMetricsRecorder::record_agent_pair(AgentPairRecord& pair,
+                                           const std::vector<Trajectory>& motions, double t0,
+                                           double t1) {
+  const Trajectory& a = motions[pair.first];
+  const Trajectory& b = motions[pair.second];
+  const detail::RelativeMotion relative = [&a, &b](double t) {
+    return detail::RelativeState{a.position(t) - b.position(t),
+                                 a.derivative(t, 1) - b.derivative(t, 1)};
+  };
+  AgentRecord& first = agents_[pair.first];
+  AgentRecord& second = agents_[pair.second];
+  const double contact_distance = first.setup.radius + second.setup.radius;
+  std::vector<detail::TimeInterval> contacts;
+  scan_pair(relative, {Vec3::Zero(), contact_distance}, t0, t1, {&pair.min_separation, nullptr},
+            contacts,
+            [&] { return "agents '" + first.setup.name + "' and '" + second.setup.name + "'"; });
+  const int fresh = detail::new_contacts(contacts, t0, pair.touching);
+  pair.touching = !contacts.empty() && contacts.back().end >= t1;
+  for (AgentRecord* agent : {&first, &second}) {
+    agent->metrics.agent_collisions += fresh;
+    agent->metrics.min_agent_separation =
+        std::min(agent->metrics.min_agent_separation, pair.min_separation);
+  }
+}
+
+void RunMetricsRecorder::record_forecasts(const std::vector<Forecast>& forecasts,
+                                          const GroundTruth& world) {
+  for (const Forecast& forecast : forecasts) {
+    const std::optional<std::size_t> index = world.index_of(forecast.obstacle);
+    if (forecast.means.empty() || !(forecast.step > 0.0) || !std::isfinite(forecast.start_time) ||
+        !index) {
+      ++unscored_forecasts_;
+      continue;
+    }
+    const double horizon_end = forecast.end_time();
+    for (std::size_t k = 0; k < lookaheads_.size(); ++k) {
+      const double t = forecast.start_time + lookaheads_[k];
+      if (t > horizon_end + kTimeSlack * (1.0 + std::abs(horizon_end))) continue;
+      const Vec3 truth = world.obstacle(*index, t).position;
+      squared_error_sums_[k] += (forecast.mean_at(t) - truth).squaredNorm();
+      ++error_samples_[k];
+    }
+  }
+}
+
+void RunMetricsRecorder::record_replan(AgentIndex agent, double charged_latency,
+                                       double compute_seconds, bool committed) {
+  AgentRecord& record = agents_[checked_agent(agent)];
+  if (!(std::isfinite(charged_latency) && charged_latency >= 0.0))
+    invalid("charged_latency must be finite and >= 0 s, got " + std::to_string(charged_latency));
+  if (!(std::isfinite(compute_seconds) && compute_seconds >= 0.0))
+    invalid("compute_seconds must be finite and >= 0 s, got " + std::to_string(compute_seconds));
+  ++record.metrics.replans;
+  ++(committed ? record.metrics.commits : record.metrics.replan_failures);
+  record.charged_latency.push_back(charged_latency);
+  record.compute_latency.push_back(compute_seconds);
+}
+
+bool RunMetricsRecorder::reached_goal(AgentIndex agent) const {
+  return agents_[checked_agent(agent)].metrics.reached_goal;
+}
+
+bool RunMetricsRecorder::all_reached_goal() const {
+  return std::all_of(agents_.begin(), agents_.end(),
+                     [](const AgentRecord& a) { return a.metrics.reached_goal; });
+}
+
+RunMetrics RunMetricsRecorder::finish(double end_time, bool timed_out,
+                                      const TrackingCounts& tracking, std::uint64_t seed) const {
+  if (!std::isfinite(end_time) || end_time < start_time_)
+    invalid("end_time " + std::to_string(end_time) + " is not a finite time after start_time " +
+            std::to_string(start_time_));
+  RunMetrics run;
+  run.seed = seed;
+  run.duration = end_time - start_time_;
+  run.timed_out = timed_out;
+  run.tracking = tracking;
+  run.success = true;
+  for (const AgentRecord& record : agents_) {
+    AgentMetrics metrics = record.metrics;
+    metrics.success =
+        metrics.reached_goal && metrics.obstacle_collisions == 0 && metrics.agent_collisions == 0;
+    metrics.replan_latency = summarize(record.charged_latency);
+    metrics.compute_latency = summarize(record.compute_latency);
+    run.success = run.success && metrics.success;
+    run.agents.push_back(std::move(metrics));
+  }
+  run.forecast.lookahead = lookaheads_;
+  for (std::size_t k = 0; k < lookaheads_.size(); ++k) {
+    const std::size_t n = error_samples_[k];
+    run.forecast.samples.push_back(n);
+    run.forecast.rmse.push_back(
+        n == 0 ? kNaN : std::sqrt(squared_error_sums_[k] / static_cast<double>(n)));
+  }
+  return run;
+}
+
+}  // namespace foresight
