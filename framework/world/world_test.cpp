@@ -4,8 +4,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 namespace foresight {
 namespace {
@@ -43,6 +46,14 @@ TEST(World, ReportsEachObstacleTruth) {
   EXPECT_EQ(truth.velocity, Vec3(0.0, 2.0, 0.0));
   EXPECT_EQ(truth.half_extent, Vec3(0.1, 0.2, 0.3));
   EXPECT_EQ(world.obstacle(1, 0.0).id, 3);
+}
+
+TEST(World, MovesWithItsObstacles) {
+  static_assert(std::is_move_constructible_v<World>);
+  World built = build_world({straight(7, Vec3::Zero())}, "");
+  const auto owned = std::make_unique<World>(std::move(built));
+  EXPECT_EQ(owned->index_of(7), std::optional<std::size_t>(0));
+  EXPECT_EQ(owned->obstacle(0, 1.0).position, Vec3(0.0, 2.0, 0.0));
 }
 
 TEST(World, FindsIndicesById) {
