@@ -1,1 +1,18 @@
-# framework/config: filled in by its implementation.
+# framework/config: the pipeline YAML -> PipelineSpec (every key checked, every problem located),
+# and plugin parameters converted by the plugin's own schema. docs/config-reference.md.
+# Depends on: sdk, yaml-cpp; uses the world module's spec structs (header only, no link).
+add_library(foresight_config STATIC
+  config_error.cpp
+  raw_param.cpp
+  yaml_reader.cpp
+  instance_section.cpp
+  world_section.cpp
+  pipeline_spec.cpp
+  params_for.cpp)
+target_include_directories(foresight_config PUBLIC "${PROJECT_SOURCE_DIR}/framework")
+target_link_libraries(foresight_config PUBLIC Foresight::sdk PRIVATE yaml-cpp foresight_warnings)
+
+foresight_add_test(config_test
+  SOURCES config_error_test.cpp raw_param_test.cpp pipeline_spec_test.cpp
+          pipeline_errors_test.cpp world_section_test.cpp params_for_test.cpp
+  LIBS foresight_config)

@@ -13,9 +13,9 @@ namespace foresight {
 
 struct SourceLocation {
   std::string file;
-  int line = 0;    ///< 1-based; 0 when unknown
-  int column = 0;  ///< 1-based; 0 when unknown
-  std::string key; ///< path of the key, e.g. "agents[0].predictor"; empty for the whole file
+  int line = 0;     ///< 1-based; 0 when unknown
+  int column = 0;   ///< 1-based; 0 when unknown
+  std::string key;  ///< path of the key, e.g. "agents[0].predictor"; empty for the whole file
 };
 
 struct Diagnostic {

@@ -1,0 +1,291 @@
+#include "config/pipeline_spec.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "config/instance_section.hpp"
+#include "config/world_section.hpp"
+#include "config/yaml_reader.hpp"
+
+namespace foresight {
+namespace {
+
+using detail::Diagnostics;
+using detail::Field;
+using detail::integer_rule;
+using detail::MapReader;
+using detail::real_list_rule;
+using detail::real_rule;
+using detail::text_rule;
+using detail::vec3_rule;
+
+const std::vector<std::string> kTopLevelKeys = {"seed",    "plugin_paths", "clock",      "planning",
+                                                "world",   "sensing",      "predictors", "planners",
+                                                "outputs", "comm",         "agents",     "metrics"};
+
+std::vector<std::string> names_of(const std::vector<PluginInstanceSpec>& instances) {
+  std::vector<std::string> names;
+  for (const PluginInstanceSpec& instance : instances) names.push_back(instance.instance);
+  return names;
+}
+
+std::vector<std::string> read_plugin_paths(Diagnostics& diagnostics, const Field& field,
+                                           const std::string& directory) {
+  std::vector<std::string> paths;
+  for (const Field& item : detail::sequence_items(diagnostics, field, "directories")) {
+    if (!item.node.IsScalar() || item.node.Scalar().empty()) {
+      diagnostics.add(item.where, "expected a directory (a non-empty string), got " +
+                                      detail::describe(item.node));
+      continue;
+    }
+    paths.push_back(detail::resolve_path(directory, item.node.Scalar()));
+  }
+  return paths;
+}
+
+ClockSpec read_clock(Diagnostics& diagnostics, const Field& field) {
+  MapReader mapping(diagnostics, field, {"mode", "step", "max_duration"});
+  ClockSpec clock;
+  mapping.read_choice("mode", {"sim", "realtime"}, clock.mode);
+  mapping.read("step", real_rule("s").greater_than(0.0).at_most(1.0), clock.step);
+  mapping.read("max_duration", real_rule("s").greater_than(0.0), clock.max_duration);
+  return clock;
+}
+
+PlanningSpec read_planning(Diagnostics& diagnostics, const Field& field) {
+  MapReader mapping(diagnostics, field, {"latency", "fixed_latency", "budget"});
+  PlanningSpec planning;
+  mapping.read_choice("latency", {"fixed", "measured"}, planning.latency);
+  mapping.read("fixed_latency", real_rule("s").at_least(0.0), planning.fixed_latency);
+  mapping.read("budget", real_rule("s").greater_than(0.0), planning.budget);
+  return planning;
+}
+
+CommSpec read_comm(Diagnostics& diagnostics, const Field& field) {
+  MapReader mapping(diagnostics, field, {"delay", "delay_jitter", "drop_rate"});
+  CommSpec comm;
+  mapping.read("delay", real_rule("s").at_least(0.0), comm.delay);
+  mapping.read("delay_jitter", real_rule("s").at_least(0.0), comm.delay_jitter);
+  mapping.read("drop_rate", real_rule().at_least(0.0).at_most(1.0), comm.drop_rate);
+  return comm;
+}
+
+MetricsSpec read_metrics(Diagnostics& diagnostics, const Field& field) {
+  MapReader mapping(diagnostics, field, {"lookaheads"});
+  MetricsSpec metrics;
+  mapping.read("lookaheads", real_list_rule("s").greater_than(0.0), metrics.lookaheads);
+  if (metrics.lookaheads.empty())
+    diagnostics.add(mapping.field("lookaheads").where,
+                    "expected at least one lookahead (s, each > 0), got []");
+  return metrics;
+}
+
+/// An agent as read, with the places its names are written (for the cross-reference checks).
+struct ReadAgent {
+  AgentSpec spec;
+  SourceLocation name_at, predictor_at, planner_at;
+};
+
+void read_agent_name(MapReader& mapping, AgentSpec& agent) {
+  mapping.required("name", "a unique identifier, e.g. uav0");
+  std::string name;
+  mapping.read("name", text_rule(), name);
+  if (name.empty()) return;
+  if (!detail::is_identifier(name)) {
+    mapping.diagnostics().add(
+        mapping.field("name").where,
+        "agent names are identifiers ([A-Za-z_][A-Za-z0-9_-]*), got \"" + name + "\"");
+    return;
+  }
+  agent.name = name;
+}
+
+ReadAgent read_agent(Diagnostics& diagnostics, const Field& field) {
+  MapReader mapping(diagnostics, field,
+                    {"name", "start", "goal", "radius", "perception_range", "grace_period",
+                     "goal_tolerance", "replan_period", "predictor", "planner"});
+  ReadAgent read;
+  AgentSpec& agent = read.spec;
+  agent.where = field.where;
+  if (!mapping.is_mapping()) return read;
+  read_agent_name(mapping, agent);
+  mapping.required("start", "[x, y, z] in m");
+  mapping.required("goal", "[x, y, z] in m");
+  mapping.required("predictor", "the name of an instance in `predictors`");
+  mapping.required("planner", "the name of an instance in `planners`");
+  mapping.read("start", vec3_rule(), agent.start);
+  mapping.read("goal", vec3_rule(), agent.goal);
+  mapping.read("radius", real_rule("m").greater_than(0.0), agent.radius);
+  mapping.read("perception_range", real_rule("m").greater_than(0.0), agent.perception_range);
+  mapping.read("grace_period", real_rule("s").at_least(0.0), agent.grace_period);
+  mapping.read("goal_tolerance", real_rule("m").greater_than(0.0), agent.goal_tolerance);
+  mapping.read("replan_period", real_rule("s").greater_than(0.0), agent.replan_period);
+  mapping.read("predictor", text_rule(), agent.predictor);
+  mapping.read("planner", text_rule(), agent.planner);
+  read.name_at = mapping.field("name").where;
+  read.predictor_at = mapping.field("predictor").where;
+  read.planner_at = mapping.field("planner").where;
+  return read;
+}
+
+std::vector<ReadAgent> read_agents(Diagnostics& diagnostics, MapReader& top) {
+  const Field field = top.required("agents", "a list of agent mappings, at least one");
+  std::vector<ReadAgent> agents;
+  for (const Field& item : detail::sequence_items(diagnostics, field, "agent mappings"))
+    agents.push_back(read_agent(diagnostics, item));
+  if (field.present && field.node.IsSequence() && agents.empty())
+    diagnostics.add(field.where, "expected at least one agent, got an empty list");
+  return agents;
+}
+
+/// Reports a name that is not one of the `kind` instances defined in `section`.
+void check_instance_reference(Diagnostics& diagnostics, const std::string& name,
+                              const SourceLocation& where, const std::string& kind,
+                              const std::string& section,
+                              const std::vector<PluginInstanceSpec>& defined) {
+  if (name.empty()) return;
+  const std::vector<std::string> names = names_of(defined);
+  if (std::find(names.begin(), names.end(), name) != names.end()) return;
+  if (names.empty()) {
+    diagnostics.add(where, "'" + name + "' is not a defined " + kind + " instance: no `" + section +
+                               "` are defined (add e.g. `" + section + ": {" + name +
+                               ": {plugin: NAME}}`)");
+    return;
+  }
+  diagnostics.add(where, "'" + name + "' is not a defined " + kind + " instance" +
+                             did_you_mean(name, names) + "; defined in `" + section +
+                             "`: " + detail::join_names(names));
+}
+
+void check_agents(Diagnostics& diagnostics, const std::vector<ReadAgent>& agents,
+                  const PipelineSpec& spec) {
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    const ReadAgent& agent = agents[i];
+    check_instance_reference(diagnostics, agent.spec.predictor, agent.predictor_at, "predictor",
+                             "predictors", spec.predictors);
+    check_instance_reference(diagnostics, agent.spec.planner, agent.planner_at, "planner",
+                             "planners", spec.planners);
+    if (agent.spec.name.empty()) continue;
+    for (std::size_t j = 0; j < i; ++j) {
+      if (agents[j].spec.name != agent.spec.name) continue;
+      diagnostics.add(agent.name_at, "duplicate agent name '" + agent.spec.name +
+                                         "' (first given at line " +
+                                         std::to_string(agents[j].name_at.line) + ")");
+      break;
+    }
+  }
+}
+
+/// world.layout.agent must name an agent; it defaults to the first one.
+void place_layout(Diagnostics& diagnostics, const detail::WorldSection& world, PipelineSpec& spec) {
+  if (!spec.world || !spec.world->layout) return;
+  std::string& agent = spec.world->layout->agent;
+  std::vector<std::string> names;
+  for (const AgentSpec& each : spec.agents)
+    if (!each.name.empty() && std::find(names.begin(), names.end(), each.name) == names.end())
+      names.push_back(each.name);
+  if (agent.empty()) {
+    if (!names.empty()) agent = names.front();
+    return;
+  }
+  if (std::find(names.begin(), names.end(), agent) != names.end()) return;
+  diagnostics.add(world.layout_agent_at, "'" + agent + "' names no agent" +
+                                             did_you_mean(agent, names) +
+                                             "; agents: " + detail::join_names(names));
+}
+
+std::string absolute_directory(const std::string& directory) {
+  std::error_code error;
+  const std::filesystem::path absolute =
+      std::filesystem::absolute(directory.empty() ? "." : directory, error);
+  return (error ? std::filesystem::path(directory) : absolute).lexically_normal().string();
+}
+
+/// The document's top level, or a report of why there is none.
+std::optional<YAML::Node> load_document(Diagnostics& diagnostics, const std::string& yaml_text) {
+  YAML::Node document;
+  try {
+    document = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& error) {
+    diagnostics.add(diagnostics.at(error.mark, ""), "invalid YAML: " + error.msg);
+    return std::nullopt;
+  }
+  if (document.IsNull()) {
+    diagnostics.add(SourceLocation{diagnostics.file(), 0, 0, ""},
+                    "the file is empty; a pipeline needs at least `sensing` and `agents`");
+    return std::nullopt;
+  }
+  if (!document.IsMap()) {
+    diagnostics.add(diagnostics.at(document.Mark(), ""),
+                    "the top level must be a mapping of keys (" +
+                        detail::join_names(kTopLevelKeys) + "), got " + detail::describe(document));
+    return std::nullopt;
+  }
+  return document;
+}
+
+void read_sections(Diagnostics& diagnostics, MapReader& top, PipelineSpec& spec) {
+  const std::string& directory = spec.directory;
+  std::int64_t seed = static_cast<std::int64_t>(spec.seed);
+  top.read("seed", integer_rule().at_least(0), seed);
+  spec.seed = static_cast<std::uint64_t>(seed);
+  spec.plugin_paths = read_plugin_paths(diagnostics, top.field("plugin_paths"), directory);
+  spec.clock = read_clock(diagnostics, top.field("clock"));
+  spec.planning = read_planning(diagnostics, top.field("planning"));
+  detail::WorldSection world;
+  if (top.has("world")) {
+    world = detail::read_world(diagnostics, top.field("world"), directory);
+    spec.world = world.spec;
+  }
+  const Field sensing = top.required("sensing", "a plugin instance, e.g. {plugin: sim_mocap}");
+  if (sensing.present)
+    spec.sensing = detail::read_instance(diagnostics, "sensing", sensing, directory);
+  spec.predictors = detail::read_instances(diagnostics, top.field("predictors"), directory);
+  spec.planners = detail::read_instances(diagnostics, top.field("planners"), directory);
+  spec.outputs = detail::read_instances(diagnostics, top.field("outputs"), directory);
+  spec.comm = read_comm(diagnostics, top.field("comm"));
+  const std::vector<ReadAgent> agents = read_agents(diagnostics, top);
+  for (const ReadAgent& agent : agents) spec.agents.push_back(agent.spec);
+  spec.metrics = read_metrics(diagnostics, top.field("metrics"));
+  check_agents(diagnostics, agents, spec);
+  place_layout(diagnostics, world, spec);
+}
+
+}  // namespace
+
+PipelineSpec parse_pipeline(const std::string& yaml_text, const std::string& name,
+                            const std::string& directory) {
+  Diagnostics diagnostics(name);
+  PipelineSpec spec;
+  spec.path = name;
+  spec.directory = absolute_directory(directory);
+  if (const auto document = load_document(diagnostics, yaml_text)) {
+    MapReader top(diagnostics, Field{*document, diagnostics.at(document->Mark(), ""), true},
+                  kTopLevelKeys);
+    read_sections(diagnostics, top, spec);
+  }
+  diagnostics.throw_if_any();
+  return spec;
+}
+
+PipelineSpec load_pipeline(const std::string& path) {
+  const auto fail = [&path](const std::string& message) {
+    throw ConfigError({Diagnostic{SourceLocation{path, 0, 0, ""}, message}});
+  };
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) fail("is a directory, not a pipeline file");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) fail("cannot open the pipeline file: " + std::generic_category().message(errno));
+  std::ostringstream text;
+  text << file.rdbuf();
+  if (file.bad()) fail("cannot read the pipeline file: " + std::generic_category().message(errno));
+  return parse_pipeline(text.str(), path, std::filesystem::path(path).parent_path().string());
+}
+
+}  // namespace foresight
