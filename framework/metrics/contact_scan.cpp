@@ -96,7 +96,7 @@ class ContactScan {
   }
 
   /// The time in [a, b] where touching changes, by bisection (a and b differ in touching).
-  double crossing(Sample a, Sample b) const {
+  double crossing(const Sample& a, const Sample& b) const {
     const bool touching_at_a = a.touching();
     double lo = a.time;
     double hi = b.time;
