@@ -1,0 +1,49 @@
+// The rows of the run log's long-format CSV (run.csv), one record per row.
+//
+// Columns: record,t,agent,object,k,x,y,z,vx,vy,vz,cov_xx,cov_xy,cov_xz,cov_yy,cov_yz,cov_zz,extra
+//   agent        true vehicle state at a step: t, agent, x..z, vx..vz
+//   obstacle     true obstacle state at a step: t, object = obstacle id, x..z, vx..vz
+//   measurement  what sensing delivered, before any perception gate: t = its time, object,
+//                x..z, cov_* = its covariance R
+//   forecast     one grid point of an agent's forecast of an obstacle: t = the forecast's start
+//                time, agent, object, k = grid index, x..z = mean at start + k * step, cov_* =
+//                position covariance there, extra = inflation radius there
+//   plan         one plan() call: t = when planning started, agent, extra = status:committed or
+//                status:kept (e.g. "exact:committed", "infeasible:kept")
+// Fields that do not apply to a record are empty. Numbers are written as the shortest text that
+// reads back to the same double (fmt's "{}"; nan and inf as such), so identical runs give
+// byte-identical files. Text fields are quoted as RFC 4180 says when they hold a comma, a quote
+// or a line break.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "foresight/types.hpp"
+
+namespace foresight::detail {
+
+inline constexpr std::string_view kRunLogHeader =
+    "record,t,agent,object,k,x,y,z,vx,vy,vz,cov_xx,cov_xy,cov_xz,cov_yy,cov_yz,cov_zz,extra\n";
+
+struct RunLogRow {
+  RunLogRow(std::string_view record_name, double row_time, std::string_view agent_name = {})
+      : record(record_name), time(row_time), agent(agent_name) {}
+
+  std::string_view record;
+  double time = 0.0;
+  std::string_view agent;
+  std::optional<ObstacleId> object;
+  std::optional<std::size_t> k;
+  const Vec3* position = nullptr;
+  const Vec3* velocity = nullptr;
+  const Mat3* covariance = nullptr;
+  std::optional<double> extra_number;
+  std::string_view extra_text;
+};
+
+/// Appends `row` to `out` as one CSV line.
+void append_row(const RunLogRow& row, std::string& out);
+
+}  // namespace foresight::detail
