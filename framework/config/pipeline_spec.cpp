@@ -192,12 +192,18 @@ void place_layout(Diagnostics& diagnostics, const detail::WorldSection& world, P
       names.push_back(each.name);
   if (agent.empty()) {
     if (!names.empty()) agent = names.front();
+  } else if (std::find(names.begin(), names.end(), agent) == names.end()) {
+    diagnostics.add(world.layout_agent_at, "'" + agent + "' names no agent" +
+                                               did_you_mean(agent, names) +
+                                               "; agents: " + detail::join_names(names));
     return;
   }
-  if (std::find(names.begin(), names.end(), agent) != names.end()) return;
-  diagnostics.add(world.layout_agent_at, "'" + agent + "' names no agent" +
-                                             did_you_mean(agent, names) +
-                                             "; agents: " + detail::join_names(names));
+  for (const AgentSpec& each : spec.agents) {
+    if (each.name != agent || each.start != each.goal) continue;
+    diagnostics.add(each.where, "world.layout places obstacles across the route of agent '" +
+                                    agent + "', whose start and goal are the same point");
+    return;
+  }
 }
 
 std::string absolute_directory(const std::string& directory) {

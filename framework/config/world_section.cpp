@@ -19,6 +19,7 @@ const Kinds kPeriodicMotions = {MotionKind::sinusoid, MotionKind::vertical_wave,
 constexpr std::int64_t kMaxLayoutCount = 100000;
 constexpr double kMaxFirstId = 1e12;  // keeps first_id + count far from overflow
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kHorizontalTolerance = 1e-9;  // the world module's test for a horizontal heading
 
 std::string motion_name(MotionKind kind) { return kMotionKindNames[static_cast<int>(kind)]; }
 
@@ -68,9 +69,9 @@ void report_keys_not_for(MapReader& mapping, const std::vector<KeyUse>& uses, Mo
 
 void read_shape(Diagnostics& diagnostics, const Field& field, MotionKind kind, MotionShape& shape) {
   MapReader mapping(diagnostics, field, keys_of(kShapeKeyUses));
-  mapping.read("sinusoid_amplitude", real_rule("m").at_least(0.0), shape.sinusoid_amplitude);
+  mapping.read("sinusoid_amplitude", real_rule("m").greater_than(0.0), shape.sinusoid_amplitude);
   mapping.read("sinusoid_wavelength", real_rule("m").greater_than(0.0), shape.sinusoid_wavelength);
-  mapping.read("vertical_amplitude", real_rule("m").at_least(0.0), shape.vertical_amplitude);
+  mapping.read("vertical_amplitude", real_rule("m").greater_than(0.0), shape.vertical_amplitude);
   mapping.read("trefoil_scale", real_rule().greater_than(0.0), shape.trefoil_scale);
   report_keys_not_for(mapping, kShapeKeyUses, kind);
 }
@@ -124,9 +125,17 @@ void read_paper_motion(MapReader& mapping, ObstacleSpec& obstacle) {
   mapping.read("anchor", vec3_rule(), obstacle.anchor);
   mapping.read("anchor_time", real_rule("s"), obstacle.anchor_time);
   mapping.read("heading", vec3_rule(), obstacle.heading);
-  if (!(obstacle.heading.norm() > 0.0))
+  if (!(obstacle.heading.norm() > 0.0)) {
     mapping.diagnostics().add(mapping.field("heading").where,
                               "heading is a direction and must not be [0, 0, 0]");
+  } else if (obstacle.kind == MotionKind::sinusoid &&
+             std::abs(obstacle.heading.z()) > kHorizontalTolerance * obstacle.heading.norm()) {
+    mapping.diagnostics().add(mapping.field("heading").where,
+                              "a sinusoid travels horizontally (it oscillates along z): heading "
+                              "must have z = 0, got " +
+                                  format_value(std::vector<double>(obstacle.heading.data(),
+                                                                   obstacle.heading.data() + 3)));
+  }
   mapping.read("phase", real_rule("rad"), obstacle.phase);
   read_shape(mapping.diagnostics(), mapping.field("shape"), obstacle.kind, obstacle.shape);
 }

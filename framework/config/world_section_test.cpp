@@ -36,6 +36,17 @@ TEST(Layout, AgentMustNameAnAgent) {
                          {"'uav9' names no agent (did you mean 'uav0'?); agents: uav0"});
 }
 
+TEST(Layout, TheAgentsRouteMustHaveALength) {
+  expect_only_diagnostic(
+      "sensing: {plugin: sim_mocap}\n"
+      "predictors: {pof: {plugin: kf_cv}}\n"
+      "planners: {straight: {plugin: direct}}\n"
+      "agents:\n"
+      "  - {name: uav0, start: [1, 2, 3], goal: [1, 2, 3], predictor: pof, planner: straight}\n"
+      "world: {layout: {count: 2}}\n",
+      "agents[0]", 5, {"start and goal are the same point"});
+}
+
 TEST(Layout, LastFractionNotBeforeFirst) {
   expect_only_diagnostic(with_world("  layout: {first_fraction: 0.6, last_fraction: 0.4}\n"),
                          "world.layout.last_fraction", kFirstWorldLine,
@@ -121,6 +132,13 @@ TEST(Obstacles, HeadingMustBeADirection) {
   expect_only_diagnostic(
       with_world("  obstacles:\n    - {id: 1, anchor: [0, 0, 1], heading: [0, 0, 0]}\n"),
       "world.obstacles[0].heading", kFirstWorldLine + 1, {"must not be [0, 0, 0]"});
+}
+
+TEST(Obstacles, SinusoidHeadingMustBeHorizontal) {
+  expect_only_diagnostic(
+      with_world("  obstacles:\n"
+                 "    - {id: 1, motion: sinusoid, anchor: [0, 0, 1], heading: [1, 0, 1]}\n"),
+      "world.obstacles[0].heading", kFirstWorldLine + 1, {"must have z = 0, got [1, 0, 1]"});
 }
 
 TEST(Obstacles, DuplicateIds) {
