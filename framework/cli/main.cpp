@@ -123,6 +123,9 @@ int reporting_failures(Command&& command) {
   } catch (const PluginError& error) {
     std::cerr << "foresight: the run failed: " << error.what() << "\n";
     return kRunFailed;
+  } catch (const RunError& error) {
+    std::cerr << "foresight: the run failed: " << error.what() << "\n";
+    return kRunFailed;
   } catch (const std::exception& error) {
     std::cerr << "foresight: internal error: " << error.what() << "\n";
     return kInternalError;

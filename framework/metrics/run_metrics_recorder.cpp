@@ -295,6 +295,7 @@ RunMetrics RunMetricsRecorder::finish(double end_time, bool timed_out,
     run.agents.push_back(std::move(metrics));
   }
   run.forecast.lookahead = lookaheads_;
+  run.forecast.unscored = unscored_forecasts_;
   for (std::size_t k = 0; k < lookaheads_.size(); ++k) {
     const std::size_t n = error_samples_[k];
     run.forecast.samples.push_back(n);

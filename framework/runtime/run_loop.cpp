@@ -1,5 +1,7 @@
 #include "runtime/run_loop.hpp"
 
+#include <fmt/format.h>
+
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -81,13 +83,17 @@ class RunLoop {
     for (long k = 0;; ++k) {
       t = static_cast<double>(k) * step_;
       clock_->wait_until(t);
-      process_instant(t);
-      if (metrics_.all_reached_goal()) break;
-      if (k >= last_step) {
-        timed_out = true;
-        break;
+      try {
+        process_instant(t);
+        if (metrics_.all_reached_goal()) break;
+        if (k >= last_step) {
+          timed_out = true;
+          break;
+        }
+        metrics_.record_interval(t, t + step_, motions_, pipeline_.world.get());
+      } catch (const std::domain_error& error) {
+        throw RunError(fmt::format("the simulated world failed at t = {:.3f} s: {}", t, error.what()));
       }
-      metrics_.record_interval(t, t + step_, motions_, pipeline_.world.get());
     }
     return finish(t, timed_out);
   }
@@ -153,7 +159,7 @@ class RunLoop {
     problem.committed = agent.committed.without_past(t);
     problem.goal = agent.spec.goal;
     problem.radius = agent.spec.radius;
-    agent.tracks.forecasts(t, problem.obstacles);
+    call_plugin(agent.plugins.predictor.who, "forecast()", [&] { agent.tracks.forecasts(t, problem.obstacles); });
     problem.others.clear();
     for (const auto& [sender, message] : agent.committed_of_others) problem.others.push_back(message);
     for (const auto& [sender, message] : agent.candidates_of_others) problem.others.push_back(message);

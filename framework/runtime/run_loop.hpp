@@ -14,14 +14,23 @@
 // track their committed trajectory exactly (simulation).
 #pragma once
 
+#include <stdexcept>
+
 #include "foresight/run_metrics.hpp"
 #include "runtime/pipeline.hpp"
 
 namespace foresight {
 
-/// Runs `pipeline` once. Plugin failures during the run propagate as PluginError (after the
-/// pipeline has been deactivated and cleaned up); a planner that throws inside plan() is a failed
-/// replan (status crash), not a failed run.
+/// The run could not go on for a reason outside any plugin, e.g. an obstacle's expression path
+/// leaving its domain (sqrt of a negative number) at some time of the run.
+class RunError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Runs `pipeline` once. Plugin failures during the run propagate as PluginError, and a failing
+/// world as RunError (after the pipeline has been deactivated and cleaned up); a planner that
+/// throws inside plan() is a failed replan (status crash), not a failed run.
 RunMetrics run_pipeline(Pipeline& pipeline);
 
 }  // namespace foresight

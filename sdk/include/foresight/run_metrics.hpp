@@ -46,10 +46,12 @@ struct ForecastAccuracy {
   std::vector<double> lookahead;     ///< s after the forecast's start
   std::vector<double> rmse;          ///< m, position RMSE at each look-ahead (NaN: no samples)
   std::vector<std::size_t> samples;  ///< forecasts whose horizon reached that look-ahead
+  std::size_t unscored = 0;          ///< forecasts with no truth to compare to (unknown obstacle, empty)
 };
 
 struct TrackingCounts {
-  std::size_t measurements = 0;  ///< measurements that passed some agent's perception gate
+  // Summed over agents: a measurement inside two agents' perception ranges counts for each.
+  std::size_t measurements = 0;  ///< measurements that passed an agent's perception gate
   std::size_t accepted = 0;
   std::size_t reinitialised = 0;
   std::size_t rejected_invalid = 0;
