@@ -28,6 +28,19 @@ TEST(PipelineFile, MalformedYamlReportsTheParsersLineAndColumn) {
             std::string::npos);
 }
 
+TEST(PipelineFile, DeepNestingIsInvalidYamlNotACrash) {
+  const std::string deep = "seed: " + std::string(5000, '[') + std::string(5000, ']') + "\n";
+  const auto diagnostics = diagnostics_of(deep);
+  ASSERT_EQ(diagnostics.size(), 1u);
+  EXPECT_NE(diagnostics[0].message.find("invalid YAML: nested more than"), std::string::npos)
+      << diagnostics[0].message;
+}
+
+TEST(PipelineFile, ASecondDocumentIsAnErrorNotIgnored) {
+  expect_only_diagnostic(kMinimalPipeline + "---\nseed: 2\n", "", kAfterMinimal + 1,
+                         {"holds one YAML document", "would be ignored"});
+}
+
 TEST(PipelineFile, EmptyOrCommentOnly) {
   for (const char* text : {"", "# nothing here\n"})
     expect_only_diagnostic(text, "", 0, {"test.yaml: the file is empty", "`agents`"});

@@ -1,5 +1,6 @@
 #include "config/pipeline_spec.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -213,15 +214,35 @@ std::string absolute_directory(const std::string& directory) {
   return (error ? std::filesystem::path(directory) : absolute).lexically_normal().string();
 }
 
-/// The document's top level, or a report of why there is none.
-std::optional<YAML::Node> load_document(Diagnostics& diagnostics, const std::string& yaml_text) {
-  YAML::Node document;
+/// The single YAML document of the text, or a report of why there is none.
+std::optional<YAML::Node> parse_document(Diagnostics& diagnostics, const std::string& yaml_text) {
+  std::vector<YAML::Node> documents;
   try {
-    document = YAML::Load(yaml_text);
+    documents = YAML::LoadAll(yaml_text);
+  } catch (const YAML::DeepRecursion& error) {
+    // yaml-cpp 0.7 gives this one the message "bad file".
+    diagnostics.add(
+        diagnostics.at(error.mark, ""),
+        "invalid YAML: nested more than " + std::to_string(error.depth() - 1) + " levels deep");
+    return std::nullopt;
   } catch (const YAML::Exception& error) {
     diagnostics.add(diagnostics.at(error.mark, ""), "invalid YAML: " + error.msg);
     return std::nullopt;
   }
+  if (documents.size() > 1) {
+    diagnostics.add(diagnostics.at(documents[1].Mark(), ""),
+                    "a pipeline file holds one YAML document; this is a second one (after "
+                    "`---`), which would be ignored");
+    return std::nullopt;
+  }
+  return documents.empty() ? YAML::Node() : documents.front();
+}
+
+/// The document's top level, or a report of why there is none.
+std::optional<YAML::Node> load_document(Diagnostics& diagnostics, const std::string& yaml_text) {
+  const std::optional<YAML::Node> parsed = parse_document(diagnostics, yaml_text);
+  if (!parsed) return std::nullopt;
+  const YAML::Node& document = *parsed;
   if (document.IsNull()) {
     diagnostics.add(SourceLocation{diagnostics.file(), 0, 0, ""},
                     "the file is empty; a pipeline needs at least `sensing` and `agents`");

@@ -11,9 +11,12 @@ RawParam list(std::vector<std::string> items) { return RawParam{true, std::move(
 /// The converted value; a test failure (with the problem) when the conversion fails.
 ParamValue converted(const RawParam& raw, ParamType type) {
   std::string problem;
-  const auto value = convert_raw_param(raw, type, &problem);
-  EXPECT_TRUE(value) << format_raw(raw) << " as " << to_string(type) << ": " << problem;
-  return value.value_or(ParamValue(false));
+  auto value = convert_raw_param(raw, type, &problem);
+  if (!value) {
+    ADD_FAILURE() << format_raw(raw) << " as " << to_string(type) << ": " << problem;
+    return ParamValue(false);
+  }
+  return std::move(*value);
 }
 
 /// Why the conversion fails; a test failure when it does not.

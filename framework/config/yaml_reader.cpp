@@ -120,8 +120,8 @@ void MapReader::collect_entries(const Field& field, const std::string& descripti
   }
   is_mapping_ = true;
   for (auto it = field.node.begin(); it != field.node.end(); ++it) {
-    const YAML::Node& key = it->first;
-    const YAML::Node& value = it->second;
+    const YAML::Node key = it->first;
+    const YAML::Node value = it->second;
     const SourceLocation key_where = diagnostics_.at(key.Mark(), where_.key);
     if (!key.IsScalar()) {
       diagnostics_.add(key_where, "a key must be a plain name, got " + describe(key));
