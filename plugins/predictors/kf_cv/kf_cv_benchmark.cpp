@@ -1,0 +1,92 @@
+// The POF's cost per obstacle and replan: one measurement update plus a 20-step forecast with
+// covariances (l_min = l_max = 20, so 21 grid points), the work the host does for every tracked
+// obstacle before each replan. Target: <= 1 microsecond in an optimised build.
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+#include "foresight/params.hpp"
+#include "kf_cv/kf_cv_filter.hpp"
+
+namespace foresight::kf_cv {
+namespace {
+
+KfCvOptions benchmark_options() {
+  std::vector<ParamIssue> issues;
+  const auto params = resolve(kf_cv_parameters(), {{"l_min", std::int64_t{20}}, {"l_max", std::int64_t{20}}}, &issues);
+  return kf_cv_options(*params);
+}
+
+Measurement noisy_fix(double t, std::mt19937_64& rng) {
+  std::normal_distribution<double> normal(0.0, 0.1);
+  Measurement m;
+  m.obstacle = 1;
+  m.time = t;
+  m.position = Vec3(3.0 * t, 1.0 - 0.5 * t, 1.5) + Vec3(normal(rng), normal(rng), normal(rng));
+  m.covariance = 0.01 * Mat3::Identity();
+  m.half_extent = Vec3::Constant(0.15);
+  return m;
+}
+
+void BM_UpdateAndForecast20Steps(benchmark::State& state) {
+  constexpr double kPeriod = 0.01;
+  std::mt19937_64 rng(7);
+  std::vector<Measurement> fixes;
+  for (int k = 0; k < 4096; ++k) fixes.push_back(noisy_fix(kPeriod * k, rng));
+  KfCvFilter filter(benchmark_options(), fixes.front());
+  Forecast forecast;
+  std::size_t k = 1;
+  double time_offset = 0.0;
+  for (auto _ : state) {
+    Measurement m = fixes[k];
+    m.time += time_offset;
+    benchmark::DoNotOptimize(filter.update(m));
+    filter.forecast(m.time, forecast);
+    benchmark::DoNotOptimize(forecast.covariances.data());
+    benchmark::ClobberMemory();
+    if (++k == fixes.size()) {  // wrap around in time without going backwards
+      k = 1;
+      time_offset += kPeriod * static_cast<double>(fixes.size());
+    }
+  }
+  state.counters["grid_points"] = static_cast<double>(forecast.size());
+}
+BENCHMARK(BM_UpdateAndForecast20Steps);
+
+void BM_UpdateOnly(benchmark::State& state) {
+  std::mt19937_64 rng(7);
+  std::vector<Measurement> fixes;
+  for (int k = 0; k < 4096; ++k) fixes.push_back(noisy_fix(0.01 * k, rng));
+  KfCvFilter filter(benchmark_options(), fixes.front());
+  std::size_t k = 1;
+  double time_offset = 0.0;
+  for (auto _ : state) {
+    Measurement m = fixes[k];
+    m.time += time_offset;
+    benchmark::DoNotOptimize(filter.update(m));
+    if (++k == fixes.size()) {
+      k = 1;
+      time_offset += 0.01 * static_cast<double>(fixes.size());
+    }
+  }
+}
+BENCHMARK(BM_UpdateOnly);
+
+void BM_Forecast20Steps(benchmark::State& state) {
+  std::mt19937_64 rng(7);
+  KfCvFilter filter(benchmark_options(), noisy_fix(0.0, rng));
+  for (int k = 1; k < 100; ++k) filter.update(noisy_fix(0.01 * k, rng));
+  Forecast forecast;
+  for (auto _ : state) {
+    filter.forecast(1.0, forecast);
+    benchmark::DoNotOptimize(forecast.covariances.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_Forecast20Steps);
+
+}  // namespace
+}  // namespace foresight::kf_cv
+
+BENCHMARK_MAIN();

@@ -1,0 +1,121 @@
+#include "kf_cv/kf_cv_filter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "common/forecast_grid.hpp"
+#include "common/measurement_screen.hpp"
+#include "kf_cv/cholesky3.hpp"
+#include "kf_cv/covariance_guard.hpp"
+#include "kf_cv/cv_update.hpp"
+
+namespace foresight::kf_cv {
+
+std::size_t adaptive_horizon_steps(double speed, const KfCvOptions& options) {
+  const double steps = std::ceil(speed * options.t_plan / options.d_step);
+  // Clamped as a double first: a huge speed must not overflow the integer conversion.
+  const double clamped = std::clamp(steps, static_cast<double>(options.l_min), static_cast<double>(options.l_max));
+  return static_cast<std::size_t>(clamped);
+}
+
+KfCvFilter::KfCvFilter(const KfCvOptions& options, const Measurement& first)
+    : options_(options), obstacle_(first.obstacle) {
+  const std::optional<Mat3> noise = noise_of(first);
+  if (!noise)
+    throw std::invalid_argument(
+        "kf_cv: the first measurement of obstacle " + std::to_string(first.obstacle) +
+        " has no usable noise covariance R (it carries none and measurement_variance is empty, or "
+        "it is not positive definite); the filter cannot start from it");
+  start_from(first, *noise);
+}
+
+std::optional<Mat3> KfCvFilter::noise_of(const Measurement& m) const {
+  Mat3 noise;
+  if (options_.noise_source == NoiseSource::sensing && !m.covariance.isZero(0.0))
+    noise = 0.5 * (m.covariance + m.covariance.transpose());
+  else if (options_.configured_noise)
+    noise = *options_.configured_noise;
+  else
+    return std::nullopt;
+  if (!Cholesky3(noise).ok()) return std::nullopt;
+  return noise;
+}
+
+void KfCvFilter::start_from(const Measurement& m, const Mat3& noise) {
+  belief_ = CvGaussian();
+  belief_.position = m.position;
+  belief_.pp = noise;
+  belief_.vv.diagonal().setConstant(options_.initial_velocity_sigma * options_.initial_velocity_sigma);
+  time_ = m.time;
+  half_extent_ = m.half_extent;
+  awaiting_second_fix_ = options_.initialisation == Initialisation::two_point;
+  consecutive_outliers_ = 0;
+}
+
+void KfCvFilter::take_second_fix(const Measurement& m, const Mat3& noise) {
+  const double dt = m.time - time_;
+  CvGaussian two_point;
+  two_point.position = m.position;
+  two_point.velocity = (m.position - belief_.position) / dt;
+  two_point.pp = noise;
+  two_point.pv = noise / dt;
+  two_point.vv = (belief_.pp + noise) / (dt * dt);
+  two_point.vv.diagonal().array() += options_.accel_noise_density * dt / 3.0;
+  belief_ = two_point;
+  awaiting_second_fix_ = false;
+}
+
+UpdateOutcome KfCvFilter::update(const Measurement& measurement) {
+  if (const auto rejection = predictors::screen_measurement(measurement, obstacle_, time_))
+    return counts_.record({*rejection});
+  const std::optional<Mat3> noise = noise_of(measurement);
+  if (!noise) return counts_.record({UpdateResult::rejected_invalid});
+
+  const double dt = measurement.time - time_;
+  CvGaussian prior = belief_;
+  predict(prior, dt, options_.accel_noise_density);
+  const Innovation innovation = compute_innovation(prior, measurement.position, *noise);
+  if (!innovation.valid()) return counts_.record({UpdateResult::rejected_invalid});
+
+  // Written so that a NaN NIS counts as an outlier rather than slipping through the gate.
+  if (!(innovation.nis <= options_.gate_threshold)) {
+    if (++consecutive_outliers_ <= options_.max_consecutive_outliers)
+      return counts_.record({UpdateResult::rejected_outlier, innovation.nis});
+    start_from(measurement, *noise);
+    return counts_.record({UpdateResult::reinitialised, innovation.nis});
+  }
+
+  consecutive_outliers_ = 0;
+  if (awaiting_second_fix_ && dt > 0.0) {
+    take_second_fix(measurement, *noise);
+  } else {
+    joseph_update(prior, innovation, *noise);
+    belief_ = prior;
+  }
+  if (ensure_positive_definite(belief_)) ++covariance_repairs_;
+  time_ = measurement.time;
+  half_extent_ = measurement.half_extent;
+  return counts_.record({UpdateResult::accepted, innovation.nis});
+}
+
+void KfCvFilter::forecast(double now, Forecast& out) const {
+  // The filter does not retrodict: a `now` before the last update forecasts from that update.
+  const double start = std::max(now, time_);
+  const double lead = start - time_;
+  const std::size_t steps = adaptive_horizon_steps(belief_.velocity.norm(), options_);
+  predictors::prepare_forecast(out, obstacle_, start, options_.forecast_step, steps + 1, half_extent_,
+                               options_.margin);
+  const PositionCovarianceAhead covariance_ahead(belief_, options_.accel_noise_density);
+  for (std::size_t k = 0; k <= steps; ++k) {
+    const double tau = lead + static_cast<double>(k) * options_.forecast_step;
+    out.means[k] = belief_.position + tau * belief_.velocity;
+    out.covariances[k] = covariance_ahead.at(tau);
+  }
+}
+
+TrackEstimate KfCvFilter::estimate() const { return {time_, belief_.state(), belief_.covariance()}; }
+
+}  // namespace foresight::kf_cv

@@ -1,0 +1,70 @@
+// KfCvFilter: the Probabilistic Obstacle Filter of the paper (section IV-B, Algorithm 1) for one
+// obstacle: a constant-velocity Kalman filter with a chi-square innovation gate and the adaptive
+// forecast horizon of eq. 19.
+//
+// update(z): a screened measurement (measurement_screen.hpp) with a usable R (kf_cv_options.hpp)
+// is predicted to (eqs. 10-11) and gated on its NIS; an accepted one updates the state (eqs.
+// 12-16, Joseph form, cv_update.hpp). A rejected one changes nothing. After max_consecutive_outliers
+// rejected outliers in a row, the next outlier restarts the filter from itself (reinitialised), so
+// that a real manoeuvre, which the CV model reads as a string of outliers, is not locked out.
+//
+// Initialisation ("compute q_dot from q_m(t)"): the first measurement z1 gives x = [z1; 0] and
+// P = blkdiag(R1, sigma_v0^2 I). With two_point, the second one z2, dt later, replaces the state by
+// [z2; (z2 - z1)/dt] with its exact covariance under the filter's own model,
+//   [[R2, R2/dt], [R2/dt, (R1 + R2)/dt^2 + q dt/3 I]]
+// (the q term is the white-noise acceleration between the two fixes; it is the limit of the
+// Kalman update as sigma_v0 grows). A second measurement at the first one's time is fused into the
+// position and the filter keeps waiting for one that is later.
+//
+// forecast(now): the open-loop prediction of eqs. 17-18 from the last update to now + k step,
+// k = 0..L, L = clamp(max(L_min, ceil(|v| T_plan / d_step)), L_min, L_max) (eq. 19); the
+// covariances in closed form (PositionCovarianceAhead), 3x3 work per grid point.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+
+#include "common/update_counts.hpp"
+#include "foresight/predictor.hpp"
+#include "kf_cv/cv_gaussian.hpp"
+#include "kf_cv/kf_cv_options.hpp"
+
+namespace foresight::kf_cv {
+
+/// L of eq. 19 for an obstacle moving at `speed`, clamped to [l_min, l_max].
+std::size_t adaptive_horizon_steps(double speed, const KfCvOptions& options);
+
+class KfCvFilter final : public TrackFilter {
+ public:
+  /// `first` has passed measurement_defect(). Throws std::invalid_argument when it has no usable
+  /// R (no covariance and no measurement_variance, or a covariance that is not positive definite).
+  KfCvFilter(const KfCvOptions& options, const Measurement& first);
+
+  UpdateOutcome update(const Measurement& measurement) override;
+  void forecast(double now, Forecast& out) const override;
+  TrackEstimate estimate() const override;
+
+  const predictors::UpdateCounts& counts() const { return counts_; }
+  /// How often the covariance guard had to repair P (covariance_guard.hpp); 0 in a healthy run.
+  std::size_t covariance_repairs() const { return covariance_repairs_; }
+  /// False while two_point initialisation waits for its second measurement.
+  bool velocity_initialised() const { return !awaiting_second_fix_; }
+
+ private:
+  /// The R to use for `m`, or nullopt when there is none or it is not positive definite.
+  std::optional<Mat3> noise_of(const Measurement& m) const;
+  void start_from(const Measurement& m, const Mat3& noise);
+  void take_second_fix(const Measurement& m, const Mat3& noise);
+
+  KfCvOptions options_;
+  ObstacleId obstacle_;
+  CvGaussian belief_;
+  double time_ = 0.0;
+  Vec3 half_extent_ = Vec3::Zero();
+  bool awaiting_second_fix_ = false;
+  int consecutive_outliers_ = 0;
+  std::size_t covariance_repairs_ = 0;
+  predictors::UpdateCounts counts_;
+};
+
+}  // namespace foresight::kf_cv

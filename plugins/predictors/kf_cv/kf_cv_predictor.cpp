@@ -1,0 +1,18 @@
+#include "kf_cv/kf_cv_predictor.hpp"
+
+#include <stdexcept>
+
+#include "kf_cv/kf_cv_filter.hpp"
+
+namespace foresight::kf_cv {
+
+void KfCvPredictor::configure(const Params& params, const PluginContext& /*context*/) {
+  options_ = kf_cv_options(params);
+}
+
+std::unique_ptr<TrackFilter> KfCvPredictor::create_filter(const Measurement& first) {
+  if (!options_) throw std::logic_error("kf_cv: create_filter() called before configure()");
+  return std::make_unique<KfCvFilter>(*options_, first);
+}
+
+}  // namespace foresight::kf_cv

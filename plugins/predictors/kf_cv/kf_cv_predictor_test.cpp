@@ -1,0 +1,64 @@
+#include "kf_cv/kf_cv_predictor.hpp"
+
+#include <gtest/gtest.h>
+
+#include "foresight/errors.hpp"
+#include "foresight/testing/predictor_conformance.hpp"
+#include "kf_cv/kf_cv_test_options.hpp"
+
+namespace foresight::kf_cv {
+namespace {
+
+TEST(KfCvPredictor, Conforms) {
+  KfCvPredictor predictor;
+  testing::expect_predictor_conforms(predictor);
+}
+
+TEST(KfCvPredictor, ConformsWithSinglePointInitialisationAndConfiguredNoise) {
+  KfCvPredictor predictor;
+  testing::PredictorConformanceOptions options;
+  options.params = {{"initialisation", std::string("single_point")},
+                    {"measurement_noise", std::string("configured")},
+                    {"measurement_variance", std::vector<double>{0.01, 0.01, 0.01}}};
+  testing::expect_predictor_conforms(predictor, options);
+}
+
+TEST(KfCvPredictor, GateThresholdIsTheChiSquareQuantileWith3Dof) {
+  EXPECT_NEAR(nis_gate_threshold(0.95), 7.814728, 1e-6);
+  EXPECT_NEAR(nis_gate_threshold(0.99), 11.344867, 1e-6);
+  EXPECT_NEAR(test::options_with({}).gate_threshold, 21.107513, 1e-6);  // the default 0.9999
+  EXPECT_EQ(nis_gate_threshold(1.0), std::numeric_limits<double>::infinity());
+}
+
+TEST(KfCvPredictor, RefusesCombinationsTheSchemaCannotCatch) {
+  auto configure = [](const std::map<std::string, ParamValue>& given) {
+    KfCvPredictor predictor;
+    std::vector<ParamIssue> issues;
+    predictor.configure(*resolve(predictor.parameters(), given, &issues), PluginContext{});
+  };
+  EXPECT_THROW(configure({{"measurement_noise", std::string("configured")},
+                          {"measurement_variance", std::vector<double>{}}}),
+               ConfigurationError);
+  EXPECT_THROW(configure({{"l_min", std::int64_t{50}}, {"l_max", std::int64_t{20}}}), ConfigurationError);
+  EXPECT_NO_THROW(configure({{"l_min", std::int64_t{20}}, {"l_max", std::int64_t{20}}}));
+}
+
+TEST(KfCvPredictor, SchemaRejectsOutOfRangeValuesWithTheirNames) {
+  KfCvPredictor predictor;
+  std::vector<ParamIssue> issues;
+  EXPECT_FALSE(resolve(predictor.parameters(),
+                       {{"accel_noise_density", -1.0},
+                        {"gate_probability", 1.5},
+                        {"measurement_variance", std::vector<double>{0.1, 0.1}},
+                        {"initialisation", std::string("three_point")}},
+                       &issues));
+  EXPECT_EQ(issues.size(), 4u);
+}
+
+TEST(KfCvPredictor, RefusesToMakeFiltersBeforeConfigure) {
+  KfCvPredictor predictor;
+  EXPECT_THROW(predictor.create_filter(test::fix(0, Vec3::Zero(), Mat3::Identity())), std::logic_error);
+}
+
+}  // namespace
+}  // namespace foresight::kf_cv

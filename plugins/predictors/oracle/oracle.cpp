@@ -1,0 +1,74 @@
+#include "oracle/oracle.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "common/forecast_grid.hpp"
+#include "common/measurement_screen.hpp"
+#include "foresight/errors.hpp"
+
+namespace foresight::oracle {
+
+OracleFilter::OracleFilter(const OracleOptions& options, const GroundTruth& world, std::size_t index,
+                           const Measurement& first)
+    : options_(options), world_(&world), index_(index), obstacle_(first.obstacle), time_(first.time) {}
+
+UpdateOutcome OracleFilter::update(const Measurement& measurement) {
+  if (const auto rejection = predictors::screen_measurement(measurement, obstacle_, time_))
+    return counts_.record({*rejection});
+  time_ = measurement.time;
+  return counts_.record({UpdateResult::accepted});
+}
+
+void OracleFilter::forecast(double now, Forecast& out) const {
+  const double start = std::max(now, time_);
+  const std::size_t points = predictors::points_covering(options_.horizon, options_.forecast_step);
+  const Vec3 half_extent = world_->obstacle(index_, start).half_extent;
+  predictors::prepare_forecast(out, obstacle_, start, options_.forecast_step, points, half_extent,
+                               options_.margin);
+  for (std::size_t k = 0; k < points; ++k) out.means[k] = world_->obstacle(index_, out.time_at(k)).position;
+  std::fill(out.covariances.begin(), out.covariances.end(), Mat3::Zero());
+}
+
+TrackEstimate OracleFilter::estimate() const {
+  const ObstacleTruth truth = world_->obstacle(index_, time_);
+  TrackEstimate estimate;
+  estimate.time = time_;
+  estimate.state << truth.position, truth.velocity;
+  return estimate;
+}
+
+ParamSchema OraclePredictor::parameters() const {
+  ParamSchema schema;
+  schema.add(predictors::horizon_param(10.0));
+  schema.add(predictors::forecast_step_param());
+  schema.add(predictors::margin_param());
+  return schema;
+}
+
+void OraclePredictor::configure(const Params& params, const PluginContext& context) {
+  if (context.world == nullptr)
+    throw ConfigurationError(
+        "oracle needs a simulated world (PluginContext::world is null): it cannot run on replayed "
+        "or live data; use kf_cv or hold_last");
+  world_ = context.world;
+  options_ = OracleOptions{params.real("horizon"), params.real("forecast_step"), params.real("margin")};
+}
+
+void OraclePredictor::cleanup() {
+  options_.reset();
+  world_ = nullptr;
+}
+
+std::unique_ptr<TrackFilter> OraclePredictor::create_filter(const Measurement& first) {
+  if (!options_) throw std::logic_error("oracle: create_filter() called before configure()");
+  const std::optional<std::size_t> index = world_->index_of(first.obstacle);
+  if (!index)
+    throw std::runtime_error("oracle: the simulated world has no obstacle with id " +
+                             std::to_string(first.obstacle) +
+                             ", but the sensing source measured one; their obstacle lists disagree");
+  return std::make_unique<OracleFilter>(*options_, *world_, *index, first);
+}
+
+}  // namespace foresight::oracle
