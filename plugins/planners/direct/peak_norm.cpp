@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 #include <cmath>
 #include <limits>
 
@@ -43,25 +44,33 @@ struct Roots {
 };
 
 /// The root of p in [a, b], where p(a) and p(b) have opposite signs: Newton steps while they stay
-/// inside the bracket and shrink it fast, bisection otherwise (a safeguarded Newton iteration).
-double bracketed_root(const Polynomial& p, double a, double b, double value_at_a) {
-  const Polynomial slope = p.derivative();
+/// inside the bracket and at least halve the step before last, bisection otherwise (the
+/// safeguarded Newton iteration of Numerical Recipes' rtsafe). Bisection takes over near a
+/// multiple root, where Newton alone converges only linearly.
+double bracketed_root(const Polynomial& p, const Polynomial& slope, double a, double b,
+                      double value_at_a) {
+  if (value_at_a > 0.0) std::swap(a, b);  // now p(a) < 0 < p(b), whichever is left
   double x = 0.5 * (a + b);
-  for (int i = 0; i < kMaxRootIterations; ++i) {
-    const double value = p(x);
-    if (value == 0.0) return x;
-    if ((value < 0.0) == (value_at_a < 0.0)) {
-      a = x;
-      value_at_a = value;
+  double step_before = std::abs(b - a);
+  double step = step_before;
+  double value = p(x);
+  double derivative = slope(x);
+  for (int i = 0; i < kMaxRootIterations && value != 0.0; ++i) {
+    const bool newton_leaves_bracket = ((x - b) * derivative - value) * ((x - a) * derivative - value) > 0.0;
+    const bool newton_is_slow = std::abs(2.0 * value) > std::abs(step_before * derivative);
+    step_before = step;
+    if (newton_leaves_bracket || newton_is_slow) {
+      step = 0.5 * (b - a);
+      x = a + step;
     } else {
-      b = x;
+      step = value / derivative;
+      x -= step;
     }
-    const double width = b - a;
-    const double newton = x - value / slope(x);
-    const bool newton_is_safe = newton > a && newton < b && std::abs(newton - x) < 0.5 * width;
-    const double next = newton_is_safe ? newton : 0.5 * (a + b);
-    if (next == x || width <= std::numeric_limits<double>::epsilon() * std::abs(x)) return next;
-    x = next;
+    if (std::abs(step) <= 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(x)))
+      return x;
+    value = p(x);
+    derivative = slope(x);
+    (value < 0.0 ? a : b) = x;
   }
   return x;
 }
@@ -70,7 +79,8 @@ Roots sign_changes_on_unit_interval(const Polynomial& p) {
   Roots roots;
   if (p.degree == 0) return roots;
   // p is monotone between consecutive sign changes of p'.
-  const Roots turns = sign_changes_on_unit_interval(p.derivative());
+  const Polynomial slope = p.derivative();
+  const Roots turns = sign_changes_on_unit_interval(slope);
   double a = 0.0;
   double value_at_a = p(a);
   if (value_at_a == 0.0) roots.add(a);
@@ -80,7 +90,7 @@ Roots sign_changes_on_unit_interval(const Polynomial& p) {
     if (value_at_b == 0.0) {
       roots.add(b);
     } else if (value_at_a != 0.0 && (value_at_a < 0.0) != (value_at_b < 0.0)) {
-      roots.add(bracketed_root(p, a, b, value_at_a));
+      roots.add(bracketed_root(p, slope, a, b, value_at_a));
     }
     a = b;
     value_at_a = value_at_b;

@@ -6,7 +6,8 @@
 // root of q'(s) where q' changes sign. Those roots are isolated exactly by the derivative cascade:
 // between two consecutive sign changes of q'' (found the same way, down to a linear
 // polynomial), q' is monotone and has at most one root, which a safeguarded Newton iteration
-// (bisection whenever a Newton step would leave the bracket) pins to the last bit.
+// (bisection whenever a Newton step would leave the bracket or converge slowly) pins to the last
+// bit.
 // Roots of even multiplicity, where a derivative touches zero without changing sign, are not
 // extrema and are not needed as dividers, so missing them is harmless. No eigensolver, no
 // allocation: a degree-8 peak costs a few microseconds.
