@@ -30,6 +30,7 @@ void read_plugin_name(MapReader& mapping, PluginInstanceSpec& spec) {
     return;
   }
   spec.plugin = plugin;
+  spec.plugin_where = mapping.field("plugin").where;
 }
 
 void read_raw_param(Diagnostics& diagnostics, const MapReader::Entry& entry,

@@ -33,7 +33,8 @@ struct PluginInstanceSpec {
   std::string plugin;    ///< the plugin name (lower_snake)
   std::string library;   ///< optional explicit library path (resolved against the file's directory)
   std::map<std::string, RawParam> params;
-  SourceLocation where;  ///< of the instance's mapping
+  SourceLocation where;         ///< of the instance's mapping
+  SourceLocation plugin_where;  ///< of its `plugin:` value
 };
 
 struct ClockSpec {

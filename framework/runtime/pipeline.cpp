@@ -62,7 +62,7 @@ class Builder {
     try {
       made.plugin = registry_.create_as<Interface>(instance.plugin);
     } catch (const std::runtime_error& error) {
-      return fail(key_location(instance.where, "plugin"), error.what());
+      return fail(instance.plugin_where, error.what());
     }
     Params params;
     try {

@@ -187,7 +187,7 @@ INSTANTIATE_TEST_SUITE_P(Misbehaving, HostRefusesTest,
                                            Misbehaviour{"late_planner", "late"},
                                            Misbehaviour{"second_thoughts_planner", "changed its mind"},
                                            Misbehaviour{"throwing_planner", "solver exploded"}),
-                         [](const auto& info) { return std::string(info.param.planner); });
+                         [](const auto& test) { return std::string(test.param.planner); });
 
 }  // namespace
 }  // namespace foresight

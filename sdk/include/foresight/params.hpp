@@ -219,8 +219,9 @@ class Params {
   std::map<std::string, ParamValue> values_;
 };
 
-/// Edit distance (insert, delete, substitute, and swap of neighbours) between two names.
-inline std::size_t name_distance(const std::string& a, const std::string& b) {
+/// Edit distances (insert, delete, substitute, and swap of neighbours) from `a` to `b`'s prefixes:
+/// element j is the distance between `a` and the first j characters of `b`.
+inline std::vector<std::size_t> distances_to_prefixes(const std::string& a, const std::string& b) {
   std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
   for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
   for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
@@ -229,19 +230,27 @@ inline std::size_t name_distance(const std::string& a, const std::string& b) {
       d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
       if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
-  return d[a.size()][b.size()];
+  return d[a.size()];
 }
 
-/// The candidate closest to `name` if it is close enough to be a plausible typo, else empty.
+inline std::size_t name_distance(const std::string& a, const std::string& b) { return distances_to_prefixes(a, b).back(); }
+
+/// The candidate closest to `name` if it is close enough to be a plausible typo, else empty. A
+/// mistyped abbreviation counts too: "acel_noise" suggests "accel_noise_density".
 inline std::string closest_name(const std::string& name, const std::vector<std::string>& candidates) {
   std::string best;
   std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  std::string best_prefix;
+  std::size_t best_prefix_distance = std::numeric_limits<std::size_t>::max();
   for (const std::string& candidate : candidates) {
-    const std::size_t distance = name_distance(name, candidate);
-    if (distance < best_distance) { best_distance = distance; best = candidate; }
+    const std::vector<std::size_t> to_prefixes = distances_to_prefixes(name, candidate);
+    if (to_prefixes.back() < best_distance) { best_distance = to_prefixes.back(); best = candidate; }
+    const std::size_t prefix_distance = *std::min_element(to_prefixes.begin(), to_prefixes.end());
+    if (prefix_distance < best_prefix_distance) { best_prefix_distance = prefix_distance; best_prefix = candidate; }
   }
-  const std::size_t tolerance = std::max<std::size_t>(2, name.size() / 3);
-  return best_distance <= tolerance ? best : std::string();
+  if (best_distance <= std::max<std::size_t>(2, name.size() / 3)) return best;
+  if (name.size() >= 4 && best_prefix_distance <= std::max<std::size_t>(1, name.size() / 4)) return best_prefix;
+  return {};
 }
 
 /// " (did you mean 'x'?)" or "", for error messages.
