@@ -14,7 +14,8 @@ using detail::RunLogRow;
 
 ParamSchema RunLog::parameters() const {
   return {
-      ParamSpec::text("csv_file", "run.csv", "the long-format CSV of the run, in the output directory"),
+      ParamSpec::text("csv_file", "run.csv",
+                      "the long-format CSV of the run, in the output directory"),
       ParamSpec::text("summary_file", "summary.json", "the run's metrics except compute latency"),
       ParamSpec::text("timing_file", "timing.json", "the compute latency of plan() per agent"),
       ParamSpec::integer("truth_every", 1, "write agent and obstacle truth every N-th step")

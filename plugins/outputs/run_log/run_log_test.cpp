@@ -23,7 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<std::string> kColumns = {
-    "record", "t",  "agent", "object", "k",      "x",      "y",      "z",      "vx",
+    "record", "t",  "agent",  "object", "k",      "x",      "y",      "z",      "vx",
     "vy",     "vz", "cov_xx", "cov_xy", "cov_xz", "cov_yy", "cov_yz", "cov_zz", "extra"};
 
 /// One CSV line split into fields, with RFC 4180 quotes undone. Written apart from the plugin's
@@ -256,8 +256,8 @@ TEST_F(RunLogTest, WritesEveryRecordOfTheRun) {
     EXPECT_EQ(number(forecast[k], "y"), run.forecast.means[k].y());
     EXPECT_EQ(number(forecast[k], "cov_yy"), 0.01 + 0.01 * static_cast<double>(k));
     // Inflation radius = margin + sqrt(largest eigenvalue).
-    EXPECT_NEAR(number(forecast[k], "extra"), 0.05 + std::sqrt(0.01 + 0.01 * static_cast<double>(k)),
-                1e-15);
+    EXPECT_NEAR(number(forecast[k], "extra"),
+                0.05 + std::sqrt(0.01 + 0.01 * static_cast<double>(k)), 1e-15);
   }
 
   const CsvRow plan = csv.of("plan")[0];
@@ -310,7 +310,8 @@ TEST_F(RunLogTest, SummaryKeysAreInAFixedOrder) {
   const SyntheticRun run;
   const auto log = configured(dir("out"));
   run.feed(*log);
-  const nlohmann::ordered_json summary = nlohmann::ordered_json::parse(contents(log->summary_path()));
+  const nlohmann::ordered_json summary =
+      nlohmann::ordered_json::parse(contents(log->summary_path()));
   std::vector<std::string> keys;
   for (const auto& item : summary.items()) keys.push_back(item.key());
   EXPECT_EQ(keys, (std::vector<std::string>{"seed", "duration", "success", "timed_out", "agents",
@@ -389,7 +390,8 @@ TEST_F(RunLogTest, UnwritableFileIsAnErrorNamingIt) {
     log->begin_run(SyntheticRun().info);
     FAIL() << "expected a runtime_error";
   } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find(dir("out/run.csv")), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find(dir("out/run.csv")), std::string::npos)
+        << error.what();
   }
 }
 

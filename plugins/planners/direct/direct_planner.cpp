@@ -31,7 +31,8 @@ std::string describe(const Vec3& v) {
 
 ParamSchema DirectPlanner::parameters() const {
   return {
-      ParamSpec::real("v_max", 10.0, "largest speed |v| of the flight (the paper's simulation value)")
+      ParamSpec::real("v_max", 10.0,
+                      "largest speed |v| of the flight (the paper's simulation value)")
           .greater_than(0.0)
           .in("m/s"),
       ParamSpec::real("a_max", 20.0, "largest acceleration |a| of the flight (the paper's value)")
@@ -49,8 +50,7 @@ void DirectPlanner::configure(const Params& params, const PluginContext& context
 PlanResult DirectPlanner::plan(const PlanningProblem& problem, const Deadline& deadline) {
   const auto started = std::chrono::steady_clock::now();
   const double t0 = problem.earliest_start;
-  if (!std::isfinite(t0))
-    return failure(PlanStatus::invalid_input, "earliest_start is not finite");
+  if (!std::isfinite(t0)) return failure(PlanStatus::invalid_input, "earliest_start is not finite");
   if (!problem.goal.allFinite())
     return failure(PlanStatus::invalid_input, "goal " + describe(problem.goal) + " is not finite");
   if (problem.committed.empty())
@@ -80,12 +80,12 @@ PlanResult DirectPlanner::plan(const PlanningProblem& problem, const Deadline& d
   if (!search.duration) {
     if (search.deadline_expired)
       return failure(PlanStatus::timeout, "the deadline expired before a feasible duration");
-    PlanResult infeasible = failure(
-        PlanStatus::infeasible,
-        "no minimum-jerk flight from velocity " + describe(from.velocity) + " and acceleration " +
-            describe(from.acceleration) + " stays within v_max = " +
-            std::to_string(limits_.max_speed) + " m/s and a_max = " +
-            std::to_string(limits_.max_acceleration) + " m/s^2");
+    PlanResult infeasible =
+        failure(PlanStatus::infeasible,
+                "no minimum-jerk flight from velocity " + describe(from.velocity) +
+                    " and acceleration " + describe(from.acceleration) +
+                    " stays within v_max = " + std::to_string(limits_.max_speed) +
+                    " m/s and a_max = " + std::to_string(limits_.max_acceleration) + " m/s^2");
     infeasible.stats = result.stats;
     return infeasible;
   }

@@ -42,16 +42,17 @@ struct NormalisedDerivatives {
 NormalisedDerivatives derivatives(const Quintic& b) {
   NormalisedDerivatives d{VectorPolynomial(3, 5), VectorPolynomial(3, 4)};
   for (int k = 1; k < 6; ++k) d.velocity.col(k - 1) = static_cast<double>(k) * b.col(k);
-  for (int k = 1; k < 5; ++k) d.acceleration.col(k - 1) = static_cast<double>(k) * d.velocity.col(k);
+  for (int k = 1; k < 5; ++k)
+    d.acceleration.col(k - 1) = static_cast<double>(k) * d.velocity.col(k);
   return d;
 }
 
 /// A duration of the order of the answer, from distance, speed and the start's velocity.
 double first_guess(const FlightStart& start, const Vec3& goal, const KinematicLimits& limits) {
   const double distance = (goal - start.position).norm();
-  const double guess = std::max({distance / limits.max_speed,
-                                 std::sqrt(distance / limits.max_acceleration),
-                                 start.velocity.norm() / limits.max_acceleration});
+  const double guess =
+      std::max({distance / limits.max_speed, std::sqrt(distance / limits.max_acceleration),
+                start.velocity.norm() / limits.max_acceleration});
   return guess > 0.0 ? guess : 1e-3;
 }
 

@@ -65,9 +65,10 @@ inline constexpr double kDurationTolerance = 1e-7;
 inline constexpr double kLimitTolerance = 1e-9;
 
 /// The shortest duration for which the quintic from `start` to `goal` respects `limits` (see the
-/// header comment); `hint` (> 0, or 0 for none) is a duration to try first. No duration is found when the start already moves or accelerates so hard that
-/// no quintic can respect the limits, or when the deadline expires before one is bracketed; an
-/// expiry once a feasible duration is known returns the shortest feasible one reached so far.
+/// header comment); `hint` (> 0, or 0 for none) is a duration to try first. No duration is found
+/// when the start already moves or accelerates so hard that no quintic can respect the limits, or
+/// when the deadline expires before one is bracketed; an expiry once a feasible duration is known
+/// returns the shortest feasible one reached so far.
 DurationSearch shortest_feasible_duration(const FlightStart& start, const Vec3& goal,
                                           const KinematicLimits& limits, const Deadline& deadline,
                                           double hint = 0.0);

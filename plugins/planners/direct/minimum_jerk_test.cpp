@@ -7,7 +7,7 @@
 namespace foresight {
 namespace {
 
-const double kPeakSpeedFactor = 1.875;                     // peak |v| = 1.875 D / T
+const double kPeakSpeedFactor = 1.875;                         // peak |v| = 1.875 D / T
 const double kPeakAccelerationFactor = 10.0 / std::sqrt(3.0);  // peak |a| = 5.7735 D / T^2
 
 FlightStart at_rest(const Vec3& position) { return {position, Vec3::Zero(), Vec3::Zero()}; }
@@ -92,7 +92,8 @@ class MovingStart : public ::testing::Test {
 };
 
 TEST_F(MovingStart, StartsOnTheStateAndEndsAtRestAtTheGoal) {
-  const DurationSearch search = shortest_feasible_duration(start_, goal_, limits_, Deadline::never());
+  const DurationSearch search =
+      shortest_feasible_duration(start_, goal_, limits_, Deadline::never());
   ASSERT_TRUE(search.duration);
   const Trajectory flight({minimum_jerk_piece(3.0, start_, goal_, *search.duration)});
   const TrajectoryPoint begin = flight.at(3.0);
@@ -106,19 +107,22 @@ TEST_F(MovingStart, StartsOnTheStateAndEndsAtRestAtTheGoal) {
 }
 
 TEST_F(MovingStart, RespectsTheLimitsOnADenseSample) {
-  const DurationSearch search = shortest_feasible_duration(start_, goal_, limits_, Deadline::never());
+  const DurationSearch search =
+      shortest_feasible_duration(start_, goal_, limits_, Deadline::never());
   ASSERT_TRUE(search.duration);
   const Trajectory flight({minimum_jerk_piece(0.0, start_, goal_, *search.duration)});
   const SampledPeaks peaks = sample_peaks(flight, 10000);
   EXPECT_LE(peaks.speed, limits_.max_speed * (1.0 + kLimitTolerance));
   EXPECT_LE(peaks.acceleration, limits_.max_acceleration * (1.0 + kLimitTolerance));
   // One of them is at its limit: the duration is not padded.
-  EXPECT_GT(std::max(peaks.speed / limits_.max_speed, peaks.acceleration / limits_.max_acceleration),
-            1.0 - 1e-4);
+  EXPECT_GT(
+      std::max(peaks.speed / limits_.max_speed, peaks.acceleration / limits_.max_acceleration),
+      1.0 - 1e-4);
 }
 
 TEST_F(MovingStart, ShorterDurationViolatesALimit) {
-  const DurationSearch search = shortest_feasible_duration(start_, goal_, limits_, Deadline::never());
+  const DurationSearch search =
+      shortest_feasible_duration(start_, goal_, limits_, Deadline::never());
   ASSERT_TRUE(search.duration);
   const double shorter = *search.duration * (1.0 - 1e-3);
   const Trajectory flight({minimum_jerk_piece(0.0, start_, goal_, shorter)});
@@ -133,7 +137,8 @@ TEST(MinimumJerk, RestToRestDurationIsMinimal) {
     const DurationSearch search =
         shortest_feasible_duration(at_rest(Vec3::Zero()), goal, limits, Deadline::never());
     ASSERT_TRUE(search.duration);
-    const PeakKinematics peaks = peak_kinematics(at_rest(Vec3::Zero()), goal, *search.duration * (1.0 - 1e-3));
+    const PeakKinematics peaks =
+        peak_kinematics(at_rest(Vec3::Zero()), goal, *search.duration * (1.0 - 1e-3));
     EXPECT_TRUE(peaks.speed > limits.max_speed || peaks.acceleration > limits.max_acceleration);
   }
 }

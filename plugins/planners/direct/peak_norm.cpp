@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <array>
-#include <utility>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace foresight::detail {
 namespace {
@@ -28,7 +28,8 @@ struct Polynomial {
     Polynomial d;
     d.degree = std::max(0, degree - 1);
     for (int k = 1; k <= degree; ++k)
-      d.c[static_cast<std::size_t>(k - 1)] = static_cast<double>(k) * c[static_cast<std::size_t>(k)];
+      d.c[static_cast<std::size_t>(k - 1)] =
+          static_cast<double>(k) * c[static_cast<std::size_t>(k)];
     return d;
   }
 };
@@ -56,7 +57,8 @@ double bracketed_root(const Polynomial& p, const Polynomial& slope, double a, do
   double value = p(x);
   double derivative = slope(x);
   for (int i = 0; i < kMaxRootIterations && value != 0.0; ++i) {
-    const bool newton_leaves_bracket = ((x - b) * derivative - value) * ((x - a) * derivative - value) > 0.0;
+    const bool newton_leaves_bracket =
+        ((x - b) * derivative - value) * ((x - a) * derivative - value) > 0.0;
     const bool newton_is_slow = std::abs(2.0 * value) > std::abs(step_before * derivative);
     step_before = step;
     if (newton_leaves_bracket || newton_is_slow) {

@@ -50,8 +50,8 @@ TEST(PeakNorm, MinimumJerkSpeedProfilePeaksMidway) {
 // root: the eigensolver returns a cluster of nearly real roots there.
 TEST(PeakNorm, FindsAFlatInteriorMaximum) {
   // Expanded: 1 - 16 (s^4 - 2 s^3 + 1.5 s^2 - 0.5 s + 1/16).
-  const VectorPolynomial v = from_columns(
-      {{0.0, 0, 0}, {8.0, 0, 0}, {-24.0, 0, 0}, {32.0, 0, 0}, {-16.0, 0, 0}});
+  const VectorPolynomial v =
+      from_columns({{0.0, 0, 0}, {8.0, 0, 0}, {-24.0, 0, 0}, {32.0, 0, 0}, {-16.0, 0, 0}});
   EXPECT_NEAR(peak_norm_on_unit_interval(v), 1.0, 1e-12);
 }
 

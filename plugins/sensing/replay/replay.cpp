@@ -19,8 +19,9 @@ std::string resolved(const std::string& file, const std::string& base_directory)
 
 ParamSchema Replay::parameters() const {
   return {
-      ParamSpec::text("file", "", "the recording (CSV with header t,id,x,y,z), relative to the "
-                                  "pipeline file's directory")
+      ParamSpec::text("file", "",
+                      "the recording (CSV with header t,id,x,y,z), relative to the "
+                      "pipeline file's directory")
           .required(),
       ParamSpec::real_list("variance", {},
                            "per-axis measurement variance reported with every measurement (x, y, "
@@ -41,8 +42,9 @@ void Replay::configure(const Params& params, const PluginContext& context) {
   const std::vector<double>& variance = params.real_list("variance");
   const std::vector<double>& size = params.real_list("size");
   const double time_offset = params.real("time_offset");
-  const Mat3 covariance =
-      variance.empty() ? Mat3::Zero() : Mat3(Vec3(variance[0], variance[1], variance[2]).asDiagonal());
+  const Mat3 covariance = variance.empty()
+                              ? Mat3::Zero()
+                              : Mat3(Vec3(variance[0], variance[1], variance[2]).asDiagonal());
   const Vec3 half_extent = 0.5 * Vec3(size[0], size[1], size[2]);
 
   measurements_.clear();

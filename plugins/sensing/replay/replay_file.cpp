@@ -88,8 +88,8 @@ class FileReader {
 
   void check_header(std::string_view content) const {
     const std::vector<std::string_view> fields = fields_of(content);
-    const bool matches =
-        fields.size() == kColumns.size() && std::equal(fields.begin(), fields.end(), kColumns.begin());
+    const bool matches = fields.size() == kColumns.size() &&
+                         std::equal(fields.begin(), fields.end(), kColumns.begin());
     if (!matches)
       fail_line("expected the header `t,id,x,y,z`, found `" + std::string(content) + "`");
   }
@@ -105,8 +105,7 @@ class FileReader {
     r.position = Vec3(real(fields[2], "x"), real(fields[3], "y"), real(fields[4], "z"));
     if (!rows_.empty() && r.time < rows_.back().time)
       fail_line("time " + std::string(fields[0]) + " is earlier than the time on line " +
-                std::to_string(rows_.back().line) +
-                "; rows must be in non-decreasing time order");
+                std::to_string(rows_.back().line) + "; rows must be in non-decreasing time order");
     Measurement m;
     m.time = r.time;
     m.position = r.position;

@@ -161,12 +161,17 @@ TEST_F(ReplayTest, EveryDefectIsReportedWithItsLine) {
   expect_error_at(error_for("t,id,x,y,z\n0,1,0,0,0\n0.1,1,0,0\n"), file, 3,
                   "expected 5 columns (t,id,x,y,z), found 4");
   expect_error_at(error_for("t,id,x,y,z\n0,1,0,0,0,9\n"), file, 2, "found 6");
-  expect_error_at(error_for("t,id,x,y,z\n0,1,abc,0,0\n"), file, 2, "column `x`: `abc` is not a number");
+  expect_error_at(error_for("t,id,x,y,z\n0,1,abc,0,0\n"), file, 2,
+                  "column `x`: `abc` is not a number");
   expect_error_at(error_for("t,id,x,y,z\n0,1,0,,0\n"), file, 2, "column `y`: `` is not a number");
-  expect_error_at(error_for("t,id,x,y,z\n0,1.5,0,0,0\n"), file, 2, "column `id`: `1.5` is not an integer");
-  expect_error_at(error_for("t,id,x,y,z\n0,one,0,0,0\n"), file, 2, "column `id`: `one` is not an integer");
-  expect_error_at(error_for("t,id,x,y,z\n0,1,0,0,nan\n"), file, 2, "column `z`: `nan` is not finite");
-  expect_error_at(error_for("t,id,x,y,z\ninf,1,0,0,0\n"), file, 2, "column `t`: `inf` is not finite");
+  expect_error_at(error_for("t,id,x,y,z\n0,1.5,0,0,0\n"), file, 2,
+                  "column `id`: `1.5` is not an integer");
+  expect_error_at(error_for("t,id,x,y,z\n0,one,0,0,0\n"), file, 2,
+                  "column `id`: `one` is not an integer");
+  expect_error_at(error_for("t,id,x,y,z\n0,1,0,0,nan\n"), file, 2,
+                  "column `z`: `nan` is not finite");
+  expect_error_at(error_for("t,id,x,y,z\ninf,1,0,0,0\n"), file, 2,
+                  "column `t`: `inf` is not finite");
   expect_error_at(error_for("t,id,x,y,z\n0,1,0,0,0\n\n# gap\n0.5,1,0,0,0\n0.4,2,0,0,0\n"), file, 6,
                   "time 0.4 is earlier than the time on line 5");
   expect_error_at(error_for("t,id,x,y,z\n0,1,1e9,0,0\n"), file, 2, "implausibly far");
@@ -175,7 +180,8 @@ TEST_F(ReplayTest, EveryDefectIsReportedWithItsLine) {
 TEST_F(ReplayTest, EmptyFilesAreErrors) {
   EXPECT_NE(error_for("").find("no header line"), std::string::npos);
   EXPECT_NE(error_for("# only a comment\n\n").find("no header line"), std::string::npos);
-  EXPECT_NE(error_for("t,id,x,y,z\n# nothing recorded\n").find("no measurements"), std::string::npos);
+  EXPECT_NE(error_for("t,id,x,y,z\n# nothing recorded\n").find("no measurements"),
+            std::string::npos);
 }
 
 TEST_F(ReplayTest, DirectoryIsNotAFile) {
@@ -194,10 +200,12 @@ TEST_F(ReplayTest, SchemaRequiresTheFileAndChecksLists) {
   EXPECT_FALSE(resolve(replay.parameters(), {}, &issues));
   ASSERT_EQ(issues.size(), 1u);
   EXPECT_EQ(issues[0].name, "file");
-  EXPECT_FALSE(resolve(replay.parameters(),
-                       {{"file", std::string("a.csv")}, {"variance", std::vector<double>{0.1, 0.1}}}, &issues));
-  EXPECT_FALSE(resolve(replay.parameters(),
-                       {{"file", std::string("a.csv")}, {"size", std::vector<double>{0.3, -0.3, 0.3}}}, &issues));
+  EXPECT_FALSE(resolve(
+      replay.parameters(),
+      {{"file", std::string("a.csv")}, {"variance", std::vector<double>{0.1, 0.1}}}, &issues));
+  EXPECT_FALSE(resolve(
+      replay.parameters(),
+      {{"file", std::string("a.csv")}, {"size", std::vector<double>{0.3, -0.3, 0.3}}}, &issues));
 }
 
 }  // namespace

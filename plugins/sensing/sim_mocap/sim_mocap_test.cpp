@@ -177,10 +177,10 @@ TEST(SimMocap, PerAxisNoiseHasTheConfiguredBiasAndVariances) {
   const LinearWorld world(2);
   const Vec3 mean(0.1, -0.2, 0.05);
   const Vec3 variance(0.01, 0.04, 0.0025);
-  const std::vector<Measurement> ms = many_measurements(
-      world, {{"noise", "per_axis"},
-              {"mean", std::vector<double>{0.1, -0.2, 0.05}},
-              {"variance", std::vector<double>{0.01, 0.04, 0.0025}}});
+  const std::vector<Measurement> ms =
+      many_measurements(world, {{"noise", "per_axis"},
+                                {"mean", std::vector<double>{0.1, -0.2, 0.05}},
+                                {"variance", std::vector<double>{0.01, 0.04, 0.0025}}});
   expect_gaussian_errors(error_statistics(world, ms), mean, variance);
   // The covariance is the variance; the bias is not in it.
   EXPECT_EQ(ms[0].covariance, Mat3(variance.asDiagonal()));
@@ -219,7 +219,8 @@ TEST(SimMocap, SameSeedSameMeasurementsHoweverPollsAreSpaced) {
   for (std::size_t i = 0; i < fine.size(); ++i)
     ASSERT_TRUE(identical(fine[i], coarse[i])) << "measurement " << i << ", seed " << kSeed;
 
-  const std::vector<Measurement> other = poll_every(*configured(&world, params, kSeed + 1), 0.05, 5.0);
+  const std::vector<Measurement> other =
+      poll_every(*configured(&world, params, kSeed + 1), 0.05, 5.0);
   EXPECT_FALSE(other.size() == fine.size() && identical(other[0], fine[0]));
 }
 
@@ -254,8 +255,8 @@ TEST(SimMocap, SchemaRejectsOutOfRangeValues) {
   std::vector<ParamIssue> issues;
   EXPECT_FALSE(resolve(mocap.parameters(), {{"rate", 0.0}}, &issues));
   EXPECT_FALSE(resolve(mocap.parameters(), {{"noise", "gaussian"}}, &issues));
-  EXPECT_FALSE(resolve(mocap.parameters(), {{"variance", std::vector<double>{0.1, -0.1, 0.1}}},
-                       &issues));
+  EXPECT_FALSE(
+      resolve(mocap.parameters(), {{"variance", std::vector<double>{0.1, -0.1, 0.1}}}, &issues));
   EXPECT_FALSE(resolve(mocap.parameters(), {{"mean", std::vector<double>{0.1, 0.1}}}, &issues));
   EXPECT_FALSE(resolve(mocap.parameters(), {{"dropout_probability", 1.5}}, &issues));
 }
