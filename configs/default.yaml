@@ -13,8 +13,9 @@ world:
     motion: sinusoid
     speed: 5.0
     size: [0.3, 0.3, 0.3]
-    # The direct planner's minimum-jerk flight averages about 5.3 m/s over the 90 m.
-    nominal_speed: 5.3
+    # The direct planner (replanning at 10 Hz, each replan the fastest minimum-jerk flight within
+    # its limits) averages about 6.8 m/s over the 90 m.
+    nominal_speed: 6.8
     nominal_acceleration: 2.0
 
 sensing: {plugin: sim_mocap, rate: 100, noise: isotropic, sigma: 0.2}

@@ -46,7 +46,7 @@ int run_command(const std::string& config_path, const std::optional<std::uint64_
   Pipeline pipeline = build_pipeline(spec, registry, options);
   const RunMetrics metrics = run_pipeline(pipeline);
   if (!quiet) std::cout << format_run_report(metrics, config_path);
-  if (!spec.outputs.empty()) std::cout << "  outputs written to " << options.output_directory << "\n";
+  if (!quiet && !spec.outputs.empty()) std::cout << "  outputs written to " << options.output_directory << "\n";
   return kSuccess;
 }
 

@@ -107,7 +107,7 @@ void RunLog::on_forecasts(double time, AgentIndex agent, const std::vector<Forec
     for (std::size_t k = 0; k < forecast.size(); ++k) {
       const bool is_end = k == 0 || k + 1 == forecast.size();
       if (forecast_ends_only_ && !is_end) continue;
-      RunLogRow row{"forecast", forecast.start_time, name};
+      RunLogRow row{"forecast", forecast.time_at(k), name};
       row.object = forecast.obstacle;
       row.k = k;
       row.position = &forecast.means[k];

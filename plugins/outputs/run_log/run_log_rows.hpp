@@ -5,9 +5,10 @@
 //   obstacle     true obstacle state at a step: t, object = obstacle id, x..z, vx..vz
 //   measurement  what sensing delivered, before any perception gate: t = its time, object,
 //                x..z, cov_* = its covariance R
-//   forecast     one grid point of an agent's forecast of an obstacle: t = the forecast's start
-//                time, agent, object, k = grid index, x..z = mean at start + k * step, cov_* =
-//                position covariance there, extra = inflation radius there
+//   forecast     one grid point of an agent's forecast of an obstacle: t = the point's time
+//                (start + k * step, so the k = 0 row's t is when the forecast was made), agent,
+//                object, k = grid index, x..z = mean there, cov_* = position covariance there,
+//                extra = inflation radius there
 //   plan         one plan() call: t = when planning started, agent, extra = status:committed or
 //                status:kept (e.g. "exact:committed", "infeasible:kept")
 // Fields that do not apply to a record are empty. Numbers are written as the shortest text that

@@ -249,7 +249,7 @@ TEST_F(RunLogTest, WritesEveryRecordOfTheRun) {
 
   const std::vector<CsvRow> forecast = csv.of("forecast");
   for (std::size_t k = 0; k < forecast.size(); ++k) {
-    EXPECT_EQ(number(forecast[k], "t"), 0.2);
+    EXPECT_EQ(number(forecast[k], "t"), run.forecast.time_at(k));
     EXPECT_EQ(forecast[k].at("agent"), "alpha");
     EXPECT_EQ(forecast[k].at("object"), "7");
     EXPECT_EQ(forecast[k].at("k"), std::to_string(k));
