@@ -16,7 +16,8 @@ namespace foresight::predictors {
 /// The rejection for `m` given the track's obstacle and the filter's time, or nullopt if usable.
 inline std::optional<UpdateResult> screen_measurement(const Measurement& m, ObstacleId track,
                                                       double filter_time) {
-  if (m.obstacle != track || measurement_defect(m) != nullptr) return UpdateResult::rejected_invalid;
+  if (m.obstacle != track || measurement_defect(m) != nullptr)
+    return UpdateResult::rejected_invalid;
   if (m.time < filter_time) return UpdateResult::rejected_out_of_order;
   return std::nullopt;
 }

@@ -12,7 +12,8 @@ HoldLastFilter::HoldLastFilter(const HoldLastOptions& options, const Measurement
     : options_(options), last_(first) {}
 
 UpdateOutcome HoldLastFilter::update(const Measurement& measurement) {
-  if (const auto rejection = predictors::screen_measurement(measurement, last_.obstacle, last_.time))
+  if (const auto rejection =
+          predictors::screen_measurement(measurement, last_.obstacle, last_.time))
     return counts_.record({*rejection});
   last_ = measurement;
   return counts_.record({UpdateResult::accepted});
@@ -20,8 +21,8 @@ UpdateOutcome HoldLastFilter::update(const Measurement& measurement) {
 
 void HoldLastFilter::forecast(double now, Forecast& out) const {
   const std::size_t points = predictors::points_covering(options_.horizon, options_.forecast_step);
-  predictors::prepare_forecast(out, last_.obstacle, std::max(now, last_.time), options_.forecast_step,
-                               points, last_.half_extent, options_.margin);
+  predictors::prepare_forecast(out, last_.obstacle, std::max(now, last_.time),
+                               options_.forecast_step, points, last_.half_extent, options_.margin);
   const Mat3 covariance = options_.measurement_covariance
                               ? (0.5 * (last_.covariance + last_.covariance.transpose())).eval()
                               : Mat3::Zero();
@@ -39,9 +40,10 @@ TrackEstimate HoldLastFilter::estimate() const {
 
 ParamSchema HoldLastPredictor::parameters() const {
   ParamSchema schema;
-  schema.add(ParamSpec::text("covariance", "zero",
-                             "forecast covariance: zero (what MADER sees) or the last measurement's R")
-                 .one_of({"zero", "measurement"}));
+  schema.add(
+      ParamSpec::text("covariance", "zero",
+                      "forecast covariance: zero (what MADER sees) or the last measurement's R")
+          .one_of({"zero", "measurement"}));
   schema.add(predictors::horizon_param(10.0));
   schema.add(predictors::forecast_step_param());
   schema.add(predictors::margin_param());

@@ -38,7 +38,8 @@ TEST(Cholesky3, RefusesMatricesThatAreNotPositiveDefinite) {
   EXPECT_FALSE(Cholesky3(Mat3::Zero()).ok());
   EXPECT_FALSE(Cholesky3(Vec3(1.0, 1.0, -1e-12).asDiagonal()).ok());
   EXPECT_FALSE(Cholesky3(Mat3::Constant(std::numeric_limits<double>::quiet_NaN())).ok());
-  EXPECT_FALSE(Cholesky3(Vec3(1.0, std::numeric_limits<double>::infinity(), 1.0).asDiagonal()).ok());
+  EXPECT_FALSE(
+      Cholesky3(Vec3(1.0, std::numeric_limits<double>::infinity(), 1.0).asDiagonal()).ok());
   EXPECT_FALSE(Cholesky3().ok());
   EXPECT_TRUE(Cholesky3(Vec3(1e-12, 1.0, 1e6).asDiagonal()).ok());
 }

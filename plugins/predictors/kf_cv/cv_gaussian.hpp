@@ -37,7 +37,9 @@ void predict(CvGaussian& belief, double dt, double process_noise);
 class PositionCovarianceAhead {
  public:
   PositionCovarianceAhead(const CvGaussian& belief, double process_noise)
-      : pp_(belief.pp), cross_(belief.pv + belief.pv.transpose()), vv_(belief.vv),
+      : pp_(belief.pp),
+        cross_(belief.pv + belief.pv.transpose()),
+        vv_(belief.vv),
         process_noise_(process_noise) {}
 
   Mat3 at(double tau) const {

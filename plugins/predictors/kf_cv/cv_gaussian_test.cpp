@@ -44,7 +44,8 @@ TEST(CvGaussian, PredictEqualsTheDenseEquations10And11) {
     predict(belief, dt, 0.7);
     dense.predict(dt, 0.7);
     EXPECT_TRUE(belief.state().isApprox(dense.x, 1e-13));
-    EXPECT_TRUE(belief.covariance().isApprox(dense.p, 1e-13)) << belief.covariance() << "\n\n" << dense.p;
+    EXPECT_TRUE(belief.covariance().isApprox(dense.p, 1e-13)) << belief.covariance() << "\n\n"
+                                                              << dense.p;
   }
 }
 
@@ -73,8 +74,9 @@ TEST(CvGaussian, ClosedFormPositionCovarianceEqualsTheRecursionOfEquation18) {
   for (int k = 0; k <= 60; ++k) {
     const Mat3 closed = PositionCovarianceAhead(belief, q).at(lead + k * step);
     const Mat3 recursed = dense.p.topLeftCorner<3, 3>();
-    EXPECT_TRUE(closed.isApprox(recursed, 1e-12))
-        << "k = " << k << ", seed " << kSeed << "\n" << closed << "\n\n" << recursed;
+    EXPECT_TRUE(closed.isApprox(recursed, 1e-12)) << "k = " << k << ", seed " << kSeed << "\n"
+                                                  << closed << "\n\n"
+                                                  << recursed;
     dense.predict(step, q);
   }
 }

@@ -2,7 +2,8 @@
 
 namespace foresight::kf_cv {
 
-Innovation compute_innovation(const CvGaussian& belief, const Vec3& z, const Mat3& measurement_noise) {
+Innovation compute_innovation(const CvGaussian& belief, const Vec3& z,
+                              const Mat3& measurement_noise) {
   Innovation result;
   result.residual = z - belief.position;
   result.factor = Cholesky3(belief.pp + measurement_noise);
@@ -10,7 +11,8 @@ Innovation compute_innovation(const CvGaussian& belief, const Vec3& z, const Mat
   return result;
 }
 
-void joseph_update(CvGaussian& belief, const Innovation& innovation, const Mat3& measurement_noise) {
+void joseph_update(CvGaussian& belief, const Innovation& innovation,
+                   const Mat3& measurement_noise) {
   // K' = S^-1 H P = S^-1 [Ppp, Ppv]: the gain's position rows Kp and velocity rows Kv.
   Eigen::Matrix<double, 3, 6> hp;
   hp << belief.pp, belief.pv;

@@ -22,7 +22,8 @@ struct Innovation {
 };
 
 /// Eqs. 12-13 and the NIS, for the prior `belief`.
-Innovation compute_innovation(const CvGaussian& belief, const Vec3& z, const Mat3& measurement_noise);
+Innovation compute_innovation(const CvGaussian& belief, const Vec3& z,
+                              const Mat3& measurement_noise);
 
 /// Eqs. 14-15 and the Joseph form of eq. 16, in place. `innovation` must be valid and computed
 /// from this `belief` and `measurement_noise`.

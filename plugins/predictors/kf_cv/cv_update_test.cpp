@@ -13,7 +13,8 @@ constexpr std::uint64_t kSeed = 7781;
 
 // One predict + update step derived by hand (GTSAM style). Per axis the prior is
 // x = [1; 2], P = [[1, 0], [0, 4]]; dt = 0.5, q = 2, R = 1. Prediction (eqs. 10-11):
-//   x = [2; 2], Ppp = 1 + dt^2 4 + q dt^3/3 = 25/12, Ppv = dt 4 + q dt^2/2 = 9/4, Pvv = 4 + q dt = 5.
+//   x = [2; 2], Ppp = 1 + dt^2 4 + q dt^3/3 = 25/12, Ppv = dt 4 + q dt^2/2 = 9/4, Pvv = 4 + q dt
+//   = 5.
 // Update (eqs. 12-16): S = 25/12 + 1 = 37/12, K = [25/37; 27/37],
 //   Ppp+ = Ppp R/S = 25/37, Ppv+ = Ppv R/S = 27/37, Pvv+ = 5 - (9/4)^2/S = 497/148.
 // Residuals y = (1, -2, 0.5) per axis, so NIS = (1 + 4 + 0.25) / S = 63/37.
@@ -69,7 +70,8 @@ TEST(CvUpdate, BlockJosephUpdateEqualsTheDenseTextbookUpdate) {
 
     EXPECT_NEAR(innovation.nis, nis, 1e-9 * (1.0 + nis));
     EXPECT_TRUE(belief.state().isApprox(dense.x, 1e-9));
-    EXPECT_TRUE(belief.covariance().isApprox(dense.p, 1e-9)) << belief.covariance() << "\n\n" << dense.p;
+    EXPECT_TRUE(belief.covariance().isApprox(dense.p, 1e-9)) << belief.covariance() << "\n\n"
+                                                             << dense.p;
     EXPECT_EQ(belief.pp, belief.pp.transpose());
     EXPECT_EQ(belief.vv, belief.vv.transpose());
   }

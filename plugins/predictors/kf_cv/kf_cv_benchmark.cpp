@@ -14,7 +14,8 @@ namespace {
 
 KfCvOptions benchmark_options() {
   std::vector<ParamIssue> issues;
-  const auto params = resolve(kf_cv_parameters(), {{"l_min", std::int64_t{20}}, {"l_max", std::int64_t{20}}}, &issues);
+  const auto params = resolve(kf_cv_parameters(),
+                              {{"l_min", std::int64_t{20}}, {"l_max", std::int64_t{20}}}, &issues);
   return kf_cv_options(*params);
 }
 

@@ -30,7 +30,8 @@ struct Band {
 /// The 95% two-sided band of the mean of `samples` independent chi-square(dof) variables.
 Band mean_chi_squared_band(int dof, int samples) {
   const boost::math::chi_squared_distribution<double> chi2(static_cast<double>(dof * samples));
-  return {boost::math::quantile(chi2, 0.025) / samples, boost::math::quantile(chi2, 0.975) / samples};
+  return {boost::math::quantile(chi2, 0.025) / samples,
+          boost::math::quantile(chi2, 0.975) / samples};
 }
 
 struct Consistency {
@@ -39,7 +40,8 @@ struct Consistency {
   int nis_samples = 0;
 };
 
-/// One axis' process noise over dt, sampled exactly: [dp; dv] ~ N(0, q [dt^3/3, dt^2/2; dt^2/2, dt]).
+/// One axis' process noise over dt, sampled exactly: [dp; dv] ~ N(0, q [dt^3/3, dt^2/2; dt^2/2,
+/// dt]).
 Eigen::Vector2d process_noise_sample(double dt, std::mt19937_64& rng) {
   std::normal_distribution<double> normal;
   Eigen::Matrix2d q;
@@ -54,8 +56,8 @@ Consistency monte_carlo(double filter_process_noise) {
   std::uniform_real_distribution<double> gap(0.05, 0.15);
   const Vec3 sigma(0.2, 0.3, 0.1);
   const Mat3 r = sigma.cwiseProduct(sigma).asDiagonal();
-  const KfCvOptions options =
-      test::options_with({{"accel_noise_density", filter_process_noise}, {"gate_probability", 1.0}});
+  const KfCvOptions options = test::options_with(
+      {{"accel_noise_density", filter_process_noise}, {"gate_probability", 1.0}});
 
   Consistency result;
   result.nees_by_step.assign(kSteps, 0.0);
@@ -79,7 +81,8 @@ Consistency monte_carlo(double filter_process_noise) {
         velocity(axis) += w(1);
       }
       const UpdateOutcome outcome = filter.update(measure());
-      EXPECT_EQ(outcome.result, UpdateResult::accepted) << "run " << run << " step " << k << ", seed " << kSeed;
+      EXPECT_EQ(outcome.result, UpdateResult::accepted)
+          << "run " << run << " step " << k << ", seed " << kSeed;
       if (k >= 2) {
         nis_sum += outcome.nis;
         ++result.nis_samples;
@@ -120,12 +123,14 @@ Verdict judge(double q_ratio) {
   const Consistency c = monte_carlo(q_ratio * kTrueProcessNoise);
   const Band nees_band = mean_chi_squared_band(6, kRuns);
   const Band nis_band = mean_chi_squared_band(3, c.nis_samples);
-  const Verdict v{fraction_inside(c.nees_by_step, nees_band), mean(c.nees_by_step), c.mean_nis, nees_band, nis_band};
+  const Verdict v{fraction_inside(c.nees_by_step, nees_band), mean(c.nees_by_step), c.mean_nis,
+                  nees_band, nis_band};
   std::printf(
       "q_filter/q_true = %-6g  NEES: mean %.3f, %.0f%% of steps in [%.3f, %.3f]   "
       "NIS: mean %.4f, band [%.4f, %.4f]   (%d runs x %d steps, seed %llu)\n",
-      q_ratio, v.nees_mean, 100.0 * v.nees_fraction_inside, nees_band.low, nees_band.high, v.nis_mean,
-      nis_band.low, nis_band.high, kRuns, kSteps, static_cast<unsigned long long>(kSeed));
+      q_ratio, v.nees_mean, 100.0 * v.nees_fraction_inside, nees_band.low, nees_band.high,
+      v.nis_mean, nis_band.low, nis_band.high, kRuns, kSteps,
+      static_cast<unsigned long long>(kSeed));
   return v;
 }
 
@@ -134,7 +139,8 @@ TEST(KfCvConsistency, NeesAndNisLieInTheirBandsWhenTheModelMatches) {
   // Per-step NEES means fall in the 95% band 95% of the time; they are correlated in time, so
   // allow some slack below 0.95.
   EXPECT_GE(v.nees_fraction_inside, 0.85) << "seed " << kSeed;
-  EXPECT_TRUE(v.nees_band.contains(v.nees_mean)) << "time-averaged NEES " << v.nees_mean << ", seed " << kSeed;
+  EXPECT_TRUE(v.nees_band.contains(v.nees_mean))
+      << "time-averaged NEES " << v.nees_mean << ", seed " << kSeed;
   // Innovations of a consistent filter are independent, so the pooled NIS has an exact band.
   EXPECT_TRUE(v.nis_band.contains(v.nis_mean)) << "NIS " << v.nis_mean << ", seed " << kSeed;
 }

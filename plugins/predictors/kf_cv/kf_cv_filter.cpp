@@ -17,7 +17,8 @@ namespace foresight::kf_cv {
 std::size_t adaptive_horizon_steps(double speed, const KfCvOptions& options) {
   const double steps = std::ceil(speed * options.t_plan / options.d_step);
   // Clamped as a double first: a huge speed must not overflow the integer conversion.
-  const double clamped = std::clamp(steps, static_cast<double>(options.l_min), static_cast<double>(options.l_max));
+  const double clamped =
+      std::clamp(steps, static_cast<double>(options.l_min), static_cast<double>(options.l_max));
   return static_cast<std::size_t>(clamped);
 }
 
@@ -48,7 +49,8 @@ void KfCvFilter::start_from(const Measurement& m, const Mat3& noise) {
   belief_ = CvGaussian();
   belief_.position = m.position;
   belief_.pp = noise;
-  belief_.vv.diagonal().setConstant(options_.initial_velocity_sigma * options_.initial_velocity_sigma);
+  belief_.vv.diagonal().setConstant(options_.initial_velocity_sigma *
+                                    options_.initial_velocity_sigma);
   time_ = m.time;
   half_extent_ = m.half_extent;
   awaiting_second_fix_ = options_.initialisation == Initialisation::two_point;
@@ -106,8 +108,8 @@ void KfCvFilter::forecast(double now, Forecast& out) const {
   const double start = std::max(now, time_);
   const double lead = start - time_;
   const std::size_t steps = adaptive_horizon_steps(belief_.velocity.norm(), options_);
-  predictors::prepare_forecast(out, obstacle_, start, options_.forecast_step, steps + 1, half_extent_,
-                               options_.margin);
+  predictors::prepare_forecast(out, obstacle_, start, options_.forecast_step, steps + 1,
+                               half_extent_, options_.margin);
   const PositionCovarianceAhead covariance_ahead(belief_, options_.accel_noise_density);
   for (std::size_t k = 0; k <= steps; ++k) {
     const double tau = lead + static_cast<double>(k) * options_.forecast_step;
@@ -116,6 +118,8 @@ void KfCvFilter::forecast(double now, Forecast& out) const {
   }
 }
 
-TrackEstimate KfCvFilter::estimate() const { return {time_, belief_.state(), belief_.covariance()}; }
+TrackEstimate KfCvFilter::estimate() const {
+  return {time_, belief_.state(), belief_.covariance()};
+}
 
 }  // namespace foresight::kf_cv

@@ -4,9 +4,10 @@
 //
 // update(z): a screened measurement (measurement_screen.hpp) with a usable R (kf_cv_options.hpp)
 // is predicted to (eqs. 10-11) and gated on its NIS; an accepted one updates the state (eqs.
-// 12-16, Joseph form, cv_update.hpp). A rejected one changes nothing. After max_consecutive_outliers
-// rejected outliers in a row, the next outlier restarts the filter from itself (reinitialised), so
-// that a real manoeuvre, which the CV model reads as a string of outliers, is not locked out.
+// 12-16, Joseph form, cv_update.hpp). A rejected one changes nothing. After
+// max_consecutive_outliers rejected outliers in a row, the next outlier restarts the filter from
+// itself (reinitialised), so that a real manoeuvre, which the CV model reads as a string of
+// outliers, is not locked out.
 //
 // Initialisation ("compute q_dot from q_m(t)"): the first measurement z1 gives x = [z1; 0] and
 // P = blkdiag(R1, sigma_v0^2 I). With two_point, the second one z2, dt later, replaces the state by

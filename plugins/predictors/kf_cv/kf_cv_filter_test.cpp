@@ -140,7 +140,8 @@ TEST(KfCvFilter, WithoutAnyRAMeasurementIsInvalidAndAFilterCannotStart) {
   const KfCvOptions options = options_with({{"measurement_variance", std::vector<double>{}}});
   EXPECT_THROW(KfCvFilter(options, fix(0, Vec3::Zero(), Mat3::Zero())), std::invalid_argument);
   KfCvFilter filter(options, fix(0, Vec3::Zero(), 0.01 * Mat3::Identity()));
-  EXPECT_EQ(filter.update(fix(0.1, Vec3::Zero(), Mat3::Zero())).result, UpdateResult::rejected_invalid);
+  EXPECT_EQ(filter.update(fix(0.1, Vec3::Zero(), Mat3::Zero())).result,
+            UpdateResult::rejected_invalid);
 }
 
 TEST(KfCvFilter, RejectsUnusableOutlyingAndLateMeasurementsWithoutChangingTheState) {
@@ -171,8 +172,10 @@ TEST(KfCvFilter, RejectsUnusableOutlyingAndLateMeasurementsWithoutChangingTheSta
       {"NaN time", fix(kNan, on_track, r), UpdateResult::rejected_invalid},
       {"indefinite covariance", fix(t, on_track, indefinite), UpdateResult::rejected_invalid},
       {"another obstacle's id", fix(t, on_track, r, 99), UpdateResult::rejected_invalid},
-      {"50-sigma jump", fix(t, on_track + Vec3(50.0 * sigma_x, 0, 0), r), UpdateResult::rejected_outlier},
-      {"older than the state", fix(before.time - 0.01, on_track, r), UpdateResult::rejected_out_of_order},
+      {"50-sigma jump", fix(t, on_track + Vec3(50.0 * sigma_x, 0, 0), r),
+       UpdateResult::rejected_outlier},
+      {"older than the state", fix(before.time - 0.01, on_track, r),
+       UpdateResult::rejected_out_of_order},
   };
   for (const Case& c : cases) {
     const UpdateOutcome outcome = filter.update(c.m);
@@ -199,24 +202,29 @@ TEST(KfCvFilter, ReinitialisesFromTheMeasurementAfterTooManyConsecutiveOutliers)
     const double t = 0.05 * k;
     return fix(t, Vec3(t, 0.5 * t + 10.0, 1.0), r);
   };
-  for (int k = 40; k < 45; ++k) EXPECT_EQ(filter.update(jumped(k)).result, UpdateResult::rejected_outlier);
+  for (int k = 40; k < 45; ++k)
+    EXPECT_EQ(filter.update(jumped(k)).result, UpdateResult::rejected_outlier);
   EXPECT_EQ(filter.update(jumped(45)).result, UpdateResult::reinitialised);
   EXPECT_EQ(filter.estimate().state.head<3>(), jumped(45).position);
   EXPECT_DOUBLE_EQ(filter.estimate().time, jumped(45).time);
   EXPECT_FALSE(filter.velocity_initialised());
-  for (int k = 46; k < 60; ++k) EXPECT_EQ(filter.update(jumped(k)).result, UpdateResult::accepted) << k;
+  for (int k = 46; k < 60; ++k)
+    EXPECT_EQ(filter.update(jumped(k)).result, UpdateResult::accepted) << k;
   EXPECT_TRUE(filter.estimate().state.tail<3>().isApprox(Vec3(1.0, 0.5, 0.0), 1e-6));
   EXPECT_EQ(filter.counts().of(UpdateResult::reinitialised), 1u);
 }
 
 TEST(KfCvFilter, IsolatedOutliersDoNotAddUpToAReinitialisation) {
   const Mat3 r = 0.01 * Mat3::Identity();
-  KfCvFilter filter = straight_line_filter(options_with({{"max_consecutive_outliers", std::int64_t{1}}}), 40, r);
+  KfCvFilter filter =
+      straight_line_filter(options_with({{"max_consecutive_outliers", std::int64_t{1}}}), 40, r);
   for (int k = 40; k < 60; ++k) {
     const double t = 0.05 * k;
     const bool outlier = k % 2 == 0;
-    const UpdateOutcome outcome = filter.update(fix(t, Vec3(t, 0.5 * t + (outlier ? 5.0 : 0.0), 1.0), r));
-    EXPECT_EQ(outcome.result, outlier ? UpdateResult::rejected_outlier : UpdateResult::accepted) << k;
+    const UpdateOutcome outcome =
+        filter.update(fix(t, Vec3(t, 0.5 * t + (outlier ? 5.0 : 0.0), 1.0), r));
+    EXPECT_EQ(outcome.result, outlier ? UpdateResult::rejected_outlier : UpdateResult::accepted)
+        << k;
   }
 }
 
@@ -230,8 +238,9 @@ TEST(KfCvFilter, AdaptiveHorizonFollowsEquation19) {
   EXPECT_EQ(adaptive_horizon_steps(10.0, options), 40u);   // ceil(40)
   EXPECT_EQ(adaptive_horizon_steps(99.9, options), 200u);  // ceil(399.6) capped at L_max
   EXPECT_EQ(adaptive_horizon_steps(1e300, options), 200u);
-  const KfCvOptions other = options_with({{"t_plan", 1.5}, {"d_step", 0.25}, {"l_min", std::int64_t{3}}});
-  EXPECT_EQ(adaptive_horizon_steps(0.7, other), 5u);       // ceil(4.2)
+  const KfCvOptions other =
+      options_with({{"t_plan", 1.5}, {"d_step", 0.25}, {"l_min", std::int64_t{3}}});
+  EXPECT_EQ(adaptive_horizon_steps(0.7, other), 5u);  // ceil(4.2)
 
   // Through the filter: the velocity of an exact two-point start sets the forecast length
   // (sigma_v0 raised so that the second fix of a 75 m/s obstacle passes the gate).
@@ -310,15 +319,18 @@ TEST(KfCvFilter, IrregularlyTimedRunEqualsTheDenseReferenceFilter) {
   for (int k = 1; k < 300; ++k) {
     const double dt = gap(rng);
     t += dt;
-    const Vec3 z = Vec3(1 + 2 * t, 2 - t, 3 + std::sin(t)) + 0.1 * Vec3(normal(rng), normal(rng), normal(rng));
+    const Vec3 z =
+        Vec3(1 + 2 * t, 2 - t, 3 + std::sin(t)) + 0.1 * Vec3(normal(rng), normal(rng), normal(rng));
     const Mat3 r = random_r();
     const UpdateOutcome outcome = filter.update(fix(t, z, r));
     dense.predict(dt, options.accel_noise_density);
     const double nis = dense.update(z, r);
     ASSERT_EQ(outcome.result, UpdateResult::accepted);
     ASSERT_NEAR(outcome.nis, nis, 1e-8 * (1 + nis)) << "step " << k << ", seed " << kSeed;
-    ASSERT_TRUE(filter.estimate().state.isApprox(dense.x, 1e-9)) << "step " << k << ", seed " << kSeed;
-    ASSERT_TRUE(filter.estimate().covariance.isApprox(dense.p, 1e-9)) << "step " << k << ", seed " << kSeed;
+    ASSERT_TRUE(filter.estimate().state.isApprox(dense.x, 1e-9))
+        << "step " << k << ", seed " << kSeed;
+    ASSERT_TRUE(filter.estimate().covariance.isApprox(dense.p, 1e-9))
+        << "step " << k << ", seed " << kSeed;
   }
 }
 
@@ -334,12 +346,14 @@ TEST(KfCvFilter, CovarianceStaysSymmetricPositiveDefiniteOverALongRandomRun) {
     Mat3 a;
     for (int i = 0; i < 9; ++i) a(i / 3, i % 3) = normal(rng);
     const Mat3 rotation = Eigen::HouseholderQR<Mat3>(a).householderQ();
-    const Vec3 variances(std::pow(10.0, -6.0 + 8.0 * unit(rng)), std::pow(10.0, -6.0 + 8.0 * unit(rng)),
+    const Vec3 variances(std::pow(10.0, -6.0 + 8.0 * unit(rng)),
+                         std::pow(10.0, -6.0 + 8.0 * unit(rng)),
                          std::pow(10.0, -6.0 + 8.0 * unit(rng)));
     const Mat3 r = rotation * variances.asDiagonal() * rotation.transpose();
     return (0.5 * (r + r.transpose())).eval();
   };
-  KfCvFilter filter(options_with({{"accel_noise_density", 3.0}}), fix(0.0, Vec3::Zero(), random_r()));
+  KfCvFilter filter(options_with({{"accel_noise_density", 3.0}}),
+                    fix(0.0, Vec3::Zero(), random_r()));
   Vec3 position = Vec3::Zero();
   Vec3 velocity = Vec3(1, 0, 0);
   double t = 0.0;
@@ -356,8 +370,8 @@ TEST(KfCvFilter, CovarianceStaysSymmetricPositiveDefiniteOverALongRandomRun) {
     ASSERT_TRUE(positive_definite(p)) << "step " << k << ", seed " << kSeed << "\n" << p;
   }
   EXPECT_GT(filter.counts().of(UpdateResult::accepted), 15000u);
-  std::cout << "long random run (seed " << kSeed << "): "
-            << filter.counts().of(UpdateResult::accepted) << " accepted, "
+  std::cout << "long random run (seed " << kSeed
+            << "): " << filter.counts().of(UpdateResult::accepted) << " accepted, "
             << filter.counts().of(UpdateResult::rejected_outlier) << " outliers, "
             << filter.counts().of(UpdateResult::reinitialised) << " reinitialisations, "
             << filter.covariance_repairs() << " covariance repairs\n";

@@ -34,12 +34,12 @@ const Vec3 kNoiseVariance(0.0197, 0.0215, 0.0034);
 using FilterFactory = std::function<std::unique_ptr<TrackFilter>(const Measurement&)>;
 
 struct Accuracy {
-  double rmse[kLookAheadCount] = {};        ///< sqrt(mean |forecast mean - truth|^2)
-  double predicted[kLookAheadCount] = {};   ///< sqrt(mean trace P_pos): the forecast's own claim
-  double ideal_cv[kLookAheadCount] = {};    ///< RMS error of a CV extrapolation of the true state
-  double max_acceleration = 0.0;            ///< of the truth, by central differences
+  double rmse[kLookAheadCount] = {};       ///< sqrt(mean |forecast mean - truth|^2)
+  double predicted[kLookAheadCount] = {};  ///< sqrt(mean trace P_pos): the forecast's own claim
+  double ideal_cv[kLookAheadCount] = {};   ///< RMS error of a CV extrapolation of the true state
+  double max_acceleration = 0.0;           ///< of the truth, by central differences
   int outliers = 0;
-  int restarts = 0;                         ///< reinitialisations after consecutive outliers
+  int restarts = 0;  ///< reinitialisations after consecutive outliers
 };
 
 std::unique_ptr<Motion> motion_of(MotionKind kind, double speed) {
@@ -100,7 +100,8 @@ FilterFactory kf_cv_factory(const std::map<std::string, ParamValue>& given) {
   std::map<std::string, ParamValue> all = given;
   all.emplace("l_min", std::int64_t{20});
   const KfCvOptions options = test::options_with(all);
-  return [options](const Measurement& first) { return std::make_unique<KfCvFilter>(options, first); };
+  return
+      [options](const Measurement& first) { return std::make_unique<KfCvFilter>(options, first); };
 }
 
 FilterFactory hold_last_factory() {
@@ -114,23 +115,29 @@ FilterFactory hold_last_factory() {
 const char* name_of(MotionKind kind) { return kMotionKindNames[static_cast<int>(kind)]; }
 
 void print_header() {
-  std::printf("| motion        | m/s | predictor  | rmse 0.5 s | rmse 1 s | rmse 2 s | sigma 0.5 s | sigma 1 s "
-              "| sigma 2 s | ideal-CV 0.5 s | outliers | restarts |\n");
+  std::printf(
+      "| motion        | m/s | predictor  | rmse 0.5 s | rmse 1 s | rmse 2 s | sigma 0.5 s | sigma "
+      "1 s "
+      "| sigma 2 s | ideal-CV 0.5 s | outliers | restarts |\n");
 }
 
 void print_row(const char* motion, double speed, const char* predictor, const Accuracy& a) {
-  std::printf("| %-13s | %3.0f | %-10s | %10.3f | %8.3f | %8.3f | %11.3f | %9.3f | %9.3f | %14.3f | %8d | %8d |\n",
-              motion, speed, predictor, a.rmse[0], a.rmse[1], a.rmse[2], a.predicted[0], a.predicted[1],
-              a.predicted[2], a.ideal_cv[0], a.outliers, a.restarts);
+  std::printf(
+      "| %-13s | %3.0f | %-10s | %10.3f | %8.3f | %8.3f | %11.3f | %9.3f | %9.3f | %14.3f | %8d | "
+      "%8d |\n",
+      motion, speed, predictor, a.rmse[0], a.rmse[1], a.rmse[2], a.predicted[0], a.predicted[1],
+      a.predicted[2], a.ideal_cv[0], a.outliers, a.restarts);
 }
 
 TEST(KfCvMotion, ForecastErrorOnThePapersFourMotions) {
-  std::printf("Forecast RMSE against truth (m) and the forecast's own sqrt(mean trace P_pos) (m), "
-              "seed %llu\n", static_cast<unsigned long long>(kSeed));
+  std::printf(
+      "Forecast RMSE against truth (m) and the forecast's own sqrt(mean trace P_pos) (m), "
+      "seed %llu\n",
+      static_cast<unsigned long long>(kSeed));
   print_header();
   Accuracy straight_at_1;
-  for (const MotionKind kind :
-       {MotionKind::straight, MotionKind::sinusoid, MotionKind::vertical_wave, MotionKind::trefoil}) {
+  for (const MotionKind kind : {MotionKind::straight, MotionKind::sinusoid,
+                                MotionKind::vertical_wave, MotionKind::trefoil}) {
     for (const double speed : {1.0, 3.0, 5.0, 10.0}) {
       SCOPED_TRACE(std::string(name_of(kind)) + " at " + std::to_string(speed) + " m/s, seed " +
                    std::to_string(kSeed));
@@ -175,8 +182,10 @@ TEST(KfCvMotion, OnAStraightLineTheForecastErrorMatchesTheFiltersOwnCovariance) 
   print_header();
   print_row("straight", 3.0, "q=1e-6", kf);
   for (int i = 0; i < kLookAheadCount; ++i) {
-    EXPECT_GT(kf.rmse[i], 0.6 * kf.predicted[i]) << "look-ahead " << kLookAheads[i] << " s, seed " << kSeed;
-    EXPECT_LT(kf.rmse[i], 1.4 * kf.predicted[i]) << "look-ahead " << kLookAheads[i] << " s, seed " << kSeed;
+    EXPECT_GT(kf.rmse[i], 0.6 * kf.predicted[i])
+        << "look-ahead " << kLookAheads[i] << " s, seed " << kSeed;
+    EXPECT_LT(kf.rmse[i], 1.4 * kf.predicted[i])
+        << "look-ahead " << kLookAheads[i] << " s, seed " << kSeed;
   }
 }
 

@@ -11,13 +11,14 @@ namespace foresight::kf_cv {
 
 ParamSchema kf_cv_parameters() {
   ParamSchema schema;
-  schema.add(ParamSpec::real("accel_noise_density", 5.0,
-                             "q: power spectral density of the white-noise acceleration of the "
-                             "constant-velocity model, Q(dt) = q [dt^3/3, dt^2/2; dt^2/2, dt]; "
-                             "5 suits the paper's motions at 1-10 m/s (docs/benchmarks.md)")
-                 .greater_than(0.0)
-                 .at_most(1e6)
-                 .in("m^2/s^3"));
+  schema.add(
+      ParamSpec::real("accel_noise_density", 5.0,
+                      "q: power spectral density of the white-noise acceleration of the "
+                      "constant-velocity model, Q(dt) = q [dt^3/3, dt^2/2; dt^2/2, dt]; "
+                      "5 suits the paper's motions at 1-10 m/s (see kf_cv_motion_test's table)")
+          .greater_than(0.0)
+          .at_most(1e6)
+          .in("m^2/s^3"));
   schema.add(ParamSpec::real_list("measurement_variance", {0.0197, 0.0215, 0.0034},
                                   "per-axis variance of R used when a measurement carries no "
                                   "covariance (default: the paper's Crazyflie figures); [] = the "
@@ -26,20 +27,22 @@ ParamSchema kf_cv_parameters() {
                  .greater_than(0.0)
                  .at_most(1e6)
                  .in("m^2"));
-  schema.add(ParamSpec::text("measurement_noise", "sensing",
-                             "where R comes from: sensing = the measurement's covariance when "
-                             "nonzero, else measurement_variance; configured = measurement_variance")
-                 .one_of({"sensing", "configured"}));
+  schema.add(
+      ParamSpec::text("measurement_noise", "sensing",
+                      "where R comes from: sensing = the measurement's covariance when "
+                      "nonzero, else measurement_variance; configured = measurement_variance")
+          .one_of({"sensing", "configured"}));
   schema.add(ParamSpec::text("initialisation", "two_point",
                              "two_point: velocity from the first two fixes with their exact "
                              "covariance; single_point: velocity 0, P0 = blkdiag(R, sigma_v0^2 I)")
                  .one_of({"two_point", "single_point"}));
-  schema.add(ParamSpec::real("initial_velocity_sigma", 10.0,
-                             "sigma_v0: standard deviation of the unknown initial velocity per axis; "
-                             "it also gates the second measurement, so cover the fastest obstacle")
-                 .greater_than(0.0)
-                 .at_most(1e4)
-                 .in("m/s"));
+  schema.add(
+      ParamSpec::real("initial_velocity_sigma", 10.0,
+                      "sigma_v0: standard deviation of the unknown initial velocity per axis; "
+                      "it also gates the second measurement, so cover the fastest obstacle")
+          .greater_than(0.0)
+          .at_most(1e4)
+          .in("m/s"));
   schema.add(ParamSpec::real("gate_probability", 0.9999,
                              "probability that a consistent measurement passes the NIS gate "
                              "(chi-square, 3 dof); 1 disables gating")
@@ -54,9 +57,10 @@ ParamSchema kf_cv_parameters() {
   schema.add(ParamSpec::integer("l_min", 10, "L_min of eq. 19: fewest forecast steps")
                  .at_least(1)
                  .at_most(100000));
-  schema.add(ParamSpec::integer("l_max", 200, "most forecast steps (caps eq. 19 for fast obstacles)")
-                 .at_least(1)
-                 .at_most(100000));
+  schema.add(
+      ParamSpec::integer("l_max", 200, "most forecast steps (caps eq. 19 for fast obstacles)")
+          .at_least(1)
+          .at_most(100000));
   schema.add(ParamSpec::real("t_plan", 2.0, "T_plan of eq. 19: the agent's planning timeframe")
                  .greater_than(0.0)
                  .at_most(600.0)
@@ -78,15 +82,17 @@ KfCvOptions kf_cv_options(const Params& params) {
   KfCvOptions options;
   options.accel_noise_density = params.real("accel_noise_density");
   const std::vector<double>& variance = params.real_list("measurement_variance");
-  if (!variance.empty()) options.configured_noise = Vec3(variance[0], variance[1], variance[2]).asDiagonal();
-  options.noise_source =
-      params.text("measurement_noise") == "configured" ? NoiseSource::configured : NoiseSource::sensing;
+  if (!variance.empty())
+    options.configured_noise = Vec3(variance[0], variance[1], variance[2]).asDiagonal();
+  options.noise_source = params.text("measurement_noise") == "configured" ? NoiseSource::configured
+                                                                          : NoiseSource::sensing;
   if (options.noise_source == NoiseSource::configured && !options.configured_noise)
     throw ConfigurationError(
         "kf_cv: measurement_noise is 'configured' but measurement_variance is empty; give three "
         "per-axis variances (m^2) or use measurement_noise: sensing");
-  options.initialisation = params.text("initialisation") == "single_point" ? Initialisation::single_point
-                                                                           : Initialisation::two_point;
+  options.initialisation = params.text("initialisation") == "single_point"
+                               ? Initialisation::single_point
+                               : Initialisation::two_point;
   options.initial_velocity_sigma = params.real("initial_velocity_sigma");
   options.gate_probability = params.real("gate_probability");
   options.gate_threshold = nis_gate_threshold(options.gate_probability);

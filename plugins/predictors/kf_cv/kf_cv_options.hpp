@@ -33,20 +33,20 @@ enum class NoiseSource {
 /// Built by kf_cv_options(). The initialisers are the schema's defaults, except that a
 /// default-constructed KfCvOptions has no gate (gate_probability 1).
 struct KfCvOptions {
-  double accel_noise_density = 5.0;          ///< q, white-noise acceleration PSD (m^2/s^3)
-  std::optional<Mat3> configured_noise;      ///< diag(measurement_variance), if given
+  double accel_noise_density = 5.0;      ///< q, white-noise acceleration PSD (m^2/s^3)
+  std::optional<Mat3> configured_noise;  ///< diag(measurement_variance), if given
   NoiseSource noise_source = NoiseSource::sensing;
   Initialisation initialisation = Initialisation::two_point;
-  double initial_velocity_sigma = 10.0;      ///< m/s
+  double initial_velocity_sigma = 10.0;  ///< m/s
   double gate_probability = 1.0;
   double gate_threshold = std::numeric_limits<double>::infinity();  ///< chi2_3 quantile; inf: off
   int max_consecutive_outliers = 5;
-  double forecast_step = 0.1;                ///< s
-  int l_min = 10;                            ///< eq. 19
+  double forecast_step = 0.1;  ///< s
+  int l_min = 10;              ///< eq. 19
   int l_max = 200;
-  double t_plan = 2.0;                       ///< s, eq. 19
-  double d_step = 0.5;                       ///< m, eq. 19
-  double margin = 0.0;                       ///< m
+  double t_plan = 2.0;  ///< s, eq. 19
+  double d_step = 0.5;  ///< m, eq. 19
+  double margin = 0.0;  ///< m
 };
 
 ParamSchema kf_cv_parameters();

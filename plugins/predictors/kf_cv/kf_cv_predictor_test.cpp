@@ -39,7 +39,8 @@ TEST(KfCvPredictor, RefusesCombinationsTheSchemaCannotCatch) {
   EXPECT_THROW(configure({{"measurement_noise", std::string("configured")},
                           {"measurement_variance", std::vector<double>{}}}),
                ConfigurationError);
-  EXPECT_THROW(configure({{"l_min", std::int64_t{50}}, {"l_max", std::int64_t{20}}}), ConfigurationError);
+  EXPECT_THROW(configure({{"l_min", std::int64_t{50}}, {"l_max", std::int64_t{20}}}),
+               ConfigurationError);
   EXPECT_NO_THROW(configure({{"l_min", std::int64_t{20}}, {"l_max", std::int64_t{20}}}));
 }
 
@@ -57,7 +58,8 @@ TEST(KfCvPredictor, SchemaRejectsOutOfRangeValuesWithTheirNames) {
 
 TEST(KfCvPredictor, RefusesToMakeFiltersBeforeConfigure) {
   KfCvPredictor predictor;
-  EXPECT_THROW(predictor.create_filter(test::fix(0, Vec3::Zero(), Mat3::Identity())), std::logic_error);
+  EXPECT_THROW(predictor.create_filter(test::fix(0, Vec3::Zero(), Mat3::Identity())),
+               std::logic_error);
 }
 
 }  // namespace

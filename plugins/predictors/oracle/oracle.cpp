@@ -10,9 +10,13 @@
 
 namespace foresight::oracle {
 
-OracleFilter::OracleFilter(const OracleOptions& options, const GroundTruth& world, std::size_t index,
-                           const Measurement& first)
-    : options_(options), world_(&world), index_(index), obstacle_(first.obstacle), time_(first.time) {}
+OracleFilter::OracleFilter(const OracleOptions& options, const GroundTruth& world,
+                           std::size_t index, const Measurement& first)
+    : options_(options),
+      world_(&world),
+      index_(index),
+      obstacle_(first.obstacle),
+      time_(first.time) {}
 
 UpdateOutcome OracleFilter::update(const Measurement& measurement) {
   if (const auto rejection = predictors::screen_measurement(measurement, obstacle_, time_))
@@ -27,7 +31,8 @@ void OracleFilter::forecast(double now, Forecast& out) const {
   const Vec3 half_extent = world_->obstacle(index_, start).half_extent;
   predictors::prepare_forecast(out, obstacle_, start, options_.forecast_step, points, half_extent,
                                options_.margin);
-  for (std::size_t k = 0; k < points; ++k) out.means[k] = world_->obstacle(index_, out.time_at(k)).position;
+  for (std::size_t k = 0; k < points; ++k)
+    out.means[k] = world_->obstacle(index_, out.time_at(k)).position;
   std::fill(out.covariances.begin(), out.covariances.end(), Mat3::Zero());
 }
 
@@ -53,7 +58,8 @@ void OraclePredictor::configure(const Params& params, const PluginContext& conte
         "oracle needs a simulated world (PluginContext::world is null): it cannot run on replayed "
         "or live data; use kf_cv or hold_last");
   world_ = context.world;
-  options_ = OracleOptions{params.real("horizon"), params.real("forecast_step"), params.real("margin")};
+  options_ =
+      OracleOptions{params.real("horizon"), params.real("forecast_step"), params.real("margin")};
 }
 
 void OraclePredictor::cleanup() {
@@ -65,9 +71,9 @@ std::unique_ptr<TrackFilter> OraclePredictor::create_filter(const Measurement& f
   if (!options_) throw std::logic_error("oracle: create_filter() called before configure()");
   const std::optional<std::size_t> index = world_->index_of(first.obstacle);
   if (!index)
-    throw std::runtime_error("oracle: the simulated world has no obstacle with id " +
-                             std::to_string(first.obstacle) +
-                             ", but the sensing source measured one; their obstacle lists disagree");
+    throw std::runtime_error(
+        "oracle: the simulated world has no obstacle with id " + std::to_string(first.obstacle) +
+        ", but the sensing source measured one; their obstacle lists disagree");
   return std::make_unique<OracleFilter>(*options_, *world_, *index, first);
 }
 

@@ -11,7 +11,8 @@ namespace {
 // A world of straight-line obstacles with the conformance track's motion.
 class FakeWorld final : public GroundTruth {
  public:
-  explicit FakeWorld(std::vector<testing::PredictorConformanceOptions> tracks) : tracks_(std::move(tracks)) {}
+  explicit FakeWorld(std::vector<testing::PredictorConformanceOptions> tracks)
+      : tracks_(std::move(tracks)) {}
   std::size_t obstacle_count() const override { return tracks_.size(); }
   ObstacleTruth obstacle(std::size_t index, double t) const override {
     const auto& track = tracks_.at(index);
@@ -54,7 +55,8 @@ TEST(Oracle, RefusesToConfigureWithoutASimulatedWorld) {
     predictor.configure(defaults(predictor), PluginContext{});
     FAIL() << "configure() accepted a context without a world";
   } catch (const ConfigurationError& e) {
-    EXPECT_NE(std::string(e.what()).find("PluginContext::world is null"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("PluginContext::world is null"), std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("use kf_cv or hold_last"), std::string::npos) << e.what();
   }
 }
@@ -65,7 +67,8 @@ TEST(Oracle, ForecastsTheWorldsTruthWithZeroCovariance) {
   context.world = &world;
   OraclePredictor predictor;
   predictor.configure(defaults(predictor), context);
-  const auto filter = predictor.create_filter(testing::track_measurement(track(7, Vec3::Zero()), 0));
+  const auto filter =
+      predictor.create_filter(testing::track_measurement(track(7, Vec3::Zero()), 0));
   Forecast f;
   filter->forecast(1.0, f);
   ASSERT_EQ(f.size(), 101u);  // the default 10 s horizon at 0.1 s

@@ -115,7 +115,8 @@ inline void expect_well_formed_schema(const ParamSchema& schema) {
   }
 }
 
-inline void expect_valid_forecast(const Forecast& f, double now, const PredictorConformanceOptions& o) {
+inline void expect_valid_forecast(const Forecast& f, double now,
+                                  const PredictorConformanceOptions& o) {
   EXPECT_GE(f.size(), 1u) << "the forecast is empty";
   ASSERT_EQ(f.means.size(), f.covariances.size()) << "means and covariances differ in length";
   EXPECT_EQ(f.obstacle, o.obstacle) << "the forecast names another obstacle";
@@ -123,24 +124,29 @@ inline void expect_valid_forecast(const Forecast& f, double now, const Predictor
   EXPECT_TRUE(std::isfinite(f.step) && f.step > 0.0) << "forecast step " << f.step << " is not > 0";
   EXPECT_TRUE(f.half_extent.allFinite() && (f.half_extent.array() >= 0.0).all())
       << "half_extent " << f.half_extent.transpose() << " is not a size";
-  EXPECT_TRUE(std::isfinite(f.margin) && f.margin >= 0.0) << "margin " << f.margin << " is not >= 0";
+  EXPECT_TRUE(std::isfinite(f.margin) && f.margin >= 0.0)
+      << "margin " << f.margin << " is not >= 0";
   for (std::size_t k = 0; k < f.size(); ++k) {
-    ASSERT_TRUE(f.means[k].allFinite()) << "mean " << k << " is not finite: " << f.means[k].transpose();
+    ASSERT_TRUE(f.means[k].allFinite())
+        << "mean " << k << " is not finite: " << f.means[k].transpose();
     ASSERT_TRUE(f.covariances[k].allFinite()) << "covariance " << k << " is not finite";
     ASSERT_TRUE(symmetric(f.covariances[k])) << "covariance " << k << " is not symmetric:\n"
                                              << f.covariances[k];
     ASSERT_TRUE(positive_semidefinite(f.covariances[k]))
-        << "covariance " << k << " is not positive semi-definite:\n" << f.covariances[k];
+        << "covariance " << k << " is not positive semi-definite:\n"
+        << f.covariances[k];
   }
 }
 
 inline void expect_valid_estimate(const TrackEstimate& e, double now) {
-  EXPECT_TRUE(std::isfinite(e.time) && e.time <= now) << "estimate time " << e.time << " (now " << now << ")";
+  EXPECT_TRUE(std::isfinite(e.time) && e.time <= now)
+      << "estimate time " << e.time << " (now " << now << ")";
   EXPECT_TRUE(e.state.allFinite()) << "estimate state is not finite: " << e.state.transpose();
   EXPECT_TRUE(e.covariance.allFinite() &&
               (e.covariance - e.covariance.transpose()).cwiseAbs().maxCoeff() <=
                   1e-9 * (1.0 + e.covariance.cwiseAbs().maxCoeff()))
-      << "estimate covariance is not finite and symmetric:\n" << e.covariance;
+      << "estimate covariance is not finite and symmetric:\n"
+      << e.covariance;
 }
 
 /// A measurement that must be refused, what it must be refused as, and why.
@@ -150,8 +156,8 @@ struct BadMeasurement {
   UpdateResult expected;
 };
 
-inline std::vector<BadMeasurement> bad_measurements(const Measurement& next, const Measurement& last,
-                                                    double period) {
+inline std::vector<BadMeasurement> bad_measurements(const Measurement& next,
+                                                    const Measurement& last, double period) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<BadMeasurement> bad;
@@ -160,14 +166,24 @@ inline std::vector<BadMeasurement> bad_measurements(const Measurement& next, con
     edit(m);
     bad.push_back({std::move(what), m, expected});
   };
-  with("NaN position", [&](Measurement& m) { m.position.x() = nan; }, UpdateResult::rejected_invalid);
-  with("infinite position", [&](Measurement& m) { m.position.z() = inf; }, UpdateResult::rejected_invalid);
-  with("NaN time", [&](Measurement& m) { m.time = nan; }, UpdateResult::rejected_invalid);
-  with("implausibly far position", [&](Measurement& m) { m.position.y() = 10.0 * kMaxPlausibleCoordinate; },
-       UpdateResult::rejected_invalid);
-  with("NaN covariance", [&](Measurement& m) { m.covariance(1, 1) = nan; }, UpdateResult::rejected_invalid);
-  with("negative variance", [&](Measurement& m) { m.covariance(0, 0) = -1.0; },
-       UpdateResult::rejected_invalid);
+  with(
+      "NaN position", [&](Measurement& m) { m.position.x() = nan; },
+      UpdateResult::rejected_invalid);
+  with(
+      "infinite position", [&](Measurement& m) { m.position.z() = inf; },
+      UpdateResult::rejected_invalid);
+  with(
+      "NaN time", [&](Measurement& m) { m.time = nan; }, UpdateResult::rejected_invalid);
+  with(
+      "implausibly far position",
+      [&](Measurement& m) { m.position.y() = 10.0 * kMaxPlausibleCoordinate; },
+      UpdateResult::rejected_invalid);
+  with(
+      "NaN covariance", [&](Measurement& m) { m.covariance(1, 1) = nan; },
+      UpdateResult::rejected_invalid);
+  with(
+      "negative variance", [&](Measurement& m) { m.covariance(0, 0) = -1.0; },
+      UpdateResult::rejected_invalid);
   Measurement old = last;
   old.time = last.time - period;
   bad.push_back({"older than the last update", old, UpdateResult::rejected_out_of_order});
@@ -182,8 +198,8 @@ inline void exercise_filter(Predictor& predictor, const PredictorConformanceOpti
   for (int k = 1; k < o.measurements; ++k) {
     const UpdateOutcome outcome = filter->update(track_measurement(o, k));
     ASSERT_EQ(outcome.result, UpdateResult::accepted)
-        << "clean measurement " << k << " of the straight-line track was " << to_string(outcome.result)
-        << " (NIS " << outcome.nis << ")";
+        << "clean measurement " << k << " of the straight-line track was "
+        << to_string(outcome.result) << " (NIS " << outcome.nis << ")";
   }
   const Measurement last = track_measurement(o, o.measurements - 1);
   const double now = last.time + 0.5 * o.period;
@@ -203,14 +219,16 @@ inline void exercise_filter(Predictor& predictor, const PredictorConformanceOpti
       << "forecast() into a Forecast that held other data gave a different result";
 
   const TrackEstimate estimate = filter->estimate();
-  for (const BadMeasurement& bad : bad_measurements(track_measurement(o, o.measurements), last, o.period)) {
+  for (const BadMeasurement& bad :
+       bad_measurements(track_measurement(o, o.measurements), last, o.period)) {
     const UpdateOutcome outcome = filter->update(bad.measurement);
     EXPECT_EQ(outcome.result, bad.expected)
-        << "a measurement with " << bad.what << " was " << to_string(outcome.result) << ", expected "
-        << to_string(bad.expected);
+        << "a measurement with " << bad.what << " was " << to_string(outcome.result)
+        << ", expected " << to_string(bad.expected);
     Forecast after;
     filter->forecast(now, after);
-    EXPECT_TRUE(identical(forecast, after)) << "a measurement with " << bad.what << " changed the forecast";
+    EXPECT_TRUE(identical(forecast, after))
+        << "a measurement with " << bad.what << " changed the forecast";
     EXPECT_TRUE(identical(estimate, filter->estimate()))
         << "a measurement with " << bad.what << " changed the estimate";
   }
@@ -222,20 +240,23 @@ inline void exercise_filter(Predictor& predictor, const PredictorConformanceOpti
 }  // namespace detail
 
 /// Runs every check on `predictor` (a freshly constructed, unconfigured instance).
-inline void expect_predictor_conforms(Predictor& predictor, PredictorConformanceOptions options = {}) {
+inline void expect_predictor_conforms(Predictor& predictor,
+                                      PredictorConformanceOptions options = {}) {
   EXPECT_EQ(predictor.kind(), PluginKind::predictor);
   const ParamSchema schema = predictor.parameters();
   detail::expect_well_formed_schema(schema);
   std::vector<ParamIssue> issues;
   const std::optional<Params> params = resolve(schema, options.params, &issues);
   if (!params) {
-    for (const ParamIssue& issue : issues) ADD_FAILURE() << "parameters do not resolve: " << issue.message;
+    for (const ParamIssue& issue : issues)
+      ADD_FAILURE() << "parameters do not resolve: " << issue.message;
     return;
   }
   detail::SilentLogger logger;
   if (options.context.logger == nullptr) options.context.logger = &logger;
   for (int cycle = 1; cycle <= 2; ++cycle) {
-    SCOPED_TRACE("lifecycle cycle " + std::to_string(cycle) + " (configure, activate, run, deactivate, cleanup)");
+    SCOPED_TRACE("lifecycle cycle " + std::to_string(cycle) +
+                 " (configure, activate, run, deactivate, cleanup)");
     try {
       predictor.configure(*params, options.context);
     } catch (const std::exception& e) {
