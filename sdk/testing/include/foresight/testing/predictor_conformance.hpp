@@ -167,26 +167,26 @@ inline std::vector<BadMeasurement> bad_measurements(const Measurement& next,
     bad.push_back({std::move(what), m, expected});
   };
   with(
-      "NaN position", [&](Measurement& m) { m.position.x() = nan; },
+      "a NaN position", [&](Measurement& m) { m.position.x() = nan; },
       UpdateResult::rejected_invalid);
   with(
-      "infinite position", [&](Measurement& m) { m.position.z() = inf; },
+      "an infinite position", [&](Measurement& m) { m.position.z() = inf; },
       UpdateResult::rejected_invalid);
   with(
-      "NaN time", [&](Measurement& m) { m.time = nan; }, UpdateResult::rejected_invalid);
+      "a NaN time", [&](Measurement& m) { m.time = nan; }, UpdateResult::rejected_invalid);
   with(
-      "implausibly far position",
+      "an implausibly far position",
       [&](Measurement& m) { m.position.y() = 10.0 * kMaxPlausibleCoordinate; },
       UpdateResult::rejected_invalid);
   with(
-      "NaN covariance", [&](Measurement& m) { m.covariance(1, 1) = nan; },
+      "a NaN covariance", [&](Measurement& m) { m.covariance(1, 1) = nan; },
       UpdateResult::rejected_invalid);
   with(
-      "negative variance", [&](Measurement& m) { m.covariance(0, 0) = -1.0; },
+      "a negative variance", [&](Measurement& m) { m.covariance(0, 0) = -1.0; },
       UpdateResult::rejected_invalid);
   Measurement old = last;
   old.time = last.time - period;
-  bad.push_back({"older than the last update", old, UpdateResult::rejected_out_of_order});
+  bad.push_back({"a time before the last update", old, UpdateResult::rejected_out_of_order});
   return bad;
 }
 

@@ -1,0 +1,131 @@
+// The SDK's predictor conformance check must be able to fail: each deliberately broken predictor
+// below must draw a failure that names what is wrong, and the correct one must draw none.
+#include "foresight/testing/predictor_conformance.hpp"
+
+#include <gtest/gtest-spi.h>
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "common/measurement_screen.hpp"
+
+namespace foresight {
+namespace {
+
+enum class Flaw {
+  none,
+  accepts_unusable,        ///< takes NaN and implausible measurements
+  accepts_late,            ///< takes measurements older than its state
+  shifted_start,           ///< forecasts from the last update instead of `now`
+  asymmetric_covariance,   ///< a covariance that is not symmetric
+  indefinite_covariance,   ///< a covariance with a negative eigenvalue
+  keeps_old_grid,          ///< does not resize a reused Forecast
+  reconfigure_fails,       ///< configure() throws on the second lifecycle cycle
+  undocumented_parameter,  ///< a parameter without a doc line
+};
+
+class FlawedFilter final : public TrackFilter {
+ public:
+  FlawedFilter(Flaw flaw, const Measurement& first) : flaw_(flaw), last_(first) {}
+
+  UpdateOutcome update(const Measurement& m) override {
+    const auto rejection = predictors::screen_measurement(m, last_.obstacle, last_.time);
+    const bool take =
+        !rejection ||
+        (*rejection == UpdateResult::rejected_invalid && flaw_ == Flaw::accepts_unusable) ||
+        (*rejection == UpdateResult::rejected_out_of_order && flaw_ == Flaw::accepts_late);
+    if (!take) return {*rejection};
+    last_ = m;
+    return {UpdateResult::accepted};
+  }
+
+  void forecast(double now, Forecast& out) const override {
+    out.obstacle = last_.obstacle;
+    out.start_time = flaw_ == Flaw::shifted_start ? last_.time : now;
+    out.step = 0.1;
+    if (flaw_ != Flaw::keeps_old_grid || out.means.empty()) {
+      out.means.assign(5, last_.position);
+      out.covariances.assign(5, Mat3::Identity());
+    }
+    if (flaw_ == Flaw::asymmetric_covariance) out.covariances[2](0, 1) = 0.5;
+    if (flaw_ == Flaw::indefinite_covariance) out.covariances[3](2, 2) = -1.0;
+    out.half_extent = last_.half_extent;
+    out.margin = 0.0;
+  }
+
+  TrackEstimate estimate() const override {
+    TrackEstimate e;
+    e.time = last_.time;
+    e.state.head<3>() = last_.position;
+    return e;
+  }
+
+ private:
+  Flaw flaw_;
+  Measurement last_;
+};
+
+class FlawedPredictor final : public Predictor {
+ public:
+  explicit FlawedPredictor(Flaw flaw) : flaw_(flaw) {}
+  ParamSchema parameters() const override {
+    ParamSchema schema;
+    schema.add(ParamSpec::real("gain", 1.0, flaw_ == Flaw::undocumented_parameter ? "" : "a gain"));
+    return schema;
+  }
+  void configure(const Params&, const PluginContext&) override {
+    if (flaw_ == Flaw::reconfigure_fails && configured_once_)
+      throw std::runtime_error("cannot configure twice");
+    configured_once_ = true;
+  }
+  std::unique_ptr<TrackFilter> create_filter(const Measurement& first) override {
+    return std::make_unique<FlawedFilter>(flaw_, first);
+  }
+
+ private:
+  Flaw flaw_;
+  bool configured_once_ = false;
+};
+
+/// The messages of the failures the conformance check reports for `flaw`.
+std::string failures_for(Flaw flaw) {
+  ::testing::TestPartResultArray results;
+  {
+    ::testing::ScopedFakeTestPartResultReporter reporter(
+        ::testing::ScopedFakeTestPartResultReporter::INTERCEPT_ONLY_CURRENT_THREAD, &results);
+    FlawedPredictor predictor(flaw);
+    testing::expect_predictor_conforms(predictor);
+  }
+  std::string messages;
+  for (int i = 0; i < results.size(); ++i)
+    messages += std::string(results.GetTestPartResult(i).message()) + "\n";
+  return messages;
+}
+
+TEST(PredictorConformance, PassesACorrectPredictor) { EXPECT_EQ(failures_for(Flaw::none), ""); }
+
+TEST(PredictorConformance, CatchesEachKindOfBrokenPredictor) {
+  const struct {
+    Flaw flaw;
+    const char* expected;
+  } cases[] = {
+      {Flaw::accepts_unusable, "a measurement with a NaN position was accepted"},
+      {Flaw::accepts_late, "a measurement with a time before the last update was accepted"},
+      {Flaw::shifted_start, "does not start at `now`"},
+      {Flaw::asymmetric_covariance, "covariance 2 is not symmetric"},
+      {Flaw::indefinite_covariance, "covariance 3 is not positive semi-definite"},
+      {Flaw::keeps_old_grid, "held other data gave a different result"},
+      {Flaw::reconfigure_fails, "configure() threw: cannot configure twice"},
+      {Flaw::undocumented_parameter, "parameter 'gain' has no doc line"},
+  };
+  for (const auto& c : cases) {
+    const std::string failures = failures_for(c.flaw);
+    EXPECT_NE(failures.find(c.expected), std::string::npos)
+        << "flaw " << static_cast<int>(c.flaw) << " should report \"" << c.expected
+        << "\"; reported:\n"
+        << failures;
+  }
+}
+
+}  // namespace
+}  // namespace foresight
