@@ -59,9 +59,10 @@ void TrackManager::admit(const Measurement& measurement) {
   const auto found = tracks_.find(measurement.obstacle);
   if (found == tracks_.end()) {
     std::unique_ptr<TrackFilter> filter = predictor_->create_filter(measurement);
-    if (filter == nullptr)
-      throw std::runtime_error("TrackManager: the predictor returned no filter for obstacle " +
-                               std::to_string(measurement.obstacle));
+    if (filter == nullptr) {
+      ++counts_.rejected_invalid;
+      return;
+    }
     tracks_.emplace(measurement.obstacle, Track{std::move(filter), measurement.time});
     ++counts_.tracks_created;
     ++counts_.accepted;

@@ -66,10 +66,12 @@ class FakePredictor final : public Predictor {
   void configure(const Params&, const PluginContext&) override {}
   std::unique_ptr<TrackFilter> create_filter(const Measurement& first) override {
     if (first.obstacle == kThrowingObstacle) throw std::runtime_error("fake predictor failure");
+    if (first.obstacle == kUnusableObstacle) return nullptr;
     return std::make_unique<FakeFilter>(ledger_, first);
   }
 
   static constexpr ObstacleId kThrowingObstacle = 666;
+  static constexpr ObstacleId kUnusableObstacle = 404;
 
  private:
   std::shared_ptr<FakeLedger> ledger_;
@@ -108,6 +110,15 @@ TEST_F(TrackManagerTest, MeasurementInsideRangeCreatesOneTrack) {
   EXPECT_EQ(ledger->filters_created, 1);
   EXPECT_EQ(ledger->updated, std::vector<ObstacleId>{3});
   EXPECT_EQ(manager.counts().accepted, 2u);
+}
+
+TEST_F(TrackManagerTest, MeasurementThePredictorCannotStartFromIsCountedInvalid) {
+  manager.process({at(FakePredictor::kUnusableObstacle, 0.0, Vec3(1, 0, 0))}, origin, 0.0);
+  EXPECT_TRUE(manager.tracked().empty());
+  EXPECT_EQ(manager.counts().measurements, 1u);
+  EXPECT_EQ(manager.counts().rejected_invalid, 1u);
+  EXPECT_EQ(manager.counts().tracks_created, 0u);
+  EXPECT_EQ(manager.counts().accepted, 0u);
 }
 
 TEST_F(TrackManagerTest, MeasurementOutsideRangeNeverCreatesATrack) {

@@ -24,7 +24,7 @@ std::size_t adaptive_horizon_steps(double speed, const KfCvOptions& options) {
 
 KfCvFilter::KfCvFilter(const KfCvOptions& options, const Measurement& first)
     : options_(options), obstacle_(first.obstacle) {
-  const std::optional<Mat3> noise = noise_of(first);
+  const std::optional<Mat3> noise = measurement_noise(options_, first);
   if (!noise)
     throw std::invalid_argument(
         "kf_cv: the first measurement of obstacle " + std::to_string(first.obstacle) +
@@ -33,12 +33,12 @@ KfCvFilter::KfCvFilter(const KfCvOptions& options, const Measurement& first)
   start_from(first, *noise);
 }
 
-std::optional<Mat3> KfCvFilter::noise_of(const Measurement& m) const {
+std::optional<Mat3> measurement_noise(const KfCvOptions& options, const Measurement& m) {
   Mat3 noise;
-  if (options_.noise_source == NoiseSource::sensing && !m.covariance.isZero(0.0))
+  if (options.noise_source == NoiseSource::sensing && !m.covariance.isZero(0.0))
     noise = 0.5 * (m.covariance + m.covariance.transpose());
-  else if (options_.configured_noise)
-    noise = *options_.configured_noise;
+  else if (options.configured_noise)
+    noise = *options.configured_noise;
   else
     return std::nullopt;
   if (!Cholesky3(noise).ok()) return std::nullopt;
@@ -73,7 +73,7 @@ void KfCvFilter::take_second_fix(const Measurement& m, const Mat3& noise) {
 UpdateOutcome KfCvFilter::update(const Measurement& measurement) {
   if (const auto rejection = predictors::screen_measurement(measurement, obstacle_, time_))
     return counts_.record({*rejection});
-  const std::optional<Mat3> noise = noise_of(measurement);
+  const std::optional<Mat3> noise = measurement_noise(options_, measurement);
   if (!noise) return counts_.record({UpdateResult::rejected_invalid});
 
   const double dt = measurement.time - time_;

@@ -35,10 +35,13 @@ namespace foresight::kf_cv {
 /// L of eq. 19 for an obstacle moving at `speed`, clamped to [l_min, l_max].
 std::size_t adaptive_horizon_steps(double speed, const KfCvOptions& options);
 
+/// The R to use for `m`, or nullopt when there is none or it is not positive definite.
+std::optional<Mat3> measurement_noise(const KfCvOptions& options, const Measurement& m);
+
 class KfCvFilter final : public TrackFilter {
  public:
-  /// `first` has passed measurement_defect(). Throws std::invalid_argument when it has no usable
-  /// R (no covariance and no measurement_variance, or a covariance that is not positive definite).
+  /// `first` has passed measurement_defect() and has a usable R (measurement_noise()); throws
+  /// std::invalid_argument otherwise.
   KfCvFilter(const KfCvOptions& options, const Measurement& first);
 
   UpdateOutcome update(const Measurement& measurement) override;
@@ -52,8 +55,6 @@ class KfCvFilter final : public TrackFilter {
   bool velocity_initialised() const { return !awaiting_second_fix_; }
 
  private:
-  /// The R to use for `m`, or nullopt when there is none or it is not positive definite.
-  std::optional<Mat3> noise_of(const Measurement& m) const;
   void start_from(const Measurement& m, const Mat3& noise);
   void take_second_fix(const Measurement& m, const Mat3& noise);
 

@@ -64,3 +64,18 @@ TEST(KfCvPredictor, RefusesToMakeFiltersBeforeConfigure) {
 
 }  // namespace
 }  // namespace foresight::kf_cv
+
+namespace foresight::kf_cv {
+namespace {
+
+TEST(KfCvPredictor, MakesNoFilterFromAMeasurementWithoutAnyNoiseCovariance) {
+  KfCvPredictor predictor;
+  std::vector<ParamIssue> issues;
+  predictor.configure(*resolve(predictor.parameters(), {{"measurement_variance", std::vector<double>{}}}, &issues),
+                      PluginContext{});
+  EXPECT_EQ(predictor.create_filter(test::fix(0, Vec3::Zero(), Mat3::Zero())), nullptr);
+  EXPECT_NE(predictor.create_filter(test::fix(0, Vec3::Zero(), 0.01 * Mat3::Identity())), nullptr);
+}
+
+}  // namespace
+}  // namespace foresight::kf_cv

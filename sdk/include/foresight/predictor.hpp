@@ -66,7 +66,9 @@ class Predictor : public Plugin {
  public:
   static constexpr PluginKind kKind = PluginKind::predictor;
   PluginKind kind() const final { return kKind; }
-  /// A filter initialised from `first`, which has passed measurement_defect() == nullptr.
+  /// A filter initialised from `first`, which has passed measurement_defect() == nullptr, or
+  /// nullptr when this predictor cannot start from it (e.g. it carries no noise covariance and
+  /// none is configured): the host then counts it as rejected_invalid and creates no track.
   virtual std::unique_ptr<TrackFilter> create_filter(const Measurement& first) = 0;
 };
 
