@@ -150,7 +150,10 @@ class RunLoop {
 
   void replan(AgentIndex index, AgentRun& agent, double t) {
     const bool fixed = spec_.planning.latency == PlanningSpec::Latency::fixed;
-    const double expected_latency = fixed ? spec_.planning.fixed_latency : agent.last_compute_seconds;
+    // Measured latency is not known before planning: the planner is told the last replan's, at
+    // least one step, and a plan that takes longer than that is refused as late.
+    const double expected_latency =
+        fixed ? spec_.planning.fixed_latency : std::max(agent.last_compute_seconds, step_);
     PlanningProblem& problem = agent.problem;
     problem.agent = index;
     problem.now = t;

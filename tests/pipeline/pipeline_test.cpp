@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <boost/filesystem.hpp>
+#include <chrono>
 #include <fstream>
 #include <sstream>
 
@@ -159,9 +160,39 @@ class PlanRecorder final : public Output {
   std::vector<PlanRecord> plans;
 };
 
+TEST_F(PipelineTest, RealTimeClockNeverRunsAheadOfTheWallClock) {
+  PipelineSpec spec = with_planner("direct");
+  spec.clock.mode = ClockSpec::Mode::realtime;
+  spec.clock.max_duration = 0.3;
+  spec.planning.latency = PlanningSpec::Latency::measured;
+  const auto start = std::chrono::steady_clock::now();
+  const RunMetrics metrics = run(spec, 1, "realtime");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // A lower bound only: sleeping never ends early, whatever the machine's load.
+  EXPECT_GE(wall, metrics.duration);
+  EXPECT_NEAR(metrics.duration, 0.3, 1e-9);
+  EXPECT_EQ(metrics.agents[0].replan_failures, 0) << "a microsecond plan was refused as late";
+  EXPECT_GT(metrics.agents[0].commits, 0);
+}
+
+TEST_F(PipelineTest, EveryShippedConfigRuns) {
+  std::vector<fs::path> configs;
+  for (const char* folder : {"configs", "configs/scenarios"})
+    for (const auto& entry : fs::directory_iterator(fs::path(FORESIGHT_SOURCE_DIR) / folder))
+      if (entry.path().extension() == ".yaml") configs.push_back(entry.path());
+  ASSERT_GE(configs.size(), 3u);
+  for (const fs::path& config : configs) {
+    SCOPED_TRACE(config.string());
+    const RunMetrics metrics = run(load_pipeline(config.string()), 1, config.stem().string());
+    EXPECT_FALSE(metrics.agents.empty());
+    EXPECT_GT(metrics.tracking.tracks_created, 0u);
+  }
+}
+
 struct Misbehaviour {
   const char* planner;
   const char* reason;
+  friend void PrintTo(const Misbehaviour& m, std::ostream* out) { *out << m.planner; }
 };
 
 class HostRefusesTest : public PipelineTest, public ::testing::WithParamInterface<Misbehaviour> {};
