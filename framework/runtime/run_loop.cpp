@@ -71,6 +71,7 @@ class RunLoop {
         comm_(spec_.agents.size(), {spec_.comm.delay, spec_.comm.delay_jitter, spec_.comm.drop_rate},
               derive_seed(pipeline.seed, "comm")),
         metrics_(metrics_setup(spec_), spec_.metrics.lookaheads, 0.0) {
+    agents_.reserve(spec_.agents.size());
     for (std::size_t i = 0; i < spec_.agents.size(); ++i) agents_.emplace_back(spec_.agents[i], pipeline.agents[i]);
     for (const AgentRun& agent : agents_) motions_.push_back(agent.committed);
   }
