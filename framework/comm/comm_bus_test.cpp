@@ -1,5 +1,6 @@
 #include "comm/comm_bus.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -158,29 +159,24 @@ TEST(CommBus, OnlyMessagesArrivedByNowAreDelivered) {
   EXPECT_EQ(bus.deliver(1, 0.8).size(), 1u);
 }
 
-void expect_invalid(const std::function<void()>& action, const std::string& mentions) {
-  try {
-    action();
-    ADD_FAILURE() << "expected std::invalid_argument mentioning '" << mentions << "'";
-  } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find(mentions), std::string::npos) << error.what();
-  }
-}
+/// `action` throws std::invalid_argument whose message mentions `mentions`.
+#define EXPECT_INVALID(action, mentions) \
+  EXPECT_THAT([&] { action; }, ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr(mentions)))
 
 TEST(CommBus, RejectsBadOptionsAndIndices) {
-  expect_invalid([] { CommBus(2, {-0.1, 0.0, 0.0}, kSeed); }, "delay");
-  expect_invalid([] { CommBus(2, {0.0, -1.0, 0.0}, kSeed); }, "delay_jitter");
-  expect_invalid([] { CommBus(2, {std::nan(""), 0.0, 0.0}, kSeed); }, "delay");
-  expect_invalid([] { CommBus(2, {0.0, 0.0, 1.5}, kSeed); }, "drop_rate");
-  expect_invalid([] { CommBus(2, {0.0, 0.0, std::nan("")}, kSeed); }, "drop_rate");
-  expect_invalid([] { CommBus(0, {}, kSeed); }, "agent_count");
+  EXPECT_INVALID(CommBus(2, {-0.1, 0.0, 0.0}, kSeed), "delay");
+  EXPECT_INVALID(CommBus(2, {0.0, -1.0, 0.0}, kSeed), "delay_jitter");
+  EXPECT_INVALID(CommBus(2, {std::nan(""), 0.0, 0.0}, kSeed), "delay");
+  EXPECT_INVALID(CommBus(2, {0.0, 0.0, 1.5}, kSeed), "drop_rate");
+  EXPECT_INVALID(CommBus(2, {0.0, 0.0, std::nan("")}, kSeed), "drop_rate");
+  EXPECT_INVALID(CommBus(0, {}, kSeed), "agent_count");
   CommBus bus(2, {}, kSeed);
-  expect_invalid([&] { bus.broadcast(message_from(2, 0.0)); }, "sender 2");
-  expect_invalid([&] { bus.broadcast(message_from(-1, 0.0)); }, "sender -1");
+  EXPECT_INVALID(bus.broadcast(message_from(2, 0.0)), "sender 2");
+  EXPECT_INVALID(bus.broadcast(message_from(-1, 0.0)), "sender -1");
   SharedTrajectory undated = message_from(0, 0.0);
   undated.sent_time = std::nan("");
-  expect_invalid([&] { bus.broadcast(undated); }, "sent_time");
-  expect_invalid([&] { bus.deliver(5, 0.0); }, "receiver 5");
+  EXPECT_INVALID(bus.broadcast(undated), "sent_time");
+  EXPECT_INVALID(bus.deliver(5, 0.0), "receiver 5");
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "metrics/run_metrics_recorder.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -342,40 +343,32 @@ TEST(RunMetricsRecorder, SameInputsGiveIdenticalMetrics) {
   EXPECT_GT(first.obstacle_collisions, 0);
 }
 
-void expect_invalid(const std::function<void()>& action, const std::string& mentions) {
-  try {
-    action();
-    ADD_FAILURE() << "expected std::invalid_argument mentioning '" << mentions << "'";
-  } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find(mentions), std::string::npos) << error.what();
-  }
-}
+/// `action` throws std::invalid_argument whose message mentions `mentions`.
+#define EXPECT_INVALID(action, mentions) \
+  EXPECT_THAT([&] { action; }, ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr(mentions)))
 
 TEST(RunMetricsRecorder, RejectsBadSetupsAndInputs) {
-  expect_invalid([] { RunMetricsRecorder({}, {}, 0.0); }, "no agents");
-  expect_invalid([] { RunMetricsRecorder({agent_setup("x", 0.0)}, {}, 0.0); }, "radius");
-  expect_invalid(
-      [] { RunMetricsRecorder({agent_setup("x", 0.1, Vec3(std::nan(""), 0, 0))}, {}, 0.0); },
-      "goal");
-  expect_invalid([] { RunMetricsRecorder({agent_setup("x", 0.1, Vec3::Zero(), -1)}, {}, 0.0); },
-                 "goal_tolerance");
-  expect_invalid([] { RunMetricsRecorder({agent_setup("x")}, {0.5, -1.0}, 0.0); }, "lookaheads[1]");
+  EXPECT_INVALID(RunMetricsRecorder({}, {}, 0.0), "no agents");
+  EXPECT_INVALID(RunMetricsRecorder({agent_setup("x", 0.0)}, {}, 0.0), "radius");
+  EXPECT_INVALID(RunMetricsRecorder({agent_setup("x", 0.1, Vec3(std::nan(""), 0, 0))}, {}, 0.0), "goal");
+  EXPECT_INVALID(RunMetricsRecorder({agent_setup("x", 0.1, Vec3::Zero(), -1)}, {}, 0.0), "goal_tolerance");
+  EXPECT_INVALID(RunMetricsRecorder({agent_setup("x")}, {0.5, -1.0}, 0.0), "lookaheads[1]");
 
   RunMetricsRecorder recorder({agent_setup("x")}, {}, 0.0);
   const std::vector<Trajectory> one{Trajectory::hold(0.0, Vec3::Zero())};
-  expect_invalid([&] { recorder.record_interval(0.1, 0.2, one, nullptr); }, "contiguous");
-  expect_invalid([&] { recorder.record_interval(0.0, -0.1, one, nullptr); }, "ordered");
-  expect_invalid([&] { recorder.record_interval(0.0, 0.1, {}, nullptr); }, "0 motions for 1");
-  expect_invalid([&] { recorder.record_interval(0.0, 0.1, {Trajectory()}, nullptr); }, "empty");
-  expect_invalid([&] { recorder.record_replan(3, 0.1, 0.1, true); }, "agent index 3");
-  expect_invalid([&] { recorder.record_replan(0, -0.1, 0.1, true); }, "charged_latency");
-  expect_invalid([&] { recorder.record_replan(0, 0.1, std::nan(""), true); }, "compute_seconds");
-  expect_invalid([&] { recorder.finish(-1.0, false, {}, 1); }, "end_time");
+  EXPECT_INVALID(recorder.record_interval(0.1, 0.2, one, nullptr), "contiguous");
+  EXPECT_INVALID(recorder.record_interval(0.0, -0.1, one, nullptr), "ordered");
+  EXPECT_INVALID(recorder.record_interval(0.0, 0.1, {}, nullptr), "0 motions for 1");
+  EXPECT_INVALID(recorder.record_interval(0.0, 0.1, {Trajectory()}, nullptr), "empty");
+  EXPECT_INVALID(recorder.record_replan(3, 0.1, 0.1, true), "agent index 3");
+  EXPECT_INVALID(recorder.record_replan(0, -0.1, 0.1, true), "charged_latency");
+  EXPECT_INVALID(recorder.record_replan(0, 0.1, std::nan(""), true), "compute_seconds");
+  EXPECT_INVALID(recorder.finish(-1.0, false, {}, 1), "end_time");
 
   FakeWorld broken;
   broken.add({5, Vec3::Constant(0.15), [](double) -> Vec3 { return Vec3(std::nan(""), 0, 0); },
               [](double) -> Vec3 { return Vec3::Zero(); }});
-  expect_invalid([&] { recorder.record_interval(0.0, 0.1, one, &broken); }, "obstacle 5");
+  EXPECT_INVALID(recorder.record_interval(0.0, 0.1, one, &broken), "obstacle 5");
 }
 
 }  // namespace
