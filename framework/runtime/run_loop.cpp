@@ -192,6 +192,9 @@ class RunLoop {
   }
 
   void commit(AgentIndex index, AgentRun& agent, double t) {
+    // Commits of other agents earlier in this same instant have been broadcast by now: deliver
+    // them first, so that two agents never both validate against each other's old trajectories.
+    receive(index, agent, t);
     PendingPlan pending = std::move(*agent.pending);
     agent.pending.reset();
     const PlanResult& result = pending.result;

@@ -5,7 +5,8 @@
 //   2. comm: each agent receives the trajectories that have reached it by t;
 //   3. perception and tracking: each agent's perception gate and track manager (Algorithm 1);
 //   4. commits due at t: the second phase of the two-phase commit (validate, check, splice,
-//      broadcast) for plans whose latency has elapsed;
+//      broadcast) for plans whose latency has elapsed, one agent after the other, each seeing
+//      the commits broadcast before it in the same instant;
 //   5. replans due at t: forecasts from every track, plan(), and the commit scheduled at
 //      t + latency (rounded up to a step), where latency is fixed or the measured compute time;
 //   6. outputs: the step's truth and measurements;

@@ -1,0 +1,1 @@
+# plugins/planners/mader/core/optimization: filled in by its implementation.

@@ -1,0 +1,1 @@
+# plugins/planners/mader/core/search: filled in by its implementation.

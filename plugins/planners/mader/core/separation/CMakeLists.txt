@@ -1,0 +1,1 @@
+# plugins/planners/mader/core/separation: filled in by its implementation.

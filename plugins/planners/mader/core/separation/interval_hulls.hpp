@@ -1,0 +1,44 @@
+// Interval hulls: for each planning interval [t_start + j delta_t, t_start + (j + 1) delta_t],
+// a set of vertices whose convex hull contains everything the own trajectory segment j must not
+// touch: an obstacle's swept, inflated box, or another agent's swept, inflated sphere.
+//
+// The inflation makes the own trajectory a point: obstacle half-extent + own radius + the
+// forecast's inflation radius (eps + sqrt(lambda_max(P_pos)), the POF+MADER rule), taken as the
+// largest over the interval (for the CV filter that is the interval's end, where P is largest).
+//
+// Obstacles: a Forecast's mean is piecewise linear between its grid points (its contract), so the
+// hull of inflated boxes at the interval's ends and at every grid point inside contains the swept
+// inflated box exactly. When the means over the interval are collinear (a constant-velocity
+// forecast), the two end boxes already suffice. Beyond the forecast's horizon the obstacle is held
+// at its last grid point, as Forecast::mean_at does.
+//
+// Agents: each trajectory piece overlapping the interval, restricted to the overlap, gives its
+// Bezier (Bernstein) control points of the piece's degree (<= 7); the polynomial lies in their
+// hull. Each vertex is replaced by the corners of a cube of half-side (other radius + own radius),
+// which contains the inflating sphere. Beyond its end a trajectory holds its last position.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "foresight/forecast.hpp"
+#include "foresight/planner.hpp"
+
+namespace foresight::mader {
+
+struct IntervalGrid {
+  double t_start = 0.0;
+  double delta_t = 0.0;
+  int intervals = 0;
+  double start(int j) const { return t_start + j * delta_t; }
+  double end(int j) const { return t_start + (j + 1) * delta_t; }
+};
+
+/// hulls[j] holds the vertices (columns) for interval j.
+using IntervalHulls = std::vector<Eigen::Matrix3Xd>;
+
+IntervalHulls obstacle_hulls(const Forecast& forecast, const IntervalGrid& grid, double own_radius);
+
+IntervalHulls agent_hulls(const SharedTrajectory& other, const IntervalGrid& grid, double own_radius);
+
+}  // namespace foresight::mader

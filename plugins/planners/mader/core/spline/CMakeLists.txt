@@ -1,0 +1,1 @@
+# plugins/planners/mader/core/spline: filled in by its implementation.

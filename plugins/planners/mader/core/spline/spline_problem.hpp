@@ -1,0 +1,57 @@
+// SplineProblem: one MADER replan as the initial-guess search and the optimisers see it: find the
+// control points of a clamped uniform cubic B-spline that starts at (p0, v0, a0), stops at rest,
+// ends near the sub-goal, stays within the kinematic limits and the planning sphere, and keeps
+// every own segment separated from every obstacle's and agent's hull of the same interval.
+//
+// Constraints, for every segment j (MADER's formulation; vertices in `hull_basis`):
+//   planes        n_oj . v + d_oj >= 1 for the vertices v of obstacle o's hull of interval j, and
+//                 n_oj . q + d_oj <= -1 for the own position vertices q of segment j
+//   sphere        |q - p0| <= sphere_radius for the own position vertices q
+//   velocity      |v_axis| <= v_max_axis for the own velocity vertices (hull_basis, degree 2)
+//   acceleration  |a_axis| <= a_max_axis at both ends of each segment (degree 1: exact)
+//   jerk          |j_axis| <= j_max_axis for each segment's constant jerk
+// Cost: sum_j |W_j * jerk(j)|^2 (the squared jerk without the 1/delta_t^3 factor, as MADER) +
+// terminal_weight * |q_N - goal|^2.
+#pragma once
+
+#include <vector>
+
+#include "separation/interval_hulls.hpp"
+#include "separation/separator.hpp"
+#include "spline/spline_basis.hpp"
+
+namespace foresight::mader {
+
+struct KinematicLimits {
+  Vec3 v_max = Vec3::Constant(10.0);
+  Vec3 a_max = Vec3::Constant(20.0);
+  Vec3 j_max = Vec3::Constant(30.0);
+};
+
+struct SplineProblem {
+  const SplineBasis* basis = nullptr;
+  Basis hull_basis = Basis::minvo;
+  IntervalGrid grid;  ///< t_start = the start point A's time, delta_t, intervals = num_pol
+  Vec3 p0 = Vec3::Zero();
+  Vec3 v0 = Vec3::Zero();
+  Vec3 a0 = Vec3::Zero();
+  Vec3 goal = Vec3::Zero();  ///< the sub-goal G on the planning sphere (or the goal itself)
+  KinematicLimits limits;
+  double sphere_radius = 4.0;  ///< R_a, centred at p0
+  double terminal_weight = 1000.0;
+  std::vector<IntervalHulls> obstacles;  ///< obstacles[o][j]: hull vertices of o in interval j
+};
+
+/// Planes per obstacle and interval: planes[o][j] separates obstacles[o][j] from own segment j.
+using PlaneSet = std::vector<std::vector<Plane>>;
+
+/// A candidate solution: all num_pol + 3 control points and, when it is collision-free, the
+/// planes that show it.
+struct SplineSolution {
+  ControlPoints control_points;
+  PlaneSet planes;
+  bool collision_free = false;  ///< every (obstacle, interval) pair has a separating plane
+  bool reached_goal = false;    ///< the last control point is within the search's goal tolerance
+};
+
+}  // namespace foresight::mader
