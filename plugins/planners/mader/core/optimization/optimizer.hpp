@@ -15,7 +15,7 @@
 #include <string>
 
 #include "foresight/deadline.hpp"
-#include "spline/spline_problem.hpp"
+#include "problem/spline_problem.hpp"
 
 namespace foresight::mader {
 

@@ -21,7 +21,7 @@
 #include <optional>
 
 #include "foresight/deadline.hpp"
-#include "spline/spline_problem.hpp"
+#include "problem/spline_problem.hpp"
 
 namespace foresight::mader {
 
