@@ -80,6 +80,22 @@ TEST(Trajectory, MeasuresJumpsAtJoins) {
   EXPECT_DOUBLE_EQ(continuous_in_time.largest_jump(1), 448.0);
 }
 
+TEST(Trajectory, AfterStartsExactlyAtTheGivenTimeWithTheSameMotion) {
+  const Trajectory t({cubic_piece(0.0), cubic_piece(2.0)});
+  const Trajectory tail = t.after(1.25);
+  EXPECT_DOUBLE_EQ(tail.start_time(), 1.25);
+  EXPECT_DOUBLE_EQ(tail.end_time(), 4.0);
+  ASSERT_EQ(tail.pieces().size(), 2u);
+  for (double time = 1.25; time <= 4.0; time += 0.0625)
+    for (int order = 0; order <= 7; ++order)
+      EXPECT_NEAR((tail.derivative(time, order) - t.derivative(time, order)).norm(), 0.0,
+                  1e-9 * (1.0 + t.derivative(time, order).norm()))
+          << "t = " << time << ", derivative " << order;
+  const Trajectory ended = t.after(9.0);
+  EXPECT_DOUBLE_EQ(ended.start_time(), 9.0);
+  EXPECT_EQ(ended.position(9.0), t.position(4.0));
+}
+
 TEST(Trajectory, WithoutPastKeepsTheCurrentPiece) {
   const Trajectory t({cubic_piece(0.0), cubic_piece(2.0), cubic_piece(4.0)});
   const Trajectory trimmed = t.without_past(3.0);

@@ -151,6 +151,24 @@ class Trajectory {
     return Trajectory(std::move(pieces));
   }
 
+  /// The same motion from `t` on, starting exactly at `t`: the piece containing t is cut there and
+  /// its polynomial re-expanded about t (exact Taylor shift). At or after the end: a hold at the
+  /// final position from t.
+  Trajectory after(double t) const {
+    if (t >= end_time()) return hold(t, boundary_position(t), at(end_time()).yaw);
+    if (t <= start_time()) return *this;
+    std::vector<TrajectoryPiece> pieces;
+    for (const TrajectoryPiece& piece : pieces_) {
+      if (piece.end_time() <= t) continue;
+      if (pieces.empty()) {
+        pieces.push_back(shifted(piece, t - piece.start_time));
+        continue;
+      }
+      pieces.push_back(piece);
+    }
+    return Trajectory(std::move(pieces));
+  }
+
   /// The same motion without the pieces that end before `t` (at least the last piece stays).
   Trajectory without_past(double t) const {
     auto first = std::find_if(pieces_.begin(), pieces_.end(),
@@ -192,6 +210,29 @@ class Trajectory {
                " but the previous piece ends at " + std::to_string(pieces[i - 1].end_time());
     }
     return {};
+  }
+
+  /// `piece` from local time s on, as a piece starting at start_time + s: c'_k = sum_{i >= k}
+  /// binomial(i, k) c_i s^(i - k).
+  static TrajectoryPiece shifted(const TrajectoryPiece& piece, double s) {
+    TrajectoryPiece out = piece;
+    out.start_time = piece.start_time + s;
+    out.duration = piece.duration - s;
+    for (int k = 0; k < TrajectoryPiece::kCoefficients; ++k) {
+      Vec3 position = Vec3::Zero();
+      double yaw = 0.0;
+      double binomial = 1.0;  // binomial(i, k), starting at i = k
+      double power = 1.0;     // s^(i - k)
+      for (int i = k; i < TrajectoryPiece::kCoefficients; ++i) {
+        position += binomial * power * piece.position.col(i);
+        yaw += binomial * power * piece.yaw(i);
+        binomial = binomial * static_cast<double>(i + 1) / static_cast<double>(i + 1 - k);
+        power *= s;
+      }
+      out.position.col(k) = position;
+      out.yaw(k) = yaw;
+    }
+    return out;
   }
 
   /// The piece containing t and the local time in it, or {nullptr, 0} outside the span.
