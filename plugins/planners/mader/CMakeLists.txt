@@ -4,6 +4,7 @@
 #   core/problem       SplineProblem: one replan as the search and the optimisers see it (header)
 #   core/search        the "octopus" initial-guess search
 #   core/optimization  the optimiser backends (fixed_planes, nlopt_joint)
+#   core/replan        one replan from the host's problem to a candidate; the parameter schema
 # Each core folder is a static library depending only on the folders above it and the SDK; the
 # planner classes (this folder) depend on all of them.
 add_subdirectory(core/spline)
@@ -11,3 +12,11 @@ add_subdirectory(core/separation)
 add_subdirectory(core/problem)
 add_subdirectory(core/search)
 add_subdirectory(core/optimization)
+add_subdirectory(core/replan)
+
+add_library(foresight_mader_core STATIC mader_planner.cpp)
+target_include_directories(foresight_mader_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(foresight_mader_core PUBLIC foresight_mader_replan PRIVATE foresight_warnings)
+set_target_properties(foresight_mader_core PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
+                      VISIBILITY_INLINES_HIDDEN ON)
+foresight_add_plugin(foresight_mader SOURCES plugin.cpp LIBS foresight_mader_core)

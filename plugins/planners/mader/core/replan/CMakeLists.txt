@@ -1,0 +1,8 @@
+# core/replan: one MADER replan from the host's problem to a candidate (shared by mader and
+# rmader), and the plugin's parameter schema. Depends on: search, optimization.
+add_library(foresight_mader_replan STATIC replanner.cpp mader_options.cpp)
+target_include_directories(foresight_mader_replan PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_link_libraries(foresight_mader_replan PUBLIC Foresight::sdk foresight_mader_search foresight_mader_optimization
+                      PRIVATE foresight_warnings)
+set_target_properties(foresight_mader_replan PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
+                      VISIBILITY_INLINES_HIDDEN ON)

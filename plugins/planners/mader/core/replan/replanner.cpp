@@ -1,0 +1,238 @@
+#include "replan/replanner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "foresight/geometry.hpp"
+#include "spline/time_allocation.hpp"
+
+namespace foresight::mader {
+namespace {
+
+/// Shortest interval a replan may use: below it the spline's matrices are ill-conditioned and a
+/// plan is shorter than the host's step anyway.
+constexpr double kMinimumDeltaT = 0.02;
+/// Relative slack of the post-optimisation check on the kinematic limits (the optimisers' own
+/// constraint tolerance is 1e-6 of the constraint's scale).
+constexpr double kLimitSlack = 1e-5;
+
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+class Stopwatch {
+ public:
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+Deadline within(double seconds, const Deadline& outer) {
+  return Deadline::in_seconds(std::max(0.0, std::min(seconds, outer.remaining_seconds())));
+}
+
+Eigen::Matrix<double, 3, 8> cube_corners(const Vec3& centre, double half_side) {
+  Eigen::Matrix<double, 3, 8> corners;
+  for (int i = 0; i < 8; ++i)
+    corners.col(i) = centre + half_side * Vec3(i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, i & 4 ? 1.0 : -1.0);
+  return corners;
+}
+
+bool within_limits(const Vec3& value, const Vec3& limit) {
+  return (value.cwiseAbs().array() <= limit.array() * (1.0 + kLimitSlack) + 1e-9).all();
+}
+
+std::unique_ptr<Optimizer> make_optimizer(const MaderOptions& options) {
+  if (options.optimizer == OptimizerKind::nlopt_joint) return make_nlopt_joint_optimizer(options.nlopt);
+  return make_fixed_planes_optimizer();
+}
+
+PlanResult failure(PlanStatus status, std::string message) {
+  PlanResult result;
+  result.status = status;
+  result.message = std::move(message);
+  return result;
+}
+
+}  // namespace
+
+Replanner::Replanner(const MaderOptions& options, std::uint64_t seed)
+    : options_(options),
+      seed_(seed),
+      basis_(options.num_pol),
+      search_(options.search),
+      optimizer_(make_optimizer(options)) {
+  spline_problem_.basis = &basis_;
+  spline_problem_.hull_basis = options.basis;
+  spline_problem_.limits = options.limits;
+  spline_problem_.sphere_radius = options.planning_radius;
+  spline_problem_.terminal_weight = options.terminal_weight;
+}
+
+PlanResult Replanner::keep_committed(const PlanningProblem& problem, double t_a) {
+  last_.reset();
+  PlanResult result;
+  result.status = PlanStatus::exact;
+  result.trajectory = problem.committed.after(t_a);
+  result.message = "the committed trajectory already ends at the goal";
+  return result;
+}
+
+std::optional<double> Replanner::interval_length(const TrajectoryPoint& a, const Vec3& sub_goal,
+                                                 double distance_to_goal, std::string* why) const {
+  const double factor =
+      distance_to_goal < options_.dist_factor_alloc_close ? options_.factor_alloc_close : options_.factor_alloc;
+  const double total = factor * min_time_double_integrator(a.position, a.velocity, sub_goal, options_.limits.v_max,
+                                                           options_.limits.a_max);
+  double delta_t = std::max(total / options_.num_pol, kMinimumDeltaT);
+  // The second B-spline velocity control point is v0 + a0 delta_t / 2; it must respect v_max.
+  for (int axis = 0; axis < 3; ++axis) {
+    const double v0 = a.velocity(axis);
+    const double a0 = a.acceleration(axis);
+    const double v_max = options_.limits.v_max(axis);
+    if (std::abs(v0 + a0 * delta_t / 2.0) <= v_max || a0 == 0.0) continue;
+    const double bound = a0 > 0.0 ? 2.0 * (v_max - v0) / a0 : 2.0 * (-v_max - v0) / a0;
+    if (bound < kMinimumDeltaT) {
+      std::ostringstream message;
+      message << "the start state cannot keep the velocity within v_max on axis " << axis << " (v0 = " << v0
+              << " m/s, a0 = " << a0 << " m/s^2)";
+      *why = message.str();
+      return std::nullopt;
+    }
+    delta_t = std::min(delta_t, bound);
+  }
+  return delta_t;
+}
+
+void Replanner::add_relevant(IntervalHulls hulls, const Vec3& centre) {
+  // Every own vertex stays in the planning sphere around A, hence in this cube.
+  const Eigen::Matrix<double, 3, 8> cube = cube_corners(centre, options_.planning_radius);
+  const bool reaches = std::any_of(hulls.begin(), hulls.end(), [&](const Eigen::Matrix3Xd& hull) {
+    return !separator_.separate(hull, cube).has_value();
+  });
+  if (reaches) spline_problem_.obstacles.push_back(std::move(hulls));
+}
+
+std::string Replanner::check(const Trajectory& trajectory, const PlanningProblem& problem) const {
+  const double start = trajectory.start_time();
+  const double end = trajectory.end_time();
+  const auto samples = static_cast<int>(std::ceil((end - start) / options_.check_step));
+  for (int k = 0; k <= samples; ++k) {
+    const double t = std::min(end, start + k * options_.check_step);
+    const TrajectoryPoint point = trajectory.at(t);
+    if (!within_limits(point.velocity, options_.limits.v_max) ||
+        !within_limits(point.acceleration, options_.limits.a_max) ||
+        !within_limits(point.jerk, options_.limits.j_max))
+      return "the check found the kinematic limits broken at t = " + std::to_string(t);
+    for (const Forecast& forecast : problem.obstacles) {
+      const AxisAlignedBox box{forecast.mean_at(t),
+                               forecast.half_extent + Vec3::Constant(forecast.inflation_radius_at(t) + options_.inflation)};
+      if (sphere_intersects_box(point.position, problem.radius, box))
+        return "the check found the plan inside obstacle " + std::to_string(forecast.obstacle) +
+               "'s inflated box at t = " + std::to_string(t);
+    }
+  }
+  return {};
+}
+
+PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadline) {
+  const Stopwatch total;
+  ++replans_;
+  if (!problem.goal.allFinite() || !(problem.radius >= 0.0) || problem.committed.empty())
+    return failure(PlanStatus::invalid_input, "the problem has a non-finite goal, a negative radius or no committed trajectory");
+
+  const double t_a =
+      std::max(problem.earliest_start, problem.now + options_.factor_alpha * (problem.earliest_start - problem.now));
+  const TrajectoryPoint a = problem.committed.at(t_a);
+  const Vec3 committed_end = problem.committed.position(problem.committed.end_time());
+  if ((committed_end - problem.goal).norm() <= options_.goal_radius) return keep_committed(problem, t_a);
+
+  const Vec3 to_goal = problem.goal - a.position;
+  const double distance_to_goal = to_goal.norm();
+  const bool goal_in_reach = distance_to_goal <= options_.planning_radius;
+  const Vec3 sub_goal = goal_in_reach ? problem.goal : (a.position + (options_.planning_radius - 1e-3) * to_goal / distance_to_goal).eval();
+  std::string why;
+  const std::optional<double> delta_t = interval_length(a, sub_goal, distance_to_goal, &why);
+  if (!delta_t) return failure(PlanStatus::infeasible, why);
+
+  spline_problem_.grid = {t_a, *delta_t, options_.num_pol};
+  spline_problem_.p0 = a.position;
+  spline_problem_.v0 = a.velocity;
+  spline_problem_.a0 = a.acceleration;
+  spline_problem_.goal = sub_goal;
+  spline_problem_.obstacles.clear();
+  const double own_radius = problem.radius + options_.inflation;
+  for (const Forecast& forecast : problem.obstacles)
+    add_relevant(obstacle_hulls(forecast, spline_problem_.grid, own_radius), a.position);
+  for (const SharedTrajectory& other : problem.others)
+    if (other.committed) add_relevant(agent_hulls(other, spline_problem_.grid, own_radius), a.position);
+
+  const double budget = std::clamp(t_a - problem.now, options_.min_budget, options_.max_budget);
+  const Stopwatch search_time;
+  const std::optional<SplineSolution> guess =
+      search_.run(spline_problem_, within(options_.kappa * budget, deadline), mix(seed_ ^ mix(replans_)));
+  const double search_seconds = search_time.seconds();
+  PlanResult result;
+  result.stats.iterations = static_cast<int>(search_.stats().expansions);
+  result.stats.phases.push_back({"search", search_seconds});
+  if (!guess || (!guess->collision_free && options_.optimizer == OptimizerKind::fixed_planes)) {
+    result.status = search_.stats().timed_out ? PlanStatus::timeout : PlanStatus::infeasible;
+    result.message = guess ? "the search found no collision-free guess" : "the search found no feasible first segment";
+    return result;
+  }
+
+  const Stopwatch optimization_time;
+  OptimizerResult optimized = optimizer_->optimize(spline_problem_, *guess, within(options_.mu * budget, deadline));
+  result.stats.phases.push_back({"optimization", optimization_time.seconds()});
+  const SplineSolution* solution = &optimized.solution;
+  if (!optimized.solved) {
+    if (!guess->collision_free) {
+      result.status = deadline.expired() ? PlanStatus::timeout : PlanStatus::infeasible;
+      result.message = "the optimiser failed (" + optimized.message + ") and the guess is not collision-free";
+      return result;
+    }
+    solution = &*guess;
+    result.message = "the optimiser failed (" + optimized.message + "); using the search's guess";
+  }
+
+  const Stopwatch check_time;
+  Trajectory trajectory = to_trajectory(solution->control_points, basis_, t_a, *delta_t);
+  const std::string problem_found = check(trajectory, problem);
+  result.stats.phases.push_back({"check", check_time.seconds()});
+  result.stats.phases.push_back({"total", total.seconds()});
+  if (!problem_found.empty()) {
+    result.status = PlanStatus::infeasible;
+    result.message = problem_found;
+    return result;
+  }
+  last_ = Candidate{spline_problem_.grid, solution->control_points};
+  result.status = goal_in_reach ? PlanStatus::exact : PlanStatus::approximate;
+  result.trajectory = std::move(trajectory);
+  return result;
+}
+
+std::string Replanner::conflict(const std::vector<SharedTrajectory>& others, double own_radius) {
+  if (!last_) return {};
+  for (const SharedTrajectory& other : others) {
+    if (!other.committed) continue;
+    const IntervalHulls hulls = agent_hulls(other, last_->grid, own_radius + options_.inflation);
+    for (int j = 0; j < last_->grid.intervals; ++j) {
+      const Eigen::Matrix<double, 3, 4> own =
+          last_->control_points.middleCols<4>(j) * basis_.position_vertices(j, options_.basis);
+      if (!separator_.separate(hulls[static_cast<std::size_t>(j)], own))
+        return "conflicts in interval " + std::to_string(j) + " with the trajectory of agent " +
+               std::to_string(other.agent) + " received while planning";
+    }
+  }
+  return {};
+}
+
+}  // namespace foresight::mader

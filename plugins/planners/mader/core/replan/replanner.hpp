@@ -1,0 +1,72 @@
+// Replanner: one MADER replan from the host's PlanningProblem to a candidate trajectory, and the
+// check of that candidate against trajectories that arrived while it was planned.
+//
+// A replan (mader-rmader-notes section 2, with the POF+MADER forecasts of the paper's IV-C):
+//   1. the start point A on the committed trajectory, factor_alpha expected latencies ahead of now
+//      (never before problem.earliest_start), and the state there;
+//   2. if the committed trajectory already ends within goal_radius of the goal, keep it;
+//   3. the sub-goal G: the goal, or its projection onto the planning sphere of radius R_a around A;
+//   4. time allocation: factor_alloc (or factor_alloc_close near the goal) times the
+//      time-optimal double-integrator time from A to G, split into num_pol intervals, shortened
+//      if needed so that the second velocity control point respects v_max;
+//   5. hulls per interval of every forecast obstacle and every other agent's committed trajectory,
+//      inflated by the own radius (plus `inflation`); those that cannot reach the cube of
+//      half-side R_a around A in any interval are dropped;
+//   6. the octopus search (kappa of the budget), then the optimiser (mu of the budget); when the
+//      optimiser fails but the search's guess is collision-free and feasible, the guess is used;
+//   7. a check of the resulting trajectory, sampled every check_step, against every forecast's
+//      inflated box and the kinematic limits: the last line of defence, which should never fire;
+//   8. the exact conversion to an SDK trajectory that starts at A and ends at rest.
+// The budget is the time from now to A, clamped to [lower, upper]_bound_runtime, and never beyond
+// the host's deadline.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "foresight/planner.hpp"
+#include "replan/mader_options.hpp"
+
+namespace foresight::mader {
+
+class Replanner {
+ public:
+  /// Throws std::invalid_argument for options no optimiser accepts (e.g. an unknown NLopt name).
+  Replanner(const MaderOptions& options, std::uint64_t seed);
+
+  PlanResult plan(const PlanningProblem& problem, const Deadline& deadline);
+
+  /// Why the last candidate conflicts with one of `others` (committed agent trajectories), or an
+  /// empty string: MADER's check against what was received while planning. Separation is tested
+  /// per interval between the candidate's hulls and the other's, inflated by both radii.
+  std::string conflict(const std::vector<SharedTrajectory>& others, double own_radius);
+
+  const MaderOptions& options() const { return options_; }
+
+ private:
+  struct Candidate {
+    IntervalGrid grid;
+    ControlPoints control_points;
+  };
+
+  PlanResult keep_committed(const PlanningProblem& problem, double t_a);
+  std::optional<double> interval_length(const TrajectoryPoint& a, const Vec3& sub_goal, double distance_to_goal,
+                                        std::string* why) const;
+  void add_relevant(IntervalHulls hulls, const Vec3& centre);
+  std::string check(const Trajectory& trajectory, const PlanningProblem& problem) const;
+
+  MaderOptions options_;
+  std::uint64_t seed_;
+  std::uint64_t replans_ = 0;
+  SplineBasis basis_;
+  OctopusSearch search_;
+  std::unique_ptr<Optimizer> optimizer_;
+  Separator separator_;
+  SplineProblem spline_problem_;  ///< reused across replans
+  std::optional<Candidate> last_;
+};
+
+}  // namespace foresight::mader

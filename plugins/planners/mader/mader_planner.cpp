@@ -1,0 +1,32 @@
+#include "mader_planner.hpp"
+
+#include <stdexcept>
+
+#include "foresight/errors.hpp"
+
+namespace foresight::mader {
+
+ParamSchema MaderPlanner::parameters() const { return mader_parameters(); }
+
+void MaderPlanner::configure(const Params& params, const PluginContext& context) {
+  try {
+    replanner_ = std::make_unique<Replanner>(mader_options(params), context.seed);
+  } catch (const std::invalid_argument& error) {
+    throw ConfigurationError(std::string("mader: ") + error.what());
+  }
+}
+
+void MaderPlanner::cleanup() { replanner_.reset(); }
+
+PlanResult MaderPlanner::plan(const PlanningProblem& problem, const Deadline& deadline) {
+  if (!replanner_) throw std::logic_error("mader: plan() called before configure()");
+  return replanner_->plan(problem, deadline);
+}
+
+Validation MaderPlanner::validate(const PlanningProblem& problem, const Trajectory&,
+                                  const std::vector<SharedTrajectory>& arrived) {
+  const std::string conflict = replanner_->conflict(arrived, problem.radius);
+  return {conflict.empty(), conflict};
+}
+
+}  // namespace foresight::mader
