@@ -1,0 +1,4 @@
+# The MADER planner in the paper's scenarios, seeded (the acceptance bar of issue 3).
+foresight_add_test(mader_scenarios_test SOURCES mader_scenarios_test.cpp LIBS foresight_runtime)
+add_dependencies(mader_scenarios_test foresight_mader foresight_kf_cv foresight_hold_last foresight_oracle
+                 foresight_sim_mocap)
