@@ -1,0 +1,127 @@
+#include "replan/replanner.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "foresight/geometry.hpp"
+
+namespace foresight::mader {
+namespace {
+
+using ::testing::HasSubstr;
+
+MaderOptions paper_options() {
+  MaderOptions options;
+  options.limits = {Vec3::Constant(10.0), Vec3::Constant(20.0), Vec3::Constant(30.0)};
+  return options;
+}
+
+PlanningProblem hovering_at(const Vec3& position, const Vec3& goal) {
+  PlanningProblem p;
+  p.now = 0.0;
+  p.earliest_start = 0.05;
+  p.radius = 0.15;
+  p.goal = goal;
+  p.committed = Trajectory::hold(0.0, position);
+  p.state.position = position;
+  return p;
+}
+
+Forecast standing_obstacle(ObstacleId id, const Vec3& position) {
+  Forecast f;
+  f.obstacle = id;
+  f.start_time = 0.0;
+  f.step = 0.1;
+  f.half_extent = Vec3::Constant(0.15);
+  f.means.assign(31, position);
+  f.covariances.assign(31, Mat3::Zero());
+  return f;
+}
+
+void expect_within_limits(const Trajectory& t, const KinematicLimits& limits) {
+  for (double time = t.start_time(); time <= t.end_time(); time += 0.002) {
+    const TrajectoryPoint p = t.at(time);
+    EXPECT_LE((p.velocity.cwiseAbs() - limits.v_max).maxCoeff(), 1e-6) << "t = " << time;
+    EXPECT_LE((p.acceleration.cwiseAbs() - limits.a_max).maxCoeff(), 1e-6) << "t = " << time;
+    EXPECT_LE((p.jerk.cwiseAbs() - limits.j_max).maxCoeff(), 1e-6) << "t = " << time;
+  }
+}
+
+TEST(Replanner, FreeSpaceHeadsForTheSubGoalOnThePlanningSphere) {
+  Replanner replanner(paper_options(), 1);
+  const PlanningProblem problem = hovering_at(Vec3(0, 0, 1), Vec3(90, 0, 1));
+  const PlanResult result = replanner.plan(problem, Deadline::in_seconds(1.0));
+  ASSERT_TRUE(has_solution(result.status)) << result.message;
+  EXPECT_EQ(result.status, PlanStatus::approximate) << "the goal is beyond the planning sphere";
+  const Trajectory& t = result.trajectory;
+  // factor_alpha = 1.5 expected latencies of 0.05 s ahead.
+  EXPECT_NEAR(t.start_time(), 0.075, 1e-12);
+  EXPECT_LE((t.position(t.end_time()) - Vec3(4, 0, 1)).norm(), 0.05);
+  EXPECT_LT(t.at(t.end_time()).velocity.norm(), 1e-9);
+  expect_within_limits(t, paper_options().limits);
+}
+
+TEST(Replanner, ReachableGoalIsExact) {
+  Replanner replanner(paper_options(), 1);
+  const PlanResult result = replanner.plan(hovering_at(Vec3(0, 0, 1), Vec3(2, 1, 1)), Deadline::in_seconds(1.0));
+  ASSERT_EQ(result.status, PlanStatus::exact) << result.message;
+  EXPECT_LE((result.trajectory.position(result.trajectory.end_time()) - Vec3(2, 1, 1)).norm(), 0.05);
+}
+
+TEST(Replanner, KeepsACommittedTrajectoryThatAlreadyEndsAtTheGoal) {
+  Replanner replanner(paper_options(), 1);
+  const PlanResult result = replanner.plan(hovering_at(Vec3(5, 0, 1), Vec3(5.05, 0, 1)), Deadline::in_seconds(1.0));
+  ASSERT_EQ(result.status, PlanStatus::exact);
+  EXPECT_NEAR(result.trajectory.start_time(), 0.075, 1e-12);
+  EXPECT_EQ(result.trajectory.position(1.0), Vec3(5, 0, 1));
+}
+
+TEST(Replanner, AvoidsAnObstacleStandingOnTheRoute) {
+  Replanner replanner(paper_options(), 1);
+  PlanningProblem problem = hovering_at(Vec3(0, 0, 1), Vec3(90, 0, 1));
+  problem.obstacles.push_back(standing_obstacle(7, Vec3(2.0, 0, 1)));
+  const PlanResult result = replanner.plan(problem, Deadline::in_seconds(1.0));
+  ASSERT_TRUE(has_solution(result.status)) << result.message;
+  const AxisAlignedBox box{Vec3(2.0, 0, 1), Vec3::Constant(0.15)};
+  for (double t = result.trajectory.start_time(); t <= result.trajectory.end_time(); t += 0.001)
+    EXPECT_FALSE(sphere_intersects_box(result.trajectory.position(t), problem.radius, box)) << "t = " << t;
+}
+
+TEST(Replanner, ReportsTheConflictWithATrajectoryReceivedWhilePlanning) {
+  Replanner replanner(paper_options(), 1);
+  const PlanningProblem problem = hovering_at(Vec3(0, 0, 1), Vec3(90, 0, 1));
+  ASSERT_TRUE(has_solution(replanner.plan(problem, Deadline::in_seconds(1.0)).status));
+  SharedTrajectory blocker;
+  blocker.agent = 3;
+  blocker.radius = 0.15;
+  blocker.committed = true;
+  blocker.trajectory = Trajectory::hold(0.0, Vec3(2.0, 0, 1));
+  EXPECT_THAT(replanner.conflict({blocker}, problem.radius), HasSubstr("agent 3"));
+  blocker.trajectory = Trajectory::hold(0.0, Vec3(2.0, 8.0, 1));
+  EXPECT_EQ(replanner.conflict({blocker}, problem.radius), "");
+  blocker.committed = false;
+  blocker.trajectory = Trajectory::hold(0.0, Vec3(2.0, 0, 1));
+  EXPECT_EQ(replanner.conflict({blocker}, problem.radius), "") << "MADER ignores uncommitted candidates";
+}
+
+TEST(Replanner, RefusesAMalformedProblem) {
+  Replanner replanner(paper_options(), 1);
+  PlanningProblem problem = hovering_at(Vec3(0, 0, 1), Vec3(std::nan(""), 0, 1));
+  EXPECT_EQ(replanner.plan(problem, Deadline::in_seconds(1.0)).status, PlanStatus::invalid_input);
+}
+
+TEST(Replanner, SameSeedSameProblemSameTrajectory) {
+  PlanningProblem problem = hovering_at(Vec3(0, 0, 1), Vec3(90, 0, 1));
+  problem.obstacles.push_back(standing_obstacle(7, Vec3(2.0, 0.1, 1)));
+  Replanner first(paper_options(), 42);
+  Replanner second(paper_options(), 42);
+  const PlanResult a = first.plan(problem, Deadline::in_seconds(1.0));
+  const PlanResult b = second.plan(problem, Deadline::in_seconds(1.0));
+  ASSERT_TRUE(has_solution(a.status));
+  ASSERT_EQ(a.trajectory.pieces().size(), b.trajectory.pieces().size());
+  for (std::size_t i = 0; i < a.trajectory.pieces().size(); ++i)
+    EXPECT_EQ(a.trajectory.pieces()[i].position, b.trajectory.pieces()[i].position);
+}
+
+}  // namespace
+}  // namespace foresight::mader
