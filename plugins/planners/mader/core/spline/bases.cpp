@@ -58,7 +58,8 @@ Basis basis_from_string(const std::string& name) {
   const std::string key = upper_case(name);
   for (int i = 0; i < kBasisCount; ++i)
     if (key == kBasisNames[i]) return static_cast<Basis>(i);
-  throw std::invalid_argument("basis '" + name + "' is not one of MINVO, BEZIER, B_SPLINE (any case)");
+  throw std::invalid_argument("basis '" + name +
+                              "' is not one of MINVO, BEZIER, B_SPLINE (any case)");
 }
 
 const Eigen::Matrix4d& minvo_cubic() {
@@ -82,7 +83,8 @@ const Eigen::Matrix3d& bernstein_quadratic() {
 }
 
 Eigen::MatrixXd bernstein(int degree) {
-  if (degree < 0) throw std::invalid_argument("bernstein: degree must be >= 0, got " + std::to_string(degree));
+  if (degree < 0)
+    throw std::invalid_argument("bernstein: degree must be >= 0, got " + std::to_string(degree));
   // B_i(u) = C(n, i) u^i (1 - u)^(n - i) = C(n, i) sum_k C(n - i, k) (-1)^k u^(i + k).
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(degree + 1, degree + 1);
   for (int i = 0; i <= degree; ++i)

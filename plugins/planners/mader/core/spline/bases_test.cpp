@@ -23,7 +23,8 @@ void expect_partition_of_unity(const Eigen::MatrixXd& a, const char* name) {
   const Eigen::VectorXd sums = a.colwise().sum().transpose();
   Eigen::VectorXd e0 = Eigen::VectorXd::Zero(a.cols());
   e0(0) = 1.0;
-  EXPECT_LT((sums - e0).cwiseAbs().maxCoeff(), 1e-13) << name << " column sums " << sums.transpose();
+  EXPECT_LT((sums - e0).cwiseAbs().maxCoeff(), 1e-13)
+      << name << " column sums " << sums.transpose();
 }
 
 /// The smallest value of any basis polynomial on a dense grid of [0, 1].
@@ -75,7 +76,7 @@ TEST(Bases, MinvoCubicInverseMatchesTheTabulatedOne) {
 }
 
 TEST(Bases, MinvoQuadraticMatchesTheTabulatedValues) {
-  Eigen::Matrix3d tabulated;  // rows lambda_i, columns 1, u, u^2
+  Eigen::Matrix3d tabulated;                      // rows lambda_i, columns 1, u, u^2
   tabulated << 0.9330127019, -2.3660254038, 1.5,  //
       0, 3, -3,                                   //
       0.0669872981, -0.6339745962, 1.5;
@@ -108,7 +109,8 @@ TEST(Bases, BernsteinOfAnyDegreeEvaluatesTheBinomialTerms) {
     for (double u : {0.0, 0.137, 0.5, 0.81, 1.0}) {
       const Eigen::VectorXd values = a * powers(n, u);
       for (int i = 0; i <= n; ++i) {
-        const double binomial = std::tgamma(n + 1.0) / (std::tgamma(i + 1.0) * std::tgamma(n - i + 1.0));
+        const double binomial =
+            std::tgamma(n + 1.0) / (std::tgamma(i + 1.0) * std::tgamma(n - i + 1.0));
         EXPECT_NEAR(values(i), binomial * std::pow(u, i) * std::pow(1.0 - u, n - i), 1e-13)
             << "degree " << n << " i " << i << " u " << u;
       }

@@ -40,10 +40,11 @@ inline Eigen::Vector3d evaluate_bspline(const std::vector<double>& knots,
     if (p == 0) return Eigen::Vector3d::Zero();
     Eigen::Matrix3Xd differences(3, points.cols() - 1);
     for (Eigen::Index i = 0; i + 1 < points.cols(); ++i) {
-      const double span = knots[static_cast<std::size_t>(i + p + 1)] -
-                          knots[static_cast<std::size_t>(i + 1)];
-      differences.col(i) = span > 0.0 ? Eigen::Vector3d(p * (points.col(i + 1) - points.col(i)) / span)
-                                      : Eigen::Vector3d::Zero();
+      const double span =
+          knots[static_cast<std::size_t>(i + p + 1)] - knots[static_cast<std::size_t>(i + 1)];
+      differences.col(i) = span > 0.0
+                               ? Eigen::Vector3d(p * (points.col(i + 1) - points.col(i)) / span)
+                               : Eigen::Vector3d::Zero();
     }
     const std::vector<double> inner(knots.begin() + 1, knots.end() - 1);
     return evaluate_bspline(inner, differences, p - 1, x, order - 1);

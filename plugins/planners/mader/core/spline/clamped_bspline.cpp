@@ -1,5 +1,6 @@
-// Cox-de Boor on polynomials: N_{i,0} is the indicator of the knot span, and
-//   N_{i,q} = (t - t_i) / (t_{i+q} - t_i) N_{i,q-1} + (t_{i+q+1} - t) / (t_{i+q+1} - t_{i+1}) N_{i+1,q-1}
+// Cox-de Boor on polynomials. N_{i,0} is the indicator of the knot span, and
+//   N_{i,q} = w_{i,q} N_{i,q-1} + (1 - w_{i+1,q}) N_{i+1,q-1}
+// with w_{i,q} = (t - t_i) / (t_{i+q} - t_i)
 // (a term with a zero-length denominator is zero). Restricted to one span every N is a polynomial
 // in u, so the recursion runs on coefficient vectors: each step multiplies by a linear factor.
 #include "spline/clamped_bspline.hpp"
@@ -25,8 +26,9 @@ Polynomial times_linear(const Polynomial& p, double offset, double slope, double
 
 std::vector<double> clamped_uniform_knots(int degree, int num_segments) {
   if (degree < 0 || num_segments < 1)
-    throw std::invalid_argument("clamped_uniform_knots: need degree >= 0 and num_segments >= 1, got " +
-                                std::to_string(degree) + " and " + std::to_string(num_segments));
+    throw std::invalid_argument(
+        "clamped_uniform_knots: need degree >= 0 and num_segments >= 1, got " +
+        std::to_string(degree) + " and " + std::to_string(num_segments));
   std::vector<double> knots(static_cast<std::size_t>(degree), 0.0);
   for (int k = 0; k <= num_segments; ++k) knots.push_back(k);
   knots.insert(knots.end(), static_cast<std::size_t>(degree), static_cast<double>(num_segments));
@@ -41,7 +43,8 @@ Eigen::MatrixXd clamped_segment_basis(int degree, int num_segments, int segment)
   const int span = segment + degree;  // t[span] = segment, t[span + 1] = segment + 1
   const int functions = static_cast<int>(t.size()) - 1;
   const auto knot = [&t](int i) { return t[static_cast<std::size_t>(i)]; };
-  // On the span, t = segment + u, so (t - t_i) = (segment - t_i) + u and (t_k - t) = (t_k - segment) - u.
+  // On the span, t = segment + u, so (t - t_i) = (segment - t_i) + u and (t_k - t) = (t_k -
+  // segment) - u.
   const double origin = segment;
 
   std::vector<Polynomial> n(static_cast<std::size_t>(functions), Polynomial::Zero(degree + 1));
@@ -56,13 +59,15 @@ Eigen::MatrixXd clamped_segment_basis(int degree, int num_segments, int segment)
         out += times_linear(n[static_cast<std::size_t>(i)], origin - knot(i), 1.0, rise);
       const double fall = knot(i + q + 1) - knot(i + 1);
       if (fall > 0.0)
-        out += times_linear(n[static_cast<std::size_t>(i + 1)], knot(i + q + 1) - origin, -1.0, fall);
+        out +=
+            times_linear(n[static_cast<std::size_t>(i + 1)], knot(i + q + 1) - origin, -1.0, fall);
     }
     n = std::move(next);
   }
 
   Eigen::MatrixXd basis(degree + 1, degree + 1);
-  for (int r = 0; r <= degree; ++r) basis.row(r) = n[static_cast<std::size_t>(segment + r)].transpose();
+  for (int r = 0; r <= degree; ++r)
+    basis.row(r) = n[static_cast<std::size_t>(segment + r)].transpose();
   return basis;
 }
 

@@ -18,8 +18,9 @@ namespace foresight::mader::detail {
 std::vector<double> clamped_uniform_knots(int degree, int num_segments);
 
 /// (degree + 1) x (degree + 1): row r holds the coefficients, in ascending powers of u, of the
-/// basis function of control point j + r on segment j (the only degree + 1 that are non-zero there).
-/// Throws std::invalid_argument for a degree < 0, num_segments < 1 or a segment out of range.
+/// basis function of control point j + r on segment j (the only degree + 1 that are non-zero
+/// there). Throws std::invalid_argument for a degree < 0, num_segments < 1 or a segment out of
+/// range.
 Eigen::MatrixXd clamped_segment_basis(int degree, int num_segments, int segment);
 
 }  // namespace foresight::mader::detail

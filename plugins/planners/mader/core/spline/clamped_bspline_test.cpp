@@ -26,9 +26,9 @@ TEST(ClampedBspline, FirstCubicSegmentHasTheExactFractions) {
   // Knots 0, 0, 0, 0, 1, 2, ...: N_0 = (1 - u)^3, N_1 = 3u - 9/2 u^2 + 7/4 u^3,
   // N_2 = 3/2 u^2 - 11/12 u^3, N_3 = u^3 / 6 (by hand from the recursion).
   Eigen::Matrix4d expected;
-  expected << 1, -3, 3, -1,          //
-      0, 3, -4.5, 7.0 / 4.0,         //
-      0, 0, 1.5, -11.0 / 12.0,       //
+  expected << 1, -3, 3, -1,     //
+      0, 3, -4.5, 7.0 / 4.0,    //
+      0, 0, 1.5, -11.0 / 12.0,  //
       0, 0, 0, 1.0 / 6.0;
   EXPECT_LT((clamped_segment_basis(3, 5, 0) - expected).cwiseAbs().maxCoeff(), 1e-15);
 }
@@ -70,7 +70,8 @@ TEST(ClampedBspline, MatchesPointwiseCoxDeBoorForEveryDegreeAndLength) {
           const double u = s / 16.0;  // [0, 1): the half-open span the reference uses
           const Eigen::VectorXd values = basis * powers(degree, u);
           for (int r = 0; r <= degree; ++r)
-            EXPECT_NEAR(values(r), reference::cox_de_boor(knots, segment + r, degree, segment + u), 1e-13)
+            EXPECT_NEAR(values(r), reference::cox_de_boor(knots, segment + r, degree, segment + u),
+                        1e-13)
                 << "degree " << degree << " segments " << num_segments << " segment " << segment
                 << " r " << r << " u " << u;
         }

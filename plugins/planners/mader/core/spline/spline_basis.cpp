@@ -48,7 +48,8 @@ void check_segment(int segment, int num_pol) {
 
 SplineBasis::SplineBasis(int num_pol) : num_pol_(num_pol) {
   if (num_pol < 3)
-    throw std::invalid_argument("SplineBasis: num_pol must be >= 3, got " + std::to_string(num_pol));
+    throw std::invalid_argument("SplineBasis: num_pol must be >= 3, got " +
+                                std::to_string(num_pol));
   const std::vector<double> knots = detail::clamped_uniform_knots(kDegree, num_pol);
   const Eigen::Matrix4d minvo_inverse = minvo_cubic().inverse();
   const Eigen::Matrix4d bezier_inverse = bernstein_cubic().inverse();
@@ -60,7 +61,8 @@ SplineBasis::SplineBasis(int num_pol) : num_pol_(num_pol) {
     const Eigen::Matrix<double, 4, 3> velocity = derivative(m);
     const Eigen::Matrix<double, 4, 2> acceleration = derivative(velocity);
     position_polynomial_.push_back(m);
-    position_vertices_.push_back({m * minvo_inverse, m * bezier_inverse, Eigen::Matrix4d::Identity()});
+    position_vertices_.push_back(
+        {m * minvo_inverse, m * bezier_inverse, Eigen::Matrix4d::Identity()});
     velocity_vertices_.push_back({velocity * minvo_velocity_inverse,
                                   velocity * bezier_velocity_inverse,
                                   bspline_velocity_points(knots, j)});
@@ -123,7 +125,8 @@ Trajectory to_trajectory(const ControlPoints& control_points, const SplineBasis&
     const Eigen::Matrix<double, 3, 4> in_u =
         control_points.middleCols<4>(j) * basis.position_polynomial(j);
     double scale = 1.0;  // u = tau / delta_t, so the coefficient of tau^k is c_k / delta_t^k
-    for (int k = 0; k <= kDegree; ++k, scale /= delta_t) piece.position.col(k) = in_u.col(k) * scale;
+    for (int k = 0; k <= kDegree; ++k, scale /= delta_t)
+      piece.position.col(k) = in_u.col(k) * scale;
   }
   return Trajectory(std::move(pieces));
 }

@@ -37,6 +37,8 @@ class SplineBasis {
   int num_pol() const { return num_pol_; }
   int num_control_points() const { return num_pol_ + 3; }
 
+  /// The per-segment matrices of the comment above; a segment outside [0, num_pol) throws
+  /// std::out_of_range.
   const Eigen::Matrix4d& position_polynomial(int segment) const;
   const Eigen::Matrix4d& position_vertices(int segment, Basis basis) const;
   const Eigen::Matrix<double, 4, 3>& velocity_vertices(int segment, Basis basis) const;
@@ -53,11 +55,13 @@ class SplineBasis {
 };
 
 /// q_0, q_1, q_2 of a clamped uniform cubic B-spline starting at (p0, v0, a0).
-std::array<Vec3, 3> initial_control_points(const Vec3& p0, const Vec3& v0, const Vec3& a0, double delta_t);
+std::array<Vec3, 3> initial_control_points(const Vec3& p0, const Vec3& v0, const Vec3& a0,
+                                           double delta_t);
 
 /// The B-spline as an SDK trajectory: one degree-3 piece per segment, exact (coefficients in
-/// ascending powers of the time since the piece began).
-Trajectory to_trajectory(const ControlPoints& control_points, const SplineBasis& basis, double t_start,
-                         double delta_t);
+/// ascending powers of the time since the piece began). Throws std::invalid_argument unless there
+/// are basis.num_control_points() columns and delta_t > 0.
+Trajectory to_trajectory(const ControlPoints& control_points, const SplineBasis& basis,
+                         double t_start, double delta_t);
 
 }  // namespace foresight::mader

@@ -84,8 +84,8 @@ TEST(SplineBasis, TrajectoryIsTwiceContinuouslyDifferentiableAtTheJoins) {
     const Trajectory trajectory =
         to_trajectory(random_control_points(basis.num_control_points(), rng), basis, 3.0, 0.5);
     for (int order = 0; order <= 2; ++order)
-      EXPECT_LT(trajectory.largest_jump(order), 1e-11) << "seed " << kSeed + 1 << " num_pol "
-                                                       << num_pol << " order " << order;
+      EXPECT_LT(trajectory.largest_jump(order), 1e-11)
+          << "seed " << kSeed + 1 << " num_pol " << num_pol << " order " << order;
     EXPECT_GT(trajectory.largest_jump(3), 1e-3) << "a cubic spline's jerk jumps at the joins";
   }
 }
@@ -104,7 +104,7 @@ TEST(SplineBasis, EqualLastThreeControlPointsEndAtRest) {
     EXPECT_LT((trajectory.position(t_end) - q.col(n)).norm(), 1e-12);
     for (int order = 1; order <= 2; ++order)
       EXPECT_LT(trajectory.derivative(t_end, order).norm(), 1e-11)
-            << "seed " << kSeed + 2 << " num_pol " << num_pol << " order " << order;
+          << "seed " << kSeed + 2 << " num_pol " << num_pol << " order " << order;
   }
 }
 
@@ -125,7 +125,8 @@ TEST(SplineBasis, InitialControlPointsReproduceTheStartState) {
     const Eigen::Matrix<double, 3, 4> in_u = window * basis.position_polynomial(0);
     EXPECT_LT((in_u.col(0) - p0).norm(), 1e-12) << "seed " << kSeed + 3 << " num_pol " << num_pol;
     EXPECT_LT((in_u.col(1) / delta_t - v0).norm(), 1e-12);
-    EXPECT_LT((window * basis.acceleration_ends(0).col(0) / (delta_t * delta_t) - a0).norm(), 1e-12);
+    EXPECT_LT((window * basis.acceleration_ends(0).col(0) / (delta_t * delta_t) - a0).norm(),
+              1e-12);
 
     const TrajectoryPoint at_start = to_trajectory(q, basis, 1.0, delta_t).at(1.0);
     EXPECT_LT((at_start.position - p0).norm(), 1e-12);
@@ -176,7 +177,8 @@ TEST(SplineBasis, BsplineVelocityVerticesAreTheKnotFormulaControlPoints) {
     const std::vector<double> t = reference::clamped_cubic_knots(num_pol, t_start, delta_t);
     const auto knot = [&t](Eigen::Index i) { return t[static_cast<std::size_t>(i)]; };
     for (int j = 0; j < num_pol; ++j) {
-      const Eigen::Matrix3d vertices = q.middleCols<4>(j) * basis.velocity_vertices(j, Basis::b_spline) / delta_t;
+      const Eigen::Matrix3d vertices =
+          q.middleCols<4>(j) * basis.velocity_vertices(j, Basis::b_spline) / delta_t;
       for (int c = 0; c < 3; ++c) {
         const Eigen::Index i = j + c;
         const Vec3 expected = 3.0 * (q.col(i + 1) - q.col(i)) / (knot(i + 4) - knot(i + 1));
@@ -217,7 +219,8 @@ TEST(SplineBasis, EverySegmentLiesInTheHullOfItsVerticesInEveryBasis) {
         const Eigen::Matrix<double, 3, 4> position = w * basis.position_polynomial(j);
         const Eigen::Matrix<double, 4, 3> velocity_polynomial = [&] {
           Eigen::Matrix<double, 4, 3> d;
-          for (int k = 0; k < 3; ++k) d.col(k) = (k + 1.0) * basis.position_polynomial(j).col(k + 1);
+          for (int k = 0; k < 3; ++k)
+            d.col(k) = (k + 1.0) * basis.position_polynomial(j).col(k + 1);
           return d;
         }();
         for (Basis b : kBases) {
@@ -245,7 +248,9 @@ TEST(SplineBasis, EverySegmentLiesInTheHullOfItsVerticesInEveryBasis) {
 
 TEST(SplineBasis, MinvoTetrahedraAreSmallerThanBezierWhichAreSmallerThanBspline) {
   // The volume ratio between two bases is |det| of the conversion between their vertices, the
-  // same for every control polygon; the paper's MINVO/Bezier figure for cubics is 1 / 2.36.
+  // same for every control polygon. The MINVO paper's figures for cubics: Bezier 2.36 times and
+  // (uniform) B-spline 254.9 times the MINVO volume. The clamped boundary segments' B-spline
+  // polygons are tighter but still larger than the Bezier ones.
   std::mt19937 rng(kSeed + 8);
   const int num_pol = 7;
   const SplineBasis basis(num_pol);
@@ -258,8 +263,9 @@ TEST(SplineBasis, MinvoTetrahedraAreSmallerThanBezierWhichAreSmallerThanBspline)
       const double bspline = tetrahedron_volume(w);
       EXPECT_LT(minvo, bezier) << "seed " << kSeed + 8 << " segment " << j;
       EXPECT_LT(bezier, bspline) << "seed " << kSeed + 8 << " segment " << j;
+      EXPECT_NEAR(bezier / minvo, 2.36, 0.005) << "seed " << kSeed + 8 << " segment " << j;
       if (j >= 2 && j <= num_pol - 3) {
-        EXPECT_NEAR(bezier / minvo, 2.36, 0.01) << "segment " << j;
+        EXPECT_NEAR(bspline / minvo, 254.9, 0.1) << "seed " << kSeed + 8 << " segment " << j;
       }
     }
   }
@@ -278,8 +284,10 @@ TEST(SplineBasis, InteriorMinvoConvertersReproduceTheTabulatedRestMatrices) {
       -0.0386751346, 0.0833333333, 0.5386751346;
   const SplineBasis basis(7);
   for (int j = 2; j <= 4; ++j)
-    EXPECT_LT((basis.position_vertices(j, Basis::minvo) - position_rest).cwiseAbs().maxCoeff(), 1e-10)
-        << "segment " << j << "\n" << basis.position_vertices(j, Basis::minvo);
+    EXPECT_LT((basis.position_vertices(j, Basis::minvo) - position_rest).cwiseAbs().maxCoeff(),
+              1e-10)
+        << "segment " << j << "\n"
+        << basis.position_vertices(j, Basis::minvo);
   // The velocity converter acts on B-spline velocity points: the uniform quadratic B-spline basis
   // (an interior segment of any clamped quadratic) times inv(A_mv quadratic).
   const Eigen::Matrix3d uniform_quadratic = detail::clamped_segment_basis(2, 5, 2);

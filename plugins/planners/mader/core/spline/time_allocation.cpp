@@ -39,8 +39,9 @@ void check_inputs(double p0, double v0, double pf, double v_max, double a_max) {
                                 std::to_string(p0) + ", v0 " + std::to_string(v0) + ", pf " +
                                 std::to_string(pf) + ")");
   if (!(v_max > 0.0 && a_max > 0.0 && std::isfinite(v_max) && std::isfinite(a_max)))
-    throw std::invalid_argument("min_time_double_integrator: v_max and a_max must be finite and > 0, got " +
-                                std::to_string(v_max) + " and " + std::to_string(a_max));
+    throw std::invalid_argument(
+        "min_time_double_integrator: v_max and a_max must be finite and > 0, got " +
+        std::to_string(v_max) + " and " + std::to_string(a_max));
 }
 
 }  // namespace
@@ -68,8 +69,8 @@ double min_time_double_integrator(const Vec3& p0, const Vec3& v0, const Vec3& pf
                                   const Vec3& a_max) {
   double time = 0.0;
   for (int axis = 0; axis < 3; ++axis)
-    time = std::max(time, min_time_double_integrator(p0(axis), v0(axis), pf(axis), v_max(axis),
-                                                     a_max(axis)));
+    time = std::max(
+        time, min_time_double_integrator(p0(axis), v0(axis), pf(axis), v_max(axis), a_max(axis)));
   return time;
 }
 

@@ -15,7 +15,8 @@ TEST(MinTimeDoubleIntegrator, AtTheGoalAtRestTakesNoTime) {
 }
 
 TEST(MinTimeDoubleIntegrator, ShortDistanceFromRestIsTriangular) {
-  // Accelerate half way, brake half way: d = a (T/2)^2, T = 2 sqrt(d / a); peak sqrt(0.5 a d) < v_max.
+  // Accelerate half way, brake half way: d = a (T/2)^2, T = 2 sqrt(d / a); peak sqrt(0.5 a d) <
+  // v_max.
   EXPECT_NEAR(min_time_double_integrator(0.0, 0.0, 1.0, 10.0, 2.0), 2.0 * std::sqrt(0.5), 1e-12);
   EXPECT_NEAR(min_time_double_integrator(0.0, 0.0, -1.0, 10.0, 2.0), 2.0 * std::sqrt(0.5), 1e-12);
 }
@@ -44,7 +45,8 @@ TEST(MinTimeDoubleIntegrator, TooFastToStopOvershootsAndComesBack) {
 }
 
 TEST(MinTimeDoubleIntegrator, AStartAboveTheSpeedLimitBrakesToItFirst) {
-  // v0 3 > v_max 2, a 1, d 100: 1 s to 2 m/s (2.5 m), 2 s braking at the end (2 m), 95.5 m at 2 m/s.
+  // v0 3 > v_max 2, a 1, d 100: 1 s to 2 m/s (2.5 m), 2 s braking at the end (2 m), 95.5 m at 2
+  // m/s.
   EXPECT_NEAR(min_time_double_integrator(0.0, 3.0, 100.0, 2.0, 1.0), 1.0 + 47.75 + 2.0, 1e-12);
   // Close goal (d 1): braking all the way from 3 m/s takes 3 s and 4.5 m, 3.5 m past the goal;
   // back from rest the peak sqrt(3.5) stays under v_max: 2 sqrt(3.5) s.
@@ -123,12 +125,12 @@ TEST(MinTimeDoubleIntegrator, NoBangBangProfileOnAFineGridBeatsTheClosedForm) {
     const double closed_form = min_time_double_integrator(p0, v0, pf, v_max, a_max);
     const double h = (std::abs(v0) + v_max) / a_max / 20000.0;
     const double searched = brute_force(p0, v0, pf, v_max, a_max, h);
-    EXPECT_GE(searched, closed_form - 1e-9) << "seed " << seed << " case " << i << ": p0 " << p0
-                                            << " v0 " << v0 << " pf " << pf << " v_max " << v_max
-                                            << " a_max " << a_max;
-    EXPECT_LE(searched, closed_form + h) << "seed " << seed << " case " << i << ": p0 " << p0
-                                         << " v0 " << v0 << " pf " << pf << " v_max " << v_max
-                                         << " a_max " << a_max;
+    EXPECT_GE(searched, closed_form - 1e-9)
+        << "seed " << seed << " case " << i << ": p0 " << p0 << " v0 " << v0 << " pf " << pf
+        << " v_max " << v_max << " a_max " << a_max;
+    EXPECT_LE(searched, closed_form + h)
+        << "seed " << seed << " case " << i << ": p0 " << p0 << " v0 " << v0 << " pf " << pf
+        << " v_max " << v_max << " a_max " << a_max;
   }
 }
 
