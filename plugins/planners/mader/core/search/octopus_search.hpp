@@ -2,22 +2,37 @@
 //
 // From the fixed q_0, q_1, q_2 a node q_i expands into children q_{i+1} = q_i + (knot span) v / 3
 // for velocities v sampled on a samples_x x samples_y x samples_z grid inside the per-axis window
-// the velocity and acceleration limits allow (the last levels add what is needed to stop). A child
-// is pruned if it leaves the planning sphere or falls in a voxel already expanded at its level
-// (voxel size = min + fraction_voxel_size * (max - min) of the possible step lengths). Once a
-// node has four control points, its newest segment must be separable from every obstacle hull of
-// that interval (Separator), else it is dropped. Priority g + bias * h: g = summed control-point
-// distances, h = distance to the goal. The search stops when a complete path reaches the goal
-// within goal_tolerance, at the deadline, at max_expansions, or when the open list is empty; it
-// then returns the complete path closest to the goal (or, with none complete, the closest
-// partial one padded by repeating its last point, marked not collision-free).
+// the velocity, acceleration and jerk limits allow (sampling_window.hpp; the last level adds what
+// is needed to stop). Every child completes a segment (the window q_{i-2} .. q_{i+1}); it is
+// pruned if that segment breaks a kinematic limit (velocity vertices in hull_basis, acceleration
+// ends, jerk), leaves the planning sphere (its position vertices), or falls in a voxel already
+// expanded at its level (voxel size = min + fraction_voxel_size * (max - min) of the step lengths
+// of q_2's children). A node's segment must be separable from every obstacle hull of that
+// interval (Separator); that test runs when the node is taken from the open list, so the voxel
+// keeps the best node that passes it. Priority g + bias * h: g = summed control-point distances,
+// h = distance to the goal.
+//
+// The last free point q_{N-2} completes the path (q_{N-1} = q_N = q_{N-2}, so the two final
+// segments are checked too). Its candidates are not queued: the result is the complete path
+// closest to the goal, so a node's complete children are tried nearest first and only while they
+// beat the best complete path so far (which also stands in for voxel pruning at that level).
+// Besides the samples, the window's point nearest the goal is a candidate (MADER only samples):
+// with it a search can meet goal_tolerance instead of spending its whole budget.
+//
+// The search stops when a complete path reaches the goal within goal_tolerance, at the deadline,
+// at max_expansions, or when the open list is empty; it then returns the complete path closest
+// to the goal (collision-free, with its planes), or, with none complete, the closest partial one
+// padded by repeating its last point, marked not collision-free.
 //
 // Deterministic for a seed: the sample order is shuffled with the given seed (MADER shuffles at
-// random); the expansion budget, unlike the deadline, is the same on every machine.
+// random); the expansion budget, unlike the deadline, is the same on every machine. The node pool,
+// open list and voxel set are kept between runs, so a steady stream of replans allocates only
+// the returned solution.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 
 #include "foresight/deadline.hpp"
@@ -31,13 +46,13 @@ struct OctopusOptions {
   int samples_z = 5;
   double fraction_voxel_size = 0.5;
   double bias = 1.0;
-  double alpha_shrink = 0.95;
+  double alpha_shrink = 0.95;  ///< window shrink about its centre (MINVO hulls only)
   double goal_tolerance = 0.05;
   std::size_t max_expansions = 20000;
 };
 
 struct SearchStats {
-  std::size_t expansions = 0;
+  std::size_t expansions = 0;   ///< nodes taken from the open list and evaluated (q_2 included)
   std::size_t separations = 0;  ///< Separator calls
   bool timed_out = false;
   bool exhausted = false;  ///< the open list emptied
@@ -45,14 +60,32 @@ struct SearchStats {
 
 class OctopusSearch {
  public:
+  /// Relative slack on every limit and on the sphere: samples on a window's edge meet a limit
+  /// up to round-off.
+  static constexpr double kLimitTolerance = 1e-9;
+
+  /// Throws std::invalid_argument for options out of range (naming the option): samples >= 1
+  /// (at most 10^6 in all), fraction_voxel_size in [0, 1], bias >= 0, alpha_shrink in (0, 1],
+  /// goal_tolerance >= 0, max_expansions >= 1.
   explicit OctopusSearch(OctopusOptions options);
-  /// The best guess found; nullopt when not even one child of q_2 is feasible.
-  std::optional<SplineSolution> run(const SplineProblem& problem, const Deadline& deadline, std::uint64_t seed);
+  ~OctopusSearch();
+  OctopusSearch(OctopusSearch&&) noexcept;
+  OctopusSearch& operator=(OctopusSearch&&) noexcept;
+
+  /// The best guess found; nullopt when not even one child of q_2 is feasible. Throws
+  /// std::invalid_argument for a malformed problem (no basis, a grid or hull count that does not
+  /// match num_pol, non-finite or non-positive values), naming the field.
+  std::optional<SplineSolution> run(const SplineProblem& problem, const Deadline& deadline,
+                                    std::uint64_t seed);
   const SearchStats& stats() const { return stats_; }
+  const OctopusOptions& options() const { return options_; }
 
  private:
+  struct Workspace;
+
   OctopusOptions options_;
   SearchStats stats_;
+  std::unique_ptr<Workspace> workspace_;
 };
 
 }  // namespace foresight::mader
