@@ -330,6 +330,22 @@ TEST(Determinism, EverySeedGivesAFeasibleGuess) {
   }
 }
 
+TEST(Determinism, SeedsCanChangeTheGuess) {
+  // The wall is symmetric in y and z, so samples tie; the seed's order breaks the ties.
+  std::vector<std::pair<Vec3, Vec3>> boxes;
+  const Scenario scenario = wall_scenario(4, boxes);
+  OctopusSearch search({});
+  std::vector<ControlPoints> distinct;
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    const auto s = search.run(scenario.problem, Deadline::never(), seed);
+    ASSERT_TRUE(s.has_value()) << "seed " << seed;
+    bool seen = false;
+    for (const ControlPoints& q : distinct) seen = seen || q == s->control_points;
+    if (!seen) distinct.push_back(s->control_points);
+  }
+  EXPECT_GE(distinct.size(), 2u);
+}
+
 TEST(Budget, ExpansionsStopAtTheLimitWhateverTheDeadline) {
   std::vector<std::pair<Vec3, Vec3>> boxes;
   const Scenario scenario = wall_scenario(6, boxes);
