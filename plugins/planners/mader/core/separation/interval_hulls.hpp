@@ -9,13 +9,21 @@
 // Obstacles: a Forecast's mean is piecewise linear between its grid points (its contract), so the
 // hull of inflated boxes at the interval's ends and at every grid point inside contains the swept
 // inflated box exactly. When the means over the interval are collinear (a constant-velocity
-// forecast), the two end boxes already suffice. Beyond the forecast's horizon the obstacle is held
-// at its last grid point, as Forecast::mean_at does.
+// forecast), the two end boxes already suffice (one when they coincide); "collinear" allows 1e-9
+// of max(1 m, the end coordinates), and the boxes grow by the deviation so containment stays
+// exact. Beyond the forecast's horizon the obstacle is held at its last grid point, as
+// Forecast::mean_at does.
 //
 // Agents: each trajectory piece overlapping the interval, restricted to the overlap, gives its
-// Bezier (Bernstein) control points of the piece's degree (<= 7); the polynomial lies in their
-// hull. Each vertex is replaced by the corners of a cube of half-side (other radius + own radius),
-// which contains the inflating sphere. Beyond its end a trajectory holds its last position.
+// Bezier (Bernstein) control points of the piece's degree (<= 7, trailing zero coefficients
+// dropped: a cubic gives 4); the polynomial lies in their hull. Each vertex is replaced by the
+// corners of a cube of half-side (other radius + own radius), which contains the inflating sphere.
+// Before its start and beyond its end a trajectory holds its end positions; a vertex repeated
+// exactly (a held end equals the last control point bit for bit) is kept once.
+//
+// Both functions throw std::invalid_argument, naming the obstacle or agent, for a grid with
+// delta_t <= 0 or intervals < 0, a negative radius, an empty or non-finite forecast or an empty
+// trajectory.
 #pragma once
 
 #include <Eigen/Core>
@@ -39,6 +47,7 @@ using IntervalHulls = std::vector<Eigen::Matrix3Xd>;
 
 IntervalHulls obstacle_hulls(const Forecast& forecast, const IntervalGrid& grid, double own_radius);
 
-IntervalHulls agent_hulls(const SharedTrajectory& other, const IntervalGrid& grid, double own_radius);
+IntervalHulls agent_hulls(const SharedTrajectory& other, const IntervalGrid& grid,
+                          double own_radius);
 
 }  // namespace foresight::mader

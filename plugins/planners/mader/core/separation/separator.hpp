@@ -6,6 +6,21 @@
 // It is the hot loop of the initial-guess search (one test per candidate segment and obstacle),
 // so a call allocates nothing. The plane returned is the maximum-margin one (the bisector of the
 // hulls' closest points), which leaves the optimiser the most room.
+//
+// Method: GJK distance between the hulls (support function = the column with the largest dot
+// product; signed-volume sub-algorithm after Montanari et al. 2017), chosen over a Seidel LP
+// because it also gives the distance and the maximum-margin direction at a similar cost (well
+// under 2 us for 4 vs 128 points), and over libccd because libccd reports intersection and
+// penetration but not the closest points of separated sets, and allocates. Closest points on a
+// face are taken along its normal, and on an edge re-projected, so the direction stays accurate
+// when the gap is tiny next to the sets' size.
+//
+// The plane is built from the support values along GJK's direction v (from the own hull towards
+// the obstacle): lo = min over obstacle of v_hat . a, hi = max over own of v_hat . b. At GJK's
+// optimum that is the bisector of the closest points (n_hat . x + c, c = -n_hat . (a* + b*) / 2,
+// scaled by 2 / gap), and it is a certificate by construction: every vertex meets its +-1
+// inequality whatever GJK's accuracy. The scale gives up a few ulps of the coordinates (~1e-12 m
+// at 100 m) so the inequalities hold exactly as Plane::value evaluates them in floating point.
 #pragma once
 
 #include <Eigen/Core>
@@ -24,13 +39,16 @@ struct Plane {
 
 class Separator {
  public:
+  using Points = Eigen::Ref<const Eigen::Matrix3Xd>;
+
   /// The separating plane, or nullopt when the hulls of `obstacle` and `own` (columns are points)
-  /// intersect or touch (closer than `kMinimumGap`).
-  std::optional<Plane> separate(const Eigen::Ref<const Eigen::Matrix3Xd>& obstacle,
-                                const Eigen::Ref<const Eigen::Matrix3Xd>& own);
+  /// intersect or touch (closer than `kMinimumGap`), or when a point is not finite. Throws
+  /// std::invalid_argument when a set has no points.
+  std::optional<Plane> separate(const Points& obstacle, const Points& own);
 
   /// Distance between the hulls (0 when they intersect); the same computation as separate().
-  double distance(const Eigen::Ref<const Eigen::Matrix3Xd>& obstacle, const Eigen::Ref<const Eigen::Matrix3Xd>& own);
+  /// Meaningless for points that are not finite.
+  double distance(const Points& obstacle, const Points& own);
 
   std::size_t calls() const { return calls_; }
 
