@@ -121,8 +121,8 @@ void RunLog::on_forecasts(double time, AgentIndex agent, const std::vector<Forec
 
 void RunLog::on_plan(const PlanRecord& plan) {
   require_run("on_plan");
-  const std::string outcome =
-      std::string(to_string(plan.status)) + (plan.committed ? ":committed" : ":kept");
+  const std::string outcome = std::string(to_string(plan.status)) +
+                              (plan.committed ? ":committed" : ":kept: " + plan.reason);
   RunLogRow row{"plan", plan.time, agent_name(plan.agent)};
   row.extra_text = outcome;
   row_.clear();

@@ -10,7 +10,7 @@
 //                object, k = grid index, x..z = mean there, cov_* = position covariance there,
 //                extra = inflation radius there
 //   plan         one plan() call: t = when planning started, agent, extra = status:committed or
-//                status:kept (e.g. "exact:committed", "infeasible:kept")
+//                status:kept: reason (e.g. "exact:committed", "infeasible:kept: no solution ...")
 // Fields that do not apply to a record are empty. Numbers are written as the shortest text that
 // reads back to the same double (fmt's "{}"; nan and inf as such), so identical runs give
 // byte-identical files. Text fields are quoted as RFC 4180 says when they hold a comma, a quote

@@ -144,6 +144,7 @@ struct SyntheticRun {
     plan.agent = 1;
     plan.status = PlanStatus::infeasible;
     plan.committed = false;
+    plan.reason = "no solution (infeasible): boxed in";
 
     metrics.seed = 1234;
     metrics.duration = 0.3;
@@ -263,7 +264,7 @@ TEST_F(RunLogTest, WritesEveryRecordOfTheRun) {
   const CsvRow plan = csv.of("plan")[0];
   EXPECT_EQ(plan.at("t"), "0.2");
   EXPECT_EQ(plan.at("agent"), "beta, \"the second\"");
-  EXPECT_EQ(plan.at("extra"), "infeasible:kept");
+  EXPECT_EQ(plan.at("extra"), "infeasible:kept: no solution (infeasible): boxed in");
   EXPECT_EQ(plan.at("x"), "");
 }
 
