@@ -15,5 +15,5 @@ target_link_libraries(foresight_mader_optimization
   PRIVATE NLopt::nlopt foresight_warnings)
 
 foresight_add_test(mader_optimization_test
-  SOURCES spline_model_test.cpp convex_qcqp_test.cpp
+  SOURCES spline_model_test.cpp convex_qcqp_test.cpp fixed_planes_test.cpp nlopt_joint_test.cpp
   LIBS foresight_mader_optimization)

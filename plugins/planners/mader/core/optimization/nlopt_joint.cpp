@@ -62,6 +62,9 @@ void check_options(const NloptJointOptions& options) {
   positive(options.xtol_rel, "xtol_rel");
   positive(options.ftol_rel, "ftol_rel");
   positive(options.constraint_tolerance, "constraint_tolerance");
+  if (options.max_evaluations < 0) {
+    throw std::invalid_argument("nlopt_joint: max_evaluations must be >= 0 (0: no limit)");
+  }
 }
 
 bool usable(const Plane& plane) {
@@ -211,6 +214,7 @@ class NloptJointOptimizer final : public Optimizer {
     for (nlopt::opt* opt : {&local, &outer}) {
       opt->set_xtol_rel(options_.xtol_rel);
       opt->set_ftol_rel(options_.ftol_rel);
+      if (options_.max_evaluations > 0) opt->set_maxeval(options_.max_evaluations);
       const double remaining = deadline.remaining_seconds();
       if (std::isfinite(remaining)) opt->set_maxtime(std::max(remaining, 1e-6));
     }

@@ -19,6 +19,9 @@
 
 namespace foresight::mader::testing {
 
+/// The octopus search's default goal tolerance: a solution "reaches" the goal within it.
+inline constexpr double kGoalTolerance = 0.05;
+
 /// A problem with the basis it points to.
 struct Scenario {
   std::unique_ptr<SplineBasis> basis;
@@ -30,7 +33,7 @@ struct Scenario {
 struct ScenarioOptions {
   int num_pol = 4;
   int obstacles = 5;
-  double delta_t = 0.6;
+  double duration = 2.4;  ///< num_pol intervals of duration / num_pol each
   Vec3 p0 = Vec3(0.0, 0.0, 1.0);
   Vec3 v0 = Vec3(1.0, 0.0, 0.0);
   Vec3 a0 = Vec3(0.0, 0.0, 0.0);
@@ -111,7 +114,8 @@ inline Scenario crossing_scenario(const ScenarioOptions& options, std::uint64_t 
     scenario.basis = std::make_unique<SplineBasis>(options.num_pol);
     SplineProblem& problem = scenario.problem;
     problem.basis = scenario.basis.get();
-    problem.grid = IntervalGrid{0.0, options.delta_t, options.num_pol};
+    const double delta_t = options.duration / options.num_pol;
+    problem.grid = IntervalGrid{0.0, delta_t, options.num_pol};
     problem.p0 = options.p0;
     problem.v0 = options.v0;
     problem.a0 = options.a0;
@@ -122,7 +126,7 @@ inline Scenario crossing_scenario(const ScenarioOptions& options, std::uint64_t 
 
     std::mt19937_64 random(scenario.seed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    const double horizon = options.delta_t * options.num_pol;
+    const double horizon = options.duration;
     for (int o = 0; o < options.obstacles; ++o) {
       const double along = 0.8 + 2.8 * unit(random);
       const Vec3 route = options.goal - options.p0;

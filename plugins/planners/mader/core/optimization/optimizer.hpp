@@ -39,6 +39,9 @@ struct NloptJointOptions {
   double xtol_rel = 1e-13;
   double ftol_rel = 1e-10;
   double constraint_tolerance = 1e-6;
+  /// NLopt's maxeval on AUGLAG and on the local method (0: none, as MADER): a budget that is the
+  /// same on every machine, unlike the deadline.
+  int max_evaluations = 0;
 };
 
 std::unique_ptr<Optimizer> make_fixed_planes_optimizer();
