@@ -251,7 +251,7 @@ TEST(ImpossibleStart, TooFastToSlowDownGivesNoGuess) {
   scenario.problem.v0 = Vec3(20.0, 0.0, 0.0);  // ten times v_max
   OctopusSearch search({});
   const std::optional<SplineSolution> s = search.run(scenario.problem, Deadline::never(), 1);
-  EXPECT_TRUE(!s || !s->collision_free);
+  // Not even q_3 can be reached within the limits: no guess at all, rather than a bad one.
   EXPECT_FALSE(s.has_value());
   EXPECT_LE(search.stats().expansions, 1u);
 }
