@@ -1,9 +1,13 @@
 #include "separation/interval_hulls.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "spline/bases.hpp"
 
 namespace foresight::mader {
 namespace {
@@ -85,40 +89,36 @@ std::vector<double> sample_times(const Forecast& forecast, double t0, double t1)
   return times;
 }
 
-/// Bernstein control points, in u in [0, 1], of the piece's polynomial over tau in [lo, hi], of
-/// the piece's actual degree. The end points are the polynomial evaluated exactly as Trajectory
-/// evaluates it, so they coincide bit for bit with a held end position.
-void append_bernstein_points(const TrajectoryPiece& piece, double lo, double hi,
-                             std::vector<Vec3>& points) {
+/// The inverse of the enclosing basis of each degree: MINVO for 2 and 3 (the smallest simplices
+/// that enclose a quadratic or cubic segment), Bernstein otherwise (degree 1 is the chord in both).
+const Eigen::MatrixXd& inverse_enclosing_basis(int degree) {
+  static const std::array<Eigen::MatrixXd, TrajectoryPiece::kCoefficients> inverses = [] {
+    std::array<Eigen::MatrixXd, TrajectoryPiece::kCoefficients> result;
+    for (int n = 0; n <= TrajectoryPiece::kMaxDegree; ++n) {
+      const Eigen::MatrixXd basis = n == 3   ? Eigen::MatrixXd(minvo_cubic())
+                                    : n == 2 ? Eigen::MatrixXd(minvo_quadratic())
+                                             : bernstein(n);
+      result[static_cast<std::size_t>(n)] = basis.inverse();
+    }
+    return result;
+  }();
+  return inverses[static_cast<std::size_t>(degree)];
+}
+
+/// Vertices whose hull holds the piece's polynomial over tau in [lo, hi], for the piece's actual
+/// degree: the power coefficients in u = (tau - lo) / (hi - lo) times the inverse basis.
+void append_enclosing_vertices(const TrajectoryPiece& piece, double lo, double hi,
+                               std::vector<Vec3>& points) {
   int degree = TrajectoryPiece::kMaxDegree;
   while (degree > 0 && (piece.position.col(degree).array() == 0.0).all()) --degree;
-  // Taylor shift to tau = lo (repeated synthetic division), then scale to u = (tau - lo) / h.
+  // Taylor shift to tau = lo (repeated synthetic division), then scale to u.
   Eigen::Matrix<double, 3, TrajectoryPiece::kCoefficients> c = piece.position;
   for (int i = 0; i < degree; ++i)
     for (int k = degree - 1; k >= i; --k) c.col(k) += lo * c.col(k + 1);
-  const double h = hi - lo;
   double power = 1.0;
-  for (int m = 0; m <= degree; ++m, power *= h) c.col(m) *= power;
-  // b_i = sum_{m <= i} binom(i, m) / binom(n, m) q_m.
-  for (int i = 0; i <= degree; ++i) {
-    Vec3 b = Vec3::Zero();
-    double binom_i_m = 1.0;  // binom(i, m)
-    double binom_n_m = 1.0;  // binom(n, m)
-    for (int m = 0; m <= i; ++m) {
-      b += (binom_i_m / binom_n_m) * c.col(m);
-      binom_i_m = binom_i_m * (i - m) / (m + 1);
-      binom_n_m = binom_n_m * (degree - m) / (m + 1);
-    }
-    points.push_back(b);
-  }
-  const auto evaluate = [&piece](double tau) {
-    Vec3 p;
-    for (int axis = 0; axis < 3; ++axis)
-      p(axis) = detail::polynomial_derivative(piece.position.row(axis), tau, 0);
-    return p;
-  };
-  points[points.size() - static_cast<std::size_t>(degree) - 1] = evaluate(lo);
-  points.back() = evaluate(hi);
+  for (int m = 0; m <= degree; ++m, power *= hi - lo) c.col(m) *= power;
+  const Eigen::Matrix3Xd vertices = c.leftCols(degree + 1) * inverse_enclosing_basis(degree);
+  for (Eigen::Index i = 0; i < vertices.cols(); ++i) points.push_back(vertices.col(i));
 }
 
 void remove_exact_duplicates(std::vector<Vec3>& points) {
@@ -128,22 +128,22 @@ void remove_exact_duplicates(std::vector<Vec3>& points) {
   points.swap(unique);
 }
 
-/// Control points whose hull holds the trajectory over [t0, t1], held ends included.
+/// Vertices whose hull holds the trajectory over [t0, t1]. The held ends need no vertex of their
+/// own when a piece contributes: they are points of the first or last piece's curve.
 std::vector<Vec3> trajectory_points(const Trajectory& trajectory, double t0, double t1) {
   std::vector<Vec3> points;
-  if (t0 < trajectory.start_time()) points.push_back(trajectory.position(t0));
   for (const TrajectoryPiece& piece : trajectory.pieces()) {
     const double lo = std::max(piece.start_time, t0);
     const double hi = std::min(piece.end_time(), t1);
     if (hi > lo) {
-      const double tau_lo = piece.start_time >= t0 ? 0.0 : lo - piece.start_time;
-      const double tau_hi = piece.end_time() <= t1 ? piece.duration : hi - piece.start_time;
-      append_bernstein_points(piece, tau_lo, tau_hi, points);
+      append_enclosing_vertices(piece, lo - piece.start_time, hi - piece.start_time, points);
     } else if (piece.duration == 0.0 && piece.start_time >= t0 && piece.start_time <= t1) {
       points.push_back(piece.position.col(0));
     }
   }
-  if (t1 > trajectory.end_time()) points.push_back(trajectory.position(t1));
+  // Nothing overlaps: the interval lies wholly before the start or after the end, where the
+  // trajectory holds one position.
+  if (points.empty()) points.push_back(trajectory.position(t0));
   remove_exact_duplicates(points);
   return points;
 }

@@ -14,12 +14,14 @@
 // exact. Beyond the forecast's horizon the obstacle is held at its last grid point, as
 // Forecast::mean_at does.
 //
-// Agents: each trajectory piece overlapping the interval, restricted to the overlap, gives its
-// Bezier (Bernstein) control points of the piece's degree (<= 7, trailing zero coefficients
-// dropped: a cubic gives 4); the polynomial lies in their hull. Each vertex is replaced by the
-// corners of a cube of half-side (other radius + own radius), which contains the inflating sphere.
-// Before its start and beyond its end a trajectory holds its end positions; a vertex repeated
-// exactly (a held end equals the last control point bit for bit) is kept once.
+// Agents: each trajectory piece overlapping the interval, restricted to the overlap, gives the
+// vertices of an enclosing simplex of the piece's actual degree (trailing zero coefficients
+// dropped): MINVO for quadratic and cubic pieces (the smallest known such simplices; 2.36x less
+// volume than Bezier's for a cubic), Bezier (Bernstein) control points for the other degrees (<=
+// 7). The polynomial lies in their hull. Each vertex is replaced by the corners of a cube of
+// half-side (other radius + own radius), which contains the inflating sphere. Before its start
+// and beyond its end a trajectory holds its end positions, which are curve points of its first
+// and last pieces; an interval wholly outside the span gets the one held position.
 //
 // Both functions throw std::invalid_argument, naming the obstacle or agent, for a grid with
 // delta_t <= 0 or intervals < 0, a negative radius, an empty or non-finite forecast or an empty

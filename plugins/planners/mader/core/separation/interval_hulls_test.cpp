@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "separation/separator.hpp"
+#include "spline/bases.hpp"
 
 namespace foresight::mader {
 namespace {
@@ -215,24 +217,40 @@ TrajectoryPiece piece(double start, double duration,
   return p;
 }
 
-// x = tau^3, y = tau, z = 1 on [0, 1]: Bernstein points (0, 0, 1), (0, 1/3, 1), (0, 2/3, 1),
-// (1, 1, 1); four of them because the piece is a cubic (the trailing coefficients are zero).
-TEST(AgentHulls, CubicPieceGivesItsFourBezierPoints) {
+/// The power coefficients (ascending, in u on [0, 1]) that box centres V give in `basis`: V A.
+Eigen::MatrixXd decoded(const Eigen::Matrix3Xd& corners, const Eigen::MatrixXd& basis) {
+  const std::vector<Vec3> centres = box_centres(corners);
+  Eigen::Matrix3Xd v(3, static_cast<Eigen::Index>(centres.size()));
+  for (std::size_t i = 0; i < centres.size(); ++i) v.col(static_cast<Eigen::Index>(i)) = centres[i];
+  return v * basis;
+}
+
+double tetrahedron_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  return std::abs((b - a).dot((c - a).cross(d - a))) / 6.0;
+}
+
+// The moment curve x = tau, y = tau^2, z = tau^3 on [0, 1]: a cubic (the trailing coefficients are
+// zero) gives its four MINVO vertices, which reproduce it in the MINVO basis and enclose 2.36x
+// less volume than its Bezier points (0, 0, 0), (1/3, 0, 0), (2/3, 1/3, 0), (1, 1, 1).
+TEST(AgentHulls, CubicPieceGivesItsFourMinvoVertices) {
   Eigen::Matrix<double, 3, 4> c;
-  c << 0, 0, 0, 1,  //
-      0, 1, 0, 0,   //
-      1, 0, 0, 0;
+  c << 0, 1, 0, 0,  //
+      0, 0, 1, 0,   //
+      0, 0, 0, 1;
   const IntervalHulls hulls =
       agent_hulls(shared(Trajectory({piece(0.0, 1.0, c)})), IntervalGrid{0.0, 1.0, 1}, 0.05);
   ASSERT_EQ(hulls[0].cols(), 32);
-  const std::vector<Vec3> centres = box_centres(hulls[0]);
-  const std::vector<Vec3> expected{{0, 0, 1}, {0, 1.0 / 3.0, 1}, {0, 2.0 / 3.0, 1}, {1, 1, 1}};
-  for (int i = 0; i < 4; ++i) EXPECT_TRUE(centres[i].isApprox(expected[i], 1e-12)) << i;
+  EXPECT_TRUE(decoded(hulls[0], minvo_cubic()).isApprox(c, 1e-12))
+      << decoded(hulls[0], minvo_cubic());
   EXPECT_TRUE(box_half_size(hulls[0]).isApprox(Vec3::Constant(0.2), 1e-12));
+  const std::vector<Vec3> m = box_centres(hulls[0]);
+  const double bezier = tetrahedron_volume(Vec3(0, 0, 0), Vec3(1.0 / 3.0, 0, 0),
+                                           Vec3(2.0 / 3.0, 1.0 / 3.0, 0), Vec3(1, 1, 1));
+  EXPECT_NEAR(bezier / tetrahedron_volume(m[0], m[1], m[2], m[3]), 2.36, 0.01);
 }
 
-// x = tau^2 restricted to tau in [0.5, 1]: (0.5 + 0.5 u)^2 = 0.25 + 0.5 u + 0.25 u^2, whose
-// Bernstein points are 0.25, 0.25 + 0.5 / 2 = 0.5 and 1.
+// x = tau^2 restricted to tau in [2.5, 3] of a piece starting at 2: (0.5 + 0.5 u)^2 = 0.25 +
+// 0.5 u + 0.25 u^2, so the three MINVO vertices decode to those coefficients.
 TEST(AgentHulls, PartOfAPieceIsReparameterised) {
   Eigen::Matrix<double, 3, 3> c;
   c << 0, 0, 1,  //
@@ -241,14 +259,38 @@ TEST(AgentHulls, PartOfAPieceIsReparameterised) {
   const IntervalHulls hulls =
       agent_hulls(shared(Trajectory({piece(2.0, 2.0, c)})), IntervalGrid{2.5, 0.5, 1}, 0.0);
   ASSERT_EQ(hulls[0].cols(), 24);
-  const std::vector<Vec3> centres = box_centres(hulls[0]);
-  EXPECT_NEAR(centres[0].x(), 0.25, 1e-15);
-  EXPECT_NEAR(centres[1].x(), 0.5, 1e-15);
-  EXPECT_NEAR(centres[2].x(), 1.0, 1e-15);
+  Eigen::Matrix3d expected = Eigen::Matrix3d::Zero();
+  expected.row(0) << 0.25, 0.5, 0.25;
+  EXPECT_TRUE(decoded(hulls[0], minvo_quadratic()).isApprox(expected, 1e-12));
 }
 
-// A cubic on [0, 1] seen through [0.5, 1.5]: its four points over [0.5, 1], the held end being the
-// last of them; then [1.5, 2.5] holds only the end position, and [-1, -0.5] only the start.
+// Degrees other than 2 and 3 use the Bernstein points: x = tau^4, y = tau on [0, 1] give
+// x = 0, 0, 0, 0, 1 and y = 0, 1/4, 1/2, 3/4, 1; a line gives its two end points.
+TEST(AgentHulls, OtherDegreesGiveTheirBezierPoints) {
+  Eigen::Matrix<double, 3, 5> quartic = Eigen::Matrix<double, 3, 5>::Zero();
+  quartic(0, 4) = 1.0;
+  quartic(1, 1) = 1.0;
+  const IntervalHulls q =
+      agent_hulls(shared(Trajectory({piece(0.0, 1.0, quartic)})), IntervalGrid{0.0, 1.0, 1}, 0.0);
+  ASSERT_EQ(q[0].cols(), 40);
+  const std::vector<Vec3> centres = box_centres(q[0]);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_NEAR(centres[i].x(), i == 4 ? 1.0 : 0.0, 1e-15) << i;
+    EXPECT_NEAR(centres[i].y(), 0.25 * i, 1e-15) << i;
+  }
+  Eigen::Matrix<double, 3, 2> line;
+  line << 1, 2,  //
+      0, -1,     //
+      3, 0;
+  const IntervalHulls l =
+      agent_hulls(shared(Trajectory({piece(0.0, 2.0, line)})), IntervalGrid{0.5, 1.0, 1}, 0.0);
+  ASSERT_EQ(l[0].cols(), 16);
+  EXPECT_TRUE(box_centres(l[0])[0].isApprox(Vec3(2.0, -0.5, 3.0), 1e-15));
+  EXPECT_TRUE(box_centres(l[0])[1].isApprox(Vec3(4.0, -1.5, 3.0), 1e-15));
+}
+
+// A cubic on [0, 1] seen through [0.5, 1.5]: its four vertices over [0.5, 1] already hold the end
+// it keeps after t = 1; [1.5, 2.5] holds only the end position, [-1, -0.5] only the start.
 TEST(AgentHulls, HeldEndsOutsideTheTrajectory) {
   Eigen::Matrix<double, 3, 4> c;
   c << 1, 2, -1, 0.5,  //
@@ -258,7 +300,7 @@ TEST(AgentHulls, HeldEndsOutsideTheTrajectory) {
   const SharedTrajectory other = shared(trajectory, 0.1);
   const IntervalHulls hulls = agent_hulls(other, IntervalGrid{0.5, 1.0, 2}, 0.1);
   ASSERT_EQ(hulls[0].cols(), 32);
-  EXPECT_TRUE(box_centres(hulls[0])[3].isApprox(trajectory.position(1.0), 1e-15));
+  EXPECT_TRUE(in_hull(hulls[0], trajectory.position(1.0) + Vec3(0.2, -0.2, 0.2)));
   ASSERT_EQ(hulls[1].cols(), 8);
   EXPECT_TRUE(box_centres(hulls[1])[0].isApprox(trajectory.position(1.0), 1e-15));
   const IntervalHulls before = agent_hulls(other, IntervalGrid{-1.0, 0.5, 1}, 0.1);
