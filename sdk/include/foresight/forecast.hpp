@@ -4,8 +4,9 @@
 // uniform time grid from `start_time` (k = 0 is the estimate at the planning time, q_hat(t|t)) to
 // the horizon the predictor chose. Between grid points the mean and covariance are interpolated
 // linearly: exact for a constant-velocity mean, and conservative for the CV covariance, which is
-// convex in time. Outside the grid the end values are held; a planner that needs to look past
-// end_time() should treat the obstacle as unknown there, not as stopped.
+// convex in time. Outside the grid the end values are held, so a planner that looks past
+// end_time() sees the obstacle standing at its last forecast position: predictors choose their
+// horizon (kf_cv's t_plan) to cover the planners' plans.
 //
 // Planners inflate the obstacle by `inflation_radius_at(t)` = margin + sqrt(lambda_max(P_pos(t)))
 // (the POF+MADER rule, section IV-C) on top of its box half-extent and their own radius.
