@@ -17,3 +17,6 @@ target_link_libraries(foresight_mader_optimization
 foresight_add_test(mader_optimization_test
   SOURCES spline_model_test.cpp convex_qcqp_test.cpp fixed_planes_test.cpp nlopt_joint_test.cpp
   LIBS foresight_mader_optimization)
+
+foresight_add_benchmark(mader_optimization_benchmark
+  SOURCES optimization_benchmark.cpp LIBS foresight_mader_optimization)

@@ -19,27 +19,33 @@ double step_to_boundary(const Eigen::VectorXd& v, const Eigen::VectorXd& dv) {
   return step;
 }
 
-/// Constraint values c(x) (rows first, then the quadratic constraints) and their Jacobian.
+/// Constraint values c(x) (rows first, then the quadratic constraints) and their Jacobian, into
+/// buffers allocated once: the rows' part of the Jacobian is G and is written only once.
 class Constraints {
  public:
-  explicit Constraints(const ConvexQcqp& problem)
+  Constraints(const ConvexQcqp& problem, Eigen::Index n)
       : problem_(problem),
         rows_(problem.rows.size()),
-        count_(rows_ + static_cast<Eigen::Index>(problem.quadratic.size())) {}
+        count_(rows_ + static_cast<Eigen::Index>(problem.quadratic.size())),
+        product_(n) {}
 
   Eigen::Index count() const { return count_; }
 
-  void evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& values, Eigen::MatrixXd& jacobian) const {
+  void initialise_jacobian(Eigen::MatrixXd& jacobian) const {
+    if (rows_ > 0) jacobian.topRows(rows_) = problem_.rows.G;
+  }
+
+  void evaluate(const Eigen::VectorXd& x, Eigen::VectorXd& values, Eigen::MatrixXd& jacobian) {
     if (rows_ > 0) {
       values.head(rows_).noalias() = problem_.rows.G * x;
       values.head(rows_) -= problem_.rows.h;
-      jacobian.topRows(rows_) = problem_.rows.G;
     }
     for (std::size_t i = 0; i < problem_.quadratic.size(); ++i) {
       const QuadraticConstraint& constraint = problem_.quadratic[i];
       const Eigen::Index r = rows_ + static_cast<Eigen::Index>(i);
-      values[r] = constraint.value(x);
-      jacobian.row(r) = constraint.gradient(x).transpose();
+      product_.noalias() = constraint.P * x;
+      values[r] = 0.5 * x.dot(product_) + constraint.q.dot(x) + constraint.r;
+      jacobian.row(r) = (product_ + constraint.q).transpose();
     }
   }
 
@@ -55,6 +61,7 @@ class Constraints {
   const ConvexQcqp& problem_;
   Eigen::Index rows_;
   Eigen::Index count_;
+  Eigen::VectorXd product_;
 };
 
 QcqpSolution unconstrained(const ConvexQcqp& problem) {
@@ -71,31 +78,36 @@ QcqpSolution unconstrained(const ConvexQcqp& problem) {
 
 QcqpSolution solve_qcqp(const ConvexQcqp& problem, const Eigen::VectorXd& start,
                         const Deadline& deadline, const QcqpOptions& options) {
-  const Constraints constraints(problem);
+  const Eigen::Index n = start.size();
+  Constraints constraints(problem, n);
   const Eigen::Index m = constraints.count();
   if (m == 0) return unconstrained(problem);
-  const Eigen::Index n = start.size();
   const Eigen::Index rows = problem.rows.size();
 
+  // Every buffer is allocated here, none in the iterations.
   QcqpSolution solution;
   Eigen::VectorXd x = start;
   Eigen::VectorXd c(m);
   Eigen::MatrixXd J(m, n);
+  constraints.initialise_jacobian(J);
   constraints.evaluate(x, c, J);
   Eigen::VectorXd s = (-c).cwiseMax(1.0);
   Eigen::VectorXd z = Eigen::VectorXd::Ones(m);
-
-  Eigen::MatrixXd W(n, n);
-  Eigen::MatrixXd K(n, n);
+  Eigen::MatrixXd W(n, n), K(n, n), DJ(m, n);
   Eigen::LDLT<Eigen::MatrixXd> factor(n);
-  Eigen::VectorXd gradient(n), r_d(n), r_p(m), r_c(m), d(m);
-  Eigen::VectorXd dx(n), dz(m), ds(m), dz_aff(m), ds_aff(m);
+  Eigen::VectorXd gradient(n), r_d(n), rhs(n), dx(n);
+  Eigen::VectorXd r_p(m), r_c(m), d(m), scaled(m), dz(m), ds(m), dz_aff(m), ds_aff(m);
 
-  // One Newton direction for the complementarity target r_c (s o z - target), from the reduced
-  // system (W + J' D J) dx = -(r_d + J' (D r_p - r_c / s)), D = z / s.
+  // One Newton direction for the complementarity residual `complementarity` (s o z minus the
+  // target), from the reduced system (W + J' D J) dx = -(r_d + J' (D r_p - complementarity / s))
+  // with D = z / s; then dz = D (J dx + r_p) - complementarity / s and ds from the third row.
   auto direction = [&](const Eigen::VectorXd& complementarity) {
-    dx = factor.solve(-(r_d + J.transpose() * (d.cwiseProduct(r_p) - complementarity.cwiseQuotient(s))));
-    dz = d.cwiseProduct(J * dx + r_p) - complementarity.cwiseQuotient(s);
+    scaled = d.cwiseProduct(r_p) - complementarity.cwiseQuotient(s);
+    rhs = -r_d;
+    rhs.noalias() -= J.transpose() * scaled;
+    dx = factor.solve(rhs);
+    dz.noalias() = J * dx;
+    dz = d.cwiseProduct(dz + r_p) - complementarity.cwiseQuotient(s);
     ds = -(complementarity + s.cwiseProduct(dz)).cwiseQuotient(z);
   };
 
@@ -117,17 +129,18 @@ QcqpSolution solve_qcqp(const ConvexQcqp& problem, const Eigen::VectorXd& start,
       break;
     }
     if (iteration == options.max_iterations || deadline.expired() || !x.allFinite()) {
-      solution.message = !x.allFinite()            ? "the iterates diverged"
-                         : deadline.expired()      ? "the deadline passed"
-                                                   : "no convergence within the iteration limit "
-                                                     "(most likely infeasible)";
+      solution.message = !x.allFinite()       ? "the iterates diverged"
+                         : deadline.expired() ? "the deadline passed"
+                                              : "no convergence within the iteration limit "
+                                                "(most likely infeasible)";
       break;
     }
 
     constraints.lagrangian_hessian(z, W);
     d = z.cwiseQuotient(s);
+    DJ.noalias() = d.asDiagonal() * J;
     K = W;
-    K.noalias() += J.transpose() * d.asDiagonal() * J;
+    K.noalias() += J.transpose() * DJ;
     factor.compute(K);
 
     // Mehrotra: an affine-scaling predictor sets the centring, the corrector adds its

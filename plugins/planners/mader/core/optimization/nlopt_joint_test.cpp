@@ -140,6 +140,13 @@ TEST(NloptJoint, FreeSpaceReachesTheGoalNearTheClosedFormMinimum) {
   }
 }
 
+Scenario collision_free_only(int obstacles, std::uint64_t seed) {
+  ScenarioOptions options;
+  options.obstacles = obstacles;
+  options.feasible_guess = false;
+  return crossing_scenario(options, seed);
+}
+
 bool feasible(const Scenario& scenario, const SplineSolution& solution) {
   return check_contract(scenario.problem, solution).violation <= 1e-6;
 }
@@ -167,7 +174,7 @@ TEST(NloptJoint, SolutionsWithObstaclesAreFeasibleAndSeparated) {
   int feasible_guesses = 0;
   for (const int obstacles : {1, 3, 5}) {
     for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-      const Scenario scenario = scenario_for(4, obstacles, seed);
+      const Scenario scenario = collision_free_only(obstacles, seed);
       const std::string where = "obstacles " + std::to_string(obstacles) + ", seed " +
                                 std::to_string(scenario.seed);
       const OptimizerResult result = solve(scenario, scenario.guess);
@@ -189,13 +196,13 @@ TEST(NloptJoint, SolutionsWithObstaclesAreFeasibleAndSeparated) {
   EXPECT_GE(feasible_guesses, 3);
 }
 
-// With LD_SLSQP inside AUGLAG the same guesses that violate the acceleration limits lead to
-// feasible, separated solutions: the constraints and their gradients do drive it to feasibility.
+// With LD_SLSQP inside AUGLAG, guesses that violate the acceleration limits lead to feasible,
+// separated solutions: the constraints and their gradients do drive it to feasibility.
 TEST(NloptJoint, ReachesFeasibilityFromInfeasibleGuessesWithSlsqp) {
   int infeasible_guesses = 0;
   for (const int obstacles : {1, 3, 5}) {
     for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-      const Scenario scenario = scenario_for(4, obstacles, seed);
+      const Scenario scenario = collision_free_only(obstacles, seed);
       if (feasible(scenario, scenario.guess)) continue;
       ++infeasible_guesses;
       const std::string where = "obstacles " + std::to_string(obstacles) + ", seed " +

@@ -39,6 +39,9 @@ struct ScenarioOptions {
   Vec3 a0 = Vec3(0.0, 0.0, 0.0);
   Vec3 goal = Vec3(3.9, 0.0, 1.0);
   double own_radius = 0.1;
+  /// Whether the guess must also satisfy the kinematic and sphere constraints (the search's
+  /// guesses usually do), or only be collision-free.
+  bool feasible_guess = true;
 };
 
 /// Vertices of boxes of half-side `half_side` centred at a and b (16 columns).
@@ -105,67 +108,6 @@ inline ControlPoints bent_guess(const SplineProblem& problem, const Vec3& offset
   return with_free_points(problem, points);
 }
 
-/// Obstacles whose CV forecasts cross the route at random places and times, and the first
-/// collision-free guess among bent straight lines (trying further seeds until one has one).
-inline Scenario crossing_scenario(const ScenarioOptions& options, std::uint64_t seed) {
-  for (std::uint64_t attempt = 0;; ++attempt) {
-    Scenario scenario;
-    scenario.seed = seed + 7919 * attempt;
-    scenario.basis = std::make_unique<SplineBasis>(options.num_pol);
-    SplineProblem& problem = scenario.problem;
-    problem.basis = scenario.basis.get();
-    const double delta_t = options.duration / options.num_pol;
-    problem.grid = IntervalGrid{0.0, delta_t, options.num_pol};
-    problem.p0 = options.p0;
-    problem.v0 = options.v0;
-    problem.a0 = options.a0;
-    problem.goal = options.goal;
-    problem.limits.v_max = Vec3::Constant(3.5);
-    problem.limits.a_max = Vec3(20.0, 20.0, 9.6);
-    problem.limits.j_max = Vec3::Constant(30.0);
-
-    std::mt19937_64 random(scenario.seed);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    const double horizon = options.duration;
-    for (int o = 0; o < options.obstacles; ++o) {
-      const double along = 0.8 + 2.8 * unit(random);
-      const Vec3 route = options.goal - options.p0;
-      const Vec3 crossing = options.p0 + along / route.norm() * route +
-                            Vec3(0.0, 0.0, 0.4 * (unit(random) - 0.5));
-      const double heading = 2.0 * M_PI * unit(random);
-      const Vec3 velocity = (0.5 + 1.5 * unit(random)) *
-                            Vec3(0.3 * std::cos(heading), std::copysign(1.0, std::sin(heading)),
-                                 0.0);
-      const double t_cross = horizon * unit(random);
-      const double half_side = 0.2 + 0.2 * unit(random) + options.own_radius;
-      IntervalHulls hulls;
-      for (int j = 0; j < options.num_pol; ++j) {
-        const double t0 = problem.grid.start(j);
-        const double t1 = problem.grid.end(j);
-        // The forecast's uncertainty grows with time; its inflation is largest at the end.
-        hulls.push_back(swept_box(crossing + (t0 - t_cross) * velocity,
-                                  crossing + (t1 - t_cross) * velocity, half_side + 0.05 * t1));
-      }
-      problem.obstacles.push_back(std::move(hulls));
-    }
-
-    for (const double size : {0.0, 0.5, 1.0, 1.5, 2.0}) {
-      for (const Vec3& direction : {Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1),
-                                    Vec3(0, 0, -1)}) {
-        const ControlPoints points = bent_guess(problem, size * direction);
-        if (auto planes = separating_planes(problem, points)) {
-          scenario.guess.control_points = points;
-          scenario.guess.planes = std::move(*planes);
-          scenario.guess.collision_free = true;
-          scenario.guess.reached_goal = true;
-          return scenario;
-        }
-        if (size == 0.0) break;
-      }
-    }
-  }
-}
-
 /// The worst violation of any constraint of spline_problem.hpp (0 when none), with its name.
 struct ContractCheck {
   double violation = 0.0;
@@ -227,6 +169,70 @@ inline ContractCheck check_contract(const SplineProblem& problem, const SplineSo
     }
   }
   return check;
+}
+
+/// Obstacles whose CV forecasts cross the route at random places and times, and the first
+/// collision-free (and, if asked, feasible) guess among bent straight lines, trying further seeds
+/// until one has one.
+inline Scenario crossing_scenario(const ScenarioOptions& options, std::uint64_t seed) {
+  for (std::uint64_t attempt = 0;; ++attempt) {
+    Scenario scenario;
+    scenario.seed = seed + 7919 * attempt;
+    scenario.basis = std::make_unique<SplineBasis>(options.num_pol);
+    SplineProblem& problem = scenario.problem;
+    problem.basis = scenario.basis.get();
+    const double delta_t = options.duration / options.num_pol;
+    problem.grid = IntervalGrid{0.0, delta_t, options.num_pol};
+    problem.p0 = options.p0;
+    problem.v0 = options.v0;
+    problem.a0 = options.a0;
+    problem.goal = options.goal;
+    problem.limits.v_max = Vec3::Constant(3.5);
+    problem.limits.a_max = Vec3(20.0, 20.0, 9.6);
+    problem.limits.j_max = Vec3::Constant(30.0);
+
+    std::mt19937_64 random(scenario.seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double horizon = options.duration;
+    for (int o = 0; o < options.obstacles; ++o) {
+      const double along = 0.8 + 2.8 * unit(random);
+      const Vec3 route = options.goal - options.p0;
+      const Vec3 crossing = options.p0 + along / route.norm() * route +
+                            Vec3(0.0, 0.0, 0.4 * (unit(random) - 0.5));
+      const double heading = 2.0 * M_PI * unit(random);
+      const Vec3 velocity = (0.5 + 1.5 * unit(random)) *
+                            Vec3(0.3 * std::cos(heading), std::copysign(1.0, std::sin(heading)),
+                                 0.0);
+      const double t_cross = horizon * unit(random);
+      const double half_side = 0.2 + 0.2 * unit(random) + options.own_radius;
+      IntervalHulls hulls;
+      for (int j = 0; j < options.num_pol; ++j) {
+        const double t0 = problem.grid.start(j);
+        const double t1 = problem.grid.end(j);
+        // The forecast's uncertainty grows with time; its inflation is largest at the end.
+        hulls.push_back(swept_box(crossing + (t0 - t_cross) * velocity,
+                                  crossing + (t1 - t_cross) * velocity, half_side + 0.05 * t1));
+      }
+      problem.obstacles.push_back(std::move(hulls));
+    }
+
+    for (const double size : {0.0, 0.5, 1.0, 1.5, 2.0}) {
+      for (const Vec3& direction : {Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1),
+                                    Vec3(0, 0, -1)}) {
+        SplineSolution& guess = scenario.guess;
+        guess.control_points = bent_guess(problem, size * direction);
+        if (auto planes = separating_planes(problem, guess.control_points)) {
+          guess.planes = std::move(*planes);
+          guess.collision_free = true;
+          guess.reached_goal = true;
+          if (!options.feasible_guess || check_contract(problem, guess).violation <= 1e-9) {
+            return scenario;
+          }
+        }
+        if (size == 0.0) break;
+      }
+    }
+  }
 }
 
 }  // namespace foresight::mader::testing
