@@ -1,7 +1,6 @@
-#include <nlopt.hpp>
-
 #include <algorithm>
 #include <exception>
+#include <nlopt.hpp>
 #include <vector>
 
 #include "optimization/convex_qcqp.hpp"
@@ -52,14 +51,13 @@ double max_violation(const ConvexQcqp& problem, const Eigen::VectorXd& x) {
 QcqpSolution solve_qcqp_slsqp(const ConvexQcqp& problem, const Eigen::VectorXd& start,
                               const Deadline& deadline, const QcqpOptions& options) {
   const auto n = static_cast<unsigned>(start.size());
-  const auto m = static_cast<unsigned>(problem.rows.size()) +
-                 static_cast<unsigned>(problem.quadratic.size());
+  const auto m =
+      static_cast<unsigned>(problem.rows.size()) + static_cast<unsigned>(problem.quadratic.size());
   SlsqpData data{&problem, start.size()};
   nlopt::opt opt(nlopt::LD_SLSQP, n);
   opt.set_min_objective(objective, &data);
   if (m > 0) {
-    opt.add_inequality_mconstraint(constraints, &data,
-                                   std::vector<double>(m, options.tolerance));
+    opt.add_inequality_mconstraint(constraints, &data, std::vector<double>(m, options.tolerance));
   }
   opt.set_ftol_rel(1e-15);
   opt.set_xtol_rel(1e-12);
@@ -72,10 +70,10 @@ QcqpSolution solve_qcqp_slsqp(const ConvexQcqp& problem, const Eigen::VectorXd& 
   double value = 0.0;
   try {
     const nlopt::result result = opt.optimize(x, value);
-    solution.message = "NLopt: " + std::string(nlopt_result_to_string(
-                                       static_cast<nlopt_result>(result)));
-    solution.converged = result == nlopt::FTOL_REACHED || result == nlopt::XTOL_REACHED ||
-                         result == nlopt::SUCCESS;
+    solution.message =
+        "NLopt: " + std::string(nlopt_result_to_string(static_cast<nlopt_result>(result)));
+    solution.converged =
+        result == nlopt::FTOL_REACHED || result == nlopt::XTOL_REACHED || result == nlopt::SUCCESS;
   } catch (const std::exception& error) {
     solution.message = std::string("NLopt: ") + error.what();
   }

@@ -97,14 +97,17 @@ TEST(ConvexQcqp, RandomProblemsAreSolvedToKktPointsThatSlsqpCannotImprove) {
     problem.g = 20.0 * Eigen::VectorXd::NullaryExpr(n, [&] { return normal(random); });
     const int rows = 5 + 10 * (trial % 3);
     problem.rows.G = Eigen::MatrixXd::NullaryExpr(rows, n, [&] { return normal(random); });
-    problem.rows.h = Eigen::VectorXd::NullaryExpr(rows, [&] { return 1.0 + std::abs(normal(random)); });
+    problem.rows.h =
+        Eigen::VectorXd::NullaryExpr(rows, [&] { return 1.0 + std::abs(normal(random)); });
     for (int q = 0; q < 3; ++q) {
       problem.quadratic.push_back(
           ball(Eigen::VectorXd::NullaryExpr(n, [&] { return 0.3 * normal(random); }), 2.0));
     }
-    const Eigen::VectorXd start = Eigen::VectorXd::NullaryExpr(n, [&] { return 3.0 * normal(random); });
+    const Eigen::VectorXd start =
+        Eigen::VectorXd::NullaryExpr(n, [&] { return 3.0 * normal(random); });
     const QcqpSolution solution = solve_qcqp(problem, start, Deadline::never());
-    ASSERT_TRUE(solution.converged) << "seed " << seed << ", trial " << trial << ": " << solution.message;
+    ASSERT_TRUE(solution.converged)
+        << "seed " << seed << ", trial " << trial << ": " << solution.message;
 
     // KKT with the solver's multipliers.
     Eigen::VectorXd lagrangian = problem.H * solution.x + problem.g;
@@ -121,13 +124,15 @@ TEST(ConvexQcqp, RandomProblemsAreSolvedToKktPointsThatSlsqpCannotImprove) {
     for (std::size_t q = 0; q < problem.quadratic.size(); ++q) {
       const double value = problem.quadratic[q].value(solution.x);
       EXPECT_LE(value, 1e-9);
-      EXPECT_LT(std::abs(value * solution.quadratic_multipliers[static_cast<Eigen::Index>(q)]), 1e-7);
+      EXPECT_LT(std::abs(value * solution.quadratic_multipliers[static_cast<Eigen::Index>(q)]),
+                1e-7);
     }
 
     const QcqpSolution reference = solve_qcqp_slsqp(problem, start, Deadline::never());
     if (reference.primal_residual <= 1e-9) {
       EXPECT_GE(problem.objective(reference.x),
-                problem.objective(solution.x) - 1e-7 * std::max(1.0, std::abs(problem.objective(solution.x))))
+                problem.objective(solution.x) -
+                    1e-7 * std::max(1.0, std::abs(problem.objective(solution.x))))
           << "trial " << trial;
     }
   }

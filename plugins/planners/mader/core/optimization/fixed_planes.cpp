@@ -48,8 +48,8 @@ class FixedPlanesOptimizer final : public Optimizer {
     }
     const Violation violation = model.violation_without_planes(solved.x);
     if (violation.max() > kFeasibilityTolerance) {
-      result.message = "the convex solution violates a constraint by " +
-                       std::to_string(violation.max());
+      result.message =
+          "the convex solution violates a constraint by " + std::to_string(violation.max());
       return result;
     }
     std::optional<PlaneSet> planes = planes_along(model, fixed->normals, solved.x, reason);
@@ -73,8 +73,9 @@ class FixedPlanesOptimizer final : public Optimizer {
 std::optional<FixedPlanes> fix_planes(const SplineModel& model, const SplineSolution& guess,
                                       std::string& reason) {
   if (!guess.collision_free) {
-    reason = "the guess is not collision-free, so it fixes no planes (MADER's Gurobi backend "
-             "fails the replan here too)";
+    reason =
+        "the guess is not collision-free, so it fixes no planes (MADER's Gurobi backend "
+        "fails the replan here too)";
     return std::nullopt;
   }
   if (!planes_have_shape(model, guess.planes)) {
@@ -128,8 +129,8 @@ std::optional<PlaneSet> planes_along(const SplineModel& model,
       std::optional<Plane> plane =
           model.plane_along(normals[o][j], static_cast<int>(o), static_cast<int>(j), x);
       if (!plane) {
-        reason = "the solution's segment " + std::to_string(j) + " is not separated from obstacle " +
-                 std::to_string(o) + " along the fixed normal";
+        reason = "the solution's segment " + std::to_string(j) +
+                 " is not separated from obstacle " + std::to_string(o) + " along the fixed normal";
         return std::nullopt;
       }
       planes[o].push_back(*plane);

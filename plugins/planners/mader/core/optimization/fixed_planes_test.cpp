@@ -46,7 +46,8 @@ Eigen::VectorXd non_negative_least_squares(const Eigen::MatrixXd& A, const Eigen
     const Eigen::VectorXd w = A.transpose() * (b - A * l);
     Eigen::Index best = -1;
     for (Eigen::Index i = 0; i < k; ++i) {
-      if (!passive[static_cast<std::size_t>(i)] && w[i] > tolerance && (best < 0 || w[i] > w[best])) {
+      if (!passive[static_cast<std::size_t>(i)] && w[i] > tolerance &&
+          (best < 0 || w[i] > w[best])) {
         best = i;
       }
     }
@@ -77,9 +78,9 @@ Eigen::VectorXd non_negative_least_squares(const Eigen::MatrixXd& A, const Eigen
 }
 
 struct Kkt {
-  double stationarity = 0.0;  ///< |grad f + sum l_i grad c_i| / max(1, |grad f|)
+  double stationarity = 0.0;     ///< |grad f + sum l_i grad c_i| / max(1, |grad f|)
   double complementarity = 0.0;  ///< max l_i |c_i|
-  double primal = 0.0;  ///< max c_i
+  double primal = 0.0;           ///< max c_i
   int active = 0;
 };
 
@@ -146,7 +147,8 @@ TEST(FixedPlanes, FreeSpaceReachesTheGoalAtTheClosedFormMinimum) {
     const Eigen::VectorXd x = model.cost_hessian().ldlt().solve(-model.cost_linear());
     EXPECT_NEAR(result.cost, model.cost(x), 1e-8 * model.cost(x)) << "num_pol " << num_pol;
     const ControlPoints& q = result.solution.control_points;
-    EXPECT_LT((q.col(q.cols() - 1) - scenario.problem.goal).norm(), kGoalTolerance) << "num_pol " << num_pol;
+    EXPECT_LT((q.col(q.cols() - 1) - scenario.problem.goal).norm(), kGoalTolerance)
+        << "num_pol " << num_pol;
     EXPECT_LE(check_contract(scenario.problem, result.solution).violation, kFeasible);
   }
 }
@@ -159,8 +161,8 @@ TEST(FixedPlanes, SolutionsAreFeasibleKktPointsThatSlsqpCannotImprove) {
   for (const int obstacles : {1, 3, 5, 10}) {
     for (std::uint64_t seed = 1; seed <= 6; ++seed) {
       const Scenario scenario = scenario_for(4 + static_cast<int>(seed % 2), obstacles, seed);
-      const std::string where = "obstacles " + std::to_string(obstacles) + ", seed " +
-                                std::to_string(scenario.seed);
+      const std::string where =
+          "obstacles " + std::to_string(obstacles) + ", seed " + std::to_string(scenario.seed);
       const OptimizerResult result = solve(scenario);
       ASSERT_TRUE(result.solved) << where << ": " << result.message;
       const auto contract = check_contract(scenario.problem, result.solution);
@@ -176,7 +178,8 @@ TEST(FixedPlanes, SolutionsAreFeasibleKktPointsThatSlsqpCannotImprove) {
       EXPECT_LT(kkt.stationarity, 1e-6) << where << ", active " << kkt.active;
       EXPECT_LT(kkt.complementarity, 1e-6) << where;
       const Eigen::VectorXd rows = fixed->qcqp.rows.G * x - fixed->qcqp.rows.h;
-      active_planes += (rows.tail(rows.size() - model.kinematic_rows().size()).array() > -1e-6).count();
+      active_planes +=
+          (rows.tail(rows.size() - model.kinematic_rows().size()).array() > -1e-6).count();
 
       const QcqpSolution reference = solve_qcqp_slsqp(fixed->qcqp, fixed->start, Deadline::never());
       if (reference.primal_residual <= 1e-9) {
@@ -211,8 +214,9 @@ TEST(FixedPlanes, GridSearchFindsNothingCheaperWithOneFreePoint) {
       for (int i = 0; i <= steps; ++i) {
         for (int j = 0; j <= steps; ++j) {
           for (int k = 0; k <= steps; ++k) {
-            const Eigen::Vector3d x = centre + half_width * (2.0 * Eigen::Vector3d(i, j, k) / steps -
-                                                             Eigen::Vector3d::Ones());
+            const Eigen::Vector3d x =
+                centre +
+                half_width * (2.0 * Eigen::Vector3d(i, j, k) / steps - Eigen::Vector3d::Ones());
             if (!feasible(x)) continue;
             ++feasible_points;
             EXPECT_GE(model.cost(x), result.cost - 1e-9 * result.cost)

@@ -11,8 +11,8 @@ JointProblem::JointProblem(const SplineModel& model)
     : model_(model),
       num_x_(model.num_variables()),
       num_pairs_(static_cast<int>(model.problem().obstacles.size()) * model.num_segments()) {
-  Eigen::Index count = model.kinematic_rows().size() +
-                       static_cast<Eigen::Index>(model.sphere_constraints().size());
+  Eigen::Index count =
+      model.kinematic_rows().size() + static_cast<Eigen::Index>(model.sphere_constraints().size());
   for (const IntervalHulls& hulls : model.problem().obstacles) {
     for (const Eigen::Matrix3Xd& hull : hulls) count += 4 + hull.cols();
   }

@@ -1,9 +1,8 @@
-#include <nlopt.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <nlopt.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -159,8 +158,8 @@ double objective(unsigned /*n*/, const double* y, double* gradient, void* data) 
   return tracker.joint().cost(y, gradient);
 }
 
-void constraints(unsigned /*m*/, double* values, unsigned /*n*/, const double* y,
-                 double* gradient, void* data) {
+void constraints(unsigned /*m*/, double* values, unsigned /*n*/, const double* y, double* gradient,
+                 void* data) {
   auto& tracker = *static_cast<BestFeasible*>(data);
   tracker.joint().constraints(y, values, gradient);
   tracker.observe(y, values);

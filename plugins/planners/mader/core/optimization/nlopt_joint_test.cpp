@@ -72,9 +72,10 @@ TEST(NloptJoint, AnalyticGradientsOfTheCostAndEveryConstraintMatchCentralDiffere
         minus[static_cast<std::size_t>(i)] -= h;
         const std::string where = "seed " + std::to_string(seed) + ", num_pol " +
                                   std::to_string(num_pol) + ", variable " + std::to_string(i);
-        expect_close(gradient[static_cast<std::size_t>(i)],
-                     (joint.cost(plus.data(), nullptr) - joint.cost(minus.data(), nullptr)) / (2 * h),
-                     "cost, " + where);
+        expect_close(
+            gradient[static_cast<std::size_t>(i)],
+            (joint.cost(plus.data(), nullptr) - joint.cost(minus.data(), nullptr)) / (2 * h),
+            "cost, " + where);
         joint.constraints(plus.data(), plus_values.data(), nullptr);
         joint.constraints(minus.data(), minus_values.data(), nullptr);
         for (int r = 0; r < m; ++r) {
@@ -135,7 +136,8 @@ TEST(NloptJoint, FreeSpaceReachesTheGoalNearTheClosedFormMinimum) {
     const Eigen::VectorXd x = model.cost_hessian().ldlt().solve(-model.cost_linear());
     EXPECT_NEAR(result.cost, model.cost(x), 1e-4 * model.cost(x)) << "num_pol " << num_pol;
     const ControlPoints& q = result.solution.control_points;
-    EXPECT_LT((q.col(q.cols() - 1) - scenario.problem.goal).norm(), kGoalTolerance) << "num_pol " << num_pol;
+    EXPECT_LT((q.col(q.cols() - 1) - scenario.problem.goal).norm(), kGoalTolerance)
+        << "num_pol " << num_pol;
     EXPECT_LE(check_contract(scenario.problem, result.solution).violation, 1e-6);
   }
 }
@@ -158,9 +160,10 @@ void expect_feasible_and_separated(const Scenario& scenario, const OptimizerResu
   Separator separator;
   for (std::size_t o = 0; o < scenario.problem.obstacles.size(); ++o) {
     for (int j = 0; j < scenario.problem.basis->num_pol(); ++j) {
-      EXPECT_GT(separator.distance(scenario.problem.obstacles[o][static_cast<std::size_t>(j)],
-                                   own_vertices(scenario.problem, result.solution.control_points, j)),
-                0.0)
+      EXPECT_GT(
+          separator.distance(scenario.problem.obstacles[o][static_cast<std::size_t>(j)],
+                             own_vertices(scenario.problem, result.solution.control_points, j)),
+          0.0)
           << where << ", obstacle " << o << ", interval " << j;
     }
   }
@@ -175,8 +178,8 @@ TEST(NloptJoint, SolutionsWithObstaclesAreFeasibleAndSeparated) {
   for (const int obstacles : {1, 3, 5}) {
     for (std::uint64_t seed = 1; seed <= 4; ++seed) {
       const Scenario scenario = collision_free_only(obstacles, seed);
-      const std::string where = "obstacles " + std::to_string(obstacles) + ", seed " +
-                                std::to_string(scenario.seed);
+      const std::string where =
+          "obstacles " + std::to_string(obstacles) + ", seed " + std::to_string(scenario.seed);
       const OptimizerResult result = solve(scenario, scenario.guess);
       const bool feasible_guess = feasible(scenario, scenario.guess);
       feasible_guesses += feasible_guess ? 1 : 0;
@@ -205,8 +208,8 @@ TEST(NloptJoint, ReachesFeasibilityFromInfeasibleGuessesWithSlsqp) {
       const Scenario scenario = collision_free_only(obstacles, seed);
       if (feasible(scenario, scenario.guess)) continue;
       ++infeasible_guesses;
-      const std::string where = "obstacles " + std::to_string(obstacles) + ", seed " +
-                                std::to_string(scenario.seed);
+      const std::string where =
+          "obstacles " + std::to_string(obstacles) + ", seed " + std::to_string(scenario.seed);
       const OptimizerResult result =
           solve(scenario, scenario.guess, Deadline::never(), bounded("LD_SLSQP"));
       ASSERT_TRUE(result.solved) << where << ": " << result.message;
@@ -233,8 +236,8 @@ TEST(NloptJoint, NeverReturnsWorseThanAFeasibleStart) {
 
 TEST(NloptJoint, AnExpiredDeadlineReturnsTheFeasibleStartOrNothing) {
   const Scenario scenario = scenario_for(4, 5, 2);
-  const OptimizerResult fixed = make_fixed_planes_optimizer()->optimize(
-      scenario.problem, scenario.guess, Deadline::never());
+  const OptimizerResult fixed =
+      make_fixed_planes_optimizer()->optimize(scenario.problem, scenario.guess, Deadline::never());
   ASSERT_TRUE(fixed.solved);
   const OptimizerResult from_feasible = solve(scenario, fixed.solution, Deadline::in_seconds(0.0));
   ASSERT_TRUE(from_feasible.solved) << from_feasible.message;
@@ -297,7 +300,8 @@ TEST(NloptJoint, AGuessThroughAnObstacleStartsFromCentroidPlanesWithoutFailing) 
 TEST(NloptJoint, OtherLocalAlgorithmsRunWithoutFailing) {
   const Scenario scenario = scenario_for(4, 2, 6);
   for (const char* name : {"LD_CCSAQ", "LD_SLSQP", "LD_LBFGS", "LN_COBYLA"}) {
-    const OptimizerResult result = solve(scenario, scenario.guess, Deadline::never(), bounded(name));
+    const OptimizerResult result =
+        solve(scenario, scenario.guess, Deadline::never(), bounded(name));
     if (result.solved) {
       EXPECT_LE(check_contract(scenario.problem, result.solution).violation, 1e-6) << name;
     } else {

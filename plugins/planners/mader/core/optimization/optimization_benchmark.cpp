@@ -62,7 +62,8 @@ void measure(benchmark::State& state, Solve solve) {
     const auto start = std::chrono::steady_clock::now();
     const std::optional<double> cost = solve(scenario);
     micros.push_back(
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+            .count());
     if (cost) {
       ++solved;
       relative_cost[index] = *cost / guess_cost(scenario);
@@ -77,7 +78,8 @@ void measure(benchmark::State& state, Solve solve) {
   }
   std::sort(micros.begin(), micros.end());
   const auto at = [&](double q) {
-    return micros[std::min(micros.size() - 1, static_cast<std::size_t>(q * static_cast<double>(micros.size())))];
+    return micros[std::min(micros.size() - 1,
+                           static_cast<std::size_t>(q * static_cast<double>(micros.size())))];
   };
   state.counters["median_us"] = at(0.5);
   state.counters["p99_us"] = at(0.99);

@@ -98,8 +98,8 @@ inline ControlPoints with_free_points(const SplineProblem& problem,
 inline ControlPoints bent_guess(const SplineProblem& problem, const Vec3& offset) {
   const int free = problem.basis->num_pol() - 2;
   std::vector<Vec3> points;
-  const Vec3 start = initial_control_points(problem.p0, problem.v0, problem.a0,
-                                            problem.grid.delta_t)[2];
+  const Vec3 start =
+      initial_control_points(problem.p0, problem.v0, problem.a0, problem.grid.delta_t)[2];
   for (int b = 0; b < free; ++b) {
     const double s = static_cast<double>(b + 1) / free;
     const double bend = b + 1 == free ? 0.0 : 1.0;
@@ -197,12 +197,12 @@ inline Scenario crossing_scenario(const ScenarioOptions& options, std::uint64_t 
     for (int o = 0; o < options.obstacles; ++o) {
       const double along = 0.8 + 2.8 * unit(random);
       const Vec3 route = options.goal - options.p0;
-      const Vec3 crossing = options.p0 + along / route.norm() * route +
-                            Vec3(0.0, 0.0, 0.4 * (unit(random) - 0.5));
+      const Vec3 crossing =
+          options.p0 + along / route.norm() * route + Vec3(0.0, 0.0, 0.4 * (unit(random) - 0.5));
       const double heading = 2.0 * M_PI * unit(random);
-      const Vec3 velocity = (0.5 + 1.5 * unit(random)) *
-                            Vec3(0.3 * std::cos(heading), std::copysign(1.0, std::sin(heading)),
-                                 0.0);
+      const Vec3 velocity =
+          (0.5 + 1.5 * unit(random)) *
+          Vec3(0.3 * std::cos(heading), std::copysign(1.0, std::sin(heading)), 0.0);
       const double t_cross = horizon * unit(random);
       const double half_side = 0.2 + 0.2 * unit(random) + options.own_radius;
       IntervalHulls hulls;
@@ -217,8 +217,7 @@ inline Scenario crossing_scenario(const ScenarioOptions& options, std::uint64_t 
     }
 
     for (const double size : {0.0, 0.5, 1.0, 1.5, 2.0}) {
-      for (const Vec3& direction : {Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1),
-                                    Vec3(0, 0, -1)}) {
+      for (const Vec3& direction : {Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(0, 0, 1), Vec3(0, 0, -1)}) {
         SplineSolution& guess = scenario.guess;
         guess.control_points = bent_guess(problem, size * direction);
         if (auto planes = separating_planes(problem, guess.control_points)) {

@@ -186,9 +186,9 @@ void SplineModel::add_box_rows(const AffinePoint& point, const Vec3& limit,
 
 Eigen::VectorXd SplineModel::free_variables(const ControlPoints& control_points) const {
   if (control_points.cols() != num_segments_ + 3) {
-    throw std::invalid_argument("SplineModel: " + std::to_string(control_points.cols()) +
-                                " control points, expected num_pol + 3 = " +
-                                std::to_string(num_segments_ + 3));
+    throw std::invalid_argument(
+        "SplineModel: " + std::to_string(control_points.cols()) +
+        " control points, expected num_pol + 3 = " + std::to_string(num_segments_ + 3));
   }
   Eigen::VectorXd x(num_variables());
   for (int b = 0; b < num_free_points_; ++b) x.segment<3>(3 * b) = control_points.col(3 + b);
@@ -260,8 +260,7 @@ Violation SplineModel::violation_without_planes(const Eigen::VectorXd& x) const 
   Violation result;
   result.fixed = std::max(0.0, fixed_violation_);
   if (kinematic_rows_.size() > 0) {
-    result.kinematics =
-        std::max(0.0, (kinematic_rows_.G * x - kinematic_rows_.h).maxCoeff());
+    result.kinematics = std::max(0.0, (kinematic_rows_.G * x - kinematic_rows_.h).maxCoeff());
   }
   for (const AffinePoint& v : vertices_) {
     result.sphere =

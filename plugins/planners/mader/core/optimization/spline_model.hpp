@@ -37,15 +37,16 @@ struct AffinePoint {
 
   Vec3 at(const Eigen::VectorXd& x) const;
   /// d(e . point)/dx for a direction e: weights[b] * e in the entries of free point b.
-  void add_gradient(const Vec3& direction, double scale, Eigen::Ref<Eigen::VectorXd> gradient) const;
+  void add_gradient(const Vec3& direction, double scale,
+                    Eigen::Ref<Eigen::VectorXd> gradient) const;
 };
 
 /// How far a candidate is from feasible, per kind of constraint (0 when satisfied).
 struct Violation {
-  double planes = 0.0;        ///< plane value beyond -1 (own side) or 1 (obstacle side)
-  double sphere = 0.0;        ///< metres outside the planning sphere
-  double kinematics = 0.0;    ///< velocity, acceleration or jerk beyond its limit
-  double fixed = 0.0;         ///< the start state's own violation (no x can change it)
+  double planes = 0.0;      ///< plane value beyond -1 (own side) or 1 (obstacle side)
+  double sphere = 0.0;      ///< metres outside the planning sphere
+  double kinematics = 0.0;  ///< velocity, acceleration or jerk beyond its limit
+  double fixed = 0.0;       ///< the start state's own violation (no x can change it)
   double max() const;
 };
 

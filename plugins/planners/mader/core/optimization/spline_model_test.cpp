@@ -51,7 +51,8 @@ double trajectory_cost(const SplineProblem& problem, const ControlPoints& points
   for (int j = 0; j < problem.basis->num_pol(); ++j) {
     cost += (trajectory.derivative((j + 0.5) * dt, 3) * dt * dt * dt).squaredNorm();
   }
-  return cost + problem.terminal_weight * (points.col(points.cols() - 1) - problem.goal).squaredNorm();
+  return cost +
+         problem.terminal_weight * (points.col(points.cols() - 1) - problem.goal).squaredNorm();
 }
 
 TEST(SplineModel, FreeVariablesRoundTripThroughTheControlPoints) {
