@@ -54,7 +54,8 @@ std::string single_agent_pipeline(const std::string& motion, double speed, const
          ", nominal_speed: 8.0, nominal_acceleration: 20.0}\n"
          "sensing: {plugin: sim_mocap, rate: 100, noise: isotropic, sigma: 0.1}\n"
          "predictors:\n  forecast: {plugin: " + predictor + "}\n"
-         "planners:\n  mader: {plugin: mader, v_max: [10, 10, 10], a_max: [20, 20, 20], j_max: [30, 30, 30]}\n"
+         "planners:\n  mader: {plugin: mader, v_max: [10, 10, 10], a_max: [20, 20, 20], j_max: [30, 30, 30], "
+         "planning_radius: 10, factor_alloc: 1.5}\n"
          "agents:\n  - {name: uav0, start: [0, 0, 1], goal: [90, 0, 1], perception_range: 10.0, "
          "predictor: forecast, planner: mader}\n";
 }

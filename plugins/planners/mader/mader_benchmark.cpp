@@ -97,7 +97,8 @@ void replan(benchmark::State& state, OptimizerKind optimizer) {
   }
   std::sort(seconds.begin(), seconds.end());
   auto quantile = [&](double q) {
-    return seconds[std::min(seconds.size() - 1, static_cast<std::size_t>(std::ceil(q * seconds.size())) - 1)];
+    const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(seconds.size())));
+    return seconds[std::min(seconds.size(), std::max<std::size_t>(rank, 1)) - 1];
   };
   state.counters["median_ms"] = quantile(0.5) * 1e3;
   state.counters["p99_ms"] = quantile(0.99) * 1e3;

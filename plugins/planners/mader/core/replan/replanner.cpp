@@ -55,6 +55,12 @@ std::unique_ptr<Optimizer> make_optimizer(const MaderOptions& options) {
   return make_fixed_planes_optimizer();
 }
 
+/// Why the search stopped, for the plan's message: a user tuning samples or max_expansions needs it.
+std::string search_summary(const SearchStats& stats) {
+  const char* stop = stats.timed_out ? "its time budget ran out" : stats.exhausted ? "every node was tried" : "max_expansions was reached";
+  return " (" + std::to_string(stats.expansions) + " expansions; " + stop + ")";
+}
+
 PlanResult failure(PlanStatus status, std::string message) {
   PlanResult result;
   result.status = status;
@@ -185,7 +191,8 @@ PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadl
   result.stats.phases.push_back({"search", search_seconds});
   if (!guess || (!guess->collision_free && options_.optimizer == OptimizerKind::fixed_planes)) {
     result.status = search_.stats().timed_out ? PlanStatus::timeout : PlanStatus::infeasible;
-    result.message = guess ? "the search found no collision-free guess" : "the search found no feasible first segment";
+    result.message = (guess ? "the search found no collision-free guess" : "the search found no feasible first segment") +
+                     search_summary(search_.stats());
     return result;
   }
 

@@ -16,6 +16,16 @@ MaderOptions paper_options() {
   return options;
 }
 
+/// The double-integrator time ignores j_max: from hover, with MADER's factor_alloc of 1, a plan
+/// reaches well short of a sub-goal 4 m away (the terminal cost trades the rest); 2.5 times that
+/// time is enough to arrive within 5 cm.
+MaderOptions arriving_options() {
+  MaderOptions options = paper_options();
+  options.factor_alloc = 2.5;
+  options.factor_alloc_close = 2.5;
+  return options;
+}
+
 PlanningProblem hovering_at(const Vec3& position, const Vec3& goal) {
   PlanningProblem p;
   p.now = 0.0;
@@ -48,7 +58,7 @@ void expect_within_limits(const Trajectory& t, const KinematicLimits& limits) {
 }
 
 TEST(Replanner, FreeSpaceHeadsForTheSubGoalOnThePlanningSphere) {
-  Replanner replanner(paper_options(), 1);
+  Replanner replanner(arriving_options(), 1);
   const PlanningProblem problem = hovering_at(Vec3(0, 0, 1), Vec3(90, 0, 1));
   const PlanResult result = replanner.plan(problem, Deadline::in_seconds(1.0));
   ASSERT_TRUE(has_solution(result.status)) << result.message;
@@ -62,7 +72,7 @@ TEST(Replanner, FreeSpaceHeadsForTheSubGoalOnThePlanningSphere) {
 }
 
 TEST(Replanner, ReachableGoalIsExact) {
-  Replanner replanner(paper_options(), 1);
+  Replanner replanner(arriving_options(), 1);
   const PlanResult result = replanner.plan(hovering_at(Vec3(0, 0, 1), Vec3(2, 1, 1)), Deadline::in_seconds(1.0));
   ASSERT_EQ(result.status, PlanStatus::exact) << result.message;
   EXPECT_LE((result.trajectory.position(result.trajectory.end_time()) - Vec3(2, 1, 1)).norm(), 0.05);
@@ -88,7 +98,7 @@ TEST(Replanner, AvoidsAnObstacleStandingOnTheRoute) {
 }
 
 TEST(Replanner, ReportsTheConflictWithATrajectoryReceivedWhilePlanning) {
-  Replanner replanner(paper_options(), 1);
+  Replanner replanner(arriving_options(), 1);
   const PlanningProblem problem = hovering_at(Vec3(0, 0, 1), Vec3(90, 0, 1));
   ASSERT_TRUE(has_solution(replanner.plan(problem, Deadline::in_seconds(1.0)).status));
   SharedTrajectory blocker;

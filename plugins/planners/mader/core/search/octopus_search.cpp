@@ -253,23 +253,24 @@ void OctopusSearch::Workspace::add_fixed_control_points() {
 }
 
 void OctopusSearch::Workspace::choose_voxel_size(double fraction) {
+  // MADER sizes the voxel from the lengths of q_2's steps. At cruise those are all about
+  // v * span, so every lateral alternative fell into one voxel and the tree collapsed to one
+  // path: the voxel is sized from the spacing of the sampled children instead, so siblings stay
+  // apart and only nodes that different parents bring within fraction * spacing are merged.
   const Node& root = nodes.back();
   const detail::VelocityWindow window = detail::velocity_window(
       knots, kRootIndex, root.velocity, root.acceleration, problem->limits, shrink);
-  double shortest = std::numeric_limits<double>::infinity();
-  double longest = 0.0;
+  double spacing = std::numeric_limits<double>::infinity();
   if (!window.empty()) {
     const double span = knots.position_span(kRootIndex) / 3.0;
-    Vec3 v;
-    for (std::uint32_t flat = 0; flat < order.size(); ++flat) {
-      if (!sample(flat, window, v)) continue;
-      const double step = span * v.norm();
-      shortest = std::min(shortest, step);
-      longest = std::max(longest, step);
+    for (int axis = 0; axis < 3; ++axis) {
+      const double width = window.hi[axis] - window.lo[axis];
+      if (samples[axis] > 1 && width > kCollapsedWidth)
+        spacing = std::min(spacing, span * width / static_cast<double>(samples[axis] - 1));
     }
   }
   const double floor = kMinimumVoxelFraction * problem->sphere_radius;
-  voxel_size = longest > 0.0 ? std::max(floor, shortest + fraction * (longest - shortest)) : floor;
+  voxel_size = std::isfinite(spacing) ? std::max(floor, fraction * spacing) : floor;
 }
 
 bool OctopusSearch::Workspace::worse(std::uint32_t a, std::uint32_t b) const {

@@ -6,8 +6,9 @@
 // is needed to stop). Every child completes a segment (the window q_{i-2} .. q_{i+1}); it is
 // pruned if that segment breaks a kinematic limit (velocity vertices in hull_basis, acceleration
 // ends, jerk), leaves the planning sphere (its position vertices), or falls in a voxel already
-// expanded at its level (voxel size = min + fraction_voxel_size * (max - min) of the step lengths
-// of q_2's children). A node's segment must be separable from every obstacle hull of that
+// expanded at its level (voxel size = fraction_voxel_size * the spacing of q_2's sampled children,
+// not MADER's min + fraction * (max - min) of their step lengths, which merges every lateral
+// alternative at cruise speed). A node's segment must be separable from every obstacle hull of that
 // interval (Separator); that test runs when the node is taken from the open list, so the voxel
 // keeps the best node that passes it. Priority g + bias * h: g = summed control-point distances,
 // h = distance to the goal.
