@@ -31,6 +31,7 @@ struct MaderOptions {
   double factor_alloc_close = 1.5;  ///< ... when the goal is closer than dist_factor_alloc_close
   double dist_factor_alloc_close = 2.0;
   double inflation = 0.0;         ///< m added to every hull (MADER's alpha + beta)
+  double uncertainty_cap = 0.3;    ///< m: sqrt(lambda_max(P)) of the retry after a failed replan
   double goal_radius = 0.15;      ///< m: a committed plan ending this close to the goal is kept
   OptimizerKind optimizer = OptimizerKind::fixed_planes;
   NloptJointOptions nlopt;

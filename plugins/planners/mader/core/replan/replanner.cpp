@@ -127,7 +127,8 @@ void Replanner::add_relevant(IntervalHulls hulls, const Vec3& centre) {
   if (reaches) spline_problem_.obstacles.push_back(std::move(hulls));
 }
 
-std::string Replanner::check(const Trajectory& trajectory, const PlanningProblem& problem) const {
+std::string Replanner::check(const Trajectory& trajectory, const std::vector<Forecast>& obstacles,
+                             double radius) const {
   const double start = trajectory.start_time();
   const double end = trajectory.end_time();
   const auto samples = static_cast<int>(std::ceil((end - start) / options_.check_step));
@@ -138,10 +139,10 @@ std::string Replanner::check(const Trajectory& trajectory, const PlanningProblem
         !within_limits(point.acceleration, options_.limits.a_max) ||
         !within_limits(point.jerk, options_.limits.j_max))
       return "the check found the kinematic limits broken at t = " + std::to_string(t);
-    for (const Forecast& forecast : problem.obstacles) {
+    for (const Forecast& forecast : obstacles) {
       const AxisAlignedBox box{forecast.mean_at(t),
                                forecast.half_extent + Vec3::Constant(forecast.inflation_radius_at(t) + options_.inflation)};
-      if (sphere_intersects_box(point.position, problem.radius, box))
+      if (sphere_intersects_box(point.position, radius, box))
         return "the check found the plan inside obstacle " + std::to_string(forecast.obstacle) +
                "'s inflated box at t = " + std::to_string(t);
     }
@@ -174,21 +175,62 @@ PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadl
   spline_problem_.v0 = a.velocity;
   spline_problem_.a0 = a.acceleration;
   spline_problem_.goal = sub_goal;
+  const double budget = std::clamp(t_a - problem.now, options_.min_budget, options_.max_budget);
+  PlanResult result = attempt(problem, problem.obstacles, within(budget, deadline));
+  if (!has_solution(result.status) && result.status != PlanStatus::timeout &&
+      exceeds_uncertainty_cap(problem.obstacles)) {
+    PlanResult capped = attempt(problem, capped_uncertainty(problem.obstacles), within(budget, deadline));
+    capped.stats.phases.insert(capped.stats.phases.begin(), result.stats.phases.begin(), result.stats.phases.end());
+    capped.stats.iterations += result.stats.iterations;
+    if (has_solution(capped.status))
+      capped.message = "planned with the forecast uncertainty capped at " + std::to_string(options_.uncertainty_cap) +
+                       " m: with all of it, " + result.message;
+    else
+      capped.message = result.message + "; with the forecast uncertainty capped, " + capped.message;
+    result = std::move(capped);
+  }
+  if (has_solution(result.status)) result.status = goal_in_reach ? PlanStatus::exact : PlanStatus::approximate;
+  result.stats.phases.push_back({"total", total.seconds()});
+  return result;
+}
+
+bool Replanner::exceeds_uncertainty_cap(const std::vector<Forecast>& obstacles) const {
+  const double cap_squared = options_.uncertainty_cap * options_.uncertainty_cap;
+  return std::any_of(obstacles.begin(), obstacles.end(), [&](const Forecast& forecast) {
+    return std::any_of(forecast.covariances.begin(), forecast.covariances.end(),
+                       [&](const Mat3& p) { return Forecast::largest_eigenvalue(p) > cap_squared; });
+  });
+}
+
+std::vector<Forecast> Replanner::capped_uncertainty(const std::vector<Forecast>& obstacles) const {
+  // Scaling P keeps the ellipsoid's shape (and the linear interpolation between grid points
+  // stays below the cap, lambda_max being convex) while its largest axis is at most the cap.
+  const double cap_squared = options_.uncertainty_cap * options_.uncertainty_cap;
+  std::vector<Forecast> capped = obstacles;
+  for (Forecast& forecast : capped)
+    for (Mat3& p : forecast.covariances) {
+      const double largest = Forecast::largest_eigenvalue(p);
+      if (largest > cap_squared) p *= cap_squared / largest;
+    }
+  return capped;
+}
+
+PlanResult Replanner::attempt(const PlanningProblem& problem, const std::vector<Forecast>& obstacles,
+                              const Deadline& deadline) {
   spline_problem_.obstacles.clear();
   const double own_radius = problem.radius + options_.inflation;
-  for (const Forecast& forecast : problem.obstacles)
-    add_relevant(obstacle_hulls(forecast, spline_problem_.grid, own_radius), a.position);
+  const Vec3& a = spline_problem_.p0;
+  for (const Forecast& forecast : obstacles) add_relevant(obstacle_hulls(forecast, spline_problem_.grid, own_radius), a);
   for (const SharedTrajectory& other : problem.others)
-    if (other.committed) add_relevant(agent_hulls(other, spline_problem_.grid, own_radius), a.position);
+    if (other.committed) add_relevant(agent_hulls(other, spline_problem_.grid, own_radius), a);
 
-  const double budget = std::clamp(t_a - problem.now, options_.min_budget, options_.max_budget);
+  const double budget = deadline.remaining_seconds();
   const Stopwatch search_time;
   const std::optional<SplineSolution> guess =
       search_.run(spline_problem_, within(options_.kappa * budget, deadline), mix(seed_ ^ mix(replans_)));
-  const double search_seconds = search_time.seconds();
   PlanResult result;
   result.stats.iterations = static_cast<int>(search_.stats().expansions);
-  result.stats.phases.push_back({"search", search_seconds});
+  result.stats.phases.push_back({"search", search_time.seconds()});
   if (!guess || (!guess->collision_free && options_.optimizer == OptimizerKind::fixed_planes)) {
     result.status = search_.stats().timed_out ? PlanStatus::timeout : PlanStatus::infeasible;
     result.message = (guess ? "the search found no collision-free guess" : "the search found no feasible first segment") +
@@ -211,17 +253,17 @@ PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadl
   }
 
   const Stopwatch check_time;
-  Trajectory trajectory = to_trajectory(solution->control_points, basis_, t_a, *delta_t);
-  const std::string problem_found = check(trajectory, problem);
+  Trajectory trajectory =
+      to_trajectory(solution->control_points, basis_, spline_problem_.grid.t_start, spline_problem_.grid.delta_t);
+  const std::string problem_found = check(trajectory, obstacles, problem.radius);
   result.stats.phases.push_back({"check", check_time.seconds()});
-  result.stats.phases.push_back({"total", total.seconds()});
   if (!problem_found.empty()) {
     result.status = PlanStatus::infeasible;
     result.message = problem_found;
     return result;
   }
   last_ = Candidate{spline_problem_.grid, solution->control_points};
-  result.status = goal_in_reach ? PlanStatus::exact : PlanStatus::approximate;
+  result.status = PlanStatus::approximate;
   result.trajectory = std::move(trajectory);
   return result;
 }

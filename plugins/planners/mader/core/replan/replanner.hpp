@@ -16,7 +16,11 @@
 //      optimiser fails but the search's guess is collision-free and feasible, the guess is used;
 //   7. a check of the resulting trajectory, sampled every check_step, against every forecast's
 //      inflated box and the kinematic limits: the last line of defence, which should never fire;
-//   8. the exact conversion to an SDK trajectory that starts at A and ends at rest.
+//   8. the exact conversion to an SDK trajectory that starts at A and ends at rest;
+//   9. if steps 5 to 8 found nothing and some forecast's sqrt(lambda_max(P)) exceeds
+//      uncertainty_cap, they run once more with every covariance scaled down to that cap. MADER
+//      would keep the committed trajectory, which was planned against older forecasts and may
+//      now cross the obstacle; a plan around the likely positions is the safer of the two.
 // The budget is the time from now to A, clamped to [lower, upper]_bound_runtime, and never beyond
 // the host's deadline.
 #pragma once
@@ -56,7 +60,12 @@ class Replanner {
   std::optional<double> interval_length(const TrajectoryPoint& a, const Vec3& sub_goal, double distance_to_goal,
                                         std::string* why) const;
   void add_relevant(IntervalHulls hulls, const Vec3& centre);
-  std::string check(const Trajectory& trajectory, const PlanningProblem& problem) const;
+  /// Steps 5 to 8 against `obstacles`, from the grid and start state already in spline_problem_;
+  /// the status is `approximate` on success (plan() decides between exact and approximate).
+  PlanResult attempt(const PlanningProblem& problem, const std::vector<Forecast>& obstacles, const Deadline& deadline);
+  bool exceeds_uncertainty_cap(const std::vector<Forecast>& obstacles) const;
+  std::vector<Forecast> capped_uncertainty(const std::vector<Forecast>& obstacles) const;
+  std::string check(const Trajectory& trajectory, const std::vector<Forecast>& obstacles, double radius) const;
 
   MaderOptions options_;
   std::uint64_t seed_;
