@@ -28,7 +28,7 @@ ParamSchema mader_parameters() {
   schema.add(ParamSpec::integer("samples_x", d.search.samples_x, "search: velocity samples along x").at_least(1).at_most(50));
   schema.add(ParamSpec::integer("samples_y", d.search.samples_y, "search: velocity samples along y").at_least(1).at_most(50));
   schema.add(ParamSpec::integer("samples_z", d.search.samples_z, "search: velocity samples along z").at_least(1).at_most(50));
-  schema.add(ParamSpec::real("fraction_voxel_size", d.search.fraction_voxel_size, "search: voxel size as a fraction of the step range").at_least(0.0).at_most(1.0));
+  schema.add(ParamSpec::real("fraction_voxel_size", d.search.fraction_voxel_size, "search: voxel size as a fraction of the spacing of the sampled children of q_2 (MADER: of the step-length range)").at_least(0.0).at_most(1.0));
   schema.add(ParamSpec::real("bias", d.search.bias, "search: weight of the distance to the goal in the priority").at_least(0.0));
   schema.add(ParamSpec::real("alpha_shrink", d.search.alpha_shrink, "search: shrink of the sampled velocity window").greater_than(0.0).at_most(1.0));
   schema.add(ParamSpec::integer("max_expansions", static_cast<std::int64_t>(d.search.max_expansions), "search: node expansions per replan (a budget that is the same on every machine)").at_least(1));
