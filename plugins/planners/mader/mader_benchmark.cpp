@@ -1,7 +1,9 @@
 // One MADER replan (search, optimisation and checks) on problems like the paper's: the agent
-// cruising along +x at 8 m/s, obstacles on constant-velocity forecasts crossing its next few
-// metres, other agents on straight committed trajectories nearby. 64 different problems per
-// configuration (seeded), each replan timed on its own; the counters give the median and p99.
+// cruising along +x at 8 m/s, obstacles on constant-velocity forecasts crossing its route 5 to
+// 10 m ahead when it gets there (nearer crossings cannot be dodged: at 8 m/s the first segment is
+// all but fixed by the start state), other agents on straight committed trajectories nearby. 64 different problems per
+// configuration (seeded), each replan timed on its own; the counters give the median and p99 and
+// the share solved, and the label the first failure's reason.
 //
 //   ./build/bench/mader_benchmark --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
@@ -54,7 +56,7 @@ PlanningProblem make_problem(int obstacles, int agents, std::uint64_t seed) {
   p.state.position = Vec3(0.0, 0.0, 1.0);
   p.state.velocity = Vec3(8.0, 0.0, 0.0);
   for (int i = 0; i < obstacles; ++i) {
-    const Vec3 crossing(uniform(2.0, 8.0), uniform(-1.0, 1.0), 1.0 + uniform(-0.5, 0.5));
+    const Vec3 crossing(uniform(5.0, 10.0), uniform(-1.0, 1.0), 1.0 + uniform(-0.5, 0.5));
     const Vec3 velocity = Vec3(uniform(-5.0, 0.0), uniform(-3.0, 3.0), uniform(-1.0, 1.0));
     const double arrival = crossing.x() / 8.0;
     p.obstacles.push_back(cv_forecast(i + 1, 0.0, crossing - velocity * arrival, velocity, 0.1));
@@ -71,9 +73,12 @@ PlanningProblem make_problem(int obstacles, int agents, std::uint64_t seed) {
   return p;
 }
 
+/// The planner as configs/default.yaml sets it.
 MaderOptions paper_options(OptimizerKind optimizer) {
   MaderOptions options;
   options.limits = {Vec3::Constant(10.0), Vec3::Constant(20.0), Vec3::Constant(30.0)};
+  options.planning_radius = 10.0;
+  options.factor_alloc = 1.5;
   options.optimizer = optimizer;
   return options;
 }
@@ -86,12 +91,14 @@ void replan(benchmark::State& state, OptimizerKind optimizer) {
   Replanner replanner(paper_options(optimizer), 7);
   std::vector<double> seconds;
   int solved = 0;
+  std::string first_failure;
   std::size_t next = 0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     const PlanResult result = replanner.plan(problems[next], Deadline::in_seconds(0.5));
     seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     solved += has_solution(result.status) ? 1 : 0;
+    if (!has_solution(result.status) && first_failure.empty()) first_failure = result.message;
     benchmark::DoNotOptimize(result);
     next = (next + 1) % problems.size();
   }
@@ -103,6 +110,7 @@ void replan(benchmark::State& state, OptimizerKind optimizer) {
   state.counters["median_ms"] = quantile(0.5) * 1e3;
   state.counters["p99_ms"] = quantile(0.99) * 1e3;
   state.counters["solved"] = static_cast<double>(solved) / static_cast<double>(seconds.size());
+  if (!first_failure.empty()) state.SetLabel("first failure: " + first_failure);
 }
 
 void FixedPlanes(benchmark::State& state) { replan(state, OptimizerKind::fixed_planes); }
