@@ -24,7 +24,10 @@ world:
 sensing: {plugin: sim_mocap, rate: 100, noise: isotropic, sigma: 0.2}
 
 predictors:
-  pof: {plugin: kf_cv}
+  # At 100 Hz with sigma 0.2 m, a velocity from the first two fixes has sigma 28 m/s; starting
+  # from velocity 0 with sigma_v0 = 10 m/s forecasts young tracks far better (0.5 s ahead RMSE
+  # 1.7 m against 3.3 m on seed 1).
+  pof: {plugin: kf_cv, initialisation: single_point}
 
 planners:
   # R_a 10 m, the perception range: beyond it there is nothing to plan around. factor_alloc 1.5:

@@ -36,7 +36,7 @@ ParamSchema mader_parameters() {
   schema.add(ParamSpec::real("factor_alloc_close", d.factor_alloc_close, "time allocation factor near the goal").at_least(1.0));
   schema.add(ParamSpec::real("dist_factor_alloc_close", d.dist_factor_alloc_close, "distance to the goal under which factor_alloc_close applies").at_least(0.0).in("m"));
   schema.add(ParamSpec::real("inflation", d.inflation, "added to every obstacle and agent hull (MADER's alpha + beta)").at_least(0.0).in("m"));
-  schema.add(ParamSpec::real("uncertainty_cap", d.uncertainty_cap, "after a failed replan, retry once with every forecast's sqrt(lambda_max(P)) scaled down to this").at_least(0.0).in("m"));
+  schema.add(ParamSpec::real("uncertainty_cap", d.uncertainty_cap, "a failed replan is retried with every forecast's sqrt(lambda_max(P)) halved, and halved again, down to this").greater_than(0.0).in("m"));
   schema.add(ParamSpec::real("goal_radius", d.goal_radius, "a committed plan ending this close to the goal is kept").greater_than(0.0).in("m"));
   schema.add(ParamSpec::text("optimizer", "fixed_planes", "fixed_planes: planes from the search, convex problem; nlopt_joint: MADER's NLopt joint optimisation").one_of({"fixed_planes", "nlopt_joint"}));
   schema.add(ParamSpec::text("nlopt_local", d.nlopt.local_algorithm, "nlopt_joint: the local algorithm inside AUGLAG"));

@@ -176,17 +176,23 @@ PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadl
   spline_problem_.a0 = a.acceleration;
   spline_problem_.goal = sub_goal;
   const double budget = std::clamp(t_a - problem.now, options_.min_budget, options_.max_budget);
-  PlanResult result = attempt(problem, problem.obstacles, within(budget, deadline));
-  if (!has_solution(result.status) && result.status != PlanStatus::timeout &&
-      exceeds_uncertainty_cap(problem.obstacles)) {
-    PlanResult capped = attempt(problem, capped_uncertainty(problem.obstacles), within(budget, deadline));
+  // The retries share the replan's budget.
+  const Deadline replan_deadline = within(budget, deadline);
+  PlanResult result = attempt(problem, problem.obstacles, replan_deadline);
+  // Halve the uncertainty until a plan respects it or the cap is reached: the plan keeps as much
+  // of the forecast's uncertainty as the obstacles leave room for.
+  const std::string full_failure = result.message;
+  for (double cap = largest_uncertainty(problem.obstacles) / 2.0;
+       !has_solution(result.status) && result.status != PlanStatus::timeout && 2.0 * cap > options_.uncertainty_cap;
+       cap /= 2.0) {
+    cap = std::max(cap, options_.uncertainty_cap);
+    PlanResult capped = attempt(problem, capped_uncertainty(problem.obstacles, cap), replan_deadline);
     capped.stats.phases.insert(capped.stats.phases.begin(), result.stats.phases.begin(), result.stats.phases.end());
     capped.stats.iterations += result.stats.iterations;
-    if (has_solution(capped.status))
-      capped.message = "planned with the forecast uncertainty capped at " + std::to_string(options_.uncertainty_cap) +
-                       " m: with all of it, " + result.message;
-    else
-      capped.message = result.message + "; with the forecast uncertainty capped, " + capped.message;
+    capped.message = has_solution(capped.status)
+                         ? "planned with the forecast uncertainty capped at " + std::to_string(cap) + " m: with all of it, " +
+                               full_failure
+                         : full_failure + "; with the uncertainty capped at " + std::to_string(cap) + " m, " + capped.message;
     result = std::move(capped);
   }
   if (has_solution(result.status)) result.status = goal_in_reach ? PlanStatus::exact : PlanStatus::approximate;
@@ -194,23 +200,21 @@ PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadl
   return result;
 }
 
-bool Replanner::exceeds_uncertainty_cap(const std::vector<Forecast>& obstacles) const {
-  const double cap_squared = options_.uncertainty_cap * options_.uncertainty_cap;
-  return std::any_of(obstacles.begin(), obstacles.end(), [&](const Forecast& forecast) {
-    return std::any_of(forecast.covariances.begin(), forecast.covariances.end(),
-                       [&](const Mat3& p) { return Forecast::largest_eigenvalue(p) > cap_squared; });
-  });
+double Replanner::largest_uncertainty(const std::vector<Forecast>& obstacles) {
+  double largest = 0.0;
+  for (const Forecast& forecast : obstacles)
+    for (const Mat3& p : forecast.covariances) largest = std::max(largest, Forecast::largest_eigenvalue(p));
+  return std::sqrt(largest);
 }
 
-std::vector<Forecast> Replanner::capped_uncertainty(const std::vector<Forecast>& obstacles) const {
+std::vector<Forecast> Replanner::capped_uncertainty(const std::vector<Forecast>& obstacles, double cap) {
   // Scaling P keeps the ellipsoid's shape (and the linear interpolation between grid points
   // stays below the cap, lambda_max being convex) while its largest axis is at most the cap.
-  const double cap_squared = options_.uncertainty_cap * options_.uncertainty_cap;
   std::vector<Forecast> capped = obstacles;
   for (Forecast& forecast : capped)
     for (Mat3& p : forecast.covariances) {
       const double largest = Forecast::largest_eigenvalue(p);
-      if (largest > cap_squared) p *= cap_squared / largest;
+      if (largest > cap * cap) p *= cap * cap / largest;
     }
   return capped;
 }

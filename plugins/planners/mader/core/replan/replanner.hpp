@@ -17,10 +17,11 @@
 //   7. a check of the resulting trajectory, sampled every check_step, against every forecast's
 //      inflated box and the kinematic limits: the last line of defence, which should never fire;
 //   8. the exact conversion to an SDK trajectory that starts at A and ends at rest;
-//   9. if steps 5 to 8 found nothing and some forecast's sqrt(lambda_max(P)) exceeds
-//      uncertainty_cap, they run once more with every covariance scaled down to that cap. MADER
-//      would keep the committed trajectory, which was planned against older forecasts and may
-//      now cross the obstacle; a plan around the likely positions is the safer of the two.
+//   9. if steps 5 to 8 found nothing, they run again with every covariance scaled so that
+//      sqrt(lambda_max(P)) is at most half the largest one, then a quarter, ..., down to
+//      uncertainty_cap. MADER would keep the committed trajectory, which was planned against
+//      older forecasts and may now cross the obstacle; a plan that respects as much of the new
+//      forecasts' uncertainty as the obstacles leave room for is the safer of the two.
 // The budget is the time from now to A, clamped to [lower, upper]_bound_runtime, and never beyond
 // the host's deadline.
 #pragma once
@@ -63,8 +64,9 @@ class Replanner {
   /// Steps 5 to 8 against `obstacles`, from the grid and start state already in spline_problem_;
   /// the status is `approximate` on success (plan() decides between exact and approximate).
   PlanResult attempt(const PlanningProblem& problem, const std::vector<Forecast>& obstacles, const Deadline& deadline);
-  bool exceeds_uncertainty_cap(const std::vector<Forecast>& obstacles) const;
-  std::vector<Forecast> capped_uncertainty(const std::vector<Forecast>& obstacles) const;
+  /// The largest sqrt(lambda_max(P)) over every forecast point.
+  static double largest_uncertainty(const std::vector<Forecast>& obstacles);
+  static std::vector<Forecast> capped_uncertainty(const std::vector<Forecast>& obstacles, double cap);
   std::string check(const Trajectory& trajectory, const std::vector<Forecast>& obstacles, double radius) const;
 
   MaderOptions options_;

@@ -97,6 +97,22 @@ TEST(Replanner, AvoidsAnObstacleStandingOnTheRoute) {
     EXPECT_FALSE(sphere_intersects_box(result.trajectory.position(t), problem.radius, box)) << "t = " << t;
 }
 
+TEST(Replanner, RetriesWithLessUncertaintyWhenAllOfItLeavesNoPlan) {
+  Replanner replanner(arriving_options(), 1);
+  PlanningProblem problem = hovering_at(Vec3(0, 0, 1), Vec3(90, 0, 1));
+  // sqrt(lambda_max) = 6 m: the inflated box holds the start, so no plan respects all of it.
+  Forecast uncertain = standing_obstacle(7, Vec3(3.0, 0, 1));
+  uncertain.covariances.assign(uncertain.means.size(), 36.0 * Mat3::Identity());
+  problem.obstacles.push_back(uncertain);
+  const PlanResult result = replanner.plan(problem, Deadline::in_seconds(1.0));
+  ASSERT_TRUE(has_solution(result.status)) << result.message;
+  EXPECT_THAT(result.message, HasSubstr("capped at"));
+  EXPECT_THAT(result.message, HasSubstr("with all of it, the search found no feasible first segment"));
+  const AxisAlignedBox box{Vec3(3.0, 0, 1), Vec3::Constant(0.15 + replanner.options().uncertainty_cap)};
+  for (double t = result.trajectory.start_time(); t <= result.trajectory.end_time(); t += 0.001)
+    EXPECT_FALSE(sphere_intersects_box(result.trajectory.position(t), problem.radius, box)) << "t = " << t;
+}
+
 TEST(Replanner, ReportsTheConflictWithATrajectoryReceivedWhilePlanning) {
   Replanner replanner(arriving_options(), 1);
   const PlanningProblem problem = hovering_at(Vec3(0, 0, 1), Vec3(90, 0, 1));
