@@ -19,7 +19,9 @@ run_suite() {
 
 run_suite build -DCMAKE_BUILD_TYPE=RelWithDebInfo
 if [ "${1:-}" != "--no-sanitize" ]; then
-  # The sanitizer pass needs no benchmarks; halt_on_error makes any report fail the test.
+  # The sanitizer pass needs no benchmarks; halt_on_error makes any report fail the test. -O1 with
+  # line tables only keeps CI's build time down; the reports still name file and line.
   ASAN_OPTIONS=detect_leaks=1:halt_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    run_suite build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFORESIGHT_SANITIZE=ON -DFORESIGHT_BUILD_BENCHMARKS=OFF
+    run_suite build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+    -DFORESIGHT_SANITIZE=ON -DFORESIGHT_BUILD_BENCHMARKS=OFF
 fi
