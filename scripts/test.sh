@@ -20,8 +20,11 @@ run_suite() {
 run_suite build -DCMAKE_BUILD_TYPE=RelWithDebInfo
 if [ "${1:-}" != "--no-sanitize" ]; then
   # The sanitizer pass needs no benchmarks; halt_on_error makes any report fail the test. -O1 with
-  # line tables only keeps CI's build time down; the reports still name file and line.
+  # line tables only keeps CI's build time down; the reports still name file and line. At -O1,
+  # GCC 12 reports std::variant's vector member as maybe-uninitialized (a known false positive
+  # that depends on the optimisation level); the -O2 pass keeps that warning as an error.
   ASAN_OPTIONS=detect_leaks=1:halt_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    run_suite build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+    run_suite build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG -Wno-maybe-uninitialized" \
     -DFORESIGHT_SANITIZE=ON -DFORESIGHT_BUILD_BENCHMARKS=OFF
 fi
