@@ -63,30 +63,6 @@ double arc_length(const Trajectory& motion, double a, double b) {
   return length;
 }
 
-/// The value of nearest rank `percent` in `sorted`: the smallest value with at least percent % of
-/// the values at or below it, i.e. sorted[ceil(n * percent / 100) - 1].
-double nearest_rank(const std::vector<double>& sorted, std::size_t percent) {
-  const std::size_t rank = std::max<std::size_t>(1, (sorted.size() * percent + 99) / 100);
-  return sorted[rank - 1];
-}
-
-LatencySummary summarize(std::vector<double> values) {
-  LatencySummary summary;
-  summary.count = values.size();
-  if (values.empty()) {
-    summary.mean = summary.median = summary.p99 = summary.max = kNaN;
-    return summary;
-  }
-  double sum = 0.0;
-  for (double v : values) sum += v;
-  summary.mean = sum / static_cast<double>(values.size());
-  std::sort(values.begin(), values.end());
-  summary.median = nearest_rank(values, 50);
-  summary.p99 = nearest_rank(values, 99);
-  summary.max = values.back();
-  return summary;
-}
-
 /// Runs one contact scan, naming the pair in any error.
 template <typename Describe>
 void scan_pair(const detail::RelativeMotion& motion, const detail::ContactShape& shape, double t0,
@@ -289,8 +265,8 @@ RunMetrics RunMetricsRecorder::finish(double end_time, bool timed_out,
     AgentMetrics metrics = record.metrics;
     metrics.success =
         metrics.reached_goal && metrics.obstacle_collisions == 0 && metrics.agent_collisions == 0;
-    metrics.replan_latency = summarize(record.charged_latency);
-    metrics.compute_latency = summarize(record.compute_latency);
+    metrics.replan_latency = LatencySummary::of(record.charged_latency);
+    metrics.compute_latency = LatencySummary::of(record.compute_latency);
     run.success = run.success && metrics.success;
     run.agents.push_back(std::move(metrics));
   }

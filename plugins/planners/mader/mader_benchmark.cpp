@@ -12,6 +12,7 @@
 #include <chrono>
 #include <random>
 
+#include "foresight/run_metrics.hpp"
 #include "replan/replanner.hpp"
 
 namespace foresight::mader {
@@ -102,13 +103,9 @@ void replan(benchmark::State& state, OptimizerKind optimizer) {
     benchmark::DoNotOptimize(result);
     next = (next + 1) % problems.size();
   }
-  std::sort(seconds.begin(), seconds.end());
-  auto quantile = [&](double q) {
-    const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(seconds.size())));
-    return seconds[std::min(seconds.size(), std::max<std::size_t>(rank, 1)) - 1];
-  };
-  state.counters["median_ms"] = quantile(0.5) * 1e3;
-  state.counters["p99_ms"] = quantile(0.99) * 1e3;
+  const LatencySummary summary = LatencySummary::of(seconds);
+  state.counters["median_ms"] = summary.median * 1e3;
+  state.counters["p99_ms"] = summary.p99 * 1e3;
   state.counters["solved"] = static_cast<double>(solved) / static_cast<double>(seconds.size());
   if (!first_failure.empty()) state.SetLabel("first failure: " + first_failure);
 }

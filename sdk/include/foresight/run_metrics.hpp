@@ -5,6 +5,7 @@
 // `compute_latency`, which is the wall-clock time plan() took on this machine.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -19,6 +20,32 @@ struct LatencySummary {
   double median = 0.0;
   double p99 = 0.0;
   double max = 0.0;
+
+  /// The summary of `values` (NaN for none); median and p99 by nearest rank, as the host reports
+  /// them, so that benchmarks and run metrics agree.
+  static LatencySummary of(std::vector<double> values) {
+    LatencySummary summary;
+    summary.count = values.size();
+    if (values.empty()) {
+      summary.mean = summary.median = summary.p99 = summary.max = std::numeric_limits<double>::quiet_NaN();
+      return summary;
+    }
+    double sum = 0.0;
+    for (double v : values) sum += v;
+    summary.mean = sum / static_cast<double>(values.size());
+    std::sort(values.begin(), values.end());
+    summary.median = nearest_rank(values, 50);
+    summary.p99 = nearest_rank(values, 99);
+    summary.max = values.back();
+    return summary;
+  }
+
+  /// The smallest value of `sorted` with at least percent % of the values at or below it, i.e.
+  /// sorted[ceil(n * percent / 100) - 1].
+  static double nearest_rank(const std::vector<double>& sorted, std::size_t percent) {
+    const std::size_t rank = std::max<std::size_t>(1, (sorted.size() * percent + 99) / 100);
+    return sorted[rank - 1];
+  }
 };
 
 struct AgentMetrics {

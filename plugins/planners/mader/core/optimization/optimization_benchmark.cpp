@@ -19,6 +19,7 @@
 #include <optional>
 #include <vector>
 
+#include "foresight/run_metrics.hpp"
 #include "optimization/fixed_planes.hpp"
 #include "optimization/optimization_test_support.hpp"
 #include "optimization/optimizer.hpp"
@@ -76,13 +77,9 @@ void measure(benchmark::State& state, Solve solve) {
     cost_sum += *cost;
     ++costs;
   }
-  std::sort(micros.begin(), micros.end());
-  const auto at = [&](double q) {
-    return micros[std::min(micros.size() - 1,
-                           static_cast<std::size_t>(q * static_cast<double>(micros.size())))];
-  };
-  state.counters["median_us"] = at(0.5);
-  state.counters["p99_us"] = at(0.99);
+  const LatencySummary summary = LatencySummary::of(micros);
+  state.counters["median_us"] = summary.median;
+  state.counters["p99_us"] = summary.p99;
   state.counters["solved"] = static_cast<double>(solved) / static_cast<double>(micros.size());
   state.counters["cost_vs_guess"] = costs > 0 ? cost_sum / costs : 0.0;
 }
