@@ -15,6 +15,7 @@ using testing::check_contract;
 using testing::crossing_scenario;
 using testing::kGoalTolerance;
 using testing::own_vertices;
+using testing::scenario_for;
 using testing::Scenario;
 using testing::ScenarioOptions;
 
@@ -121,13 +122,6 @@ Kkt kkt_at(const ConvexQcqp& problem, const Eigen::VectorXd& x, double active_ba
   }
   kkt.stationarity = residual.norm() / std::max(1.0, objective_gradient.norm());
   return kkt;
-}
-
-Scenario scenario_for(int num_pol, int obstacles, std::uint64_t seed) {
-  ScenarioOptions options;
-  options.num_pol = num_pol;
-  options.obstacles = obstacles;
-  return crossing_scenario(options, seed);
 }
 
 OptimizerResult solve(const Scenario& scenario, const Deadline& deadline = Deadline::never()) {

@@ -14,15 +14,9 @@ using testing::check_contract;
 using testing::crossing_scenario;
 using testing::kGoalTolerance;
 using testing::own_vertices;
+using testing::scenario_for;
 using testing::Scenario;
 using testing::ScenarioOptions;
-
-Scenario scenario_for(int num_pol, int obstacles, std::uint64_t seed) {
-  ScenarioOptions options;
-  options.num_pol = num_pol;
-  options.obstacles = obstacles;
-  return crossing_scenario(options, seed);
-}
 
 /// MADER's settings with an evaluation budget, so that a run is the same on every machine.
 NloptJointOptions bounded(const char* local_algorithm = "LD_MMA") {

@@ -234,4 +234,12 @@ inline Scenario crossing_scenario(const ScenarioOptions& options, std::uint64_t 
   }
 }
 
+/// crossing_scenario with the default options but for num_pol and the number of obstacles.
+inline Scenario scenario_for(int num_pol, int obstacles, std::uint64_t seed) {
+  ScenarioOptions options;
+  options.num_pol = num_pol;
+  options.obstacles = obstacles;
+  return crossing_scenario(options, seed);
+}
+
 }  // namespace foresight::mader::testing

@@ -10,17 +10,10 @@ namespace foresight::mader {
 namespace {
 
 using testing::check_contract;
-using testing::crossing_scenario;
 using testing::own_vertices;
+using testing::scenario_for;
 using testing::Scenario;
 using testing::ScenarioOptions;
-
-Scenario scenario_for(int num_pol, int obstacles, std::uint64_t seed) {
-  ScenarioOptions options;
-  options.num_pol = num_pol;
-  options.obstacles = obstacles;
-  return crossing_scenario(options, seed);
-}
 
 /// x near the guess, by up to `spread` metres per coordinate.
 Eigen::VectorXd random_x(const SplineModel& model, const Scenario& scenario, double spread,
