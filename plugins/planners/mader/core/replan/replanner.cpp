@@ -182,10 +182,9 @@ PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadl
   // Halve the uncertainty until a plan respects it or the cap is reached: the plan keeps as much
   // of the forecast's uncertainty as the obstacles leave room for.
   const std::string full_failure = result.message;
-  for (double cap = largest_uncertainty(problem.obstacles) / 2.0;
-       !has_solution(result.status) && result.status != PlanStatus::timeout && 2.0 * cap > options_.uncertainty_cap;
-       cap /= 2.0) {
-    cap = std::max(cap, options_.uncertainty_cap);
+  double cap = largest_uncertainty(problem.obstacles);
+  while (!has_solution(result.status) && result.status != PlanStatus::timeout && cap > options_.uncertainty_cap) {
+    cap = std::max(cap / 2.0, options_.uncertainty_cap);
     PlanResult capped = attempt(problem, capped_uncertainty(problem.obstacles, cap), replan_deadline);
     capped.stats.phases.insert(capped.stats.phases.begin(), result.stats.phases.begin(), result.stats.phases.end());
     capped.stats.iterations += result.stats.iterations;
