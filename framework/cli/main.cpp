@@ -5,10 +5,21 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-#include <boost/filesystem.hpp>
-#include <cstdio>
-#include <iostream>
+#include <unistd.h>
 
+#include <atomic>
+#include <boost/filesystem.hpp>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <thread>
+
+#include "bench/bench_directory.hpp"
+#include "bench/bench_error.hpp"
+#include "bench/bench_runner.hpp"
+#include "bench/bench_summary.hpp"
+#include "config/bench_spec.hpp"
 #include "cli/run_report.hpp"
 #include "config/pipeline_spec.hpp"
 #include "foresight/version.hpp"
@@ -27,7 +38,21 @@ enum ExitCode : int {
   kUsageError = 2,
   kConfigurationError = 3,
   kRunFailed = 4,
+  kInterrupted = 130,
 };
+
+std::atomic<bool> g_stop_requested{false};
+
+extern "C" void request_stop(int) { g_stop_requested.store(true); }
+
+/// Ctrl-C (and SIGTERM, as a batch scheduler sends) stops a bench cleanly instead of killing it.
+void stop_on_interrupt() {
+  struct sigaction action {};
+  action.sa_handler = request_stop;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
 
 std::string default_output_directory(const std::string& config_path, std::uint64_t seed) {
   return (boost::filesystem::path("out") / boost::filesystem::path(config_path).stem() /
@@ -106,6 +131,92 @@ int plugins_command(const std::vector<std::string>& directories, const std::stri
   return kSuccess;
 }
 
+/// --shard: "k/N", or "slurm" for the task of a Slurm job array (its task id among the array's).
+Shard shard_from_option(const std::string& text) {
+  if (text != "slurm") return parse_shard(text);
+  const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
+  const char* first = std::getenv("SLURM_ARRAY_TASK_MIN");
+  const char* count = std::getenv("SLURM_ARRAY_TASK_COUNT");
+  if (id == nullptr || first == nullptr || count == nullptr)
+    throw std::invalid_argument(
+        "--shard slurm needs SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_MIN and SLURM_ARRAY_TASK_COUNT (run it inside a "
+        "Slurm job array, sbatch --array=1-N)");
+  return parse_shard(std::to_string(std::stoll(id) - std::stoll(first) + 1) + "/" + count);
+}
+
+std::string default_bench_directory(const std::string& bench_path, const Shard& shard) {
+  boost::filesystem::path path = boost::filesystem::path("out") / "bench" / boost::filesystem::path(bench_path).stem();
+  if (shard.count > 1) path /= fmt::format("shard-{}-of-{}", shard.number, shard.count);
+  return path.string();
+}
+
+void print_bench_totals(const BenchDirectory& directory) {
+  const BenchSummary summary = summarise_bench(directory.axes(), directory.records(nullptr));
+  std::cout << fmt::format("{:<16} {:>6} {:>10} {:>9} {:>12}\n", "algorithm", "runs", "successes", "success",
+                           "nav time");
+  for (const AlgorithmTotal& total : summary.totals)
+    std::cout << fmt::format("{:<16} {:>6} {:>10} {:>8.1f}% {:>10.2f} s\n", total.algorithm, total.runs, total.successes,
+                             100.0 * total.success_rate, total.navigation_duration);
+  for (const PairComparison& pair : summary.pairs)
+    if (pair.scope == "all")
+      std::cout << fmt::format("{} vs {}: {:+.1f} points of success on {} paired seeds (McNemar p = {:.3g}), navigation "
+                               "time {:+.1f}%\n",
+                               pair.a, pair.b, 100.0 * pair.difference, pair.paired_seeds, pair.p_value,
+                               100.0 * pair.navigation_change);
+}
+
+int bench_command(const std::string& bench_path, int jobs, std::string directory, const std::string& shard_text) {
+  Shard shard;
+  try {
+    if (!shard_text.empty()) shard = shard_from_option(shard_text);
+  } catch (const std::logic_error& error) {  // invalid_argument, and out_of_range from the Slurm numbers
+    std::cerr << "foresight: " << error.what() << "\n";
+    return kUsageError;
+  }
+  const BenchPlan plan(load_bench(bench_path));
+  PluginRegistry registry;
+  std::vector<std::string> plugin_paths;
+  for (const BenchAlgorithm& algorithm : plan.spec().algorithms) {
+    const std::vector<std::string> paths = load_pipeline(algorithm.pipeline).plugin_paths;
+    plugin_paths.insert(plugin_paths.end(), paths.begin(), paths.end());
+  }
+  registry.scan(plugin_search_path(plugin_paths));
+  BenchRunOptions options;
+  options.directory = directory.empty() ? default_bench_directory(bench_path, shard) : directory;
+  options.jobs = jobs > 0 ? jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  options.shard = shard;
+  options.progress = &std::cerr;
+  options.interactive = isatty(STDERR_FILENO) != 0;
+  options.stop = &g_stop_requested;
+  stop_on_interrupt();
+  std::cerr << fmt::format("bench {}: {} runs ({} algorithms x {} motions x {} speeds x {} noise x {} seeds){}, {} at once, "
+                           "into {}\n",
+                           bench_path, plan.runs(shard).size(), plan.axes().algorithms.size(), plan.axes().motions.size(),
+                           plan.axes().speeds.size(), plan.axes().noises.size(), plan.axes().seed_count,
+                           shard.count > 1 ? fmt::format(" in shard {}/{}", shard.number, shard.count) : "",
+                           options.jobs, options.directory);
+  const BenchRunSummary summary = run_bench(plan, registry, options);
+  for (const std::string& warning : summary.warnings) std::cerr << "warning: " << warning << "\n";
+  if (summary.already_done > 0)
+    std::cerr << fmt::format("bench: {} runs were already in {} and were not run again\n", summary.already_done,
+                             options.directory);
+  print_bench_totals(BenchDirectory::existing(options.directory));
+  std::cout << "tables in " << options.directory << ": runs.csv, summary.md, summary.csv, pairs.csv, timing.csv\n";
+  return summary.interrupted ? kInterrupted : kSuccess;
+}
+
+int merge_command(const std::vector<std::string>& inputs, std::string output) {
+  if (output.empty()) output = (boost::filesystem::path(inputs.front()).parent_path() / "merged").string();
+  std::vector<std::string> warnings;
+  const std::uint64_t merged = merge_benches(inputs, output, &warnings);
+  for (const std::string& warning : warnings) std::cerr << "warning: " << warning << "\n";
+  const BenchDirectory directory = BenchDirectory::existing(output);
+  std::cout << fmt::format("merged {} runs of {} from {} directories into {}\n", merged, directory.axes().run_count(),
+                           inputs.size(), output);
+  print_bench_totals(directory);
+  return kSuccess;
+}
+
 /// Runs `command`, mapping each failure to its exit code and a message on stderr.
 template <typename Command>
 int reporting_failures(Command&& command) {
@@ -126,6 +237,9 @@ int reporting_failures(Command&& command) {
   } catch (const RunError& error) {
     std::cerr << "foresight: the run failed: " << error.what() << "\n";
     return kRunFailed;
+  } catch (const BenchError& error) {
+    std::cerr << "foresight: " << error.what() << "\n";
+    return kConfigurationError;
   } catch (const std::exception& error) {
     std::cerr << "foresight: internal error: " << error.what() << "\n";
     return kInternalError;
@@ -145,9 +259,10 @@ int main(int argc, char** argv) {
                                         std::to_string(kAbiVersion) + ")");
   app.require_subcommand(1);
   app.footer(
-      "Exit codes: 0 success; 1 internal error; 2 usage error; 3 configuration error (pipeline file, plugin\n"
-      "parameters, unknown or unloadable plugin, a plugin refusing its configuration); 4 the run failed\n"
-      "(a plugin failed while running). Plugins are searched in the pipeline's plugin_paths, then\n"
+      "Exit codes: 0 success; 1 internal error; 2 usage error; 3 configuration error (pipeline or bench file,\n"
+      "plugin parameters, unknown or unloadable plugin, a plugin refusing its configuration, a results\n"
+      "directory that holds another bench); 4 the run failed (a plugin failed while running); 130 a bench\n"
+      "stopped by Ctrl-C (its finished runs are kept). Plugins are searched in the pipeline's plugin_paths, then\n"
       "FORESIGHT_PLUGIN_PATH (colon-separated), then the install location.");
 
   std::string config_path;
@@ -169,13 +284,38 @@ int main(int argc, char** argv) {
   plugins->add_option("--describe", describe, "Print the parameter schema of plugin NAME.");
   plugins->add_option("--plugin-path", plugin_directories, "Search these directories first.");
 
+  std::string bench_path;
+  int jobs = 0;
+  std::string bench_directory;
+  std::string shard;
+  auto* bench = app.add_subcommand(
+      "bench", "Run a bench file's sweep (algorithms x motions x speeds x noise x seeds) into a results directory.");
+  bench->add_option("bench", bench_path, "The bench YAML file (configs/bench/*.yaml).")->check(CLI::ExistingFile);
+  bench->add_option("--jobs,-j", jobs, "Runs at once (default: every core).")->check(CLI::PositiveNumber);
+  bench->add_option("--out", bench_directory,
+                    "Results directory (default out/bench/<bench>, or out/bench/<bench>/shard-k-of-N). Rerunning into "
+                    "it resumes.");
+  bench->add_option("--shard", shard, "Run only shard k of N (k/N), or `slurm` for this Slurm array task's shard.");
+  std::vector<std::string> merge_inputs;
+  std::string merge_output;
+  auto* merge = bench->add_subcommand("merge", "Merge the results directories of a bench's shards into one.");
+  merge->add_option("directories", merge_inputs, "Results directories of shards of one bench.")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  merge->add_option("--out", merge_output, "Directory for the merged results (default: merged/ beside the first).");
+  bench->require_subcommand(0, 1);
+
   try {
     app.parse(argc, argv);
+    if (*bench && !*merge && bench_path.empty())
+      throw CLI::RequiredError("bench: the bench file (or `merge DIR...`)");
   } catch (const CLI::ParseError& error) {
     const int code = app.exit(error);
     return code == 0 ? kSuccess : kUsageError;
   }
   if (*run) return reporting_failures([&] { return run_command(config_path, seed, output_directory, quiet); });
   if (*validate) return reporting_failures([&] { return validate_command(config_path); });
+  if (*merge) return reporting_failures([&] { return merge_command(merge_inputs, merge_output); });
+  if (*bench) return reporting_failures([&] { return bench_command(bench_path, jobs, bench_directory, shard); });
   return reporting_failures([&] { return plugins_command(plugin_directories, describe); });
 }

@@ -8,11 +8,12 @@ add_library(foresight_config STATIC
   instance_section.cpp
   world_section.cpp
   pipeline_spec.cpp
-  params_for.cpp)
+  params_for.cpp
+  bench_spec.cpp)
 target_include_directories(foresight_config PUBLIC "${PROJECT_SOURCE_DIR}/framework")
 target_link_libraries(foresight_config PUBLIC Foresight::sdk PRIVATE yaml-cpp foresight_warnings)
 
 foresight_add_test(config_test
   SOURCES config_error_test.cpp raw_param_test.cpp pipeline_spec_test.cpp
-          pipeline_errors_test.cpp world_section_test.cpp params_for_test.cpp
+          pipeline_errors_test.cpp world_section_test.cpp params_for_test.cpp bench_spec_test.cpp
   LIBS foresight_config)

@@ -1,13 +1,9 @@
 #include "config/pipeline_spec.hpp"
 
-#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <system_error>
 
 #include "config/instance_section.hpp"
@@ -207,40 +203,9 @@ void place_layout(Diagnostics& diagnostics, const detail::WorldSection& world, P
   }
 }
 
-std::string absolute_directory(const std::string& directory) {
-  std::error_code error;
-  const std::filesystem::path absolute =
-      std::filesystem::absolute(directory.empty() ? "." : directory, error);
-  return (error ? std::filesystem::path(directory) : absolute).lexically_normal().string();
-}
-
-/// The single YAML document of the text, or a report of why there is none.
-std::optional<YAML::Node> parse_document(Diagnostics& diagnostics, const std::string& yaml_text) {
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(yaml_text);
-  } catch (const YAML::DeepRecursion& error) {
-    // yaml-cpp 0.7 gives this one the message "bad file".
-    diagnostics.add(
-        diagnostics.at(error.mark, ""),
-        "invalid YAML: nested more than " + std::to_string(error.depth() - 1) + " levels deep");
-    return std::nullopt;
-  } catch (const YAML::Exception& error) {
-    diagnostics.add(diagnostics.at(error.mark, ""), "invalid YAML: " + error.msg);
-    return std::nullopt;
-  }
-  if (documents.size() > 1) {
-    diagnostics.add(diagnostics.at(documents[1].Mark(), ""),
-                    "a pipeline file holds one YAML document; this is a second one (after "
-                    "`---`), which would be ignored");
-    return std::nullopt;
-  }
-  return documents.empty() ? YAML::Node() : documents.front();
-}
-
 /// The document's top level, or a report of why there is none.
 std::optional<YAML::Node> load_document(Diagnostics& diagnostics, const std::string& yaml_text) {
-  const std::optional<YAML::Node> parsed = parse_document(diagnostics, yaml_text);
+  const std::optional<YAML::Node> parsed = detail::parse_single_document(diagnostics, yaml_text, "pipeline file");
   if (!parsed) return std::nullopt;
   const YAML::Node& document = *parsed;
   if (document.IsNull()) {
@@ -291,7 +256,7 @@ PipelineSpec parse_pipeline(const std::string& yaml_text, const std::string& nam
   Diagnostics diagnostics(name);
   PipelineSpec spec;
   spec.path = name;
-  spec.directory = absolute_directory(directory);
+  spec.directory = detail::absolute_directory(directory);
   if (const auto document = load_document(diagnostics, yaml_text)) {
     MapReader top(diagnostics, Field{*document, diagnostics.at(document->Mark(), ""), true},
                   kTopLevelKeys);
@@ -302,17 +267,8 @@ PipelineSpec parse_pipeline(const std::string& yaml_text, const std::string& nam
 }
 
 PipelineSpec load_pipeline(const std::string& path) {
-  const auto fail = [&path](const std::string& message) {
-    throw ConfigError({Diagnostic{SourceLocation{path, 0, 0, ""}, message}});
-  };
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) fail("is a directory, not a pipeline file");
-  std::ifstream file(path, std::ios::binary);
-  if (!file) fail("cannot open the pipeline file: " + std::generic_category().message(errno));
-  std::ostringstream text;
-  text << file.rdbuf();
-  if (file.bad()) fail("cannot read the pipeline file: " + std::generic_category().message(errno));
-  return parse_pipeline(text.str(), path, std::filesystem::path(path).parent_path().string());
+  const std::string text = detail::read_config_file(path, "pipeline file");
+  return parse_pipeline(text, path, std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace foresight

@@ -1,8 +1,14 @@
 #include "config/yaml_reader.hpp"
 
+#include <yaml-cpp/depthguard.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
+#include <system_error>
 #include <utility>
 
 #include "config/raw_param.hpp"
@@ -257,6 +263,48 @@ std::string join_names(const std::vector<std::string>& names) {
   std::string text;
   for (const std::string& name : names) text += (text.empty() ? "" : ", ") + name;
   return text;
+}
+
+std::string read_config_file(const std::string& path, const std::string& what) {
+  const auto fail = [&path](const std::string& message) {
+    throw ConfigError({Diagnostic{SourceLocation{path, 0, 0, ""}, message}});
+  };
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) fail("is a directory, not a " + what);
+  std::ifstream file(path, std::ios::binary);
+  if (!file) fail("cannot open the " + what + ": " + std::generic_category().message(errno));
+  std::ostringstream text;
+  text << file.rdbuf();
+  if (file.bad()) fail("cannot read the " + what + ": " + std::generic_category().message(errno));
+  return text.str();
+}
+
+std::optional<YAML::Node> parse_single_document(Diagnostics& diagnostics, const std::string& yaml_text,
+                                                const std::string& what) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(yaml_text);
+  } catch (const YAML::DeepRecursion& error) {
+    // yaml-cpp 0.7 gives this one the message "bad file".
+    diagnostics.add(diagnostics.at(error.mark, ""),
+                    "invalid YAML: nested more than " + std::to_string(error.depth() - 1) + " levels deep");
+    return std::nullopt;
+  } catch (const YAML::Exception& error) {
+    diagnostics.add(diagnostics.at(error.mark, ""), "invalid YAML: " + error.msg);
+    return std::nullopt;
+  }
+  if (documents.size() > 1) {
+    diagnostics.add(diagnostics.at(documents[1].Mark(), ""),
+                    "a " + what + " holds one YAML document; this is a second one (after `---`), which would be ignored");
+    return std::nullopt;
+  }
+  return documents.empty() ? YAML::Node() : documents.front();
+}
+
+std::string absolute_directory(const std::string& directory) {
+  std::error_code error;
+  const std::filesystem::path absolute = std::filesystem::absolute(directory.empty() ? "." : directory, error);
+  return (error ? std::filesystem::path(directory) : absolute).lexically_normal().string();
 }
 
 }  // namespace foresight::detail

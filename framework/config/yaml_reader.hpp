@@ -133,6 +133,18 @@ class MapReader {
   std::vector<std::string> known_keys_;  ///< empty: any key
 };
 
+/// The text of the configuration file at `path`; ConfigError at the file when it is a directory,
+/// missing or unreadable. `what` names it in the message ("pipeline file", "bench file").
+std::string read_config_file(const std::string& path, const std::string& what);
+
+/// The single YAML document of `yaml_text` (a null node for an empty text), or nullopt with the
+/// reason reported: invalid YAML, nesting too deep, or a second document.
+std::optional<YAML::Node> parse_single_document(Diagnostics& diagnostics, const std::string& yaml_text,
+                                                const std::string& what);
+
+/// `directory` ("" meaning the working directory) as an absolute, normalised path.
+std::string absolute_directory(const std::string& directory);
+
 /// `path` made absolute: a relative path is taken relative to `directory` (itself absolute).
 std::string resolve_path(const std::string& directory, const std::string& path);
 

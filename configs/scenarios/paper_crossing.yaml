@@ -1,0 +1,33 @@
+# The paper's simulated scenario (section V-C) as the base pipeline of the Table 1 and Table 2
+# benches: one agent flies 90 m between start and goal while 5 obstacles (0.3 m boxes) cross its
+# route; perception range 10 m; the paper's limits v 10, a 20, j 30 per axis. The benches set the
+# layout's motion and speed and the sensing noise; each algorithm picks one of the predictors
+# below for the agent. Run it alone with `foresight run configs/scenarios/paper_crossing.yaml`
+# (MADER on the sinusoid at 5 m/s, no sensing noise).
+seed: 1
+clock: {mode: sim, step: 0.01, max_duration: 40}
+planning: {latency: fixed, fixed_latency: 0.05, budget: 0.5}
+
+world:
+  layout: {count: 5, motion: sinusoid, speed: 5.0, size: [0.3, 0.3, 0.3], nominal_speed: 8.0, nominal_acceleration: 20.0}
+
+sensing: {plugin: sim_mocap, rate: 100, noise: none}
+
+predictors:
+  hold: {plugin: hold_last}                                # MADER: the obstacle stays where it was last seen
+  pof: {plugin: kf_cv, initialisation: single_point}       # POF: the constant-velocity Kalman filter
+  oracle: {plugin: oracle}                                 # the true future: the ceiling
+
+planners:
+  # configs/default.yaml explains R_a 10 and factor_alloc 1.5.
+  mader:
+    plugin: mader
+    v_max: [10, 10, 10]
+    a_max: [20, 20, 20]
+    j_max: [30, 30, 30]
+    planning_radius: 10.0
+    factor_alloc: 1.5
+
+agents:
+  - {name: uav0, start: [0, 0, 1], goal: [90, 0, 1], radius: 0.15, perception_range: 10.0, replan_period: 0.1,
+     predictor: hold, planner: mader}

@@ -1,0 +1,221 @@
+#include "config/bench_spec.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+#include "config/yaml_reader.hpp"
+
+namespace foresight {
+namespace {
+
+using detail::Diagnostics;
+using detail::Field;
+using detail::MapReader;
+
+const std::vector<std::string> kBenchKeys = {"pipeline", "algorithms", "motions", "speeds",
+                                             "noise",    "seeds",      "run_time_limit", "pairs"};
+const std::vector<std::string> kPaperMotionNames = {"straight", "sinusoid", "vertical_wave", "trefoil"};
+
+/// Names end up in CSV cells and Markdown tables: letters, digits, space and _ + - . ( ).
+bool is_table_name(const std::string& name) {
+  const auto allowed = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || std::string_view(" _+-.()").find(c) != std::string_view::npos;
+  };
+  return !name.empty() && name.front() != ' ' && name.back() != ' ' && std::all_of(name.begin(), name.end(), allowed);
+}
+
+void check_table_name(Diagnostics& diagnostics, const SourceLocation& where, const std::string& name,
+                      const std::string& what) {
+  if (!is_table_name(name))
+    diagnostics.add(where, what + " names are letters, digits, spaces and _ + - . ( ) (no leading or trailing space), got \"" +
+                               name + "\"");
+}
+
+BenchAlgorithm read_algorithm(Diagnostics& diagnostics, const MapReader::Entry& entry, const std::string& directory,
+                              const std::string& default_pipeline, bool default_given) {
+  BenchAlgorithm algorithm;
+  algorithm.name = entry.key;
+  algorithm.where = entry.key_where;
+  check_table_name(diagnostics, entry.key_where, entry.key, "algorithm");
+  const Field& value = entry.value;
+  bool names_a_pipeline = false;
+  if (!value.node.IsNull()) {
+    MapReader mapping(diagnostics, value, {"pipeline", "predictor", "planner"});
+    names_a_pipeline = mapping.has("pipeline");
+    mapping.read_existing_file("pipeline", directory, algorithm.pipeline);
+    mapping.read("predictor", detail::text_rule(), algorithm.predictor);
+    mapping.read("planner", detail::text_rule(), algorithm.planner);
+  }
+  if (!names_a_pipeline) algorithm.pipeline = default_pipeline;
+  // A default that was given but does not exist has been reported already.
+  if (!names_a_pipeline && !default_given)
+    diagnostics.add(value.where, "algorithm '" + entry.key +
+                                     "' has no pipeline: give the bench a top-level `pipeline` or the algorithm its own");
+  return algorithm;
+}
+
+std::vector<BenchAlgorithm> read_algorithms(Diagnostics& diagnostics, MapReader& top, const std::string& directory,
+                                            const std::string& default_pipeline) {
+  const bool default_given = top.has("pipeline");
+  const Field field = top.required("algorithms", "a mapping of algorithm name -> {predictor, planner, pipeline}");
+  std::vector<BenchAlgorithm> algorithms;
+  if (!field.present) return algorithms;
+  MapReader mapping(diagnostics, field, MapReader::AnyKeys{},
+                    "a mapping of algorithm name -> {predictor: INSTANCE, planner: INSTANCE, pipeline: FILE}");
+  for (const MapReader::Entry& entry : mapping.entries())
+    algorithms.push_back(read_algorithm(diagnostics, entry, directory, default_pipeline, default_given));
+  if (mapping.is_mapping() && algorithms.empty()) diagnostics.add(field.where, "a bench needs at least one algorithm");
+  return algorithms;
+}
+
+std::vector<MotionKind> read_motions(Diagnostics& diagnostics, const Field& field) {
+  std::vector<MotionKind> motions;
+  for (const Field& item : detail::sequence_items(diagnostics, field, "motion names")) {
+    const std::string name = item.node.IsScalar() ? item.node.Scalar() : "";
+    const auto found = std::find(kPaperMotionNames.begin(), kPaperMotionNames.end(), name);
+    if (found == kPaperMotionNames.end()) {
+      diagnostics.add(item.where, "expected one of " + detail::join_names(kPaperMotionNames) + ", got " +
+                                      detail::describe(item.node) + did_you_mean(name, kPaperMotionNames));
+      continue;
+    }
+    const auto kind = static_cast<MotionKind>(found - kPaperMotionNames.begin());
+    if (std::find(motions.begin(), motions.end(), kind) != motions.end())
+      diagnostics.add(item.where, "motion " + name + " is listed twice");
+    else
+      motions.push_back(kind);
+  }
+  if (field.present && field.node.IsSequence() && field.node.size() == 0)
+    diagnostics.add(field.where, "an empty list; leave `motions` out to keep each pipeline's own motion");
+  return motions;
+}
+
+std::vector<double> read_speeds(MapReader& top) {
+  std::vector<double> speeds;
+  top.read("speeds", detail::real_list_rule("m/s").greater_than(0.0), speeds);
+  const Field field = top.field("speeds");
+  for (std::size_t i = 0; i < speeds.size(); ++i)
+    if (std::find(speeds.begin(), speeds.begin() + static_cast<std::ptrdiff_t>(i), speeds[i]) !=
+        speeds.begin() + static_cast<std::ptrdiff_t>(i))
+      top.diagnostics().add(field.where, "speed " + format_value(speeds[i]) + " is listed twice");
+  if (field.present && field.node.IsSequence() && field.node.size() == 0)
+    top.diagnostics().add(field.where, "an empty list; leave `speeds` out to keep each pipeline's own speed");
+  return speeds;
+}
+
+BenchNoise read_noise(Diagnostics& diagnostics, const Field& item) {
+  BenchNoise noise;
+  noise.where = item.where;
+  MapReader mapping(diagnostics, item, MapReader::AnyKeys{},
+                    "a mapping {name: TEXT, and the sensing parameters to set, e.g. sigma: 0.3}");
+  if (!mapping.is_mapping()) return noise;
+  mapping.required("name", "the setting's name in the tables, e.g. \"sigma 0.3\"");
+  mapping.read("name", detail::text_rule(), noise.name);
+  if (!noise.name.empty()) check_table_name(diagnostics, mapping.field("name").where, noise.name, "noise");
+  for (const MapReader::Entry& entry : mapping.entries()) {
+    if (entry.key == "name") continue;
+    std::string problem;
+    if (auto raw = detail::to_raw_param(entry.value, &problem))
+      noise.sensing.emplace(entry.key, std::move(*raw));
+    else
+      diagnostics.add(entry.value.where, "a sensing parameter is a scalar or a list of scalars, " + problem);
+  }
+  return noise;
+}
+
+std::vector<BenchNoise> read_noises(Diagnostics& diagnostics, const Field& field) {
+  std::vector<BenchNoise> noises;
+  std::set<std::string> names;
+  for (const Field& item : detail::sequence_items(diagnostics, field, "noise settings")) {
+    BenchNoise noise = read_noise(diagnostics, item);
+    if (!noise.name.empty() && !names.insert(noise.name).second)
+      diagnostics.add(item.where, "noise setting \"" + noise.name + "\" is defined twice");
+    noises.push_back(std::move(noise));
+  }
+  if (field.present && field.node.IsSequence() && field.node.size() == 0)
+    diagnostics.add(field.where, "an empty list; leave `noise` out to keep each pipeline's sensing as it is");
+  return noises;
+}
+
+void read_seeds(Diagnostics& diagnostics, MapReader& top, BenchSpec& spec) {
+  const Field field = top.field("seeds");
+  if (!field.present) return;
+  std::int64_t first = static_cast<std::int64_t>(spec.first_seed);
+  std::int64_t count = static_cast<std::int64_t>(spec.seed_count);
+  if (field.node.IsScalar()) {
+    top.read("seeds", detail::integer_rule().at_least(1), count);
+  } else {
+    MapReader mapping(diagnostics, field, {"first", "count"});
+    mapping.read("first", detail::integer_rule().at_least(0), first);
+    mapping.read("count", detail::integer_rule().at_least(1), count);
+  }
+  spec.first_seed = static_cast<std::uint64_t>(first);
+  spec.seed_count = static_cast<std::uint64_t>(count);
+}
+
+std::vector<BenchPair> read_pairs(Diagnostics& diagnostics, const Field& field,
+                                  const std::vector<BenchAlgorithm>& algorithms) {
+  std::vector<std::string> names;
+  for (const BenchAlgorithm& algorithm : algorithms) names.push_back(algorithm.name);
+  std::vector<BenchPair> pairs;
+  for (const Field& item : detail::sequence_items(diagnostics, field, "pairs [A, B] of algorithm names")) {
+    if (!item.node.IsSequence() || item.node.size() != 2 || !item.node[0].IsScalar() || !item.node[1].IsScalar()) {
+      diagnostics.add(item.where, "expected a pair [A, B] of algorithm names, got " + detail::describe(item.node));
+      continue;
+    }
+    BenchPair pair{item.node[0].Scalar(), item.node[1].Scalar(), item.where};
+    bool known = true;
+    for (const std::string& name : {pair.a, pair.b})
+      if (std::find(names.begin(), names.end(), name) == names.end()) {
+        diagnostics.add(item.where, "no algorithm named '" + name + "'" + did_you_mean(name, names) +
+                                        "; the algorithms are " + detail::join_names(names));
+        known = false;
+      }
+    if (known && pair.a == pair.b) diagnostics.add(item.where, "a pair compares two different algorithms, got " + pair.a + " twice");
+    else if (known) pairs.push_back(std::move(pair));
+  }
+  return pairs;
+}
+
+void read_bench(Diagnostics& diagnostics, MapReader& top, const std::string& directory, BenchSpec& spec) {
+  std::string default_pipeline;
+  top.read_existing_file("pipeline", directory, default_pipeline);
+  spec.algorithms = read_algorithms(diagnostics, top, directory, default_pipeline);
+  spec.motions = read_motions(diagnostics, top.field("motions"));
+  spec.motions_where = top.field("motions").where;
+  spec.speeds = read_speeds(top);
+  spec.speeds_where = top.field("speeds").where;
+  spec.noises = read_noises(diagnostics, top.field("noise"));
+  read_seeds(diagnostics, top, spec);
+  top.read("run_time_limit", detail::real_rule("s").greater_than(0.0), spec.run_time_limit);
+  spec.pairs = read_pairs(diagnostics, top.field("pairs"), spec.algorithms);
+}
+
+}  // namespace
+
+BenchSpec parse_bench(const std::string& yaml_text, const std::string& name, const std::string& directory) {
+  Diagnostics diagnostics(name);
+  BenchSpec spec;
+  spec.path = name;
+  spec.text = yaml_text;
+  const std::optional<YAML::Node> document = detail::parse_single_document(diagnostics, yaml_text, "bench file");
+  if (document && !document->IsMap()) {
+    diagnostics.add(document->IsNull() ? SourceLocation{name, 0, 0, ""} : diagnostics.at(document->Mark(), ""),
+                    "a bench file is a mapping of keys (" + detail::join_names(kBenchKeys) + "), got " +
+                        detail::describe(*document));
+  } else if (document) {
+    MapReader top(diagnostics, Field{*document, diagnostics.at(document->Mark(), ""), true}, kBenchKeys);
+    read_bench(diagnostics, top, detail::absolute_directory(directory), spec);
+  }
+  diagnostics.throw_if_any();
+  return spec;
+}
+
+BenchSpec load_bench(const std::string& path) {
+  return parse_bench(detail::read_config_file(path, "bench file"), path,
+                     std::filesystem::path(path).parent_path().string());
+}
+
+}  // namespace foresight

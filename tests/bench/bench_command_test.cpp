@@ -1,0 +1,280 @@
+// The bench command end to end, with the real plugins: what CI checks of configs/bench/smoke.yaml,
+// that results do not depend on --jobs or on sharding, that a bench resumes and stops cleanly,
+// and that runs which crash, hang or fail are recorded as such.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <streambuf>
+
+#include "bench/bench_directory.hpp"
+#include "bench/bench_error.hpp"
+#include "bench/bench_runner.hpp"
+#include "config/bench_spec.hpp"
+
+namespace foresight {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kPaperPipeline = std::string(FORESIGHT_SOURCE_DIR) + "/configs/scenarios/paper_crossing.yaml";
+
+/// 12 short runs: two algorithms, one motion, two speeds, three seeds.
+const std::string kTinyBench = "pipeline: " + kPaperPipeline +
+                               "\n"
+                               "algorithms: {MADER: {predictor: hold}, POF+MADER: {predictor: pof}}\n"
+                               "motions: [straight]\n"
+                               "speeds: [1, 5]\n"
+                               "seeds: 3\n"
+                               "pairs: [[POF+MADER, MADER]]\n";
+
+std::string read_file(const fs::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+/// A CSV file as rows of cells by column name; the test's own reader (no quoted cells expected).
+std::vector<std::map<std::string, std::string>> read_csv(const fs::path& path) {
+  std::ifstream file(path);
+  std::string line;
+  std::getline(file, line);
+  const auto split = [](const std::string& text) {
+    std::vector<std::string> cells;
+    std::stringstream stream(text);
+    for (std::string cell; std::getline(stream, cell, ',');) cells.push_back(cell);
+    if (!text.empty() && text.back() == ',') cells.emplace_back();
+    return cells;
+  };
+  const std::vector<std::string> header = split(line);
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(file, line)) {
+    const std::vector<std::string> cells = split(line);
+    EXPECT_EQ(cells.size(), header.size()) << path << ": " << line;
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+class BenchCommand : public ::testing::Test {
+ protected:
+  BenchCommand() {
+    root_ = fs::temp_directory_path() / ("foresight_bench_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                                         "_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+    registry_.scan(plugin_search_path({FORESIGHT_BENCH_FIXTURES}));
+  }
+  ~BenchCommand() override {
+    std::error_code ignored;
+    fs::remove_all(root_, ignored);
+  }
+
+  BenchPlan plan_of(const std::string& text, const std::string& name = "bench.yaml") {
+    const fs::path file = root_ / name;
+    std::ofstream(file) << text;
+    return BenchPlan(load_bench(file.string()));
+  }
+
+  BenchRunSummary run(const BenchPlan& plan, const std::string& directory, int jobs, Shard shard = {},
+                      std::ostream* progress = nullptr, const std::atomic<bool>* stop = nullptr) {
+    BenchRunOptions options;
+    options.directory = (root_ / directory).string();
+    options.jobs = jobs;
+    options.shard = shard;
+    options.progress = progress;
+    options.stop = stop;
+    return run_bench(plan, registry_, options);
+  }
+
+  fs::path root_;
+  PluginRegistry registry_;
+};
+
+TEST_F(BenchCommand, SmokeBenchTablesAgreeWithItsRuns) {
+  const BenchPlan plan(load_bench(std::string(FORESIGHT_SOURCE_DIR) + "/configs/bench/smoke.yaml"));
+  const BenchRunSummary summary = run(plan, "smoke", 2);
+  EXPECT_FALSE(summary.interrupted);
+  EXPECT_EQ(summary.ran, plan.axes().run_count());
+  EXPECT_EQ(summary.not_completed, 0U);
+
+  const auto runs = read_csv(root_ / "smoke" / "runs.csv");
+  const auto cells = read_csv(root_ / "smoke" / "summary.csv");
+  ASSERT_EQ(runs.size(), plan.axes().run_count());
+  const BenchAxes& axes = plan.axes();
+  ASSERT_EQ(cells.size(), axes.motions.size() * axes.noises.size() * axes.algorithms.size() * axes.speeds.size());
+  std::map<std::string, std::pair<int, int>> counted;  // cell -> (runs, successes), from runs.csv
+  for (const auto& row : runs) {
+    auto& [count, successes] = counted[row.at("motion") + "|" + row.at("noise") + "|" + row.at("algorithm") + "|" + row.at("speed")];
+    ++count;
+    successes += row.at("success") == "1" ? 1 : 0;
+  }
+  for (const auto& cell : cells) {
+    const std::string key = cell.at("motion") + "|" + cell.at("noise") + "|" + cell.at("algorithm") + "|" + cell.at("speed");
+    ASSERT_EQ(counted.count(key), 1U) << "a summary cell without runs: " << key;
+    EXPECT_EQ(std::stoi(cell.at("runs")), counted[key].first) << key;
+    EXPECT_EQ(std::stoi(cell.at("successes")), counted[key].second) << key;
+    const double rate = std::stod(cell.at("success_rate"));
+    EXPECT_GE(rate, 0.0) << key;
+    EXPECT_LE(rate, 1.0) << key;
+    EXPECT_LE(std::stod(cell.at("success_low")), rate) << key;
+    EXPECT_GE(std::stod(cell.at("success_high")), rate) << key;
+  }
+  EXPECT_EQ(counted.size(), cells.size());
+  const std::string markdown = read_file(root_ / "smoke" / "summary.md");
+  EXPECT_NE(markdown.find("| POF+MADER | MADER | all | " + std::to_string(runs.size() / 2) + " |"), std::string::npos)
+      << markdown;
+}
+
+TEST_F(BenchCommand, RunsCsvIsTheSameWithOneOrTwoJobs) {
+  const BenchPlan plan = plan_of(kTinyBench);
+  run(plan, "one", 1);
+  run(plan, "two", 2);
+  const std::string one = read_file(root_ / "one" / "runs.csv");
+  EXPECT_EQ(one, read_file(root_ / "two" / "runs.csv"));
+  EXPECT_EQ(read_file(root_ / "one" / "summary.csv"), read_file(root_ / "two" / "summary.csv"));
+  EXPECT_EQ(std::count(one.begin(), one.end(), '\n'), 13);
+}
+
+TEST_F(BenchCommand, TwoShardsMergedEqualTheWholeBench) {
+  const BenchPlan plan = plan_of(kTinyBench);
+  run(plan, "whole", 2);
+  EXPECT_EQ(run(plan, "first", 1, Shard{1, 2}).ran, 6U);
+  EXPECT_EQ(run(plan, "second", 1, Shard{2, 2}).ran, 6U);
+  const std::string shard_runs = read_file(root_ / "first" / "runs.csv");
+  EXPECT_EQ(std::count(shard_runs.begin(), shard_runs.end(), '\n'), 7);
+  std::vector<std::string> warnings;
+  const std::uint64_t merged =
+      merge_benches({(root_ / "first").string(), (root_ / "second").string()}, (root_ / "merged").string(), &warnings);
+  EXPECT_EQ(merged, 12U);
+  EXPECT_TRUE(warnings.empty());
+  EXPECT_EQ(read_file(root_ / "merged" / "runs.csv"), read_file(root_ / "whole" / "runs.csv"));
+  EXPECT_EQ(read_file(root_ / "merged" / "summary.md"), read_file(root_ / "whole" / "summary.md"));
+}
+
+TEST_F(BenchCommand, ShardsOfDifferentBenchesDoNotMerge) {
+  run(plan_of(kTinyBench, "a.yaml"), "a", 2, Shard{1, 2});
+  run(plan_of(kTinyBench + "run_time_limit: 100\n", "b.yaml"), "b", 2, Shard{2, 2});
+  EXPECT_THROW(merge_benches({(root_ / "a").string(), (root_ / "b").string()}, (root_ / "m").string(), nullptr), BenchError);
+}
+
+TEST_F(BenchCommand, ARerunSkipsFinishedRunsAndRedoesACutOffOne) {
+  const BenchPlan plan = plan_of(kTinyBench);
+  run(plan, "full", 2);
+  const std::string expected = read_file(root_ / "full" / "runs.csv");
+  // Keep five records and half of the sixth, as a bench killed while writing would leave them.
+  std::istringstream journal(read_file(root_ / "full" / "journal.jsonl"));
+  std::string kept, line;
+  for (int i = 0; i < 5 && std::getline(journal, line); ++i) kept += line + "\n";
+  std::getline(journal, line);
+  kept += line.substr(0, line.size() / 2);
+  std::ofstream(root_ / "full" / "journal.jsonl", std::ios::trunc) << kept;
+
+  const BenchRunSummary resumed = run(plan, "full", 2);
+  EXPECT_EQ(resumed.already_done, 5U);
+  EXPECT_EQ(resumed.ran, 7U);
+  ASSERT_EQ(resumed.warnings.size(), 1U);
+  EXPECT_NE(resumed.warnings[0].find("journal.jsonl:6: not a whole run record"), std::string::npos) << resumed.warnings[0];
+  EXPECT_EQ(read_file(root_ / "full" / "runs.csv"), expected);
+  EXPECT_EQ(run(plan, "full", 2).ran, 0U);
+}
+
+TEST_F(BenchCommand, ADirectoryOfAnotherBenchIsRefused) {
+  run(plan_of(kTinyBench), "results", 2);
+  try {
+    run(plan_of(kTinyBench + "run_time_limit: 100\n"), "results", 2);
+    FAIL() << "a changed bench wrote into the old bench's directory";
+  } catch (const BenchError& error) {
+    EXPECT_NE(std::string(error.what()).find("holds the results of another bench"), std::string::npos) << error.what();
+  }
+}
+
+/// Stands in for Ctrl-C: sets the stop flag when the bench reports progress for the second time.
+class StopAfterProgress : public std::streambuf {
+ public:
+  explicit StopAfterProgress(std::atomic<bool>& stop) : stop_(stop) {}
+
+ protected:
+  int overflow(int c) override {
+    if (c == '\n' && ++lines_ == 2) stop_ = true;
+    return c;
+  }
+
+ private:
+  std::atomic<bool>& stop_;
+  int lines_ = 0;
+};
+
+TEST_F(BenchCommand, StoppingKeepsTheFinishedRunsAndTheRerunCompletesTheBench) {
+  const BenchPlan plan = plan_of(kTinyBench);
+  std::atomic<bool> stop{false};
+  StopAfterProgress buffer(stop);
+  std::ostream progress(&buffer);
+  const BenchRunSummary stopped = run(plan, "stopped", 1, {}, &progress, &stop);
+  EXPECT_TRUE(stopped.interrupted);
+  EXPECT_GT(stopped.ran, 0U);
+  EXPECT_LT(stopped.ran, 12U);
+  const auto kept = read_csv(root_ / "stopped" / "runs.csv");
+  EXPECT_EQ(kept.size(), stopped.ran);
+  const BenchRunSummary rest = run(plan, "stopped", 2);
+  EXPECT_EQ(rest.already_done, stopped.ran);
+  EXPECT_EQ(rest.ran, 12U - stopped.ran);
+  run(plan, "straight_through", 2);
+  EXPECT_EQ(read_file(root_ / "stopped" / "runs.csv"), read_file(root_ / "straight_through" / "runs.csv"));
+}
+
+TEST_F(BenchCommand, RunsThatCrashHangOrFailAreRecordedAsSuch) {
+  std::ofstream(root_ / "unruly.yaml")
+      << "plugin_paths: [" FORESIGHT_BENCH_FIXTURES "]\n"
+         "clock: {mode: sim, step: 0.01, max_duration: 5}\n"
+         "world: {layout: {count: 1, motion: straight, speed: 1.0}}\n"
+         "sensing: {plugin: sim_mocap, noise: none}\n"
+         "predictors: {hold: {plugin: hold_last}}\n"
+         "planners: {crash: {plugin: crashing_planner}, hang: {plugin: hanging_planner},\n"
+         "           fail: {plugin: failing_activation_planner}}\n"
+         "agents: [{name: uav0, start: [0, 0, 1], goal: [10, 0, 1], predictor: hold, planner: crash}]\n";
+  const BenchPlan plan = plan_of(
+      "pipeline: unruly.yaml\n"
+      "algorithms: {CRASH: {planner: crash}, HANG: {planner: hang}, FAIL: {planner: fail}}\n"
+      "seeds: 1\n"
+      "run_time_limit: 1\n");
+  const BenchRunSummary summary = run(plan, "unruly", 3);
+  EXPECT_EQ(summary.ran, 3U);
+  EXPECT_EQ(summary.not_completed, 3U);
+  const auto runs = read_csv(root_ / "unruly" / "runs.csv");
+  ASSERT_EQ(runs.size(), 3U);
+  EXPECT_EQ(runs[0].at("status"), "crashed");
+  EXPECT_NE(runs[0].at("detail").find("killed by signal 9"), std::string::npos) << runs[0].at("detail");
+  EXPECT_EQ(runs[1].at("status"), "overran");
+  EXPECT_EQ(runs[2].at("status"), "error");
+  EXPECT_NE(runs[2].at("detail").find("the solver licence has expired"), std::string::npos) << runs[2].at("detail");
+  const auto cells = read_csv(root_ / "unruly" / "summary.csv");
+  for (const auto& cell : cells) {
+    EXPECT_EQ(cell.at("runs"), "1");
+    EXPECT_EQ(cell.at("successes"), "0");
+  }
+  EXPECT_NE(read_file(root_ / "unruly" / "summary.md").find("| HANG | straight | 1 m/s | configured | 1 | overran |"), std::string::npos);
+}
+
+TEST_F(BenchCommand, APipelineThatCannotBeBuiltIsReportedBeforeAnyRun) {
+  const BenchPlan plan = plan_of("pipeline: " + kPaperPipeline +
+                                 "\nalgorithms: {MADER: {predictor: hold}}\nnoise: [{name: odd, sigma: -1}]\nseeds: 1\n");
+  try {
+    run(plan, "bad", 1);
+    FAIL() << "a sensing parameter out of range was accepted";
+  } catch (const ConfigError& error) {
+    const std::string text = error.what();
+    EXPECT_NE(text.find("the pipeline of MADER / sinusoid / 5 m/s / odd cannot be built"), std::string::npos) << text;
+    EXPECT_NE(text.find("sigma"), std::string::npos) << text;
+  }
+  EXPECT_FALSE(fs::exists(root_ / "bad" / "runs.csv"));
+}
+
+}  // namespace
+}  // namespace foresight
