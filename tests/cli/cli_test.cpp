@@ -1,11 +1,17 @@
 // The `foresight` program as a user runs it: commands, listing, exit codes, messages.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <thread>
 
 namespace {
 
@@ -88,6 +94,89 @@ TEST(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(foresight("run").exit_code, 2);
   EXPECT_EQ(foresight("run /no/such/file.yaml").exit_code, 2);
   EXPECT_EQ(foresight("fly configs/default.yaml").exit_code, 2);
+}
+
+TEST(Cli, BenchRunsASweepAndPrintsTheTotals) {
+  const std::string out = std::string(FORESIGHT_BINARY_DIR) + "/tests/cli_bench";
+  std::filesystem::remove_all(out);
+  const Result result = foresight("bench " + kSource + "/configs/bench/smoke.yaml --jobs 2 --out " + out);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("48 runs (2 algorithms x 2 motions x 2 speeds x 2 noise x 3 seeds)"));
+  EXPECT_THAT(result.output, HasSubstr("bench: 48/48 runs done (100%)"));  // plain lines: not a terminal
+  EXPECT_THAT(result.output, testing::ContainsRegex("POF\\+MADER vs MADER: [-+][0-9.]+ points of success on 24 paired seeds"));
+  for (const char* table : {"runs.csv", "timing.csv", "summary.csv", "summary.md", "pairs.csv"})
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + table)) << table;
+  const Result again = foresight("bench " + kSource + "/configs/bench/smoke.yaml --out " + out);
+  EXPECT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_THAT(again.output, HasSubstr("48 runs were already in"));
+}
+
+TEST(Cli, BenchMergeCombinesShards) {
+  const std::string out = std::string(FORESIGHT_BINARY_DIR) + "/tests/cli_bench_shards";
+  std::filesystem::remove_all(out);
+  for (const char* shard : {"1/2", "2/2"}) {
+    const Result result = foresight("bench " + kSource + "/configs/bench/smoke.yaml --shard " + shard + " --out " + out +
+                                    "/" + std::string(shard).substr(0, 1));
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+    EXPECT_THAT(result.output, HasSubstr("24 runs"));
+  }
+  const Result merged = foresight("bench merge " + out + "/1 " + out + "/2 --out " + out + "/all");
+  ASSERT_EQ(merged.exit_code, 0) << merged.output;
+  EXPECT_THAT(merged.output, HasSubstr("merged 48 runs of 48 from 2 directories"));
+}
+
+TEST(Cli, BenchMistakesExitWithTheirCodes) {
+  EXPECT_EQ(foresight("bench").exit_code, 2);
+  const Result shard = foresight("bench " + kSource + "/configs/bench/smoke.yaml --shard 3/2");
+  EXPECT_EQ(shard.exit_code, 2);
+  EXPECT_THAT(shard.output, HasSubstr("--shard takes k/N with 1 <= k <= N"));
+  const Result slurm = foresight("bench " + kSource + "/configs/bench/smoke.yaml --shard slurm");
+  EXPECT_EQ(slurm.exit_code, 2);
+  EXPECT_THAT(slurm.output, HasSubstr("SLURM_ARRAY_TASK_ID"));
+  const Result pipeline = foresight("bench " + kSource + "/configs/default.yaml");
+  EXPECT_EQ(pipeline.exit_code, 3);
+  EXPECT_THAT(pipeline.output, HasSubstr("default.yaml:8:1: seed: unknown key 'seed'"));
+  EXPECT_EQ(foresight("bench merge /no/such/directory").exit_code, 2);
+  const Result not_results = foresight("bench merge " + kSource + "/configs");
+  EXPECT_EQ(not_results.exit_code, 3);
+  EXPECT_THAT(not_results.output, HasSubstr("is not a bench results directory"));
+}
+
+TEST(Cli, CtrlCStopsABenchAndKeepsItsFinishedRuns) {
+  const std::string out = std::string(FORESIGHT_BINARY_DIR) + "/tests/cli_bench_interrupted";
+  std::filesystem::remove_all(out);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string bench = kSource + "/configs/bench/smoke.yaml";
+    execl(FORESIGHT_PROGRAM, FORESIGHT_PROGRAM, "bench", bench.c_str(), "--jobs", "1", "--out", out.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto journal_lines = [&out] {
+    std::ifstream journal(out + "/journal.jsonl");
+    std::string line;
+    int lines = 0;
+    while (std::getline(journal, line)) ++lines;
+    return lines;
+  };
+  int status = 0;
+  bool exited = false;  // before it was stopped: the test fails below instead of waiting forever
+  while (journal_lines() < 3 && !exited) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    exited = waitpid(pid, &status, WNOHANG) == pid;
+  }
+  ASSERT_FALSE(exited) << "the bench ended before it could be interrupted";
+  kill(pid, SIGINT);
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  std::ifstream runs(out + "/runs.csv");
+  std::string line;
+  int rows = -1;  // the header
+  while (std::getline(runs, line)) ++rows;
+  EXPECT_EQ(rows, journal_lines());
+  EXPECT_LT(rows, 48);
 }
 
 }  // namespace
