@@ -1,11 +1,12 @@
-# The paper's Table 1: MADER, POF+MADER and ORACLE+MADER on the four obstacle motions at 1, 3, 5
-# and 10 m/s, 10 seeds a cell (480 runs), on the scenario of configs/scenarios/paper_crossing.yaml
-# with nominal (noise-free) sensing. `foresight bench configs/bench/table1.yaml` writes
+# The paper's Table 1: MADER, POF+MADER, ORACLE+MADER and our adaptive POF on the four obstacle
+# motions at 1, 3, 5 and 10 m/s, 10 seeds a cell (640 runs), on the scenario of
+# configs/scenarios/paper_crossing.yaml with nominal (noise-free) sensing. `foresight bench configs/bench/table1.yaml` writes
 # out/bench/table1/summary.md; docs/benchmarks.md puts our figures beside the paper's.
 pipeline: ../scenarios/paper_crossing.yaml
 algorithms:
   MADER: {predictor: hold, planner: mader}
   POF+MADER: {predictor: pof, planner: mader}
+  POF(adaptive)+MADER: {predictor: pof_adaptive, planner: mader}
   ORACLE+MADER: {predictor: oracle, planner: mader}
 motions: [straight, sinusoid, vertical_wave, trefoil]
 speeds: [1, 3, 5, 10]
@@ -13,4 +14,6 @@ seeds: {first: 1, count: 10}
 run_time_limit: 300
 pairs:
   - [POF+MADER, MADER]
-  - [ORACLE+MADER, POF+MADER]
+  - [POF(adaptive)+MADER, MADER]
+  - [POF(adaptive)+MADER, POF+MADER]
+  - [ORACLE+MADER, POF(adaptive)+MADER]

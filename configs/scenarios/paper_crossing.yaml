@@ -15,7 +15,10 @@ sensing: {plugin: sim_mocap, rate: 100, noise: none}
 
 predictors:
   hold: {plugin: hold_last}                                # MADER: the obstacle stays where it was last seen
-  pof: {plugin: kf_cv, initialisation: single_point}       # POF: the constant-velocity Kalman filter
+  pof: {plugin: kf_cv, initialisation: single_point}       # POF: the paper's constant-velocity Kalman filter
+  # Ours: the same filter with q per axis, raised while an axis's innovations exceed what the
+  # filter predicts (a vertical oscillation), from a lower floor (q 1 instead of 5).
+  pof_adaptive: {plugin: kf_cv, initialisation: single_point, accel_noise_density: 1.0, process_noise: adaptive}
   oracle: {plugin: oracle}                                 # the true future: the ceiling
 
 planners:

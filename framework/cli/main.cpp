@@ -152,10 +152,10 @@ std::string default_bench_directory(const std::string& bench_path, const Shard& 
 
 void print_bench_totals(const BenchDirectory& directory) {
   const BenchSummary summary = summarise_bench(directory.axes(), directory.records(nullptr));
-  std::cout << fmt::format("{:<16} {:>6} {:>10} {:>9} {:>12}\n", "algorithm", "runs", "successes", "success",
+  std::cout << fmt::format("{:<22} {:>6} {:>10} {:>9} {:>12}\n", "algorithm", "runs", "successes", "success",
                            "nav time");
   for (const AlgorithmTotal& total : summary.totals)
-    std::cout << fmt::format("{:<16} {:>6} {:>10} {:>8.1f}% {:>10.2f} s\n", total.algorithm, total.runs, total.successes,
+    std::cout << fmt::format("{:<22} {:>6} {:>10} {:>8.1f}% {:>10.2f} s\n", total.algorithm, total.runs, total.successes,
                              100.0 * total.success_rate, total.navigation_duration);
   for (const PairComparison& pair : summary.pairs)
     if (pair.scope == "all")

@@ -145,10 +145,12 @@ INSTANTIATE_TEST_SUITE_P(
                       Cell{"vertical_wave", 5}, Cell{"trefoil", 1}, Cell{"trefoil", 3}, Cell{"trefoil", 5}),
     [](const auto& test) { return std::string(test.param.motion) + "_" + std::to_string(int(test.param.speed)) + "ms"; });
 
-// Not met yet, so disabled (issue 3 stays open): on seeds 1-20 POF+MADER passes 16, MADER 18.
-// The obstacle is first seen 0.8 s before it arrives, its first forecasts' velocities are off by
-// about 1 m/s, and a constant-velocity forecast of a vertical oscillation sends the agent's
-// vertical dodge the wrong way. Run it with --gtest_also_run_disabled_tests.
+// Not met, so disabled (issue 3 stays open): on seeds 1-20 at sigma 0.1 POF+MADER passes 16,
+// MADER 18 (the adaptive POF also 16). Noise-free, on 60 seeds, MADER passes 50, the POF 22 and the
+// adaptive POF 29 (docs/benchmarks.md, Table 1). Seen 0.8 s before the encounter, the obstacle is
+// nearly half a period of its vertical oscillation away from it: a constant-velocity forecast of
+// that oscillation is wrong by about three amplitudes, the last position by less than one. Run it
+// with --gtest_also_run_disabled_tests.
 TEST_F(MaderScenarios, DISABLED_PofMaderBeatsMaderOnTheSinusoidAt5MetresPerSecond) {
   const Tally pof = run_seeds(single_agent_pipeline("sinusoid", 5.0, "kf_cv, initialisation: single_point"), kRunsPerCell);
   const Tally mader = run_seeds(single_agent_pipeline("sinusoid", 5.0, "hold_last"), kRunsPerCell);

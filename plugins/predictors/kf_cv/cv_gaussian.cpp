@@ -24,15 +24,15 @@ CvGaussian CvGaussian::from(const Vec6& state, const Mat6& covariance) {
   return belief;
 }
 
-void predict(CvGaussian& belief, double dt, double process_noise) {
+void predict(CvGaussian& belief, double dt, const Vec3& process_noise) {
   belief.position += dt * belief.velocity;
   // The blocks of A P A' + Q, with A's and Q's blocks multiples of I_3.
   const Mat3 pv_moved = belief.pv + dt * belief.vv;
   belief.pp += dt * (belief.pv + pv_moved.transpose());
-  belief.pp.diagonal().array() += process_noise * dt * dt * dt / 3.0;
+  belief.pp.diagonal() += process_noise * (dt * dt * dt / 3.0);
   belief.pv = pv_moved;
-  belief.pv.diagonal().array() += process_noise * dt * dt / 2.0;
-  belief.vv.diagonal().array() += process_noise * dt;
+  belief.pv.diagonal() += process_noise * (dt * dt / 2.0);
+  belief.vv.diagonal() += process_noise * dt;
 }
 
 }  // namespace foresight::kf_cv

@@ -2,14 +2,16 @@
 // and its motion model (section IV-B, eqs. 8, 10, 11, 17, 18).
 //
 // The motion model is constant velocity driven by continuous white-noise acceleration of power
-// spectral density q (m^2/s^3), discretised exactly over any interval dt:
-//   A(dt) = [I, dt I; 0, I],   Q(dt) = q [dt^3/3 I, dt^2/2 I; dt^2/2 I, dt I].
+// spectral density q_i (m^2/s^3) on axis i (one q on every axis in the paper; the adaptive POF
+// raises it per axis), discretised exactly over any interval dt, with D = diag(q):
+//   A(dt) = [I, dt I; 0, I],   Q(dt) = [dt^3/3 D, dt^2/2 D; dt^2/2 D, dt D].
 // This Q composes exactly: A(b) Q(a) A(b)' + Q(b) = Q(a + b). So predicting over two intervals
 // equals predicting over their sum, measurements may arrive at any times (non-uniform dt), and the
 // open-loop recursion of eq. 18 has a closed form (PositionCovarianceAhead).
 //
-// A and Q are multiples of I_3 in every block, so the covariance is kept as its three distinct
-// 3x3 blocks and every formula below is a handful of 3x3 operations instead of dense 6x6 products.
+// A's blocks are multiples of I_3 and Q's are diagonal, so the covariance is kept as its three
+// distinct 3x3 blocks and every formula below is a handful of 3x3 operations instead of dense 6x6
+// products.
 #pragma once
 
 #include "foresight/types.hpp"
@@ -29,14 +31,14 @@ struct CvGaussian {
 };
 
 /// Eqs. 10-11 over dt >= 0: x <- A(dt) x, P <- A(dt) P A(dt)' + Q(dt).
-void predict(CvGaussian& belief, double dt, double process_noise);
+void predict(CvGaussian& belief, double dt, const Vec3& process_noise);
 
 /// The position block of A(tau) P A(tau)' + Q(tau), i.e. eq. 18 applied up to look-ahead tau, in
-/// closed form: Ppp + tau (Ppv + Ppv') + tau^2 Pvv + q tau^3 / 3 I. Built once per forecast and
+/// closed form: Ppp + tau (Ppv + Ppv') + tau^2 Pvv + tau^3 / 3 D. Built once per forecast and
 /// evaluated at every grid point.
 class PositionCovarianceAhead {
  public:
-  PositionCovarianceAhead(const CvGaussian& belief, double process_noise)
+  PositionCovarianceAhead(const CvGaussian& belief, const Vec3& process_noise)
       : pp_(belief.pp),
         cross_(belief.pv + belief.pv.transpose()),
         vv_(belief.vv),
@@ -44,7 +46,7 @@ class PositionCovarianceAhead {
 
   Mat3 at(double tau) const {
     Mat3 p = pp_ + tau * (cross_ + tau * vv_);
-    p.diagonal().array() += process_noise_ * tau * tau * tau / 3.0;
+    p.diagonal() += process_noise_ * (tau * tau * tau / 3.0);
     return p;
   }
 
@@ -52,7 +54,7 @@ class PositionCovarianceAhead {
   Mat3 pp_;
   Mat3 cross_;
   Mat3 vv_;
-  double process_noise_;
+  Vec3 process_noise_;
 };
 
 }  // namespace foresight::kf_cv

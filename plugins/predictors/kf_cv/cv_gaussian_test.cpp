@@ -41,7 +41,7 @@ TEST(CvGaussian, PredictEqualsTheDenseEquations10And11) {
     SCOPED_TRACE("dt = " + std::to_string(dt) + ", seed " + std::to_string(kSeed));
     CvGaussian belief = random_belief(rng);
     reference::DenseKf dense{belief.state(), belief.covariance()};
-    predict(belief, dt, 0.7);
+    predict(belief, dt, Vec3::Constant(0.7));
     dense.predict(dt, 0.7);
     EXPECT_TRUE(belief.state().isApprox(dense.x, 1e-13));
     EXPECT_TRUE(belief.covariance().isApprox(dense.p, 1e-13)) << belief.covariance() << "\n\n"
@@ -54,10 +54,10 @@ TEST(CvGaussian, PredictionsOverTwoIntervalsComposeToOneOverTheirSum) {
   std::mt19937_64 rng(kSeed);
   const CvGaussian start = random_belief(rng);
   CvGaussian twice = start;
-  predict(twice, 0.037, 2.5);
-  predict(twice, 0.411, 2.5);
+  predict(twice, 0.037, Vec3::Constant(2.5));
+  predict(twice, 0.411, Vec3::Constant(2.5));
   CvGaussian once = start;
-  predict(once, 0.448, 2.5);
+  predict(once, 0.448, Vec3::Constant(2.5));
   EXPECT_TRUE(twice.state().isApprox(once.state(), 1e-14));
   EXPECT_TRUE(twice.covariance().isApprox(once.covariance(), 1e-14));
 }
@@ -72,7 +72,7 @@ TEST(CvGaussian, ClosedFormPositionCovarianceEqualsTheRecursionOfEquation18) {
   reference::DenseKf dense{belief.state(), belief.covariance()};
   dense.predict(lead, q);
   for (int k = 0; k <= 60; ++k) {
-    const Mat3 closed = PositionCovarianceAhead(belief, q).at(lead + k * step);
+    const Mat3 closed = PositionCovarianceAhead(belief, Vec3::Constant(q)).at(lead + k * step);
     const Mat3 recursed = dense.p.topLeftCorner<3, 3>();
     EXPECT_TRUE(closed.isApprox(recursed, 1e-12)) << "k = " << k << ", seed " << kSeed << "\n"
                                                   << closed << "\n\n"

@@ -24,7 +24,7 @@ TEST(CvUpdate, OnePredictUpdateStepMatchesTheHandDerivation) {
   belief.velocity = Vec3::Constant(2.0);
   belief.pp = Mat3::Identity();
   belief.vv = 4.0 * Mat3::Identity();
-  predict(belief, 0.5, 2.0);
+  predict(belief, 0.5, Vec3::Constant(2.0));
   EXPECT_TRUE(belief.pp.isApprox(25.0 / 12.0 * Mat3::Identity(), 1e-15));
   EXPECT_TRUE(belief.pv.isApprox(9.0 / 4.0 * Mat3::Identity(), 1e-15));
   EXPECT_TRUE(belief.vv.isApprox(5.0 * Mat3::Identity(), 1e-15));

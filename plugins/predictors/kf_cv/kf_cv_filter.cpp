@@ -23,7 +23,7 @@ std::size_t adaptive_horizon_steps(double speed, const KfCvOptions& options) {
 }
 
 KfCvFilter::KfCvFilter(const KfCvOptions& options, const Measurement& first)
-    : options_(options), obstacle_(first.obstacle) {
+    : options_(options), obstacle_(first.obstacle), process_noise_(options.accel_noise_density, options.adaptation) {
   const std::optional<Mat3> noise = measurement_noise(options_, first);
   if (!noise)
     throw std::invalid_argument(
@@ -54,6 +54,7 @@ void KfCvFilter::start_from(const Measurement& m, const Mat3& noise) {
   time_ = m.time;
   half_extent_ = m.half_extent;
   awaiting_second_fix_ = options_.initialisation == Initialisation::two_point;
+  process_noise_.reset();
   consecutive_outliers_ = 0;
 }
 
@@ -65,7 +66,7 @@ void KfCvFilter::take_second_fix(const Measurement& m, const Mat3& noise) {
   two_point.pp = noise;
   two_point.pv = noise / dt;
   two_point.vv = (belief_.pp + noise) / (dt * dt);
-  two_point.vv.diagonal().array() += options_.accel_noise_density * dt / 3.0;
+  two_point.vv.diagonal() += process_noise_.density() * (dt / 3.0);
   belief_ = two_point;
   awaiting_second_fix_ = false;
 }
@@ -78,9 +79,10 @@ UpdateOutcome KfCvFilter::update(const Measurement& measurement) {
 
   const double dt = measurement.time - time_;
   CvGaussian prior = belief_;
-  predict(prior, dt, options_.accel_noise_density);
+  predict(prior, dt, process_noise_.density());
   const Innovation innovation = compute_innovation(prior, measurement.position, *noise);
   if (!innovation.valid()) return counts_.record({UpdateResult::rejected_invalid});
+
 
   // Written so that a NaN NIS counts as an outlier rather than slipping through the gate.
   if (!(innovation.nis <= options_.gate_threshold)) {
@@ -94,6 +96,7 @@ UpdateOutcome KfCvFilter::update(const Measurement& measurement) {
   if (awaiting_second_fix_ && dt > 0.0) {
     take_second_fix(measurement, *noise);
   } else {
+    process_noise_.observe(innovation.residual, prior.pp.diagonal(), noise->diagonal(), dt);
     joseph_update(prior, innovation, *noise);
     belief_ = prior;
   }
@@ -110,7 +113,7 @@ void KfCvFilter::forecast(double now, Forecast& out) const {
   const std::size_t steps = adaptive_horizon_steps(belief_.velocity.norm(), options_);
   predictors::prepare_forecast(out, obstacle_, start, options_.forecast_step, steps + 1,
                                half_extent_, options_.margin);
-  const PositionCovarianceAhead covariance_ahead(belief_, options_.accel_noise_density);
+  const PositionCovarianceAhead covariance_ahead(belief_, process_noise_.density());
   for (std::size_t k = 0; k <= steps; ++k) {
     const double tau = lead + static_cast<double>(k) * options_.forecast_step;
     out.means[k] = belief_.position + tau * belief_.velocity;

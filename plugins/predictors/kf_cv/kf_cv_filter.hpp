@@ -17,6 +17,9 @@
 // Kalman update as sigma_v0 grows). A second measurement at the first one's time is fused into the
 // position and the filter keeps waiting for one that is later.
 //
+// Process noise: q per axis from ProcessNoiseAdapter (process_noise_adapter.hpp), the configured q
+// on every axis unless process_noise is adaptive.
+//
 // forecast(now): the open-loop prediction of eqs. 17-18 from the last update to now + k step,
 // k = 0..L, L = clamp(max(L_min, ceil(|v| T_plan / d_step)), L_min, L_max) (eq. 19); the
 // covariances in closed form (PositionCovarianceAhead), 3x3 work per grid point.
@@ -29,6 +32,7 @@
 #include "foresight/predictor.hpp"
 #include "kf_cv/cv_gaussian.hpp"
 #include "kf_cv/kf_cv_options.hpp"
+#include "kf_cv/process_noise_adapter.hpp"
 
 namespace foresight::kf_cv {
 
@@ -61,6 +65,7 @@ class KfCvFilter final : public TrackFilter {
   KfCvOptions options_;
   ObstacleId obstacle_;
   CvGaussian belief_;
+  ProcessNoiseAdapter process_noise_;
   double time_ = 0.0;
   Vec3 half_extent_ = Vec3::Zero();
   bool awaiting_second_fix_ = false;

@@ -17,6 +17,7 @@
 
 #include "foresight/params.hpp"
 #include "foresight/types.hpp"
+#include "kf_cv/process_noise_adapter.hpp"
 
 namespace foresight::kf_cv {
 
@@ -34,6 +35,7 @@ enum class NoiseSource {
 /// default-constructed KfCvOptions has no gate (gate_probability 1).
 struct KfCvOptions {
   double accel_noise_density = 5.0;      ///< q, white-noise acceleration PSD (m^2/s^3)
+  ProcessNoiseAdaptation adaptation;     ///< off: q fixed, as in the paper
   std::optional<Mat3> configured_noise;  ///< diag(measurement_variance), if given
   NoiseSource noise_source = NoiseSource::sensing;
   Initialisation initialisation = Initialisation::two_point;

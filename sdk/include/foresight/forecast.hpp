@@ -9,7 +9,9 @@
 // horizon (kf_cv's t_plan) to cover the planners' plans.
 //
 // Planners inflate the obstacle by `inflation_radius_at(t)` = margin + sqrt(lambda_max(P_pos(t)))
-// (the POF+MADER rule, section IV-C) on top of its box half-extent and their own radius.
+// (the POF+MADER rule, section IV-C) on top of its box half-extent and their own radius, or per
+// axis by `inflation_half_widths_at(t)` = margin + sqrt(P_ii(t)), the box around the 1-sigma
+// ellipsoid (mader's default: narrower where the covariance is anisotropic).
 #pragma once
 
 #include <Eigen/Eigenvalues>
@@ -46,6 +48,14 @@ struct Forecast {
 
   /// margin + sqrt of the largest eigenvalue of the position covariance at grid point k.
   double inflation_radius(std::size_t k) const { return margin + std::sqrt(largest_eigenvalue(covariances[k])); }
+
+  /// margin + the standard deviation of each axis at t, sqrt(P_ii(t)): the half-widths of the
+  /// smallest axis-aligned box around the 1-sigma ellipsoid {x : x' P^-1 x <= 1}. No wider than
+  /// inflation_radius_at(t) on any axis, and much narrower on the axes an obstacle does not
+  /// manoeuvre along when P is anisotropic.
+  Vec3 inflation_half_widths_at(double t) const {
+    return Vec3::Constant(margin) + covariance_at(t).diagonal().cwiseMax(0.0).cwiseSqrt();
+  }
 
   double inflation_radius_at(double t) const { return margin + std::sqrt(largest_eigenvalue(covariance_at(t))); }
 

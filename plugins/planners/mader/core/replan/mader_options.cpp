@@ -36,6 +36,7 @@ ParamSchema mader_parameters() {
   schema.add(ParamSpec::real("factor_alloc_close", d.factor_alloc_close, "time allocation factor near the goal").at_least(1.0));
   schema.add(ParamSpec::real("dist_factor_alloc_close", d.dist_factor_alloc_close, "distance to the goal under which factor_alloc_close applies").at_least(0.0).in("m"));
   schema.add(ParamSpec::real("inflation", d.inflation, "added to every obstacle and agent hull (MADER's alpha + beta)").at_least(0.0).in("m"));
+  schema.add(ParamSpec::text("uncertainty_inflation", "axes", "how a forecast's covariance P inflates the obstacle: axes = sqrt(P_ii) on axis i (the box around the 1-sigma ellipsoid); ball = sqrt(lambda_max(P)) on every axis (the paper's rule)").one_of({"axes", "ball"}));
   schema.add(ParamSpec::real("uncertainty_cap", d.uncertainty_cap, "a failed replan is retried with every forecast's sqrt(lambda_max(P)) halved, and halved again, down to this").greater_than(0.0).in("m"));
   schema.add(ParamSpec::real("goal_radius", d.goal_radius, "a committed plan ending this close to the goal is kept").greater_than(0.0).in("m"));
   schema.add(ParamSpec::text("optimizer", "fixed_planes", "fixed_planes: planes from the search, convex problem; nlopt_joint: MADER's NLopt joint optimisation").one_of({"fixed_planes", "nlopt_joint"}));
@@ -72,6 +73,7 @@ MaderOptions mader_options(const Params& params) {
   o.factor_alloc_close = params.real("factor_alloc_close");
   o.dist_factor_alloc_close = params.real("dist_factor_alloc_close");
   o.inflation = params.real("inflation");
+  o.uncertainty_inflation = params.text("uncertainty_inflation") == "ball" ? UncertaintyInflation::ball : UncertaintyInflation::axes;
   o.uncertainty_cap = params.real("uncertainty_cap");
   o.goal_radius = params.real("goal_radius");
   o.optimizer = params.text("optimizer") == "nlopt_joint" ? OptimizerKind::nlopt_joint : OptimizerKind::fixed_planes;

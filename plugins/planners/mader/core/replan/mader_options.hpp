@@ -10,6 +10,7 @@
 #include "foresight/params.hpp"
 #include "optimization/optimizer.hpp"
 #include "search/octopus_search.hpp"
+#include "separation/interval_hulls.hpp"
 
 namespace foresight::mader {
 
@@ -31,6 +32,7 @@ struct MaderOptions {
   double factor_alloc_close = 1.5;  ///< ... when the goal is closer than dist_factor_alloc_close
   double dist_factor_alloc_close = 2.0;
   double inflation = 0.0;         ///< m added to every hull (MADER's alpha + beta)
+  UncertaintyInflation uncertainty_inflation = UncertaintyInflation::axes;  ///< interval_hulls.hpp
   double uncertainty_cap = 0.3;    ///< m: sqrt(lambda_max(P)) of the retry after a failed replan
   double goal_radius = 0.15;      ///< m: a committed plan ending this close to the goal is kept
   OptimizerKind optimizer = OptimizerKind::fixed_planes;

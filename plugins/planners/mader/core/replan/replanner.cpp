@@ -141,7 +141,8 @@ std::string Replanner::check(const Trajectory& trajectory, const std::vector<For
       return "the check found the kinematic limits broken at t = " + std::to_string(t);
     for (const Forecast& forecast : obstacles) {
       const AxisAlignedBox box{forecast.mean_at(t),
-                               forecast.half_extent + Vec3::Constant(forecast.inflation_radius_at(t) + options_.inflation)};
+                               forecast.half_extent + uncertainty_half_widths(forecast, t, options_.uncertainty_inflation) +
+                                   Vec3::Constant(options_.inflation)};
       if (sphere_intersects_box(point.position, radius, box))
         return "the check found the plan inside obstacle " + std::to_string(forecast.obstacle) +
                "'s inflated box at t = " + std::to_string(t);
@@ -223,7 +224,7 @@ PlanResult Replanner::attempt(const PlanningProblem& problem, const std::vector<
   spline_problem_.obstacles.clear();
   const double own_radius = problem.radius + options_.inflation;
   const Vec3& a = spline_problem_.p0;
-  for (const Forecast& forecast : obstacles) add_relevant(obstacle_hulls(forecast, spline_problem_.grid, own_radius), a);
+  for (const Forecast& forecast : obstacles) add_relevant(obstacle_hulls(forecast, spline_problem_.grid, own_radius, options_.uncertainty_inflation), a);
   for (const SharedTrajectory& other : problem.others)
     if (other.committed) add_relevant(agent_hulls(other, spline_problem_.grid, own_radius), a);
 

@@ -150,23 +150,28 @@ std::vector<Vec3> trajectory_points(const Trajectory& trajectory, double t0, dou
 
 }  // namespace
 
-IntervalHulls obstacle_hulls(const Forecast& forecast, const IntervalGrid& grid,
-                             double own_radius) {
+Vec3 uncertainty_half_widths(const Forecast& forecast, double t, UncertaintyInflation rule) {
+  return rule == UncertaintyInflation::axes ? forecast.inflation_half_widths_at(t)
+                                            : Vec3::Constant(forecast.inflation_radius_at(t));
+}
+
+IntervalHulls obstacle_hulls(const Forecast& forecast, const IntervalGrid& grid, double own_radius,
+                             UncertaintyInflation rule) {
   check_grid(grid, own_radius, "obstacle_hulls");
   check_forecast(forecast);
   IntervalHulls hulls;
   hulls.reserve(static_cast<std::size_t>(grid.intervals));
   for (int j = 0; j < grid.intervals; ++j) {
     const std::vector<double> times = sample_times(forecast, grid.start(j), grid.end(j));
-    // The covariance is linear between grid points and lambda_max is convex, so the largest
-    // inflation over the interval is at one of these times.
+    // The covariance is linear between grid points: each P_ii is monotone there and lambda_max
+    // is convex, so the largest inflation over the interval is at one of these times.
     std::vector<Vec3> centres;
-    double inflation = 0.0;
+    Vec3 inflation = Vec3::Zero();
     for (const double t : times) {
       centres.push_back(forecast.mean_at(t));
-      inflation = std::max(inflation, forecast.inflation_radius_at(t));
+      inflation = inflation.cwiseMax(uncertainty_half_widths(forecast, t, rule));
     }
-    Vec3 half = forecast.half_extent + Vec3::Constant(own_radius + inflation);
+    Vec3 half = forecast.half_extent + Vec3::Constant(own_radius) + inflation;
     const double deviation = deviation_from_chord(centres);
     const double scale = std::max(
         {1.0, centres.front().cwiseAbs().maxCoeff(), centres.back().cwiseAbs().maxCoeff()});

@@ -3,8 +3,12 @@
 // touch: an obstacle's swept, inflated box, or another agent's swept, inflated sphere.
 //
 // The inflation makes the own trajectory a point: obstacle half-extent + own radius + the
-// forecast's inflation radius (eps + sqrt(lambda_max(P_pos)), the POF+MADER rule), taken as the
-// largest over the interval (for the CV filter that is the interval's end, where P is largest).
+// forecast's uncertainty, taken as the largest over the interval (for the CV filter that is the
+// interval's end, where P is largest). The uncertainty is eps plus, by UncertaintyInflation,
+// either sqrt(P_ii) on axis i (`axes`: the box around the 1-sigma ellipsoid) or sqrt(lambda_max(P))
+// on every axis (`ball`: the POF+MADER rule's ball, boxed). The two agree for an isotropic P;
+// for an obstacle whose forecast is uncertain along one axis (a vertical oscillation), `axes`
+// leaves the other two free to pass through.
 //
 // Obstacles: a Forecast's mean is piecewise linear between its grid points (its contract), so the
 // hull of inflated boxes at the interval's ends and at every grid point inside contains the swept
@@ -47,7 +51,13 @@ struct IntervalGrid {
 /// hulls[j] holds the vertices (columns) for interval j.
 using IntervalHulls = std::vector<Eigen::Matrix3Xd>;
 
-IntervalHulls obstacle_hulls(const Forecast& forecast, const IntervalGrid& grid, double own_radius);
+enum class UncertaintyInflation { axes, ball };
+
+/// eps + the forecast's uncertainty at t, per axis, by `rule` (see the file comment).
+Vec3 uncertainty_half_widths(const Forecast& forecast, double t, UncertaintyInflation rule);
+
+IntervalHulls obstacle_hulls(const Forecast& forecast, const IntervalGrid& grid, double own_radius,
+                             UncertaintyInflation rule = UncertaintyInflation::axes);
 
 IntervalHulls agent_hulls(const SharedTrajectory& other, const IntervalGrid& grid,
                           double own_radius);
