@@ -142,6 +142,28 @@ TEST_F(BenchCommand, RunsCsvIsTheSameWithOneOrTwoJobs) {
   EXPECT_EQ(std::count(one.begin(), one.end(), '\n'), 13);
 }
 
+TEST_F(BenchCommand, TwoNamesForOneAlgorithmSeeTheSameWorldAndNoiseOnEachSeed) {
+  // Pairing: a run's random streams come from its seed alone, so the same pipeline under two
+  // names gives the same metrics, seed by seed, while different seeds differ.
+  const BenchPlan plan = plan_of("pipeline: " + kPaperPipeline +
+                                 "\nalgorithms: {A: {predictor: pof}, B: {predictor: pof}}\n"
+                                 "motions: [sinusoid]\nspeeds: [5]\n"
+                                 "noise: [{name: noisy, noise: isotropic, sigma: 0.3}]\nseeds: 3\n");
+  run(plan, "paired", 2);
+  const auto runs = read_csv(root_ / "paired" / "runs.csv");
+  ASSERT_EQ(runs.size(), 6U);
+  for (std::size_t i = 0; i < runs.size(); i += 2) {
+    auto a = runs[i];
+    auto b = runs[i + 1];
+    EXPECT_EQ(a.at("algorithm"), "A");
+    EXPECT_EQ(b.at("algorithm"), "B");
+    a.erase("algorithm");
+    b.erase("algorithm");
+    EXPECT_EQ(a, b) << "seed " << runs[i].at("seed");
+  }
+  EXPECT_NE(runs[0].at("min_obstacle_separation"), runs[2].at("min_obstacle_separation"));
+}
+
 TEST_F(BenchCommand, TwoShardsMergedEqualTheWholeBench) {
   const BenchPlan plan = plan_of(kTinyBench);
   run(plan, "whole", 2);
