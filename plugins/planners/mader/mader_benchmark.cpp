@@ -74,9 +74,11 @@ PlanningProblem make_problem(int obstacles, int agents, std::uint64_t seed) {
   return p;
 }
 
-/// The planner as configs/default.yaml sets it.
+/// The planner as configs/default.yaml sets it, with MADER's real-time budgets (nlopt_joint is
+/// anytime and uses its whole share).
 MaderOptions paper_options(OptimizerKind optimizer) {
   MaderOptions options;
+  options.realtime_budget = true;
   options.limits = {Vec3::Constant(10.0), Vec3::Constant(20.0), Vec3::Constant(30.0)};
   options.planning_radius = 10.0;
   options.factor_alloc = 1.5;

@@ -21,6 +21,8 @@ ParamSchema mader_parameters() {
   schema.add(ParamSpec::real("planning_radius", d.planning_radius, "R_a: the planning sphere's radius around the start point A").greater_than(0.0).in("m"));
   schema.add(ParamSpec::real("weight", d.terminal_weight, "weight of the distance of the plan's end to the sub-goal").at_least(0.0));
   schema.add(ParamSpec::real("factor_alpha", d.factor_alpha, "A is placed this many expected latencies ahead").at_least(1.0).at_most(10.0));
+  schema.add(ParamSpec::text("time_budget", "work", "work: a replan is bounded by max_expansions and the optimisers' iteration limits (and the host's deadline), so simulated runs give the same results on any machine and load; realtime: MADER's wall-clock budgets (kappa and mu of the time to A, clamped to the two runtime bounds), for flights").one_of({"work", "realtime"}));
+  schema.add(ParamSpec::integer("nlopt_max_evaluations", d.nlopt.max_evaluations, "nlopt_joint: cost evaluations per optimisation, 0 = until the budget (needs time_budget: realtime)").at_least(0).at_most(100000000));
   schema.add(ParamSpec::real("lower_bound_runtime", d.min_budget, "smallest replan budget").greater_than(0.0).in("s"));
   schema.add(ParamSpec::real("upper_bound_runtime", d.max_budget, "largest replan budget").greater_than(0.0).in("s"));
   schema.add(ParamSpec::real("kappa", d.kappa, "share of the budget for the initial-guess search").greater_than(0.0).at_most(1.0));
@@ -58,6 +60,8 @@ MaderOptions mader_options(const Params& params) {
   o.planning_radius = params.real("planning_radius");
   o.terminal_weight = params.real("weight");
   o.factor_alpha = params.real("factor_alpha");
+  o.realtime_budget = params.text("time_budget") == "realtime";
+  o.nlopt.max_evaluations = static_cast<int>(params.integer("nlopt_max_evaluations"));
   o.min_budget = params.real("lower_bound_runtime");
   o.max_budget = params.real("upper_bound_runtime");
   o.kappa = params.real("kappa");
@@ -85,6 +89,10 @@ MaderOptions mader_options(const Params& params) {
   if (o.min_budget > o.max_budget)
     throw ConfigurationError("mader: lower_bound_runtime (" + std::to_string(o.min_budget) +
                              " s) must not exceed upper_bound_runtime (" + std::to_string(o.max_budget) + " s)");
+  if (o.optimizer == OptimizerKind::nlopt_joint && !o.realtime_budget && o.nlopt.max_evaluations == 0)
+    throw ConfigurationError(
+        "mader: optimizer nlopt_joint is anytime: with time_budget: work it needs nlopt_max_evaluations > 0 (e.g. 3000), "
+        "or use time_budget: realtime");
   if (o.kappa + o.mu > 1.0)
     throw ConfigurationError("mader: kappa + mu must not exceed 1 (they share the replan budget), got " +
                              std::to_string(o.kappa + o.mu));

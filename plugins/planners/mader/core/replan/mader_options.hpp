@@ -23,6 +23,10 @@ struct MaderOptions {
   double planning_radius = 4.0;   ///< R_a: the plan stays in this sphere around its start A
   double terminal_weight = 1000.0;
   double factor_alpha = 1.5;      ///< A is this many expected latencies ahead of now
+  /// realtime: MADER's budgets, on the wall clock (the search gets kappa, the optimiser mu of the
+  /// time to A); off: only work limits (max_expansions, the optimisers' iteration and evaluation
+  /// limits) and the host's deadline bound a replan, so results do not depend on the machine.
+  bool realtime_budget = false;
   double min_budget = 0.05;       ///< s: the replan budget is the time to A, clamped to these
   double max_budget = 0.35;
   double kappa = 0.4;             ///< share of the budget for the search

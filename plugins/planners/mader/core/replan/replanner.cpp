@@ -177,8 +177,8 @@ PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadl
   spline_problem_.a0 = a.acceleration;
   spline_problem_.goal = sub_goal;
   const double budget = std::clamp(t_a - problem.now, options_.min_budget, options_.max_budget);
-  // The retries share the replan's budget.
-  const Deadline replan_deadline = within(budget, deadline);
+  // The retries share the replan's budget; without a real-time budget only the host's deadline.
+  const Deadline replan_deadline = options_.realtime_budget ? within(budget, deadline) : deadline;
   PlanResult result = attempt(problem, problem.obstacles, replan_deadline);
   // Halve the uncertainty until a plan respects it or the cap is reached: the plan keeps as much
   // of the forecast's uncertainty as the obstacles leave room for.
@@ -231,7 +231,8 @@ PlanResult Replanner::attempt(const PlanningProblem& problem, const std::vector<
   const double budget = deadline.remaining_seconds();
   const Stopwatch search_time;
   const std::optional<SplineSolution> guess =
-      search_.run(spline_problem_, within(options_.kappa * budget, deadline), mix(seed_ ^ mix(replans_)));
+      search_.run(spline_problem_, options_.realtime_budget ? within(options_.kappa * budget, deadline) : deadline,
+                  mix(seed_ ^ mix(replans_)));
   PlanResult result;
   result.stats.iterations = static_cast<int>(search_.stats().expansions);
   result.stats.phases.push_back({"search", search_time.seconds()});
@@ -243,7 +244,8 @@ PlanResult Replanner::attempt(const PlanningProblem& problem, const std::vector<
   }
 
   const Stopwatch optimization_time;
-  OptimizerResult optimized = optimizer_->optimize(spline_problem_, *guess, within(options_.mu * budget, deadline));
+  OptimizerResult optimized = optimizer_->optimize(
+      spline_problem_, *guess, options_.realtime_budget ? within(options_.mu * budget, deadline) : deadline);
   result.stats.phases.push_back({"optimization", optimization_time.seconds()});
   const SplineSolution* solution = &optimized.solution;
   if (!optimized.solved) {
