@@ -6,7 +6,10 @@
 # (MADER on the sinusoid at 5 m/s, no sensing noise).
 seed: 1
 clock: {mode: sim, step: 0.01, max_duration: 40}
-planning: {latency: fixed, fixed_latency: 0.05, budget: 0.5}
+# Every replan is charged 0.05 s of simulated time. The wall-clock budget of plan() is set far above
+# any replan's compute time (ms) so that it never binds: a binding wall-clock deadline would make
+# a run's result depend on the machine's speed and load (e.g. under the sanitizers).
+planning: {latency: fixed, fixed_latency: 0.05, budget: 60}
 
 world:
   layout: {count: 5, motion: sinusoid, speed: 5.0, size: [0.3, 0.3, 0.3], nominal_speed: 8.0, nominal_acceleration: 20.0}

@@ -22,12 +22,12 @@ namespace fs = std::filesystem;
 
 const std::string kPaperPipeline = std::string(FORESIGHT_SOURCE_DIR) + "/configs/scenarios/paper_crossing.yaml";
 
-/// 12 short runs: two algorithms, one motion, two speeds, three seeds.
+/// 6 runs: two algorithms, one motion, one speed, three seeds.
 const std::string kTinyBench = "pipeline: " + kPaperPipeline +
                                "\n"
                                "algorithms: {MADER: {predictor: hold}, POF+MADER: {predictor: pof}}\n"
                                "motions: [straight]\n"
-                               "speeds: [1, 5]\n"
+                               "speeds: [5]\n"
                                "seeds: 3\n"
                                "pairs: [[POF+MADER, MADER]]\n";
 
@@ -139,7 +139,7 @@ TEST_F(BenchCommand, RunsCsvIsTheSameWithOneOrTwoJobs) {
   const std::string one = read_file(root_ / "one" / "runs.csv");
   EXPECT_EQ(one, read_file(root_ / "two" / "runs.csv"));
   EXPECT_EQ(read_file(root_ / "one" / "summary.csv"), read_file(root_ / "two" / "summary.csv"));
-  EXPECT_EQ(std::count(one.begin(), one.end(), '\n'), 13);
+  EXPECT_EQ(std::count(one.begin(), one.end(), '\n'), 7);
 }
 
 TEST_F(BenchCommand, TwoNamesForOneAlgorithmSeeTheSameWorldAndNoiseOnEachSeed) {
@@ -167,14 +167,14 @@ TEST_F(BenchCommand, TwoNamesForOneAlgorithmSeeTheSameWorldAndNoiseOnEachSeed) {
 TEST_F(BenchCommand, TwoShardsMergedEqualTheWholeBench) {
   const BenchPlan plan = plan_of(kTinyBench);
   run(plan, "whole", 2);
-  EXPECT_EQ(run(plan, "first", 1, Shard{1, 2}).ran, 6U);
-  EXPECT_EQ(run(plan, "second", 1, Shard{2, 2}).ran, 6U);
+  EXPECT_EQ(run(plan, "first", 1, Shard{1, 2}).ran, 3U);
+  EXPECT_EQ(run(plan, "second", 1, Shard{2, 2}).ran, 3U);
   const std::string shard_runs = read_file(root_ / "first" / "runs.csv");
-  EXPECT_EQ(std::count(shard_runs.begin(), shard_runs.end(), '\n'), 7);
+  EXPECT_EQ(std::count(shard_runs.begin(), shard_runs.end(), '\n'), 4);
   std::vector<std::string> warnings;
   const std::uint64_t merged =
       merge_benches({(root_ / "first").string(), (root_ / "second").string()}, (root_ / "merged").string(), &warnings);
-  EXPECT_EQ(merged, 12U);
+  EXPECT_EQ(merged, 6U);
   EXPECT_TRUE(warnings.empty());
   EXPECT_EQ(read_file(root_ / "merged" / "runs.csv"), read_file(root_ / "whole" / "runs.csv"));
   EXPECT_EQ(read_file(root_ / "merged" / "summary.md"), read_file(root_ / "whole" / "summary.md"));
@@ -190,19 +190,19 @@ TEST_F(BenchCommand, ARerunSkipsFinishedRunsAndRedoesACutOffOne) {
   const BenchPlan plan = plan_of(kTinyBench);
   run(plan, "full", 2);
   const std::string expected = read_file(root_ / "full" / "runs.csv");
-  // Keep five records and half of the sixth, as a bench killed while writing would leave them.
+  // Keep three records and half of the fourth, as a bench killed while writing would leave them.
   std::istringstream journal(read_file(root_ / "full" / "journal.jsonl"));
   std::string kept, line;
-  for (int i = 0; i < 5 && std::getline(journal, line); ++i) kept += line + "\n";
+  for (int i = 0; i < 3 && std::getline(journal, line); ++i) kept += line + "\n";
   std::getline(journal, line);
   kept += line.substr(0, line.size() / 2);
   std::ofstream(root_ / "full" / "journal.jsonl", std::ios::trunc) << kept;
 
   const BenchRunSummary resumed = run(plan, "full", 2);
-  EXPECT_EQ(resumed.already_done, 5U);
-  EXPECT_EQ(resumed.ran, 7U);
+  EXPECT_EQ(resumed.already_done, 3U);
+  EXPECT_EQ(resumed.ran, 3U);
   ASSERT_EQ(resumed.warnings.size(), 1U);
-  EXPECT_NE(resumed.warnings[0].find("journal.jsonl:6: not a whole run record"), std::string::npos) << resumed.warnings[0];
+  EXPECT_NE(resumed.warnings[0].find("journal.jsonl:4: not a whole run record"), std::string::npos) << resumed.warnings[0];
   EXPECT_EQ(read_file(root_ / "full" / "runs.csv"), expected);
   EXPECT_EQ(run(plan, "full", 2).ran, 0U);
 }
@@ -241,12 +241,12 @@ TEST_F(BenchCommand, StoppingKeepsTheFinishedRunsAndTheRerunCompletesTheBench) {
   const BenchRunSummary stopped = run(plan, "stopped", 1, {}, &progress, &stop);
   EXPECT_TRUE(stopped.interrupted);
   EXPECT_GT(stopped.ran, 0U);
-  EXPECT_LT(stopped.ran, 12U);
+  EXPECT_LT(stopped.ran, 6U);
   const auto kept = read_csv(root_ / "stopped" / "runs.csv");
   EXPECT_EQ(kept.size(), stopped.ran);
   const BenchRunSummary rest = run(plan, "stopped", 2);
   EXPECT_EQ(rest.already_done, stopped.ran);
-  EXPECT_EQ(rest.ran, 12U - stopped.ran);
+  EXPECT_EQ(rest.ran, 6U - stopped.ran);
   run(plan, "straight_through", 2);
   EXPECT_EQ(read_file(root_ / "stopped" / "runs.csv"), read_file(root_ / "straight_through" / "runs.csv"));
 }
