@@ -7,6 +7,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <type_traits>
 
 namespace foresight {
 namespace {
@@ -95,6 +96,25 @@ struct JsonReader {
   void operator()(const char* name, int& value) const { value = at(name).get<int>(); }
   void operator()(const char* name, bool& value) const { value = at(name).get<bool>(); }
   void operator()(const char* name, std::vector<double>& values) const { values = numbers_from_json(at(name)); }
+};
+
+/// runs.csv's metric columns, in visit_outcome's order; the forecast lists have columns of their
+/// own (one per look-ahead).
+struct CsvHeader {
+  std::string& out;
+  template <typename Value>
+  void operator()(const char* name, const Value&) const {
+    if constexpr (!std::is_same_v<Value, std::vector<double>>) out += std::string(",") + name;
+  }
+};
+
+struct CsvCells {
+  std::string& out;
+  bool filled;
+  void operator()(const char*, double value) const { out += "," + (filled ? csv_number(value) : ""); }
+  void operator()(const char*, int value) const { out += "," + (filled ? std::to_string(value) : ""); }
+  void operator()(const char*, bool value) const { out += "," + (filled ? std::string(value ? "1" : "0") : ""); }
+  void operator()(const char*, const std::vector<double>&) const {}
 };
 
 RunStatus status_from_name(const std::string& name) {
@@ -221,28 +241,21 @@ std::string csv_number(double value) {
 }
 
 std::string runs_csv_header(const std::vector<double>& lookaheads) {
-  std::string header =
-      "algorithm,motion,speed,noise,seed,status,detail,agents,success,reached_goal,timed_out,duration,"
-      "navigation_duration,path_length,mean_velocity,min_obstacle_separation,min_obstacle_clearance,"
-      "time_in_collision,obstacle_collisions,min_agent_separation,agent_collisions,replans,replan_failures,commits,"
-      "replan_latency_median,replan_latency_p99";
+  std::string header = "algorithm,motion,speed,noise,seed,status,detail";
+  RunOutcome names;
+  visit_outcome(names, CsvHeader{header});
   for (double lookahead : lookaheads) header += fmt::format(",forecast_rmse_{}s", lookahead);
   return header + "\n";
 }
 
 std::string runs_csv_row(const RunRecord& record, const std::vector<double>& lookaheads) {
   std::string row = key_cells(record) + "," + run_status_name(record.status) + "," + csv_cell(record.detail);
-  if (record.status != RunStatus::completed) return row + std::string(19 + lookaheads.size(), ',') + "\n";
-  const RunOutcome& o = record.outcome;
-  row += fmt::format(",{},{:d},{:d},{:d},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}", o.agents, o.success,
-                     o.reached_goal, o.timed_out, csv_number(o.duration), csv_number(o.navigation_duration),
-                     csv_number(o.path_length), csv_number(o.mean_velocity), csv_number(o.min_obstacle_separation),
-                     csv_number(o.min_obstacle_clearance), csv_number(o.time_in_collision), o.obstacle_collisions,
-                     csv_number(o.min_agent_separation), o.agent_collisions, o.replans, o.replan_failures, o.commits,
-                     csv_number(o.replan_latency_median), csv_number(o.replan_latency_p99));
+  RunOutcome o = record.outcome;
+  // A run that did not complete has no metrics: its cells stay empty.
+  visit_outcome(o, CsvCells{row, record.status == RunStatus::completed});
   for (double lookahead : lookaheads) {
     const auto found = std::find(o.forecast_lookahead.begin(), o.forecast_lookahead.end(), lookahead);
-    const bool has = found != o.forecast_lookahead.end();
+    const bool has = record.status == RunStatus::completed && found != o.forecast_lookahead.end();
     row += "," + (has ? csv_number(o.forecast_rmse[static_cast<std::size_t>(found - o.forecast_lookahead.begin())]) : "");
   }
   return row + "\n";
