@@ -1,2 +1,3 @@
 add_subdirectory(direct)
 add_subdirectory(mader)
+add_subdirectory(ego)

@@ -1,0 +1,20 @@
+# plugins/planners/ego: the EGO-style planner.
+#   core/   options, clearance geometry, the B-spline cost terms, the L-BFGS solve (Ceres), the
+#           bodies of a replan and the replanner; one static library with its tests beside it.
+# The B-spline maths is mader's (core/spline), linked, not repeated.
+find_package(Ceres 2.1 REQUIRED QUIET)
+
+add_library(foresight_ego_core STATIC
+  core/clearance.cpp core/ego_options.cpp core/ego_replanner.cpp core/lbfgs_solver.cpp core/spline_cost.cpp
+  core/surroundings.cpp ego_planner.cpp)
+target_include_directories(foresight_ego_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/core")
+target_link_libraries(foresight_ego_core PUBLIC Foresight::sdk foresight_mader_spline PRIVATE Ceres::ceres foresight_warnings)
+set_target_properties(foresight_ego_core PROPERTIES
+  POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+foresight_add_plugin(foresight_ego SOURCES plugin.cpp LIBS foresight_ego_core)
+
+foresight_add_test(ego_core_test
+  SOURCES core/clearance_test.cpp core/spline_cost_test.cpp core/ego_replanner_test.cpp core/ego_options_test.cpp
+  LIBS foresight_ego_core)
+foresight_add_benchmark(ego_benchmark SOURCES ego_benchmark.cpp LIBS foresight_ego_core)

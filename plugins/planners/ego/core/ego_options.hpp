@@ -1,0 +1,51 @@
+// EgoOptions: every setting of an EGO-style replan, with EGO-Swarm's own defaults
+// (advanced_param.xml and run_in_sim.launch of ego-planner-swarm), declared once as the plugin's
+// parameter schema.
+//
+// The paper's simulation values (v 10 m/s, a 20 m/s^2) belong in the pipeline configs, not here:
+// the defaults are EGO's. Limits are per axis, as in EGO's feasibility check (a diagonal speed may
+// reach sqrt(3) max_vel; MADER's limits follow the same convention).
+#pragma once
+
+#include "foresight/params.hpp"
+
+namespace foresight::ego {
+
+/// How a forecast's position covariance P grows an obstacle's box (see foresight/forecast.hpp).
+enum class UncertaintyInflation {
+  axes,  ///< by sqrt(P_ii) on axis i: the box around the 1-sigma ellipsoid
+  ball,  ///< by sqrt(lambda_max(P)) on every axis: the POF+MADER paper's rule
+};
+
+struct CostWeights {
+  double smoothness = 1.0;   ///< EGO's lambda_smooth (lambda1)
+  double collision = 0.5;    ///< EGO's lambda_collision (lambda2): obstacles and agents
+  double feasibility = 0.1;  ///< EGO's lambda_feasibility (lambda3)
+  double terminal = 0.5;     ///< EGO-Swarm reuses lambda2 for the pull to the local target
+};
+
+struct EgoOptions {
+  double max_vel = 2.0;                  ///< m/s per axis
+  double max_acc = 3.0;                  ///< m/s^2 per axis
+  double feasibility_tolerance = 0.05;   ///< a limit is broken above limit * (1 + this)
+  double planning_horizon = 7.5;         ///< m: the local target is at most this far
+  double control_points_distance = 0.4;  ///< m: sets the number of segments over the horizon
+  CostWeights weights;
+  double obstacle_clearance = 0.5;       ///< m: EGO's dist0, gap kept to obstacles and boxes
+  double swarm_clearance = 0.5;          ///< m: gap kept to other agents
+  int samples_per_segment = 3;           ///< clearance samples on each B-spline segment
+  UncertaintyInflation uncertainty_inflation = UncertaintyInflation::axes;
+  int max_iterations = 200;              ///< L-BFGS iterations per solve
+  int lbfgs_memory = 16;
+  double gradient_tolerance = 0.01;      ///< stop at |g| <= this * max(1, |x|) (EGO's rule)
+  int max_collision_restarts = 3;        ///< re-solves with the collision weight doubled
+  int max_reallocations = 3;             ///< re-solves with the duration stretched
+  double check_step = 0.01;              ///< s between samples of the final collision check
+};
+
+ParamSchema ego_parameters();
+
+/// Reads validated params; throws ConfigurationError for combinations the schema cannot express.
+EgoOptions ego_options(const Params& params);
+
+}  // namespace foresight::ego

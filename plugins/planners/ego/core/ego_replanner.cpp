@@ -1,0 +1,180 @@
+#include "ego_replanner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "lbfgs_solver.hpp"
+#include "spline_cost.hpp"
+#include "surroundings.hpp"
+
+namespace foresight::ego {
+namespace {
+
+/// A start this close to the goal and this still is already there: the plan is to stay.
+constexpr double kAtRestTolerance = 1e-9;
+constexpr int kMinSegments = 4;  // the fewest with a free point when the end is fixed
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+PlanResult failure(PlanStatus status, std::string message) {
+  PlanResult result;
+  result.status = status;
+  result.message = std::move(message);
+  return result;
+}
+
+/// The bodies of `surroundings` at each sample's time, laid out for SplineCost.
+void attach_bodies(const Surroundings& surroundings, SplineCost& cost) {
+  cost.targets.clear();
+  cost.targets.reserve(cost.samples.size() * surroundings.size());
+  for (ClearanceSample& sample : cost.samples) {
+    sample.first_target = cost.targets.size();
+    surroundings.append_at(sample.time, cost.targets);
+    sample.end_target = cost.targets.size();
+  }
+}
+
+/// q_0, q_1, q_2 from the start state at this delta_t.
+void set_start_points(const TrajectoryPoint& from, double delta_t, ControlPoints& q) {
+  const auto start = mader::initial_control_points(from.position, from.velocity, from.acceleration, delta_t);
+  for (int i = 0; i < 3; ++i) q.col(i) = start[static_cast<std::size_t>(i)];
+}
+
+/// The points after q_2 evenly on the straight line from q_2 to the target, the last three on it.
+void set_straight_free_points(const Vec3& target, ControlPoints& q) {
+  const Eigen::Index last_free = q.cols() - 3;
+  for (Eigen::Index i = 3; i <= last_free; ++i) {
+    const double w = static_cast<double>(i - 2) / static_cast<double>(last_free - 2);
+    q.col(i) = (1.0 - w) * q.col(2) + w * target;
+  }
+  q.col(last_free + 1) = q.col(last_free);
+  q.col(last_free + 2) = q.col(last_free);
+}
+
+Trajectory with_yaw(const Trajectory& trajectory, double yaw) {
+  std::vector<TrajectoryPiece> pieces = trajectory.pieces();
+  for (TrajectoryPiece& piece : pieces) piece.yaw(0) = yaw;
+  return Trajectory(std::move(pieces));
+}
+
+std::string input_problem(const PlanningProblem& problem) {
+  if (!std::isfinite(problem.earliest_start)) return "earliest_start is not finite";
+  if (!problem.goal.allFinite()) return "the goal is not finite";
+  if (problem.committed.empty()) return "no committed trajectory to start from";
+  const TrajectoryPoint from = problem.committed.at(problem.earliest_start);
+  if (!from.position.allFinite() || !from.velocity.allFinite() || !from.acceleration.allFinite())
+    return "the committed state at t = " + std::to_string(problem.earliest_start) + " is not finite";
+  return {};
+}
+
+}  // namespace
+
+const mader::SplineBasis& EgoReplanner::basis_for(int segments) {
+  auto it = bases_.find(segments);
+  if (it == bases_.end()) it = bases_.emplace(segments, mader::SplineBasis(segments)).first;
+  return it->second;
+}
+
+PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& deadline) {
+  if (const std::string problem_text = input_problem(problem); !problem_text.empty())
+    return failure(PlanStatus::invalid_input, problem_text);
+  const double t0 = problem.earliest_start;
+  const TrajectoryPoint from = problem.committed.at(t0);
+  const Vec3 to_goal = problem.goal - from.position;
+  PlanResult result;
+  if (to_goal.norm() <= kAtRestTolerance && from.velocity.norm() <= kAtRestTolerance &&
+      from.acceleration.norm() <= kAtRestTolerance) {
+    result.status = PlanStatus::exact;
+    result.trajectory = Trajectory::hold(t0, from.position, from.yaw);
+    return result;
+  }
+
+  const double reach = std::min(to_goal.norm(), options_.planning_horizon);
+  const Vec3 target = to_goal.norm() > 0.0 ? (from.position + to_goal * (reach / to_goal.norm())).eval() : problem.goal;
+  // On the goal the end is fixed there (EGO-Planner); short of it, free and pulled (EGO-Swarm).
+  const EndCondition end = reach < to_goal.norm() ? EndCondition::free : EndCondition::fixed;
+  const int segments = std::max(kMinSegments, static_cast<int>(std::ceil(reach / options_.control_points_distance)));
+  double duration = reach / options_.max_vel + options_.max_vel / options_.max_acc;
+
+  Surroundings surroundings(problem.radius, options_.uncertainty_inflation);
+  surroundings.add_forecasts(problem.obstacles, options_.obstacle_clearance);
+  surroundings.add_agents(problem.others, options_.swarm_clearance);
+  surroundings.add_boxes(problem.static_boxes, options_.obstacle_clearance);
+
+  const mader::SplineBasis& basis = basis_for(segments);
+  ControlPoints q(3, basis.num_control_points());
+  set_start_points(from, duration / segments, q);
+  set_straight_free_points(target, q);
+
+  const SolverSettings settings{options_.max_iterations, options_.lbfgs_memory, options_.gradient_tolerance};
+  double optimisation_seconds = 0.0;
+  double check_seconds = 0.0;
+  const auto finish = [&](PlanResult out) {
+    out.stats.iterations = result.stats.iterations;
+    out.stats.phases = {{"optimisation", optimisation_seconds}, {"collision_check", check_seconds}};
+    return out;
+  };
+
+  for (int allocation = 0;; ++allocation) {
+    const double delta_t = duration / segments;
+    set_start_points(from, delta_t, q);
+    SplineCost cost;
+    cost.basis = &basis;
+    cost.delta_t = delta_t;
+    cost.max_vel = options_.max_vel;
+    cost.max_acc = options_.max_acc;
+    cost.local_target = target;
+    cost.samples = clearance_samples(basis, options_.samples_per_segment, t0, delta_t);
+    attach_bodies(surroundings, cost);
+
+    CostWeights weights = options_.weights;
+    double ratio = 1.0;
+    for (int restart = 0;; ++restart) {
+      const auto optimisation_start = Clock::now();
+      const SolveSummary summary = minimise_free_points(cost, weights, end, q, settings);
+      optimisation_seconds += seconds_since(optimisation_start);
+      result.stats.iterations += summary.iterations;
+      if (!summary.usable) return finish(failure(PlanStatus::infeasible, "L-BFGS found no usable point"));
+      if (deadline.expired())
+        return finish(failure(PlanStatus::timeout, "the deadline expired during the optimisation"));
+      ratio = limit_ratio(cost, q);
+      if (ratio > 1.0 + options_.feasibility_tolerance) break;
+
+      const auto check_start = Clock::now();
+      const Trajectory candidate = mader::to_trajectory(q, basis, t0, delta_t);
+      const std::optional<std::string> collision = first_collision(candidate, surroundings, options_.check_step);
+      check_seconds += seconds_since(check_start);
+      if (!collision) {
+        result.status = PlanStatus::exact;
+        result.trajectory = with_yaw(candidate, from.yaw);
+        return finish(result);
+      }
+      if (restart == options_.max_collision_restarts)
+        return finish(failure(PlanStatus::infeasible, "the plan touches " + *collision + " after " +
+                                                          std::to_string(restart) + " collision restarts"));
+      weights.collision *= 2.0;
+    }
+    if (allocation == options_.max_reallocations)
+      return finish(failure(PlanStatus::infeasible, "the plan breaks a limit (ratio " + std::to_string(ratio) +
+                                                        ") after " + std::to_string(allocation) +
+                                                        " time re-allocations"));
+    duration *= ratio;
+  }
+}
+
+Validation EgoReplanner::validate(const PlanningProblem& problem, const Trajectory& candidate,
+                                  const std::vector<SharedTrajectory>& arrived) const {
+  Surroundings newcomers(problem.radius, options_.uncertainty_inflation);
+  newcomers.add_agents(arrived, options_.swarm_clearance);
+  const std::optional<std::string> collision = first_collision(candidate, newcomers, options_.check_step);
+  if (!collision) return {};
+  return {false, "the candidate touches " + *collision};
+}
+
+}  // namespace foresight::ego

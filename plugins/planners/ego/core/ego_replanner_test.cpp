@@ -1,0 +1,189 @@
+#include "ego_replanner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <limits>
+
+#include "clearance.hpp"
+
+namespace foresight::ego {
+namespace {
+
+constexpr double kRadius = 0.15;
+constexpr double kHalfExtent = 0.15;
+
+EgoOptions paper_options() {
+  EgoOptions o;
+  o.max_vel = 10.0;
+  o.max_acc = 20.0;
+  return o;
+}
+
+PlanningProblem hover_problem(const Vec3& start, const Vec3& goal) {
+  PlanningProblem p;
+  p.now = 0.0;
+  p.earliest_start = 0.05;
+  p.radius = kRadius;
+  p.goal = goal;
+  p.committed = Trajectory::hold(0.0, start);
+  p.state.position = start;
+  return p;
+}
+
+/// An obstacle moving at constant velocity, with an isotropic covariance sigma^2 I.
+Forecast moving_obstacle(ObstacleId id, const Vec3& at_zero, const Vec3& velocity, double sigma) {
+  Forecast f;
+  f.obstacle = id;
+  f.start_time = 0.0;
+  f.step = 0.1;
+  f.half_extent = Vec3::Constant(kHalfExtent);
+  for (int k = 0; k <= 30; ++k) {
+    f.means.push_back(at_zero + velocity * (0.1 * k));
+    f.covariances.push_back(Mat3::Identity() * sigma * sigma);
+  }
+  return f;
+}
+
+/// The least clearance of the agent's sphere to the obstacle's box, both as given (no inflation).
+double least_clearance(const Trajectory& t, const Forecast& f) {
+  double least = std::numeric_limits<double>::infinity();
+  for (double time = t.start_time(); time <= t.end_time(); time += 0.005)
+    least = std::min(least, signed_box_distance(t.position(time), f.mean_at(time), f.half_extent, nullptr) - kRadius);
+  return least;
+}
+
+double worst_axis_speed(const Trajectory& t) {
+  double worst = 0.0;
+  for (double time = t.start_time(); time <= t.end_time(); time += 0.005)
+    worst = std::max(worst, t.derivative(time, 1).cwiseAbs().maxCoeff());
+  return worst;
+}
+
+TEST(EgoReplanner, InFreeSpaceFliesFromTheCommittedStateToRestAtTheGoal) {
+  EgoReplanner planner(paper_options());
+  const PlanningProblem problem = hover_problem(Vec3(0, 0, 1), Vec3(5, 0, 1));
+  const PlanResult result = planner.plan(problem, Deadline::never());
+  ASSERT_EQ(result.status, PlanStatus::exact) << result.message;
+  const Trajectory& t = result.trajectory;
+  EXPECT_DOUBLE_EQ(t.start_time(), problem.earliest_start);
+  EXPECT_TRUE(t.position(t.start_time()).isApprox(Vec3(0, 0, 1)));
+  EXPECT_LT(t.derivative(t.start_time(), 1).norm(), 1e-9);
+  EXPECT_LT((t.position(t.end_time()) - problem.goal).norm(), 1e-9);
+  EXPECT_LT(t.derivative(t.end_time(), 1).norm(), 1e-9);
+  EXPECT_LE(worst_axis_speed(t), 10.0 * 1.05);
+}
+
+TEST(EgoReplanner, BeyondTheHorizonEndsPulledTowardsTheLocalTarget) {
+  EgoReplanner planner(paper_options());
+  const PlanResult result = planner.plan(hover_problem(Vec3(0, 0, 1), Vec3(50, 0, 1)), Deadline::never());
+  ASSERT_EQ(result.status, PlanStatus::exact) << result.message;
+  // The free end trades the terminal pull against the jerk of getting there: on the way to the
+  // target 7.5 m ahead, short of it, never beyond it.
+  const Vec3 end = result.trajectory.position(result.trajectory.end_time());
+  EXPECT_LT((end - Vec3(end.x(), 0, 1)).norm(), 1e-4);
+  EXPECT_GT(end.x(), 0.75 * 7.5);
+  EXPECT_LT(end.x(), 7.5);
+}
+
+TEST(EgoReplanner, GoesAroundAnObstacleOnTheStraightLine) {
+  EgoReplanner planner(paper_options());
+  PlanningProblem problem = hover_problem(Vec3(0, 0, 1), Vec3(6, 0, 1));
+  problem.obstacles.push_back(moving_obstacle(1, Vec3(3, 0.05, 1), Vec3::Zero(), 0.0));
+  const PlanResult result = planner.plan(problem, Deadline::never());
+  ASSERT_EQ(result.status, PlanStatus::exact) << result.message;
+  EXPECT_GT(least_clearance(result.trajectory, problem.obstacles[0]), 0.0);
+}
+
+TEST(EgoReplanner, DodgesAnObstacleCrossingItsWayOnItsForecast) {
+  EgoReplanner planner(paper_options());
+  PlanningProblem problem = hover_problem(Vec3(0, 0, 1), Vec3(7, 0, 1));
+  // Crosses y = 0 at x = 3.5 about when the straight plan passes there.
+  problem.obstacles.push_back(moving_obstacle(1, Vec3(3.5, -1.6, 1), Vec3(0, 3, 0), 0.0));
+  const PlanResult result = planner.plan(problem, Deadline::never());
+  ASSERT_EQ(result.status, PlanStatus::exact) << result.message;
+  EXPECT_GT(least_clearance(result.trajectory, problem.obstacles[0]), 0.0);
+}
+
+TEST(EgoReplanner, KeepsFartherFromAnUncertainObstacle) {
+  EgoReplanner planner(paper_options());
+  PlanningProblem sure = hover_problem(Vec3(0, 0, 1), Vec3(6, 0, 1));
+  sure.obstacles.push_back(moving_obstacle(1, Vec3(3, 0.05, 1), Vec3::Zero(), 0.0));
+  PlanningProblem unsure = sure;
+  unsure.obstacles[0] = moving_obstacle(1, Vec3(3, 0.05, 1), Vec3::Zero(), 0.3);
+  const PlanResult a = planner.plan(sure, Deadline::never());
+  const PlanResult b = planner.plan(unsure, Deadline::never());
+  ASSERT_EQ(a.status, PlanStatus::exact) << a.message;
+  ASSERT_EQ(b.status, PlanStatus::exact) << b.message;
+  // The 0.3 m deviation grows the box by 0.3 m a side: the plan keeps at least that much more.
+  EXPECT_GT(least_clearance(b.trajectory, sure.obstacles[0]), 0.3);
+  EXPECT_GT(least_clearance(b.trajectory, sure.obstacles[0]), least_clearance(a.trajectory, sure.obstacles[0]));
+}
+
+TEST(EgoReplanner, StartingAtFullSpeedAwayFromTheGoalStretchesTimeToKeepTheLimits) {
+  EgoOptions options = paper_options();
+  EgoReplanner planner(options);
+  PlanningProblem problem = hover_problem(Vec3(0, 0, 1), Vec3(3, 0, 1));
+  TrajectoryPiece cruise;  // x = -10 t: flying away from the goal at the limit
+  cruise.start_time = 0.0;
+  cruise.duration = 1.0;
+  cruise.position.col(0) = Vec3(0, 0, 1);
+  cruise.position.col(1) = Vec3(-10, 0, 0);
+  problem.committed = Trajectory({cruise});
+  const PlanResult result = planner.plan(problem, Deadline::never());
+  ASSERT_EQ(result.status, PlanStatus::exact) << result.message;
+  EXPECT_LE(worst_axis_speed(result.trajectory), options.max_vel * (1.0 + options.feasibility_tolerance));
+  EXPECT_TRUE(result.trajectory.derivative(problem.earliest_start, 1).isApprox(Vec3(-10, 0, 0)));
+}
+
+TEST(EgoReplanner, AnObstacleOnTheStartIsInfeasibleAndSaysWhich) {
+  EgoReplanner planner(paper_options());
+  PlanningProblem problem = hover_problem(Vec3(0, 0, 1), Vec3(6, 0, 1));
+  problem.obstacles.push_back(moving_obstacle(4, Vec3(0, 0, 1), Vec3::Zero(), 0.0));
+  const PlanResult result = planner.plan(problem, Deadline::never());
+  EXPECT_EQ(result.status, PlanStatus::infeasible);
+  EXPECT_NE(result.message.find("obstacle 4"), std::string::npos) << result.message;
+}
+
+TEST(EgoReplanner, AvoidsAStaticBox) {
+  EgoReplanner planner(paper_options());
+  PlanningProblem problem = hover_problem(Vec3(0, 0, 1), Vec3(6, 0, 1));
+  problem.static_boxes.push_back({Vec3(3, 0.1, 1), Vec3(0.3, 0.3, 0.3)});
+  const PlanResult result = planner.plan(problem, Deadline::never());
+  ASSERT_EQ(result.status, PlanStatus::exact) << result.message;
+  const Trajectory& t = result.trajectory;
+  for (double time = t.start_time(); time <= t.end_time(); time += 0.005)
+    ASSERT_GT(problem.static_boxes[0].distance_to(t.position(time)), kRadius) << "at t = " << time;
+}
+
+TEST(EgoReplanner, WithoutACommittedTrajectoryTheInputIsInvalid) {
+  EgoReplanner planner(paper_options());
+  PlanningProblem problem = hover_problem(Vec3(0, 0, 1), Vec3(6, 0, 1));
+  problem.committed = Trajectory();
+  EXPECT_EQ(planner.plan(problem, Deadline::never()).status, PlanStatus::invalid_input);
+}
+
+TEST(EgoReplanner, AtRestOnTheGoalHolds) {
+  EgoReplanner planner(paper_options());
+  const PlanResult result = planner.plan(hover_problem(Vec3(1, 2, 3), Vec3(1, 2, 3)), Deadline::never());
+  ASSERT_EQ(result.status, PlanStatus::exact);
+  EXPECT_TRUE(result.trajectory.position(10.0).isApprox(Vec3(1, 2, 3)));
+}
+
+TEST(EgoReplanner, ValidateRejectsACandidateCrossingATrajectoryThatArrived) {
+  EgoReplanner planner(paper_options());
+  const PlanningProblem problem = hover_problem(Vec3(0, 0, 1), Vec3(6, 0, 1));
+  const PlanResult result = planner.plan(problem, Deadline::never());
+  ASSERT_EQ(result.status, PlanStatus::exact) << result.message;
+  SharedTrajectory parked;
+  parked.agent = 2;
+  parked.radius = 0.15;
+  parked.trajectory = Trajectory::hold(0.0, result.trajectory.position(result.trajectory.end_time()));
+  const Validation verdict = planner.validate(problem, result.trajectory, {parked});
+  EXPECT_FALSE(verdict.accepted);
+  EXPECT_NE(verdict.reason.find("agent 2"), std::string::npos) << verdict.reason;
+  EXPECT_TRUE(planner.validate(problem, result.trajectory, {}).accepted);
+}
+
+}  // namespace
+}  // namespace foresight::ego

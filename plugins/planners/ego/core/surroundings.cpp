@@ -1,0 +1,72 @@
+#include "surroundings.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace foresight::ego {
+
+void Surroundings::add_forecasts(const std::vector<Forecast>& forecasts, double clearance) {
+  for (const Forecast& forecast : forecasts)
+    if (!forecast.means.empty()) bodies_.push_back({&forecast, nullptr, nullptr, 0, clearance});
+}
+
+void Surroundings::add_agents(const std::vector<SharedTrajectory>& agents, double clearance) {
+  for (const SharedTrajectory& agent : agents)
+    if (!agent.trajectory.empty()) bodies_.push_back({nullptr, &agent, nullptr, 0, clearance});
+}
+
+void Surroundings::add_boxes(const std::vector<AxisAlignedBox>& boxes, double clearance) {
+  for (std::size_t i = 0; i < boxes.size(); ++i) bodies_.push_back({nullptr, nullptr, &boxes[i], i, clearance});
+}
+
+ClearanceTarget Surroundings::at(const Body& body, double t) const {
+  ClearanceTarget target;
+  target.clearance = body.clearance;
+  target.radius = own_radius_;
+  if (body.forecast != nullptr) {
+    const Forecast& f = *body.forecast;
+    target.center = f.mean_at(t);
+    target.half_widths = f.half_extent + (inflation_ == UncertaintyInflation::axes
+                                              ? f.inflation_half_widths_at(t)
+                                              : Vec3::Constant(f.inflation_radius_at(t)));
+  } else if (body.agent != nullptr) {
+    target.center = body.agent->trajectory.position(t);
+    target.radius += body.agent->radius;
+  } else {
+    target.center = body.box->center;
+    target.half_widths = body.box->half_extent;
+  }
+  return target;
+}
+
+void Surroundings::append_at(double t, std::vector<ClearanceTarget>& out) const {
+  for (const Body& body : bodies_) out.push_back(at(body, t));
+}
+
+std::string Surroundings::describe(std::size_t body) const {
+  const Body& b = bodies_[body];
+  if (b.forecast != nullptr) return "obstacle " + std::to_string(b.forecast->obstacle);
+  if (b.agent != nullptr) return "agent " + std::to_string(b.agent->agent);
+  return "static box " + std::to_string(b.index);
+}
+
+std::optional<std::string> first_collision(const Trajectory& trajectory, const Surroundings& surroundings,
+                                           double step) {
+  if (surroundings.size() == 0) return std::nullopt;
+  std::vector<ClearanceTarget> bodies;
+  bodies.reserve(surroundings.size());
+  const double span = trajectory.end_time() - trajectory.start_time();
+  const auto samples = static_cast<long>(std::ceil(span / step));
+  for (long k = 0; k <= samples; ++k) {
+    const double t = std::min(trajectory.start_time() + static_cast<double>(k) * step, trajectory.end_time());
+    const Vec3 p = trajectory.position(t);
+    bodies.clear();
+    surroundings.append_at(t, bodies);
+    for (std::size_t i = 0; i < bodies.size(); ++i)
+      if (clearance_of(p, bodies[i], nullptr) <= 0.0)
+        return surroundings.describe(i) + " at t = " + std::to_string(t) + " s";
+  }
+  return std::nullopt;
+}
+
+}  // namespace foresight::ego
