@@ -1,25 +1,10 @@
 #include "kf_cv/covariance_guard.hpp"
 
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
-#include <algorithm>
-#include <limits>
-
 #include "kf_cv/cholesky3.hpp"
 
 namespace foresight::kf_cv {
 
-bool ensure_positive_definite(Mat6& covariance) {
-  if (Eigen::LLT<Mat6>(covariance).info() == Eigen::Success) return false;
-  const Eigen::SelfAdjointEigenSolver<Mat6> solver(0.5 * (covariance + covariance.transpose()));
-  const double largest =
-      std::max(solver.eigenvalues().maxCoeff(), std::numeric_limits<double>::min());
-  const Vec6 clipped = solver.eigenvalues().cwiseMax(kEigenvalueFloor * largest);
-  const Mat6 repaired =
-      solver.eigenvectors() * clipped.asDiagonal() * solver.eigenvectors().transpose();
-  covariance = 0.5 * (repaired + repaired.transpose());
-  return true;
-}
+bool ensure_positive_definite(Mat6& covariance) { return ensure_positive_definite<6>(covariance); }
 
 bool is_positive_definite(const CvGaussian& belief) {
   const Cholesky3 position(belief.pp);

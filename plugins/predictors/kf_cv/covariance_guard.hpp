@@ -8,6 +8,11 @@
 // filter counts every repair so that a test or a log shows it happened.
 #pragma once
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <limits>
+
 #include "kf_cv/cv_gaussian.hpp"
 
 namespace foresight::kf_cv {
@@ -15,7 +20,24 @@ namespace foresight::kf_cv {
 /// Relative floor on the eigenvalues of a repaired covariance.
 inline constexpr double kEigenvalueFloor = 1e-10;
 
-/// Repairs `covariance` if its Cholesky factorisation fails; returns whether it did.
+/// Repairs `covariance` if its Cholesky factorisation fails; returns whether it did. For any fixed
+/// size, so that other predictors (imm) repair their covariances by the same rule.
+template <int N>
+bool ensure_positive_definite(Eigen::Matrix<double, N, N>& covariance) {
+  using Matrix = Eigen::Matrix<double, N, N>;
+  if (Eigen::LLT<Matrix>(covariance).info() == Eigen::Success) return false;
+  const Eigen::SelfAdjointEigenSolver<Matrix> solver(0.5 * (covariance + covariance.transpose()));
+  const double largest =
+      std::max(solver.eigenvalues().maxCoeff(), std::numeric_limits<double>::min());
+  const Eigen::Matrix<double, N, 1> clipped =
+      solver.eigenvalues().cwiseMax(kEigenvalueFloor * largest);
+  const Matrix repaired =
+      solver.eigenvectors() * clipped.asDiagonal() * solver.eigenvectors().transpose();
+  covariance = 0.5 * (repaired + repaired.transpose());
+  return true;
+}
+
+/// The 6 x 6 case, the POF's covariance.
 bool ensure_positive_definite(Mat6& covariance);
 
 /// Whether a belief's covariance is numerically positive definite: the blocked Cholesky test, Ppp

@@ -1,0 +1,236 @@
+#include "imm/imm_filter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "common/forecast_grid.hpp"
+#include "common/measurement_screen.hpp"
+#include "kf_cv/cholesky3.hpp"
+#include "kf_cv/covariance_guard.hpp"
+#include "kf_cv/kf_cv_filter.hpp"
+
+namespace foresight::imm {
+namespace {
+
+using kf_cv::Cholesky3;
+
+/// Zeroes the components `model` does not own: what the model says about them.
+void project(ModeBelief& belief, MotionModel model) {
+  const StateVector owned = owned_components(model);
+  belief.mean = belief.mean.cwiseProduct(owned);
+  belief.covariance.array() *= (owned * owned.transpose()).array();
+}
+
+/// Mode j's starting point: the mixture of all modes under column j of the mixing weights.
+ModeBelief mixed_start(const std::array<ModeBelief, kMaxModes>& modes, const Mixing& mixing,
+                       Eigen::Index j, MotionModel model) {
+  ModeBelief start;
+  const Eigen::Index n = mixing.weights.rows();
+  for (Eigen::Index i = 0; i < n; ++i)
+    start.mean += mixing.weights(i, j) * modes[static_cast<std::size_t>(i)].mean;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double w = mixing.weights(i, j);
+    if (w == 0.0) continue;
+    const ModeBelief& mode = modes[static_cast<std::size_t>(i)];
+    const StateVector spread = mode.mean - start.mean;
+    start.covariance += w * (mode.covariance + spread * spread.transpose());
+  }
+  project(start, model);
+  return start;
+}
+
+void predict(ModeBelief& belief, MotionModel model, double dt, const ProcessNoiseDensities& q) {
+  const Transition t = propagate(model, belief.mean, dt, q);
+  belief.mean = t.mean;
+  const StateMatrix p = t.jacobian * belief.covariance * t.jacobian.transpose() + t.noise;
+  belief.covariance = 0.5 * (p + p.transpose());
+}
+
+struct ModeInnovation {
+  Vec3 predicted = Vec3::Zero();  ///< H x
+  Mat3 covariance = Mat3::Zero();  ///< S = H P H' + R
+  Cholesky3 factor;
+  double log_likelihood = 0.0;
+};
+
+ModeInnovation innovation_of(const ModeBelief& prior, const Vec3& z, const Mat3& noise) {
+  ModeInnovation result;
+  result.predicted = prior.mean.segment<3>(kPosition);
+  result.covariance = prior.covariance.block<3, 3>(kPosition, kPosition) + noise;
+  result.factor = Cholesky3(result.covariance);
+  if (!result.factor.ok()) return result;
+  const double nis = result.factor.solve_lower(Vec3(z - result.predicted)).squaredNorm();
+  const double log_det = 2.0 * result.factor.matrix_l().diagonal().array().log().sum();
+  result.log_likelihood = gaussian_log_likelihood(nis, log_det);
+  return result;
+}
+
+/// The Kalman update of one mode with H = [I 0], covariance in the Joseph form
+/// (I - K H) P (I - K H)' + K R K' (as kf_cv's cv_update.hpp, on the augmented state).
+void joseph_update(ModeBelief& belief, const ModeInnovation& innovation, const Vec3& z,
+                   const Mat3& noise) {
+  const Eigen::Matrix<double, 3, kStateSize> hp = belief.covariance.topRows<3>();
+  const Eigen::Matrix<double, kStateSize, 3> gain = innovation.factor.solve(hp).transpose();
+  belief.mean += gain * (z - innovation.predicted);
+  const StateMatrix kept = belief.covariance - gain * hp;  // (I - K H) P
+  const StateMatrix joseph = kept - kept.leftCols<3>() * gain.transpose() +
+                             gain * noise * gain.transpose();
+  belief.covariance = 0.5 * (joseph + joseph.transpose());
+}
+
+/// kf_cv's repair, applied to the block the model owns (the other components have zero rows and
+/// columns, so they are padded with 1 on the diagonal while the block is checked).
+bool guard(ModeBelief& belief, MotionModel model) {
+  const StateVector unowned = StateVector::Ones() - owned_components(model);
+  StateMatrix padded = belief.covariance;
+  padded.diagonal() += unowned;
+  if (!kf_cv::ensure_positive_definite<kStateSize>(padded)) return false;
+  belief.covariance = padded;
+  belief.covariance.diagonal() -= unowned;
+  project(belief, model);
+  return true;
+}
+
+/// The moment-matched mixture of the modes' predicted measurements and its NIS.
+double mixture_nis(const std::array<ModeInnovation, kMaxModes>& innovations,
+                   const ModeVector& weights, const Vec3& z, bool& valid) {
+  Vec3 mean = Vec3::Zero();
+  for (Eigen::Index j = 0; j < weights.size(); ++j)
+    mean += weights(j) * innovations[static_cast<std::size_t>(j)].predicted;
+  Mat3 covariance = Mat3::Zero();
+  for (Eigen::Index j = 0; j < weights.size(); ++j) {
+    const ModeInnovation& mode = innovations[static_cast<std::size_t>(j)];
+    const Vec3 spread = mode.predicted - mean;
+    covariance += weights(j) * (mode.covariance + spread * spread.transpose());
+  }
+  const Cholesky3 factor(covariance);
+  valid = factor.ok();
+  return valid ? factor.solve_lower(Vec3(z - mean)).squaredNorm() : 0.0;
+}
+
+}  // namespace
+
+ImmFilter::ImmFilter(const ImmOptions& options, const Measurement& first)
+    : options_(options), obstacle_(first.obstacle) {
+  const std::optional<Mat3> noise = kf_cv::measurement_noise(options_.shared, first);
+  if (!noise)
+    throw std::invalid_argument(
+        "imm: the first measurement of obstacle " + std::to_string(first.obstacle) +
+        " has no usable noise covariance R (it carries none and measurement_variance is empty, or "
+        "it is not positive definite); the filter cannot start from it");
+  start_from(first, *noise);
+}
+
+void ImmFilter::start_from(const Measurement& m, const Mat3& noise) {
+  ModeBelief start;
+  start.mean.segment<3>(kPosition) = m.position;
+  start.covariance.block<3, 3>(kPosition, kPosition) = noise;
+  const double sv = options_.shared.initial_velocity_sigma;
+  const double sa = options_.initial_acceleration_sigma;
+  const double sw = options_.initial_turn_rate_sigma;
+  start.covariance.diagonal().segment<3>(kVelocity).setConstant(sv * sv);
+  start.covariance.diagonal().segment<3>(kAcceleration).setConstant(sa * sa);
+  start.covariance(kTurnRate, kTurnRate) = sw * sw;
+  for (std::size_t j = 0; j < mode_count(); ++j) {
+    modes_[j] = start;
+    project(modes_[j], options_.models[j]);
+  }
+  probabilities_ = options_.initial_probabilities;
+  time_ = m.time;
+  half_extent_ = m.half_extent;
+  consecutive_outliers_ = 0;
+}
+
+UpdateOutcome ImmFilter::update(const Measurement& measurement) {
+  if (const auto rejection = predictors::screen_measurement(measurement, obstacle_, time_))
+    return counts_.record({*rejection});
+  const std::optional<Mat3> noise = kf_cv::measurement_noise(options_.shared, measurement);
+  if (!noise) return counts_.record({UpdateResult::rejected_invalid});
+
+  const double dt = measurement.time - time_;
+  const Vec3& z = measurement.position;
+  const Mixing mixing = mix(options_.transition, probabilities_);
+  std::array<ModeBelief, kMaxModes> priors;
+  std::array<ModeInnovation, kMaxModes> innovations;
+  for (std::size_t j = 0; j < mode_count(); ++j) {
+    const MotionModel model = options_.models[j];
+    priors[j] = mixed_start(modes_, mixing, static_cast<Eigen::Index>(j), model);
+    predict(priors[j], model, dt, options_.process_noise);
+    innovations[j] = innovation_of(priors[j], z, *noise);
+    if (!innovations[j].factor.ok()) return counts_.record({UpdateResult::rejected_invalid});
+  }
+  bool valid = false;
+  const double nis = mixture_nis(innovations, mixing.predicted, z, valid);
+  if (!valid) return counts_.record({UpdateResult::rejected_invalid});
+
+  // Written so that a NaN NIS counts as an outlier rather than slipping through the gate.
+  if (!(nis <= options_.shared.gate_threshold)) {
+    if (++consecutive_outliers_ <= options_.shared.max_consecutive_outliers)
+      return counts_.record({UpdateResult::rejected_outlier, nis});
+    start_from(measurement, *noise);
+    return counts_.record({UpdateResult::reinitialised, nis});
+  }
+
+  consecutive_outliers_ = 0;
+  ModeVector log_likelihoods(static_cast<Eigen::Index>(mode_count()));
+  for (std::size_t j = 0; j < mode_count(); ++j) {
+    joseph_update(priors[j], innovations[j], z, *noise);
+    if (guard(priors[j], options_.models[j])) ++covariance_repairs_;
+    modes_[j] = priors[j];
+    log_likelihoods(static_cast<Eigen::Index>(j)) = innovations[j].log_likelihood;
+  }
+  probabilities_ = posterior_probabilities(mixing.predicted, log_likelihoods);
+  time_ = measurement.time;
+  half_extent_ = measurement.half_extent;
+  return counts_.record({UpdateResult::accepted, nis});
+}
+
+void ImmFilter::forecast(double now, Forecast& out) const {
+  // Like kf_cv, no retrodiction: a `now` before the last update forecasts from that update.
+  const double start = std::max(now, time_);
+  const double lead = start - time_;
+  Vec3 velocity = Vec3::Zero();
+  for (std::size_t j = 0; j < mode_count(); ++j)
+    velocity += probabilities_(static_cast<Eigen::Index>(j)) * modes_[j].mean.segment<3>(kVelocity);
+  const std::size_t steps = kf_cv::adaptive_horizon_steps(velocity.norm(), options_.shared);
+  predictors::prepare_forecast(out, obstacle_, start, options_.shared.forecast_step, steps + 1,
+                               half_extent_, options_.shared.margin);
+  std::array<Vec3, kMaxModes> means;
+  std::array<Mat3, kMaxModes> covariances;
+  for (std::size_t k = 0; k <= steps; ++k) {
+    const double tau = lead + static_cast<double>(k) * options_.shared.forecast_step;
+    Vec3 mean = Vec3::Zero();
+    for (std::size_t j = 0; j < mode_count(); ++j) {
+      const PositionAhead ahead =
+          position_ahead(options_.models[j], modes_[j].mean, tau, options_.process_noise);
+      means[j] = ahead.mean;
+      covariances[j] = ahead.covariance(modes_[j].covariance);
+      mean += probabilities_(static_cast<Eigen::Index>(j)) * means[j];
+    }
+    Mat3 covariance = Mat3::Zero();
+    for (std::size_t j = 0; j < mode_count(); ++j) {
+      const Vec3 spread = means[j] - mean;
+      covariance += probabilities_(static_cast<Eigen::Index>(j)) *
+                    (covariances[j] + spread * spread.transpose());
+    }
+    out.means[k] = mean;
+    out.covariances[k] = 0.5 * (covariance + covariance.transpose());
+  }
+}
+
+TrackEstimate ImmFilter::estimate() const {
+  Vec6 state = Vec6::Zero();
+  for (std::size_t j = 0; j < mode_count(); ++j)
+    state += probabilities_(static_cast<Eigen::Index>(j)) * modes_[j].mean.head<6>();
+  Mat6 covariance = Mat6::Zero();
+  for (std::size_t j = 0; j < mode_count(); ++j) {
+    const Vec6 spread = modes_[j].mean.head<6>() - state;
+    covariance += probabilities_(static_cast<Eigen::Index>(j)) *
+                  (modes_[j].covariance.topLeftCorner<6, 6>() + spread * spread.transpose());
+  }
+  return {time_, state, 0.5 * (covariance + covariance.transpose())};
+}
+
+}  // namespace foresight::imm
