@@ -1,1 +1,2 @@
 add_subdirectory(run_log)
+add_subdirectory(crazyswarm)
