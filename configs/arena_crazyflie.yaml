@@ -1,0 +1,62 @@
+# The paper's real-world setup (section V-E) in simulation: one Crazyflie crosses a 6.23 m x 3.6 m
+# x 2.2 m motion-capture arena (centred on x and y, floor at z = 0) while two obstacle drones cross
+# its route. The obstacles are 0.15 m drones inflated to 0.3 m boxes, as in the paper, moving on the
+# four motions (the layout's shapes are scaled to fit the arena) at 0.5, 1.0 or 1.5 m/s
+# (configs/bench/arena_crazyflie.yaml sweeps them). Sensing has the localisation noise the paper
+# measured on a Crazyflie (section IV-D). The agent flies with Crazyflie limits; the `crazyswarm`
+# output refuses a flight that leaves the arena and writes its upload CSVs, setpoint stream and
+# swarm files to out/arena_crazyflie/seed-1/crazyswarm/.
+seed: 1
+clock: {mode: sim, step: 0.01, max_duration: 40}
+# As in the paper_crossing benches: fixed charged latency, a wall-clock budget that never binds.
+planning: {latency: fixed, fixed_latency: 0.05, budget: 60}
+
+world:
+  layout:
+    count: 2
+    # The bench's motion sweep keeps this layout's shape: trefoil_scale is set here (a knot of
+    # 1.65 x 1.53 x 0.6 m); the sinusoid keeps the world's default (amplitude 1 m about the route's
+    # 1.1 m height: 0.1 to 2.1 m) and so does the vertical wave (amplitude 1.5 m: it leaves the
+    # arena's height by 0.4 m at both extremes; a layout can set only its own motion's shape).
+    motion: trefoil
+    speed: 1.0
+    size: [0.3, 0.3, 0.3]
+    shape: {trefoil_scale: 0.3}
+    first_fraction: 0.35
+    last_fraction: 0.65
+    jitter: 0.1
+    nominal_speed: 0.8
+    nominal_acceleration: 2.0
+    max_heading_deviation: 0.2
+
+sensing: {plugin: sim_mocap, rate: 100, noise: crazyflie}
+
+predictors:
+  hold: {plugin: hold_last}                                 # MADER: the obstacle stays where it was last seen
+  # POF+MADER. The arena's obstacles move at 1.5 m/s at most: sigma_v0 2 m/s covers them (the
+  # default 10 m/s is for the 10 m/s benches and makes young tracks' forecasts metres wide here),
+  # and q 1 suits these slow motions (as pof_adaptive's floor in scenarios/paper_crossing.yaml).
+  pof: {plugin: kf_cv, initialisation: single_point, initial_velocity_sigma: 2.0, accel_noise_density: 1.0}
+
+planners:
+  # Crazyflie 2.1 limits (conservative indoor values) and a planning radius the size of the
+  # perception range, which is the arena's half length.
+  mader:
+    plugin: mader
+    v_max: [1.0, 1.0, 1.0]
+    a_max: [2.0, 2.0, 2.0]
+    j_max: [5.0, 5.0, 5.0]
+    planning_radius: 3.0
+    factor_alloc: 1.5
+
+outputs:
+  # The arena's walls, floor and ceiling: a flight whose sphere leaves them is refused (the run
+  # fails, and a bench counts it as an error).
+  crazyswarm:
+    plugin: crazyswarm
+    arena_min: [-3.115, -1.8, 0.0]
+    arena_max: [3.115, 1.8, 2.2]
+
+agents:
+  - {name: cf1, start: [-2.6, 0, 1.1], goal: [2.6, 0, 1.1], radius: 0.05, perception_range: 3.0, replan_period: 0.1,
+     predictor: pof, planner: mader}
