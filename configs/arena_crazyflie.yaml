@@ -1,11 +1,11 @@
 # The paper's real-world setup (section V-E) in simulation: one Crazyflie crosses a 6.23 m x 3.6 m
 # x 2.2 m motion-capture arena (centred on x and y, floor at z = 0) while two obstacle drones cross
-# its route. The obstacles are 0.15 m drones inflated to 0.3 m boxes, as in the paper, moving on the
-# four motions (the layout's shapes are scaled to fit the arena) at 0.5, 1.0 or 1.5 m/s
-# (configs/bench/arena_crazyflie.yaml sweeps them). Sensing has the localisation noise the paper
-# measured on a Crazyflie (section IV-D). The agent flies with Crazyflie limits; the `crazyswarm`
-# output refuses a flight that leaves the arena and writes its upload CSVs, setpoint stream and
-# swarm files to out/arena_crazyflie/seed-1/crazyswarm/.
+# its route. The obstacles are 0.15 m drones inflated to 0.3 m boxes, as in the paper, on the four
+# motions at 0.5, 1.0 or 1.5 m/s (configs/bench/arena_crazyflie.yaml sweeps them; alone, this file
+# flies the trefoil at 1.5 m/s). Sensing has the localisation noise the paper measured on a
+# Crazyflie (section IV-D). The agent flies with Crazyflie limits; the `crazyswarm` output refuses
+# a flight that leaves the arena (the planner does not know the walls) and writes the upload CSVs,
+# the setpoint stream and the swarm files to out/arena_crazyflie/seed-1/crazyswarm/.
 seed: 1
 clock: {mode: sim, step: 0.01, max_duration: 40}
 # As in the paper_crossing benches: fixed charged latency, a wall-clock budget that never binds.
@@ -19,7 +19,7 @@ world:
     # 1.1 m height: 0.1 to 2.1 m) and so does the vertical wave (amplitude 1.5 m: it leaves the
     # arena's height by 0.4 m at both extremes; a layout can set only its own motion's shape).
     motion: trefoil
-    speed: 1.0
+    speed: 1.5
     size: [0.3, 0.3, 0.3]
     shape: {trefoil_scale: 0.3}
     first_fraction: 0.35
