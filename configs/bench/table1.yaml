@@ -7,6 +7,7 @@ algorithms:
   MADER: {predictor: hold, planner: mader}
   POF+MADER: {predictor: pof, planner: mader}
   POF(adaptive)+MADER: {predictor: pof_adaptive, planner: mader}
+  IMM+MADER: {predictor: imm, planner: mader}
   ORACLE+MADER: {predictor: oracle, planner: mader}
 motions: [straight, sinusoid, vertical_wave, trefoil]
 speeds: [1, 3, 5, 10]
@@ -17,3 +18,4 @@ pairs:
   - [POF(adaptive)+MADER, MADER]
   - [POF(adaptive)+MADER, POF+MADER]
   - [ORACLE+MADER, POF(adaptive)+MADER]
+  - [IMM+MADER, POF+MADER]

@@ -22,6 +22,7 @@ predictors:
   # Ours: the same filter with q per axis, raised while an axis's innovations exceed what the
   # filter predicts (a vertical oscillation), from a lower floor (q 1 instead of 5).
   pof_adaptive: {plugin: kf_cv, initialisation: single_point, accel_noise_density: 1.0, process_noise: adaptive}
+  imm: {plugin: imm}                                       # IMM: cv, ca and ct models mixed (plugins/predictors/imm)
   oracle: {plugin: oracle}                                 # the true future: the ceiling
 
 planners:
