@@ -1,2 +1,3 @@
 add_subdirectory(sim_mocap)
 add_subdirectory(replay)
+add_subdirectory(udp_mocap)

@@ -1,0 +1,163 @@
+#include "udp_mocap.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <boost/asio/buffer.hpp>
+#include <cmath>
+#include <stdexcept>
+
+#include "foresight/errors.hpp"
+
+namespace foresight::udp_mocap {
+
+using boost::asio::ip::udp;
+
+ParamSchema UdpMocap::parameters() const {
+  return {
+      ParamSpec::text("host", "127.0.0.1", "the address to listen on (0.0.0.0: every interface)"),
+      ParamSpec::integer("port", 50200, "the UDP port the bridge sends positions to (0: any free port)")
+          .at_least(0)
+          .at_most(65535),
+      ParamSpec::real("max_age", 0.1, "a packet older than this when it is read is late, and dropped")
+          .greater_than(0.0)
+          .in("s"),
+      ParamSpec::real_list("variance", {0.0197, 0.0215, 0.0034},
+                           "per-axis variance reported as each measurement's covariance (default: the paper's "
+                           "measured Crazyflie localisation noise; [] reports zero, i.e. unknown)")
+          .sizes({0, 3})
+          .at_least(0.0)
+          .in("m^2"),
+      ParamSpec::real_list("half_extent", {0.15, 0.15, 0.15},
+                           "every obstacle's box half-size (default: the paper's 0.15 m drones inflated to 0.3 m)")
+          .sizes({3})
+          .at_least(0.0)
+          .in("m"),
+      ParamSpec::real_list("agent_ids", {}, "ids of the agents' own Crazyflies: received, counted, not obstacles")
+          .at_least(0.0),
+  };
+}
+
+void UdpMocap::configure(const Params& params, const PluginContext& context) {
+  host_ = params.text("host");
+  requested_port_ = static_cast<std::uint16_t>(params.integer("port"));
+  max_age_ = params.real("max_age");
+  const std::vector<double>& variance = params.real_list("variance");
+  covariance_ = variance.empty() ? Mat3::Zero() : Mat3(Vec3(variance[0], variance[1], variance[2]).asDiagonal());
+  const std::vector<double>& half = params.real_list("half_extent");
+  half_extent_ = Vec3(half[0], half[1], half[2]);
+  agent_ids_.clear();
+  for (double id : params.real_list("agent_ids")) {
+    if (id != std::floor(id))
+      throw ConfigurationError(fmt::format("udp_mocap: agent_ids must be whole radio ids, got {}", id));
+    agent_ids_.insert(static_cast<ObstacleId>(id));
+  }
+  logger_ = context.logger;
+  name_ = context.instance_name;
+}
+
+void UdpMocap::activate() {
+  io_ = std::make_unique<boost::asio::io_context>();
+  boost::system::error_code error;
+  const auto address = boost::asio::ip::make_address(host_, error);
+  if (error) throw std::runtime_error("udp_mocap: '" + host_ + "' is not an IP address: " + error.message());
+  socket_ = std::make_unique<udp::socket>(*io_);
+  socket_->open(address.is_v4() ? udp::v4() : udp::v6(), error);
+  if (!error) socket_->bind(udp::endpoint(address, requested_port_), error);
+  if (!error) socket_->non_blocking(true, error);
+  if (error)
+    throw std::runtime_error(fmt::format("udp_mocap: cannot listen on {}:{}: {}", host_, requested_port_,
+                                         error.message()));
+  counts_ = {};
+  clock_offset_.reset();
+  previous_poll_.reset();
+  last_sequence_.reset();
+  last_time_.clear();
+}
+
+void UdpMocap::deactivate() {
+  if (socket_ && logger_ != nullptr)
+    logger_->log(LogLevel::info,
+                 fmt::format("udp_mocap '{}': {} datagrams, {} accepted, {} from agents, {} late, {} malformed, "
+                             "{} missing (sequence gaps)",
+                             name_, counts_.received, counts_.accepted, counts_.agent, counts_.late,
+                             counts_.malformed, counts_.missing));
+  socket_.reset();
+  io_.reset();
+}
+
+std::uint16_t UdpMocap::port() const {
+  if (!socket_) throw std::logic_error("udp_mocap: port() before activate()");
+  return socket_->local_endpoint().port();
+}
+
+std::vector<MocapPacket> UdpMocap::receive_waiting() {
+  std::vector<MocapPacket> packets;
+  std::array<std::uint8_t, 512> buffer{};
+  for (;;) {
+    boost::system::error_code error;
+    udp::endpoint sender;
+    const std::size_t size = socket_->receive_from(boost::asio::buffer(buffer), sender, 0, error);
+    if (error == boost::asio::error::would_block || error == boost::asio::error::try_again) break;
+    // An ICMP error from an earlier send does not concern this socket's input.
+    if (error == boost::asio::error::connection_refused) continue;
+    if (error) throw std::runtime_error("udp_mocap: receiving failed: " + error.message());
+    ++counts_.received;
+    const std::optional<MocapPacket> packet = decode_mocap_packet(buffer.data(), size);
+    if (!packet) {
+      ++counts_.malformed;
+      continue;
+    }
+    count_sequence(packet->sequence);
+    packets.push_back(*packet);
+  }
+  return packets;
+}
+
+void UdpMocap::count_sequence(std::uint32_t sequence) {
+  if (last_sequence_ && sequence > *last_sequence_ + 1) counts_.missing += sequence - *last_sequence_ - 1;
+  if (!last_sequence_ || sequence > *last_sequence_) last_sequence_ = sequence;
+}
+
+void UdpMocap::poll(double now, std::vector<Measurement>& out) {
+  if (!socket_) throw std::logic_error("udp_mocap: poll() before activate()");
+  if (!std::isfinite(now)) throw std::invalid_argument("udp_mocap: poll() at a time that is not finite");
+  const std::vector<MocapPacket> packets = receive_waiting();
+  for (const MocapPacket& packet : packets)
+    clock_offset_ = std::min(clock_offset_.value_or(now - packet.time), now - packet.time);
+  std::vector<Measurement> batch;
+  for (const MocapPacket& packet : packets) take(packet, now, batch);
+  std::stable_sort(batch.begin(), batch.end(), [](const Measurement& a, const Measurement& b) {
+    return a.time < b.time || (a.time == b.time && a.obstacle < b.obstacle);
+  });
+  out.insert(out.end(), batch.begin(), batch.end());
+  previous_poll_ = now;
+}
+
+void UdpMocap::take(const MocapPacket& packet, double now, std::vector<Measurement>& out) {
+  const auto id = static_cast<ObstacleId>(packet.id);
+  if (agent_ids_.count(id) != 0) {
+    ++counts_.agent;
+    return;
+  }
+  const double time = packet.time + *clock_offset_;
+  const auto last = last_time_.find(id);
+  const bool already_delivered = previous_poll_ && time <= *previous_poll_;
+  const bool stale = now - time > max_age_ || (last != last_time_.end() && packet.time <= last->second);
+  if (already_delivered || stale) {
+    ++counts_.late;
+    return;
+  }
+  last_time_[id] = packet.time;
+  ++counts_.accepted;
+  Measurement measurement;
+  measurement.obstacle = id;
+  measurement.time = time;
+  measurement.position = packet.position;
+  measurement.covariance = covariance_;
+  measurement.half_extent = half_extent_;
+  out.push_back(measurement);
+}
+
+}  // namespace foresight::udp_mocap
