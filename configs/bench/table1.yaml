@@ -8,6 +8,7 @@ algorithms:
   POF+MADER: {predictor: pof, planner: mader}
   POF(adaptive)+MADER: {predictor: pof_adaptive, planner: mader}
   IMM+MADER: {predictor: imm, planner: mader}
+  IMM(cv+ct)+MADER: {predictor: imm_cv_ct, planner: mader}
   ORACLE+MADER: {predictor: oracle, planner: mader}
 motions: [straight, sinusoid, vertical_wave, trefoil]
 speeds: [1, 3, 5, 10]
@@ -19,3 +20,4 @@ pairs:
   - [POF(adaptive)+MADER, POF+MADER]
   - [ORACLE+MADER, POF(adaptive)+MADER]
   - [IMM+MADER, POF+MADER]
+  - [IMM(cv+ct)+MADER, POF+MADER]

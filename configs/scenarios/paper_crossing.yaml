@@ -23,6 +23,9 @@ predictors:
   # filter predicts (a vertical oscillation), from a lower floor (q 1 instead of 5).
   pof_adaptive: {plugin: kf_cv, initialisation: single_point, accel_noise_density: 1.0, process_noise: adaptive}
   imm: {plugin: imm}                                       # IMM: cv, ca and ct models mixed (plugins/predictors/imm)
+  # The IMM without its constant-acceleration mode: over T_plan = 2 s, ca extrapolates an
+  # acceleration that these motions reverse within a period (docs/benchmarks.md, "IMM").
+  imm_cv_ct: {plugin: imm, models: "cv, ct"}
   oracle: {plugin: oracle}                                 # the true future: the ceiling
 
 planners:
