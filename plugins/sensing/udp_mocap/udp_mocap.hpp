@@ -9,8 +9,11 @@
 // smallest (now - t) seen so far, over every packet up to this poll (the least-delayed one), so
 // a packet's run time t + offset is never in the future, and a late packet keeps its age instead
 // of looking fresh (a backlog read in one poll keeps its spacing). A bridge clock slower than the
-// host's makes packets look older by the drift (100 ppm: 0.1 s after 1000 s). Each datagram is
-// then exactly one of:
+// host's makes packets look older by the drift (100 ppm: 0.1 s after 1000 s). A poll that runs
+// behind the wall clock (the realtime clock's step time is `now`, whenever the loop gets there)
+// lowers the offset, and packets just before it can then fall into the interval already
+// delivered: they count as late (about 1 in 10 in the loopback live-loop test on a loaded
+// machine), which a 100 Hz feed and the filter absorb. Each datagram is then exactly one of:
 //   accepted      a measurement of obstacle `id` at t + offset (position, covariance
 //                 diag(variance), half_extent)
 //   agent         an id in agent_ids: the own Crazyflie, tracked by mocap but not an obstacle
