@@ -1,0 +1,20 @@
+# Written by foresight's crazyswarm output: one Crazyflie per agent.
+fileversion: 3
+robots:
+  cf1:  # agent cf1
+    enabled: true
+    uri: radio://0/80/2M/E7E7E7E701
+    initial_position: [-2.6, 0, 0.0]
+    type: cf21
+robot_types:
+  cf21:
+    motion_capture: {tracking: librigidbodytracker, marker: default_single_marker, dynamics: default}
+    big_quad: false
+    battery: {voltage_warning: 3.8, voltage_critical: 3.7}
+all:
+  firmware_logging: {enabled: true, default_topics: {pose: {frequency: 10}, status: {frequency: 1}}}
+  firmware_params:
+    commander: {enHighLevel: 1}
+    stabilizer: {estimator: 2, controller: 2}
+  reference_frame: world
+  broadcasts: {num_repeats: 15, delay_between_repeats_ms: 1}
