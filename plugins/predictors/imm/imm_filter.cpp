@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -41,11 +42,32 @@ ModeBelief mixed_start(const std::array<ModeBelief, kMaxModes>& modes, const Mix
   return start;
 }
 
+/// How many leading components of [p, v, a, omega] hold everything `model` owns: cv and ca own a
+/// prefix (6 and 9), ct owns p, v and omega (all 10). The rest of a mode's covariance is zero, so
+/// the products below work on that leading block only.
+constexpr int leading_size(MotionModel model) {
+  return model == MotionModel::cv ? 6 : model == MotionModel::ca ? 9 : kStateSize;
+}
+
+template <int N>
+void predict_leading(ModeBelief& belief, const Transition& t) {
+  using Block = Eigen::Matrix<double, N, N>;
+  const Block f = t.jacobian.template topLeftCorner<N, N>();
+  // Coefficient-wise products: for blocks this small Eigen's blocked (GEMM) path costs more than
+  // the arithmetic.
+  const Block fp = f.lazyProduct(belief.covariance.template topLeftCorner<N, N>());
+  const Block p = fp.lazyProduct(f.transpose()) + t.noise.template topLeftCorner<N, N>();
+  belief.mean = t.mean;
+  belief.covariance.template topLeftCorner<N, N>() = 0.5 * (p + p.transpose());
+}
+
 void predict(ModeBelief& belief, MotionModel model, double dt, const ProcessNoiseDensities& q) {
   const Transition t = propagate(model, belief.mean, dt, q);
-  belief.mean = t.mean;
-  const StateMatrix p = t.jacobian * belief.covariance * t.jacobian.transpose() + t.noise;
-  belief.covariance = 0.5 * (p + p.transpose());
+  switch (leading_size(model)) {
+    case 6: predict_leading<6>(belief, t); break;
+    case 9: predict_leading<9>(belief, t); break;
+    default: predict_leading<kStateSize>(belief, t); break;
+  }
 }
 
 struct ModeInnovation {
@@ -68,29 +90,51 @@ ModeInnovation innovation_of(const ModeBelief& prior, const Vec3& z, const Mat3&
 }
 
 /// The Kalman update of one mode with H = [I 0], covariance in the Joseph form
-/// (I - K H) P (I - K H)' + K R K' (as kf_cv's cv_update.hpp, on the augmented state).
-void joseph_update(ModeBelief& belief, const ModeInnovation& innovation, const Vec3& z,
-                   const Mat3& noise) {
-  const Eigen::Matrix<double, 3, kStateSize> hp = belief.covariance.topRows<3>();
-  const Eigen::Matrix<double, kStateSize, 3> gain = innovation.factor.solve(hp).transpose();
-  belief.mean += gain * (z - innovation.predicted);
-  const StateMatrix kept = belief.covariance - gain * hp;  // (I - K H) P
-  const StateMatrix joseph = kept - kept.leftCols<3>() * gain.transpose() +
-                             gain * noise * gain.transpose();
-  belief.covariance = 0.5 * (joseph + joseph.transpose());
+/// (I - K H) P (I - K H)' + K R K' (as kf_cv's cv_update.hpp, on the mode's leading block).
+template <int N>
+void joseph_update_leading(ModeBelief& belief, const ModeInnovation& innovation, const Vec3& z,
+                           const Mat3& noise) {
+  using Block = Eigen::Matrix<double, N, N>;
+  const Block p = belief.covariance.template topLeftCorner<N, N>();
+  const Eigen::Matrix<double, 3, N> hp = p.template topRows<3>();
+  const Eigen::Matrix<double, N, 3> gain = innovation.factor.solve(hp).transpose();
+  belief.mean.template head<N>() += gain * (z - innovation.predicted);
+  const Block kept = p - gain.lazyProduct(hp);  // (I - K H) P
+  const Eigen::Matrix<double, N, 3> gain_r = gain * noise;
+  const Block joseph = kept - kept.template leftCols<3>().lazyProduct(gain.transpose()) +
+                       gain_r.lazyProduct(gain.transpose());
+  belief.covariance.template topLeftCorner<N, N>() = 0.5 * (joseph + joseph.transpose());
 }
 
-/// kf_cv's repair, applied to the block the model owns (the other components have zero rows and
-/// columns, so they are padded with 1 on the diagonal while the block is checked).
-bool guard(ModeBelief& belief, MotionModel model) {
+void joseph_update(ModeBelief& belief, MotionModel model, const ModeInnovation& innovation,
+                   const Vec3& z, const Mat3& noise) {
+  switch (leading_size(model)) {
+    case 6: joseph_update_leading<6>(belief, innovation, z, noise); break;
+    case 9: joseph_update_leading<9>(belief, innovation, z, noise); break;
+    default: joseph_update_leading<kStateSize>(belief, innovation, z, noise); break;
+  }
+}
+
+/// kf_cv's repair, applied to the leading block (ct's, all 10 components, does not own a: those
+/// zero rows and columns are padded with 1 on the diagonal while the block is checked).
+template <int N>
+bool guard_leading(ModeBelief& belief, MotionModel model) {
   const StateVector unowned = StateVector::Ones() - owned_components(model);
-  StateMatrix padded = belief.covariance;
-  padded.diagonal() += unowned;
-  if (!kf_cv::ensure_positive_definite<kStateSize>(padded)) return false;
-  belief.covariance = padded;
-  belief.covariance.diagonal() -= unowned;
+  Eigen::Matrix<double, N, N> padded = belief.covariance.template topLeftCorner<N, N>();
+  padded.diagonal() += unowned.head<N>();
+  if (!kf_cv::ensure_positive_definite<N>(padded)) return false;
+  padded.diagonal() -= unowned.head<N>();
+  belief.covariance.template topLeftCorner<N, N>() = padded;
   project(belief, model);
   return true;
+}
+
+bool guard(ModeBelief& belief, MotionModel model) {
+  switch (leading_size(model)) {
+    case 6: return guard_leading<6>(belief, model);
+    case 9: return guard_leading<9>(belief, model);
+    default: return guard_leading<kStateSize>(belief, model);
+  }
 }
 
 /// The moment-matched mixture of the modes' predicted measurements and its NIS.
@@ -176,7 +220,7 @@ UpdateOutcome ImmFilter::update(const Measurement& measurement) {
   consecutive_outliers_ = 0;
   ModeVector log_likelihoods(static_cast<Eigen::Index>(mode_count()));
   for (std::size_t j = 0; j < mode_count(); ++j) {
-    joseph_update(priors[j], innovations[j], z, *noise);
+    joseph_update(priors[j], options_.models[j], innovations[j], z, *noise);
     if (guard(priors[j], options_.models[j])) ++covariance_repairs_;
     modes_[j] = priors[j];
     log_likelihoods(static_cast<Eigen::Index>(j)) = innovations[j].log_likelihood;
@@ -199,6 +243,8 @@ void ImmFilter::forecast(double now, Forecast& out) const {
                                half_extent_, options_.shared.margin);
   std::array<Vec3, kMaxModes> means;
   std::array<Mat3, kMaxModes> covariances;
+  std::array<std::optional<CovarianceBlocks>, kMaxModes> blocks;
+  for (std::size_t j = 0; j < mode_count(); ++j) blocks[j].emplace(modes_[j].covariance);
   for (std::size_t k = 0; k <= steps; ++k) {
     const double tau = lead + static_cast<double>(k) * options_.shared.forecast_step;
     Vec3 mean = Vec3::Zero();
@@ -206,7 +252,7 @@ void ImmFilter::forecast(double now, Forecast& out) const {
       const PositionAhead ahead =
           position_ahead(options_.models[j], modes_[j].mean, tau, options_.process_noise);
       means[j] = ahead.mean;
-      covariances[j] = ahead.covariance(modes_[j].covariance);
+      covariances[j] = ahead.covariance(*blocks[j]);
       mean += probabilities_(static_cast<Eigen::Index>(j)) * means[j];
     }
     Mat3 covariance = Mat3::Zero();
