@@ -2,3 +2,7 @@
 foresight_add_test(mader_scenarios_test SOURCES mader_scenarios_test.cpp LIBS foresight_runtime)
 add_dependencies(mader_scenarios_test foresight_mader foresight_kf_cv foresight_hold_last foresight_oracle
                  foresight_sim_mocap)
+
+# The EGO planner in the paper's crossing scenario, seeded (the acceptance bar of issue 5).
+foresight_add_test(ego_scenarios_test SOURCES ego_scenarios_test.cpp LIBS foresight_runtime)
+add_dependencies(ego_scenarios_test foresight_ego foresight_oracle foresight_sim_mocap)

@@ -20,8 +20,15 @@ double signed_box_distance(const Vec3& p, const Vec3& center, const Vec3& half_w
   return depth;
 }
 
-double clearance_of(const Vec3& p, const ClearanceTarget& target, Vec3* gradient) {
+double euclidean_clearance(const Vec3& p, const ClearanceTarget& target, Vec3* gradient) {
   return signed_box_distance(p, target.center, target.half_widths, gradient) - target.radius;
+}
+
+double clearance_of(const Vec3& p, const ClearanceTarget& target, Vec3* gradient) {
+  if (target.push.isZero()) return euclidean_clearance(p, target, gradient);
+  if (gradient != nullptr) *gradient = target.push;
+  const double support = target.push.cwiseAbs().dot(target.half_widths) + target.radius;
+  return (p - target.center).dot(target.push) - support;
 }
 
 double clearance_penalty(double violation, double clearance, double* derivative) {

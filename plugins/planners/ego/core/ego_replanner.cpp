@@ -5,7 +5,9 @@
 #include <cmath>
 #include <string>
 
+#include "initial_guess.hpp"
 #include "lbfgs_solver.hpp"
+#include "rebound.hpp"
 #include "spline_cost.hpp"
 #include "surroundings.hpp"
 
@@ -44,17 +46,6 @@ void attach_bodies(const Surroundings& surroundings, SplineCost& cost) {
 void set_start_points(const TrajectoryPoint& from, double delta_t, ControlPoints& q) {
   const auto start = mader::initial_control_points(from.position, from.velocity, from.acceleration, delta_t);
   for (int i = 0; i < 3; ++i) q.col(i) = start[static_cast<std::size_t>(i)];
-}
-
-/// The points after q_2 evenly on the straight line from q_2 to the target, the last three on it.
-void set_straight_free_points(const Vec3& target, ControlPoints& q) {
-  const Eigen::Index last_free = q.cols() - 3;
-  for (Eigen::Index i = 3; i <= last_free; ++i) {
-    const double w = static_cast<double>(i - 2) / static_cast<double>(last_free - 2);
-    q.col(i) = (1.0 - w) * q.col(2) + w * target;
-  }
-  q.col(last_free + 1) = q.col(last_free);
-  q.col(last_free + 2) = q.col(last_free);
 }
 
 Trajectory with_yaw(const Trajectory& trajectory, double yaw) {
@@ -108,9 +99,7 @@ PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& de
   surroundings.add_boxes(problem.static_boxes, options_.obstacle_clearance);
 
   const mader::SplineBasis& basis = basis_for(segments);
-  ControlPoints q(3, basis.num_control_points());
-  set_start_points(from, duration / segments, q);
-  set_straight_free_points(target, q);
+  ControlPoints q = initial_guess(from, target, segments, duration / segments);
 
   const SolverSettings settings{options_.max_iterations, options_.lbfgs_memory, options_.gradient_tolerance};
   double optimisation_seconds = 0.0;
@@ -121,6 +110,10 @@ PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& de
     return out;
   };
 
+  Rebound rebound(surroundings.size());
+  // Doubled on each re-allocation: the stretched spline starts within its limits, but the
+  // optimiser trades a small excess against the other terms again unless the excess costs more.
+  double feasibility_weight = options_.weights.feasibility;
   for (int allocation = 0;; ++allocation) {
     const double delta_t = duration / segments;
     set_start_points(from, delta_t, q);
@@ -132,9 +125,11 @@ PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& de
     cost.local_target = target;
     cost.samples = clearance_samples(basis, options_.samples_per_segment, t0, delta_t);
     attach_bodies(surroundings, cost);
+    rebound.update(q, cost);
 
     CostWeights weights = options_.weights;
-    double ratio = 1.0;
+    weights.feasibility = feasibility_weight;
+    LimitRatios ratios;
     for (int restart = 0;; ++restart) {
       const auto optimisation_start = Clock::now();
       const SolveSummary summary = minimise_free_points(cost, weights, end, q, settings);
@@ -143,8 +138,8 @@ PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& de
       if (!summary.usable) return finish(failure(PlanStatus::infeasible, "L-BFGS found no usable point"));
       if (deadline.expired())
         return finish(failure(PlanStatus::timeout, "the deadline expired during the optimisation"));
-      ratio = limit_ratio(cost, q);
-      if (ratio > 1.0 + options_.feasibility_tolerance) break;
+      ratios = limit_ratios(cost, q);
+      if (!ratios.within(options_.feasibility_tolerance)) break;
 
       const auto check_start = Clock::now();
       const Trajectory candidate = mader::to_trajectory(q, basis, t0, delta_t);
@@ -158,13 +153,16 @@ PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& de
       if (restart == options_.max_collision_restarts)
         return finish(failure(PlanStatus::infeasible, "the plan touches " + *collision + " after " +
                                                           std::to_string(restart) + " collision restarts"));
+      rebound.update(q, cost);
       weights.collision *= 2.0;
     }
     if (allocation == options_.max_reallocations)
-      return finish(failure(PlanStatus::infeasible, "the plan breaks a limit (ratio " + std::to_string(ratio) +
-                                                        ") after " + std::to_string(allocation) +
-                                                        " time re-allocations"));
-    duration *= ratio;
+      return finish(failure(PlanStatus::infeasible,
+                            "the plan breaks a limit (velocity ratio " + std::to_string(ratios.velocity) +
+                                ", acceleration ratio " + std::to_string(ratios.acceleration) + ") after " +
+                                std::to_string(allocation) + " time re-allocations"));
+    duration *= ratios.stretch();
+    feasibility_weight *= 2.0;
   }
 }
 

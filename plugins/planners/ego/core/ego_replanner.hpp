@@ -8,16 +8,19 @@
 //   2. Allocate time as a rest-to-rest flight at the limits, reach / max_vel + max_vel / max_acc,
 //      over one segment per control_points_distance of the reach (at least 4).
 //   3. Minimise smoothness + collision + feasibility + terminal (spline_cost.hpp) with L-BFGS from
-//      the straight line to the target.
+//      the quintic to the target (initial_guess.hpp), the clearance to each body the guess comes
+//      too close to measured along a sideways push direction (rebound.hpp).
 //   4. EGO's repairs: while a limit is broken, stretch the duration by the limit ratio and
-//      re-solve from the last points (time re-allocation); while the result touches a body,
-//      double the collision weight and re-solve (EGO's collision restarts).
+//      re-solve from the last points with the feasibility weight doubled (time re-allocation); while the result touches a body, add
+//      push directions for the bodies it now comes close to, double the collision weight and
+//      re-solve (EGO's rebound and collision restarts).
 //   5. A result that is within the limits and clear of every body (forecasts grown by their
 //      uncertainty, agents, static boxes) is the candidate; otherwise the status says why and the
 //      host keeps the committed trajectory.
 //
-// Departure from EGO: static boxes are penalised through the same clearance term as the other
-// bodies rather than through EGO's {p, v} pairs from A* and rebound, and there is no refine stage.
+// Departures from EGO: the push directions come from the side the path passes a body on, not from
+// an A* search around it (the bodies move, and there is no occupancy map), for static boxes too;
+// there is no refine stage and no topological alternatives.
 #pragma once
 
 #include <map>

@@ -29,52 +29,54 @@ int first_new_acceleration_end(int segment) { return segment == 0 ? 0 : 1; }
 
 }  // namespace
 
-double SplineCost::smoothness(const ControlPoints& q, ControlPoints* gradient) const {
+double SplineCost::smoothness(const ControlPoints& q, ControlPoints* gradient, double scale) const {
   double cost = 0.0;
   for (int j = 0; j < basis->num_pol(); ++j) {
     const Eigen::Vector4d& jerk = basis->jerk(j);
     const Vec3 scaled_jerk = q.middleCols<4>(j) * jerk;
     cost += scaled_jerk.squaredNorm();
-    if (gradient != nullptr) gradient->middleCols<4>(j) += 2.0 * scaled_jerk * jerk.transpose();
+    if (gradient != nullptr) gradient->middleCols<4>(j) += (2.0 * scale) * scaled_jerk * jerk.transpose();
   }
   return cost;
 }
 
-double SplineCost::feasibility(const ControlPoints& q, ControlPoints* gradient) const {
+double SplineCost::feasibility(const ControlPoints& q, ControlPoints* gradient, double scale) const {
+  // In control-point units, like the smoothness term: the velocity points times delta_t against
+  // max_vel delta_t, the knot accelerations times delta_t^2 against max_acc delta_t^2.
   double cost = 0.0;
   const double dt2 = delta_t * delta_t;
   for (int j = 0; j < basis->num_pol(); ++j) {
     const auto window = q.middleCols<4>(j);
     const Eigen::Matrix<double, 4, 3>& to_velocity = basis->velocity_vertices(j, Basis::b_spline);
     const Eigen::Matrix<double, 4, 2>& to_acceleration = basis->acceleration_ends(j);
-    const Eigen::Matrix3d velocity = window * to_velocity / delta_t;
-    const Eigen::Matrix<double, 3, 2> acceleration = window * to_acceleration / dt2;
+    const Eigen::Matrix3d velocity_steps = window * to_velocity;
+    const Eigen::Matrix<double, 3, 2> acceleration_steps = window * to_acceleration;
     Eigen::Matrix3d d_velocity = Eigen::Matrix3d::Zero();
     Eigen::Matrix<double, 3, 2> d_acceleration = Eigen::Matrix<double, 3, 2>::Zero();
     for (int c = first_new_velocity_point(j); c < 3; ++c) {
       Vec3 d = Vec3::Zero();
-      cost += excess_cost<Vec3>(velocity.col(c), max_vel, &d);
+      cost += excess_cost<Vec3>(velocity_steps.col(c), max_vel * delta_t, &d);
       d_velocity.col(c) = d;
     }
     for (int c = first_new_acceleration_end(j); c < 2; ++c) {
       Vec3 d = Vec3::Zero();
-      cost += excess_cost<Vec3>(acceleration.col(c), max_acc, &d);
+      cost += excess_cost<Vec3>(acceleration_steps.col(c), max_acc * dt2, &d);
       d_acceleration.col(c) = d;
     }
     if (gradient != nullptr)
-      gradient->middleCols<4>(j) += d_velocity * to_velocity.transpose() / delta_t +
-                                    d_acceleration * to_acceleration.transpose() / dt2;
+      gradient->middleCols<4>(j) +=
+          scale * (d_velocity * to_velocity.transpose() + d_acceleration * to_acceleration.transpose());
   }
   return cost;
 }
 
-double SplineCost::terminal(const ControlPoints& q, ControlPoints* gradient) const {
+double SplineCost::terminal(const ControlPoints& q, ControlPoints* gradient, double scale) const {
   const Vec3 miss = q.col(q.cols() - 1) - local_target;
-  if (gradient != nullptr) gradient->col(q.cols() - 1) += 2.0 * miss;
+  if (gradient != nullptr) gradient->col(q.cols() - 1) += (2.0 * scale) * miss;
   return miss.squaredNorm();
 }
 
-double SplineCost::clearance(const ControlPoints& q, ControlPoints* gradient) const {
+double SplineCost::clearance(const ControlPoints& q, ControlPoints* gradient, double scale) const {
   double cost = 0.0;
   for (const ClearanceSample& sample : samples) {
     if (sample.first_target == sample.end_target) continue;
@@ -89,30 +91,21 @@ double SplineCost::clearance(const ControlPoints& q, ControlPoints* gradient) co
       cost += clearance_penalty(violation, target.clearance, &d_violation);
       d_position -= d_violation * direction;
     }
-    if (gradient != nullptr) gradient->middleCols<4>(sample.segment) += d_position * sample.weights.transpose();
+    if (gradient != nullptr) gradient->middleCols<4>(sample.segment) += (scale * d_position) * sample.weights.transpose();
   }
   return cost;
 }
 
 double SplineCost::weighted(const CostWeights& weights, const ControlPoints& q, ControlPoints* gradient) const {
-  if (gradient == nullptr)
-    return weights.smoothness * smoothness(q, nullptr) + weights.feasibility * feasibility(q, nullptr) +
-           weights.terminal * terminal(q, nullptr) + weights.collision * clearance(q, nullptr);
-  ControlPoints term = ControlPoints::Zero(3, q.cols());
-  double cost = 0.0;
-  const auto add = [&](double weight, double value) {
-    cost += weight * value;
-    *gradient += weight * term;
-    term.setZero();
-  };
-  add(weights.smoothness, smoothness(q, &term));
-  add(weights.feasibility, feasibility(q, &term));
-  add(weights.terminal, terminal(q, &term));
-  add(weights.collision, clearance(q, &term));
-  return cost;
+  return weights.smoothness * smoothness(q, gradient, weights.smoothness) +
+         weights.feasibility * feasibility(q, gradient, weights.feasibility) +
+         weights.terminal * terminal(q, gradient, weights.terminal) +
+         weights.collision * clearance(q, gradient, weights.collision);
 }
 
-double limit_ratio(const SplineCost& cost, const ControlPoints& q) {
+double LimitRatios::stretch() const { return std::max(velocity, std::sqrt(acceleration)); }
+
+LimitRatios limit_ratios(const SplineCost& cost, const ControlPoints& q) {
   double speed = 0.0;
   double acceleration = 0.0;
   for (int j = 0; j < cost.basis->num_pol(); ++j) {
@@ -122,7 +115,7 @@ double limit_ratio(const SplineCost& cost, const ControlPoints& q) {
   }
   speed /= cost.delta_t;
   acceleration /= cost.delta_t * cost.delta_t;
-  return std::max(speed / cost.max_vel, std::sqrt(acceleration / cost.max_acc));
+  return {speed / cost.max_vel, acceleration / cost.max_acc};
 }
 
 std::vector<ClearanceSample> clearance_samples(const mader::SplineBasis& basis, int per_segment,

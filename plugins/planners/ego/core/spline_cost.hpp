@@ -9,14 +9,17 @@
 //                difference of the control points on the uniform interior;
 //   feasibility  sum over the velocity B-spline's control points and the acceleration at the knots
 //                (the extremes of a cubic's linear acceleration) of (|x_k| - limit)^2 above the
-//                limit, per axis;
+//                limit, per axis, with velocities times delta_t and accelerations times delta_t^2
+//                (control-point units, as the smoothness term: EGO's own scaling, in m/s and
+//                m/s^2, makes the acceleration term's curvature grow as delta_t^-4, which at the
+//                paper's 10 m/s left L-BFGS hundreds of iterations from converging);
 //   terminal     |q_end - local target|^2, the pull of the end towards the local target;
 //   clearance    at samples_per_segment times per segment, EGO's cubic-quadratic penalty on the
 //                clearance missing to each body there (obstacles on their forecasts, agents on their
 //                trajectories, static boxes): the time-indexed penalty EGO-Planner-v2 uses for
 //                predicted obstacles, where EGO-Swarm evaluates agents at control points only.
-// Each term returns its value and, when `gradient` is non-null, adds d(term)/dq to it (a matrix the
-// size of q). Every term is a pure function of q: the times, the bodies at those times and the
+// Each term returns its value and, when `gradient` is non-null, adds scale * d(term)/dq to it (a
+// matrix the size of q; the scale lets weighted() sum the terms without a temporary). Every term is a pure function of q: the times, the bodies at those times and the
 // weights of the samples are fixed when the cost is built.
 #pragma once
 
@@ -49,17 +52,27 @@ struct SplineCost {
   std::vector<ClearanceSample> samples;
   std::vector<ClearanceTarget> targets;
 
-  double smoothness(const ControlPoints& q, ControlPoints* gradient) const;
-  double feasibility(const ControlPoints& q, ControlPoints* gradient) const;
-  double terminal(const ControlPoints& q, ControlPoints* gradient) const;
-  double clearance(const ControlPoints& q, ControlPoints* gradient) const;
+  double smoothness(const ControlPoints& q, ControlPoints* gradient, double scale = 1.0) const;
+  double feasibility(const ControlPoints& q, ControlPoints* gradient, double scale = 1.0) const;
+  double terminal(const ControlPoints& q, ControlPoints* gradient, double scale = 1.0) const;
+  double clearance(const ControlPoints& q, ControlPoints* gradient, double scale = 1.0) const;
   double weighted(const CostWeights& weights, const ControlPoints& q, ControlPoints* gradient) const;
 };
 
-/// The largest of max|v_k| / max_vel and sqrt(max|a_k| / max_acc) over the spline's velocity
-/// control points and knot accelerations, per axis (EGO's checkFeasibility ratio): above 1 a limit
-/// is broken, and stretching the duration by the ratio brings both within their limits.
-double limit_ratio(const SplineCost& cost, const ControlPoints& q);
+/// max|v_k| / max_vel and max|a_k| / max_acc over the spline's velocity control points and knot
+/// accelerations, per axis (EGO's checkFeasibility).
+struct LimitRatios {
+  double velocity = 0.0;
+  double acceleration = 0.0;
+
+  /// Both within limit * (1 + tolerance).
+  bool within(double tolerance) const { return velocity <= 1.0 + tolerance && acceleration <= 1.0 + tolerance; }
+  /// The factor on the duration that brings both to their limits (velocity scales as its inverse,
+  /// acceleration as its inverse square): EGO's ratio.
+  double stretch() const;
+};
+
+LimitRatios limit_ratios(const SplineCost& cost, const ControlPoints& q);
 
 /// The samples of segment j at u = (k + 1) / per_segment, k = 0 .. per_segment - 1, at times
 /// t_start + (j + u) delta_t, without bodies (first_target = end_target = 0).

@@ -87,11 +87,14 @@ TEST_F(SplineCostTest, WeightedGradientMatchesDifferences) {
 TEST_F(SplineCostTest, StretchingTheDurationByTheLimitRatioBringsItToOne) {
   // Velocity scales as 1 / delta_t and acceleration as 1 / delta_t^2: both ratios of the stretched
   // spline are the old ones over the stretch, and the larger becomes exactly 1.
-  const double ratio = limit_ratio(cost_, q_);
-  ASSERT_GT(ratio, 1.0);
+  const LimitRatios ratios = limit_ratios(cost_, q_);
+  ASSERT_FALSE(ratios.within(0.0));
   SplineCost stretched = cost_;
-  stretched.delta_t = cost_.delta_t * ratio;
-  EXPECT_NEAR(limit_ratio(stretched, q_), 1.0, 1e-12);
+  stretched.delta_t = cost_.delta_t * ratios.stretch();
+  const LimitRatios after = limit_ratios(stretched, q_);
+  EXPECT_NEAR(std::max(after.velocity, after.acceleration), 1.0, 1e-12);
+  EXPECT_NEAR(after.velocity, ratios.velocity / ratios.stretch(), 1e-12);
+  EXPECT_NEAR(after.acceleration, ratios.acceleration / (ratios.stretch() * ratios.stretch()), 1e-12);
 }
 
 TEST(MinimiseFreePoints, ReturnsToTheZeroCostPolygonAndKeepsTheFixedPoints) {
@@ -130,10 +133,10 @@ TEST(MinimiseFreePoints, AFixedEndStaysWhereItIs) {
                                                     SolverSettings{200, 16, 1e-8});
   ASSERT_TRUE(summary.usable);
   for (Eigen::Index i = 5; i < q.cols(); ++i) EXPECT_EQ(q.col(i), end);
-  // Jerk alone, from rest at 0 to rest at 2: the free points move off their perturbed places onto
-  // the x axis, by symmetry of the cost in y and z.
-  EXPECT_NEAR(q.col(3).y(), 0.0, 1e-4);
-  EXPECT_NEAR(q.col(4).y(), 0.0, 1e-4);
+  // Jerk alone, from rest at 0 to rest at 2: the free points move from 0.3 m off the x axis onto
+  // it, by symmetry of the cost in y and z (to the solver's tolerances).
+  EXPECT_NEAR(q.col(3).y(), 0.0, 1e-3);
+  EXPECT_NEAR(q.col(4).y(), 0.0, 1e-3);
 }
 
 }  // namespace

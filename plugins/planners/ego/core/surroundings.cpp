@@ -63,7 +63,7 @@ std::optional<std::string> first_collision(const Trajectory& trajectory, const S
     bodies.clear();
     surroundings.append_at(t, bodies);
     for (std::size_t i = 0; i < bodies.size(); ++i)
-      if (clearance_of(p, bodies[i], nullptr) <= 0.0)
+      if (euclidean_clearance(p, bodies[i], nullptr) <= 0.0)
         return surroundings.describe(i) + " at t = " + std::to_string(t) + " s";
   }
   return std::nullopt;
