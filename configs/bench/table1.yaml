@@ -10,6 +10,8 @@ algorithms:
   IMM+MADER: {predictor: imm, planner: mader}
   IMM(cv+ct)+MADER: {predictor: imm_cv_ct, planner: mader}
   ORACLE+MADER: {predictor: oracle, planner: mader}
+  EGO: {predictor: hold, planner: ego}
+  POF+EGO: {predictor: pof, planner: ego}
 motions: [straight, sinusoid, vertical_wave, trefoil]
 speeds: [1, 3, 5, 10]
 seeds: {first: 1, count: 10}
@@ -21,3 +23,4 @@ pairs:
   - [ORACLE+MADER, POF(adaptive)+MADER]
   - [IMM+MADER, POF+MADER]
   - [IMM(cv+ct)+MADER, POF+MADER]
+  - [POF+EGO, EGO]

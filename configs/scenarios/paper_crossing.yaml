@@ -37,6 +37,12 @@ planners:
     j_max: [30, 30, 30]
     planning_radius: 10.0
     factor_alloc: 1.5
+  # EGO-style planner (plugins/planners/ego): EGO-Swarm's defaults but the paper's limits; the
+  # horizon 7.5 m (EGO's) stays inside the 10 m perception range.
+  ego:
+    plugin: ego
+    max_vel: 10.0
+    max_acc: 20.0
 
 agents:
   - {name: uav0, start: [0, 0, 1], goal: [90, 0, 1], radius: 0.15, perception_range: 10.0, replan_period: 0.1,
