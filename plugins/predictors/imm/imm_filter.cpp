@@ -24,29 +24,39 @@ void project(ModeBelief& belief, MotionModel model) {
   belief.covariance.array() *= (owned * owned.transpose()).array();
 }
 
+/// How many leading components of [p, v, a, omega] hold everything `model` owns: cv and ca own a
+/// prefix (6 and 9), ct owns p, v and omega (all 10). The rest of a mode's covariance is zero, so
+/// the mixing and the products below work on that leading block only.
+constexpr int leading_size(MotionModel model) {
+  return model == MotionModel::cv ? 6 : model == MotionModel::ca ? 9 : kStateSize;
+}
+
+template <int N>
+void mix_covariance_leading(const std::array<ModeBelief, kMaxModes>& modes, const Mixing& mixing,
+                            Eigen::Index j, ModeBelief& start) {
+  for (Eigen::Index i = 0; i < mixing.weights.rows(); ++i) {
+    const double w = mixing.weights(i, j);
+    if (w == 0.0) continue;
+    const ModeBelief& mode = modes[static_cast<std::size_t>(i)];
+    const Eigen::Matrix<double, N, 1> spread = (mode.mean - start.mean).template head<N>();
+    start.covariance.template topLeftCorner<N, N>() +=
+        w * (mode.covariance.template topLeftCorner<N, N>() + spread * spread.transpose());
+  }
+}
+
 /// Mode j's starting point: the mixture of all modes under column j of the mixing weights.
 ModeBelief mixed_start(const std::array<ModeBelief, kMaxModes>& modes, const Mixing& mixing,
                        Eigen::Index j, MotionModel model) {
   ModeBelief start;
-  const Eigen::Index n = mixing.weights.rows();
-  for (Eigen::Index i = 0; i < n; ++i)
+  for (Eigen::Index i = 0; i < mixing.weights.rows(); ++i)
     start.mean += mixing.weights(i, j) * modes[static_cast<std::size_t>(i)].mean;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double w = mixing.weights(i, j);
-    if (w == 0.0) continue;
-    const ModeBelief& mode = modes[static_cast<std::size_t>(i)];
-    const StateVector spread = mode.mean - start.mean;
-    start.covariance += w * (mode.covariance + spread * spread.transpose());
+  switch (leading_size(model)) {
+    case 6: mix_covariance_leading<6>(modes, mixing, j, start); break;
+    case 9: mix_covariance_leading<9>(modes, mixing, j, start); break;
+    default: mix_covariance_leading<kStateSize>(modes, mixing, j, start); break;
   }
   project(start, model);
   return start;
-}
-
-/// How many leading components of [p, v, a, omega] hold everything `model` owns: cv and ca own a
-/// prefix (6 and 9), ct owns p, v and omega (all 10). The rest of a mode's covariance is zero, so
-/// the products below work on that leading block only.
-constexpr int leading_size(MotionModel model) {
-  return model == MotionModel::cv ? 6 : model == MotionModel::ca ? 9 : kStateSize;
 }
 
 template <int N>
