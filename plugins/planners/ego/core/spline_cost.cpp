@@ -27,6 +27,15 @@ double excess_cost(const Matrix& x, double limit, Matrix* gradient) {
 int first_new_velocity_point(int segment) { return segment == 0 ? 0 : 2; }
 int first_new_acceleration_end(int segment) { return segment == 0 ? 0 : 1; }
 
+/// True when p has the wanted clearance to the target's body by one axis alone (the Euclidean
+/// clearance is at least the largest per-axis gap): the penalty is zero without the distance.
+/// Most samples are far from most bodies; this keeps them to a few subtractions.
+bool beyond_reach(const Vec3& p, const ClearanceTarget& target) {
+  if (!target.push.isZero()) return false;
+  const double axis_gap = ((p - target.center).cwiseAbs() - target.half_widths).maxCoeff() - target.radius;
+  return axis_gap >= target.clearance;
+}
+
 }  // namespace
 
 double SplineCost::smoothness(const ControlPoints& q, ControlPoints* gradient, double scale) const {
@@ -85,6 +94,7 @@ double SplineCost::clearance(const ControlPoints& q, ControlPoints* gradient, do
     Vec3 d_position = Vec3::Zero();
     for (std::size_t i = sample.first_target; i < sample.end_target; ++i) {
       const ClearanceTarget& target = targets[i];
+      if (beyond_reach(position, target)) continue;
       Vec3 direction;
       const double violation = target.clearance - clearance_of(position, target, &direction);
       double d_violation = 0.0;
