@@ -7,7 +7,8 @@
 // (section IV-D, R = diag(0.0197, 0.0215, 0.0034) m^2, zero mean), carried in each measurement;
 // a forecast every 0.1 s after a 1 s warm-up; l_min 20 so that every forecast reaches 2 s. Each
 // cell is the RMSE over kSeeds noise seeds. The predictors are configured as in
-// configs/scenarios/paper_crossing.yaml: pof (kf_cv, single_point), pof_adaptive and imm.
+// configs/scenarios/paper_crossing.yaml: pof (kf_cv, single_point), pof_adaptive and imm (its
+// default three models, and cv + ct only).
 //
 //   build/bench/imm_forecast_accuracy
 #include <cmath>
@@ -52,8 +53,8 @@ FilterFactory kf_cv_factory(const std::map<std::string, ParamValue>& given) {
   return [options](const Measurement& first) { return std::make_unique<kf_cv::KfCvFilter>(options, first); };
 }
 
-FilterFactory imm_factory() {
-  const imm::ImmOptions options = options_from(imm::imm_parameters(), imm::imm_options, {});
+FilterFactory imm_factory(const std::map<std::string, ParamValue>& given) {
+  const imm::ImmOptions options = options_from(imm::imm_parameters(), imm::imm_options, given);
   return [options](const Measurement& first) { return std::make_unique<imm::ImmFilter>(options, first); };
 }
 
@@ -119,7 +120,8 @@ int run() {
       {"kf_cv adaptive", kf_cv_factory({{"initialisation", std::string("single_point")},
                                         {"accel_noise_density", 1.0},
                                         {"process_noise", std::string("adaptive")}})},
-      {"imm", imm_factory()},
+      {"imm", imm_factory({})},
+      {"imm cv+ct", imm_factory({{"models", std::string("cv, ct")}})},
   };
   std::printf("Forecast RMSE against truth (m), 100 Hz Crazyflie noise, %d seeds x 20 s per cell\n\n", kSeeds);
   std::printf("| motion | m/s | predictor | 0.5 s | 1 s | 2 s |\n|---|---:|---|---:|---:|---:|\n");

@@ -67,7 +67,7 @@ TEST(ModeProbabilities, GaussianLogLikelihoodIsTheLogDensity) {
 
 TEST(ModeProbabilities, PosteriorSurvivesLikelihoodsThatUnderflow) {
   // exp(-1e5) is 0 in double precision; the ratio of the two posteriors is still
-  // (0.4 / 0.6) e^-10.
+  // (0.4 / 0.6) e^-10, up to the rounding of log weights near -1e5 (ulp 1.5e-11).
   ModeVector predicted(2);
   predicted << 0.6, 0.4;
   ModeVector log_likelihoods(2);
@@ -76,7 +76,7 @@ TEST(ModeProbabilities, PosteriorSurvivesLikelihoodsThatUnderflow) {
   ASSERT_TRUE(posterior.allFinite());
   EXPECT_NEAR(posterior.sum(), 1.0, 1e-15);
   const double expected = (0.4 / 0.6) * std::exp(-10.0);
-  EXPECT_NEAR(posterior(1) / posterior(0), expected, 1e-12 * expected);
+  EXPECT_NEAR(posterior(1) / posterior(0), expected, 1e-9 * expected);
 }
 
 TEST(ModeProbabilities, NoUsableLikelihoodLeavesThePredictedProbabilities) {

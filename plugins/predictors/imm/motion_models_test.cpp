@@ -173,7 +173,7 @@ TEST(MotionModels, PositionAheadIsThePositionBlockOfTheFullPrediction) {
     const Transition t = propagate(model, x, 1.1, densities());
     const StateMatrix full = t.jacobian * pm * t.jacobian.transpose() + t.noise;
     const PositionAhead ahead = position_ahead(model, x, 1.1, densities());
-    EXPECT_LT((ahead.covariance(pm) - full.topLeftCorner<3, 3>()).cwiseAbs().maxCoeff(), 1e-12)
+    EXPECT_LT((ahead.covariance(CovarianceBlocks(pm)) - full.topLeftCorner<3, 3>()).cwiseAbs().maxCoeff(), 1e-12)
         << to_string(model);
     EXPECT_EQ(ahead.mean, t.mean.head<3>()) << to_string(model);
   }
