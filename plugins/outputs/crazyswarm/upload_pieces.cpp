@@ -9,7 +9,6 @@
 namespace foresight::crazyswarm {
 namespace {
 
-using Coefficients = Eigen::Matrix<double, 4, kPolynomialCoefficients>;
 using Row8 = Eigen::Matrix<double, 1, kPolynomialCoefficients>;
 
 double falling_factorial(int k, int order) {

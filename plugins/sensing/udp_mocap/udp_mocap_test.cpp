@@ -10,6 +10,7 @@
 #include <cstring>
 #include <thread>
 
+#include "foresight/errors.hpp"
 #include "udp_mocap.hpp"
 
 namespace foresight::udp_mocap {
@@ -119,6 +120,15 @@ TEST_F(UdpMocapTest, APacketOlderThanMaxAgeIsLate) {
   send(packet_bytes(1, 50.2, 5, Vec3(1, 2, 1)));
   EXPECT_TRUE(poll_until_received(0.8, 2).empty()) << "0.6 s old at 0.8 with max_age 0.5";
   EXPECT_EQ(mocap_.counts().late, 1u);
+}
+
+TEST(UdpMocap, AgentIdsAreWholeNumbers) {
+  UdpMocap mocap;
+  std::vector<ParamIssue> issues;
+  const auto params = resolve(mocap.parameters(), {{"agent_ids", std::vector<double>{1.5}}}, &issues);
+  ASSERT_TRUE(params);
+  EXPECT_THAT([&] { mocap.configure(*params, PluginContext{}); },
+              ::testing::ThrowsMessage<ConfigurationError>(::testing::HasSubstr("whole radio ids, got 1.5")));
 }
 
 TEST_F(UdpMocapTest, ASilentBridgeNeverBlocksAPoll) {
