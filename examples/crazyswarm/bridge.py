@@ -21,7 +21,7 @@ Datagrams (little-endian; docs/crazyswarm.md describes them):
 Run it from the Crazyswarm scripts folder (ros_ws/src/crazyswarm/scripts), with the swarm file
 that the crazyswarm output wrote as launch/crazyflies.yaml, e.g.
   python3 bridge.py stream --agent-id 1 --obstacle-ids 2 3 --start 0 0 1
-  python3 bridge.py upload --agent-id 1 --plan out/run/crazyswarm/upload_plan.json
+  python3 bridge.py upload --agent-id 1 --plan out/run/crazyswarm/upload_plan.json [--sim]
 """
 import argparse
 import json
@@ -171,12 +171,13 @@ def main():
     parser.add_argument("--mocap-rate", type=float, default=100.0, help="stream: positions per second")
     parser.add_argument("--hold-after", type=float, default=0.2, help="stream: s without a setpoint before holding")
     parser.add_argument("--abort-after", type=float, default=1.5, help="stream: s without a setpoint before landing")
-    args = parser.parse_args()
+    # The rest (e.g. --sim, for a dry run of upload mode in pycrazyswarm's simulator) is Crazyswarm's.
+    args, crazyswarm_args = parser.parse_known_args()
     if args.mode == "upload" and not args.plan:
         parser.error("upload needs --plan")
 
     from pycrazyswarm import Crazyswarm  # only where Crazyswarm is installed
-    swarm = Crazyswarm()
+    swarm = Crazyswarm(args=crazyswarm_args)
     if args.mode == "stream":
         stream(args, swarm)
     else:
