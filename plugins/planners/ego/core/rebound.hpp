@@ -28,8 +28,6 @@ class Rebound {
   /// Returns how many bodies got a new direction.
   int update(const ControlPoints& q, SplineCost& cost);
 
-  const Vec3& direction(std::size_t body) const { return directions_[body]; }
-
  private:
   std::vector<Vec3> directions_;
 };

@@ -1,6 +1,7 @@
 // The gradient of every cost term against central differences, on a polygon where each term is
 // active: velocities and accelerations above their limits, samples inside both branches of the
-// clearance penalty of several bodies, the end away from the target.
+// clearance penalty of several bodies (Euclidean and along a push direction), the end away from
+// the target.
 #include "spline_cost.hpp"
 
 #include <gtest/gtest.h>
@@ -36,6 +37,9 @@ class SplineCostTest : public ::testing::Test {
       // A box just beside the sample (cubic branch) and a sphere over it (quadratic branch).
       cost_.targets.push_back({near + Vec3(0.0, 0.45, 0.05), Vec3(0.1, 0.15, 0.2), 0.15, 0.5});
       cost_.targets.push_back({near + Vec3(0.05, -0.1, 0.0), Vec3::Zero(), 0.3, 0.5});
+      // And a box measured along a push direction (a rebound pair).
+      cost_.targets.push_back({near + Vec3(0.1, 0.2, 0.0), Vec3(0.15, 0.15, 0.15), 0.15, 0.5,
+                               Vec3(0.6, -0.8, 0.0)});
       sample.end_target = cost_.targets.size();
     }
   }
