@@ -42,6 +42,21 @@ void attach_bodies(const Surroundings& surroundings, SplineCost& cost) {
   }
 }
 
+/// The cost of a plan with segments of delta_t from t0 towards the target, with the bodies at
+/// the times of its clearance samples.
+SplineCost spline_cost(const mader::SplineBasis& basis, double delta_t, double t0, const Vec3& target,
+                       const Surroundings& surroundings, const EgoOptions& options) {
+  SplineCost cost;
+  cost.basis = &basis;
+  cost.delta_t = delta_t;
+  cost.max_vel = options.max_vel;
+  cost.max_acc = options.max_acc;
+  cost.local_target = target;
+  cost.samples = clearance_samples(basis, options.samples_per_segment, t0, delta_t);
+  attach_bodies(surroundings, cost);
+  return cost;
+}
+
 /// q_0, q_1, q_2 from the start state at this delta_t.
 void set_start_points(const TrajectoryPoint& from, double delta_t, ControlPoints& q) {
   const auto start = mader::initial_control_points(from.position, from.velocity, from.acceleration, delta_t);
@@ -117,14 +132,7 @@ PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& de
   for (int allocation = 0;; ++allocation) {
     const double delta_t = duration / segments;
     set_start_points(from, delta_t, q);
-    SplineCost cost;
-    cost.basis = &basis;
-    cost.delta_t = delta_t;
-    cost.max_vel = options_.max_vel;
-    cost.max_acc = options_.max_acc;
-    cost.local_target = target;
-    cost.samples = clearance_samples(basis, options_.samples_per_segment, t0, delta_t);
-    attach_bodies(surroundings, cost);
+    SplineCost cost = spline_cost(basis, delta_t, t0, target, surroundings, options_);
     rebound.update(q, cost);
 
     CostWeights weights = options_.weights;
