@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <boost/asio/buffer.hpp>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "foresight/errors.hpp"
 
@@ -70,7 +72,9 @@ void UdpMocap::activate() {
     throw std::runtime_error(fmt::format("udp_mocap: cannot listen on {}:{}: {}", host_, requested_port_,
                                          error.message()));
   counts_ = {};
-  clock_offset_.reset();
+  waiting_.clear();
+  bridge_to_wall_.reset();
+  run_to_wall_.reset();
   previous_poll_.reset();
   last_sequence_.reset();
   last_time_.clear();
@@ -92,8 +96,13 @@ std::uint16_t UdpMocap::port() const {
   return socket_->local_endpoint().port();
 }
 
-std::vector<MocapPacket> UdpMocap::receive_waiting() {
-  std::vector<MocapPacket> packets;
+UdpMocap::UdpMocap(WallClock wall_clock) : wall_clock_(std::move(wall_clock)) {}
+
+double UdpMocap::steady_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+void UdpMocap::receive_waiting() {
   std::array<std::uint8_t, 512> buffer{};
   for (;;) {
     boost::system::error_code error;
@@ -103,6 +112,7 @@ std::vector<MocapPacket> UdpMocap::receive_waiting() {
     // An ICMP error from an earlier send does not concern this socket's input.
     if (error == boost::asio::error::connection_refused) continue;
     if (error) throw std::runtime_error("udp_mocap: receiving failed: " + error.message());
+    const double read_at = wall_clock_();
     ++counts_.received;
     const std::optional<MocapPacket> packet = decode_mocap_packet(buffer.data(), size);
     if (!packet) {
@@ -110,9 +120,9 @@ std::vector<MocapPacket> UdpMocap::receive_waiting() {
       continue;
     }
     count_sequence(packet->sequence);
-    packets.push_back(*packet);
+    bridge_to_wall_ = std::min(bridge_to_wall_.value_or(read_at - packet->time), read_at - packet->time);
+    waiting_.push_back(*packet);
   }
-  return packets;
 }
 
 void UdpMocap::count_sequence(std::uint32_t sequence) {
@@ -123,11 +133,16 @@ void UdpMocap::count_sequence(std::uint32_t sequence) {
 void UdpMocap::poll(double now, std::vector<Measurement>& out) {
   if (!socket_) throw std::logic_error("udp_mocap: poll() before activate()");
   if (!std::isfinite(now)) throw std::invalid_argument("udp_mocap: poll() at a time that is not finite");
-  const std::vector<MocapPacket> packets = receive_waiting();
-  for (const MocapPacket& packet : packets)
-    clock_offset_ = std::min(clock_offset_.value_or(now - packet.time), now - packet.time);
+  const double polled_at = wall_clock_();
+  run_to_wall_ = std::min(run_to_wall_.value_or(polled_at - now), polled_at - now);
+  receive_waiting();
   std::vector<Measurement> batch;
-  for (const MocapPacket& packet : packets) take(packet, now, batch);
+  std::vector<MocapPacket> still_waiting;
+  for (const MocapPacket& packet : waiting_) {
+    const double run_time = packet.time + *bridge_to_wall_ - *run_to_wall_;
+    if (!take(packet, run_time, now, batch)) still_waiting.push_back(packet);
+  }
+  waiting_ = std::move(still_waiting);
   std::stable_sort(batch.begin(), batch.end(), [](const Measurement& a, const Measurement& b) {
     return a.time < b.time || (a.time == b.time && a.obstacle < b.obstacle);
   });
@@ -135,29 +150,30 @@ void UdpMocap::poll(double now, std::vector<Measurement>& out) {
   previous_poll_ = now;
 }
 
-void UdpMocap::take(const MocapPacket& packet, double now, std::vector<Measurement>& out) {
+bool UdpMocap::take(const MocapPacket& packet, double run_time, double now, std::vector<Measurement>& out) {
   const auto id = static_cast<ObstacleId>(packet.id);
   if (agent_ids_.count(id) != 0) {
     ++counts_.agent;
-    return;
+    return true;
   }
-  const double time = packet.time + *clock_offset_;
+  if (run_time > now) return false;
   const auto last = last_time_.find(id);
-  const bool already_delivered = previous_poll_ && time <= *previous_poll_;
-  const bool stale = now - time > max_age_ || (last != last_time_.end() && packet.time <= last->second);
+  const bool already_delivered = previous_poll_ && run_time <= *previous_poll_;
+  const bool stale = now - run_time > max_age_ || (last != last_time_.end() && packet.time <= last->second);
   if (already_delivered || stale) {
     ++counts_.late;
-    return;
+    return true;
   }
   last_time_[id] = packet.time;
   ++counts_.accepted;
   Measurement measurement;
   measurement.obstacle = id;
-  measurement.time = time;
+  measurement.time = run_time;
   measurement.position = packet.position;
   measurement.covariance = covariance_;
   measurement.half_extent = half_extent_;
   out.push_back(measurement);
+  return true;
 }
 
 }  // namespace foresight::udp_mocap

@@ -5,16 +5,17 @@
 // poll(now) reads every datagram waiting, without ever blocking, so a silent bridge never stalls
 // the loop: the obstacle's track then lives on through the track manager's grace period.
 //
-// Clocks: a packet carries the bridge's time t. The offset to the run clock is estimated as the
-// smallest (now - t) seen so far, over every packet up to this poll (the least-delayed one), so
-// a packet's run time t + offset is never in the future, and a late packet keeps its age instead
-// of looking fresh (a backlog read in one poll keeps its spacing). A bridge clock slower than the
-// host's makes packets look older by the drift (100 ppm: 0.1 s after 1000 s). A poll that runs
-// behind the wall clock (the realtime clock's step time is `now`, whenever the loop gets there)
-// lowers the offset, and packets just before it can then fall into the interval already
-// delivered: they count as late (about 1 in 10 in the loopback live-loop test on a loaded
-// machine), which a 100 Hz feed and the filter absorb. Each datagram is then exactly one of:
-//   accepted      a measurement of obstacle `id` at t + offset (position, covariance
+// Clocks: a packet carries the bridge's time t; the plugin notes the host's wall-clock time w at
+// which it reads each datagram, and at each poll the wall-clock time of that poll. The run clock
+// is mapped to the wall clock by the smallest (w_poll - now) seen (the poll nearest its step
+// time: the realtime loop never runs ahead of the wall clock, and runs behind while a replan
+// blocks it), and the bridge's clock to the wall clock by the smallest (w - t) (the least-delayed
+// packet). So a packet's run time is t + min(w - t) - min(w_poll - now): never later than it
+// arrived, and unaffected by a stalled loop, which only reads packets late. A packet whose run
+// time is after `now` (the loop is behind the wall clock) waits for the poll that reaches it. A
+// bridge clock slower than the host's makes packets look older by the drift (100 ppm: 0.1 s after
+// 1000 s). Each datagram is then exactly one of:
+//   accepted      a measurement of obstacle `id` at its run time (position, covariance
 //                 diag(variance), half_extent)
 //   agent         an id in agent_ids: the own Crazyflie, tracked by mocap but not an obstacle
 //                 (the host flies the agents on their committed trajectories)
@@ -22,13 +23,14 @@
 //                 than max_age, or not newer than the last accepted packet of its id
 //   malformed     not a packet (mocap_packet.hpp)
 // `missing` counts gaps in the sequence numbers: datagrams the network lost, and malformed ones
-// (whose sequence cannot be read). The counts are
-// logged at deactivate() and readable through counts().
+// (whose sequence cannot be read). The counts are logged at deactivate() and readable through
+// counts().
 #pragma once
 
 #include <boost/asio/io_context.hpp>
 #include <boost/asio/ip/udp.hpp>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -59,15 +61,23 @@ class UdpMocap final : public Sensing {
   void deactivate() override;
   void poll(double now, std::vector<Measurement>& out) override;
 
+  /// Seconds on a monotonic wall clock; the default is std::chrono::steady_clock. Tests give their
+  /// own, to play a loop that stalls.
+  using WallClock = std::function<double()>;
+  explicit UdpMocap(WallClock wall_clock = steady_seconds);
+  static double steady_seconds();
+
   /// The bound port (after activate()).
   std::uint16_t port() const;
   const PacketCounts& counts() const { return counts_; }
 
  private:
-  /// Every datagram waiting on the socket, decoded; malformed ones are counted and left out.
-  std::vector<MocapPacket> receive_waiting();
+  /// Every datagram waiting on the socket, decoded, with the wall time it was read; malformed
+  /// ones are counted and left out.
+  void receive_waiting();
   void count_sequence(std::uint32_t sequence);
-  void take(const MocapPacket& packet, double now, std::vector<Measurement>& out);
+  /// Delivers or drops `packet`; false when its run time is after `now` (it waits).
+  bool take(const MocapPacket& packet, double run_time, double now, std::vector<Measurement>& out);
 
   std::string host_;
   std::uint16_t requested_port_ = 0;
@@ -78,9 +88,12 @@ class UdpMocap final : public Sensing {
   Logger* logger_ = nullptr;
   std::string name_;
 
+  WallClock wall_clock_;
   std::unique_ptr<boost::asio::io_context> io_;
   std::unique_ptr<boost::asio::ip::udp::socket> socket_;
-  std::optional<double> clock_offset_;
+  std::vector<MocapPacket> waiting_;         ///< read, not yet delivered or dropped
+  std::optional<double> bridge_to_wall_;     ///< min over packets of (wall read time - t)
+  std::optional<double> run_to_wall_;        ///< min over polls of (wall poll time - now)
   std::optional<double> previous_poll_;
   std::optional<std::uint32_t> last_sequence_;
   std::map<ObstacleId, double> last_time_;  ///< bridge time of each id's last accepted packet

@@ -35,6 +35,8 @@ std::vector<std::uint8_t> packet_bytes(std::uint32_t sequence, double t, std::ui
 
 class UdpMocapTest : public ::testing::Test {
  protected:
+  UdpMocapTest() : mocap_([this] { return wall_; }) {}
+
   void SetUp() override {
     std::vector<ParamIssue> issues;
     const auto params =
@@ -63,6 +65,7 @@ class UdpMocapTest : public ::testing::Test {
     return out;
   }
 
+  double wall_ = 0.0;  ///< the host's wall clock, as the plugin sees it
   UdpMocap mocap_;
   boost::asio::io_context io_;
   udp::socket socket_{io_};
@@ -71,7 +74,8 @@ class UdpMocapTest : public ::testing::Test {
 
 TEST_F(UdpMocapTest, PacketsBecomeMeasurementsOnTheRunClockInTimeOrder) {
   // Bridge clock 100 s ahead of the run clock. Sent at bridge times 100.00 (obstacle 5), 100.02
-  // (obstacle 7) and 100.01 (obstacle 5): one poll at run time 0.05 reads them all.
+  // (obstacle 7) and 100.01 (obstacle 5): one poll at run time 0.05, on time, reads them all.
+  wall_ = 0.05;
   send(packet_bytes(0, 100.00, 5, Vec3(1, 2, 1)));
   send(packet_bytes(1, 100.02, 7, Vec3(-1, 0, 1.5)));
   send(packet_bytes(2, 100.01, 5, Vec3(1.1, 2, 1)));
@@ -90,8 +94,10 @@ TEST_F(UdpMocapTest, PacketsBecomeMeasurementsOnTheRunClockInTimeOrder) {
 }
 
 TEST_F(UdpMocapTest, MalformedLateAgentAndMissingPacketsAreCountedAndDropped) {
+  wall_ = 1.0;
   send(packet_bytes(0, 10.0, 5, Vec3(1, 2, 1)));
-  ASSERT_EQ(poll_until_received(1.0, 1).size(), 1u);  // offset -9
+  ASSERT_EQ(poll_until_received(1.0, 1).size(), 1u);  // run time = bridge time - 9
+  wall_ = 1.05;
 
   std::vector<std::uint8_t> short_packet = packet_bytes(1, 10.01, 5, Vec3(1, 2, 1));
   short_packet.pop_back();
@@ -116,10 +122,30 @@ TEST_F(UdpMocapTest, MalformedLateAgentAndMissingPacketsAreCountedAndDropped) {
 
 TEST_F(UdpMocapTest, APacketOlderThanMaxAgeIsLate) {
   send(packet_bytes(0, 50.0, 5, Vec3(1, 2, 1)));
-  ASSERT_EQ(poll_until_received(0.0, 1).size(), 1u);  // offset -50
+  ASSERT_EQ(poll_until_received(0.0, 1).size(), 1u);  // run time = bridge time - 50
+  wall_ = 0.8;
   send(packet_bytes(1, 50.2, 5, Vec3(1, 2, 1)));
   EXPECT_TRUE(poll_until_received(0.8, 2).empty()) << "0.6 s old at 0.8 with max_age 0.5";
   EXPECT_EQ(mocap_.counts().late, 1u);
+}
+
+TEST_F(UdpMocapTest, AStalledLoopNeitherAgesNorLosesPackets) {
+  const double h = 1.0 / 64.0;  // the step: times are exact in binary, so the sums below are too
+  send(packet_bytes(0, 16.0, 5, Vec3(1, 2, 1)));
+  ASSERT_EQ(poll_until_received(0.0, 1).size(), 1u);  // on time: run time = bridge time - 16
+  // A replan blocks the loop: the poll of run time h happens at wall time 20 h, and reads what
+  // the bridge sent meanwhile, up to bridge time 16 + 20 h.
+  wall_ = 20 * h;
+  for (std::uint32_t k = 1; k <= 20; ++k) send(packet_bytes(k, 16.0 + k * h, 5, Vec3(1, 2, 1)));
+  const std::vector<Measurement> first = poll_until_received(h, 21);
+  ASSERT_EQ(first.size(), 1u) << "only run time h is due; the rest waits";
+  EXPECT_EQ(first[0].time, h);
+  // The loop catches up without sleeping: each later step delivers its packet, none late.
+  std::vector<Measurement> rest;
+  for (int k = 2; k <= 20; ++k) mocap_.poll(k * h, rest);
+  ASSERT_EQ(rest.size(), 19u);
+  for (std::size_t i = 0; i < rest.size(); ++i) EXPECT_EQ(rest[i].time, static_cast<double>(i + 2) * h);
+  EXPECT_EQ(mocap_.counts().late, 0u);
 }
 
 TEST(UdpMocap, AgentIdsAreWholeNumbers) {
