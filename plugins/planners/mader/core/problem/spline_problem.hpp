@@ -10,10 +10,15 @@
 //   velocity      |v_axis| <= v_max_axis for the own velocity vertices (hull_basis, degree 2)
 //   acceleration  |a_axis| <= a_max_axis at both ends of each segment (degree 1: exact)
 //   jerk          |j_axis| <= j_max_axis for each segment's constant jerk
+//   bounds        (optional) min <= q <= max for every free position control point q_3 .. q_{N-2}:
+//                 a B-spline lies in the convex hull of its control points, so with q_0 .. q_2
+//                 (fixed by the start state) inside too, the whole plan is inside the box
 // Cost: sum_j |W_j * jerk(j)|^2 (the squared jerk without the 1/delta_t^3 factor, as MADER) +
 // terminal_weight * |q_N - goal|^2.
 #pragma once
 
+#include <Eigen/Geometry>
+#include <optional>
 #include <vector>
 
 #include "separation/interval_hulls.hpp"
@@ -40,6 +45,9 @@ struct SplineProblem {
   double sphere_radius = 4.0;  ///< R_a, centred at p0
   double terminal_weight = 1000.0;
   std::vector<IntervalHulls> obstacles;  ///< obstacles[o][j]: hull vertices of o in interval j
+  /// The box the free position control points stay in (for the vehicle's centre: the workspace
+  /// already shrunk by its radius); none: unbounded.
+  std::optional<Eigen::AlignedBox3d> position_bounds;
 };
 
 /// Planes per obstacle and interval: planes[o][j] separates obstacles[o][j] from own segment j.

@@ -111,6 +111,11 @@ void validate(const SplineProblem& p) {
   require_positive(p.limits.a_max, "a_max");
   require_positive(p.limits.j_max, "j_max");
   require(positive_finite(p.sphere_radius), "problem.sphere_radius must be finite and > 0");
+  if (p.position_bounds) {
+    require(p.position_bounds->min().allFinite() && p.position_bounds->max().allFinite() &&
+                !p.position_bounds->isEmpty(),
+            "problem.position_bounds must be finite with min <= max on every axis");
+  }
   for (std::size_t o = 0; o < p.obstacles.size(); ++o) {
     if (p.obstacles[o].size() != static_cast<std::size_t>(num_pol)) {
       fail("problem.obstacles[" + std::to_string(o) + "] has " +
@@ -170,6 +175,7 @@ struct OctopusSearch::Workspace {
   std::uint32_t pop();
   void add_fixed_control_points();
   void choose_voxel_size(double fraction);
+  bool inside_bounds(const Vec3& q) const;
   /// The velocity of flat sample `flat` in `window`; false for a repeat on a collapsed axis.
   bool sample(std::uint32_t flat, const detail::VelocityWindow& window, Vec3& v) const;
   std::optional<detail::VoxelKey> voxel_of(int index, const Vec3& q) const;
@@ -314,6 +320,10 @@ bool OctopusSearch::Workspace::sample(std::uint32_t flat, const detail::Velocity
   return true;
 }
 
+bool OctopusSearch::Workspace::inside_bounds(const Vec3& q) const {
+  return !problem->position_bounds || problem->position_bounds->contains(q);
+}
+
 std::optional<detail::VoxelKey> OctopusSearch::Workspace::voxel_of(int index, const Vec3& q) const {
   const Vec3 cell = ((q - problem->p0) / voxel_size).array().floor();
   if (!(cell.cwiseAbs().maxCoeff() < kMaximumCell)) return std::nullopt;
@@ -386,6 +396,7 @@ void OctopusSearch::Workspace::expand_intermediate(std::int32_t node,
     if (!sample(flat, window, v)) continue;
     Node child;
     child.q = parent.q + span * v;
+    if (!inside_bounds(child.q)) continue;
     const std::optional<detail::VoxelKey> key = voxel_of(i + 1, child.q);
     if (!key || closed.contains(*key)) continue;
     segment_window.col(3) = child.q;
@@ -430,7 +441,14 @@ Outcome OctopusSearch::Workspace::expand_last(std::int32_t node,
                                  : (nodes[static_cast<std::size_t>(best_complete)].q - goal).norm();
   // No child can beat the best complete path if the point of their box nearest the goal cannot.
   const Vec3 toward_goal = ((goal - parent.q) / span).cwiseMax(window.lo).cwiseMin(window.hi);
-  const Vec3 q_nearest = parent.q + span * toward_goal;
+  Vec3 q_nearest = parent.q + span * toward_goal;
+  if (problem->position_bounds) {
+    // The children's box meets the bounds in a box; per axis, clamping into one box and then
+    // the other gives the point of that intersection nearest the goal.
+    const Eigen::AlignedBox3d children(parent.q + span * window.lo, parent.q + span * window.hi);
+    if (children.intersection(*problem->position_bounds).isEmpty()) return Outcome::searching;
+    q_nearest = q_nearest.cwiseMax(problem->position_bounds->min()).cwiseMin(problem->position_bounds->max());
+  }
   const double nearest_distance = (q_nearest - goal).norm();
   if (nearest_distance >= best_distance) return Outcome::searching;
 
@@ -440,7 +458,7 @@ Outcome OctopusSearch::Workspace::expand_last(std::int32_t node,
     if (!sample(order[rank], window, v)) continue;
     const Vec3 q = parent.q + span * v;
     const double distance = (q - goal).norm();
-    if (distance < best_distance) candidates.push_back({distance, rank, q});
+    if (distance < best_distance && inside_bounds(q)) candidates.push_back({distance, rank, q});
   }
   // That nearest point is a candidate too, after the samples in the tie order.
   candidates.push_back({nearest_distance, static_cast<std::uint32_t>(order.size()), q_nearest});

@@ -4,11 +4,12 @@
 // for velocities v sampled on a samples_x x samples_y x samples_z grid inside the per-axis window
 // the velocity, acceleration and jerk limits allow (sampling_window.hpp; the last level adds what
 // is needed to stop). Every child completes a segment (the window q_{i-2} .. q_{i+1}); it is
-// pruned if that segment breaks a kinematic limit (velocity vertices in hull_basis, acceleration
-// ends, jerk), leaves the planning sphere (its position vertices), or falls in a voxel already
-// expanded at its level (voxel size = fraction_voxel_size * the spacing of q_2's sampled children,
-// not MADER's min + fraction * (max - min) of their step lengths, which merges every lateral
-// alternative at cruise speed). A node's segment must be separable from every obstacle hull of that
+// pruned if it leaves the problem's position_bounds (when set: every free control point in the box
+// keeps the spline in it), if that segment breaks a kinematic limit (velocity vertices in
+// hull_basis, acceleration ends, jerk), leaves the planning sphere (its position vertices), or
+// falls in a voxel already expanded at its level (voxel size = fraction_voxel_size * the spacing
+// of q_2's sampled children, not MADER's min + fraction * (max - min) of their step lengths, which
+// merges every lateral alternative at cruise speed). A node's segment must be separable from every obstacle hull of that
 // interval (Separator); that test runs when the node is taken from the open list, so the voxel
 // keeps the best node that passes it. Priority g + bias * h: g = summed control-point distances,
 // h = distance to the goal.
@@ -17,8 +18,9 @@
 // segments are checked too). Its candidates are not queued: the result is the complete path
 // closest to the goal, so a node's complete children are tried nearest first and only while they
 // beat the best complete path so far (which also stands in for voxel pruning at that level).
-// Besides the samples, the window's point nearest the goal is a candidate (MADER only samples):
-// with it a search can meet goal_tolerance instead of spending its whole budget.
+// Besides the samples, the window's point nearest the goal (within the bounds) is a candidate
+// (MADER only samples): with it a search can meet goal_tolerance instead of spending its whole
+// budget.
 //
 // The search stops when a complete path reaches the goal within goal_tolerance, at the deadline,
 // at max_expansions, or when the open list is empty; it then returns the complete path closest
@@ -75,7 +77,7 @@ class OctopusSearch {
 
   /// The best guess found; nullopt when not even one child of q_2 is feasible. Throws
   /// std::invalid_argument for a malformed problem (no basis, a grid or hull count that does not
-  /// match num_pol, non-finite or non-positive values), naming the field.
+  /// match num_pol, non-finite or non-positive values, empty position_bounds), naming the field.
   std::optional<SplineSolution> run(const SplineProblem& problem, const Deadline& deadline,
                                     std::uint64_t seed);
   const SearchStats& stats() const { return stats_; }

@@ -246,6 +246,71 @@ TEST(MovingObstacle, CrossingForecastIsAvoided) {
   expect_planes_separate(scenario.problem, *s);
 }
 
+/// A slab across the route, wider than the planning sphere in y, that leaves a gap of 0.5 m below
+/// the route's height and 0.9 m above it: unbounded, the shorter way is under it.
+Scenario slab_scenario(std::vector<std::pair<Vec3, Vec3>>& boxes) {
+  Scenario scenario(4, Vec3(3.5, 0.0, 0.0), 2.0);
+  boxes = {{Vec3(1.8, 0.0, 0.2), Vec3(0.2, 5.0, 0.7)}};
+  scenario.problem.obstacles.push_back(static_box(boxes[0].first, boxes[0].second, 4));
+  return scenario;
+}
+
+/// A floor 0.3 m below the start: the way under the slab is closed.
+Eigen::AlignedBox3d above_the_floor() { return {Vec3(-5.0, -5.0, -0.3), Vec3(5.0, 5.0, 3.0)}; }
+
+double lowest_point(const SplineProblem& p, const ControlPoints& q) {
+  const Trajectory trajectory = to_trajectory(q, *p.basis, 0.0, p.grid.delta_t);
+  const double end = p.grid.delta_t * p.basis->num_pol();
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int k = 0; k <= 1000; ++k) lowest = std::min(lowest, trajectory.position(end * k / 1000.0).z());
+  return lowest;
+}
+
+TEST(Bounds, UnboundedTheSearchDodgesUnderTheSlab) {
+  std::vector<std::pair<Vec3, Vec3>> boxes;
+  const Scenario scenario = slab_scenario(boxes);
+  OctopusSearch search({});
+  const std::optional<SplineSolution> s = search.run(scenario.problem, Deadline::never(), 4);
+  ASSERT_TRUE(s.has_value());
+  ASSERT_TRUE(s->collision_free) << describe(s->control_points);
+  EXPECT_LT(lowest_point(scenario.problem, s->control_points), above_the_floor().min().z())
+      << describe(s->control_points);
+}
+
+TEST(Bounds, BoundedTheSearchGoesOverTheSlabAndKeepsEveryPointInside) {
+  std::vector<std::pair<Vec3, Vec3>> boxes;
+  Scenario scenario = slab_scenario(boxes);
+  scenario.problem.position_bounds = above_the_floor();
+  OctopusSearch search({});
+  const std::optional<SplineSolution> s = search.run(scenario.problem, Deadline::never(), 4);
+  ASSERT_TRUE(s.has_value());
+  ASSERT_TRUE(s->collision_free) << describe(s->control_points);
+  for (Eigen::Index k = 0; k < s->control_points.cols(); ++k)
+    EXPECT_TRUE(above_the_floor().contains(Vec3(s->control_points.col(k)))) << k << "\n" << describe(s->control_points);
+  EXPECT_GE(lowest_point(scenario.problem, s->control_points), above_the_floor().min().z());
+  // Over the slab: above its top at z = 0.9.
+  EXPECT_GT(s->control_points.row(2).maxCoeff(), 0.9) << describe(s->control_points);
+  expect_feasible(scenario.problem, s->control_points);
+  expect_planes_separate(scenario.problem, *s);
+  expect_clear_of_boxes(scenario.problem, s->control_points, boxes);
+}
+
+TEST(Bounds, AGoalOutsideTheBoundsEndsOnTheirFaceNearestIt) {
+  // Bounds 0.5 m short of the goal along x: the nearest candidate of the last level is on the
+  // face x = 2.5, and the path ends there, within the goal tolerance of that face's nearest point.
+  Scenario scenario(4, Vec3(3.0, 0.0, 0.0), 2.5);
+  scenario.problem.position_bounds = Eigen::AlignedBox3d(Vec3(-1.0, -1.0, -1.0), Vec3(2.5, 1.0, 1.0));
+  OctopusSearch search({});
+  const std::optional<SplineSolution> s = search.run(scenario.problem, Deadline::never(), 7);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_TRUE(s->collision_free);
+  EXPECT_FALSE(s->reached_goal);
+  for (Eigen::Index k = 0; k < s->control_points.cols(); ++k)
+    EXPECT_TRUE(scenario.problem.position_bounds->contains(Vec3(s->control_points.col(k)))) << describe(s->control_points);
+  EXPECT_LE((s->control_points.rightCols<1>() - Vec3(2.5, 0.0, 0.0)).norm(), search.options().goal_tolerance)
+      << describe(s->control_points);
+}
+
 TEST(ImpossibleStart, TooFastToSlowDownGivesNoGuess) {
   Scenario scenario(4, Vec3(3.0, 0.0, 0.0));
   scenario.problem.v0 = Vec3(20.0, 0.0, 0.0);  // ten times v_max
@@ -432,6 +497,9 @@ TEST(Validation, MalformedProblemsAreRefusedByName) {
   p.obstacles.push_back(static_box(Vec3::Ones(), Vec3::Ones(), 4));
   p.obstacles[0][2](1, 3) = std::numeric_limits<double>::quiet_NaN();
   refuses(p, "obstacles[0][2]");
+  p = good.problem;
+  p.position_bounds = Eigen::AlignedBox3d(Vec3(0.0, 0.0, 1.0), Vec3(1.0, 1.0, 0.0));
+  refuses(p, "position_bounds");
 }
 
 TEST(Validation, OptionsOutOfRangeAreRefusedByName) {
