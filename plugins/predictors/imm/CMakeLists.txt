@@ -1,6 +1,6 @@
 # plugins/predictors/imm: interacting multiple model predictor (cv, ca, ct) on kf_cv's pieces.
 add_library(foresight_imm_core STATIC
-  motion_models.cpp mode_probabilities.cpp imm_options.cpp imm_filter.cpp imm_predictor.cpp)
+  motion_models.cpp mode_forecast.cpp mode_probabilities.cpp imm_options.cpp imm_filter.cpp imm_predictor.cpp)
 set_target_properties(foresight_imm_core PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(foresight_imm_core

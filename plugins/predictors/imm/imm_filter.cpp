@@ -8,6 +8,7 @@
 
 #include "common/forecast_grid.hpp"
 #include "common/measurement_screen.hpp"
+#include "imm/mode_forecast.hpp"
 #include "kf_cv/cholesky3.hpp"
 #include "kf_cv/covariance_guard.hpp"
 #include "kf_cv/kf_cv_filter.hpp"
@@ -17,67 +18,82 @@ namespace {
 
 using kf_cv::Cholesky3;
 
-/// Zeroes the components `model` does not own: what the model says about them.
-void project(ModeBelief& belief, MotionModel model) {
-  const StateVector owned = owned_components(model);
-  belief.mean = belief.mean.cwiseProduct(owned);
-  belief.covariance.array() *= (owned * owned.transpose()).array();
+/// The components each model owns: cv and ca a prefix of [p, v, a, omega] (6 and 9), ct p, v and
+/// omega (7). The rest of a mode's mean and covariance is zero, so the mixing, the prediction, the
+/// update and the guard gather the owned components into a compact N x N block (position first in
+/// every one), work there, and write them back: ct's products are 7 x 7 rather than 10 x 10.
+constexpr std::array<int, 6> kCvOwned = {0, 1, 2, 3, 4, 5};
+constexpr std::array<int, 9> kCaOwned = {0, 1, 2, 3, 4, 5, 6, 7, 8};
+constexpr std::array<int, 7> kCtOwned = {0, 1, 2, 3, 4, 5, kTurnRate};
+
+/// work(owned) with `model`'s owned indices, a compile-time sized array.
+template <typename Work>
+decltype(auto) with_owned(MotionModel model, Work&& work) {
+  switch (model) {
+    case MotionModel::cv: return work(kCvOwned);
+    case MotionModel::ca: return work(kCaOwned);
+    case MotionModel::ct: break;
+  }
+  return work(kCtOwned);
 }
 
-/// How many leading components of [p, v, a, omega] hold everything `model` owns: cv and ca own a
-/// prefix (6 and 9), ct owns p, v and omega (all 10). The rest of a mode's covariance is zero, so
-/// the mixing and the products below work on that leading block only.
-constexpr int leading_size(MotionModel model) {
-  return model == MotionModel::cv ? 6 : model == MotionModel::ca ? 9 : kStateSize;
+/// `belief` with the components `model` does not own set to zero: what the model says about them.
+ModeBelief projected(const ModeBelief& belief, MotionModel model) {
+  return with_owned(model, [&](const auto& owned) {
+    ModeBelief result;
+    result.mean(owned) = belief.mean(owned);
+    result.covariance(owned, owned) = belief.covariance(owned, owned);
+    return result;
+  });
 }
 
-template <int N>
-void mix_covariance_leading(const std::array<ModeBelief, kMaxModes>& modes, const Mixing& mixing,
-                            Eigen::Index j, ModeBelief& start) {
+template <std::size_t N>
+using Compact = Eigen::Matrix<double, static_cast<int>(N), static_cast<int>(N)>;
+template <std::size_t N>
+using CompactVector = Eigen::Matrix<double, static_cast<int>(N), 1>;
+
+/// Mode j's starting point: the mixture of all modes under column j of the mixing weights, on the
+/// components mode j owns (it says the others are zero).
+template <std::size_t N>
+ModeBelief mixed_start(const std::array<ModeBelief, kMaxModes>& modes, const Mixing& mixing,
+                       Eigen::Index j, const std::array<int, N>& owned) {
+  CompactVector<N> mean = CompactVector<N>::Zero();
+  for (Eigen::Index i = 0; i < mixing.weights.rows(); ++i)
+    mean += mixing.weights(i, j) * modes[static_cast<std::size_t>(i)].mean(owned);
+  Compact<N> covariance = Compact<N>::Zero();
   for (Eigen::Index i = 0; i < mixing.weights.rows(); ++i) {
     const double w = mixing.weights(i, j);
     if (w == 0.0) continue;
     const ModeBelief& mode = modes[static_cast<std::size_t>(i)];
-    const Eigen::Matrix<double, N, 1> spread = (mode.mean - start.mean).template head<N>();
-    start.covariance.template topLeftCorner<N, N>() +=
-        w * (mode.covariance.template topLeftCorner<N, N>() + spread * spread.transpose());
+    const CompactVector<N> spread = mode.mean(owned) - mean;
+    covariance += w * (Compact<N>(mode.covariance(owned, owned)) + spread * spread.transpose());
   }
-}
-
-/// Mode j's starting point: the mixture of all modes under column j of the mixing weights.
-ModeBelief mixed_start(const std::array<ModeBelief, kMaxModes>& modes, const Mixing& mixing,
-                       Eigen::Index j, MotionModel model) {
   ModeBelief start;
-  for (Eigen::Index i = 0; i < mixing.weights.rows(); ++i)
-    start.mean += mixing.weights(i, j) * modes[static_cast<std::size_t>(i)].mean;
-  switch (leading_size(model)) {
-    case 6: mix_covariance_leading<6>(modes, mixing, j, start); break;
-    case 9: mix_covariance_leading<9>(modes, mixing, j, start); break;
-    default: mix_covariance_leading<kStateSize>(modes, mixing, j, start); break;
-  }
-  project(start, model);
+  start.mean(owned) = mean;
+  start.covariance(owned, owned) = covariance;
   return start;
 }
 
-template <int N>
-void predict_leading(ModeBelief& belief, const Transition& t) {
-  using Block = Eigen::Matrix<double, N, N>;
-  const Block f = t.jacobian.template topLeftCorner<N, N>();
+ModeBelief mixed_start(const std::array<ModeBelief, kMaxModes>& modes, const Mixing& mixing,
+                       Eigen::Index j, MotionModel model) {
+  return with_owned(model, [&](const auto& owned) { return mixed_start(modes, mixing, j, owned); });
+}
+
+/// The EKF prediction F P F' + Q on the owned block (F and Q are zero outside it).
+template <std::size_t N>
+void predict(ModeBelief& belief, const Transition& t, const std::array<int, N>& owned) {
+  const Compact<N> f = t.jacobian(owned, owned);
   // Coefficient-wise products: for blocks this small Eigen's blocked (GEMM) path costs more than
   // the arithmetic.
-  const Block fp = f.lazyProduct(belief.covariance.template topLeftCorner<N, N>());
-  const Block p = fp.lazyProduct(f.transpose()) + t.noise.template topLeftCorner<N, N>();
+  const Compact<N> fp = f.lazyProduct(Compact<N>(belief.covariance(owned, owned)));
+  const Compact<N> p = fp.lazyProduct(f.transpose()) + Compact<N>(t.noise(owned, owned));
   belief.mean = t.mean;
-  belief.covariance.template topLeftCorner<N, N>() = 0.5 * (p + p.transpose());
+  belief.covariance(owned, owned) = 0.5 * (p + p.transpose());
 }
 
 void predict(ModeBelief& belief, MotionModel model, double dt, const ProcessNoiseDensities& q) {
   const Transition t = propagate(model, belief.mean, dt, q);
-  switch (leading_size(model)) {
-    case 6: predict_leading<6>(belief, t); break;
-    case 9: predict_leading<9>(belief, t); break;
-    default: predict_leading<kStateSize>(belief, t); break;
-  }
+  with_owned(model, [&](const auto& owned) { predict(belief, t, owned); });
 }
 
 struct ModeInnovation {
@@ -99,52 +115,31 @@ ModeInnovation innovation_of(const ModeBelief& prior, const Vec3& z, const Mat3&
   return result;
 }
 
-/// The Kalman update of one mode with H = [I 0], covariance in the Joseph form
-/// (I - K H) P (I - K H)' + K R K' (as kf_cv's cv_update.hpp, on the mode's leading block).
-template <int N>
-void joseph_update_leading(ModeBelief& belief, const ModeInnovation& innovation, const Vec3& z,
-                           const Mat3& noise) {
-  using Block = Eigen::Matrix<double, N, N>;
-  const Block p = belief.covariance.template topLeftCorner<N, N>();
-  const Eigen::Matrix<double, 3, N> hp = p.template topRows<3>();
-  const Eigen::Matrix<double, N, 3> gain = innovation.factor.solve(hp).transpose();
-  belief.mean.template head<N>() += gain * (z - innovation.predicted);
-  const Block kept = p - gain.lazyProduct(hp);  // (I - K H) P
-  const Eigen::Matrix<double, N, 3> gain_r = gain * noise;
-  const Block joseph = kept - kept.template leftCols<3>().lazyProduct(gain.transpose()) +
-                       gain_r.lazyProduct(gain.transpose());
-  belief.covariance.template topLeftCorner<N, N>() = 0.5 * (joseph + joseph.transpose());
+/// The Kalman update of one mode with H = [I 0] on its owned block, covariance in the Joseph form
+/// (I - K H) P (I - K H)' + K R K' (as kf_cv's cv_update.hpp), then kf_cv's covariance guard on
+/// that block. Returns whether the guard had to repair it.
+template <std::size_t N>
+bool correct(ModeBelief& belief, const ModeInnovation& innovation, const Vec3& z,
+             const Mat3& noise, const std::array<int, N>& owned) {
+  const Compact<N> p = belief.covariance(owned, owned);
+  const Eigen::Matrix<double, 3, static_cast<int>(N)> hp = p.template topRows<3>();
+  const Eigen::Matrix<double, static_cast<int>(N), 3> gain = innovation.factor.solve(hp).transpose();
+  belief.mean(owned) += gain * (z - innovation.predicted);
+  const Compact<N> kept = p - gain.lazyProduct(hp);  // (I - K H) P
+  const Eigen::Matrix<double, static_cast<int>(N), 3> gain_r = gain * noise;
+  const Compact<N> joseph = kept - kept.template leftCols<3>().lazyProduct(gain.transpose()) +
+                            gain_r.lazyProduct(gain.transpose());
+  Compact<N> updated = 0.5 * (joseph + joseph.transpose());
+  const bool repaired = kf_cv::ensure_positive_definite<static_cast<int>(N)>(updated);
+  belief.covariance(owned, owned) = updated;
+  return repaired;
 }
 
-void joseph_update(ModeBelief& belief, MotionModel model, const ModeInnovation& innovation,
-                   const Vec3& z, const Mat3& noise) {
-  switch (leading_size(model)) {
-    case 6: joseph_update_leading<6>(belief, innovation, z, noise); break;
-    case 9: joseph_update_leading<9>(belief, innovation, z, noise); break;
-    default: joseph_update_leading<kStateSize>(belief, innovation, z, noise); break;
-  }
-}
-
-/// kf_cv's repair, applied to the leading block (ct's, all 10 components, does not own a: those
-/// zero rows and columns are padded with 1 on the diagonal while the block is checked).
-template <int N>
-bool guard_leading(ModeBelief& belief, MotionModel model) {
-  const StateVector unowned = StateVector::Ones() - owned_components(model);
-  Eigen::Matrix<double, N, N> padded = belief.covariance.template topLeftCorner<N, N>();
-  padded.diagonal() += unowned.head<N>();
-  if (!kf_cv::ensure_positive_definite<N>(padded)) return false;
-  padded.diagonal() -= unowned.head<N>();
-  belief.covariance.template topLeftCorner<N, N>() = padded;
-  project(belief, model);
-  return true;
-}
-
-bool guard(ModeBelief& belief, MotionModel model) {
-  switch (leading_size(model)) {
-    case 6: return guard_leading<6>(belief, model);
-    case 9: return guard_leading<9>(belief, model);
-    default: return guard_leading<kStateSize>(belief, model);
-  }
+bool correct(ModeBelief& belief, MotionModel model, const ModeInnovation& innovation,
+             const Vec3& z, const Mat3& noise) {
+  return with_owned(model, [&](const auto& owned) {
+    return correct(belief, innovation, z, noise, owned);
+  });
 }
 
 /// The moment-matched mixture of the modes' predicted measurements and its NIS.
@@ -187,10 +182,7 @@ void ImmFilter::start_from(const Measurement& m, const Mat3& noise) {
   start.covariance.diagonal().segment<3>(kVelocity).setConstant(sv * sv);
   start.covariance.diagonal().segment<3>(kAcceleration).setConstant(sa * sa);
   start.covariance(kTurnRate, kTurnRate) = sw * sw;
-  for (std::size_t j = 0; j < mode_count(); ++j) {
-    modes_[j] = start;
-    project(modes_[j], options_.models[j]);
-  }
+  for (std::size_t j = 0; j < mode_count(); ++j) modes_[j] = projected(start, options_.models[j]);
   probabilities_ = options_.initial_probabilities;
   time_ = m.time;
   half_extent_ = m.half_extent;
@@ -230,8 +222,7 @@ UpdateOutcome ImmFilter::update(const Measurement& measurement) {
   consecutive_outliers_ = 0;
   ModeVector log_likelihoods(static_cast<Eigen::Index>(mode_count()));
   for (std::size_t j = 0; j < mode_count(); ++j) {
-    joseph_update(priors[j], options_.models[j], innovations[j], z, *noise);
-    if (guard(priors[j], options_.models[j])) ++covariance_repairs_;
+    if (correct(priors[j], options_.models[j], innovations[j], z, *noise)) ++covariance_repairs_;
     modes_[j] = priors[j];
     log_likelihoods(static_cast<Eigen::Index>(j)) = innovations[j].log_likelihood;
   }
@@ -251,18 +242,16 @@ void ImmFilter::forecast(double now, Forecast& out) const {
   const std::size_t steps = kf_cv::adaptive_horizon_steps(velocity.norm(), options_.shared);
   predictors::prepare_forecast(out, obstacle_, start, options_.shared.forecast_step, steps + 1,
                                half_extent_, options_.shared.margin);
+  std::array<std::optional<ModeForecast>, kMaxModes> ahead;
+  for (std::size_t j = 0; j < mode_count(); ++j)
+    ahead[j].emplace(options_.models[j], modes_[j].mean, modes_[j].covariance, options_.process_noise);
   std::array<Vec3, kMaxModes> means;
   std::array<Mat3, kMaxModes> covariances;
-  std::array<std::optional<CovarianceBlocks>, kMaxModes> blocks;
-  for (std::size_t j = 0; j < mode_count(); ++j) blocks[j].emplace(modes_[j].covariance);
   for (std::size_t k = 0; k <= steps; ++k) {
     const double tau = lead + static_cast<double>(k) * options_.shared.forecast_step;
     Vec3 mean = Vec3::Zero();
     for (std::size_t j = 0; j < mode_count(); ++j) {
-      const PositionAhead ahead =
-          position_ahead(options_.models[j], modes_[j].mean, tau, options_.process_noise);
-      means[j] = ahead.mean;
-      covariances[j] = ahead.covariance(*blocks[j]);
+      ahead[j]->at(tau, means[j], covariances[j]);
       mean += probabilities_(static_cast<Eigen::Index>(j)) * means[j];
     }
     Mat3 covariance = Mat3::Zero();
