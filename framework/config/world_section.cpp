@@ -67,13 +67,26 @@ void report_keys_not_for(MapReader& mapping, const std::vector<KeyUse>& uses, Mo
   }
 }
 
-void read_shape(Diagnostics& diagnostics, const Field& field, MotionKind kind, MotionShape& shape) {
-  MapReader mapping(diagnostics, field, keys_of(kShapeKeyUses));
+void read_shape_keys(MapReader& mapping, MotionShape& shape) {
   mapping.read("sinusoid_amplitude", real_rule("m").greater_than(0.0), shape.sinusoid_amplitude);
   mapping.read("sinusoid_wavelength", real_rule("m").greater_than(0.0), shape.sinusoid_wavelength);
   mapping.read("vertical_amplitude", real_rule("m").greater_than(0.0), shape.vertical_amplitude);
   mapping.read("trefoil_scale", real_rule().greater_than(0.0), shape.trefoil_scale);
+}
+
+/// An obstacle's shape: a key for another motion would be silently ignored, so it is an error.
+void read_obstacle_shape(Diagnostics& diagnostics, const Field& field, MotionKind kind,
+                         MotionShape& shape) {
+  MapReader mapping(diagnostics, field, keys_of(kShapeKeyUses));
+  read_shape_keys(mapping, shape);
   report_keys_not_for(mapping, kShapeKeyUses, kind);
+}
+
+/// A layout's shape may set every motion's keys: a bench's motion sweep (bench.motions) flies the
+/// same layout under each motion, and each takes its own keys from here.
+void read_layout_shape(Diagnostics& diagnostics, const Field& field, MotionShape& shape) {
+  MapReader mapping(diagnostics, field, keys_of(kShapeKeyUses));
+  read_shape_keys(mapping, shape);
 }
 
 /// `size` (full edge lengths) as a half extent.
@@ -94,11 +107,10 @@ LayoutPlacement read_layout(Diagnostics& diagnostics, const Field& field,
   std::int64_t count = layout.count;
   mapping.read("count", integer_rule().at_least(0).at_most(kMaxLayoutCount), count);
   layout.count = static_cast<int>(count);
-  const bool motion_known =
-      mapping.read_choice("motion", motion_names(kPaperMotions), layout.motion);
+  mapping.read_choice("motion", motion_names(kPaperMotions), layout.motion);
   mapping.read("speed", real_rule("m/s").greater_than(0.0), layout.speed);
   read_size(mapping, layout.half_extent);
-  if (motion_known) read_shape(diagnostics, mapping.field("shape"), layout.motion, layout.shape);
+  read_layout_shape(diagnostics, mapping.field("shape"), layout.shape);
   mapping.read("first_fraction", real_rule().at_least(0.0).at_most(1.0), layout.first_fraction);
   mapping.read("last_fraction", real_rule().at_least(0.0).at_most(1.0), layout.last_fraction);
   if (layout.last_fraction < layout.first_fraction)
@@ -137,7 +149,7 @@ void read_paper_motion(MapReader& mapping, ObstacleSpec& obstacle) {
                                                                    obstacle.heading.data() + 3)));
   }
   mapping.read("phase", real_rule("rad"), obstacle.phase);
-  read_shape(mapping.diagnostics(), mapping.field("shape"), obstacle.kind, obstacle.shape);
+  read_obstacle_shape(mapping.diagnostics(), mapping.field("shape"), obstacle.kind, obstacle.shape);
 }
 
 void read_expressions(MapReader& mapping, ObstacleSpec& obstacle) {

@@ -53,11 +53,24 @@ TEST(Layout, LastFractionNotBeforeFirst) {
                          {"must be at least first_fraction (0.6), got 0.4"});
 }
 
-TEST(Layout, ShapeKeysMustFitTheMotion) {
-  expect_only_diagnostic(
-      with_world("  layout:\n    motion: trefoil\n    shape: {sinusoid_amplitude: 2}\n"),
-      "world.layout.shape.sinusoid_amplitude", kFirstWorldLine + 2,
-      {"'sinusoid_amplitude' does not apply to motion trefoil (it is for: sinusoid)"});
+// A bench sweeps one layout over the four motions, so its shape holds each motion's keys.
+TEST(Layout, ShapeMaySetEveryMotionsKeys) {
+  const PipelineSpec spec = config_testing::parse(with_world(
+      "  layout:\n    motion: trefoil\n"
+      "    shape: {trefoil_scale: 0.3, vertical_amplitude: 0.5, sinusoid_amplitude: 0.4}\n"));
+  ASSERT_TRUE(spec.world);
+  ASSERT_TRUE(spec.world->layout);
+  const MotionShape& shape = spec.world->layout->layout.shape;
+  EXPECT_DOUBLE_EQ(shape.trefoil_scale, 0.3);
+  EXPECT_DOUBLE_EQ(shape.vertical_amplitude, 0.5);
+  EXPECT_DOUBLE_EQ(shape.sinusoid_amplitude, 0.4);
+  EXPECT_DOUBLE_EQ(shape.sinusoid_wavelength, MotionShape().sinusoid_wavelength);
+}
+
+TEST(Layout, ShapeKeysAreChecked) {
+  expect_only_diagnostic(with_world("  layout:\n    shape: {vertical_amplitude: 0}\n"),
+                         "world.layout.shape.vertical_amplitude", kFirstWorldLine + 1,
+                         {"(0, inf)"});
 }
 
 TEST(Layout, SizeIsFullEdgeLengthsEachPositive) {
@@ -119,6 +132,14 @@ TEST(Obstacles, KeysThatDoNotApplyToTheMotionAreErrors) {
       with_world("  obstacles:\n    - id: 1\n      anchor: [0, 0, 1]\n      file: a.csv\n"),
       "world.obstacles[0].file", kFirstWorldLine + 3,
       {"'file' does not apply to motion straight (it is for: samples)"});
+}
+
+TEST(Obstacles, ShapeKeysMustFitTheMotion) {
+  expect_only_diagnostic(
+      with_world("  obstacles:\n    - id: 1\n      motion: trefoil\n      anchor: [0, 0, 1]\n"
+                 "      shape: {sinusoid_amplitude: 2}\n"),
+      "world.obstacles[0].shape.sinusoid_amplitude", kFirstWorldLine + 4,
+      {"'sinusoid_amplitude' does not apply to motion trefoil (it is for: sinusoid)"});
 }
 
 TEST(Obstacles, UnknownMotionListsTheSix) {
