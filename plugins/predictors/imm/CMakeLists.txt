@@ -10,7 +10,7 @@ target_link_libraries(foresight_imm_core
 foresight_add_plugin(foresight_imm SOURCES plugin.cpp LIBS foresight_imm_core)
 
 foresight_add_test(imm_test
-  SOURCES motion_models_test.cpp mode_probabilities_test.cpp imm_filter_test.cpp
+  SOURCES motion_models_test.cpp mode_forecast_test.cpp mode_probabilities_test.cpp imm_filter_test.cpp
           imm_consistency_test.cpp imm_predictor_test.cpp
   LIBS foresight_imm_core Foresight::sdk_testing Boost::headers)
 

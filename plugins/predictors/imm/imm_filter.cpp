@@ -115,6 +115,27 @@ ModeInnovation innovation_of(const ModeBelief& prior, const Vec3& z, const Mat3&
   return result;
 }
 
+/// Whether `a` has a Cholesky factor (every pivot positive and finite): the test of kf_cv's
+/// covariance guard, written out for a fixed size because Eigen's LLT takes its generic path on
+/// these blocks, which made the test a tenth of the update. Only a block that fails it goes on
+/// to kf_cv::ensure_positive_definite, which repeats Eigen's test before it repairs anything.
+template <int N>
+bool factorises(const Eigen::Matrix<double, N, N>& a) {
+  Eigen::Matrix<double, N, N> l = Eigen::Matrix<double, N, N>::Zero();
+  for (int j = 0; j < N; ++j) {
+    double pivot = a(j, j);
+    for (int k = 0; k < j; ++k) pivot -= l(j, k) * l(j, k);
+    if (!(pivot > 0.0) || !std::isfinite(pivot)) return false;
+    l(j, j) = std::sqrt(pivot);
+    for (int i = j + 1; i < N; ++i) {
+      double below = a(i, j);
+      for (int k = 0; k < j; ++k) below -= l(i, k) * l(j, k);
+      l(i, j) = below / l(j, j);
+    }
+  }
+  return true;
+}
+
 /// The Kalman update of one mode with H = [I 0] on its owned block, covariance in the Joseph form
 /// (I - K H) P (I - K H)' + K R K' (as kf_cv's cv_update.hpp), then kf_cv's covariance guard on
 /// that block. Returns whether the guard had to repair it.
@@ -130,7 +151,8 @@ bool correct(ModeBelief& belief, const ModeInnovation& innovation, const Vec3& z
   const Compact<N> joseph = kept - kept.template leftCols<3>().lazyProduct(gain.transpose()) +
                             gain_r.lazyProduct(gain.transpose());
   Compact<N> updated = 0.5 * (joseph + joseph.transpose());
-  const bool repaired = kf_cv::ensure_positive_definite<static_cast<int>(N)>(updated);
+  const bool repaired =
+      !factorises(updated) && kf_cv::ensure_positive_definite<static_cast<int>(N)>(updated);
   belief.covariance(owned, owned) = updated;
   return repaired;
 }

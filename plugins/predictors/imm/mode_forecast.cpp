@@ -4,34 +4,54 @@ namespace foresight::imm {
 
 ModeForecast::ModeForecast(MotionModel model, const StateVector& mean,
                            const StateMatrix& covariance, const ProcessNoiseDensities& q)
-    : model_(model), state_(mean), q_(q), blocks_(covariance) {
-  if (model_ == MotionModel::ct) return;
-  const CovarianceBlocks& p = blocks_;
+    : model_(model), state_(mean), q_(q) {
+  if (model_ == MotionModel::ct) {
+    turn_covariance_.topLeftCorner<6, 6>() = covariance.topLeftCorner<6, 6>();
+    turn_covariance_.topRightCorner<6, 1>() = covariance.block<6, 1>(0, kTurnRate);
+    turn_covariance_.bottomLeftCorner<1, 6>() = covariance.block<1, 6>(kTurnRate, 0);
+    turn_covariance_(6, 6) = covariance(kTurnRate, kTurnRate);
+    return;
+  }
+  const auto block = [&](int row, int col) -> Mat3 { return covariance.block<3, 3>(row, col); };
+  const Mat3 pv = block(kPosition, kVelocity);
+  const Mat3 pa = block(kPosition, kAcceleration);
+  const Mat3 va = block(kVelocity, kAcceleration);
   mean_coefficients_ = {mean.segment<3>(kPosition), mean.segment<3>(kVelocity),
                         0.5 * mean.segment<3>(kAcceleration)};
-  covariance_coefficients_ = {p.pp,
-                              p.pv + p.pv.transpose(),
-                              p.vv + 0.5 * (p.pa + p.pa.transpose()),
-                              0.5 * (p.va + p.va.transpose()),
-                              0.25 * p.aa,
+  covariance_coefficients_ = {block(kPosition, kPosition),
+                              pv + pv.transpose(),
+                              block(kVelocity, kVelocity) + 0.5 * (pa + pa.transpose()),
+                              0.5 * (va + va.transpose()),
+                              0.25 * block(kAcceleration, kAcceleration),
                               Mat3::Zero()};
   if (model_ == MotionModel::cv)
     covariance_coefficients_[3].diagonal().array() += q_.cv_acceleration / 3.0;
   else
-    covariance_coefficients_[5].diagonal().setConstant(q_.ca_jerk / 20.0);
+    covariance_coefficients_[kDegree].diagonal().setConstant(q_.ca_jerk / 20.0);
 }
 
 void ModeForecast::at(double tau, Vec3& mean, Mat3& covariance) const {
-  if (model_ == MotionModel::ct) {
-    const PositionAhead ahead = position_ahead(model_, state_, tau, q_);
-    mean = ahead.mean;
-    covariance = ahead.covariance(blocks_);
-    return;
-  }
+  if (model_ == MotionModel::ct)
+    turn_at(tau, mean, covariance);
+  else
+    linear_at(tau, mean, covariance);
+}
+
+void ModeForecast::linear_at(double tau, Vec3& mean, Mat3& covariance) const {
   mean = mean_coefficients_[0] + tau * (mean_coefficients_[1] + tau * mean_coefficients_[2]);
   covariance = covariance_coefficients_[kDegree];
   for (int power = kDegree - 1; power >= 0; --power)
     covariance = covariance_coefficients_[static_cast<std::size_t>(power)] + tau * covariance;
+}
+
+void ModeForecast::turn_at(double tau, Vec3& mean, Mat3& covariance) const {
+  const PositionAhead ahead = position_ahead(model_, state_, tau, q_);
+  Eigen::Matrix<double, 3, kTurnSize> rows;  // J_p over p, v, omega
+  rows << Mat3::Identity(), ahead.of_velocity, ahead.of_turn_rate;
+  const Eigen::Matrix<double, 3, kTurnSize> rows_p = rows.lazyProduct(turn_covariance_);
+  const Mat3 c = rows_p.lazyProduct(rows.transpose()) + ahead.noise;
+  mean = ahead.mean;
+  covariance = 0.5 * (c + c.transpose());
 }
 
 }  // namespace foresight::imm

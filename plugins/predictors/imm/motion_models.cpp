@@ -48,7 +48,6 @@ PositionAhead cv_position_ahead(const StateVector& x, double tau, const ProcessN
   PositionAhead ahead;
   ahead.mean = x.segment<3>(kPosition) + tau * x.segment<3>(kVelocity);
   ahead.of_velocity = tau * Mat3::Identity();
-  ahead.velocity_scale = tau;
   ahead.noise.diagonal().setConstant(q.cv_acceleration * tau * tau * tau / 3.0);
   return ahead;
 }
@@ -59,7 +58,6 @@ PositionAhead ca_position_ahead(const StateVector& x, double tau, const ProcessN
   ahead.mean = x.segment<3>(kPosition) + tau * x.segment<3>(kVelocity) +
                half_tau2 * x.segment<3>(kAcceleration);
   ahead.of_velocity = tau * Mat3::Identity();
-  ahead.velocity_scale = tau;
   ahead.of_acceleration = half_tau2;
   ahead.noise.diagonal().setConstant(q.ca_jerk * tau * tau * tau * tau * tau / 20.0);
   return ahead;
@@ -163,39 +161,6 @@ StateVector owned_components(MotionModel model) {
   if (model == MotionModel::ca) owned.segment<3>(kAcceleration).setOnes();
   if (model == MotionModel::ct) owned(kTurnRate) = 1.0;
   return owned;
-}
-
-CovarianceBlocks::CovarianceBlocks(const StateMatrix& p)
-    : pp(p.block<3, 3>(kPosition, kPosition)),
-      pv(p.block<3, 3>(kPosition, kVelocity)),
-      vv(p.block<3, 3>(kVelocity, kVelocity)),
-      pa(p.block<3, 3>(kPosition, kAcceleration)),
-      va(p.block<3, 3>(kVelocity, kAcceleration)),
-      aa(p.block<3, 3>(kAcceleration, kAcceleration)),
-      pw(p.block<3, 1>(kPosition, kTurnRate)),
-      vw(p.block<3, 1>(kVelocity, kTurnRate)),
-      aw(p.block<3, 1>(kAcceleration, kTurnRate)),
-      ww(p(kTurnRate, kTurnRate)) {}
-
-Mat3 PositionAhead::covariance(const CovarianceBlocks& p) const {
-  const Mat3& v = of_velocity;
-  const double a = of_acceleration;
-  const Vec3& w = of_turn_rate;
-  // J_p P J_p' = pp + V vv V' + a^2 aa + ww w w' + X + X', X the cross terms of the block rows:
-  // X = pv V' + a (pa + V va) + (pw + V vw + a aw) w'.
-  Mat3 cross;
-  Mat3 c;
-  if (velocity_scale) {  // cv and ca: V = tau I, omega not owned (w = 0)
-    const double t = *velocity_scale;
-    cross = t * p.pv + a * (p.pa + t * p.va);
-    c = p.pp + (t * t) * p.vv + (a * a) * p.aa + noise;
-  } else {
-    const Mat3 v_vv = v * p.vv;
-    cross = p.pv * v.transpose() + a * (p.pa + v * p.va) + (p.pw + v * p.vw + a * p.aw) * w.transpose();
-    c = p.pp + v_vv * v.transpose() + (a * a) * p.aa + (p.ww * w) * w.transpose() + noise;
-  }
-  c += cross + cross.transpose();
-  return 0.5 * (c + c.transpose());
 }
 
 PositionAhead position_ahead(MotionModel model, const StateVector& x, double tau,

@@ -23,7 +23,6 @@
 // series of the trigonometric ratios, so omega = 0 is the constant-velocity limit, smoothly.
 #pragma once
 
-#include <optional>
 #include <string>
 
 #include "foresight/types.hpp"
@@ -54,30 +53,15 @@ struct ProcessNoiseDensities {
 /// 1 on the components `model` owns, 0 on those it holds at zero.
 StateVector owned_components(MotionModel model);
 
-/// The blocks of a mode's covariance that a position forecast reads, taken once per forecast.
-struct CovarianceBlocks {
-  explicit CovarianceBlocks(const StateMatrix& p);
-  Mat3 pp, pv, vv, pa, va, aa;  ///< Cov(p, p), Cov(p, v), ...
-  Vec3 pw, vw, aw;              ///< Cov(p, omega), Cov(v, omega), Cov(a, omega)
-  double ww;                    ///< Var(omega)
-};
-
 /// The position rows of a model's flow over tau from x: the predicted position, the Jacobian's
 /// position rows [I, of_velocity, of_acceleration I, of_turn_rate] and the process noise's
 /// position block.
 struct PositionAhead {
   Vec3 mean = Vec3::Zero();
   Mat3 of_velocity = Mat3::Identity();
-  /// Set when of_velocity is this multiple of I (cv, ca), so covariance() can skip 3x3 products.
-  std::optional<double> velocity_scale;
   double of_acceleration = 0.0;
   Vec3 of_turn_rate = Vec3::Zero();
   Mat3 noise = Mat3::Zero();
-
-  /// J_p P J_p' + Q_pp: the position covariance tau ahead of a state with covariance P, from
-  /// P's blocks (a few 3x3 products instead of 3x10 ones: forecasts evaluate this at every grid
-  /// point of every mode).
-  Mat3 covariance(const CovarianceBlocks& p) const;
 };
 
 PositionAhead position_ahead(MotionModel model, const StateVector& x, double tau,

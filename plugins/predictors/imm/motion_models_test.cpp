@@ -160,25 +160,6 @@ TEST(MotionModels, TurnAtZeroRateIsConstantVelocity) {
   EXPECT_NEAR(ct.noise(2, 2), cv.noise(2, 2), 1e-14);
 }
 
-TEST(MotionModels, PositionAheadIsThePositionBlockOfTheFullPrediction) {
-  StateMatrix p = StateMatrix::Identity();
-  p(0, 3) = p(3, 0) = 0.4;
-  p(1, 9) = p(9, 1) = 0.2;
-  p(4, 9) = p(9, 4) = -0.3;
-  p(2, 8) = p(8, 2) = 0.1;
-  for (const MotionModel model : {MotionModel::cv, MotionModel::ca, MotionModel::ct}) {
-    const StateVector owned = owned_components(model);
-    const StateMatrix pm = (p.array() * (owned * owned.transpose()).array()).matrix();
-    const StateVector x = sample_state(model, 0.6);
-    const Transition t = propagate(model, x, 1.1, densities());
-    const StateMatrix full = t.jacobian * pm * t.jacobian.transpose() + t.noise;
-    const PositionAhead ahead = position_ahead(model, x, 1.1, densities());
-    EXPECT_LT((ahead.covariance(CovarianceBlocks(pm)) - full.topLeftCorner<3, 3>()).cwiseAbs().maxCoeff(), 1e-12)
-        << to_string(model);
-    EXPECT_EQ(ahead.mean, t.mean.head<3>()) << to_string(model);
-  }
-}
-
 TEST(MotionModels, ProcessNoiseIsSymmetricPositiveSemidefiniteOnTheOwnedBlock) {
   for (const MotionModel model : {MotionModel::cv, MotionModel::ca, MotionModel::ct}) {
     const Transition t = propagate(model, sample_state(model, 1.2), 0.05, densities());
