@@ -111,11 +111,13 @@ std::optional<FixedPlanes> fix_planes(const SplineModel& model, const SplineSolu
   fixed.qcqp.H = model.cost_hessian();
   fixed.qcqp.g = model.cost_linear();
   const LinearRows& kinematic = model.kinematic_rows();
+  const LinearRows& bounds = model.bound_rows();
   const LinearRows planes = model.plane_rows(widest);
-  fixed.qcqp.rows.G.resize(kinematic.size() + planes.size(), model.num_variables());
-  fixed.qcqp.rows.G << kinematic.G, planes.G;
-  fixed.qcqp.rows.h.resize(kinematic.size() + planes.size());
-  fixed.qcqp.rows.h << kinematic.h, planes.h;
+  const Eigen::Index count = kinematic.size() + bounds.size() + planes.size();
+  fixed.qcqp.rows.G.resize(count, model.num_variables());
+  fixed.qcqp.rows.G << kinematic.G, bounds.G, planes.G;
+  fixed.qcqp.rows.h.resize(count);
+  fixed.qcqp.rows.h << kinematic.h, bounds.h, planes.h;
   fixed.qcqp.quadratic = model.sphere_constraints();
   return fixed;
 }

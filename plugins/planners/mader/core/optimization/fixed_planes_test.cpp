@@ -11,6 +11,7 @@
 namespace foresight::mader {
 namespace {
 
+using testing::bounds_short_of_the_goal;
 using testing::check_contract;
 using testing::crossing_scenario;
 using testing::kGoalTolerance;
@@ -250,6 +251,49 @@ TEST(FixedPlanes, TheSolutionIsNoWorseThanTheGuessAndMayApproachTheObstacles) {
     const SplineModel model(scenario.problem);
     EXPECT_LE(result.cost, model.cost(model.free_variables(scenario.guess.control_points)));
   }
+}
+
+// The guesses end at the goal, outside the bounds; the solution ends on the face x = 3 (where the
+// unbounded one does not), feasible by the contract and a KKT point of the problem with the bound
+// rows. With obstacles, the planes fixed by a guess that ends elsewhere can leave nothing feasible
+// inside the bounds: the optimiser then fails (the planner's search gives guesses inside them).
+TEST(FixedPlanes, PositionBoundsHoldTheEndOnTheirFaceAtAKktPoint) {
+  const double face = bounds_short_of_the_goal().max().x();
+  int solved_with_obstacles = 0;
+  for (const int obstacles : {0, 3}) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      Scenario scenario = scenario_for(4, obstacles, seed);
+      const std::string where =
+          "obstacles " + std::to_string(obstacles) + ", seed " + std::to_string(scenario.seed);
+      const OptimizerResult unbounded = solve(scenario);
+      ASSERT_TRUE(unbounded.solved) << where << ": " << unbounded.message;
+      ASSERT_GT(unbounded.solution.control_points.rightCols<1>().x(), face + 0.5) << where;
+
+      scenario.problem.position_bounds = bounds_short_of_the_goal();
+      const OptimizerResult result = solve(scenario);
+      if (obstacles > 0 && !result.solved) {
+        EXPECT_NE(result.message.find("not solved"), std::string::npos) << where << ": " << result.message;
+        continue;
+      }
+      ASSERT_TRUE(result.solved) << where << ": " << result.message;
+      solved_with_obstacles += obstacles > 0 ? 1 : 0;
+      const auto contract = check_contract(scenario.problem, result.solution);
+      EXPECT_LE(contract.violation, kFeasible) << where << ": " << contract.worst;
+      EXPECT_NEAR(result.solution.control_points.rightCols<1>().x(), face, 1e-6) << where;
+
+      const SplineModel model(scenario.problem);
+      std::string reason;
+      const auto fixed = fix_planes(model, scenario.guess, reason);
+      ASSERT_TRUE(fixed) << reason;
+      ASSERT_EQ(fixed->qcqp.rows.size(),
+                model.kinematic_rows().size() + 2 * model.num_variables() + 4 * 4 * obstacles);
+      const Kkt kkt = kkt_at(fixed->qcqp, model.free_variables(result.solution.control_points), 1e-6);
+      EXPECT_LE(kkt.primal, 1e-8) << where;
+      EXPECT_LT(kkt.stationarity, 1e-6) << where << ", active " << kkt.active;
+      EXPECT_LT(kkt.complementarity, 1e-6) << where;
+    }
+  }
+  EXPECT_GE(solved_with_obstacles, 1);
 }
 
 TEST(FixedPlanes, FailsWithoutACollisionFreeGuess) {

@@ -6,7 +6,8 @@
 //   the sphere constraint of each own vertex (|q_v - p0|^2 - R^2) / (2R)  (~ m)
 //   per pair, own side                       n_p . q_v(x) + d_p + 1       (bilinear in n and x)
 //   per pair, obstacle side                  1 - n_p . a - d_p            (linear in the plane)
-// Cost: the model's, which depends on x only. Gradients are analytic; the Jacobian is written
+// The model's position bounds are bounds on the x part of y (the planes are unbounded), for NLopt's
+// own bound handling. Cost: the model's, which depends on x only. Gradients are analytic; the Jacobian is written
 // dense and row-major, the layout NLopt's vector constraints take.
 #pragma once
 
@@ -31,6 +32,9 @@ class JointProblem {
   std::vector<double> pack(const Eigen::VectorXd& x, const PlaneSet& planes) const;
   Eigen::VectorXd free_variables(const double* y) const;
   PlaneSet planes(const double* y) const;
+  /// Per entry of y: the model's bounds on x, -+infinity on the planes.
+  std::vector<double> lower_bounds() const;
+  std::vector<double> upper_bounds() const;
 
   /// The cost and, if gradient != nullptr, its gradient (num_variables() values).
   double cost(const double* y, double* gradient) const;

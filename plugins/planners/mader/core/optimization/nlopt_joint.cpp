@@ -177,7 +177,10 @@ class NloptJointOptimizer final : public Optimizer {
                            const Deadline& deadline) override {
     const SplineModel model(problem);
     const JointProblem joint(model);
-    const Eigen::VectorXd x0 = model.free_variables(guess.control_points);
+    // NLopt refuses a start outside the bounds; the search's guesses are inside them already.
+    const Eigen::VectorXd x0 = model.free_variables(guess.control_points)
+                                   .cwiseMax(model.lower_bounds())
+                                   .cwiseMin(model.upper_bounds());
     std::vector<double> y = joint.pack(x0, start_planes(model, guess, x0));
     BestFeasible tracker(joint, options_.constraint_tolerance, deadline);
     tracker.observe(y.data());
@@ -217,6 +220,8 @@ class NloptJointOptimizer final : public Optimizer {
       const double remaining = deadline.remaining_seconds();
       if (std::isfinite(remaining)) opt->set_maxtime(std::max(remaining, 1e-6));
     }
+    outer.set_lower_bounds(joint.lower_bounds());  // AUGLAG hands them to the local method
+    outer.set_upper_bounds(joint.upper_bounds());
     outer.set_local_optimizer(local);
     outer.set_min_objective(objective, &tracker);
     outer.add_inequality_mconstraint(

@@ -143,6 +143,28 @@ Scenario collision_free_only(int obstacles, std::uint64_t seed) {
   return crossing_scenario(options, seed);
 }
 
+// NLopt's bounds: from the guess moved into them, every solution keeps the free points inside
+// (checked by the contract); in free space the end is pressed against the face x = 3.
+TEST(NloptJoint, PositionBoundsHoldEverySolutionInside) {
+  const double face = testing::bounds_short_of_the_goal().max().x();
+  for (const int obstacles : {0, 3}) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      Scenario scenario = scenario_for(4, obstacles, seed);
+      scenario.problem.position_bounds = testing::bounds_short_of_the_goal();
+      const std::string where =
+          "obstacles " + std::to_string(obstacles) + ", seed " + std::to_string(scenario.seed);
+      const OptimizerResult result = solve(scenario, scenario.guess);
+      ASSERT_TRUE(result.solved || obstacles > 0) << where << ": " << result.message;
+      if (!result.solved) continue;
+      const auto contract = testing::check_contract(scenario.problem, result.solution);
+      EXPECT_LE(contract.violation, 1e-6) << where << ": " << contract.worst;
+      if (obstacles == 0) {
+        EXPECT_NEAR(result.solution.control_points.rightCols<1>().x(), face, 1e-4) << where;
+      }
+    }
+  }
+}
+
 bool feasible(const Scenario& scenario, const SplineSolution& solution) {
   return check_contract(scenario.problem, solution).violation <= 1e-6;
 }

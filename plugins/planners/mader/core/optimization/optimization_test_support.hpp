@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -136,6 +137,13 @@ inline ContractCheck check_contract(const SplineProblem& problem, const SplineSo
   }
   check.add((q.col(num_pol + 1) - q.col(num_pol)).norm(), "stop");
   check.add((q.col(num_pol + 2) - q.col(num_pol)).norm(), "stop");
+  if (problem.position_bounds) {
+    for (int i = 3; i <= num_pol; ++i) {
+      const Vec3 below = problem.position_bounds->min() - q.col(i);
+      const Vec3 above = q.col(i) - problem.position_bounds->max();
+      check.add(below.cwiseMax(above).maxCoeff(), "bounds of control point " + std::to_string(i));
+    }
+  }
   const auto& limits = problem.limits;
   auto box = [&](const Eigen::MatrixXd& values, const Vec3& limit, const std::string& what) {
     for (Eigen::Index c = 0; c < values.cols(); ++c) {
@@ -232,6 +240,12 @@ inline Scenario crossing_scenario(const ScenarioOptions& options, std::uint64_t 
       }
     }
   }
+}
+
+/// Position bounds whose face x = 3 m stands 0.9 m short of the default goal (3.9, 0, 1): the
+/// terminal cost presses the plan's end against that face.
+inline Eigen::AlignedBox3d bounds_short_of_the_goal() {
+  return {Vec3(-1.0, -2.0, -1.0), Vec3(3.0, 2.0, 3.0)};
 }
 
 /// crossing_scenario with the default options but for num_pol and the number of obstacles.

@@ -8,6 +8,8 @@
 //   nlopt_joint   MADER's NLopt backend: control points and planes together (non-convex), with
 //                 AUGLAG around a local method (LD_MMA by default) and analytic gradients; the best
 //                 feasible iterate is kept when the deadline stops it.
+// The problem's position bounds are linear rows for fixed_planes and NLopt's variable bounds for
+// nlopt_joint (which starts from the guess moved into them).
 // Both return solved = false, with a message, when they find no feasible solution.
 #pragma once
 

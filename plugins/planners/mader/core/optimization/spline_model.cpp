@@ -44,6 +44,11 @@ void check_problem(const SplineProblem& problem) {
       !problem.goal.allFinite()) {
     fail("p0, v0, a0 and goal must be finite");
   }
+  if (problem.position_bounds &&
+      !(problem.position_bounds->min().allFinite() && problem.position_bounds->max().allFinite() &&
+        !problem.position_bounds->isEmpty())) {
+    fail("position_bounds must be finite with min <= max on every axis");
+  }
   for (std::size_t o = 0; o < problem.obstacles.size(); ++o) {
     if (problem.obstacles[o].size() != static_cast<std::size_t>(num_pol)) {
       fail("obstacle " + std::to_string(o) + " has " + std::to_string(problem.obstacles[o].size()) +
@@ -73,7 +78,7 @@ void AffinePoint::add_gradient(const Vec3& direction, double scale,
   }
 }
 
-double Violation::max() const { return std::max({planes, sphere, kinematics, fixed}); }
+double Violation::max() const { return std::max({planes, sphere, bounds, kinematics, fixed}); }
 
 SplineModel::SplineModel(const SplineProblem& problem) : problem_(&problem) {
   check_problem(problem);
@@ -118,6 +123,24 @@ SplineModel::SplineModel(const SplineProblem& problem) : problem_(&problem) {
     kinematic_rows_.G.row(static_cast<Eigen::Index>(r)) = rows[r].transpose();
     kinematic_rows_.h[static_cast<Eigen::Index>(r)] = bounds[r];
   }
+  set_position_bounds();
+}
+
+void SplineModel::set_position_bounds() {
+  const int n = num_variables();
+  lower_ = Eigen::VectorXd::Constant(n, -std::numeric_limits<double>::infinity());
+  upper_ = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
+  bound_rows_.G.resize(0, n);
+  bound_rows_.h.resize(0);
+  if (!problem_->position_bounds) return;
+  for (int b = 0; b < num_free_points_; ++b) {
+    lower_.segment<3>(3 * b) = problem_->position_bounds->min();
+    upper_.segment<3>(3 * b) = problem_->position_bounds->max();
+  }
+  bound_rows_.G.resize(2 * n, n);
+  bound_rows_.G << Eigen::MatrixXd::Identity(n, n), -Eigen::MatrixXd::Identity(n, n);
+  bound_rows_.h.resize(2 * n);
+  bound_rows_.h << upper_, -lower_;
 }
 
 AffinePoint SplineModel::combine(int segment, const Eigen::Vector4d& window_weights) const {
@@ -265,6 +288,9 @@ Violation SplineModel::violation_without_planes(const Eigen::VectorXd& x) const 
   for (const AffinePoint& v : vertices_) {
     result.sphere =
         std::max(result.sphere, (v.at(x) - problem_->p0).norm() - problem_->sphere_radius);
+  }
+  if (bound_rows_.size() > 0) {
+    result.bounds = std::max(0.0, (bound_rows_.G * x - bound_rows_.h).maxCoeff());
   }
   return result;
 }

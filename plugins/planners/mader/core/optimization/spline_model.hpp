@@ -16,6 +16,8 @@
 //                involve x
 //   sphere       |q_v(x) - p0|^2 <= R^2 for every own position vertex, written as
 //                (|q_v(x) - p0|^2 - R^2) / (2R) <= 0, which is |q_v - p0| - R to first order
+//   bounds       lower <= x <= upper, the problem's position_bounds on every free point (metres;
+//                +-infinity when the problem has none), also as rows for solvers without bounds
 //
 // Violations are measured in the units above (plane rows in the plane's own value, as the
 // problem states them) so one tolerance means the same on every constraint.
@@ -45,6 +47,7 @@ struct AffinePoint {
 struct Violation {
   double planes = 0.0;      ///< plane value beyond -1 (own side) or 1 (obstacle side)
   double sphere = 0.0;      ///< metres outside the planning sphere
+  double bounds = 0.0;      ///< metres of a free point outside the position bounds
   double kinematics = 0.0;  ///< velocity, acceleration or jerk beyond its limit
   double fixed = 0.0;       ///< the start state's own violation (no x can change it)
   double max() const;
@@ -82,6 +85,12 @@ class SplineModel {
   /// The own-side rows of `planes` (planes[o][j] on segment j's vertices), each divided by |n|.
   LinearRows plane_rows(const PlaneSet& planes) const;
 
+  /// Per variable (x's layout): the position bounds' min and max, or -+infinity without them.
+  const Eigen::VectorXd& lower_bounds() const { return lower_; }
+  const Eigen::VectorXd& upper_bounds() const { return upper_; }
+  /// The same bounds as rows x <= upper, -x <= -lower (none without position bounds).
+  const LinearRows& bound_rows() const { return bound_rows_; }
+
   /// The sphere constraint of every own vertex (same order as vertices()).
   const std::vector<QuadraticConstraint>& sphere_constraints() const { return sphere_; }
 
@@ -113,6 +122,7 @@ class SplineModel {
   void add_cost_term(const AffinePoint& term, double weight);
   void add_box_rows(const AffinePoint& point, const Vec3& limit, std::vector<Eigen::VectorXd>& rows,
                     std::vector<double>& bounds);
+  void set_position_bounds();
 
   const SplineProblem* problem_;
   int num_segments_;
@@ -124,6 +134,9 @@ class SplineModel {
   std::vector<AffinePoint> vertices_;
   LinearRows kinematic_rows_;
   std::vector<QuadraticConstraint> sphere_;
+  Eigen::VectorXd lower_;
+  Eigen::VectorXd upper_;
+  LinearRows bound_rows_;
   double fixed_violation_ = 0.0;
 };
 
