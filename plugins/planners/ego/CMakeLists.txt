@@ -6,7 +6,7 @@ find_package(Ceres 2.1 REQUIRED QUIET)
 
 add_library(foresight_ego_core STATIC
   core/clearance.cpp core/ego_options.cpp core/ego_replanner.cpp core/initial_guess.cpp core/lbfgs_solver.cpp
-  core/rebound.cpp core/spline_cost.cpp
+  core/grid_astar.cpp core/rebound.cpp core/spline_cost.cpp
   core/surroundings.cpp ego_planner.cpp)
 target_include_directories(foresight_ego_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/core")
 target_link_libraries(foresight_ego_core PUBLIC Foresight::sdk foresight_mader_spline PRIVATE Ceres::ceres foresight_warnings)
@@ -16,6 +16,6 @@ set_target_properties(foresight_ego_core PROPERTIES
 foresight_add_plugin(foresight_ego SOURCES plugin.cpp LIBS foresight_ego_core)
 
 foresight_add_test(ego_core_test
-  SOURCES core/clearance_test.cpp core/initial_guess_test.cpp core/rebound_test.cpp core/spline_cost_test.cpp core/ego_replanner_test.cpp core/ego_options_test.cpp
+  SOURCES core/clearance_test.cpp core/grid_astar_test.cpp core/initial_guess_test.cpp core/rebound_test.cpp core/spline_cost_test.cpp core/ego_replanner_test.cpp core/ego_options_test.cpp
   LIBS foresight_ego_core)
 foresight_add_benchmark(ego_benchmark SOURCES ego_benchmark.cpp LIBS foresight_ego_core)

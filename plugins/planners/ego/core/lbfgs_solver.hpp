@@ -6,6 +6,12 @@
 // one moves all three end points (its gradient is the sum of theirs); with a fixed end (EGO-Planner,
 // on the goal) they are q_3 .. q_{N-3} and the end stays where the caller put it. A solve stops at EGO's relative test |g| <= tolerance * max(1, |x|), at
 // max_iterations (which counts as a result, as in EGO), or when Ceres' own tolerances are met.
+//
+// Preconditioning: L-BFGS runs on y with x = L^-T y, where L L^T is the (constant) curvature of the
+// jerk and terminal terms in the free points. The jerk's curvature in x spans orders of magnitude
+// (a third difference over ~20 points), which cost L-BFGS ~70 iterations a solve to learn; in y
+// those terms are |y|^2 and only the clearance and feasibility terms are left to learn (~8). The
+// stop test is still EGO's, on d/dx and x.
 #pragma once
 
 #include "ego_options.hpp"
