@@ -79,9 +79,9 @@ ModeBelief mixed_start(const std::array<ModeBelief, kMaxModes>& modes, const Mix
   return with_owned(model, [&](const auto& owned) { return mixed_start(modes, mixing, j, owned); });
 }
 
-/// The EKF prediction F P F' + Q on the owned block (F and Q are zero outside it).
+/// The EKF prediction F P F' + Q on the owned block (F and Q are zero outside it): ct's.
 template <std::size_t N>
-void predict(ModeBelief& belief, const Transition& t, const std::array<int, N>& owned) {
+void predict_dense(ModeBelief& belief, const Transition& t, const std::array<int, N>& owned) {
   const Compact<N> f = t.jacobian(owned, owned);
   // Coefficient-wise products: for blocks this small Eigen's blocked (GEMM) path costs more than
   // the arithmetic.
@@ -91,9 +91,39 @@ void predict(ModeBelief& belief, const Transition& t, const std::array<int, N>& 
   belief.covariance(owned, owned) = 0.5 * (p + p.transpose());
 }
 
+/// The same for cv and ca, whose F is [I, tau I, tau^2/2 I; 0, I, tau I; 0, 0, I] (cv: the top
+/// left 6 x 6) in 3 x 3 blocks that are multiples of I: F P adds multiples of P's lower block
+/// rows to the upper ones, and (F P) F' does the same with the columns, O(N^2) work instead of
+/// two dense N x N products.
+template <std::size_t N>
+void predict_linear(ModeBelief& belief, const Transition& t, double tau,
+                    const std::array<int, N>& owned) {
+  static_assert(N == 6 || N == 9, "cv owns 6 components, ca 9");
+  const Compact<N> p = belief.covariance(owned, owned);
+  Compact<N> fp = p;
+  fp.template topRows<3>() += tau * p.template middleRows<3>(3);
+  if constexpr (N == 9) {
+    fp.template topRows<3>() += (0.5 * tau * tau) * p.template bottomRows<3>();
+    fp.template middleRows<3>(3) += tau * p.template bottomRows<3>();
+  }
+  Compact<N> predicted = fp;
+  predicted.template leftCols<3>() += tau * fp.template middleCols<3>(3);
+  if constexpr (N == 9) {
+    predicted.template leftCols<3>() += (0.5 * tau * tau) * fp.template rightCols<3>();
+    predicted.template middleCols<3>(3) += tau * fp.template rightCols<3>();
+  }
+  predicted += Compact<N>(t.noise(owned, owned));
+  belief.mean = t.mean;
+  belief.covariance(owned, owned) = 0.5 * (predicted + predicted.transpose());
+}
+
 void predict(ModeBelief& belief, MotionModel model, double dt, const ProcessNoiseDensities& q) {
   const Transition t = propagate(model, belief.mean, dt, q);
-  with_owned(model, [&](const auto& owned) { predict(belief, t, owned); });
+  switch (model) {
+    case MotionModel::cv: predict_linear(belief, t, dt, kCvOwned); break;
+    case MotionModel::ca: predict_linear(belief, t, dt, kCaOwned); break;
+    case MotionModel::ct: predict_dense(belief, t, kCtOwned); break;
+  }
 }
 
 struct ModeInnovation {

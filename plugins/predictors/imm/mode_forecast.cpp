@@ -46,10 +46,14 @@ void ModeForecast::linear_at(double tau, Vec3& mean, Mat3& covariance) const {
 
 void ModeForecast::turn_at(double tau, Vec3& mean, Mat3& covariance) const {
   const PositionAhead ahead = position_ahead(model_, state_, tau, q_);
-  Eigen::Matrix<double, 3, kTurnSize> rows;  // J_p over p, v, omega
-  rows << Mat3::Identity(), ahead.of_velocity, ahead.of_turn_rate;
-  const Eigen::Matrix<double, 3, kTurnSize> rows_p = rows.lazyProduct(turn_covariance_);
-  const Mat3 c = rows_p.lazyProduct(rows.transpose()) + ahead.noise;
+  // J_p = [I, V, w] over (p, v, omega), so J_p P and (J_p P) J_p' are sums over P's row blocks
+  // and then over the result's column blocks: no products with J_p's identity block.
+  const TurnMatrix& p = turn_covariance_;
+  const Eigen::Matrix<double, 3, kTurnSize> rows_p = p.topRows<3>() +
+                                                     ahead.of_velocity * p.middleRows<3>(3) +
+                                                     ahead.of_turn_rate * p.row(6);
+  const Mat3 c = rows_p.leftCols<3>() + rows_p.middleCols<3>(3) * ahead.of_velocity.transpose() +
+                 rows_p.col(6) * ahead.of_turn_rate.transpose() + ahead.noise;
   mean = ahead.mean;
   covariance = 0.5 * (c + c.transpose());
 }
