@@ -7,4 +7,4 @@ target_link_libraries(foresight_mader_replan PUBLIC Foresight::sdk foresight_mad
 set_target_properties(foresight_mader_replan PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
                       VISIBILITY_INLINES_HIDDEN ON)
 
-foresight_add_test(mader_replan_test SOURCES replanner_test.cpp LIBS foresight_mader_replan)
+foresight_add_test(mader_replan_test SOURCES replanner_test.cpp mader_options_test.cpp LIBS foresight_mader_replan)

@@ -1,5 +1,7 @@
 #include "replan/mader_options.hpp"
 
+#include <sstream>
+
 #include "foresight/errors.hpp"
 
 namespace foresight::mader {
@@ -7,6 +9,23 @@ namespace {
 
 std::vector<double> as_list(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 Vec3 as_vec3(const std::vector<double>& list) { return Vec3(list[0], list[1], list[2]); }
+
+/// workspace_min and workspace_max: both or neither, min below max on every axis.
+std::optional<Eigen::AlignedBox3d> workspace_from(const std::vector<double>& low, const std::vector<double>& high) {
+  if (low.empty() && high.empty()) return std::nullopt;
+  if (low.empty() || high.empty())
+    throw ConfigurationError("mader: workspace_min and workspace_max must be given together (3 values each); got only " +
+                             std::string(low.empty() ? "workspace_max" : "workspace_min"));
+  const Eigen::AlignedBox3d box(as_vec3(low), as_vec3(high));
+  for (int axis = 0; axis < 3; ++axis) {
+    if (box.min()(axis) < box.max()(axis)) continue;
+    std::ostringstream message;
+    message << "mader: workspace_min must be below workspace_max on every axis (axis " << "xyz"[axis] << ": "
+            << box.min()(axis) << " is not below " << box.max()(axis) << ")";
+    throw ConfigurationError(message.str());
+  }
+  return box;
+}
 
 }  // namespace
 
@@ -46,6 +65,8 @@ ParamSchema mader_parameters() {
   schema.add(ParamSpec::real("xtol_rel", d.nlopt.xtol_rel, "nlopt_joint: relative tolerance on the variables").greater_than(0.0));
   schema.add(ParamSpec::real("ftol_rel", d.nlopt.ftol_rel, "nlopt_joint: relative tolerance on the cost").greater_than(0.0));
   schema.add(ParamSpec::real("epsilon_tol_constraints", d.nlopt.constraint_tolerance, "nlopt_joint: constraint tolerance").greater_than(0.0).at_most(0.02));
+  schema.add(ParamSpec::real_list("workspace_min", {}, "the lower corner of the box the vehicle's sphere stays in (empty: unbounded; with workspace_max)").sizes({0, 3}).in("m"));
+  schema.add(ParamSpec::real_list("workspace_max", {}, "the upper corner of that box (empty: unbounded; with workspace_min)").sizes({0, 3}).in("m"));
   schema.add(ParamSpec::real("check_step", d.check_step, "time between samples of the post-optimisation safety check").greater_than(0.0).at_most(0.1).in("s"));
   return schema;
 }
@@ -86,6 +107,7 @@ MaderOptions mader_options(const Params& params) {
   o.nlopt.ftol_rel = params.real("ftol_rel");
   o.nlopt.constraint_tolerance = params.real("epsilon_tol_constraints");
   o.check_step = params.real("check_step");
+  o.workspace = workspace_from(params.real_list("workspace_min"), params.real_list("workspace_max"));
   if (o.min_budget > o.max_budget)
     throw ConfigurationError("mader: lower_bound_runtime (" + std::to_string(o.min_budget) +
                              " s) must not exceed upper_bound_runtime (" + std::to_string(o.max_budget) + " s)");

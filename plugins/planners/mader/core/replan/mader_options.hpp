@@ -5,6 +5,8 @@
 // configs, not here: the defaults are MADER's.
 #pragma once
 
+#include <Eigen/Geometry>
+#include <optional>
 #include <string>
 
 #include "foresight/params.hpp"
@@ -42,6 +44,9 @@ struct MaderOptions {
   OptimizerKind optimizer = OptimizerKind::fixed_planes;
   NloptJointOptions nlopt;
   double check_step = 0.01;       ///< s between samples of the post-optimisation check
+  /// The axis-aligned box the vehicle's sphere stays in (workspace_min, workspace_max); none:
+  /// unbounded.
+  std::optional<Eigen::AlignedBox3d> workspace;
 };
 
 ParamSchema mader_parameters();

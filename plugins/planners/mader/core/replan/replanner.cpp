@@ -17,6 +17,9 @@ constexpr double kMinimumDeltaT = 0.02;
 /// Relative slack of the post-optimisation check on the kinematic limits (the optimisers' own
 /// constraint tolerance is 1e-6 of the constraint's scale).
 constexpr double kLimitSlack = 1e-5;
+/// Metres a position may lie outside the workspace in the check: the optimisers keep their bounds
+/// to 1e-9 m; the slack only absorbs that round-off.
+constexpr double kBoundsSlack = 1e-6;
 
 std::uint64_t mix(std::uint64_t x) {
   x += 0x9E3779B97F4A7C15ULL;
@@ -44,6 +47,17 @@ Eigen::Matrix<double, 3, 8> cube_corners(const Vec3& centre, double half_side) {
   for (int i = 0; i < 8; ++i)
     corners.col(i) = centre + half_side * Vec3(i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, i & 4 ? 1.0 : -1.0);
   return corners;
+}
+
+bool inside(const Eigen::AlignedBox3d& box, const Vec3& point) {
+  return (point.array() >= box.min().array() - kBoundsSlack).all() &&
+         (point.array() <= box.max().array() + kBoundsSlack).all();
+}
+
+std::string describe(const Vec3& v) {
+  std::ostringstream out;
+  out << '(' << v.x() << ", " << v.y() << ", " << v.z() << ')';
+  return out.str();
 }
 
 bool within_limits(const Vec3& value, const Vec3& limit) {
@@ -147,7 +161,27 @@ std::string Replanner::check(const Trajectory& trajectory, const std::vector<For
         return "the check found the plan inside obstacle " + std::to_string(forecast.obstacle) +
                "'s inflated box at t = " + std::to_string(t);
     }
+    if (spline_problem_.position_bounds && !inside(*spline_problem_.position_bounds, point.position))
+      return "the check found the plan leaving the workspace at t = " + std::to_string(t) + ", at " +
+             describe(point.position);
   }
+  return {};
+}
+
+std::string Replanner::bound_positions(const PlanningProblem& problem, const Vec3& a) {
+  spline_problem_.position_bounds.reset();
+  if (!options_.workspace) return {};
+  const Vec3 margin = Vec3::Constant(problem.radius);
+  const Eigen::AlignedBox3d bounds(options_.workspace->min() + margin, options_.workspace->max() - margin);
+  if (bounds.isEmpty())
+    return "the workspace is narrower than the agent's diameter (radius " + std::to_string(problem.radius) + " m)";
+  if (!inside(bounds, problem.goal))
+    return "the goal " + describe(problem.goal) + " is outside the workspace shrunk by the agent's radius, " +
+           describe(bounds.min()) + " to " + describe(bounds.max());
+  if (!inside(bounds, a))
+    return "the start point " + describe(a) + " is outside the workspace shrunk by the agent's radius, " +
+           describe(bounds.min()) + " to " + describe(bounds.max());
+  spline_problem_.position_bounds = bounds;
   return {};
 }
 
@@ -162,6 +196,8 @@ PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadl
   const TrajectoryPoint a = problem.committed.at(t_a);
   const Vec3 committed_end = problem.committed.position(problem.committed.end_time());
   if ((committed_end - problem.goal).norm() <= options_.goal_radius) return keep_committed(problem, t_a);
+  const std::string outside = bound_positions(problem, a.position);
+  if (!outside.empty()) return failure(PlanStatus::invalid_input, outside);
 
   const Vec3 to_goal = problem.goal - a.position;
   const double distance_to_goal = to_goal.norm();

@@ -6,6 +6,10 @@
 //      (never before problem.earliest_start), and the state there;
 //   2. if the committed trajectory already ends within goal_radius of the goal, keep it;
 //   3. the sub-goal G: the goal, or its projection onto the planning sphere of radius R_a around A;
+//      with a workspace, the box shrunk by the radius bounds every position control point, and
+//      both A and the goal must be inside it (else invalid_input: the goal and the radius come
+//      with each problem, so the configuration cannot check them); G, on the segment from A to
+//      the goal, is then inside it too (the box is convex) and needs no clamping;
 //   4. time allocation: factor_alloc (or factor_alloc_close near the goal) times the
 //      time-optimal double-integrator time from A to G, split into num_pol intervals, shortened
 //      if needed so that the second velocity control point respects v_max;
@@ -15,7 +19,8 @@
 //   6. the octopus search (kappa of the budget), then the optimiser (mu of the budget); when the
 //      optimiser fails but the search's guess is collision-free and feasible, the guess is used;
 //   7. a check of the resulting trajectory, sampled every check_step, against every forecast's
-//      inflated box and the kinematic limits: the last line of defence, which should never fire;
+//      inflated box, the kinematic limits and the workspace: the last line of defence, which
+//      should never fire;
 //   8. the exact conversion to an SDK trajectory that starts at A and ends at rest;
 //   9. if steps 5 to 8 found nothing, they run again with every covariance scaled so that
 //      sqrt(lambda_max(P)) is at most half the largest one, then a quarter, ..., down to
@@ -68,6 +73,9 @@ class Replanner {
   static double largest_uncertainty(const std::vector<Forecast>& obstacles);
   static std::vector<Forecast> capped_uncertainty(const std::vector<Forecast>& obstacles, double cap);
   std::string check(const Trajectory& trajectory, const std::vector<Forecast>& obstacles, double radius) const;
+  /// The workspace shrunk by `radius` into spline_problem_.position_bounds; why A or the goal
+  /// cannot be planned for in it, or an empty string.
+  std::string bound_positions(const PlanningProblem& problem, const Vec3& a);
 
   MaderOptions options_;
   std::uint64_t seed_;

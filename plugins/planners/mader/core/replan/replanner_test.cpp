@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "foresight/geometry.hpp"
 
 namespace foresight::mader {
@@ -128,6 +130,84 @@ TEST(Replanner, ReportsTheConflictWithATrajectoryReceivedWhilePlanning) {
   blocker.committed = false;
   blocker.trajectory = Trajectory::hold(0.0, Vec3(2.0, 0, 1));
   EXPECT_EQ(replanner.conflict({blocker}, problem.radius), "") << "MADER ignores uncommitted candidates";
+}
+
+/// A slab across the route from (0, 0, 1) to (3, 0, 1), wider than the planning sphere: with the
+/// agent's radius it leaves the centre 0.25 m of room below the route and 0.85 m above it.
+Forecast slab_across_the_route() {
+  Forecast slab = standing_obstacle(7, Vec3(1.5, 0, 1.3));
+  slab.half_extent = Vec3(0.15, 5.0, 0.4);
+  return slab;
+}
+
+/// A floor at z = 0.7: the sphere (radius 0.15) cannot pass under the slab, whose inflated bottom
+/// is at z = 0.75.
+MaderOptions with_floor(MaderOptions options) {
+  options.workspace = Eigen::AlignedBox3d(Vec3(-5, -5, 0.7), Vec3(10, 5, 3));
+  return options;
+}
+
+double lowest_sphere_point(const Trajectory& t, double radius) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (double time = t.start_time(); time <= t.end_time(); time += 0.001)
+    lowest = std::min(lowest, t.position(time).z() - radius);
+  return lowest;
+}
+
+TEST(Workspace, UnboundedTheDodgeGoesBelowTheFloor) {
+  Replanner replanner(arriving_options(), 1);
+  PlanningProblem problem = hovering_at(Vec3(0, 0, 1), Vec3(3, 0, 1));
+  problem.obstacles.push_back(slab_across_the_route());
+  const PlanResult result = replanner.plan(problem, Deadline::in_seconds(1.0));
+  ASSERT_TRUE(has_solution(result.status)) << result.message;
+  EXPECT_LT(lowest_sphere_point(result.trajectory, problem.radius), 0.7);
+}
+
+TEST(Workspace, BoundedTheDodgeGoesOverTheSlabAndTheSphereStaysInside) {
+  const MaderOptions options = with_floor(arriving_options());
+  Replanner replanner(options, 1);
+  PlanningProblem problem = hovering_at(Vec3(0, 0, 1), Vec3(3, 0, 1));
+  problem.obstacles.push_back(slab_across_the_route());
+  const PlanResult result = replanner.plan(problem, Deadline::in_seconds(1.0));
+  ASSERT_TRUE(has_solution(result.status)) << result.message;
+  const Trajectory& t = result.trajectory;
+  const Vec3 margin = Vec3::Constant(problem.radius);
+  for (double time = t.start_time(); time <= t.end_time(); time += 0.001) {
+    const Vec3 p = t.position(time);
+    EXPECT_TRUE(((p - margin).array() >= options.workspace->min().array() - 1e-6).all() &&
+                ((p + margin).array() <= options.workspace->max().array() + 1e-6).all())
+        << "t = " << time << ": " << p.transpose();
+  }
+  const Forecast slab = slab_across_the_route();
+  const AxisAlignedBox box{slab.means.front(), slab.half_extent};
+  for (double time = t.start_time(); time <= t.end_time(); time += 0.001)
+    EXPECT_FALSE(sphere_intersects_box(t.position(time), problem.radius, box)) << "t = " << time;
+  EXPECT_GT(t.position(t.start_time() + 0.5 * (t.end_time() - t.start_time())).z(), 1.0)
+      << "the plan passes over the slab";
+}
+
+TEST(Workspace, AGoalOutsideItIsInvalidInput) {
+  Replanner replanner(with_floor(paper_options()), 1);
+  // 0.75 m is above the floor but not by the radius.
+  const PlanResult result = replanner.plan(hovering_at(Vec3(0, 0, 1), Vec3(3, 0, 0.75)), Deadline::in_seconds(1.0));
+  EXPECT_EQ(result.status, PlanStatus::invalid_input);
+  EXPECT_THAT(result.message, HasSubstr("the goal (3, 0, 0.75) is outside the workspace shrunk by the agent's radius"));
+}
+
+TEST(Workspace, AStartOutsideItIsInvalidInput) {
+  Replanner replanner(with_floor(paper_options()), 1);
+  const PlanResult result = replanner.plan(hovering_at(Vec3(0, 0, 0.5), Vec3(3, 0, 1)), Deadline::in_seconds(1.0));
+  EXPECT_EQ(result.status, PlanStatus::invalid_input);
+  EXPECT_THAT(result.message, HasSubstr("the start point (0, 0, 0.5) is outside the workspace"));
+}
+
+TEST(Workspace, NarrowerThanTheAgentIsInvalidInput) {
+  MaderOptions options = paper_options();
+  options.workspace = Eigen::AlignedBox3d(Vec3(-5, -5, 0.9), Vec3(10, 5, 1.1));  // 0.2 m < 2 x 0.15 m
+  Replanner replanner(options, 1);
+  const PlanResult result = replanner.plan(hovering_at(Vec3(0, 0, 1), Vec3(3, 0, 1)), Deadline::in_seconds(1.0));
+  EXPECT_EQ(result.status, PlanStatus::invalid_input);
+  EXPECT_THAT(result.message, HasSubstr("narrower than the agent's diameter"));
 }
 
 TEST(Replanner, RefusesAMalformedProblem) {
