@@ -3,8 +3,9 @@
 # its route. The obstacles are 0.15 m drones inflated to 0.3 m boxes, as in the paper, on the four
 # motions at 0.5, 1.0 or 1.5 m/s (configs/bench/arena_crazyflie.yaml sweeps them; alone, this file
 # flies the trefoil at 1.5 m/s). Sensing has the localisation noise the paper measured on a
-# Crazyflie (section IV-D). The agent flies with Crazyflie limits; the `crazyswarm` output refuses
-# a flight that leaves the arena (the planner does not know the walls) and writes the upload CSVs,
+# Crazyflie (section IV-D). The agent flies with Crazyflie limits; the planner keeps its plans in
+# the arena (workspace_min/max) and the `crazyswarm` output still refuses a flight that leaves it,
+# as an independent check, and writes the upload CSVs,
 # the setpoint stream and the swarm files to out/arena_crazyflie/seed-1/crazyswarm/.
 seed: 1
 clock: {mode: sim, step: 0.01, max_duration: 40}
@@ -48,6 +49,10 @@ planners:
     j_max: [5.0, 5.0, 5.0]
     planning_radius: 3.0
     factor_alloc: 1.5
+    # The arena box: every plan keeps the agent's sphere inside it (the crazyswarm output's
+    # arena check below stays as the independent referee).
+    workspace_min: [-3.115, -1.8, 0.0]
+    workspace_max: [3.115, 1.8, 2.2]
 
 outputs:
   # The arena's walls, floor and ceiling: a flight whose sphere leaves them is refused (the run
