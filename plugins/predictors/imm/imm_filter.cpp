@@ -177,9 +177,10 @@ bool correct(ModeBelief& belief, const ModeInnovation& innovation, const Vec3& z
   const Eigen::Matrix<double, static_cast<int>(N), 3> gain = innovation.factor.solve(hp).transpose();
   belief.mean(owned) += gain * (z - innovation.predicted);
   const Compact<N> kept = p - gain.lazyProduct(hp);  // (I - K H) P
-  const Eigen::Matrix<double, static_cast<int>(N), 3> gain_r = gain * noise;
-  const Compact<N> joseph = kept - kept.template leftCols<3>().lazyProduct(gain.transpose()) +
-                            gain_r.lazyProduct(gain.transpose());
+  // (I - K H) P (I - K H)' + K R K' = kept - (kept H' - K R) K', one product with K'.
+  const Eigen::Matrix<double, static_cast<int>(N), 3> kept_h_minus_kr =
+      kept.template leftCols<3>() - gain * noise;
+  const Compact<N> joseph = kept - kept_h_minus_kr.lazyProduct(gain.transpose());
   Compact<N> updated = 0.5 * (joseph + joseph.transpose());
   const bool repaired =
       !factorises(updated) && kf_cv::ensure_positive_definite<static_cast<int>(N)>(updated);
