@@ -28,6 +28,9 @@ ParamSchema ego_parameters() {
   schema.add(ParamSpec::integer("max_collision_restarts", d.max_collision_restarts, "re-solves with lambda_collision doubled while the result collides").at_least(0).at_most(10));
   schema.add(ParamSpec::integer("max_reallocations", d.max_reallocations, "re-solves with the duration stretched while a limit is broken").at_least(0).at_most(10));
   schema.add(ParamSpec::real("check_step", d.check_step, "time between samples of the final collision check").greater_than(0.0).at_most(0.1).in("s"));
+  schema.add(ParamSpec::text("static_rebound", "astar", "how static boxes get their push directions: astar = EGO's A* around each colliding run; sideways = as moving bodies, the side the path already passes on").one_of({"astar", "sideways"}));
+  schema.add(ParamSpec::real("astar_resolution", d.astar_resolution, "cell size of the A* grid around colliding runs").greater_than(0.0).at_most(1.0).in("m"));
+  schema.add(ParamSpec::real("astar_margin", d.astar_margin, "the A* grid reaches this far beyond a colliding run's two ends: the widest detour it can find").greater_than(0.0).at_most(10.0).in("m"));
   return schema;
 }
 
@@ -53,6 +56,9 @@ EgoOptions ego_options(const Params& params) {
   o.max_collision_restarts = static_cast<int>(params.integer("max_collision_restarts"));
   o.max_reallocations = static_cast<int>(params.integer("max_reallocations"));
   o.check_step = params.real("check_step");
+  o.static_rebound = params.text("static_rebound") == "sideways" ? StaticRebound::sideways : StaticRebound::astar;
+  o.astar_resolution = params.real("astar_resolution");
+  o.astar_margin = params.real("astar_margin");
   // More segments per horizon than this make the problem larger without
   // changing what EGO plans (about 20 control points over its 7.5 m horizon).
   constexpr double kMaxSegmentsPerHorizon = 60.0;

@@ -17,6 +17,12 @@ enum class UncertaintyInflation {
   ball,  ///< by sqrt(lambda_max(P)) on every axis: the POF+MADER paper's rule
 };
 
+/// How static boxes get their {p, v} pairs (rebound.hpp).
+enum class StaticRebound {
+  astar,     ///< EGO's: A* around each colliding run of samples
+  sideways,  ///< as moving bodies: the side the path already passes the box on
+};
+
 struct CostWeights {
   double smoothness = 1.0;   ///< EGO's lambda_smooth (lambda1)
   double collision = 0.5;    ///< EGO's lambda_collision (lambda2): obstacles and agents
@@ -41,6 +47,9 @@ struct EgoOptions {
   int max_collision_restarts = 3;        ///< re-solves with the collision weight doubled
   int max_reallocations = 3;             ///< re-solves with the duration stretched
   double check_step = 0.01;              ///< s between samples of the final collision check
+  StaticRebound static_rebound = StaticRebound::astar;
+  double astar_resolution = 0.1;         ///< m: A* cell size (EGO's step)
+  double astar_margin = 1.5;             ///< m: the A* grid reaches this far beyond a run's two ends
 };
 
 ParamSchema ego_parameters();

@@ -28,6 +28,14 @@ TEST(EgoOptions, DefaultsAreEgoSwarms) {
   EXPECT_EQ(o.max_iterations, 200);
   EXPECT_EQ(o.lbfgs_memory, 16);
   EXPECT_EQ(o.max_collision_restarts, 3);
+  EXPECT_EQ(o.static_rebound, StaticRebound::astar);
+  EXPECT_EQ(o.astar_resolution, 0.1);
+}
+
+TEST(EgoOptions, SidewaysStaticReboundIsRead) {
+  Params params = defaults();
+  params.set("static_rebound", std::string("sideways"));
+  EXPECT_EQ(ego_options(params).static_rebound, StaticRebound::sideways);
 }
 
 TEST(EgoOptions, BallInflationIsRead) {

@@ -57,6 +57,20 @@ SplineCost spline_cost(const mader::SplineBasis& basis, double delta_t, double t
   return cost;
 }
 
+/// The static boxes that get A* pairs (none when the options ask for sideways directions). A*
+/// cells are blocked within the agent's radius plus half a cell diagonal of a box, so the detour
+/// itself keeps the agent's sphere off every box (grid_astar.hpp).
+AstarRebound astar_rebound(const PlanningProblem& problem, const Surroundings& surroundings, const EgoOptions& options) {
+  AstarRebound astar;
+  if (options.static_rebound != StaticRebound::astar) return astar;
+  astar.bodies = surroundings.static_bodies();
+  astar.boxes = problem.static_boxes;
+  astar.search.resolution = options.astar_resolution;
+  astar.search.margin = options.astar_margin;
+  astar.search.inflation = problem.radius + std::sqrt(3.0) / 2.0 * options.astar_resolution;
+  return astar;
+}
+
 /// q_0, q_1, q_2 from the start state at this delta_t.
 void set_start_points(const TrajectoryPoint& from, double delta_t, ControlPoints& q) {
   const auto start = mader::initial_control_points(from.position, from.velocity, from.acceleration, delta_t);
@@ -125,7 +139,7 @@ PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& de
     return out;
   };
 
-  Rebound rebound(surroundings.size());
+  Rebound rebound(surroundings.size(), astar_rebound(problem, surroundings, options_));
   // Doubled on each re-allocation: the stretched spline starts within its limits, but the
   // optimiser trades a small excess against the other terms again unless the excess costs more.
   double feasibility_weight = options_.weights.feasibility;

@@ -9,7 +9,8 @@
 //      over one segment per control_points_distance of the reach (at least 4).
 //   3. Minimise smoothness + collision + feasibility + terminal (spline_cost.hpp) with L-BFGS from
 //      the quintic to the target (initial_guess.hpp), the clearance to each body the guess comes
-//      too close to measured along a sideways push direction (rebound.hpp).
+//      too close to measured along a push direction (rebound.hpp: sideways for moving bodies, from
+//      an A* detour for static boxes).
 //   4. EGO's repairs: while a limit is broken, stretch the duration by the limit ratio and
 //      re-solve from the last points with the feasibility weight doubled (time re-allocation); while the result touches a body, add
 //      push directions for the bodies it now comes close to, double the collision weight and
@@ -18,9 +19,10 @@
 //      uncertainty, agents, static boxes) is the candidate; otherwise the status says why and the
 //      host keeps the committed trajectory.
 //
-// Departures from EGO: the push directions come from the side the path passes a body on, not from
-// an A* search around it (the bodies move, and there is no occupancy map), for static boxes too;
-// there is no refine stage and no topological alternatives.
+// Departures from EGO: for moving bodies the push directions come from the side the path passes a
+// body on, not from an A* search around it (the bodies move, and there is no occupancy map);
+// static boxes get EGO's A* pairs (static_rebound: astar), at the clearance samples rather than the
+// control points. There is no refine stage and no topological alternatives.
 #pragma once
 
 #include <map>

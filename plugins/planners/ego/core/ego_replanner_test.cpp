@@ -159,6 +159,44 @@ TEST(EgoReplanner, AvoidsAStaticBox) {
     ASSERT_GT(problem.static_boxes[0].distance_to(t.position(time)), kRadius) << "at t = " << time;
 }
 
+/// A wall across the straight way at x = 3: five 0.5 m boxes side by side over y in [-1.5, 1],
+/// 4 m tall around the flight height, so the only way is round its +y end. Head-on, each box's
+/// sideways direction points away from the line through its centre: the boxes either side of
+/// the line push the path both ways at once.
+PlanningProblem wall_problem(StaticRebound rebound, EgoOptions& options) {
+  PlanningProblem problem = hover_problem(Vec3(0, 0, 1), Vec3(6, 0, 1));
+  for (double y = -1.25; y < 1.0; y += 0.5) problem.static_boxes.push_back({Vec3(3, y, 1), Vec3(0.2, 0.25, 2.0)});
+  options = paper_options();
+  options.static_rebound = rebound;
+  return problem;
+}
+
+double least_box_clearance(const Trajectory& t, const std::vector<AxisAlignedBox>& boxes) {
+  double least = std::numeric_limits<double>::infinity();
+  for (double time = t.start_time(); time <= t.end_time(); time += 0.005)
+    for (const AxisAlignedBox& box : boxes) least = std::min(least, box.distance_to(t.position(time)) - kRadius);
+  return least;
+}
+
+TEST(EgoReplanner, AstarReboundGoesRoundTheEndOfAWall) {
+  EgoOptions options;
+  const PlanningProblem problem = wall_problem(StaticRebound::astar, options);
+  EgoReplanner replanner(options);
+  const PlanResult result = replanner.plan(problem, Deadline::never());
+  ASSERT_EQ(result.status, PlanStatus::exact) << result.message;
+  EXPECT_GT(least_box_clearance(result.trajectory, problem.static_boxes), 0.0);
+  EXPECT_NEAR((result.trajectory.position(result.trajectory.end_time()) - problem.goal).norm(), 0.0, 1e-9);
+}
+
+TEST(EgoReplanner, SidewaysPushAloneDoesNotGetRoundTheWall) {
+  EgoOptions options;
+  const PlanningProblem problem = wall_problem(StaticRebound::sideways, options);
+  EgoReplanner replanner(options);
+  const PlanResult result = replanner.plan(problem, Deadline::never());
+  EXPECT_EQ(result.status, PlanStatus::infeasible);
+  EXPECT_NE(result.message.find("static box"), std::string::npos) << result.message;
+}
+
 TEST(EgoReplanner, WithoutACommittedTrajectoryTheInputIsInvalid) {
   EgoReplanner planner(paper_options());
   PlanningProblem problem = hover_problem(Vec3(0, 0, 1), Vec3(6, 0, 1));

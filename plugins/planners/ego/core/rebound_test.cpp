@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace foresight::ego {
 namespace {
 
@@ -61,6 +64,54 @@ TEST_F(ReboundTest, PushesTheSamplesNearABodyAwayFromItsSideAndLeavesTheRest) {
 TEST_F(ReboundTest, ABodyKeepsItsDirectionOnLaterUpdates) {
   Rebound rebound(2);
   ASSERT_EQ(rebound.update(q_, cost_), 1);
+  EXPECT_EQ(rebound.update(q_, cost_), 0);
+}
+
+TEST(PlaneCrossing, IsTheNearestCrossingInterpolatedOnItsSegment) {
+  // Up to y = 1 at x = 1, back to y = 0, out to y = 3 at x = 3: the plane x = 0.5 is crossed once,
+  // at (0.5, 0.5); the plane y = 0.5 three times, nearest (1.5, 0.5) to (1.6, 0.5).
+  const std::vector<Vec3> polyline{Vec3(0, 0, 0), Vec3(1, 1, 0), Vec3(2, 0, 0), Vec3(3, 3, 0)};
+  EXPECT_TRUE(plane_crossing(polyline, Vec3(0.5, 2, 0), Vec3::UnitX())->isApprox(Vec3(0.5, 0.5, 0)));
+  EXPECT_TRUE(plane_crossing(polyline, Vec3(1.6, 0.5, 0), Vec3::UnitY())->isApprox(Vec3(1.5, 0.5, 0)));
+  EXPECT_FALSE(plane_crossing(polyline, Vec3(4, 0, 0), Vec3::UnitX()).has_value());
+}
+
+TEST(RayExit, LeavesThroughTheFirstFaceAlongTheRay) {
+  const AxisAlignedBox box{Vec3(0, 0, 0), Vec3(1, 2, 3)};
+  EXPECT_TRUE(ray_exit(box, Vec3(0.5, 0, 0), Vec3::UnitX()).isApprox(Vec3(1, 0, 0)));
+  // Along (1, 1) / sqrt 2 from the centre the x face (1 away) comes before the y face (2 away).
+  EXPECT_TRUE(ray_exit(box, Vec3::Zero(), Vec3(1, 1, 0).normalized()).isApprox(Vec3(1, 1, 0)));
+  EXPECT_TRUE(ray_exit(box, Vec3(0, 0, 1), -Vec3::UnitZ()).isApprox(Vec3(0, 0, -3)));
+}
+
+TEST_F(ReboundTest, AStaticBoxOnThePathGetsPairsTowardsTheShorterDetour) {
+  // Body 0 as a static box: the line y = 0 runs through it grown by the radius (y in [-0.2, 0.4]);
+  // round its -y side is the shortest way (0.24 m off the line, against 0.44 m for +y, 0.34 m for z).
+  const AxisAlignedBox box{Vec3(2.0, 0.1, 1.0), Vec3::Constant(0.15)};
+  AstarRebound astar{{0}, {box}, {}};
+  astar.search.resolution = 0.05;
+  astar.search.margin = 1.0;
+  astar.search.inflation = 0.15 + std::sqrt(3.0) / 2.0 * 0.05;
+  Rebound rebound(2, astar);
+  std::vector<bool> inside;
+  for (const ClearanceSample& sample : cost_.samples)
+    inside.push_back(euclidean_clearance(q_.middleCols<4>(sample.segment) * sample.weights,
+                                         cost_.targets[sample.first_target], nullptr) < 0.0);
+  const int paired = static_cast<int>(std::count(inside.begin(), inside.end(), true));
+  ASSERT_GT(paired, 0);
+  EXPECT_EQ(rebound.update(q_, cost_), paired);
+  const AxisAlignedBox grown{box.center, box.half_extent + Vec3::Constant(0.15)};
+  for (std::size_t s = 0; s < cost_.samples.size(); ++s) {
+    const ClearanceTarget& pair = cost_.targets[cost_.samples[s].first_target];
+    EXPECT_EQ(!pair.push.isZero(), inside[s]) << "sample " << s;
+    if (!inside[s]) continue;
+    EXPECT_LT(pair.push.y(), -0.5) << pair.push.transpose();
+    // p is on the grown box's surface, beyond the sample along v.
+    EXPECT_NEAR(((pair.center - grown.center).cwiseAbs() - grown.half_extent).maxCoeff(), 0.0, 1e-9);
+    const Vec3 p = q_.middleCols<4>(cost_.samples[s].segment) * cost_.samples[s].weights;
+    EXPECT_LT(clearance_of(p, pair, nullptr), 0.0);
+  }
+  // Every run has its pairs: nothing new until the path meets another box.
   EXPECT_EQ(rebound.update(q_, cost_), 0);
 }
 

@@ -39,6 +39,13 @@ ClearanceTarget Surroundings::at(const Body& body, double t) const {
   return target;
 }
 
+std::vector<std::size_t> Surroundings::static_bodies() const {
+  std::vector<std::size_t> indices;
+  for (std::size_t i = 0; i < bodies_.size(); ++i)
+    if (bodies_[i].box != nullptr) indices.push_back(i);
+  return indices;
+}
+
 void Surroundings::append_at(double t, std::vector<ClearanceTarget>& out) const {
   for (const Body& body : bodies_) out.push_back(at(body, t));
 }

@@ -29,6 +29,9 @@ class Surroundings {
 
   std::size_t size() const { return bodies_.size(); }
 
+  /// The indices (among all bodies) of the static boxes, in the order they were added.
+  std::vector<std::size_t> static_bodies() const;
+
   /// Appends the bodies at time t to `out`, in the order they were added.
   void append_at(double t, std::vector<ClearanceTarget>& out) const;
 
