@@ -15,14 +15,14 @@ planning: {latency: fixed, fixed_latency: 0.05, budget: 60}
 world:
   layout:
     count: 2
-    # The bench's motion sweep keeps this layout's shape: trefoil_scale is set here (a knot of
-    # 1.65 x 1.53 x 0.6 m); the sinusoid keeps the world's default (amplitude 1 m about the route's
-    # 1.1 m height: 0.1 to 2.1 m) and so does the vertical wave (amplitude 1.5 m: it leaves the
-    # arena's height by 0.4 m at both extremes; a layout can set only its own motion's shape).
+    # Each motion of the bench's sweep takes its own keys from this shape, sized to the arena: a
+    # trefoil knot of 1.65 x 1.53 x 0.6 m; a vertical wave of amplitude 0.8 m about the route's
+    # 1.1 m height (0.3 to 1.9 m; the world's default 1.5 m would leave the arena); the sinusoid
+    # keeps the default amplitude 1 m (0.1 to 2.1 m).
     motion: trefoil
     speed: 1.5
     size: [0.3, 0.3, 0.3]
-    shape: {trefoil_scale: 0.3}
+    shape: {trefoil_scale: 0.3, vertical_amplitude: 0.8}
     first_fraction: 0.35
     last_fraction: 0.65
     jitter: 0.1
