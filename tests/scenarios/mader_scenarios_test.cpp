@@ -5,46 +5,25 @@
 //     sinusoid at 5 m/s;
 //   - 8 agents swapping to antipodal goals on a 10 m circle never collide (20 runs);
 //   - no committed trajectory ever breaks v_max, a_max or j_max (checked on every commit).
-#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
-#include "config/pipeline_spec.hpp"
-#include "foresight/output.hpp"
-#include "loader/plugin_registry.hpp"
-#include "runtime/pipeline.hpp"
-#include "runtime/run_loop.hpp"
+#include "scenario_suite.hpp"
 
 namespace foresight {
 namespace {
 
-constexpr int kRunsPerCell = 20;
-const Vec3 kVMax = Vec3::Constant(10.0);
-const Vec3 kAMax = Vec3::Constant(20.0);
-const Vec3 kJMax = Vec3::Constant(30.0);
+using scenario_testing::KinematicLimits;
+using scenario_testing::ScenarioSuite;
+using scenario_testing::Tally;
 
-/// Samples every committed trajectory and records the worst kinematic excess over the limits.
-class LimitWatcher final : public Output {
- public:
-  ParamSchema parameters() const override { return {}; }
-  void configure(const Params&, const PluginContext&) override {}
-  void on_plan(const PlanRecord& plan) override {
-    if (!plan.committed) return;
-    const Trajectory& t = plan.trajectory;
-    for (double time = t.start_time(); time <= t.end_time(); time += 0.005) {
-      const TrajectoryPoint p = t.at(time);
-      worst = std::max({worst, excess(p.velocity, kVMax), excess(p.acceleration, kAMax), excess(p.jerk, kJMax)});
-    }
-    ++commits;
-  }
-  static double excess(const Vec3& value, const Vec3& limit) {
-    return (value.cwiseAbs() - limit).maxCoeff() / limit.maxCoeff();
-  }
-  double worst = -1.0;  // relative excess; <= ~1e-6 means within the limits
-  int commits = 0;
-};
+constexpr int kRunsPerCell = 20;
+// The paper's simulation limits, as in the pipelines below.
+const KinematicLimits kPaperLimits{Vec3::Constant(10.0), Vec3::Constant(20.0), Vec3::Constant(30.0)};
+// The circle swap's own limits.
+const KinematicLimits kCircleLimits{Vec3::Constant(2.5), Vec3(30.0, 30.0, 9.6), Vec3::Constant(30.0)};
 
 std::string single_agent_pipeline(const std::string& motion, double speed, const std::string& predictor) {
   return "clock: {mode: sim, step: 0.01, max_duration: 40}\n"
@@ -78,52 +57,7 @@ std::string circle_swap_pipeline(int agents, double radius) {
   return text;
 }
 
-class MaderScenarios : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    registry_ = new PluginRegistry();
-    registry_->scan(plugin_search_path({}));
-  }
-  static void TearDownTestSuite() {
-    delete registry_;
-    registry_ = nullptr;
-  }
-
-  struct Tally {
-    int successes = 0;
-    int collisions = 0;
-    double worst_limit_excess = -1.0;
-    std::vector<std::uint64_t> failed_seeds;
-  };
-
-  static Tally run_seeds(const std::string& yaml, int runs) {
-    const PipelineSpec spec = parse_pipeline(yaml, "scenario.yaml", FORESIGHT_SOURCE_DIR);
-    Tally tally;
-    for (int seed = 1; seed <= runs; ++seed) {
-      RunOptions options;
-      options.seed = static_cast<std::uint64_t>(seed);
-      Pipeline pipeline = build_pipeline(spec, *registry_, options);
-      auto watcher = std::make_shared<LimitWatcher>();
-      pipeline.outputs.push_back({"limit watcher", nullptr, watcher});
-      const RunMetrics metrics = run_pipeline(pipeline);
-      if (metrics.success) ++tally.successes;
-      else tally.failed_seeds.push_back(options.seed.value());
-      for (const AgentMetrics& agent : metrics.agents) tally.collisions += agent.obstacle_collisions + agent.agent_collisions;
-      tally.worst_limit_excess = std::max(tally.worst_limit_excess, watcher->worst);
-    }
-    return tally;
-  }
-
-  static std::string seeds(const std::vector<std::uint64_t>& list) {
-    std::string text;
-    for (const auto seed : list) text += (text.empty() ? "" : ", ") + std::to_string(seed);
-    return text.empty() ? "none" : text;
-  }
-
-  static PluginRegistry* registry_;
-};
-
-PluginRegistry* MaderScenarios::registry_ = nullptr;
+class MaderScenarios : public ScenarioSuite {};
 
 struct Cell {
   const char* motion;
@@ -133,8 +67,8 @@ struct Cell {
 class OracleMaderPassesCrossingObstacles : public MaderScenarios, public ::testing::WithParamInterface<Cell> {};
 
 TEST_P(OracleMaderPassesCrossingObstacles, InAtLeast95PercentOf20Runs) {
-  const Tally tally = run_seeds(single_agent_pipeline(GetParam().motion, GetParam().speed, "oracle"), kRunsPerCell);
-  EXPECT_GE(tally.successes, 19) << "failed seeds: " << seeds(tally.failed_seeds);
+  const Tally tally = run_seeds(single_agent_pipeline(GetParam().motion, GetParam().speed, "oracle"), kRunsPerCell, kPaperLimits);
+  EXPECT_GE(tally.successes, 19) << "failed seeds: " << tally.failed();
   EXPECT_LE(tally.worst_limit_excess, 1e-5) << "a committed trajectory broke v_max, a_max or j_max";
 }
 
@@ -152,18 +86,19 @@ INSTANTIATE_TEST_SUITE_P(
 // that oscillation is wrong by about three amplitudes, the last position by less than one. Run it
 // with --gtest_also_run_disabled_tests.
 TEST_F(MaderScenarios, DISABLED_PofMaderBeatsMaderOnTheSinusoidAt5MetresPerSecond) {
-  const Tally pof = run_seeds(single_agent_pipeline("sinusoid", 5.0, "kf_cv, initialisation: single_point"), kRunsPerCell);
-  const Tally mader = run_seeds(single_agent_pipeline("sinusoid", 5.0, "hold_last"), kRunsPerCell);
-  EXPECT_GT(pof.successes, mader.successes) << "POF+MADER " << pof.successes << "/20 (failed: " << seeds(pof.failed_seeds)
-                                            << "), MADER " << mader.successes << "/20 (failed: " << seeds(mader.failed_seeds)
+  const Tally pof = run_seeds(single_agent_pipeline("sinusoid", 5.0, "kf_cv, initialisation: single_point"), kRunsPerCell, kPaperLimits);
+  const Tally mader = run_seeds(single_agent_pipeline("sinusoid", 5.0, "hold_last"), kRunsPerCell, kPaperLimits);
+  EXPECT_GT(pof.successes, mader.successes) << "POF+MADER " << pof.successes << "/20 (failed: " << pof.failed()
+                                            << "), MADER " << mader.successes << "/20 (failed: " << mader.failed()
                                             << ")";
   EXPECT_LE(std::max(pof.worst_limit_excess, mader.worst_limit_excess), 1e-5);
 }
 
 TEST_F(MaderScenarios, EightAgentsSwappingOnACircleNeverCollide) {
-  const Tally tally = run_seeds(circle_swap_pipeline(8, 10.0), kRunsPerCell);
-  EXPECT_EQ(tally.collisions, 0) << "seeds with a failure: " << seeds(tally.failed_seeds);
-  EXPECT_EQ(tally.successes, kRunsPerCell) << "seeds with a failure: " << seeds(tally.failed_seeds);
+  const Tally tally = run_seeds(circle_swap_pipeline(8, 10.0), kRunsPerCell, kCircleLimits);
+  EXPECT_EQ(tally.collisions, 0) << "seeds with a failure: " << tally.failed();
+  EXPECT_EQ(tally.successes, kRunsPerCell) << "seeds with a failure: " << tally.failed();
+  EXPECT_LE(tally.worst_limit_excess, 1e-5) << "a committed trajectory broke the swap's limits";
 }
 
 }  // namespace
