@@ -53,10 +53,11 @@ template <std::size_t N>
 using CompactVector = Eigen::Matrix<double, static_cast<int>(N), 1>;
 
 /// Mode j's starting point: the mixture of all modes under column j of the mixing weights, on the
-/// components mode j owns (it says the others are zero).
+/// components mode j owns, written into `start`, which holds zeros (mode j says the others are
+/// zero).
 template <std::size_t N>
-ModeBelief mixed_start(const std::array<ModeBelief, kMaxModes>& modes, const Mixing& mixing,
-                       Eigen::Index j, const std::array<int, N>& owned) {
+void mix_into(ModeBelief& start, const std::array<ModeBelief, kMaxModes>& modes,
+              const Mixing& mixing, Eigen::Index j, const std::array<int, N>& owned) {
   CompactVector<N> mean = CompactVector<N>::Zero();
   for (Eigen::Index i = 0; i < mixing.weights.rows(); ++i)
     mean += mixing.weights(i, j) * modes[static_cast<std::size_t>(i)].mean(owned);
@@ -68,15 +69,13 @@ ModeBelief mixed_start(const std::array<ModeBelief, kMaxModes>& modes, const Mix
     const CompactVector<N> spread = mode.mean(owned) - mean;
     covariance += w * (Compact<N>(mode.covariance(owned, owned)) + spread * spread.transpose());
   }
-  ModeBelief start;
   start.mean(owned) = mean;
   start.covariance(owned, owned) = covariance;
-  return start;
 }
 
-ModeBelief mixed_start(const std::array<ModeBelief, kMaxModes>& modes, const Mixing& mixing,
-                       Eigen::Index j, MotionModel model) {
-  return with_owned(model, [&](const auto& owned) { return mixed_start(modes, mixing, j, owned); });
+void mix_into(ModeBelief& start, const std::array<ModeBelief, kMaxModes>& modes,
+              const Mixing& mixing, Eigen::Index j, MotionModel model) {
+  with_owned(model, [&](const auto& owned) { mix_into(start, modes, mixing, j, owned); });
 }
 
 /// The EKF prediction F P F' + Q on the owned block (F and Q are zero outside it): ct's.
@@ -157,10 +156,11 @@ bool factorises(const Eigen::Matrix<double, N, N>& a) {
     for (int k = 0; k < j; ++k) pivot -= l(j, k) * l(j, k);
     if (!(pivot > 0.0) || !std::isfinite(pivot)) return false;
     l(j, j) = std::sqrt(pivot);
+    const double inverse = 1.0 / l(j, j);  // one division per column: only the signs matter here
     for (int i = j + 1; i < N; ++i) {
       double below = a(i, j);
       for (int k = 0; k < j; ++k) below -= l(i, k) * l(j, k);
-      l(i, j) = below / l(j, j);
+      l(i, j) = below * inverse;
     }
   }
   return true;
@@ -255,7 +255,7 @@ UpdateOutcome ImmFilter::update(const Measurement& measurement) {
   std::array<ModeInnovation, kMaxModes> innovations;
   for (std::size_t j = 0; j < mode_count(); ++j) {
     const MotionModel model = options_.models[j];
-    priors[j] = mixed_start(modes_, mixing, static_cast<Eigen::Index>(j), model);
+    mix_into(priors[j], modes_, mixing, static_cast<Eigen::Index>(j), model);
     predict(priors[j], model, dt, options_.process_noise);
     innovations[j] = innovation_of(priors[j], z, *noise);
     if (!innovations[j].factor.ok()) return counts_.record({UpdateResult::rejected_invalid});

@@ -4,7 +4,7 @@ namespace foresight::imm {
 
 ModeForecast::ModeForecast(MotionModel model, const StateVector& mean,
                            const StateMatrix& covariance, const ProcessNoiseDensities& q)
-    : model_(model), state_(mean), q_(q) {
+    : model_(model), degree_(model == MotionModel::ca ? 5 : 3), state_(mean), q_(q) {
   if (model_ == MotionModel::ct) {
     turn_covariance_.topLeftCorner<6, 6>() = covariance.topLeftCorner<6, 6>();
     turn_covariance_.topRightCorner<6, 1>() = covariance.block<6, 1>(0, kTurnRate);
@@ -27,7 +27,7 @@ ModeForecast::ModeForecast(MotionModel model, const StateVector& mean,
   if (model_ == MotionModel::cv)
     covariance_coefficients_[3].diagonal().array() += q_.cv_acceleration / 3.0;
   else
-    covariance_coefficients_[kDegree].diagonal().setConstant(q_.ca_jerk / 20.0);
+    covariance_coefficients_[5].diagonal().setConstant(q_.ca_jerk / 20.0);
 }
 
 void ModeForecast::at(double tau, Vec3& mean, Mat3& covariance) const {
@@ -39,8 +39,8 @@ void ModeForecast::at(double tau, Vec3& mean, Mat3& covariance) const {
 
 void ModeForecast::linear_at(double tau, Vec3& mean, Mat3& covariance) const {
   mean = mean_coefficients_[0] + tau * (mean_coefficients_[1] + tau * mean_coefficients_[2]);
-  covariance = covariance_coefficients_[kDegree];
-  for (int power = kDegree - 1; power >= 0; --power)
+  covariance = covariance_coefficients_[degree_];
+  for (int power = static_cast<int>(degree_) - 1; power >= 0; --power)
     covariance = covariance_coefficients_[static_cast<std::size_t>(power)] + tau * covariance;
 }
 

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 
 #include "imm/motion_models.hpp"
 
@@ -29,7 +30,6 @@ class ModeForecast {
   void at(double tau, Vec3& mean, Mat3& covariance) const;
 
  private:
-  static constexpr int kDegree = 5;  ///< of ca's noise term, the highest power of tau
   static constexpr int kTurnSize = 7;  ///< the components ct owns: p, v, omega
   using TurnMatrix = Eigen::Matrix<double, kTurnSize, kTurnSize>;
 
@@ -37,10 +37,11 @@ class ModeForecast {
   void turn_at(double tau, Vec3& mean, Mat3& covariance) const;
 
   MotionModel model_;
+  std::size_t degree_;  ///< of the covariance polynomial: 3 for cv, 5 for ca (its noise term)
   StateVector state_;
   ProcessNoiseDensities q_;
   std::array<Vec3, 3> mean_coefficients_;                  ///< cv, ca: of tau^0..2
-  std::array<Mat3, kDegree + 1> covariance_coefficients_;  ///< cv, ca: of tau^0..5
+  std::array<Mat3, 6> covariance_coefficients_;  ///< cv, ca: of tau^0..degree_
   TurnMatrix turn_covariance_;                             ///< ct: P over p, v, omega
 };
 
