@@ -21,4 +21,4 @@ set_target_properties(foresight_mader_core PROPERTIES POSITION_INDEPENDENT_CODE 
                       VISIBILITY_INLINES_HIDDEN ON)
 foresight_add_plugin(foresight_mader SOURCES plugin.cpp LIBS foresight_mader_core)
 
-foresight_add_benchmark(mader_benchmark SOURCES mader_benchmark.cpp LIBS foresight_mader_replan)
+foresight_add_benchmark(mader_benchmark SOURCES mader_benchmark.cpp LIBS foresight_mader_replan foresight_planner_common)
