@@ -5,40 +5,22 @@
 //     EGO's feasibility tolerance (5%, checked on every commit).
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cmath>
 #include <string>
 
-#include "config/pipeline_spec.hpp"
-#include "foresight/output.hpp"
-#include "loader/plugin_registry.hpp"
-#include "runtime/pipeline.hpp"
-#include "runtime/run_loop.hpp"
+#include "scenario_suite.hpp"
 
 namespace foresight {
 namespace {
 
-constexpr int kRunsPerCell = 20;
-constexpr double kVMax = 10.0;
-constexpr double kAMax = 20.0;
-constexpr double kFeasibilityTolerance = 0.05;
+using scenario_testing::KinematicLimits;
+using scenario_testing::ScenarioSuite;
+using scenario_testing::Tally;
 
-/// Samples every committed trajectory and records the worst relative excess over the limits.
-class LimitWatcher final : public Output {
- public:
-  ParamSchema parameters() const override { return {}; }
-  void configure(const Params&, const PluginContext&) override {}
-  void on_plan(const PlanRecord& plan) override {
-    if (!plan.committed) return;
-    const Trajectory& t = plan.trajectory;
-    for (double time = t.start_time(); time <= t.end_time(); time += 0.005) {
-      const TrajectoryPoint p = t.at(time);
-      worst = std::max({worst, p.velocity.cwiseAbs().maxCoeff() / kVMax - 1.0,
-                        p.acceleration.cwiseAbs().maxCoeff() / kAMax - 1.0});
-    }
-  }
-  double worst = -1.0;
-};
+constexpr int kRunsPerCell = 20;
+// The paper's limits as the pipeline below sets them; EGO has no jerk limit.
+const KinematicLimits kEgoLimits{Vec3::Constant(10.0), Vec3::Constant(20.0),
+                                 KinematicLimits().jerk};
+constexpr double kFeasibilityTolerance = 0.05;
 
 std::string crossing_pipeline(double speed) {
   return "clock: {mode: sim, step: 0.01, max_duration: 40}\n"
@@ -53,50 +35,13 @@ std::string crossing_pipeline(double speed) {
          "replan_period: 0.1, predictor: oracle, planner: ego}\n";
 }
 
-class EgoScenarios : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    registry_ = new PluginRegistry();
-    registry_->scan(plugin_search_path({}));
-  }
-  static void TearDownTestSuite() {
-    delete registry_;
-    registry_ = nullptr;
-  }
-
-  struct Tally {
-    int successes = 0;
-    double worst_limit_excess = -1.0;
-    std::string failed_seeds;
-  };
-
-  static Tally run_seeds(const std::string& yaml, int runs) {
-    const PipelineSpec spec = parse_pipeline(yaml, "scenario.yaml", FORESIGHT_SOURCE_DIR);
-    Tally tally;
-    for (int seed = 1; seed <= runs; ++seed) {
-      RunOptions options;
-      options.seed = static_cast<std::uint64_t>(seed);
-      Pipeline pipeline = build_pipeline(spec, *registry_, options);
-      auto watcher = std::make_shared<LimitWatcher>();
-      pipeline.outputs.push_back({"limit watcher", nullptr, watcher});
-      const RunMetrics metrics = run_pipeline(pipeline);
-      if (metrics.success) ++tally.successes;
-      else tally.failed_seeds += (tally.failed_seeds.empty() ? "" : ", ") + std::to_string(seed);
-      tally.worst_limit_excess = std::max(tally.worst_limit_excess, watcher->worst);
-    }
-    return tally;
-  }
-
-  static PluginRegistry* registry_;
-};
-
-PluginRegistry* EgoScenarios::registry_ = nullptr;
+class EgoScenarios : public ScenarioSuite {};
 
 class OracleEgoPassesCrossingObstacles : public EgoScenarios, public ::testing::WithParamInterface<double> {};
 
 TEST_P(OracleEgoPassesCrossingObstacles, InAtLeast90PercentOf20Runs) {
-  const Tally tally = run_seeds(crossing_pipeline(GetParam()), kRunsPerCell);
-  EXPECT_GE(tally.successes, 18) << "failed seeds: " << tally.failed_seeds;
+  const Tally tally = run_seeds(crossing_pipeline(GetParam()), kRunsPerCell, kEgoLimits);
+  EXPECT_GE(tally.successes, 18) << "failed seeds: " << tally.failed();
   EXPECT_LE(tally.worst_limit_excess, kFeasibilityTolerance) << "a committed trajectory broke v_max or a_max";
 }
 
