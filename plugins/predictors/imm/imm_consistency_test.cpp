@@ -77,7 +77,7 @@ Verdict monte_carlo(MotionModel truth_model, const std::string& filter_models,
     double t = 0.0;
     auto measure = [&] {
       const Vec3 noise(sigma.x() * normal(rng), sigma.y() * normal(rng), sigma.z() * normal(rng));
-      return test::fix(t, truth.head<3>() + noise, r);
+      return test::position_fix(t, truth.head<3>() + noise, r);
     };
     ImmFilter filter(options, measure());
     for (int k = 1; k < kSteps; ++k) {

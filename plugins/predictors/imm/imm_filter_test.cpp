@@ -42,7 +42,7 @@ TEST(ImmFilter, WithOneCvModelItIsKfCv) {
     Vec3 truth(2.0 * t, std::sin(t), 1.0 + 0.2 * t * t);
     // Every 40th fix is 3 m off: the gate rejects it, and three in a row restart both filters.
     if (std::uniform_int_distribution<int>(0, 39)(rng) == 0) truth.x() += 3.0;
-    return test::fix(t, truth + Vec3(normal(rng), normal(rng), normal(rng)), r);
+    return test::position_fix(t, truth + Vec3(normal(rng), normal(rng), normal(rng)), r);
   };
   const Measurement first = measure();
   ImmFilter imm(imm_options, first);
@@ -82,12 +82,12 @@ TEST(ImmFilter, ModeProbabilitiesStayADistributionThroughFarOffMeasurements) {
   // Gating off, so that measurements kilometres away reach the likelihoods (each mode's
   // Gaussian density underflows to 0 there).
   ImmFilter imm(test::options_with({{"gate_probability", 1.0}}),
-                test::fix(0.0, Vec3::Zero(), test::crazyflie_noise()));
+                test::position_fix(0.0, Vec3::Zero(), test::crazyflie_noise()));
   for (int k = 1; k <= 300; ++k) {
     const double t = 0.01 * k;
     Vec3 z(3.0 * t, 0.0, 1.0);
     if (k % 50 == 0) z.y() += 5000.0;
-    ASSERT_EQ(imm.update(test::fix(t, z, test::crazyflie_noise())).result, UpdateResult::accepted);
+    ASSERT_EQ(imm.update(test::position_fix(t, z, test::crazyflie_noise())).result, UpdateResult::accepted);
     expect_a_distribution(imm.mode_probabilities(), "step " + std::to_string(k));
     ASSERT_TRUE(imm.estimate().covariance.allFinite()) << "step " << k;
   }
@@ -126,7 +126,7 @@ TurnRun run_turn(std::uint64_t seed) {
   const Vec3 sigma = r.diagonal().cwiseSqrt();
   auto measure = [&](double t) {
     const Vec3 noise(sigma.x() * normal(rng), sigma.y() * normal(rng), sigma.z() * normal(rng));
-    return test::fix(t, TurningTarget::position(t) + noise, r);
+    return test::position_fix(t, TurningTarget::position(t) + noise, r);
   };
   const ImmOptions options = test::options_with({});
   const std::size_t ct = 2;

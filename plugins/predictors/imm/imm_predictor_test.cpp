@@ -89,7 +89,7 @@ TEST(ImmPredictor, DefaultTransitionMatrixHasThePersistenceOnItsDiagonal) {
 
 TEST(ImmPredictor, RefusesToMakeFiltersBeforeConfigure) {
   ImmPredictor predictor;
-  EXPECT_THROW(predictor.create_filter(test::fix(0, Vec3::Zero(), Mat3::Identity())), std::logic_error);
+  EXPECT_THROW(predictor.create_filter(test::position_fix(0, Vec3::Zero(), Mat3::Identity())), std::logic_error);
 }
 
 TEST(ImmPredictor, MakesNoFilterFromAMeasurementWithoutAnyNoiseCovariance) {
@@ -97,8 +97,8 @@ TEST(ImmPredictor, MakesNoFilterFromAMeasurementWithoutAnyNoiseCovariance) {
   std::vector<ParamIssue> issues;
   predictor.configure(*resolve(predictor.parameters(), {{"measurement_variance", std::vector<double>{}}}, &issues),
                       PluginContext{});
-  EXPECT_EQ(predictor.create_filter(test::fix(0, Vec3::Zero(), Mat3::Zero())), nullptr);
-  EXPECT_NE(predictor.create_filter(test::fix(0, Vec3::Zero(), 0.01 * Mat3::Identity())), nullptr);
+  EXPECT_EQ(predictor.create_filter(test::position_fix(0, Vec3::Zero(), Mat3::Zero())), nullptr);
+  EXPECT_NE(predictor.create_filter(test::position_fix(0, Vec3::Zero(), 0.01 * Mat3::Identity())), nullptr);
 }
 
 }  // namespace

@@ -68,7 +68,7 @@ Consistency monte_carlo(double filter_process_noise) {
     double t = 0.0;
     auto measure = [&] {
       const Vec3 noise(sigma.x() * normal(rng), sigma.y() * normal(rng), sigma.z() * normal(rng));
-      return test::fix(t, position + noise, r);
+      return test::position_fix(t, position + noise, r);
     };
     KfCvFilter filter(options, measure());
     for (int k = 1; k < kSteps; ++k) {

@@ -13,7 +13,7 @@
 namespace foresight::kf_cv {
 namespace {
 
-using test::fix;
+using test::position_fix;
 using test::options_with;
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
@@ -33,10 +33,10 @@ bool positive_definite(const Mat6& p) { return Eigen::LLT<Mat6>(p).info() == Eig
 
 /// A filter that has followed z = (t, 0.5 t, 1) for `steps` measurements 0.05 s apart.
 KfCvFilter straight_line_filter(const KfCvOptions& options, int steps, const Mat3& r) {
-  KfCvFilter filter(options, fix(0.0, Vec3(0.0, 0.0, 1.0), r));
+  KfCvFilter filter(options, position_fix(0.0, Vec3(0.0, 0.0, 1.0), r));
   for (int k = 1; k < steps; ++k) {
     const double t = 0.05 * k;
-    EXPECT_EQ(filter.update(fix(t, Vec3(t, 0.5 * t, 1.0), r)).result, UpdateResult::accepted) << k;
+    EXPECT_EQ(filter.update(position_fix(t, Vec3(t, 0.5 * t, 1.0), r)).result, UpdateResult::accepted) << k;
   }
   return filter;
 }
@@ -53,10 +53,10 @@ TEST(KfCvFilter, SinglePointInitialisationAndOneUpdateMatchTheHandDerivation) {
                                             {"accel_noise_density", 2.0},
                                             {"gate_probability", 1.0}});
   const Mat3 r = 0.25 * Mat3::Identity();
-  KfCvFilter filter(options, fix(0.0, Vec3::Zero(), r));
+  KfCvFilter filter(options, position_fix(0.0, Vec3::Zero(), r));
   EXPECT_TRUE(filter.velocity_initialised());
   const Vec3 z2(1.0, 0.5, -1.0);
-  const UpdateOutcome outcome = filter.update(fix(0.5, z2, r));
+  const UpdateOutcome outcome = filter.update(position_fix(0.5, z2, r));
   ASSERT_EQ(outcome.result, UpdateResult::accepted);
   EXPECT_NEAR(outcome.nis, 27.0 / 19.0, 1e-14);
 
@@ -77,12 +77,12 @@ TEST(KfCvFilter, TwoPointInitialisationHasTheExactCovariance) {
   const Mat3 r2 = Vec3(0.04, 0.05, 0.06).asDiagonal();
   const Vec3 z1(1.0, 2.0, 3.0);
   const Vec3 z2(1.5, 1.8, 3.1);
-  KfCvFilter filter(options, fix(1.0, z1, r1));
+  KfCvFilter filter(options, position_fix(1.0, z1, r1));
   EXPECT_FALSE(filter.velocity_initialised());
   EXPECT_EQ(filter.estimate().state.tail<3>(), Vec3::Zero());
   EXPECT_EQ(velocity_block(filter.estimate()), 100.0 * Mat3::Identity());
 
-  ASSERT_EQ(filter.update(fix(1.2, z2, r2)).result, UpdateResult::accepted);
+  ASSERT_EQ(filter.update(position_fix(1.2, z2, r2)).result, UpdateResult::accepted);
   EXPECT_TRUE(filter.velocity_initialised());
   const TrackEstimate e = filter.estimate();
   const double dt = 0.2;
@@ -97,12 +97,12 @@ TEST(KfCvFilter, TwoPointInitialisationHasTheExactCovariance) {
 TEST(KfCvFilter, TwoPointIsTheLimitOfSinglePointWithAnUninformativeVelocity) {
   const Mat3 r1 = Vec3(0.01, 0.02, 0.03).asDiagonal();
   const Mat3 r2 = Vec3(0.04, 0.05, 0.06).asDiagonal();
-  KfCvFilter two_point(options_with({}), fix(0.0, Vec3(1, 2, 3), r1));
+  KfCvFilter two_point(options_with({}), position_fix(0.0, Vec3(1, 2, 3), r1));
   KfCvFilter single_point(options_with({{"initialisation", std::string("single_point")},
                                         {"initial_velocity_sigma", 1e4}}),
-                          fix(0.0, Vec3(1, 2, 3), r1));
-  two_point.update(fix(0.2, Vec3(1.5, 1.8, 3.1), r2));
-  single_point.update(fix(0.2, Vec3(1.5, 1.8, 3.1), r2));
+                          position_fix(0.0, Vec3(1, 2, 3), r1));
+  two_point.update(position_fix(0.2, Vec3(1.5, 1.8, 3.1), r2));
+  single_point.update(position_fix(0.2, Vec3(1.5, 1.8, 3.1), r2));
   EXPECT_TRUE(two_point.estimate().state.isApprox(single_point.estimate().state, 1e-7));
   EXPECT_TRUE(two_point.estimate().covariance.isApprox(single_point.estimate().covariance, 1e-6));
 }
@@ -110,13 +110,13 @@ TEST(KfCvFilter, TwoPointIsTheLimitOfSinglePointWithAnUninformativeVelocity) {
 TEST(KfCvFilter, ASecondFixAtTheFirstOnesTimeIsFusedBeforeTheVelocityIsComputed) {
   const double q = 1.0;
   const Mat3 r = 0.04 * Mat3::Identity();
-  KfCvFilter filter(options_with({{"accel_noise_density", q}}), fix(0.0, Vec3(0, 0, 0), r));
-  ASSERT_EQ(filter.update(fix(0.0, Vec3(0.2, 0, 0), r)).result, UpdateResult::accepted);
+  KfCvFilter filter(options_with({{"accel_noise_density", q}}), position_fix(0.0, Vec3(0, 0, 0), r));
+  ASSERT_EQ(filter.update(position_fix(0.0, Vec3(0.2, 0, 0), r)).result, UpdateResult::accepted);
   EXPECT_FALSE(filter.velocity_initialised());
   EXPECT_TRUE(filter.estimate().state.head<3>().isApprox(Vec3(0.1, 0, 0), 1e-15));
   EXPECT_TRUE(position_block(filter.estimate()).isApprox(r / 2.0, 1e-15));
 
-  ASSERT_EQ(filter.update(fix(0.1, Vec3(0.3, 0, 0), r)).result, UpdateResult::accepted);
+  ASSERT_EQ(filter.update(position_fix(0.1, Vec3(0.3, 0, 0), r)).result, UpdateResult::accepted);
   EXPECT_TRUE(filter.velocity_initialised());
   const TrackEstimate e = filter.estimate();
   EXPECT_TRUE(e.state.tail<3>().isApprox(Vec3(2.0, 0, 0), 1e-12));
@@ -128,7 +128,7 @@ TEST(KfCvFilter, RIsTheMeasurementsOwnWhenItHasOneAndTheConfiguredOneOtherwise) 
   const Mat3 own = Vec3(0.04, 0.05, 0.06).asDiagonal();
   const Mat3 configured = Vec3(0.0197, 0.0215, 0.0034).asDiagonal();  // the default variances
   auto initial_r = [](const KfCvOptions& options, const Mat3& carried) {
-    return position_block(KfCvFilter(options, fix(0, Vec3::Zero(), carried)).estimate());
+    return position_block(KfCvFilter(options, position_fix(0, Vec3::Zero(), carried)).estimate());
   };
   EXPECT_TRUE(initial_r(options_with({}), own).isApprox(own));
   EXPECT_TRUE(initial_r(options_with({}), Mat3::Zero()).isApprox(configured));
@@ -138,9 +138,9 @@ TEST(KfCvFilter, RIsTheMeasurementsOwnWhenItHasOneAndTheConfiguredOneOtherwise) 
 
 TEST(KfCvFilter, WithoutAnyRAMeasurementIsInvalidAndAFilterCannotStart) {
   const KfCvOptions options = options_with({{"measurement_variance", std::vector<double>{}}});
-  EXPECT_THROW(KfCvFilter(options, fix(0, Vec3::Zero(), Mat3::Zero())), std::invalid_argument);
-  KfCvFilter filter(options, fix(0, Vec3::Zero(), 0.01 * Mat3::Identity()));
-  EXPECT_EQ(filter.update(fix(0.1, Vec3::Zero(), Mat3::Zero())).result,
+  EXPECT_THROW(KfCvFilter(options, position_fix(0, Vec3::Zero(), Mat3::Zero())), std::invalid_argument);
+  KfCvFilter filter(options, position_fix(0, Vec3::Zero(), 0.01 * Mat3::Identity()));
+  EXPECT_EQ(filter.update(position_fix(0.1, Vec3::Zero(), Mat3::Zero())).result,
             UpdateResult::rejected_invalid);
 }
 
@@ -166,15 +166,15 @@ TEST(KfCvFilter, RejectsUnusableOutlyingAndLateMeasurementsWithoutChangingTheSta
     UpdateResult expected;
   };
   const Case cases[] = {
-      {"NaN position", fix(t, Vec3(kNan, 1, 1), r), UpdateResult::rejected_invalid},
-      {"infinite position", fix(t, Vec3(1, kInf, 1), r), UpdateResult::rejected_invalid},
-      {"absurd position (1e9 m)", fix(t, Vec3(1e9, 1, 1), r), UpdateResult::rejected_invalid},
-      {"NaN time", fix(kNan, on_track, r), UpdateResult::rejected_invalid},
-      {"indefinite covariance", fix(t, on_track, indefinite), UpdateResult::rejected_invalid},
-      {"another obstacle's id", fix(t, on_track, r, 99), UpdateResult::rejected_invalid},
-      {"50-sigma jump", fix(t, on_track + Vec3(50.0 * sigma_x, 0, 0), r),
+      {"NaN position", position_fix(t, Vec3(kNan, 1, 1), r), UpdateResult::rejected_invalid},
+      {"infinite position", position_fix(t, Vec3(1, kInf, 1), r), UpdateResult::rejected_invalid},
+      {"absurd position (1e9 m)", position_fix(t, Vec3(1e9, 1, 1), r), UpdateResult::rejected_invalid},
+      {"NaN time", position_fix(kNan, on_track, r), UpdateResult::rejected_invalid},
+      {"indefinite covariance", position_fix(t, on_track, indefinite), UpdateResult::rejected_invalid},
+      {"another obstacle's id", position_fix(t, on_track, r, 99), UpdateResult::rejected_invalid},
+      {"50-sigma jump", position_fix(t, on_track + Vec3(50.0 * sigma_x, 0, 0), r),
        UpdateResult::rejected_outlier},
-      {"older than the state", fix(before.time - 0.01, on_track, r),
+      {"older than the state", position_fix(before.time - 0.01, on_track, r),
        UpdateResult::rejected_out_of_order},
   };
   for (const Case& c : cases) {
@@ -191,7 +191,7 @@ TEST(KfCvFilter, RejectsUnusableOutlyingAndLateMeasurementsWithoutChangingTheSta
   EXPECT_EQ(counts.of(UpdateResult::rejected_invalid), 6u);
   EXPECT_EQ(counts.of(UpdateResult::rejected_outlier), 1u);
   EXPECT_EQ(counts.of(UpdateResult::rejected_out_of_order), 1u);
-  EXPECT_EQ(filter.update(fix(t, on_track, r)).result, UpdateResult::accepted);
+  EXPECT_EQ(filter.update(position_fix(t, on_track, r)).result, UpdateResult::accepted);
 }
 
 TEST(KfCvFilter, ReinitialisesFromTheMeasurementAfterTooManyConsecutiveOutliers) {
@@ -200,7 +200,7 @@ TEST(KfCvFilter, ReinitialisesFromTheMeasurementAfterTooManyConsecutiveOutliers)
   // The obstacle jumps 10 m in y (a manoeuvre the CV model cannot explain) and goes on.
   auto jumped = [&](int k) {
     const double t = 0.05 * k;
-    return fix(t, Vec3(t, 0.5 * t + 10.0, 1.0), r);
+    return position_fix(t, Vec3(t, 0.5 * t + 10.0, 1.0), r);
   };
   for (int k = 40; k < 45; ++k)
     EXPECT_EQ(filter.update(jumped(k)).result, UpdateResult::rejected_outlier);
@@ -222,7 +222,7 @@ TEST(KfCvFilter, IsolatedOutliersDoNotAddUpToAReinitialisation) {
     const double t = 0.05 * k;
     const bool outlier = k % 2 == 0;
     const UpdateOutcome outcome =
-        filter.update(fix(t, Vec3(t, 0.5 * t + (outlier ? 5.0 : 0.0), 1.0), r));
+        filter.update(position_fix(t, Vec3(t, 0.5 * t + (outlier ? 5.0 : 0.0), 1.0), r));
     EXPECT_EQ(outcome.result, outlier ? UpdateResult::rejected_outlier : UpdateResult::accepted)
         << k;
   }
@@ -247,8 +247,8 @@ TEST(KfCvFilter, AdaptiveHorizonFollowsEquation19) {
   const KfCvOptions fast = options_with({{"initial_velocity_sigma", 100.0}});
   for (const double speed : {0.5, 2.6, 3.3, 10.0, 75.0}) {
     const Vec3 direction = Vec3(2.0, -1.0, 2.0) / 3.0;
-    KfCvFilter filter(fast, fix(0.0, Vec3::Zero(), 1e-4 * Mat3::Identity()));
-    ASSERT_EQ(filter.update(fix(0.01, 0.01 * speed * direction, 1e-4 * Mat3::Identity())).result,
+    KfCvFilter filter(fast, position_fix(0.0, Vec3::Zero(), 1e-4 * Mat3::Identity()));
+    ASSERT_EQ(filter.update(position_fix(0.01, 0.01 * speed * direction, 1e-4 * Mat3::Identity())).result,
               UpdateResult::accepted);
     Forecast f;
     filter.forecast(0.01, f);
@@ -309,7 +309,7 @@ TEST(KfCvFilter, IrregularlyTimedRunEqualsTheDenseReferenceFilter) {
     return (a * a.transpose() + 1e-3 * Mat3::Identity()).eval();
   };
   const Mat3 r0 = random_r();
-  KfCvFilter filter(options, fix(0.0, Vec3(1, 2, 3), r0));
+  KfCvFilter filter(options, position_fix(0.0, Vec3(1, 2, 3), r0));
   reference::DenseKf dense;
   dense.x << 1, 2, 3, 0, 0, 0;
   dense.p.setZero();
@@ -322,7 +322,7 @@ TEST(KfCvFilter, IrregularlyTimedRunEqualsTheDenseReferenceFilter) {
     const Vec3 z =
         Vec3(1 + 2 * t, 2 - t, 3 + std::sin(t)) + 0.1 * Vec3(normal(rng), normal(rng), normal(rng));
     const Mat3 r = random_r();
-    const UpdateOutcome outcome = filter.update(fix(t, z, r));
+    const UpdateOutcome outcome = filter.update(position_fix(t, z, r));
     dense.predict(dt, options.accel_noise_density);
     const double nis = dense.update(z, r);
     ASSERT_EQ(outcome.result, UpdateResult::accepted);
@@ -353,7 +353,7 @@ TEST(KfCvFilter, CovarianceStaysSymmetricPositiveDefiniteOverALongRandomRun) {
     return (0.5 * (r + r.transpose())).eval();
   };
   KfCvFilter filter(options_with({{"accel_noise_density", 3.0}}),
-                    fix(0.0, Vec3::Zero(), random_r()));
+                    position_fix(0.0, Vec3::Zero(), random_r()));
   Vec3 position = Vec3::Zero();
   Vec3 velocity = Vec3(1, 0, 0);
   double t = 0.0;
@@ -364,7 +364,7 @@ TEST(KfCvFilter, CovarianceStaysSymmetricPositiveDefiniteOverALongRandomRun) {
     position += dt * velocity;
     if (unit(rng) < 0.002) position += 100.0 * Vec3(normal(rng), normal(rng), normal(rng));
     if (position.cwiseAbs().maxCoeff() > 1e4) position.setZero();
-    filter.update(fix(t, position, random_r()));
+    filter.update(position_fix(t, position, random_r()));
     const Mat6 p = filter.estimate().covariance;
     ASSERT_EQ(p, p.transpose()) << "step " << k << ", seed " << kSeed;
     ASSERT_TRUE(positive_definite(p)) << "step " << k << ", seed " << kSeed << "\n" << p;

@@ -59,7 +59,7 @@ Accuracy accuracy(const Motion& motion, const FilterFactory& make_filter) {
   const Mat3 r = kNoiseVariance.asDiagonal();
   auto measure = [&](double t) {
     const Vec3 noise(sigma.x() * normal(rng), sigma.y() * normal(rng), sigma.z() * normal(rng));
-    return test::fix(t, motion.position(t) + noise, r, 1);
+    return test::position_fix(t, motion.position(t) + noise, r, 1);
   };
   std::unique_ptr<TrackFilter> filter = make_filter(measure(0.0));
   Accuracy result;

@@ -58,7 +58,7 @@ TEST(KfCvPredictor, SchemaRejectsOutOfRangeValuesWithTheirNames) {
 
 TEST(KfCvPredictor, RefusesToMakeFiltersBeforeConfigure) {
   KfCvPredictor predictor;
-  EXPECT_THROW(predictor.create_filter(test::fix(0, Vec3::Zero(), Mat3::Identity())),
+  EXPECT_THROW(predictor.create_filter(test::position_fix(0, Vec3::Zero(), Mat3::Identity())),
                std::logic_error);
 }
 
@@ -73,8 +73,8 @@ TEST(KfCvPredictor, MakesNoFilterFromAMeasurementWithoutAnyNoiseCovariance) {
   std::vector<ParamIssue> issues;
   predictor.configure(*resolve(predictor.parameters(), {{"measurement_variance", std::vector<double>{}}}, &issues),
                       PluginContext{});
-  EXPECT_EQ(predictor.create_filter(test::fix(0, Vec3::Zero(), Mat3::Zero())), nullptr);
-  EXPECT_NE(predictor.create_filter(test::fix(0, Vec3::Zero(), 0.01 * Mat3::Identity())), nullptr);
+  EXPECT_EQ(predictor.create_filter(test::position_fix(0, Vec3::Zero(), Mat3::Zero())), nullptr);
+  EXPECT_NE(predictor.create_filter(test::position_fix(0, Vec3::Zero(), 0.01 * Mat3::Identity())), nullptr);
 }
 
 }  // namespace

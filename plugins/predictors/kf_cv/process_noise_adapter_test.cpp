@@ -74,12 +74,12 @@ TEST(ProcessNoiseAdapter, AnAdaptiveFilterForecastsAVerticalManoeuvreAsUncertain
                                                     {"process_noise", mode}});
     const Mat3 r = Vec3(0.0197, 0.0215, 0.0034).asDiagonal();
     const auto truth = [](double t) { return Vec3(3.0 * t, 0.0, 1.5 * std::sin(5.2 * t)); };
-    KfCvFilter filter(options, test::fix(0.0, truth(0.0), r));
+    KfCvFilter filter(options, test::position_fix(0.0, truth(0.0), r));
     double ratio = 0.0;
     *widest_x = 0.0;
     for (int k = 1; k <= 200; ++k) {
       const double t = 0.01 * k;
-      filter.update(test::fix(t, truth(t), r));
+      filter.update(test::position_fix(t, truth(t), r));
       Forecast forecast;
       filter.forecast(t, forecast);
       const Mat3 p = forecast.covariance_at(t + 0.5);
