@@ -1,7 +1,8 @@
-# The paper's Table 1: MADER, POF+MADER, ORACLE+MADER and our adaptive POF on the four obstacle
-# motions at 1, 3, 5 and 10 m/s, 10 seeds a cell (640 runs), on the scenario of
-# configs/scenarios/paper_crossing.yaml with nominal (noise-free) sensing. `foresight bench configs/bench/table1.yaml` writes
-# out/bench/table1/summary.md; docs/benchmarks.md puts our figures beside the paper's.
+# The paper's Table 1: MADER, POF+MADER, ORACLE+MADER and EGO, POF+EGO, with our adaptive POF and
+# the IMM predictor, on the four obstacle motions at 1, 3, 5 and 10 m/s, 10 seeds a cell (1280
+# runs), on the scenario of configs/scenarios/paper_crossing.yaml with nominal (noise-free)
+# sensing. `foresight bench configs/bench/table1.yaml` writes out/bench/table1/summary.md;
+# docs/benchmarks.md puts our figures beside the paper's.
 pipeline: ../scenarios/paper_crossing.yaml
 algorithms:
   MADER: {predictor: hold, planner: mader}
