@@ -1,5 +1,22 @@
 # foresight_add_test(NAME SOURCES... LIBS...): one GoogleTest executable registered with CTest.
 # Tests sit beside the code they test (name_test.cpp); integration suites live in tests/.
+# Every test reuses one precompiled header of GoogleTest, GoogleMock and Eigen: parsing them is a
+# large part of compiling a test, and CI compiles every test twice.
+if(FORESIGHT_BUILD_TESTS)
+  add_library(foresight_test_pch OBJECT "${CMAKE_CURRENT_LIST_DIR}/test_pch.cpp")
+  target_link_libraries(foresight_test_pch PRIVATE GTest::gtest GTest::gmock Eigen3::Eigen foresight_warnings)
+  target_compile_definitions(foresight_test_pch PRIVATE
+    FORESIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FORESIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    FORESIGHT_PLUGIN_BUILD_DIR="${FORESIGHT_PLUGIN_BUILD_DIR}")
+  # The header is compiled as the test executables are (-fPIE, not a library's -fPIC): GCC refuses a
+  # precompiled header built with other code-generation flags.
+  set_target_properties(foresight_test_pch PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+  target_compile_options(foresight_test_pch PRIVATE -fPIE)
+  target_precompile_headers(foresight_test_pch PRIVATE <gtest/gtest.h> <gmock/gmock.h> <Eigen/Dense>
+                            <vector> <string> <memory> <map> <functional> <random> <cmath>)
+endif()
+
 function(foresight_add_test name)
   if(NOT FORESIGHT_BUILD_TESTS)
     return()
@@ -12,6 +29,7 @@ function(foresight_add_test name)
     FORESIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FORESIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}"
     FORESIGHT_PLUGIN_BUILD_DIR="${FORESIGHT_PLUGIN_BUILD_DIR}")
+  target_precompile_headers(${name} REUSE_FROM foresight_test_pch)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
   gtest_discover_tests(${name} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
                        DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -23,6 +23,8 @@ if(TARGET mader_separator_no_malloc_test)
     PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")
   target_compile_definitions(mader_separator_no_malloc_test PRIVATE EIGEN_RUNTIME_NO_MALLOC)
   target_compile_options(mader_separator_no_malloc_test PRIVATE -UNDEBUG)
+  # The tests' shared precompiled header is built with NDEBUG and without the guard.
+  set_target_properties(mader_separator_no_malloc_test PROPERTIES DISABLE_PRECOMPILE_HEADERS ON)
 endif()
 
 foresight_add_benchmark(mader_separation_benchmark
