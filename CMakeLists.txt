@@ -1,4 +1,8 @@
 cmake_minimum_required(VERSION 3.22)
+# RelWithDebInfo (the default) with line tables only: enough for perf, backtraces and sanitizer
+# reports, and about 15% cheaper to compile than full debug information (CI compiles every file
+# twice). Set before project() so that it is the cache's default, which a user may still override.
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING "Flags of RelWithDebInfo builds")
 project(foresight VERSION 0.1.0 LANGUAGES CXX)
 
 # Foresight: a framework in which obstacle predictors and UAV trajectory planners are plugins,
