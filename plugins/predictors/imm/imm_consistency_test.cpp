@@ -8,11 +8,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
-#include <boost/math/distributions/chi_squared.hpp>
 #include <cstdio>
 #include <random>
 #include <vector>
 
+#include "common/chi_squared_band.hpp"
 #include "imm/imm_filter.hpp"
 #include "imm/imm_test_support.hpp"
 
@@ -23,17 +23,8 @@ constexpr std::uint64_t kSeed = 24680;
 constexpr int kRuns = 100;
 constexpr int kSteps = 100;
 
-struct Band {
-  double low;
-  double high;
-  bool contains(double value) const { return low <= value && value <= high; }
-};
-
-/// The 95% two-sided band of the mean of `samples` independent chi-square(dof) variables.
-Band mean_chi_squared_band(int dof, int samples) {
-  const boost::math::chi_squared_distribution<double> chi2(static_cast<double>(dof * samples));
-  return {boost::math::quantile(chi2, 0.025) / samples, boost::math::quantile(chi2, 0.975) / samples};
-}
+using predictor_testing::Band;
+using predictor_testing::mean_chi_squared_band;
 
 /// A draw from N(0, q) for a positive semi-definite q (by its symmetric square root).
 StateVector sample(const StateMatrix& q, std::mt19937_64& rng) {

@@ -7,18 +7,12 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include "imm/imm_test_support.hpp"
 
 namespace foresight::imm {
 namespace {
 
-ProcessNoiseDensities densities() {
-  ProcessNoiseDensities q;
-  q.cv_acceleration = 0.7;
-  q.ca_jerk = 3.0;
-  q.ct_acceleration = 0.9;
-  q.ct_turn_rate = 0.2;
-  return q;
-}
+using test::densities;
 
 /// A random positive definite covariance, zero outside the components `model` owns.
 StateMatrix coupled_covariance(MotionModel model) {

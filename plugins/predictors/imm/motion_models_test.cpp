@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "kf_cv/cv_gaussian.hpp"
+#include "imm/imm_test_support.hpp"
 
 namespace foresight::imm {
 namespace {
@@ -22,14 +23,7 @@ StateVector sample_state(MotionModel model, double omega) {
   return x.cwiseProduct(owned_components(model));
 }
 
-ProcessNoiseDensities densities() {
-  ProcessNoiseDensities q;
-  q.cv_acceleration = 0.7;
-  q.ca_jerk = 3.0;
-  q.ct_acceleration = 0.9;
-  q.ct_turn_rate = 0.2;
-  return q;
-}
+using test::densities;
 
 void expect_jacobian_matches_differences(MotionModel model, double omega, double tau) {
   const StateVector x = sample_state(model, omega);

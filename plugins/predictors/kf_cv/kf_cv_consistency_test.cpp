@@ -5,11 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
-#include <boost/math/distributions/chi_squared.hpp>
 #include <cstdio>
 #include <random>
 #include <vector>
 
+#include "common/chi_squared_band.hpp"
 #include "kf_cv/kf_cv_filter.hpp"
 #include "kf_cv/kf_cv_test_options.hpp"
 
@@ -21,18 +21,8 @@ constexpr int kRuns = 100;
 constexpr int kSteps = 100;
 constexpr double kTrueProcessNoise = 1.0;
 
-struct Band {
-  double low;
-  double high;
-  bool contains(double value) const { return low <= value && value <= high; }
-};
-
-/// The 95% two-sided band of the mean of `samples` independent chi-square(dof) variables.
-Band mean_chi_squared_band(int dof, int samples) {
-  const boost::math::chi_squared_distribution<double> chi2(static_cast<double>(dof * samples));
-  return {boost::math::quantile(chi2, 0.025) / samples,
-          boost::math::quantile(chi2, 0.975) / samples};
-}
+using predictor_testing::Band;
+using predictor_testing::mean_chi_squared_band;
 
 struct Consistency {
   std::vector<double> nees_by_step;  ///< mean over runs, steps 1..kSteps-1
