@@ -19,6 +19,7 @@ foresight_add_benchmark(imm_benchmark SOURCES imm_benchmark.cpp LIBS foresight_i
 # The forecast RMSE table of docs/benchmarks.md: kf_cv against imm on the paper's four motions.
 if(FORESIGHT_BUILD_BENCHMARKS AND TARGET foresight_world)
   add_executable(imm_forecast_accuracy imm_forecast_accuracy.cpp)
-  target_link_libraries(imm_forecast_accuracy PRIVATE foresight_imm_core foresight_world foresight_warnings)
+  target_link_libraries(imm_forecast_accuracy PRIVATE foresight_imm_core foresight_world Foresight::sdk_testing
+                        foresight_warnings)
   set_target_properties(imm_forecast_accuracy PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")
 endif()

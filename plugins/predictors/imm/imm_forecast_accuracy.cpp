@@ -17,10 +17,10 @@
 #include <map>
 #include <memory>
 #include <random>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "foresight/testing/plugin_inputs.hpp"
 #include "imm/imm_filter.hpp"
 #include "kf_cv/kf_cv_filter.hpp"
 #include "world/motion.hpp"
@@ -42,10 +42,7 @@ template <typename Options>
 Options options_from(const ParamSchema& schema, Options (*translate)(const Params&),
                      std::map<std::string, ParamValue> given) {
   given.emplace("l_min", std::int64_t{20});
-  std::vector<ParamIssue> issues;
-  const std::optional<Params> params = resolve(schema, given, &issues);
-  if (!params) throw std::invalid_argument(issues.front().message);
-  return translate(*params);
+  return translate(testing::resolved_params(schema, given));
 }
 
 FilterFactory kf_cv_factory(const std::map<std::string, ParamValue>& given) {
