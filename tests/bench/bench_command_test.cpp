@@ -21,9 +21,11 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kPaperPipeline = std::string(FORESIGHT_SOURCE_DIR) + "/configs/scenarios/paper_crossing.yaml";
+/// MADER on a 30 m route: the machinery tests need real runs, not the paper's 90 m ones.
+const std::string kShortPipeline = std::string(FORESIGHT_SOURCE_DIR) + "/tests/bench/configs/short_route.yaml";
 
 /// 6 runs: two algorithms, one motion, one speed, three seeds.
-const std::string kTinyBench = "pipeline: " + kPaperPipeline +
+const std::string kTinyBench = "pipeline: " + kShortPipeline +
                                "\n"
                                "algorithms: {MADER: {predictor: hold}, POF+MADER: {predictor: pof}}\n"
                                "motions: [straight]\n"
@@ -145,7 +147,7 @@ TEST_F(BenchCommand, RunsCsvIsTheSameWithOneOrTwoJobs) {
 TEST_F(BenchCommand, TwoNamesForOneAlgorithmSeeTheSameWorldAndNoiseOnEachSeed) {
   // Pairing: a run's random streams come from its seed alone, so the same pipeline under two
   // names gives the same metrics, seed by seed, while different seeds differ.
-  const BenchPlan plan = plan_of("pipeline: " + kPaperPipeline +
+  const BenchPlan plan = plan_of("pipeline: " + kShortPipeline +
                                  "\nalgorithms: {A: {predictor: pof}, B: {predictor: pof}}\n"
                                  "motions: [sinusoid]\nspeeds: [5]\n"
                                  "noise: [{name: noisy, noise: isotropic, sigma: 0.3}]\nseeds: 3\n");

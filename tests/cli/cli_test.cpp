@@ -96,17 +96,20 @@ TEST(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(foresight("fly configs/default.yaml").exit_code, 2);
 }
 
+// The sweep bench of the command-line tests: 48 runs of milliseconds each (tests/cli/configs).
+const std::string kSweepBench = kSource + "/tests/cli/configs/sweep_bench.yaml";
+
 TEST(Cli, BenchRunsASweepAndPrintsTheTotals) {
   const std::string out = std::string(FORESIGHT_BINARY_DIR) + "/tests/cli_bench";
   std::filesystem::remove_all(out);
-  const Result result = foresight("bench " + kSource + "/configs/bench/smoke.yaml --jobs 2 --out " + out);
+  const Result result = foresight("bench " + kSweepBench + " --jobs 2 --out " + out);
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_THAT(result.output, HasSubstr("48 runs (2 algorithms x 2 motions x 2 speeds x 2 noise x 3 seeds)"));
   EXPECT_THAT(result.output, HasSubstr("bench: 48/48 runs done (100%)"));  // plain lines: not a terminal
-  EXPECT_THAT(result.output, testing::ContainsRegex("POF\\+MADER vs MADER: [-+][0-9.]+ points of success on 24 paired seeds"));
+  EXPECT_THAT(result.output, testing::ContainsRegex("POF vs HOLD: [-+][0-9.]+ points of success on 24 paired seeds"));
   for (const char* table : {"runs.csv", "timing.csv", "summary.csv", "summary.md", "pairs.csv"})
     EXPECT_TRUE(std::filesystem::exists(out + "/" + table)) << table;
-  const Result again = foresight("bench " + kSource + "/configs/bench/smoke.yaml --out " + out);
+  const Result again = foresight("bench " + kSweepBench + " --out " + out);
   EXPECT_EQ(again.exit_code, 0) << again.output;
   EXPECT_THAT(again.output, HasSubstr("48 runs were already in"));
 }
@@ -115,7 +118,7 @@ TEST(Cli, BenchMergeCombinesShards) {
   const std::string out = std::string(FORESIGHT_BINARY_DIR) + "/tests/cli_bench_shards";
   std::filesystem::remove_all(out);
   for (const char* shard : {"1/2", "2/2"}) {
-    const Result result = foresight("bench " + kSource + "/configs/bench/smoke.yaml --shard " + shard + " --out " + out +
+    const Result result = foresight("bench " + kSweepBench + " --shard " + shard + " --out " + out +
                                     "/" + std::string(shard).substr(0, 1));
     ASSERT_EQ(result.exit_code, 0) << result.output;
     EXPECT_THAT(result.output, HasSubstr("24 runs"));

@@ -41,7 +41,7 @@ class OracleEgoPassesCrossingObstacles : public EgoScenarios, public ::testing::
 
 TEST_P(OracleEgoPassesCrossingObstacles, InAtLeast90PercentOf20Runs) {
   const Tally tally = run_seeds(crossing_pipeline(GetParam()), kRunsPerCell, kEgoLimits);
-  EXPECT_GE(tally.successes, 18) << "failed seeds: " << tally.failed();
+  EXPECT_LE(tally.failures(), 2) << "failed seeds: " << tally.failed();  // >= 90% of 20
   EXPECT_LE(tally.worst_limit_excess, kFeasibilityTolerance) << "a committed trajectory broke v_max or a_max";
 }
 

@@ -68,7 +68,7 @@ class OracleMaderPassesCrossingObstacles : public MaderScenarios, public ::testi
 
 TEST_P(OracleMaderPassesCrossingObstacles, InAtLeast95PercentOf20Runs) {
   const Tally tally = run_seeds(single_agent_pipeline(GetParam().motion, GetParam().speed, "oracle"), kRunsPerCell, kPaperLimits);
-  EXPECT_GE(tally.successes, 19) << "failed seeds: " << tally.failed();
+  EXPECT_LE(tally.failures(), 1) << "failed seeds: " << tally.failed();  // >= 95% of 20
   EXPECT_LE(tally.worst_limit_excess, 1e-5) << "a committed trajectory broke v_max, a_max or j_max";
 }
 
@@ -97,7 +97,7 @@ TEST_F(MaderScenarios, DISABLED_PofMaderBeatsMaderOnTheSinusoidAt5MetresPerSecon
 TEST_F(MaderScenarios, EightAgentsSwappingOnACircleNeverCollide) {
   const Tally tally = run_seeds(circle_swap_pipeline(8, 10.0), kRunsPerCell, kCircleLimits);
   EXPECT_EQ(tally.collisions, 0) << "seeds with a failure: " << tally.failed();
-  EXPECT_EQ(tally.successes, kRunsPerCell) << "seeds with a failure: " << tally.failed();
+  EXPECT_EQ(tally.failures(), 0) << "seeds with a failure: " << tally.failed();
   EXPECT_LE(tally.worst_limit_excess, 1e-5) << "a committed trajectory broke the swap's limits";
 }
 

@@ -53,11 +53,25 @@ class LimitWatcher final : public Output {
   double worst_ = -1.0;
 };
 
+/// How many of a suite's `runs` seeds are run. All of them, except under AddressSanitizer, where
+/// only the first kSanitizedSeeds are: that pass is there to find memory errors and undefined
+/// behaviour on the same code paths, it runs each seed 10-20 times slower, and the success bars
+/// are checked on every seed by the normal pass of the same test command.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kSanitizedSeeds = 4;
+constexpr int seeds_to_run(int runs) { return std::min(runs, kSanitizedSeeds); }
+#else
+constexpr int seeds_to_run(int runs) { return runs; }
+#endif
+
 struct Tally {
+  int runs = 0;
   int successes = 0;
   int collisions = 0;  ///< obstacle and agent collisions over every run and agent
   double worst_limit_excess = -1.0;
   std::vector<std::uint64_t> failed_seeds;
+
+  int failures() const { return runs - successes; }
 
   /// "3, 7, 12", or "none": for failure messages.
   std::string failed() const {
@@ -76,11 +90,12 @@ class ScenarioSuite : public ::testing::Test {
   }
   static void TearDownTestSuite() { registry_.reset(); }
 
-  /// Runs `yaml` on seeds 1..runs.
+  /// Runs `yaml` on seeds 1..seeds_to_run(runs).
   static Tally run_seeds(const std::string& yaml, int runs, const KinematicLimits& limits) {
     const PipelineSpec spec = parse_pipeline(yaml, "scenario.yaml", FORESIGHT_SOURCE_DIR);
     Tally tally;
-    for (int seed = 1; seed <= runs; ++seed) {
+    tally.runs = seeds_to_run(runs);
+    for (int seed = 1; seed <= tally.runs; ++seed) {
       RunOptions options;
       options.seed = static_cast<std::uint64_t>(seed);
       Pipeline pipeline = build_pipeline(spec, *registry_, options);
