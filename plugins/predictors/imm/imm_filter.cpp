@@ -5,6 +5,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "common/forecast_grid.hpp"
 #include "common/measurement_screen.hpp"
@@ -19,86 +20,140 @@ namespace {
 using kf_cv::Cholesky3;
 
 /// The components each model owns: cv and ca a prefix of [p, v, a, omega] (6 and 9), ct p, v and
-/// omega (7). The rest of a mode's mean and covariance is zero, so the mixing, the prediction, the
-/// update and the guard gather the owned components into a compact N x N block (position first in
-/// every one), work there, and write them back: ct's products are 7 x 7 rather than 10 x 10.
-constexpr std::array<int, 6> kCvOwned = {0, 1, 2, 3, 4, 5};
-constexpr std::array<int, 9> kCaOwned = {0, 1, 2, 3, 4, 5, 6, 7, 8};
-constexpr std::array<int, 7> kCtOwned = {0, 1, 2, 3, 4, 5, kTurnRate};
+/// omega (7), so the owned count names the model. The rest of a mode's mean and covariance is
+/// zero, so the mixing, the prediction, the update and the guard gather the owned components into
+/// a compact N x N block (position first in every one), work there, and write them back: ct's
+/// products are 7 x 7 rather than 10 x 10. The gathers are fixed-size block copies (ct's: the
+/// 6-component prefix and omega), not index lists, which Eigen copies element by element.
+constexpr int kCvOwned = 6;
+constexpr int kCaOwned = 9;
+constexpr int kCtOwned = 7;
+template <int N>
+using Owned = std::integral_constant<int, N>;
 
-/// work(owned) with `model`'s owned indices, a compile-time sized array.
+/// work(Owned<N>{}) with `model`'s owned count N.
 template <typename Work>
 decltype(auto) with_owned(MotionModel model, Work&& work) {
   switch (model) {
-    case MotionModel::cv: return work(kCvOwned);
-    case MotionModel::ca: return work(kCaOwned);
+    case MotionModel::cv: return work(Owned<kCvOwned>{});
+    case MotionModel::ca: return work(Owned<kCaOwned>{});
     case MotionModel::ct: break;
   }
-  return work(kCtOwned);
+  return work(Owned<kCtOwned>{});
+}
+
+template <int N>
+using Compact = Eigen::Matrix<double, N, N>;
+template <int N>
+using CompactVector = Eigen::Matrix<double, N, 1>;
+
+template <int N>
+CompactVector<N> gather(const StateVector& x, Owned<N>) {
+  if constexpr (N == kCtOwned) {
+    CompactVector<N> owned;
+    owned << x.head<6>(), x(kTurnRate);
+    return owned;
+  } else {
+    return x.head<N>();
+  }
+}
+
+template <int N>
+Compact<N> gather(const StateMatrix& p, Owned<N>) {
+  if constexpr (N == kCtOwned) {
+    Compact<N> owned;
+    owned.template topLeftCorner<6, 6>() = p.topLeftCorner<6, 6>();
+    owned.template topRightCorner<6, 1>() = p.block<6, 1>(0, kTurnRate);
+    owned.template bottomLeftCorner<1, 6>() = p.block<1, 6>(kTurnRate, 0);
+    owned(6, 6) = p(kTurnRate, kTurnRate);
+    return owned;
+  } else {
+    return p.topLeftCorner<N, N>();
+  }
+}
+
+template <int N>
+void scatter(const CompactVector<N>& owned, StateVector& x) {
+  if constexpr (N == kCtOwned) {
+    x.head<6>() = owned.template head<6>();
+    x(kTurnRate) = owned(6);
+  } else {
+    x.head<N>() = owned;
+  }
+}
+
+template <int N>
+void scatter(const Compact<N>& owned, StateMatrix& p) {
+  if constexpr (N == kCtOwned) {
+    p.topLeftCorner<6, 6>() = owned.template topLeftCorner<6, 6>();
+    p.block<6, 1>(0, kTurnRate) = owned.template topRightCorner<6, 1>();
+    p.block<1, 6>(kTurnRate, 0) = owned.template bottomLeftCorner<1, 6>();
+    p(kTurnRate, kTurnRate) = owned(6, 6);
+  } else {
+    p.topLeftCorner<N, N>() = owned;
+  }
 }
 
 /// `belief` with the components `model` does not own set to zero: what the model says about them.
 ModeBelief projected(const ModeBelief& belief, MotionModel model) {
-  return with_owned(model, [&](const auto& owned) {
+  return with_owned(model, [&](auto owned) {
     ModeBelief result;
-    result.mean(owned) = belief.mean(owned);
-    result.covariance(owned, owned) = belief.covariance(owned, owned);
+    scatter(gather(belief.mean, owned), result.mean);
+    scatter(gather(belief.covariance, owned), result.covariance);
     return result;
   });
 }
 
-template <std::size_t N>
-using Compact = Eigen::Matrix<double, static_cast<int>(N), static_cast<int>(N)>;
-template <std::size_t N>
-using CompactVector = Eigen::Matrix<double, static_cast<int>(N), 1>;
-
 /// Mode j's starting point: the mixture of all modes under column j of the mixing weights, on the
-/// components mode j owns, written into `start`, which holds zeros (mode j says the others are
-/// zero).
-template <std::size_t N>
+/// components mode j owns, written into `start`, which holds zeros on the others (mode j says
+/// they are zero).
+template <int N>
 void mix_into(ModeBelief& start, const std::array<ModeBelief, kMaxModes>& modes,
-              const Mixing& mixing, Eigen::Index j, const std::array<int, N>& owned) {
+              const Mixing& mixing, Eigen::Index j, Owned<N> owned) {
+  std::array<CompactVector<N>, kMaxModes> means;
   CompactVector<N> mean = CompactVector<N>::Zero();
-  for (Eigen::Index i = 0; i < mixing.weights.rows(); ++i)
-    mean += mixing.weights(i, j) * modes[static_cast<std::size_t>(i)].mean(owned);
+  for (Eigen::Index i = 0; i < mixing.weights.rows(); ++i) {
+    const std::size_t mode = static_cast<std::size_t>(i);
+    means[mode] = gather(modes[mode].mean, owned);
+    mean += mixing.weights(i, j) * means[mode];
+  }
   Compact<N> covariance = Compact<N>::Zero();
   for (Eigen::Index i = 0; i < mixing.weights.rows(); ++i) {
     const double w = mixing.weights(i, j);
     if (w == 0.0) continue;
-    const ModeBelief& mode = modes[static_cast<std::size_t>(i)];
-    const CompactVector<N> spread = mode.mean(owned) - mean;
-    covariance += w * (Compact<N>(mode.covariance(owned, owned)) + spread * spread.transpose());
+    const std::size_t mode = static_cast<std::size_t>(i);
+    const CompactVector<N> spread = means[mode] - mean;
+    covariance += w * (gather(modes[mode].covariance, owned) + spread * spread.transpose());
   }
-  start.mean(owned) = mean;
-  start.covariance(owned, owned) = covariance;
+  scatter(mean, start.mean);
+  scatter(covariance, start.covariance);
 }
 
 void mix_into(ModeBelief& start, const std::array<ModeBelief, kMaxModes>& modes,
               const Mixing& mixing, Eigen::Index j, MotionModel model) {
-  with_owned(model, [&](const auto& owned) { mix_into(start, modes, mixing, j, owned); });
+  with_owned(model, [&](auto owned) { mix_into(start, modes, mixing, j, owned); });
 }
 
 /// The EKF prediction F P F' + Q on the owned block (F and Q are zero outside it): ct's.
-template <std::size_t N>
-void predict_dense(ModeBelief& belief, const Transition& t, const std::array<int, N>& owned) {
-  const Compact<N> f = t.jacobian(owned, owned);
+template <int N>
+void predict_dense(ModeBelief& belief, const Transition& t, Owned<N> owned) {
+  const Compact<N> f = gather(t.jacobian, owned);
   // Coefficient-wise products: for blocks this small Eigen's blocked (GEMM) path costs more than
   // the arithmetic.
-  const Compact<N> fp = f.lazyProduct(Compact<N>(belief.covariance(owned, owned)));
-  const Compact<N> p = fp.lazyProduct(f.transpose()) + Compact<N>(t.noise(owned, owned));
+  const Compact<N> fp = f.lazyProduct(gather(belief.covariance, owned));
+  const Compact<N> p = fp.lazyProduct(f.transpose()) + gather(t.noise, owned);
   belief.mean = t.mean;
-  belief.covariance(owned, owned) = 0.5 * (p + p.transpose());
+  scatter(Compact<N>(0.5 * (p + p.transpose())), belief.covariance);
 }
 
 /// The same for cv and ca, whose F is [I, tau I, tau^2/2 I; 0, I, tau I; 0, 0, I] (cv: the top
 /// left 6 x 6) in 3 x 3 blocks that are multiples of I: F P adds multiples of P's lower block
 /// rows to the upper ones, and (F P) F' does the same with the columns, O(N^2) work instead of
 /// two dense N x N products.
-template <std::size_t N>
-void predict_linear(ModeBelief& belief, const Transition& t, double tau,
-                    const std::array<int, N>& owned) {
-  static_assert(N == 6 || N == 9, "cv owns 6 components, ca 9");
-  const Compact<N> p = belief.covariance(owned, owned);
+template <int N>
+void predict_linear(ModeBelief& belief, const Transition& t, double tau, Owned<N> owned) {
+  static_assert(N == kCvOwned || N == kCaOwned, "cv owns 6 components, ca 9");
+  const Compact<N> p = gather(belief.covariance, owned);
   Compact<N> fp = p;
   fp.template topRows<3>() += tau * p.template middleRows<3>(3);
   if constexpr (N == 9) {
@@ -111,17 +166,17 @@ void predict_linear(ModeBelief& belief, const Transition& t, double tau,
     predicted.template leftCols<3>() += (0.5 * tau * tau) * fp.template rightCols<3>();
     predicted.template middleCols<3>(3) += tau * fp.template rightCols<3>();
   }
-  predicted += Compact<N>(t.noise(owned, owned));
+  predicted += gather(t.noise, owned);
   belief.mean = t.mean;
-  belief.covariance(owned, owned) = 0.5 * (predicted + predicted.transpose());
+  scatter(Compact<N>(0.5 * (predicted + predicted.transpose())), belief.covariance);
 }
 
 void predict(ModeBelief& belief, MotionModel model, double dt, const ProcessNoiseDensities& q) {
   const Transition t = propagate(model, belief.mean, dt, q);
   switch (model) {
-    case MotionModel::cv: predict_linear(belief, t, dt, kCvOwned); break;
-    case MotionModel::ca: predict_linear(belief, t, dt, kCaOwned); break;
-    case MotionModel::ct: predict_dense(belief, t, kCtOwned); break;
+    case MotionModel::cv: predict_linear(belief, t, dt, Owned<kCvOwned>{}); break;
+    case MotionModel::ca: predict_linear(belief, t, dt, Owned<kCaOwned>{}); break;
+    case MotionModel::ct: predict_dense(belief, t, Owned<kCtOwned>{}); break;
   }
 }
 
@@ -169,28 +224,29 @@ bool factorises(const Eigen::Matrix<double, N, N>& a) {
 /// The Kalman update of one mode with H = [I 0] on its owned block, covariance in the Joseph form
 /// (I - K H) P (I - K H)' + K R K' (as kf_cv's cv_update.hpp), then kf_cv's covariance guard on
 /// that block. Returns whether the guard had to repair it.
-template <std::size_t N>
+template <int N>
 bool correct(ModeBelief& belief, const ModeInnovation& innovation, const Vec3& z,
-             const Mat3& noise, const std::array<int, N>& owned) {
-  const Compact<N> p = belief.covariance(owned, owned);
-  const Eigen::Matrix<double, 3, static_cast<int>(N)> hp = p.template topRows<3>();
-  const Eigen::Matrix<double, static_cast<int>(N), 3> gain = innovation.factor.solve(hp).transpose();
-  belief.mean(owned) += gain * (z - innovation.predicted);
+             const Mat3& noise, Owned<N> owned) {
+  const Compact<N> p = gather(belief.covariance, owned);
+  const Eigen::Matrix<double, 3, N> hp = p.template topRows<3>();
+  const Eigen::Matrix<double, N, 3> gain = innovation.factor.solve(hp).transpose();
+  scatter(CompactVector<N>(gather(belief.mean, owned) + gain * (z - innovation.predicted)),
+          belief.mean);
   const Compact<N> kept = p - gain.lazyProduct(hp);  // (I - K H) P
   // (I - K H) P (I - K H)' + K R K' = kept - (kept H' - K R) K', one product with K'.
-  const Eigen::Matrix<double, static_cast<int>(N), 3> kept_h_minus_kr =
+  const Eigen::Matrix<double, N, 3> kept_h_minus_kr =
       kept.template leftCols<3>() - gain * noise;
   const Compact<N> joseph = kept - kept_h_minus_kr.lazyProduct(gain.transpose());
   Compact<N> updated = 0.5 * (joseph + joseph.transpose());
   const bool repaired =
-      !factorises(updated) && kf_cv::ensure_positive_definite<static_cast<int>(N)>(updated);
-  belief.covariance(owned, owned) = updated;
+      !factorises(updated) && kf_cv::ensure_positive_definite<N>(updated);
+  scatter(updated, belief.covariance);
   return repaired;
 }
 
 bool correct(ModeBelief& belief, MotionModel model, const ModeInnovation& innovation,
              const Vec3& z, const Mat3& noise) {
-  return with_owned(model, [&](const auto& owned) {
+  return with_owned(model, [&](auto owned) {
     return correct(belief, innovation, z, noise, owned);
   });
 }
@@ -235,7 +291,7 @@ void ImmFilter::start_from(const Measurement& m, const Mat3& noise) {
   start.covariance.diagonal().segment<3>(kVelocity).setConstant(sv * sv);
   start.covariance.diagonal().segment<3>(kAcceleration).setConstant(sa * sa);
   start.covariance(kTurnRate, kTurnRate) = sw * sw;
-  for (std::size_t j = 0; j < mode_count(); ++j) modes_[j] = projected(start, options_.models[j]);
+  for (std::size_t j = 0; j < mode_count(); ++j) beliefs_[current_][j] = projected(start, options_.models[j]);
   probabilities_ = options_.initial_probabilities;
   time_ = m.time;
   half_extent_ = m.half_extent;
@@ -251,11 +307,11 @@ UpdateOutcome ImmFilter::update(const Measurement& measurement) {
   const double dt = measurement.time - time_;
   const Vec3& z = measurement.position;
   const Mixing mixing = mix(options_.transition, probabilities_);
-  std::array<ModeBelief, kMaxModes> priors;
+  std::array<ModeBelief, kMaxModes>& priors = beliefs_[1 - current_];
   std::array<ModeInnovation, kMaxModes> innovations;
   for (std::size_t j = 0; j < mode_count(); ++j) {
     const MotionModel model = options_.models[j];
-    mix_into(priors[j], modes_, mixing, static_cast<Eigen::Index>(j), model);
+    mix_into(priors[j], modes(), mixing, static_cast<Eigen::Index>(j), model);
     predict(priors[j], model, dt, options_.process_noise);
     innovations[j] = innovation_of(priors[j], z, *noise);
     if (!innovations[j].factor.ok()) return counts_.record({UpdateResult::rejected_invalid});
@@ -276,9 +332,9 @@ UpdateOutcome ImmFilter::update(const Measurement& measurement) {
   ModeVector log_likelihoods(static_cast<Eigen::Index>(mode_count()));
   for (std::size_t j = 0; j < mode_count(); ++j) {
     if (correct(priors[j], options_.models[j], innovations[j], z, *noise)) ++covariance_repairs_;
-    modes_[j] = priors[j];
     log_likelihoods(static_cast<Eigen::Index>(j)) = innovations[j].log_likelihood;
   }
+  current_ = 1 - current_;
   probabilities_ = posterior_probabilities(mixing.predicted, log_likelihoods);
   time_ = measurement.time;
   half_extent_ = measurement.half_extent;
@@ -291,13 +347,13 @@ void ImmFilter::forecast(double now, Forecast& out) const {
   const double lead = start - time_;
   Vec3 velocity = Vec3::Zero();
   for (std::size_t j = 0; j < mode_count(); ++j)
-    velocity += probabilities_(static_cast<Eigen::Index>(j)) * modes_[j].mean.segment<3>(kVelocity);
+    velocity += probabilities_(static_cast<Eigen::Index>(j)) * modes()[j].mean.segment<3>(kVelocity);
   const std::size_t steps = kf_cv::adaptive_horizon_steps(velocity.norm(), options_.shared);
   predictors::prepare_forecast(out, obstacle_, start, options_.shared.forecast_step, steps + 1,
                                half_extent_, options_.shared.margin);
   std::array<std::optional<ModeForecast>, kMaxModes> ahead;
   for (std::size_t j = 0; j < mode_count(); ++j)
-    ahead[j].emplace(options_.models[j], modes_[j].mean, modes_[j].covariance, options_.process_noise);
+    ahead[j].emplace(options_.models[j], modes()[j].mean, modes()[j].covariance, options_.process_noise);
   std::array<Vec3, kMaxModes> means;
   std::array<Mat3, kMaxModes> covariances;
   for (std::size_t k = 0; k <= steps; ++k) {
@@ -321,12 +377,12 @@ void ImmFilter::forecast(double now, Forecast& out) const {
 TrackEstimate ImmFilter::estimate() const {
   Vec6 state = Vec6::Zero();
   for (std::size_t j = 0; j < mode_count(); ++j)
-    state += probabilities_(static_cast<Eigen::Index>(j)) * modes_[j].mean.head<6>();
+    state += probabilities_(static_cast<Eigen::Index>(j)) * modes()[j].mean.head<6>();
   Mat6 covariance = Mat6::Zero();
   for (std::size_t j = 0; j < mode_count(); ++j) {
-    const Vec6 spread = modes_[j].mean.head<6>() - state;
+    const Vec6 spread = modes()[j].mean.head<6>() - state;
     covariance += probabilities_(static_cast<Eigen::Index>(j)) *
-                  (modes_[j].covariance.topLeftCorner<6, 6>() + spread * spread.transpose());
+                  (modes()[j].covariance.topLeftCorner<6, 6>() + spread * spread.transpose());
   }
   return {time_, state, 0.5 * (covariance + covariance.transpose())};
 }

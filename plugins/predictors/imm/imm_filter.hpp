@@ -52,7 +52,7 @@ class ImmFilter final : public TrackFilter {
   TrackEstimate estimate() const override;
 
   const ModeVector& mode_probabilities() const { return probabilities_; }
-  const ModeBelief& mode(std::size_t j) const { return modes_[j]; }
+  const ModeBelief& mode(std::size_t j) const { return modes()[j]; }
   const std::vector<MotionModel>& models() const { return options_.models; }
   const predictors::UpdateCounts& counts() const { return counts_; }
   /// How often the covariance guard repaired a mode; 0 in a healthy run.
@@ -61,10 +61,16 @@ class ImmFilter final : public TrackFilter {
  private:
   std::size_t mode_count() const { return options_.models.size(); }
   void start_from(const Measurement& m, const Mat3& noise);
+  const std::array<ModeBelief, kMaxModes>& modes() const { return beliefs_[current_]; }
 
   ImmOptions options_;
   ObstacleId obstacle_;
-  std::array<ModeBelief, kMaxModes> modes_;
+  /// The modes after the last accepted update, and the buffer the next update builds its priors
+  /// in (each slot zero outside its model's components, which nothing writes): an accepted update
+  /// flips current_, so neither the priors nor the posteriors are copied, and a rejected one
+  /// leaves the current modes as they were.
+  std::array<std::array<ModeBelief, kMaxModes>, 2> beliefs_;
+  std::size_t current_ = 0;
   ModeVector probabilities_;
   double time_ = 0.0;
   Vec3 half_extent_ = Vec3::Zero();

@@ -46,14 +46,24 @@ void ModeForecast::linear_at(double tau, Vec3& mean, Mat3& covariance) const {
 
 void ModeForecast::turn_at(double tau, Vec3& mean, Mat3& covariance) const {
   const PositionAhead ahead = position_ahead(model_, state_, tau, q_);
-  // J_p = [I, V, w] over (p, v, omega), so J_p P and (J_p P) J_p' are sums over P's row blocks
-  // and then over the result's column blocks: no products with J_p's identity block.
+  // J_p over (p, v, omega) is [I, S, g] on the horizontal rows, with S = a I + b Rot(pi/2), and
+  // [e_z, tau e_vz, 0] on the vertical one: J_p P and (J_p P) J_p' are written on those blocks,
+  // without the products with J_p's zeros (most of a dense 3 x 7 product).
+  const double a = ahead.of_velocity(0, 0);
+  const double b = ahead.of_velocity(1, 0);
+  const Eigen::Vector2d g = ahead.of_turn_rate.head<2>();
   const TurnMatrix& p = turn_covariance_;
-  const Eigen::Matrix<double, 3, kTurnSize> rows_p = p.topRows<3>() +
-                                                     ahead.of_velocity * p.middleRows<3>(3) +
-                                                     ahead.of_turn_rate * p.row(6);
-  const Mat3 c = rows_p.leftCols<3>() + rows_p.middleCols<3>(3) * ahead.of_velocity.transpose() +
-                 rows_p.col(6) * ahead.of_turn_rate.transpose() + ahead.noise;
+  Eigen::Matrix<double, 3, kTurnSize> rows_p;
+  rows_p.row(0) = p.row(0) + (a * p.row(3) - b * p.row(4)) + g(0) * p.row(6);
+  rows_p.row(1) = p.row(1) + (b * p.row(3) + a * p.row(4)) + g(1) * p.row(6);
+  rows_p.row(2) = p.row(2) + tau * p.row(5);
+  Mat3 c;
+  c.leftCols<2>() = rows_p.leftCols<2>() +
+                    (rows_p.col(3) * Eigen::RowVector2d(a, b) +
+                     rows_p.col(4) * Eigen::RowVector2d(-b, a)) +
+                    rows_p.col(6) * g.transpose();
+  c.col(2) = rows_p.col(2) + tau * rows_p.col(5);
+  c += ahead.noise;
   mean = ahead.mean;
   covariance = 0.5 * (c + c.transpose());
 }
