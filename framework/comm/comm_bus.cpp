@@ -52,6 +52,17 @@ CommBus::CommBus(std::size_t agent_count, CommOptions options, std::uint64_t see
   if (!(options.drop_rate >= 0.0 && options.drop_rate <= 1.0))
     throw std::invalid_argument("CommBus: drop_rate must be in [0, 1], got " +
                                 std::to_string(options.drop_rate));
+  if (!options.clock_offsets.empty() && options.clock_offsets.size() != agent_count)
+    throw std::invalid_argument("CommBus: clock_offsets must hold one offset per agent (" +
+                                std::to_string(agent_count) + "), got " +
+                                std::to_string(options.clock_offsets.size()));
+  for (std::size_t i = 0; i < options.clock_offsets.size(); ++i)
+    if (!std::isfinite(options.clock_offsets[i]))
+      throw std::invalid_argument("CommBus: clock_offsets[" + std::to_string(i) + "] is not finite");
+}
+
+double CommBus::clock_offset(std::size_t agent) const {
+  return options_.clock_offsets.empty() ? 0.0 : options_.clock_offsets[agent];
 }
 
 std::size_t CommBus::checked_agent(AgentIndex agent, const char* role) const {
@@ -76,7 +87,9 @@ void CommBus::broadcast(const SharedTrajectory& message) {
   if (!std::isfinite(message.sent_time))
     throw std::invalid_argument("CommBus: sent_time of agent " + std::to_string(message.agent) +
                                 "'s message is not finite");
-  const auto shared = std::make_shared<const SharedTrajectory>(message);
+  auto stamped = std::make_shared<SharedTrajectory>(message);
+  stamped->sent_time = message.sent_time + clock_offset(sender);
+  const std::shared_ptr<const SharedTrajectory> shared = std::move(stamped);
   const std::uint64_t sequence = next_sequence_++;
   for (std::size_t receiver = 0; receiver < agent_count_; ++receiver) {
     if (receiver == sender) continue;
@@ -96,13 +109,14 @@ void CommBus::broadcast(const SharedTrajectory& message) {
 }
 
 std::vector<SharedTrajectory> CommBus::deliver(AgentIndex receiver, double now) {
-  std::vector<InFlight>& queue = in_flight_[checked_agent(receiver, "receiver")];
+  const std::size_t index = checked_agent(receiver, "receiver");
+  std::vector<InFlight>& queue = in_flight_[index];
   if (!std::isfinite(now)) throw std::invalid_argument("CommBus::deliver: now is not finite");
   std::vector<SharedTrajectory> arrived;
   while (!queue.empty() && queue.front().arrival <= now) {
     std::pop_heap(queue.begin(), queue.end(), ArrivesLater{});
     arrived.push_back(*queue.back().message);
-    arrived.back().received_time = queue.back().arrival;
+    arrived.back().received_time = queue.back().arrival + clock_offset(index);
     queue.pop_back();
   }
   counts_.delivered += arrived.size();

@@ -1,5 +1,5 @@
 // CommBus: the broadcast channel over which agents share their trajectories (MADER's decentralised
-// protocol), with a configurable delay and drop rate per message.
+// protocol), with a configurable delay and drop rate per message, and a clock offset per agent.
 //
 // Every broadcast is delivered to every other agent independently: each copy gets its own delay
 // (fixed plus a uniform random part) and its own drop draw. Draws come from the seed and the
@@ -11,6 +11,13 @@
 // std::uniform_real_distribution, is the same with every standard library. Every copy consumes
 // exactly two draws (drop, then jitter) whether or not it is dropped, so the k-th message of a
 // pair sees the same draws under any drop rate or delay: A/B runs share their channel noise.
+//
+// Clock offsets: agent i's clock reads the run's time plus clock_offsets[i]. They change the time
+// stamps only: a delivered copy's sent_time is in the sender's clock and its received_time in the
+// receiver's, so the age a receiver measures (received_time - sent_time) is the true delay plus
+// offset(receiver) - offset(sender), and may be negative. When a copy arrives, and the times of the
+// trajectories themselves, stay on the run's clock: the agents share one time base for where they
+// fly (as with a motion-capture time service), only their message stamps are off.
 #pragma once
 
 #include <cstdint>
@@ -26,6 +33,8 @@ struct CommOptions {
   double delay = 0.0;         ///< s added to every message, >= 0
   double delay_jitter = 0.0;  ///< s, an extra delay uniform in [0, delay_jitter), >= 0
   double drop_rate = 0.0;     ///< probability that one copy of a message is lost, in [0, 1]
+  /// s, agent i's clock minus the run's clock, one per agent; empty: every clock is the run's.
+  std::vector<double> clock_offsets;
 };
 
 struct CommCounts {
@@ -36,15 +45,17 @@ struct CommCounts {
 
 class CommBus {
  public:
-  /// Throws std::invalid_argument for no agents or options out of range (naming the field).
+  /// Throws std::invalid_argument for no agents, options out of range, or clock_offsets neither
+  /// empty nor one finite value per agent (naming the field).
   CommBus(std::size_t agent_count, CommOptions options, std::uint64_t seed);
 
   /// Sends `message` (sender, trajectory, commit flag, sent_time filled in) to every other agent.
-  /// Throws std::invalid_argument when the sender is not an agent or sent_time is not finite.
+  /// sent_time is the run's time of sending; the copies carry it in the sender's clock. Throws std::invalid_argument when the sender is not an agent or sent_time is not finite.
   void broadcast(const SharedTrajectory& message);
 
-  /// Messages for `receiver` that have arrived by `now`, in arrival order (equal arrival times in
-  /// send order), with received_time set to the arrival time.
+  /// Messages for `receiver` that have arrived by `now` (the run's time), in arrival order (equal
+  /// arrival times in send order), with received_time set to the arrival time in the receiver's
+  /// clock.
   std::vector<SharedTrajectory> deliver(AgentIndex receiver, double now);
 
   const CommCounts& counts() const { return counts_; }
@@ -58,6 +69,7 @@ class CommBus {
 
   std::size_t checked_agent(AgentIndex agent, const char* role) const;
   std::mt19937_64& channel(std::size_t sender, std::size_t receiver);
+  double clock_offset(std::size_t agent) const;
 
   std::size_t agent_count_;
   CommOptions options_;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,6 +15,14 @@ namespace foresight {
 namespace {
 
 constexpr std::uint64_t kSeed = 20240611;
+
+CommOptions channel(double delay, double delay_jitter, double drop_rate) {
+  CommOptions options;
+  options.delay = delay;
+  options.delay_jitter = delay_jitter;
+  options.drop_rate = drop_rate;
+  return options;
+}
 
 SharedTrajectory message_from(AgentIndex sender, double sent_time) {
   SharedTrajectory m;
@@ -50,7 +59,7 @@ TEST(CommBus, ZeroDelayDeliversAtTheSendTime) {
 }
 
 TEST(CommBus, FixedDelayArrivesExactlyThen) {
-  CommBus bus(2, {0.25, 0.0, 0.0}, kSeed);
+  CommBus bus(2, channel(0.25, 0.0, 0.0), kSeed);
   bus.broadcast(message_from(1, 1.0));
   EXPECT_TRUE(bus.deliver(0, 1.2499).empty());
   const std::vector<SharedTrajectory> got = bus.deliver(0, 1.25);
@@ -70,7 +79,7 @@ TEST(CommBus, SenderNeverReceivesItsOwnMessage) {
 }
 
 TEST(CommBus, JitterStaysInBoundsAndIsDeterministicPerSeed) {
-  const CommOptions options{0.1, 0.05, 0.0};
+  const CommOptions options = channel(0.1, 0.05, 0.0);
   CommBus bus(3, options, kSeed);
   const std::vector<double> latencies = latencies_of_pair_0_to_1(bus, 2000, false);
   ASSERT_EQ(latencies.size(), 2000u);
@@ -91,7 +100,7 @@ TEST(CommBus, JitterStaysInBoundsAndIsDeterministicPerSeed) {
 }
 
 TEST(CommBus, PairDrawsDoNotDependOnOtherTraffic) {
-  const CommOptions options{0.1, 0.05, 0.2};
+  const CommOptions options = channel(0.1, 0.05, 0.2);
   CommBus quiet(3, options, kSeed);
   CommBus busy(3, options, kSeed);
   EXPECT_EQ(latencies_of_pair_0_to_1(quiet, 500, false), latencies_of_pair_0_to_1(busy, 500, true))
@@ -101,7 +110,7 @@ TEST(CommBus, PairDrawsDoNotDependOnOtherTraffic) {
 TEST(CommBus, DropRateMatchesItsProbability) {
   const double p = 0.3;
   const int broadcasts = 10000;
-  CommBus bus(3, {0.0, 0.0, p}, kSeed);
+  CommBus bus(3, channel(0.0, 0.0, p), kSeed);
   for (int k = 0; k < broadcasts; ++k) bus.broadcast(message_from(k % 3, 0.01 * k));
   const double copies = 2.0 * broadcasts;
   // Binomial(copies, p): 99.9% two-sided normal band.
@@ -117,8 +126,8 @@ TEST(CommBus, DropRateMatchesItsProbability) {
 }
 
 TEST(CommBus, DropRateExtremesAreExact) {
-  CommBus never(2, {0.0, 0.0, 0.0}, kSeed);
-  CommBus always(2, {0.0, 0.0, 1.0}, kSeed);
+  CommBus never(2, channel(0.0, 0.0, 0.0), kSeed);
+  CommBus always(2, channel(0.0, 0.0, 1.0), kSeed);
   for (int k = 0; k < 1000; ++k) {
     never.broadcast(message_from(0, k));
     always.broadcast(message_from(0, k));
@@ -129,7 +138,7 @@ TEST(CommBus, DropRateExtremesAreExact) {
 }
 
 TEST(CommBus, DeliversInArrivalOrderThenSendOrder) {
-  CommBus jittery(2, {0.0, 1.0, 0.0}, kSeed);
+  CommBus jittery(2, channel(0.0, 1.0, 0.0), kSeed);
   for (int k = 0; k < 200; ++k) jittery.broadcast(message_from(0, 0.01 * k));
   const std::vector<SharedTrajectory> got = jittery.deliver(1, 100.0);
   ASSERT_EQ(got.size(), 200u);
@@ -141,7 +150,7 @@ TEST(CommBus, DeliversInArrivalOrderThenSendOrder) {
   EXPECT_TRUE(some_overtaking) << "jitter 1 s over 2 s of sends must reorder; seed " << kSeed;
 
   // Equal arrival times: send order.
-  CommBus fixed(3, {0.5, 0.0, 0.0}, kSeed);
+  CommBus fixed(3, channel(0.5, 0.0, 0.0), kSeed);
   fixed.broadcast(message_from(2, 1.0));
   fixed.broadcast(message_from(1, 1.0));
   const std::vector<SharedTrajectory> tied = fixed.deliver(0, 1.5);
@@ -151,7 +160,7 @@ TEST(CommBus, DeliversInArrivalOrderThenSendOrder) {
 }
 
 TEST(CommBus, OnlyMessagesArrivedByNowAreDelivered) {
-  CommBus bus(2, {0.3, 0.0, 0.0}, kSeed);
+  CommBus bus(2, channel(0.3, 0.0, 0.0), kSeed);
   bus.broadcast(message_from(0, 0.0));
   bus.broadcast(message_from(0, 0.5));
   ASSERT_EQ(bus.deliver(1, 0.5).size(), 1u);
@@ -159,17 +168,64 @@ TEST(CommBus, OnlyMessagesArrivedByNowAreDelivered) {
   EXPECT_EQ(bus.deliver(1, 0.8).size(), 1u);
 }
 
+// Offsets: sender 0 at +0.5 s, receiver 1 at -0.2 s, delay 0.1 s. Sent at run time 1.0: stamped
+// 1.5 in the sender's clock; arrives at run time 1.1, stamped 0.9 in the receiver's; the measured
+// age is 0.1 + (-0.2 - 0.5) = -0.6 s. Arrival itself is on the run's clock.
+TEST(CommBus, ClockOffsetsShiftTheStampsButNotTheArrival) {
+  CommOptions options;
+  options.delay = 0.1;
+  options.clock_offsets = {0.5, -0.2, 0.0};
+  CommBus bus(3, options, kSeed);
+  bus.broadcast(message_from(0, 1.0));
+  EXPECT_TRUE(bus.deliver(1, 1.0999).empty());
+  const std::vector<SharedTrajectory> got = bus.deliver(1, 1.1);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_DOUBLE_EQ(got[0].sent_time, 1.5);
+  EXPECT_DOUBLE_EQ(got[0].received_time, 0.9);
+  EXPECT_DOUBLE_EQ(got[0].received_time - got[0].sent_time, -0.6);
+  EXPECT_EQ(got[0].trajectory.start_time(), 1.0) << "trajectory times stay on the run's clock";
+  const std::vector<SharedTrajectory> third = bus.deliver(2, 1.1);
+  ASSERT_EQ(third.size(), 1u);
+  EXPECT_DOUBLE_EQ(third[0].received_time - third[0].sent_time, 0.1 - 0.5);
+}
+
+TEST(CommBus, ZeroOffsetsAreTheRunsClock) {
+  CommOptions zero;
+  zero.delay = 0.2;
+  zero.delay_jitter = 0.05;
+  zero.clock_offsets = {0.0, 0.0};
+  CommBus with(2, zero, kSeed);
+  CommBus without(2, channel(0.2, 0.05, 0.0), kSeed);
+  for (int k = 0; k < 50; ++k) {
+    with.broadcast(message_from(0, 0.1 * k));
+    without.broadcast(message_from(0, 0.1 * k));
+  }
+  const std::vector<SharedTrajectory> a = with.deliver(1, 100.0);
+  const std::vector<SharedTrajectory> b = without.deliver(1, 100.0);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].sent_time, b[i].sent_time);
+    EXPECT_EQ(a[i].received_time, b[i].received_time);
+  }
+}
+
 /// `action` throws std::invalid_argument whose message mentions `mentions`.
 #define EXPECT_INVALID(action, mentions) \
   EXPECT_THAT([&] { action; }, ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr(mentions)))
 
 TEST(CommBus, RejectsBadOptionsAndIndices) {
-  EXPECT_INVALID(CommBus(2, {-0.1, 0.0, 0.0}, kSeed), "delay");
-  EXPECT_INVALID(CommBus(2, {0.0, -1.0, 0.0}, kSeed), "delay_jitter");
-  EXPECT_INVALID(CommBus(2, {std::nan(""), 0.0, 0.0}, kSeed), "delay");
-  EXPECT_INVALID(CommBus(2, {0.0, 0.0, 1.5}, kSeed), "drop_rate");
-  EXPECT_INVALID(CommBus(2, {0.0, 0.0, std::nan("")}, kSeed), "drop_rate");
+  EXPECT_INVALID(CommBus(2, channel(-0.1, 0.0, 0.0), kSeed), "delay");
+  EXPECT_INVALID(CommBus(2, channel(0.0, -1.0, 0.0), kSeed), "delay_jitter");
+  EXPECT_INVALID(CommBus(2, channel(std::nan(""), 0.0, 0.0), kSeed), "delay");
+  EXPECT_INVALID(CommBus(2, channel(0.0, 0.0, 1.5), kSeed), "drop_rate");
+  EXPECT_INVALID(CommBus(2, channel(0.0, 0.0, std::nan("")), kSeed), "drop_rate");
   EXPECT_INVALID(CommBus(0, {}, kSeed), "agent_count");
+  CommOptions short_offsets;
+  short_offsets.clock_offsets = {0.1};
+  EXPECT_INVALID(CommBus(2, short_offsets, kSeed), "clock_offsets must hold one offset per agent (2), got 1");
+  CommOptions infinite_offset;
+  infinite_offset.clock_offsets = {0.0, std::numeric_limits<double>::infinity()};
+  EXPECT_INVALID(CommBus(2, infinite_offset, kSeed), "clock_offsets[1]");
   CommBus bus(2, {}, kSeed);
   EXPECT_INVALID(bus.broadcast(message_from(2, 0.0)), "sender 2");
   EXPECT_INVALID(bus.broadcast(message_from(-1, 0.0)), "sender -1");

@@ -100,7 +100,7 @@ TEST(UnknownKeys, NestedKeysNameTheirPath) {
 TEST(UnknownKeys, NoSuggestionWhenNothingIsClose) {
   const auto diagnostics = diagnostics_of(kMinimalPipeline + "comm: {xyzzy_quux: 1}\n");
   expect_diagnostic(diagnostics, "comm.xyzzy_quux", kAfterMinimal,
-                    {"unknown key 'xyzzy_quux'; known keys: delay, delay_jitter, drop_rate"});
+                    {"unknown key 'xyzzy_quux'; known keys: delay, delay_jitter, drop_rate, clock_offsets"});
 }
 
 TEST(UnknownKeys, InAnAgent) {
@@ -187,6 +187,17 @@ TEST(OutOfRange, ZeroStep) {
 TEST(OutOfRange, DropRateAboveOne) {
   expect_only_diagnostic(kMinimalPipeline + "comm: {drop_rate: 1.5}\n", "comm.drop_rate",
                          kAfterMinimal, {"out of range: expected real in [0, 1], got 1.5"});
+}
+
+TEST(OutOfRange, ClockOffsetsNotOnePerAgent) {
+  // kMinimalPipeline has one agent.
+  expect_only_diagnostic(kMinimalPipeline + "comm: {clock_offsets: [0.1, 0.2]}\n", "comm.clock_offsets",
+                         kAfterMinimal, {"expected one clock offset (s) per agent, in the order of agents (1), got 2"});
+}
+
+TEST(OutOfRange, ClockOffsetNotANumber) {
+  expect_only_diagnostic(kMinimalPipeline + "comm: {clock_offsets: [fast]}\n", "comm.clock_offsets",
+                         kAfterMinimal, {"fast"});
 }
 
 TEST(OutOfRange, EmptyLookaheads) {

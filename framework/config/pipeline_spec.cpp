@@ -65,11 +65,13 @@ PlanningSpec read_planning(Diagnostics& diagnostics, const Field& field) {
 }
 
 CommSpec read_comm(Diagnostics& diagnostics, const Field& field) {
-  MapReader mapping(diagnostics, field, {"delay", "delay_jitter", "drop_rate"});
+  MapReader mapping(diagnostics, field, {"delay", "delay_jitter", "drop_rate", "clock_offsets"});
   CommSpec comm;
   mapping.read("delay", real_rule("s").at_least(0.0), comm.delay);
   mapping.read("delay_jitter", real_rule("s").at_least(0.0), comm.delay_jitter);
   mapping.read("drop_rate", real_rule().at_least(0.0).at_most(1.0), comm.drop_rate);
+  mapping.read("clock_offsets", real_list_rule("s"), comm.clock_offsets);
+  comm.clock_offsets_at = mapping.field("clock_offsets").where;
   return comm;
 }
 
@@ -179,6 +181,15 @@ void check_agents(Diagnostics& diagnostics, const std::vector<ReadAgent>& agents
   }
 }
 
+/// comm.clock_offsets, when given, holds one offset per agent.
+void check_clock_offsets(Diagnostics& diagnostics, const PipelineSpec& spec) {
+  const std::size_t given = spec.comm.clock_offsets.size();
+  if (given == 0 || given == spec.agents.size()) return;
+  diagnostics.add(spec.comm.clock_offsets_at,
+                  "expected one clock offset (s) per agent, in the order of agents (" +
+                      std::to_string(spec.agents.size()) + "), got " + std::to_string(given));
+}
+
 /// world.layout.agent must name an agent; it defaults to the first one.
 void place_layout(Diagnostics& diagnostics, const detail::WorldSection& world, PipelineSpec& spec) {
   if (!spec.world || !spec.world->layout) return;
@@ -246,6 +257,7 @@ void read_sections(Diagnostics& diagnostics, MapReader& top, PipelineSpec& spec)
   for (const ReadAgent& agent : agents) spec.agents.push_back(agent.spec);
   spec.metrics = read_metrics(diagnostics, top.field("metrics"));
   check_agents(diagnostics, agents, spec);
+  check_clock_offsets(diagnostics, spec);
   place_layout(diagnostics, world, spec);
 }
 

@@ -67,6 +67,10 @@ struct CommSpec {
   double delay = 0.0;
   double delay_jitter = 0.0;
   double drop_rate = 0.0;
+  /// s, each agent's clock minus the run's, in the order of `agents`; empty: all 0
+  /// (comm/comm_bus.hpp says what they shift).
+  std::vector<double> clock_offsets;
+  SourceLocation clock_offsets_at;
 };
 
 struct AgentSpec {

@@ -52,7 +52,7 @@ planners:
   straight: {plugin: direct, v_max: 10.0}
 outputs:
   log: {plugin: run_log, directory: out}
-comm: {delay: 0.05, delay_jitter: 0.01, drop_rate: 0.1}
+comm: {delay: 0.05, delay_jitter: 0.01, drop_rate: 0.1, clock_offsets: [0.02, -0.01]}
 agents:
   - name: uav0
     start: [0, 0, 1]
@@ -107,6 +107,7 @@ TEST_F(CompletePipeline, ClockPlanningCommMetrics) {
   EXPECT_DOUBLE_EQ(spec_.comm.delay, 0.05);
   EXPECT_DOUBLE_EQ(spec_.comm.delay_jitter, 0.01);
   EXPECT_DOUBLE_EQ(spec_.comm.drop_rate, 0.1);
+  EXPECT_EQ(spec_.comm.clock_offsets, (std::vector<double>{0.02, -0.01}));
   EXPECT_EQ(spec_.metrics.lookaheads, (std::vector<double>{0.25, 1.5}));
 }
 
@@ -231,6 +232,7 @@ TEST(MinimalPipeline, DefaultsApply) {
   EXPECT_FALSE(spec.world);
   EXPECT_TRUE(spec.outputs.empty());
   EXPECT_DOUBLE_EQ(spec.comm.drop_rate, 0.0);
+  EXPECT_TRUE(spec.comm.clock_offsets.empty());
   EXPECT_EQ(spec.metrics.lookaheads, defaults.metrics.lookaheads);
   ASSERT_EQ(spec.agents.size(), 1u);
   const AgentSpec agent_defaults;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -18,7 +19,9 @@
 namespace foresight {
 namespace {
 
-/// A plan whose result becomes available (and is committed or refused) at commit_time.
+/// A plan whose result becomes available at commit_time: then published and validated, and
+/// either committed or refused at once, or (with a delay check) validated again at each of
+/// recheck_times and committed or refused at the last.
 struct PendingPlan {
   double started = 0.0;
   double commit_time = 0.0;
@@ -26,6 +29,14 @@ struct PendingPlan {
   double compute_seconds = 0.0;
   PlanResult result;
   std::vector<SharedTrajectory> arrived;  ///< received while the plan was in flight
+  bool published = false;                 ///< broadcast as not committed; in its delay check
+  std::vector<double> recheck_times;      ///< the delay check's validate() instants, on the grid
+  std::size_t next_recheck = 0;
+
+  /// When the host must next act on this plan.
+  double due() const { return published ? recheck_times[next_recheck] : commit_time; }
+  /// When it is committed if nothing refuses it.
+  double final_time() const { return recheck_times.empty() ? commit_time : recheck_times.back(); }
 };
 
 struct AgentRun {
@@ -68,8 +79,7 @@ class RunLoop {
         spec_(pipeline.spec),
         step_(spec_.clock.step),
         clock_(make_clock(spec_.clock)),
-        comm_(spec_.agents.size(), {spec_.comm.delay, spec_.comm.delay_jitter, spec_.comm.drop_rate},
-              derive_seed(pipeline.seed, "comm")),
+        comm_(spec_.agents.size(), comm_options(spec_.comm), derive_seed(pipeline.seed, "comm")),
         metrics_(metrics_setup(spec_), spec_.metrics.lookaheads, 0.0) {
     agents_.reserve(spec_.agents.size());
     for (std::size_t i = 0; i < spec_.agents.size(); ++i) agents_.emplace_back(spec_.agents[i], pipeline.agents[i]);
@@ -100,6 +110,15 @@ class RunLoop {
   }
 
  private:
+  static CommOptions comm_options(const CommSpec& comm) {
+    CommOptions options;
+    options.delay = comm.delay;
+    options.delay_jitter = comm.delay_jitter;
+    options.drop_rate = comm.drop_rate;
+    options.clock_offsets = comm.clock_offsets;
+    return options;
+  }
+
   static std::vector<AgentMetricsSetup> metrics_setup(const PipelineSpec& spec) {
     std::vector<AgentMetricsSetup> setup;
     for (const AgentSpec& agent : spec.agents) setup.push_back({agent.name, agent.radius, agent.goal, agent.goal_tolerance});
@@ -130,7 +149,7 @@ class RunLoop {
     }
     for (std::size_t i = 0; i < agents_.size(); ++i) {
       AgentRun& agent = agents_[i];
-      if (agent.pending && agent.pending->commit_time <= t + kTimeEpsilon) commit(static_cast<AgentIndex>(i), agent, t);
+      if (agent.pending && agent.pending->due() <= t + kTimeEpsilon) advance(static_cast<AgentIndex>(i), agent, t);
       if (!agent.pending && !metrics_.reached_goal(static_cast<AgentIndex>(i)) && t >= agent.next_replan - kTimeEpsilon)
         replan(static_cast<AgentIndex>(i), agent, t);
     }
@@ -180,7 +199,9 @@ class RunLoop {
         return agent.plugins.planner.plugin->plan(problem, Deadline::in_seconds(spec_.planning.budget));
       });
     } catch (const PluginError& error) {
-      pending.result = PlanResult{PlanStatus::crash, Trajectory(), {}, error.what()};
+      pending.result = PlanResult();
+      pending.result.status = PlanStatus::crash;
+      pending.result.message = error.what();
     }
     pending.compute_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     agent.last_compute_seconds = pending.compute_seconds;
@@ -188,25 +209,67 @@ class RunLoop {
     pending.commit_time = on_grid(t + pending.charged_latency);
     agent.pending = std::move(pending);
     agent.next_replan = t + agent.spec.replan_period;
-    if (agent.pending->commit_time <= t + kTimeEpsilon) commit(index, agent, t);
+    if (agent.pending->commit_time <= t + kTimeEpsilon) advance(index, agent, t);
   }
 
-  void commit(AgentIndex index, AgentRun& agent, double t) {
+  /// The second phase of the commit at the plan's commit time (publish, validate) and at each of
+  /// its delay check's instants (validate again); the plan is settled at the first refusal or
+  /// after the last validation.
+  void advance(AgentIndex index, AgentRun& agent, double t) {
     // Commits of other agents earlier in this same instant have been broadcast by now: deliver
     // them first, so that two agents never both validate against each other's old trajectories.
     receive(index, agent, t);
+    PendingPlan& pending = *agent.pending;
+    const PlanResult& result = pending.result;
+    std::string refusal;
+    if (!pending.published) {
+      refusal = publication_refusal(result);
+      if (refusal.empty()) {
+        broadcast(index, result.trajectory, false, t);
+        pending.published = true;
+        pending.recheck_times = recheck_times(result.delay_check, t);
+        refusal = validation_refusal(agent, result.trajectory, pending.arrived);
+      }
+    } else {
+      ++pending.next_recheck;
+      refusal = validation_refusal(agent, result.trajectory, pending.arrived);
+    }
+    if (refusal.empty() && pending.next_recheck < pending.recheck_times.size()) return;
+    settle(index, agent, t, refusal);
+  }
+
+  static std::string publication_refusal(const PlanResult& result) {
+    if (!has_solution(result.status))
+      return std::string("no solution (") + to_string(result.status) + ")" +
+             (result.message.empty() ? "" : ": " + result.message);
+    const DelayCheck& check = result.delay_check;
+    if (!(std::isfinite(check.duration) && check.duration >= 0.0) || (check.duration > 0.0 && check.rechecks < 1))
+      return fmt::format("the planner asked for an invalid delay check (duration {} s, {} rechecks; allowed: a "
+                         "finite duration >= 0, and at least one recheck when it is > 0)",
+                         check.duration, check.rechecks);
+    return {};
+  }
+
+  /// The delay check's instants after publication at t: `rechecks` evenly spaced over its
+  /// duration, the last at its end, each on the step grid (instants that round to the same step
+  /// are one).
+  std::vector<double> recheck_times(const DelayCheck& check, double t) const {
+    std::vector<double> times;
+    if (check.duration <= 0.0) return times;
+    for (int k = 1; k <= check.rechecks; ++k)
+      times.push_back(on_grid(t + check.duration * static_cast<double>(k) / static_cast<double>(check.rechecks)));
+    times.erase(std::unique(times.begin(), times.end()), times.end());
+    return times;
+  }
+
+  /// Commits the pending plan unless `refusal` (or the host's own commit check) says no, then
+  /// records it.
+  void settle(AgentIndex index, AgentRun& agent, double t, std::string refusal) {
     PendingPlan pending = std::move(*agent.pending);
     agent.pending.reset();
     const PlanResult& result = pending.result;
-    std::string refusal;
-    if (!has_solution(result.status)) {
-      refusal = std::string("no solution (") + to_string(result.status) + ")" +
-                (result.message.empty() ? "" : ": " + result.message);
-    } else {
-      broadcast(index, result.trajectory, false, t);
-      refusal = validation_refusal(agent, result.trajectory, pending.arrived);
-      if (refusal.empty()) refusal = commit_refusal(agent.committed, result.trajectory, pending.commit_time);
-    }
+    const double commit_time = pending.final_time();
+    if (refusal.empty()) refusal = commit_refusal(agent.committed, result.trajectory, commit_time);
     if (refusal.empty()) {
       const double start = result.trajectory.start_time();
       agent.committed = agent.committed.without_past(t).spliced(start, result.trajectory);
@@ -220,7 +283,7 @@ class RunLoop {
     record.agent = index;
     record.status = result.status;
     record.committed = refusal.empty();
-    record.commit_time = pending.commit_time;
+    record.commit_time = commit_time;
     record.reason = refusal;
     record.trajectory = result.trajectory;
     for (auto& output : pipeline_.outputs) call_plugin(output.who, "on_plan()", [&] { output.plugin->on_plan(record); });

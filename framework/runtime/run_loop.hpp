@@ -4,10 +4,14 @@
 //   1. sensing: the source's measurements taken up to t;
 //   2. comm: each agent receives the trajectories that have reached it by t;
 //   3. perception and tracking: each agent's perception gate and track manager (Algorithm 1);
-//   4. commits due at t: the second phase of the two-phase commit (validate, check, splice,
-//      broadcast) for plans whose latency has elapsed, one agent after the other, each seeing
-//      the commits broadcast before it in the same instant;
-//   5. replans due at t: forecasts from every track, plan(), and the commit scheduled at
+//   4. commits due at t: the second phase of the two-phase commit (publish the candidate as not
+//      committed, validate, check, splice, broadcast committed) for plans whose latency has
+//      elapsed, one agent after the other, each seeing the commits broadcast before it in the
+//      same instant. A plan with a delay check (planner.hpp, DelayCheck) is published and
+//      validated then, validated again at each of its instants while the agent flies its
+//      committed trajectory (no replan meanwhile), and spliced, checked and broadcast committed
+//      only after the last; a rejection at any instant discards it;
+//   5. replans due at t (for agents with no plan pending): forecasts from every track, plan(), and the commit scheduled at
 //      t + latency (rounded up to a step), where latency is fixed or the measured compute time;
 //   6. outputs: the step's truth and measurements;
 //   7. metrics over [t, t + step].

@@ -13,6 +13,10 @@
 //   3. only if validate accepts, and the candidate starts at or after problem.earliest_start on the
 //      committed trajectory (position, velocity and acceleration continuous), does the host commit
 //      it and broadcast it as committed. The host never commits an unvalidated candidate.
+// A plan may ask for RMADER's delay check (PlanResult::delay_check): between steps 2 and 3 the
+// host keeps flying the committed trajectory for the check's duration and calls validate() again
+// at each of its instants, with everything that arrived so far; any rejection discards the
+// candidate, which must then start no earlier than earliest_start + the duration.
 #pragma once
 
 #include <string>
@@ -87,11 +91,21 @@ struct PlanStats {
   std::vector<PlanPhase> phases;  ///< wall time per phase, as the planner measured it
 };
 
+/// RMADER's delay check as a plan asks for it. After publishing the candidate as not committed
+/// (and its first validate()), the host keeps flying the committed trajectory for `duration` s and
+/// calls validate() at `rechecks` evenly spaced instants over it, the last at its end (each rounded
+/// up to the host's step). Zero duration: no delay check (MADER's single validate()).
+struct DelayCheck {
+  double duration = 0.0;  ///< s, finite and >= 0
+  int rechecks = 0;       ///< >= 1 when duration > 0
+};
+
 struct PlanResult {
   PlanStatus status = PlanStatus::infeasible;
   Trajectory trajectory;  ///< the candidate, when has_solution(status)
   PlanStats stats;
   std::string message;    ///< why, for failures
+  DelayCheck delay_check;
 };
 
 struct Validation {
@@ -104,7 +118,9 @@ class Planner : public Plugin {
   static constexpr PluginKind kKind = PluginKind::planner;
   PluginKind kind() const final { return kKind; }
   virtual PlanResult plan(const PlanningProblem& problem, const Deadline& deadline) = 0;
-  /// Phase two of the commit; `arrived` holds the trajectories received while planning.
+  /// Phase two of the commit; `arrived` holds the trajectories received since plan() began: at the
+  /// publication instant those received while planning, at each delay-check instant (if the plan
+  /// asked for one) also those received since, in order.
   virtual Validation validate(const PlanningProblem& problem, const Trajectory& candidate,
                               const std::vector<SharedTrajectory>& arrived) {
     (void)problem;

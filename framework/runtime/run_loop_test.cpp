@@ -1,0 +1,206 @@
+// The run loop's delay-check protocol (planner.hpp, DelayCheck) with fake planners: a candidate is
+// published not committed, validated at each delay-check instant while the agent flies its old
+// trajectory, committed only at the end, and discarded when a validation at any instant rejects.
+//
+// The timeline of every test: step 0.01 s, a fixed planning latency of 0.05 s, one replan each at
+// t = 0, a comm delay of 0.03 s. The candidate is ready (and published) at 0.05; a delay check of
+// 0.1 s with 5 rechecks validates again at 0.07, 0.09, 0.11, 0.13 and 0.15 and commits at 0.15.
+#include "runtime/run_loop.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "config/pipeline_spec.hpp"
+#include "runtime/pipeline.hpp"
+
+namespace foresight {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+
+constexpr double kLatency = 0.05;
+constexpr double kCommDelay = 0.03;
+constexpr double kDelayCheck = 0.1;
+constexpr int kRechecks = 5;
+constexpr double kTolerance = 1e-9;
+
+/// 1 m along x over 1 s, rest to rest: x(s) = 10 s^3 - 15 s^4 + 6 s^5 (zero velocity and
+/// acceleration at both ends), from `from` at `start`, then rest.
+Trajectory rest_to_rest_metre(double start, const Vec3& from) {
+  TrajectoryPiece move;
+  move.start_time = start;
+  move.duration = 1.0;
+  move.position.col(0) = from;
+  move.position(0, 3) = 10.0;
+  move.position(0, 4) = -15.0;
+  move.position(0, 5) = 6.0;
+  TrajectoryPiece rest;
+  rest.start_time = start + 1.0;
+  rest.position.col(0) = from + Vec3::UnitX();
+  return Trajectory({move, rest});
+}
+
+/// Plans the metre above, starting `start_delay` after the host's earliest start, asks for the
+/// given delay check and records what each validate() saw. With `reject_candidates`, a validation
+/// rejects as soon as another agent's uncommitted candidate has arrived (a conflict, for the test).
+class ScriptedPlanner final : public Planner {
+ public:
+  ScriptedPlanner(DelayCheck check, double start_delay, bool reject_candidates)
+      : check_(check), start_delay_(start_delay), reject_candidates_(reject_candidates) {}
+  ParamSchema parameters() const override { return {}; }
+  void configure(const Params&, const PluginContext&) override {}
+  PlanResult plan(const PlanningProblem& problem, const Deadline&) override {
+    PlanResult result;
+    result.status = PlanStatus::exact;
+    result.trajectory = rest_to_rest_metre(problem.earliest_start + start_delay_, problem.state.position);
+    result.delay_check = check_;
+    return result;
+  }
+  Validation validate(const PlanningProblem&, const Trajectory&, const std::vector<SharedTrajectory>& arrived) override {
+    arrived_per_call.push_back(arrived.size());
+    for (const SharedTrajectory& message : arrived)
+      if (reject_candidates_ && !message.committed) return {false, "a candidate of agent " + std::to_string(message.agent)};
+    return {};
+  }
+  std::vector<std::size_t> arrived_per_call;
+
+ private:
+  DelayCheck check_;
+  double start_delay_;
+  bool reject_candidates_;
+};
+
+class NoSensing final : public Sensing {
+ public:
+  ParamSchema parameters() const override { return {}; }
+  void configure(const Params&, const PluginContext&) override {}
+  void poll(double, std::vector<Measurement>&) override {}
+};
+
+class NoPredictor final : public Predictor {
+ public:
+  ParamSchema parameters() const override { return {}; }
+  void configure(const Params&, const PluginContext&) override {}
+  std::unique_ptr<TrackFilter> create_filter(const Measurement&) override { return nullptr; }
+};
+
+/// Keeps every plan record, and where each agent is at every step.
+class Recorder final : public Output {
+ public:
+  ParamSchema parameters() const override { return {}; }
+  void configure(const Params&, const PluginContext&) override {}
+  void on_plan(const PlanRecord& plan) override { plans.push_back(plan); }
+  void on_step(const StepRecord& step) override { steps.push_back(step); }
+  const StepRecord& step_at(double t) const {
+    for (const StepRecord& step : steps)
+      if (std::abs(step.time - t) < 1e-6) return step;
+    throw std::out_of_range("no step at t = " + std::to_string(t));
+  }
+  std::vector<PlanRecord> plans;
+  std::vector<StepRecord> steps;
+};
+
+const std::string kTwoAgents =
+    "clock: {mode: sim, step: 0.01, max_duration: 1.5}\n"
+    "planning: {latency: fixed, fixed_latency: 0.05, budget: 1.0}\n"
+    "sensing: {plugin: none}\n"
+    "predictors: {none: {plugin: none}}\n"
+    "planners: {scripted: {plugin: scripted}}\n"
+    "comm: {delay: 0.03}\n"
+    "agents:\n"
+    "  - {name: uav0, start: [0, 0, 1], goal: [50, 0, 1], replan_period: 10, predictor: none, planner: scripted}\n"
+    "  - {name: uav1, start: [0, 5, 1], goal: [50, 5, 1], replan_period: 10, predictor: none, planner: scripted}\n";
+
+struct ScriptedRun {
+  std::vector<std::shared_ptr<ScriptedPlanner>> planners;
+  std::shared_ptr<Recorder> recorder = std::make_shared<Recorder>();
+  RunMetrics metrics;
+};
+
+ScriptedRun run_with(const std::vector<std::shared_ptr<ScriptedPlanner>>& planners) {
+  ScriptedRun run;
+  run.planners = planners;
+  Pipeline pipeline;
+  pipeline.spec = parse_pipeline(kTwoAgents, "two_agents.yaml", ".");
+  pipeline.seed = 1;
+  pipeline.sensing = {"sensing", nullptr, std::make_shared<NoSensing>()};
+  for (std::size_t i = 0; i < planners.size(); ++i)
+    pipeline.agents.push_back({{"predictor", nullptr, std::make_shared<NoPredictor>()}, {"planner", nullptr, planners[i]}});
+  pipeline.outputs.push_back({"recorder", nullptr, run.recorder});
+  run.metrics = run_pipeline(pipeline);
+  return run;
+}
+
+const PlanRecord& plan_of(const ScriptedRun& run, AgentIndex agent) {
+  for (const PlanRecord& plan : run.recorder->plans)
+    if (plan.agent == agent) return plan;
+  throw std::out_of_range("no plan of agent " + std::to_string(agent));
+}
+
+const DelayCheck kCheck{kDelayCheck, kRechecks};
+
+TEST(RunLoopDelayCheck, TheCandidateIsCommittedAndFlownOnlyAfterTheCheck) {
+  const auto planner = std::make_shared<ScriptedPlanner>(kCheck, kDelayCheck, false);
+  const ScriptedRun run = run_with({planner, std::make_shared<ScriptedPlanner>(kCheck, kDelayCheck, false)});
+  const PlanRecord& plan = plan_of(run, 0);
+  EXPECT_TRUE(plan.committed) << plan.reason;
+  EXPECT_NEAR(plan.commit_time, kLatency + kDelayCheck, kTolerance);
+  // Validated at publication, then at each of the 5 instants. The other agent's start message
+  // (t = 0) arrived at 0.03, while planning; its candidate (published at 0.05) at 0.08.
+  EXPECT_THAT(planner->arrived_per_call, ElementsAre(1u, 1u, 2u, 2u, 2u, 2u));
+  // Until the commit the agent holds its start; then it flies the metre from 0.15 on:
+  // x(0.5) = 10/8 - 15/16 + 6/32 = 0.5.
+  EXPECT_EQ(run.recorder->step_at(0.14).agents[0].position, Vec3(0, 0, 1));
+  EXPECT_NEAR(run.recorder->step_at(0.65).agents[0].position.x(), 0.5, 1e-9);
+  EXPECT_EQ(run.metrics.agents[0].commits, 1);
+}
+
+TEST(RunLoopDelayCheck, AConflictArrivingDuringTheCheckDiscardsTheCandidate) {
+  const auto accepting = std::make_shared<ScriptedPlanner>(kCheck, kDelayCheck, false);
+  const auto rejecting = std::make_shared<ScriptedPlanner>(kCheck, kDelayCheck, true);
+  const ScriptedRun run = run_with({accepting, rejecting});
+  // uav0's candidate reaches uav1 at 0.08: uav1's checks at 0.05 and 0.07 pass, the one at 0.09
+  // rejects, and no later one is made.
+  EXPECT_THAT(rejecting->arrived_per_call, ElementsAre(1u, 1u, 2u));
+  const PlanRecord& refused = plan_of(run, 1);
+  EXPECT_FALSE(refused.committed);
+  EXPECT_THAT(refused.reason, HasSubstr("rejected by the planner's validation: a candidate of agent 0"));
+  EXPECT_EQ(run.recorder->step_at(1.0).agents[1].position, Vec3(0, 5, 1)) << "uav1 moved on a discarded candidate";
+  EXPECT_EQ(run.metrics.agents[1].commits, 0);
+  EXPECT_TRUE(plan_of(run, 0).committed);
+}
+
+TEST(RunLoopDelayCheck, ACandidateStartingBeforeTheCheckEndsIsRefusedAsLate) {
+  // Starts at the earliest start (0.05), as if there were no delay check: it cannot be committed
+  // at 0.15.
+  const auto hasty = std::make_shared<ScriptedPlanner>(kCheck, 0.0, false);
+  const ScriptedRun run = run_with({hasty, std::make_shared<ScriptedPlanner>(kCheck, kDelayCheck, false)});
+  const PlanRecord& plan = plan_of(run, 0);
+  EXPECT_FALSE(plan.committed);
+  EXPECT_THAT(plan.reason, HasSubstr("late: the candidate starts at t = 0.0500 s, before it could be committed at t = 0.1500 s"));
+}
+
+TEST(RunLoopDelayCheck, WithoutACheckTheCandidateIsCommittedAtOnce) {
+  const auto planner = std::make_shared<ScriptedPlanner>(DelayCheck{}, 0.0, false);
+  const ScriptedRun run = run_with({planner, std::make_shared<ScriptedPlanner>(DelayCheck{}, 0.0, false)});
+  EXPECT_THAT(planner->arrived_per_call, ElementsAre(1u));
+  EXPECT_TRUE(plan_of(run, 0).committed);
+  EXPECT_NEAR(plan_of(run, 0).commit_time, kLatency, kTolerance);
+}
+
+TEST(RunLoopDelayCheck, AnInvalidCheckIsRefusedNamingWhatIsAllowed) {
+  const auto planner = std::make_shared<ScriptedPlanner>(DelayCheck{kDelayCheck, 0}, kDelayCheck, false);
+  const ScriptedRun run = run_with({planner, std::make_shared<ScriptedPlanner>(kCheck, kDelayCheck, false)});
+  EXPECT_TRUE(planner->arrived_per_call.empty()) << "an invalid candidate is neither published nor validated";
+  EXPECT_THAT(plan_of(run, 0).reason, HasSubstr("at least one recheck when it is > 0"));
+}
+
+}  // namespace
+}  // namespace foresight
