@@ -1,4 +1,4 @@
-# plugins/planners/mader: MADER (and, later, RMADER) in one plugin library.
+# plugins/planners/mader: MADER and RMADER in one plugin library (plugins `mader` and `rmader`).
 #   core/spline        clamped uniform cubic B-splines, MINVO/Bezier/B-spline bases, time allocation
 #   core/separation    separating planes between point sets, obstacle and agent hulls per interval
 #   core/problem       SplineProblem: one replan as the search and the optimisers see it (header)
@@ -14,11 +14,12 @@ add_subdirectory(core/search)
 add_subdirectory(core/optimization)
 add_subdirectory(core/replan)
 
-add_library(foresight_mader_core STATIC mader_planner.cpp)
+add_library(foresight_mader_core STATIC mader_planner.cpp rmader_planner.cpp)
 target_include_directories(foresight_mader_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(foresight_mader_core PUBLIC foresight_mader_replan PRIVATE foresight_warnings)
 set_target_properties(foresight_mader_core PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
                       VISIBILITY_INLINES_HIDDEN ON)
 foresight_add_plugin(foresight_mader SOURCES plugin.cpp LIBS foresight_mader_core)
+foresight_add_test(rmader_planner_test SOURCES rmader_planner_test.cpp LIBS foresight_mader_core)
 
 foresight_add_benchmark(mader_benchmark SOURCES mader_benchmark.cpp LIBS foresight_mader_replan foresight_planner_common)

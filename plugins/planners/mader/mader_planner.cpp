@@ -26,7 +26,7 @@ PlanResult MaderPlanner::plan(const PlanningProblem& problem, const Deadline& de
 Validation MaderPlanner::validate(const PlanningProblem& problem, const Trajectory&,
                                   const std::vector<SharedTrajectory>& arrived) {
   const std::string conflict = replanner_->conflict(arrived, problem.radius);
-  return {conflict.empty(), conflict};
+  return {conflict.empty(), conflict.empty() ? conflict : conflict + " received while planning"};
 }
 
 }  // namespace foresight::mader

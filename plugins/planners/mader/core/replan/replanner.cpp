@@ -185,14 +185,14 @@ std::string Replanner::bound_positions(const PlanningProblem& problem, const Vec
   return {};
 }
 
-PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadline) {
+PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadline, const ReplanRequest& request) {
   const Stopwatch total;
   ++replans_;
   if (!problem.goal.allFinite() || !(problem.radius >= 0.0) || problem.committed.empty())
     return failure(PlanStatus::invalid_input, "the problem has a non-finite goal, a negative radius or no committed trajectory");
 
-  const double t_a =
-      std::max(problem.earliest_start, problem.now + options_.factor_alpha * (problem.earliest_start - problem.now));
+  const double ready = problem.earliest_start + request.commit_delay;
+  const double t_a = std::max(ready, problem.now + options_.factor_alpha * (ready - problem.now));
   const TrajectoryPoint a = problem.committed.at(t_a);
   const Vec3 committed_end = problem.committed.position(problem.committed.end_time());
   if ((committed_end - problem.goal).norm() <= options_.goal_radius) return keep_committed(problem, t_a);
@@ -215,14 +215,14 @@ PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadl
   const double budget = std::clamp(t_a - problem.now, options_.min_budget, options_.max_budget);
   // The retries share the replan's budget; without a real-time budget only the host's deadline.
   const Deadline replan_deadline = options_.realtime_budget ? within(budget, deadline) : deadline;
-  PlanResult result = attempt(problem, problem.obstacles, replan_deadline);
+  PlanResult result = attempt(problem, problem.obstacles, replan_deadline, request);
   // Halve the uncertainty until a plan respects it or the cap is reached: the plan keeps as much
   // of the forecast's uncertainty as the obstacles leave room for.
   const std::string full_failure = result.message;
   double cap = largest_uncertainty(problem.obstacles);
   while (!has_solution(result.status) && result.status != PlanStatus::timeout && cap > options_.uncertainty_cap) {
     cap = std::max(cap / 2.0, options_.uncertainty_cap);
-    PlanResult capped = attempt(problem, capped_uncertainty(problem.obstacles, cap), replan_deadline);
+    PlanResult capped = attempt(problem, capped_uncertainty(problem.obstacles, cap), replan_deadline, request);
     capped.stats.phases.insert(capped.stats.phases.begin(), result.stats.phases.begin(), result.stats.phases.end());
     capped.stats.iterations += result.stats.iterations;
     capped.message = has_solution(capped.status)
@@ -256,13 +256,16 @@ std::vector<Forecast> Replanner::capped_uncertainty(const std::vector<Forecast>&
 }
 
 PlanResult Replanner::attempt(const PlanningProblem& problem, const std::vector<Forecast>& obstacles,
-                              const Deadline& deadline) {
+                              const Deadline& deadline, const ReplanRequest& request) {
   spline_problem_.obstacles.clear();
   const double own_radius = problem.radius + options_.inflation;
   const Vec3& a = spline_problem_.p0;
   for (const Forecast& forecast : obstacles) add_relevant(obstacle_hulls(forecast, spline_problem_.grid, own_radius, options_.uncertainty_inflation), a);
-  for (const SharedTrajectory& other : problem.others)
-    if (other.committed) add_relevant(agent_hulls(other, spline_problem_.grid, own_radius), a);
+  if (request.agents)
+    for (const SharedTrajectory& other : *request.agents) add_relevant(agent_hulls(other, spline_problem_.grid, own_radius), a);
+  else
+    for (const SharedTrajectory& other : problem.others)
+      if (other.committed) add_relevant(agent_hulls(other, spline_problem_.grid, own_radius), a);
 
   const double budget = deadline.remaining_seconds();
   const Stopwatch search_time;
@@ -310,17 +313,18 @@ PlanResult Replanner::attempt(const PlanningProblem& problem, const std::vector<
   return result;
 }
 
-std::string Replanner::conflict(const std::vector<SharedTrajectory>& others, double own_radius) {
+std::string Replanner::conflict(const std::vector<SharedTrajectory>& others, double own_radius,
+                                CheckedTrajectories checked) {
   if (!last_) return {};
   for (const SharedTrajectory& other : others) {
-    if (!other.committed) continue;
+    if (!other.committed && checked == CheckedTrajectories::committed) continue;
     const IntervalHulls hulls = agent_hulls(other, last_->grid, own_radius + options_.inflation);
     for (int j = 0; j < last_->grid.intervals; ++j) {
       const Eigen::Matrix<double, 3, 4> own =
           last_->control_points.middleCols<4>(j) * basis_.position_vertices(j, options_.basis);
       if (!separator_.separate(hulls[static_cast<std::size_t>(j)], own))
-        return "conflicts in interval " + std::to_string(j) + " with the trajectory of agent " +
-               std::to_string(other.agent) + " received while planning";
+        return "conflicts in interval " + std::to_string(j) + " with the " +
+               (other.committed ? "committed" : "uncommitted") + " trajectory of agent " + std::to_string(other.agent);
     }
   }
   return {};

@@ -1,9 +1,11 @@
 // Replanner: one MADER replan from the host's PlanningProblem to a candidate trajectory, and the
-// check of that candidate against trajectories that arrived while it was planned.
+// check of that candidate against other agents' trajectories. mader and rmader share it; a
+// ReplanRequest says where RMADER departs (what it avoids, how late its plan may start).
 //
 // A replan (mader-rmader-notes section 2, with the POF+MADER forecasts of the paper's IV-C):
 //   1. the start point A on the committed trajectory, factor_alpha expected latencies ahead of now
-//      (never before problem.earliest_start), and the state there;
+//      (never before problem.earliest_start), and the state there; with a commit delay (RMADER's
+//      delay check) the latency counts the delay too, and A is never before earliest_start + it;
 //   2. if the committed trajectory already ends within goal_radius of the goal, keep it;
 //   3. the sub-goal G: the goal, or its projection onto the planning sphere of radius R_a around A;
 //      with a workspace, the box shrunk by the radius bounds every position control point, and
@@ -13,8 +15,8 @@
 //   4. time allocation: factor_alloc (or factor_alloc_close near the goal) times the
 //      time-optimal double-integrator time from A to G, split into num_pol intervals, shortened
 //      if needed so that the second velocity control point respects v_max;
-//   5. hulls per interval of every forecast obstacle and every other agent's committed trajectory,
-//      inflated by the own radius (plus `inflation`); those that cannot reach the cube of
+//   5. hulls per interval of every forecast obstacle and every other agent's committed trajectory
+//      (with a request's agents: every trajectory listed, committed or not), inflated by the own radius (plus `inflation`); those that cannot reach the cube of
 //      half-side R_a around A in any interval are dropped;
 //   6. the octopus search (kappa of the budget), then the optimiser (mu of the budget); when the
 //      optimiser fails but the search's guess is collision-free and feasible, the guess is used;
@@ -42,17 +44,31 @@
 
 namespace foresight::mader {
 
+/// How a replan departs from MADER's. The default is MADER.
+struct ReplanRequest {
+  /// The other agents' trajectories to avoid, committed or not (RMADER's store); null: the
+  /// committed ones among problem.others (MADER).
+  const std::vector<SharedTrajectory>* agents = nullptr;
+  /// s the candidate is held after it is ready before it can be committed (RMADER's delay check).
+  double commit_delay = 0.0;
+};
+
+/// Which of a list of other agents' trajectories a conflict check tests.
+enum class CheckedTrajectories { committed, all };
+
 class Replanner {
  public:
   /// Throws std::invalid_argument for options no optimiser accepts (e.g. an unknown NLopt name).
   Replanner(const MaderOptions& options, std::uint64_t seed);
 
-  PlanResult plan(const PlanningProblem& problem, const Deadline& deadline);
+  PlanResult plan(const PlanningProblem& problem, const Deadline& deadline, const ReplanRequest& request = {});
 
-  /// Why the last candidate conflicts with one of `others` (committed agent trajectories), or an
-  /// empty string: MADER's check against what was received while planning. Separation is tested
-  /// per interval between the candidate's hulls and the other's, inflated by both radii.
-  std::string conflict(const std::vector<SharedTrajectory>& others, double own_radius);
+  /// Why the last candidate conflicts with one of `others` (the committed ones, or all), or an
+  /// empty string: MADER's check against what was received while planning, and RMADER's delay
+  /// check against everything stored. Separation is tested per interval between the candidate's
+  /// hulls and the other's, inflated by both radii (and `inflation`).
+  std::string conflict(const std::vector<SharedTrajectory>& others, double own_radius,
+                       CheckedTrajectories checked = CheckedTrajectories::committed);
 
   const MaderOptions& options() const { return options_; }
 
@@ -68,7 +84,8 @@ class Replanner {
   void add_relevant(IntervalHulls hulls, const Vec3& centre);
   /// Steps 5 to 8 against `obstacles`, from the grid and start state already in spline_problem_;
   /// the status is `approximate` on success (plan() decides between exact and approximate).
-  PlanResult attempt(const PlanningProblem& problem, const std::vector<Forecast>& obstacles, const Deadline& deadline);
+  PlanResult attempt(const PlanningProblem& problem, const std::vector<Forecast>& obstacles, const Deadline& deadline,
+                     const ReplanRequest& request);
   /// The largest sqrt(lambda_max(P)) over every forecast point.
   static double largest_uncertainty(const std::vector<Forecast>& obstacles);
   static std::vector<Forecast> capped_uncertainty(const std::vector<Forecast>& obstacles, double cap);

@@ -132,6 +132,41 @@ TEST(Replanner, ReportsTheConflictWithATrajectoryReceivedWhilePlanning) {
   EXPECT_EQ(replanner.conflict({blocker}, problem.radius), "") << "MADER ignores uncommitted candidates";
 }
 
+TEST(Replanner, ACommitDelayMovesTheStartByFactorAlphaTimesTheLongerLatency) {
+  Replanner replanner(arriving_options(), 1);
+  // Ready at earliest_start + delay = 0.05 + 0.1; A at 1.5 * 0.15 = 0.225.
+  const PlanResult result =
+      replanner.plan(hovering_at(Vec3(0, 0, 1), Vec3(90, 0, 1)), Deadline::in_seconds(1.0), ReplanRequest{nullptr, 0.1});
+  ASSERT_TRUE(has_solution(result.status)) << result.message;
+  EXPECT_NEAR(result.trajectory.start_time(), 0.225, 1e-12);
+}
+
+TEST(Replanner, ARequestsAgentsAreAvoidedCommittedOrNot) {
+  // A candidate of agent 3 standing 2 m down the route: MADER ignores it, a request listing it
+  // plans around it, and the check of every trajectory reports the conflict of MADER's plan.
+  SharedTrajectory candidate;
+  candidate.agent = 3;
+  candidate.radius = 0.15;
+  candidate.committed = false;
+  candidate.trajectory = Trajectory::hold(0.0, Vec3(2.0, 0, 1));
+  const std::vector<SharedTrajectory> stored{candidate};
+  PlanningProblem problem = hovering_at(Vec3(0, 0, 1), Vec3(90, 0, 1));
+  problem.others = stored;
+
+  Replanner mader(arriving_options(), 1);
+  ASSERT_TRUE(has_solution(mader.plan(problem, Deadline::in_seconds(1.0)).status));
+  EXPECT_EQ(mader.conflict(stored, problem.radius), "");
+  EXPECT_THAT(mader.conflict(stored, problem.radius, CheckedTrajectories::all),
+              HasSubstr("with the uncommitted trajectory of agent 3"));
+
+  Replanner rmader(arriving_options(), 1);
+  const PlanResult avoiding = rmader.plan(problem, Deadline::in_seconds(1.0), ReplanRequest{&stored, 0.0});
+  ASSERT_TRUE(has_solution(avoiding.status)) << avoiding.message;
+  EXPECT_EQ(rmader.conflict(stored, problem.radius, CheckedTrajectories::all), "");
+  for (double t = avoiding.trajectory.start_time(); t <= avoiding.trajectory.end_time(); t += 0.001)
+    EXPECT_GE((avoiding.trajectory.position(t) - Vec3(2.0, 0, 1)).norm(), 0.3 - 1e-9) << "t = " << t;
+}
+
 /// A slab across the route from (0, 0, 1) to (3, 0, 1), wider than the planning sphere: with the
 /// agent's radius it leaves the centre 0.25 m of room below the route and 0.85 m above it.
 Forecast slab_across_the_route() {
