@@ -201,20 +201,24 @@ ModeInnovation innovation_of(const ModeBelief& prior, const Vec3& z, const Mat3&
 
 /// Whether `a` has a Cholesky factor (every pivot positive and finite): the test of kf_cv's
 /// covariance guard, written out for a fixed size because Eigen's LLT takes its generic path on
-/// these blocks, which made the test a tenth of the update. Only a block that fails it goes on
-/// to kf_cv::ensure_positive_definite, which repeats Eigen's test before it repairs anything.
+/// these blocks, which made the test a tenth of the update. It factorises a = L D L' (L unit
+/// lower), whose pivots D are the squares of the Cholesky factor's diagonal, so it needs no square
+/// roots and one division per column: only the pivots' signs matter here. Only a block that fails
+/// it goes on to kf_cv::ensure_positive_definite, which repeats Eigen's test before it repairs
+/// anything.
 template <int N>
 bool factorises(const Eigen::Matrix<double, N, N>& a) {
-  Eigen::Matrix<double, N, N> l = Eigen::Matrix<double, N, N>::Zero();
+  Eigen::Matrix<double, N, N> l = Eigen::Matrix<double, N, N>::Zero();   // L below the diagonal
+  Eigen::Matrix<double, N, N> ld = Eigen::Matrix<double, N, N>::Zero();  // L D
   for (int j = 0; j < N; ++j) {
     double pivot = a(j, j);
-    for (int k = 0; k < j; ++k) pivot -= l(j, k) * l(j, k);
+    for (int k = 0; k < j; ++k) pivot -= ld(j, k) * l(j, k);
     if (!(pivot > 0.0) || !std::isfinite(pivot)) return false;
-    l(j, j) = std::sqrt(pivot);
-    const double inverse = 1.0 / l(j, j);  // one division per column: only the signs matter here
+    const double inverse = 1.0 / pivot;
     for (int i = j + 1; i < N; ++i) {
       double below = a(i, j);
-      for (int k = 0; k < j; ++k) below -= l(i, k) * l(j, k);
+      for (int k = 0; k < j; ++k) below -= ld(i, k) * l(j, k);
+      ld(i, j) = below;
       l(i, j) = below * inverse;
     }
   }

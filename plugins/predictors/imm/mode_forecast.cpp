@@ -47,22 +47,21 @@ void ModeForecast::linear_at(double tau, Vec3& mean, Mat3& covariance) const {
 void ModeForecast::turn_at(double tau, Vec3& mean, Mat3& covariance) const {
   const PositionAhead ahead = position_ahead(model_, state_, tau, q_);
   // J_p over (p, v, omega) is [I, S, g] on the horizontal rows, with S = a I + b Rot(pi/2), and
-  // [e_z, tau e_vz, 0] on the vertical one: J_p P and (J_p P) J_p' are written on those blocks,
+  // [e_z, tau e_vz, 0] on the vertical one: P J_p' and J_p (P J_p') are written on those blocks,
   // without the products with J_p's zeros (most of a dense 3 x 7 product).
   const double a = ahead.of_velocity(0, 0);
   const double b = ahead.of_velocity(1, 0);
   const Eigen::Vector2d g = ahead.of_turn_rate.head<2>();
+  // P is symmetric, so P J_p' is built from P's (contiguous) columns rather than its rows.
   const TurnMatrix& p = turn_covariance_;
-  Eigen::Matrix<double, 3, kTurnSize> rows_p;
-  rows_p.row(0) = p.row(0) + (a * p.row(3) - b * p.row(4)) + g(0) * p.row(6);
-  rows_p.row(1) = p.row(1) + (b * p.row(3) + a * p.row(4)) + g(1) * p.row(6);
-  rows_p.row(2) = p.row(2) + tau * p.row(5);
+  Eigen::Matrix<double, kTurnSize, 3> p_jt;
+  p_jt.col(0) = p.col(0) + (a * p.col(3) - b * p.col(4)) + g(0) * p.col(6);
+  p_jt.col(1) = p.col(1) + (b * p.col(3) + a * p.col(4)) + g(1) * p.col(6);
+  p_jt.col(2) = p.col(2) + tau * p.col(5);
   Mat3 c;
-  c.leftCols<2>() = rows_p.leftCols<2>() +
-                    (rows_p.col(3) * Eigen::RowVector2d(a, b) +
-                     rows_p.col(4) * Eigen::RowVector2d(-b, a)) +
-                    rows_p.col(6) * g.transpose();
-  c.col(2) = rows_p.col(2) + tau * rows_p.col(5);
+  c.row(0) = p_jt.row(0) + (a * p_jt.row(3) - b * p_jt.row(4)) + g(0) * p_jt.row(6);
+  c.row(1) = p_jt.row(1) + (b * p_jt.row(3) + a * p_jt.row(4)) + g(1) * p_jt.row(6);
+  c.row(2) = p_jt.row(2) + tau * p_jt.row(5);
   c += ahead.noise;
   mean = ahead.mean;
   covariance = 0.5 * (c + c.transpose());

@@ -36,11 +36,15 @@ struct TurnRatios {
     }
     const double s = std::sin(x);
     const double c = std::cos(x);
-    sin_ratio = s / x;
-    cos_ratio = (1.0 - c) / x2;
-    cubic_ratio = (x - s) / (x2 * x);
-    dsin_ratio = (x * c - s) / x2;
-    dcos_ratio = (x * s - 1.0 + c) / x2;
+    // One division: the ratios are evaluated at every forecast grid point, where five dependent
+    // divisions were most of their cost.
+    const double inverse = 1.0 / x;
+    const double inverse2 = inverse * inverse;
+    sin_ratio = s * inverse;
+    cos_ratio = (1.0 - c) * inverse2;
+    cubic_ratio = (x - s) * inverse2 * inverse;
+    dsin_ratio = (x * c - s) * inverse2;
+    dcos_ratio = (x * s - 1.0 + c) * inverse2;
   }
 };
 
@@ -191,9 +195,9 @@ Transition propagate(MotionModel model, const StateVector& x, double tau,
     case MotionModel::ca: ca_rest(x, tau, q, t); break;
     case MotionModel::ct: ct_rest(x, tau, q, t); break;
   }
-  // Q is written as its upper blocks; the lower ones are their transposes.
-  const StateMatrix upper = t.noise;
-  t.noise.triangularView<Eigen::StrictlyLower>() = upper.transpose();
+  // Q is written as its upper blocks; the lower ones are their transposes (copied in place).
+  for (int col = 0; col < kStateSize; ++col)
+    for (int row = col + 1; row < kStateSize; ++row) t.noise(row, col) = t.noise(col, row);
   return t;
 }
 
