@@ -1,7 +1,7 @@
 # plugins/predictors/kf_cv: the paper's Probabilistic Obstacle Filter (constant-velocity KF).
 add_library(foresight_kf_cv_core STATIC
   cv_gaussian.cpp cv_update.cpp covariance_guard.cpp process_noise_adapter.cpp kf_cv_options.cpp kf_cv_filter.cpp
-  kf_cv_predictor.cpp)
+  kf_cv_predictor.cpp velocity_reversion.cpp)
 set_target_properties(foresight_kf_cv_core PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(foresight_kf_cv_core
@@ -13,6 +13,7 @@ foresight_add_plugin(foresight_kf_cv SOURCES plugin.cpp LIBS foresight_kf_cv_cor
 foresight_add_test(kf_cv_test
   SOURCES cholesky3_test.cpp cv_gaussian_test.cpp cv_update_test.cpp covariance_guard_test.cpp
           kf_cv_filter_test.cpp kf_cv_consistency_test.cpp kf_cv_predictor_test.cpp process_noise_adapter_test.cpp
+          velocity_reversion_test.cpp
   LIBS foresight_kf_cv_core Foresight::sdk_testing Boost::headers)
 
 if(TARGET foresight_world)

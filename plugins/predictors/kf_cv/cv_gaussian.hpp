@@ -35,7 +35,9 @@ void predict(CvGaussian& belief, double dt, const Vec3& process_noise);
 
 /// The position block of A(tau) P A(tau)' + Q(tau), i.e. eq. 18 applied up to look-ahead tau, in
 /// closed form: Ppp + tau (Ppv + Ppv') + tau^2 Pvv + tau^3 / 3 D. Built once per forecast and
-/// evaluated at every grid point.
+/// evaluated at every grid point. with_gains(g, s) is the same form for any linear velocity model
+/// that moves the mean by g q_dot and adds s D (velocity_reversion.hpp); at(tau) is g = tau,
+/// s = tau^3 / 3.
 class PositionCovarianceAhead {
  public:
   PositionCovarianceAhead(const CvGaussian& belief, const Vec3& process_noise)
@@ -44,9 +46,11 @@ class PositionCovarianceAhead {
         vv_(belief.vv),
         process_noise_(process_noise) {}
 
-  Mat3 at(double tau) const {
-    Mat3 p = pp_ + tau * (cross_ + tau * vv_);
-    p.diagonal() += process_noise_ * (tau * tau * tau / 3.0);
+  Mat3 at(double tau) const { return with_gains(tau, tau * tau * tau / 3.0); }
+
+  Mat3 with_gains(double displacement_gain, double noise_variance) const {
+    Mat3 p = pp_ + displacement_gain * (cross_ + displacement_gain * vv_);
+    p.diagonal() += process_noise_ * noise_variance;
     return p;
   }
 

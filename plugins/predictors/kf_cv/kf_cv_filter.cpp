@@ -116,8 +116,10 @@ void KfCvFilter::forecast(double now, Forecast& out) const {
   const PositionCovarianceAhead covariance_ahead(belief_, process_noise_.density());
   for (std::size_t k = 0; k <= steps; ++k) {
     const double tau = lead + static_cast<double>(k) * options_.forecast_step;
-    out.means[k] = belief_.position + tau * belief_.velocity;
-    out.covariances[k] = covariance_ahead.at(tau);
+    const double gain = options_.forecast_velocity.displacement_gain(tau);
+    out.means[k] = belief_.position + gain * belief_.velocity;
+    out.covariances[k] = covariance_ahead.with_gains(
+        gain, options_.forecast_velocity.noise_position_variance(tau));
   }
 }
 

@@ -22,7 +22,9 @@
 //
 // forecast(now): the open-loop prediction of eqs. 17-18 from the last update to now + k step,
 // k = 0..L, L = clamp(max(L_min, ceil(|v| T_plan / d_step)), L_min, L_max) (eq. 19); the
-// covariances in closed form (PositionCovarianceAhead), 3x3 work per grid point.
+// covariances in closed form (PositionCovarianceAhead), 3x3 work per grid point. With
+// forecast_velocity: mean_reverting the forecast lets the estimated velocity decay with time
+// constant tau_c (velocity_reversion.hpp); the filter itself stays constant-velocity.
 #pragma once
 
 #include <cstddef>

@@ -282,6 +282,35 @@ TEST(KfCvFilter, ForecastIsTheOpenLoopRecursionOfEquations17And18) {
   EXPECT_TRUE(f.covariances[0].isApprox(position_block(e)));
 }
 
+TEST(KfCvFilter, MeanRevertingForecastPropagatesTheEstimateThroughTheOrnsteinUhlenbeckModel) {
+  const double q = 0.8;
+  const double time_constant = 0.4;
+  const KfCvOptions options = options_with({{"accel_noise_density", q},
+                                            {"forecast_velocity", std::string("mean_reverting")},
+                                            {"velocity_time_constant", time_constant}});
+  EXPECT_EQ(options.forecast_velocity.time_constant(), time_constant);
+  KfCvFilter filter = straight_line_filter(options, 20, 0.02 * Mat3::Identity());
+  const TrackEstimate e = filter.estimate();
+  const double now = e.time + 0.037;
+  Forecast f;
+  filter.forecast(now, f);
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    // x(tau) = A x with A = [I, g I; 0, e^(-tau / tau_c) I], P(tau) = A P A' + Q, Q_pp = s q I.
+    const double tau = now - e.time + static_cast<double>(k) * options.forecast_step;
+    const double g = time_constant * (1.0 - std::exp(-tau / time_constant));
+    Mat6 a = Mat6::Identity();
+    a.topRightCorner<3, 3>() = g * Mat3::Identity();
+    a.bottomRightCorner<3, 3>() = std::exp(-tau / time_constant) * Mat3::Identity();
+    const double s = VelocityReversion(time_constant).noise_position_variance(tau);
+    const Mat3 expected = (a * e.covariance * a.transpose()).topLeftCorner<3, 3>() +
+                          s * q * Mat3::Identity();
+    EXPECT_TRUE(f.means[k].isApprox((a * e.state).head<3>(), 1e-12)) << k;
+    EXPECT_TRUE(f.covariances[k].isApprox(expected, 1e-12)) << k;
+  }
+  EXPECT_TRUE(std::isinf(options_with({}).forecast_velocity.time_constant()))
+      << "the default forecast is the paper's constant velocity";
+}
+
 TEST(KfCvFilter, ForecastReusesTheCallersStorage) {
   KfCvFilter filter = straight_line_filter(options_with({}), 20, 0.01 * Mat3::Identity());
   Forecast f;

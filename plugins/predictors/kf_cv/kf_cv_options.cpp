@@ -88,6 +88,19 @@ ParamSchema kf_cv_parameters() {
                  .at_most(1000.0)
                  .in("m"));
   schema.add(predictors::margin_param());
+  schema.add(ParamSpec::text("forecast_velocity", "constant",
+                             "constant: the forecast extrapolates the estimated velocity (eqs. "
+                             "17-18, the paper's POF); mean_reverting: the velocity decays with "
+                             "time constant velocity_time_constant (an Ornstein-Uhlenbeck "
+                             "velocity, velocity_reversion.hpp), so the forecast displacement is "
+                             "bounded while its spread keeps growing")
+                 .one_of({"constant", "mean_reverting"}));
+  schema.add(ParamSpec::real("velocity_time_constant", 0.5,
+                             "mean_reverting: tau_c, how long the estimated velocity is expected "
+                             "to persist")
+                 .greater_than(0.0)
+                 .at_most(1e4)
+                 .in("s"));
   return schema;
 }
 
@@ -129,6 +142,8 @@ KfCvOptions kf_cv_options(const Params& params) {
   options.t_plan = params.real("t_plan");
   options.d_step = params.real("d_step");
   options.margin = params.real("margin");
+  if (params.text("forecast_velocity") == "mean_reverting")
+    options.forecast_velocity = VelocityReversion(params.real("velocity_time_constant"));
   return options;
 }
 

@@ -18,6 +18,7 @@
 #include "foresight/params.hpp"
 #include "foresight/types.hpp"
 #include "kf_cv/process_noise_adapter.hpp"
+#include "kf_cv/velocity_reversion.hpp"
 
 namespace foresight::kf_cv {
 
@@ -49,6 +50,7 @@ struct KfCvOptions {
   double t_plan = 2.0;  ///< s, eq. 19
   double d_step = 0.5;  ///< m, eq. 19
   double margin = 0.0;  ///< m
+  VelocityReversion forecast_velocity;  ///< constant (the paper's POF) unless mean_reverting
 };
 
 ParamSchema kf_cv_parameters();
