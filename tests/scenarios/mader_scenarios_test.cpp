@@ -83,8 +83,11 @@ INSTANTIATE_TEST_SUITE_P(
 // MADER 18 (the adaptive POF also 16). Noise-free, on 60 seeds, MADER passes 50, the POF 22 and the
 // adaptive POF 29 (docs/benchmarks.md, Table 1). Seen 0.8 s before the encounter, the obstacle is
 // nearly half a period of its vertical oscillation away from it: a constant-velocity forecast of
-// that oscillation is wrong by about three amplitudes, the last position by less than one. Run it
-// with --gtest_also_run_disabled_tests.
+// that oscillation is wrong by about three amplitudes, the last position by less than one. The
+// POF's failures are collisions after failed replans. kf_cv's mean-reverting forecast
+// (forecast_velocity: mean_reverting) passes 19 here with tau_c 0.3 s (17 with 0.5 s), but on 60
+// seeds it only ties MADER and at 3 m/s it loses to the POF (docs/benchmarks.md, "The sinusoid at
+// 5 m/s"), so it is not the POF. Run it with --gtest_also_run_disabled_tests.
 TEST_F(MaderScenarios, DISABLED_PofMaderBeatsMaderOnTheSinusoidAt5MetresPerSecond) {
   const Tally pof = run_seeds(single_agent_pipeline("sinusoid", 5.0, "kf_cv, initialisation: single_point"), kRunsPerCell, kPaperLimits);
   const Tally mader = run_seeds(single_agent_pipeline("sinusoid", 5.0, "hold_last"), kRunsPerCell, kPaperLimits);
