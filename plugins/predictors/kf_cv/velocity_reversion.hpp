@@ -5,14 +5,15 @@
 // estimates well is the current velocity. Extrapolating that velocity over a whole forecast
 // assumes it persists for seconds; an obstacle that manoeuvres (oscillates, turns) keeps it only
 // for about its velocity's correlation time tau_c. With mean-reverting forecasting the velocity
-// decays towards zero with time constant tau_c and the same white-noise acceleration q drives it:
-//   dq = q_dot dt,   dq_dot = -q_dot / tau_c dt + sqrt(q) dW.
+// decays towards zero with time constant tau_c and the same white-noise acceleration, of power
+// spectral density D = diag(q_i), drives it:
+//   dq = q_dot dt,   dq_dot = -q_dot / tau_c dt + D^(1/2) dW.
 // Over a look-ahead tau, with a = tau / tau_c, the mean and the position covariance are exact:
 //   q(tau) = q + g(tau) q_dot,                 g(tau) = tau_c (1 - e^-a)
 //   P_pos(tau) = Ppp + g (Ppv + Ppv') + g^2 Pvv + s(tau) D,
 //   s(tau) = tau_c^3 (a - 2 (1 - e^-a) + (1 - e^-2a) / 2)
-// (D = diag(q)). The displacement is bounded by tau_c |q_dot| and the position spread keeps
-// growing (as 2 q tau_c^2 tau, a random walk, for tau >> tau_c). As tau_c -> infinity, g -> tau
+// The displacement is bounded by tau_c |q_dot| and the position variance keeps growing (by
+// q_i tau_c^2 per second, a random walk, for tau >> tau_c). As tau_c -> infinity, g -> tau
 // and s -> tau^3 / 3: the constant-velocity forecast of eqs. 17-18, which is what an infinite
 // time constant gives exactly.
 #pragma once
