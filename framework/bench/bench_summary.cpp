@@ -25,7 +25,7 @@ struct Accumulator {
   double separation = 0.0;
   int separation_runs = 0;
   double collision_time = 0.0, navigation = 0.0, velocity = 0.0;
-  int reached = 0, collisions = 0, failures = 0;
+  int reached = 0, collisions = 0, failures = 0, agent_collision_free = 0;
 
   void add(const RunRecord& record) {
     ++runs;
@@ -48,6 +48,7 @@ struct Accumulator {
     }
     collisions += o.obstacle_collisions + o.agent_collisions;
     failures += o.replan_failures;
+    agent_collision_free += o.agent_collisions == 0 ? 1 : 0;
   }
   static double ratio(double sum, int count) { return count == 0 ? kNaN : sum / count; }
   double navigation_mean() const { return ratio(navigation, reached); }
@@ -73,6 +74,7 @@ CellSummary cell_summary(const BenchAxes& axes, const BenchRun& key, const Accum
   cell.mean_velocity = Accumulator::ratio(sums.velocity, sums.reached);
   cell.collisions_per_10_runs = Accumulator::ratio(10.0 * sums.collisions, sums.completed);
   cell.replan_failures = Accumulator::ratio(sums.failures, sums.completed);
+  cell.agent_collision_free_rate = Accumulator::ratio(sums.agent_collision_free, sums.completed);
   return cell;
 }
 
@@ -167,14 +169,15 @@ std::string summary_csv(const BenchSummary& summary) {
   std::string out =
       "motion,noise,algorithm,speed,runs,completed,successes,success_rate,success_low,success_high,"
       "min_obstacle_separation,time_in_collision,navigation_duration,mean_velocity,collisions_per_10_runs,"
-      "replan_failures,crashed,overran,errors\n";
+      "replan_failures,crashed,overran,errors,agent_collision_free_rate\n";
   for (const CellSummary& c : summary.cells)
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_cell(c.motion), csv_cell(c.noise),
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_cell(c.motion), csv_cell(c.noise),
                        csv_cell(c.algorithm), csv_number(c.speed), c.runs, c.completed, c.successes,
                        csv_number(c.success_rate), csv_number(c.success_interval.low), csv_number(c.success_interval.high),
                        csv_number(c.min_obstacle_separation), csv_number(c.time_in_collision),
                        csv_number(c.navigation_duration), csv_number(c.mean_velocity), csv_number(c.collisions_per_10_runs),
-                       csv_number(c.replan_failures), c.crashed, c.overran, c.errors);
+                       csv_number(c.replan_failures), c.crashed, c.overran, c.errors,
+                       csv_number(c.agent_collision_free_rate));
   return out;
 }
 

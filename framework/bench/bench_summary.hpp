@@ -31,6 +31,8 @@ struct CellSummary {
   double mean_velocity = 0.0;            ///< m/s, the same
   double collisions_per_10_runs = 0.0;   ///< obstacle and agent collisions, 10 x total / completed
   double replan_failures = 0.0;          ///< mean per completed run
+  /// share of the completed runs in which no two agents touched (NaN for none completed)
+  double agent_collision_free_rate = 0.0;
 };
 
 struct PairComparison {

@@ -69,6 +69,12 @@ TEST(BenchSummary, CellsCountEveryRecordedRunAndAverageTheCompletedOnes) {
   EXPECT_DOUBLE_EQ(b1.success_rate, 0.5);
   EXPECT_DOUBLE_EQ(b1.min_obstacle_separation, 0.6);
   EXPECT_DOUBLE_EQ(b1.collisions_per_10_runs, 5.0);
+  EXPECT_DOUBLE_EQ(b1.agent_collision_free_rate, 1.0) << "obstacle collisions do not count";
+  std::vector<RunRecord> with_agents = sample_runs();
+  for (RunRecord& record : with_agents)
+    if (record.algorithm == "B" && record.speed == 1.0 && record.seed == 3) record.outcome.agent_collisions = 2;
+  // B at 1 m/s: seeds 1, 2, 4 without agent collisions, seed 3 with.
+  EXPECT_DOUBLE_EQ(summarise_bench(two_by_two(), with_agents).cells[2].agent_collision_free_rate, 0.75);
   ASSERT_EQ(summary.unfinished.size(), 1U);
   EXPECT_EQ(summary.unfinished[0].detail, "killed by signal 11");
 }
