@@ -1,7 +1,7 @@
-# The paper's Table 1: MADER, POF+MADER, ORACLE+MADER and EGO, POF+EGO, with our adaptive POF and
-# the IMM predictor, on the four obstacle motions at 1, 3, 5 and 10 m/s, 10 seeds a cell (1280
-# runs), on the scenario of configs/scenarios/paper_crossing.yaml with nominal (noise-free)
-# sensing. `foresight bench configs/bench/table1.yaml` writes out/bench/table1/summary.md;
+# The paper's Table 1: MADER, POF+MADER, ORACLE+MADER, EGO, POF+EGO and RMADER, POF+RMADER, with
+# our adaptive POF and the IMM predictor, on the four obstacle motions at 1, 3, 5 and 10 m/s, 10
+# seeds a cell (1600 runs), on the scenario of configs/scenarios/paper_crossing.yaml with nominal
+# (noise-free) sensing. `foresight bench configs/bench/table1.yaml` writes out/bench/table1/summary.md;
 # docs/benchmarks.md puts our figures beside the paper's.
 pipeline: ../scenarios/paper_crossing.yaml
 algorithms:
@@ -13,6 +13,8 @@ algorithms:
   ORACLE+MADER: {predictor: oracle, planner: mader}
   EGO: {predictor: hold, planner: ego}
   POF+EGO: {predictor: pof, planner: ego}
+  RMADER: {predictor: hold, planner: rmader}
+  POF+RMADER: {predictor: pof, planner: rmader}
 motions: [straight, sinusoid, vertical_wave, trefoil]
 speeds: [1, 3, 5, 10]
 seeds: {first: 1, count: 10}
@@ -25,3 +27,4 @@ pairs:
   - [IMM+MADER, POF+MADER]
   - [IMM(cv+ct)+MADER, POF+MADER]
   - [POF+EGO, EGO]
+  - [POF+RMADER, RMADER]

@@ -37,6 +37,16 @@ planners:
     j_max: [30, 30, 30]
     planning_radius: 10.0
     factor_alloc: 1.5
+  # RMADER (the same library): mader's settings above, with its delay check (default 75 ms, the
+  # RMADER paper's delta_DC without introduced delay). Alone in this scenario, it differs from MADER
+  # only by starting each plan delta_DC later (times factor_alpha).
+  rmader:
+    plugin: rmader
+    v_max: [10, 10, 10]
+    a_max: [20, 20, 20]
+    j_max: [30, 30, 30]
+    planning_radius: 10.0
+    factor_alloc: 1.5
   # EGO-style planner (plugins/planners/ego): EGO-Swarm's defaults but the paper's limits; the
   # horizon 7.5 m (EGO's) stays inside the 10 m perception range.
   ego:
