@@ -68,24 +68,19 @@ PositionAhead ca_position_ahead(const StateVector& x, double tau, const ProcessN
 }
 
 PositionAhead ct_position_ahead(const StateVector& x, double tau, const ProcessNoiseDensities& q) {
-  const double omega = x(kTurnRate);
-  const TurnRatios r(omega * tau);
+  const TurnFlow flow = turn_flow(x(kTurnRate), tau, q);
   const Mat2 j = quarter_turn();
   const Vec2 v_h = x.segment<2>(kVelocity);
   const Vec2 lateral = j * v_h;
-  const double tau2 = tau * tau;
-  const double tau3 = tau2 * tau;
 
   PositionAhead ahead;
-  const Mat2 s = tau * r.sin_ratio * Mat2::Identity() + omega * tau2 * r.cos_ratio * j;
-  ahead.of_velocity.topLeftCorner<2, 2>() = s;
+  ahead.of_velocity.topLeftCorner<2, 2>() = flow.along * Mat2::Identity() + flow.across * j;
   ahead.of_velocity(2, 2) = tau;
   ahead.mean = x.segment<3>(kPosition) + ahead.of_velocity * x.segment<3>(kVelocity);
-  ahead.of_turn_rate.head<2>() = tau2 * (r.dsin_ratio * v_h + r.dcos_ratio * lateral);
+  ahead.of_turn_rate.head<2>() = flow.rate_along * v_h + flow.rate_across * lateral;
   ahead.noise.topLeftCorner<2, 2>() =
-      q.ct_acceleration * 2.0 * tau3 * r.cubic_ratio * Mat2::Identity() +
-      q.ct_turn_rate * tau * tau * tau * tau * tau / 20.0 * lateral * lateral.transpose();
-  ahead.noise(2, 2) = q.ct_acceleration * tau3 / 3.0;
+      flow.isotropic_noise * Mat2::Identity() + flow.lateral_noise * lateral * lateral.transpose();
+  ahead.noise(2, 2) = flow.vertical_noise;
   return ahead;
 }
 
@@ -165,6 +160,21 @@ StateVector owned_components(MotionModel model) {
   if (model == MotionModel::ca) owned.segment<3>(kAcceleration).setOnes();
   if (model == MotionModel::ct) owned(kTurnRate) = 1.0;
   return owned;
+}
+
+TurnFlow turn_flow(double omega, double tau, const ProcessNoiseDensities& q) {
+  const TurnRatios r(omega * tau);
+  const double tau2 = tau * tau;
+  const double tau3 = tau2 * tau;
+  TurnFlow flow;
+  flow.along = tau * r.sin_ratio;
+  flow.across = omega * tau2 * r.cos_ratio;
+  flow.rate_along = tau2 * r.dsin_ratio;
+  flow.rate_across = tau2 * r.dcos_ratio;
+  flow.isotropic_noise = q.ct_acceleration * 2.0 * tau3 * r.cubic_ratio;
+  flow.lateral_noise = q.ct_turn_rate * tau * tau * tau * tau * tau / 20.0;
+  flow.vertical_noise = q.ct_acceleration * tau3 / 3.0;
+  return flow;
 }
 
 PositionAhead position_ahead(MotionModel model, const StateVector& x, double tau,
