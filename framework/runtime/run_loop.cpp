@@ -276,11 +276,6 @@ class RunLoop {
       agent.flown = agent.flown.spliced(start, result.trajectory);
       motions_[static_cast<std::size_t>(index)] = agent.committed;
       broadcast(index, agent.committed, true, t);
-    } else if (pending.published && !pending.recheck_times.empty()) {
-      // Retract a candidate discarded during its delay check: the committed trajectory, sent
-      // again as committed, replaces it in every receiver's store (RMADER's storing rule), so
-      // abandoned candidates do not pile up there and block the other agents' plans.
-      broadcast(index, agent.committed, true, t);
     }
     metrics_.record_replan(index, pending.charged_latency, pending.compute_seconds, refusal.empty());
     PlanRecord record;

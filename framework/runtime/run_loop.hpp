@@ -10,8 +10,8 @@
 //      same instant. A plan with a delay check (planner.hpp, DelayCheck) is published and
 //      validated then, validated again at each of its instants while the agent flies its
 //      committed trajectory (no replan meanwhile), and spliced, checked and broadcast committed
-//      only after the last; a rejection at any instant discards it, and the committed trajectory
-//      is broadcast again (as committed) to retract it;
+//      only after the last; a rejection at any instant discards it (without retracting it:
+//      receivers keep it until the agent's next commit, as in RMADER);
 //   5. replans due at t (for agents with no plan pending): forecasts from every track, plan(), and the commit scheduled at
 //      t + latency (rounded up to a step), where latency is fixed or the measured compute time;
 //   6. outputs: the step's truth and measurements;

@@ -175,9 +175,8 @@ TEST(RunLoopDelayCheck, AConflictArrivingDuringTheCheckDiscardsTheCandidate) {
   EXPECT_EQ(run.recorder->step_at(1.0).agents[1].position, Vec3(0, 5, 1)) << "uav1 moved on a discarded candidate";
   EXPECT_EQ(run.metrics.agents[1].commits, 0);
   EXPECT_TRUE(plan_of(run, 0).committed);
-  // uav1 retracted its candidate at 0.09 (its start, sent again as committed, reached uav0 at
-  // 0.12): uav0's checks at 0.13 and 0.15 saw 3 messages.
-  EXPECT_THAT(accepting->arrived_per_call, ElementsAre(1u, 1u, 2u, 2u, 3u, 3u));
+  // uav1's discarded candidate is not retracted: uav0 hears nothing more from it.
+  EXPECT_THAT(accepting->arrived_per_call, ElementsAre(1u, 1u, 2u, 2u, 2u, 2u));
 }
 
 TEST(RunLoopDelayCheck, ACandidateStartingBeforeTheCheckEndsIsRefusedAsLate) {

@@ -94,9 +94,9 @@ struct PlanStats {
 /// RMADER's delay check as a plan asks for it. After publishing the candidate as not committed
 /// (and its first validate()), the host keeps flying the committed trajectory for `duration` s and
 /// calls validate() at `rechecks` evenly spaced instants over it, the last at its end (each rounded
-/// up to the host's step). A candidate discarded during its check is retracted: the host sends
-/// the committed trajectory again, as committed. Zero duration: no delay check (MADER's single
-/// validate()).
+/// up to the host's step). A candidate discarded during its check is not retracted (as in
+/// RMADER): receivers keep it until the agent's next committed message. Zero duration: no delay
+/// check (MADER's single validate()).
 struct DelayCheck {
   double duration = 0.0;  ///< s, finite and >= 0
   int rechecks = 0;       ///< >= 1 when duration > 0
