@@ -1,10 +1,10 @@
 """Draw the RMADER delay benchmark (configs/bench/rmader_delay.yaml) from its summary.csv.
 
 The bench's algorithms are named "METHOD D ms" (a method at an introduced delay of D ms). Two
-panels against the delay, one line per method: the success rate, which in that bench is the
-agent-agent collision-free rate, with its 95% Wilson interval; and the mean travel time
-(navigation_duration) of the runs whose agents arrived. Methods keep the order of their first
-appearance in the file.
+panels against the delay, one colour per method: the agent-agent collision-free rate (solid) and
+the success rate (every agent arrived without contact; dashed), each with its 95% Wilson
+interval; and the mean travel time (navigation_duration) of the agents that arrived. Methods keep
+the order of their first appearance in the file.
 
 Usage: /usr/bin/python3 scripts/plot_delay_bench.py SUMMARY.csv [--out FILE.png]
 """
@@ -20,7 +20,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 NAME = re.compile(r"^(?P<method>.+) (?P<delay>\d+) ms$")
-REQUIRED = ["algorithm", "success_rate", "success_low", "success_high", "navigation_duration"]
+REQUIRED = ["algorithm", "completed", "runs", "successes", "agent_collision_free_rate", "navigation_duration"]
 
 
 class BadInput(Exception):
@@ -45,20 +45,42 @@ def read_cells(path):
     return cells
 
 
+def wilson(successes, n, z=1.959963984540054):
+    """The 95% Wilson score interval of successes / n, as (low, high); (nan, nan) for n = 0."""
+    if n == 0:
+        return math.nan, math.nan
+    p = successes / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return centre - half, centre + half
+
+
+def rate_line(axes, delays, counts, style, label, colour):
+    """Percentages with Wilson error bars; counts are (successes, n) per delay."""
+    rate = [100 * k / n if n else math.nan for k, n in counts]
+    bounds = [wilson(k, n) for k, n in counts]
+    low = [r - 100 * b[0] for r, b in zip(rate, bounds)]
+    high = [100 * b[1] - r for r, b in zip(rate, bounds)]
+    return axes.errorbar(delays, rate, yerr=[low, high], fmt=style, marker="o", capsize=3, label=label,
+                         color=colour)
+
+
 def number(text):
     return float(text) if text not in ("", "nan") else math.nan
 
 
 def draw(cells, out):
     figure, (rates, times) = plt.subplots(1, 2, figsize=(10, 4))
-    for method, by_delay in cells.items():
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for index, (method, by_delay) in enumerate(cells.items()):
+        colour = colours[index % len(colours)]
         delays = sorted(by_delay)
-        rate = [100 * number(by_delay[d]["success_rate"]) for d in delays]
-        low = [r - 100 * number(by_delay[d]["success_low"]) for d, r in zip(delays, rate)]
-        high = [100 * number(by_delay[d]["success_high"]) - r for d, r in zip(delays, rate)]
-        rates.errorbar(delays, rate, yerr=[low, high], marker="o", capsize=3, label=method)
-        times.plot(delays, [number(by_delay[d]["navigation_duration"]) for d in delays], marker="o", label=method)
-    rates.set(xlabel="introduced delay (ms)", ylabel="collision-free runs (%)", ylim=(-5, 105))
+        rows = [by_delay[d] for d in delays]
+        free = [(round(number(r["agent_collision_free_rate"]) * int(r["completed"])), int(r["completed"])) for r in rows]
+        rate_line(rates, delays, free, "-", f"{method}: collision-free", colour)
+        rate_line(rates, delays, [(int(r["successes"]), int(r["runs"])) for r in rows], "--", f"{method}: success", colour)
+        times.plot(delays, [number(r["navigation_duration"]) for r in rows], marker="o", label=method, color=colour)
+    rates.set(xlabel="introduced delay (ms)", ylabel="runs (%)", ylim=(-5, 105))
     times.set(xlabel="introduced delay (ms)", ylabel="mean travel time (s)")
     for axes in (rates, times):
         axes.grid(alpha=0.3)
