@@ -65,11 +65,13 @@ class ScriptedPlanner final : public Planner {
   }
   Validation validate(const PlanningProblem&, const Trajectory&, const std::vector<SharedTrajectory>& arrived) override {
     arrived_per_call.push_back(arrived.size());
+    last_arrived = arrived;
     for (const SharedTrajectory& message : arrived)
       if (reject_candidates_ && !message.committed) return {false, "a candidate of agent " + std::to_string(message.agent)};
     return {};
   }
   std::vector<std::size_t> arrived_per_call;
+  std::vector<SharedTrajectory> last_arrived;
 
  private:
   DelayCheck check_;
@@ -124,11 +126,12 @@ struct ScriptedRun {
   RunMetrics metrics;
 };
 
-ScriptedRun run_with(const std::vector<std::shared_ptr<ScriptedPlanner>>& planners) {
+ScriptedRun run_with(const std::vector<std::shared_ptr<ScriptedPlanner>>& planners,
+                     const std::string& yaml = kTwoAgents) {
   ScriptedRun run;
   run.planners = planners;
   Pipeline pipeline;
-  pipeline.spec = parse_pipeline(kTwoAgents, "two_agents.yaml", ".");
+  pipeline.spec = parse_pipeline(yaml, "two_agents.yaml", ".");
   pipeline.seed = 1;
   pipeline.sensing = {"sensing", nullptr, std::make_shared<NoSensing>()};
   for (std::size_t i = 0; i < planners.size(); ++i)
@@ -195,6 +198,19 @@ TEST(RunLoopDelayCheck, WithoutACheckTheCandidateIsCommittedAtOnce) {
   EXPECT_THAT(planner->arrived_per_call, ElementsAre(1u));
   EXPECT_TRUE(plan_of(run, 0).committed);
   EXPECT_NEAR(plan_of(run, 0).commit_time, kLatency, kTolerance);
+}
+
+TEST(RunLoopClockOffsets, MessagesAreStampedInTheSendersAndTheReceiversClocks) {
+  // uav0's clock is 0.5 s ahead, uav1's 0.2 s behind. uav0's start message (sent at run time 0,
+  // arriving at 0.03) reaches uav1 stamped sent 0.5, received 0.03 - 0.2 = -0.17.
+  std::string yaml = kTwoAgents;
+  const std::string comm = "comm: {delay: 0.03}\n";
+  yaml.replace(yaml.find(comm), comm.size(), "comm: {delay: 0.03, clock_offsets: [0.5, -0.2]}\n");
+  const auto receiver = std::make_shared<ScriptedPlanner>(DelayCheck{}, 0.0, false);
+  run_with({std::make_shared<ScriptedPlanner>(DelayCheck{}, 0.0, false), receiver}, yaml);
+  ASSERT_EQ(receiver->last_arrived.size(), 1u);
+  EXPECT_NEAR(receiver->last_arrived[0].sent_time, 0.5, kTolerance);
+  EXPECT_NEAR(receiver->last_arrived[0].received_time, -0.17, kTolerance);
 }
 
 TEST(RunLoopDelayCheck, AnInvalidCheckIsRefusedNamingWhatIsAllowed) {
