@@ -356,15 +356,16 @@ void ImmFilter::forecast(double now, Forecast& out) const {
   predictors::prepare_forecast(out, obstacle_, start, options_.shared.forecast_step, steps + 1,
                                half_extent_, options_.shared.margin);
   std::array<std::optional<ModeForecast>, kMaxModes> ahead;
-  for (std::size_t j = 0; j < mode_count(); ++j)
+  for (std::size_t j = 0; j < mode_count(); ++j) {
     ahead[j].emplace(options_.models[j], modes()[j].mean, modes()[j].covariance, options_.process_noise);
+    ahead[j]->start_grid(lead, options_.shared.forecast_step);
+  }
   std::array<Vec3, kMaxModes> means;
   std::array<Mat3, kMaxModes> covariances;
   for (std::size_t k = 0; k <= steps; ++k) {
-    const double tau = lead + static_cast<double>(k) * options_.shared.forecast_step;
     Vec3 mean = Vec3::Zero();
     for (std::size_t j = 0; j < mode_count(); ++j) {
-      ahead[j]->at(tau, means[j], covariances[j]);
+      ahead[j]->next(means[j], covariances[j]);
       mean += probabilities_(static_cast<Eigen::Index>(j)) * means[j];
     }
     Mat3 covariance = Mat3::Zero();

@@ -1,5 +1,7 @@
 #include "imm/mode_forecast.hpp"
 
+#include <cmath>
+
 namespace foresight::imm {
 namespace {
 
@@ -56,10 +58,30 @@ ModeForecast::ModeForecast(MotionModel model, const StateVector& mean,
 }
 
 void ModeForecast::at(double tau, Vec3& mean, Mat3& covariance) const {
-  if (model_ == MotionModel::ct)
-    turn_at(tau, mean, covariance);
-  else
-    linear_at(tau, mean, covariance);
+  if (model_ != MotionModel::ct) return linear_at(tau, mean, covariance);
+  const double angle = state_(kTurnRate) * tau;
+  turn_at(tau, std::sin(angle), std::cos(angle), mean, covariance);
+}
+
+void ModeForecast::start_grid(double first, double step) {
+  const double omega = state_(kTurnRate);
+  walk_ = {first,
+           step,
+           0.0,
+           std::sin(omega * first),
+           std::cos(omega * first),
+           std::sin(omega * step),
+           std::cos(omega * step)};
+}
+
+void ModeForecast::next(Vec3& mean, Mat3& covariance) {
+  const double tau = walk_.first + walk_.next_index * walk_.step;
+  walk_.next_index += 1.0;
+  if (model_ != MotionModel::ct) return linear_at(tau, mean, covariance);
+  turn_at(tau, walk_.sin_angle, walk_.cos_angle, mean, covariance);
+  const double sin_next = walk_.sin_angle * walk_.cos_step + walk_.cos_angle * walk_.sin_step;
+  walk_.cos_angle = walk_.cos_angle * walk_.cos_step - walk_.sin_angle * walk_.sin_step;
+  walk_.sin_angle = sin_next;
 }
 
 void ModeForecast::linear_at(double tau, Vec3& mean, Mat3& covariance) const {
@@ -94,8 +116,9 @@ void ModeForecast::set_turn_moments(const StateMatrix& covariance) {
   turn_.lateral_outer = lateral * lateral.transpose();
 }
 
-void ModeForecast::turn_at(double tau, Vec3& mean, Mat3& covariance) const {
-  const TurnFlow flow = turn_flow(state_(kTurnRate), tau, q_);
+void ModeForecast::turn_at(double tau, double sin_angle, double cos_angle, Vec3& mean,
+                           Mat3& covariance) const {
+  const TurnFlow flow = turn_flow(state_(kTurnRate), tau, sin_angle, cos_angle, q_);
   const std::array<double, TurnMoments::kTerms> weight = {1.0, flow.along, flow.across,
                                                           flow.rate_along, flow.rate_across};
   Eigen::Matrix2d horizontal = flow.isotropic_noise * Eigen::Matrix2d::Identity() +

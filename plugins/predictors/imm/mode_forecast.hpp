@@ -35,6 +35,13 @@ class ModeForecast {
   /// The position's mean and covariance tau >= 0 ahead.
   void at(double tau, Vec3& mean, Mat3& covariance) const;
 
+  /// Starts a walk along the grid first + k step, k = 0, 1, ..., which next() returns in turn:
+  /// what at() gives there, except that ct turns the sine and cosine of its turn angle by the
+  /// rotation of one step (angle addition) instead of evaluating them at every point, so they
+  /// drift by about an ulp a step.
+  void start_grid(double first, double step);
+  void next(Vec3& mean, Mat3& covariance);
+
  private:
   /// ct's position moments: those of the horizontal deviations u_0..u_4, by pairs (m <= n:
   /// E[u_m u_n'] + E[u_n u_m'] for m < n), their covariances with dp_z and dv_z, and the
@@ -51,7 +58,8 @@ class ModeForecast {
   };
 
   void linear_at(double tau, Vec3& mean, Mat3& covariance) const;
-  void turn_at(double tau, Vec3& mean, Mat3& covariance) const;
+  void turn_at(double tau, double sin_angle, double cos_angle, Vec3& mean,
+               Mat3& covariance) const;
   void set_turn_moments(const StateMatrix& covariance);
 
   MotionModel model_;
@@ -61,6 +69,18 @@ class ModeForecast {
   std::array<Vec3, 3> mean_coefficients_;        ///< cv, ca: of tau^0..2
   std::array<Mat3, 6> covariance_coefficients_;  ///< cv, ca: of tau^0..degree_
   TurnMoments turn_;                             ///< ct
+
+  /// The grid walk: the next point's index, and ct's sine and cosine there and of one step.
+  struct GridWalk {
+    double first = 0.0;
+    double step = 0.0;
+    double next_index = 0.0;
+    double sin_angle = 0.0;
+    double cos_angle = 1.0;
+    double sin_step = 0.0;
+    double cos_step = 1.0;
+  };
+  GridWalk walk_;
 };
 
 }  // namespace foresight::imm

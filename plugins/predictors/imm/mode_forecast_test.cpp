@@ -1,7 +1,8 @@
 // ModeForecast against the full prediction it shortcuts: at every look-ahead, its mean and
 // covariance are the position block of propagate()'s f(x) and F P F' + Q, for each model, with a
 // covariance that couples every pair of owned components, and for ct at turn angles on both sides
-// of the series switch of the trigonometric ratios.
+// of the series switch of the trigonometric ratios; and its grid walk, which is at() along the
+// grid.
 #include "imm/mode_forecast.hpp"
 
 #include <gtest/gtest.h>
@@ -45,6 +46,33 @@ TEST(ModeForecast, IsThePositionBlockOfTheFullPrediction) {
         EXPECT_LT((covariance - expected).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff())
             << to_string(model) << " omega " << omega << " tau " << tau;
         EXPECT_EQ(covariance, covariance.transpose());
+      }
+    }
+  }
+}
+
+TEST(ModeForecast, ItsGridWalkIsAtAtEveryPoint) {
+  // ct steps its sine and cosine by angle addition along the walk: they drift by about an ulp a
+  // step, far below this tolerance; cv and ca evaluate the same polynomials as at().
+  for (const MotionModel model : {MotionModel::cv, MotionModel::ca, MotionModel::ct}) {
+    for (const double omega : {0.7, -2.5, 1e-5}) {
+      StateVector x;
+      x << 1.0, -2.0, 1.5, 3.0, 1.2, -0.4, 0.8, -1.1, 0.3, omega;
+      x = x.cwiseProduct(owned_components(model));
+      ModeForecast forecast(model, x, coupled_covariance(model), densities());
+      const double first = 0.03;
+      const double step = 0.1;
+      forecast.start_grid(first, step);
+      for (int k = 0; k <= 40; ++k) {
+        Vec3 expected_mean, mean;
+        Mat3 expected, covariance;
+        forecast.at(first + k * step, expected_mean, expected);
+        forecast.next(mean, covariance);
+        const double scale = expected.cwiseAbs().maxCoeff();
+        EXPECT_LT((mean - expected_mean).cwiseAbs().maxCoeff(), 1e-12 * expected_mean.norm())
+            << to_string(model) << " omega " << omega << " point " << k;
+        EXPECT_LT((covariance - expected).cwiseAbs().maxCoeff(), 1e-12 * scale)
+            << to_string(model) << " omega " << omega << " point " << k;
       }
     }
   }

@@ -24,7 +24,8 @@ struct TurnRatios {
   double dsin_ratio;    ///< (x cos x - sin x) / x^2, d/dx of sin x / x times x
   double dcos_ratio;    ///< (x sin x - 1 + cos x) / x^2
 
-  explicit TurnRatios(double x) {
+  /// s and c are sin x and cos x (given, so that a forecast can step them along its grid).
+  TurnRatios(double x, double s, double c) {
     const double x2 = x * x;
     if (std::abs(x) < 1e-3) {
       sin_ratio = 1.0 - x2 / 6.0 + x2 * x2 / 120.0;
@@ -34,8 +35,6 @@ struct TurnRatios {
       dcos_ratio = 0.5 - x2 / 8.0 + x2 * x2 / 144.0;
       return;
     }
-    const double s = std::sin(x);
-    const double c = std::cos(x);
     // One division: the ratios are evaluated at every forecast grid point, where five dependent
     // divisions were most of their cost.
     const double inverse = 1.0 / x;
@@ -112,7 +111,7 @@ void ca_rest(const StateVector& x, double tau, const ProcessNoiseDensities& q, T
 void ct_rest(const StateVector& x, double tau, const ProcessNoiseDensities& q, Transition& t) {
   const double omega = x(kTurnRate);
   const double angle = omega * tau;
-  const TurnRatios r(angle);
+  const TurnRatios r(angle, std::sin(angle), std::cos(angle));
   const Mat2 j = quarter_turn();
   const Mat2 rotation = std::cos(angle) * Mat2::Identity() + std::sin(angle) * j;
   const Vec2 v_h = x.segment<2>(kVelocity);
@@ -163,7 +162,13 @@ StateVector owned_components(MotionModel model) {
 }
 
 TurnFlow turn_flow(double omega, double tau, const ProcessNoiseDensities& q) {
-  const TurnRatios r(omega * tau);
+  const double angle = omega * tau;
+  return turn_flow(omega, tau, std::sin(angle), std::cos(angle), q);
+}
+
+TurnFlow turn_flow(double omega, double tau, double sin_angle, double cos_angle,
+                   const ProcessNoiseDensities& q) {
+  const TurnRatios r(omega * tau, sin_angle, cos_angle);
   const double tau2 = tau * tau;
   const double tau3 = tau2 * tau;
   TurnFlow flow;

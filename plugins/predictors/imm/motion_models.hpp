@@ -83,6 +83,10 @@ struct TurnFlow {
 };
 
 TurnFlow turn_flow(double omega, double tau, const ProcessNoiseDensities& q);
+/// The same with sin and cos of the turn angle omega tau given: a forecast steps them along its
+/// uniform grid by one rotation a step rather than evaluating them at every point.
+TurnFlow turn_flow(double omega, double tau, double sin_angle, double cos_angle,
+                   const ProcessNoiseDensities& q);
 
 struct Transition {
   StateVector mean;      ///< f(x, tau)
