@@ -1,5 +1,6 @@
 #include "bench/bench_summary.hpp"
 #include "bench/bench_error.hpp"
+#include "bench/statistics.hpp"
 
 #include <fmt/format.h>
 
@@ -12,8 +13,6 @@
 
 namespace foresight {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 BenchRun locate(const BenchAxes& axes, const RunRecord& record) {
   return locate_run(axes, record.algorithm, record.motion, record.speed, record.noise, record.seed);
@@ -50,8 +49,7 @@ struct Accumulator {
     failures += o.replan_failures;
     agent_collision_free += o.agent_collisions == 0 ? 1 : 0;
   }
-  static double ratio(double sum, int count) { return count == 0 ? kNaN : sum / count; }
-  double navigation_mean() const { return ratio(navigation, reached); }
+  double navigation_mean() const { return mean_or_nan(navigation, reached); }
 };
 
 CellSummary cell_summary(const BenchAxes& axes, const BenchRun& key, const Accumulator& sums) {
@@ -66,15 +64,15 @@ CellSummary cell_summary(const BenchAxes& axes, const BenchRun& key, const Accum
   cell.crashed = sums.crashed;
   cell.overran = sums.overran;
   cell.errors = sums.errors;
-  cell.success_rate = Accumulator::ratio(sums.successes, sums.runs);
+  cell.success_rate = mean_or_nan(sums.successes, sums.runs);
   cell.success_interval = wilson_interval(static_cast<std::uint64_t>(sums.successes), static_cast<std::uint64_t>(sums.runs));
-  cell.min_obstacle_separation = Accumulator::ratio(sums.separation, sums.separation_runs);
-  cell.time_in_collision = Accumulator::ratio(sums.collision_time, sums.completed);
+  cell.min_obstacle_separation = mean_or_nan(sums.separation, sums.separation_runs);
+  cell.time_in_collision = mean_or_nan(sums.collision_time, sums.completed);
   cell.navigation_duration = sums.navigation_mean();
-  cell.mean_velocity = Accumulator::ratio(sums.velocity, sums.reached);
-  cell.collisions_per_10_runs = Accumulator::ratio(10.0 * sums.collisions, sums.completed);
-  cell.replan_failures = Accumulator::ratio(sums.failures, sums.completed);
-  cell.agent_collision_free_rate = Accumulator::ratio(sums.agent_collision_free, sums.completed);
+  cell.mean_velocity = mean_or_nan(sums.velocity, sums.reached);
+  cell.collisions_per_10_runs = mean_or_nan(10.0 * sums.collisions, sums.completed);
+  cell.replan_failures = mean_or_nan(sums.failures, sums.completed);
+  cell.agent_collision_free_rate = mean_or_nan(sums.agent_collision_free, sums.completed);
   return cell;
 }
 
@@ -95,7 +93,7 @@ PairComparison compare(const std::string& a, const std::string& b, std::string s
     b_sums.add(*rb);
   }
   comparison.paired_seeds = static_cast<int>(paired.size());
-  comparison.difference = Accumulator::ratio(comparison.a_successes - comparison.b_successes, comparison.paired_seeds);
+  comparison.difference = mean_or_nan(comparison.a_successes - comparison.b_successes, comparison.paired_seeds);
   comparison.p_value = mcnemar_exact_p(static_cast<std::uint64_t>(comparison.only_a), static_cast<std::uint64_t>(comparison.only_b));
   comparison.navigation_change = a_sums.navigation_mean() / b_sums.navigation_mean() - 1.0;
   return comparison;
@@ -137,7 +135,7 @@ BenchSummary summarise_bench(const BenchAxes& axes, const std::vector<RunRecord>
           summary.cells.push_back(cell_summary(axes, BenchRun{0, a, m, s, n, 0}, cells[{m, n, a, s}]));
   for (std::size_t a = 0; a < axes.algorithms.size(); ++a) {
     const Accumulator& sums = per_algorithm[a];
-    summary.totals.push_back({axes.algorithms[a], sums.runs, sums.successes, Accumulator::ratio(sums.successes, sums.runs),
+    summary.totals.push_back({axes.algorithms[a], sums.runs, sums.successes, mean_or_nan(sums.successes, sums.runs),
                               sums.navigation_mean()});
   }
   for (const auto& [name_a, name_b] : axes.pairs) {

@@ -1,4 +1,5 @@
 #include "bench/run_record.hpp"
+#include "bench/statistics.hpp"
 
 #include <fmt/format.h>
 
@@ -123,8 +124,6 @@ RunStatus status_from_name(const std::string& name) {
     throw std::runtime_error("unknown status \"" + name + "\" (completed, error, crashed or overran)");
   return static_cast<RunStatus>(found - std::begin(kStatusNames));
 }
-
-double mean_or_nan(double sum, int count) { return count == 0 ? kNaN : sum / count; }
 
 std::string key_cells(const RunRecord& record) {
   return fmt::format("{},{},{},{},{}", csv_cell(record.algorithm), csv_cell(record.motion), csv_number(record.speed),

@@ -1,4 +1,6 @@
-// The two statistics the bench reports on success rates.
+// The statistics of the bench's tables: the mean of a column, and two on success rates.
+//
+// Mean: sum / count, NaN for no sample (a table cell with nothing to average).
 //
 // Wilson score interval: for s successes in n runs, the 95% interval of the success probability
 // that stays inside [0, 1] and keeps close to its nominal coverage for small n and rates near 0
@@ -12,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 
 namespace foresight {
 
@@ -21,6 +24,11 @@ struct Interval {
 };
 
 inline constexpr double kZ95 = 1.959963984540054;
+
+/// sum / count; NaN when count is 0.
+inline double mean_or_nan(double sum, int count) {
+  return count == 0 ? std::numeric_limits<double>::quiet_NaN() : sum / count;
+}
 
 /// NaN bounds for n = 0. Requires successes <= runs.
 Interval wilson_interval(std::uint64_t successes, std::uint64_t runs, double z = kZ95);

@@ -18,7 +18,6 @@ const Kinds kPeriodicMotions = {MotionKind::sinusoid, MotionKind::vertical_wave,
 
 constexpr std::int64_t kMaxLayoutCount = 100000;
 constexpr double kMaxFirstId = 1e12;  // keeps first_id + count far from overflow
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kHorizontalTolerance = 1e-9;  // the world module's test for a horizontal heading
 
 std::string motion_name(MotionKind kind) { return kMotionKindNames[static_cast<int>(kind)]; }

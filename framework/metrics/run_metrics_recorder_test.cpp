@@ -16,7 +16,6 @@
 namespace foresight {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kTolerance = 1e-3;  // m: the recorder's relative-motion tolerance
 
 // Obstacles with motions given in closed form.

@@ -9,7 +9,6 @@
 namespace foresight::detail {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
 
 // A sinusoid travels horizontally and oscillates along world z; a heading whose vertical part is

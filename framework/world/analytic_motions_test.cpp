@@ -11,13 +11,14 @@
 #include <vector>
 
 #include "world/motion.hpp"
+#include "world/motion_rejection.hpp"
 
 namespace foresight {
 namespace {
 
 using ::testing::HasSubstr;
+using testing::motion_rejection;
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 
 /// Arc length of one wavelength of A sin(2 pi x / lambda), independently of the quadrature under
@@ -208,50 +209,39 @@ TEST(SinusoidMotion, OscillatesAlongZWithTheShapeAmplitude) {
               1e-12);
 }
 
-/// The message of the std::invalid_argument that make_motion throws for `spec`.
-std::string rejection(const ObstacleSpec& spec) {
-  try {
-    make_motion(spec, "");
-  } catch (const std::invalid_argument& error) {
-    return error.what();
-  }
-  ADD_FAILURE() << "make_motion accepted the spec";
-  return {};
-}
-
 TEST(AnalyticMotionChecks, RejectNonPositiveSpeed) {
   ObstacleSpec spec = straight_case().spec;
   spec.speed = 0.0;
-  EXPECT_THAT(rejection(spec), HasSubstr("straight motion: speed must be finite and > 0 (got 0)"));
+  EXPECT_THAT(motion_rejection(spec), HasSubstr("straight motion: speed must be finite and > 0 (got 0)"));
   spec.speed = std::nan("");
-  EXPECT_THAT(rejection(spec), HasSubstr("speed must be finite and > 0"));
+  EXPECT_THAT(motion_rejection(spec), HasSubstr("speed must be finite and > 0"));
 }
 
 TEST(AnalyticMotionChecks, RejectNonFiniteAnchorsAndPhase) {
   ObstacleSpec spec = trefoil_case().spec;
   spec.anchor.y() = std::numeric_limits<double>::infinity();
-  EXPECT_THAT(rejection(spec), HasSubstr("anchor must be finite (got [12, inf, 2.5])"));
+  EXPECT_THAT(motion_rejection(spec), HasSubstr("anchor must be finite (got [12, inf, 2.5])"));
   spec = trefoil_case().spec;
   spec.anchor_time = std::nan("");
-  EXPECT_THAT(rejection(spec), HasSubstr("anchor_time must be finite"));
+  EXPECT_THAT(motion_rejection(spec), HasSubstr("anchor_time must be finite"));
   spec = trefoil_case().spec;
   spec.phase = std::nan("");
-  EXPECT_THAT(rejection(spec), HasSubstr("phase must be finite"));
+  EXPECT_THAT(motion_rejection(spec), HasSubstr("phase must be finite"));
 }
 
 TEST(AnalyticMotionChecks, RejectNonPositiveShapes) {
   ObstacleSpec spec = sinusoid_case().spec;
   spec.shape.sinusoid_amplitude = -1.0;
-  EXPECT_THAT(rejection(spec), HasSubstr("shape.sinusoid_amplitude must be finite and > 0"));
+  EXPECT_THAT(motion_rejection(spec), HasSubstr("shape.sinusoid_amplitude must be finite and > 0"));
   spec = sinusoid_case().spec;
   spec.shape.sinusoid_wavelength = 0.0;
-  EXPECT_THAT(rejection(spec), HasSubstr("shape.sinusoid_wavelength must be finite and > 0"));
+  EXPECT_THAT(motion_rejection(spec), HasSubstr("shape.sinusoid_wavelength must be finite and > 0"));
   spec = vertical_wave_case().spec;
   spec.shape.vertical_amplitude = 0.0;
-  EXPECT_THAT(rejection(spec), HasSubstr("shape.vertical_amplitude must be finite and > 0"));
+  EXPECT_THAT(motion_rejection(spec), HasSubstr("shape.vertical_amplitude must be finite and > 0"));
   spec = trefoil_case().spec;
   spec.shape.trefoil_scale = -0.5;
-  EXPECT_THAT(rejection(spec), HasSubstr("shape.trefoil_scale must be finite and > 0"));
+  EXPECT_THAT(motion_rejection(spec), HasSubstr("shape.trefoil_scale must be finite and > 0"));
 }
 
 TEST(AnalyticMotionChecks, OnlyTheFieldsAKindUsesAreChecked) {
@@ -264,10 +254,10 @@ TEST(AnalyticMotionChecks, OnlyTheFieldsAKindUsesAreChecked) {
 TEST(AnalyticMotionChecks, RejectBadHeadings) {
   ObstacleSpec spec = straight_case().spec;
   spec.heading = Vec3::Zero();
-  EXPECT_THAT(rejection(spec), HasSubstr("heading must be a finite, non-zero vector"));
+  EXPECT_THAT(motion_rejection(spec), HasSubstr("heading must be a finite, non-zero vector"));
   spec = sinusoid_case().spec;
   spec.heading = Vec3(1.0, 0.0, 0.1);
-  EXPECT_THAT(rejection(spec), HasSubstr("heading must be horizontal (z = 0)"));
+  EXPECT_THAT(motion_rejection(spec), HasSubstr("heading must be horizontal (z = 0)"));
 }
 
 }  // namespace

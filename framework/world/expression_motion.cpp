@@ -10,7 +10,6 @@
 namespace foresight::detail {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr std::array<const char*, 3> kAxisNames = {"x", "y", "z"};
 /// Step of the five-point derivative: its truncation error (~h^4) and rounding error
 /// (~1e-16 |q| / h) are both far below a millimetre per second for motions on time scales of

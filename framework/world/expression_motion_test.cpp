@@ -9,29 +9,20 @@
 #include <string>
 
 #include "world/motion.hpp"
+#include "world/motion_rejection.hpp"
 
 namespace foresight {
 namespace {
 
 using ::testing::HasSubstr;
+using testing::motion_rejection;
 
-constexpr double kPi = 3.14159265358979323846;
 
 ObstacleSpec expression_spec(const std::string& x, const std::string& y, const std::string& z) {
   ObstacleSpec spec;
   spec.kind = MotionKind::expression;
   spec.expressions = {x, y, z};
   return spec;
-}
-
-std::string rejection(const ObstacleSpec& spec) {
-  try {
-    make_motion(spec, "");
-  } catch (const std::invalid_argument& error) {
-    return error.what();
-  }
-  ADD_FAILURE() << "accepted";
-  return {};
 }
 
 TEST(ExpressionMotion, EvaluatesEachAxisAndItsDerivative) {
@@ -50,31 +41,31 @@ TEST(ExpressionMotion, KnowsPiAndMuparserBuiltins) {
 }
 
 TEST(ExpressionMotion, NamesAMisspelledFunction) {
-  const std::string message = rejection(expression_spec("sinn(t)", "0", "0"));
+  const std::string message = motion_rejection(expression_spec("sinn(t)", "0", "0"));
   EXPECT_THAT(message, HasSubstr("the x expression \"sinn(t)\" does not parse at position 0"));
   EXPECT_THAT(message, HasSubstr("\"sinn\" is not a function or constant muparser knows"));
 }
 
 TEST(ExpressionMotion, NamesAVariableOtherThanT) {
-  EXPECT_THAT(rejection(expression_spec("0", "t + y*speed", "0")),
+  EXPECT_THAT(motion_rejection(expression_spec("0", "t + y*speed", "0")),
               HasSubstr("the y expression \"t + y*speed\" uses the variable(s) \"speed\", \"y\"; "
                         "the only variable is t"));
 }
 
 TEST(ExpressionMotion, ReportsMuparserSyntaxErrorsWithPosition) {
-  EXPECT_THAT(rejection(expression_spec("0", "0", "t +")),
+  EXPECT_THAT(motion_rejection(expression_spec("0", "0", "t +")),
               HasSubstr("the z expression \"t +\" does not parse at position"));
-  EXPECT_THAT(rejection(expression_spec("0", "0", "t +")), HasSubstr("Unexpected end"));
-  EXPECT_THAT(rejection(expression_spec("sin(t", "0", "0")),
+  EXPECT_THAT(motion_rejection(expression_spec("0", "0", "t +")), HasSubstr("Unexpected end"));
+  EXPECT_THAT(motion_rejection(expression_spec("sin(t", "0", "0")),
               HasSubstr("the x expression \"sin(t\" does not parse at position"));
 }
 
 TEST(ExpressionMotion, RejectsAnEmptyExpression) {
-  EXPECT_THAT(rejection(expression_spec("t", "  ", "0")), HasSubstr("the y expression is empty"));
+  EXPECT_THAT(motion_rejection(expression_spec("t", "  ", "0")), HasSubstr("the y expression is empty"));
 }
 
 TEST(ExpressionMotion, RejectsAnExpressionNotFiniteAtZero) {
-  EXPECT_THAT(rejection(expression_spec("t", "0", "1/t")),
+  EXPECT_THAT(motion_rejection(expression_spec("t", "0", "1/t")),
               HasSubstr("the z expression \"1/t\" is not finite at t = 0"));
 }
 

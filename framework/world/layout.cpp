@@ -11,7 +11,6 @@
 namespace foresight {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr const char* kWhere = "crossing layout: ";
 
 [[noreturn]] void reject(const std::string& field, const std::string& allowed,

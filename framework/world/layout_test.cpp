@@ -23,7 +23,6 @@ namespace {
 
 using ::testing::HasSubstr;
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr std::uint64_t kSeed = 20240611;
 
 const Vec3 kStart(0.0, 0.0, 1.0);

@@ -16,7 +16,6 @@
 namespace foresight::imm {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 double relative_difference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return (a - b).cwiseAbs().maxCoeff() / (1.0 + b.cwiseAbs().maxCoeff());

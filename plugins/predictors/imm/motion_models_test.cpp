@@ -15,7 +15,6 @@
 namespace foresight::imm {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 StateVector sample_state(MotionModel model, double omega) {
   StateVector x;

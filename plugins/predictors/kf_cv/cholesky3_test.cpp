@@ -8,13 +8,13 @@
 namespace foresight::kf_cv {
 namespace {
 
-constexpr std::uint64_t kSeed = 8080;
+constexpr std::uint64_t kCholeskySeed = 8080;
 
 TEST(Cholesky3, MatchesEigensFactorAndSolves) {
-  std::mt19937_64 rng(kSeed);
+  std::mt19937_64 rng(kCholeskySeed);
   std::normal_distribution<double> normal;
   for (int trial = 0; trial < 100; ++trial) {
-    SCOPED_TRACE("trial " + std::to_string(trial) + ", seed " + std::to_string(kSeed));
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", seed " + std::to_string(kCholeskySeed));
     Mat3 m;
     Eigen::Matrix<double, 3, 6> b;
     for (int i = 0; i < 9; ++i) m(i / 3, i % 3) = normal(rng);

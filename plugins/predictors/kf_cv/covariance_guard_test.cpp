@@ -9,7 +9,7 @@
 namespace foresight::kf_cv {
 namespace {
 
-constexpr std::uint64_t kSeed = 5501;
+constexpr std::uint64_t kGuardSeed = 5501;
 
 /// V diag(eigenvalues) V' for a random rotation V.
 Mat6 with_eigenvalues(const Vec6& eigenvalues, std::mt19937_64& rng, Mat6* rotation = nullptr) {
@@ -23,7 +23,7 @@ Mat6 with_eigenvalues(const Vec6& eigenvalues, std::mt19937_64& rng, Mat6* rotat
 }
 
 TEST(CovarianceGuard, BlockedTestAgreesWithTheDenseCholesky) {
-  std::mt19937_64 rng(kSeed);
+  std::mt19937_64 rng(kGuardSeed);
   for (const double smallest : {1.0, 1e-6, 1e-12, -1e-9, -1e-3, -1.0}) {
     for (int trial = 0; trial < 20; ++trial) {
       Vec6 eigenvalues;
@@ -31,7 +31,7 @@ TEST(CovarianceGuard, BlockedTestAgreesWithTheDenseCholesky) {
       const Mat6 p = with_eigenvalues(eigenvalues, rng);
       const bool dense = Eigen::LLT<Mat6>(p).info() == Eigen::Success;
       EXPECT_EQ(is_positive_definite(CvGaussian::from(Vec6::Zero(), p)), dense)
-          << "smallest eigenvalue " << smallest << ", trial " << trial << ", seed " << kSeed;
+          << "smallest eigenvalue " << smallest << ", trial " << trial << ", seed " << kGuardSeed;
     }
   }
 }
@@ -47,7 +47,7 @@ TEST(CovarianceGuard, LeavesAPositiveDefiniteCovarianceAlone) {
 TEST(CovarianceGuard, ClipsNegativeEigenvaluesAndKeepsTheRest) {
   // P = V diag(4, 3, 2, 1, 1e-3, -1e-2) V' for a random rotation V: the repair is
   // V diag(4, 3, 2, 1, 1e-3, 4e-10) V' (the floor is kEigenvalueFloor times the largest).
-  std::mt19937_64 rng(kSeed);
+  std::mt19937_64 rng(kGuardSeed);
   Vec6 eigenvalues;
   eigenvalues << 4.0, 3.0, 2.0, 1.0, 1e-3, -1e-2;
   Mat6 v;
@@ -58,11 +58,11 @@ TEST(CovarianceGuard, ClipsNegativeEigenvaluesAndKeepsTheRest) {
   Vec6 expected = eigenvalues;
   expected(5) = kEigenvalueFloor * 4.0;
   const Mat6 nearest = v * expected.asDiagonal() * v.transpose();
-  EXPECT_LT((p - nearest).norm(), 1e-12) << "seed " << kSeed;
+  EXPECT_LT((p - nearest).norm(), 1e-12) << "seed " << kGuardSeed;
 }
 
 TEST(CovarianceGuard, RepairsABeliefThroughItsBlocks) {
-  std::mt19937_64 rng(kSeed);
+  std::mt19937_64 rng(kGuardSeed);
   Vec6 eigenvalues;
   eigenvalues << 4.0, 3.0, 2.0, 1.0, 1e-3, -1e-2;
   CvGaussian belief = CvGaussian::from(Vec6::Constant(1.0), with_eigenvalues(eigenvalues, rng));

@@ -9,7 +9,7 @@
 namespace foresight::kf_cv {
 namespace {
 
-constexpr std::uint64_t kSeed = 20240611;
+constexpr std::uint64_t kGaussianSeed = 20240611;
 
 /// A random symmetric positive definite 6x6 covariance with full cross-correlations.
 Mat6 random_covariance(std::mt19937_64& rng) {
@@ -27,7 +27,7 @@ CvGaussian random_belief(std::mt19937_64& rng) {
 }
 
 TEST(CvGaussian, BlocksRoundTripThroughTheDenseLayout) {
-  std::mt19937_64 rng(kSeed);
+  std::mt19937_64 rng(kGaussianSeed);
   const CvGaussian belief = random_belief(rng);
   const CvGaussian again = CvGaussian::from(belief.state(), belief.covariance());
   EXPECT_EQ(again.state(), belief.state());
@@ -36,9 +36,9 @@ TEST(CvGaussian, BlocksRoundTripThroughTheDenseLayout) {
 }
 
 TEST(CvGaussian, PredictEqualsTheDenseEquations10And11) {
-  std::mt19937_64 rng(kSeed);
+  std::mt19937_64 rng(kGaussianSeed);
   for (const double dt : {0.0, 1e-3, 0.1, 0.73, 5.0}) {
-    SCOPED_TRACE("dt = " + std::to_string(dt) + ", seed " + std::to_string(kSeed));
+    SCOPED_TRACE("dt = " + std::to_string(dt) + ", seed " + std::to_string(kGaussianSeed));
     CvGaussian belief = random_belief(rng);
     reference::DenseKf dense{belief.state(), belief.covariance()};
     predict(belief, dt, Vec3::Constant(0.7));
@@ -51,7 +51,7 @@ TEST(CvGaussian, PredictEqualsTheDenseEquations10And11) {
 
 TEST(CvGaussian, PredictionsOverTwoIntervalsComposeToOneOverTheirSum) {
   // The continuous white-noise-acceleration Q composes exactly: non-uniform dt costs nothing.
-  std::mt19937_64 rng(kSeed);
+  std::mt19937_64 rng(kGaussianSeed);
   const CvGaussian start = random_belief(rng);
   CvGaussian twice = start;
   predict(twice, 0.037, Vec3::Constant(2.5));
@@ -63,7 +63,7 @@ TEST(CvGaussian, PredictionsOverTwoIntervalsComposeToOneOverTheirSum) {
 }
 
 TEST(CvGaussian, ClosedFormPositionCovarianceEqualsTheRecursionOfEquation18) {
-  std::mt19937_64 rng(kSeed);
+  std::mt19937_64 rng(kGaussianSeed);
   const CvGaussian belief = random_belief(rng);
   const double q = 1.3;
   const double lead = 0.023;
@@ -74,7 +74,7 @@ TEST(CvGaussian, ClosedFormPositionCovarianceEqualsTheRecursionOfEquation18) {
   for (int k = 0; k <= 60; ++k) {
     const Mat3 closed = PositionCovarianceAhead(belief, Vec3::Constant(q)).at(lead + k * step);
     const Mat3 recursed = dense.p.topLeftCorner<3, 3>();
-    EXPECT_TRUE(closed.isApprox(recursed, 1e-12)) << "k = " << k << ", seed " << kSeed << "\n"
+    EXPECT_TRUE(closed.isApprox(recursed, 1e-12)) << "k = " << k << ", seed " << kGaussianSeed << "\n"
                                                   << closed << "\n\n"
                                                   << recursed;
     dense.predict(step, q);

@@ -9,7 +9,7 @@
 namespace foresight::kf_cv {
 namespace {
 
-constexpr std::uint64_t kSeed = 7781;
+constexpr std::uint64_t kUpdateSeed = 7781;
 
 // One predict + update step derived by hand (GTSAM style). Per axis the prior is
 // x = [1; 2], P = [[1, 0], [0, 4]]; dt = 0.5, q = 2, R = 1. Prediction (eqs. 10-11):
@@ -46,10 +46,10 @@ TEST(CvUpdate, OnePredictUpdateStepMatchesTheHandDerivation) {
 }
 
 TEST(CvUpdate, BlockJosephUpdateEqualsTheDenseTextbookUpdate) {
-  std::mt19937_64 rng(kSeed);
+  std::mt19937_64 rng(kUpdateSeed);
   std::normal_distribution<double> normal;
   for (int trial = 0; trial < 50; ++trial) {
-    SCOPED_TRACE("trial " + std::to_string(trial) + ", seed " + std::to_string(kSeed));
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", seed " + std::to_string(kUpdateSeed));
     Mat6 m;
     Vec6 x;
     Mat3 a;

@@ -16,7 +16,7 @@
 namespace foresight::kf_cv {
 namespace {
 
-constexpr std::uint64_t kSeed = 1234567;
+constexpr std::uint64_t kConsistencySeed = 1234567;
 constexpr int kRuns = 100;
 constexpr int kSteps = 100;
 constexpr double kTrueProcessNoise = 1.0;
@@ -41,7 +41,7 @@ Eigen::Vector2d process_noise_sample(double dt, std::mt19937_64& rng) {
 }
 
 Consistency monte_carlo(double filter_process_noise) {
-  std::mt19937_64 rng(kSeed);
+  std::mt19937_64 rng(kConsistencySeed);
   std::normal_distribution<double> normal;
   std::uniform_real_distribution<double> gap(0.05, 0.15);
   const Vec3 sigma(0.2, 0.3, 0.1);
@@ -72,7 +72,7 @@ Consistency monte_carlo(double filter_process_noise) {
       }
       const UpdateOutcome outcome = filter.update(measure());
       EXPECT_EQ(outcome.result, UpdateResult::accepted)
-          << "run " << run << " step " << k << ", seed " << kSeed;
+          << "run " << run << " step " << k << ", seed " << kConsistencySeed;
       if (k >= 2) {
         nis_sum += outcome.nis;
         ++result.nis_samples;
@@ -120,7 +120,7 @@ Verdict judge(double q_ratio) {
       "NIS: mean %.4f, band [%.4f, %.4f]   (%d runs x %d steps, seed %llu)\n",
       q_ratio, v.nees_mean, 100.0 * v.nees_fraction_inside, nees_band.low, nees_band.high,
       v.nis_mean, nis_band.low, nis_band.high, kRuns, kSteps,
-      static_cast<unsigned long long>(kSeed));
+      static_cast<unsigned long long>(kConsistencySeed));
   return v;
 }
 
@@ -128,23 +128,23 @@ TEST(KfCvConsistency, NeesAndNisLieInTheirBandsWhenTheModelMatches) {
   const Verdict v = judge(1.0);
   // Per-step NEES means fall in the 95% band 95% of the time; they are correlated in time, so
   // allow some slack below 0.95.
-  EXPECT_GE(v.nees_fraction_inside, 0.85) << "seed " << kSeed;
+  EXPECT_GE(v.nees_fraction_inside, 0.85) << "seed " << kConsistencySeed;
   EXPECT_TRUE(v.nees_band.contains(v.nees_mean))
-      << "time-averaged NEES " << v.nees_mean << ", seed " << kSeed;
+      << "time-averaged NEES " << v.nees_mean << ", seed " << kConsistencySeed;
   // Innovations of a consistent filter are independent, so the pooled NIS has an exact band.
-  EXPECT_TRUE(v.nis_band.contains(v.nis_mean)) << "NIS " << v.nis_mean << ", seed " << kSeed;
+  EXPECT_TRUE(v.nis_band.contains(v.nis_mean)) << "NIS " << v.nis_mean << ", seed " << kConsistencySeed;
 }
 
 TEST(KfCvConsistency, AProcessNoise100TimesTooSmallIsCaught) {
   const Verdict v = judge(0.01);
-  EXPECT_LE(v.nees_fraction_inside, 0.2) << "seed " << kSeed;
-  EXPECT_GT(v.nis_mean, v.nis_band.high) << "seed " << kSeed;
+  EXPECT_LE(v.nees_fraction_inside, 0.2) << "seed " << kConsistencySeed;
+  EXPECT_GT(v.nis_mean, v.nis_band.high) << "seed " << kConsistencySeed;
 }
 
 TEST(KfCvConsistency, AProcessNoise100TimesTooLargeIsCaught) {
   const Verdict v = judge(100.0);
-  EXPECT_LE(v.nees_fraction_inside, 0.2) << "seed " << kSeed;
-  EXPECT_LT(v.nis_mean, v.nis_band.low) << "seed " << kSeed;
+  EXPECT_LE(v.nees_fraction_inside, 0.2) << "seed " << kConsistencySeed;
+  EXPECT_LT(v.nis_mean, v.nis_band.low) << "seed " << kConsistencySeed;
 }
 
 }  // namespace

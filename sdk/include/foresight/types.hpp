@@ -20,4 +20,7 @@ using ObstacleId = std::int64_t;
 /// Index of an agent in the pipeline's agent list.
 using AgentIndex = int;
 
+/// pi to double precision (C++17 has no std::numbers::pi; M_PI is POSIX, not standard C++).
+inline constexpr double kPi = 3.14159265358979323846;
+
 }  // namespace foresight

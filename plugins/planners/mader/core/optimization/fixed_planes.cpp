@@ -12,10 +12,6 @@ namespace {
 /// Feasibility the backend promises on every constraint (in the model's units).
 constexpr double kFeasibilityTolerance = 1e-6;
 
-std::string pair_name(std::size_t obstacle, std::size_t segment) {
-  return "(obstacle " + std::to_string(obstacle) + ", interval " + std::to_string(segment) + ")";
-}
-
 bool planes_have_shape(const SplineModel& model, const PlaneSet& planes) {
   if (planes.size() != model.problem().obstacles.size()) return false;
   return std::all_of(planes.begin(), planes.end(), [&](const std::vector<Plane>& row) {

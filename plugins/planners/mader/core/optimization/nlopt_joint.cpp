@@ -151,14 +151,14 @@ class BestFeasible {
   double cost_ = std::numeric_limits<double>::infinity();
 };
 
-double objective(unsigned /*n*/, const double* y, double* gradient, void* data) {
+double joint_objective(unsigned /*n*/, const double* y, double* gradient, void* data) {
   auto& tracker = *static_cast<BestFeasible*>(data);
   ++tracker.evaluations;
   if (tracker.deadline().expired()) throw nlopt::forced_stop();
   return tracker.joint().cost(y, gradient);
 }
 
-void constraints(unsigned /*m*/, double* values, unsigned /*n*/, const double* y, double* gradient,
+void joint_constraints(unsigned /*m*/, double* values, unsigned /*n*/, const double* y, double* gradient,
                  void* data) {
   auto& tracker = *static_cast<BestFeasible*>(data);
   tracker.joint().constraints(y, values, gradient);
@@ -223,9 +223,9 @@ class NloptJointOptimizer final : public Optimizer {
     outer.set_lower_bounds(joint.lower_bounds());  // AUGLAG hands them to the local method
     outer.set_upper_bounds(joint.upper_bounds());
     outer.set_local_optimizer(local);
-    outer.set_min_objective(objective, &tracker);
+    outer.set_min_objective(joint_objective, &tracker);
     outer.add_inequality_mconstraint(
-        constraints, &tracker,
+        joint_constraints, &tracker,
         std::vector<double>(static_cast<std::size_t>(joint.num_constraints()),
                             options_.constraint_tolerance));
     double cost = 0.0;

@@ -12,10 +12,6 @@ namespace {
 // A window weight this much smaller than the window's largest is rounding in the basis matrices.
 constexpr double kNegligibleWeight = 1e-12;
 
-std::string pair_name(std::size_t obstacle, std::size_t segment) {
-  return "(obstacle " + std::to_string(obstacle) + ", interval " + std::to_string(segment) + ")";
-}
-
 void check_problem(const SplineProblem& problem) {
   auto fail = [](const std::string& what) {
     throw std::invalid_argument("SplineProblem: " + what);
@@ -337,6 +333,10 @@ std::optional<Plane> SplineModel::plane_along(const Vec3& direction, int obstacl
   plane.normal = scale * unit;
   plane.offset = 1.0 - scale * support(unit, obstacle, segment);
   return plane;
+}
+
+std::string pair_name(std::size_t obstacle, std::size_t segment) {
+  return "(obstacle " + std::to_string(obstacle) + ", interval " + std::to_string(segment) + ")";
 }
 
 }  // namespace foresight::mader

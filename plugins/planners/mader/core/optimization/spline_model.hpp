@@ -24,7 +24,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "optimization/convex_qcqp.hpp"
@@ -139,5 +141,8 @@ class SplineModel {
   LinearRows bound_rows_;
   double fixed_violation_ = 0.0;
 };
+
+/// "(obstacle o, interval j)": how messages of both backends name a plane or a hull pair.
+std::string pair_name(std::size_t obstacle, std::size_t segment);
 
 }  // namespace foresight::mader

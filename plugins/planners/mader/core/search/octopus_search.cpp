@@ -35,6 +35,12 @@ constexpr double kMinimumVoxelFraction = 1e-6;
 constexpr double kMaximumCell = 1 << 30;
 constexpr long kMaximumSamples = 1000000;
 
+}  // namespace
+
+// The search records are named, not anonymous: OctopusSearch::Workspace, a class with external
+// linkage, holds them.
+namespace detail {
+
 struct Node {
   Vec3 q = Vec3::Zero();
   Vec3 velocity = Vec3::Zero();      ///< v_{i-1}, the velocity control point that led to q_i
@@ -55,6 +61,13 @@ struct Candidate {
     return distance < other.distance || (distance == other.distance && rank < other.rank);
   }
 };
+
+}  // namespace detail
+
+namespace {
+
+using detail::Candidate;
+using detail::Node;
 
 enum class Outcome { searching, goal_reached, timed_out };
 

@@ -15,7 +15,7 @@
 namespace foresight::mader {
 namespace {
 
-constexpr std::uint64_t kSeed = 31337;
+constexpr std::uint64_t kHullSeed = 31337;
 
 /// A point is in the hull of `vertices` iff the hulls of {point} and the vertices are at distance
 /// 0; 1e-9 m covers the rounding of vertices and samples.
@@ -165,7 +165,7 @@ Forecast random_forecast(std::mt19937_64& rng) {
 // (the forecast's mean at t plus any offset within the box inflated at t) lies in that interval's
 // hull, before, during and after the forecast's span.
 TEST(ObstacleHulls, ContainTheInflatedObstacleOverEachInterval) {
-  std::mt19937_64 rng(kSeed);
+  std::mt19937_64 rng(kHullSeed);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   for (int trial = 0; trial < 60; ++trial) {
     const Forecast f = random_forecast(rng);
@@ -185,7 +185,7 @@ TEST(ObstacleHulls, ContainTheInflatedObstacleOverEachInterval) {
                                               : (2.0 * unit - Vec3::Ones()).eval();
         const Vec3 point = f.mean_at(t) + corner.cwiseProduct(half);
         ASSERT_TRUE(in_hull(hulls[j], point))
-            << "trial " << trial << ", interval " << j << ", t " << t << ", seed " << kSeed;
+            << "trial " << trial << ", interval " << j << ", t " << t << ", seed " << kHullSeed;
       }
     }
   }
@@ -346,7 +346,7 @@ Trajectory random_trajectory(std::mt19937_64& rng) {
 // Every point of the inflated sphere around the agent at any time of an interval lies in that
 // interval's hull; degrees 0 to 7, zero-length pieces, intervals before, across and after.
 TEST(AgentHulls, ContainTheInflatedAgentOverEachInterval) {
-  std::mt19937_64 rng(kSeed + 1);
+  std::mt19937_64 rng(kHullSeed + 1);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   std::normal_distribution<double> normal;
   for (int trial = 0; trial < 80; ++trial) {
@@ -364,7 +364,7 @@ TEST(AgentHulls, ContainTheInflatedAgentOverEachInterval) {
         const double reach = (other.radius + own_radius) * (sample % 2 == 0 ? 1.0 : uniform(rng));
         const Vec3 point = other.trajectory.position(t) + reach * direction.normalized();
         ASSERT_TRUE(in_hull(hulls[j], point))
-            << "trial " << trial << ", interval " << j << ", t " << t << ", seed " << kSeed + 1;
+            << "trial " << trial << ", interval " << j << ", t " << t << ", seed " << kHullSeed + 1;
       }
     }
   }

@@ -17,7 +17,7 @@
 namespace foresight::mader {
 namespace {
 
-constexpr std::uint64_t kSeed = 918273;
+constexpr std::uint64_t kSeparatorSeed = 918273;
 using Points = Eigen::Matrix3Xd;
 
 // ---- Independent references -------------------------------------------------------------------
@@ -393,13 +393,13 @@ TEST(Separator, CountsCalls) {
 // ---- Against the references ------------------------------------------------------------------
 
 TEST(Separator, AgreesWithEnumerationOnSmallSets) {
-  std::mt19937_64 rng(kSeed);
+  std::mt19937_64 rng(kSeparatorSeed);
   Separator separator;
   int planes = 0;
   int refusals = 0;
   for (int trial = 0; trial < 400; ++trial) {
     const Case c = random_case(rng, 5);
-    SCOPED_TRACE("trial " + std::to_string(trial) + ", seed " + std::to_string(kSeed) + ": " +
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", seed " + std::to_string(kSeparatorSeed) + ": " +
                  c.description);
     const double exact = enumerated_distance(c.obstacle, c.own);
     EXPECT_NEAR(separator.distance(c.obstacle, c.own), exact, 1e-9 * (1.0 + exact));
@@ -422,13 +422,13 @@ TEST(Separator, AgreesWithEnumerationOnSmallSets) {
 // (plane gap 0) can leave the gradient method far from a common point, so only a clearly
 // interpenetrating or separated case has to show one; all must not be provably apart.
 TEST(Separator, AgreesWithGradientBoundsOnLargerSets) {
-  std::mt19937_64 rng(kSeed + 1);
+  std::mt19937_64 rng(kSeparatorSeed + 1);
   Separator separator;
   int planes = 0;
   int refusals = 0;
   for (int trial = 0; trial < 60; ++trial) {
     const Case c = random_case(rng, 40);
-    SCOPED_TRACE("trial " + std::to_string(trial) + ", seed " + std::to_string(kSeed + 1) + ": " +
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", seed " + std::to_string(kSeparatorSeed + 1) + ": " +
                  c.description);
     const DistanceBounds bounds = gradient_bounds(c.obstacle, c.own, 20000);
     const double distance = separator.distance(c.obstacle, c.own);
