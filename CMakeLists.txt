@@ -12,6 +12,12 @@ option(FORESIGHT_BUILD_TESTS "Build the GoogleTest suites and register them with
 option(FORESIGHT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(FORESIGHT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+# Unity builds: each target's sources compile in batches of 8 files, so the headers and template
+# instantiations they share (Eigen, GoogleTest) are compiled once per batch rather than once per
+# file. -DCMAKE_UNITY_BUILD=OFF compiles file by file (quicker rebuilds while editing one file).
+# A file's internal names must therefore be unique within its target.
+set(CMAKE_UNITY_BUILD ON CACHE BOOL "Compile each target's sources in batches")
+
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()

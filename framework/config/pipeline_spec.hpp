@@ -46,9 +46,13 @@ struct ClockSpec {
 
 struct PlanningSpec {
   enum class Latency { fixed, measured };
+  /// When each agent first replans: all at t = 0 (aligned), or agent i of N at i/N of its
+  /// replan_period (staggered), as agents whose replans are not synchronised.
+  enum class Phase { aligned, staggered };
   Latency latency = Latency::fixed;
   double fixed_latency = 0.05;  ///< s charged per replan in fixed mode
   double budget = 0.5;          ///< s of wall time given to plan() as its deadline
+  Phase replan_phase = Phase::aligned;
 };
 
 struct LayoutPlacement {

@@ -83,6 +83,7 @@ class RunLoop {
         metrics_(metrics_setup(spec_), spec_.metrics.lookaheads, 0.0) {
     agents_.reserve(spec_.agents.size());
     for (std::size_t i = 0; i < spec_.agents.size(); ++i) agents_.emplace_back(spec_.agents[i], pipeline.agents[i]);
+    if (spec_.planning.replan_phase == PlanningSpec::Phase::staggered) stagger_first_replans();
     for (const AgentRun& agent : agents_) motions_.push_back(agent.committed);
   }
 
@@ -123,6 +124,13 @@ class RunLoop {
     std::vector<AgentMetricsSetup> setup;
     for (const AgentSpec& agent : spec.agents) setup.push_back({agent.name, agent.radius, agent.goal, agent.goal_tolerance});
     return setup;
+  }
+
+  /// Agent i of N first replans at i/N of its replan period (on the step grid).
+  void stagger_first_replans() {
+    const double count = static_cast<double>(agents_.size());
+    for (std::size_t i = 0; i < agents_.size(); ++i)
+      agents_[i].next_replan = on_grid(agents_[i].spec.replan_period * static_cast<double>(i) / count);
   }
 
   void begin() {

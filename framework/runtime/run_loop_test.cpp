@@ -220,5 +220,39 @@ TEST(RunLoopDelayCheck, AnInvalidCheckIsRefusedNamingWhatIsAllowed) {
   EXPECT_THAT(plan_of(run, 0).reason, HasSubstr("at least one recheck when it is > 0"));
 }
 
+/// The time of each plan() call of `agent`.
+std::vector<double> plan_times(const ScriptedRun& run, AgentIndex agent) {
+  std::vector<double> times;
+  for (const PlanRecord& plan : run.recorder->plans)
+    if (plan.agent == agent) times.push_back(plan.time);
+  return times;
+}
+
+TEST(RunLoopReplanPhase, StaggeredAgentsFirstReplanAtTheirShareOfThePeriod) {
+  // Two agents replanning every 0.6 s for 1.4 s: aligned, both plan at 0, 0.6 and 1.2;
+  // staggered, uav1 plans half a period later, at 0.3 and 0.9.
+  std::string yaml = kTwoAgents;
+  yaml.replace(yaml.find("max_duration: 1.5"), 17, "max_duration: 1.4");
+  for (std::size_t at = yaml.find("replan_period: 10"); at != std::string::npos; at = yaml.find("replan_period: 10"))
+    yaml.replace(at, 17, "replan_period: 0.6");
+  const auto times_with = [&yaml](const std::string& phase) {
+    std::string text = yaml;
+    const std::string planning = "planning: {latency: fixed, fixed_latency: 0.05, budget: 1.0}\n";
+    text.replace(text.find(planning), planning.size(),
+                 "planning: {latency: fixed, fixed_latency: 0.05, budget: 1.0, replan_phase: " + phase + "}\n");
+    const ScriptedRun run = run_with({std::make_shared<ScriptedPlanner>(DelayCheck{}, 0.0, false),
+                                      std::make_shared<ScriptedPlanner>(DelayCheck{}, 0.0, false)},
+                                     text);
+    return std::vector<std::vector<double>>{plan_times(run, 0), plan_times(run, 1)};
+  };
+  const auto near = [](double expected) { return ::testing::DoubleNear(expected, kTolerance); };
+  const auto aligned = times_with("aligned");
+  EXPECT_THAT(aligned[0], ElementsAre(near(0.0), near(0.6), near(1.2)));
+  EXPECT_THAT(aligned[1], ElementsAre(near(0.0), near(0.6), near(1.2)));
+  const auto staggered = times_with("staggered");
+  EXPECT_THAT(staggered[0], ElementsAre(near(0.0), near(0.6), near(1.2)));
+  EXPECT_THAT(staggered[1], ElementsAre(near(0.3), near(0.9)));
+}
+
 }  // namespace
 }  // namespace foresight

@@ -7,7 +7,8 @@
 seed: 1
 clock: {mode: sim, step: 0.01, max_duration: 40}
 # Fixed latency and a plan() budget that never binds: results do not depend on the machine.
-planning: {latency: fixed, fixed_latency: 0.05, budget: 60}
+# Staggered replans: agent i first replans at i/10 of its period, as unsynchronised agents do.
+planning: {latency: fixed, fixed_latency: 0.05, budget: 60, replan_phase: staggered}
 world: {obstacles: []}
 sensing: {plugin: sim_mocap, noise: none}
 predictors:

@@ -318,16 +318,34 @@ std::string Replanner::conflict(const std::vector<SharedTrajectory>& others, dou
   if (!last_) return {};
   for (const SharedTrajectory& other : others) {
     if (!other.committed && checked == CheckedTrajectories::committed) continue;
+    const std::string whose =
+        std::string(other.committed ? "committed" : "uncommitted") + " trajectory of agent " + std::to_string(other.agent);
     const IntervalHulls hulls = agent_hulls(other, last_->grid, own_radius + options_.inflation);
     for (int j = 0; j < last_->grid.intervals; ++j) {
       const Eigen::Matrix<double, 3, 4> own =
           last_->control_points.middleCols<4>(j) * basis_.position_vertices(j, options_.basis);
       if (!separator_.separate(hulls[static_cast<std::size_t>(j)], own))
-        return "conflicts in interval " + std::to_string(j) + " with the " +
-               (other.committed ? "committed" : "uncommitted") + " trajectory of agent " + std::to_string(other.agent);
+        return "conflicts in interval " + std::to_string(j) + " with the " + whose;
     }
+    if (!rest_clear_of(other, own_radius)) return "conflicts, at rest after its end, with the " + whose;
   }
   return {};
+}
+
+bool Replanner::rest_clear_of(const SharedTrajectory& other, double own_radius) {
+  // After its last interval the candidate rests at its last control point for good, while the
+  // other agent may still be moving: its hulls from then until it too is at rest must keep clear
+  // of that point.
+  const IntervalGrid& grid = last_->grid;
+  const double own_end = grid.end(grid.intervals - 1);
+  const double other_end = other.trajectory.end_time();
+  if (!(other_end > own_end)) return true;
+  const IntervalGrid tail{own_end, grid.delta_t, static_cast<int>(std::ceil((other_end - own_end) / grid.delta_t))};
+  const Vec3 rest = last_->control_points.col(last_->control_points.cols() - 1);
+  const Eigen::Matrix<double, 3, 4> own = rest.replicate<1, 4>();
+  for (const Eigen::Matrix3Xd& hull : agent_hulls(other, tail, own_radius + options_.inflation))
+    if (!separator_.separate(hull, own)) return false;
+  return true;
 }
 
 }  // namespace foresight::mader

@@ -66,7 +66,8 @@ class Replanner {
   /// Why the last candidate conflicts with one of `others` (the committed ones, or all), or an
   /// empty string: MADER's check against what was received while planning, and RMADER's delay
   /// check against everything stored. Separation is tested per interval between the candidate's
-  /// hulls and the other's, inflated by both radii (and `inflation`).
+  /// hulls and the other's, inflated by both radii (and `inflation`), and then between the point
+  /// where the candidate ends at rest and the other's hulls until the other is at rest too.
   std::string conflict(const std::vector<SharedTrajectory>& others, double own_radius,
                        CheckedTrajectories checked = CheckedTrajectories::committed);
 
@@ -79,6 +80,8 @@ class Replanner {
   };
 
   PlanResult keep_committed(const PlanningProblem& problem, double t_a);
+  /// Whether `other` keeps clear of the last candidate's rest point after the candidate's end.
+  bool rest_clear_of(const SharedTrajectory& other, double own_radius);
   std::optional<double> interval_length(const TrajectoryPoint& a, const Vec3& sub_goal, double distance_to_goal,
                                         std::string* why) const;
   void add_relevant(IntervalHulls hulls, const Vec3& centre);

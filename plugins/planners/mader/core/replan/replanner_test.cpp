@@ -132,6 +132,43 @@ TEST(Replanner, ReportsTheConflictWithATrajectoryReceivedWhilePlanning) {
   EXPECT_EQ(replanner.conflict({blocker}, problem.radius), "") << "MADER ignores uncommitted candidates";
 }
 
+/// Holds at `from` until `start`, then moves 5 m along -y over 1 s, rest to rest
+/// (y(s) = from.y - 5 (10 s^3 - 15 s^4 + 6 s^5)), then rests.
+Trajectory crossing_after(double start, const Vec3& from) {
+  TrajectoryPiece hold;
+  hold.start_time = 0.0;
+  hold.duration = start;
+  hold.position.col(0) = from;
+  TrajectoryPiece move;
+  move.start_time = start;
+  move.duration = 1.0;
+  move.position.col(0) = from;
+  move.position(1, 3) = -50.0;
+  move.position(1, 4) = 75.0;
+  move.position(1, 5) = -30.0;
+  TrajectoryPiece rest;
+  rest.start_time = start + 1.0;
+  rest.position.col(0) = from - Vec3(0, 5, 0);
+  return Trajectory({hold, move, rest});
+}
+
+TEST(Replanner, ReportsAnAgentArrivingWhereTheCandidateRestsAfterItsEnd) {
+  // The candidate ends at rest at (2, 1, 1); agent 4 waits 5 m away until after that end, then
+  // crosses the rest point: no interval of the candidate meets it, its rest does.
+  Replanner replanner(arriving_options(), 1);
+  const PlanningProblem problem = hovering_at(Vec3(0, 0, 1), Vec3(2, 1, 1));
+  const PlanResult result = replanner.plan(problem, Deadline::in_seconds(1.0));
+  ASSERT_EQ(result.status, PlanStatus::exact) << result.message;
+  SharedTrajectory crosser;
+  crosser.agent = 4;
+  crosser.radius = 0.15;
+  crosser.committed = true;
+  crosser.trajectory = crossing_after(result.trajectory.end_time() + 0.5, Vec3(2.0, 6.0, 1.0));
+  EXPECT_THAT(replanner.conflict({crosser}, problem.radius), HasSubstr("at rest after its end"));
+  crosser.trajectory = crossing_after(result.trajectory.end_time() + 0.5, Vec3(4.0, 6.0, 1.0));
+  EXPECT_EQ(replanner.conflict({crosser}, problem.radius), "") << "crossing 2 m beside the rest point";
+}
+
 TEST(Replanner, ACommitDelayMovesTheStartByFactorAlphaTimesTheLongerLatency) {
   Replanner replanner(arriving_options(), 1);
   // Ready at earliest_start + delay = 0.05 + 0.1; A at 1.5 * 0.15 = 0.225.
