@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "config/pipeline_spec.hpp"
+#include "scenario_suite.hpp"
 #include "foresight/output.hpp"
 #include "loader/plugin_registry.hpp"
 #include "runtime/pipeline.hpp"
@@ -142,19 +143,13 @@ struct Outcome {
   }
 };
 
-class RmaderScenarios : public ::testing::Test {
+class RmaderScenarios : public scenario_testing::ScenarioSuite {
  protected:
-  static void SetUpTestSuite() {
-    registry_ = std::make_unique<PluginRegistry>();
-    registry_->scan(plugin_search_path({}));
-  }
-  static void TearDownTestSuite() { registry_.reset(); }
-
   static Outcome run(const std::string& yaml, std::uint64_t seed) {
     const PipelineSpec spec = parse_pipeline(yaml, "scenario.yaml", FORESIGHT_SOURCE_DIR);
     RunOptions options;
     options.seed = seed;
-    Pipeline pipeline = build_pipeline(spec, *registry_, options);
+    Pipeline pipeline = build_pipeline(spec, registry(), options);
     std::vector<std::shared_ptr<ListeningPlanner>> listeners;
     for (AgentPlugins& plugins : pipeline.agents) {
       listeners.push_back(std::make_shared<ListeningPlanner>(plugins.planner.plugin));
@@ -166,9 +161,6 @@ class RmaderScenarios : public ::testing::Test {
     outcome.metrics = run_pipeline(pipeline);
     return outcome;
   }
-
- private:
-  static inline std::unique_ptr<PluginRegistry> registry_;
 };
 
 TEST_F(RmaderScenarios, ADelayedCommitMakesMadersCrossingAgentsCollide) {

@@ -90,6 +90,9 @@ class ScenarioSuite : public ::testing::Test {
   }
   static void TearDownTestSuite() { registry_.reset(); }
 
+  /// The suite's plugins, for suites that build their own pipelines.
+  static PluginRegistry& registry() { return *registry_; }
+
   /// Runs `yaml` on seeds 1..seeds_to_run(runs).
   static Tally run_seeds(const std::string& yaml, int runs, const KinematicLimits& limits) {
     const PipelineSpec spec = parse_pipeline(yaml, "scenario.yaml", FORESIGHT_SOURCE_DIR);
