@@ -15,7 +15,7 @@ constexpr double kFeasibilityTolerance = 1e-6;
 bool planes_have_shape(const SplineModel& model, const PlaneSet& planes) {
   if (planes.size() != model.problem().obstacles.size()) return false;
   return std::all_of(planes.begin(), planes.end(), [&](const std::vector<Plane>& row) {
-    return row.size() == static_cast<std::size_t>(model.num_segments());
+    return row.size() == static_cast<std::size_t>(model.num_intervals());
   });
 }
 
@@ -84,7 +84,7 @@ std::optional<FixedPlanes> fix_planes(const SplineModel& model, const SplineSolu
   PlaneSet widest(obstacles.size());
   fixed.normals.resize(obstacles.size());
   for (std::size_t o = 0; o < obstacles.size(); ++o) {
-    for (int j = 0; j < model.num_segments(); ++j) {
+    for (int j = 0; j < model.num_intervals(); ++j) {
       const Vec3& normal = guess.planes[o][static_cast<std::size_t>(j)].normal;
       const double length = normal.norm();
       const Vec3 unit = length > 0.0 ? Vec3(normal / length) : Vec3::Zero();
@@ -127,7 +127,7 @@ std::optional<PlaneSet> planes_along(const SplineModel& model,
       std::optional<Plane> plane =
           model.plane_along(normals[o][j], static_cast<int>(o), static_cast<int>(j), x);
       if (!plane) {
-        reason = "the solution's segment " + std::to_string(j) +
+        reason = "the solution's interval " + std::to_string(j) +
                  " is not separated from obstacle " + std::to_string(o) + " along the fixed normal";
         return std::nullopt;
       }

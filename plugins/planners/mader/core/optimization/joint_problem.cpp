@@ -18,7 +18,7 @@ std::vector<double> with_unbounded_planes(const Eigen::VectorXd& x_bounds, int n
 JointProblem::JointProblem(const SplineModel& model)
     : model_(model),
       num_x_(model.num_variables()),
-      num_pairs_(static_cast<int>(model.problem().obstacles.size()) * model.num_segments()) {
+      num_pairs_(static_cast<int>(model.problem().obstacles.size()) * model.num_intervals()) {
   Eigen::Index count =
       model.kinematic_rows().size() + static_cast<Eigen::Index>(model.sphere_constraints().size());
   for (const IntervalHulls& hulls : model.problem().obstacles) {
@@ -33,7 +33,7 @@ std::vector<double> JointProblem::pack(const Eigen::VectorXd& x, const PlaneSet&
   Eigen::Map<Eigen::VectorXd>(y.data(), num_x_) = x;
   for (std::size_t o = 0; o < planes.size(); ++o) {
     for (std::size_t j = 0; j < planes[o].size(); ++j) {
-      const auto p = static_cast<int>(o) * model_.num_segments() + static_cast<int>(j);
+      const auto p = static_cast<int>(o) * model_.num_intervals() + static_cast<int>(j);
       Eigen::Map<Vec3>(y.data() + num_x_ + 3 * p) = planes[o][j].normal;
       y[static_cast<std::size_t>(num_x_ + 3 * num_pairs_ + p)] = planes[o][j].offset;
     }
@@ -56,8 +56,8 @@ Eigen::VectorXd JointProblem::free_variables(const double* y) const {
 PlaneSet JointProblem::planes(const double* y) const {
   PlaneSet planes(model_.problem().obstacles.size());
   for (std::size_t o = 0; o < planes.size(); ++o) {
-    for (int j = 0; j < model_.num_segments(); ++j) {
-      const int p = static_cast<int>(o) * model_.num_segments() + j;
+    for (int j = 0; j < model_.num_intervals(); ++j) {
+      const int p = static_cast<int>(o) * model_.num_intervals() + j;
       Plane plane;
       plane.normal = Eigen::Map<const Vec3>(y + num_x_ + 3 * p);
       plane.offset = y[num_x_ + 3 * num_pairs_ + p];
@@ -98,8 +98,8 @@ void JointProblem::constraints(const double* y, double* values, double* jacobian
   const auto& obstacles = model_.problem().obstacles;
   Eigen::VectorXd gradient(num_x_);
   for (std::size_t o = 0; o < obstacles.size(); ++o) {
-    for (int j = 0; j < model_.num_segments(); ++j) {
-      const int p = static_cast<int>(o) * model_.num_segments() + j;
+    for (int j = 0; j < model_.num_intervals(); ++j) {
+      const int p = static_cast<int>(o) * model_.num_intervals() + j;
       const Eigen::Map<const Vec3> n(y + num_x_ + 3 * p);
       const double d = y[num_x_ + 3 * num_pairs_ + p];
       const int normal_column = num_x_ + 3 * p;

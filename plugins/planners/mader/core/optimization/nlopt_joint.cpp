@@ -91,12 +91,12 @@ PlaneSet start_planes(const SplineModel& model, const SplineSolution& guess,
   const bool guess_has_planes =
       guess.planes.size() == obstacles.size() &&
       std::all_of(guess.planes.begin(), guess.planes.end(), [&](const std::vector<Plane>& row) {
-        return row.size() == static_cast<std::size_t>(model.num_segments());
+        return row.size() == static_cast<std::size_t>(model.num_intervals());
       });
   Separator separator;
   PlaneSet planes(obstacles.size());
   for (std::size_t o = 0; o < obstacles.size(); ++o) {
-    for (int j = 0; j < model.num_segments(); ++j) {
+    for (int j = 0; j < model.num_intervals(); ++j) {
       const auto jj = static_cast<std::size_t>(j);
       if (guess_has_planes && usable(guess.planes[o][jj])) {
         planes[o].push_back(guess.planes[o][jj]);

@@ -45,10 +45,11 @@ void check_problem(const SplineProblem& problem) {
         !problem.position_bounds->isEmpty())) {
     fail("position_bounds must be finite with min <= max on every axis");
   }
+  const int pieces = problem.basis->num_pieces();
   for (std::size_t o = 0; o < problem.obstacles.size(); ++o) {
-    if (problem.obstacles[o].size() != static_cast<std::size_t>(num_pol)) {
+    if (problem.obstacles[o].size() != static_cast<std::size_t>(pieces)) {
       fail("obstacle " + std::to_string(o) + " has " + std::to_string(problem.obstacles[o].size()) +
-           " interval hulls, expected num_pol = " + std::to_string(num_pol));
+           " interval hulls, expected the basis's " + std::to_string(pieces) + " pieces");
     }
     for (std::size_t j = 0; j < problem.obstacles[o].size(); ++j) {
       const Eigen::Matrix3Xd& hull = problem.obstacles[o][j];
@@ -80,6 +81,7 @@ SplineModel::SplineModel(const SplineProblem& problem) : problem_(&problem) {
   check_problem(problem);
   const SplineBasis& basis = *problem.basis;
   num_segments_ = basis.num_pol();
+  num_intervals_ = basis.num_pieces();
   num_free_points_ = num_segments_ - 2;
   const double dt = problem.grid.delta_t;
   const auto initial = initial_control_points(problem.p0, problem.v0, problem.a0, dt);
@@ -97,12 +99,14 @@ SplineModel::SplineModel(const SplineProblem& problem) : problem_(&problem) {
   std::vector<Eigen::VectorXd> rows;
   std::vector<double> bounds;
   const auto& limits = problem.limits;
-  for (int j = 0; j < num_segments_; ++j) {
-    const Eigen::Matrix4d& position = basis.position_vertices(j, problem.hull_basis);
+  for (int c = 0; c < num_intervals_; ++c) {
+    const Eigen::Matrix4d& position = basis.piece_vertices(c, problem.hull_basis);
     for (int k = 0; k < 4; ++k) {
-      vertices_.push_back(combine(j, position.col(k)));
+      vertices_.push_back(combine(basis.segment_of_piece(c), position.col(k)));
       sphere_.push_back(sphere_constraint(vertices_.back()));
     }
+  }
+  for (int j = 0; j < num_segments_; ++j) {
     const Eigen::Matrix<double, 4, 3>& velocity = basis.velocity_vertices(j, problem.hull_basis);
     for (int k = 0; k < 3; ++k) {
       add_box_rows(combine(j, velocity.col(k) / dt), limits.v_max, rows, bounds);
@@ -239,10 +243,10 @@ void SplineModel::check_planes_shape(const PlaneSet& planes) const {
                                 " obstacles");
   }
   for (std::size_t o = 0; o < planes.size(); ++o) {
-    if (planes[o].size() != static_cast<std::size_t>(num_segments_)) {
+    if (planes[o].size() != static_cast<std::size_t>(num_intervals_)) {
       throw std::invalid_argument("SplineModel: obstacle " + std::to_string(o) + " has " +
-                                  std::to_string(planes[o].size()) +
-                                  " planes, expected num_pol = " + std::to_string(num_segments_));
+                                  std::to_string(planes[o].size()) + " planes, expected one per interval, " +
+                                  std::to_string(num_intervals_));
     }
   }
 }
@@ -250,12 +254,12 @@ void SplineModel::check_planes_shape(const PlaneSet& planes) const {
 LinearRows SplineModel::plane_rows(const PlaneSet& planes) const {
   check_planes_shape(planes);
   LinearRows rows;
-  const Eigen::Index count = static_cast<Eigen::Index>(4 * planes.size()) * num_segments_;
+  const Eigen::Index count = static_cast<Eigen::Index>(4 * planes.size()) * num_intervals_;
   rows.G = Eigen::MatrixXd::Zero(count, num_variables());
   rows.h.resize(count);
   Eigen::Index r = 0;
   for (std::size_t o = 0; o < planes.size(); ++o) {
-    for (int j = 0; j < num_segments_; ++j) {
+    for (int j = 0; j < num_intervals_; ++j) {
       const Plane& plane = planes[o][static_cast<std::size_t>(j)];
       const double length = plane.normal.norm();
       if (!(length > 0.0) || !std::isfinite(length) || !std::isfinite(plane.offset)) {
@@ -295,7 +299,7 @@ Violation SplineModel::violation(const Eigen::VectorXd& x, const PlaneSet& plane
   check_planes_shape(planes);
   Violation result = violation_without_planes(x);
   for (std::size_t o = 0; o < planes.size(); ++o) {
-    for (int j = 0; j < num_segments_; ++j) {
+    for (int j = 0; j < num_intervals_; ++j) {
       const Plane& plane = planes[o][static_cast<std::size_t>(j)];
       for (int k = 0; k < 4; ++k) {
         result.planes = std::max(result.planes, plane.value(vertex(j, k).at(x)) + 1.0);
@@ -308,35 +312,35 @@ Violation SplineModel::violation(const Eigen::VectorXd& x, const PlaneSet& plane
   return result;
 }
 
-double SplineModel::support(const Vec3& unit_normal, int obstacle, int segment) const {
+double SplineModel::support(const Vec3& unit_normal, int obstacle, int interval) const {
   const Eigen::Matrix3Xd& hull =
-      problem_->obstacles[static_cast<std::size_t>(obstacle)][static_cast<std::size_t>(segment)];
+      problem_->obstacles[static_cast<std::size_t>(obstacle)][static_cast<std::size_t>(interval)];
   return (unit_normal.transpose() * hull).minCoeff();
 }
 
-double SplineModel::gap_along(const Vec3& unit_normal, int obstacle, int segment,
+double SplineModel::gap_along(const Vec3& unit_normal, int obstacle, int interval,
                               const Eigen::VectorXd& x) const {
   double own = -std::numeric_limits<double>::infinity();
-  for (int k = 0; k < 4; ++k) own = std::max(own, unit_normal.dot(vertex(segment, k).at(x)));
-  return support(unit_normal, obstacle, segment) - own;
+  for (int k = 0; k < 4; ++k) own = std::max(own, unit_normal.dot(vertex(interval, k).at(x)));
+  return support(unit_normal, obstacle, interval) - own;
 }
 
-std::optional<Plane> SplineModel::plane_along(const Vec3& direction, int obstacle, int segment,
+std::optional<Plane> SplineModel::plane_along(const Vec3& direction, int obstacle, int interval,
                                               const Eigen::VectorXd& x) const {
   const double length = direction.norm();
   if (!(length > 0.0) || !std::isfinite(length)) return std::nullopt;
   const Vec3 unit = direction / length;
-  const double gap = gap_along(unit, obstacle, segment, x);
+  const double gap = gap_along(unit, obstacle, interval, x);
   if (!(gap > 0.0) || !std::isfinite(gap)) return std::nullopt;
   const double scale = 2.0 / gap;
   Plane plane;
   plane.normal = scale * unit;
-  plane.offset = 1.0 - scale * support(unit, obstacle, segment);
+  plane.offset = 1.0 - scale * support(unit, obstacle, interval);
   return plane;
 }
 
-std::string pair_name(std::size_t obstacle, std::size_t segment) {
-  return "(obstacle " + std::to_string(obstacle) + ", interval " + std::to_string(segment) + ")";
+std::string pair_name(std::size_t obstacle, std::size_t interval) {
+  return "(obstacle " + std::to_string(obstacle) + ", interval " + std::to_string(interval) + ")";
 }
 
 }  // namespace foresight::mader

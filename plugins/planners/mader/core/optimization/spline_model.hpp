@@ -11,9 +11,10 @@
 //   kinematics   rows G x <= h in natural units (m/s, m/s^2, m/s^3): velocity vertex boxes,
 //                acceleration-end boxes and jerk boxes. Rows that do not depend on x (the start
 //                acceleration a0) are not rows: their violation is fixed_violation().
-//   planes       for given planes, n . q_v(x) + d <= -1 for the own vertices q_v of each segment,
-//                as rows divided by |n| (metres); the obstacle side n . a + d >= 1 does not
-//                involve x
+//   planes       for given planes, n . q_v(x) + d <= -1 for the own vertices q_v of each interval
+//                (a piece of a segment, SplineBasis::piece_vertices; the segment itself with one
+//                piece per segment), as rows divided by |n| (metres); the obstacle side
+//                n . a + d >= 1 does not involve x
 //   sphere       |q_v(x) - p0|^2 <= R^2 for every own position vertex, written as
 //                (|q_v(x) - p0|^2 - R^2) / (2R) <= 0, which is |q_v - p0| - R to first order
 //   bounds       lower <= x <= upper, the problem's position_bounds on every free point (metres;
@@ -63,6 +64,8 @@ class SplineModel {
 
   const SplineProblem& problem() const { return *problem_; }
   int num_segments() const { return num_segments_; }
+  /// Collision intervals: pieces_per_segment pieces of each segment, one plane per obstacle each.
+  int num_intervals() const { return num_intervals_; }
   int num_free_points() const { return num_free_points_; }
   int num_variables() const { return 3 * num_free_points_; }
 
@@ -77,14 +80,14 @@ class SplineModel {
   double cost(const Eigen::VectorXd& x) const;
   Eigen::VectorXd cost_gradient(const Eigen::VectorXd& x) const;
 
-  /// Own position vertex k (0..3) of segment j in the problem's hull basis.
-  const AffinePoint& vertex(int segment, int k) const { return vertices_[4 * segment + k]; }
+  /// Own position vertex k (0..3) of interval c in the problem's hull basis.
+  const AffinePoint& vertex(int interval, int k) const { return vertices_[4 * interval + k]; }
   const std::vector<AffinePoint>& vertices() const { return vertices_; }
 
   const LinearRows& kinematic_rows() const { return kinematic_rows_; }
   double fixed_violation() const { return fixed_violation_; }
 
-  /// The own-side rows of `planes` (planes[o][j] on segment j's vertices), each divided by |n|.
+  /// The own-side rows of `planes` (planes[o][c] on interval c's vertices), each divided by |n|.
   LinearRows plane_rows(const PlaneSet& planes) const;
 
   /// Per variable (x's layout): the position bounds' min and max, or -+infinity without them.
@@ -102,18 +105,18 @@ class SplineModel {
   /// Everything but the planes.
   Violation violation_without_planes(const Eigen::VectorXd& x) const;
 
-  /// The plane along `direction` (any length) that puts the obstacle hull of (o, j) at n . a + d
-  /// >= 1 and the own vertices of segment j at n . q + d <= -1, both tight; nullopt when along
+  /// The plane along `direction` (any length) that puts the obstacle hull of (o, c) at n . a + d
+  /// >= 1 and the own vertices of interval c at n . q + d <= -1, both tight; nullopt when along
   /// that direction the own vertices are not strictly on their side (gap <= 0).
-  std::optional<Plane> plane_along(const Vec3& direction, int obstacle, int segment,
+  std::optional<Plane> plane_along(const Vec3& direction, int obstacle, int interval,
                                    const Eigen::VectorXd& x) const;
 
-  /// min over the vertices a of obstacle o's hull of interval j of unit_normal . a.
-  double support(const Vec3& unit_normal, int obstacle, int segment) const;
+  /// min over the vertices a of obstacle o's hull of interval c of unit_normal . a.
+  double support(const Vec3& unit_normal, int obstacle, int interval) const;
 
-  /// The gap along the unit normal between the obstacle hull (o, j) and the own vertices of
-  /// segment j (negative when they overlap along that direction).
-  double gap_along(const Vec3& unit_normal, int obstacle, int segment,
+  /// The gap along the unit normal between the obstacle hull (o, c) and the own vertices of
+  /// interval c (negative when they overlap along that direction).
+  double gap_along(const Vec3& unit_normal, int obstacle, int interval,
                    const Eigen::VectorXd& x) const;
 
   void check_planes_shape(const PlaneSet& planes) const;
@@ -128,6 +131,7 @@ class SplineModel {
 
   const SplineProblem* problem_;
   int num_segments_;
+  int num_intervals_;
   int num_free_points_;
   std::vector<Vec3> fixed_points_;  ///< q_0, q_1, q_2
   Eigen::MatrixXd hessian_;
@@ -142,7 +146,7 @@ class SplineModel {
   double fixed_violation_ = 0.0;
 };
 
-/// "(obstacle o, interval j)": how messages of both backends name a plane or a hull pair.
-std::string pair_name(std::size_t obstacle, std::size_t segment);
+/// "(obstacle o, interval c)": how messages of both backends name a plane or a hull pair.
+std::string pair_name(std::size_t obstacle, std::size_t interval);
 
 }  // namespace foresight::mader

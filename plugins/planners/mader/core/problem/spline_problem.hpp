@@ -3,10 +3,16 @@
 // ends near the sub-goal, stays within the kinematic limits and the planning sphere, and keeps
 // every own segment separated from every obstacle's and agent's hull of the same interval.
 //
-// Constraints, for every segment j (MADER's formulation; vertices in `hull_basis`):
-//   planes        n_oj . v + d_oj >= 1 for the vertices v of obstacle o's hull of interval j, and
-//                 n_oj . q + d_oj <= -1 for the own position vertices q of segment j
-//   sphere        |q - p0| <= sphere_radius for the own position vertices q
+// Collision intervals: each segment is cut into basis->pieces_per_segment() pieces of equal time,
+// interval c = piece c of segment c / pieces_per_segment (collision_grid). With one piece per
+// segment (MADER) the intervals are the segments; more pieces resolve time finer, so an obstacle
+// that sweeps across the own route during a segment need not be avoided for the whole segment.
+//
+// Constraints (MADER's formulation; vertices in `hull_basis`):
+//   planes        n_oc . v + d_oc >= 1 for the vertices v of obstacle o's hull of interval c, and
+//                 n_oc . q + d_oc <= -1 for the own position vertices q of interval c
+//                 (SplineBasis::piece_vertices)
+//   sphere        |q - p0| <= sphere_radius for the own position vertices q (of every interval)
 //   velocity      |v_axis| <= v_max_axis for the own velocity vertices (hull_basis, degree 2)
 //   acceleration  |a_axis| <= a_max_axis at both ends of each segment (degree 1: exact)
 //   jerk          |j_axis| <= j_max_axis for each segment's constant jerk
@@ -44,13 +50,18 @@ struct SplineProblem {
   KinematicLimits limits;
   double sphere_radius = 4.0;  ///< R_a, centred at p0
   double terminal_weight = 1000.0;
-  std::vector<IntervalHulls> obstacles;  ///< obstacles[o][j]: hull vertices of o in interval j
+  std::vector<IntervalHulls> obstacles;  ///< obstacles[o][c]: hull vertices of o in interval c
   /// The box the free position control points stay in (for the vehicle's centre: the workspace
   /// already shrunk by its radius); none: unbounded.
   std::optional<Eigen::AlignedBox3d> position_bounds;
 };
 
-/// Planes per obstacle and interval: planes[o][j] separates obstacles[o][j] from own segment j.
+/// The collision intervals of `grid` (a segment grid) cut into `pieces_per_segment` pieces each.
+inline IntervalGrid collision_grid(const IntervalGrid& grid, int pieces_per_segment) {
+  return {grid.t_start, grid.delta_t / pieces_per_segment, grid.intervals * pieces_per_segment};
+}
+
+/// Planes per obstacle and interval: planes[o][c] separates obstacles[o][c] from own interval c.
 using PlaneSet = std::vector<std::vector<Plane>>;
 
 /// A candidate solution: all num_pol + 3 control points and, when it is collision-free, the

@@ -36,6 +36,7 @@ ParamSchema mader_parameters() {
   schema.add(ParamSpec::real_list("a_max", as_list(d.limits.a_max), "acceleration limit per axis").sizes({3}).greater_than(0.0).in("m/s^2"));
   schema.add(ParamSpec::real_list("j_max", as_list(d.limits.j_max), "jerk limit per axis").sizes({3}).greater_than(0.0).in("m/s^3"));
   schema.add(ParamSpec::integer("num_pol", d.num_pol, "B-spline segments per plan").at_least(3).at_most(20));
+  schema.add(ParamSpec::integer("separation_pieces", d.separation_pieces, "each segment is cut into this many equal time pieces, each with its own hulls and separating planes: 1 is MADER's one plane per obstacle and segment; more pieces let the plan pass where an obstacle will be later or was earlier within a segment").at_least(1).at_most(8));
   schema.add(ParamSpec::text("basis", "MINVO", "basis of the hulls of the own trajectory").one_of({"MINVO", "BEZIER", "B_SPLINE"}));
   schema.add(ParamSpec::real("planning_radius", d.planning_radius, "R_a: the planning sphere's radius around the start point A").greater_than(0.0).in("m"));
   schema.add(ParamSpec::real("weight", d.terminal_weight, "weight of the distance of the plan's end to the sub-goal").at_least(0.0));
@@ -77,6 +78,7 @@ MaderOptions mader_options(const Params& params) {
   o.limits.a_max = as_vec3(params.real_list("a_max"));
   o.limits.j_max = as_vec3(params.real_list("j_max"));
   o.num_pol = static_cast<int>(params.integer("num_pol"));
+  o.separation_pieces = static_cast<int>(params.integer("separation_pieces"));
   o.basis = basis_from_string(params.text("basis"));
   o.planning_radius = params.real("planning_radius");
   o.terminal_weight = params.real("weight");

@@ -21,6 +21,8 @@ enum class OptimizerKind { fixed_planes, nlopt_joint };
 struct MaderOptions {
   KinematicLimits limits{Vec3(3.5, 3.5, 3.5), Vec3(20.0, 20.0, 9.6), Vec3(30.0, 30.0, 30.0)};
   int num_pol = 4;
+  /// Collision intervals per segment (spline_problem.hpp): 1 is MADER's one plane per segment.
+  int separation_pieces = 4;
   Basis basis = Basis::minvo;
   double planning_radius = 4.0;   ///< R_a: the plan stays in this sphere around its start A
   double terminal_weight = 1000.0;
@@ -39,7 +41,7 @@ struct MaderOptions {
   double dist_factor_alloc_close = 2.0;
   double inflation = 0.0;         ///< m added to every hull (MADER's alpha + beta)
   UncertaintyInflation uncertainty_inflation = UncertaintyInflation::axes;  ///< interval_hulls.hpp
-  double uncertainty_cap = 0.3;    ///< m: sqrt(lambda_max(P)) of the retry after a failed replan
+  double uncertainty_cap = 0.05;   ///< m: sqrt(lambda_max(P)) of the last retry after a failed replan
   double goal_radius = 0.15;      ///< m: a committed plan ending this close to the goal is kept
   OptimizerKind optimizer = OptimizerKind::fixed_planes;
   NloptJointOptions nlopt;

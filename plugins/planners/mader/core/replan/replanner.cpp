@@ -87,7 +87,7 @@ PlanResult failure(PlanStatus status, std::string message) {
 Replanner::Replanner(const MaderOptions& options, std::uint64_t seed)
     : options_(options),
       seed_(seed),
-      basis_(options.num_pol),
+      basis_(options.num_pol, options.separation_pieces),
       search_(options.search),
       optimizer_(make_optimizer(options)) {
   spline_problem_.basis = &basis_;
@@ -260,12 +260,13 @@ PlanResult Replanner::attempt(const PlanningProblem& problem, const std::vector<
   spline_problem_.obstacles.clear();
   const double own_radius = problem.radius + options_.inflation;
   const Vec3& a = spline_problem_.p0;
-  for (const Forecast& forecast : obstacles) add_relevant(obstacle_hulls(forecast, spline_problem_.grid, own_radius, options_.uncertainty_inflation), a);
+  const IntervalGrid intervals = collision_grid(spline_problem_.grid, options_.separation_pieces);
+  for (const Forecast& forecast : obstacles) add_relevant(obstacle_hulls(forecast, intervals, own_radius, options_.uncertainty_inflation), a);
   if (request.agents)
-    for (const SharedTrajectory& other : *request.agents) add_relevant(agent_hulls(other, spline_problem_.grid, own_radius), a);
+    for (const SharedTrajectory& other : *request.agents) add_relevant(agent_hulls(other, intervals, own_radius), a);
   else
     for (const SharedTrajectory& other : problem.others)
-      if (other.committed) add_relevant(agent_hulls(other, spline_problem_.grid, own_radius), a);
+      if (other.committed) add_relevant(agent_hulls(other, intervals, own_radius), a);
 
   const double budget = deadline.remaining_seconds();
   const Stopwatch search_time;
@@ -320,12 +321,13 @@ std::string Replanner::conflict(const std::vector<SharedTrajectory>& others, dou
     if (!other.committed && checked == CheckedTrajectories::committed) continue;
     const std::string whose =
         std::string(other.committed ? "committed" : "uncommitted") + " trajectory of agent " + std::to_string(other.agent);
-    const IntervalHulls hulls = agent_hulls(other, last_->grid, own_radius + options_.inflation);
-    for (int j = 0; j < last_->grid.intervals; ++j) {
+    const IntervalHulls hulls =
+        agent_hulls(other, collision_grid(last_->grid, options_.separation_pieces), own_radius + options_.inflation);
+    for (int c = 0; c < basis_.num_pieces(); ++c) {
       const Eigen::Matrix<double, 3, 4> own =
-          last_->control_points.middleCols<4>(j) * basis_.position_vertices(j, options_.basis);
-      if (!separator_.separate(hulls[static_cast<std::size_t>(j)], own))
-        return "conflicts in interval " + std::to_string(j) + " with the " + whose;
+          last_->control_points.middleCols<4>(basis_.segment_of_piece(c)) * basis_.piece_vertices(c, options_.basis);
+      if (!separator_.separate(hulls[static_cast<std::size_t>(c)], own))
+        return "conflicts in interval " + std::to_string(c) + " with the " + whose;
     }
     if (!rest_clear_of(other, own_radius)) return "conflicts, at rest after its end, with the " + whose;
   }

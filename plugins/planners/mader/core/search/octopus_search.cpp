@@ -129,11 +129,12 @@ void validate(const SplineProblem& p) {
                 !p.position_bounds->isEmpty(),
             "problem.position_bounds must be finite with min <= max on every axis");
   }
+  const int pieces = p.basis->num_pieces();
   for (std::size_t o = 0; o < p.obstacles.size(); ++o) {
-    if (p.obstacles[o].size() != static_cast<std::size_t>(num_pol)) {
+    if (p.obstacles[o].size() != static_cast<std::size_t>(pieces)) {
       fail("problem.obstacles[" + std::to_string(o) + "] has " +
-           std::to_string(p.obstacles[o].size()) + " interval hulls, num_pol is " +
-           std::to_string(num_pol));
+           std::to_string(p.obstacles[o].size()) + " piece hulls, the basis has " +
+           std::to_string(pieces) + " pieces");
     }
     for (std::size_t j = 0; j < p.obstacles[o].size(); ++j) {
       if (!p.obstacles[o][j].allFinite()) {
@@ -160,7 +161,7 @@ struct OctopusSearch::Workspace {
   double shrink = 1.0;
   double bias = 1.0;
   std::vector<SegmentMap> segment_maps;
-  std::vector<Eigen::AlignedBox3d> obstacle_boxes;  ///< [o * num_pol + j]
+  std::vector<Eigen::AlignedBox3d> obstacle_boxes;  ///< [o * num_pieces + piece]
   Eigen::Vector3i samples = Eigen::Vector3i::Ones();
   std::vector<std::uint32_t> order;
   Vec3 v_limit, a_limit, j_limit;  ///< the limits with kLimitTolerance
@@ -194,10 +195,10 @@ struct OctopusSearch::Workspace {
   std::optional<detail::VoxelKey> voxel_of(int index, const Vec3& q) const;
   /// Columns last, last - 1, ..., 0 of `window` from node `node` back along its parents.
   void fill_back(Window4& window, int last, std::int32_t node) const;
-  Window4 position_vertices(int segment, const Window4& window) const;
-  /// Kinematic limits and sphere of `segment`; its position vertices go to `vertices`.
-  bool within_limits(int segment, const Window4& window, Window4& vertices) const;
-  bool separable(int segment, const Window4& vertices);
+  /// Kinematic limits and sphere of `segment`.
+  bool within_limits(int segment, const Window4& window) const;
+  /// Every piece of `segment` apart from every obstacle's hull of that piece.
+  bool separable(int segment, const Window4& window);
   bool evaluate_popped(std::int32_t node);
   void expand_intermediate(std::int32_t node, const detail::VelocityWindow& window);
   Outcome expand_last(std::int32_t node, const detail::VelocityWindow& window,
@@ -350,14 +351,9 @@ void OctopusSearch::Workspace::fill_back(Window4& window, int last, std::int32_t
   }
 }
 
-Window4 OctopusSearch::Workspace::position_vertices(int segment, const Window4& window) const {
-  return window * segment_maps[static_cast<std::size_t>(segment)].leftCols<4>();
-}
-
-bool OctopusSearch::Workspace::within_limits(int segment, const Window4& window,
-                                             Window4& vertices) const {
+bool OctopusSearch::Workspace::within_limits(int segment, const Window4& window) const {
   const SegmentImage image = window * segment_maps[static_cast<std::size_t>(segment)];
-  vertices = image.leftCols<4>();
+  const auto vertices = image.leftCols<4>();
   const auto exceeds = [](const auto& values, const Vec3& limit) {
     return (values.cwiseAbs().array().colwise() - limit.array()).maxCoeff() > 0.0;
   };
@@ -369,15 +365,19 @@ bool OctopusSearch::Workspace::within_limits(int segment, const Window4& window,
          sphere_limit_squared;
 }
 
-bool OctopusSearch::Workspace::separable(int segment, const Window4& vertices) {
-  const Eigen::AlignedBox3d own(vertices.rowwise().minCoeff(), vertices.rowwise().maxCoeff());
-  const auto intervals = static_cast<std::size_t>(num_pol());
-  for (std::size_t o = 0; o < problem->obstacles.size(); ++o) {
-    const Eigen::Matrix3Xd& hull = problem->obstacles[o][static_cast<std::size_t>(segment)];
-    const Eigen::AlignedBox3d& box =
-        obstacle_boxes[o * intervals + static_cast<std::size_t>(segment)];
-    if (hull.cols() == 0 || boxes_apart(box, own)) continue;
-    if (!separator.separate(hull, vertices)) return false;
+bool OctopusSearch::Workspace::separable(int segment, const Window4& window) {
+  const SplineBasis& basis = *problem->basis;
+  const auto pieces = static_cast<std::size_t>(basis.num_pieces());
+  const int per_segment = basis.pieces_per_segment();
+  for (int piece = segment * per_segment; piece < (segment + 1) * per_segment; ++piece) {
+    const Window4 vertices = window * basis.piece_vertices(piece, problem->hull_basis);
+    const Eigen::AlignedBox3d own(vertices.rowwise().minCoeff(), vertices.rowwise().maxCoeff());
+    const auto c = static_cast<std::size_t>(piece);
+    for (std::size_t o = 0; o < problem->obstacles.size(); ++o) {
+      const Eigen::Matrix3Xd& hull = problem->obstacles[o][c];
+      if (hull.cols() == 0 || boxes_apart(obstacle_boxes[o * pieces + c], own)) continue;
+      if (!separator.separate(hull, vertices)) return false;
+    }
   }
   return true;
 }
@@ -387,7 +387,7 @@ bool OctopusSearch::Workspace::evaluate_popped(std::int32_t node) {
   Window4 window;
   fill_back(window, 3, node);
   // Its limits were checked when the node was made; the separation was left for now.
-  if (!separable(index - 3, position_vertices(index - 3, window))) return false;
+  if (!separable(index - 3, window)) return false;
   const Node& n = nodes[static_cast<std::size_t>(node)];
   if (best_partial == kNoParent || n.h < nodes[static_cast<std::size_t>(best_partial)].h) {
     best_partial = node;
@@ -402,7 +402,6 @@ void OctopusSearch::Workspace::expand_intermediate(std::int32_t node,
   const double span = knots.position_span(i) / 3.0;
   const double acceleration_span = knots.velocity_span(i - 1);
   Window4 segment_window;
-  Window4 vertices;
   fill_back(segment_window, 2, node);
   Vec3 v;
   for (const std::uint32_t flat : order) {
@@ -413,7 +412,7 @@ void OctopusSearch::Workspace::expand_intermediate(std::int32_t node,
     const std::optional<detail::VoxelKey> key = voxel_of(i + 1, child.q);
     if (!key || closed.contains(*key)) continue;
     segment_window.col(3) = child.q;
-    if (!within_limits(i - 2, segment_window, vertices)) continue;
+    if (!within_limits(i - 2, segment_window)) continue;
     child.velocity = v;
     child.acceleration = 2.0 * (v - parent.velocity) / acceleration_span;
     child.g = parent.g + (child.q - parent.q).norm();
@@ -429,15 +428,14 @@ bool OctopusSearch::Workspace::complete_path_feasible(std::int32_t node, const V
   const int i = nodes[static_cast<std::size_t>(node)].index;
   // Segments i - 2, i - 1, i: the newest one and the two the stop makes (q_last repeated).
   std::array<Window4, 3> windows;
-  std::array<Window4, 3> vertices;
   for (int k = 0; k < 3; ++k) {
     Window4& w = windows[static_cast<std::size_t>(k)];
     fill_back(w, 2 - k, node);
     w.rightCols(1 + k).colwise() = q_last;
-    if (!within_limits(i - 2 + k, w, vertices[static_cast<std::size_t>(k)])) return false;
+    if (!within_limits(i - 2 + k, w)) return false;
   }
   for (int k = 0; k < 3; ++k) {
-    if (!separable(i - 2 + k, vertices[static_cast<std::size_t>(k)])) return false;
+    if (!separable(i - 2 + k, windows[static_cast<std::size_t>(k)])) return false;
   }
   return true;
 }
@@ -556,13 +554,13 @@ std::optional<SplineSolution> OctopusSearch::Workspace::solution(const OctopusOp
   // Every pair passed the search's test; the Separator now gives each its plane.
   const SplineBasis& basis = *problem->basis;
   result.planes.assign(problem->obstacles.size(),
-                       std::vector<Plane>(static_cast<std::size_t>(num_pol())));
-  for (int j = 0; j < num_pol(); ++j) {
-    const Window4 vertices =
-        result.control_points.middleCols<4>(j) * basis.position_vertices(j, problem->hull_basis);
+                       std::vector<Plane>(static_cast<std::size_t>(basis.num_pieces())));
+  for (int piece = 0; piece < basis.num_pieces(); ++piece) {
+    const Window4 vertices = result.control_points.middleCols<4>(basis.segment_of_piece(piece)) *
+                             basis.piece_vertices(piece, problem->hull_basis);
     for (std::size_t o = 0; o < problem->obstacles.size(); ++o) {
-      const Eigen::Matrix3Xd& hull = problem->obstacles[o][static_cast<std::size_t>(j)];
-      Plane& plane = result.planes[o][static_cast<std::size_t>(j)];
+      const Eigen::Matrix3Xd& hull = problem->obstacles[o][static_cast<std::size_t>(piece)];
+      Plane& plane = result.planes[o][static_cast<std::size_t>(piece)];
       if (hull.cols() == 0) {
         plane = {Vec3::Zero(), -1.0};  // nothing to avoid: every own vertex is at -1
         continue;

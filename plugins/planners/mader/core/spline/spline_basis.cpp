@@ -3,6 +3,9 @@
 // With M_j the segment's polynomial matrix (row r: the basis function of q_{j+r} in powers of u),
 // derivatives in u are column shifts of M_j, and d/dt = (1 / delta_t) d/du. A basis A re-expresses
 // the same polynomial through vertices: W M [1..u^n]' = V A [1..u^n]' gives V = W M A^-1.
+// A piece [s/P, (s+1)/P] of the segment, reparametrised by w in [0, 1] (u = (s + w) / P), is the
+// polynomial W M T_s [1..w^3]' with T_s the change of power basis, so its vertices are
+// W M T_s A^-1.
 #include "spline/spline_basis.hpp"
 
 #include <Eigen/LU>
@@ -38,18 +41,40 @@ Eigen::Matrix<double, 4, 3> bspline_velocity_points(const std::vector<double>& k
   return v;
 }
 
-void check_segment(int segment, int num_pol) {
-  if (segment < 0 || segment >= num_pol)
-    throw std::out_of_range("SplineBasis: segment " + std::to_string(segment) + " is outside [0, " +
-                            std::to_string(num_pol - 1) + "]");
+/// T with [1, u, u^2, u^3]' = T [1, w, w^2, w^3]' for u = (s + w) / P: entry (m, n) is the
+/// coefficient of w^n in u^m, binomial(m, n) (s / P)^(m - n) (1 / P)^n.
+Eigen::Matrix4d piece_reparametrisation(int s, int pieces) {
+  const double offset = static_cast<double>(s) / pieces;
+  const double scale = 1.0 / pieces;
+  Eigen::Matrix4d t = Eigen::Matrix4d::Zero();
+  for (int m = 0; m <= kDegree; ++m) {
+    double binomial = 1.0;
+    for (int n = 0; n <= m; ++n) {
+      t(m, n) = binomial * std::pow(offset, m - n) * std::pow(scale, n);
+      binomial = binomial * (m - n) / (n + 1);
+    }
+  }
+  return t;
 }
+
+void check_index(int index, int count, const char* what) {
+  if (index < 0 || index >= count)
+    throw std::out_of_range(std::string("SplineBasis: ") + what + " " + std::to_string(index) +
+                            " is outside [0, " + std::to_string(count - 1) + "]");
+}
+
+void check_segment(int segment, int num_pol) { check_index(segment, num_pol, "segment"); }
 
 }  // namespace
 
-SplineBasis::SplineBasis(int num_pol) : num_pol_(num_pol) {
+SplineBasis::SplineBasis(int num_pol, int pieces_per_segment)
+    : num_pol_(num_pol), pieces_per_segment_(pieces_per_segment) {
   if (num_pol < 3)
     throw std::invalid_argument("SplineBasis: num_pol must be >= 3, got " +
                                 std::to_string(num_pol));
+  if (pieces_per_segment < 1)
+    throw std::invalid_argument("SplineBasis: pieces_per_segment must be >= 1, got " +
+                                std::to_string(pieces_per_segment));
   const std::vector<double> knots = detail::clamped_uniform_knots(kDegree, num_pol);
   const Eigen::Matrix4d minvo_inverse = minvo_cubic().inverse();
   const Eigen::Matrix4d bezier_inverse = bernstein_cubic().inverse();
@@ -70,7 +95,19 @@ SplineBasis::SplineBasis(int num_pol) : num_pol_(num_pol) {
     ends << acceleration.col(0), acceleration.col(0) + acceleration.col(1);
     acceleration_ends_.push_back(ends);
     jerk_.push_back(derivative(acceleration));
+    for (int s = 0; s < pieces_per_segment; ++s) {
+      const Eigen::Matrix4d piece = m * piece_reparametrisation(s, pieces_per_segment);
+      // The B-spline basis has no control points of its own for a piece: the segment's, whose
+      // hull holds every piece of it, stand in.
+      piece_vertices_.push_back(
+          {piece * minvo_inverse, piece * bezier_inverse, Eigen::Matrix4d::Identity()});
+    }
   }
+}
+
+const Eigen::Matrix4d& SplineBasis::piece_vertices(int piece, Basis basis) const {
+  check_index(piece, num_pieces(), "piece");
+  return piece_vertices_[static_cast<std::size_t>(piece)][static_cast<std::size_t>(basis)];
 }
 
 const Eigen::Matrix4d& SplineBasis::position_polynomial(int segment) const {

@@ -10,6 +10,9 @@
 //   velocity      Vv_j  = W_j * velocity_vertices(j, basis) / delta_t (3 x 3; v lies in their hull)
 //   acceleration  a at u = 0 and u = 1 = W_j * acceleration_ends(j) / delta_t^2   (3 x 2)
 //   jerk          the constant jerk of segment j = W_j * jerk(j) / delta_t^3      (3 x 1)
+//   pieces        piece s of segment j spans u in [s/P, (s+1)/P], P = pieces_per_segment;
+//                 its vertices W_j * piece_vertices(j P + s, basis) hold p over that piece
+//                 (3 x 4), so collision constraints can resolve time finer than a segment
 // Every one is linear in the control points, which is what makes the fixed-plane problem convex.
 // The per-segment matrices are derived for any num_pol >= 3 (Cox-de Boor on the clamped knots),
 // not tabulated: the boundary segments of a clamped spline differ from the uniform interior ones.
@@ -31,11 +34,15 @@ using ControlPoints = Eigen::Matrix3Xd;
 
 class SplineBasis {
  public:
-  /// Throws std::invalid_argument for num_pol < 3.
-  explicit SplineBasis(int num_pol);
+  /// Throws std::invalid_argument for num_pol < 3 or pieces_per_segment < 1.
+  explicit SplineBasis(int num_pol, int pieces_per_segment = 1);
 
   int num_pol() const { return num_pol_; }
   int num_control_points() const { return num_pol_ + 3; }
+  int pieces_per_segment() const { return pieces_per_segment_; }
+  int num_pieces() const { return num_pol_ * pieces_per_segment_; }
+  /// The segment whose window W_j piece `piece` is a part of.
+  int segment_of_piece(int piece) const { return piece / pieces_per_segment_; }
 
   /// The per-segment matrices of the comment above; a segment outside [0, num_pol) throws
   /// std::out_of_range.
@@ -44,14 +51,20 @@ class SplineBasis {
   const Eigen::Matrix<double, 4, 3>& velocity_vertices(int segment, Basis basis) const;
   const Eigen::Matrix<double, 4, 2>& acceleration_ends(int segment) const;
   const Eigen::Vector4d& jerk(int segment) const;
+  /// Piece `piece` (0 <= piece < num_pieces(); segment segment_of_piece(piece)) as vertices of
+  /// `basis`; with one piece per segment it equals position_vertices. A piece outside the range
+  /// throws std::out_of_range.
+  const Eigen::Matrix4d& piece_vertices(int piece, Basis basis) const;
 
  private:
   int num_pol_;
+  int pieces_per_segment_;
   std::vector<Eigen::Matrix4d> position_polynomial_;
   std::vector<std::array<Eigen::Matrix4d, kBasisCount>> position_vertices_;
   std::vector<std::array<Eigen::Matrix<double, 4, 3>, kBasisCount>> velocity_vertices_;
   std::vector<Eigen::Matrix<double, 4, 2>> acceleration_ends_;
   std::vector<Eigen::Vector4d> jerk_;
+  std::vector<std::array<Eigen::Matrix4d, kBasisCount>> piece_vertices_;
 };
 
 /// q_0, q_1, q_2 of a clamped uniform cubic B-spline starting at (p0, v0, a0).
