@@ -32,6 +32,10 @@ predictors:
 planners:
   # R_a 10 m, the perception range: beyond it there is nothing to plan around. factor_alloc 1.5:
   # MADER's 1.0 allocates the double-integrator time, which j_max 30 cannot fly.
+  # separation_pieces 4: MADER keeps each 0.5-0.8 s segment of the plan apart from everywhere an
+  # obstacle is during all of it; four pieces a segment check each quarter against where the
+  # obstacle is then, so the plan may pass where an obstacle was or will be (docs/benchmarks.md,
+  # "Collision intervals").
   mader:
     plugin: mader
     v_max: [10, 10, 10]
@@ -39,6 +43,7 @@ planners:
     j_max: [30, 30, 30]
     planning_radius: 10.0
     factor_alloc: 1.5
+    separation_pieces: 4
 
 outputs:
   log: {plugin: run_log}

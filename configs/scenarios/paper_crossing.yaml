@@ -29,7 +29,7 @@ predictors:
   oracle: {plugin: oracle}                                 # the true future: the ceiling
 
 planners:
-  # configs/default.yaml explains R_a 10 and factor_alloc 1.5.
+  # configs/default.yaml explains R_a 10, factor_alloc 1.5 and separation_pieces 4.
   mader:
     plugin: mader
     v_max: [10, 10, 10]
@@ -37,6 +37,7 @@ planners:
     j_max: [30, 30, 30]
     planning_radius: 10.0
     factor_alloc: 1.5
+    separation_pieces: 4
   # RMADER (the same library): mader's settings above, with its delay check (default 75 ms, the
   # RMADER paper's delta_DC without introduced delay). Alone in this scenario, it differs from MADER
   # only by starting each plan delta_DC later (times factor_alpha).
@@ -47,6 +48,7 @@ planners:
     j_max: [30, 30, 30]
     planning_radius: 10.0
     factor_alloc: 1.5
+    separation_pieces: 4
   # EGO-style planner (plugins/planners/ego): EGO-Swarm's defaults but the paper's limits; the
   # horizon 7.5 m (EGO's) stays inside the 10 m perception range.
   ego:

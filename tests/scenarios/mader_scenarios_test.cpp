@@ -34,7 +34,7 @@ std::string single_agent_pipeline(const std::string& motion, double speed, const
          "sensing: {plugin: sim_mocap, rate: 100, noise: isotropic, sigma: 0.1}\n"
          "predictors:\n  forecast: {plugin: " + predictor + "}\n"
          "planners:\n  mader: {plugin: mader, v_max: [10, 10, 10], a_max: [20, 20, 20], j_max: [30, 30, 30], "
-         "planning_radius: 10, factor_alloc: 1.5}\n"
+         "planning_radius: 10, factor_alloc: 1.5, separation_pieces: 4}\n"
          "agents:\n  - {name: uav0, start: [0, 0, 1], goal: [90, 0, 1], perception_range: 10.0, "
          "predictor: forecast, planner: mader}\n";
 }
@@ -79,21 +79,19 @@ INSTANTIATE_TEST_SUITE_P(
                       Cell{"vertical_wave", 5}, Cell{"trefoil", 1}, Cell{"trefoil", 3}, Cell{"trefoil", 5}),
     [](const auto& test) { return std::string(test.param.motion) + "_" + std::to_string(int(test.param.speed)) + "ms"; });
 
-// Not met, so disabled (issue 3 stays open): on seeds 1-20 at sigma 0.1 POF+MADER passes 16,
-// MADER 18 (the adaptive POF also 16). Noise-free, on 60 seeds, MADER passes 50, the POF 22 and the
-// adaptive POF 29 (docs/benchmarks.md, Table 1). Seen 0.8 s before the encounter, the obstacle is
-// nearly half a period of its vertical oscillation away from it: a constant-velocity forecast of
-// that oscillation is wrong by about three amplitudes, the last position by less than one. The
-// POF's failures are collisions after failed replans. kf_cv's mean-reverting forecast
-// (forecast_velocity: mean_reverting) passes 19 here with tau_c 0.3 s (17 with 0.5 s), but on 60
-// seeds it only ties MADER and at 3 m/s it loses to the POF (docs/benchmarks.md, "The sinusoid at
-// 5 m/s"), so it is not the POF. Run it with --gtest_also_run_disabled_tests.
-TEST_F(MaderScenarios, DISABLED_PofMaderBeatsMaderOnTheSinusoidAt5MetresPerSecond) {
+// The pipelines cut each plan segment into four collision intervals (separation_pieces 4): with
+// MADER's one interval a segment, the POF's swept and inflated boxes left no feasible first
+// segment in most of its replans before an encounter, and it lost this cell (16 against 18 of 20;
+// docs/benchmarks.md, "Collision intervals"). Under AddressSanitizer only the first seeds run
+// (seeds_to_run): too few to rank the two, so there the runs check memory and the limits only.
+TEST_F(MaderScenarios, PofMaderBeatsMaderOnTheSinusoidAt5MetresPerSecond) {
   const Tally pof = run_seeds(single_agent_pipeline("sinusoid", 5.0, "kf_cv, initialisation: single_point"), kRunsPerCell, kPaperLimits);
   const Tally mader = run_seeds(single_agent_pipeline("sinusoid", 5.0, "hold_last"), kRunsPerCell, kPaperLimits);
-  EXPECT_GT(pof.successes, mader.successes) << "POF+MADER " << pof.successes << "/20 (failed: " << pof.failed()
-                                            << "), MADER " << mader.successes << "/20 (failed: " << mader.failed()
-                                            << ")";
+  if (pof.runs == kRunsPerCell) {
+    EXPECT_GT(pof.successes, mader.successes) << "POF+MADER " << pof.successes << "/20 (failed: " << pof.failed()
+                                              << "), MADER " << mader.successes << "/20 (failed: " << mader.failed()
+                                              << ")";
+  }
   EXPECT_LE(std::max(pof.worst_limit_excess, mader.worst_limit_excess), 1e-5);
 }
 

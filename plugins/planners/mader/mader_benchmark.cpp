@@ -16,10 +16,12 @@ using planner_benchmark::crossing_sizes;
 using planner_benchmark::problems_for;
 using planner_benchmark::ReplanTally;
 
-/// The planner as configs/default.yaml sets it, with MADER's real-time budgets (nlopt_joint is
-/// anytime and uses its whole share).
-MaderOptions paper_options(OptimizerKind optimizer) {
+/// The planner as configs/default.yaml sets it (four collision intervals a segment unless
+/// `pieces` says otherwise), with MADER's real-time budgets (nlopt_joint is anytime and uses its
+/// whole share).
+MaderOptions paper_options(OptimizerKind optimizer, int pieces = 4) {
   MaderOptions options;
+  options.separation_pieces = pieces;
   options.realtime_budget = true;
   options.limits = {Vec3::Constant(10.0), Vec3::Constant(20.0), Vec3::Constant(30.0)};
   options.planning_radius = 10.0;
@@ -28,9 +30,9 @@ MaderOptions paper_options(OptimizerKind optimizer) {
   return options;
 }
 
-void replan(benchmark::State& state, OptimizerKind optimizer) {
+void replan(benchmark::State& state, OptimizerKind optimizer, int pieces = 4) {
   const std::vector<PlanningProblem> problems = problems_for(state);
-  Replanner replanner(paper_options(optimizer), 7);
+  Replanner replanner(paper_options(optimizer, pieces), 7);
   ReplanTally tally;
   std::size_t next = 0;
   for (auto _ : state) {
@@ -43,8 +45,11 @@ void replan(benchmark::State& state, OptimizerKind optimizer) {
 
 void FixedPlanes(benchmark::State& state) { replan(state, OptimizerKind::fixed_planes); }
 void NloptJoint(benchmark::State& state) { replan(state, OptimizerKind::nlopt_joint); }
+/// MADER's own formulation, one collision interval a segment, for comparison.
+void FixedPlanesOnePiece(benchmark::State& state) { replan(state, OptimizerKind::fixed_planes, 1); }
 
 BENCHMARK(FixedPlanes)->Apply(crossing_sizes);
+BENCHMARK(FixedPlanesOnePiece)->Apply(crossing_sizes);
 BENCHMARK(NloptJoint)->Apply(crossing_sizes);
 
 }  // namespace

@@ -22,7 +22,7 @@ struct MaderOptions {
   KinematicLimits limits{Vec3(3.5, 3.5, 3.5), Vec3(20.0, 20.0, 9.6), Vec3(30.0, 30.0, 30.0)};
   int num_pol = 4;
   /// Collision intervals per segment (spline_problem.hpp): 1 is MADER's one plane per segment.
-  int separation_pieces = 4;
+  int separation_pieces = 1;
   Basis basis = Basis::minvo;
   double planning_radius = 4.0;   ///< R_a: the plan stays in this sphere around its start A
   double terminal_weight = 1000.0;

@@ -99,6 +99,62 @@ TEST(Replanner, AvoidsAnObstacleStandingOnTheRoute) {
     EXPECT_FALSE(sphere_intersects_box(result.trajectory.position(t), problem.radius, box)) << "t = " << t;
 }
 
+/// Cruising at 8 m/s along +x from (0, 0, 1).
+PlanningProblem cruising_towards(const Vec3& goal) {
+  PlanningProblem p = hovering_at(Vec3(0, 0, 1), goal);
+  TrajectoryPiece cruise;
+  cruise.duration = 10.0;
+  cruise.position.col(0) = Vec3(0, 0, 1);
+  cruise.position.col(1) = Vec3(8, 0, 0);
+  p.committed = Trajectory({cruise});
+  p.state.velocity = Vec3(8, 0, 0);
+  return p;
+}
+
+/// A bar 0.4 x 1 x 6 m standing across the route at x = 3, sweeping along +y at 10 m/s: its centre
+/// crosses the route at t = 0.05 s, and from t = 0.115 s on it is clear of a 0.15 m sphere on the
+/// route. The agent, at x = 0.6 at the plan's start (t = 0.075), cannot swerve around 6 m of it;
+/// cruising on, it reaches x = 2.65 at t = 0.33, after the bar has gone.
+Forecast sweeping_bar() {
+  Forecast bar;
+  bar.obstacle = 9;
+  bar.start_time = 0.0;
+  bar.step = 0.05;
+  bar.half_extent = Vec3(0.2, 0.5, 3.0);
+  for (int k = 0; k <= 40; ++k) {
+    bar.means.emplace_back(3.0, 10.0 * (k * bar.step - 0.05), 1.0);
+    bar.covariances.push_back(Mat3::Zero());
+  }
+  return bar;
+}
+
+// The plan's segments last about 0.8 s (R_a 10 m, as in the paper's configs). With one plane per
+// segment, the bar's hull over the first segment is a wall across the route for all of it, so no
+// first segment is feasible; with four pieces of 0.2 s the first piece holds the bar only while
+// the agent is still short of it (x < 2.2), and the plan passes behind it.
+TEST(Replanner, PassesBehindAnObstacleThatCrossesTheRouteEarlyInASegmentOnlyWithPieces) {
+  MaderOptions whole_segments = arriving_options();
+  whole_segments.planning_radius = 10.0;
+  whole_segments.separation_pieces = 1;
+  PlanningProblem problem = cruising_towards(Vec3(90, 0, 1));
+  problem.obstacles.push_back(sweeping_bar());
+  const PlanResult blocked = Replanner(whole_segments, 1).plan(problem, Deadline::in_seconds(1.0));
+  EXPECT_EQ(blocked.status, PlanStatus::infeasible) << blocked.message;
+  EXPECT_THAT(blocked.message, HasSubstr("no feasible first segment"));
+
+  MaderOptions pieces = whole_segments;
+  pieces.separation_pieces = 4;
+  const PlanResult passed = Replanner(pieces, 1).plan(problem, Deadline::in_seconds(1.0));
+  ASSERT_TRUE(has_solution(passed.status)) << passed.message;
+  const Trajectory& t = passed.trajectory;
+  for (double time = t.start_time(); time <= t.end_time(); time += 0.001) {
+    const AxisAlignedBox box{problem.obstacles[0].mean_at(time), problem.obstacles[0].half_extent};
+    EXPECT_FALSE(sphere_intersects_box(t.position(time), problem.radius, box)) << "t = " << time;
+  }
+  EXPECT_GT(t.position(t.end_time()).x(), 3.5) << "the plan goes on past the bar";
+  expect_within_limits(t, paper_options().limits);
+}
+
 TEST(Replanner, RetriesWithLessUncertaintyWhenAllOfItLeavesNoPlan) {
   Replanner replanner(arriving_options(), 1);
   PlanningProblem problem = hovering_at(Vec3(0, 0, 1), Vec3(90, 0, 1));

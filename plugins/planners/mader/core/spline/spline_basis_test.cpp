@@ -54,6 +54,74 @@ TEST(SplineBasis, RejectsTooFewSegmentsAndSegmentsOutOfRange) {
   EXPECT_THROW(basis.jerk(4), std::out_of_range);
 }
 
+TEST(SplineBasis, RejectsNoPiecesAndPiecesOutOfRange) {
+  EXPECT_THROW(SplineBasis(4, 0), std::invalid_argument);
+  const SplineBasis basis(4, 3);
+  EXPECT_EQ(basis.num_pieces(), 12);
+  EXPECT_EQ(basis.segment_of_piece(0), 0);
+  EXPECT_EQ(basis.segment_of_piece(5), 1);
+  EXPECT_EQ(basis.segment_of_piece(11), 3);
+  EXPECT_THROW(basis.piece_vertices(12, Basis::minvo), std::out_of_range);
+  EXPECT_THROW(basis.piece_vertices(-1, Basis::bezier), std::out_of_range);
+}
+
+TEST(SplineBasis, OnePiecePerSegmentIsTheSegmentItself) {
+  const SplineBasis basis(5);
+  for (int j = 0; j < 5; ++j)
+    for (Basis b : kBases) EXPECT_EQ(basis.piece_vertices(j, b), basis.position_vertices(j, b)) << j;
+}
+
+// Piece s of P covers u in [s/P, (s+1)/P] of its segment: the Bezier vertices of a cubic are its
+// ends and the de Casteljau points, so the first and last Bezier vertex of piece s are the curve at
+// u = s/P and (s+1)/P, and every curve point of the piece lies in each basis's hull of the piece.
+TEST(SplineBasis, EveryPieceLiesInTheHullOfItsVerticesAndStartsAndEndsOnTheCurve) {
+  std::mt19937 rng(kSeed + 11);
+  for (int pieces = 1; pieces <= 4; ++pieces) {
+    const SplineBasis basis(4, pieces);
+    const ControlPoints q = random_control_points(basis.num_control_points(), rng);
+    for (int c = 0; c < basis.num_pieces(); ++c) {
+      const int j = basis.segment_of_piece(c);
+      const Eigen::Matrix<double, 3, 4> w = q.middleCols<4>(j);
+      const Eigen::Matrix<double, 3, 4> position = w * basis.position_polynomial(j);
+      const double u0 = static_cast<double>(c % pieces) / pieces;
+      const double u1 = u0 + 1.0 / pieces;
+      const Eigen::Matrix<double, 3, 4> bezier = w * basis.piece_vertices(c, Basis::bezier);
+      EXPECT_LT((bezier.col(0) - position * cubic_powers(u0)).norm(), 1e-12) << "piece " << c;
+      EXPECT_LT((bezier.col(3) - position * cubic_powers(u1)).norm(), 1e-12) << "piece " << c;
+      for (Basis b : kBases) {
+        const Eigen::Matrix<double, 3, 4> vertices = w * basis.piece_vertices(c, b);
+        for (int k = 0; k <= 40; ++k) {
+          const double u = u0 + (u1 - u0) * k / 40.0;
+          const auto [weights, residual] = barycentric(vertices, position * cubic_powers(u));
+          EXPECT_GE(weights.minCoeff(), -1e-9)
+              << "seed " << kSeed + 11 << " " << to_string(b) << " pieces " << pieces << " piece " << c << " u " << u;
+          EXPECT_LT(residual, 1e-9);
+        }
+      }
+    }
+  }
+}
+
+// Pieces buy tighter hulls. A simplex's volume is |det [V; 1']| / 6. With C the segment's power
+// coefficients, [V; 1'] = [C; e0'] A^-1 for the segment and [C; e0'] T A^-1 for a piece, T the
+// change of power basis u = (s + w) / P, lower triangular with diagonal P^-n (n = 0..3): every
+// piece's MINVO or Bezier simplex has exactly P^-6 of its segment's volume, P^-5 for all P together.
+TEST(SplineBasis, EachOfPPiecesHasThePowerMinusSixOfItsSegmentsVolume) {
+  std::mt19937 rng(kSeed + 13);
+  for (int pieces = 2; pieces <= 4; ++pieces) {
+    const SplineBasis basis(5, pieces);
+    const ControlPoints q = random_control_points(basis.num_control_points(), rng);
+    for (int c = 0; c < basis.num_pieces(); ++c) {
+      const Eigen::Matrix<double, 3, 4> w = q.middleCols<4>(basis.segment_of_piece(c));
+      for (Basis b : {Basis::minvo, Basis::bezier}) {
+        const double segment = tetrahedron_volume(w * basis.position_vertices(basis.segment_of_piece(c), b));
+        const double piece = tetrahedron_volume(w * basis.piece_vertices(c, b));
+        EXPECT_NEAR(piece / segment, std::pow(pieces, -6.0), 1e-9) << to_string(b) << " pieces " << pieces << " piece " << c;
+      }
+    }
+  }
+}
+
 TEST(SplineBasis, TrajectoryEqualsAnIndependentCoxDeBoorEvaluationEverywhere) {
   std::mt19937 rng(kSeed);
   const double t_start = 12.5;
