@@ -35,7 +35,9 @@ planners:
   # separation_pieces 4: MADER keeps each 0.5-0.8 s segment of the plan apart from everywhere an
   # obstacle is during all of it; four pieces a segment check each quarter against where the
   # obstacle is then, so the plan may pass where an obstacle was or will be (docs/benchmarks.md,
-  # "Collision intervals").
+  # "Collision intervals"). uncertainty_cap 0.05: when no plan keeps clear of the forecasts with
+  # all their uncertainty, the retries halve it down to 0.05 m rather than 0.3 m, so a plan that
+  # passes close to the forecast mean replaces one that flies into it.
   mader:
     plugin: mader
     v_max: [10, 10, 10]
@@ -44,6 +46,7 @@ planners:
     planning_radius: 10.0
     factor_alloc: 1.5
     separation_pieces: 4
+    uncertainty_cap: 0.05
 
 outputs:
   log: {plugin: run_log}

@@ -29,7 +29,7 @@ predictors:
   oracle: {plugin: oracle}                                 # the true future: the ceiling
 
 planners:
-  # configs/default.yaml explains R_a 10, factor_alloc 1.5 and separation_pieces 4.
+  # configs/default.yaml explains R_a 10, factor_alloc 1.5, separation_pieces 4 and uncertainty_cap 0.05.
   mader:
     plugin: mader
     v_max: [10, 10, 10]
@@ -38,6 +38,7 @@ planners:
     planning_radius: 10.0
     factor_alloc: 1.5
     separation_pieces: 4
+    uncertainty_cap: 0.05
   # RMADER (the same library): mader's settings above, with its delay check (default 75 ms, the
   # RMADER paper's delta_DC without introduced delay). Alone in this scenario, it differs from MADER
   # only by starting each plan delta_DC later (times factor_alpha).
@@ -49,6 +50,7 @@ planners:
     planning_radius: 10.0
     factor_alloc: 1.5
     separation_pieces: 4
+    uncertainty_cap: 0.05
   # EGO-style planner (plugins/planners/ego): EGO-Swarm's defaults but the paper's limits; the
   # horizon 7.5 m (EGO's) stays inside the 10 m perception range.
   ego:

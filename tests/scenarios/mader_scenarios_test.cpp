@@ -34,7 +34,7 @@ std::string single_agent_pipeline(const std::string& motion, double speed, const
          "sensing: {plugin: sim_mocap, rate: 100, noise: isotropic, sigma: 0.1}\n"
          "predictors:\n  forecast: {plugin: " + predictor + "}\n"
          "planners:\n  mader: {plugin: mader, v_max: [10, 10, 10], a_max: [20, 20, 20], j_max: [30, 30, 30], "
-         "planning_radius: 10, factor_alloc: 1.5, separation_pieces: 4}\n"
+         "planning_radius: 10, factor_alloc: 1.5, separation_pieces: 4, uncertainty_cap: 0.05}\n"
          "agents:\n  - {name: uav0, start: [0, 0, 1], goal: [90, 0, 1], perception_range: 10.0, "
          "predictor: forecast, planner: mader}\n";
 }
@@ -79,10 +79,11 @@ INSTANTIATE_TEST_SUITE_P(
                       Cell{"vertical_wave", 5}, Cell{"trefoil", 1}, Cell{"trefoil", 3}, Cell{"trefoil", 5}),
     [](const auto& test) { return std::string(test.param.motion) + "_" + std::to_string(int(test.param.speed)) + "ms"; });
 
-// The pipelines cut each plan segment into four collision intervals (separation_pieces 4): with
-// MADER's one interval a segment, the POF's swept and inflated boxes left no feasible first
-// segment in most of its replans before an encounter, and it lost this cell (16 against 18 of 20;
-// docs/benchmarks.md, "Collision intervals"). Under AddressSanitizer only the first seeds run
+// The pipelines plan as configs/default.yaml: four collision intervals a segment
+// (separation_pieces 4) and the uncertainty retries down to 0.05 m. With MADER's one interval a
+// segment, the POF's swept and inflated boxes left no feasible first segment in most of its
+// replans before an encounter, and it lost this cell (16 against 18 of 20; docs/benchmarks.md,
+// "Collision intervals"). Under AddressSanitizer only the first seeds run
 // (seeds_to_run): too few to rank the two, so there the runs check memory and the limits only.
 TEST_F(MaderScenarios, PofMaderBeatsMaderOnTheSinusoidAt5MetresPerSecond) {
   const Tally pof = run_seeds(single_agent_pipeline("sinusoid", 5.0, "kf_cv, initialisation: single_point"), kRunsPerCell, kPaperLimits);

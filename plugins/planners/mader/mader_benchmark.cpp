@@ -17,11 +17,12 @@ using planner_benchmark::problems_for;
 using planner_benchmark::ReplanTally;
 
 /// The planner as configs/default.yaml sets it (four collision intervals a segment unless
-/// `pieces` says otherwise), with MADER's real-time budgets (nlopt_joint is anytime and uses its
+/// `pieces` says otherwise, uncertainty retries down to 0.05 m), with MADER's real-time budgets (nlopt_joint is anytime and uses its
 /// whole share).
 MaderOptions paper_options(OptimizerKind optimizer, int pieces = 4) {
   MaderOptions options;
   options.separation_pieces = pieces;
+  options.uncertainty_cap = 0.05;
   options.realtime_budget = true;
   options.limits = {Vec3::Constant(10.0), Vec3::Constant(20.0), Vec3::Constant(30.0)};
   options.planning_radius = 10.0;

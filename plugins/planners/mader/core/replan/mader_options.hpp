@@ -41,7 +41,7 @@ struct MaderOptions {
   double dist_factor_alloc_close = 2.0;
   double inflation = 0.0;         ///< m added to every hull (MADER's alpha + beta)
   UncertaintyInflation uncertainty_inflation = UncertaintyInflation::axes;  ///< interval_hulls.hpp
-  double uncertainty_cap = 0.05;   ///< m: sqrt(lambda_max(P)) of the last retry after a failed replan
+  double uncertainty_cap = 0.3;    ///< m: sqrt(lambda_max(P)) of the last retry after a failed replan
   double goal_radius = 0.15;      ///< m: a committed plan ending this close to the goal is kept
   OptimizerKind optimizer = OptimizerKind::fixed_planes;
   NloptJointOptions nlopt;
