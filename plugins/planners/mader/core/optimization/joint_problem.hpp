@@ -1,7 +1,8 @@
 // JointProblem: MADER's NLopt formulation, control points and separating planes together.
 //
 // Decision vector y = [x | n_p (3 each) | d_p], x the free control points (SplineModel), and one
-// plane per pair p = o * num_pol + j (obstacle o, interval j). Constraints c(y) <= 0, in order:
+// plane per pair p = o * num_intervals + c (obstacle o, collision interval c: a segment, or a piece
+// of one with separation_pieces > 1). Constraints c(y) <= 0, in order:
 //   the kinematic rows of the model          G x - h                      (m/s, m/s^2, m/s^3)
 //   the sphere constraint of each own vertex (|q_v - p0|^2 - R^2) / (2R)  (~ m)
 //   per pair, own side                       n_p . q_v(x) + d_p + 1       (bilinear in n and x)

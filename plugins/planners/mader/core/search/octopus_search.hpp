@@ -9,9 +9,10 @@
 // hull_basis, acceleration ends, jerk), leaves the planning sphere (its position vertices), or
 // falls in a voxel already expanded at its level (voxel size = fraction_voxel_size * the spacing
 // of q_2's sampled children, not MADER's min + fraction * (max - min) of their step lengths, which
-// merges every lateral alternative at cruise speed). A node's segment must be separable from every obstacle hull of that
-// interval (Separator); that test runs when the node is taken from the open list, so the voxel
-// keeps the best node that passes it. Priority g + bias * h: g = summed control-point distances,
+// merges every lateral alternative at cruise speed). Every piece of a node's segment (one, or
+// separation_pieces) must be separable from every obstacle hull of that piece's interval
+// (Separator); that test runs when the node is taken from the open list, so the voxel keeps the
+// best node that passes it. Priority g + bias * h: g = summed control-point distances,
 // h = distance to the goal.
 //
 // The last free point q_{N-2} completes the path (q_{N-1} = q_N = q_{N-2}, so the two final
