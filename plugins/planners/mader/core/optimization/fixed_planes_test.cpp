@@ -16,8 +16,8 @@ using testing::check_contract;
 using testing::crossing_scenario;
 using testing::kGoalTolerance;
 using testing::own_vertices;
-using testing::scenario_for;
 using testing::Scenario;
+using testing::scenario_for;
 using testing::ScenarioOptions;
 
 constexpr double kFeasible = 1e-6;
@@ -150,14 +150,18 @@ TEST(FixedPlanes, FreeSpaceReachesTheGoalAtTheClosedFormMinimum) {
 
 // Every constraint of the contract holds at the solution (checked from the control points, not
 // through the model), the KKT conditions of the convex problem hold with NNLS multipliers, and
-// NLopt's SLSQP, started from the guess, finds nothing cheaper.
+// NLopt's SLSQP, started from the guess, finds nothing cheaper. Seeds 4-6 cut each segment into
+// three collision intervals.
 TEST(FixedPlanes, SolutionsAreFeasibleKktPointsThatSlsqpCannotImprove) {
   Eigen::Index active_planes = 0;
   for (const int obstacles : {1, 3, 5, 10}) {
     for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-      const Scenario scenario = scenario_for(4 + static_cast<int>(seed % 2), obstacles, seed);
-      const std::string where =
-          "obstacles " + std::to_string(obstacles) + ", seed " + std::to_string(scenario.seed);
+      const int pieces = seed <= 3 ? 1 : 3;
+      const Scenario scenario =
+          scenario_for(4 + static_cast<int>(seed % 2), obstacles, seed, pieces);
+      const std::string where = "obstacles " + std::to_string(obstacles) + ", seed " +
+                                std::to_string(scenario.seed) + ", pieces " +
+                                std::to_string(pieces);
       const OptimizerResult result = solve(scenario);
       ASSERT_TRUE(result.solved) << where << ": " << result.message;
       const auto contract = check_contract(scenario.problem, result.solution);
@@ -227,18 +231,20 @@ TEST(FixedPlanes, GridSearchFindsNothingCheaperWithOneFreePoint) {
 }
 
 TEST(FixedPlanes, ReturnedPlanesSeparateTheSolutionFromEveryHull) {
-  const Scenario scenario = scenario_for(4, 10, 3);
-  const OptimizerResult result = solve(scenario);
-  ASSERT_TRUE(result.solved) << result.message;
-  Separator separator;
-  for (std::size_t o = 0; o < scenario.problem.obstacles.size(); ++o) {
-    for (int j = 0; j < 4; ++j) {
-      const auto vertices = own_vertices(scenario.problem, result.solution.control_points, j);
-      const Eigen::Matrix3Xd& hull = scenario.problem.obstacles[o][static_cast<std::size_t>(j)];
-      const Plane& plane = result.solution.planes[o][static_cast<std::size_t>(j)];
-      EXPECT_LE((plane.normal.transpose() * vertices).maxCoeff() + plane.offset, -1.0 + 1e-9);
-      EXPECT_GE((plane.normal.transpose() * hull).minCoeff() + plane.offset, 1.0 - 1e-9);
-      EXPECT_GT(separator.distance(hull, vertices), 0.0);
+  for (const int pieces : {1, 4}) {
+    const Scenario scenario = scenario_for(4, 10, 3, pieces);
+    const OptimizerResult result = solve(scenario);
+    ASSERT_TRUE(result.solved) << result.message;
+    Separator separator;
+    for (std::size_t o = 0; o < scenario.problem.obstacles.size(); ++o) {
+      for (int j = 0; j < scenario.problem.basis->num_pieces(); ++j) {
+        const auto vertices = own_vertices(scenario.problem, result.solution.control_points, j);
+        const Eigen::Matrix3Xd& hull = scenario.problem.obstacles[o][static_cast<std::size_t>(j)];
+        const Plane& plane = result.solution.planes[o][static_cast<std::size_t>(j)];
+        EXPECT_LE((plane.normal.transpose() * vertices).maxCoeff() + plane.offset, -1.0 + 1e-9);
+        EXPECT_GE((plane.normal.transpose() * hull).minCoeff() + plane.offset, 1.0 - 1e-9);
+        EXPECT_GT(separator.distance(hull, vertices), 0.0);
+      }
     }
   }
 }
@@ -272,7 +278,8 @@ TEST(FixedPlanes, PositionBoundsHoldTheEndOnTheirFaceAtAKktPoint) {
       scenario.problem.position_bounds = bounds_short_of_the_goal();
       const OptimizerResult result = solve(scenario);
       if (obstacles > 0 && !result.solved) {
-        EXPECT_NE(result.message.find("not solved"), std::string::npos) << where << ": " << result.message;
+        EXPECT_NE(result.message.find("not solved"), std::string::npos)
+            << where << ": " << result.message;
         continue;
       }
       ASSERT_TRUE(result.solved) << where << ": " << result.message;
@@ -287,7 +294,8 @@ TEST(FixedPlanes, PositionBoundsHoldTheEndOnTheirFaceAtAKktPoint) {
       ASSERT_TRUE(fixed) << reason;
       ASSERT_EQ(fixed->qcqp.rows.size(),
                 model.kinematic_rows().size() + 2 * model.num_variables() + 4 * 4 * obstacles);
-      const Kkt kkt = kkt_at(fixed->qcqp, model.free_variables(result.solution.control_points), 1e-6);
+      const Kkt kkt =
+          kkt_at(fixed->qcqp, model.free_variables(result.solution.control_points), 1e-6);
       EXPECT_LE(kkt.primal, 1e-8) << where;
       EXPECT_LT(kkt.stationarity, 1e-6) << where << ", active " << kkt.active;
       EXPECT_LT(kkt.complementarity, 1e-6) << where;

@@ -14,8 +14,8 @@ using testing::check_contract;
 using testing::crossing_scenario;
 using testing::kGoalTolerance;
 using testing::own_vertices;
-using testing::scenario_for;
 using testing::Scenario;
+using testing::scenario_for;
 using testing::ScenarioOptions;
 
 /// MADER's settings with an evaluation budget, so that a run is the same on every machine.
@@ -44,8 +44,9 @@ TEST(NloptJoint, AnalyticGradientsOfTheCostAndEveryConstraintMatchCentralDiffere
   const std::uint64_t seed = 42;
   std::mt19937_64 random(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
-  for (const int num_pol : {3, 4, 5}) {
-    const Scenario scenario = scenario_for(num_pol, 3, seed);
+  for (const auto [num_pol, pieces] :
+       {std::pair{3, 1}, std::pair{4, 1}, std::pair{5, 1}, std::pair{4, 3}}) {
+    const Scenario scenario = scenario_for(num_pol, 3, seed, pieces);
     const SplineModel model(scenario.problem);
     const JointProblem joint(model);
     const int n = joint.num_variables();
@@ -65,7 +66,8 @@ TEST(NloptJoint, AnalyticGradientsOfTheCostAndEveryConstraintMatchCentralDiffere
         plus[static_cast<std::size_t>(i)] += h;
         minus[static_cast<std::size_t>(i)] -= h;
         const std::string where = "seed " + std::to_string(seed) + ", num_pol " +
-                                  std::to_string(num_pol) + ", variable " + std::to_string(i);
+                                  std::to_string(num_pol) + ", pieces " + std::to_string(pieces) +
+                                  ", variable " + std::to_string(i);
         expect_close(
             gradient[static_cast<std::size_t>(i)],
             (joint.cost(plus.data(), nullptr) - joint.cost(minus.data(), nullptr)) / (2 * h),
@@ -175,7 +177,7 @@ void expect_feasible_and_separated(const Scenario& scenario, const OptimizerResu
   EXPECT_LE(contract.violation, 1e-6) << where << ": " << contract.worst;
   Separator separator;
   for (std::size_t o = 0; o < scenario.problem.obstacles.size(); ++o) {
-    for (int j = 0; j < scenario.problem.basis->num_pol(); ++j) {
+    for (int j = 0; j < scenario.problem.basis->num_pieces(); ++j) {
       EXPECT_GT(
           separator.distance(scenario.problem.obstacles[o][static_cast<std::size_t>(j)],
                              own_vertices(scenario.problem, result.solution.control_points, j)),

@@ -33,6 +33,7 @@ struct Scenario {
 
 struct ScenarioOptions {
   int num_pol = 4;
+  int pieces = 1;  ///< collision intervals per segment (SplineBasis::pieces_per_segment)
   int obstacles = 5;
   double duration = 2.4;  ///< num_pol intervals of duration / num_pol each
   Vec3 p0 = Vec3(0.0, 0.0, 1.0);
@@ -57,10 +58,12 @@ inline Eigen::Matrix3Xd swept_box(const Vec3& a, const Vec3& b, double half_side
   return vertices;
 }
 
-/// The own position vertices of segment j.
+/// The own position vertices of collision interval c (segment c with one piece a segment).
 inline Eigen::Matrix<double, 3, 4> own_vertices(const SplineProblem& problem,
-                                                const ControlPoints& points, int j) {
-  return points.middleCols<4>(j) * problem.basis->position_vertices(j, problem.hull_basis);
+                                                const ControlPoints& points, int c) {
+  const SplineBasis& basis = *problem.basis;
+  return points.middleCols<4>(basis.segment_of_piece(c)) *
+         basis.piece_vertices(c, problem.hull_basis);
 }
 
 /// The guess's planes (Separator, max-margin) if every pair is separable, else nullopt.
@@ -69,7 +72,7 @@ inline std::optional<PlaneSet> separating_planes(const SplineProblem& problem,
   Separator separator;
   PlaneSet planes(problem.obstacles.size());
   for (std::size_t o = 0; o < problem.obstacles.size(); ++o) {
-    for (int j = 0; j < problem.basis->num_pol(); ++j) {
+    for (int j = 0; j < problem.basis->num_pieces(); ++j) {
       const auto plane = separator.separate(problem.obstacles[o][static_cast<std::size_t>(j)],
                                             own_vertices(problem, points, j));
       if (!plane) return std::nullopt;
@@ -153,18 +156,21 @@ inline ContractCheck check_contract(const SplineProblem& problem, const SplineSo
   for (int j = 0; j < num_pol; ++j) {
     const std::string segment = " of segment " + std::to_string(j);
     const Eigen::Matrix<double, 3, 4> window = q.middleCols<4>(j);
-    const Eigen::Matrix<double, 3, 4> vertices = own_vertices(problem, q, j);
-    for (int k = 0; k < 4; ++k) {
-      check.add((vertices.col(k) - problem.p0).norm() - problem.sphere_radius, "sphere" + segment);
-    }
     box(window * basis.velocity_vertices(j, problem.hull_basis) / dt, limits.v_max,
         "velocity" + segment);
     box(window * basis.acceleration_ends(j) / (dt * dt), limits.a_max, "acceleration" + segment);
     box(window * basis.jerk(j) / (dt * dt * dt), limits.j_max, "jerk" + segment);
+  }
+  for (int j = 0; j < basis.num_pieces(); ++j) {
+    const Eigen::Matrix<double, 3, 4> vertices = own_vertices(problem, q, j);
+    for (int k = 0; k < 4; ++k) {
+      check.add((vertices.col(k) - problem.p0).norm() - problem.sphere_radius,
+                "sphere of interval " + std::to_string(j));
+    }
     for (std::size_t o = 0; o < problem.obstacles.size(); ++o) {
       const std::string pair = " plane (" + std::to_string(o) + ", " + std::to_string(j) + ")";
       if (solution.planes.size() != problem.obstacles.size() ||
-          solution.planes[o].size() != static_cast<std::size_t>(num_pol)) {
+          solution.planes[o].size() != static_cast<std::size_t>(basis.num_pieces())) {
         check.add(1e300, "missing" + pair);
         return check;
       }
@@ -186,7 +192,7 @@ inline Scenario crossing_scenario(const ScenarioOptions& options, std::uint64_t 
   for (std::uint64_t attempt = 0;; ++attempt) {
     Scenario scenario;
     scenario.seed = seed + 7919 * attempt;
-    scenario.basis = std::make_unique<SplineBasis>(options.num_pol);
+    scenario.basis = std::make_unique<SplineBasis>(options.num_pol, options.pieces);
     SplineProblem& problem = scenario.problem;
     problem.basis = scenario.basis.get();
     const double delta_t = options.duration / options.num_pol;
@@ -214,9 +220,10 @@ inline Scenario crossing_scenario(const ScenarioOptions& options, std::uint64_t 
       const double t_cross = horizon * unit(random);
       const double half_side = 0.2 + 0.2 * unit(random) + options.own_radius;
       IntervalHulls hulls;
-      for (int j = 0; j < options.num_pol; ++j) {
-        const double t0 = problem.grid.start(j);
-        const double t1 = problem.grid.end(j);
+      const IntervalGrid intervals = collision_grid(problem.grid, options.pieces);
+      for (int j = 0; j < intervals.intervals; ++j) {
+        const double t0 = intervals.start(j);
+        const double t1 = intervals.end(j);
         // The forecast's uncertainty grows with time; its inflation is largest at the end.
         hulls.push_back(swept_box(crossing + (t0 - t_cross) * velocity,
                                   crossing + (t1 - t_cross) * velocity, half_side + 0.05 * t1));
@@ -248,10 +255,12 @@ inline Eigen::AlignedBox3d bounds_short_of_the_goal() {
   return {Vec3(-1.0, -2.0, -1.0), Vec3(3.0, 2.0, 3.0)};
 }
 
-/// crossing_scenario with the default options but for num_pol and the number of obstacles.
-inline Scenario scenario_for(int num_pol, int obstacles, std::uint64_t seed) {
+/// crossing_scenario with the default options but for num_pol, the number of obstacles and the
+/// collision intervals per segment.
+inline Scenario scenario_for(int num_pol, int obstacles, std::uint64_t seed, int pieces = 1) {
   ScenarioOptions options;
   options.num_pol = num_pol;
+  options.pieces = pieces;
   options.obstacles = obstacles;
   return crossing_scenario(options, seed);
 }

@@ -11,8 +11,8 @@ namespace {
 
 using testing::check_contract;
 using testing::own_vertices;
-using testing::scenario_for;
 using testing::Scenario;
+using testing::scenario_for;
 using testing::ScenarioOptions;
 
 /// x near the guess, by up to `spread` metres per coordinate.
@@ -28,7 +28,7 @@ PlaneSet random_planes(const SplineProblem& problem, std::mt19937_64& random) {
   std::normal_distribution<double> normal(0.0, 1.0);
   PlaneSet planes(problem.obstacles.size());
   for (auto& row : planes) {
-    for (int j = 0; j < problem.basis->num_pol(); ++j) {
+    for (int j = 0; j < problem.basis->num_pieces(); ++j) {
       row.push_back(Plane{Vec3(normal(random), normal(random), normal(random)), normal(random)});
     }
   }
@@ -128,26 +128,29 @@ TEST(SplineModel, TheStartAccelerationIsAFixedViolation) {
   }
 }
 
+// With one collision interval a segment and with three: the model's vertices are the intervals'.
 TEST(SplineModel, SphereConstraintsAndGradients) {
   std::mt19937_64 random(6);
-  const Scenario scenario = scenario_for(4, 0, 2);
-  const SplineModel model(scenario.problem);
-  const Eigen::VectorXd x = random_x(model, scenario, 2.0, random);
-  const ControlPoints points = model.control_points(x);
-  const double radius = scenario.problem.sphere_radius;
-  const double h = 1e-5;
-  for (int j = 0; j < model.num_segments(); ++j) {
-    const Eigen::Matrix<double, 3, 4> vertices = own_vertices(scenario.problem, points, j);
-    for (int k = 0; k < 4; ++k) {
-      const QuadraticConstraint& sphere = model.sphere_constraints()[4 * j + k];
-      const double distance = (vertices.col(k) - scenario.problem.p0).norm();
-      EXPECT_NEAR(sphere.value(x), (distance * distance - radius * radius) / (2 * radius), 1e-12);
-      const Eigen::VectorXd gradient = sphere.gradient(x);
-      for (Eigen::Index i = 0; i < x.size(); ++i) {
-        Eigen::VectorXd plus = x, minus = x;
-        plus[i] += h;
-        minus[i] -= h;
-        EXPECT_NEAR(gradient[i], (sphere.value(plus) - sphere.value(minus)) / (2 * h), 1e-8);
+  for (const int pieces : {1, 3}) {
+    const Scenario scenario = scenario_for(4, 0, 2, pieces);
+    const SplineModel model(scenario.problem);
+    const Eigen::VectorXd x = random_x(model, scenario, 2.0, random);
+    const ControlPoints points = model.control_points(x);
+    const double radius = scenario.problem.sphere_radius;
+    const double h = 1e-5;
+    for (int j = 0; j < model.num_intervals(); ++j) {
+      const Eigen::Matrix<double, 3, 4> vertices = own_vertices(scenario.problem, points, j);
+      for (int k = 0; k < 4; ++k) {
+        const QuadraticConstraint& sphere = model.sphere_constraints()[4 * j + k];
+        const double distance = (vertices.col(k) - scenario.problem.p0).norm();
+        EXPECT_NEAR(sphere.value(x), (distance * distance - radius * radius) / (2 * radius), 1e-12);
+        const Eigen::VectorXd gradient = sphere.gradient(x);
+        for (Eigen::Index i = 0; i < x.size(); ++i) {
+          Eigen::VectorXd plus = x, minus = x;
+          plus[i] += h;
+          minus[i] -= h;
+          EXPECT_NEAR(gradient[i], (sphere.value(plus) - sphere.value(minus)) / (2 * h), 1e-8);
+        }
       }
     }
   }
@@ -155,20 +158,22 @@ TEST(SplineModel, SphereConstraintsAndGradients) {
 
 TEST(SplineModel, PlaneRowsAreThePlaneValuesInMetres) {
   std::mt19937_64 random(7);
-  const Scenario scenario = scenario_for(4, 3, 8);
-  const SplineModel model(scenario.problem);
-  const PlaneSet planes = random_planes(scenario.problem, random);
-  const LinearRows rows = model.plane_rows(planes);
-  const Eigen::VectorXd x = random_x(model, scenario, 1.0, random);
-  const ControlPoints points = model.control_points(x);
-  const Eigen::VectorXd values = rows.G * x - rows.h;
-  Eigen::Index r = 0;
-  for (std::size_t o = 0; o < planes.size(); ++o) {
-    for (int j = 0; j < model.num_segments(); ++j) {
-      const Plane& plane = planes[o][static_cast<std::size_t>(j)];
-      const Eigen::Matrix<double, 3, 4> vertices = own_vertices(scenario.problem, points, j);
-      for (int k = 0; k < 4; ++k, ++r) {
-        EXPECT_NEAR(values[r] * plane.normal.norm(), plane.value(vertices.col(k)) + 1.0, 1e-9);
+  for (const int pieces : {1, 3}) {
+    const Scenario scenario = scenario_for(4, 3, 8, pieces);
+    const SplineModel model(scenario.problem);
+    const PlaneSet planes = random_planes(scenario.problem, random);
+    const LinearRows rows = model.plane_rows(planes);
+    const Eigen::VectorXd x = random_x(model, scenario, 1.0, random);
+    const ControlPoints points = model.control_points(x);
+    const Eigen::VectorXd values = rows.G * x - rows.h;
+    Eigen::Index r = 0;
+    for (std::size_t o = 0; o < planes.size(); ++o) {
+      for (int j = 0; j < model.num_intervals(); ++j) {
+        const Plane& plane = planes[o][static_cast<std::size_t>(j)];
+        const Eigen::Matrix<double, 3, 4> vertices = own_vertices(scenario.problem, points, j);
+        for (int k = 0; k < 4; ++k, ++r) {
+          EXPECT_NEAR(values[r] * plane.normal.norm(), plane.value(vertices.col(k)) + 1.0, 1e-9);
+        }
       }
     }
   }
@@ -179,7 +184,7 @@ TEST(SplineModel, PlaneAlongADirectionIsTightOnBothSides) {
   const SplineModel model(scenario.problem);
   const Eigen::VectorXd x = model.free_variables(scenario.guess.control_points);
   for (std::size_t o = 0; o < scenario.guess.planes.size(); ++o) {
-    for (int j = 0; j < model.num_segments(); ++j) {
+    for (int j = 0; j < model.num_intervals(); ++j) {
       const Vec3 direction = scenario.guess.planes[o][static_cast<std::size_t>(j)].normal;
       const auto plane = model.plane_along(direction, static_cast<int>(o), j, x);
       ASSERT_TRUE(plane) << "pair " << o << ", " << j;
