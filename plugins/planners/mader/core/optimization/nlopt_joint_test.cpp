@@ -44,7 +44,7 @@ TEST(NloptJoint, AnalyticGradientsOfTheCostAndEveryConstraintMatchCentralDiffere
   const std::uint64_t seed = 42;
   std::mt19937_64 random(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
-  for (const auto [num_pol, pieces] :
+  for (const auto& [num_pol, pieces] :
        {std::pair{3, 1}, std::pair{4, 1}, std::pair{5, 1}, std::pair{4, 3}}) {
     const Scenario scenario = scenario_for(num_pol, 3, seed, pieces);
     const SplineModel model(scenario.problem);
