@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "world/motion.hpp"
-#include "world/motion_rejection.hpp"
+#include "world/rejection_message.hpp"
 
 namespace foresight {
 namespace {

@@ -9,14 +9,13 @@
 #include <string>
 
 #include "world/motion.hpp"
-#include "world/motion_rejection.hpp"
+#include "world/rejection_message.hpp"
 
 namespace foresight {
 namespace {
 
 using ::testing::HasSubstr;
 using testing::motion_rejection;
-
 
 ObstacleSpec expression_spec(const std::string& x, const std::string& y, const std::string& z) {
   ObstacleSpec spec;

@@ -13,6 +13,7 @@
 
 #include "world/analytic_motions.hpp"
 #include "world/motion.hpp"
+#include "world/rejection_message.hpp"
 
 namespace foresight {
 
@@ -175,13 +176,7 @@ TEST(CrossingLayout, ZeroObstaclesIsAnEmptyLayout) {
 
 std::string rejection(const CrossingLayoutSpec& layout, const Vec3& start = kStart,
                       const Vec3& goal = kGoal) {
-  try {
-    crossing_layout(layout, start, goal, 0.0, kSeed);
-  } catch (const std::invalid_argument& error) {
-    return error.what();
-  }
-  ADD_FAILURE() << "accepted";
-  return {};
+  return testing::rejection_message([&] { crossing_layout(layout, start, goal, 0.0, kSeed); });
 }
 
 TEST(CrossingLayout, NamesTheFieldOfABadLayout) {

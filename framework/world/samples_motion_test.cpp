@@ -11,6 +11,7 @@
 #include <string>
 
 #include "world/motion.hpp"
+#include "world/rejection_message.hpp"
 
 namespace foresight {
 namespace {
@@ -44,13 +45,8 @@ class SamplesMotionTest : public ::testing::Test {
   /// The message make_motion throws for the file `content`, prefixed by nothing else.
   std::string rejection(const std::string& content, std::string* path) const {
     *path = write("bad.csv", content);
-    try {
-      make_motion(samples_spec(*path), "");
-    } catch (const std::invalid_argument& error) {
-      return error.what();
-    }
-    ADD_FAILURE() << "accepted:\n" << content;
-    return {};
+    SCOPED_TRACE("the file:\n" + content);
+    return testing::rejection_message([&] { make_motion(samples_spec(*path), ""); });
   }
 
   fs::path directory_;

@@ -10,6 +10,8 @@
 #include <type_traits>
 #include <utility>
 
+#include "world/rejection_message.hpp"
+
 namespace foresight {
 namespace {
 
@@ -27,13 +29,7 @@ ObstacleSpec straight(ObstacleId id, const Vec3& anchor) {
 }
 
 std::string rejection(const std::vector<ObstacleSpec>& specs) {
-  try {
-    build_world(specs, "");
-  } catch (const std::invalid_argument& error) {
-    return error.what();
-  }
-  ADD_FAILURE() << "accepted";
-  return {};
+  return testing::rejection_message([&specs] { build_world(specs, ""); });
 }
 
 TEST(World, ReportsEachObstacleTruth) {

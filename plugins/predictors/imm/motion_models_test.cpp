@@ -15,7 +15,6 @@
 namespace foresight::imm {
 namespace {
 
-
 StateVector sample_state(MotionModel model, double omega) {
   StateVector x;
   x << 1.0, -2.0, 1.5, 3.0, 1.2, -0.4, 0.8, -1.1, 0.3, omega;
