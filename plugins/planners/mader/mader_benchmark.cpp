@@ -17,8 +17,8 @@ using planner_benchmark::problems_for;
 using planner_benchmark::ReplanTally;
 
 /// The planner as configs/default.yaml sets it (four collision intervals a segment unless
-/// `pieces` says otherwise, uncertainty retries down to 0.05 m), with MADER's real-time budgets (nlopt_joint is anytime and uses its
-/// whole share).
+/// `pieces` says otherwise, uncertainty retries down to 0.05 m), with MADER's real-time budgets
+/// (nlopt_joint is anytime and uses its whole share).
 MaderOptions paper_options(OptimizerKind optimizer, int pieces = 4) {
   MaderOptions options;
   options.separation_pieces = pieces;

@@ -260,7 +260,7 @@ PlanResult Replanner::attempt(const PlanningProblem& problem, const std::vector<
   spline_problem_.obstacles.clear();
   const double own_radius = problem.radius + options_.inflation;
   const Vec3& a = spline_problem_.p0;
-  const IntervalGrid intervals = collision_grid(spline_problem_.grid, options_.separation_pieces);
+  const IntervalGrid intervals = collision_grid(spline_problem_.grid, basis_.pieces_per_segment());
   for (const Forecast& forecast : obstacles) add_relevant(obstacle_hulls(forecast, intervals, own_radius, options_.uncertainty_inflation), a);
   if (request.agents)
     for (const SharedTrajectory& other : *request.agents) add_relevant(agent_hulls(other, intervals, own_radius), a);
@@ -322,7 +322,7 @@ std::string Replanner::conflict(const std::vector<SharedTrajectory>& others, dou
     const std::string whose =
         std::string(other.committed ? "committed" : "uncommitted") + " trajectory of agent " + std::to_string(other.agent);
     const IntervalHulls hulls =
-        agent_hulls(other, collision_grid(last_->grid, options_.separation_pieces), own_radius + options_.inflation);
+        agent_hulls(other, collision_grid(last_->grid, basis_.pieces_per_segment()), own_radius + options_.inflation);
     for (int c = 0; c < basis_.num_pieces(); ++c) {
       const Eigen::Matrix<double, 3, 4> own =
           last_->control_points.middleCols<4>(basis_.segment_of_piece(c)) * basis_.piece_vertices(c, options_.basis);

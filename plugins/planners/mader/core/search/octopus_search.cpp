@@ -19,10 +19,10 @@ namespace {
 
 /// Four consecutive control points, the window one segment depends on.
 using Window4 = Eigen::Matrix<double, 3, 4>;
-/// Per segment, acting on its window: [position vertices | velocity vertices / dt |
-/// acceleration ends / dt^2 | jerk / dt^3].
-using SegmentMap = Eigen::Matrix<double, 4, 10>;
-using SegmentImage = Eigen::Matrix<double, 3, 10>;
+/// Per segment, acting on its window: [velocity vertices / dt | acceleration ends / dt^2 |
+/// jerk / dt^3]. Position vertices are per interval (SplineBasis::piece_vertices).
+using SegmentMap = Eigen::Matrix<double, 4, 6>;
+using SegmentImage = Eigen::Matrix<double, 3, 6>;
 
 constexpr std::int32_t kNoParent = -1;
 constexpr int kRootIndex = 2;  // q_2, the last fixed control point, is the search's root
@@ -133,8 +133,8 @@ void validate(const SplineProblem& p) {
   for (std::size_t o = 0; o < p.obstacles.size(); ++o) {
     if (p.obstacles[o].size() != static_cast<std::size_t>(pieces)) {
       fail("problem.obstacles[" + std::to_string(o) + "] has " +
-           std::to_string(p.obstacles[o].size()) + " piece hulls, the basis has " +
-           std::to_string(pieces) + " pieces");
+           std::to_string(p.obstacles[o].size()) + " interval hulls, the basis has " +
+           std::to_string(pieces) + " intervals");
     }
     for (std::size_t j = 0; j < p.obstacles[o].size(); ++j) {
       if (!p.obstacles[o][j].allFinite()) {
@@ -195,7 +195,9 @@ struct OctopusSearch::Workspace {
   std::optional<detail::VoxelKey> voxel_of(int index, const Vec3& q) const;
   /// Columns last, last - 1, ..., 0 of `window` from node `node` back along its parents.
   void fill_back(Window4& window, int last, std::int32_t node) const;
-  /// Kinematic limits and sphere of `segment`.
+  /// The own position vertices of interval `piece`, from its segment's window.
+  Window4 piece_vertices(int piece, const Window4& window) const;
+  /// Kinematic limits of `segment`, and the sphere for the vertices of each of its intervals.
   bool within_limits(int segment, const Window4& window) const;
   /// Every piece of `segment` apart from every obstacle's hull of that piece.
   bool separable(int segment, const Window4& window);
@@ -219,10 +221,9 @@ void OctopusSearch::Workspace::prepare(const SplineProblem& p, const OctopusOpti
   segment_maps.resize(static_cast<std::size_t>(num_pol()));
   for (int j = 0; j < num_pol(); ++j) {
     SegmentMap& map = segment_maps[static_cast<std::size_t>(j)];
-    map.leftCols<4>() = basis.position_vertices(j, p.hull_basis);
-    map.middleCols<3>(4) = basis.velocity_vertices(j, p.hull_basis) / dt;
-    map.middleCols<2>(7) = basis.acceleration_ends(j) / (dt * dt);
-    map.col(9) = basis.jerk(j) / (dt * dt * dt);
+    map.leftCols<3>() = basis.velocity_vertices(j, p.hull_basis) / dt;
+    map.middleCols<2>(3) = basis.acceleration_ends(j) / (dt * dt);
+    map.col(5) = basis.jerk(j) / (dt * dt * dt);
   }
 
   obstacle_boxes.clear();
@@ -351,18 +352,26 @@ void OctopusSearch::Workspace::fill_back(Window4& window, int last, std::int32_t
   }
 }
 
+Window4 OctopusSearch::Workspace::piece_vertices(int piece, const Window4& window) const {
+  return window * problem->basis->piece_vertices(piece, problem->hull_basis);
+}
+
 bool OctopusSearch::Workspace::within_limits(int segment, const Window4& window) const {
   const SegmentImage image = window * segment_maps[static_cast<std::size_t>(segment)];
-  const auto vertices = image.leftCols<4>();
   const auto exceeds = [](const auto& values, const Vec3& limit) {
     return (values.cwiseAbs().array().colwise() - limit.array()).maxCoeff() > 0.0;
   };
-  if (exceeds(image.middleCols<3>(4), v_limit) || exceeds(image.middleCols<2>(7), a_limit) ||
-      exceeds(image.col(9), j_limit)) {
+  if (exceeds(image.leftCols<3>(), v_limit) || exceeds(image.middleCols<2>(3), a_limit) ||
+      exceeds(image.col(5), j_limit)) {
     return false;
   }
-  return (vertices.colwise() - problem->p0).colwise().squaredNorm().maxCoeff() <=
-         sphere_limit_squared;
+  const int per_segment = problem->basis->pieces_per_segment();
+  for (int piece = segment * per_segment; piece < (segment + 1) * per_segment; ++piece) {
+    const Window4 vertices = piece_vertices(piece, window);
+    if ((vertices.colwise() - problem->p0).colwise().squaredNorm().maxCoeff() > sphere_limit_squared)
+      return false;
+  }
+  return true;
 }
 
 bool OctopusSearch::Workspace::separable(int segment, const Window4& window) {
@@ -370,7 +379,7 @@ bool OctopusSearch::Workspace::separable(int segment, const Window4& window) {
   const auto pieces = static_cast<std::size_t>(basis.num_pieces());
   const int per_segment = basis.pieces_per_segment();
   for (int piece = segment * per_segment; piece < (segment + 1) * per_segment; ++piece) {
-    const Window4 vertices = window * basis.piece_vertices(piece, problem->hull_basis);
+    const Window4 vertices = piece_vertices(piece, window);
     const Eigen::AlignedBox3d own(vertices.rowwise().minCoeff(), vertices.rowwise().maxCoeff());
     const auto c = static_cast<std::size_t>(piece);
     for (std::size_t o = 0; o < problem->obstacles.size(); ++o) {
@@ -556,8 +565,8 @@ std::optional<SplineSolution> OctopusSearch::Workspace::solution(const OctopusOp
   result.planes.assign(problem->obstacles.size(),
                        std::vector<Plane>(static_cast<std::size_t>(basis.num_pieces())));
   for (int piece = 0; piece < basis.num_pieces(); ++piece) {
-    const Window4 vertices = result.control_points.middleCols<4>(basis.segment_of_piece(piece)) *
-                             basis.piece_vertices(piece, problem->hull_basis);
+    const Window4 vertices =
+        piece_vertices(piece, result.control_points.middleCols<4>(basis.segment_of_piece(piece)));
     for (std::size_t o = 0; o < problem->obstacles.size(); ++o) {
       const Eigen::Matrix3Xd& hull = problem->obstacles[o][static_cast<std::size_t>(piece)];
       Plane& plane = result.planes[o][static_cast<std::size_t>(piece)];

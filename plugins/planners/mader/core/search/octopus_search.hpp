@@ -6,10 +6,11 @@
 // is needed to stop). Every child completes a segment (the window q_{i-2} .. q_{i+1}); it is
 // pruned if it leaves the problem's position_bounds (when set: every free control point in the box
 // keeps the spline in it), if that segment breaks a kinematic limit (velocity vertices in
-// hull_basis, acceleration ends, jerk), leaves the planning sphere (its position vertices), or
-// falls in a voxel already expanded at its level (voxel size = fraction_voxel_size * the spacing
-// of q_2's sampled children, not MADER's min + fraction * (max - min) of their step lengths, which
-// merges every lateral alternative at cruise speed). Every piece of a node's segment (one, or
+// hull_basis, acceleration ends, jerk), leaves the planning sphere (the position vertices of its
+// intervals, as the optimisers constrain them), or falls in a voxel already expanded at its
+// level (voxel size = fraction_voxel_size * the spacing of q_2's sampled children, not MADER's
+// min + fraction * (max - min) of their step lengths, which merges every lateral alternative at
+// cruise speed). Every piece of a node's segment (one, or
 // separation_pieces) must be separable from every obstacle hull of that piece's interval
 // (Separator); that test runs when the node is taken from the open list, so the voxel keeps the
 // best node that passes it. Priority g + bias * h: g = summed control-point distances,
