@@ -6,3 +6,8 @@ add_subdirectory(third_party)
 add_subdirectory(scenarios)
 add_subdirectory(bench)
 add_subdirectory(crazyswarm)
+
+# The formatter is one of the build's checks: every C++ source must match .clang-format
+# (scripts/format.sh rewrites them; this test only reads).
+find_program(FORESIGHT_CLANG_FORMAT clang-format REQUIRED)
+add_test(NAME format COMMAND "${PROJECT_SOURCE_DIR}/scripts/format.sh" --check)

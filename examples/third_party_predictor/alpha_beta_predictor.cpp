@@ -4,9 +4,8 @@
 // residual r corrects them by x += alpha r and v += (beta / dt) r. It has no covariance of its
 // own, so its forecasts inflate obstacles by a fixed `margin` that grows at `margin_growth` m/s
 // of look-ahead: the uncertainty a user accepts for a filter this simple.
-#include <foresight/manifest.hpp>
-
 #include <cmath>
+#include <foresight/manifest.hpp>
 
 namespace example {
 
@@ -30,7 +29,10 @@ struct AlphaBetaSettings {
 class AlphaBetaFilter final : public foresight::TrackFilter {
  public:
   AlphaBetaFilter(const AlphaBetaSettings& settings, const Measurement& first)
-      : settings_(settings), time_(first.time), position_(first.position), half_extent_(first.half_extent),
+      : settings_(settings),
+        time_(first.time),
+        position_(first.position),
+        half_extent_(first.half_extent),
         obstacle_(first.obstacle) {}
 
   UpdateOutcome update(const Measurement& m) override {
@@ -82,18 +84,19 @@ class AlphaBetaFilter final : public foresight::TrackFilter {
 class AlphaBetaPredictor final : public foresight::Predictor {
  public:
   ParamSchema parameters() const override {
-    return {ParamSpec::real("alpha", 0.5, "position correction gain").greater_than(0.0).at_most(1.0),
-            ParamSpec::real("beta", 0.1, "velocity correction gain").greater_than(0.0).at_most(2.0),
-            ParamSpec::real("horizon", 2.0, "forecast horizon").greater_than(0.0).at_most(60.0).in("s"),
-            ParamSpec::real("step", 0.1, "forecast grid step").greater_than(0.0).at_most(1.0).in("s"),
-            ParamSpec::real("margin", 0.1, "inflation at the forecast's start").at_least(0.0).in("m"),
-            ParamSpec::real("margin_growth", 0.2, "standard deviation added per second of look-ahead")
-                .at_least(0.0)
-                .in("m/s")};
+    return {
+        ParamSpec::real("alpha", 0.5, "position correction gain").greater_than(0.0).at_most(1.0),
+        ParamSpec::real("beta", 0.1, "velocity correction gain").greater_than(0.0).at_most(2.0),
+        ParamSpec::real("horizon", 2.0, "forecast horizon").greater_than(0.0).at_most(60.0).in("s"),
+        ParamSpec::real("step", 0.1, "forecast grid step").greater_than(0.0).at_most(1.0).in("s"),
+        ParamSpec::real("margin", 0.1, "inflation at the forecast's start").at_least(0.0).in("m"),
+        ParamSpec::real("margin_growth", 0.2, "standard deviation added per second of look-ahead")
+            .at_least(0.0)
+            .in("m/s")};
   }
 
   void configure(const foresight::Params& params, const foresight::PluginContext&) override {
-    settings_ = {params.real("alpha"), params.real("beta"), params.real("horizon"),
+    settings_ = {params.real("alpha"), params.real("beta"),   params.real("horizon"),
                  params.real("step"),  params.real("margin"), params.real("margin_growth")};
     // Kalata's stability region of the alpha-beta tracker: 0 < alpha, 0 < beta < 4 - 2 alpha.
     if (settings_.beta >= 4.0 - 2.0 * settings_.alpha)
@@ -110,5 +113,6 @@ class AlphaBetaPredictor final : public foresight::Predictor {
 
 }  // namespace example
 
-FORESIGHT_PLUGIN_LIBRARY(FORESIGHT_PLUGIN(example::AlphaBetaPredictor, "alpha_beta", "1.0.0",
-                                          "Alpha-beta tracker with constant-velocity forecasts (example plugin)"))
+FORESIGHT_PLUGIN_LIBRARY(
+    FORESIGHT_PLUGIN(example::AlphaBetaPredictor, "alpha_beta", "1.0.0",
+                     "Alpha-beta tracker with constant-velocity forecasts (example plugin)"))

@@ -1,5 +1,4 @@
 #include "bench/bench_directory.hpp"
-#include "bench/bench_error.hpp"
 
 #include <fmt/format.h>
 
@@ -10,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bench/bench_error.hpp"
 #include "bench/bench_summary.hpp"
 
 namespace foresight {
@@ -30,23 +30,20 @@ json speeds_to_json(const std::vector<double>& speeds) {
 
 std::vector<double> speeds_from_json(const json& list) {
   std::vector<double> speeds;
-  for (const json& speed : list) speeds.push_back(speed.is_string() ? std::nan("") : speed.get<double>());
+  for (const json& speed : list)
+    speeds.push_back(speed.is_string() ? std::nan("") : speed.get<double>());
   return speeds;
 }
 
-json manifest(const BenchAxes& axes, const std::string& fingerprint, const std::string& bench_file) {
+json manifest(const BenchAxes& axes, const std::string& fingerprint,
+              const std::string& bench_file) {
   json pairs = json::array();
   for (const auto& [a, b] : axes.pairs) pairs.push_back({a, b});
-  return {{"version", kManifestVersion},
-          {"fingerprint", fingerprint},
-          {"bench", bench_file},
-          {"algorithms", axes.algorithms},
-          {"motions", axes.motions},
-          {"speeds", speeds_to_json(axes.speeds)},
-          {"noises", axes.noises},
-          {"first_seed", axes.first_seed},
-          {"seed_count", axes.seed_count},
-          {"pairs", pairs},
+  return {{"version", kManifestVersion},   {"fingerprint", fingerprint},
+          {"bench", bench_file},           {"algorithms", axes.algorithms},
+          {"motions", axes.motions},       {"speeds", speeds_to_json(axes.speeds)},
+          {"noises", axes.noises},         {"first_seed", axes.first_seed},
+          {"seed_count", axes.seed_count}, {"pairs", pairs},
           {"lookaheads", axes.lookaheads}};
 }
 
@@ -58,7 +55,8 @@ BenchAxes axes_from_manifest(const json& in) {
   axes.noises = in.at("noises").get<std::vector<std::string>>();
   axes.first_seed = in.at("first_seed").get<std::uint64_t>();
   axes.seed_count = in.at("seed_count").get<std::uint64_t>();
-  for (const json& pair : in.at("pairs")) axes.pairs.emplace_back(pair.at(0).get<std::string>(), pair.at(1).get<std::string>());
+  for (const json& pair : in.at("pairs"))
+    axes.pairs.emplace_back(pair.at(0).get<std::string>(), pair.at(1).get<std::string>());
   axes.lookaheads = in.at("lookaheads").get<std::vector<double>>();
   return axes;
 }
@@ -99,27 +97,32 @@ void end_last_line(const fs::path& journal) {
 
 }  // namespace
 
-BenchDirectory::BenchDirectory(std::string path, BenchAxes axes, std::string fingerprint, std::string bench_file)
+BenchDirectory::BenchDirectory(std::string path, BenchAxes axes, std::string fingerprint,
+                               std::string bench_file)
     : path_(std::move(path)),
       axes_(std::move(axes)),
       fingerprint_(std::move(fingerprint)),
       bench_file_(std::move(bench_file)) {}
 
 BenchDirectory BenchDirectory::for_bench(const std::string& path, const BenchPlan& plan) {
-  return for_manifest(path, plan.axes(), plan.fingerprint(), fs::absolute(plan.spec().path).lexically_normal().string());
+  return for_manifest(path, plan.axes(), plan.fingerprint(),
+                      fs::absolute(plan.spec().path).lexically_normal().string());
 }
 
-BenchDirectory BenchDirectory::for_manifest(const std::string& path, const BenchAxes& axes, const std::string& fingerprint,
+BenchDirectory BenchDirectory::for_manifest(const std::string& path, const BenchAxes& axes,
+                                            const std::string& fingerprint,
                                             const std::string& bench_file) {
   std::error_code error;
   fs::create_directories(path, error);
-  if (error) throw BenchError("cannot create the results directory " + path + ": " + error.message());
+  if (error)
+    throw BenchError("cannot create the results directory " + path + ": " + error.message());
   const fs::path manifest_path = fs::path(path) / kManifest;
   if (fs::exists(manifest_path)) {
     const BenchDirectory found = existing(path);
     if (found.fingerprint() != fingerprint)
       throw BenchError(fmt::format(
-          "{} holds the results of another bench (fingerprint {}, this bench is {}): the bench file or one of its "
+          "{} holds the results of another bench (fingerprint {}, this bench is {}): the bench "
+          "file or one of its "
           "pipelines has changed since. Use another --out, or delete the directory to start over.",
           path, found.fingerprint(), fingerprint));
   } else {
@@ -128,7 +131,8 @@ BenchDirectory BenchDirectory::for_manifest(const std::string& path, const Bench
   end_last_line(fs::path(path) / kJournal);
   BenchDirectory directory(path, axes, fingerprint, bench_file);
   directory.journal_.open(fs::path(path) / kJournal, std::ios::binary | std::ios::app);
-  if (!directory.journal_) throw BenchError("cannot open " + (fs::path(path) / kJournal).string() + " for writing");
+  if (!directory.journal_)
+    throw BenchError("cannot open " + (fs::path(path) / kJournal).string() + " for writing");
   return directory;
 }
 
@@ -140,7 +144,7 @@ BenchDirectory BenchDirectory::existing(const std::string& path) {
     const json in = json::parse(read_text(manifest_path));
     if (in.at("version").get<int>() != kManifestVersion)
       throw BenchError("manifest version " + in.at("version").dump() + ", this program reads " +
-                               std::to_string(kManifestVersion));
+                       std::to_string(kManifestVersion));
     return BenchDirectory(path, axes_from_manifest(in), in.at("fingerprint").get<std::string>(),
                           in.at("bench").get<std::string>());
   } catch (const json::exception& error) {
@@ -158,8 +162,9 @@ std::vector<RunRecord> BenchDirectory::records(std::vector<std::string>* warning
       found.push_back(record_from_json_line(line));
     } catch (const std::runtime_error& error) {
       if (warnings != nullptr)
-        warnings->push_back(fmt::format("{}:{}: not a whole run record ({}); that run will be run again",
-                                        (fs::path(path_) / kJournal).string(), number, error.what()));
+        warnings->push_back(
+            fmt::format("{}:{}: not a whole run record ({}); that run will be run again",
+                        (fs::path(path_) / kJournal).string(), number, error.what()));
     }
   }
   return found;
@@ -167,14 +172,18 @@ std::vector<RunRecord> BenchDirectory::records(std::vector<std::string>* warning
 
 void BenchDirectory::append(const RunRecord& record) {
   journal_ << to_json_line(record) << '\n';
-  if (!journal_.flush()) throw BenchError("cannot append to " + (fs::path(path_) / kJournal).string());
+  if (!journal_.flush())
+    throw BenchError("cannot append to " + (fs::path(path_) / kJournal).string());
 }
 
-void write_bench_tables(const std::string& directory, const BenchAxes& axes, std::vector<RunRecord> records) {
+void write_bench_tables(const std::string& directory, const BenchAxes& axes,
+                        std::vector<RunRecord> records) {
   std::vector<std::pair<std::uint64_t, const RunRecord*>> ordered;
   for (const RunRecord& record : records)
-    ordered.emplace_back(locate_run(axes, record.algorithm, record.motion, record.speed, record.noise, record.seed).index,
-                         &record);
+    ordered.emplace_back(
+        locate_run(axes, record.algorithm, record.motion, record.speed, record.noise, record.seed)
+            .index,
+        &record);
   std::sort(ordered.begin(), ordered.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
   std::string runs = runs_csv_header(axes.lookaheads);

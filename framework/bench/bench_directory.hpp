@@ -26,8 +26,8 @@ class BenchDirectory {
   /// BenchError when it holds another bench, or cannot be created or written.
   static BenchDirectory for_bench(const std::string& path, const BenchPlan& plan);
   /// The same for a bench known by its manifest's contents (merge writes its output so).
-  static BenchDirectory for_manifest(const std::string& path, const BenchAxes& axes, const std::string& fingerprint,
-                                     const std::string& bench_file);
+  static BenchDirectory for_manifest(const std::string& path, const BenchAxes& axes,
+                                     const std::string& fingerprint, const std::string& bench_file);
   /// Opens a directory a bench has written (for merge). Throws BenchError when there is
   /// no readable manifest.
   static BenchDirectory existing(const std::string& path);
@@ -35,7 +35,9 @@ class BenchDirectory {
   const std::string& path() const { return path_; }
   const BenchAxes& axes() const { return axes_; }
   const std::string& fingerprint() const { return fingerprint_; }
-  const std::string& bench_file() const { return bench_file_; }  ///< absolute path of the bench file
+  const std::string& bench_file() const {
+    return bench_file_;
+  }  ///< absolute path of the bench file
 
   /// The journal's records. A line that is not a whole record (a bench killed while writing it)
   /// is skipped and described in *warnings; that run counts as not done.
@@ -56,6 +58,7 @@ class BenchDirectory {
 /// Writes runs.csv, timing.csv, summary.csv, summary.md and pairs.csv into `directory`: the
 /// records in canonical order (bench_plan.hpp) and their summary. Throws BenchError when
 /// a file cannot be written.
-void write_bench_tables(const std::string& directory, const BenchAxes& axes, std::vector<RunRecord> records);
+void write_bench_tables(const std::string& directory, const BenchAxes& axes,
+                        std::vector<RunRecord> records);
 
 }  // namespace foresight

@@ -1,5 +1,4 @@
 #include "bench/bench_plan.hpp"
-#include "bench/bench_error.hpp"
 
 #include <fmt/format.h>
 
@@ -9,6 +8,8 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+
+#include "bench/bench_error.hpp"
 
 namespace foresight {
 namespace {
@@ -31,14 +32,17 @@ std::string list_or_none(const std::vector<std::string>& names) {
   return text.empty() ? "none" : text;
 }
 
-void check_instance(std::vector<Diagnostic>& problems, const BenchAlgorithm& algorithm, const std::string& kind,
-                    const std::string& instance, const std::vector<PluginInstanceSpec>& defined) {
+void check_instance(std::vector<Diagnostic>& problems, const BenchAlgorithm& algorithm,
+                    const std::string& kind, const std::string& instance,
+                    const std::vector<PluginInstanceSpec>& defined) {
   if (instance.empty()) return;
   const std::vector<std::string> names = instance_names(defined);
   if (std::find(names.begin(), names.end(), instance) == names.end())
-    problems.push_back({algorithm.where, fmt::format("algorithm '{}': {} '{}' is not an instance of {} (its {}s: {})",
-                                                     algorithm.name, kind, instance, algorithm.pipeline, kind,
-                                                     list_or_none(names))});
+    problems.push_back(
+        {algorithm.where,
+         fmt::format("algorithm '{}': {} '{}' is not an instance of {} (its {}s: {})",
+                     algorithm.name, kind, instance, algorithm.pipeline, kind,
+                     list_or_none(names))});
 }
 
 std::string file_text(const std::string& path) {
@@ -60,10 +64,11 @@ std::uint64_t fnv1a(std::uint64_t hash, const std::string& text) {
 }  // namespace
 
 bool BenchAxes::operator==(const BenchAxes& other) const {
-  return algorithms == other.algorithms && motions == other.motions && speeds.size() == other.speeds.size() &&
-         std::equal(speeds.begin(), speeds.end(), other.speeds.begin(), same_speed) && noises == other.noises &&
-         first_seed == other.first_seed && seed_count == other.seed_count && pairs == other.pairs &&
-         lookaheads == other.lookaheads;
+  return algorithms == other.algorithms && motions == other.motions &&
+         speeds.size() == other.speeds.size() &&
+         std::equal(speeds.begin(), speeds.end(), other.speeds.begin(), same_speed) &&
+         noises == other.noises && first_seed == other.first_seed &&
+         seed_count == other.seed_count && pairs == other.pairs && lookaheads == other.lookaheads;
 }
 
 BenchRun bench_run_at(const BenchAxes& axes, std::uint64_t index) {
@@ -91,13 +96,13 @@ std::uint64_t canonical_index(const BenchAxes& axes, const BenchRun& run) {
   return index * axes.algorithms.size() + run.algorithm;
 }
 
-BenchRun locate_run(const BenchAxes& axes, const std::string& algorithm, const std::string& motion, double speed,
-                    const std::string& noise, std::uint64_t seed) {
+BenchRun locate_run(const BenchAxes& axes, const std::string& algorithm, const std::string& motion,
+                    double speed, const std::string& noise, std::uint64_t seed) {
   const auto position = [&](const auto& values, const auto& value, const char* axis) {
     for (std::size_t i = 0; i < values.size(); ++i)
       if (same_label(values[i], value)) return i;
-    throw BenchError(fmt::format("run {} / {} / {} m/s / {} / seed {}: its {} is not in the bench", algorithm,
-                                         motion, speed, noise, seed, axis));
+    throw BenchError(fmt::format("run {} / {} / {} m/s / {} / seed {}: its {} is not in the bench",
+                                 algorithm, motion, speed, noise, seed, axis));
   };
   BenchRun run;
   run.algorithm = position(axes.algorithms, algorithm, "algorithm");
@@ -105,21 +110,24 @@ BenchRun locate_run(const BenchAxes& axes, const std::string& algorithm, const s
   run.speed = position(axes.speeds, speed, "speed");
   run.noise = position(axes.noises, noise, "noise");
   if (seed < axes.first_seed || seed - axes.first_seed >= axes.seed_count)
-    throw BenchError(fmt::format("run {} / seed {}: the seed is outside the bench's seeds {}..{}", algorithm, seed,
-                                         axes.first_seed, axes.first_seed + axes.seed_count - 1));
+    throw BenchError(fmt::format("run {} / seed {}: the seed is outside the bench's seeds {}..{}",
+                                 algorithm, seed, axes.first_seed,
+                                 axes.first_seed + axes.seed_count - 1));
   run.seed = seed;
   run.index = canonical_index(axes, run);
   return run;
 }
 
 std::string describe_run(const BenchAxes& axes, const BenchRun& run) {
-  return fmt::format("{} / {} / {} m/s / {} / seed {}", axes.algorithms[run.algorithm], axes.motions[run.motion],
-                     axes.speeds[run.speed], axes.noises[run.noise], run.seed);
+  return fmt::format("{} / {} / {} m/s / {} / seed {}", axes.algorithms[run.algorithm],
+                     axes.motions[run.motion], axes.speeds[run.speed], axes.noises[run.noise],
+                     run.seed);
 }
 
 Shard parse_shard(const std::string& text) {
   const auto fail = [&text]() -> Shard {
-    throw std::invalid_argument("--shard takes k/N with 1 <= k <= N (e.g. 2/4), got \"" + text + "\"");
+    throw std::invalid_argument("--shard takes k/N with 1 <= k <= N (e.g. 2/4), got \"" + text +
+                                "\"");
   };
   const std::size_t slash = text.find('/');
   if (slash == std::string::npos) return fail();
@@ -145,36 +153,48 @@ BenchPlan::BenchPlan(BenchSpec spec) : spec_(std::move(spec)) {
   for (const BenchAlgorithm& algorithm : spec_.algorithms) {
     pipelines_.push_back(load_pipeline(algorithm.pipeline));
     const PipelineSpec& pipeline = pipelines_.back();
-    if (hashed.insert(algorithm.pipeline).second) hash = fnv1a(fnv1a(hash, algorithm.pipeline), file_text(algorithm.pipeline));
+    if (hashed.insert(algorithm.pipeline).second)
+      hash = fnv1a(fnv1a(hash, algorithm.pipeline), file_text(algorithm.pipeline));
     check_instance(problems, algorithm, "predictor", algorithm.predictor, pipeline.predictors);
     check_instance(problems, algorithm, "planner", algorithm.planner, pipeline.planners);
     const bool has_layout = pipeline.world && pipeline.world->layout;
     if (!has_layout && !spec_.motions.empty())
-      problems.push_back({spec_.motions_where, fmt::format("algorithm '{}': its pipeline {} has no world.layout whose motion "
-                                                           "the bench could set", algorithm.name, algorithm.pipeline)});
+      problems.push_back(
+          {spec_.motions_where,
+           fmt::format("algorithm '{}': its pipeline {} has no world.layout whose motion "
+                       "the bench could set",
+                       algorithm.name, algorithm.pipeline)});
     if (!has_layout && !spec_.speeds.empty())
-      problems.push_back({spec_.speeds_where, fmt::format("algorithm '{}': its pipeline {} has no world.layout whose speed "
-                                                          "the bench could set", algorithm.name, algorithm.pipeline)});
+      problems.push_back(
+          {spec_.speeds_where,
+           fmt::format("algorithm '{}': its pipeline {} has no world.layout whose speed "
+                       "the bench could set",
+                       algorithm.name, algorithm.pipeline)});
     for (double lookahead : pipeline.metrics.lookaheads)
-      if (std::find(axes_.lookaheads.begin(), axes_.lookaheads.end(), lookahead) == axes_.lookaheads.end())
+      if (std::find(axes_.lookaheads.begin(), axes_.lookaheads.end(), lookahead) ==
+          axes_.lookaheads.end())
         axes_.lookaheads.push_back(lookahead);
   }
   if (!problems.empty()) throw ConfigError(problems);
   std::sort(axes_.lookaheads.begin(), axes_.lookaheads.end());
   fingerprint_ = fmt::format("{:016x}", hash);
 
-  for (const BenchAlgorithm& algorithm : spec_.algorithms) axes_.algorithms.push_back(algorithm.name);
+  for (const BenchAlgorithm& algorithm : spec_.algorithms)
+    axes_.algorithms.push_back(algorithm.name);
   for (MotionKind motion : spec_.motions) axes_.motions.emplace_back(motion_kind_name(motion));
   axes_.speeds = spec_.speeds;
   std::set<std::string> own_motions;
   std::set<double> own_speeds;
   for (const PipelineSpec& pipeline : pipelines_) {
     const bool has_layout = pipeline.world && pipeline.world->layout;
-    own_motions.insert(has_layout ? motion_kind_name(pipeline.world->layout->layout.motion) : kConfigured);
+    own_motions.insert(has_layout ? motion_kind_name(pipeline.world->layout->layout.motion)
+                                  : kConfigured);
     own_speeds.insert(has_layout ? pipeline.world->layout->layout.speed : std::nan(""));
   }
-  if (axes_.motions.empty()) axes_.motions.push_back(own_motions.size() == 1 ? *own_motions.begin() : kConfigured);
-  if (axes_.speeds.empty()) axes_.speeds.push_back(own_speeds.size() == 1 ? *own_speeds.begin() : std::nan(""));
+  if (axes_.motions.empty())
+    axes_.motions.push_back(own_motions.size() == 1 ? *own_motions.begin() : kConfigured);
+  if (axes_.speeds.empty())
+    axes_.speeds.push_back(own_speeds.size() == 1 ? *own_speeds.begin() : std::nan(""));
   for (const BenchNoise& noise : spec_.noises) axes_.noises.push_back(noise.name);
   if (axes_.noises.empty()) axes_.noises.emplace_back(kConfigured);
   axes_.first_seed = spec_.first_seed;
@@ -203,13 +223,15 @@ PipelineSpec BenchPlan::pipeline_for(const BenchRun& run) const {
     if (!spec_.speeds.empty()) layout.speed = spec_.speeds.at(run.speed);
   }
   if (!spec_.noises.empty())
-    for (const auto& [key, value] : spec_.noises.at(run.noise).sensing) pipeline.sensing.params[key] = value;
+    for (const auto& [key, value] : spec_.noises.at(run.noise).sensing)
+      pipeline.sensing.params[key] = value;
   return pipeline;
 }
 
 std::string BenchPlan::output_directory(const BenchRun& run, const std::string& output_root) const {
-  std::string path = fmt::format("{}/logs/{}/{}/{}ms/{}/seed-{}", output_root, axes_.algorithms[run.algorithm],
-                                 axes_.motions[run.motion], axes_.speeds[run.speed], axes_.noises[run.noise], run.seed);
+  std::string path = fmt::format("{}/logs/{}/{}/{}ms/{}/seed-{}", output_root,
+                                 axes_.algorithms[run.algorithm], axes_.motions[run.motion],
+                                 axes_.speeds[run.speed], axes_.noises[run.noise], run.seed);
   std::replace(path.begin(), path.end(), ' ', '_');
   return path;
 }

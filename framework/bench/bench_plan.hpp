@@ -9,7 +9,8 @@
 // Each run's pipeline is its algorithm's base pipeline with, for every agent, the algorithm's
 // predictor and planner instances; the layout's motion and speed; and the noise setting's sensing
 // parameters. The run seed is the bench seed, so every algorithm of a seed sees the same obstacle
-// layout and the same noise draws (seeds are derived by role, never by instance: runtime/seeds.hpp).
+// layout and the same noise draws (seeds are derived by role, never by instance:
+// runtime/seeds.hpp).
 #pragma once
 
 #include <cstdint>
@@ -54,8 +55,8 @@ BenchRun bench_run_at(const BenchAxes& axes, std::uint64_t index);
 
 /// The run with these labels: its indices and canonical position. Throws BenchError
 /// naming the label that is not on the axes (a record from another bench).
-BenchRun locate_run(const BenchAxes& axes, const std::string& algorithm, const std::string& motion, double speed,
-                    const std::string& noise, std::uint64_t seed);
+BenchRun locate_run(const BenchAxes& axes, const std::string& algorithm, const std::string& motion,
+                    double speed, const std::string& noise, std::uint64_t seed);
 
 /// The canonical index of run (motion, noise, speed, seed, algorithm) indices.
 std::uint64_t canonical_index(const BenchAxes& axes, const BenchRun& run);

@@ -31,7 +31,8 @@ class BenchPlanTest : public ::testing::Test {
 
 const std::string kBench =
     "pipeline: base.yaml\n"
-    "algorithms: {MADER: {predictor: hold, planner: mader}, POF+MADER: {predictor: pof, planner: mader}}\n"
+    "algorithms: {MADER: {predictor: hold, planner: mader}, POF+MADER: {predictor: pof, planner: "
+    "mader}}\n"
     "motions: [sinusoid, trefoil]\n"
     "speeds: [1, 5, 10]\n"
     "noise: [{name: quiet, noise: none}, {name: loud, noise: isotropic, sigma: 0.5}]\n"
@@ -49,8 +50,9 @@ TEST_F(BenchPlanTest, RunsComeInCanonicalOrderWithTheAlgorithmsOfASeedSideBySide
   EXPECT_EQ(describe_run(axes, runs.back()), "POF+MADER / trefoil / 10 m/s / loud / seed 6");
   for (const BenchRun& run : runs) {
     EXPECT_EQ(canonical_index(axes, run), run.index);
-    const BenchRun found = locate_run(axes, axes.algorithms[run.algorithm], axes.motions[run.motion],
-                                      axes.speeds[run.speed], axes.noises[run.noise], run.seed);
+    const BenchRun found =
+        locate_run(axes, axes.algorithms[run.algorithm], axes.motions[run.motion],
+                   axes.speeds[run.speed], axes.noises[run.noise], run.seed);
     EXPECT_EQ(found.index, run.index);
   }
 }
@@ -59,7 +61,8 @@ TEST_F(BenchPlanTest, ShardsPartitionTheRuns) {
   const BenchPlan bench = plan(kBench);
   std::set<std::uint64_t> seen;
   for (std::uint64_t k = 1; k <= 5; ++k)
-    for (const BenchRun& run : bench.runs(Shard{k, 5})) EXPECT_TRUE(seen.insert(run.index).second) << run.index;
+    for (const BenchRun& run : bench.runs(Shard{k, 5}))
+      EXPECT_TRUE(seen.insert(run.index).second) << run.index;
   EXPECT_EQ(seen.size(), bench.axes().run_count());
 }
 
@@ -105,7 +108,8 @@ TEST_F(BenchPlanTest, SweepingTheMotionNeedsALayout) {
     plan("pipeline: no_layout.yaml\nalgorithms: {A: }\nmotions: [straight]\n");
     FAIL() << "a motion sweep over a pipeline without a layout was accepted";
   } catch (const ConfigError& error) {
-    EXPECT_NE(std::string(error.what()).find("has no world.layout"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("has no world.layout"), std::string::npos)
+        << error.what();
   }
 }
 

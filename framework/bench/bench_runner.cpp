@@ -1,5 +1,4 @@
 #include "bench/bench_runner.hpp"
-#include "bench/bench_error.hpp"
 
 #include <fmt/format.h>
 
@@ -12,6 +11,7 @@
 #include <tuple>
 
 #include "bench/bench_directory.hpp"
+#include "bench/bench_error.hpp"
 #include "bench/process_pool.hpp"
 #include "bench/progress.hpp"
 #include "runtime/pipeline.hpp"
@@ -55,9 +55,10 @@ void preflight(const BenchPlan& plan, PluginRegistry& registry, const std::strin
             Pipeline pipeline = build_pipeline(plan.pipeline_for(run), registry, options);
             pipeline.cleanup();
           } catch (const ConfigError& error) {
-            const std::string what = fmt::format("{} / {} / {} m/s / {}", axes.algorithms[a], axes.motions[m],
-                                                 axes.speeds[s], axes.noises[n]);
-            problems.push_back({SourceLocation{plan.spec().path, 0, 0, ""}, "the pipeline of " + what + " cannot be built:"});
+            const std::string what = fmt::format("{} / {} / {} m/s / {}", axes.algorithms[a],
+                                                 axes.motions[m], axes.speeds[s], axes.noises[n]);
+            problems.push_back({SourceLocation{plan.spec().path, 0, 0, ""},
+                                "the pipeline of " + what + " cannot be built:"});
             problems.insert(problems.end(), error.diagnostics().begin(), error.diagnostics().end());
           }
         }
@@ -67,7 +68,8 @@ void preflight(const BenchPlan& plan, PluginRegistry& registry, const std::strin
 }
 
 /// The child's work: one run, as a journal line. Every failure becomes a record.
-std::string run_one(const BenchPlan& plan, PluginRegistry& registry, const std::string& directory, std::uint64_t index) {
+std::string run_one(const BenchPlan& plan, PluginRegistry& registry, const std::string& directory,
+                    std::uint64_t index) {
   const BenchRun run = bench_run_at(plan.axes(), index);
   RunRecord record = record_skeleton(plan.axes(), run);
   const auto started = std::chrono::steady_clock::now();
@@ -78,11 +80,13 @@ std::string run_one(const BenchPlan& plan, PluginRegistry& registry, const std::
     Pipeline pipeline = build_pipeline(plan.pipeline_for(run), registry, options);
     const RunMetrics metrics = run_pipeline(pipeline);
     record.outcome = fold_run_metrics(metrics);
-    record.timing = run_timing(metrics, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+    record.timing = run_timing(
+        metrics, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   } catch (const std::exception& error) {
     record.status = RunStatus::error;
     record.detail = error.what();
-    record.timing.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    record.timing.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   }
   return to_json_line(record);
 }
@@ -90,7 +94,8 @@ std::string run_one(const BenchPlan& plan, PluginRegistry& registry, const std::
 RunRecord record_of(const BenchAxes& axes, const JobResult& result) {
   if (result.ending == JobResult::Ending::finished) return record_from_json_line(result.output);
   RunRecord record = record_skeleton(axes, bench_run_at(axes, result.job));
-  record.status = result.ending == JobResult::Ending::crashed ? RunStatus::crashed : RunStatus::overran;
+  record.status =
+      result.ending == JobResult::Ending::crashed ? RunStatus::crashed : RunStatus::overran;
   record.detail = result.detail;
   record.timing.wall_seconds = result.wall_seconds;
   return record;
@@ -98,7 +103,8 @@ RunRecord record_of(const BenchAxes& axes, const JobResult& result) {
 
 }  // namespace
 
-BenchRunSummary run_bench(const BenchPlan& plan, PluginRegistry& registry, const BenchRunOptions& options) {
+BenchRunSummary run_bench(const BenchPlan& plan, PluginRegistry& registry,
+                          const BenchRunOptions& options) {
   BenchRunSummary summary;
   BenchDirectory directory = BenchDirectory::for_bench(options.directory, plan);
   preflight(plan, registry, options.directory);
@@ -107,17 +113,21 @@ BenchRunSummary run_bench(const BenchPlan& plan, PluginRegistry& registry, const
   std::vector<std::uint64_t> to_run;
   for (const BenchRun& run : plan.runs(options.shard)) {
     ++summary.in_shard;
-    if (done.count(key_of(record_skeleton(plan.axes(), run))) != 0) ++summary.already_done;
-    else to_run.push_back(run.index);
+    if (done.count(key_of(record_skeleton(plan.axes(), run))) != 0)
+      ++summary.already_done;
+    else
+      to_run.push_back(run.index);
   }
   std::optional<BenchProgress> progress;
-  if (options.progress != nullptr) progress.emplace(*options.progress, to_run.size(), options.interactive);
+  if (options.progress != nullptr)
+    progress.emplace(*options.progress, to_run.size(), options.interactive);
   ProcessPoolOptions pool;
   pool.jobs = options.jobs;
   pool.time_limit = plan.spec().run_time_limit;
   pool.stop = options.stop;
   const bool finished = run_in_processes(
-      to_run, [&](std::uint64_t index) { return run_one(plan, registry, options.directory, index); },
+      to_run,
+      [&](std::uint64_t index) { return run_one(plan, registry, options.directory, index); },
       [&](const JobResult& result) {
         const RunRecord record = record_of(plan.axes(), result);
         directory.append(record);
@@ -129,7 +139,8 @@ BenchRunSummary run_bench(const BenchPlan& plan, PluginRegistry& registry, const
       pool);
   summary.interrupted = !finished;
   if (progress) progress->finish(summary.interrupted);
-  write_bench_tables(options.directory, plan.axes(), directory.records(nullptr));  // its warnings are in already
+  write_bench_tables(options.directory, plan.axes(),
+                     directory.records(nullptr));  // its warnings are in already
   return summary;
 }
 
@@ -141,21 +152,25 @@ std::uint64_t merge_benches(const std::vector<std::string>& inputs, const std::s
   for (const std::string& input : inputs) {
     const BenchDirectory shard = BenchDirectory::existing(input);
     if (shard.fingerprint() != first.fingerprint() || !(shard.axes() == first.axes()))
-      throw BenchError(fmt::format("{} and {} hold different benches (fingerprints {} and {}); merge combines "
-                                           "shards of one bench", inputs.front(), input, first.fingerprint(),
-                                           shard.fingerprint()));
+      throw BenchError(
+          fmt::format("{} and {} hold different benches (fingerprints {} and {}); merge combines "
+                      "shards of one bench",
+                      inputs.front(), input, first.fingerprint(), shard.fingerprint()));
     for (RunRecord& record : shard.records(warnings)) {
       const auto [it, inserted] = merged.emplace(key_of(record), record);
       // Timings differ between machines; the deterministic part must not.
-      if (!inserted && runs_csv_row(it->second, first.axes().lookaheads) != runs_csv_row(record, first.axes().lookaheads))
-        throw BenchError(fmt::format("run {} / {} / {} m/s / {} / seed {} is recorded differently in two of the "
-                                             "directories (one of them is from a changed build?)",
-                                             record.algorithm, record.motion, record.speed, record.noise, record.seed));
+      if (!inserted && runs_csv_row(it->second, first.axes().lookaheads) !=
+                           runs_csv_row(record, first.axes().lookaheads))
+        throw BenchError(
+            fmt::format("run {} / {} / {} m/s / {} / seed {} is recorded differently in two of the "
+                        "directories (one of them is from a changed build?)",
+                        record.algorithm, record.motion, record.speed, record.noise, record.seed));
     }
   }
   if (fs::exists(fs::path(output) / "journal.jsonl"))
     throw BenchError(output + " already holds a journal; merge writes into a new directory");
-  BenchDirectory out = BenchDirectory::for_manifest(output, first.axes(), first.fingerprint(), first.bench_file());
+  BenchDirectory out =
+      BenchDirectory::for_manifest(output, first.axes(), first.fingerprint(), first.bench_file());
   std::vector<RunRecord> records;
   for (const auto& [key, record] : merged) {
     out.append(record);

@@ -23,23 +23,24 @@ struct BenchRunOptions {
   std::string directory;  ///< the results directory
   int jobs = 1;
   Shard shard;
-  std::ostream* progress = nullptr;  ///< where progress goes (none when null)
-  bool interactive = false;          ///< draw a progress bar (a terminal)
+  std::ostream* progress = nullptr;         ///< where progress goes (none when null)
+  bool interactive = false;                 ///< draw a progress bar (a terminal)
   const std::atomic<bool>* stop = nullptr;  ///< set on Ctrl-C
 };
 
 struct BenchRunSummary {
-  std::uint64_t in_shard = 0;      ///< runs of the bench (or of its shard)
-  std::uint64_t already_done = 0;  ///< found in the directory and skipped
-  std::uint64_t ran = 0;           ///< run now
-  std::uint64_t not_completed = 0; ///< of those: crashed, overran or error
+  std::uint64_t in_shard = 0;       ///< runs of the bench (or of its shard)
+  std::uint64_t already_done = 0;   ///< found in the directory and skipped
+  std::uint64_t ran = 0;            ///< run now
+  std::uint64_t not_completed = 0;  ///< of those: crashed, overran or error
   bool interrupted = false;
   std::vector<std::string> warnings;  ///< e.g. a cut-off journal line
 };
 
 /// Throws ConfigError when a pipeline of the bench cannot be built, BenchError when the
 /// directory holds another bench or cannot be written.
-BenchRunSummary run_bench(const BenchPlan& plan, PluginRegistry& registry, const BenchRunOptions& options);
+BenchRunSummary run_bench(const BenchPlan& plan, PluginRegistry& registry,
+                          const BenchRunOptions& options);
 
 /// Merges the results directories `inputs` (shards of one bench) into `output`, writing its
 /// manifest, journal and tables. Throws BenchError when they hold different benches or

@@ -1,6 +1,4 @@
 #include "bench/bench_summary.hpp"
-#include "bench/bench_error.hpp"
-#include "bench/statistics.hpp"
 
 #include <fmt/format.h>
 
@@ -10,6 +8,9 @@
 #include <map>
 #include <stdexcept>
 #include <tuple>
+
+#include "bench/bench_error.hpp"
+#include "bench/statistics.hpp"
 
 namespace foresight {
 namespace {
@@ -65,7 +66,8 @@ CellSummary cell_summary(const BenchAxes& axes, const BenchRun& key, const Accum
   cell.overran = sums.overran;
   cell.errors = sums.errors;
   cell.success_rate = mean_or_nan(sums.successes, sums.runs);
-  cell.success_interval = wilson_interval(static_cast<std::uint64_t>(sums.successes), static_cast<std::uint64_t>(sums.runs));
+  cell.success_interval = wilson_interval(static_cast<std::uint64_t>(sums.successes),
+                                          static_cast<std::uint64_t>(sums.runs));
   cell.min_obstacle_separation = mean_or_nan(sums.separation, sums.separation_runs);
   cell.time_in_collision = mean_or_nan(sums.collision_time, sums.completed);
   cell.navigation_duration = sums.navigation_mean();
@@ -76,7 +78,9 @@ CellSummary cell_summary(const BenchAxes& axes, const BenchRun& key, const Accum
   return cell;
 }
 
-bool succeeded(const RunRecord& record) { return record.status == RunStatus::completed && record.outcome.success; }
+bool succeeded(const RunRecord& record) {
+  return record.status == RunStatus::completed && record.outcome.success;
+}
 
 /// Compares A and B over the given seeds' record pairs.
 PairComparison compare(const std::string& a, const std::string& b, std::string scope,
@@ -93,20 +97,28 @@ PairComparison compare(const std::string& a, const std::string& b, std::string s
     b_sums.add(*rb);
   }
   comparison.paired_seeds = static_cast<int>(paired.size());
-  comparison.difference = mean_or_nan(comparison.a_successes - comparison.b_successes, comparison.paired_seeds);
-  comparison.p_value = mcnemar_exact_p(static_cast<std::uint64_t>(comparison.only_a), static_cast<std::uint64_t>(comparison.only_b));
+  comparison.difference =
+      mean_or_nan(comparison.a_successes - comparison.b_successes, comparison.paired_seeds);
+  comparison.p_value = mcnemar_exact_p(static_cast<std::uint64_t>(comparison.only_a),
+                                       static_cast<std::uint64_t>(comparison.only_b));
   comparison.navigation_change = a_sums.navigation_mean() / b_sums.navigation_mean() - 1.0;
   return comparison;
 }
 
-std::string percent(double rate) { return std::isnan(rate) ? "-" : fmt::format("{:.0f}", 100.0 * rate); }
+std::string percent(double rate) {
+  return std::isnan(rate) ? "-" : fmt::format("{:.0f}", 100.0 * rate);
+}
 std::string fixed(double value, int decimals = 2) {
   if (std::isnan(value)) return "-";
   if (std::isinf(value)) return "inf";
   return fmt::format("{:.{}f}", value, decimals);
 }
-std::string speed_label(double speed) { return std::isnan(speed) ? "configured" : fmt::format("{} m/s", speed); }
-std::string signed_percent(double value) { return std::isnan(value) ? "-" : fmt::format("{:+.1f}%", 100.0 * value); }
+std::string speed_label(double speed) {
+  return std::isnan(speed) ? "configured" : fmt::format("{} m/s", speed);
+}
+std::string signed_percent(double value) {
+  return std::isnan(value) ? "-" : fmt::format("{:+.1f}%", 100.0 * value);
+}
 
 }  // namespace
 
@@ -115,15 +127,22 @@ BenchSummary summarise_bench(const BenchAxes& axes, const std::vector<RunRecord>
   summary.axes = axes;
   summary.expected_runs = axes.run_count();
   summary.recorded_runs = records.size();
-  using CellIndex = std::tuple<std::size_t, std::size_t, std::size_t, std::size_t>;  // motion, noise, algorithm, speed
+  using CellIndex = std::tuple<std::size_t, std::size_t, std::size_t,
+                               std::size_t>;  // motion, noise, algorithm, speed
   std::map<CellIndex, Accumulator> cells;
-  std::map<std::tuple<std::size_t, std::size_t, std::size_t, std::uint64_t, std::size_t>, const RunRecord*> by_seed;
+  std::map<std::tuple<std::size_t, std::size_t, std::size_t, std::uint64_t, std::size_t>,
+           const RunRecord*>
+      by_seed;
   std::map<std::size_t, Accumulator> per_algorithm;
   for (const RunRecord& record : records) {
     const BenchRun key = locate(axes, record);
-    if (!by_seed.emplace(std::make_tuple(key.motion, key.noise, key.speed, key.seed, key.algorithm), &record).second)
-      throw BenchError(fmt::format("run {} / {} / {} m/s / {} / seed {} is recorded twice", record.algorithm,
-                                           record.motion, record.speed, record.noise, record.seed));
+    if (!by_seed
+             .emplace(std::make_tuple(key.motion, key.noise, key.speed, key.seed, key.algorithm),
+                      &record)
+             .second)
+      throw BenchError(fmt::format("run {} / {} / {} m/s / {} / seed {} is recorded twice",
+                                   record.algorithm, record.motion, record.speed, record.noise,
+                                   record.seed));
     cells[{key.motion, key.noise, key.algorithm, key.speed}].add(record);
     per_algorithm[key.algorithm].add(record);
     if (record.status != RunStatus::completed) summary.unfinished.push_back(record);
@@ -132,29 +151,37 @@ BenchSummary summarise_bench(const BenchAxes& axes, const std::vector<RunRecord>
     for (std::size_t n = 0; n < axes.noises.size(); ++n)
       for (std::size_t a = 0; a < axes.algorithms.size(); ++a)
         for (std::size_t s = 0; s < axes.speeds.size(); ++s)
-          summary.cells.push_back(cell_summary(axes, BenchRun{0, a, m, s, n, 0}, cells[{m, n, a, s}]));
+          summary.cells.push_back(
+              cell_summary(axes, BenchRun{0, a, m, s, n, 0}, cells[{m, n, a, s}]));
   for (std::size_t a = 0; a < axes.algorithms.size(); ++a) {
     const Accumulator& sums = per_algorithm[a];
-    summary.totals.push_back({axes.algorithms[a], sums.runs, sums.successes, mean_or_nan(sums.successes, sums.runs),
-                              sums.navigation_mean()});
+    summary.totals.push_back({axes.algorithms[a], sums.runs, sums.successes,
+                              mean_or_nan(sums.successes, sums.runs), sums.navigation_mean()});
   }
   for (const auto& [name_a, name_b] : axes.pairs) {
-    const std::size_t ia = static_cast<std::size_t>(std::find(axes.algorithms.begin(), axes.algorithms.end(), name_a) - axes.algorithms.begin());
-    const std::size_t ib = static_cast<std::size_t>(std::find(axes.algorithms.begin(), axes.algorithms.end(), name_b) - axes.algorithms.begin());
+    const std::size_t ia =
+        static_cast<std::size_t>(std::find(axes.algorithms.begin(), axes.algorithms.end(), name_a) -
+                                 axes.algorithms.begin());
+    const std::size_t ib =
+        static_cast<std::size_t>(std::find(axes.algorithms.begin(), axes.algorithms.end(), name_b) -
+                                 axes.algorithms.begin());
     std::vector<std::pair<const RunRecord*, const RunRecord*>> all;
     std::vector<PairComparison> per_cell;
     for (std::size_t m = 0; m < axes.motions.size(); ++m)
       for (std::size_t n = 0; n < axes.noises.size(); ++n)
         for (std::size_t s = 0; s < axes.speeds.size(); ++s) {
           std::vector<std::pair<const RunRecord*, const RunRecord*>> paired;
-          for (std::uint64_t seed = axes.first_seed; seed < axes.first_seed + axes.seed_count; ++seed) {
+          for (std::uint64_t seed = axes.first_seed; seed < axes.first_seed + axes.seed_count;
+               ++seed) {
             const auto ra = by_seed.find({m, n, s, seed, ia});
             const auto rb = by_seed.find({m, n, s, seed, ib});
-            if (ra != by_seed.end() && rb != by_seed.end()) paired.emplace_back(ra->second, rb->second);
+            if (ra != by_seed.end() && rb != by_seed.end())
+              paired.emplace_back(ra->second, rb->second);
           }
           all.insert(all.end(), paired.begin(), paired.end());
           per_cell.push_back(compare(name_a, name_b,
-                                     fmt::format("{} / {} / {}", axes.motions[m], axes.noises[n], speed_label(axes.speeds[s])),
+                                     fmt::format("{} / {} / {}", axes.motions[m], axes.noises[n],
+                                                 speed_label(axes.speeds[s])),
                                      paired));
         }
     summary.pairs.push_back(compare(name_a, name_b, "all", all));
@@ -166,24 +193,30 @@ BenchSummary summarise_bench(const BenchAxes& axes, const std::vector<RunRecord>
 std::string summary_csv(const BenchSummary& summary) {
   std::string out =
       "motion,noise,algorithm,speed,runs,completed,successes,success_rate,success_low,success_high,"
-      "min_obstacle_separation,time_in_collision,navigation_duration,mean_velocity,collisions_per_10_runs,"
+      "min_obstacle_separation,time_in_collision,navigation_duration,mean_velocity,collisions_per_"
+      "10_runs,"
       "replan_failures,crashed,overran,errors,agent_collision_free_rate\n";
   for (const CellSummary& c : summary.cells)
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", csv_cell(c.motion), csv_cell(c.noise),
-                       csv_cell(c.algorithm), csv_number(c.speed), c.runs, c.completed, c.successes,
-                       csv_number(c.success_rate), csv_number(c.success_interval.low), csv_number(c.success_interval.high),
-                       csv_number(c.min_obstacle_separation), csv_number(c.time_in_collision),
-                       csv_number(c.navigation_duration), csv_number(c.mean_velocity), csv_number(c.collisions_per_10_runs),
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                       csv_cell(c.motion), csv_cell(c.noise), csv_cell(c.algorithm),
+                       csv_number(c.speed), c.runs, c.completed, c.successes,
+                       csv_number(c.success_rate), csv_number(c.success_interval.low),
+                       csv_number(c.success_interval.high), csv_number(c.min_obstacle_separation),
+                       csv_number(c.time_in_collision), csv_number(c.navigation_duration),
+                       csv_number(c.mean_velocity), csv_number(c.collisions_per_10_runs),
                        csv_number(c.replan_failures), c.crashed, c.overran, c.errors,
                        csv_number(c.agent_collision_free_rate));
   return out;
 }
 
 std::string pairs_csv(const BenchSummary& summary) {
-  std::string out = "a,b,scope,paired_seeds,a_successes,b_successes,only_a,only_b,difference,p_value,navigation_change\n";
+  std::string out =
+      "a,b,scope,paired_seeds,a_successes,b_successes,only_a,only_b,difference,p_value,navigation_"
+      "change\n";
   for (const PairComparison& p : summary.pairs)
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", csv_cell(p.a), csv_cell(p.b), csv_cell(p.scope), p.paired_seeds,
-                       p.a_successes, p.b_successes, p.only_a, p.only_b, csv_number(p.difference), csv_number(p.p_value),
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", csv_cell(p.a), csv_cell(p.b),
+                       csv_cell(p.scope), p.paired_seeds, p.a_successes, p.b_successes, p.only_a,
+                       p.only_b, csv_number(p.difference), csv_number(p.p_value),
                        csv_number(p.navigation_change));
   return out;
 }
@@ -199,20 +232,27 @@ struct MetricColumn {
 
 const MetricColumn kTableColumns[] = {
     {"Success (%)", [](const CellSummary& c) { return percent(c.success_rate); }},
-    {"Min. obstacle separation (m)", [](const CellSummary& c) { return fixed(c.min_obstacle_separation); }},
+    {"Min. obstacle separation (m)",
+     [](const CellSummary& c) { return fixed(c.min_obstacle_separation); }},
     {"Time within collision (s)", [](const CellSummary& c) { return fixed(c.time_in_collision); }},
-    {"Avg navigation duration (s)", [](const CellSummary& c) { return fixed(c.navigation_duration); }},
+    {"Avg navigation duration (s)",
+     [](const CellSummary& c) { return fixed(c.navigation_duration); }},
     {"Avg velocity (m/s)", [](const CellSummary& c) { return fixed(c.mean_velocity); }},
-    {"Collisions per 10 runs", [](const CellSummary& c) { return fixed(c.collisions_per_10_runs, 1); }},
+    {"Collisions per 10 runs",
+     [](const CellSummary& c) { return fixed(c.collisions_per_10_runs, 1); }},
 };
 
-const CellSummary& cell_at(const BenchSummary& summary, std::size_t motion, std::size_t noise, std::size_t algorithm,
-                           std::size_t speed) {
+const CellSummary& cell_at(const BenchSummary& summary, std::size_t motion, std::size_t noise,
+                           std::size_t algorithm, std::size_t speed) {
   const BenchAxes& axes = summary.axes;
-  return summary.cells[((motion * axes.noises.size() + noise) * axes.algorithms.size() + algorithm) * axes.speeds.size() + speed];
+  return summary
+      .cells[((motion * axes.noises.size() + noise) * axes.algorithms.size() + algorithm) *
+                 axes.speeds.size() +
+             speed];
 }
 
-std::string table_for_noise(const BenchSummary& summary, std::size_t noise, const std::vector<MetricColumn>& columns) {
+std::string table_for_noise(const BenchSummary& summary, std::size_t noise,
+                            const std::vector<MetricColumn>& columns) {
   const BenchAxes& axes = summary.axes;
   std::string header = "| Obstacle motion | Method |";
   std::string rule = "|---|---|";
@@ -226,7 +266,8 @@ std::string table_for_noise(const BenchSummary& summary, std::size_t noise, cons
     for (std::size_t a = 0; a < axes.algorithms.size(); ++a) {
       out += fmt::format("| {} | {} |", a == 0 ? axes.motions[m] : "", axes.algorithms[a]);
       for (const MetricColumn& column : columns)
-        for (std::size_t s = 0; s < axes.speeds.size(); ++s) out += " " + column.value(cell_at(summary, m, noise, a, s)) + " |";
+        for (std::size_t s = 0; s < axes.speeds.size(); ++s)
+          out += " " + column.value(cell_at(summary, m, noise, a, s)) + " |";
       out += "\n";
     }
   return out;
@@ -234,40 +275,47 @@ std::string table_for_noise(const BenchSummary& summary, std::size_t noise, cons
 
 std::string wilson_cell(const CellSummary& c) {
   if (c.runs == 0) return "-";
-  return fmt::format("{} [{}, {}] ({}/{})", percent(c.success_rate), percent(c.success_interval.low),
-                     percent(c.success_interval.high), c.successes, c.runs);
+  return fmt::format("{} [{}, {}] ({}/{})", percent(c.success_rate),
+                     percent(c.success_interval.low), percent(c.success_interval.high), c.successes,
+                     c.runs);
 }
 
 std::string totals_section(const BenchSummary& summary) {
-  std::string out = "| Method | Runs | Successes | Success (%) | Avg navigation duration (s) |\n|---|---:|---:|---:|---:|\n";
+  std::string out =
+      "| Method | Runs | Successes | Success (%) | Avg navigation duration (s) "
+      "|\n|---|---:|---:|---:|---:|\n";
   for (const AlgorithmTotal& t : summary.totals)
-    out += fmt::format("| {} | {} | {} | {} | {} |\n", t.algorithm, t.runs, t.successes, percent(t.success_rate),
-                       fixed(t.navigation_duration));
+    out += fmt::format("| {} | {} | {} | {} | {} |\n", t.algorithm, t.runs, t.successes,
+                       percent(t.success_rate), fixed(t.navigation_duration));
   return out;
 }
 
 std::string pairs_section(const BenchSummary& summary) {
   if (summary.pairs.empty()) return "No pairs are named in the bench file.\n";
   std::string out =
-      "| A | B | Scope | Paired seeds | A succeeded | B succeeded | Only A | Only B | Difference (points) | McNemar p | "
+      "| A | B | Scope | Paired seeds | A succeeded | B succeeded | Only A | Only B | Difference "
+      "(points) | McNemar p | "
       "Navigation time, A vs B |\n|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const PairComparison& p : summary.pairs)
-    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", p.a, p.b, p.scope, p.paired_seeds,
-                       p.a_successes, p.b_successes, p.only_a, p.only_b,
-                       std::isnan(p.difference) ? "-" : fmt::format("{:+.1f}", 100.0 * p.difference), fixed(p.p_value, 3),
-                       signed_percent(p.navigation_change));
+    out +=
+        fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", p.a, p.b, p.scope,
+                    p.paired_seeds, p.a_successes, p.b_successes, p.only_a, p.only_b,
+                    std::isnan(p.difference) ? "-" : fmt::format("{:+.1f}", 100.0 * p.difference),
+                    fixed(p.p_value, 3), signed_percent(p.navigation_change));
   return out;
 }
 
 std::string unfinished_section(const BenchSummary& summary) {
   if (summary.unfinished.empty()) return "Every recorded run completed.\n";
-  std::string out = "| Method | Motion | Speed | Noise | Seed | Status | Detail |\n|---|---|---|---|---:|---|---|\n";
+  std::string out =
+      "| Method | Motion | Speed | Noise | Seed | Status | Detail "
+      "|\n|---|---|---|---|---:|---|---|\n";
   for (const RunRecord& r : summary.unfinished) {
     std::string detail = r.detail;
     std::replace(detail.begin(), detail.end(), '\n', ' ');
     std::replace(detail.begin(), detail.end(), '|', '/');
-    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", r.algorithm, r.motion, speed_label(r.speed), r.noise, r.seed,
-                       run_status_name(r.status), detail);
+    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", r.algorithm, r.motion,
+                       speed_label(r.speed), r.noise, r.seed, run_status_name(r.status), detail);
   }
   return out;
 }
@@ -277,15 +325,19 @@ std::string unfinished_section(const BenchSummary& summary) {
 std::string summary_markdown(const BenchSummary& summary) {
   const BenchAxes& axes = summary.axes;
   std::string out = "# Bench summary\n\n";
-  out += fmt::format("{} of {} runs recorded ({} seeds from {}; {} not completed).", summary.recorded_runs,
-                     summary.expected_runs, axes.seed_count, axes.first_seed, summary.unfinished.size());
-  if (summary.recorded_runs < summary.expected_runs) out += " **Incomplete: cells with fewer runs are marked by their counts.**";
+  out += fmt::format("{} of {} runs recorded ({} seeds from {}; {} not completed).",
+                     summary.recorded_runs, summary.expected_runs, axes.seed_count, axes.first_seed,
+                     summary.unfinished.size());
+  if (summary.recorded_runs < summary.expected_runs)
+    out += " **Incomplete: cells with fewer runs are marked by their counts.**";
   out += " Definitions: docs/benchmarks.md.\n";
   const std::vector<MetricColumn> columns(std::begin(kTableColumns), std::end(kTableColumns));
   for (std::size_t n = 0; n < axes.noises.size(); ++n) {
-    out += fmt::format("\n## Noise: {}\n\n### Table 1 layout\n\n", axes.noises[n]) + table_for_noise(summary, n, columns);
+    out += fmt::format("\n## Noise: {}\n\n### Table 1 layout\n\n", axes.noises[n]) +
+           table_for_noise(summary, n, columns);
     const std::vector<MetricColumn> wilson = {{"Success % [95% Wilson] (s/n)", wilson_cell}};
-    out += "\n### Success rates with 95% Wilson intervals\n\n" + table_for_noise(summary, n, wilson);
+    out +=
+        "\n### Success rates with 95% Wilson intervals\n\n" + table_for_noise(summary, n, wilson);
   }
   out += "\n## Totals over the bench\n\n" + totals_section(summary);
   out += "\n## Paired comparisons (same seeds)\n\n" + pairs_section(summary);

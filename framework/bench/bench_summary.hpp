@@ -23,8 +23,8 @@ struct CellSummary {
   int completed = 0;  ///< of which completed
   int successes = 0;
   int crashed = 0, overran = 0, errors = 0;
-  double success_rate = 0.0;  ///< successes / runs (NaN for no runs)
-  Interval success_interval;  ///< 95% Wilson
+  double success_rate = 0.0;             ///< successes / runs (NaN for no runs)
+  Interval success_interval;             ///< 95% Wilson
   double min_obstacle_separation = 0.0;  ///< m, mean of the runs' minima (runs with obstacles)
   double time_in_collision = 0.0;        ///< s, mean
   double navigation_duration = 0.0;      ///< s, mean over runs that reached the goal
@@ -41,9 +41,10 @@ struct PairComparison {
   int paired_seeds = 0;
   int a_successes = 0, b_successes = 0;
   int only_a = 0, only_b = 0;
-  double difference = 0.0;          ///< (a_successes - b_successes) / paired_seeds
-  double p_value = 1.0;             ///< McNemar, exact, two-sided
-  double navigation_change = 0.0;   ///< mean navigation duration of A over B's, minus 1 (NaN if either has none)
+  double difference = 0.0;  ///< (a_successes - b_successes) / paired_seeds
+  double p_value = 1.0;     ///< McNemar, exact, two-sided
+  double navigation_change =
+      0.0;  ///< mean navigation duration of A over B's, minus 1 (NaN if either has none)
 };
 
 struct AlgorithmTotal {

@@ -19,7 +19,8 @@ BenchAxes two_by_two() {
   return axes;
 }
 
-RunRecord run(const std::string& algorithm, double speed, std::uint64_t seed, bool success, double navigation = 10.0) {
+RunRecord run(const std::string& algorithm, double speed, std::uint64_t seed, bool success,
+              double navigation = 10.0) {
   RunRecord record;
   record.algorithm = algorithm;
   record.motion = "straight";
@@ -43,7 +44,8 @@ std::vector<RunRecord> sample_runs() {
     records.push_back(run("B", 1.0, seed, seed <= 2));
     records.push_back(run("B", 5.0, seed, false));
   }
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) records.push_back(run("A", 5.0, seed, true, 11.0));
+  for (std::uint64_t seed = 1; seed <= 3; ++seed)
+    records.push_back(run("A", 5.0, seed, true, 11.0));
   RunRecord crashed = run("A", 5.0, 4, false);
   crashed.status = RunStatus::crashed;
   crashed.detail = "killed by signal 11";
@@ -72,9 +74,11 @@ TEST(BenchSummary, CellsCountEveryRecordedRunAndAverageTheCompletedOnes) {
   EXPECT_DOUBLE_EQ(b1.agent_collision_free_rate, 1.0) << "obstacle collisions do not count";
   std::vector<RunRecord> with_agents = sample_runs();
   for (RunRecord& record : with_agents)
-    if (record.algorithm == "B" && record.speed == 1.0 && record.seed == 3) record.outcome.agent_collisions = 2;
+    if (record.algorithm == "B" && record.speed == 1.0 && record.seed == 3)
+      record.outcome.agent_collisions = 2;
   // B at 1 m/s: seeds 1, 2, 4 without agent collisions, seed 3 with.
-  EXPECT_DOUBLE_EQ(summarise_bench(two_by_two(), with_agents).cells[2].agent_collision_free_rate, 0.75);
+  EXPECT_DOUBLE_EQ(summarise_bench(two_by_two(), with_agents).cells[2].agent_collision_free_rate,
+                   0.75);
   ASSERT_EQ(summary.unfinished.size(), 1U);
   EXPECT_EQ(summary.unfinished[0].detail, "killed by signal 11");
 }
@@ -91,7 +95,8 @@ TEST(BenchSummary, PairsAreComparedSeedBySeed) {
   EXPECT_EQ(all.only_b, 0);
   EXPECT_DOUBLE_EQ(all.difference, 5.0 / 8.0);
   EXPECT_DOUBLE_EQ(all.p_value, mcnemar_exact_p(5, 0));
-  EXPECT_NEAR(all.navigation_change, 11.0 / 10.0 - 1.0, 1e-12);  // A's mean over its 7 completed runs
+  EXPECT_NEAR(all.navigation_change, 11.0 / 10.0 - 1.0,
+              1e-12);  // A's mean over its 7 completed runs
   EXPECT_EQ(summary.pairs[1].scope, "straight / none / 1 m/s");
   EXPECT_EQ(summary.pairs[1].only_a, 2);
   EXPECT_EQ(summary.totals[0].successes, 7);
@@ -121,9 +126,10 @@ TEST(BenchSummary, ARecordOutsideTheBenchOrTwiceIsAnError) {
 
 TEST(BenchSummary, TheMarkdownHasThePapersColumnsForEverySpeed) {
   const std::string markdown = summary_markdown(summarise_bench(two_by_two(), sample_runs()));
-  for (const char* column : {"Success (%) 1 m/s", "Success (%) 5 m/s", "Min. obstacle separation (m) 5 m/s",
-                             "Time within collision (s) 1 m/s", "Avg navigation duration (s) 1 m/s",
-                             "Avg velocity (m/s) 5 m/s", "Collisions per 10 runs 5 m/s"})
+  for (const char* column :
+       {"Success (%) 1 m/s", "Success (%) 5 m/s", "Min. obstacle separation (m) 5 m/s",
+        "Time within collision (s) 1 m/s", "Avg navigation duration (s) 1 m/s",
+        "Avg velocity (m/s) 5 m/s", "Collisions per 10 runs 5 m/s"})
     EXPECT_NE(markdown.find(column), std::string::npos) << column;
   EXPECT_NE(markdown.find("| straight | A | 100 | 75 |"), std::string::npos) << markdown;
   EXPECT_NE(markdown.find("75 [30, 95] (3/4)"), std::string::npos) << markdown;

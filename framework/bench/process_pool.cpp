@@ -24,7 +24,9 @@ constexpr std::size_t kStderrTail = 4000;  ///< bytes of a crashed job's stderr 
 constexpr int kPollMilliseconds = 50;
 constexpr int kUncaughtExceptionExit = 70;
 
-[[noreturn]] void throw_errno(const char* what) { throw std::system_error(errno, std::generic_category(), what); }
+[[noreturn]] void throw_errno(const char* what) {
+  throw std::system_error(errno, std::generic_category(), what);
+}
 
 void write_all(int fd, const std::string& text) {
   std::size_t written = 0;
@@ -38,7 +40,8 @@ void write_all(int fd, const std::string& text) {
 
 /// The child's side: run the job, send its result, leave without running the parent's exit
 /// handlers (they belong to the parent's state).
-[[noreturn]] void run_child(std::uint64_t job, const std::function<std::string(std::uint64_t)>& work, int result_fd,
+[[noreturn]] void run_child(std::uint64_t job,
+                            const std::function<std::string(std::uint64_t)>& work, int result_fd,
                             int stderr_fd) {
   ::signal(SIGINT, SIG_IGN);
   ::dup2(stderr_fd, STDERR_FILENO);
@@ -75,7 +78,8 @@ bool drain(int fd, std::string& into, std::size_t keep_last = std::string::npos)
   if (n < 0 && (errno == EINTR || errno == EAGAIN)) return true;
   if (n <= 0) return false;
   into.append(buffer, static_cast<std::size_t>(n));
-  if (keep_last != std::string::npos && into.size() > keep_last) into.erase(0, into.size() - keep_last);
+  if (keep_last != std::string::npos && into.size() > keep_last)
+    into.erase(0, into.size() - keep_last);
   return true;
 }
 
@@ -139,12 +143,14 @@ JobResult finish(Child& child) {
   }
   result.ending = JobResult::Ending::crashed;
   if (WIFSIGNALED(status))
-    result.detail = with_stderr(std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" +
-                                    strsignal(WTERMSIG(status)) + ")",
-                                child.stderr_tail);
+    result.detail =
+        with_stderr(std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" +
+                        strsignal(WTERMSIG(status)) + ")",
+                    child.stderr_tail);
   else
-    result.detail = with_stderr("exited with code " + std::to_string(WEXITSTATUS(status)) + " without a result",
-                                child.stderr_tail);
+    result.detail =
+        with_stderr("exited with code " + std::to_string(WEXITSTATUS(status)) + " without a result",
+                    child.stderr_tail);
   return result;
 }
 
@@ -159,7 +165,9 @@ JobResult kill_overrun(Child& child, double time_limit) {
   result.job = child.job;
   result.ending = JobResult::Ending::overran;
   result.wall_seconds = std::chrono::duration<double>(Clock::now() - child.started).count();
-  result.detail = with_stderr("stopped after the run time limit of " + std::to_string(time_limit) + " s", child.stderr_tail);
+  result.detail =
+      with_stderr("stopped after the run time limit of " + std::to_string(time_limit) + " s",
+                  child.stderr_tail);
   return result;
 }
 
@@ -190,7 +198,8 @@ void service(std::vector<Child>& running, const ProcessPoolOptions& options,
         !drain(child.stderr_fd, child.stderr_tail, kStderrTail))
       close_fd(child.stderr_fd);
     bool ended = false;
-    if ((fds[2 * i].revents & (POLLIN | POLLHUP | POLLERR)) != 0) ended = !drain(child.result_fd, child.output);
+    if ((fds[2 * i].revents & (POLLIN | POLLHUP | POLLERR)) != 0)
+      ended = !drain(child.result_fd, child.output);
     const double elapsed = std::chrono::duration<double>(Clock::now() - child.started).count();
     if (ended)
       on_result(finish(child));
@@ -204,9 +213,13 @@ void service(std::vector<Child>& running, const ProcessPoolOptions& options,
 
 }  // namespace
 
-bool run_in_processes(const std::vector<std::uint64_t>& jobs, const std::function<std::string(std::uint64_t)>& work,
-                      const std::function<void(const JobResult&)>& on_result, const ProcessPoolOptions& options) {
-  if (options.jobs < 1) throw std::invalid_argument("the number of jobs must be at least 1, got " + std::to_string(options.jobs));
+bool run_in_processes(const std::vector<std::uint64_t>& jobs,
+                      const std::function<std::string(std::uint64_t)>& work,
+                      const std::function<void(const JobResult&)>& on_result,
+                      const ProcessPoolOptions& options) {
+  if (options.jobs < 1)
+    throw std::invalid_argument("the number of jobs must be at least 1, got " +
+                                std::to_string(options.jobs));
   if (!(options.time_limit > 0.0)) throw std::invalid_argument("the run time limit must be > 0 s");
   const auto stopped = [&options] { return options.stop != nullptr && options.stop->load(); };
   std::vector<Child> running;

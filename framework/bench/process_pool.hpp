@@ -27,21 +27,23 @@ struct JobResult {
   enum class Ending { finished, crashed, overran };
   std::uint64_t job = 0;
   Ending ending = Ending::finished;
-  std::string output;        ///< what the job returned (finished jobs)
-  std::string detail;        ///< for crashed and overran jobs: what happened, and the stderr tail
+  std::string output;         ///< what the job returned (finished jobs)
+  std::string detail;         ///< for crashed and overran jobs: what happened, and the stderr tail
   double wall_seconds = 0.0;  ///< from fork to the end, as the parent saw it
 };
 
 struct ProcessPoolOptions {
-  int jobs = 1;              ///< children at once, >= 1
-  double time_limit = 600.0;  ///< s of wall time per job, > 0
+  int jobs = 1;                             ///< children at once, >= 1
+  double time_limit = 600.0;                ///< s of wall time per job, > 0
   const std::atomic<bool>* stop = nullptr;  ///< optional; polled about every 50 ms
 };
 
 /// Runs `work(job)` for each of `jobs` in its own child process; `on_result` is called in the
 /// parent as each job ends, in the order they end. Returns false when stopped early.
 /// Throws std::invalid_argument for bad options and std::system_error when a pipe or a fork fails.
-bool run_in_processes(const std::vector<std::uint64_t>& jobs, const std::function<std::string(std::uint64_t)>& work,
-                      const std::function<void(const JobResult&)>& on_result, const ProcessPoolOptions& options);
+bool run_in_processes(const std::vector<std::uint64_t>& jobs,
+                      const std::function<std::string(std::uint64_t)>& work,
+                      const std::function<void(const JobResult&)>& on_result,
+                      const ProcessPoolOptions& options);
 
 }  // namespace foresight

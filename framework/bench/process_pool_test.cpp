@@ -19,14 +19,16 @@ std::string scripted_job(std::uint64_t job) {
   return "result " + std::to_string(job);
 }
 
-std::map<std::uint64_t, JobResult> run_all(const std::vector<std::uint64_t>& jobs, int parallel, double time_limit,
+std::map<std::uint64_t, JobResult> run_all(const std::vector<std::uint64_t>& jobs, int parallel,
+                                           double time_limit,
                                            const std::atomic<bool>* stop = nullptr) {
   std::map<std::uint64_t, JobResult> results;
   ProcessPoolOptions options;
   options.jobs = parallel;
   options.time_limit = time_limit;
   options.stop = stop;
-  run_in_processes(jobs, scripted_job, [&](const JobResult& result) { results[result.job] = result; }, options);
+  run_in_processes(
+      jobs, scripted_job, [&](const JobResult& result) { results[result.job] = result; }, options);
   return results;
 }
 
@@ -41,7 +43,8 @@ TEST(ProcessPool, EveryJobEndsOnceWithItsOwnEnding) {
   EXPECT_EQ(results.at(2).ending, JobResult::Ending::overran);
   EXPECT_GE(results.at(2).wall_seconds, 1.0);
   EXPECT_EQ(results.at(3).ending, JobResult::Ending::crashed);
-  EXPECT_NE(results.at(3).detail.find("the job failed on purpose"), std::string::npos) << results.at(3).detail;
+  EXPECT_NE(results.at(3).detail.find("the job failed on purpose"), std::string::npos)
+      << results.at(3).detail;
 }
 
 TEST(ProcessPool, OneJobAtATimeGivesTheSameResults) {
@@ -72,10 +75,14 @@ TEST(ProcessPool, StoppingKillsTheRunningJobsAndReportsNoneOfThem) {
 TEST(ProcessPool, BadOptionsAreRefused) {
   ProcessPoolOptions options;
   options.jobs = 0;
-  EXPECT_THROW(run_in_processes({0}, scripted_job, [](const JobResult&) {}, options), std::invalid_argument);
+  EXPECT_THROW(run_in_processes(
+                   {0}, scripted_job, [](const JobResult&) {}, options),
+               std::invalid_argument);
   options.jobs = 1;
   options.time_limit = 0.0;
-  EXPECT_THROW(run_in_processes({0}, scripted_job, [](const JobResult&) {}, options), std::invalid_argument);
+  EXPECT_THROW(run_in_processes(
+                   {0}, scripted_job, [](const JobResult&) {}, options),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -1,5 +1,4 @@
 #include "bench/run_record.hpp"
-#include "bench/statistics.hpp"
 
 #include <fmt/format.h>
 
@@ -9,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <type_traits>
+
+#include "bench/statistics.hpp"
 
 namespace foresight {
 namespace {
@@ -84,7 +85,9 @@ struct JsonWriter {
   void operator()(const char* name, double value) const { out[name] = number_to_json(value); }
   void operator()(const char* name, int value) const { out[name] = value; }
   void operator()(const char* name, bool value) const { out[name] = value; }
-  void operator()(const char* name, const std::vector<double>& values) const { out[name] = numbers_to_json(values); }
+  void operator()(const char* name, const std::vector<double>& values) const {
+    out[name] = numbers_to_json(values);
+  }
 };
 
 struct JsonReader {
@@ -96,7 +99,9 @@ struct JsonReader {
   void operator()(const char* name, double& value) const { value = number_from_json(at(name)); }
   void operator()(const char* name, int& value) const { value = at(name).get<int>(); }
   void operator()(const char* name, bool& value) const { value = at(name).get<bool>(); }
-  void operator()(const char* name, std::vector<double>& values) const { values = numbers_from_json(at(name)); }
+  void operator()(const char* name, std::vector<double>& values) const {
+    values = numbers_from_json(at(name));
+  }
 };
 
 /// runs.csv's metric columns, in visit_outcome's order; the forecast lists have columns of their
@@ -112,22 +117,29 @@ struct CsvHeader {
 struct CsvCells {
   std::string& out;
   bool filled;
-  void operator()(const char*, double value) const { out += "," + (filled ? csv_number(value) : ""); }
-  void operator()(const char*, int value) const { out += "," + (filled ? std::to_string(value) : ""); }
-  void operator()(const char*, bool value) const { out += "," + (filled ? std::string(value ? "1" : "0") : ""); }
+  void operator()(const char*, double value) const {
+    out += "," + (filled ? csv_number(value) : "");
+  }
+  void operator()(const char*, int value) const {
+    out += "," + (filled ? std::to_string(value) : "");
+  }
+  void operator()(const char*, bool value) const {
+    out += "," + (filled ? std::string(value ? "1" : "0") : "");
+  }
   void operator()(const char*, const std::vector<double>&) const {}
 };
 
 RunStatus status_from_name(const std::string& name) {
   const auto* found = std::find(std::begin(kStatusNames), std::end(kStatusNames), name);
   if (found == std::end(kStatusNames))
-    throw std::runtime_error("unknown status \"" + name + "\" (completed, error, crashed or overran)");
+    throw std::runtime_error("unknown status \"" + name +
+                             "\" (completed, error, crashed or overran)");
   return static_cast<RunStatus>(found - std::begin(kStatusNames));
 }
 
 std::string key_cells(const RunRecord& record) {
-  return fmt::format("{},{},{},{},{}", csv_cell(record.algorithm), csv_cell(record.motion), csv_number(record.speed),
-                     csv_cell(record.noise), record.seed);
+  return fmt::format("{},{},{},{},{}", csv_cell(record.algorithm), csv_cell(record.motion),
+                     csv_number(record.speed), csv_cell(record.noise), record.seed);
 }
 
 }  // namespace
@@ -141,7 +153,8 @@ RunOutcome fold_run_metrics(const RunMetrics& metrics) {
   o.timed_out = metrics.timed_out;
   o.duration = metrics.duration;
   o.reached_goal = !metrics.agents.empty();
-  o.min_obstacle_separation = o.min_obstacle_clearance = o.min_agent_separation = std::numeric_limits<double>::infinity();
+  o.min_obstacle_separation = o.min_obstacle_clearance = o.min_agent_separation =
+      std::numeric_limits<double>::infinity();
   o.replan_latency_median = o.replan_latency_p99 = kNaN;
   double navigation = 0.0, length = 0.0, velocity = 0.0;
   int reached = 0;
@@ -187,8 +200,12 @@ RunTiming run_timing(const RunMetrics& metrics, double wall_seconds) {
 }
 
 std::string to_json_line(const RunRecord& record) {
-  json out = {{"algorithm", record.algorithm}, {"motion", record.motion},  {"speed", number_to_json(record.speed)},
-              {"noise", record.noise},         {"seed", record.seed},      {"status", run_status_name(record.status)},
+  json out = {{"algorithm", record.algorithm},
+              {"motion", record.motion},
+              {"speed", number_to_json(record.speed)},
+              {"noise", record.noise},
+              {"seed", record.seed},
+              {"status", run_status_name(record.status)},
               {"detail", record.detail}};
   RunOutcome outcome = record.outcome;
   RunTiming timing = record.timing;
@@ -248,20 +265,27 @@ std::string runs_csv_header(const std::vector<double>& lookaheads) {
 }
 
 std::string runs_csv_row(const RunRecord& record, const std::vector<double>& lookaheads) {
-  std::string row = key_cells(record) + "," + run_status_name(record.status) + "," + csv_cell(record.detail);
+  std::string row =
+      key_cells(record) + "," + run_status_name(record.status) + "," + csv_cell(record.detail);
   RunOutcome o = record.outcome;
   // A run that did not complete has no metrics: its cells stay empty.
   visit_outcome(o, CsvCells{row, record.status == RunStatus::completed});
   for (double lookahead : lookaheads) {
-    const auto found = std::find(o.forecast_lookahead.begin(), o.forecast_lookahead.end(), lookahead);
+    const auto found =
+        std::find(o.forecast_lookahead.begin(), o.forecast_lookahead.end(), lookahead);
     const bool has = record.status == RunStatus::completed && found != o.forecast_lookahead.end();
-    row += "," + (has ? csv_number(o.forecast_rmse[static_cast<std::size_t>(found - o.forecast_lookahead.begin())]) : "");
+    row +=
+        "," +
+        (has ? csv_number(
+                   o.forecast_rmse[static_cast<std::size_t>(found - o.forecast_lookahead.begin())])
+             : "");
   }
   return row + "\n";
 }
 
 std::string timing_csv_header() {
-  return "algorithm,motion,speed,noise,seed,status,wall_seconds,compute_latency_median,compute_latency_p99,"
+  return "algorithm,motion,speed,noise,seed,status,wall_seconds,compute_latency_median,compute_"
+         "latency_p99,"
          "compute_latency_max\n";
 }
 

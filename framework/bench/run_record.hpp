@@ -15,10 +15,9 @@
 #pragma once
 
 #include <cstdint>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "foresight/run_metrics.hpp"
 
@@ -53,7 +52,7 @@ struct RunOutcome {
 };
 
 struct RunTiming {
-  double wall_seconds = 0.0;  ///< the whole run, as the bench measured it
+  double wall_seconds = 0.0;            ///< the whole run, as the bench measured it
   double compute_latency_median = 0.0;  ///< s inside plan(), largest over the agents
   double compute_latency_p99 = 0.0;
   double compute_latency_max = 0.0;

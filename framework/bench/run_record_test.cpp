@@ -31,7 +31,9 @@ RunRecord sample_record() {
   return record;
 }
 
-std::size_t cells(const std::string& line) { return static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1; }
+std::size_t cells(const std::string& line) {
+  return static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1;
+}
 
 TEST(RunRecord, JsonLineRoundTripsNonFiniteNumbers) {
   const RunRecord record = sample_record();
@@ -54,7 +56,8 @@ TEST(RunRecord, MalformedLinesAreRefusedWithTheReason) {
     record_from_json_line(line);
     FAIL() << "an unknown status was accepted";
   } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("unknown status \"finished\""), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("unknown status \"finished\""), std::string::npos)
+        << error.what();
   }
 }
 

@@ -9,7 +9,8 @@ namespace foresight {
 
 Interval wilson_interval(std::uint64_t successes, std::uint64_t runs, double z) {
   if (successes > runs) throw std::invalid_argument("wilson_interval: more successes than runs");
-  if (runs == 0) return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  if (runs == 0)
+    return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
   const double n = static_cast<double>(runs);
   const double p = static_cast<double>(successes) / n;
   const double z2 = z * z;

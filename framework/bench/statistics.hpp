@@ -6,7 +6,8 @@
 // that stays inside [0, 1] and keeps close to its nominal coverage for small n and rates near 0
 // or 1 (where the normal-approximation interval collapses to a point). With p = s/n and z the
 // normal quantile (1.959964 for 95%):
-//   centre = (p + z^2 / 2n) / (1 + z^2 / n),  half = z / (1 + z^2 / n) sqrt(p (1 - p) / n + z^2 / 4n^2).
+//   centre = (p + z^2 / 2n) / (1 + z^2 / n),  half = z / (1 + z^2 / n) sqrt(p (1 - p) / n + z^2 /
+//   4n^2).
 //
 // McNemar's exact test: two algorithms on the same seeds; b seeds where only A succeeded, c where
 // only B did. Under "no difference" each discordant seed goes either way with probability 1/2,

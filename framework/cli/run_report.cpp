@@ -21,31 +21,36 @@ std::string format_run_report(const RunMetrics& metrics, const std::string& conf
   std::string out = fmt::format("{} (seed {}): {} after {:.2f} s{}\n", config_path, metrics.seed,
                                 metrics.success ? "SUCCESS" : "FAILURE", metrics.duration,
                                 metrics.timed_out ? " (time limit reached)" : "");
-  out += fmt::format("  {:<12} {:>7} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>8} {:>8}\n", "agent", "goal",
-                     "nav time", "mean vel", "min sep", "min clear", "t collide", "collisions", "replans",
-                     "failed");
+  out += fmt::format("  {:<12} {:>7} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>8} {:>8}\n",
+                     "agent", "goal", "nav time", "mean vel", "min sep", "min clear", "t collide",
+                     "collisions", "replans", "failed");
   for (const AgentMetrics& agent : metrics.agents)
-    out += fmt::format("  {:<12} {:>7} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>8} {:>8}\n", agent.name,
-                       agent.reached_goal ? "reached" : "missed", number(agent.navigation_duration, " s"),
-                       number(agent.mean_velocity, " m/s"), number(agent.min_obstacle_separation, " m"),
-                       number(agent.min_obstacle_clearance, " m"), number(agent.time_in_collision, " s"),
-                       agent.obstacle_collisions + agent.agent_collisions, agent.replans, agent.replan_failures);
+    out += fmt::format(
+        "  {:<12} {:>7} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>8} {:>8}\n", agent.name,
+        agent.reached_goal ? "reached" : "missed", number(agent.navigation_duration, " s"),
+        number(agent.mean_velocity, " m/s"), number(agent.min_obstacle_separation, " m"),
+        number(agent.min_obstacle_clearance, " m"), number(agent.time_in_collision, " s"),
+        agent.obstacle_collisions + agent.agent_collisions, agent.replans, agent.replan_failures);
   for (const AgentMetrics& agent : metrics.agents)
-    out += fmt::format("  replan latency of {}: charged median {} p99 {}; compute (wall) median {} p99 {} max {}\n",
-                       agent.name, milliseconds(agent.replan_latency.median), milliseconds(agent.replan_latency.p99),
-                       milliseconds(agent.compute_latency.median), milliseconds(agent.compute_latency.p99),
-                       milliseconds(agent.compute_latency.max));
+    out += fmt::format(
+        "  replan latency of {}: charged median {} p99 {}; compute (wall) median {} p99 {} max "
+        "{}\n",
+        agent.name, milliseconds(agent.replan_latency.median),
+        milliseconds(agent.replan_latency.p99), milliseconds(agent.compute_latency.median),
+        milliseconds(agent.compute_latency.p99), milliseconds(agent.compute_latency.max));
   out += "  forecast accuracy (position RMSE against truth):";
   if (metrics.forecast.lookahead.empty()) out += " no forecasts";
   for (std::size_t i = 0; i < metrics.forecast.lookahead.size(); ++i)
-    out += fmt::format(" {:.1f} s ahead {} (n={}){}", metrics.forecast.lookahead[i], number(metrics.forecast.rmse[i], " m", 3),
-                       metrics.forecast.samples[i], i + 1 < metrics.forecast.lookahead.size() ? ";" : "");
+    out += fmt::format(" {:.1f} s ahead {} (n={}){}", metrics.forecast.lookahead[i],
+                       number(metrics.forecast.rmse[i], " m", 3), metrics.forecast.samples[i],
+                       i + 1 < metrics.forecast.lookahead.size() ? ";" : "");
   const TrackingCounts& t = metrics.tracking;
   out += fmt::format(
-      "\n  tracking: {} measurements gated in; {} accepted, {} reinitialised, rejected {} invalid, {} outliers, {} "
+      "\n  tracking: {} measurements gated in; {} accepted, {} reinitialised, rejected {} invalid, "
+      "{} outliers, {} "
       "out of order; tracks {} created, {} dropped\n",
-      t.measurements, t.accepted, t.reinitialised, t.rejected_invalid, t.rejected_outlier, t.rejected_out_of_order,
-      t.tracks_created, t.tracks_dropped);
+      t.measurements, t.accepted, t.reinitialised, t.rejected_invalid, t.rejected_outlier,
+      t.rejected_out_of_order, t.tracks_created, t.tracks_dropped);
   return out;
 }
 

@@ -58,7 +58,8 @@ CommBus::CommBus(std::size_t agent_count, CommOptions options, std::uint64_t see
                                 std::to_string(options.clock_offsets.size()));
   for (std::size_t i = 0; i < options.clock_offsets.size(); ++i)
     if (!std::isfinite(options.clock_offsets[i]))
-      throw std::invalid_argument("CommBus: clock_offsets[" + std::to_string(i) + "] is not finite");
+      throw std::invalid_argument("CommBus: clock_offsets[" + std::to_string(i) +
+                                  "] is not finite");
 }
 
 double CommBus::clock_offset(std::size_t agent) const {

@@ -50,7 +50,8 @@ class CommBus {
   CommBus(std::size_t agent_count, CommOptions options, std::uint64_t seed);
 
   /// Sends `message` (sender, trajectory, commit flag, sent_time filled in) to every other agent.
-  /// sent_time is the run's time of sending; the copies carry it in the sender's clock. Throws std::invalid_argument when the sender is not an agent or sent_time is not finite.
+  /// sent_time is the run's time of sending; the copies carry it in the sender's clock. Throws
+  /// std::invalid_argument when the sender is not an agent or sent_time is not finite.
   void broadcast(const SharedTrajectory& message);
 
   /// Messages for `receiver` that have arrived by `now` (the run's time), in arrival order (equal

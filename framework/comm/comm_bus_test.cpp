@@ -211,7 +211,8 @@ TEST(CommBus, ZeroOffsetsAreTheRunsClock) {
 
 /// `action` throws std::invalid_argument whose message mentions `mentions`.
 #define EXPECT_INVALID(action, mentions) \
-  EXPECT_THAT([&] { action; }, ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr(mentions)))
+  EXPECT_THAT([&] { action; },           \
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr(mentions)))
 
 TEST(CommBus, RejectsBadOptionsAndIndices) {
   EXPECT_INVALID(CommBus(2, channel(-0.1, 0.0, 0.0), kSeed), "delay");
@@ -222,7 +223,8 @@ TEST(CommBus, RejectsBadOptionsAndIndices) {
   EXPECT_INVALID(CommBus(0, {}, kSeed), "agent_count");
   CommOptions short_offsets;
   short_offsets.clock_offsets = {0.1};
-  EXPECT_INVALID(CommBus(2, short_offsets, kSeed), "clock_offsets must hold one offset per agent (2), got 1");
+  EXPECT_INVALID(CommBus(2, short_offsets, kSeed),
+                 "clock_offsets must hold one offset per agent (2), got 1");
   CommOptions infinite_offset;
   infinite_offset.clock_offsets = {0.0, std::numeric_limits<double>::infinity()};
   EXPECT_INVALID(CommBus(2, infinite_offset, kSeed), "clock_offsets[1]");

@@ -17,27 +17,33 @@ using detail::Diagnostics;
 using detail::Field;
 using detail::MapReader;
 
-const std::vector<std::string> kBenchKeys = {"pipeline", "algorithms", "motions", "speeds",
+const std::vector<std::string> kBenchKeys = {"pipeline", "algorithms", "motions",        "speeds",
                                              "noise",    "seeds",      "run_time_limit", "pairs"};
-const std::vector<std::string> kPaperMotionNames = {"straight", "sinusoid", "vertical_wave", "trefoil"};
+const std::vector<std::string> kPaperMotionNames = {"straight", "sinusoid", "vertical_wave",
+                                                    "trefoil"};
 
 /// Names end up in CSV cells and Markdown tables: letters, digits, space and _ + - . ( ).
 bool is_table_name(const std::string& name) {
   const auto allowed = [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) != 0 || std::string_view(" _+-.()").find(c) != std::string_view::npos;
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 ||
+           std::string_view(" _+-.()").find(c) != std::string_view::npos;
   };
-  return !name.empty() && name.front() != ' ' && name.back() != ' ' && std::all_of(name.begin(), name.end(), allowed);
+  return !name.empty() && name.front() != ' ' && name.back() != ' ' &&
+         std::all_of(name.begin(), name.end(), allowed);
 }
 
-void check_table_name(Diagnostics& diagnostics, const SourceLocation& where, const std::string& name,
-                      const std::string& what) {
+void check_table_name(Diagnostics& diagnostics, const SourceLocation& where,
+                      const std::string& name, const std::string& what) {
   if (!is_table_name(name))
-    diagnostics.add(where, what + " names are letters, digits, spaces and _ + - . ( ) (no leading or trailing space), got \"" +
+    diagnostics.add(where, what +
+                               " names are letters, digits, spaces and _ + - . ( ) (no leading or "
+                               "trailing space), got \"" +
                                name + "\"");
 }
 
-BenchAlgorithm read_algorithm(Diagnostics& diagnostics, const MapReader::Entry& entry, const std::string& directory,
-                              const std::string& default_pipeline, bool default_given) {
+BenchAlgorithm read_algorithm(Diagnostics& diagnostics, const MapReader::Entry& entry,
+                              const std::string& directory, const std::string& default_pipeline,
+                              bool default_given) {
   BenchAlgorithm algorithm;
   algorithm.name = entry.key;
   algorithm.where = entry.key_where;
@@ -54,22 +60,29 @@ BenchAlgorithm read_algorithm(Diagnostics& diagnostics, const MapReader::Entry& 
   if (!names_a_pipeline) algorithm.pipeline = default_pipeline;
   // A default that was given but does not exist has been reported already.
   if (!names_a_pipeline && !default_given)
-    diagnostics.add(value.where, "algorithm '" + entry.key +
-                                     "' has no pipeline: give the bench a top-level `pipeline` or the algorithm its own");
+    diagnostics.add(
+        value.where,
+        "algorithm '" + entry.key +
+            "' has no pipeline: give the bench a top-level `pipeline` or the algorithm its own");
   return algorithm;
 }
 
-std::vector<BenchAlgorithm> read_algorithms(Diagnostics& diagnostics, MapReader& top, const std::string& directory,
+std::vector<BenchAlgorithm> read_algorithms(Diagnostics& diagnostics, MapReader& top,
+                                            const std::string& directory,
                                             const std::string& default_pipeline) {
   const bool default_given = top.has("pipeline");
-  const Field field = top.required("algorithms", "a mapping of algorithm name -> {predictor, planner, pipeline}");
+  const Field field =
+      top.required("algorithms", "a mapping of algorithm name -> {predictor, planner, pipeline}");
   std::vector<BenchAlgorithm> algorithms;
   if (!field.present) return algorithms;
-  MapReader mapping(diagnostics, field, MapReader::AnyKeys{},
-                    "a mapping of algorithm name -> {predictor: INSTANCE, planner: INSTANCE, pipeline: FILE}");
+  MapReader mapping(
+      diagnostics, field, MapReader::AnyKeys{},
+      "a mapping of algorithm name -> {predictor: INSTANCE, planner: INSTANCE, pipeline: FILE}");
   for (const MapReader::Entry& entry : mapping.entries())
-    algorithms.push_back(read_algorithm(diagnostics, entry, directory, default_pipeline, default_given));
-  if (mapping.is_mapping() && algorithms.empty()) diagnostics.add(field.where, "a bench needs at least one algorithm");
+    algorithms.push_back(
+        read_algorithm(diagnostics, entry, directory, default_pipeline, default_given));
+  if (mapping.is_mapping() && algorithms.empty())
+    diagnostics.add(field.where, "a bench needs at least one algorithm");
   return algorithms;
 }
 
@@ -79,8 +92,9 @@ std::vector<MotionKind> read_motions(Diagnostics& diagnostics, const Field& fiel
     const std::string name = item.node.IsScalar() ? item.node.Scalar() : "";
     const auto found = std::find(kPaperMotionNames.begin(), kPaperMotionNames.end(), name);
     if (found == kPaperMotionNames.end()) {
-      diagnostics.add(item.where, "expected one of " + detail::join_names(kPaperMotionNames) + ", got " +
-                                      detail::describe(item.node) + did_you_mean(name, kPaperMotionNames));
+      diagnostics.add(item.where, "expected one of " + detail::join_names(kPaperMotionNames) +
+                                      ", got " + detail::describe(item.node) +
+                                      did_you_mean(name, kPaperMotionNames));
       continue;
     }
     const auto kind = static_cast<MotionKind>(found - kPaperMotionNames.begin());
@@ -90,7 +104,8 @@ std::vector<MotionKind> read_motions(Diagnostics& diagnostics, const Field& fiel
       motions.push_back(kind);
   }
   if (field.present && field.node.IsSequence() && field.node.size() == 0)
-    diagnostics.add(field.where, "an empty list; leave `motions` out to keep each pipeline's own motion");
+    diagnostics.add(field.where,
+                    "an empty list; leave `motions` out to keep each pipeline's own motion");
   return motions;
 }
 
@@ -103,7 +118,8 @@ std::vector<double> read_speeds(MapReader& top) {
         speeds.begin() + static_cast<std::ptrdiff_t>(i))
       top.diagnostics().add(field.where, "speed " + format_value(speeds[i]) + " is listed twice");
   if (field.present && field.node.IsSequence() && field.node.size() == 0)
-    top.diagnostics().add(field.where, "an empty list; leave `speeds` out to keep each pipeline's own speed");
+    top.diagnostics().add(field.where,
+                          "an empty list; leave `speeds` out to keep each pipeline's own speed");
   return speeds;
 }
 
@@ -115,14 +131,16 @@ BenchNoise read_noise(Diagnostics& diagnostics, const Field& item) {
   if (!mapping.is_mapping()) return noise;
   mapping.required("name", "the setting's name in the tables, e.g. \"sigma 0.3\"");
   mapping.read("name", detail::text_rule(), noise.name);
-  if (!noise.name.empty()) check_table_name(diagnostics, mapping.field("name").where, noise.name, "noise");
+  if (!noise.name.empty())
+    check_table_name(diagnostics, mapping.field("name").where, noise.name, "noise");
   for (const MapReader::Entry& entry : mapping.entries()) {
     if (entry.key == "name") continue;
     std::string problem;
     if (auto raw = detail::to_raw_param(entry.value, &problem))
       noise.sensing.emplace(entry.key, std::move(*raw));
     else
-      diagnostics.add(entry.value.where, "a sensing parameter is a scalar or a list of scalars, " + problem);
+      diagnostics.add(entry.value.where,
+                      "a sensing parameter is a scalar or a list of scalars, " + problem);
   }
   return noise;
 }
@@ -137,7 +155,8 @@ std::vector<BenchNoise> read_noises(Diagnostics& diagnostics, const Field& field
     noises.push_back(std::move(noise));
   }
   if (field.present && field.node.IsSequence() && field.node.size() == 0)
-    diagnostics.add(field.where, "an empty list; leave `noise` out to keep each pipeline's sensing as it is");
+    diagnostics.add(field.where,
+                    "an empty list; leave `noise` out to keep each pipeline's sensing as it is");
   return noises;
 }
 
@@ -162,26 +181,34 @@ std::vector<BenchPair> read_pairs(Diagnostics& diagnostics, const Field& field,
   std::vector<std::string> names;
   for (const BenchAlgorithm& algorithm : algorithms) names.push_back(algorithm.name);
   std::vector<BenchPair> pairs;
-  for (const Field& item : detail::sequence_items(diagnostics, field, "pairs [A, B] of algorithm names")) {
-    if (!item.node.IsSequence() || item.node.size() != 2 || !item.node[0].IsScalar() || !item.node[1].IsScalar()) {
-      diagnostics.add(item.where, "expected a pair [A, B] of algorithm names, got " + detail::describe(item.node));
+  for (const Field& item :
+       detail::sequence_items(diagnostics, field, "pairs [A, B] of algorithm names")) {
+    if (!item.node.IsSequence() || item.node.size() != 2 || !item.node[0].IsScalar() ||
+        !item.node[1].IsScalar()) {
+      diagnostics.add(item.where, "expected a pair [A, B] of algorithm names, got " +
+                                      detail::describe(item.node));
       continue;
     }
     BenchPair pair{item.node[0].Scalar(), item.node[1].Scalar(), item.where};
     bool known = true;
     for (const std::string& name : {pair.a, pair.b})
       if (std::find(names.begin(), names.end(), name) == names.end()) {
-        diagnostics.add(item.where, "no algorithm named '" + name + "'" + did_you_mean(name, names) +
-                                        "; the algorithms are " + detail::join_names(names));
+        diagnostics.add(item.where, "no algorithm named '" + name + "'" +
+                                        did_you_mean(name, names) + "; the algorithms are " +
+                                        detail::join_names(names));
         known = false;
       }
-    if (known && pair.a == pair.b) diagnostics.add(item.where, "a pair compares two different algorithms, got " + pair.a + " twice");
-    else if (known) pairs.push_back(std::move(pair));
+    if (known && pair.a == pair.b)
+      diagnostics.add(item.where,
+                      "a pair compares two different algorithms, got " + pair.a + " twice");
+    else if (known)
+      pairs.push_back(std::move(pair));
   }
   return pairs;
 }
 
-void read_bench(Diagnostics& diagnostics, MapReader& top, const std::string& directory, BenchSpec& spec) {
+void read_bench(Diagnostics& diagnostics, MapReader& top, const std::string& directory,
+                BenchSpec& spec) {
   std::string default_pipeline;
   top.read_existing_file("pipeline", directory, default_pipeline);
   spec.algorithms = read_algorithms(diagnostics, top, directory, default_pipeline);
@@ -197,18 +224,22 @@ void read_bench(Diagnostics& diagnostics, MapReader& top, const std::string& dir
 
 }  // namespace
 
-BenchSpec parse_bench(const std::string& yaml_text, const std::string& name, const std::string& directory) {
+BenchSpec parse_bench(const std::string& yaml_text, const std::string& name,
+                      const std::string& directory) {
   Diagnostics diagnostics(name);
   BenchSpec spec;
   spec.path = name;
   spec.text = yaml_text;
-  const std::optional<YAML::Node> document = detail::parse_single_document(diagnostics, yaml_text, "bench file");
+  const std::optional<YAML::Node> document =
+      detail::parse_single_document(diagnostics, yaml_text, "bench file");
   if (document && !document->IsMap()) {
-    diagnostics.add(document->IsNull() ? SourceLocation{name, 0, 0, ""} : diagnostics.at(document->Mark(), ""),
-                    "a bench file is a mapping of keys (" + detail::join_names(kBenchKeys) + "), got " +
-                        detail::describe(*document));
+    diagnostics.add(
+        document->IsNull() ? SourceLocation{name, 0, 0, ""} : diagnostics.at(document->Mark(), ""),
+        "a bench file is a mapping of keys (" + detail::join_names(kBenchKeys) + "), got " +
+            detail::describe(*document));
   } else if (document) {
-    MapReader top(diagnostics, Field{*document, diagnostics.at(document->Mark(), ""), true}, kBenchKeys);
+    MapReader top(diagnostics, Field{*document, diagnostics.at(document->Mark(), ""), true},
+                  kBenchKeys);
     read_bench(diagnostics, top, detail::absolute_directory(directory), spec);
   }
   diagnostics.throw_if_any();

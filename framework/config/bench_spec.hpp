@@ -37,7 +37,7 @@ struct BenchAlgorithm {
 };
 
 struct BenchNoise {
-  std::string name;                        ///< as in the tables, e.g. "sigma 0.2"
+  std::string name;                         ///< as in the tables, e.g. "sigma 0.2"
   std::map<std::string, RawParam> sensing;  ///< sensing parameters set on the pipeline's source
   SourceLocation where;
 };
@@ -67,6 +67,7 @@ struct BenchSpec {
 BenchSpec load_bench(const std::string& path);
 
 /// The same, from text; `name` stands in for the file name, `directory` resolves pipelines.
-BenchSpec parse_bench(const std::string& yaml_text, const std::string& name, const std::string& directory);
+BenchSpec parse_bench(const std::string& yaml_text, const std::string& name,
+                      const std::string& directory);
 
 }  // namespace foresight

@@ -74,16 +74,16 @@ TEST_F(BenchFile, SeedsMayBeJustACountAndAxesMayBeLeftOut) {
 
 TEST_F(BenchFile, EveryMistakeIsReportedAtItsPlace) {
   const auto found = problems(
-      "pipeline: base.yaml\n"                          // 1
-      "algorithms:\n"                                  // 2
-      "  A: {predicter: hold}\n"                       // 3
-      "  B|C: {}\n"                                    // 4
-      "motions: [straight, sinusiod, straight]\n"      // 5
-      "speeds: [1, 1]\n"                               // 6
-      "noise:\n"                                       // 7
-      "  - {sigma: 0.2}\n"                             // 8
-      "pairs: [[A, D], [A, A]]\n"                      // 9
-      "seed: 3\n");                                    // 10
+      "pipeline: base.yaml\n"                      // 1
+      "algorithms:\n"                              // 2
+      "  A: {predicter: hold}\n"                   // 3
+      "  B|C: {}\n"                                // 4
+      "motions: [straight, sinusiod, straight]\n"  // 5
+      "speeds: [1, 1]\n"                           // 6
+      "noise:\n"                                   // 7
+      "  - {sigma: 0.2}\n"                         // 8
+      "pairs: [[A, D], [A, A]]\n"                  // 9
+      "seed: 3\n");                                // 10
   const std::string all = all_messages(found);
   expect_diagnostic(found, "algorithms.A.predicter", 3, {"did you mean 'predictor'"});
   expect_diagnostic(found, "algorithms.B|C", 4, {"algorithm names are letters", "\"B|C\""});
@@ -110,7 +110,8 @@ TEST_F(BenchFile, AMissingPipelineFileIsNamed) {
 TEST_F(BenchFile, AFileThatIsNotABenchSaysWhatABenchIs) {
   const auto found = problems("- a\n- b\n");
   ASSERT_EQ(found.size(), 1U);
-  EXPECT_NE(found[0].message.find("a bench file is a mapping of keys (pipeline, algorithms"), std::string::npos)
+  EXPECT_NE(found[0].message.find("a bench file is a mapping of keys (pipeline, algorithms"),
+            std::string::npos)
       << found[0].message;
   EXPECT_THROW(load_bench((directory_.path() / "absent.yaml").string()), ConfigError);
 }

@@ -99,8 +99,9 @@ TEST(UnknownKeys, NestedKeysNameTheirPath) {
 
 TEST(UnknownKeys, NoSuggestionWhenNothingIsClose) {
   const auto diagnostics = diagnostics_of(kMinimalPipeline + "comm: {xyzzy_quux: 1}\n");
-  expect_diagnostic(diagnostics, "comm.xyzzy_quux", kAfterMinimal,
-                    {"unknown key 'xyzzy_quux'; known keys: delay, delay_jitter, drop_rate, clock_offsets"});
+  expect_diagnostic(
+      diagnostics, "comm.xyzzy_quux", kAfterMinimal,
+      {"unknown key 'xyzzy_quux'; known keys: delay, delay_jitter, drop_rate, clock_offsets"});
 }
 
 TEST(UnknownKeys, InAnAgent) {
@@ -191,8 +192,9 @@ TEST(OutOfRange, DropRateAboveOne) {
 
 TEST(OutOfRange, ClockOffsetsNotOnePerAgent) {
   // kMinimalPipeline has one agent.
-  expect_only_diagnostic(kMinimalPipeline + "comm: {clock_offsets: [0.1, 0.2]}\n", "comm.clock_offsets",
-                         kAfterMinimal, {"expected one clock offset (s) per agent, in the order of agents (1), got 2"});
+  expect_only_diagnostic(
+      kMinimalPipeline + "comm: {clock_offsets: [0.1, 0.2]}\n", "comm.clock_offsets", kAfterMinimal,
+      {"expected one clock offset (s) per agent, in the order of agents (1), got 2"});
 }
 
 TEST(OutOfRange, ClockOffsetNotANumber) {

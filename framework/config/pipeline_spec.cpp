@@ -217,7 +217,8 @@ void place_layout(Diagnostics& diagnostics, const detail::WorldSection& world, P
 
 /// The document's top level, or a report of why there is none.
 std::optional<YAML::Node> load_document(Diagnostics& diagnostics, const std::string& yaml_text) {
-  const std::optional<YAML::Node> parsed = detail::parse_single_document(diagnostics, yaml_text, "pipeline file");
+  const std::optional<YAML::Node> parsed =
+      detail::parse_single_document(diagnostics, yaml_text, "pipeline file");
   if (!parsed) return std::nullopt;
   const YAML::Node& document = *parsed;
   if (document.IsNull()) {

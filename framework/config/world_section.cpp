@@ -17,7 +17,7 @@ const Kinds kPeriodicMotions = {MotionKind::sinusoid, MotionKind::vertical_wave,
                                 MotionKind::trefoil};
 
 constexpr std::int64_t kMaxLayoutCount = 100000;
-constexpr double kMaxFirstId = 1e12;  // keeps first_id + count far from overflow
+constexpr double kMaxFirstId = 1e12;           // keeps first_id + count far from overflow
 constexpr double kHorizontalTolerance = 1e-9;  // the world module's test for a horizontal heading
 
 std::string motion_name(MotionKind kind) { return kMotionKindNames[static_cast<int>(kind)]; }

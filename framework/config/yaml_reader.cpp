@@ -279,23 +279,27 @@ std::string read_config_file(const std::string& path, const std::string& what) {
   return text.str();
 }
 
-std::optional<YAML::Node> parse_single_document(Diagnostics& diagnostics, const std::string& yaml_text,
+std::optional<YAML::Node> parse_single_document(Diagnostics& diagnostics,
+                                                const std::string& yaml_text,
                                                 const std::string& what) {
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(yaml_text);
   } catch (const YAML::DeepRecursion& error) {
     // yaml-cpp 0.7 gives this one the message "bad file".
-    diagnostics.add(diagnostics.at(error.mark, ""),
-                    "invalid YAML: nested more than " + std::to_string(error.depth() - 1) + " levels deep");
+    diagnostics.add(
+        diagnostics.at(error.mark, ""),
+        "invalid YAML: nested more than " + std::to_string(error.depth() - 1) + " levels deep");
     return std::nullopt;
   } catch (const YAML::Exception& error) {
     diagnostics.add(diagnostics.at(error.mark, ""), "invalid YAML: " + error.msg);
     return std::nullopt;
   }
   if (documents.size() > 1) {
-    diagnostics.add(diagnostics.at(documents[1].Mark(), ""),
-                    "a " + what + " holds one YAML document; this is a second one (after `---`), which would be ignored");
+    diagnostics.add(
+        diagnostics.at(documents[1].Mark(), ""),
+        "a " + what +
+            " holds one YAML document; this is a second one (after `---`), which would be ignored");
     return std::nullopt;
   }
   return documents.empty() ? YAML::Node() : documents.front();
@@ -303,7 +307,8 @@ std::optional<YAML::Node> parse_single_document(Diagnostics& diagnostics, const 
 
 std::string absolute_directory(const std::string& directory) {
   std::error_code error;
-  const std::filesystem::path absolute = std::filesystem::absolute(directory.empty() ? "." : directory, error);
+  const std::filesystem::path absolute =
+      std::filesystem::absolute(directory.empty() ? "." : directory, error);
   return (error ? std::filesystem::path(directory) : absolute).lexically_normal().string();
 }
 

@@ -139,7 +139,8 @@ std::string read_config_file(const std::string& path, const std::string& what);
 
 /// The single YAML document of `yaml_text` (a null node for an empty text), or nullopt with the
 /// reason reported: invalid YAML, nesting too deep, or a second document.
-std::optional<YAML::Node> parse_single_document(Diagnostics& diagnostics, const std::string& yaml_text,
+std::optional<YAML::Node> parse_single_document(Diagnostics& diagnostics,
+                                                const std::string& yaml_text,
                                                 const std::string& what);
 
 /// `directory` ("" meaning the working directory) as an absolute, normalised path.

@@ -40,8 +40,10 @@ class LoadedLibrary {
 
 namespace {
 
-std::string describe_mismatch(const char* what, const std::string& plugin, const std::string& host) {
-  return std::string(what) + " differs: the plugin was built with " + plugin + ", this program with " + host;
+std::string describe_mismatch(const char* what, const std::string& plugin,
+                              const std::string& host) {
+  return std::string(what) + " differs: the plugin was built with " + plugin +
+         ", this program with " + host;
 }
 
 /// Why the manifest's build does not match this program's, or empty when it matches.
@@ -52,30 +54,38 @@ std::string build_mismatch(const Manifest& manifest) {
   std::vector<std::string> differences;
   for (std::size_t i = 0; i < std::size(kSdkTypeNames); ++i)
     if (plugin_fields[i] != host_fields[i])
-      differences.push_back("sizeof(" + std::string(kSdkTypeNames[i]) + ") is " + std::to_string(plugin_fields[i]) +
-                            " in the plugin and " + std::to_string(host_fields[i]) + " here");
+      differences.push_back("sizeof(" + std::string(kSdkTypeNames[i]) + ") is " +
+                            std::to_string(plugin_fields[i]) + " in the plugin and " +
+                            std::to_string(host_fields[i]) + " here");
   if (!differences.empty()) {
-    std::string message = "SDK type sizes differ (the plugin was compiled against different SDK headers or settings): ";
-    for (std::size_t i = 0; i < differences.size(); ++i) message += (i ? "; " : "") + differences[i];
+    std::string message =
+        "SDK type sizes differ (the plugin was compiled against different SDK headers or "
+        "settings): ";
+    for (std::size_t i = 0; i < differences.size(); ++i)
+      message += (i ? "; " : "") + differences[i];
     return message;
   }
   const BuildSignature host = build_signature();
   const BuildSignature& plugin = manifest.build;
   if (plugin.compiler == nullptr || std::strcmp(plugin.compiler, host.compiler) != 0)
-    return describe_mismatch("the compiler", plugin.compiler ? plugin.compiler : "(none)", host.compiler);
+    return describe_mismatch("the compiler", plugin.compiler ? plugin.compiler : "(none)",
+                             host.compiler);
   if (plugin.cplusplus != host.cplusplus)
     return describe_mismatch("the C++ standard (__cplusplus)", std::to_string(plugin.cplusplus),
                              std::to_string(host.cplusplus));
   auto eigen = [](const BuildSignature& b) {
-    return std::to_string(b.eigen_world) + "." + std::to_string(b.eigen_major) + "." + std::to_string(b.eigen_minor);
+    return std::to_string(b.eigen_world) + "." + std::to_string(b.eigen_major) + "." +
+           std::to_string(b.eigen_minor);
   };
-  if (eigen(plugin) != eigen(host)) return describe_mismatch("the Eigen version", eigen(plugin), eigen(host));
+  if (eigen(plugin) != eigen(host))
+    return describe_mismatch("the Eigen version", eigen(plugin), eigen(host));
   if (plugin.eigen_max_static_align_bytes != host.eigen_max_static_align_bytes)
     return describe_mismatch("Eigen's static alignment (EIGEN_MAX_STATIC_ALIGN_BYTES)",
                              std::to_string(plugin.eigen_max_static_align_bytes),
                              std::to_string(host.eigen_max_static_align_bytes));
   if (plugin.glibcxx_debug != host.glibcxx_debug)
-    return describe_mismatch("libstdc++ debug mode (_GLIBCXX_DEBUG)", std::to_string(plugin.glibcxx_debug),
+    return describe_mismatch("libstdc++ debug mode (_GLIBCXX_DEBUG)",
+                             std::to_string(plugin.glibcxx_debug),
                              std::to_string(host.glibcxx_debug));
   return {};
 }
@@ -83,14 +93,16 @@ std::string build_mismatch(const Manifest& manifest) {
 bool is_plugin_name(const char* name) {
   if (name == nullptr || !std::islower(static_cast<unsigned char>(name[0]))) return false;
   for (const char* c = name; *c != '\0'; ++c)
-    if (!std::islower(static_cast<unsigned char>(*c)) && !std::isdigit(static_cast<unsigned char>(*c)) && *c != '_')
+    if (!std::islower(static_cast<unsigned char>(*c)) &&
+        !std::isdigit(static_cast<unsigned char>(*c)) && *c != '_')
       return false;
   return true;
 }
 
 /// Why the manifest's entries are unusable, or empty.
 std::string entries_problem(const Manifest& manifest) {
-  if (manifest.entries == nullptr || manifest.entry_count == 0) return "the manifest lists no plugins";
+  if (manifest.entries == nullptr || manifest.entry_count == 0)
+    return "the manifest lists no plugins";
   std::vector<std::string> names;
   for (std::uint32_t i = 0; i < manifest.entry_count; ++i) {
     const PluginEntry& entry = manifest.entries[i];
@@ -101,7 +113,8 @@ std::string entries_problem(const Manifest& manifest) {
     if (static_cast<unsigned>(entry.kind) > static_cast<unsigned>(PluginKind::output))
       return where + "unknown plugin kind " + std::to_string(static_cast<unsigned>(entry.kind));
     if (entry.create == nullptr) return where + "no factory";
-    if (entry.version == nullptr || entry.description == nullptr) return where + "no version or description";
+    if (entry.version == nullptr || entry.description == nullptr)
+      return where + "no version or description";
     if (std::find(names.begin(), names.end(), entry.name) != names.end())
       return "the manifest lists plugin '" + std::string(entry.name) + "' twice";
     names.emplace_back(entry.name);
@@ -112,33 +125,39 @@ std::string entries_problem(const Manifest& manifest) {
 std::shared_ptr<LoadedLibrary> open_library(const std::string& path) {
   boost::system::error_code error;
   if (!fs::exists(path, error)) throw LoadError("plugin library " + path + ": no such file");
-  if (!fs::is_regular_file(path, error)) throw LoadError("plugin library " + path + ": not a regular file");
+  if (!fs::is_regular_file(path, error))
+    throw LoadError("plugin library " + path + ": not a regular file");
   dlerror();
-  boost::dll::shared_library library(fs::path(path),
-                                     boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local, error);
+  boost::dll::shared_library library(
+      fs::path(path), boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local, error);
   if (error) {
     const char* reason = dlerror();
-    throw LoadError("plugin library " + path + ": cannot be loaded: " + (reason ? reason : error.message()));
+    throw LoadError("plugin library " + path +
+                    ": cannot be loaded: " + (reason ? reason : error.message()));
   }
   if (!library.has(kManifestSymbol))
     throw LoadError("plugin library " + path + ": not a Foresight plugin (it exports no '" +
-                    std::string(kManifestSymbol) + "' symbol; declare its plugins with FORESIGHT_PLUGIN_LIBRARY)");
+                    std::string(kManifestSymbol) +
+                    "' symbol; declare its plugins with FORESIGHT_PLUGIN_LIBRARY)");
   const Manifest* manifest = nullptr;
   try {
     manifest = library.get<ManifestFunction>(kManifestSymbol)();
   } catch (const std::exception& e) {
     throw LoadError("plugin library " + path + ": its manifest function failed: " + e.what());
   }
-  if (manifest == nullptr) throw LoadError("plugin library " + path + ": its manifest function returned null");
+  if (manifest == nullptr)
+    throw LoadError("plugin library " + path + ": its manifest function returned null");
   if (manifest->abi_version != kAbiVersion)
-    throw LoadError("plugin library " + path + ": built for plugin ABI version " + std::to_string(manifest->abi_version) +
-                    ", this program uses ABI version " + std::to_string(kAbiVersion) +
-                    "; rebuild the plugin against this SDK");
+    throw LoadError("plugin library " + path + ": built for plugin ABI version " +
+                    std::to_string(manifest->abi_version) + ", this program uses ABI version " +
+                    std::to_string(kAbiVersion) + "; rebuild the plugin against this SDK");
   if (manifest->manifest_size != sizeof(Manifest))
-    throw LoadError("plugin library " + path + ": manifest size " + std::to_string(manifest->manifest_size) +
-                    " differs from this program's " + std::to_string(sizeof(Manifest)) + "; rebuild the plugin against this SDK");
+    throw LoadError("plugin library " + path + ": manifest size " +
+                    std::to_string(manifest->manifest_size) + " differs from this program's " +
+                    std::to_string(sizeof(Manifest)) + "; rebuild the plugin against this SDK");
   if (const std::string mismatch = build_mismatch(*manifest); !mismatch.empty())
-    throw LoadError("plugin library " + path + ": " + mismatch + "; rebuild the plugin against this SDK");
+    throw LoadError("plugin library " + path + ": " + mismatch +
+                    "; rebuild the plugin against this SDK");
   if (const std::string problem = entries_problem(*manifest); !problem.empty())
     throw LoadError("plugin library " + path + ": " + problem);
   return std::make_shared<LoadedLibrary>(std::move(library), manifest, path);
@@ -148,7 +167,8 @@ std::vector<std::string> libraries_in(const std::string& directory) {
   std::vector<std::string> paths;
   boost::system::error_code error;
   for (fs::directory_iterator it(directory, error), end; !error && it != end; it.increment(error))
-    if (it->path().extension() == ".so" && fs::is_regular_file(it->path())) paths.push_back(it->path().string());
+    if (it->path().extension() == ".so" && fs::is_regular_file(it->path()))
+      paths.push_back(it->path().string());
   std::sort(paths.begin(), paths.end());
   return paths;
 }
@@ -188,23 +208,30 @@ bool PluginRegistry::is_loaded(const std::string& path) const {
   const std::string canonical = canonical_or_self(path);
   return std::any_of(entries_.begin(), entries_.end(),
                      [&](const Entry& e) { return e.library->path() == canonical; }) ||
-         std::find(shadowed_libraries_.begin(), shadowed_libraries_.end(), canonical) != shadowed_libraries_.end();
+         std::find(shadowed_libraries_.begin(), shadowed_libraries_.end(), canonical) !=
+             shadowed_libraries_.end();
 }
 
-void PluginRegistry::add_library(const std::shared_ptr<LoadedLibrary>& library, bool shadow_existing,
+void PluginRegistry::add_library(const std::shared_ptr<LoadedLibrary>& library,
+                                 bool shadow_existing,
                                  std::vector<std::string>* names_in_directory) {
   const Manifest& manifest = library->manifest();
   bool used = false;
   for (std::uint32_t i = 0; i < manifest.entry_count; ++i) {
     const PluginEntry& plugin = manifest.entries[i];
-    PluginInfo info{plugin.kind, plugin.name, plugin.version, plugin.description, library->path(),
-                    manifest.build.build_type ? manifest.build.build_type : ""};
-    auto existing = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.info.name == info.name; });
+    PluginInfo info{plugin.kind,     plugin.name,
+                    plugin.version,  plugin.description,
+                    library->path(), manifest.build.build_type ? manifest.build.build_type : ""};
+    auto existing = std::find_if(entries_.begin(), entries_.end(),
+                                 [&](const Entry& e) { return e.info.name == info.name; });
     const bool same_directory = names_in_directory != nullptr &&
-        std::find(names_in_directory->begin(), names_in_directory->end(), info.name) != names_in_directory->end();
+                                std::find(names_in_directory->begin(), names_in_directory->end(),
+                                          info.name) != names_in_directory->end();
     if (existing != entries_.end() && same_directory) {
-      existing->conflict = "plugin '" + info.name + "' is offered by two libraries in one directory: " +
-                           existing->info.library + " and " + info.library + "; remove one of them";
+      existing->conflict =
+          "plugin '" + info.name +
+          "' is offered by two libraries in one directory: " + existing->info.library + " and " +
+          info.library + "; remove one of them";
       problems_.push_back({info.library, existing->conflict});
       continue;
     }
@@ -239,8 +266,8 @@ std::string PluginRegistry::unknown_plugin_message(PluginKind kind, const std::s
   for (const PluginInfo& info : plugins_)
     if (info.kind == kind) same_kind.push_back(info.name);
   std::ostringstream message;
-  message << "no " << to_string(kind) << " plugin named '" << name << "'" << did_you_mean(name, same_kind)
-          << "; available " << to_string(kind) << " plugins: ";
+  message << "no " << to_string(kind) << " plugin named '" << name << "'"
+          << did_you_mean(name, same_kind) << "; available " << to_string(kind) << " plugins: ";
   if (same_kind.empty()) message << "none";
   for (std::size_t i = 0; i < same_kind.size(); ++i) message << (i ? ", " : "") << same_kind[i];
   message << "; searched:";
@@ -251,12 +278,13 @@ std::string PluginRegistry::unknown_plugin_message(PluginKind kind, const std::s
 }
 
 std::shared_ptr<Plugin> PluginRegistry::create(PluginKind kind, const std::string& name) const {
-  const auto entry = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.info.name == name; });
+  const auto entry = std::find_if(entries_.begin(), entries_.end(),
+                                  [&](const Entry& e) { return e.info.name == name; });
   if (entry == entries_.end()) throw UnknownPluginError(unknown_plugin_message(kind, name));
   if (!entry->conflict.empty()) throw UnknownPluginError(entry->conflict);
   if (entry->info.kind != kind)
-    throw UnknownPluginError("plugin '" + name + "' is a " + to_string(entry->info.kind) + " plugin, not a " +
-                             to_string(kind) + " plugin");
+    throw UnknownPluginError("plugin '" + name + "' is a " + to_string(entry->info.kind) +
+                             " plugin, not a " + to_string(kind) + " plugin");
   const std::shared_ptr<LoadedLibrary> library = entry->library;
   const PluginEntry& factory = library->manifest().entries[entry->index];
   const std::string who = std::string(to_string(kind)) + " plugin '" + name + "'";
@@ -279,7 +307,10 @@ std::vector<std::string> plugin_search_path(const std::vector<std::string>& pipe
   }
   boost::system::error_code error;
   const fs::path program = boost::dll::program_location(error);
-  if (!error) path.push_back((program.parent_path().parent_path() / FORESIGHT_PLUGIN_INSTALL_SUBDIR).lexically_normal().string());
+  if (!error)
+    path.push_back((program.parent_path().parent_path() / FORESIGHT_PLUGIN_INSTALL_SUBDIR)
+                       .lexically_normal()
+                       .string());
   return path;
 }
 

@@ -90,8 +90,8 @@ class PluginRegistry {
   struct Entry {
     PluginInfo info;
     std::shared_ptr<LoadedLibrary> library;
-    std::size_t index = 0;   // in the library's manifest
-    std::string conflict;    // non-empty: another library in the same directory offers this name
+    std::size_t index = 0;  // in the library's manifest
+    std::string conflict;   // non-empty: another library in the same directory offers this name
   };
   std::vector<Entry> entries_;
   std::vector<PluginInfo> plugins_;

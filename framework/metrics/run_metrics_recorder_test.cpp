@@ -344,13 +344,16 @@ TEST(RunMetricsRecorder, SameInputsGiveIdenticalMetrics) {
 
 /// `action` throws std::invalid_argument whose message mentions `mentions`.
 #define EXPECT_INVALID(action, mentions) \
-  EXPECT_THAT([&] { action; }, ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr(mentions)))
+  EXPECT_THAT([&] { action; },           \
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr(mentions)))
 
 TEST(RunMetricsRecorder, RejectsBadSetupsAndInputs) {
   EXPECT_INVALID(RunMetricsRecorder({}, {}, 0.0), "no agents");
   EXPECT_INVALID(RunMetricsRecorder({agent_setup("x", 0.0)}, {}, 0.0), "radius");
-  EXPECT_INVALID(RunMetricsRecorder({agent_setup("x", 0.1, Vec3(std::nan(""), 0, 0))}, {}, 0.0), "goal");
-  EXPECT_INVALID(RunMetricsRecorder({agent_setup("x", 0.1, Vec3::Zero(), -1)}, {}, 0.0), "goal_tolerance");
+  EXPECT_INVALID(RunMetricsRecorder({agent_setup("x", 0.1, Vec3(std::nan(""), 0, 0))}, {}, 0.0),
+                 "goal");
+  EXPECT_INVALID(RunMetricsRecorder({agent_setup("x", 0.1, Vec3::Zero(), -1)}, {}, 0.0),
+                 "goal_tolerance");
   EXPECT_INVALID(RunMetricsRecorder({agent_setup("x")}, {0.5, -1.0}, 0.0), "lookaheads[1]");
 
   RunMetricsRecorder recorder({agent_setup("x")}, {}, 0.0);

@@ -20,7 +20,7 @@ struct CommitTolerances {
 /// `commit_time`, or an empty string when it may. The candidate must start no earlier than
 /// commit_time (the past cannot change), continue the committed trajectory at its start in
 /// position, velocity and acceleration, be continuous itself, and end at rest.
-std::string commit_refusal(const Trajectory& committed, const Trajectory& candidate, double commit_time,
-                           const CommitTolerances& tolerances = {});
+std::string commit_refusal(const Trajectory& committed, const Trajectory& candidate,
+                           double commit_time, const CommitTolerances& tolerances = {});
 
 }  // namespace foresight

@@ -33,14 +33,16 @@ TEST(CommitCheck, RefusesALateCandidate) {
 
 TEST(CommitCheck, RefusesAPositionJumpAtTheStart) {
   const Trajectory committed = Trajectory::hold(0.0, Vec3(0.01, 0, 0));
-  EXPECT_THAT(commit_refusal(committed, min_jerk(0.5), 0.5), HasSubstr("position at the candidate's start jumps"));
+  EXPECT_THAT(commit_refusal(committed, min_jerk(0.5), 0.5),
+              HasSubstr("position at the candidate's start jumps"));
 }
 
 TEST(CommitCheck, RefusesAVelocityJumpAtTheStart) {
   // Committed: moving at 1 m/s along x through the splice time.
   const Trajectory committed({piece(0.0, 10.0, {0, 1})});
   const Trajectory candidate = Trajectory::hold(0.5, Vec3(0.5, 0, 0));
-  EXPECT_THAT(commit_refusal(committed, candidate, 0.5), HasSubstr("velocity at the candidate's start jumps by 1"));
+  EXPECT_THAT(commit_refusal(committed, candidate, 0.5),
+              HasSubstr("velocity at the candidate's start jumps by 1"));
 }
 
 TEST(CommitCheck, RefusesACandidateThatDoesNotEndAtRest) {
@@ -53,7 +55,8 @@ TEST(CommitCheck, RefusesACandidateThatDoesNotEndAtRest) {
 TEST(CommitCheck, RefusesAJumpBetweenTheCandidatesPieces) {
   const Trajectory committed = Trajectory::hold(0.0, Vec3::Zero());
   const Trajectory candidate({piece(0.5, 1.0, {0}), piece(1.5, 1.0, {0.2})});
-  EXPECT_THAT(commit_refusal(committed, candidate, 0.5), HasSubstr("between the candidate's pieces"));
+  EXPECT_THAT(commit_refusal(committed, candidate, 0.5),
+              HasSubstr("between the candidate's pieces"));
 }
 
 }  // namespace

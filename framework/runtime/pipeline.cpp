@@ -21,10 +21,14 @@ class SpdlogLogger final : public Logger {
  private:
   static spdlog::level::level_enum to_spdlog(LogLevel level) {
     switch (level) {
-      case LogLevel::debug: return spdlog::level::debug;
-      case LogLevel::info: return spdlog::level::info;
-      case LogLevel::warning: return spdlog::level::warn;
-      case LogLevel::error: return spdlog::level::err;
+      case LogLevel::debug:
+        return spdlog::level::debug;
+      case LogLevel::info:
+        return spdlog::level::info;
+      case LogLevel::warning:
+        return spdlog::level::warn;
+      case LogLevel::error:
+        return spdlog::level::err;
     }
     return spdlog::level::info;
   }
@@ -44,10 +48,13 @@ class Builder {
       : spec_(spec), registry_(registry), pipeline_(pipeline) {}
 
   template <typename Interface>
-  Instance<Interface> make(const PluginInstanceSpec& instance, const std::string& owner, const std::string& role) {
+  Instance<Interface> make(const PluginInstanceSpec& instance, const std::string& owner,
+                           const std::string& role) {
     Instance<Interface> made;
-    made.who = std::string(to_string(Interface::kKind)) + " '" + instance.instance + "' (" + instance.plugin + ")" + owner;
-    const bool report = reported_.insert(std::string(to_string(Interface::kKind)) + "/" + instance.instance).second;
+    made.who = std::string(to_string(Interface::kKind)) + " '" + instance.instance + "' (" +
+               instance.plugin + ")" + owner;
+    const bool report =
+        reported_.insert(std::string(to_string(Interface::kKind)) + "/" + instance.instance).second;
     auto fail = [&](const SourceLocation& where, const std::string& message) {
       if (report) problems_.push_back({where, message});
       return Instance<Interface>{};
@@ -66,10 +73,12 @@ class Builder {
     }
     Params params;
     try {
-      const ParamSchema schema = call_plugin(made.who, "parameters()", [&] { return made.plugin->parameters(); });
+      const ParamSchema schema =
+          call_plugin(made.who, "parameters()", [&] { return made.plugin->parameters(); });
       params = params_for(instance, schema);
     } catch (const ConfigError& error) {
-      if (report) problems_.insert(problems_.end(), error.diagnostics().begin(), error.diagnostics().end());
+      if (report)
+        problems_.insert(problems_.end(), error.diagnostics().begin(), error.diagnostics().end());
       return Instance<Interface>{};
     } catch (const PluginError& error) {
       return fail(instance.where, error.what());
@@ -101,7 +110,8 @@ class Builder {
   std::set<std::string> reported_;  // each instance's problems once, however many agents use it
 };
 
-const PluginInstanceSpec& instance_named(const std::vector<PluginInstanceSpec>& instances, const std::string& name) {
+const PluginInstanceSpec& instance_named(const std::vector<PluginInstanceSpec>& instances,
+                                         const std::string& name) {
   for (const PluginInstanceSpec& instance : instances)
     if (instance.instance == name) return instance;
   // load_pipeline() has checked every reference, so this is a programming error.
@@ -131,13 +141,15 @@ std::vector<ObstacleSpec> world_obstacles(const PipelineSpec& spec, std::uint64_
     if (!placement->agent.empty())
       agent = std::find_if(spec.agents.begin(), spec.agents.end(),
                            [&](const AgentSpec& a) { return a.name == placement->agent; });
-    obstacles = crossing_layout(placement->layout, agent->start, agent->goal, 0.0, derive_seed(seed, "world"));
+    obstacles = crossing_layout(placement->layout, agent->start, agent->goal, 0.0,
+                                derive_seed(seed, "world"));
   }
   obstacles.insert(obstacles.end(), spec.world->obstacles.begin(), spec.world->obstacles.end());
   return obstacles;
 }
 
-Pipeline build_pipeline(const PipelineSpec& spec, PluginRegistry& registry, const RunOptions& options) {
+Pipeline build_pipeline(const PipelineSpec& spec, PluginRegistry& registry,
+                        const RunOptions& options) {
   Pipeline pipeline;
   pipeline.spec = spec;
   pipeline.seed = options.seed.value_or(spec.seed);
@@ -145,7 +157,8 @@ Pipeline build_pipeline(const PipelineSpec& spec, PluginRegistry& registry, cons
   Builder builder(spec, registry, pipeline);
   if (spec.world) {
     try {
-      pipeline.world = std::make_unique<World>(build_world(world_obstacles(spec, pipeline.seed), spec.directory));
+      pipeline.world = std::make_unique<World>(
+          build_world(world_obstacles(spec, pipeline.seed), spec.directory));
     } catch (const std::invalid_argument& error) {
       builder.add_problem({spec.world->where, error.what()});
     }
@@ -155,8 +168,8 @@ Pipeline build_pipeline(const PipelineSpec& spec, PluginRegistry& registry, cons
     const AgentSpec& agent = spec.agents[i];
     const std::string owner = " of agent " + agent.name;
     AgentPlugins plugins;
-    plugins.predictor = builder.make<Predictor>(instance_named(spec.predictors, agent.predictor), owner,
-                                                "predictor/" + std::to_string(i));
+    plugins.predictor = builder.make<Predictor>(instance_named(spec.predictors, agent.predictor),
+                                                owner, "predictor/" + std::to_string(i));
     plugins.planner = builder.make<Planner>(instance_named(spec.planners, agent.planner), owner,
                                             "planner/" + std::to_string(i));
     pipeline.agents.push_back(std::move(plugins));

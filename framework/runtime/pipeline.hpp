@@ -62,7 +62,8 @@ struct Pipeline {
 
 /// Loads, validates and configures everything `spec` names. Explicit `library:` paths are loaded
 /// into `registry` first. Throws ConfigError (every problem, with locations).
-Pipeline build_pipeline(const PipelineSpec& spec, PluginRegistry& registry, const RunOptions& options);
+Pipeline build_pipeline(const PipelineSpec& spec, PluginRegistry& registry,
+                        const RunOptions& options);
 
 /// The obstacle specs of the world section, the seeded layout included (for the given run seed).
 std::vector<ObstacleSpec> world_obstacles(const PipelineSpec& spec, std::uint64_t seed);

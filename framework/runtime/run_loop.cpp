@@ -2,8 +2,8 @@
 
 #include <fmt/format.h>
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -43,7 +43,8 @@ struct AgentRun {
   AgentRun(const AgentSpec& agent_spec, AgentPlugins& agent_plugins)
       : spec(agent_spec),
         plugins(agent_plugins),
-        tracks(agent_plugins.predictor.plugin, {agent_spec.perception_range, agent_spec.grace_period}),
+        tracks(agent_plugins.predictor.plugin,
+               {agent_spec.perception_range, agent_spec.grace_period}),
         committed(Trajectory::hold(0.0, agent_spec.start)),
         flown(committed) {}
 
@@ -82,7 +83,8 @@ class RunLoop {
         comm_(spec_.agents.size(), comm_options(spec_.comm), derive_seed(pipeline.seed, "comm")),
         metrics_(metrics_setup(spec_), spec_.metrics.lookaheads, 0.0) {
     agents_.reserve(spec_.agents.size());
-    for (std::size_t i = 0; i < spec_.agents.size(); ++i) agents_.emplace_back(spec_.agents[i], pipeline.agents[i]);
+    for (std::size_t i = 0; i < spec_.agents.size(); ++i)
+      agents_.emplace_back(spec_.agents[i], pipeline.agents[i]);
     if (spec_.planning.replan_phase == PlanningSpec::Phase::staggered) stagger_first_replans();
     for (const AgentRun& agent : agents_) motions_.push_back(agent.committed);
   }
@@ -104,7 +106,8 @@ class RunLoop {
         }
         metrics_.record_interval(t, t + step_, motions_, pipeline_.world.get());
       } catch (const std::domain_error& error) {
-        throw RunError(fmt::format("the simulated world failed at t = {:.3f} s: {}", t, error.what()));
+        throw RunError(
+            fmt::format("the simulated world failed at t = {:.3f} s: {}", t, error.what()));
       }
     }
     return finish(t, timed_out);
@@ -122,7 +125,8 @@ class RunLoop {
 
   static std::vector<AgentMetricsSetup> metrics_setup(const PipelineSpec& spec) {
     std::vector<AgentMetricsSetup> setup;
-    for (const AgentSpec& agent : spec.agents) setup.push_back({agent.name, agent.radius, agent.goal, agent.goal_tolerance});
+    for (const AgentSpec& agent : spec.agents)
+      setup.push_back({agent.name, agent.radius, agent.goal, agent.goal_tolerance});
     return setup;
   }
 
@@ -130,7 +134,8 @@ class RunLoop {
   void stagger_first_replans() {
     const double count = static_cast<double>(agents_.size());
     for (std::size_t i = 0; i < agents_.size(); ++i)
-      agents_[i].next_replan = on_grid(agents_[i].spec.replan_period * static_cast<double>(i) / count);
+      agents_[i].next_replan =
+          on_grid(agents_[i].spec.replan_period * static_cast<double>(i) / count);
   }
 
   void begin() {
@@ -139,15 +144,18 @@ class RunLoop {
     info.config_path = spec_.path;
     info.step = step_;
     for (const AgentSpec& agent : spec_.agents)
-      info.agents.push_back({agent.name, agent.radius, agent.start, agent.goal, agent.predictor, agent.planner});
+      info.agents.push_back(
+          {agent.name, agent.radius, agent.start, agent.goal, agent.predictor, agent.planner});
     for (auto& output : pipeline_.outputs)
       call_plugin(output.who, "begin_run()", [&] { output.plugin->begin_run(info); });
-    for (std::size_t i = 0; i < agents_.size(); ++i) broadcast(static_cast<AgentIndex>(i), agents_[i].committed, true, 0.0);
+    for (std::size_t i = 0; i < agents_.size(); ++i)
+      broadcast(static_cast<AgentIndex>(i), agents_[i].committed, true, 0.0);
   }
 
   void process_instant(double t) {
     measurements_.clear();
-    call_plugin(pipeline_.sensing.who, "poll()", [&] { pipeline_.sensing.plugin->poll(t, measurements_); });
+    call_plugin(pipeline_.sensing.who, "poll()",
+                [&] { pipeline_.sensing.plugin->poll(t, measurements_); });
     for (std::size_t i = 0; i < agents_.size(); ++i) {
       AgentRun& agent = agents_[i];
       receive(static_cast<AgentIndex>(i), agent, t);
@@ -157,8 +165,10 @@ class RunLoop {
     }
     for (std::size_t i = 0; i < agents_.size(); ++i) {
       AgentRun& agent = agents_[i];
-      if (agent.pending && agent.pending->due() <= t + kTimeEpsilon) advance(static_cast<AgentIndex>(i), agent, t);
-      if (!agent.pending && !metrics_.reached_goal(static_cast<AgentIndex>(i)) && t >= agent.next_replan - kTimeEpsilon)
+      if (agent.pending && agent.pending->due() <= t + kTimeEpsilon)
+        advance(static_cast<AgentIndex>(i), agent, t);
+      if (!agent.pending && !metrics_.reached_goal(static_cast<AgentIndex>(i)) &&
+          t >= agent.next_replan - kTimeEpsilon)
         replan(static_cast<AgentIndex>(i), agent, t);
     }
     emit_step(t);
@@ -190,13 +200,17 @@ class RunLoop {
     problem.committed = agent.committed.without_past(t);
     problem.goal = agent.spec.goal;
     problem.radius = agent.spec.radius;
-    call_plugin(agent.plugins.predictor.who, "forecast()", [&] { agent.tracks.forecasts(t, problem.obstacles); });
+    call_plugin(agent.plugins.predictor.who, "forecast()",
+                [&] { agent.tracks.forecasts(t, problem.obstacles); });
     problem.others.clear();
-    for (const auto& [sender, message] : agent.committed_of_others) problem.others.push_back(message);
-    for (const auto& [sender, message] : agent.candidates_of_others) problem.others.push_back(message);
+    for (const auto& [sender, message] : agent.committed_of_others)
+      problem.others.push_back(message);
+    for (const auto& [sender, message] : agent.candidates_of_others)
+      problem.others.push_back(message);
     problem.static_boxes = spec_.world ? spec_.world->static_boxes : std::vector<AxisAlignedBox>{};
     for (auto& output : pipeline_.outputs)
-      call_plugin(output.who, "on_forecasts()", [&] { output.plugin->on_forecasts(t, index, problem.obstacles); });
+      call_plugin(output.who, "on_forecasts()",
+                  [&] { output.plugin->on_forecasts(t, index, problem.obstacles); });
     if (pipeline_.world) metrics_.record_forecasts(problem.obstacles, *pipeline_.world);
 
     PendingPlan pending;
@@ -204,14 +218,16 @@ class RunLoop {
     const auto wall_start = std::chrono::steady_clock::now();
     try {
       pending.result = call_plugin(agent.plugins.planner.who, "plan()", [&] {
-        return agent.plugins.planner.plugin->plan(problem, Deadline::in_seconds(spec_.planning.budget));
+        return agent.plugins.planner.plugin->plan(problem,
+                                                  Deadline::in_seconds(spec_.planning.budget));
       });
     } catch (const PluginError& error) {
       pending.result = PlanResult();
       pending.result.status = PlanStatus::crash;
       pending.result.message = error.what();
     }
-    pending.compute_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    pending.compute_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     agent.last_compute_seconds = pending.compute_seconds;
     pending.charged_latency = fixed ? spec_.planning.fixed_latency : pending.compute_seconds;
     pending.commit_time = on_grid(t + pending.charged_latency);
@@ -251,10 +267,12 @@ class RunLoop {
       return std::string("no solution (") + to_string(result.status) + ")" +
              (result.message.empty() ? "" : ": " + result.message);
     const DelayCheck& check = result.delay_check;
-    if (!(std::isfinite(check.duration) && check.duration >= 0.0) || (check.duration > 0.0 && check.rechecks < 1))
-      return fmt::format("the planner asked for an invalid delay check (duration {} s, {} rechecks; allowed: a "
-                         "finite duration >= 0, and at least one recheck when it is > 0)",
-                         check.duration, check.rechecks);
+    if (!(std::isfinite(check.duration) && check.duration >= 0.0) ||
+        (check.duration > 0.0 && check.rechecks < 1))
+      return fmt::format(
+          "the planner asked for an invalid delay check (duration {} s, {} rechecks; allowed: a "
+          "finite duration >= 0, and at least one recheck when it is > 0)",
+          check.duration, check.rechecks);
     return {};
   }
 
@@ -265,7 +283,8 @@ class RunLoop {
     std::vector<double> times;
     if (check.duration <= 0.0) return times;
     for (int k = 1; k <= check.rechecks; ++k)
-      times.push_back(on_grid(t + check.duration * static_cast<double>(k) / static_cast<double>(check.rechecks)));
+      times.push_back(on_grid(t + check.duration * static_cast<double>(k) /
+                                      static_cast<double>(check.rechecks)));
     times.erase(std::unique(times.begin(), times.end()), times.end());
     return times;
   }
@@ -285,7 +304,8 @@ class RunLoop {
       motions_[static_cast<std::size_t>(index)] = agent.committed;
       broadcast(index, agent.committed, true, t);
     }
-    metrics_.record_replan(index, pending.charged_latency, pending.compute_seconds, refusal.empty());
+    metrics_.record_replan(index, pending.charged_latency, pending.compute_seconds,
+                           refusal.empty());
     PlanRecord record;
     record.time = pending.started;
     record.agent = index;
@@ -294,7 +314,8 @@ class RunLoop {
     record.commit_time = commit_time;
     record.reason = refusal;
     record.trajectory = result.trajectory;
-    for (auto& output : pipeline_.outputs) call_plugin(output.who, "on_plan()", [&] { output.plugin->on_plan(record); });
+    for (auto& output : pipeline_.outputs)
+      call_plugin(output.who, "on_plan()", [&] { output.plugin->on_plan(record); });
   }
 
   std::string validation_refusal(AgentRun& agent, const Trajectory& candidate,
@@ -303,7 +324,8 @@ class RunLoop {
       const Validation validation = call_plugin(agent.plugins.planner.who, "validate()", [&] {
         return agent.plugins.planner.plugin->validate(agent.problem, candidate, arrived);
       });
-      return validation.accepted ? std::string() : "rejected by the planner's validation: " + validation.reason;
+      return validation.accepted ? std::string()
+                                 : "rejected by the planner's validation: " + validation.reason;
     } catch (const PluginError& error) {
       return std::string("validation failed: ") + error.what();
     }
@@ -323,11 +345,14 @@ class RunLoop {
     if (pipeline_.outputs.empty()) return;
     StepRecord record;
     record.time = t;
-    for (std::size_t i = 0; i < agents_.size(); ++i) record.agents.push_back(state_on(agents_[i].committed, static_cast<AgentIndex>(i), t));
+    for (std::size_t i = 0; i < agents_.size(); ++i)
+      record.agents.push_back(state_on(agents_[i].committed, static_cast<AgentIndex>(i), t));
     if (pipeline_.world)
-      for (std::size_t j = 0; j < pipeline_.world->obstacle_count(); ++j) record.obstacles.push_back(pipeline_.world->obstacle(j, t));
+      for (std::size_t j = 0; j < pipeline_.world->obstacle_count(); ++j)
+        record.obstacles.push_back(pipeline_.world->obstacle(j, t));
     record.measurements = measurements_;
-    for (auto& output : pipeline_.outputs) call_plugin(output.who, "on_step()", [&] { output.plugin->on_step(record); });
+    for (auto& output : pipeline_.outputs)
+      call_plugin(output.who, "on_step()", [&] { output.plugin->on_step(record); });
   }
 
   RunMetrics finish(double t, bool timed_out) {
@@ -344,7 +369,8 @@ class RunLoop {
       tracking.tracks_dropped += c.tracks_dropped;
     }
     RunMetrics metrics = metrics_.finish(t, timed_out, tracking, pipeline_.seed);
-    for (auto& output : pipeline_.outputs) call_plugin(output.who, "end_run()", [&] { output.plugin->end_run(metrics); });
+    for (auto& output : pipeline_.outputs)
+      call_plugin(output.who, "end_run()", [&] { output.plugin->end_run(metrics); });
     return metrics;
   }
 

@@ -12,7 +12,8 @@
 //      committed trajectory (no replan meanwhile), and spliced, checked and broadcast committed
 //      only after the last; a rejection at any instant discards it (without retracting it:
 //      receivers keep it until the agent's next commit, as in RMADER);
-//   5. replans due at t (for agents with no plan pending): forecasts from every track, plan(), and the commit scheduled at
+//   5. replans due at t (for agents with no plan pending): forecasts from every track, plan(), and
+//   the commit scheduled at
 //      t + latency (rounded up to a step), where latency is fixed or the measured compute time;
 //   6. outputs: the step's truth and measurements;
 //   7. metrics over [t, t + step].

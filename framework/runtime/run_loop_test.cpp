@@ -59,15 +59,18 @@ class ScriptedPlanner final : public Planner {
   PlanResult plan(const PlanningProblem& problem, const Deadline&) override {
     PlanResult result;
     result.status = PlanStatus::exact;
-    result.trajectory = rest_to_rest_metre(problem.earliest_start + start_delay_, problem.state.position);
+    result.trajectory =
+        rest_to_rest_metre(problem.earliest_start + start_delay_, problem.state.position);
     result.delay_check = check_;
     return result;
   }
-  Validation validate(const PlanningProblem&, const Trajectory&, const std::vector<SharedTrajectory>& arrived) override {
+  Validation validate(const PlanningProblem&, const Trajectory&,
+                      const std::vector<SharedTrajectory>& arrived) override {
     arrived_per_call.push_back(arrived.size());
     last_arrived = arrived;
     for (const SharedTrajectory& message : arrived)
-      if (reject_candidates_ && !message.committed) return {false, "a candidate of agent " + std::to_string(message.agent)};
+      if (reject_candidates_ && !message.committed)
+        return {false, "a candidate of agent " + std::to_string(message.agent)};
     return {};
   }
   std::vector<std::size_t> arrived_per_call;
@@ -117,8 +120,10 @@ const std::string kTwoAgents =
     "planners: {scripted: {plugin: scripted}}\n"
     "comm: {delay: 0.03}\n"
     "agents:\n"
-    "  - {name: uav0, start: [0, 0, 1], goal: [50, 0, 1], replan_period: 10, predictor: none, planner: scripted}\n"
-    "  - {name: uav1, start: [0, 5, 1], goal: [50, 5, 1], replan_period: 10, predictor: none, planner: scripted}\n";
+    "  - {name: uav0, start: [0, 0, 1], goal: [50, 0, 1], replan_period: 10, predictor: none, "
+    "planner: scripted}\n"
+    "  - {name: uav1, start: [0, 5, 1], goal: [50, 5, 1], replan_period: 10, predictor: none, "
+    "planner: scripted}\n";
 
 struct ScriptedRun {
   std::vector<std::shared_ptr<ScriptedPlanner>> planners;
@@ -135,7 +140,8 @@ ScriptedRun run_with(const std::vector<std::shared_ptr<ScriptedPlanner>>& planne
   pipeline.seed = 1;
   pipeline.sensing = {"sensing", nullptr, std::make_shared<NoSensing>()};
   for (std::size_t i = 0; i < planners.size(); ++i)
-    pipeline.agents.push_back({{"predictor", nullptr, std::make_shared<NoPredictor>()}, {"planner", nullptr, planners[i]}});
+    pipeline.agents.push_back({{"predictor", nullptr, std::make_shared<NoPredictor>()},
+                               {"planner", nullptr, planners[i]}});
   pipeline.outputs.push_back({"recorder", nullptr, run.recorder});
   run.metrics = run_pipeline(pipeline);
   return run;
@@ -151,7 +157,8 @@ const DelayCheck kCheck{kDelayCheck, kRechecks};
 
 TEST(RunLoopDelayCheck, TheCandidateIsCommittedAndFlownOnlyAfterTheCheck) {
   const auto planner = std::make_shared<ScriptedPlanner>(kCheck, kDelayCheck, false);
-  const ScriptedRun run = run_with({planner, std::make_shared<ScriptedPlanner>(kCheck, kDelayCheck, false)});
+  const ScriptedRun run =
+      run_with({planner, std::make_shared<ScriptedPlanner>(kCheck, kDelayCheck, false)});
   const PlanRecord& plan = plan_of(run, 0);
   EXPECT_TRUE(plan.committed) << plan.reason;
   EXPECT_NEAR(plan.commit_time, kLatency + kDelayCheck, kTolerance);
@@ -174,8 +181,10 @@ TEST(RunLoopDelayCheck, AConflictArrivingDuringTheCheckDiscardsTheCandidate) {
   EXPECT_THAT(rejecting->arrived_per_call, ElementsAre(1u, 1u, 2u));
   const PlanRecord& refused = plan_of(run, 1);
   EXPECT_FALSE(refused.committed);
-  EXPECT_THAT(refused.reason, HasSubstr("rejected by the planner's validation: a candidate of agent 0"));
-  EXPECT_EQ(run.recorder->step_at(1.0).agents[1].position, Vec3(0, 5, 1)) << "uav1 moved on a discarded candidate";
+  EXPECT_THAT(refused.reason,
+              HasSubstr("rejected by the planner's validation: a candidate of agent 0"));
+  EXPECT_EQ(run.recorder->step_at(1.0).agents[1].position, Vec3(0, 5, 1))
+      << "uav1 moved on a discarded candidate";
   EXPECT_EQ(run.metrics.agents[1].commits, 0);
   EXPECT_TRUE(plan_of(run, 0).committed);
   // uav1's discarded candidate is not retracted: uav0 hears nothing more from it.
@@ -186,15 +195,18 @@ TEST(RunLoopDelayCheck, ACandidateStartingBeforeTheCheckEndsIsRefusedAsLate) {
   // Starts at the earliest start (0.05), as if there were no delay check: it cannot be committed
   // at 0.15.
   const auto hasty = std::make_shared<ScriptedPlanner>(kCheck, 0.0, false);
-  const ScriptedRun run = run_with({hasty, std::make_shared<ScriptedPlanner>(kCheck, kDelayCheck, false)});
+  const ScriptedRun run =
+      run_with({hasty, std::make_shared<ScriptedPlanner>(kCheck, kDelayCheck, false)});
   const PlanRecord& plan = plan_of(run, 0);
   EXPECT_FALSE(plan.committed);
-  EXPECT_THAT(plan.reason, HasSubstr("late: the candidate starts at t = 0.0500 s, before it could be committed at t = 0.1500 s"));
+  EXPECT_THAT(plan.reason, HasSubstr("late: the candidate starts at t = 0.0500 s, before it could "
+                                     "be committed at t = 0.1500 s"));
 }
 
 TEST(RunLoopDelayCheck, WithoutACheckTheCandidateIsCommittedAtOnce) {
   const auto planner = std::make_shared<ScriptedPlanner>(DelayCheck{}, 0.0, false);
-  const ScriptedRun run = run_with({planner, std::make_shared<ScriptedPlanner>(DelayCheck{}, 0.0, false)});
+  const ScriptedRun run =
+      run_with({planner, std::make_shared<ScriptedPlanner>(DelayCheck{}, 0.0, false)});
   EXPECT_THAT(planner->arrived_per_call, ElementsAre(1u));
   EXPECT_TRUE(plan_of(run, 0).committed);
   EXPECT_NEAR(plan_of(run, 0).commit_time, kLatency, kTolerance);
@@ -214,9 +226,12 @@ TEST(RunLoopClockOffsets, MessagesAreStampedInTheSendersAndTheReceiversClocks) {
 }
 
 TEST(RunLoopDelayCheck, AnInvalidCheckIsRefusedNamingWhatIsAllowed) {
-  const auto planner = std::make_shared<ScriptedPlanner>(DelayCheck{kDelayCheck, 0}, kDelayCheck, false);
-  const ScriptedRun run = run_with({planner, std::make_shared<ScriptedPlanner>(kCheck, kDelayCheck, false)});
-  EXPECT_TRUE(planner->arrived_per_call.empty()) << "an invalid candidate is neither published nor validated";
+  const auto planner =
+      std::make_shared<ScriptedPlanner>(DelayCheck{kDelayCheck, 0}, kDelayCheck, false);
+  const ScriptedRun run =
+      run_with({planner, std::make_shared<ScriptedPlanner>(kCheck, kDelayCheck, false)});
+  EXPECT_TRUE(planner->arrived_per_call.empty())
+      << "an invalid candidate is neither published nor validated";
   EXPECT_THAT(plan_of(run, 0).reason, HasSubstr("at least one recheck when it is > 0"));
 }
 
@@ -233,13 +248,15 @@ TEST(RunLoopReplanPhase, StaggeredAgentsFirstReplanAtTheirShareOfThePeriod) {
   // staggered, uav1 plans half a period later, at 0.3 and 0.9.
   std::string yaml = kTwoAgents;
   yaml.replace(yaml.find("max_duration: 1.5"), 17, "max_duration: 1.4");
-  for (std::size_t at = yaml.find("replan_period: 10"); at != std::string::npos; at = yaml.find("replan_period: 10"))
+  for (std::size_t at = yaml.find("replan_period: 10"); at != std::string::npos;
+       at = yaml.find("replan_period: 10"))
     yaml.replace(at, 17, "replan_period: 0.6");
   const auto times_with = [&yaml](const std::string& phase) {
     std::string text = yaml;
     const std::string planning = "planning: {latency: fixed, fixed_latency: 0.05, budget: 1.0}\n";
     text.replace(text.find(planning), planning.size(),
-                 "planning: {latency: fixed, fixed_latency: 0.05, budget: 1.0, replan_phase: " + phase + "}\n");
+                 "planning: {latency: fixed, fixed_latency: 0.05, budget: 1.0, replan_phase: " +
+                     phase + "}\n");
     const ScriptedRun run = run_with({std::make_shared<ScriptedPlanner>(DelayCheck{}, 0.0, false),
                                       std::make_shared<ScriptedPlanner>(DelayCheck{}, 0.0, false)},
                                      text);

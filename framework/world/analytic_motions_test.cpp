@@ -212,7 +212,8 @@ TEST(SinusoidMotion, OscillatesAlongZWithTheShapeAmplitude) {
 TEST(AnalyticMotionChecks, RejectNonPositiveSpeed) {
   ObstacleSpec spec = straight_case().spec;
   spec.speed = 0.0;
-  EXPECT_THAT(motion_rejection(spec), HasSubstr("straight motion: speed must be finite and > 0 (got 0)"));
+  EXPECT_THAT(motion_rejection(spec),
+              HasSubstr("straight motion: speed must be finite and > 0 (got 0)"));
   spec.speed = std::nan("");
   EXPECT_THAT(motion_rejection(spec), HasSubstr("speed must be finite and > 0"));
 }
@@ -235,7 +236,8 @@ TEST(AnalyticMotionChecks, RejectNonPositiveShapes) {
   EXPECT_THAT(motion_rejection(spec), HasSubstr("shape.sinusoid_amplitude must be finite and > 0"));
   spec = sinusoid_case().spec;
   spec.shape.sinusoid_wavelength = 0.0;
-  EXPECT_THAT(motion_rejection(spec), HasSubstr("shape.sinusoid_wavelength must be finite and > 0"));
+  EXPECT_THAT(motion_rejection(spec),
+              HasSubstr("shape.sinusoid_wavelength must be finite and > 0"));
   spec = vertical_wave_case().spec;
   spec.shape.vertical_amplitude = 0.0;
   EXPECT_THAT(motion_rejection(spec), HasSubstr("shape.vertical_amplitude must be finite and > 0"));

@@ -60,7 +60,8 @@ TEST(ExpressionMotion, ReportsMuparserSyntaxErrorsWithPosition) {
 }
 
 TEST(ExpressionMotion, RejectsAnEmptyExpression) {
-  EXPECT_THAT(motion_rejection(expression_spec("t", "  ", "0")), HasSubstr("the y expression is empty"));
+  EXPECT_THAT(motion_rejection(expression_spec("t", "  ", "0")),
+              HasSubstr("the y expression is empty"));
 }
 
 TEST(ExpressionMotion, RejectsAnExpressionNotFiniteAtZero) {

@@ -8,9 +8,9 @@ namespace {
 TEST(Geometry, DistanceToBoxIsZeroInsideAndEuclideanOutside) {
   const AxisAlignedBox box{Vec3(1, 1, 1), Vec3::Constant(0.15)};
   EXPECT_DOUBLE_EQ(box.distance_to(Vec3(1.1, 0.9, 1.0)), 0.0);
-  EXPECT_NEAR(box.distance_to(Vec3(1.0, 1.0, 2.0)), 0.85, 1e-12);             // face
-  EXPECT_NEAR(box.distance_to(Vec3(2.15, 2.15, 1.0)), std::sqrt(2.0), 1e-12);  // edge
-  EXPECT_NEAR(box.distance_to(Vec3(2.15, 2.15, 2.15)), std::sqrt(3.0), 1e-12); // corner
+  EXPECT_NEAR(box.distance_to(Vec3(1.0, 1.0, 2.0)), 0.85, 1e-12);               // face
+  EXPECT_NEAR(box.distance_to(Vec3(2.15, 2.15, 1.0)), std::sqrt(2.0), 1e-12);   // edge
+  EXPECT_NEAR(box.distance_to(Vec3(2.15, 2.15, 2.15)), std::sqrt(3.0), 1e-12);  // corner
 }
 
 TEST(Geometry, SphereTouchingACornerCollides) {

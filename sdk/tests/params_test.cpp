@@ -58,7 +58,8 @@ TEST(Params, ClosestNameSuggestsOnlyPlausibleTypos) {
   EXPECT_EQ(closest_name("kf_vc", {"kf_cv", "hold_last", "oracle"}), "kf_cv");
   EXPECT_EQ(closest_name("zzzzzz", {"kf_cv", "hold_last", "oracle"}), "");
   EXPECT_EQ(name_distance("ab", "ba"), 1u);
-  EXPECT_EQ(closest_name("acel_noise", {"accel_noise_density", "gate_probability"}), "accel_noise_density");
+  EXPECT_EQ(closest_name("acel_noise", {"accel_noise_density", "gate_probability"}),
+            "accel_noise_density");
   EXPECT_EQ(closest_name("gate", {"accel_noise_density", "gate_probability"}), "gate_probability");
   EXPECT_EQ(closest_name("xyz", {"accel_noise_density", "gate_probability"}), "");
 }

@@ -20,18 +20,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kPaperPipeline = std::string(FORESIGHT_SOURCE_DIR) + "/configs/scenarios/paper_crossing.yaml";
+const std::string kPaperPipeline =
+    std::string(FORESIGHT_SOURCE_DIR) + "/configs/scenarios/paper_crossing.yaml";
 /// MADER on a 30 m route: the machinery tests need real runs, not the paper's 90 m ones.
-const std::string kShortPipeline = std::string(FORESIGHT_SOURCE_DIR) + "/tests/bench/configs/short_route.yaml";
+const std::string kShortPipeline =
+    std::string(FORESIGHT_SOURCE_DIR) + "/tests/bench/configs/short_route.yaml";
 
 /// 6 runs: two algorithms, one motion, one speed, three seeds.
-const std::string kTinyBench = "pipeline: " + kShortPipeline +
-                               "\n"
-                               "algorithms: {MADER: {predictor: hold}, POF+MADER: {predictor: pof}}\n"
-                               "motions: [straight]\n"
-                               "speeds: [5]\n"
-                               "seeds: 3\n"
-                               "pairs: [[POF+MADER, MADER]]\n";
+const std::string kTinyBench =
+    "pipeline: " + kShortPipeline +
+    "\n"
+    "algorithms: {MADER: {predictor: hold}, POF+MADER: {predictor: pof}}\n"
+    "motions: [straight]\n"
+    "speeds: [5]\n"
+    "seeds: 3\n"
+    "pairs: [[POF+MADER, MADER]]\n";
 
 std::string read_file(const fs::path& path) {
   std::ifstream file(path, std::ios::binary);
@@ -67,8 +70,10 @@ std::vector<std::map<std::string, std::string>> read_csv(const fs::path& path) {
 class BenchCommand : public ::testing::Test {
  protected:
   BenchCommand() {
-    root_ = fs::temp_directory_path() / ("foresight_bench_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-                                         "_" + std::to_string(::getpid()));
+    root_ = fs::temp_directory_path() /
+            ("foresight_bench_" +
+             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+             std::to_string(::getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_);
     registry_.scan(plugin_search_path({FORESIGHT_BENCH_FIXTURES}));
@@ -84,8 +89,9 @@ class BenchCommand : public ::testing::Test {
     return BenchPlan(load_bench(file.string()));
   }
 
-  BenchRunSummary run(const BenchPlan& plan, const std::string& directory, int jobs, Shard shard = {},
-                      std::ostream* progress = nullptr, const std::atomic<bool>* stop = nullptr) {
+  BenchRunSummary run(const BenchPlan& plan, const std::string& directory, int jobs,
+                      Shard shard = {}, std::ostream* progress = nullptr,
+                      const std::atomic<bool>* stop = nullptr) {
     BenchRunOptions options;
     options.directory = (root_ / directory).string();
     options.jobs = jobs;
@@ -110,15 +116,18 @@ TEST_F(BenchCommand, SmokeBenchTablesAgreeWithItsRuns) {
   const auto cells = read_csv(root_ / "smoke" / "summary.csv");
   ASSERT_EQ(runs.size(), plan.axes().run_count());
   const BenchAxes& axes = plan.axes();
-  ASSERT_EQ(cells.size(), axes.motions.size() * axes.noises.size() * axes.algorithms.size() * axes.speeds.size());
+  ASSERT_EQ(cells.size(),
+            axes.motions.size() * axes.noises.size() * axes.algorithms.size() * axes.speeds.size());
   std::map<std::string, std::pair<int, int>> counted;  // cell -> (runs, successes), from runs.csv
   for (const auto& row : runs) {
-    auto& [count, successes] = counted[row.at("motion") + "|" + row.at("noise") + "|" + row.at("algorithm") + "|" + row.at("speed")];
+    auto& [count, successes] = counted[row.at("motion") + "|" + row.at("noise") + "|" +
+                                       row.at("algorithm") + "|" + row.at("speed")];
     ++count;
     successes += row.at("success") == "1" ? 1 : 0;
   }
   for (const auto& cell : cells) {
-    const std::string key = cell.at("motion") + "|" + cell.at("noise") + "|" + cell.at("algorithm") + "|" + cell.at("speed");
+    const std::string key = cell.at("motion") + "|" + cell.at("noise") + "|" +
+                            cell.at("algorithm") + "|" + cell.at("speed");
     ASSERT_EQ(counted.count(key), 1U) << "a summary cell without runs: " << key;
     EXPECT_EQ(std::stoi(cell.at("runs")), counted[key].first) << key;
     EXPECT_EQ(std::stoi(cell.at("successes")), counted[key].second) << key;
@@ -130,7 +139,8 @@ TEST_F(BenchCommand, SmokeBenchTablesAgreeWithItsRuns) {
   }
   EXPECT_EQ(counted.size(), cells.size());
   const std::string markdown = read_file(root_ / "smoke" / "summary.md");
-  EXPECT_NE(markdown.find("| POF+MADER | MADER | all | " + std::to_string(runs.size() / 2) + " |"), std::string::npos)
+  EXPECT_NE(markdown.find("| POF+MADER | MADER | all | " + std::to_string(runs.size() / 2) + " |"),
+            std::string::npos)
       << markdown;
 }
 
@@ -147,10 +157,11 @@ TEST_F(BenchCommand, RunsCsvIsTheSameWithOneOrTwoJobs) {
 TEST_F(BenchCommand, TwoNamesForOneAlgorithmSeeTheSameWorldAndNoiseOnEachSeed) {
   // Pairing: a run's random streams come from its seed alone, so the same pipeline under two
   // names gives the same metrics, seed by seed, while different seeds differ.
-  const BenchPlan plan = plan_of("pipeline: " + kShortPipeline +
-                                 "\nalgorithms: {A: {predictor: pof}, B: {predictor: pof}}\n"
-                                 "motions: [sinusoid]\nspeeds: [5]\n"
-                                 "noise: [{name: noisy, noise: isotropic, sigma: 0.3}]\nseeds: 3\n");
+  const BenchPlan plan =
+      plan_of("pipeline: " + kShortPipeline +
+              "\nalgorithms: {A: {predictor: pof}, B: {predictor: pof}}\n"
+              "motions: [sinusoid]\nspeeds: [5]\n"
+              "noise: [{name: noisy, noise: isotropic, sigma: 0.3}]\nseeds: 3\n");
   run(plan, "paired", 2);
   const auto runs = read_csv(root_ / "paired" / "runs.csv");
   ASSERT_EQ(runs.size(), 6U);
@@ -175,7 +186,8 @@ TEST_F(BenchCommand, TwoShardsMergedEqualTheWholeBench) {
   EXPECT_EQ(std::count(shard_runs.begin(), shard_runs.end(), '\n'), 4);
   std::vector<std::string> warnings;
   const std::uint64_t merged =
-      merge_benches({(root_ / "first").string(), (root_ / "second").string()}, (root_ / "merged").string(), &warnings);
+      merge_benches({(root_ / "first").string(), (root_ / "second").string()},
+                    (root_ / "merged").string(), &warnings);
   EXPECT_EQ(merged, 6U);
   EXPECT_TRUE(warnings.empty());
   EXPECT_EQ(read_file(root_ / "merged" / "runs.csv"), read_file(root_ / "whole" / "runs.csv"));
@@ -185,7 +197,9 @@ TEST_F(BenchCommand, TwoShardsMergedEqualTheWholeBench) {
 TEST_F(BenchCommand, ShardsOfDifferentBenchesDoNotMerge) {
   run(plan_of(kTinyBench, "a.yaml"), "a", 2, Shard{1, 2});
   run(plan_of(kTinyBench + "run_time_limit: 100\n", "b.yaml"), "b", 2, Shard{2, 2});
-  EXPECT_THROW(merge_benches({(root_ / "a").string(), (root_ / "b").string()}, (root_ / "m").string(), nullptr), BenchError);
+  EXPECT_THROW(merge_benches({(root_ / "a").string(), (root_ / "b").string()},
+                             (root_ / "m").string(), nullptr),
+               BenchError);
 }
 
 TEST_F(BenchCommand, ARerunSkipsFinishedRunsAndRedoesACutOffOne) {
@@ -204,7 +218,8 @@ TEST_F(BenchCommand, ARerunSkipsFinishedRunsAndRedoesACutOffOne) {
   EXPECT_EQ(resumed.already_done, 3U);
   EXPECT_EQ(resumed.ran, 3U);
   ASSERT_EQ(resumed.warnings.size(), 1U);
-  EXPECT_NE(resumed.warnings[0].find("journal.jsonl:4: not a whole run record"), std::string::npos) << resumed.warnings[0];
+  EXPECT_NE(resumed.warnings[0].find("journal.jsonl:4: not a whole run record"), std::string::npos)
+      << resumed.warnings[0];
   EXPECT_EQ(read_file(root_ / "full" / "runs.csv"), expected);
   EXPECT_EQ(run(plan, "full", 2).ran, 0U);
 }
@@ -215,7 +230,9 @@ TEST_F(BenchCommand, ADirectoryOfAnotherBenchIsRefused) {
     run(plan_of(kTinyBench + "run_time_limit: 100\n"), "results", 2);
     FAIL() << "a changed bench wrote into the old bench's directory";
   } catch (const BenchError& error) {
-    EXPECT_NE(std::string(error.what()).find("holds the results of another bench"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("holds the results of another bench"),
+              std::string::npos)
+        << error.what();
   }
 }
 
@@ -250,19 +267,22 @@ TEST_F(BenchCommand, StoppingKeepsTheFinishedRunsAndTheRerunCompletesTheBench) {
   EXPECT_EQ(rest.already_done, stopped.ran);
   EXPECT_EQ(rest.ran, 6U - stopped.ran);
   run(plan, "straight_through", 2);
-  EXPECT_EQ(read_file(root_ / "stopped" / "runs.csv"), read_file(root_ / "straight_through" / "runs.csv"));
+  EXPECT_EQ(read_file(root_ / "stopped" / "runs.csv"),
+            read_file(root_ / "straight_through" / "runs.csv"));
 }
 
 TEST_F(BenchCommand, RunsThatCrashHangOrFailAreRecordedAsSuch) {
   std::ofstream(root_ / "unruly.yaml")
-      << "plugin_paths: [" FORESIGHT_BENCH_FIXTURES "]\n"
+      << "plugin_paths: [" FORESIGHT_BENCH_FIXTURES
+         "]\n"
          "clock: {mode: sim, step: 0.01, max_duration: 5}\n"
          "world: {layout: {count: 1, motion: straight, speed: 1.0}}\n"
          "sensing: {plugin: sim_mocap, noise: none}\n"
          "predictors: {hold: {plugin: hold_last}}\n"
          "planners: {crash: {plugin: crashing_planner}, hang: {plugin: hanging_planner},\n"
          "           fail: {plugin: failing_activation_planner}}\n"
-         "agents: [{name: uav0, start: [0, 0, 1], goal: [10, 0, 1], predictor: hold, planner: crash}]\n";
+         "agents: [{name: uav0, start: [0, 0, 1], goal: [10, 0, 1], predictor: hold, planner: "
+         "crash}]\n";
   const BenchPlan plan = plan_of(
       "pipeline: unruly.yaml\n"
       "algorithms: {CRASH: {planner: crash}, HANG: {planner: hang}, FAIL: {planner: fail}}\n"
@@ -274,27 +294,34 @@ TEST_F(BenchCommand, RunsThatCrashHangOrFailAreRecordedAsSuch) {
   const auto runs = read_csv(root_ / "unruly" / "runs.csv");
   ASSERT_EQ(runs.size(), 3U);
   EXPECT_EQ(runs[0].at("status"), "crashed");
-  EXPECT_NE(runs[0].at("detail").find("killed by signal 9"), std::string::npos) << runs[0].at("detail");
+  EXPECT_NE(runs[0].at("detail").find("killed by signal 9"), std::string::npos)
+      << runs[0].at("detail");
   EXPECT_EQ(runs[1].at("status"), "overran");
   EXPECT_EQ(runs[2].at("status"), "error");
-  EXPECT_NE(runs[2].at("detail").find("the solver licence has expired"), std::string::npos) << runs[2].at("detail");
+  EXPECT_NE(runs[2].at("detail").find("the solver licence has expired"), std::string::npos)
+      << runs[2].at("detail");
   const auto cells = read_csv(root_ / "unruly" / "summary.csv");
   for (const auto& cell : cells) {
     EXPECT_EQ(cell.at("runs"), "1");
     EXPECT_EQ(cell.at("successes"), "0");
   }
-  EXPECT_NE(read_file(root_ / "unruly" / "summary.md").find("| HANG | straight | 1 m/s | configured | 1 | overran |"), std::string::npos);
+  EXPECT_NE(read_file(root_ / "unruly" / "summary.md")
+                .find("| HANG | straight | 1 m/s | configured | 1 | overran |"),
+            std::string::npos);
 }
 
 TEST_F(BenchCommand, APipelineThatCannotBeBuiltIsReportedBeforeAnyRun) {
-  const BenchPlan plan = plan_of("pipeline: " + kPaperPipeline +
-                                 "\nalgorithms: {MADER: {predictor: hold}}\nnoise: [{name: odd, sigma: -1}]\nseeds: 1\n");
+  const BenchPlan plan = plan_of(
+      "pipeline: " + kPaperPipeline +
+      "\nalgorithms: {MADER: {predictor: hold}}\nnoise: [{name: odd, sigma: -1}]\nseeds: 1\n");
   try {
     run(plan, "bad", 1);
     FAIL() << "a sensing parameter out of range was accepted";
   } catch (const ConfigError& error) {
     const std::string text = error.what();
-    EXPECT_NE(text.find("the pipeline of MADER / sinusoid / 5 m/s / odd cannot be built"), std::string::npos) << text;
+    EXPECT_NE(text.find("the pipeline of MADER / sinusoid / 5 m/s / odd cannot be built"),
+              std::string::npos)
+        << text;
     EXPECT_NE(text.find("sigma"), std::string::npos) << text;
   }
   EXPECT_FALSE(fs::exists(root_ / "bad" / "runs.csv"));

@@ -28,7 +28,8 @@ Result foresight(const std::string& arguments) {
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
   std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) result.output += buffer.data();
+  while (fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr)
+    result.output += buffer.data();
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
@@ -39,8 +40,10 @@ const std::string kSource = FORESIGHT_SOURCE_DIR;
 TEST(Cli, ListsEveryBuiltInPluginWithItsVersionFromItsLibrary) {
   const Result result = foresight("plugins");
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  for (const char* name : {"kf_cv", "hold_last", "oracle", "direct", "sim_mocap", "replay", "run_log"}) {
-    EXPECT_THAT(result.output, testing::ContainsRegex(std::string(" ") + name + " +[0-9]+\\.[0-9]+\\.[0-9]+ "))
+  for (const char* name :
+       {"kf_cv", "hold_last", "oracle", "direct", "sim_mocap", "replay", "run_log"}) {
+    EXPECT_THAT(result.output,
+                testing::ContainsRegex(std::string(" ") + name + " +[0-9]+\\.[0-9]+\\.[0-9]+ "))
         << name;
     EXPECT_THAT(result.output, HasSubstr(std::string("libforesight_") + name + ".so")) << name;
   }
@@ -63,7 +66,8 @@ TEST(Cli, DescribeUnknownPluginSuggests) {
 TEST(Cli, PrintsVersionAndAbi) {
   const Result result = foresight("--version");
   EXPECT_EQ(result.exit_code, 0);
-  EXPECT_THAT(result.output, testing::ContainsRegex("foresight [0-9]+\\.[0-9]+\\.[0-9]+ \\(plugin ABI [0-9]+\\)"));
+  EXPECT_THAT(result.output,
+              testing::ContainsRegex("foresight [0-9]+\\.[0-9]+\\.[0-9]+ \\(plugin ABI [0-9]+\\)"));
 }
 
 TEST(Cli, ValidatesTheDefaultPipeline) {
@@ -73,7 +77,8 @@ TEST(Cli, ValidatesTheDefaultPipeline) {
 }
 
 TEST(Cli, ConfigurationErrorsExitWithThreeAndNameTheLine) {
-  const Result result = foresight("validate " + kSource + "/tests/pipeline/configs/typo_plugin.yaml");
+  const Result result =
+      foresight("validate " + kSource + "/tests/pipeline/configs/typo_plugin.yaml");
   EXPECT_EQ(result.exit_code, 3);
   EXPECT_THAT(result.output, HasSubstr("typo_plugin.yaml:5"));
   EXPECT_THAT(result.output, HasSubstr("did you mean 'kf_cv'?"));
@@ -81,7 +86,8 @@ TEST(Cli, ConfigurationErrorsExitWithThreeAndNameTheLine) {
 
 TEST(Cli, RunPrintsTheMetricsAndWritesTheRunLog) {
   const std::string out = std::string(FORESIGHT_BINARY_DIR) + "/tests/cli_run";
-  const Result result = foresight("run " + kSource + "/tests/pipeline/configs/short_crossing.yaml --seed 2 --out " + out);
+  const Result result = foresight(
+      "run " + kSource + "/tests/pipeline/configs/short_crossing.yaml --seed 2 --out " + out);
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_THAT(result.output, HasSubstr("(seed 2)"));
   EXPECT_THAT(result.output, HasSubstr("forecast accuracy"));
@@ -104,9 +110,12 @@ TEST(Cli, BenchRunsASweepAndPrintsTheTotals) {
   std::filesystem::remove_all(out);
   const Result result = foresight("bench " + kSweepBench + " --jobs 2 --out " + out);
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_THAT(result.output, HasSubstr("48 runs (2 algorithms x 2 motions x 2 speeds x 2 noise x 3 seeds)"));
-  EXPECT_THAT(result.output, HasSubstr("bench: 48/48 runs done (100%)"));  // plain lines: not a terminal
-  EXPECT_THAT(result.output, testing::ContainsRegex("POF vs HOLD: [-+][0-9.]+ points of success on 24 paired seeds"));
+  EXPECT_THAT(result.output,
+              HasSubstr("48 runs (2 algorithms x 2 motions x 2 speeds x 2 noise x 3 seeds)"));
+  EXPECT_THAT(result.output,
+              HasSubstr("bench: 48/48 runs done (100%)"));  // plain lines: not a terminal
+  EXPECT_THAT(result.output, testing::ContainsRegex(
+                                 "POF vs HOLD: [-+][0-9.]+ points of success on 24 paired seeds"));
   for (const char* table : {"runs.csv", "timing.csv", "summary.csv", "summary.md", "pairs.csv"})
     EXPECT_TRUE(std::filesystem::exists(out + "/" + table)) << table;
   const Result again = foresight("bench " + kSweepBench + " --out " + out);
@@ -152,8 +161,8 @@ TEST(Cli, CtrlCStopsABenchAndKeepsItsFinishedRuns) {
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     const std::string bench = kSource + "/configs/bench/smoke.yaml";
-    execl(FORESIGHT_PROGRAM, FORESIGHT_PROGRAM, "bench", bench.c_str(), "--jobs", "1", "--out", out.c_str(),
-          static_cast<char*>(nullptr));
+    execl(FORESIGHT_PROGRAM, FORESIGHT_PROGRAM, "bench", bench.c_str(), "--jobs", "1", "--out",
+          out.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
   const auto journal_lines = [&out] {

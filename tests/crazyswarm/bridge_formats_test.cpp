@@ -28,8 +28,10 @@ std::string hex(const std::vector<std::uint8_t>& bytes) {
 /// The standard output of `code` run by python3 with examples/crazyswarm importable (-B: no
 /// bytecode files in the source tree).
 std::string python(const std::string& code) {
-  const std::string command = std::string(kPython) + " -B -c \"import sys; sys.path.insert(0, '" FORESIGHT_SOURCE_DIR
-                              "/examples/crazyswarm'); import bridge; " + code + "\"";
+  const std::string command = std::string(kPython) +
+                              " -B -c \"import sys; sys.path.insert(0, '" FORESIGHT_SOURCE_DIR
+                              "/examples/crazyswarm'); import bridge; " +
+                              code + "\"";
   std::FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return {};
   std::string output;
@@ -57,13 +59,16 @@ TEST_F(BridgeFormats, TheBridgeUnpacksTheSetpointAndEndDatagrams) {
   const std::string fields = python("print(repr(bridge.SETPOINT.unpack(bytes.fromhex('" +
                                     hex(crazyswarm::setpoint_packet(41, 3, setpoint)) + "'))))");
   EXPECT_EQ(fields,
-            "(b'FSP1', 41, 3, 1.25, -2.5, 0.125, 1.1, 0.5, -0.25, 0.0625, 1.5, 0.0, -0.75, 0.3, 0.01, -0.02, 0.3)\n");
-  EXPECT_EQ(python("print(repr(bridge.END.unpack(bytes.fromhex('" + hex(crazyswarm::end_packet(42, 3)) + "'))))"),
+            "(b'FSP1', 41, 3, 1.25, -2.5, 0.125, 1.1, 0.5, -0.25, 0.0625, 1.5, 0.0, -0.75, 0.3, "
+            "0.01, -0.02, 0.3)\n");
+  EXPECT_EQ(python("print(repr(bridge.END.unpack(bytes.fromhex('" +
+                   hex(crazyswarm::end_packet(42, 3)) + "'))))"),
             "(b'FSPE', 42, 3)\n");
 }
 
 TEST_F(BridgeFormats, TheMocapDatagramTheBridgePacksDecodes) {
-  const std::string packed = python("print(bridge.MOCAP.pack(b'FMC1', 7, 1234.5, 2, -1.25, 0.5, 1.75).hex())");
+  const std::string packed =
+      python("print(bridge.MOCAP.pack(b'FMC1', 7, 1234.5, 2, -1.25, 0.5, 1.75).hex())");
   ASSERT_EQ(packed.size(), 2 * udp_mocap::kMocapPacketBytes + 1) << packed;
   std::vector<std::uint8_t> bytes;
   for (std::size_t i = 0; i + 1 < packed.size(); i += 2)

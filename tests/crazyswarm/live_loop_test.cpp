@@ -81,16 +81,18 @@ struct ReceivedStream {
 /// Setpoint datagrams until the end datagram, or until none has come for 5 s.
 ReceivedStream receive_setpoints(udp::socket& socket) {
   ReceivedStream stream;
-  boost::asio::io_context& io = static_cast<boost::asio::io_context&>(socket.get_executor().context());
+  boost::asio::io_context& io =
+      static_cast<boost::asio::io_context&>(socket.get_executor().context());
   std::vector<std::uint8_t> buffer(2048);
   while (!stream.ended) {
     bool got = false;
     std::size_t size = 0;
     udp::endpoint sender;
-    socket.async_receive_from(boost::asio::buffer(buffer), sender, [&](const boost::system::error_code& error, std::size_t n) {
-      got = !error;
-      size = n;
-    });
+    socket.async_receive_from(boost::asio::buffer(buffer), sender,
+                              [&](const boost::system::error_code& error, std::size_t n) {
+                                got = !error;
+                                size = n;
+                              });
     io.restart();
     io.run_for(std::chrono::seconds(5));
     if (!got) {
@@ -115,7 +117,8 @@ ReceivedStream receive_setpoints(udp::socket& socket) {
 
 TEST(LiveLoop, MocapOverUdpReachesThePlannerAndTheStreamReachesTheBridge) {
   std::random_device device;
-  const auto scratch = std::filesystem::temp_directory_path() / ("foresight-live-loop-" + std::to_string(device()));
+  const auto scratch =
+      std::filesystem::temp_directory_path() / ("foresight-live-loop-" + std::to_string(device()));
   std::filesystem::create_directories(scratch);
 
   boost::asio::io_context io;
@@ -125,12 +128,18 @@ TEST(LiveLoop, MocapOverUdpReachesThePlannerAndTheStreamReachesTheBridge) {
   const std::string text =
       "clock: {mode: realtime, step: 0.01, max_duration: 1.0}\n"
       "planning: {latency: measured, budget: 0.05}\n"
-      "sensing: {plugin: udp_mocap, port: " + std::to_string(mocap_port) + ", agent_ids: [1]}\n"
-      "predictors:\n  pof: {plugin: kf_cv, initialisation: single_point, initial_velocity_sigma: 2.0}\n"
+      "sensing: {plugin: udp_mocap, port: " +
+      std::to_string(mocap_port) +
+      ", agent_ids: [1]}\n"
+      "predictors:\n  pof: {plugin: kf_cv, initialisation: single_point, initial_velocity_sigma: "
+      "2.0}\n"
       "planners:\n  straight: {plugin: direct, v_max: 1.0, a_max: 2.0}\n"
-      "outputs:\n  crazyswarm: {plugin: crazyswarm, mode: stream, bridge_host: 127.0.0.1, bridge_port: " +
-      std::to_string(bridge.local_endpoint().port()) + "}\n"
-      "agents:\n  - {name: cf1, start: [0, 0, 1], goal: [4, 0, 1], radius: 0.05, perception_range: 5.0, "
+      "outputs:\n  crazyswarm: {plugin: crazyswarm, mode: stream, bridge_host: 127.0.0.1, "
+      "bridge_port: " +
+      std::to_string(bridge.local_endpoint().port()) +
+      "}\n"
+      "agents:\n  - {name: cf1, start: [0, 0, 1], goal: [4, 0, 1], radius: 0.05, perception_range: "
+      "5.0, "
       "grace_period: 0.5, predictor: pof, planner: straight}\n";
   const PipelineSpec spec = parse_pipeline(text, "live_loop.yaml", scratch.string());
   PluginRegistry registry;

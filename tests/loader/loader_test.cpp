@@ -78,8 +78,9 @@ TEST(Loader, WrongAbiVersion) {
 
 TEST(Loader, MismatchedSdkTypeSizes) {
   const std::string message = load_error_of(fixture("broken", "wrong_sizes"));
-  EXPECT_THAT(message, HasSubstr("sizeof(Forecast) is " + std::to_string(sizeof(Forecast) + 8) +
-                                 " in the plugin and " + std::to_string(sizeof(Forecast)) + " here"));
+  EXPECT_THAT(message,
+              HasSubstr("sizeof(Forecast) is " + std::to_string(sizeof(Forecast) + 8) +
+                        " in the plugin and " + std::to_string(sizeof(Forecast)) + " here"));
 }
 
 TEST(Loader, UnresolvedSymbolFailsAtLoadTime) {
@@ -89,7 +90,8 @@ TEST(Loader, UnresolvedSymbolFailsAtLoadTime) {
 }
 
 TEST(Loader, DuplicateNameInOneManifest) {
-  EXPECT_THAT(load_error_of(fixture("broken", "duplicate_in_manifest")), HasSubstr("lists plugin 'same' twice"));
+  EXPECT_THAT(load_error_of(fixture("broken", "duplicate_in_manifest")),
+              HasSubstr("lists plugin 'same' twice"));
 }
 
 TEST(Loader, ScanRecordsBrokenLibrariesWithoutStopping) {
@@ -135,7 +137,8 @@ TEST(Loader, FactoryThatThrowsIsTranslated) {
     registry.create(PluginKind::predictor, "throwing_predictor");
     FAIL() << "no error from a throwing factory";
   } catch (const PluginError& error) {
-    EXPECT_THAT(error.what(), HasSubstr("predictor plugin 'throwing_predictor' failed in its factory"));
+    EXPECT_THAT(error.what(),
+                HasSubstr("predictor plugin 'throwing_predictor' failed in its factory"));
     EXPECT_THAT(error.what(), HasSubstr("constructor refuses to run"));
   }
 }
@@ -144,7 +147,8 @@ TEST(Loader, ConfigurationErrorFromAPluginIsRecognisedAtTheBoundary) {
   PluginRegistry registry;
   registry.scan({kFixtures + "/good"});
   auto planner = registry.create_as<Planner>("fixture_planner");
-  EXPECT_THROW(call_plugin("planner 'p'", "configure()", [&] { planner->configure(Params{}, PluginContext{}); }),
+  EXPECT_THROW(call_plugin("planner 'p'", "configure()",
+                           [&] { planner->configure(Params{}, PluginContext{}); }),
                PluginConfigurationError);
 }
 
@@ -175,7 +179,8 @@ TEST(Loader, LibraryOutlivesTheRegistryWhileAnInstanceLives) {
     registry.load_library(path);
     predictor = registry.create_as<Predictor>("fixture_predictor");
   }
-  ASSERT_TRUE(library_is_mapped(path)) << "the library was closed while an instance it made was alive";
+  ASSERT_TRUE(library_is_mapped(path))
+      << "the library was closed while an instance it made was alive";
   EXPECT_EQ(predictor->parameters().specs().size(), 1u);  // plugin code still callable
   predictor.reset();
   EXPECT_FALSE(library_is_mapped(path)) << "the library stayed loaded after its last instance";

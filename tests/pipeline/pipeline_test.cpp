@@ -1,5 +1,7 @@
 // Pipelines end to end, in process: the built-in plugins loaded through the loader, a run through
 // the run loop, the run log written; determinism; paired seeds; the host's side of the commit.
+#include "runtime/pipeline.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -10,7 +12,6 @@
 
 #include "config/pipeline_spec.hpp"
 #include "loader/plugin_registry.hpp"
-#include "runtime/pipeline.hpp"
 #include "runtime/run_loop.hpp"
 
 namespace foresight {
@@ -59,12 +60,16 @@ class PipelineTest : public ::testing::Test {
 
   /// A one-agent pipeline flying 10 m with `planner` from the fixture library.
   PipelineSpec with_planner(const std::string& planner) const {
-    const std::string text = "clock: {step: 0.01, max_duration: 2}\n"
-                             "world:\n  layout: {count: 1, motion: straight, speed: 1.0}\n"
-                             "sensing: {plugin: sim_mocap}\n"
-                             "predictors:\n  pof: {plugin: kf_cv}\n"
-                             "planners:\n  p: {plugin: " + planner + "}\n"
-                             "agents:\n  - {name: uav0, start: [0, 0, 1], goal: [10, 0, 1], predictor: pof, planner: p}\n";
+    const std::string text =
+        "clock: {step: 0.01, max_duration: 2}\n"
+        "world:\n  layout: {count: 1, motion: straight, speed: 1.0}\n"
+        "sensing: {plugin: sim_mocap}\n"
+        "predictors:\n  pof: {plugin: kf_cv}\n"
+        "planners:\n  p: {plugin: " +
+        planner +
+        "}\n"
+        "agents:\n  - {name: uav0, start: [0, 0, 1], goal: [10, 0, 1], predictor: pof, planner: "
+        "p}\n";
     return parse_pipeline(text, "inline.yaml", scratch_.string());
   }
 
@@ -73,7 +78,8 @@ class PipelineTest : public ::testing::Test {
 };
 
 TEST_F(PipelineTest, DefaultScenarioFliesToTheGoalWithForecasts) {
-  const PipelineSpec spec = load_pipeline(std::string(FORESIGHT_SOURCE_DIR) + "/configs/default.yaml");
+  const PipelineSpec spec =
+      load_pipeline(std::string(FORESIGHT_SOURCE_DIR) + "/configs/default.yaml");
   const RunMetrics metrics = run(spec, 1, "default");
   ASSERT_EQ(metrics.agents.size(), 1u);
   const AgentMetrics& agent = metrics.agents[0];
@@ -86,7 +92,8 @@ TEST_F(PipelineTest, DefaultScenarioFliesToTheGoalWithForecasts) {
   // MADER keeps its committed plan when a replan finds nothing; some replans among crossing
   // obstacles do, but most must succeed for the agent to cruise.
   EXPECT_LT(agent.replan_failures, agent.replans / 4);
-  EXPECT_GE(metrics.tracking.tracks_created, 5u) << "every obstacle crosses the route, so each is perceived";
+  EXPECT_GE(metrics.tracking.tracks_created, 5u)
+      << "every obstacle crosses the route, so each is perceived";
   ASSERT_FALSE(metrics.forecast.samples.empty());
   EXPECT_GT(metrics.forecast.samples[0], 0u);
   EXPECT_TRUE(std::isfinite(metrics.forecast.rmse[0]));
@@ -169,7 +176,8 @@ TEST_F(PipelineTest, RealTimeClockNeverRunsAheadOfTheWallClock) {
   spec.planning.latency = PlanningSpec::Latency::measured;
   const auto start = std::chrono::steady_clock::now();
   const RunMetrics metrics = run(spec, 1, "realtime");
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // A lower bound only: sleeping never ends early, whatever the machine's load.
   EXPECT_GE(wall, metrics.duration);
   EXPECT_NEAR(metrics.duration, 0.3, 1e-9);
@@ -218,7 +226,8 @@ TEST_P(HostRefusesTest, TheCommittedTrajectoryStaysAndEveryReplanCountsAsFailed)
 INSTANTIATE_TEST_SUITE_P(Misbehaving, HostRefusesTest,
                          ::testing::Values(Misbehaviour{"teleporting_planner", "discontinuous"},
                                            Misbehaviour{"late_planner", "late"},
-                                           Misbehaviour{"second_thoughts_planner", "changed its mind"},
+                                           Misbehaviour{"second_thoughts_planner",
+                                                        "changed its mind"},
                                            Misbehaviour{"throwing_planner", "solver exploded"}),
                          [](const auto& test) { return std::string(test.param.planner); });
 

@@ -26,27 +26,33 @@ std::string crossing_pipeline(double speed) {
   return "clock: {mode: sim, step: 0.01, max_duration: 40}\n"
          "planning: {latency: fixed, fixed_latency: 0.05, budget: 60}\n"
          "world:\n"
-         "  layout: {count: 5, motion: straight, speed: " + std::to_string(speed) +
+         "  layout: {count: 5, motion: straight, speed: " +
+         std::to_string(speed) +
          ", size: [0.3, 0.3, 0.3], nominal_speed: 8.0, nominal_acceleration: 20.0}\n"
          "sensing: {plugin: sim_mocap, rate: 100, noise: none}\n"
          "predictors:\n  oracle: {plugin: oracle}\n"
          "planners:\n  ego: {plugin: ego, max_vel: 10, max_acc: 20}\n"
-         "agents:\n  - {name: uav0, start: [0, 0, 1], goal: [90, 0, 1], radius: 0.15, perception_range: 10.0, "
+         "agents:\n  - {name: uav0, start: [0, 0, 1], goal: [90, 0, 1], radius: 0.15, "
+         "perception_range: 10.0, "
          "replan_period: 0.1, predictor: oracle, planner: ego}\n";
 }
 
 class EgoScenarios : public ScenarioSuite {};
 
-class OracleEgoPassesCrossingObstacles : public EgoScenarios, public ::testing::WithParamInterface<double> {};
+class OracleEgoPassesCrossingObstacles : public EgoScenarios,
+                                         public ::testing::WithParamInterface<double> {};
 
 TEST_P(OracleEgoPassesCrossingObstacles, InAtLeast90PercentOf20Runs) {
   const Tally tally = run_seeds(crossing_pipeline(GetParam()), kRunsPerCell, kEgoLimits);
   EXPECT_LE(tally.failures(), 2) << "failed seeds: " << tally.failed();  // >= 90% of 20
-  EXPECT_LE(tally.worst_limit_excess, kFeasibilityTolerance) << "a committed trajectory broke v_max or a_max";
+  EXPECT_LE(tally.worst_limit_excess, kFeasibilityTolerance)
+      << "a committed trajectory broke v_max or a_max";
 }
 
-INSTANTIATE_TEST_SUITE_P(OneAndThreeMetresPerSecond, OracleEgoPassesCrossingObstacles, ::testing::Values(1.0, 3.0),
-                         [](const auto& test) { return std::to_string(static_cast<int>(test.param)) + "ms"; });
+INSTANTIATE_TEST_SUITE_P(OneAndThreeMetresPerSecond, OracleEgoPassesCrossingObstacles,
+                         ::testing::Values(1.0, 3.0), [](const auto& test) {
+                           return std::to_string(static_cast<int>(test.param)) + "ms";
+                         });
 
 }  // namespace
 }  // namespace foresight

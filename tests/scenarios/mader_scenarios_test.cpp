@@ -21,32 +21,41 @@ using scenario_testing::Tally;
 
 constexpr int kRunsPerCell = 20;
 // The paper's simulation limits, as in the pipelines below.
-const KinematicLimits kPaperLimits{Vec3::Constant(10.0), Vec3::Constant(20.0), Vec3::Constant(30.0)};
+const KinematicLimits kPaperLimits{Vec3::Constant(10.0), Vec3::Constant(20.0),
+                                   Vec3::Constant(30.0)};
 // The circle swap's own limits.
-const KinematicLimits kCircleLimits{Vec3::Constant(2.5), Vec3(30.0, 30.0, 9.6), Vec3::Constant(30.0)};
+const KinematicLimits kCircleLimits{Vec3::Constant(2.5), Vec3(30.0, 30.0, 9.6),
+                                    Vec3::Constant(30.0)};
 
-std::string single_agent_pipeline(const std::string& motion, double speed, const std::string& predictor) {
+std::string single_agent_pipeline(const std::string& motion, double speed,
+                                  const std::string& predictor) {
   return "clock: {mode: sim, step: 0.01, max_duration: 40}\n"
          "planning: {latency: fixed, fixed_latency: 0.05, budget: 0.5}\n"
          "world:\n"
-         "  layout: {count: 5, motion: " + motion + ", speed: " + std::to_string(speed) +
+         "  layout: {count: 5, motion: " +
+         motion + ", speed: " + std::to_string(speed) +
          ", nominal_speed: 8.0, nominal_acceleration: 20.0}\n"
          "sensing: {plugin: sim_mocap, rate: 100, noise: isotropic, sigma: 0.1}\n"
-         "predictors:\n  forecast: {plugin: " + predictor + "}\n"
-         "planners:\n  mader: {plugin: mader, v_max: [10, 10, 10], a_max: [20, 20, 20], j_max: [30, 30, 30], "
+         "predictors:\n  forecast: {plugin: " +
+         predictor +
+         "}\n"
+         "planners:\n  mader: {plugin: mader, v_max: [10, 10, 10], a_max: [20, 20, 20], j_max: "
+         "[30, 30, 30], "
          "planning_radius: 10, factor_alloc: 1.5, separation_pieces: 4, uncertainty_cap: 0.05}\n"
          "agents:\n  - {name: uav0, start: [0, 0, 1], goal: [90, 0, 1], perception_range: 10.0, "
          "predictor: forecast, planner: mader}\n";
 }
 
 std::string circle_swap_pipeline(int agents, double radius) {
-  std::string text = "clock: {mode: sim, step: 0.01, max_duration: 30}\n"
-                     "planning: {latency: fixed, fixed_latency: 0.05, budget: 0.5}\n"
-                     "world: {obstacles: []}\n"
-                     "sensing: {plugin: sim_mocap}\n"
-                     "predictors:\n  none: {plugin: hold_last}\n"
-                     "planners:\n  mader: {plugin: mader, v_max: [2.5, 2.5, 2.5], a_max: [30, 30, 9.6], j_max: [30, 30, 30]}\n"
-                     "agents:\n";
+  std::string text =
+      "clock: {mode: sim, step: 0.01, max_duration: 30}\n"
+      "planning: {latency: fixed, fixed_latency: 0.05, budget: 0.5}\n"
+      "world: {obstacles: []}\n"
+      "sensing: {plugin: sim_mocap}\n"
+      "predictors:\n  none: {plugin: hold_last}\n"
+      "planners:\n  mader: {plugin: mader, v_max: [2.5, 2.5, 2.5], a_max: [30, 30, 9.6], j_max: "
+      "[30, 30, 30]}\n"
+      "agents:\n";
   for (int i = 0; i < agents; ++i) {
     const double angle = 2.0 * M_PI * i / agents;
     const Vec3 start(radius * std::cos(angle), radius * std::sin(angle), 1.0);
@@ -64,20 +73,26 @@ struct Cell {
   double speed;
 };
 
-class OracleMaderPassesCrossingObstacles : public MaderScenarios, public ::testing::WithParamInterface<Cell> {};
+class OracleMaderPassesCrossingObstacles : public MaderScenarios,
+                                           public ::testing::WithParamInterface<Cell> {};
 
 TEST_P(OracleMaderPassesCrossingObstacles, InAtLeast95PercentOf20Runs) {
-  const Tally tally = run_seeds(single_agent_pipeline(GetParam().motion, GetParam().speed, "oracle"), kRunsPerCell, kPaperLimits);
+  const Tally tally =
+      run_seeds(single_agent_pipeline(GetParam().motion, GetParam().speed, "oracle"), kRunsPerCell,
+                kPaperLimits);
   EXPECT_LE(tally.failures(), 1) << "failed seeds: " << tally.failed();  // >= 95% of 20
   EXPECT_LE(tally.worst_limit_excess, 1e-5) << "a committed trajectory broke v_max, a_max or j_max";
 }
 
 INSTANTIATE_TEST_SUITE_P(
     FourMotionsThreeSpeeds, OracleMaderPassesCrossingObstacles,
-    ::testing::Values(Cell{"straight", 1}, Cell{"straight", 3}, Cell{"straight", 5}, Cell{"sinusoid", 1},
-                      Cell{"sinusoid", 3}, Cell{"sinusoid", 5}, Cell{"vertical_wave", 1}, Cell{"vertical_wave", 3},
-                      Cell{"vertical_wave", 5}, Cell{"trefoil", 1}, Cell{"trefoil", 3}, Cell{"trefoil", 5}),
-    [](const auto& test) { return std::string(test.param.motion) + "_" + std::to_string(int(test.param.speed)) + "ms"; });
+    ::testing::Values(Cell{"straight", 1}, Cell{"straight", 3}, Cell{"straight", 5},
+                      Cell{"sinusoid", 1}, Cell{"sinusoid", 3}, Cell{"sinusoid", 5},
+                      Cell{"vertical_wave", 1}, Cell{"vertical_wave", 3}, Cell{"vertical_wave", 5},
+                      Cell{"trefoil", 1}, Cell{"trefoil", 3}, Cell{"trefoil", 5}),
+    [](const auto& test) {
+      return std::string(test.param.motion) + "_" + std::to_string(int(test.param.speed)) + "ms";
+    });
 
 // The pipelines plan as configs/default.yaml: four collision intervals a segment
 // (separation_pieces 4) and the uncertainty retries down to 0.05 m. With MADER's one interval a
@@ -86,12 +101,15 @@ INSTANTIATE_TEST_SUITE_P(
 // "Collision intervals"). Under AddressSanitizer only the first seeds run
 // (seeds_to_run): too few to rank the two, so there the runs check memory and the limits only.
 TEST_F(MaderScenarios, PofMaderBeatsMaderOnTheSinusoidAt5MetresPerSecond) {
-  const Tally pof = run_seeds(single_agent_pipeline("sinusoid", 5.0, "kf_cv, initialisation: single_point"), kRunsPerCell, kPaperLimits);
-  const Tally mader = run_seeds(single_agent_pipeline("sinusoid", 5.0, "hold_last"), kRunsPerCell, kPaperLimits);
+  const Tally pof =
+      run_seeds(single_agent_pipeline("sinusoid", 5.0, "kf_cv, initialisation: single_point"),
+                kRunsPerCell, kPaperLimits);
+  const Tally mader =
+      run_seeds(single_agent_pipeline("sinusoid", 5.0, "hold_last"), kRunsPerCell, kPaperLimits);
   if (pof.runs == kRunsPerCell) {
-    EXPECT_GT(pof.successes, mader.successes) << "POF+MADER " << pof.successes << "/20 (failed: " << pof.failed()
-                                              << "), MADER " << mader.successes << "/20 (failed: " << mader.failed()
-                                              << ")";
+    EXPECT_GT(pof.successes, mader.successes)
+        << "POF+MADER " << pof.successes << "/20 (failed: " << pof.failed() << "), MADER "
+        << mader.successes << "/20 (failed: " << mader.failed() << ")";
   }
   EXPECT_LE(std::max(pof.worst_limit_excess, mader.worst_limit_excess), 1e-5);
 }

@@ -38,8 +38,9 @@ class LimitWatcher final : public Output {
     const Trajectory& t = plan.trajectory;
     for (double time = t.start_time(); time <= t.end_time(); time += 0.005) {
       const TrajectoryPoint p = t.at(time);
-      worst_ = std::max({worst_, excess(p.velocity, limits_.velocity),
-                         excess(p.acceleration, limits_.acceleration), excess(p.jerk, limits_.jerk)});
+      worst_ =
+          std::max({worst_, excess(p.velocity, limits_.velocity),
+                    excess(p.acceleration, limits_.acceleration), excess(p.jerk, limits_.jerk)});
     }
   }
   double worst() const { return worst_; }
@@ -105,8 +106,10 @@ class ScenarioSuite : public ::testing::Test {
       auto watcher = std::make_shared<LimitWatcher>(limits);
       pipeline.outputs.push_back({"limit watcher", nullptr, watcher});
       const RunMetrics metrics = run_pipeline(pipeline);
-      if (metrics.success) ++tally.successes;
-      else tally.failed_seeds.push_back(options.seed.value());
+      if (metrics.success)
+        ++tally.successes;
+      else
+        tally.failed_seeds.push_back(options.seed.value());
       for (const AgentMetrics& agent : metrics.agents)
         tally.collisions += agent.obstacle_collisions + agent.agent_collisions;
       tally.worst_limit_excess = std::max(tally.worst_limit_excess, watcher->worst());

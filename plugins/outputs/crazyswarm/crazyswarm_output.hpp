@@ -23,11 +23,10 @@
 
 #include <cstdint>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "firmware_limits.hpp"
 #include "foresight/output.hpp"
@@ -59,7 +58,9 @@ class CrazyswarmOutput final : public Output {
 
   std::string directory() const { return directory_; }
   /// The agent's trajectory as committed so far (its flown trajectory).
-  const Trajectory& flown(AgentIndex agent) const { return agents_.at(static_cast<std::size_t>(agent)).flown; }
+  const Trajectory& flown(AgentIndex agent) const {
+    return agents_.at(static_cast<std::size_t>(agent)).flown;
+  }
 
  private:
   struct AgentFlight {
@@ -74,7 +75,8 @@ class CrazyswarmOutput final : public Output {
   void stream_until(AgentFlight& flight, double now);
   void check_inside_arena(const AgentFlight& flight, const Vec3& position, double time) const;
   void check_flight_inside_arena(const AgentFlight& flight) const;
-  nlohmann::json write_upload(const AgentFlight& flight) const;  ///< the agent's upload_plan.json entry
+  nlohmann::json write_upload(
+      const AgentFlight& flight) const;  ///< the agent's upload_plan.json entry
   void write_file(const std::string& relative, const std::string& text) const;
 
   bool upload_ = true;

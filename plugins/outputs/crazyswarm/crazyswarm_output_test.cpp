@@ -11,8 +11,8 @@
 namespace foresight::crazyswarm {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::Cubic;
+using ::testing::HasSubstr;
 
 std::vector<std::vector<double>> setpoint_rows(const std::filesystem::path& csv) {
   std::vector<std::vector<double>> rows;
@@ -47,7 +47,8 @@ TEST(CrazyswarmOutput, TheFlownTrajectoryIsTheHostsSplice) {
   output->on_plan(record);
   const Trajectory expected = Trajectory::hold(0.0, start).spliced(0.05, first);
   ASSERT_EQ(output->flown(0).pieces().size(), expected.pieces().size());
-  for (double t = 0.0; t < 1.6; t += 0.05) EXPECT_EQ(output->flown(0).position(t), expected.position(t));
+  for (double t = 0.0; t < 1.6; t += 0.05)
+    EXPECT_EQ(output->flown(0).position(t), expected.position(t));
 }
 
 TEST(CrazyswarmOutput, StreamsAtTheConfiguredRateWithoutGapsAndWritesTheUploadFiles) {
@@ -61,9 +62,12 @@ TEST(CrazyswarmOutput, StreamsAtTheConfiguredRateWithoutGapsAndWritesTheUploadFi
   const auto rows = setpoint_rows(directory / "cf1/setpoints.csv");
   ASSERT_EQ(rows.size(), 76u) << "25 Hz over [0, 3] s";
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    EXPECT_DOUBLE_EQ(rows[i][0], static_cast<double>(i) / 25.0) << "on the grid k / rate: no gap, no drift";
+    EXPECT_DOUBLE_EQ(rows[i][0], static_cast<double>(i) / 25.0)
+        << "on the grid k / rate: no gap, no drift";
     const double t = rows[i][0];
-    const Vec3 expected = t < 0.05 ? cubic.position(0.05) : t > 2.05 ? cubic.position(2.05) : cubic.position(t);
+    const Vec3 expected = t < 0.05   ? cubic.position(0.05)
+                          : t > 2.05 ? cubic.position(2.05)
+                                     : cubic.position(t);
     EXPECT_NEAR(rows[i][1], expected.x(), 1e-12);
     EXPECT_NEAR(rows[i][2], expected.y(), 1e-12);
     if (t > 0.05 && t < 2.05) {
@@ -71,7 +75,8 @@ TEST(CrazyswarmOutput, StreamsAtTheConfiguredRateWithoutGapsAndWritesTheUploadFi
     }
   }
 
-  const nlohmann::json plan_json = nlohmann::json::parse(testing::read_text(directory / "upload_plan.json"));
+  const nlohmann::json plan_json =
+      nlohmann::json::parse(testing::read_text(directory / "upload_plan.json"));
   EXPECT_EQ(plan_json["firmware"]["memory_bytes"], 4096);
   const auto& agent = plan_json["agents"].at(0);
   EXPECT_EQ(agent["agent"], "cf1");
@@ -81,8 +86,8 @@ TEST(CrazyswarmOutput, StreamsAtTheConfiguredRateWithoutGapsAndWritesTheUploadFi
   EXPECT_EQ(segment["piece_offset"], 0);
   EXPECT_EQ(segment["relative"], false);
   EXPECT_EQ(segment["pieces"], 5) << "the rest until 0.05 s, then the plan's 4 pieces";
-  const testing::CsvFile csv =
-      testing::read_uav_trajectory_csv(testing::read_text(directory / segment["file"].get<std::string>()));
+  const testing::CsvFile csv = testing::read_uav_trajectory_csv(
+      testing::read_text(directory / segment["file"].get<std::string>()));
   EXPECT_EQ(csv.pieces.size(), 5u);
   EXPECT_NEAR(csv.duration(), segment["duration"].get<double>(), 1e-12);
 
@@ -101,7 +106,8 @@ TEST(CrazyswarmOutput, ALongFlightIsSegmentedUnderTheConfiguredLimits) {
                                                             {"trajectory_ids", std::int64_t{10}}});
   const Cubic cubic = Cubic::from_rest(0.05);
   testing::fly(*output, cubic.position(0.05), testing::cubic_in_pieces(cubic, 0.05, 20, 0.1), 2.1);
-  const nlohmann::json plan = nlohmann::json::parse(testing::read_text(scratch.path() / "crazyswarm/upload_plan.json"));
+  const nlohmann::json plan =
+      nlohmann::json::parse(testing::read_text(scratch.path() / "crazyswarm/upload_plan.json"));
   const auto& segments = plan["agents"][0]["segments"];
   ASSERT_EQ(segments.size(), 5u) << "21 pieces in halves of 5: 5 5 5 4 2";
   int pieces = 0;
@@ -112,19 +118,26 @@ TEST(CrazyswarmOutput, ALongFlightIsSegmentedUnderTheConfiguredLimits) {
     pieces += segment["pieces"].get<int>();
   }
   EXPECT_EQ(pieces, 21);
-  EXPECT_FALSE(std::filesystem::exists(scratch.path() / "crazyswarm/cf1/setpoints.csv")) << "mode upload";
+  EXPECT_FALSE(std::filesystem::exists(scratch.path() / "crazyswarm/cf1/setpoints.csv"))
+      << "mode upload";
 }
 
 TEST(CrazyswarmOutput, AFlightLeavingTheArenaIsRefused) {
   testing::ScratchDirectory scratch;
-  auto output = testing::configured_output(scratch.path(), {{"mode", std::string("upload")},
-                                                            {"arena_min", std::vector<double>{-1.0, -1.0, 0.0}},
-                                                            {"arena_max", std::vector<double>{1.2, 1.0, 2.0}}});
+  auto output = testing::configured_output(scratch.path(),
+                                           {{"mode", std::string("upload")},
+                                            {"arena_min", std::vector<double>{-1.0, -1.0, 0.0}},
+                                            {"arena_max", std::vector<double>{1.2, 1.0, 2.0}}});
   // x = 0.5 + 0.08 (t - 0.05)^3 reaches 1.15 = 1.2 - radius at t = 2.060 s: the 0.01 s check
   // finds it at 2.070 s.
   const Cubic cubic = Cubic::from_rest(0.05);
-  EXPECT_THAT([&] { testing::fly(*output, cubic.position(0.05), testing::cubic_in_pieces(cubic, 0.05, 4, 0.6), 2.5); },
-              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("cf1 leaves the arena at t = 2.070 s: x = 1.15")));
+  EXPECT_THAT(
+      [&] {
+        testing::fly(*output, cubic.position(0.05), testing::cubic_in_pieces(cubic, 0.05, 4, 0.6),
+                     2.5);
+      },
+      ::testing::ThrowsMessage<std::runtime_error>(
+          HasSubstr("cf1 leaves the arena at t = 2.070 s: x = 1.15")));
 }
 
 TEST(CrazyswarmOutput, ASetpointOutsideTheInt16RangeStopsTheStream) {
@@ -132,23 +145,34 @@ TEST(CrazyswarmOutput, ASetpointOutsideTheInt16RangeStopsTheStream) {
   auto output = testing::configured_output(scratch.path(), {{"mode", std::string("stream")}});
   Cubic fast;
   fast.c1 = Vec3(40.0, 0.0, 0.0);
-  EXPECT_THAT([&] { testing::fly(*output, fast.position(0.05), testing::cubic_in_pieces(fast, 0.05, 2, 0.5), 1.0); },
-              ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("velocity x = 39.99")));
+  EXPECT_THAT(
+      [&] {
+        testing::fly(*output, fast.position(0.05), testing::cubic_in_pieces(fast, 0.05, 2, 0.5),
+                     1.0);
+      },
+      ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("velocity x = 39.99")));
 }
 
 TEST(CrazyswarmOutput, InconsistentParametersAreConfigurationErrors) {
   testing::ScratchDirectory scratch;
-  EXPECT_THAT([&] { testing::configured_output(scratch.path(), {{"arena_min", std::vector<double>{0, 0, 0}}}); },
-              ::testing::ThrowsMessage<ConfigurationError>(HasSubstr("arena_min and arena_max must be given together")));
-  EXPECT_THAT([&] {
-    testing::configured_output(scratch.path(), {{"arena_min", std::vector<double>{0, 0, 0}},
-                                                {"arena_max", std::vector<double>{1, 0, 1}}});
-  },
-              ::testing::ThrowsMessage<ConfigurationError>(HasSubstr("axis y")));
-  EXPECT_THAT([&] {
-    testing::configured_output(scratch.path(), {{"mode", std::string("upload")}, {"bridge_host", std::string("localhost")}});
-  },
-              ::testing::ThrowsMessage<ConfigurationError>(HasSubstr("mode upload")));
+  EXPECT_THAT(
+      [&] {
+        testing::configured_output(scratch.path(), {{"arena_min", std::vector<double>{0, 0, 0}}});
+      },
+      ::testing::ThrowsMessage<ConfigurationError>(
+          HasSubstr("arena_min and arena_max must be given together")));
+  EXPECT_THAT(
+      [&] {
+        testing::configured_output(scratch.path(), {{"arena_min", std::vector<double>{0, 0, 0}},
+                                                    {"arena_max", std::vector<double>{1, 0, 1}}});
+      },
+      ::testing::ThrowsMessage<ConfigurationError>(HasSubstr("axis y")));
+  EXPECT_THAT(
+      [&] {
+        testing::configured_output(scratch.path(), {{"mode", std::string("upload")},
+                                                    {"bridge_host", std::string("localhost")}});
+      },
+      ::testing::ThrowsMessage<ConfigurationError>(HasSubstr("mode upload")));
   std::vector<ParamIssue> issues;
   EXPECT_FALSE(resolve(CrazyswarmOutput().parameters(), {{"stream_rate", 5.0}}, &issues));
 }

@@ -105,7 +105,8 @@ struct CsvFile {
   double value(double t, int axis, int order) const {
     double start = 0.0;
     for (const CsvPiece& piece : pieces) {
-      if (t <= start + piece.duration || &piece == &pieces.back()) return piece.value(axis, t - start, order);
+      if (t <= start + piece.duration || &piece == &pieces.back())
+        return piece.value(axis, t - start, order);
       start += piece.duration;
     }
     throw std::logic_error("an empty CSV");
@@ -127,7 +128,8 @@ inline CsvFile read_uav_trajectory_csv(const std::string& text) {
     CsvPiece piece;
     piece.duration = values[0];
     for (int axis = 0; axis < 4; ++axis)
-      for (int k = 0; k < 8; ++k) piece.coefficients[axis][k] = values[static_cast<std::size_t>(1 + 8 * axis + k)];
+      for (int k = 0; k < 8; ++k)
+        piece.coefficients[axis][k] = values[static_cast<std::size_t>(1 + 8 * axis + k)];
     file.pieces.push_back(piece);
   }
   return file;
@@ -145,7 +147,8 @@ class ScratchDirectory {
  public:
   ScratchDirectory() {
     std::random_device device;
-    path_ = std::filesystem::temp_directory_path() / ("foresight-crazyswarm-" + std::to_string(device()));
+    path_ = std::filesystem::temp_directory_path() /
+            ("foresight-crazyswarm-" + std::to_string(device()));
     std::filesystem::create_directories(path_);
   }
   ~ScratchDirectory() {
@@ -161,8 +164,8 @@ class ScratchDirectory {
 };
 
 /// A configured, activated `crazyswarm` output writing under `directory`.
-inline std::unique_ptr<CrazyswarmOutput> configured_output(const std::filesystem::path& directory,
-                                                           const std::map<std::string, ParamValue>& given) {
+inline std::unique_ptr<CrazyswarmOutput> configured_output(
+    const std::filesystem::path& directory, const std::map<std::string, ParamValue>& given) {
   auto output = std::make_unique<CrazyswarmOutput>();
   std::vector<ParamIssue> issues;
   const std::optional<Params> params = resolve(output->parameters(), given, &issues);

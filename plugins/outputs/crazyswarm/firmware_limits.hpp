@@ -14,7 +14,8 @@ namespace foresight::crazyswarm {
 
 constexpr int kPolynomialCoefficients = 8;  ///< degree 7, ascending powers
 constexpr int kRawPieceBytes = 4 * (4 * kPolynomialCoefficients + 1);  ///< 132
-constexpr double kInt16PackingLimit = 32.767;  ///< m, m/s, m/s^2, rad/s once packed as int16 milli-units
+constexpr double kInt16PackingLimit =
+    32.767;  ///< m, m/s, m/s^2, rad/s once packed as int16 milli-units
 
 struct FirmwareLimits {
   std::int64_t memory_bytes = 4096;

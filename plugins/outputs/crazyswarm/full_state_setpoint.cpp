@@ -26,16 +26,18 @@ Vec3 body_rates(const TrajectoryPoint& point) {
   const Vec3 x_body = y_body.cross(z_body);
   const Vec3 z_body_rate = (point.jerk - z_body.dot(point.jerk) * z_body) / thrust_norm;
   const Vec3 normal_rate = z_body_rate.cross(x_heading) + z_body.cross(heading_rate);
-  // omega_z = y_b . d(x_b)/dt = -d(y_b)/dt . x_b, and d(y_b)/dt . x_b = d(normal)/dt . x_b / |normal|.
-  return {-z_body_rate.dot(y_body), z_body_rate.dot(x_body), -normal_rate.dot(x_body) / normal_norm};
+  // omega_z = y_b . d(x_b)/dt = -d(y_b)/dt . x_b, and d(y_b)/dt . x_b = d(normal)/dt . x_b /
+  // |normal|.
+  return {-z_body_rate.dot(y_body), z_body_rate.dot(x_body),
+          -normal_rate.dot(x_body) / normal_norm};
 }
 
 std::string vector_problem(const char* name, const Vec3& value, const char* unit) {
   static const char* axes[] = {"x", "y", "z"};
   for (int axis = 0; axis < 3; ++axis)
     if (!(std::abs(value(axis)) <= kInt16PackingLimit))
-      return fmt::format("{} {} = {} {} is outside the firmware's int16 packing range +-{} {}", name, axes[axis],
-                         value(axis), unit, kInt16PackingLimit, unit);
+      return fmt::format("{} {} = {} {} is outside the firmware's int16 packing range +-{} {}",
+                         name, axes[axis], value(axis), unit, kInt16PackingLimit, unit);
   return {};
 }
 
@@ -58,19 +60,22 @@ std::string int16_range_problem(const FullStateSetpoint& setpoint) {
                               vector_problem("velocity", setpoint.velocity, "m/s"),
                               vector_problem("acceleration", setpoint.acceleration, "m/s^2"),
                               vector_problem("angular rate", setpoint.omega, "rad/s")})
-    if (!problem.empty()) return fmt::format("setpoint at t = {:.3f} s: {}", setpoint.time, problem);
-  if (!std::isfinite(setpoint.yaw)) return fmt::format("setpoint at t = {:.3f} s: yaw is not finite", setpoint.time);
+    if (!problem.empty())
+      return fmt::format("setpoint at t = {:.3f} s: {}", setpoint.time, problem);
+  if (!std::isfinite(setpoint.yaw))
+    return fmt::format("setpoint at t = {:.3f} s: yaw is not finite", setpoint.time);
   return {};
 }
 
 std::string setpoint_csv_header() { return "t,x,y,z,vx,vy,vz,ax,ay,az,yaw,wx,wy,wz"; }
 
 std::string setpoint_csv_row(const FullStateSetpoint& s) {
-  return fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
-                     "{:.17g},{:.17g},{:.17g}",
-                     s.time, s.position.x(), s.position.y(), s.position.z(), s.velocity.x(), s.velocity.y(),
-                     s.velocity.z(), s.acceleration.x(), s.acceleration.y(), s.acceleration.z(), s.yaw, s.omega.x(),
-                     s.omega.y(), s.omega.z());
+  return fmt::format(
+      "{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
+      "{:.17g},{:.17g},{:.17g}",
+      s.time, s.position.x(), s.position.y(), s.position.z(), s.velocity.x(), s.velocity.y(),
+      s.velocity.z(), s.acceleration.x(), s.acceleration.y(), s.acceleration.z(), s.yaw,
+      s.omega.x(), s.omega.y(), s.omega.z());
 }
 
 }  // namespace foresight::crazyswarm

@@ -2,9 +2,9 @@
 // cmdFullState(pos, vel, acc, yaw, omega) streams.
 //
 // omega is the body angular rate of the frame that differential flatness gives for the trajectory
-// (as uav_trajectory.py and the firmware's poly4d_eval build it): thrust direction z_b = (a + g z) /
-// |a + g z| with g = 9.81, heading x_c = (cos yaw, sin yaw, 0), y_b = z_b x x_c / |.|, x_b = y_b x
-// z_b. With dz_b/dt = (j - (z_b . j) z_b) / |a + g z|: omega_x = -dz_b/dt . y_b, omega_y =
+// (as uav_trajectory.py and the firmware's poly4d_eval build it): thrust direction z_b = (a + g z)
+// / |a + g z| with g = 9.81, heading x_c = (cos yaw, sin yaw, 0), y_b = z_b x x_c / |.|, x_b = y_b
+// x z_b. With dz_b/dt = (j - (z_b . j) z_b) / |a + g z|: omega_x = -dz_b/dt . y_b, omega_y =
 // dz_b/dt . x_b, and omega_z = -dy_b/dt . x_b exactly. uav_trajectory.py's omega_z = z_b.z *
 // yaw_rate drops the part that comes from the heading turning while the thrust is tilted; the two
 // agree when the thrust is vertical.

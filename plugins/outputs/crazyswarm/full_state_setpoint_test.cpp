@@ -1,11 +1,11 @@
 // Full-state setpoints: flatness body rates against closed forms and a numerical derivative of the
 // body frame, and the int16 packing range.
+#include "full_state_setpoint.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-
-#include "full_state_setpoint.hpp"
 
 namespace foresight::crazyswarm {
 namespace {
@@ -13,8 +13,8 @@ namespace {
 using ::testing::HasSubstr;
 
 /// A single piece trajectory from the coefficients of x, y, z (columns: powers) and yaw.
-Trajectory one_piece(const Eigen::Matrix<double, 3, 8>& position, const Eigen::Matrix<double, 1, 8>& yaw,
-                     double duration) {
+Trajectory one_piece(const Eigen::Matrix<double, 3, 8>& position,
+                     const Eigen::Matrix<double, 1, 8>& yaw, double duration) {
   TrajectoryPiece piece;
   piece.duration = duration;
   piece.position = position;
@@ -57,12 +57,13 @@ TEST(FullStateSetpoint, BodyRatesAreTheDerivativeOfTheBodyFrame) {
   for (double t : {0.3, 0.9, 1.6}) {
     const double h = 1e-5;
     // R^T dR/dt is the skew matrix of the body rates.
-    const Eigen::Matrix3d derivative = (body_frame(trajectory, t + h) - body_frame(trajectory, t - h)) / (2.0 * h);
+    const Eigen::Matrix3d derivative =
+        (body_frame(trajectory, t + h) - body_frame(trajectory, t - h)) / (2.0 * h);
     const Eigen::Matrix3d skew = body_frame(trajectory, t).transpose() * derivative;
     const Vec3 numerical(skew(2, 1), skew(0, 2), skew(1, 0));
     const FullStateSetpoint s = full_state_at(trajectory, t);
-    EXPECT_NEAR((s.omega - numerical).norm(), 0.0, 1e-7) << "t " << t << ": " << s.omega.transpose() << " vs "
-                                                         << numerical.transpose();
+    EXPECT_NEAR((s.omega - numerical).norm(), 0.0, 1e-7)
+        << "t " << t << ": " << s.omega.transpose() << " vs " << numerical.transpose();
   }
 }
 

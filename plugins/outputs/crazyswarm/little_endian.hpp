@@ -15,7 +15,8 @@ static_assert(std::numeric_limits<float>::is_iec559 && std::numeric_limits<doubl
 
 template <typename T>
 void append_little_endian(T value, std::vector<std::uint8_t>& out) {
-  static_assert(std::is_arithmetic_v<T> && (sizeof(T) == 4 || sizeof(T) == 8), "32- or 64-bit numbers only");
+  static_assert(std::is_arithmetic_v<T> && (sizeof(T) == 4 || sizeof(T) == 8),
+                "32- or 64-bit numbers only");
   using Bits = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
   Bits bits = 0;
   std::memcpy(&bits, &value, sizeof bits);

@@ -2,6 +2,7 @@
 #include "crazyswarm_output.hpp"
 #include "foresight/manifest.hpp"
 
-FORESIGHT_PLUGIN_LIBRARY(FORESIGHT_PLUGIN(foresight::crazyswarm::CrazyswarmOutput, "crazyswarm", "1.0.0",
-                                          "Crazyswarm files and streams: uav_trajectory CSVs with an upload "
-                                          "plan, full-state setpoints over UDP, swarm files"))
+FORESIGHT_PLUGIN_LIBRARY(
+    FORESIGHT_PLUGIN(foresight::crazyswarm::CrazyswarmOutput, "crazyswarm", "1.0.0",
+                     "Crazyswarm files and streams: uav_trajectory CSVs with an upload "
+                     "plan, full-state setpoints over UDP, swarm files"))

@@ -20,6 +20,7 @@ struct PackedPieces {
 };
 
 /// pieces[first, first + count) packed back to back.
-PackedPieces pack_raw_pieces(const std::vector<UploadPiece>& pieces, std::size_t first, std::size_t count);
+PackedPieces pack_raw_pieces(const std::vector<UploadPiece>& pieces, std::size_t first,
+                             std::size_t count);
 
 }  // namespace foresight::crazyswarm

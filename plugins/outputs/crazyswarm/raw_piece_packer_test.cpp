@@ -2,13 +2,14 @@
 // Trajectory evaluator, fly the CSV's motion within float32 tolerance (1e-4 m, 1e-3 m/s,
 // 1e-2 m/s^2, the tolerances measured between the firmware's float32 evaluator and
 // uav_trajectory.py).
+#include "raw_piece_packer.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cstring>
 
 #include "crazyswarm_test_support.hpp"
-#include "raw_piece_packer.hpp"
 #include "uav_trajectory_csv.hpp"
 #include "upload_pieces.hpp"
 
@@ -37,7 +38,10 @@ Trajectory decode_raw_pieces(const std::vector<std::uint8_t>& bytes) {
     for (int axis = 0; axis < 4; ++axis)
       for (int k = 0; k < 8; ++k) {
         const double value = float32_at(bytes, base + static_cast<std::size_t>(4 * (8 * axis + k)));
-        if (axis < 3) piece.position(axis, k) = value; else piece.yaw(k) = value;
+        if (axis < 3)
+          piece.position(axis, k) = value;
+        else
+          piece.yaw(k) = value;
       }
     piece.start_time = start;
     piece.duration = float32_at(bytes, base + 128);
@@ -81,7 +85,8 @@ TEST(RawPiecePacker, TheLayoutIsXYZYawCoefficientsThenTheDurationLast) {
   ASSERT_EQ(packed.bytes.size(), 132u);
   for (int row = 0; row < 4; ++row)
     for (int k = 0; k < 8; ++k)
-      EXPECT_EQ(float32_at(packed.bytes, static_cast<std::size_t>(4 * (8 * row + k))), static_cast<float>(10 * row + k));
+      EXPECT_EQ(float32_at(packed.bytes, static_cast<std::size_t>(4 * (8 * row + k))),
+                static_cast<float>(10 * row + k));
   EXPECT_EQ(float32_at(packed.bytes, 128), 0.75f);
   // Little-endian: 0.75f is 0x3F400000.
   EXPECT_EQ(packed.bytes[128], 0x00);

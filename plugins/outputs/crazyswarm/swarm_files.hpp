@@ -18,7 +18,9 @@ struct SwarmRadio {
   std::int64_t channel = 80;
 };
 
-std::string crazyswarm_crazyflies_yaml(const std::vector<AgentDescription>& agents, const SwarmRadio& radio);
-std::string crazyswarm2_crazyflies_yaml(const std::vector<AgentDescription>& agents, const SwarmRadio& radio);
+std::string crazyswarm_crazyflies_yaml(const std::vector<AgentDescription>& agents,
+                                       const SwarmRadio& radio);
+std::string crazyswarm2_crazyflies_yaml(const std::vector<AgentDescription>& agents,
+                                        const SwarmRadio& radio);
 
 }  // namespace foresight::crazyswarm

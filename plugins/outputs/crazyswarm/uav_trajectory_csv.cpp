@@ -11,13 +11,15 @@ std::string uav_trajectory_csv_header() {
   return header;
 }
 
-std::string uav_trajectory_csv(const std::vector<UploadPiece>& pieces, std::size_t first, std::size_t count) {
+std::string uav_trajectory_csv(const std::vector<UploadPiece>& pieces, std::size_t first,
+                               std::size_t count) {
   std::string text = uav_trajectory_csv_header() + "\n";
   for (std::size_t i = first; i < first + count; ++i) {
     const UploadPiece& piece = pieces.at(i);
     text += fmt::format("{:.17g}", piece.duration);
     for (int row = 0; row < 4; ++row)
-      for (int k = 0; k < kPolynomialCoefficients; ++k) text += fmt::format(",{:.17g}", piece.coefficients(row, k));
+      for (int k = 0; k < kPolynomialCoefficients; ++k)
+        text += fmt::format(",{:.17g}", piece.coefficients(row, k));
     text += "\n";
   }
   return text;

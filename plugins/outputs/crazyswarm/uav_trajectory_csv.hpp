@@ -1,4 +1,5 @@
-// uav_trajectory_csv(): pieces as the CSV that Crazyswarm's uav_trajectory.Trajectory.loadcsv reads.
+// uav_trajectory_csv(): pieces as the CSV that Crazyswarm's uav_trajectory.Trajectory.loadcsv
+// reads.
 //
 // Line 1 is a header (loadcsv skips the first line whatever it holds, so it must be there); then
 // one row per piece: the duration in s, then 8 coefficients each of x, y, z (m) and yaw (rad), in
@@ -17,6 +18,7 @@ namespace foresight::crazyswarm {
 std::string uav_trajectory_csv_header();
 
 /// The header line and one row per piece of pieces[first, first + count).
-std::string uav_trajectory_csv(const std::vector<UploadPiece>& pieces, std::size_t first, std::size_t count);
+std::string uav_trajectory_csv(const std::vector<UploadPiece>& pieces, std::size_t first,
+                               std::size_t count);
 
 }  // namespace foresight::crazyswarm

@@ -14,10 +14,12 @@ UdpSender::UdpSender(const std::string& host, std::uint16_t port)
   udp::resolver resolver(io_);
   const auto endpoints = resolver.resolve(udp::v4(), host, std::to_string(port), error);
   if (error || endpoints.empty())
-    throw std::runtime_error("cannot resolve the bridge address " + target_ + ": " + error.message());
+    throw std::runtime_error("cannot resolve the bridge address " + target_ + ": " +
+                             error.message());
   endpoint_ = *endpoints.begin();
   socket_.open(udp::v4(), error);
-  if (error) throw std::runtime_error("cannot open a UDP socket for " + target_ + ": " + error.message());
+  if (error)
+    throw std::runtime_error("cannot open a UDP socket for " + target_ + ": " + error.message());
 }
 
 void UdpSender::send(const std::vector<std::uint8_t>& datagram) {

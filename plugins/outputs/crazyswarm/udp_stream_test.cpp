@@ -27,7 +27,8 @@ struct Datagram {
 template <typename T>
 T little_endian_at(const std::uint8_t* bytes) {
   std::uint64_t bits = 0;
-  for (std::size_t i = 0; i < sizeof(T); ++i) bits |= static_cast<std::uint64_t>(bytes[i]) << (8 * i);
+  for (std::size_t i = 0; i < sizeof(T); ++i)
+    bits |= static_cast<std::uint64_t>(bytes[i]) << (8 * i);
   T value;
   if constexpr (sizeof(T) == 4) {
     const auto narrow = static_cast<std::uint32_t>(bits);
@@ -62,7 +63,9 @@ class LoopbackReceiver {
     udp::endpoint sender;
     socket_.async_receive_from(boost::asio::buffer(buffer), sender,
                                [&](const boost::system::error_code& error, std::size_t size) {
-                                 if (!error) received.emplace(buffer.begin(), buffer.begin() + static_cast<long>(size));
+                                 if (!error)
+                                   received.emplace(buffer.begin(),
+                                                    buffer.begin() + static_cast<long>(size));
                                });
     io_.restart();
     io_.run_for(timeout);
@@ -114,7 +117,8 @@ TEST(UdpStream, ALoopbackReceiverGetsEverySetpointInOrderThenTheEnd) {
     EXPECT_EQ(d.sequence, i) << "in order";
     EXPECT_EQ(d.crazyflie_id, 7u);
     ASSERT_EQ(d.values.size(), 14u);
-    for (std::size_t c = 0; c < 14; ++c) EXPECT_EQ(d.values[c], rows[i][c]) << "row " << i << " column " << c;
+    for (std::size_t c = 0; c < 14; ++c)
+      EXPECT_EQ(d.values[c], rows[i][c]) << "row " << i << " column " << c;
   }
   const auto end = receiver.receive(std::chrono::milliseconds(2000));
   ASSERT_TRUE(end);

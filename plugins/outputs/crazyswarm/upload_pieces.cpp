@@ -49,9 +49,11 @@ Row8 unit_blend(int which) {
   conditions.setZero();
   for (int order = 0; order < 4; ++order) {
     conditions(order, order) = falling_factorial(order, order);
-    for (int k = order; k < kPolynomialCoefficients; ++k) conditions(4 + order, k) = falling_factorial(k, order);
+    for (int k = order; k < kPolynomialCoefficients; ++k)
+      conditions(4 + order, k) = falling_factorial(k, order);
   }
-  Eigen::Matrix<double, kPolynomialCoefficients, 1> values = Eigen::Matrix<double, kPolynomialCoefficients, 1>::Zero();
+  Eigen::Matrix<double, kPolynomialCoefficients, 1> values =
+      Eigen::Matrix<double, kPolynomialCoefficients, 1>::Zero();
   values(which) = 1.0;
   return conditions.fullPivLu().solve(values).transpose();
 }
@@ -63,7 +65,8 @@ void blend_join(const UploadPiece& earlier, UploadPiece& later) {
   const double duration = later.duration;
   for (int row = 0; row < 4; ++row) {
     for (int order = 0; order < 3; ++order) {
-      const double jump = evaluate(earlier, row, earlier.duration, order) - evaluate(later, row, 0.0, order);
+      const double jump =
+          evaluate(earlier, row, earlier.duration, order) - evaluate(later, row, 0.0, order);
       // g(s) = jump * duration^order * blend(s) has the jump's derivative `order` at s = 0 in the
       // units of tau = s * duration; its coefficient of tau^k is that of s^k over duration^k.
       double scale = jump * std::pow(duration, order);
@@ -81,12 +84,14 @@ std::string jump_problem(const UploadPiece& earlier, const UploadPiece& later, d
   static const char* units[3] = {"m", "m/s", "m/s^2"};
   for (int order = 0; order < 3; ++order)
     for (int axis = 0; axis < 3; ++axis) {
-      const double jump = std::abs(evaluate(earlier, axis, earlier.duration, order) - evaluate(later, axis, 0.0, order));
+      const double jump = std::abs(evaluate(earlier, axis, earlier.duration, order) -
+                                   evaluate(later, axis, 0.0, order));
       if (jump > kLargestBlendedJump[order])
-        return fmt::format("the flight's {} jumps by {:.3g} {} on axis {} at t = {:.3f} s, more than the {} {} a "
-                           "committed plan may",
-                           names[order], jump, units[order], "xyz"[axis], time, kLargestBlendedJump[order],
-                           units[order]);
+        return fmt::format(
+            "the flight's {} jumps by {:.3g} {} on axis {} at t = {:.3f} s, more than the {} {} a "
+            "committed plan may",
+            names[order], jump, units[order], "xyz"[axis], time, kLargestBlendedJump[order],
+            units[order]);
     }
   return {};
 }
@@ -112,8 +117,8 @@ double largest_join_jump(const std::vector<UploadPiece>& pieces, int order) {
 UploadPieces upload_pieces(const Trajectory& flown) {
   UploadPieces result;
   if (flown.empty() || flown.end_time() - flown.start_time() < kShortestPiece) {
-    result.error = "the flight has no motion to upload (it lasts under " + std::to_string(kShortestPiece) +
-                   " s: no plan was committed)";
+    result.error = "the flight has no motion to upload (it lasts under " +
+                   std::to_string(kShortestPiece) + " s: no plan was committed)";
     return result;
   }
   for (const TrajectoryPiece& piece : flown.pieces()) {

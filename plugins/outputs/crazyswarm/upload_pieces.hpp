@@ -41,8 +41,8 @@ struct UploadPieces {
   std::string error;                ///< why the trajectory cannot be uploaded
 };
 
-constexpr double kShortestPiece = 1e-4;     ///< s
-constexpr double kJoinTolerance = 1e-9;     ///< largest jump left at a join (m, m/s, m/s^2)
+constexpr double kShortestPiece = 1e-4;  ///< s
+constexpr double kJoinTolerance = 1e-9;  ///< largest jump left at a join (m, m/s, m/s^2)
 /// The largest jumps blended away: 10 times the host's commit tolerances (1e-6 m, 1e-6 m/s,
 /// 1e-5 m/s^2). A larger one is not a flight the host committed, and is refused.
 constexpr double kLargestBlendedJump[3] = {1e-5, 1e-5, 1e-4};  ///< m, m/s, m/s^2

@@ -5,8 +5,8 @@ namespace {
 
 std::string limits_text(const FirmwareLimits& limits) {
   return "memory_bytes " + std::to_string(limits.memory_bytes) + " and max_pieces " +
-         std::to_string(limits.max_pieces) + " hold " + std::to_string(limits.piece_capacity()) + " pieces of " +
-         std::to_string(kRawPieceBytes) + " bytes";
+         std::to_string(limits.max_pieces) + " hold " + std::to_string(limits.piece_capacity()) +
+         " pieces of " + std::to_string(kRawPieceBytes) + " bytes";
 }
 
 /// Segment sizes of at most `per_segment` pieces covering `total`, none of fewer than 2.
@@ -26,7 +26,8 @@ std::vector<std::size_t> segment_sizes(std::size_t total, std::size_t per_segmen
 
 }  // namespace
 
-UploadPlan plan_upload(const std::vector<UploadPiece>& pieces, double start_time, const FirmwareLimits& limits) {
+UploadPlan plan_upload(const std::vector<UploadPiece>& pieces, double start_time,
+                       const FirmwareLimits& limits) {
   UploadPlan plan;
   const std::int64_t capacity = limits.piece_capacity();
   if (capacity < 2) {
@@ -44,8 +45,8 @@ UploadPlan plan_upload(const std::vector<UploadPiece>& pieces, double start_time
   }
   const std::int64_t ids_needed = plan.double_buffered ? 2 : 1;
   if (limits.trajectory_ids < ids_needed) {
-    plan.error = "trajectory_ids " + std::to_string(limits.trajectory_ids) + ": the upload plan uses ids 0.." +
-                 std::to_string(ids_needed - 1);
+    plan.error = "trajectory_ids " + std::to_string(limits.trajectory_ids) +
+                 ": the upload plan uses ids 0.." + std::to_string(ids_needed - 1);
     return plan;
   }
   std::size_t first = 0;

@@ -22,23 +22,24 @@ namespace foresight::crazyswarm {
 
 struct UploadSegment {
   std::int64_t trajectory_id = 0;
-  std::int64_t piece_offset = 0;   ///< in pieces
-  std::size_t first_piece = 0;     ///< index into the flight's pieces
+  std::int64_t piece_offset = 0;  ///< in pieces
+  std::size_t first_piece = 0;    ///< index into the flight's pieces
   std::size_t piece_count = 0;
-  double start_time = 0.0;         ///< run time at which the segment starts
+  double start_time = 0.0;  ///< run time at which the segment starts
   double duration = 0.0;
   std::int64_t bytes() const { return static_cast<std::int64_t>(piece_count) * kRawPieceBytes; }
 };
 
 struct UploadPlan {
   std::vector<UploadSegment> segments;  ///< empty when `error` is set
-  bool double_buffered = false;          ///< segments alternate between the two memory halves
+  bool double_buffered = false;         ///< segments alternate between the two memory halves
   std::string error;
 };
 
 /// The segments of `pieces` (starting at run time `start_time`) under `limits`. Fails with an
 /// error naming the limit when the memory cannot hold 2 pieces, or 2 halves of 2 pieces each for a
 /// flight longer than the memory, or when there are fewer ids than the plan uses.
-UploadPlan plan_upload(const std::vector<UploadPiece>& pieces, double start_time, const FirmwareLimits& limits);
+UploadPlan plan_upload(const std::vector<UploadPiece>& pieces, double start_time,
+                       const FirmwareLimits& limits);
 
 }  // namespace foresight::crazyswarm

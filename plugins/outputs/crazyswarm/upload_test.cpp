@@ -11,9 +11,9 @@
 namespace foresight::crazyswarm {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::Cubic;
 using testing::cubic_in_pieces;
+using ::testing::HasSubstr;
 using testing::read_uav_trajectory_csv;
 
 /// The flight as the host splices it: a hold at the start from t = 0, then a plan from t = 0.05.
@@ -31,16 +31,20 @@ TEST(UploadPieces, TheCsvReadBackIsTheFlownMotionInDegree7Pieces) {
   EXPECT_DOUBLE_EQ(pieces.start_time, 0.0);
   ASSERT_EQ(pieces.pieces.size(), 7u);
 
-  const testing::CsvFile csv = read_uav_trajectory_csv(uav_trajectory_csv(pieces.pieces, 0, pieces.pieces.size()));
-  EXPECT_EQ(csv.header.rfind("duration,x^0,", 0), 0u) << "a header line comes first: loadcsv skips line 1";
+  const testing::CsvFile csv =
+      read_uav_trajectory_csv(uav_trajectory_csv(pieces.pieces, 0, pieces.pieces.size()));
+  EXPECT_EQ(csv.header.rfind("duration,x^0,", 0), 0u)
+      << "a header line comes first: loadcsv skips line 1";
   ASSERT_EQ(csv.pieces.size(), 7u);
-  for (std::size_t columns : csv.columns) EXPECT_EQ(columns, 33u) << "duration and 8 coefficients for 4 axes";
+  for (std::size_t columns : csv.columns)
+    EXPECT_EQ(columns, 33u) << "duration and 8 coefficients for 4 axes";
   EXPECT_NEAR(csv.duration(), 0.05 + 6 * 0.4, 1e-12);
   // The CSV's time restarts at 0 in each piece; t_csv = t_run - start_time.
   for (double t = 0.0; t <= csv.duration(); t += 0.013) {
     const double run_time = t + pieces.start_time;
     const Vec3 expected = run_time < 0.05 ? cubic.position(0.05) : cubic.position(run_time);
-    for (int axis = 0; axis < 3; ++axis) EXPECT_NEAR(csv.value(t, axis, 0), expected(axis), 1e-9) << "t " << t;
+    for (int axis = 0; axis < 3; ++axis)
+      EXPECT_NEAR(csv.value(t, axis, 0), expected(axis), 1e-9) << "t " << t;
     if (run_time >= 0.05) {
       EXPECT_NEAR(csv.value(t, 0, 1), cubic.velocity(run_time).x(), 1e-9);
       EXPECT_NEAR(csv.value(t, 1, 2), cubic.acceleration(run_time).y(), 1e-9);
@@ -66,12 +70,13 @@ TEST(UploadPieces, JumpsWithinTheHostsCommitToleranceAreBlendedAwayInsideTheLate
     const auto index = static_cast<std::size_t>(std::min(2.0, std::floor(t / 0.5)));
     const double tau = t - 0.5 * static_cast<double>(index);
     for (int axis = 0; axis < 3; ++axis)
-      EXPECT_NEAR(evaluate(upload.pieces[index], axis, tau, 0), flown.position(t)(axis), 5e-6) << "t " << t;
+      EXPECT_NEAR(evaluate(upload.pieces[index], axis, tau, 0), flown.position(t)(axis), 5e-6)
+          << "t " << t;
   }
   // And vanishes at the end of the blended piece with its first three derivatives.
   for (int order = 0; order <= 3; ++order)
-    EXPECT_NEAR(evaluate(upload.pieces[1], 0, 0.5, order), detail::polynomial_derivative(pieces[1].position.row(0), 0.5, order),
-                1e-9);
+    EXPECT_NEAR(evaluate(upload.pieces[1], 0, 0.5, order),
+                detail::polynomial_derivative(pieces[1].position.row(0), 0.5, order), 1e-9);
 }
 
 TEST(UploadPieces, AOnePieceFlightBecomesTwoHalvesOfTheSamePolynomial) {
@@ -131,7 +136,7 @@ TEST(UploadPlan, AFlightThatFitsIsOneTrajectoryAtIdZeroOffsetZero) {
 }
 
 TEST(UploadPlan, ALongerFlightAlternatesBetweenTheMemorysHalves) {
-  const FirmwareLimits limits;  // 31 pieces: halves of 15
+  const FirmwareLimits limits;                            // 31 pieces: halves of 15
   const std::vector<UploadPiece> pieces = pieces_of(46);  // 15 + 15 + 15 + 1 -> 15 + 15 + 14 + 2
   const UploadPlan plan = plan_upload(pieces, 2.0, limits);
   ASSERT_TRUE(plan.error.empty()) << plan.error;
@@ -146,7 +151,8 @@ TEST(UploadPlan, ALongerFlightAlternatesBetweenTheMemorysHalves) {
     EXPECT_EQ(segment.piece_count, expected_counts[k]);
     EXPECT_EQ(segment.trajectory_id, static_cast<std::int64_t>(k % 2));
     EXPECT_LT(segment.trajectory_id, limits.trajectory_ids);
-    EXPECT_EQ(segment.piece_offset, static_cast<std::int64_t>(k % 2) * 15) << "offsets are piece indices";
+    EXPECT_EQ(segment.piece_offset, static_cast<std::int64_t>(k % 2) * 15)
+        << "offsets are piece indices";
     // The two halves never overlap, and both fit in memory together.
     EXPECT_LE((segment.piece_offset + 15) * kRawPieceBytes, limits.memory_bytes);
     EXPECT_EQ(segment.first_piece, next_piece);
@@ -165,7 +171,8 @@ TEST(UploadPlan, TheMemoryByteLimitBindsBeforeThePieceLimit) {
   const UploadPlan plan = plan_upload(pieces_of(8), 0.0, limits);
   ASSERT_TRUE(plan.error.empty()) << plan.error;
   ASSERT_EQ(plan.segments.size(), 3u);  // halves of 3: 3 + 3 + 2
-  for (const UploadSegment& segment : plan.segments) EXPECT_LE(segment.piece_offset * 132 + segment.bytes(), 1000);
+  for (const UploadSegment& segment : plan.segments)
+    EXPECT_LE(segment.piece_offset * 132 + segment.bytes(), 1000);
 }
 
 TEST(UploadPlan, LimitsThatCannotHoldTheFlightAreAClearError) {

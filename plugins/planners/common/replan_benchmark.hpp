@@ -25,7 +25,8 @@ constexpr int kProblems = 64;
 
 /// A constant-velocity piece; benchmarks only need the motion over the planning horizon, which
 /// the piece covers (a stop after it would break continuity).
-inline Trajectory straight_line(double t0, const Vec3& from, const Vec3& velocity, double duration) {
+inline Trajectory straight_line(double t0, const Vec3& from, const Vec3& velocity,
+                                double duration) {
   TrajectoryPiece piece;
   piece.start_time = t0;
   piece.duration = duration;

@@ -1,8 +1,8 @@
 // One EGO replan (optimisation, repairs and the final collision check) on problems like the
-// paper's, the problems of every planner benchmark (plugins/planners/common/replan_benchmark.hpp), so
-// its figures sit beside mader_benchmark's. 64 different problems per configuration (seeded), each
-// replan timed on its own; the counters give the median and p99, the share solved and the L-BFGS
-// iterations per replan, and the label the first failure's reason.
+// paper's, the problems of every planner benchmark (plugins/planners/common/replan_benchmark.hpp),
+// so its figures sit beside mader_benchmark's. 64 different problems per configuration (seeded),
+// each replan timed on its own; the counters give the median and p99, the share solved and the
+// L-BFGS iterations per replan, and the label the first failure's reason.
 //
 //   ./build/bench/ego_benchmark --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
@@ -31,8 +31,9 @@ void Replan(benchmark::State& state) {
   ReplanTally tally;
   std::size_t next = 0;
   for (auto _ : state) {
-    tally.time([&](const PlanningProblem& problem) { return replanner.plan(problem, Deadline::never()); },
-               problems[next]);
+    tally.time(
+        [&](const PlanningProblem& problem) { return replanner.plan(problem, Deadline::never()); },
+        problems[next]);
     next = (next + 1) % problems.size();
   }
   tally.report(state, /*with_iterations=*/true);

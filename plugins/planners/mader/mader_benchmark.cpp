@@ -37,8 +37,11 @@ void replan(benchmark::State& state, OptimizerKind optimizer, int pieces = 4) {
   ReplanTally tally;
   std::size_t next = 0;
   for (auto _ : state) {
-    tally.time([&](const PlanningProblem& problem) { return replanner.plan(problem, Deadline::in_seconds(0.5)); },
-               problems[next]);
+    tally.time(
+        [&](const PlanningProblem& problem) {
+          return replanner.plan(problem, Deadline::in_seconds(0.5));
+        },
+        problems[next]);
     next = (next + 1) % problems.size();
   }
   tally.report(state, /*with_iterations=*/false);

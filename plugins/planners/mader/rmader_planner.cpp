@@ -35,7 +35,8 @@ PlanResult RmaderPlanner::plan(const PlanningProblem& problem, const Deadline& d
   store_all(problem.others);
   validations_ = 0;
   const double delay_check = duration_->seconds();
-  PlanResult result = replanner_->plan(problem, deadline, ReplanRequest{&store_.entries(), delay_check});
+  PlanResult result =
+      replanner_->plan(problem, deadline, ReplanRequest{&store_.entries(), delay_check});
   if (has_solution(result.status)) result.delay_check = {delay_check, options_.rechecks};
   return result;
 }
@@ -46,7 +47,8 @@ Validation RmaderPlanner::validate(const PlanningProblem& problem, const Traject
   store_all(arrived);
   const bool publication = validations_++ == 0;
   if (publication && !options_.check) return {};
-  const std::string conflict = replanner_->conflict(store_.entries(), problem.radius, CheckedTrajectories::all);
+  const std::string conflict =
+      replanner_->conflict(store_.entries(), problem.radius, CheckedTrajectories::all);
   if (conflict.empty()) return {};
   return {false, conflict + (publication ? " (check at publication)" : " (delay check)")};
 }

@@ -29,10 +29,11 @@ constexpr double kRadius = 0.15;
 constexpr double kCommDelay = 0.1;
 constexpr double kDelayCheck = kCommDelay + 0.075;
 
-const std::map<std::string, ParamValue> kShared{
-    {"v_max", std::vector<double>{2.5, 2.5, 2.5}}, {"a_max", std::vector<double>{30, 30, 9.6}},
-    {"planning_radius", 10.0},                     {"factor_alloc", 2.5},
-    {"factor_alloc_close", 2.5}};
+const std::map<std::string, ParamValue> kShared{{"v_max", std::vector<double>{2.5, 2.5, 2.5}},
+                                                {"a_max", std::vector<double>{30, 30, 9.6}},
+                                                {"planning_radius", 10.0},
+                                                {"factor_alloc", 2.5},
+                                                {"factor_alloc_close", 2.5}};
 
 template <typename PlannerType>
 void configure(PlannerType& planner, std::map<std::string, ParamValue> given, std::uint64_t seed) {
@@ -77,7 +78,8 @@ std::vector<SharedTrajectory> arrivals_from(AgentIndex sender, const Trajectory&
 
 double closest_approach(const Trajectory& a, const Trajectory& b) {
   double closest = 1e9;
-  for (double t = a.start_time(); t <= a.end_time(); t += 0.001) closest = std::min(closest, (a.position(t) - b.position(t)).norm());
+  for (double t = a.start_time(); t <= a.end_time(); t += 0.001)
+    closest = std::min(closest, (a.position(t) - b.position(t)).norm());
   return closest;
 }
 
@@ -98,7 +100,8 @@ TEST(CrossingUnderDelay, MadersCheckMissesTheConflictAndBothCommitIntoACollision
   ASSERT_EQ(c0.status, PlanStatus::exact) << c0.message;
   ASSERT_EQ(c1.status, PlanStatus::exact) << c1.message;
   expect_rotated_images(c0.trajectory, c1.trajectory);
-  EXPECT_LT(closest_approach(c0.trajectory, c1.trajectory), 1e-3) << "the plans cross at the origin together";
+  EXPECT_LT(closest_approach(c0.trajectory, c1.trajectory), 1e-3)
+      << "the plans cross at the origin together";
   // At the commit (0.05) nothing of the other has arrived (delay 0.1 s): MADER's check passes.
   EXPECT_TRUE(planners[0].validate(crossing(0), c0.trajectory, {}).accepted);
   EXPECT_TRUE(planners[1].validate(crossing(1), c1.trajectory, {}).accepted);
@@ -125,12 +128,14 @@ TEST(CrossingUnderDelay, RmadersDelayCheckCatchesTheOthersCandidate) {
   EXPECT_TRUE(planners[0].validate(crossing(0), c0.trajectory, {}).accepted);
   // By the delay check's third instant (0.05 + 3 * 0.035 = 0.155) agent 1's start and candidate
   // (received at 0.1 and 0.15) have arrived; its candidate crosses agent 0's.
-  const Validation verdict = planners[0].validate(crossing(0), c0.trajectory, arrivals_from(1, c1.trajectory));
+  const Validation verdict =
+      planners[0].validate(crossing(0), c0.trajectory, arrivals_from(1, c1.trajectory));
   EXPECT_FALSE(verdict.accepted);
   EXPECT_THAT(verdict.reason, HasSubstr("uncommitted trajectory of agent 1 (delay check)"));
   // Agent 1, symmetrically.
   EXPECT_TRUE(planners[1].validate(crossing(1), c1.trajectory, {}).accepted);
-  EXPECT_FALSE(planners[1].validate(crossing(1), c1.trajectory, arrivals_from(0, c0.trajectory)).accepted);
+  EXPECT_FALSE(
+      planners[1].validate(crossing(1), c1.trajectory, arrivals_from(0, c0.trajectory)).accepted);
 }
 
 TEST(CrossingUnderDelay, TheStoreKeepsTheOthersCandidateBesideItsCommittedTrajectory) {
@@ -169,7 +174,8 @@ TEST(RmaderPlanner, WithCheckTheCandidateIsAlsoCheckedAtPublication) {
   const PlanResult c0 = planners[0].plan(crossing(0), Deadline::in_seconds(5.0));
   const PlanResult c1 = planners[1].plan(crossing(1), Deadline::in_seconds(5.0));
   ASSERT_TRUE(has_solution(c0.status) && has_solution(c1.status));
-  const Validation verdict = planners[0].validate(crossing(0), c0.trajectory, arrivals_from(1, c1.trajectory));
+  const Validation verdict =
+      planners[0].validate(crossing(0), c0.trajectory, arrivals_from(1, c1.trajectory));
   EXPECT_FALSE(verdict.accepted);
   EXPECT_THAT(verdict.reason, HasSubstr("(check at publication)"));
 }

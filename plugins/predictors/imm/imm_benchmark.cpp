@@ -16,9 +16,9 @@ namespace {
 
 ImmOptions benchmark_options(const std::string& models) {
   std::vector<ParamIssue> issues;
-  const auto params = resolve(imm_parameters(),
-                              {{"models", models}, {"l_min", std::int64_t{20}}, {"l_max", std::int64_t{20}}},
-                              &issues);
+  const auto params = resolve(
+      imm_parameters(),
+      {{"models", models}, {"l_min", std::int64_t{20}}, {"l_max", std::int64_t{20}}}, &issues);
   return imm_options(*params);
 }
 
@@ -28,7 +28,8 @@ Measurement noisy_fix(double t, std::mt19937_64& rng) {
   Measurement m;
   m.obstacle = 1;
   m.time = t;
-  m.position = Vec3(5.0 * std::cos(t), 5.0 * std::sin(t), 1.5) + Vec3(normal(rng), normal(rng), normal(rng));
+  m.position =
+      Vec3(5.0 * std::cos(t), 5.0 * std::sin(t), 1.5) + Vec3(normal(rng), normal(rng), normal(rng));
   m.covariance = 0.01 * Mat3::Identity();
   m.half_extent = Vec3::Constant(0.15);
   return m;
@@ -41,7 +42,8 @@ std::vector<Measurement> fixes(double period) {
   return all;
 }
 
-void run_update_and_forecast(benchmark::State& state, const std::string& models, bool forecast_too) {
+void run_update_and_forecast(benchmark::State& state, const std::string& models,
+                             bool forecast_too) {
   constexpr double kPeriod = 0.01;
   const std::vector<Measurement> all = fixes(kPeriod);
   ImmFilter filter(benchmark_options(models), all.front());
@@ -70,7 +72,9 @@ void BM_ImmUpdateAndForecast20Steps(benchmark::State& state) {
 }
 BENCHMARK(BM_ImmUpdateAndForecast20Steps);
 
-void BM_ImmUpdateOnly(benchmark::State& state) { run_update_and_forecast(state, "cv, ca, ct", false); }
+void BM_ImmUpdateOnly(benchmark::State& state) {
+  run_update_and_forecast(state, "cv, ca, ct", false);
+}
 BENCHMARK(BM_ImmUpdateOnly);
 
 void BM_ImmForecast20Steps(benchmark::State& state) {

@@ -32,7 +32,8 @@ StateVector sample(const StateMatrix& q, std::mt19937_64& rng) {
   const Eigen::SelfAdjointEigenSolver<StateMatrix> solver(q);
   StateVector white;
   for (int i = 0; i < kStateSize; ++i) white(i) = normal(rng);
-  return solver.eigenvectors() * solver.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal() * white;
+  return solver.eigenvectors() * solver.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal() *
+         white;
 }
 
 struct Verdict {
@@ -115,7 +116,9 @@ void expect_consistent(const Verdict& v) {
   EXPECT_TRUE(v.nis_band.contains(v.nis_mean)) << "NIS " << v.nis_mean;
 }
 
-TEST(ImmConsistency, CvTargetWithTheCvModel) { expect_consistent(monte_carlo(MotionModel::cv, "cv")); }
+TEST(ImmConsistency, CvTargetWithTheCvModel) {
+  expect_consistent(monte_carlo(MotionModel::cv, "cv"));
+}
 
 TEST(ImmConsistency, CtTargetWithTheCtModel) {
   // A turn rate that wanders slowly enough for the EKF's linearisation. With the default q_omega

@@ -35,9 +35,12 @@ using Owned = std::integral_constant<int, N>;
 template <typename Work>
 decltype(auto) with_owned(MotionModel model, Work&& work) {
   switch (model) {
-    case MotionModel::cv: return work(Owned<kCvOwned>{});
-    case MotionModel::ca: return work(Owned<kCaOwned>{});
-    case MotionModel::ct: break;
+    case MotionModel::cv:
+      return work(Owned<kCvOwned>{});
+    case MotionModel::ca:
+      return work(Owned<kCaOwned>{});
+    case MotionModel::ct:
+      break;
   }
   return work(Owned<kCtOwned>{});
 }
@@ -174,14 +177,20 @@ void predict_linear(ModeBelief& belief, const Transition& t, double tau, Owned<N
 void predict(ModeBelief& belief, MotionModel model, double dt, const ProcessNoiseDensities& q) {
   const Transition t = propagate(model, belief.mean, dt, q);
   switch (model) {
-    case MotionModel::cv: predict_linear(belief, t, dt, Owned<kCvOwned>{}); break;
-    case MotionModel::ca: predict_linear(belief, t, dt, Owned<kCaOwned>{}); break;
-    case MotionModel::ct: predict_dense(belief, t, Owned<kCtOwned>{}); break;
+    case MotionModel::cv:
+      predict_linear(belief, t, dt, Owned<kCvOwned>{});
+      break;
+    case MotionModel::ca:
+      predict_linear(belief, t, dt, Owned<kCaOwned>{});
+      break;
+    case MotionModel::ct:
+      predict_dense(belief, t, Owned<kCtOwned>{});
+      break;
   }
 }
 
 struct ModeInnovation {
-  Vec3 predicted = Vec3::Zero();  ///< H x
+  Vec3 predicted = Vec3::Zero();   ///< H x
   Mat3 covariance = Mat3::Zero();  ///< S = H P H' + R
   Cholesky3 factor;
   double log_likelihood = 0.0;
@@ -229,8 +238,8 @@ bool factorises(const Eigen::Matrix<double, N, N>& a) {
 /// (I - K H) P (I - K H)' + K R K' (as kf_cv's cv_update.hpp), then kf_cv's covariance guard on
 /// that block. Returns whether the guard had to repair it.
 template <int N>
-bool correct(ModeBelief& belief, const ModeInnovation& innovation, const Vec3& z,
-             const Mat3& noise, Owned<N> owned) {
+bool correct(ModeBelief& belief, const ModeInnovation& innovation, const Vec3& z, const Mat3& noise,
+             Owned<N> owned) {
   const Compact<N> p = gather(belief.covariance, owned);
   const Eigen::Matrix<double, 3, N> hp = p.template topRows<3>();
   const Eigen::Matrix<double, N, 3> gain = innovation.factor.solve(hp).transpose();
@@ -238,21 +247,18 @@ bool correct(ModeBelief& belief, const ModeInnovation& innovation, const Vec3& z
           belief.mean);
   const Compact<N> kept = p - gain.lazyProduct(hp);  // (I - K H) P
   // (I - K H) P (I - K H)' + K R K' = kept - (kept H' - K R) K', one product with K'.
-  const Eigen::Matrix<double, N, 3> kept_h_minus_kr =
-      kept.template leftCols<3>() - gain * noise;
+  const Eigen::Matrix<double, N, 3> kept_h_minus_kr = kept.template leftCols<3>() - gain * noise;
   const Compact<N> joseph = kept - kept_h_minus_kr.lazyProduct(gain.transpose());
   Compact<N> updated = 0.5 * (joseph + joseph.transpose());
-  const bool repaired =
-      !factorises(updated) && kf_cv::ensure_positive_definite<N>(updated);
+  const bool repaired = !factorises(updated) && kf_cv::ensure_positive_definite<N>(updated);
   scatter(updated, belief.covariance);
   return repaired;
 }
 
-bool correct(ModeBelief& belief, MotionModel model, const ModeInnovation& innovation,
-             const Vec3& z, const Mat3& noise) {
-  return with_owned(model, [&](auto owned) {
-    return correct(belief, innovation, z, noise, owned);
-  });
+bool correct(ModeBelief& belief, MotionModel model, const ModeInnovation& innovation, const Vec3& z,
+             const Mat3& noise) {
+  return with_owned(model,
+                    [&](auto owned) { return correct(belief, innovation, z, noise, owned); });
 }
 
 /// The moment-matched mixture of the modes' predicted measurements and its NIS.
@@ -295,7 +301,8 @@ void ImmFilter::start_from(const Measurement& m, const Mat3& noise) {
   start.covariance.diagonal().segment<3>(kVelocity).setConstant(sv * sv);
   start.covariance.diagonal().segment<3>(kAcceleration).setConstant(sa * sa);
   start.covariance(kTurnRate, kTurnRate) = sw * sw;
-  for (std::size_t j = 0; j < mode_count(); ++j) beliefs_[current_][j] = projected(start, options_.models[j]);
+  for (std::size_t j = 0; j < mode_count(); ++j)
+    beliefs_[current_][j] = projected(start, options_.models[j]);
   probabilities_ = options_.initial_probabilities;
   time_ = m.time;
   half_extent_ = m.half_extent;
@@ -351,13 +358,15 @@ void ImmFilter::forecast(double now, Forecast& out) const {
   const double lead = start - time_;
   Vec3 velocity = Vec3::Zero();
   for (std::size_t j = 0; j < mode_count(); ++j)
-    velocity += probabilities_(static_cast<Eigen::Index>(j)) * modes()[j].mean.segment<3>(kVelocity);
+    velocity +=
+        probabilities_(static_cast<Eigen::Index>(j)) * modes()[j].mean.segment<3>(kVelocity);
   const std::size_t steps = kf_cv::adaptive_horizon_steps(velocity.norm(), options_.shared);
   predictors::prepare_forecast(out, obstacle_, start, options_.shared.forecast_step, steps + 1,
                                half_extent_, options_.shared.margin);
   std::array<std::optional<ModeForecast>, kMaxModes> ahead;
   for (std::size_t j = 0; j < mode_count(); ++j) {
-    ahead[j].emplace(options_.models[j], modes()[j].mean, modes()[j].covariance, options_.process_noise);
+    ahead[j].emplace(options_.models[j], modes()[j].mean, modes()[j].covariance,
+                     options_.process_noise);
     ahead[j]->start_grid(lead, options_.shared.forecast_step);
   }
   std::array<Vec3, kMaxModes> means;

@@ -20,9 +20,10 @@
 // forecast(now): each mode is predicted open loop from the last update to now + k step (the same
 // flows, position rows only: mode_forecast.hpp, closed-form polynomials in the look-ahead for cv
 // and ca) and the forecast is their mixture under the current mode probabilities: its mean and
-// the covariance sum_j mu_j (P_j + (m_j - m)(m_j - m)'), which covers the spread of the modes. The grid, the adaptive horizon (eq. 19, from the mixture's speed) and
-// the margin are kf_cv's (kf_cv_filter.hpp). Mode switches within the horizon are not modelled:
-// the mode probabilities are held at their last values.
+// the covariance sum_j mu_j (P_j + (m_j - m)(m_j - m)'), which covers the spread of the modes. The
+// grid, the adaptive horizon (eq. 19, from the mixture's speed) and the margin are kf_cv's
+// (kf_cv_filter.hpp). Mode switches within the horizon are not modelled: the mode probabilities are
+// held at their last values.
 #pragma once
 
 #include <array>

@@ -63,7 +63,8 @@ TEST(ImmFilter, WithOneCvModelItIsKfCv) {
     ASSERT_EQ(imm_forecast.size(), kf_forecast.size()) << "step " << k;
     for (std::size_t i = 0; i < kf_forecast.size(); ++i) {
       ASSERT_LT(relative_difference(imm_forecast.means[i], kf_forecast.means[i]), 1e-10);
-      ASSERT_LT(relative_difference(imm_forecast.covariances[i], kf_forecast.covariances[i]), 1e-10);
+      ASSERT_LT(relative_difference(imm_forecast.covariances[i], kf_forecast.covariances[i]),
+                1e-10);
     }
   }
   EXPECT_GT(imm.counts().of(UpdateResult::rejected_outlier), 0u) << "the gate was not exercised";
@@ -85,7 +86,8 @@ TEST(ImmFilter, ModeProbabilitiesStayADistributionThroughFarOffMeasurements) {
     const double t = 0.01 * k;
     Vec3 z(3.0 * t, 0.0, 1.0);
     if (k % 50 == 0) z.y() += 5000.0;
-    ASSERT_EQ(imm.update(test::position_fix(t, z, test::crazyflie_noise())).result, UpdateResult::accepted);
+    ASSERT_EQ(imm.update(test::position_fix(t, z, test::crazyflie_noise())).result,
+              UpdateResult::accepted);
     expect_a_distribution(imm.mode_probabilities(), "step " + std::to_string(k));
     ASSERT_TRUE(imm.estimate().covariance.allFinite()) << "step " << k;
   }
@@ -142,7 +144,8 @@ TurnRun run_turn(std::uint64_t seed) {
     kf.update(m);
     if (t < 1.0) continue;  // both filters converging from velocity 0
     const Vec3 truth = TurningTarget::position(t);
-    run.imm_peak_error = std::max(run.imm_peak_error, (imm.estimate().state.head<3>() - truth).norm());
+    run.imm_peak_error =
+        std::max(run.imm_peak_error, (imm.estimate().state.head<3>() - truth).norm());
     run.kf_peak_error = std::max(run.kf_peak_error, (kf.estimate().state.head<3>() - truth).norm());
     if (t > TurningTarget::kTurnStart && std::isinf(run.ct_passes_half_at) &&
         imm.mode_probabilities()(ct) > 0.5)
@@ -154,9 +157,11 @@ TurnRun run_turn(std::uint64_t seed) {
 TEST(ImmFilter, OnAStraightTurnStraightTargetTheTurnModeTakesOverAndErrsLessThanKfCv) {
   for (const std::uint64_t seed : {1u, 2u, 3u}) {
     const TurnRun run = run_turn(seed);
-    std::printf("seed %llu: mu_ct > 0.5 %.2f s after the turn began; peak position error imm %.3f m, kf_cv %.3f m\n",
-                static_cast<unsigned long long>(seed), run.ct_passes_half_at - TurningTarget::kTurnStart,
-                run.imm_peak_error, run.kf_peak_error);
+    std::printf(
+        "seed %llu: mu_ct > 0.5 %.2f s after the turn began; peak position error imm %.3f m, kf_cv "
+        "%.3f m\n",
+        static_cast<unsigned long long>(seed), run.ct_passes_half_at - TurningTarget::kTurnStart,
+        run.imm_peak_error, run.kf_peak_error);
     EXPECT_LT(run.ct_passes_half_at - TurningTarget::kTurnStart, 0.5) << "seed " << seed;
     EXPECT_LT(run.imm_peak_error, run.kf_peak_error) << "seed " << seed;
   }

@@ -46,13 +46,18 @@ Options options_from(const ParamSchema& schema, Options (*translate)(const Param
 }
 
 FilterFactory kf_cv_factory(const std::map<std::string, ParamValue>& given) {
-  const kf_cv::KfCvOptions options = options_from(kf_cv::kf_cv_parameters(), kf_cv::kf_cv_options, given);
-  return [options](const Measurement& first) { return std::make_unique<kf_cv::KfCvFilter>(options, first); };
+  const kf_cv::KfCvOptions options =
+      options_from(kf_cv::kf_cv_parameters(), kf_cv::kf_cv_options, given);
+  return [options](const Measurement& first) {
+    return std::make_unique<kf_cv::KfCvFilter>(options, first);
+  };
 }
 
 FilterFactory imm_factory(const std::map<std::string, ParamValue>& given) {
   const imm::ImmOptions options = options_from(imm::imm_parameters(), imm::imm_options, given);
-  return [options](const Measurement& first) { return std::make_unique<imm::ImmFilter>(options, first); };
+  return [options](const Measurement& first) {
+    return std::make_unique<imm::ImmFilter>(options, first);
+  };
 }
 
 std::unique_ptr<Motion> motion_of(MotionKind kind, double speed) {
@@ -81,7 +86,8 @@ Rmse forecast_rmse(const Motion& motion, const FilterFactory& make_filter) {
       Measurement m;
       m.obstacle = 1;
       m.time = t;
-      m.position = motion.position(t) + Vec3(sigma.x() * normal(rng), sigma.y() * normal(rng), sigma.z() * normal(rng));
+      m.position = motion.position(t) +
+                   Vec3(sigma.x() * normal(rng), sigma.y() * normal(rng), sigma.z() * normal(rng));
       m.covariance = variance.asDiagonal();
       m.half_extent = Vec3::Constant(0.15);
       return m;
@@ -120,10 +126,12 @@ int run() {
       {"imm", imm_factory({})},
       {"imm cv+ct", imm_factory({{"models", std::string("cv, ct")}})},
   };
-  std::printf("Forecast RMSE against truth (m), 100 Hz Crazyflie noise, %d seeds x 20 s per cell\n\n", kSeeds);
+  std::printf(
+      "Forecast RMSE against truth (m), 100 Hz Crazyflie noise, %d seeds x 20 s per cell\n\n",
+      kSeeds);
   std::printf("| motion | m/s | predictor | 0.5 s | 1 s | 2 s |\n|---|---:|---|---:|---:|---:|\n");
-  for (const MotionKind kind :
-       {MotionKind::straight, MotionKind::sinusoid, MotionKind::vertical_wave, MotionKind::trefoil}) {
+  for (const MotionKind kind : {MotionKind::straight, MotionKind::sinusoid,
+                                MotionKind::vertical_wave, MotionKind::trefoil}) {
     for (const double speed : {1.0, 3.0, 5.0, 10.0}) {
       const std::unique_ptr<Motion> motion = motion_of(kind, speed);
       for (const Named& predictor : predictors) {

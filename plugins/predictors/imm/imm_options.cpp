@@ -13,10 +13,18 @@ namespace {
 
 /// kf_cv's keys whose meaning the IMM shares; their specs come from kf_cv_parameters().
 const std::vector<std::string>& shared_keys() {
-  static const std::vector<std::string> keys = {
-      "accel_noise_density", "measurement_variance",     "measurement_noise", "initial_velocity_sigma",
-      "gate_probability",    "max_consecutive_outliers", "forecast_step",     "l_min",
-      "l_max",               "t_plan",                   "d_step",            "margin"};
+  static const std::vector<std::string> keys = {"accel_noise_density",
+                                                "measurement_variance",
+                                                "measurement_noise",
+                                                "initial_velocity_sigma",
+                                                "gate_probability",
+                                                "max_consecutive_outliers",
+                                                "forecast_step",
+                                                "l_min",
+                                                "l_max",
+                                                "t_plan",
+                                                "d_step",
+                                                "margin"};
   return keys;
 }
 
@@ -27,8 +35,9 @@ ParamSpec shared_spec(const ParamSchema& kf_cv_schema, const std::string& key) {
     if (spec.name != key) continue;
     if (key == "accel_noise_density") {
       spec.default_value = ParamValue(kDefaultCvNoise);
-      spec.doc = "q_cv: white-noise acceleration PSD of the constant-velocity mode (as kf_cv's q; "
-                 "smaller by default, since the ca and ct modes take the manoeuvres)";
+      spec.doc =
+          "q_cv: white-noise acceleration PSD of the constant-velocity mode (as kf_cv's q; "
+          "smaller by default, since the ca and ct modes take the manoeuvres)";
     }
     return spec;
   }
@@ -69,17 +78,20 @@ ModeMatrix transition_of(const std::vector<double>& values, double persistence, 
                              std::to_string(n * n) + " (row-major, row i = from model i), or [] " +
                              "for mode_persistence on the diagonal");
   for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j < n; ++j) transition(i, j) = values[static_cast<std::size_t>(i * n + j)];
+    for (Eigen::Index j = 0; j < n; ++j)
+      transition(i, j) = values[static_cast<std::size_t>(i * n + j)];
   if (const std::string problem = transition_matrix_problem(transition); !problem.empty())
-    throw ConfigurationError("imm: transition_matrix is not a Markov transition matrix: " + problem);
+    throw ConfigurationError("imm: transition_matrix is not a Markov transition matrix: " +
+                             problem);
   return transition;
 }
 
 ModeVector initial_probabilities_of(const std::vector<double>& values, Eigen::Index n) {
   if (values.empty()) return ModeVector::Constant(n, 1.0 / static_cast<double>(n));
   if (values.size() != static_cast<std::size_t>(n))
-    throw ConfigurationError("imm: initial_mode_probabilities has " + std::to_string(values.size()) +
-                             " entries for " + std::to_string(n) + " models; give one per model or []");
+    throw ConfigurationError("imm: initial_mode_probabilities has " +
+                             std::to_string(values.size()) + " entries for " + std::to_string(n) +
+                             " models; give one per model or []");
   const double sum = std::accumulate(values.begin(), values.end(), 0.0);
   if (std::abs(sum - 1.0) > kRowSumTolerance)
     throw ConfigurationError("imm: initial_mode_probabilities sum to " + std::to_string(sum) +
@@ -98,12 +110,16 @@ std::vector<MotionModel> parse_models(const std::string& text) {
   while (std::getline(in, name, ',')) {
     name = trimmed(name);
     MotionModel model;
-    if (name == "cv") model = MotionModel::cv;
-    else if (name == "ca") model = MotionModel::ca;
-    else if (name == "ct") model = MotionModel::ct;
+    if (name == "cv")
+      model = MotionModel::cv;
+    else if (name == "ca")
+      model = MotionModel::ca;
+    else if (name == "ct")
+      model = MotionModel::ct;
     else
-      throw ConfigurationError("imm: models names '" + name +
-                               "'; allowed: a comma-separated list of cv, ca, ct, e.g. \"cv, ca, ct\"");
+      throw ConfigurationError(
+          "imm: models names '" + name +
+          "'; allowed: a comma-separated list of cv, ca, ct, e.g. \"cv, ca, ct\"");
     if (std::find(models.begin(), models.end(), model) != models.end())
       throw ConfigurationError("imm: models names '" + name + "' twice; name each model once");
     models.push_back(model);
@@ -113,25 +129,29 @@ std::vector<MotionModel> parse_models(const std::string& text) {
 
 ParamSchema imm_parameters() {
   ParamSchema schema;
-  schema.add(ParamSpec::text("models", "cv, ca, ct",
-                             "the IMM's motion models, a comma-separated subset of cv (constant "
-                             "velocity), ca (constant acceleration), ct (horizontal coordinated turn)"));
-  schema.add(ParamSpec::real_list("transition_matrix", {},
-                                  "Markov matrix per measurement, row-major, entry (i, j) = P(model j "
-                                  "next | model i now), rows sum to 1; [] = mode_persistence on the "
-                                  "diagonal, the rest shared equally")
-                 .at_least(0.0)
-                 .at_most(1.0));
-  schema.add(ParamSpec::real("mode_persistence", 0.98,
-                             "with transition_matrix []: probability of staying in a model from one "
-                             "measurement to the next")
-                 .greater_than(0.0)
-                 .at_most(1.0));
-  schema.add(ParamSpec::real_list("initial_mode_probabilities", {},
-                                  "probability of each model at the first measurement, in the order "
-                                  "of models; [] = equal")
-                 .at_least(0.0)
-                 .at_most(1.0));
+  schema.add(
+      ParamSpec::text("models", "cv, ca, ct",
+                      "the IMM's motion models, a comma-separated subset of cv (constant "
+                      "velocity), ca (constant acceleration), ct (horizontal coordinated turn)"));
+  schema.add(
+      ParamSpec::real_list("transition_matrix", {},
+                           "Markov matrix per measurement, row-major, entry (i, j) = P(model j "
+                           "next | model i now), rows sum to 1; [] = mode_persistence on the "
+                           "diagonal, the rest shared equally")
+          .at_least(0.0)
+          .at_most(1.0));
+  schema.add(
+      ParamSpec::real("mode_persistence", 0.98,
+                      "with transition_matrix []: probability of staying in a model from one "
+                      "measurement to the next")
+          .greater_than(0.0)
+          .at_most(1.0));
+  schema.add(
+      ParamSpec::real_list("initial_mode_probabilities", {},
+                           "probability of each model at the first measurement, in the order "
+                           "of models; [] = equal")
+          .at_least(0.0)
+          .at_most(1.0));
   const ParamSchema kf_cv_schema = kf_cv::kf_cv_parameters();
   for (const std::string& key : shared_keys()) schema.add(shared_spec(kf_cv_schema, key));
   schema.add(ParamSpec::real("ca_jerk_density", 20.0,
@@ -149,16 +169,18 @@ ParamSchema imm_parameters() {
                  .greater_than(0.0)
                  .at_most(1e6)
                  .in("rad^2/s^3"));
-  schema.add(ParamSpec::real("initial_acceleration_sigma", 5.0,
-                             "sigma_a0: standard deviation of the unknown initial acceleration per axis (ca)")
+  schema.add(ParamSpec::real(
+                 "initial_acceleration_sigma", 5.0,
+                 "sigma_a0: standard deviation of the unknown initial acceleration per axis (ca)")
                  .greater_than(0.0)
                  .at_most(1e4)
                  .in("m/s^2"));
-  schema.add(ParamSpec::real("initial_turn_rate_sigma", 1.0,
-                             "sigma_omega0: standard deviation of the unknown initial turn rate (ct)")
-                 .greater_than(0.0)
-                 .at_most(100.0)
-                 .in("rad/s"));
+  schema.add(
+      ParamSpec::real("initial_turn_rate_sigma", 1.0,
+                      "sigma_omega0: standard deviation of the unknown initial turn rate (ct)")
+          .greater_than(0.0)
+          .at_most(100.0)
+          .in("rad/s"));
   return schema;
 }
 
@@ -167,8 +189,8 @@ ImmOptions imm_options(const Params& params) {
   options.shared = shared_options(params);
   options.models = parse_models(params.text("models"));
   const auto n = static_cast<Eigen::Index>(options.models.size());
-  options.transition = transition_of(params.real_list("transition_matrix"),
-                                     params.real("mode_persistence"), n);
+  options.transition =
+      transition_of(params.real_list("transition_matrix"), params.real("mode_persistence"), n);
   options.initial_probabilities =
       initial_probabilities_of(params.real_list("initial_mode_probabilities"), n);
   options.process_noise.cv_acceleration = params.real("accel_noise_density");

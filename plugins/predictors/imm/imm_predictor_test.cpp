@@ -54,8 +54,9 @@ TEST(ImmPredictor, RefusesBadModelLists) {
 }
 
 TEST(ImmPredictor, RefusesATransitionMatrixOfTheWrongSizeOrWithRowsNotSummingToOne) {
-  expect_refused({{"models", std::string("cv, ct")}, {"transition_matrix", std::vector<double>{1.0}}},
-                 "transition_matrix has 1 entries; with 2 models it needs 4");
+  expect_refused(
+      {{"models", std::string("cv, ct")}, {"transition_matrix", std::vector<double>{1.0}}},
+      "transition_matrix has 1 entries; with 2 models it needs 4");
   expect_refused({{"models", std::string("cv, ct")},
                   {"transition_matrix", std::vector<double>{0.9, 0.2, 0.1, 0.8}}},
                  "transition_matrix is not a Markov transition matrix: row 0 sums to 1.1");
@@ -72,7 +73,8 @@ TEST(ImmPredictor, RefusesInitialProbabilitiesThatAreNotADistributionOverTheMode
 }
 
 TEST(ImmPredictor, RefusesKfCvsSharedCombinationsInItsOwnName) {
-  expect_refused({{"l_min", std::int64_t{50}}, {"l_max", std::int64_t{20}}}, "imm (a setting shared with kf_cv)");
+  expect_refused({{"l_min", std::int64_t{50}}, {"l_max", std::int64_t{20}}},
+                 "imm (a setting shared with kf_cv)");
   expect_refused({{"measurement_noise", std::string("configured")},
                   {"measurement_variance", std::vector<double>{}}},
                  "imm (a setting shared with kf_cv)");
@@ -89,16 +91,19 @@ TEST(ImmPredictor, DefaultTransitionMatrixHasThePersistenceOnItsDiagonal) {
 
 TEST(ImmPredictor, RefusesToMakeFiltersBeforeConfigure) {
   ImmPredictor predictor;
-  EXPECT_THROW(predictor.create_filter(test::position_fix(0, Vec3::Zero(), Mat3::Identity())), std::logic_error);
+  EXPECT_THROW(predictor.create_filter(test::position_fix(0, Vec3::Zero(), Mat3::Identity())),
+               std::logic_error);
 }
 
 TEST(ImmPredictor, MakesNoFilterFromAMeasurementWithoutAnyNoiseCovariance) {
   ImmPredictor predictor;
   std::vector<ParamIssue> issues;
-  predictor.configure(*resolve(predictor.parameters(), {{"measurement_variance", std::vector<double>{}}}, &issues),
-                      PluginContext{});
+  predictor.configure(
+      *resolve(predictor.parameters(), {{"measurement_variance", std::vector<double>{}}}, &issues),
+      PluginContext{});
   EXPECT_EQ(predictor.create_filter(test::position_fix(0, Vec3::Zero(), Mat3::Zero())), nullptr);
-  EXPECT_NE(predictor.create_filter(test::position_fix(0, Vec3::Zero(), 0.01 * Mat3::Identity())), nullptr);
+  EXPECT_NE(predictor.create_filter(test::position_fix(0, Vec3::Zero(), 0.01 * Mat3::Identity())),
+            nullptr);
 }
 
 }  // namespace

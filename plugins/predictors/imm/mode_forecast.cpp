@@ -99,7 +99,8 @@ void ModeForecast::set_turn_moments(const StateMatrix& covariance) {
   p(6, 6) = covariance(kTurnRate, kTurnRate);
   const Vec2 v_h = state_.segment<2>(kVelocity);
   // T P T' = T (T P)': P is symmetric.
-  const Eigen::Matrix<double, kTurnSize, kDeviations> tp_transposed = deviations(p, v_h).transpose();
+  const Eigen::Matrix<double, kTurnSize, kDeviations> tp_transposed =
+      deviations(p, v_h).transpose();
   const Eigen::Matrix<double, kDeviations, kDeviations> g = deviations(tp_transposed, v_h);
   std::size_t pair = 0;
   for (int m = 0; m < TurnMoments::kTerms; ++m) {
@@ -121,8 +122,8 @@ void ModeForecast::turn_at(double tau, double sin_angle, double cos_angle, Vec3&
   const TurnFlow flow = turn_flow(state_(kTurnRate), tau, sin_angle, cos_angle, q_);
   const std::array<double, TurnMoments::kTerms> weight = {1.0, flow.along, flow.across,
                                                           flow.rate_along, flow.rate_across};
-  Eigen::Matrix2d horizontal = flow.isotropic_noise * Eigen::Matrix2d::Identity() +
-                               flow.lateral_noise * turn_.lateral_outer;
+  Eigen::Matrix2d horizontal =
+      flow.isotropic_noise * Eigen::Matrix2d::Identity() + flow.lateral_noise * turn_.lateral_outer;
   Vec2 with_vertical = Vec2::Zero();
   std::size_t pair = 0;
   for (std::size_t m = 0; m < weight.size(); ++m) {
@@ -137,8 +138,8 @@ void ModeForecast::turn_at(double tau, double sin_angle, double cos_angle, Vec3&
   c(2, 2) = turn_.position_z + tau * (turn_.position_velocity_z + tau * turn_.velocity_z) +
             flow.vertical_noise;
   const Vec2 v_h = state_.segment<2>(kVelocity);
-  mean.head<2>() = state_.segment<2>(kPosition) + flow.along * v_h +
-                   flow.across * Vec2(-v_h(1), v_h(0));
+  mean.head<2>() =
+      state_.segment<2>(kPosition) + flow.along * v_h + flow.across * Vec2(-v_h(1), v_h(0));
   mean(2) = state_(kPosition + 2) + tau * state_(kVelocity + 2);
   covariance = 0.5 * (c + c.transpose());
 }

@@ -58,8 +58,7 @@ class ModeForecast {
   };
 
   void linear_at(double tau, Vec3& mean, Mat3& covariance) const;
-  void turn_at(double tau, double sin_angle, double cos_angle, Vec3& mean,
-               Mat3& covariance) const;
+  void turn_at(double tau, double sin_angle, double cos_angle, Vec3& mean, Mat3& covariance) const;
   void set_turn_moments(const StateMatrix& covariance);
 
   MotionModel model_;

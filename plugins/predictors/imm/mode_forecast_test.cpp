@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+
 #include "imm/imm_test_support.hpp"
 
 namespace foresight::imm {
@@ -43,7 +44,8 @@ TEST(ModeForecast, IsThePositionBlockOfTheFullPrediction) {
         forecast.at(tau, mean, covariance);
         EXPECT_LT((mean - t.mean.head<3>()).cwiseAbs().maxCoeff(), 1e-12)
             << to_string(model) << " omega " << omega << " tau " << tau;
-        EXPECT_LT((covariance - expected).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff())
+        EXPECT_LT((covariance - expected).cwiseAbs().maxCoeff(),
+                  1e-12 * expected.cwiseAbs().maxCoeff())
             << to_string(model) << " omega " << omega << " tau " << tau;
         EXPECT_EQ(covariance, covariance.transpose());
       }

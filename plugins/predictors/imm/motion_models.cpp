@@ -18,11 +18,11 @@ Mat2 quarter_turn() {
 /// The trigonometric ratios of the turn at angle x = omega tau, by their series when x is small
 /// (where the closed forms lose every digit to cancellation).
 struct TurnRatios {
-  double sin_ratio;     ///< sin x / x
-  double cos_ratio;     ///< (1 - cos x) / x^2
-  double cubic_ratio;   ///< (x - sin x) / x^3
-  double dsin_ratio;    ///< (x cos x - sin x) / x^2, d/dx of sin x / x times x
-  double dcos_ratio;    ///< (x sin x - 1 + cos x) / x^2
+  double sin_ratio;    ///< sin x / x
+  double cos_ratio;    ///< (1 - cos x) / x^2
+  double cubic_ratio;  ///< (x - sin x) / x^3
+  double dsin_ratio;   ///< (x cos x - sin x) / x^2, d/dx of sin x / x times x
+  double dcos_ratio;   ///< (x sin x - 1 + cos x) / x^2
 
   /// s and c are sin x and cos x (given, so that a forecast can step them along its grid).
   TurnRatios(double x, double s, double c) {
@@ -146,9 +146,12 @@ void ct_rest(const StateVector& x, double tau, const ProcessNoiseDensities& q, T
 
 const char* to_string(MotionModel model) {
   switch (model) {
-    case MotionModel::cv: return "cv";
-    case MotionModel::ca: return "ca";
-    case MotionModel::ct: return "ct";
+    case MotionModel::cv:
+      return "cv";
+    case MotionModel::ca:
+      return "ca";
+    case MotionModel::ct:
+      return "ct";
   }
   return "?";
 }
@@ -185,9 +188,12 @@ TurnFlow turn_flow(double omega, double tau, double sin_angle, double cos_angle,
 PositionAhead position_ahead(MotionModel model, const StateVector& x, double tau,
                              const ProcessNoiseDensities& q) {
   switch (model) {
-    case MotionModel::cv: return cv_position_ahead(x, tau, q);
-    case MotionModel::ca: return ca_position_ahead(x, tau, q);
-    case MotionModel::ct: return ct_position_ahead(x, tau, q);
+    case MotionModel::cv:
+      return cv_position_ahead(x, tau, q);
+    case MotionModel::ca:
+      return ca_position_ahead(x, tau, q);
+    case MotionModel::ct:
+      return ct_position_ahead(x, tau, q);
   }
   return {};
 }
@@ -206,9 +212,15 @@ Transition propagate(MotionModel model, const StateVector& x, double tau,
   t.jacobian.block<3, 1>(kPosition, kTurnRate) = ahead.of_turn_rate;
   t.noise.block<3, 3>(kPosition, kPosition) = ahead.noise;
   switch (model) {
-    case MotionModel::cv: cv_rest(x, tau, q, t); break;
-    case MotionModel::ca: ca_rest(x, tau, q, t); break;
-    case MotionModel::ct: ct_rest(x, tau, q, t); break;
+    case MotionModel::cv:
+      cv_rest(x, tau, q, t);
+      break;
+    case MotionModel::ca:
+      ca_rest(x, tau, q, t);
+      break;
+    case MotionModel::ct:
+      ct_rest(x, tau, q, t);
+      break;
   }
   // Q is written as its upper blocks; the lower ones are their transposes (copied in place).
   for (int col = 0; col < kStateSize; ++col)

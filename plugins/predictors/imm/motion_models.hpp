@@ -67,9 +67,9 @@ struct PositionAhead {
 PositionAhead position_ahead(MotionModel model, const StateVector& x, double tau,
                              const ProcessNoiseDensities& q);
 
-/// ct's position rows over tau at turn rate omega, as the scalars they are built from (J = Rot(pi/2),
-/// v_h the horizontal velocity): of_velocity's horizontal block S = along I + across J, the
-/// turn-rate column rate_along v_h + rate_across J v_h, and the noise's horizontal block
+/// ct's position rows over tau at turn rate omega, as the scalars they are built from (J =
+/// Rot(pi/2), v_h the horizontal velocity): of_velocity's horizontal block S = along I + across J,
+/// the turn-rate column rate_along v_h + rate_across J v_h, and the noise's horizontal block
 /// isotropic_noise I + lateral_noise (J v_h)(J v_h)' and vertical entry vertical_noise.
 /// position_ahead() assembles ct's rows from them; a forecast can use them directly.
 struct TurnFlow {

@@ -9,8 +9,8 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "kf_cv/cv_gaussian.hpp"
 #include "imm/imm_test_support.hpp"
+#include "kf_cv/cv_gaussian.hpp"
 
 namespace foresight::imm {
 namespace {
@@ -34,7 +34,8 @@ void expect_jacobian_matches_differences(MotionModel model, double omega, double
     plus(c) += h;
     minus(c) -= h;
     const StateVector numeric = (propagate(model, plus, tau, densities()).mean -
-                                 propagate(model, minus, tau, densities()).mean) / (2.0 * h);
+                                 propagate(model, minus, tau, densities()).mean) /
+                                (2.0 * h);
     EXPECT_LT((numeric - t.jacobian.col(c)).cwiseAbs().maxCoeff(), 1e-7)
         << to_string(model) << " omega " << omega << " tau " << tau << " column " << c
         << "\nnumeric  " << numeric.transpose() << "\nanalytic " << t.jacobian.col(c).transpose();
@@ -127,7 +128,8 @@ TEST(MotionModels, TurnProcessNoiseIsTheIntegralOfTheContinuousModel) {
     const double tau = 0.9;
     const StateVector x = sample_state(MotionModel::ct, omega);
     const Transition t = propagate(MotionModel::ct, x, tau, q);
-    const Eigen::Matrix<double, 6, 6> expected = integrated_turn_noise(omega, tau, q.ct_acceleration);
+    const Eigen::Matrix<double, 6, 6> expected =
+        integrated_turn_noise(omega, tau, q.ct_acceleration);
     EXPECT_LT((t.noise.topLeftCorner<6, 6>() - expected).cwiseAbs().maxCoeff(), 1e-9)
         << "omega " << omega << "\nclosed form\n"
         << t.noise.topLeftCorner<6, 6>() << "\nintegrated\n"
@@ -142,8 +144,9 @@ TEST(MotionModels, TurnAtZeroRateIsConstantVelocity) {
   const Transition ct = propagate(MotionModel::ct, x, 1.3, q);
   const Transition cv = propagate(MotionModel::cv, x, 1.3, q);
   EXPECT_LT((ct.mean.head<6>() - cv.mean.head<6>()).cwiseAbs().maxCoeff(), 1e-14);
-  EXPECT_LT((ct.jacobian.topLeftCorner<6, 6>() - cv.jacobian.topLeftCorner<6, 6>()).cwiseAbs().maxCoeff(),
-            1e-14);
+  EXPECT_LT(
+      (ct.jacobian.topLeftCorner<6, 6>() - cv.jacobian.topLeftCorner<6, 6>()).cwiseAbs().maxCoeff(),
+      1e-14);
   // The turn-rate noise adds only along the lateral direction; the along-track and vertical
   // blocks are cv's.
   const Eigen::Vector2d along = x.segment<2>(kVelocity).normalized();

@@ -74,9 +74,10 @@ TEST(CvGaussian, ClosedFormPositionCovarianceEqualsTheRecursionOfEquation18) {
   for (int k = 0; k <= 60; ++k) {
     const Mat3 closed = PositionCovarianceAhead(belief, Vec3::Constant(q)).at(lead + k * step);
     const Mat3 recursed = dense.p.topLeftCorner<3, 3>();
-    EXPECT_TRUE(closed.isApprox(recursed, 1e-12)) << "k = " << k << ", seed " << kGaussianSeed << "\n"
-                                                  << closed << "\n\n"
-                                                  << recursed;
+    EXPECT_TRUE(closed.isApprox(recursed, 1e-12))
+        << "k = " << k << ", seed " << kGaussianSeed << "\n"
+        << closed << "\n\n"
+        << recursed;
     dense.predict(step, q);
   }
 }

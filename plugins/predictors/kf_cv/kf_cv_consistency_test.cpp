@@ -132,7 +132,8 @@ TEST(KfCvConsistency, NeesAndNisLieInTheirBandsWhenTheModelMatches) {
   EXPECT_TRUE(v.nees_band.contains(v.nees_mean))
       << "time-averaged NEES " << v.nees_mean << ", seed " << kConsistencySeed;
   // Innovations of a consistent filter are independent, so the pooled NIS has an exact band.
-  EXPECT_TRUE(v.nis_band.contains(v.nis_mean)) << "NIS " << v.nis_mean << ", seed " << kConsistencySeed;
+  EXPECT_TRUE(v.nis_band.contains(v.nis_mean))
+      << "NIS " << v.nis_mean << ", seed " << kConsistencySeed;
 }
 
 TEST(KfCvConsistency, AProcessNoise100TimesTooSmallIsCaught) {

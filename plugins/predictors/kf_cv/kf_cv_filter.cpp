@@ -23,7 +23,9 @@ std::size_t adaptive_horizon_steps(double speed, const KfCvOptions& options) {
 }
 
 KfCvFilter::KfCvFilter(const KfCvOptions& options, const Measurement& first)
-    : options_(options), obstacle_(first.obstacle), process_noise_(options.accel_noise_density, options.adaptation) {
+    : options_(options),
+      obstacle_(first.obstacle),
+      process_noise_(options.accel_noise_density, options.adaptation) {
   const std::optional<Mat3> noise = measurement_noise(options_, first);
   if (!noise)
     throw std::invalid_argument(
@@ -83,7 +85,6 @@ UpdateOutcome KfCvFilter::update(const Measurement& measurement) {
   const Innovation innovation = compute_innovation(prior, measurement.position, *noise);
   if (!innovation.valid()) return counts_.record({UpdateResult::rejected_invalid});
 
-
   // Written so that a NaN NIS counts as an outlier rather than slipping through the gate.
   if (!(innovation.nis <= options_.gate_threshold)) {
     if (++consecutive_outliers_ <= options_.max_consecutive_outliers)
@@ -118,8 +119,8 @@ void KfCvFilter::forecast(double now, Forecast& out) const {
     const double tau = lead + static_cast<double>(k) * options_.forecast_step;
     const double gain = options_.forecast_velocity.displacement_gain(tau);
     out.means[k] = belief_.position + gain * belief_.velocity;
-    out.covariances[k] = covariance_ahead.with_gains(
-        gain, options_.forecast_velocity.noise_position_variance(tau));
+    out.covariances[k] =
+        covariance_ahead.with_gains(gain, options_.forecast_velocity.noise_position_variance(tau));
   }
 }
 

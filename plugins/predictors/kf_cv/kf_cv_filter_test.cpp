@@ -13,8 +13,8 @@
 namespace foresight::kf_cv {
 namespace {
 
-using test::position_fix;
 using test::options_with;
+using test::position_fix;
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -36,7 +36,9 @@ KfCvFilter straight_line_filter(const KfCvOptions& options, int steps, const Mat
   KfCvFilter filter(options, position_fix(0.0, Vec3(0.0, 0.0, 1.0), r));
   for (int k = 1; k < steps; ++k) {
     const double t = 0.05 * k;
-    EXPECT_EQ(filter.update(position_fix(t, Vec3(t, 0.5 * t, 1.0), r)).result, UpdateResult::accepted) << k;
+    EXPECT_EQ(filter.update(position_fix(t, Vec3(t, 0.5 * t, 1.0), r)).result,
+              UpdateResult::accepted)
+        << k;
   }
   return filter;
 }
@@ -110,7 +112,8 @@ TEST(KfCvFilter, TwoPointIsTheLimitOfSinglePointWithAnUninformativeVelocity) {
 TEST(KfCvFilter, ASecondFixAtTheFirstOnesTimeIsFusedBeforeTheVelocityIsComputed) {
   const double q = 1.0;
   const Mat3 r = 0.04 * Mat3::Identity();
-  KfCvFilter filter(options_with({{"accel_noise_density", q}}), position_fix(0.0, Vec3(0, 0, 0), r));
+  KfCvFilter filter(options_with({{"accel_noise_density", q}}),
+                    position_fix(0.0, Vec3(0, 0, 0), r));
   ASSERT_EQ(filter.update(position_fix(0.0, Vec3(0.2, 0, 0), r)).result, UpdateResult::accepted);
   EXPECT_FALSE(filter.velocity_initialised());
   EXPECT_TRUE(filter.estimate().state.head<3>().isApprox(Vec3(0.1, 0, 0), 1e-15));
@@ -138,7 +141,8 @@ TEST(KfCvFilter, RIsTheMeasurementsOwnWhenItHasOneAndTheConfiguredOneOtherwise) 
 
 TEST(KfCvFilter, WithoutAnyRAMeasurementIsInvalidAndAFilterCannotStart) {
   const KfCvOptions options = options_with({{"measurement_variance", std::vector<double>{}}});
-  EXPECT_THROW(KfCvFilter(options, position_fix(0, Vec3::Zero(), Mat3::Zero())), std::invalid_argument);
+  EXPECT_THROW(KfCvFilter(options, position_fix(0, Vec3::Zero(), Mat3::Zero())),
+               std::invalid_argument);
   KfCvFilter filter(options, position_fix(0, Vec3::Zero(), 0.01 * Mat3::Identity()));
   EXPECT_EQ(filter.update(position_fix(0.1, Vec3::Zero(), Mat3::Zero())).result,
             UpdateResult::rejected_invalid);
@@ -168,9 +172,11 @@ TEST(KfCvFilter, RejectsUnusableOutlyingAndLateMeasurementsWithoutChangingTheSta
   const Case cases[] = {
       {"NaN position", position_fix(t, Vec3(kNan, 1, 1), r), UpdateResult::rejected_invalid},
       {"infinite position", position_fix(t, Vec3(1, kInf, 1), r), UpdateResult::rejected_invalid},
-      {"absurd position (1e9 m)", position_fix(t, Vec3(1e9, 1, 1), r), UpdateResult::rejected_invalid},
+      {"absurd position (1e9 m)", position_fix(t, Vec3(1e9, 1, 1), r),
+       UpdateResult::rejected_invalid},
       {"NaN time", position_fix(kNan, on_track, r), UpdateResult::rejected_invalid},
-      {"indefinite covariance", position_fix(t, on_track, indefinite), UpdateResult::rejected_invalid},
+      {"indefinite covariance", position_fix(t, on_track, indefinite),
+       UpdateResult::rejected_invalid},
       {"another obstacle's id", position_fix(t, on_track, r, 99), UpdateResult::rejected_invalid},
       {"50-sigma jump", position_fix(t, on_track + Vec3(50.0 * sigma_x, 0, 0), r),
        UpdateResult::rejected_outlier},
@@ -248,8 +254,9 @@ TEST(KfCvFilter, AdaptiveHorizonFollowsEquation19) {
   for (const double speed : {0.5, 2.6, 3.3, 10.0, 75.0}) {
     const Vec3 direction = Vec3(2.0, -1.0, 2.0) / 3.0;
     KfCvFilter filter(fast, position_fix(0.0, Vec3::Zero(), 1e-4 * Mat3::Identity()));
-    ASSERT_EQ(filter.update(position_fix(0.01, 0.01 * speed * direction, 1e-4 * Mat3::Identity())).result,
-              UpdateResult::accepted);
+    ASSERT_EQ(
+        filter.update(position_fix(0.01, 0.01 * speed * direction, 1e-4 * Mat3::Identity())).result,
+        UpdateResult::accepted);
     Forecast f;
     filter.forecast(0.01, f);
     EXPECT_EQ(f.size(), adaptive_horizon_steps(speed, options) + 1) << "speed " << speed;
@@ -302,8 +309,8 @@ TEST(KfCvFilter, MeanRevertingForecastPropagatesTheEstimateThroughTheOrnsteinUhl
     a.topRightCorner<3, 3>() = g * Mat3::Identity();
     a.bottomRightCorner<3, 3>() = std::exp(-tau / time_constant) * Mat3::Identity();
     const double s = VelocityReversion(time_constant).noise_position_variance(tau);
-    const Mat3 expected = (a * e.covariance * a.transpose()).topLeftCorner<3, 3>() +
-                          s * q * Mat3::Identity();
+    const Mat3 expected =
+        (a * e.covariance * a.transpose()).topLeftCorner<3, 3>() + s * q * Mat3::Identity();
     EXPECT_TRUE(f.means[k].isApprox((a * e.state).head<3>(), 1e-12)) << k;
     EXPECT_TRUE(f.covariances[k].isApprox(expected, 1e-12)) << k;
   }

@@ -19,11 +19,13 @@ ParamSchema kf_cv_parameters() {
           .greater_than(0.0)
           .at_most(1e6)
           .in("m^2/s^3"));
-  schema.add(ParamSpec::text("process_noise", "fixed",
-                             "fixed: q on every axis (the paper's POF); adaptive: q per axis, raised while that "
-                             "axis's innovations exceed what the filter predicts (process_noise_adapter.hpp), "
-                             "never below accel_noise_density")
-                 .one_of({"fixed", "adaptive"}));
+  schema.add(
+      ParamSpec::text(
+          "process_noise", "fixed",
+          "fixed: q on every axis (the paper's POF); adaptive: q per axis, raised while that "
+          "axis's innovations exceed what the filter predicts (process_noise_adapter.hpp), "
+          "never below accel_noise_density")
+          .one_of({"fixed", "adaptive"}));
   schema.add(ParamSpec::real("adaptation_time", 0.05,
                              "adaptive: time constant of the mean normalised innovation per axis")
                  .greater_than(0.0)
@@ -33,10 +35,11 @@ ParamSchema kf_cv_parameters() {
                              "adaptive: how fast log q follows (mean NIS - 1), per time constant")
                  .greater_than(0.0)
                  .at_most(1000.0));
-  schema.add(ParamSpec::real("max_process_noise_scale", 1000.0,
-                             "adaptive: the largest q per axis, as a multiple of accel_noise_density")
-                 .at_least(1.0)
-                 .at_most(1e9));
+  schema.add(
+      ParamSpec::real("max_process_noise_scale", 1000.0,
+                      "adaptive: the largest q per axis, as a multiple of accel_noise_density")
+          .at_least(1.0)
+          .at_most(1e9));
   schema.add(ParamSpec::real_list("measurement_variance", {0.0197, 0.0215, 0.0034},
                                   "per-axis variance of R used when a measurement carries no "
                                   "covariance (default: the paper's Crazyflie figures); [] = the "

@@ -47,9 +47,9 @@ struct KfCvOptions {
   double forecast_step = 0.1;  ///< s
   int l_min = 10;              ///< eq. 19
   int l_max = 200;
-  double t_plan = 2.0;  ///< s, eq. 19
-  double d_step = 0.5;  ///< m, eq. 19
-  double margin = 0.0;  ///< m
+  double t_plan = 2.0;                  ///< s, eq. 19
+  double d_step = 0.5;                  ///< m, eq. 19
+  double margin = 0.0;                  ///< m
   VelocityReversion forecast_velocity;  ///< constant (the paper's POF) unless mean_reverting
 };
 

@@ -71,10 +71,12 @@ namespace {
 TEST(KfCvPredictor, MakesNoFilterFromAMeasurementWithoutAnyNoiseCovariance) {
   KfCvPredictor predictor;
   std::vector<ParamIssue> issues;
-  predictor.configure(*resolve(predictor.parameters(), {{"measurement_variance", std::vector<double>{}}}, &issues),
-                      PluginContext{});
+  predictor.configure(
+      *resolve(predictor.parameters(), {{"measurement_variance", std::vector<double>{}}}, &issues),
+      PluginContext{});
   EXPECT_EQ(predictor.create_filter(test::position_fix(0, Vec3::Zero(), Mat3::Zero())), nullptr);
-  EXPECT_NE(predictor.create_filter(test::position_fix(0, Vec3::Zero(), 0.01 * Mat3::Identity())), nullptr);
+  EXPECT_NE(predictor.create_filter(test::position_fix(0, Vec3::Zero(), 0.01 * Mat3::Identity())),
+            nullptr);
 }
 
 }  // namespace

@@ -38,7 +38,8 @@ class ProcessNoiseAdapter {
   const Vec3& density() const { return density_; }
   /// An accepted update, dt after the last: its residual y, the prior's position variances
   /// diag(Ppp) and the measurement variances diag(R), so S_ii = Ppp_ii + R_ii.
-  void observe(const Vec3& residual, const Vec3& prior_position_variance, const Vec3& measurement_variance, double dt);
+  void observe(const Vec3& residual, const Vec3& prior_position_variance,
+               const Vec3& measurement_variance, double dt);
 
  private:
   double base_;

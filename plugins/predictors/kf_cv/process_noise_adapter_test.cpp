@@ -26,14 +26,17 @@ Vec3 residual_with_nis(const Vec3& nis) { return (nis * 0.004).cwiseSqrt(); }
 
 TEST(ProcessNoiseAdapter, FixedKeepsTheConfiguredDensityWhateverTheInnovations) {
   ProcessNoiseAdapter adapter(kQ, ProcessNoiseAdaptation{});
-  for (int i = 0; i < 100; ++i) adapter.observe(residual_with_nis(Vec3::Constant(50.0)), kPriorVariance, kNoiseVariance, kDt);
+  for (int i = 0; i < 100; ++i)
+    adapter.observe(residual_with_nis(Vec3::Constant(50.0)), kPriorVariance, kNoiseVariance, kDt);
   EXPECT_EQ(adapter.density(), Vec3::Constant(kQ));
 }
 
 TEST(ProcessNoiseAdapter, ConsistentInnovationsLeaveItAlone) {
   ProcessNoiseAdapter adapter(kQ, adaptive());
-  for (int i = 0; i < 100; ++i) adapter.observe(residual_with_nis(Vec3::Ones()), kPriorVariance, kNoiseVariance, kDt);
-  EXPECT_TRUE(adapter.density().isApprox(Vec3::Constant(kQ), 1e-12)) << adapter.density().transpose();
+  for (int i = 0; i < 100; ++i)
+    adapter.observe(residual_with_nis(Vec3::Ones()), kPriorVariance, kNoiseVariance, kDt);
+  EXPECT_TRUE(adapter.density().isApprox(Vec3::Constant(kQ), 1e-12))
+      << adapter.density().transpose();
 }
 
 TEST(ProcessNoiseAdapter, RaisesOnlyTheAxisWhoseInnovationsAreTooLargeUpToItsCap) {
@@ -47,18 +50,21 @@ TEST(ProcessNoiseAdapter, RaisesOnlyTheAxisWhoseInnovationsAreTooLargeUpToItsCap
   const double step = std::min(1.0, adaptation.gain * kDt / adaptation.time_constant * w * 8.0);
   EXPECT_NEAR(adapter.density().z(), kQ * std::exp(step), 1e-12);
   EXPECT_DOUBLE_EQ(adapter.density().x(), kQ);
-  for (int i = 0; i < 200; ++i) adapter.observe(residual_with_nis(Vec3(1.0, 1.0, 9.0)), kPriorVariance, kNoiseVariance, kDt);
+  for (int i = 0; i < 200; ++i)
+    adapter.observe(residual_with_nis(Vec3(1.0, 1.0, 9.0)), kPriorVariance, kNoiseVariance, kDt);
   EXPECT_DOUBLE_EQ(adapter.density().z(), kQ * 50.0);
   EXPECT_DOUBLE_EQ(adapter.density().y(), kQ);
 }
 
 TEST(ProcessNoiseAdapter, FallsBackToTheConfiguredDensityAndResets) {
   ProcessNoiseAdapter adapter(kQ, adaptive());
-  for (int i = 0; i < 50; ++i) adapter.observe(residual_with_nis(Vec3(1.0, 9.0, 1.0)), kPriorVariance, kNoiseVariance, kDt);
+  for (int i = 0; i < 50; ++i)
+    adapter.observe(residual_with_nis(Vec3(1.0, 9.0, 1.0)), kPriorVariance, kNoiseVariance, kDt);
   ASSERT_GT(adapter.density().y(), 10.0 * kQ);
   for (int i = 0; i < 2000; ++i) adapter.observe(Vec3::Zero(), kPriorVariance, kNoiseVariance, kDt);
   EXPECT_DOUBLE_EQ(adapter.density().y(), kQ);  // never below the configured q
-  for (int i = 0; i < 50; ++i) adapter.observe(residual_with_nis(Vec3(9.0, 1.0, 1.0)), kPriorVariance, kNoiseVariance, kDt);
+  for (int i = 0; i < 50; ++i)
+    adapter.observe(residual_with_nis(Vec3(9.0, 1.0, 1.0)), kPriorVariance, kNoiseVariance, kDt);
   adapter.reset();
   EXPECT_EQ(adapter.density(), Vec3::Constant(kQ));
 }

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <boost/asio/buffer.hpp>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -19,24 +19,29 @@ using boost::asio::ip::udp;
 ParamSchema UdpMocap::parameters() const {
   return {
       ParamSpec::text("host", "127.0.0.1", "the address to listen on (0.0.0.0: every interface)"),
-      ParamSpec::integer("port", 50200, "the UDP port the bridge sends positions to (0: any free port)")
+      ParamSpec::integer("port", 50200,
+                         "the UDP port the bridge sends positions to (0: any free port)")
           .at_least(0)
           .at_most(65535),
-      ParamSpec::real("max_age", 0.1, "a packet older than this when it is read is late, and dropped")
+      ParamSpec::real("max_age", 0.1,
+                      "a packet older than this when it is read is late, and dropped")
           .greater_than(0.0)
           .in("s"),
-      ParamSpec::real_list("variance", {0.0197, 0.0215, 0.0034},
-                           "per-axis variance reported as each measurement's covariance (default: the paper's "
-                           "measured Crazyflie localisation noise; [] reports zero, i.e. unknown)")
+      ParamSpec::real_list(
+          "variance", {0.0197, 0.0215, 0.0034},
+          "per-axis variance reported as each measurement's covariance (default: the paper's "
+          "measured Crazyflie localisation noise; [] reports zero, i.e. unknown)")
           .sizes({0, 3})
           .at_least(0.0)
           .in("m^2"),
-      ParamSpec::real_list("half_extent", {0.15, 0.15, 0.15},
-                           "every obstacle's box half-size (default: the paper's 0.15 m drones inflated to 0.3 m)")
+      ParamSpec::real_list(
+          "half_extent", {0.15, 0.15, 0.15},
+          "every obstacle's box half-size (default: the paper's 0.15 m drones inflated to 0.3 m)")
           .sizes({3})
           .at_least(0.0)
           .in("m"),
-      ParamSpec::real_list("agent_ids", {}, "ids of the agents' own Crazyflies: received, counted, not obstacles")
+      ParamSpec::real_list("agent_ids", {},
+                           "ids of the agents' own Crazyflies: received, counted, not obstacles")
           .at_least(0.0),
   };
 }
@@ -46,13 +51,15 @@ void UdpMocap::configure(const Params& params, const PluginContext& context) {
   requested_port_ = static_cast<std::uint16_t>(params.integer("port"));
   max_age_ = params.real("max_age");
   const std::vector<double>& variance = params.real_list("variance");
-  covariance_ = variance.empty() ? Mat3::Zero() : Mat3(Vec3(variance[0], variance[1], variance[2]).asDiagonal());
+  covariance_ = variance.empty() ? Mat3::Zero()
+                                 : Mat3(Vec3(variance[0], variance[1], variance[2]).asDiagonal());
   const std::vector<double>& half = params.real_list("half_extent");
   half_extent_ = Vec3(half[0], half[1], half[2]);
   agent_ids_.clear();
   for (double id : params.real_list("agent_ids")) {
     if (id != std::floor(id))
-      throw ConfigurationError(fmt::format("udp_mocap: agent_ids must be whole radio ids, got {}", id));
+      throw ConfigurationError(
+          fmt::format("udp_mocap: agent_ids must be whole radio ids, got {}", id));
     agent_ids_.insert(static_cast<ObstacleId>(id));
   }
   logger_ = context.logger;
@@ -63,14 +70,15 @@ void UdpMocap::activate() {
   io_ = std::make_unique<boost::asio::io_context>();
   boost::system::error_code error;
   const auto address = boost::asio::ip::make_address(host_, error);
-  if (error) throw std::runtime_error("udp_mocap: '" + host_ + "' is not an IP address: " + error.message());
+  if (error)
+    throw std::runtime_error("udp_mocap: '" + host_ + "' is not an IP address: " + error.message());
   socket_ = std::make_unique<udp::socket>(*io_);
   socket_->open(address.is_v4() ? udp::v4() : udp::v6(), error);
   if (!error) socket_->bind(udp::endpoint(address, requested_port_), error);
   if (!error) socket_->non_blocking(true, error);
   if (error)
-    throw std::runtime_error(fmt::format("udp_mocap: cannot listen on {}:{}: {}", host_, requested_port_,
-                                         error.message()));
+    throw std::runtime_error(fmt::format("udp_mocap: cannot listen on {}:{}: {}", host_,
+                                         requested_port_, error.message()));
   counts_ = {};
   waiting_.clear();
   bridge_to_wall_.reset();
@@ -82,11 +90,13 @@ void UdpMocap::activate() {
 
 void UdpMocap::deactivate() {
   if (socket_ && logger_ != nullptr)
-    logger_->log(LogLevel::info,
-                 fmt::format("udp_mocap '{}': {} datagrams, {} accepted, {} from agents, {} late, {} malformed, "
-                             "{} missing (sequence gaps)",
-                             name_, counts_.received, counts_.accepted, counts_.agent, counts_.late,
-                             counts_.malformed, counts_.missing));
+    logger_->log(
+        LogLevel::info,
+        fmt::format(
+            "udp_mocap '{}': {} datagrams, {} accepted, {} from agents, {} late, {} malformed, "
+            "{} missing (sequence gaps)",
+            name_, counts_.received, counts_.accepted, counts_.agent, counts_.late,
+            counts_.malformed, counts_.missing));
   socket_.reset();
   io_.reset();
 }
@@ -120,19 +130,22 @@ void UdpMocap::receive_waiting() {
       continue;
     }
     count_sequence(packet->sequence);
-    bridge_to_wall_ = std::min(bridge_to_wall_.value_or(read_at - packet->time), read_at - packet->time);
+    bridge_to_wall_ =
+        std::min(bridge_to_wall_.value_or(read_at - packet->time), read_at - packet->time);
     waiting_.push_back(*packet);
   }
 }
 
 void UdpMocap::count_sequence(std::uint32_t sequence) {
-  if (last_sequence_ && sequence > *last_sequence_ + 1) counts_.missing += sequence - *last_sequence_ - 1;
+  if (last_sequence_ && sequence > *last_sequence_ + 1)
+    counts_.missing += sequence - *last_sequence_ - 1;
   if (!last_sequence_ || sequence > *last_sequence_) last_sequence_ = sequence;
 }
 
 void UdpMocap::poll(double now, std::vector<Measurement>& out) {
   if (!socket_) throw std::logic_error("udp_mocap: poll() before activate()");
-  if (!std::isfinite(now)) throw std::invalid_argument("udp_mocap: poll() at a time that is not finite");
+  if (!std::isfinite(now))
+    throw std::invalid_argument("udp_mocap: poll() at a time that is not finite");
   const double polled_at = wall_clock_();
   run_to_wall_ = std::min(run_to_wall_.value_or(polled_at - now), polled_at - now);
   receive_waiting();
@@ -150,7 +163,8 @@ void UdpMocap::poll(double now, std::vector<Measurement>& out) {
   previous_poll_ = now;
 }
 
-bool UdpMocap::take(const MocapPacket& packet, double run_time, double now, std::vector<Measurement>& out) {
+bool UdpMocap::take(const MocapPacket& packet, double run_time, double now,
+                    std::vector<Measurement>& out) {
   const auto id = static_cast<ObstacleId>(packet.id);
   if (agent_ids_.count(id) != 0) {
     ++counts_.agent;
@@ -159,7 +173,8 @@ bool UdpMocap::take(const MocapPacket& packet, double run_time, double now, std:
   if (run_time > now) return false;
   const auto last = last_time_.find(id);
   const bool already_delivered = previous_poll_ && run_time <= *previous_poll_;
-  const bool stale = now - run_time > max_age_ || (last != last_time_.end() && packet.time <= last->second);
+  const bool stale =
+      now - run_time > max_age_ || (last != last_time_.end() && packet.time <= last->second);
   if (already_delivered || stale) {
     ++counts_.late;
     return true;

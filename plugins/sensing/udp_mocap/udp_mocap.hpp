@@ -91,9 +91,9 @@ class UdpMocap final : public Sensing {
   WallClock wall_clock_;
   std::unique_ptr<boost::asio::io_context> io_;
   std::unique_ptr<boost::asio::ip::udp::socket> socket_;
-  std::vector<MocapPacket> waiting_;         ///< read, not yet delivered or dropped
-  std::optional<double> bridge_to_wall_;     ///< min over packets of (wall read time - t)
-  std::optional<double> run_to_wall_;        ///< min over polls of (wall poll time - now)
+  std::vector<MocapPacket> waiting_;      ///< read, not yet delivered or dropped
+  std::optional<double> bridge_to_wall_;  ///< min over packets of (wall read time - t)
+  std::optional<double> run_to_wall_;     ///< min over polls of (wall poll time - now)
   std::optional<double> previous_poll_;
   std::optional<std::uint32_t> last_sequence_;
   std::map<ObstacleId, double> last_time_;  ///< bridge time of each id's last accepted packet

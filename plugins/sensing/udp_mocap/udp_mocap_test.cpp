@@ -1,6 +1,8 @@
 // udp_mocap on loopback: a sender in the test packs '<4sIdIddd' datagrams as the bridge does; the
 // plugin turns them into measurements on the run clock and counts what it drops. Every wait for a
 // datagram has a deadline.
+#include "udp_mocap.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -11,15 +13,14 @@
 #include <thread>
 
 #include "foresight/errors.hpp"
-#include "udp_mocap.hpp"
 
 namespace foresight::udp_mocap {
 namespace {
 
 using boost::asio::ip::udp;
 
-std::vector<std::uint8_t> packet_bytes(std::uint32_t sequence, double t, std::uint32_t id, const Vec3& p,
-                                       const char* magic = "FMC1") {
+std::vector<std::uint8_t> packet_bytes(std::uint32_t sequence, double t, std::uint32_t id,
+                                       const Vec3& p, const char* magic = "FMC1") {
   std::vector<std::uint8_t> bytes(magic, magic + 4);
   auto append = [&bytes](const void* value, std::size_t size) {
     const auto* raw = static_cast<const std::uint8_t*>(value);
@@ -39,9 +40,10 @@ class UdpMocapTest : public ::testing::Test {
 
   void SetUp() override {
     std::vector<ParamIssue> issues;
-    const auto params =
-        resolve(mocap_.parameters(),
-                {{"port", std::int64_t{0}}, {"agent_ids", std::vector<double>{1.0}}, {"max_age", 0.5}}, &issues);
+    const auto params = resolve(
+        mocap_.parameters(),
+        {{"port", std::int64_t{0}}, {"agent_ids", std::vector<double>{1.0}}, {"max_age", 0.5}},
+        &issues);
     ASSERT_TRUE(params) << issues.front().message;
     mocap_.configure(*params, PluginContext{});
     mocap_.activate();
@@ -50,7 +52,9 @@ class UdpMocapTest : public ::testing::Test {
   }
   void TearDown() override { mocap_.deactivate(); }
 
-  void send(const std::vector<std::uint8_t>& bytes) { socket_.send_to(boost::asio::buffer(bytes), target_); }
+  void send(const std::vector<std::uint8_t>& bytes) {
+    socket_.send_to(boost::asio::buffer(bytes), target_);
+  }
 
   /// Polls at `now` until `received` datagrams have been read in all (loopback delivers at once,
   /// but the deadline keeps a lost datagram from hanging the test).
@@ -88,7 +92,8 @@ TEST_F(UdpMocapTest, PacketsBecomeMeasurementsOnTheRunClockInTimeOrder) {
   EXPECT_EQ(out[1].position, Vec3(1.1, 2, 1));
   EXPECT_NEAR(out[2].time, 0.05, 1e-12);
   EXPECT_EQ(out[2].obstacle, 7);
-  EXPECT_EQ(out[2].covariance, Mat3(Vec3(0.0197, 0.0215, 0.0034).asDiagonal())) << "the paper's Crazyflie R";
+  EXPECT_EQ(out[2].covariance, Mat3(Vec3(0.0197, 0.0215, 0.0034).asDiagonal()))
+      << "the paper's Crazyflie R";
   EXPECT_EQ(out[2].half_extent, Vec3::Constant(0.15));
   EXPECT_EQ(mocap_.counts().accepted, 3u);
 }
@@ -101,13 +106,13 @@ TEST_F(UdpMocapTest, MalformedLateAgentAndMissingPacketsAreCountedAndDropped) {
 
   std::vector<std::uint8_t> short_packet = packet_bytes(1, 10.01, 5, Vec3(1, 2, 1));
   short_packet.pop_back();
-  send(short_packet);                                               // malformed: 43 bytes
-  send(packet_bytes(2, 10.01, 5, Vec3(1, 2, 1), "XXXX"));           // malformed: magic
-  send(packet_bytes(3, 10.01, 5, Vec3(std::nan(""), 2, 1)));        // malformed: not finite
-  send(packet_bytes(4, 10.02, 1, Vec3(0, 0, 1)));                   // the agent's own Crazyflie
-  send(packet_bytes(5, 9.99, 5, Vec3(1, 2, 1)));                    // late: run time 0.99 <= 1.0 (polled)
-  send(packet_bytes(9, 10.03, 5, Vec3(1, 2, 1.2)));                 // accepted; 6-8 lost on the way
-  send(packet_bytes(10, 10.03, 5, Vec3(1, 2, 1.2)));                // late: not newer than its id's last
+  send(short_packet);                                         // malformed: 43 bytes
+  send(packet_bytes(2, 10.01, 5, Vec3(1, 2, 1), "XXXX"));     // malformed: magic
+  send(packet_bytes(3, 10.01, 5, Vec3(std::nan(""), 2, 1)));  // malformed: not finite
+  send(packet_bytes(4, 10.02, 1, Vec3(0, 0, 1)));             // the agent's own Crazyflie
+  send(packet_bytes(5, 9.99, 5, Vec3(1, 2, 1)));              // late: run time 0.99 <= 1.0 (polled)
+  send(packet_bytes(9, 10.03, 5, Vec3(1, 2, 1.2)));           // accepted; 6-8 lost on the way
+  send(packet_bytes(10, 10.03, 5, Vec3(1, 2, 1.2)));          // late: not newer than its id's last
   const std::vector<Measurement> out = poll_until_received(1.05, 8);
   ASSERT_EQ(out.size(), 1u);
   EXPECT_NEAR(out[0].time, 1.03, 1e-12);
@@ -144,17 +149,20 @@ TEST_F(UdpMocapTest, AStalledLoopNeitherAgesNorLosesPackets) {
   std::vector<Measurement> rest;
   for (int k = 2; k <= 20; ++k) mocap_.poll(k * h, rest);
   ASSERT_EQ(rest.size(), 19u);
-  for (std::size_t i = 0; i < rest.size(); ++i) EXPECT_EQ(rest[i].time, static_cast<double>(i + 2) * h);
+  for (std::size_t i = 0; i < rest.size(); ++i)
+    EXPECT_EQ(rest[i].time, static_cast<double>(i + 2) * h);
   EXPECT_EQ(mocap_.counts().late, 0u);
 }
 
 TEST(UdpMocap, AgentIdsAreWholeNumbers) {
   UdpMocap mocap;
   std::vector<ParamIssue> issues;
-  const auto params = resolve(mocap.parameters(), {{"agent_ids", std::vector<double>{1.5}}}, &issues);
+  const auto params =
+      resolve(mocap.parameters(), {{"agent_ids", std::vector<double>{1.5}}}, &issues);
   ASSERT_TRUE(params);
   EXPECT_THAT([&] { mocap.configure(*params, PluginContext{}); },
-              ::testing::ThrowsMessage<ConfigurationError>(::testing::HasSubstr("whole radio ids, got 1.5")));
+              ::testing::ThrowsMessage<ConfigurationError>(
+                  ::testing::HasSubstr("whole radio ids, got 1.5")));
 }
 
 TEST_F(UdpMocapTest, ASilentBridgeNeverBlocksAPoll) {

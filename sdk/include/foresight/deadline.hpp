@@ -16,7 +16,8 @@ class Deadline {
   static Deadline never() { return Deadline(Clock::time_point::max()); }
   static Deadline in_seconds(double seconds) {
     if (!(seconds < 1e9)) return never();
-    return Deadline(Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds)));
+    return Deadline(Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                       std::chrono::duration<double>(seconds)));
   }
 
   bool expired() const { return Clock::now() >= end_; }

@@ -26,11 +26,11 @@ namespace foresight {
 struct Forecast {
   ObstacleId obstacle = 0;
   double start_time = 0.0;
-  double step = 0.1;                 ///< seconds between grid points, > 0
-  std::vector<Vec3> means;           ///< means[k] at start_time + k * step
-  std::vector<Mat3> covariances;     ///< position covariance at the same times
-  Vec3 half_extent = Vec3::Zero();   ///< the obstacle's box half-size (metres per axis)
-  double margin = 0.0;               ///< eps of the inflation rule (metres)
+  double step = 0.1;                ///< seconds between grid points, > 0
+  std::vector<Vec3> means;          ///< means[k] at start_time + k * step
+  std::vector<Mat3> covariances;    ///< position covariance at the same times
+  Vec3 half_extent = Vec3::Zero();  ///< the obstacle's box half-size (metres per axis)
+  double margin = 0.0;              ///< eps of the inflation rule (metres)
 
   std::size_t size() const { return means.size(); }
   double time_at(std::size_t k) const { return start_time + static_cast<double>(k) * step; }
@@ -47,7 +47,9 @@ struct Forecast {
   }
 
   /// margin + sqrt of the largest eigenvalue of the position covariance at grid point k.
-  double inflation_radius(std::size_t k) const { return margin + std::sqrt(largest_eigenvalue(covariances[k])); }
+  double inflation_radius(std::size_t k) const {
+    return margin + std::sqrt(largest_eigenvalue(covariances[k]));
+  }
 
   /// margin + the standard deviation of each axis at t, sqrt(P_ii(t)): the half-widths of the
   /// smallest axis-aligned box around the 1-sigma ellipsoid {x : x' P^-1 x <= 1}. No wider than
@@ -57,7 +59,9 @@ struct Forecast {
     return Vec3::Constant(margin) + covariance_at(t).diagonal().cwiseMax(0.0).cwiseSqrt();
   }
 
-  double inflation_radius_at(double t) const { return margin + std::sqrt(largest_eigenvalue(covariance_at(t))); }
+  double inflation_radius_at(double t) const {
+    return margin + std::sqrt(largest_eigenvalue(covariance_at(t)));
+  }
 
   static double largest_eigenvalue(const Mat3& covariance) {
     Eigen::SelfAdjointEigenSolver<Mat3> solver;

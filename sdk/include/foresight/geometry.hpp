@@ -19,7 +19,9 @@ struct AxisAlignedBox {
   Vec3 max_corner() const { return center + half_extent; }
 
   /// The point of the box nearest to p (p itself when p is inside).
-  Vec3 closest_point(const Vec3& p) const { return p.cwiseMax(min_corner()).cwiseMin(max_corner()); }
+  Vec3 closest_point(const Vec3& p) const {
+    return p.cwiseMax(min_corner()).cwiseMin(max_corner());
+  }
 
   /// Euclidean distance from p to the box; 0 inside.
   double distance_to(const Vec3& p) const { return (p - closest_point(p)).norm(); }

@@ -60,18 +60,18 @@ struct SdkTypeSizes {
 
 /// The names of SdkTypeSizes' fields, in order, for the loader's messages.
 inline constexpr const char* kSdkTypeNames[] = {
-    "Measurement", "AgentState", "TrajectoryPiece", "Trajectory", "Forecast", "ParamSpec",
-    "Params", "PluginContext", "UpdateOutcome", "TrackEstimate", "SharedTrajectory",
-    "PlanningProblem", "PlanResult", "Validation", "RunInfo", "StepRecord", "PlanRecord",
-    "RunMetrics"};
+    "Measurement",      "AgentState",      "TrajectoryPiece", "Trajectory",    "Forecast",
+    "ParamSpec",        "Params",          "PluginContext",   "UpdateOutcome", "TrackEstimate",
+    "SharedTrajectory", "PlanningProblem", "PlanResult",      "Validation",    "RunInfo",
+    "StepRecord",       "PlanRecord",      "RunMetrics"};
 
 inline constexpr SdkTypeSizes sdk_type_sizes() {
-  return {sizeof(Measurement),      sizeof(AgentState),      sizeof(TrajectoryPiece),
-          sizeof(Trajectory),       sizeof(Forecast),        sizeof(ParamSpec),
-          sizeof(Params),           sizeof(PluginContext),   sizeof(UpdateOutcome),
-          sizeof(TrackEstimate),    sizeof(SharedTrajectory), sizeof(PlanningProblem),
-          sizeof(PlanResult),       sizeof(Validation),      sizeof(RunInfo),
-          sizeof(StepRecord),       sizeof(PlanRecord),      sizeof(RunMetrics)};
+  return {sizeof(Measurement),   sizeof(AgentState),       sizeof(TrajectoryPiece),
+          sizeof(Trajectory),    sizeof(Forecast),         sizeof(ParamSpec),
+          sizeof(Params),        sizeof(PluginContext),    sizeof(UpdateOutcome),
+          sizeof(TrackEstimate), sizeof(SharedTrajectory), sizeof(PlanningProblem),
+          sizeof(PlanResult),    sizeof(Validation),       sizeof(RunInfo),
+          sizeof(StepRecord),    sizeof(PlanRecord),       sizeof(RunMetrics)};
 }
 
 #define FORESIGHT_DETAIL_STRINGIZE2(x) #x
@@ -109,9 +109,15 @@ struct BuildSignature {
 };
 
 inline constexpr BuildSignature build_signature() {
-  return {FORESIGHT_VERSION,     FORESIGHT_COMPILER_ID,        __cplusplus,
-          EIGEN_WORLD_VERSION,   EIGEN_MAJOR_VERSION,          EIGEN_MINOR_VERSION,
-          EIGEN_MAX_STATIC_ALIGN_BYTES, FORESIGHT_DETAIL_GLIBCXX_DEBUG, FORESIGHT_DETAIL_BUILD_TYPE};
+  return {FORESIGHT_VERSION,
+          FORESIGHT_COMPILER_ID,
+          __cplusplus,
+          EIGEN_WORLD_VERSION,
+          EIGEN_MAJOR_VERSION,
+          EIGEN_MINOR_VERSION,
+          EIGEN_MAX_STATIC_ALIGN_BYTES,
+          FORESIGHT_DETAIL_GLIBCXX_DEBUG,
+          FORESIGHT_DETAIL_BUILD_TYPE};
 }
 
 /// One plugin in a library. `create` makes a new instance owned by the caller (the host wraps it
@@ -143,10 +149,14 @@ constexpr PluginKind kind_of() {
   static_assert(std::is_base_of_v<Predictor, T> || std::is_base_of_v<Planner, T> ||
                     std::is_base_of_v<Sensing, T> || std::is_base_of_v<Output, T>,
                 "a plugin class derives from foresight::Predictor, Planner, Sensing or Output");
-  if constexpr (std::is_base_of_v<Predictor, T>) return PluginKind::predictor;
-  else if constexpr (std::is_base_of_v<Planner, T>) return PluginKind::planner;
-  else if constexpr (std::is_base_of_v<Sensing, T>) return PluginKind::sensing;
-  else return PluginKind::output;
+  if constexpr (std::is_base_of_v<Predictor, T>)
+    return PluginKind::predictor;
+  else if constexpr (std::is_base_of_v<Planner, T>)
+    return PluginKind::planner;
+  else if constexpr (std::is_base_of_v<Sensing, T>)
+    return PluginKind::sensing;
+  else
+    return PluginKind::output;
 }
 
 template <typename T>
@@ -161,7 +171,8 @@ constexpr PluginEntry make_entry(const char* name, const char* version, const ch
 }
 
 inline Manifest make_manifest(const PluginEntry* entries, std::uint32_t count) {
-  return {FORESIGHT_ABI_VERSION, sizeof(Manifest), sdk_type_sizes(), build_signature(), entries, count};
+  return {FORESIGHT_ABI_VERSION, sizeof(Manifest), sdk_type_sizes(),
+          build_signature(),     entries,          count};
 }
 
 }  // namespace detail
@@ -170,11 +181,11 @@ inline Manifest make_manifest(const PluginEntry* entries, std::uint32_t count) {
 #define FORESIGHT_PLUGIN(Class, name, version, description) \
   ::foresight::detail::make_entry<Class>(name, version, description)
 
-#define FORESIGHT_PLUGIN_LIBRARY(...)                                                      \
-  extern "C" __attribute__((visibility("default"))) const ::foresight::Manifest*          \
-  foresight_plugin_manifest() {                                                            \
-    static const ::foresight::PluginEntry entries[] = {__VA_ARGS__};                       \
-    static const ::foresight::Manifest manifest = ::foresight::detail::make_manifest(      \
-        entries, static_cast<std::uint32_t>(sizeof(entries) / sizeof(entries[0])));        \
-    return &manifest;                                                                      \
+#define FORESIGHT_PLUGIN_LIBRARY(...)                                                 \
+  extern "C" __attribute__((visibility("default"))) const ::foresight::Manifest*      \
+  foresight_plugin_manifest() {                                                       \
+    static const ::foresight::PluginEntry entries[] = {__VA_ARGS__};                  \
+    static const ::foresight::Manifest manifest = ::foresight::detail::make_manifest( \
+        entries, static_cast<std::uint32_t>(sizeof(entries) / sizeof(entries[0])));   \
+    return &manifest;                                                                 \
   }

@@ -17,7 +17,8 @@ struct Measurement {
   double time = 0.0;
   Vec3 position = Vec3::Zero();
   Mat3 covariance = Mat3::Zero();
-  Vec3 half_extent = Vec3::Zero();  ///< the obstacle's box half-size, as the sensing source knows it
+  Vec3 half_extent =
+      Vec3::Zero();  ///< the obstacle's box half-size, as the sensing source knows it
 };
 
 /// Positions farther than this from the origin are treated as corrupt rather than as data.
@@ -29,13 +30,15 @@ inline constexpr double kMaxPlausibleCoordinate = 1.0e5;
 inline const char* measurement_defect(const Measurement& m) {
   if (!std::isfinite(m.time)) return "time is not finite";
   if (!m.position.allFinite()) return "position is not finite";
-  if (m.position.cwiseAbs().maxCoeff() > kMaxPlausibleCoordinate) return "position is implausibly far";
+  if (m.position.cwiseAbs().maxCoeff() > kMaxPlausibleCoordinate)
+    return "position is implausibly far";
   if (!m.covariance.allFinite()) return "covariance is not finite";
   if ((m.covariance - m.covariance.transpose()).cwiseAbs().maxCoeff() >
       1e-9 * (1.0 + m.covariance.cwiseAbs().maxCoeff()))
     return "covariance is not symmetric";
   if ((m.covariance.diagonal().array() < 0.0).any()) return "covariance has a negative variance";
-  if (!m.half_extent.allFinite() || (m.half_extent.array() < 0.0).any()) return "half-extent is not a size";
+  if (!m.half_extent.allFinite() || (m.half_extent.array() < 0.0).any())
+    return "half-extent is not a size";
   return nullptr;
 }
 

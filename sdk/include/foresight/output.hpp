@@ -37,19 +37,19 @@ struct RunInfo {
 
 struct StepRecord {
   double time = 0.0;
-  std::vector<AgentState> agents;          ///< true vehicle states
-  std::vector<ObstacleTruth> obstacles;    ///< true obstacle states; empty outside simulation
-  std::vector<Measurement> measurements;   ///< taken since the previous step, before gating
+  std::vector<AgentState> agents;         ///< true vehicle states
+  std::vector<ObstacleTruth> obstacles;   ///< true obstacle states; empty outside simulation
+  std::vector<Measurement> measurements;  ///< taken since the previous step, before gating
 };
 
 struct PlanRecord {
-  double time = 0.0;     ///< when planning started
+  double time = 0.0;  ///< when planning started
   AgentIndex agent = 0;
   PlanStatus status = PlanStatus::infeasible;
   bool committed = false;
   double commit_time = 0.0;
-  std::string reason;    ///< why it was not committed
-  Trajectory trajectory; ///< the candidate (empty when there was none)
+  std::string reason;     ///< why it was not committed
+  Trajectory trajectory;  ///< the candidate (empty when there was none)
 };
 
 class Output : public Plugin {
@@ -59,7 +59,9 @@ class Output : public Plugin {
   virtual void begin_run(const RunInfo& info) { (void)info; }
   virtual void on_step(const StepRecord& step) { (void)step; }
   virtual void on_forecasts(double time, AgentIndex agent, const std::vector<Forecast>& forecasts) {
-    (void)time; (void)agent; (void)forecasts;
+    (void)time;
+    (void)agent;
+    (void)forecasts;
   }
   virtual void on_plan(const PlanRecord& plan) { (void)plan; }
   virtual void end_run(const RunMetrics& metrics) { (void)metrics; }

@@ -26,11 +26,16 @@ enum class ParamType { boolean, integer, real, text, real_list };
 
 inline const char* to_string(ParamType type) {
   switch (type) {
-    case ParamType::boolean: return "bool";
-    case ParamType::integer: return "integer";
-    case ParamType::real: return "real";
-    case ParamType::text: return "string";
-    case ParamType::real_list: return "list of reals";
+    case ParamType::boolean:
+      return "bool";
+    case ParamType::integer:
+      return "integer";
+    case ParamType::real:
+      return "real";
+    case ParamType::text:
+      return "string";
+    case ParamType::real_list:
+      return "list of reals";
   }
   return "?";
 }
@@ -43,10 +48,18 @@ inline ParamType type_of(const ParamValue& value) { return static_cast<ParamType
 inline std::string format_value(const ParamValue& value) {
   std::ostringstream out;
   switch (type_of(value)) {
-    case ParamType::boolean: out << (std::get<bool>(value) ? "true" : "false"); break;
-    case ParamType::integer: out << std::get<std::int64_t>(value); break;
-    case ParamType::real: out << std::get<double>(value); break;
-    case ParamType::text: out << '"' << std::get<std::string>(value) << '"'; break;
+    case ParamType::boolean:
+      out << (std::get<bool>(value) ? "true" : "false");
+      break;
+    case ParamType::integer:
+      out << std::get<std::int64_t>(value);
+      break;
+    case ParamType::real:
+      out << std::get<double>(value);
+      break;
+    case ParamType::text:
+      out << '"' << std::get<std::string>(value) << '"';
+      break;
     case ParamType::real_list: {
       out << '[';
       const auto& list = std::get<std::vector<double>>(value);
@@ -61,12 +74,12 @@ inline std::string format_value(const ParamValue& value) {
 struct ParamSpec {
   std::string name;
   ParamType type = ParamType::real;
-  std::optional<ParamValue> default_value;  ///< empty: the parameter is required
+  std::optional<ParamValue> default_value;                    ///< empty: the parameter is required
   double minimum = -std::numeric_limits<double>::infinity();  ///< numbers and list elements
   double maximum = std::numeric_limits<double>::infinity();
   bool minimum_exclusive = false;
-  std::vector<std::string> choices;        ///< allowed strings; empty: any
-  std::vector<std::size_t> list_sizes;     ///< allowed list lengths; empty: any
+  std::vector<std::string> choices;     ///< allowed strings; empty: any
+  std::vector<std::size_t> list_sizes;  ///< allowed list lengths; empty: any
   std::string unit;
   std::string doc;
 
@@ -86,13 +99,36 @@ struct ParamSpec {
     return make(std::move(name), ParamType::real_list, std::move(value), std::move(doc));
   }
 
-  ParamSpec& required() { default_value.reset(); return *this; }
-  ParamSpec& at_least(double v) { minimum = v; minimum_exclusive = false; return *this; }
-  ParamSpec& greater_than(double v) { minimum = v; minimum_exclusive = true; return *this; }
-  ParamSpec& at_most(double v) { maximum = v; return *this; }
-  ParamSpec& one_of(std::vector<std::string> allowed) { choices = std::move(allowed); return *this; }
-  ParamSpec& sizes(std::vector<std::size_t> allowed) { list_sizes = std::move(allowed); return *this; }
-  ParamSpec& in(std::string unit_name) { unit = std::move(unit_name); return *this; }
+  ParamSpec& required() {
+    default_value.reset();
+    return *this;
+  }
+  ParamSpec& at_least(double v) {
+    minimum = v;
+    minimum_exclusive = false;
+    return *this;
+  }
+  ParamSpec& greater_than(double v) {
+    minimum = v;
+    minimum_exclusive = true;
+    return *this;
+  }
+  ParamSpec& at_most(double v) {
+    maximum = v;
+    return *this;
+  }
+  ParamSpec& one_of(std::vector<std::string> allowed) {
+    choices = std::move(allowed);
+    return *this;
+  }
+  ParamSpec& sizes(std::vector<std::size_t> allowed) {
+    list_sizes = std::move(allowed);
+    return *this;
+  }
+  ParamSpec& in(std::string unit_name) {
+    unit = std::move(unit_name);
+    return *this;
+  }
 
   bool is_required() const { return !default_value.has_value(); }
 
@@ -102,10 +138,17 @@ struct ParamSpec {
     out << to_string(type);
     if (type == ParamType::integer || type == ParamType::real || type == ParamType::real_list) {
       if (std::isfinite(minimum) || std::isfinite(maximum)) {
-        out << (type == ParamType::real_list ? ", each in " : " in ") << (minimum_exclusive ? '(' : '[');
-        if (std::isfinite(minimum)) out << minimum; else out << "-inf";
+        out << (type == ParamType::real_list ? ", each in " : " in ")
+            << (minimum_exclusive ? '(' : '[');
+        if (std::isfinite(minimum))
+          out << minimum;
+        else
+          out << "-inf";
         out << ", ";
-        if (std::isfinite(maximum)) out << maximum << ']'; else out << "inf)";
+        if (std::isfinite(maximum))
+          out << maximum << ']';
+        else
+          out << "inf)";
       }
     }
     if (!list_sizes.empty()) {
@@ -123,7 +166,8 @@ struct ParamSpec {
   /// Why `value` is not allowed, or an empty string when it is.
   std::string problem_with(const ParamValue& value) const {
     if (type_of(value) != type)
-      return "expected " + allowed() + ", got " + to_string(type_of(value)) + " " + format_value(value);
+      return "expected " + allowed() + ", got " + to_string(type_of(value)) + " " +
+             format_value(value);
     auto out_of_range = [this](double v) {
       return !std::isfinite(v) || v > maximum || (minimum_exclusive ? v <= minimum : v < minimum);
     };
@@ -140,13 +184,15 @@ struct ParamSpec {
         const auto& list = std::get<std::vector<double>>(value);
         if (!list_sizes.empty() &&
             std::find(list_sizes.begin(), list_sizes.end(), list.size()) == list_sizes.end())
-          return "wrong length: expected " + allowed() + ", got " + std::to_string(list.size()) + " elements";
+          return "wrong length: expected " + allowed() + ", got " + std::to_string(list.size()) +
+                 " elements";
         if (std::any_of(list.begin(), list.end(), out_of_range))
           return "out of range: expected " + allowed() + ", got " + format_value(value);
         break;
       }
       case ParamType::text:
-        if (!choices.empty() && std::find(choices.begin(), choices.end(), std::get<std::string>(value)) == choices.end())
+        if (!choices.empty() && std::find(choices.begin(), choices.end(),
+                                          std::get<std::string>(value)) == choices.end())
           return "not allowed: expected " + allowed() + ", got " + format_value(value);
         break;
       case ParamType::boolean:
@@ -173,7 +219,8 @@ class ParamSchema {
   ParamSchema(std::initializer_list<ParamSpec> specs) : specs_(specs) {}
 
   ParamSchema& add(ParamSpec spec) {
-    if (find(spec.name) != nullptr) throw std::logic_error("ParamSchema: '" + spec.name + "' declared twice");
+    if (find(spec.name) != nullptr)
+      throw std::logic_error("ParamSchema: '" + spec.name + "' declared twice");
     specs_.push_back(std::move(spec));
     return *this;
   }
@@ -205,7 +252,9 @@ class Params {
   std::int64_t integer(const std::string& name) const { return get<std::int64_t>(name); }
   double real(const std::string& name) const { return get<double>(name); }
   const std::string& text(const std::string& name) const { return get<std::string>(name); }
-  const std::vector<double>& real_list(const std::string& name) const { return get<std::vector<double>>(name); }
+  const std::vector<double>& real_list(const std::string& name) const {
+    return get<std::vector<double>>(name);
+  }
 
  private:
   template <typename T>
@@ -213,7 +262,8 @@ class Params {
     const auto it = values_.find(name);
     if (it == values_.end()) throw std::logic_error("Params: no parameter '" + name + "'");
     if (const T* value = std::get_if<T>(&it->second)) return *value;
-    throw std::logic_error("Params: parameter '" + name + "' is a " + to_string(type_of(it->second)));
+    throw std::logic_error("Params: parameter '" + name + "' is a " +
+                           to_string(type_of(it->second)));
   }
 
   std::map<std::string, ParamValue> values_;
@@ -227,34 +277,47 @@ inline std::vector<std::size_t> distances_to_prefixes(const std::string& a, cons
   for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i)
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      d[i][j] = std::min(
+          {d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
   return d[a.size()];
 }
 
-inline std::size_t name_distance(const std::string& a, const std::string& b) { return distances_to_prefixes(a, b).back(); }
+inline std::size_t name_distance(const std::string& a, const std::string& b) {
+  return distances_to_prefixes(a, b).back();
+}
 
 /// The candidate closest to `name` if it is close enough to be a plausible typo, else empty. A
 /// mistyped abbreviation counts too: "acel_noise" suggests "accel_noise_density".
-inline std::string closest_name(const std::string& name, const std::vector<std::string>& candidates) {
+inline std::string closest_name(const std::string& name,
+                                const std::vector<std::string>& candidates) {
   std::string best;
   std::size_t best_distance = std::numeric_limits<std::size_t>::max();
   std::string best_prefix;
   std::size_t best_prefix_distance = std::numeric_limits<std::size_t>::max();
   for (const std::string& candidate : candidates) {
     const std::vector<std::size_t> to_prefixes = distances_to_prefixes(name, candidate);
-    if (to_prefixes.back() < best_distance) { best_distance = to_prefixes.back(); best = candidate; }
+    if (to_prefixes.back() < best_distance) {
+      best_distance = to_prefixes.back();
+      best = candidate;
+    }
     const std::size_t prefix_distance = *std::min_element(to_prefixes.begin(), to_prefixes.end());
-    if (prefix_distance < best_prefix_distance) { best_prefix_distance = prefix_distance; best_prefix = candidate; }
+    if (prefix_distance < best_prefix_distance) {
+      best_prefix_distance = prefix_distance;
+      best_prefix = candidate;
+    }
   }
   if (best_distance <= std::max<std::size_t>(2, name.size() / 3)) return best;
-  if (name.size() >= 4 && best_prefix_distance <= std::max<std::size_t>(1, name.size() / 4)) return best_prefix;
+  if (name.size() >= 4 && best_prefix_distance <= std::max<std::size_t>(1, name.size() / 4))
+    return best_prefix;
   return {};
 }
 
 /// " (did you mean 'x'?)" or "", for error messages.
-inline std::string did_you_mean(const std::string& name, const std::vector<std::string>& candidates) {
+inline std::string did_you_mean(const std::string& name,
+                                const std::vector<std::string>& candidates) {
   const std::string best = closest_name(name, candidates);
   return best.empty() ? std::string() : " (did you mean '" + best + "'?)";
 }
@@ -266,7 +329,8 @@ struct ParamIssue {
 
 /// Checks `given` against `schema` (unknown names, types, ranges, required) and fills defaults.
 /// Every issue is reported, not just the first. Returns the values when there are none.
-inline std::optional<Params> resolve(const ParamSchema& schema, const std::map<std::string, ParamValue>& given,
+inline std::optional<Params> resolve(const ParamSchema& schema,
+                                     const std::map<std::string, ParamValue>& given,
                                      std::vector<ParamIssue>* issues) {
   std::vector<ParamIssue> found;
   Params params;
@@ -275,7 +339,8 @@ inline std::optional<Params> resolve(const ParamSchema& schema, const std::map<s
     if (spec == nullptr) {
       std::string known;
       for (const std::string& n : schema.names()) known += (known.empty() ? "" : ", ") + n;
-      found.push_back({name, "unknown parameter '" + name + "'" + did_you_mean(name, schema.names()) +
+      found.push_back({name, "unknown parameter '" + name + "'" +
+                                 did_you_mean(name, schema.names()) +
                                  "; known parameters: " + (known.empty() ? "none" : known)});
       continue;
     }
@@ -289,7 +354,8 @@ inline std::optional<Params> resolve(const ParamSchema& schema, const std::map<s
   for (const ParamSpec& spec : schema.specs()) {
     if (given.count(spec.name) != 0) continue;
     if (spec.is_required())
-      found.push_back({spec.name, "missing required parameter '" + spec.name + "' (" + spec.allowed() + "): " + spec.doc});
+      found.push_back({spec.name, "missing required parameter '" + spec.name + "' (" +
+                                      spec.allowed() + "): " + spec.doc});
     else
       params.set(spec.name, *spec.default_value);
   }

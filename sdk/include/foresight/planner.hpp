@@ -42,12 +42,18 @@ enum class PlanStatus {
 
 inline const char* to_string(PlanStatus status) {
   switch (status) {
-    case PlanStatus::exact: return "exact";
-    case PlanStatus::approximate: return "approximate";
-    case PlanStatus::infeasible: return "infeasible";
-    case PlanStatus::timeout: return "timeout";
-    case PlanStatus::invalid_input: return "invalid_input";
-    case PlanStatus::crash: return "crash";
+    case PlanStatus::exact:
+      return "exact";
+    case PlanStatus::approximate:
+      return "approximate";
+    case PlanStatus::infeasible:
+      return "infeasible";
+    case PlanStatus::timeout:
+      return "timeout";
+    case PlanStatus::invalid_input:
+      return "invalid_input";
+    case PlanStatus::crash:
+      return "crash";
   }
   return "?";
 }
@@ -61,7 +67,7 @@ struct SharedTrajectory {
   AgentIndex agent = 0;
   double radius = 0.0;
   Trajectory trajectory;
-  bool committed = false;      ///< false: a candidate the sender may still abandon (RMADER)
+  bool committed = false;  ///< false: a candidate the sender may still abandon (RMADER)
   double sent_time = 0.0;
   double received_time = 0.0;
 };
@@ -75,7 +81,7 @@ struct PlanningProblem {
   AgentState state;
   Trajectory committed;  ///< from about `now` on; ends at rest
   Vec3 goal = Vec3::Zero();
-  double radius = 0.0;   ///< the agent's own sphere
+  double radius = 0.0;  ///< the agent's own sphere
   std::vector<Forecast> obstacles;
   std::vector<SharedTrajectory> others;  ///< latest trajectory of each other agent
   std::vector<AxisAlignedBox> static_boxes;
@@ -106,7 +112,7 @@ struct PlanResult {
   PlanStatus status = PlanStatus::infeasible;
   Trajectory trajectory;  ///< the candidate, when has_solution(status)
   PlanStats stats;
-  std::string message;    ///< why, for failures
+  std::string message;  ///< why, for failures
   DelayCheck delay_check;
 };
 

@@ -23,10 +23,14 @@ enum class PluginKind { predictor, planner, sensing, output };
 
 inline const char* to_string(PluginKind kind) {
   switch (kind) {
-    case PluginKind::predictor: return "predictor";
-    case PluginKind::planner: return "planner";
-    case PluginKind::sensing: return "sensing";
-    case PluginKind::output: return "output";
+    case PluginKind::predictor:
+      return "predictor";
+    case PluginKind::planner:
+      return "planner";
+    case PluginKind::sensing:
+      return "sensing";
+    case PluginKind::output:
+      return "output";
   }
   return "?";
 }
@@ -42,12 +46,12 @@ class Logger {
 
 /// What the host tells a plugin when configuring it.
 struct PluginContext {
-  std::string instance_name;          ///< the name this instance has in the pipeline YAML
-  std::uint64_t seed = 0;             ///< for anything random; derived from the run seed and the instance role
-  const GroundTruth* world = nullptr; ///< the simulated world's truth; nullptr outside simulation
-  Logger* logger = nullptr;           ///< never nullptr when the host configures a plugin
-  std::string base_directory;         ///< relative file paths in parameters are relative to this
-  std::string output_directory;       ///< where this run's files go (outputs write here)
+  std::string instance_name;  ///< the name this instance has in the pipeline YAML
+  std::uint64_t seed = 0;  ///< for anything random; derived from the run seed and the instance role
+  const GroundTruth* world = nullptr;  ///< the simulated world's truth; nullptr outside simulation
+  Logger* logger = nullptr;            ///< never nullptr when the host configures a plugin
+  std::string base_directory;          ///< relative file paths in parameters are relative to this
+  std::string output_directory;        ///< where this run's files go (outputs write here)
 };
 
 class Plugin {

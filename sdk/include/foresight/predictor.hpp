@@ -21,20 +21,25 @@
 namespace foresight {
 
 enum class UpdateResult {
-  accepted,               ///< the measurement entered the state
-  reinitialised,          ///< the filter restarted from this measurement (e.g. after repeated outliers)
-  rejected_invalid,       ///< unusable: non-finite or implausible values (see measurement_defect)
-  rejected_outlier,       ///< failed the statistical gate (NIS above the threshold)
+  accepted,          ///< the measurement entered the state
+  reinitialised,     ///< the filter restarted from this measurement (e.g. after repeated outliers)
+  rejected_invalid,  ///< unusable: non-finite or implausible values (see measurement_defect)
+  rejected_outlier,  ///< failed the statistical gate (NIS above the threshold)
   rejected_out_of_order,  ///< older than the filter's current state
 };
 
 inline const char* to_string(UpdateResult result) {
   switch (result) {
-    case UpdateResult::accepted: return "accepted";
-    case UpdateResult::reinitialised: return "reinitialised";
-    case UpdateResult::rejected_invalid: return "rejected_invalid";
-    case UpdateResult::rejected_outlier: return "rejected_outlier";
-    case UpdateResult::rejected_out_of_order: return "rejected_out_of_order";
+    case UpdateResult::accepted:
+      return "accepted";
+    case UpdateResult::reinitialised:
+      return "reinitialised";
+    case UpdateResult::rejected_invalid:
+      return "rejected_invalid";
+    case UpdateResult::rejected_outlier:
+      return "rejected_outlier";
+    case UpdateResult::rejected_out_of_order:
+      return "rejected_out_of_order";
   }
   return "?";
 }

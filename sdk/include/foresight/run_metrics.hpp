@@ -27,7 +27,8 @@ struct LatencySummary {
     LatencySummary summary;
     summary.count = values.size();
     if (values.empty()) {
-      summary.mean = summary.median = summary.p99 = summary.max = std::numeric_limits<double>::quiet_NaN();
+      summary.mean = summary.median = summary.p99 = summary.max =
+          std::numeric_limits<double>::quiet_NaN();
       return summary;
     }
     double sum = 0.0;
@@ -54,11 +55,13 @@ struct AgentMetrics {
   bool success = false;  ///< reached the goal with no collision with an obstacle or an agent
   double navigation_duration = std::numeric_limits<double>::quiet_NaN();  ///< s, start to goal
   double path_length = 0.0;                                               ///< m, until the goal
-  double mean_velocity = std::numeric_limits<double>::quiet_NaN();        ///< path_length / duration
-  double min_obstacle_separation = std::numeric_limits<double>::infinity();  ///< centre to centre, m
-  double min_obstacle_clearance = std::numeric_limits<double>::infinity();   ///< surface to surface, m
-  double time_in_collision = 0.0;  ///< s in contact with any obstacle
-  int obstacle_collisions = 0;     ///< distinct contacts (an obstacle touching the agent once = 1)
+  double mean_velocity = std::numeric_limits<double>::quiet_NaN();  ///< path_length / duration
+  double min_obstacle_separation =
+      std::numeric_limits<double>::infinity();  ///< centre to centre, m
+  double min_obstacle_clearance =
+      std::numeric_limits<double>::infinity();  ///< surface to surface, m
+  double time_in_collision = 0.0;               ///< s in contact with any obstacle
+  int obstacle_collisions = 0;  ///< distinct contacts (an obstacle touching the agent once = 1)
   double min_agent_separation = std::numeric_limits<double>::infinity();  ///< centre to centre, m
   int agent_collisions = 0;
   int replans = 0;          ///< plan() calls
@@ -73,7 +76,7 @@ struct ForecastAccuracy {
   std::vector<double> lookahead;     ///< s after the forecast's start
   std::vector<double> rmse;          ///< m, position RMSE at each look-ahead (NaN: no samples)
   std::vector<std::size_t> samples;  ///< forecasts whose horizon reached that look-ahead
-  std::size_t unscored = 0;          ///< forecasts with no truth to compare to (unknown obstacle, empty)
+  std::size_t unscored = 0;  ///< forecasts with no truth to compare to (unknown obstacle, empty)
 };
 
 struct TrackingCounts {

@@ -30,7 +30,8 @@ struct TrajectoryPiece {
 
   double start_time = 0.0;
   double duration = 0.0;
-  Eigen::Matrix<double, 3, kCoefficients> position = Eigen::Matrix<double, 3, kCoefficients>::Zero();
+  Eigen::Matrix<double, 3, kCoefficients> position =
+      Eigen::Matrix<double, 3, kCoefficients>::Zero();
   Eigen::Matrix<double, 1, kCoefficients> yaw = Eigen::Matrix<double, 1, kCoefficients>::Zero();
 
   double end_time() const { return start_time + duration; }
@@ -238,8 +239,9 @@ class Trajectory {
   /// The piece containing t and the local time in it, or {nullptr, 0} outside the span.
   std::pair<const TrajectoryPiece*, double> locate(double t) const {
     if (t < start_time() || t > end_time()) return {nullptr, 0.0};
-    auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t,
-                               [](double time, const TrajectoryPiece& p) { return time < p.start_time; });
+    auto it =
+        std::upper_bound(pieces_.begin(), pieces_.end(), t,
+                         [](double time, const TrajectoryPiece& p) { return time < p.start_time; });
     const TrajectoryPiece& piece = *(it == pieces_.begin() ? it : it - 1);
     return {&piece, std::clamp(t - piece.start_time, 0.0, piece.duration)};
   }

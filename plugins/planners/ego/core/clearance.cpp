@@ -4,7 +4,8 @@
 
 namespace foresight::ego {
 
-double signed_box_distance(const Vec3& p, const Vec3& center, const Vec3& half_widths, Vec3* gradient) {
+double signed_box_distance(const Vec3& p, const Vec3& center, const Vec3& half_widths,
+                           Vec3* gradient) {
   const Vec3 offset = p - center;
   const Vec3 sign = offset.unaryExpr([](double v) { return v < 0.0 ? -1.0 : 1.0; });
   const Vec3 beyond = offset.cwiseAbs() - half_widths;  // per axis: > 0 outside that slab

@@ -21,15 +21,16 @@ namespace foresight::ego {
 struct ClearanceTarget {
   Vec3 center = Vec3::Zero();
   Vec3 half_widths = Vec3::Zero();
-  double radius = 0.0;     ///< the body's and the agent's radius together
-  double clearance = 0.0;  ///< gap to keep beyond the grown body
+  double radius = 0.0;       ///< the body's and the agent's radius together
+  double clearance = 0.0;    ///< gap to keep beyond the grown body
   Vec3 push = Vec3::Zero();  ///< unit push direction, or zero for the Euclidean measure
 };
 
 /// Signed Euclidean distance from p to the box (negative inside: minus the depth below the nearest
 /// face). When `gradient` is non-null it receives d/dp (a unit vector; inside, the nearest face's
 /// normal; at the centre of a face-tie, the first tied axis, in the direction of +p).
-double signed_box_distance(const Vec3& p, const Vec3& center, const Vec3& half_widths, Vec3* gradient);
+double signed_box_distance(const Vec3& p, const Vec3& center, const Vec3& half_widths,
+                           Vec3* gradient);
 
 /// The Euclidean clearance sd(p, box) - radius (negative inside the grown body).
 double euclidean_clearance(const Vec3& p, const ClearanceTarget& target, Vec3* gradient);

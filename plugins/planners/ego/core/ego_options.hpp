@@ -37,19 +37,19 @@ struct EgoOptions {
   double planning_horizon = 7.5;         ///< m: the local target is at most this far
   double control_points_distance = 0.4;  ///< m: sets the number of segments over the horizon
   CostWeights weights;
-  double obstacle_clearance = 0.5;       ///< m: EGO's dist0, gap kept to obstacles and boxes
-  double swarm_clearance = 0.5;          ///< m: gap kept to other agents
-  int samples_per_segment = 3;           ///< clearance samples on each B-spline segment
+  double obstacle_clearance = 0.5;  ///< m: EGO's dist0, gap kept to obstacles and boxes
+  double swarm_clearance = 0.5;     ///< m: gap kept to other agents
+  int samples_per_segment = 3;      ///< clearance samples on each B-spline segment
   UncertaintyInflation uncertainty_inflation = UncertaintyInflation::axes;
-  int max_iterations = 200;              ///< L-BFGS iterations per solve
+  int max_iterations = 200;  ///< L-BFGS iterations per solve
   int lbfgs_memory = 16;
-  double gradient_tolerance = 0.01;      ///< stop at |g| <= this * max(1, |x|) (EGO's rule)
-  int max_collision_restarts = 3;        ///< re-solves with the collision weight doubled
-  int max_reallocations = 3;             ///< re-solves with the duration stretched
-  double check_step = 0.01;              ///< s between samples of the final collision check
+  double gradient_tolerance = 0.01;  ///< stop at |g| <= this * max(1, |x|) (EGO's rule)
+  int max_collision_restarts = 3;    ///< re-solves with the collision weight doubled
+  int max_reallocations = 3;         ///< re-solves with the duration stretched
+  double check_step = 0.01;          ///< s between samples of the final collision check
   StaticRebound static_rebound = StaticRebound::astar;
-  double astar_resolution = 0.1;         ///< m: A* cell size (EGO's step)
-  double astar_margin = 1.5;             ///< m: the A* grid reaches this far beyond a run's two ends
+  double astar_resolution = 0.1;  ///< m: A* cell size (EGO's step)
+  double astar_margin = 1.5;      ///< m: the A* grid reaches this far beyond a run's two ends
 };
 
 ParamSchema ego_parameters();

@@ -51,7 +51,8 @@ TEST(EgoOptions, TooManySegmentsPerHorizonIsAConfigurationErrorNamingBothKeys) {
     ego_options(params);
     FAIL() << "no error";
   } catch (const ConfigurationError& error) {
-    EXPECT_NE(std::string(error.what()).find("planning_horizon / control_points_distance"), std::string::npos);
+    EXPECT_NE(std::string(error.what()).find("planning_horizon / control_points_distance"),
+              std::string::npos);
   }
 }
 

@@ -44,8 +44,9 @@ void attach_bodies(const Surroundings& surroundings, SplineCost& cost) {
 
 /// The cost of a plan with segments of delta_t from t0 towards the target, with the bodies at
 /// the times of its clearance samples.
-SplineCost spline_cost(const mader::SplineBasis& basis, double delta_t, double t0, const Vec3& target,
-                       const Surroundings& surroundings, const EgoOptions& options) {
+SplineCost spline_cost(const mader::SplineBasis& basis, double delta_t, double t0,
+                       const Vec3& target, const Surroundings& surroundings,
+                       const EgoOptions& options) {
   SplineCost cost;
   cost.basis = &basis;
   cost.delta_t = delta_t;
@@ -60,7 +61,8 @@ SplineCost spline_cost(const mader::SplineBasis& basis, double delta_t, double t
 /// The static boxes that get A* pairs (none when the options ask for sideways directions). A*
 /// cells are blocked within the agent's radius plus half a cell diagonal of a box, so the detour
 /// itself keeps the agent's sphere off every box (grid_astar.hpp).
-AstarRebound astar_rebound(const PlanningProblem& problem, const Surroundings& surroundings, const EgoOptions& options) {
+AstarRebound astar_rebound(const PlanningProblem& problem, const Surroundings& surroundings,
+                           const EgoOptions& options) {
   AstarRebound astar;
   if (options.static_rebound != StaticRebound::astar) return astar;
   astar.bodies = surroundings.static_bodies();
@@ -73,7 +75,8 @@ AstarRebound astar_rebound(const PlanningProblem& problem, const Surroundings& s
 
 /// q_0, q_1, q_2 from the start state at this delta_t.
 void set_start_points(const TrajectoryPoint& from, double delta_t, ControlPoints& q) {
-  const auto start = mader::initial_control_points(from.position, from.velocity, from.acceleration, delta_t);
+  const auto start =
+      mader::initial_control_points(from.position, from.velocity, from.acceleration, delta_t);
   for (int i = 0; i < 3; ++i) q.col(i) = start[static_cast<std::size_t>(i)];
 }
 
@@ -89,7 +92,8 @@ std::string input_problem(const PlanningProblem& problem) {
   if (problem.committed.empty()) return "no committed trajectory to start from";
   const TrajectoryPoint from = problem.committed.at(problem.earliest_start);
   if (!from.position.allFinite() || !from.velocity.allFinite() || !from.acceleration.allFinite())
-    return "the committed state at t = " + std::to_string(problem.earliest_start) + " is not finite";
+    return "the committed state at t = " + std::to_string(problem.earliest_start) +
+           " is not finite";
   return {};
 }
 
@@ -116,10 +120,13 @@ PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& de
   }
 
   const double reach = std::min(to_goal.norm(), options_.planning_horizon);
-  const Vec3 target = to_goal.norm() > 0.0 ? (from.position + to_goal * (reach / to_goal.norm())).eval() : problem.goal;
+  const Vec3 target = to_goal.norm() > 0.0
+                          ? (from.position + to_goal * (reach / to_goal.norm())).eval()
+                          : problem.goal;
   // On the goal the end is fixed there (EGO-Planner); short of it, free and pulled (EGO-Swarm).
   const EndCondition end = reach < to_goal.norm() ? EndCondition::free : EndCondition::fixed;
-  const int segments = std::max(kMinSegments, static_cast<int>(std::ceil(reach / options_.control_points_distance)));
+  const int segments =
+      std::max(kMinSegments, static_cast<int>(std::ceil(reach / options_.control_points_distance)));
   double duration = reach / options_.max_vel + options_.max_vel / options_.max_acc;
 
   Surroundings surroundings(problem.radius, options_.uncertainty_inflation);
@@ -130,7 +137,8 @@ PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& de
   const mader::SplineBasis& basis = basis_for(segments);
   ControlPoints q = initial_guess(from, target, segments, duration / segments);
 
-  const SolverSettings settings{options_.max_iterations, options_.lbfgs_memory, options_.gradient_tolerance};
+  const SolverSettings settings{options_.max_iterations, options_.lbfgs_memory,
+                                options_.gradient_tolerance};
   double optimisation_seconds = 0.0;
   double check_seconds = 0.0;
   const auto finish = [&](PlanResult out) {
@@ -157,7 +165,8 @@ PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& de
       const SolveSummary summary = minimise_free_points(cost, weights, end, q, settings);
       optimisation_seconds += seconds_since(optimisation_start);
       result.stats.iterations += summary.iterations;
-      if (!summary.usable) return finish(failure(PlanStatus::infeasible, "L-BFGS found no usable point"));
+      if (!summary.usable)
+        return finish(failure(PlanStatus::infeasible, "L-BFGS found no usable point"));
       if (deadline.expired())
         return finish(failure(PlanStatus::timeout, "the deadline expired during the optimisation"));
       ratios = limit_ratios(cost, q);
@@ -165,7 +174,8 @@ PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& de
 
       const auto check_start = Clock::now();
       const Trajectory candidate = mader::to_trajectory(q, basis, t0, delta_t);
-      const std::optional<std::string> collision = first_collision(candidate, surroundings, options_.check_step);
+      const std::optional<std::string> collision =
+          first_collision(candidate, surroundings, options_.check_step);
       check_seconds += seconds_since(check_start);
       if (!collision) {
         result.status = PlanStatus::exact;
@@ -174,14 +184,16 @@ PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& de
       }
       if (restart == options_.max_collision_restarts)
         return finish(failure(PlanStatus::infeasible, "the plan touches " + *collision + " after " +
-                                                          std::to_string(restart) + " collision restarts"));
+                                                          std::to_string(restart) +
+                                                          " collision restarts"));
       rebound.update(q, cost);
       weights.collision *= 2.0;
     }
     if (allocation == options_.max_reallocations)
       return finish(failure(PlanStatus::infeasible,
-                            "the plan breaks a limit (velocity ratio " + std::to_string(ratios.velocity) +
-                                ", acceleration ratio " + std::to_string(ratios.acceleration) + ") after " +
+                            "the plan breaks a limit (velocity ratio " +
+                                std::to_string(ratios.velocity) + ", acceleration ratio " +
+                                std::to_string(ratios.acceleration) + ") after " +
                                 std::to_string(allocation) + " time re-allocations"));
     duration *= ratios.stretch();
     feasibility_weight *= 2.0;
@@ -192,7 +204,8 @@ Validation EgoReplanner::validate(const PlanningProblem& problem, const Trajecto
                                   const std::vector<SharedTrajectory>& arrived) const {
   Surroundings newcomers(problem.radius, options_.uncertainty_inflation);
   newcomers.add_agents(arrived, options_.swarm_clearance);
-  const std::optional<std::string> collision = first_collision(candidate, newcomers, options_.check_step);
+  const std::optional<std::string> collision =
+      first_collision(candidate, newcomers, options_.check_step);
   if (!collision) return {};
   return {false, "the candidate touches " + *collision};
 }

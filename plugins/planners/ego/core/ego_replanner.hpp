@@ -12,9 +12,9 @@
 //      too close to measured along a push direction (rebound.hpp: sideways for moving bodies, from
 //      an A* detour for static boxes).
 //   4. EGO's repairs: while a limit is broken, stretch the duration by the limit ratio and
-//      re-solve from the last points with the feasibility weight doubled (time re-allocation); while the result touches a body, add
-//      push directions for the bodies it now comes close to, double the collision weight and
-//      re-solve (EGO's rebound and collision restarts).
+//      re-solve from the last points with the feasibility weight doubled (time re-allocation);
+//      while the result touches a body, add push directions for the bodies it now comes close to,
+//      double the collision weight and re-solve (EGO's rebound and collision restarts).
 //   5. A result that is within the limits and clear of every body (forecasts grown by their
 //      uncertainty, agents, static boxes) is the candidate; otherwise the status says why and the
 //      host keeps the committed trajectory.

@@ -49,7 +49,9 @@ Forecast moving_obstacle(ObstacleId id, const Vec3& at_zero, const Vec3& velocit
 double least_clearance(const Trajectory& t, const Forecast& f) {
   double least = std::numeric_limits<double>::infinity();
   for (double time = t.start_time(); time <= t.end_time(); time += 0.005)
-    least = std::min(least, signed_box_distance(t.position(time), f.mean_at(time), f.half_extent, nullptr) - kRadius);
+    least = std::min(
+        least,
+        signed_box_distance(t.position(time), f.mean_at(time), f.half_extent, nullptr) - kRadius);
   return least;
 }
 
@@ -76,7 +78,8 @@ TEST(EgoReplanner, InFreeSpaceFliesFromTheCommittedStateToRestAtTheGoal) {
 
 TEST(EgoReplanner, BeyondTheHorizonEndsPulledTowardsTheLocalTarget) {
   EgoReplanner planner(paper_options());
-  const PlanResult result = planner.plan(hover_problem(Vec3(0, 0, 1), Vec3(50, 0, 1)), Deadline::never());
+  const PlanResult result =
+      planner.plan(hover_problem(Vec3(0, 0, 1), Vec3(50, 0, 1)), Deadline::never());
   ASSERT_EQ(result.status, PlanStatus::exact) << result.message;
   // The free end trades the terminal pull against the jerk of getting there: on the way to the
   // target 7.5 m ahead, short of it, never beyond it.
@@ -117,7 +120,8 @@ TEST(EgoReplanner, KeepsFartherFromAnUncertainObstacle) {
   ASSERT_EQ(b.status, PlanStatus::exact) << b.message;
   // The 0.3 m deviation grows the box by 0.3 m a side: the plan keeps at least that much more.
   EXPECT_GT(least_clearance(b.trajectory, sure.obstacles[0]), 0.3);
-  EXPECT_GT(least_clearance(b.trajectory, sure.obstacles[0]), least_clearance(a.trajectory, sure.obstacles[0]));
+  EXPECT_GT(least_clearance(b.trajectory, sure.obstacles[0]),
+            least_clearance(a.trajectory, sure.obstacles[0]));
 }
 
 TEST(EgoReplanner, StartingFastAwayFromTheGoalStretchesTimeToKeepTheLimits) {
@@ -132,7 +136,8 @@ TEST(EgoReplanner, StartingFastAwayFromTheGoalStretchesTimeToKeepTheLimits) {
   problem.committed = Trajectory({cruise});
   const PlanResult result = planner.plan(problem, Deadline::never());
   ASSERT_EQ(result.status, PlanStatus::exact) << result.message;
-  EXPECT_LE(worst_axis_speed(result.trajectory), options.max_vel * (1.0 + options.feasibility_tolerance));
+  EXPECT_LE(worst_axis_speed(result.trajectory),
+            options.max_vel * (1.0 + options.feasibility_tolerance));
   EXPECT_TRUE(result.trajectory.derivative(problem.earliest_start, 1).isApprox(Vec3(-6, 0, 0)));
 }
 
@@ -165,7 +170,8 @@ TEST(EgoReplanner, AvoidsAStaticBox) {
 /// the line push the path both ways at once.
 PlanningProblem wall_problem(StaticRebound rebound, EgoOptions& options) {
   PlanningProblem problem = hover_problem(Vec3(0, 0, 1), Vec3(6, 0, 1));
-  for (double y = -1.25; y < 1.0; y += 0.5) problem.static_boxes.push_back({Vec3(3, y, 1), Vec3(0.2, 0.25, 2.0)});
+  for (double y = -1.25; y < 1.0; y += 0.5)
+    problem.static_boxes.push_back({Vec3(3, y, 1), Vec3(0.2, 0.25, 2.0)});
   options = paper_options();
   options.static_rebound = rebound;
   return problem;
@@ -174,7 +180,8 @@ PlanningProblem wall_problem(StaticRebound rebound, EgoOptions& options) {
 double least_box_clearance(const Trajectory& t, const std::vector<AxisAlignedBox>& boxes) {
   double least = std::numeric_limits<double>::infinity();
   for (double time = t.start_time(); time <= t.end_time(); time += 0.005)
-    for (const AxisAlignedBox& box : boxes) least = std::min(least, box.distance_to(t.position(time)) - kRadius);
+    for (const AxisAlignedBox& box : boxes)
+      least = std::min(least, box.distance_to(t.position(time)) - kRadius);
   return least;
 }
 
@@ -185,7 +192,8 @@ TEST(EgoReplanner, AstarReboundGoesRoundTheEndOfAWall) {
   const PlanResult result = replanner.plan(problem, Deadline::never());
   ASSERT_EQ(result.status, PlanStatus::exact) << result.message;
   EXPECT_GT(least_box_clearance(result.trajectory, problem.static_boxes), 0.0);
-  EXPECT_NEAR((result.trajectory.position(result.trajectory.end_time()) - problem.goal).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((result.trajectory.position(result.trajectory.end_time()) - problem.goal).norm(), 0.0,
+              1e-9);
 }
 
 TEST(EgoReplanner, SidewaysPushAloneDoesNotGetRoundTheWall) {
@@ -206,7 +214,8 @@ TEST(EgoReplanner, WithoutACommittedTrajectoryTheInputIsInvalid) {
 
 TEST(EgoReplanner, AtRestOnTheGoalHolds) {
   EgoReplanner planner(paper_options());
-  const PlanResult result = planner.plan(hover_problem(Vec3(1, 2, 3), Vec3(1, 2, 3)), Deadline::never());
+  const PlanResult result =
+      planner.plan(hover_problem(Vec3(1, 2, 3), Vec3(1, 2, 3)), Deadline::never());
   ASSERT_EQ(result.status, PlanStatus::exact);
   EXPECT_TRUE(result.trajectory.position(10.0).isApprox(Vec3(1, 2, 3)));
 }
@@ -219,7 +228,8 @@ TEST(EgoReplanner, ValidateRejectsACandidateCrossingATrajectoryThatArrived) {
   SharedTrajectory parked;
   parked.agent = 2;
   parked.radius = 0.15;
-  parked.trajectory = Trajectory::hold(0.0, result.trajectory.position(result.trajectory.end_time()));
+  parked.trajectory =
+      Trajectory::hold(0.0, result.trajectory.position(result.trajectory.end_time()));
   const Validation verdict = planner.validate(problem, result.trajectory, {parked});
   EXPECT_FALSE(verdict.accepted);
   EXPECT_NE(verdict.reason.find("agent 2"), std::string::npos) << verdict.reason;

@@ -15,7 +15,8 @@ using Cell = Eigen::Array3i;
 /// The grid's cells: an origin (the centre of cell 0), a size and the blocked flags.
 class Grid {
  public:
-  Grid(const Vec3& low, const Vec3& high, double resolution) : origin_(low), resolution_(resolution) {
+  Grid(const Vec3& low, const Vec3& high, double resolution)
+      : origin_(low), resolution_(resolution) {
     const Vec3 extent = (high - low) / resolution;
     for (int a = 0; a < 3; ++a) size_(a) = static_cast<int>(std::ceil(extent(a))) + 1;
   }
@@ -36,7 +37,8 @@ class Grid {
     const auto i = static_cast<long>(index);
     const long x = i % size_(0);
     const long y = (i / size_(0)) % size_(1);
-    return Cell(static_cast<int>(x), static_cast<int>(y), static_cast<int>(i / (static_cast<long>(size_(0)) * size_(1))));
+    return Cell(static_cast<int>(x), static_cast<int>(y),
+                static_cast<int>(i / (static_cast<long>(size_(0)) * size_(1))));
   }
   bool blocked(const Cell& c) const { return blocked_[index(c)]; }
 
@@ -44,8 +46,10 @@ class Grid {
   /// grown bounding range are looked at).
   void block(const AxisAlignedBox& box, double inflation) {
     const Vec3 grown = box.half_extent + Vec3::Constant(inflation);
-    const Cell low = ((box.center - grown - origin_) / resolution_).array().ceil().cast<int>().max(0);
-    const Cell high = ((box.center + grown - origin_) / resolution_).array().floor().cast<int>().min(size_ - 1);
+    const Cell low =
+        ((box.center - grown - origin_) / resolution_).array().ceil().cast<int>().max(0);
+    const Cell high =
+        ((box.center + grown - origin_) / resolution_).array().floor().cast<int>().min(size_ - 1);
     for (int z = low(2); z <= high(2); ++z)
       for (int y = low(1); y <= high(1); ++y)
         for (int x = low(0); x <= high(0); ++x) {
@@ -68,10 +72,11 @@ GridPath with_status(GridPathStatus status) {
 }
 
 /// start, the cells from start_cell to goal_cell by the parents, goal.
-GridPath traced(const Grid& grid, const std::vector<std::size_t>& parent, std::size_t start_cell, std::size_t goal_cell,
-                const Vec3& start, const Vec3& goal) {
+GridPath traced(const Grid& grid, const std::vector<std::size_t>& parent, std::size_t start_cell,
+                std::size_t goal_cell, const Vec3& start, const Vec3& goal) {
   std::vector<Vec3> cells;
-  for (std::size_t i = goal_cell; i != start_cell; i = parent[i]) cells.push_back(grid.centre(grid.cell(i)));
+  for (std::size_t i = goal_cell; i != start_cell; i = parent[i])
+    cells.push_back(grid.centre(grid.cell(i)));
   cells.push_back(grid.centre(grid.cell(start_cell)));
   std::reverse(cells.begin(), cells.end());
   GridPath path;
@@ -79,7 +84,8 @@ GridPath traced(const Grid& grid, const std::vector<std::size_t>& parent, std::s
   path.points.push_back(start);
   path.points.insert(path.points.end(), cells.begin(), cells.end());
   path.points.push_back(goal);
-  for (std::size_t k = 1; k < path.points.size(); ++k) path.length += (path.points[k] - path.points[k - 1]).norm();
+  for (std::size_t k = 1; k < path.points.size(); ++k)
+    path.length += (path.points[k] - path.points[k - 1]).norm();
   return path;
 }
 
@@ -87,11 +93,16 @@ GridPath traced(const Grid& grid, const std::vector<std::size_t>& parent, std::s
 
 const char* to_string(GridPathStatus status) {
   switch (status) {
-    case GridPathStatus::found: return "found";
-    case GridPathStatus::start_blocked: return "the start is blocked";
-    case GridPathStatus::goal_blocked: return "the goal is blocked";
-    case GridPathStatus::no_path: return "no path inside the grid";
-    case GridPathStatus::too_large: return "the grid is too large";
+    case GridPathStatus::found:
+      return "found";
+    case GridPathStatus::start_blocked:
+      return "the start is blocked";
+    case GridPathStatus::goal_blocked:
+      return "the goal is blocked";
+    case GridPathStatus::no_path:
+      return "no path inside the grid";
+    case GridPathStatus::too_large:
+      return "the grid is too large";
   }
   return "unknown";
 }
@@ -132,7 +143,8 @@ GridPath grid_astar(const Vec3& start, const Vec3& goal, const std::vector<AxisA
           const Cell n = c + Cell(dx, dy, dz);
           if ((dx == 0 && dy == 0 && dz == 0) || !grid.inside(n) || grid.blocked(n)) continue;
           const std::size_t next = grid.index(n);
-          const double step = settings.resolution * std::sqrt(static_cast<double>(dx * dx + dy * dy + dz * dz));
+          const double step =
+              settings.resolution * std::sqrt(static_cast<double>(dx * dx + dy * dy + dz * dz));
           if (closed[next] || cost[current] + step >= cost[next]) continue;
           cost[next] = cost[current] + step;
           parent[next] = current;

@@ -9,7 +9,8 @@
 // around the two ends), so a detour wider than the margin is reported as no path.
 //
 // Between two free cell centres a straight move stays within sqrt(3)/2 resolution of one of them,
-// so with inflation >= d + sqrt(3)/2 resolution every point of the path is at least d from every box.
+// so with inflation >= d + sqrt(3)/2 resolution every point of the path is at least d from every
+// box.
 #pragma once
 
 #include <vector>
@@ -19,9 +20,9 @@
 namespace foresight::ego {
 
 struct GridSearchSettings {
-  double resolution = 0.1;  ///< m: cell size (EGO's A* step)
-  double margin = 1.5;      ///< m: the grid reaches this far beyond the two ends' bounding box
-  double inflation = 0.0;   ///< m: a cell is blocked when its centre is this close to a box
+  double resolution = 0.1;     ///< m: cell size (EGO's A* step)
+  double margin = 1.5;         ///< m: the grid reaches this far beyond the two ends' bounding box
+  double inflation = 0.0;      ///< m: a cell is blocked when its centre is this close to a box
   long max_cells = 2'000'000;  ///< a bigger grid is refused (too_large), not searched
 };
 

@@ -35,7 +35,8 @@ TEST(GridAstar, FreeDiagonalTakesDiagonalMoves) {
 TEST(GridAstar, GoesAroundOneBlockedCellByTwoDiagonals) {
   // (2, 0, 0) blocked: the best way passes a neighbour of it, (2, 1, 0) for instance, one
   // straight move and one diagonal each way: 2 + 2 sqrt 2 (through (2, 1, 1) costs 2 + 2 sqrt 3).
-  const GridPath path = grid_astar(Vec3(0, 0, 0), Vec3(4, 0, 0), {box(Vec3(2, 0, 0), Vec3::Constant(0.4))}, unit_cells());
+  const GridPath path = grid_astar(Vec3(0, 0, 0), Vec3(4, 0, 0),
+                                   {box(Vec3(2, 0, 0), Vec3::Constant(0.4))}, unit_cells());
   ASSERT_EQ(path.status, GridPathStatus::found);
   EXPECT_NEAR(path.length, 2.0 + 2.0 * std::sqrt(2.0), 1e-12);
 }
@@ -43,8 +44,8 @@ TEST(GridAstar, GoesAroundOneBlockedCellByTwoDiagonals) {
 TEST(GridAstar, DetoursRoundTheOpenEndOfAWall) {
   // A wall at x = 2 over y in [-3, 1], z in [-3, 3] (the whole grid's height): the way is round its
   // +y end, through (2, 2, 0): from (0, 0, 0) two diagonals, then two diagonals down to (4, 0, 0).
-  const GridPath path =
-      grid_astar(Vec3(0, 0, 0), Vec3(4, 0, 0), {box(Vec3(2, -1, 0), Vec3(0.4, 2.0, 3.0))}, unit_cells());
+  const GridPath path = grid_astar(Vec3(0, 0, 0), Vec3(4, 0, 0),
+                                   {box(Vec3(2, -1, 0), Vec3(0.4, 2.0, 3.0))}, unit_cells());
   ASSERT_EQ(path.status, GridPathStatus::found);
   EXPECT_NEAR(path.length, 4.0 * std::sqrt(2.0), 1e-12);
 }
@@ -66,27 +67,32 @@ TEST(GridAstar, KeepsTheInflationMinusHalfACellDiagonalFromEveryBox) {
   for (std::size_t k = 2; k + 1 < path.points.size(); ++k)
     for (int s = 0; s <= 10; ++s) {
       const Vec3 p = path.points[k - 1] + (path.points[k] - path.points[k - 1]) * (s / 10.0);
-      for (const AxisAlignedBox& b : boxes) EXPECT_GE(b.distance_to(p), wanted - 1e-9) << p.transpose();
+      for (const AxisAlignedBox& b : boxes)
+        EXPECT_GE(b.distance_to(p), wanted - 1e-9) << p.transpose();
     }
   EXPECT_GT(path.length, (goal - start).norm());
 }
 
 TEST(GridAstar, AWallAcrossTheWholeGridLeavesNoPath) {
-  const GridPath path = grid_astar(Vec3(0, 0, 0), Vec3(4, 0, 0), {box(Vec3(2, 0, 0), Vec3(0.4, 5.0, 5.0))}, unit_cells());
+  const GridPath path = grid_astar(Vec3(0, 0, 0), Vec3(4, 0, 0),
+                                   {box(Vec3(2, 0, 0), Vec3(0.4, 5.0, 5.0))}, unit_cells());
   EXPECT_EQ(path.status, GridPathStatus::no_path);
   EXPECT_TRUE(path.points.empty());
 }
 
 TEST(GridAstar, BlockedEndsAreReported) {
   const std::vector<AxisAlignedBox> boxes{box(Vec3(0, 0, 0), Vec3::Constant(0.4))};
-  EXPECT_EQ(grid_astar(Vec3(0, 0, 0), Vec3(3, 0, 0), boxes, unit_cells()).status, GridPathStatus::start_blocked);
-  EXPECT_EQ(grid_astar(Vec3(3, 0, 0), Vec3(0, 0, 0), boxes, unit_cells()).status, GridPathStatus::goal_blocked);
+  EXPECT_EQ(grid_astar(Vec3(0, 0, 0), Vec3(3, 0, 0), boxes, unit_cells()).status,
+            GridPathStatus::start_blocked);
+  EXPECT_EQ(grid_astar(Vec3(3, 0, 0), Vec3(0, 0, 0), boxes, unit_cells()).status,
+            GridPathStatus::goal_blocked);
 }
 
 TEST(GridAstar, RefusesAGridAboveTheCellLimit) {
   GridSearchSettings settings = unit_cells();
   settings.max_cells = 199;  // the free straight case needs 8 x 5 x 5 = 200 cells
-  EXPECT_EQ(grid_astar(Vec3(0, 0, 0), Vec3(3, 0, 0), {}, settings).status, GridPathStatus::too_large);
+  EXPECT_EQ(grid_astar(Vec3(0, 0, 0), Vec3(3, 0, 0), {}, settings).status,
+            GridPathStatus::too_large);
   settings.max_cells = 200;
   EXPECT_EQ(grid_astar(Vec3(0, 0, 0), Vec3(3, 0, 0), {}, settings).status, GridPathStatus::found);
 }

@@ -15,9 +15,11 @@ namespace foresight::ego {
 
 /// Coefficients (columns: ascending powers of tau) of the quintic with p(0) = p0, v(0) = v0,
 /// a(0) = a0 and p(T) = target, v(T) = a(T) = 0; duration > 0.
-Eigen::Matrix<double, 3, 6> quintic_to_rest(const TrajectoryPoint& start, const Vec3& target, double duration);
+Eigen::Matrix<double, 3, 6> quintic_to_rest(const TrajectoryPoint& start, const Vec3& target,
+                                            double duration);
 
 /// 3 x (segments + 3) control points as described above, for segments of delta_t.
-ControlPoints initial_guess(const TrajectoryPoint& start, const Vec3& target, int segments, double delta_t);
+ControlPoints initial_guess(const TrajectoryPoint& start, const Vec3& target, int segments,
+                            double delta_t);
 
 }  // namespace foresight::ego

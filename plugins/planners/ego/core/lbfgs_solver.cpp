@@ -3,7 +3,6 @@
 #include <ceres/ceres.h>
 
 #include <Eigen/Cholesky>
-
 #include <algorithm>
 #include <vector>
 
@@ -20,8 +19,8 @@ Eigen::Index free_count(const ControlPoints& q, EndCondition end) {
 
 /// The curvature of the quadratic terms (smoothness, and the terminal pull on a free end) in the
 /// free points, the same on every axis: d^2/dx^2 of their weighted sum, halved.
-Eigen::MatrixXd quadratic_curvature(const SplineCost& cost, const CostWeights& weights, EndCondition end,
-                                    Eigen::Index free) {
+Eigen::MatrixXd quadratic_curvature(const SplineCost& cost, const CostWeights& weights,
+                                    EndCondition end, Eigen::Index free) {
   // Which free point moves control point c (a free end moves the last three together).
   const auto free_index = [&](int c) -> Eigen::Index {
     const Eigen::Index i = c - kFixedStartPoints;
@@ -55,7 +54,9 @@ class Preconditioner {
   /// y from x: L^T x.
   Eigen::MatrixX3d to_y(const Eigen::MatrixX3d& x) const { return factor_.matrixU() * x; }
   /// d/dy = L^-1 d/dx.
-  void gradient_to_y(Eigen::Ref<Eigen::MatrixX3d> gradient) const { factor_.matrixL().solveInPlace(gradient); }
+  void gradient_to_y(Eigen::Ref<Eigen::MatrixX3d> gradient) const {
+    factor_.matrixL().solveInPlace(gradient);
+  }
 
  private:
   Eigen::LLT<Eigen::MatrixXd> factor_;
@@ -65,10 +66,17 @@ class Preconditioner {
 /// y, |d/dx| and |x|, which the stop test reads when the solver's point is the one recorded.
 class FreePointsFunction final : public ceres::FirstOrderFunction {
  public:
-  FreePointsFunction(const SplineCost& cost, const CostWeights& weights, EndCondition end, const ControlPoints& start,
-                     const Preconditioner& preconditioner)
-      : cost_(cost), weights_(weights), end_(end), preconditioner_(preconditioner), q_(start),
-        gradient_(3, start.cols()), free_(free_count(start, end)), x_(free_, 3), recorded_y_(free_, 3) {}
+  FreePointsFunction(const SplineCost& cost, const CostWeights& weights, EndCondition end,
+                     const ControlPoints& start, const Preconditioner& preconditioner)
+      : cost_(cost),
+        weights_(weights),
+        end_(end),
+        preconditioner_(preconditioner),
+        q_(start),
+        gradient_(3, start.cols()),
+        free_(free_count(start, end)),
+        x_(free_, 3),
+        recorded_y_(free_, 3) {}
 
   int NumParameters() const override { return static_cast<int>(3 * free_); }
 
@@ -83,7 +91,8 @@ class FreePointsFunction final : public ceres::FirstOrderFunction {
     const Eigen::Index last = q_.cols() - 1;
     Eigen::Map<Eigen::MatrixX3d> g(gradient, free_, 3);
     g = gradient_.middleCols(kFixedStartPoints, free_).transpose();
-    if (end_ == EndCondition::free) g.row(free_ - 1) += (gradient_.col(last - 1) + gradient_.col(last)).transpose();
+    if (end_ == EndCondition::free)
+      g.row(free_ - 1) += (gradient_.col(last - 1) + gradient_.col(last)).transpose();
     recorded_y_ = Eigen::Map<const Eigen::MatrixX3d>(y, free_, 3);
     recorded_gradient_norm_ = g.norm();
     recorded_x_norm_ = x_.norm();
@@ -126,12 +135,13 @@ class FreePointsFunction final : public ceres::FirstOrderFunction {
 /// EGO's stop, read from the solver's state.
 class RelativeGradientStop final : public ceres::IterationCallback {
  public:
-  RelativeGradientStop(const FreePointsFunction& function, const std::vector<double>& y, double tolerance)
+  RelativeGradientStop(const FreePointsFunction& function, const std::vector<double>& y,
+                       double tolerance)
       : function_(function), y_(y), tolerance_(tolerance) {}
 
   ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
     return function_.converged_at(y_.data(), tolerance_) ? ceres::SOLVER_TERMINATE_SUCCESSFULLY
-                                                          : ceres::SOLVER_CONTINUE;
+                                                         : ceres::SOLVER_CONTINUE;
   }
 
  private:
@@ -142,12 +152,14 @@ class RelativeGradientStop final : public ceres::IterationCallback {
 
 }  // namespace
 
-SolveSummary minimise_free_points(const SplineCost& cost, const CostWeights& weights, EndCondition end,
-                                  ControlPoints& q, const SolverSettings& settings) {
+SolveSummary minimise_free_points(const SplineCost& cost, const CostWeights& weights,
+                                  EndCondition end, ControlPoints& q,
+                                  const SolverSettings& settings) {
   const Eigen::Index free = free_count(q, end);
   const Preconditioner preconditioner(quadratic_curvature(cost, weights, end, free));
   SolveSummary result;
-  if (!preconditioner.valid()) return result;  // the jerk curvature is positive definite for >= 1 free point
+  if (!preconditioner.valid())
+    return result;  // the jerk curvature is positive definite for >= 1 free point
   auto* function = new FreePointsFunction(cost, weights, end, q, preconditioner);
   std::vector<double> y(static_cast<std::size_t>(3 * free));
   Eigen::Map<Eigen::MatrixX3d>(y.data(), free, 3) =

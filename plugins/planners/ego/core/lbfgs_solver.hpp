@@ -3,9 +3,10 @@
 //
 // q_0, q_1, q_2 hold the start state and q_{N-2} = q_{N-1} = q_N keep the end at rest. With a free
 // end (EGO-Swarm, towards a local target) the free points are q_3 .. q_{N-2}, and moving the last
-// one moves all three end points (its gradient is the sum of theirs); with a fixed end (EGO-Planner,
-// on the goal) they are q_3 .. q_{N-3} and the end stays where the caller put it. A solve stops at EGO's relative test |g| <= tolerance * max(1, |x|), at
-// max_iterations (which counts as a result, as in EGO), or when Ceres' own tolerances are met.
+// one moves all three end points (its gradient is the sum of theirs); with a fixed end
+// (EGO-Planner, on the goal) they are q_3 .. q_{N-3} and the end stays where the caller put it. A
+// solve stops at EGO's relative test |g| <= tolerance * max(1, |x|), at max_iterations (which
+// counts as a result, as in EGO), or when Ceres' own tolerances are met.
 //
 // Preconditioning: L-BFGS runs on y with x = L^-T y, where L L^T is the (constant) curvature of the
 // jerk and terminal terms in the free points. The jerk's curvature in x spans orders of magnitude
@@ -37,7 +38,8 @@ enum class EndCondition { free, fixed };
 /// Minimises cost.weighted(weights, q) over the free points of q, in place. q must have
 /// cost.basis->num_control_points() columns with its last three equal, and at least one free point
 /// (4 segments for a fixed end, 3 for a free one).
-SolveSummary minimise_free_points(const SplineCost& cost, const CostWeights& weights, EndCondition end,
-                                  ControlPoints& q, const SolverSettings& settings);
+SolveSummary minimise_free_points(const SplineCost& cost, const CostWeights& weights,
+                                  EndCondition end, ControlPoints& q,
+                                  const SolverSettings& settings);
 
 }  // namespace foresight::ego

@@ -28,17 +28,21 @@ Vec3 sideways(const Vec3& offset, const Vec3& relative_motion) {
 }
 
 Rebound::Rebound(std::size_t body_count, AstarRebound astar)
-    : directions_(body_count, Vec3::Zero()), by_astar_(body_count, false), astar_(std::move(astar)) {
+    : directions_(body_count, Vec3::Zero()),
+      by_astar_(body_count, false),
+      astar_(std::move(astar)) {
   for (const std::size_t body : astar_.bodies) by_astar_[body] = true;
 }
 
-std::optional<Vec3> plane_crossing(const std::vector<Vec3>& polyline, const Vec3& point, const Vec3& normal) {
+std::optional<Vec3> plane_crossing(const std::vector<Vec3>& polyline, const Vec3& point,
+                                   const Vec3& normal) {
   std::optional<Vec3> nearest;
   for (std::size_t k = 1; k < polyline.size(); ++k) {
     const double before = (polyline[k - 1] - point).dot(normal);
     const double after = (polyline[k] - point).dot(normal);
     if ((before > 0.0) == (after > 0.0) || before == after) continue;
-    const Vec3 crossing = polyline[k - 1] + (polyline[k] - polyline[k - 1]) * (before / (before - after));
+    const Vec3 crossing =
+        polyline[k - 1] + (polyline[k] - polyline[k - 1]) * (before / (before - after));
     if (!nearest || (crossing - point).norm() < (*nearest - point).norm()) nearest = crossing;
   }
   return nearest;
@@ -48,7 +52,8 @@ Vec3 ray_exit(const AxisAlignedBox& box, const Vec3& inside, const Vec3& directi
   double exit = std::numeric_limits<double>::infinity();
   for (int a = 0; a < 3; ++a) {
     if (std::abs(direction(a)) <= kParallel) continue;
-    const double face = box.center(a) + (direction(a) > 0.0 ? box.half_extent(a) : -box.half_extent(a));
+    const double face =
+        box.center(a) + (direction(a) > 0.0 ? box.half_extent(a) : -box.half_extent(a));
     exit = std::min(exit, (face - inside(a)) / direction(a));
   }
   return inside + std::max(exit, 0.0) * direction;
@@ -67,19 +72,23 @@ int Rebound::add_sideways_directions(const ControlPoints& q, SplineCost& cost) {
     std::size_t closest_sample = 0;
     for (std::size_t s = 0; s < cost.samples.size(); ++s) {
       const ClearanceTarget& target = cost.targets[cost.samples[s].first_target + body];
-      const double clearance = euclidean_clearance(position_at(q, cost.samples[s]), target, nullptr);
+      const double clearance =
+          euclidean_clearance(position_at(q, cost.samples[s]), target, nullptr);
       if (clearance < closest) {
         closest = clearance;
         closest_sample = s;
       }
     }
-    const ClearanceTarget& at_closest = cost.targets[cost.samples[closest_sample].first_target + body];
+    const ClearanceTarget& at_closest =
+        cost.targets[cost.samples[closest_sample].first_target + body];
     if (closest >= at_closest.clearance) continue;
     // The relative motion across the closest sample, from its neighbours.
     const std::size_t before = closest_sample == 0 ? 0 : closest_sample - 1;
     const std::size_t after = std::min(closest_sample + 1, cost.samples.size() - 1);
     const auto offset = [&](std::size_t s) {
-      return (position_at(q, cost.samples[s]) - cost.targets[cost.samples[s].first_target + body].center).eval();
+      return (position_at(q, cost.samples[s]) -
+              cost.targets[cost.samples[s].first_target + body].center)
+          .eval();
     };
     directions_[body] = sideways(offset(closest_sample), offset(after) - offset(before));
     ++new_directions;
@@ -89,7 +98,8 @@ int Rebound::add_sideways_directions(const ControlPoints& q, SplineCost& cost) {
     for (std::size_t body = 0; body < bodies; ++body) {
       ClearanceTarget& target = cost.targets[sample.first_target + body];
       if (directions_[body].isZero() || !target.push.isZero()) continue;
-      if (euclidean_clearance(position, target, nullptr) < target.clearance) target.push = directions_[body];
+      if (euclidean_clearance(position, target, nullptr) < target.clearance)
+        target.push = directions_[body];
     }
   }
   return new_directions;
@@ -117,8 +127,9 @@ int Rebound::add_astar_pairs(const ControlPoints& q, SplineCost& cost) const {
   }
   // The A* ends must be free cells: samples farther than the search's inflation from every box.
   const auto searchable = [&](const Vec3& p) {
-    return std::all_of(astar_.boxes.begin(), astar_.boxes.end(),
-                       [&](const AxisAlignedBox& box) { return box.distance_to(p) > astar_.search.inflation; });
+    return std::all_of(astar_.boxes.begin(), astar_.boxes.end(), [&](const AxisAlignedBox& box) {
+      return box.distance_to(p) > astar_.search.inflation;
+    });
   };
   int pairs = 0;
   for (std::size_t first = 0; first < count;) {
@@ -134,15 +145,16 @@ int Rebound::add_astar_pairs(const ControlPoints& q, SplineCost& cost) const {
     while (after < count && !searchable(positions[after])) ++after;
     // A run that reaches the end has no free sample after it to aim the detour at.
     if (after < count)
-      pairs += pair_run(positions, before == 0 ? q.col(0).eval() : positions[before - 1], positions[after], first,
-                        last, inside, cost);
+      pairs += pair_run(positions, before == 0 ? q.col(0).eval() : positions[before - 1],
+                        positions[after], first, last, inside, cost);
     first = last + 1;
   }
   return pairs;
 }
 
-int Rebound::pair_run(const std::vector<Vec3>& positions, const Vec3& from, const Vec3& to, std::size_t first,
-                      std::size_t last, const std::vector<int>& inside, SplineCost& cost) const {
+int Rebound::pair_run(const std::vector<Vec3>& positions, const Vec3& from, const Vec3& to,
+                      std::size_t first, std::size_t last, const std::vector<int>& inside,
+                      SplineCost& cost) const {
   const GridPath detour = grid_astar(from, to, astar_.boxes, astar_.search);
   if (detour.status != GridPathStatus::found) return 0;
   int pairs = 0;

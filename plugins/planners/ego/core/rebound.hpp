@@ -58,8 +58,9 @@ class Rebound {
   int add_astar_pairs(const ControlPoints& q, SplineCost& cost) const;
   /// Pairs for the samples [first, last] of one run inside static boxes (inside[s]: which box),
   /// from an A* detour from `from` to `to`.
-  int pair_run(const std::vector<Vec3>& positions, const Vec3& from, const Vec3& to, std::size_t first,
-               std::size_t last, const std::vector<int>& inside, SplineCost& cost) const;
+  int pair_run(const std::vector<Vec3>& positions, const Vec3& from, const Vec3& to,
+               std::size_t first, std::size_t last, const std::vector<int>& inside,
+               SplineCost& cost) const;
 
   std::vector<Vec3> directions_;
   std::vector<bool> by_astar_;  // per body: gets A* pairs instead of a direction
@@ -73,7 +74,8 @@ Vec3 sideways(const Vec3& offset, const Vec3& relative_motion);
 
 /// Where the polyline crosses the plane through `point` with normal `normal`, the crossing nearest
 /// the point; nullopt when it does not cross.
-std::optional<Vec3> plane_crossing(const std::vector<Vec3>& polyline, const Vec3& point, const Vec3& normal);
+std::optional<Vec3> plane_crossing(const std::vector<Vec3>& polyline, const Vec3& point,
+                                   const Vec3& normal);
 
 /// Where the ray from `inside` (a point in the box) along the unit `direction` leaves the box.
 Vec3 ray_exit(const AxisAlignedBox& box, const Vec3& inside, const Vec3& direction);

@@ -26,7 +26,8 @@ class ReboundTest : public ::testing::Test {
   // time: the body stands still), and a second body far away.
   ReboundTest() : basis_(6) {
     q_.resize(3, basis_.num_control_points());
-    for (Eigen::Index i = 0; i < q_.cols(); ++i) q_.col(i) = Vec3(0.5 * static_cast<double>(i), 0.0, 1.0);
+    for (Eigen::Index i = 0; i < q_.cols(); ++i)
+      q_.col(i) = Vec3(0.5 * static_cast<double>(i), 0.0, 1.0);
     cost_.basis = &basis_;
     cost_.samples = clearance_samples(basis_, 3, 0.0, 0.2);
     for (ClearanceSample& sample : cost_.samples) {
@@ -71,8 +72,10 @@ TEST(PlaneCrossing, IsTheNearestCrossingInterpolatedOnItsSegment) {
   // Up to y = 1 at x = 1, back to y = 0, out to y = 3 at x = 3: the plane x = 0.5 is crossed once,
   // at (0.5, 0.5); the plane y = 0.5 three times, nearest (1.5, 0.5) to (1.6, 0.5).
   const std::vector<Vec3> polyline{Vec3(0, 0, 0), Vec3(1, 1, 0), Vec3(2, 0, 0), Vec3(3, 3, 0)};
-  EXPECT_TRUE(plane_crossing(polyline, Vec3(0.5, 2, 0), Vec3::UnitX())->isApprox(Vec3(0.5, 0.5, 0)));
-  EXPECT_TRUE(plane_crossing(polyline, Vec3(1.6, 0.5, 0), Vec3::UnitY())->isApprox(Vec3(1.5, 0.5, 0)));
+  EXPECT_TRUE(
+      plane_crossing(polyline, Vec3(0.5, 2, 0), Vec3::UnitX())->isApprox(Vec3(0.5, 0.5, 0)));
+  EXPECT_TRUE(
+      plane_crossing(polyline, Vec3(1.6, 0.5, 0), Vec3::UnitY())->isApprox(Vec3(1.5, 0.5, 0)));
   EXPECT_FALSE(plane_crossing(polyline, Vec3(4, 0, 0), Vec3::UnitX()).has_value());
 }
 
@@ -86,7 +89,8 @@ TEST(RayExit, LeavesThroughTheFirstFaceAlongTheRay) {
 
 TEST_F(ReboundTest, AStaticBoxOnThePathGetsPairsTowardsTheShorterDetour) {
   // Body 0 as a static box: the line y = 0 runs through it grown by the radius (y in [-0.2, 0.4]);
-  // round its -y side is the shortest way (0.24 m off the line, against 0.44 m for +y, 0.34 m for z).
+  // round its -y side is the shortest way (0.24 m off the line, against 0.44 m for +y, 0.34 m for
+  // z).
   const AxisAlignedBox box{Vec3(2.0, 0.1, 1.0), Vec3::Constant(0.15)};
   AstarRebound astar{{0}, {box}, {}};
   astar.search.resolution = 0.05;
@@ -107,7 +111,8 @@ TEST_F(ReboundTest, AStaticBoxOnThePathGetsPairsTowardsTheShorterDetour) {
     if (!inside[s]) continue;
     EXPECT_LT(pair.push.y(), -0.5) << pair.push.transpose();
     // p is on the grown box's surface, beyond the sample along v.
-    EXPECT_NEAR(((pair.center - grown.center).cwiseAbs() - grown.half_extent).maxCoeff(), 0.0, 1e-9);
+    EXPECT_NEAR(((pair.center - grown.center).cwiseAbs() - grown.half_extent).maxCoeff(), 0.0,
+                1e-9);
     const Vec3 p = q_.middleCols<4>(cost_.samples[s].segment) * cost_.samples[s].weights;
     EXPECT_LT(clearance_of(p, pair, nullptr), 0.0);
   }

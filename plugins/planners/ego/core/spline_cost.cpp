@@ -32,7 +32,8 @@ int first_new_acceleration_end(int segment) { return segment == 0 ? 0 : 1; }
 /// Most samples are far from most bodies; this keeps them to a few subtractions.
 bool beyond_reach(const Vec3& p, const ClearanceTarget& target) {
   if (!target.push.isZero()) return false;
-  const double axis_gap = ((p - target.center).cwiseAbs() - target.half_widths).maxCoeff() - target.radius;
+  const double axis_gap =
+      ((p - target.center).cwiseAbs() - target.half_widths).maxCoeff() - target.radius;
   return axis_gap >= target.clearance;
 }
 
@@ -44,12 +45,14 @@ double SplineCost::smoothness(const ControlPoints& q, ControlPoints* gradient, d
     const Eigen::Vector4d& jerk = basis->jerk(j);
     const Vec3 scaled_jerk = q.middleCols<4>(j) * jerk;
     cost += scaled_jerk.squaredNorm();
-    if (gradient != nullptr) gradient->middleCols<4>(j) += (2.0 * scale) * scaled_jerk * jerk.transpose();
+    if (gradient != nullptr)
+      gradient->middleCols<4>(j) += (2.0 * scale) * scaled_jerk * jerk.transpose();
   }
   return cost;
 }
 
-double SplineCost::feasibility(const ControlPoints& q, ControlPoints* gradient, double scale) const {
+double SplineCost::feasibility(const ControlPoints& q, ControlPoints* gradient,
+                               double scale) const {
   // In control-point units, like the smoothness term: the velocity points times delta_t against
   // max_vel delta_t, the knot accelerations times delta_t^2 against max_acc delta_t^2.
   double cost = 0.0;
@@ -73,8 +76,8 @@ double SplineCost::feasibility(const ControlPoints& q, ControlPoints* gradient, 
       d_acceleration.col(c) = d;
     }
     if (gradient != nullptr)
-      gradient->middleCols<4>(j) +=
-          scale * (d_velocity * to_velocity.transpose() + d_acceleration * to_acceleration.transpose());
+      gradient->middleCols<4>(j) += scale * (d_velocity * to_velocity.transpose() +
+                                             d_acceleration * to_acceleration.transpose());
   }
   return cost;
 }
@@ -101,12 +104,14 @@ double SplineCost::clearance(const ControlPoints& q, ControlPoints* gradient, do
       cost += clearance_penalty(violation, target.clearance, &d_violation);
       d_position -= d_violation * direction;
     }
-    if (gradient != nullptr) gradient->middleCols<4>(sample.segment) += (scale * d_position) * sample.weights.transpose();
+    if (gradient != nullptr)
+      gradient->middleCols<4>(sample.segment) += (scale * d_position) * sample.weights.transpose();
   }
   return cost;
 }
 
-double SplineCost::weighted(const CostWeights& weights, const ControlPoints& q, ControlPoints* gradient) const {
+double SplineCost::weighted(const CostWeights& weights, const ControlPoints& q,
+                            ControlPoints* gradient) const {
   return weights.smoothness * smoothness(q, gradient, weights.smoothness) +
          weights.feasibility * feasibility(q, gradient, weights.feasibility) +
          weights.terminal * terminal(q, gradient, weights.terminal) +
@@ -120,8 +125,10 @@ LimitRatios limit_ratios(const SplineCost& cost, const ControlPoints& q) {
   double acceleration = 0.0;
   for (int j = 0; j < cost.basis->num_pol(); ++j) {
     const auto window = q.middleCols<4>(j);
-    speed = std::max(speed, (window * cost.basis->velocity_vertices(j, Basis::b_spline)).cwiseAbs().maxCoeff());
-    acceleration = std::max(acceleration, (window * cost.basis->acceleration_ends(j)).cwiseAbs().maxCoeff());
+    speed = std::max(
+        speed, (window * cost.basis->velocity_vertices(j, Basis::b_spline)).cwiseAbs().maxCoeff());
+    acceleration =
+        std::max(acceleration, (window * cost.basis->acceleration_ends(j)).cwiseAbs().maxCoeff());
   }
   speed /= cost.delta_t;
   acceleration /= cost.delta_t * cost.delta_t;

@@ -5,7 +5,8 @@
 // its first three control points encode the start state and its last three coincide, so it ends
 // at rest where the host needs every committed trajectory to end. Terms (EGO-Swarm's, section 1.4
 // of the reference notes):
-//   smoothness   sum over segments of |W_j jerk_j|^2: the jerk times delta_t^3, which is EGO's third
+//   smoothness   sum over segments of |W_j jerk_j|^2: the jerk times delta_t^3, which is EGO's
+//   third
 //                difference of the control points on the uniform interior;
 //   feasibility  sum over the velocity B-spline's control points and the acceleration at the knots
 //                (the extremes of a cubic's linear acceleration) of (|x_k| - limit)^2 above the
@@ -15,12 +16,13 @@
 //                paper's 10 m/s left L-BFGS hundreds of iterations from converging);
 //   terminal     |q_end - local target|^2, the pull of the end towards the local target;
 //   clearance    at samples_per_segment times per segment, EGO's cubic-quadratic penalty on the
-//                clearance missing to each body there (obstacles on their forecasts, agents on their
-//                trajectories, static boxes): the time-indexed penalty EGO-Planner-v2 uses for
-//                predicted obstacles, where EGO-Swarm evaluates agents at control points only.
+//                clearance missing to each body there (obstacles on their forecasts, agents on
+//                their trajectories, static boxes): the time-indexed penalty EGO-Planner-v2 uses
+//                for predicted obstacles, where EGO-Swarm evaluates agents at control points only.
 // Each term returns its value and, when `gradient` is non-null, adds scale * d(term)/dq to it (a
-// matrix the size of q; the scale lets weighted() sum the terms without a temporary). Every term is a pure function of q: the times, the bodies at those times and the
-// weights of the samples are fixed when the cost is built.
+// matrix the size of q; the scale lets weighted() sum the terms without a temporary). Every term is
+// a pure function of q: the times, the bodies at those times and the weights of the samples are
+// fixed when the cost is built.
 #pragma once
 
 #include <Eigen/Core>
@@ -56,7 +58,8 @@ struct SplineCost {
   double feasibility(const ControlPoints& q, ControlPoints* gradient, double scale = 1.0) const;
   double terminal(const ControlPoints& q, ControlPoints* gradient, double scale = 1.0) const;
   double clearance(const ControlPoints& q, ControlPoints* gradient, double scale = 1.0) const;
-  double weighted(const CostWeights& weights, const ControlPoints& q, ControlPoints* gradient) const;
+  double weighted(const CostWeights& weights, const ControlPoints& q,
+                  ControlPoints* gradient) const;
 };
 
 /// max|v_k| / max_vel and max|a_k| / max_acc over the spline's velocity control points and knot
@@ -66,7 +69,9 @@ struct LimitRatios {
   double acceleration = 0.0;
 
   /// Both within limit * (1 + tolerance).
-  bool within(double tolerance) const { return velocity <= 1.0 + tolerance && acceleration <= 1.0 + tolerance; }
+  bool within(double tolerance) const {
+    return velocity <= 1.0 + tolerance && acceleration <= 1.0 + tolerance;
+  }
   /// The factor on the duration that brings both to their limits (velocity scales as its inverse,
   /// acceleration as its inverse square): EGO's ratio.
   double stretch() const;

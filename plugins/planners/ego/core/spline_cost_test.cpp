@@ -29,7 +29,8 @@ class SplineCostTest : public ::testing::Test {
     std::normal_distribution<double> noise(0.0, 0.15);
     q_.resize(3, basis_.num_control_points());
     for (Eigen::Index i = 0; i < q_.cols(); ++i)
-      q_.col(i) = Vec3(0.5 * static_cast<double>(i), 0.0, 1.0) + Vec3(noise(rng), noise(rng), noise(rng));
+      q_.col(i) =
+          Vec3(0.5 * static_cast<double>(i), 0.0, 1.0) + Vec3(noise(rng), noise(rng), noise(rng));
     cost_.samples = clearance_samples(basis_, 3, 0.0, cost_.delta_t);
     for (ClearanceSample& sample : cost_.samples) {
       sample.first_target = cost_.targets.size();
@@ -38,8 +39,8 @@ class SplineCostTest : public ::testing::Test {
       cost_.targets.push_back({near + Vec3(0.0, 0.45, 0.05), Vec3(0.1, 0.15, 0.2), 0.15, 0.5});
       cost_.targets.push_back({near + Vec3(0.05, -0.1, 0.0), Vec3::Zero(), 0.3, 0.5});
       // And a box measured along a push direction (a rebound pair).
-      cost_.targets.push_back({near + Vec3(0.1, 0.2, 0.0), Vec3(0.15, 0.15, 0.15), 0.15, 0.5,
-                               Vec3(0.6, -0.8, 0.0)});
+      cost_.targets.push_back(
+          {near + Vec3(0.1, 0.2, 0.0), Vec3(0.15, 0.15, 0.15), 0.15, 0.5, Vec3(0.6, -0.8, 0.0)});
       sample.end_target = cost_.targets.size();
     }
   }
@@ -57,7 +58,8 @@ class SplineCostTest : public ::testing::Test {
       plus(i) += h;
       minus(i) -= h;
       const double numeric = (term(plus, nullptr) - term(minus, nullptr)) / (2.0 * h);
-      EXPECT_NEAR(analytic(i), numeric, tolerance * std::max(1.0, std::abs(numeric))) << "entry " << i;
+      EXPECT_NEAR(analytic(i), numeric, tolerance * std::max(1.0, std::abs(numeric)))
+          << "entry " << i;
     }
   }
 
@@ -67,25 +69,30 @@ class SplineCostTest : public ::testing::Test {
 };
 
 TEST_F(SplineCostTest, SmoothnessGradientMatchesDifferences) {
-  expect_gradient_matches_differences([&](const ControlPoints& q, ControlPoints* g) { return cost_.smoothness(q, g); }, 1e-6);
+  expect_gradient_matches_differences(
+      [&](const ControlPoints& q, ControlPoints* g) { return cost_.smoothness(q, g); }, 1e-6);
 }
 
 TEST_F(SplineCostTest, FeasibilityGradientMatchesDifferences) {
-  expect_gradient_matches_differences([&](const ControlPoints& q, ControlPoints* g) { return cost_.feasibility(q, g); }, 1e-5);
+  expect_gradient_matches_differences(
+      [&](const ControlPoints& q, ControlPoints* g) { return cost_.feasibility(q, g); }, 1e-5);
 }
 
 TEST_F(SplineCostTest, TerminalGradientMatchesDifferences) {
-  expect_gradient_matches_differences([&](const ControlPoints& q, ControlPoints* g) { return cost_.terminal(q, g); }, 1e-6);
+  expect_gradient_matches_differences(
+      [&](const ControlPoints& q, ControlPoints* g) { return cost_.terminal(q, g); }, 1e-6);
 }
 
 TEST_F(SplineCostTest, ClearanceGradientMatchesDifferences) {
-  expect_gradient_matches_differences([&](const ControlPoints& q, ControlPoints* g) { return cost_.clearance(q, g); }, 1e-5);
+  expect_gradient_matches_differences(
+      [&](const ControlPoints& q, ControlPoints* g) { return cost_.clearance(q, g); }, 1e-5);
 }
 
 TEST_F(SplineCostTest, WeightedGradientMatchesDifferences) {
   const CostWeights weights{1.0, 0.5, 0.1, 0.5};
   expect_gradient_matches_differences(
-      [&](const ControlPoints& q, ControlPoints* g) { return cost_.weighted(weights, q, g); }, 1e-5);
+      [&](const ControlPoints& q, ControlPoints* g) { return cost_.weighted(weights, q, g); },
+      1e-5);
 }
 
 TEST_F(SplineCostTest, StretchingTheDurationByTheLimitRatioBringsItToOne) {
@@ -98,7 +105,8 @@ TEST_F(SplineCostTest, StretchingTheDurationByTheLimitRatioBringsItToOne) {
   const LimitRatios after = limit_ratios(stretched, q_);
   EXPECT_NEAR(std::max(after.velocity, after.acceleration), 1.0, 1e-12);
   EXPECT_NEAR(after.velocity, ratios.velocity / ratios.stretch(), 1e-12);
-  EXPECT_NEAR(after.acceleration, ratios.acceleration / (ratios.stretch() * ratios.stretch()), 1e-12);
+  EXPECT_NEAR(after.acceleration, ratios.acceleration / (ratios.stretch() * ratios.stretch()),
+              1e-12);
 }
 
 TEST(MinimiseFreePoints, ReturnsToTheZeroCostPolygonAndKeepsTheFixedPoints) {
@@ -113,8 +121,9 @@ TEST(MinimiseFreePoints, ReturnsToTheZeroCostPolygonAndKeepsTheFixedPoints) {
   start.middleCols(3, 3) += ControlPoints::Constant(3, 3, 0.4);  // perturb the free points
   start.col(6) = start.col(5);
   start.col(7) = start.col(5);
-  const SolveSummary summary = minimise_free_points(cost, CostWeights{1.0, 0.5, 0.1, 0.5}, EndCondition::free, start,
-                                                    SolverSettings{200, 16, 1e-8});
+  const SolveSummary summary =
+      minimise_free_points(cost, CostWeights{1.0, 0.5, 0.1, 0.5}, EndCondition::free, start,
+                           SolverSettings{200, 16, 1e-8});
   ASSERT_TRUE(summary.usable);
   EXPECT_TRUE(start.isApprox(q, 1e-4)) << start;
   EXPECT_GT(summary.iterations, 0);
@@ -133,8 +142,8 @@ TEST(MinimiseFreePoints, AFixedEndStaysWhereItIs) {
   for (Eigen::Index i = 5; i < q.cols(); ++i) q.col(i) = end;
   q.col(3) = Vec3(0.5, 0.3, 0.0);
   q.col(4) = Vec3(1.5, -0.3, 0.0);
-  const SolveSummary summary = minimise_free_points(cost, CostWeights{1.0, 0.5, 0.1, 0.5}, EndCondition::fixed, q,
-                                                    SolverSettings{200, 16, 1e-8});
+  const SolveSummary summary = minimise_free_points(
+      cost, CostWeights{1.0, 0.5, 0.1, 0.5}, EndCondition::fixed, q, SolverSettings{200, 16, 1e-8});
   ASSERT_TRUE(summary.usable);
   for (Eigen::Index i = 5; i < q.cols(); ++i) EXPECT_EQ(q.col(i), end);
   // Jerk alone, from rest at 0 to rest at 2: the free points move from 0.3 m off the x axis onto

@@ -16,7 +16,8 @@ void Surroundings::add_agents(const std::vector<SharedTrajectory>& agents, doubl
 }
 
 void Surroundings::add_boxes(const std::vector<AxisAlignedBox>& boxes, double clearance) {
-  for (std::size_t i = 0; i < boxes.size(); ++i) bodies_.push_back({nullptr, nullptr, &boxes[i], i, clearance});
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    bodies_.push_back({nullptr, nullptr, &boxes[i], i, clearance});
 }
 
 ClearanceTarget Surroundings::at(const Body& body, double t) const {
@@ -57,15 +58,16 @@ std::string Surroundings::describe(std::size_t body) const {
   return "static box " + std::to_string(b.index);
 }
 
-std::optional<std::string> first_collision(const Trajectory& trajectory, const Surroundings& surroundings,
-                                           double step) {
+std::optional<std::string> first_collision(const Trajectory& trajectory,
+                                           const Surroundings& surroundings, double step) {
   if (surroundings.size() == 0) return std::nullopt;
   std::vector<ClearanceTarget> bodies;
   bodies.reserve(surroundings.size());
   const double span = trajectory.end_time() - trajectory.start_time();
   const auto samples = static_cast<long>(std::ceil(span / step));
   for (long k = 0; k <= samples; ++k) {
-    const double t = std::min(trajectory.start_time() + static_cast<double>(k) * step, trajectory.end_time());
+    const double t =
+        std::min(trajectory.start_time() + static_cast<double>(k) * step, trajectory.end_time());
     const Vec3 p = trajectory.position(t);
     bodies.clear();
     surroundings.append_at(t, bodies);

@@ -21,7 +21,8 @@ namespace foresight::ego {
 class Surroundings {
  public:
   /// own_radius: the planning agent's sphere, added to every body's radius.
-  Surroundings(double own_radius, UncertaintyInflation inflation) : own_radius_(own_radius), inflation_(inflation) {}
+  Surroundings(double own_radius, UncertaintyInflation inflation)
+      : own_radius_(own_radius), inflation_(inflation) {}
 
   void add_forecasts(const std::vector<Forecast>& forecasts, double clearance);
   void add_agents(const std::vector<SharedTrajectory>& agents, double clearance);
@@ -57,7 +58,7 @@ class Surroundings {
 /// The first sample, every `step` seconds from the trajectory's start to its end (both included),
 /// at which the agent's sphere touches a body grown by nothing but its uncertainty (the wanted
 /// clearances are what the optimisation aims for, not what safety needs); nullopt when none does.
-std::optional<std::string> first_collision(const Trajectory& trajectory, const Surroundings& surroundings,
-                                           double step);
+std::optional<std::string> first_collision(const Trajectory& trajectory,
+                                           const Surroundings& surroundings, double step);
 
 }  // namespace foresight::ego

@@ -26,8 +26,8 @@ struct FixedPlanes {
   /// guess is closer: it keeps the returned planes' scale bounded (|n| = 2 / gap).
   static constexpr double kClearance = 1e-3;
 
-  ConvexQcqp qcqp;        ///< cost, kinematic rows, bound rows, plane rows, sphere constraints, in x
-  Eigen::VectorXd start;  ///< the guess's free variables
+  ConvexQcqp qcqp;  ///< cost, kinematic rows, bound rows, plane rows, sphere constraints, in x
+  Eigen::VectorXd start;                   ///< the guess's free variables
   std::vector<std::vector<Vec3>> normals;  ///< unit normals [o][j]
 };
 

@@ -7,7 +7,8 @@ namespace {
 
 using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-std::vector<double> with_unbounded_planes(const Eigen::VectorXd& x_bounds, int num_variables, double plane_bound) {
+std::vector<double> with_unbounded_planes(const Eigen::VectorXd& x_bounds, int num_variables,
+                                          double plane_bound) {
   std::vector<double> bounds(static_cast<std::size_t>(num_variables), plane_bound);
   Eigen::Map<Eigen::VectorXd>(bounds.data(), x_bounds.size()) = x_bounds;
   return bounds;
@@ -42,11 +43,13 @@ std::vector<double> JointProblem::pack(const Eigen::VectorXd& x, const PlaneSet&
 }
 
 std::vector<double> JointProblem::lower_bounds() const {
-  return with_unbounded_planes(model_.lower_bounds(), num_variables(), -std::numeric_limits<double>::infinity());
+  return with_unbounded_planes(model_.lower_bounds(), num_variables(),
+                               -std::numeric_limits<double>::infinity());
 }
 
 std::vector<double> JointProblem::upper_bounds() const {
-  return with_unbounded_planes(model_.upper_bounds(), num_variables(), std::numeric_limits<double>::infinity());
+  return with_unbounded_planes(model_.upper_bounds(), num_variables(),
+                               std::numeric_limits<double>::infinity());
 }
 
 Eigen::VectorXd JointProblem::free_variables(const double* y) const {

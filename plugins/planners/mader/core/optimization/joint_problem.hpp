@@ -8,8 +8,8 @@
 //   per pair, own side                       n_p . q_v(x) + d_p + 1       (bilinear in n and x)
 //   per pair, obstacle side                  1 - n_p . a - d_p            (linear in the plane)
 // The model's position bounds are bounds on the x part of y (the planes are unbounded), for NLopt's
-// own bound handling. Cost: the model's, which depends on x only. Gradients are analytic; the Jacobian is written
-// dense and row-major, the layout NLopt's vector constraints take.
+// own bound handling. Cost: the model's, which depends on x only. Gradients are analytic; the
+// Jacobian is written dense and row-major, the layout NLopt's vector constraints take.
 #pragma once
 
 #include <Eigen/Core>

@@ -158,8 +158,8 @@ double joint_objective(unsigned /*n*/, const double* y, double* gradient, void* 
   return tracker.joint().cost(y, gradient);
 }
 
-void joint_constraints(unsigned /*m*/, double* values, unsigned /*n*/, const double* y, double* gradient,
-                 void* data) {
+void joint_constraints(unsigned /*m*/, double* values, unsigned /*n*/, const double* y,
+                       double* gradient, void* data) {
   auto& tracker = *static_cast<BestFeasible*>(data);
   tracker.joint().constraints(y, values, gradient);
   tracker.observe(y, values);

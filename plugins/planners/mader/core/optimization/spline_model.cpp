@@ -245,7 +245,8 @@ void SplineModel::check_planes_shape(const PlaneSet& planes) const {
   for (std::size_t o = 0; o < planes.size(); ++o) {
     if (planes[o].size() != static_cast<std::size_t>(num_intervals_)) {
       throw std::invalid_argument("SplineModel: obstacle " + std::to_string(o) + " has " +
-                                  std::to_string(planes[o].size()) + " planes, expected one per interval, " +
+                                  std::to_string(planes[o].size()) +
+                                  " planes, expected one per interval, " +
                                   std::to_string(num_intervals_));
     }
   }

@@ -11,7 +11,8 @@ void DelayCheckDuration::observe(double delay) {
   if (!adaptive_.enabled) return;
   largest_in_window_ = std::max(largest_in_window_, std::max(delay, 0.0));
   if (++in_window_ < adaptive_.window) return;
-  seconds_ = adaptive_.weight * seconds_ + (1.0 - adaptive_.weight) * (largest_in_window_ + adaptive_.margin);
+  seconds_ = adaptive_.weight * seconds_ +
+             (1.0 - adaptive_.weight) * (largest_in_window_ + adaptive_.margin);
   in_window_ = 0;
   largest_in_window_ = 0.0;
 }

@@ -24,28 +24,28 @@ struct MaderOptions {
   /// Collision intervals per segment (spline_problem.hpp): 1 is MADER's one plane per segment.
   int separation_pieces = 1;
   Basis basis = Basis::minvo;
-  double planning_radius = 4.0;   ///< R_a: the plan stays in this sphere around its start A
+  double planning_radius = 4.0;  ///< R_a: the plan stays in this sphere around its start A
   double terminal_weight = 1000.0;
-  double factor_alpha = 1.5;      ///< A is this many expected latencies ahead of now
+  double factor_alpha = 1.5;  ///< A is this many expected latencies ahead of now
   /// realtime: MADER's budgets, on the wall clock (the search gets kappa, the optimiser mu of the
   /// time to A); off: only work limits (max_expansions, the optimisers' iteration and evaluation
   /// limits) and the host's deadline bound a replan, so results do not depend on the machine.
   bool realtime_budget = false;
-  double min_budget = 0.05;       ///< s: the replan budget is the time to A, clamped to these
+  double min_budget = 0.05;  ///< s: the replan budget is the time to A, clamped to these
   double max_budget = 0.35;
-  double kappa = 0.4;             ///< share of the budget for the search
-  double mu = 0.4;                ///< share for the optimisation
+  double kappa = 0.4;  ///< share of the budget for the search
+  double mu = 0.4;     ///< share for the optimisation
   OctopusOptions search;
-  double factor_alloc = 1.0;      ///< time allocation: factor on the time-optimal time
+  double factor_alloc = 1.0;        ///< time allocation: factor on the time-optimal time
   double factor_alloc_close = 1.5;  ///< ... when the goal is closer than dist_factor_alloc_close
   double dist_factor_alloc_close = 2.0;
-  double inflation = 0.0;         ///< m added to every hull (MADER's alpha + beta)
+  double inflation = 0.0;  ///< m added to every hull (MADER's alpha + beta)
   UncertaintyInflation uncertainty_inflation = UncertaintyInflation::axes;  ///< interval_hulls.hpp
-  double uncertainty_cap = 0.3;    ///< m: sqrt(lambda_max(P)) of the last retry after a failed replan
-  double goal_radius = 0.15;      ///< m: a committed plan ending this close to the goal is kept
+  double uncertainty_cap = 0.3;  ///< m: sqrt(lambda_max(P)) of the last retry after a failed replan
+  double goal_radius = 0.15;     ///< m: a committed plan ending this close to the goal is kept
   OptimizerKind optimizer = OptimizerKind::fixed_planes;
   NloptJointOptions nlopt;
-  double check_step = 0.01;       ///< s between samples of the post-optimisation check
+  double check_step = 0.01;  ///< s between samples of the post-optimisation check
   /// The axis-aligned box the vehicle's sphere stays in (workspace_min, workspace_max); none:
   /// unbounded.
   std::optional<Eigen::AlignedBox3d> workspace;

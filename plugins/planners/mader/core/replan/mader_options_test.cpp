@@ -12,7 +12,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-/// The options for `given` on top of the schema's defaults (the host's validation, then the plugin's).
+/// The options for `given` on top of the schema's defaults (the host's validation, then the
+/// plugin's).
 MaderOptions options_for(const std::map<std::string, ParamValue>& given) {
   std::vector<ParamIssue> issues;
   const std::optional<Params> params = resolve(mader_parameters(), given, &issues);
@@ -29,7 +30,9 @@ std::string configuration_error(const std::map<std::string, ParamValue>& given) 
   return "accepted";
 }
 
-TEST(MaderOptions, TheWorkspaceIsUnboundedByDefault) { EXPECT_FALSE(options_for({}).workspace.has_value()); }
+TEST(MaderOptions, TheWorkspaceIsUnboundedByDefault) {
+  EXPECT_FALSE(options_for({}).workspace.has_value());
+}
 
 TEST(MaderOptions, TheWorkspaceIsTheBoxOfItsTwoCorners) {
   const MaderOptions o = options_for({{"workspace_min", std::vector<double>{-3.115, -1.8, 0.0}},
@@ -41,14 +44,18 @@ TEST(MaderOptions, TheWorkspaceIsTheBoxOfItsTwoCorners) {
 
 TEST(MaderOptions, OneCornerAloneIsRefusedByName) {
   EXPECT_THAT(configuration_error({{"workspace_min", std::vector<double>{0, 0, 0}}}),
-              HasSubstr("workspace_min and workspace_max must be given together (3 values each); got only workspace_min"));
-  EXPECT_THAT(configuration_error({{"workspace_max", std::vector<double>{1, 1, 1}}}), HasSubstr("got only workspace_max"));
+              HasSubstr("workspace_min and workspace_max must be given together (3 values each); "
+                        "got only workspace_min"));
+  EXPECT_THAT(configuration_error({{"workspace_max", std::vector<double>{1, 1, 1}}}),
+              HasSubstr("got only workspace_max"));
 }
 
 TEST(MaderOptions, ACornerNotBelowTheOtherIsRefusedWithItsAxis) {
-  EXPECT_THAT(configuration_error({{"workspace_min", std::vector<double>{0, 0, 2}},
-                                   {"workspace_max", std::vector<double>{1, 1, 2}}}),
-              HasSubstr("workspace_min must be below workspace_max on every axis (axis z: 2 is not below 2)"));
+  EXPECT_THAT(
+      configuration_error({{"workspace_min", std::vector<double>{0, 0, 2}},
+                           {"workspace_max", std::vector<double>{1, 1, 2}}}),
+      HasSubstr(
+          "workspace_min must be below workspace_max on every axis (axis z: 2 is not below 2)"));
 }
 
 TEST(MaderOptions, ACornerOfTheWrongLengthIsRefusedByTheSchema) {

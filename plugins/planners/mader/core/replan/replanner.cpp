@@ -45,7 +45,8 @@ Deadline within(double seconds, const Deadline& outer) {
 Eigen::Matrix<double, 3, 8> cube_corners(const Vec3& centre, double half_side) {
   Eigen::Matrix<double, 3, 8> corners;
   for (int i = 0; i < 8; ++i)
-    corners.col(i) = centre + half_side * Vec3(i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, i & 4 ? 1.0 : -1.0);
+    corners.col(i) =
+        centre + half_side * Vec3(i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, i & 4 ? 1.0 : -1.0);
   return corners;
 }
 
@@ -65,13 +66,17 @@ bool within_limits(const Vec3& value, const Vec3& limit) {
 }
 
 std::unique_ptr<Optimizer> make_optimizer(const MaderOptions& options) {
-  if (options.optimizer == OptimizerKind::nlopt_joint) return make_nlopt_joint_optimizer(options.nlopt);
+  if (options.optimizer == OptimizerKind::nlopt_joint)
+    return make_nlopt_joint_optimizer(options.nlopt);
   return make_fixed_planes_optimizer();
 }
 
-/// Why the search stopped, for the plan's message: a user tuning samples or max_expansions needs it.
+/// Why the search stopped, for the plan's message: a user tuning samples or max_expansions needs
+/// it.
 std::string search_summary(const SearchStats& stats) {
-  const char* stop = stats.timed_out ? "its time budget ran out" : stats.exhausted ? "every node was tried" : "max_expansions was reached";
+  const char* stop = stats.timed_out   ? "its time budget ran out"
+                     : stats.exhausted ? "every node was tried"
+                                       : "max_expansions was reached";
   return " (" + std::to_string(stats.expansions) + " expansions; " + stop + ")";
 }
 
@@ -108,10 +113,12 @@ PlanResult Replanner::keep_committed(const PlanningProblem& problem, double t_a)
 
 std::optional<double> Replanner::interval_length(const TrajectoryPoint& a, const Vec3& sub_goal,
                                                  double distance_to_goal, std::string* why) const {
-  const double factor =
-      distance_to_goal < options_.dist_factor_alloc_close ? options_.factor_alloc_close : options_.factor_alloc;
-  const double total = factor * min_time_double_integrator(a.position, a.velocity, sub_goal, options_.limits.v_max,
-                                                           options_.limits.a_max);
+  const double factor = distance_to_goal < options_.dist_factor_alloc_close
+                            ? options_.factor_alloc_close
+                            : options_.factor_alloc;
+  const double total =
+      factor * min_time_double_integrator(a.position, a.velocity, sub_goal, options_.limits.v_max,
+                                          options_.limits.a_max);
   double delta_t = std::max(total / options_.num_pol, kMinimumDeltaT);
   // The second B-spline velocity control point is v0 + a0 delta_t / 2; it must respect v_max.
   for (int axis = 0; axis < 3; ++axis) {
@@ -122,8 +129,8 @@ std::optional<double> Replanner::interval_length(const TrajectoryPoint& a, const
     const double bound = a0 > 0.0 ? 2.0 * (v_max - v0) / a0 : 2.0 * (-v_max - v0) / a0;
     if (bound < kMinimumDeltaT) {
       std::ostringstream message;
-      message << "the start state cannot keep the velocity within v_max on axis " << axis << " (v0 = " << v0
-              << " m/s, a0 = " << a0 << " m/s^2)";
+      message << "the start state cannot keep the velocity within v_max on axis " << axis
+              << " (v0 = " << v0 << " m/s, a0 = " << a0 << " m/s^2)";
       *why = message.str();
       return std::nullopt;
     }
@@ -154,16 +161,19 @@ std::string Replanner::check(const Trajectory& trajectory, const std::vector<For
         !within_limits(point.jerk, options_.limits.j_max))
       return "the check found the kinematic limits broken at t = " + std::to_string(t);
     for (const Forecast& forecast : obstacles) {
-      const AxisAlignedBox box{forecast.mean_at(t),
-                               forecast.half_extent + uncertainty_half_widths(forecast, t, options_.uncertainty_inflation) +
-                                   Vec3::Constant(options_.inflation)};
+      const AxisAlignedBox box{
+          forecast.mean_at(t),
+          forecast.half_extent +
+              uncertainty_half_widths(forecast, t, options_.uncertainty_inflation) +
+              Vec3::Constant(options_.inflation)};
       if (sphere_intersects_box(point.position, radius, box))
         return "the check found the plan inside obstacle " + std::to_string(forecast.obstacle) +
                "'s inflated box at t = " + std::to_string(t);
     }
-    if (spline_problem_.position_bounds && !inside(*spline_problem_.position_bounds, point.position))
-      return "the check found the plan leaving the workspace at t = " + std::to_string(t) + ", at " +
-             describe(point.position);
+    if (spline_problem_.position_bounds &&
+        !inside(*spline_problem_.position_bounds, point.position))
+      return "the check found the plan leaving the workspace at t = " + std::to_string(t) +
+             ", at " + describe(point.position);
   }
   return {};
 }
@@ -172,37 +182,48 @@ std::string Replanner::bound_positions(const PlanningProblem& problem, const Vec
   spline_problem_.position_bounds.reset();
   if (!options_.workspace) return {};
   const Vec3 margin = Vec3::Constant(problem.radius);
-  const Eigen::AlignedBox3d bounds(options_.workspace->min() + margin, options_.workspace->max() - margin);
+  const Eigen::AlignedBox3d bounds(options_.workspace->min() + margin,
+                                   options_.workspace->max() - margin);
   if (bounds.isEmpty())
-    return "the workspace is narrower than the agent's diameter (radius " + std::to_string(problem.radius) + " m)";
+    return "the workspace is narrower than the agent's diameter (radius " +
+           std::to_string(problem.radius) + " m)";
   if (!inside(bounds, problem.goal))
-    return "the goal " + describe(problem.goal) + " is outside the workspace shrunk by the agent's radius, " +
-           describe(bounds.min()) + " to " + describe(bounds.max());
+    return "the goal " + describe(problem.goal) +
+           " is outside the workspace shrunk by the agent's radius, " + describe(bounds.min()) +
+           " to " + describe(bounds.max());
   if (!inside(bounds, a))
-    return "the start point " + describe(a) + " is outside the workspace shrunk by the agent's radius, " +
-           describe(bounds.min()) + " to " + describe(bounds.max());
+    return "the start point " + describe(a) +
+           " is outside the workspace shrunk by the agent's radius, " + describe(bounds.min()) +
+           " to " + describe(bounds.max());
   spline_problem_.position_bounds = bounds;
   return {};
 }
 
-PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadline, const ReplanRequest& request) {
+PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadline,
+                           const ReplanRequest& request) {
   const Stopwatch total;
   ++replans_;
   if (!problem.goal.allFinite() || !(problem.radius >= 0.0) || problem.committed.empty())
-    return failure(PlanStatus::invalid_input, "the problem has a non-finite goal, a negative radius or no committed trajectory");
+    return failure(
+        PlanStatus::invalid_input,
+        "the problem has a non-finite goal, a negative radius or no committed trajectory");
 
   const double ready = problem.earliest_start + request.commit_delay;
   const double t_a = std::max(ready, problem.now + options_.factor_alpha * (ready - problem.now));
   const TrajectoryPoint a = problem.committed.at(t_a);
   const Vec3 committed_end = problem.committed.position(problem.committed.end_time());
-  if ((committed_end - problem.goal).norm() <= options_.goal_radius) return keep_committed(problem, t_a);
+  if ((committed_end - problem.goal).norm() <= options_.goal_radius)
+    return keep_committed(problem, t_a);
   const std::string outside = bound_positions(problem, a.position);
   if (!outside.empty()) return failure(PlanStatus::invalid_input, outside);
 
   const Vec3 to_goal = problem.goal - a.position;
   const double distance_to_goal = to_goal.norm();
   const bool goal_in_reach = distance_to_goal <= options_.planning_radius;
-  const Vec3 sub_goal = goal_in_reach ? problem.goal : (a.position + (options_.planning_radius - 1e-3) * to_goal / distance_to_goal).eval();
+  const Vec3 sub_goal =
+      goal_in_reach
+          ? problem.goal
+          : (a.position + (options_.planning_radius - 1e-3) * to_goal / distance_to_goal).eval();
   std::string why;
   const std::optional<double> delta_t = interval_length(a, sub_goal, distance_to_goal, &why);
   if (!delta_t) return failure(PlanStatus::infeasible, why);
@@ -220,18 +241,23 @@ PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadl
   // of the forecast's uncertainty as the obstacles leave room for.
   const std::string full_failure = result.message;
   double cap = largest_uncertainty(problem.obstacles);
-  while (!has_solution(result.status) && result.status != PlanStatus::timeout && cap > options_.uncertainty_cap) {
+  while (!has_solution(result.status) && result.status != PlanStatus::timeout &&
+         cap > options_.uncertainty_cap) {
     cap = std::max(cap / 2.0, options_.uncertainty_cap);
-    PlanResult capped = attempt(problem, capped_uncertainty(problem.obstacles, cap), replan_deadline, request);
-    capped.stats.phases.insert(capped.stats.phases.begin(), result.stats.phases.begin(), result.stats.phases.end());
+    PlanResult capped =
+        attempt(problem, capped_uncertainty(problem.obstacles, cap), replan_deadline, request);
+    capped.stats.phases.insert(capped.stats.phases.begin(), result.stats.phases.begin(),
+                               result.stats.phases.end());
     capped.stats.iterations += result.stats.iterations;
     capped.message = has_solution(capped.status)
-                         ? "planned with the forecast uncertainty capped at " + std::to_string(cap) + " m: with all of it, " +
-                               full_failure
-                         : full_failure + "; with the uncertainty capped at " + std::to_string(cap) + " m, " + capped.message;
+                         ? "planned with the forecast uncertainty capped at " +
+                               std::to_string(cap) + " m: with all of it, " + full_failure
+                         : full_failure + "; with the uncertainty capped at " +
+                               std::to_string(cap) + " m, " + capped.message;
     result = std::move(capped);
   }
-  if (has_solution(result.status)) result.status = goal_in_reach ? PlanStatus::exact : PlanStatus::approximate;
+  if (has_solution(result.status))
+    result.status = goal_in_reach ? PlanStatus::exact : PlanStatus::approximate;
   result.stats.phases.push_back({"total", total.seconds()});
   return result;
 }
@@ -239,11 +265,13 @@ PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadl
 double Replanner::largest_uncertainty(const std::vector<Forecast>& obstacles) {
   double largest = 0.0;
   for (const Forecast& forecast : obstacles)
-    for (const Mat3& p : forecast.covariances) largest = std::max(largest, Forecast::largest_eigenvalue(p));
+    for (const Mat3& p : forecast.covariances)
+      largest = std::max(largest, Forecast::largest_eigenvalue(p));
   return std::sqrt(largest);
 }
 
-std::vector<Forecast> Replanner::capped_uncertainty(const std::vector<Forecast>& obstacles, double cap) {
+std::vector<Forecast> Replanner::capped_uncertainty(const std::vector<Forecast>& obstacles,
+                                                    double cap) {
   // Scaling P keeps the ellipsoid's shape (and the linear interpolation between grid points
   // stays below the cap, lambda_max being convex) while its largest axis is at most the cap.
   std::vector<Forecast> capped = obstacles;
@@ -255,15 +283,19 @@ std::vector<Forecast> Replanner::capped_uncertainty(const std::vector<Forecast>&
   return capped;
 }
 
-PlanResult Replanner::attempt(const PlanningProblem& problem, const std::vector<Forecast>& obstacles,
-                              const Deadline& deadline, const ReplanRequest& request) {
+PlanResult Replanner::attempt(const PlanningProblem& problem,
+                              const std::vector<Forecast>& obstacles, const Deadline& deadline,
+                              const ReplanRequest& request) {
   spline_problem_.obstacles.clear();
   const double own_radius = problem.radius + options_.inflation;
   const Vec3& a = spline_problem_.p0;
   const IntervalGrid intervals = collision_grid(spline_problem_.grid, basis_.pieces_per_segment());
-  for (const Forecast& forecast : obstacles) add_relevant(obstacle_hulls(forecast, intervals, own_radius, options_.uncertainty_inflation), a);
+  for (const Forecast& forecast : obstacles)
+    add_relevant(obstacle_hulls(forecast, intervals, own_radius, options_.uncertainty_inflation),
+                 a);
   if (request.agents)
-    for (const SharedTrajectory& other : *request.agents) add_relevant(agent_hulls(other, intervals, own_radius), a);
+    for (const SharedTrajectory& other : *request.agents)
+      add_relevant(agent_hulls(other, intervals, own_radius), a);
   else
     for (const SharedTrajectory& other : problem.others)
       if (other.committed) add_relevant(agent_hulls(other, intervals, own_radius), a);
@@ -271,27 +303,31 @@ PlanResult Replanner::attempt(const PlanningProblem& problem, const std::vector<
   const double budget = deadline.remaining_seconds();
   const Stopwatch search_time;
   const std::optional<SplineSolution> guess =
-      search_.run(spline_problem_, options_.realtime_budget ? within(options_.kappa * budget, deadline) : deadline,
+      search_.run(spline_problem_,
+                  options_.realtime_budget ? within(options_.kappa * budget, deadline) : deadline,
                   mix(seed_ ^ mix(replans_)));
   PlanResult result;
   result.stats.iterations = static_cast<int>(search_.stats().expansions);
   result.stats.phases.push_back({"search", search_time.seconds()});
   if (!guess || (!guess->collision_free && options_.optimizer == OptimizerKind::fixed_planes)) {
     result.status = search_.stats().timed_out ? PlanStatus::timeout : PlanStatus::infeasible;
-    result.message = (guess ? "the search found no collision-free guess" : "the search found no feasible first segment") +
+    result.message = (guess ? "the search found no collision-free guess"
+                            : "the search found no feasible first segment") +
                      search_summary(search_.stats());
     return result;
   }
 
   const Stopwatch optimization_time;
   OptimizerResult optimized = optimizer_->optimize(
-      spline_problem_, *guess, options_.realtime_budget ? within(options_.mu * budget, deadline) : deadline);
+      spline_problem_, *guess,
+      options_.realtime_budget ? within(options_.mu * budget, deadline) : deadline);
   result.stats.phases.push_back({"optimization", optimization_time.seconds()});
   const SplineSolution* solution = &optimized.solution;
   if (!optimized.solved) {
     if (!guess->collision_free) {
       result.status = deadline.expired() ? PlanStatus::timeout : PlanStatus::infeasible;
-      result.message = "the optimiser failed (" + optimized.message + ") and the guess is not collision-free";
+      result.message =
+          "the optimiser failed (" + optimized.message + ") and the guess is not collision-free";
       return result;
     }
     solution = &*guess;
@@ -299,8 +335,8 @@ PlanResult Replanner::attempt(const PlanningProblem& problem, const std::vector<
   }
 
   const Stopwatch check_time;
-  Trajectory trajectory =
-      to_trajectory(solution->control_points, basis_, spline_problem_.grid.t_start, spline_problem_.grid.delta_t);
+  Trajectory trajectory = to_trajectory(solution->control_points, basis_,
+                                        spline_problem_.grid.t_start, spline_problem_.grid.delta_t);
   const std::string problem_found = check(trajectory, obstacles, problem.radius);
   result.stats.phases.push_back({"check", check_time.seconds()});
   if (!problem_found.empty()) {
@@ -319,17 +355,20 @@ std::string Replanner::conflict(const std::vector<SharedTrajectory>& others, dou
   if (!last_) return {};
   for (const SharedTrajectory& other : others) {
     if (!other.committed && checked == CheckedTrajectories::committed) continue;
-    const std::string whose =
-        std::string(other.committed ? "committed" : "uncommitted") + " trajectory of agent " + std::to_string(other.agent);
+    const std::string whose = std::string(other.committed ? "committed" : "uncommitted") +
+                              " trajectory of agent " + std::to_string(other.agent);
     const IntervalHulls hulls =
-        agent_hulls(other, collision_grid(last_->grid, basis_.pieces_per_segment()), own_radius + options_.inflation);
+        agent_hulls(other, collision_grid(last_->grid, basis_.pieces_per_segment()),
+                    own_radius + options_.inflation);
     for (int c = 0; c < basis_.num_pieces(); ++c) {
       const Eigen::Matrix<double, 3, 4> own =
-          last_->control_points.middleCols<4>(basis_.segment_of_piece(c)) * basis_.piece_vertices(c, options_.basis);
+          last_->control_points.middleCols<4>(basis_.segment_of_piece(c)) *
+          basis_.piece_vertices(c, options_.basis);
       if (!separator_.separate(hulls[static_cast<std::size_t>(c)], own))
         return "conflicts in interval " + std::to_string(c) + " with the " + whose;
     }
-    if (!rest_clear_of(other, own_radius)) return "conflicts, at rest after its end, with the " + whose;
+    if (!rest_clear_of(other, own_radius))
+      return "conflicts, at rest after its end, with the " + whose;
   }
   return {};
 }
@@ -342,7 +381,8 @@ bool Replanner::rest_clear_of(const SharedTrajectory& other, double own_radius) 
   const double own_end = grid.end(grid.intervals - 1);
   const double other_end = other.trajectory.end_time();
   if (!(other_end > own_end)) return true;
-  const IntervalGrid tail{own_end, grid.delta_t, static_cast<int>(std::ceil((other_end - own_end) / grid.delta_t))};
+  const IntervalGrid tail{own_end, grid.delta_t,
+                          static_cast<int>(std::ceil((other_end - own_end) / grid.delta_t))};
   const Vec3 rest = last_->control_points.col(last_->control_points.cols() - 1);
   const Eigen::Matrix<double, 3, 4> own = rest.replicate<1, 4>();
   for (const Eigen::Matrix3Xd& hull : agent_hulls(other, tail, own_radius + options_.inflation))

@@ -16,8 +16,9 @@
 //      time-optimal double-integrator time from A to G, split into num_pol intervals, shortened
 //      if needed so that the second velocity control point respects v_max;
 //   5. hulls per interval of every forecast obstacle and every other agent's committed trajectory
-//      (with a request's agents: every trajectory listed, committed or not), inflated by the own radius (plus `inflation`); those that cannot reach the cube of
-//      half-side R_a around A in any interval are dropped;
+//      (with a request's agents: every trajectory listed, committed or not), inflated by the own
+//      radius (plus `inflation`); those that cannot reach the cube of half-side R_a around A in any
+//      interval are dropped;
 //   6. the octopus search (kappa of the budget), then the optimiser (mu of the budget); when the
 //      optimiser fails but the search's guess is collision-free and feasible, the guess is used;
 //   7. a check of the resulting trajectory, sampled every check_step, against every forecast's
@@ -61,7 +62,8 @@ class Replanner {
   /// Throws std::invalid_argument for options no optimiser accepts (e.g. an unknown NLopt name).
   Replanner(const MaderOptions& options, std::uint64_t seed);
 
-  PlanResult plan(const PlanningProblem& problem, const Deadline& deadline, const ReplanRequest& request = {});
+  PlanResult plan(const PlanningProblem& problem, const Deadline& deadline,
+                  const ReplanRequest& request = {});
 
   /// Why the last candidate conflicts with one of `others` (the committed ones, or all), or an
   /// empty string: MADER's check against what was received while planning, and RMADER's delay
@@ -82,17 +84,19 @@ class Replanner {
   PlanResult keep_committed(const PlanningProblem& problem, double t_a);
   /// Whether `other` keeps clear of the last candidate's rest point after the candidate's end.
   bool rest_clear_of(const SharedTrajectory& other, double own_radius);
-  std::optional<double> interval_length(const TrajectoryPoint& a, const Vec3& sub_goal, double distance_to_goal,
-                                        std::string* why) const;
+  std::optional<double> interval_length(const TrajectoryPoint& a, const Vec3& sub_goal,
+                                        double distance_to_goal, std::string* why) const;
   void add_relevant(IntervalHulls hulls, const Vec3& centre);
   /// Steps 5 to 8 against `obstacles`, from the grid and start state already in spline_problem_;
   /// the status is `approximate` on success (plan() decides between exact and approximate).
-  PlanResult attempt(const PlanningProblem& problem, const std::vector<Forecast>& obstacles, const Deadline& deadline,
-                     const ReplanRequest& request);
+  PlanResult attempt(const PlanningProblem& problem, const std::vector<Forecast>& obstacles,
+                     const Deadline& deadline, const ReplanRequest& request);
   /// The largest sqrt(lambda_max(P)) over every forecast point.
   static double largest_uncertainty(const std::vector<Forecast>& obstacles);
-  static std::vector<Forecast> capped_uncertainty(const std::vector<Forecast>& obstacles, double cap);
-  std::string check(const Trajectory& trajectory, const std::vector<Forecast>& obstacles, double radius) const;
+  static std::vector<Forecast> capped_uncertainty(const std::vector<Forecast>& obstacles,
+                                                  double cap);
+  std::string check(const Trajectory& trajectory, const std::vector<Forecast>& obstacles,
+                    double radius) const;
   /// The workspace shrunk by `radius` into spline_problem_.position_bounds; why A or the goal
   /// cannot be planned for in it, or an empty string.
   std::string bound_positions(const PlanningProblem& problem, const Vec3& a);

@@ -75,14 +75,17 @@ TEST(Replanner, FreeSpaceHeadsForTheSubGoalOnThePlanningSphere) {
 
 TEST(Replanner, ReachableGoalIsExact) {
   Replanner replanner(arriving_options(), 1);
-  const PlanResult result = replanner.plan(hovering_at(Vec3(0, 0, 1), Vec3(2, 1, 1)), Deadline::in_seconds(1.0));
+  const PlanResult result =
+      replanner.plan(hovering_at(Vec3(0, 0, 1), Vec3(2, 1, 1)), Deadline::in_seconds(1.0));
   ASSERT_EQ(result.status, PlanStatus::exact) << result.message;
-  EXPECT_LE((result.trajectory.position(result.trajectory.end_time()) - Vec3(2, 1, 1)).norm(), 0.05);
+  EXPECT_LE((result.trajectory.position(result.trajectory.end_time()) - Vec3(2, 1, 1)).norm(),
+            0.05);
 }
 
 TEST(Replanner, KeepsACommittedTrajectoryThatAlreadyEndsAtTheGoal) {
   Replanner replanner(paper_options(), 1);
-  const PlanResult result = replanner.plan(hovering_at(Vec3(5, 0, 1), Vec3(5.05, 0, 1)), Deadline::in_seconds(1.0));
+  const PlanResult result =
+      replanner.plan(hovering_at(Vec3(5, 0, 1), Vec3(5.05, 0, 1)), Deadline::in_seconds(1.0));
   ASSERT_EQ(result.status, PlanStatus::exact);
   EXPECT_NEAR(result.trajectory.start_time(), 0.075, 1e-12);
   EXPECT_EQ(result.trajectory.position(1.0), Vec3(5, 0, 1));
@@ -96,7 +99,8 @@ TEST(Replanner, AvoidsAnObstacleStandingOnTheRoute) {
   ASSERT_TRUE(has_solution(result.status)) << result.message;
   const AxisAlignedBox box{Vec3(2.0, 0, 1), Vec3::Constant(0.15)};
   for (double t = result.trajectory.start_time(); t <= result.trajectory.end_time(); t += 0.001)
-    EXPECT_FALSE(sphere_intersects_box(result.trajectory.position(t), problem.radius, box)) << "t = " << t;
+    EXPECT_FALSE(sphere_intersects_box(result.trajectory.position(t), problem.radius, box))
+        << "t = " << t;
 }
 
 /// Cruising at 8 m/s along +x from (0, 0, 1).
@@ -165,10 +169,13 @@ TEST(Replanner, RetriesWithLessUncertaintyWhenAllOfItLeavesNoPlan) {
   const PlanResult result = replanner.plan(problem, Deadline::in_seconds(1.0));
   ASSERT_TRUE(has_solution(result.status)) << result.message;
   EXPECT_THAT(result.message, HasSubstr("capped at"));
-  EXPECT_THAT(result.message, HasSubstr("with all of it, the search found no feasible first segment"));
-  const AxisAlignedBox box{Vec3(3.0, 0, 1), Vec3::Constant(0.15 + replanner.options().uncertainty_cap)};
+  EXPECT_THAT(result.message,
+              HasSubstr("with all of it, the search found no feasible first segment"));
+  const AxisAlignedBox box{Vec3(3.0, 0, 1),
+                           Vec3::Constant(0.15 + replanner.options().uncertainty_cap)};
   for (double t = result.trajectory.start_time(); t <= result.trajectory.end_time(); t += 0.001)
-    EXPECT_FALSE(sphere_intersects_box(result.trajectory.position(t), problem.radius, box)) << "t = " << t;
+    EXPECT_FALSE(sphere_intersects_box(result.trajectory.position(t), problem.radius, box))
+        << "t = " << t;
 }
 
 TEST(Replanner, ReportsTheConflictWithATrajectoryReceivedWhilePlanning) {
@@ -185,7 +192,8 @@ TEST(Replanner, ReportsTheConflictWithATrajectoryReceivedWhilePlanning) {
   EXPECT_EQ(replanner.conflict({blocker}, problem.radius), "");
   blocker.committed = false;
   blocker.trajectory = Trajectory::hold(0.0, Vec3(2.0, 0, 1));
-  EXPECT_EQ(replanner.conflict({blocker}, problem.radius), "") << "MADER ignores uncommitted candidates";
+  EXPECT_EQ(replanner.conflict({blocker}, problem.radius), "")
+      << "MADER ignores uncommitted candidates";
 }
 
 /// Holds at `from` until `start`, then moves 5 m along -y over 1 s, rest to rest
@@ -222,14 +230,15 @@ TEST(Replanner, ReportsAnAgentArrivingWhereTheCandidateRestsAfterItsEnd) {
   crosser.trajectory = crossing_after(result.trajectory.end_time() + 0.5, Vec3(2.0, 6.0, 1.0));
   EXPECT_THAT(replanner.conflict({crosser}, problem.radius), HasSubstr("at rest after its end"));
   crosser.trajectory = crossing_after(result.trajectory.end_time() + 0.5, Vec3(4.0, 6.0, 1.0));
-  EXPECT_EQ(replanner.conflict({crosser}, problem.radius), "") << "crossing 2 m beside the rest point";
+  EXPECT_EQ(replanner.conflict({crosser}, problem.radius), "")
+      << "crossing 2 m beside the rest point";
 }
 
 TEST(Replanner, ACommitDelayMovesTheStartByFactorAlphaTimesTheLongerLatency) {
   Replanner replanner(arriving_options(), 1);
   // Ready at earliest_start + delay = 0.05 + 0.1; A at 1.5 * 0.15 = 0.225.
-  const PlanResult result =
-      replanner.plan(hovering_at(Vec3(0, 0, 1), Vec3(90, 0, 1)), Deadline::in_seconds(1.0), ReplanRequest{nullptr, 0.1});
+  const PlanResult result = replanner.plan(hovering_at(Vec3(0, 0, 1), Vec3(90, 0, 1)),
+                                           Deadline::in_seconds(1.0), ReplanRequest{nullptr, 0.1});
   ASSERT_TRUE(has_solution(result.status)) << result.message;
   EXPECT_NEAR(result.trajectory.start_time(), 0.225, 1e-12);
 }
@@ -253,11 +262,13 @@ TEST(Replanner, ARequestsAgentsAreAvoidedCommittedOrNot) {
               HasSubstr("with the uncommitted trajectory of agent 3"));
 
   Replanner rmader(arriving_options(), 1);
-  const PlanResult avoiding = rmader.plan(problem, Deadline::in_seconds(1.0), ReplanRequest{&stored, 0.0});
+  const PlanResult avoiding =
+      rmader.plan(problem, Deadline::in_seconds(1.0), ReplanRequest{&stored, 0.0});
   ASSERT_TRUE(has_solution(avoiding.status)) << avoiding.message;
   EXPECT_EQ(rmader.conflict(stored, problem.radius, CheckedTrajectories::all), "");
   for (double t = avoiding.trajectory.start_time(); t <= avoiding.trajectory.end_time(); t += 0.001)
-    EXPECT_GE((avoiding.trajectory.position(t) - Vec3(2.0, 0, 1)).norm(), 0.3 - 1e-9) << "t = " << t;
+    EXPECT_GE((avoiding.trajectory.position(t) - Vec3(2.0, 0, 1)).norm(), 0.3 - 1e-9)
+        << "t = " << t;
 }
 
 /// A slab across the route from (0, 0, 1) to (3, 0, 1), wider than the planning sphere: with the
@@ -317,23 +328,29 @@ TEST(Workspace, BoundedTheDodgeGoesOverTheSlabAndTheSphereStaysInside) {
 TEST(Workspace, AGoalOutsideItIsInvalidInput) {
   Replanner replanner(with_floor(paper_options()), 1);
   // 0.75 m is above the floor but not by the radius.
-  const PlanResult result = replanner.plan(hovering_at(Vec3(0, 0, 1), Vec3(3, 0, 0.75)), Deadline::in_seconds(1.0));
+  const PlanResult result =
+      replanner.plan(hovering_at(Vec3(0, 0, 1), Vec3(3, 0, 0.75)), Deadline::in_seconds(1.0));
   EXPECT_EQ(result.status, PlanStatus::invalid_input);
-  EXPECT_THAT(result.message, HasSubstr("the goal (3, 0, 0.75) is outside the workspace shrunk by the agent's radius"));
+  EXPECT_THAT(
+      result.message,
+      HasSubstr("the goal (3, 0, 0.75) is outside the workspace shrunk by the agent's radius"));
 }
 
 TEST(Workspace, AStartOutsideItIsInvalidInput) {
   Replanner replanner(with_floor(paper_options()), 1);
-  const PlanResult result = replanner.plan(hovering_at(Vec3(0, 0, 0.5), Vec3(3, 0, 1)), Deadline::in_seconds(1.0));
+  const PlanResult result =
+      replanner.plan(hovering_at(Vec3(0, 0, 0.5), Vec3(3, 0, 1)), Deadline::in_seconds(1.0));
   EXPECT_EQ(result.status, PlanStatus::invalid_input);
   EXPECT_THAT(result.message, HasSubstr("the start point (0, 0, 0.5) is outside the workspace"));
 }
 
 TEST(Workspace, NarrowerThanTheAgentIsInvalidInput) {
   MaderOptions options = paper_options();
-  options.workspace = Eigen::AlignedBox3d(Vec3(-5, -5, 0.9), Vec3(10, 5, 1.1));  // 0.2 m < 2 x 0.15 m
+  options.workspace =
+      Eigen::AlignedBox3d(Vec3(-5, -5, 0.9), Vec3(10, 5, 1.1));  // 0.2 m < 2 x 0.15 m
   Replanner replanner(options, 1);
-  const PlanResult result = replanner.plan(hovering_at(Vec3(0, 0, 1), Vec3(3, 0, 1)), Deadline::in_seconds(1.0));
+  const PlanResult result =
+      replanner.plan(hovering_at(Vec3(0, 0, 1), Vec3(3, 0, 1)), Deadline::in_seconds(1.0));
   EXPECT_EQ(result.status, PlanStatus::invalid_input);
   EXPECT_THAT(result.message, HasSubstr("narrower than the agent's diameter"));
 }

@@ -32,12 +32,14 @@ TEST(RmaderOptions, DefaultsAreRmadersAndMadersOwn) {
   EXPECT_FALSE(o.adaptive.enabled);
   EXPECT_EQ(o.adaptive.window, 10);
   EXPECT_EQ(o.adaptive.weight, 0.5);
-  EXPECT_EQ(o.mader.factor_alpha, MaderOptions().factor_alpha) << "the shared settings keep mader's defaults";
+  EXPECT_EQ(o.mader.factor_alpha, MaderOptions().factor_alpha)
+      << "the shared settings keep mader's defaults";
 }
 
 TEST(RmaderOptions, OutOfRangeValuesNameTheirKey) {
   EXPECT_THAT(first_issue({{"delay_check", 0.0}}), HasSubstr("delay_check"));
-  EXPECT_THAT(first_issue({{"delay_check_rechecks", std::int64_t{0}}}), HasSubstr("delay_check_rechecks"));
+  EXPECT_THAT(first_issue({{"delay_check_rechecks", std::int64_t{0}}}),
+              HasSubstr("delay_check_rechecks"));
   EXPECT_THAT(first_issue({{"adaptive_weight", 1.5}}), HasSubstr("adaptive_weight"));
   EXPECT_THAT(first_issue({{"adaptive_window", std::int64_t{0}}}), HasSubstr("adaptive_window"));
   EXPECT_THAT(first_issue({{"adaptive_margin", -0.1}}), HasSubstr("adaptive_margin"));

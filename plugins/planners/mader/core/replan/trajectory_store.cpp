@@ -18,8 +18,8 @@ bool TrajectoryStore::holds_candidate(AgentIndex agent, double sent_time) const 
 
 bool TrajectoryStore::add(const SharedTrajectory& message) {
   const SharedTrajectory* committed = committed_of(message.agent);
-  if (committed != nullptr &&
-      (message.sent_time < committed->sent_time || (message.committed && message.sent_time == committed->sent_time)))
+  if (committed != nullptr && (message.sent_time < committed->sent_time ||
+                               (message.committed && message.sent_time == committed->sent_time)))
     return false;
   if (!message.committed) {
     if (holds_candidate(message.agent, message.sent_time)) return false;

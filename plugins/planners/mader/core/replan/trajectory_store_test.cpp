@@ -29,7 +29,8 @@ struct Key {
 };
 std::vector<Key> keys(const TrajectoryStore& store) {
   std::vector<Key> out;
-  for (const SharedTrajectory& entry : store.entries()) out.push_back({entry.agent, entry.committed, entry.sent_time});
+  for (const SharedTrajectory& entry : store.entries())
+    out.push_back({entry.agent, entry.committed, entry.sent_time});
   return out;
 }
 
@@ -67,7 +68,8 @@ TEST(TrajectoryStore, RepeatedAndStaleMessagesChangeNothing) {
   store.add(message(1, false, 0.7));
   EXPECT_FALSE(store.add(message(1, true, 0.6))) << "the same committed message again";
   EXPECT_FALSE(store.add(message(1, false, 0.7))) << "the same candidate again";
-  EXPECT_FALSE(store.add(message(1, false, 0.5))) << "a candidate older than the committed trajectory";
+  EXPECT_FALSE(store.add(message(1, false, 0.5)))
+      << "a candidate older than the committed trajectory";
   EXPECT_FALSE(store.add(message(1, true, 0.2))) << "an older committed trajectory";
   EXPECT_EQ(keys(store), (std::vector<Key>{{1, true, 0.6}, {1, false, 0.7}}));
 }

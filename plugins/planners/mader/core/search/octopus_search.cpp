@@ -368,7 +368,8 @@ bool OctopusSearch::Workspace::within_limits(int segment, const Window4& window)
   const int per_segment = problem->basis->pieces_per_segment();
   for (int piece = segment * per_segment; piece < (segment + 1) * per_segment; ++piece) {
     const Window4 vertices = piece_vertices(piece, window);
-    if ((vertices.colwise() - problem->p0).colwise().squaredNorm().maxCoeff() > sphere_limit_squared)
+    if ((vertices.colwise() - problem->p0).colwise().squaredNorm().maxCoeff() >
+        sphere_limit_squared)
       return false;
   }
   return true;
@@ -467,7 +468,8 @@ Outcome OctopusSearch::Workspace::expand_last(std::int32_t node,
     // the other gives the point of that intersection nearest the goal.
     const Eigen::AlignedBox3d children(parent.q + span * window.lo, parent.q + span * window.hi);
     if (children.intersection(*problem->position_bounds).isEmpty()) return Outcome::searching;
-    q_nearest = q_nearest.cwiseMax(problem->position_bounds->min()).cwiseMin(problem->position_bounds->max());
+    q_nearest = q_nearest.cwiseMax(problem->position_bounds->min())
+                    .cwiseMin(problem->position_bounds->max());
   }
   const double nearest_distance = (q_nearest - goal).norm();
   if (nearest_distance >= best_distance) return Outcome::searching;

@@ -262,7 +262,8 @@ double lowest_point(const SplineProblem& p, const ControlPoints& q) {
   const Trajectory trajectory = to_trajectory(q, *p.basis, 0.0, p.grid.delta_t);
   const double end = p.grid.delta_t * p.basis->num_pol();
   double lowest = std::numeric_limits<double>::infinity();
-  for (int k = 0; k <= 1000; ++k) lowest = std::min(lowest, trajectory.position(end * k / 1000.0).z());
+  for (int k = 0; k <= 1000; ++k)
+    lowest = std::min(lowest, trajectory.position(end * k / 1000.0).z());
   return lowest;
 }
 
@@ -286,7 +287,9 @@ TEST(Bounds, BoundedTheSearchGoesOverTheSlabAndKeepsEveryPointInside) {
   ASSERT_TRUE(s.has_value());
   ASSERT_TRUE(s->collision_free) << describe(s->control_points);
   for (Eigen::Index k = 0; k < s->control_points.cols(); ++k)
-    EXPECT_TRUE(above_the_floor().contains(Vec3(s->control_points.col(k)))) << k << "\n" << describe(s->control_points);
+    EXPECT_TRUE(above_the_floor().contains(Vec3(s->control_points.col(k))))
+        << k << "\n"
+        << describe(s->control_points);
   EXPECT_GE(lowest_point(scenario.problem, s->control_points), above_the_floor().min().z());
   // Over the slab: above its top at z = 0.9.
   EXPECT_GT(s->control_points.row(2).maxCoeff(), 0.9) << describe(s->control_points);
@@ -299,15 +302,18 @@ TEST(Bounds, AGoalOutsideTheBoundsEndsOnTheirFaceNearestIt) {
   // Bounds 0.5 m short of the goal along x: the nearest candidate of the last level is on the
   // face x = 2.5, and the path ends there, within the goal tolerance of that face's nearest point.
   Scenario scenario(4, Vec3(3.0, 0.0, 0.0), 2.5);
-  scenario.problem.position_bounds = Eigen::AlignedBox3d(Vec3(-1.0, -1.0, -1.0), Vec3(2.5, 1.0, 1.0));
+  scenario.problem.position_bounds =
+      Eigen::AlignedBox3d(Vec3(-1.0, -1.0, -1.0), Vec3(2.5, 1.0, 1.0));
   OctopusSearch search({});
   const std::optional<SplineSolution> s = search.run(scenario.problem, Deadline::never(), 7);
   ASSERT_TRUE(s.has_value());
   EXPECT_TRUE(s->collision_free);
   EXPECT_FALSE(s->reached_goal);
   for (Eigen::Index k = 0; k < s->control_points.cols(); ++k)
-    EXPECT_TRUE(scenario.problem.position_bounds->contains(Vec3(s->control_points.col(k)))) << describe(s->control_points);
-  EXPECT_LE((s->control_points.rightCols<1>() - Vec3(2.5, 0.0, 0.0)).norm(), search.options().goal_tolerance)
+    EXPECT_TRUE(scenario.problem.position_bounds->contains(Vec3(s->control_points.col(k))))
+        << describe(s->control_points);
+  EXPECT_LE((s->control_points.rightCols<1>() - Vec3(2.5, 0.0, 0.0)).norm(),
+            search.options().goal_tolerance)
       << describe(s->control_points);
 }
 

@@ -86,8 +86,11 @@ TEST(ObstacleHulls, AxesInflateByEachAxissDeviationAndBallByTheLargestEigenvalue
   const IntervalGrid grid{1.0, 0.5, 1};
   const Vec3 axes = box_half_size(obstacle_hulls(f, grid, 0.1, UncertaintyInflation::axes)[0]);
   const Vec3 ball = box_half_size(obstacle_hulls(f, grid, 0.1, UncertaintyInflation::ball)[0]);
-  EXPECT_TRUE(axes.isApprox(f.half_extent + Vec3::Constant(0.1 + f.margin) + Vec3(0.2, 0.3, 1.0), 1e-12)) << axes.transpose();
-  EXPECT_TRUE(ball.isApprox(f.half_extent + Vec3::Constant(0.1 + f.margin + 1.0), 1e-12)) << ball.transpose();
+  EXPECT_TRUE(
+      axes.isApprox(f.half_extent + Vec3::Constant(0.1 + f.margin) + Vec3(0.2, 0.3, 1.0), 1e-12))
+      << axes.transpose();
+  EXPECT_TRUE(ball.isApprox(f.half_extent + Vec3::Constant(0.1 + f.margin + 1.0), 1e-12))
+      << ball.transpose();
 }
 
 TEST(ObstacleHulls, CurvedMeansKeepEveryInteriorGridPoint) {
@@ -172,13 +175,15 @@ TEST(ObstacleHulls, ContainTheInflatedObstacleOverEachInterval) {
     const double own_radius = 0.2 * uniform(rng);
     const IntervalGrid grid{f.start_time + 2.0 * (uniform(rng) - 0.3), 0.05 + 0.5 * uniform(rng),
                             5};
-    const UncertaintyInflation rule = trial % 2 == 0 ? UncertaintyInflation::axes : UncertaintyInflation::ball;
+    const UncertaintyInflation rule =
+        trial % 2 == 0 ? UncertaintyInflation::axes : UncertaintyInflation::ball;
     const IntervalHulls hulls = obstacle_hulls(f, grid, own_radius, rule);
     ASSERT_EQ(hulls.size(), 5u);
     for (int j = 0; j < grid.intervals; ++j) {
       for (int sample = 0; sample < 40; ++sample) {
         const double t = grid.start(j) + uniform(rng) * grid.delta_t;
-        const Vec3 half = f.half_extent + Vec3::Constant(own_radius) + uncertainty_half_widths(f, t, rule);
+        const Vec3 half =
+            f.half_extent + Vec3::Constant(own_radius) + uncertainty_half_widths(f, t, rule);
         const Vec3 unit(uniform(rng), uniform(rng), uniform(rng));
         // Half the samples on the box's corners, the hardest points to contain.
         const Vec3 corner = (sample % 2 == 0) ? (2.0 * unit - Vec3::Ones()).cwiseSign()

@@ -399,8 +399,8 @@ TEST(Separator, AgreesWithEnumerationOnSmallSets) {
   int refusals = 0;
   for (int trial = 0; trial < 400; ++trial) {
     const Case c = random_case(rng, 5);
-    SCOPED_TRACE("trial " + std::to_string(trial) + ", seed " + std::to_string(kSeparatorSeed) + ": " +
-                 c.description);
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", seed " + std::to_string(kSeparatorSeed) +
+                 ": " + c.description);
     const double exact = enumerated_distance(c.obstacle, c.own);
     EXPECT_NEAR(separator.distance(c.obstacle, c.own), exact, 1e-9 * (1.0 + exact));
     const std::optional<Plane> plane = separator.separate(c.obstacle, c.own);
@@ -428,8 +428,8 @@ TEST(Separator, AgreesWithGradientBoundsOnLargerSets) {
   int refusals = 0;
   for (int trial = 0; trial < 60; ++trial) {
     const Case c = random_case(rng, 40);
-    SCOPED_TRACE("trial " + std::to_string(trial) + ", seed " + std::to_string(kSeparatorSeed + 1) + ": " +
-                 c.description);
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", seed " + std::to_string(kSeparatorSeed + 1) +
+                 ": " + c.description);
     const DistanceBounds bounds = gradient_bounds(c.obstacle, c.own, 20000);
     const double distance = separator.distance(c.obstacle, c.own);
     EXPECT_GE(distance, bounds.lower - 1e-9);

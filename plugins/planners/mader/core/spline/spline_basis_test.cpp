@@ -68,7 +68,8 @@ TEST(SplineBasis, RejectsNoPiecesAndPiecesOutOfRange) {
 TEST(SplineBasis, OnePiecePerSegmentIsTheSegmentItself) {
   const SplineBasis basis(5);
   for (int j = 0; j < 5; ++j)
-    for (Basis b : kBases) EXPECT_EQ(basis.piece_vertices(j, b), basis.position_vertices(j, b)) << j;
+    for (Basis b : kBases)
+      EXPECT_EQ(basis.piece_vertices(j, b), basis.position_vertices(j, b)) << j;
 }
 
 // Piece s of P covers u in [s/P, (s+1)/P] of its segment: the Bezier vertices of a cubic are its
@@ -94,7 +95,8 @@ TEST(SplineBasis, EveryPieceLiesInTheHullOfItsVerticesAndStartsAndEndsOnTheCurve
           const double u = u0 + (u1 - u0) * k / 40.0;
           const auto [weights, residual] = barycentric(vertices, position * cubic_powers(u));
           EXPECT_GE(weights.minCoeff(), -1e-9)
-              << "seed " << kSeed + 11 << " " << to_string(b) << " pieces " << pieces << " piece " << c << " u " << u;
+              << "seed " << kSeed + 11 << " " << to_string(b) << " pieces " << pieces << " piece "
+              << c << " u " << u;
           EXPECT_LT(residual, 1e-9);
         }
       }
@@ -105,7 +107,8 @@ TEST(SplineBasis, EveryPieceLiesInTheHullOfItsVerticesAndStartsAndEndsOnTheCurve
 // Pieces buy tighter hulls. A simplex's volume is |det [V; 1']| / 6. With C the segment's power
 // coefficients, [V; 1'] = [C; e0'] A^-1 for the segment and [C; e0'] T A^-1 for a piece, T the
 // change of power basis u = (s + w) / P, lower triangular with diagonal P^-n (n = 0..3): every
-// piece's MINVO or Bezier simplex has exactly P^-6 of its segment's volume, P^-5 for all P together.
+// piece's MINVO or Bezier simplex has exactly P^-6 of its segment's volume, P^-5 for all P
+// together.
 TEST(SplineBasis, EachOfPPiecesHasThePowerMinusSixOfItsSegmentsVolume) {
   std::mt19937 rng(kSeed + 13);
   for (int pieces = 2; pieces <= 4; ++pieces) {
@@ -114,9 +117,11 @@ TEST(SplineBasis, EachOfPPiecesHasThePowerMinusSixOfItsSegmentsVolume) {
     for (int c = 0; c < basis.num_pieces(); ++c) {
       const Eigen::Matrix<double, 3, 4> w = q.middleCols<4>(basis.segment_of_piece(c));
       for (Basis b : {Basis::minvo, Basis::bezier}) {
-        const double segment = tetrahedron_volume(w * basis.position_vertices(basis.segment_of_piece(c), b));
+        const double segment =
+            tetrahedron_volume(w * basis.position_vertices(basis.segment_of_piece(c), b));
         const double piece = tetrahedron_volume(w * basis.piece_vertices(c, b));
-        EXPECT_NEAR(piece / segment, std::pow(pieces, -6.0), 1e-9) << to_string(b) << " pieces " << pieces << " piece " << c;
+        EXPECT_NEAR(piece / segment, std::pow(pieces, -6.0), 1e-9)
+            << to_string(b) << " pieces " << pieces << " piece " << c;
       }
     }
   }

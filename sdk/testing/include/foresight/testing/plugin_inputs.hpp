@@ -24,8 +24,7 @@ inline Params resolved_params(const ParamSchema& schema,
 
 /// A position measurement of obstacle `id`, a 0.3 m box unless told otherwise.
 inline Measurement position_fix(double t, const Vec3& position, const Mat3& covariance,
-                                ObstacleId id = 5,
-                                const Vec3& half_extent = Vec3::Constant(0.15)) {
+                                ObstacleId id = 5, const Vec3& half_extent = Vec3::Constant(0.15)) {
   Measurement m;
   m.obstacle = id;
   m.time = t;
