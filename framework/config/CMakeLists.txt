@@ -7,6 +7,7 @@ add_library(foresight_config STATIC
   yaml_reader.cpp
   instance_section.cpp
   world_section.cpp
+  limits_section.cpp
   pipeline_spec.cpp
   params_for.cpp
   bench_spec.cpp)
@@ -16,4 +17,5 @@ target_link_libraries(foresight_config PUBLIC Foresight::sdk PRIVATE yaml-cpp fo
 foresight_add_test(config_test
   SOURCES config_error_test.cpp raw_param_test.cpp pipeline_spec_test.cpp
           pipeline_errors_test.cpp world_section_test.cpp params_for_test.cpp bench_spec_test.cpp
+          limits_section_test.cpp
   LIBS foresight_config)

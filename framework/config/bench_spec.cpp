@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <limits>
 #include <set>
 #include <string_view>
 
+#include "config/value_ranges.hpp"
 #include "config/yaml_reader.hpp"
 
 namespace foresight {
@@ -17,8 +19,9 @@ using detail::Diagnostics;
 using detail::Field;
 using detail::MapReader;
 
-const std::vector<std::string> kBenchKeys = {"pipeline", "algorithms", "motions",        "speeds",
-                                             "noise",    "seeds",      "run_time_limit", "pairs"};
+const std::vector<std::string> kBenchKeys = {"pipeline", "algorithms",     "motions",
+                                             "speeds",   "noise",          "seeds",
+                                             "pairs",    "run_time_limit", "limits"};
 const std::vector<std::string> kPaperMotionNames = {"straight", "sinusoid", "vertical_wave",
                                                     "trefoil"};
 
@@ -28,17 +31,17 @@ bool is_table_name(const std::string& name) {
     return std::isalnum(static_cast<unsigned char>(c)) != 0 ||
            std::string_view(" _+-.()").find(c) != std::string_view::npos;
   };
-  return !name.empty() && name.front() != ' ' && name.back() != ' ' &&
-         std::all_of(name.begin(), name.end(), allowed);
+  return !name.empty() && name.size() <= detail::kMaxNameLength && name.front() != ' ' &&
+         name.back() != ' ' && std::all_of(name.begin(), name.end(), allowed);
 }
 
 void check_table_name(Diagnostics& diagnostics, const SourceLocation& where,
                       const std::string& name, const std::string& what) {
   if (!is_table_name(name))
-    diagnostics.add(where, what +
-                               " names are letters, digits, spaces and _ + - . ( ) (no leading or "
-                               "trailing space), got \"" +
-                               name + "\"");
+    diagnostics.add(where,
+                    what + " names are letters, digits, spaces and _ + - . ( ) (no leading " +
+                        "or trailing space, at most " + std::to_string(detail::kMaxNameLength) +
+                        " characters), got " + detail::excerpt(name));
 }
 
 BenchAlgorithm read_algorithm(Diagnostics& diagnostics, const MapReader::Entry& entry,
@@ -78,6 +81,12 @@ std::vector<BenchAlgorithm> read_algorithms(Diagnostics& diagnostics, MapReader&
   MapReader mapping(
       diagnostics, field, MapReader::AnyKeys{},
       "a mapping of algorithm name -> {predictor: INSTANCE, planner: INSTANCE, pipeline: FILE}");
+  if (mapping.entries().size() > detail::kMaxBenchAlgorithms) {
+    diagnostics.add(field.where,
+                    "a bench has at most " + std::to_string(detail::kMaxBenchAlgorithms) +
+                        " algorithms, got " + std::to_string(mapping.entries().size()));
+    return algorithms;
+  }
   for (const MapReader::Entry& entry : mapping.entries())
     algorithms.push_back(
         read_algorithm(diagnostics, entry, directory, default_pipeline, default_given));
@@ -88,7 +97,8 @@ std::vector<BenchAlgorithm> read_algorithms(Diagnostics& diagnostics, MapReader&
 
 std::vector<MotionKind> read_motions(Diagnostics& diagnostics, const Field& field) {
   std::vector<MotionKind> motions;
-  for (const Field& item : detail::sequence_items(diagnostics, field, "motion names")) {
+  for (const Field& item :
+       detail::sequence_items(diagnostics, field, "motion names", kPaperMotionNames.size())) {
     const std::string name = item.node.IsScalar() ? item.node.Scalar() : "";
     const auto found = std::find(kPaperMotionNames.begin(), kPaperMotionNames.end(), name);
     if (found == kPaperMotionNames.end()) {
@@ -111,8 +121,15 @@ std::vector<MotionKind> read_motions(Diagnostics& diagnostics, const Field& fiel
 
 std::vector<double> read_speeds(MapReader& top) {
   std::vector<double> speeds;
-  top.read("speeds", detail::real_list_rule("m/s").greater_than(0.0), speeds);
+  top.read("speeds", detail::real_list_rule("m/s").greater_than(0.0).at_most(detail::kMaxSpeed),
+           speeds);
   const Field field = top.field("speeds");
+  if (speeds.size() > detail::kMaxBenchSpeeds) {
+    top.diagnostics().add(field.where, "a bench sweeps at most " +
+                                           std::to_string(detail::kMaxBenchSpeeds) +
+                                           " speeds, got " + std::to_string(speeds.size()));
+    return {};
+  }
   for (std::size_t i = 0; i < speeds.size(); ++i)
     if (std::find(speeds.begin(), speeds.begin() + static_cast<std::ptrdiff_t>(i), speeds[i]) !=
         speeds.begin() + static_cast<std::ptrdiff_t>(i))
@@ -148,7 +165,8 @@ BenchNoise read_noise(Diagnostics& diagnostics, const Field& item) {
 std::vector<BenchNoise> read_noises(Diagnostics& diagnostics, const Field& field) {
   std::vector<BenchNoise> noises;
   std::set<std::string> names;
-  for (const Field& item : detail::sequence_items(diagnostics, field, "noise settings")) {
+  for (const Field& item :
+       detail::sequence_items(diagnostics, field, "noise settings", detail::kMaxBenchNoises)) {
     BenchNoise noise = read_noise(diagnostics, item);
     if (!noise.name.empty() && !names.insert(noise.name).second)
       diagnostics.add(item.where, "noise setting \"" + noise.name + "\" is defined twice");
@@ -172,8 +190,38 @@ void read_seeds(Diagnostics& diagnostics, MapReader& top, BenchSpec& spec) {
     mapping.read("first", detail::integer_rule().at_least(0), first);
     mapping.read("count", detail::integer_rule().at_least(1), count);
   }
+  // A run's seed is a pipeline seed, at most 2^63 - 1.
+  if (count - 1 > std::numeric_limits<std::int64_t>::max() - first) {
+    diagnostics.add(field.where,
+                    "the last seed, first + count - 1, must be at most 2^63 - 1, got " +
+                        std::to_string(first) + " + " + std::to_string(count) + " - 1");
+    return;
+  }
   spec.first_seed = static_cast<std::uint64_t>(first);
   spec.seed_count = static_cast<std::uint64_t>(count);
+}
+
+std::int64_t read_max_runs(Diagnostics& diagnostics, const Field& field) {
+  MapReader mapping(diagnostics, field, {"max_runs"});
+  std::int64_t max_runs = detail::kDefaultMaxBenchRuns;
+  mapping.read("max_runs", detail::integer_rule().at_least(1).at_most(1e12), max_runs);
+  return max_runs;
+}
+
+/// The runs the axes ask for against limits.max_runs (a list left out is one value).
+void check_run_count(Diagnostics& diagnostics, const SourceLocation& where, const BenchSpec& spec,
+                     std::int64_t max_runs) {
+  const auto axis = [](std::size_t size) {
+    return static_cast<double>(std::max<std::size_t>(size, 1));
+  };
+  const double runs = static_cast<double>(spec.algorithms.size()) * axis(spec.motions.size()) *
+                      axis(spec.speeds.size()) * axis(spec.noises.size()) *
+                      static_cast<double>(spec.seed_count);
+  if (runs <= static_cast<double>(max_runs)) return;
+  diagnostics.add(where, "the bench asks for " + format_value(runs) +
+                             " runs (algorithms x motions x speeds x noise x seeds), more than "
+                             "limits.max_runs (" +
+                             std::to_string(max_runs) + "): use fewer seeds or raise the limit");
 }
 
 std::vector<BenchPair> read_pairs(Diagnostics& diagnostics, const Field& field,
@@ -182,7 +230,8 @@ std::vector<BenchPair> read_pairs(Diagnostics& diagnostics, const Field& field,
   for (const BenchAlgorithm& algorithm : algorithms) names.push_back(algorithm.name);
   std::vector<BenchPair> pairs;
   for (const Field& item :
-       detail::sequence_items(diagnostics, field, "pairs [A, B] of algorithm names")) {
+       detail::sequence_items(diagnostics, field, "pairs [A, B] of algorithm names",
+                              detail::kMaxBenchAlgorithms * detail::kMaxBenchAlgorithms)) {
     if (!item.node.IsSequence() || item.node.size() != 2 || !item.node[0].IsScalar() ||
         !item.node[1].IsScalar()) {
       diagnostics.add(item.where, "expected a pair [A, B] of algorithm names, got " +
@@ -218,8 +267,12 @@ void read_bench(Diagnostics& diagnostics, MapReader& top, const std::string& dir
   spec.speeds_where = top.field("speeds").where;
   spec.noises = read_noises(diagnostics, top.field("noise"));
   read_seeds(diagnostics, top, spec);
-  top.read("run_time_limit", detail::real_rule("s").greater_than(0.0), spec.run_time_limit);
+  top.read("run_time_limit",
+           detail::real_rule("s").greater_than(0.0).at_most(detail::kMaxRunTimeLimit),
+           spec.run_time_limit);
   spec.pairs = read_pairs(diagnostics, top.field("pairs"), spec.algorithms);
+  const std::int64_t max_runs = read_max_runs(diagnostics, top.field("limits"));
+  check_run_count(diagnostics, top.field("seeds").where, spec, max_runs);
 }
 
 }  // namespace

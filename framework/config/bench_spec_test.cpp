@@ -96,6 +96,33 @@ TEST_F(BenchFile, EveryMistakeIsReportedAtItsPlace) {
   expect_diagnostic(found, "seed", 10, {"did you mean 'seeds'"});
 }
 
+// Issue 15: every number of a bench file is bounded, and so is the run count.
+TEST_F(BenchFile, TheRunCountIsCheckedAgainstMaxRuns) {
+  EXPECT_NO_THROW(parse("pipeline: base.yaml\nalgorithms: {A: , B: }\nseeds: 500000\n"));
+  const auto found =
+      problems("pipeline: base.yaml\nalgorithms: {A: , B: }\nspeeds: [1, 2]\nseeds: 500000\n");
+  ASSERT_EQ(found.size(), 1U) << all_messages(found);
+  expect_diagnostic(found, "seeds", 4,
+                    {"the bench asks for 2e+06 runs", "more than limits.max_runs (1000000)"});
+  EXPECT_NO_THROW(
+      parse("pipeline: base.yaml\nalgorithms: {A: , B: }\nspeeds: [1, 2]\n"
+            "seeds: 500000\nlimits: {max_runs: 2000000}\n"));
+}
+
+TEST_F(BenchFile, NumbersAreBounded) {
+  const auto found = problems(
+      "pipeline: base.yaml\n"                            // 1
+      "algorithms: {A: }\n"                              // 2
+      "speeds: [1e308]\n"                                // 3
+      "seeds: {first: 9223372036854775807, count: 2}\n"  // 4
+      "run_time_limit: 1e308\n"                          // 5
+      "limits: {max_runs: 0}\n");                        // 6
+  expect_diagnostic(found, "speeds", 3, {"each in (0, 1000] (m/s)"});
+  expect_diagnostic(found, "seeds", 4, {"the last seed, first + count - 1, must be at most"});
+  expect_diagnostic(found, "run_time_limit", 5, {"(0, 604800] (s)"});
+  expect_diagnostic(found, "limits.max_runs", 6, {"[1, 1e+12]"});
+}
+
 TEST_F(BenchFile, AnAlgorithmNeedsAPipeline) {
   const auto found = problems("algorithms: {A: {predictor: hold}}\n");
   expect_diagnostic(found, "algorithms.A", 1, {"has no pipeline"});

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 
+#include "config/value_ranges.hpp"
+
 namespace foresight::detail {
 namespace {
 
@@ -25,8 +27,10 @@ void read_plugin_name(MapReader& mapping, PluginInstanceSpec& spec) {
   if (plugin.empty()) return;
   if (!is_lower_snake(plugin)) {
     mapping.diagnostics().add(mapping.field("plugin").where,
-                              "plugin names are lower_snake ([a-z][a-z0-9_]*), got \"" + plugin +
-                                  "\"; `foresight plugins` lists the installed ones");
+                              "plugin names are lower_snake ([a-z][a-z0-9_]*, at most " +
+                                  std::to_string(kMaxNameLength) + " characters), got " +
+                                  excerpt(plugin) +
+                                  "; `foresight plugins` lists the installed ones");
     return;
   }
   spec.plugin = plugin;
@@ -47,13 +51,18 @@ void read_raw_param(Diagnostics& diagnostics, const MapReader::Entry& entry,
 }  // namespace
 
 bool is_identifier(const std::string& name) {
-  return !name.empty() && is_identifier_start(name.front()) &&
+  return !name.empty() && name.size() <= kMaxNameLength && is_identifier_start(name.front()) &&
          std::all_of(name.begin(), name.end(), is_identifier_part);
 }
 
+std::string identifier_rule() {
+  return "identifiers ([A-Za-z_][A-Za-z0-9_-]*, at most " + std::to_string(kMaxNameLength) +
+         " characters)";
+}
+
 bool is_lower_snake(const std::string& name) {
-  return !name.empty() && name.front() >= 'a' && name.front() <= 'z' &&
-         std::all_of(name.begin(), name.end(), is_lower_snake_part);
+  return !name.empty() && name.size() <= kMaxNameLength && name.front() >= 'a' &&
+         name.front() <= 'z' && std::all_of(name.begin(), name.end(), is_lower_snake_part);
 }
 
 PluginInstanceSpec read_instance(Diagnostics& diagnostics, const std::string& instance,
@@ -76,12 +85,16 @@ std::vector<PluginInstanceSpec> read_instances(Diagnostics& diagnostics, const F
   std::vector<PluginInstanceSpec> instances;
   MapReader mapping(diagnostics, field, MapReader::AnyKeys{},
                     "a mapping of instance name -> {plugin: NAME, ...}");
+  if (mapping.entries().size() > kMaxInstances) {
+    diagnostics.add(mapping.where(), "at most " + std::to_string(kMaxInstances) +
+                                         " instances, got " +
+                                         std::to_string(mapping.entries().size()));
+    return instances;
+  }
   for (const MapReader::Entry& entry : mapping.entries()) {
     if (!is_identifier(entry.key)) {
       diagnostics.add(entry.key_where,
-                      "instance names are identifiers ([A-Za-z_][A-Za-z0-9_-]*), "
-                      "got \"" +
-                          entry.key + "\"");
+                      "instance names are " + identifier_rule() + ", got " + excerpt(entry.key));
       continue;
     }
     instances.push_back(read_instance(diagnostics, entry.key, entry.value, directory));

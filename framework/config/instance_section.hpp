@@ -17,9 +17,11 @@
 
 namespace foresight::detail {
 
-/// [A-Za-z_][A-Za-z0-9_-]*: instance and agent names.
+/// [A-Za-z_][A-Za-z0-9_-]*, at most kMaxNameLength characters: instance and agent names.
 bool is_identifier(const std::string& name);
-/// [a-z][a-z0-9_]*: plugin names.
+/// What is_identifier() allows, for messages: "identifiers ([A-Za-z_]..., at most 64 characters)".
+std::string identifier_rule();
+/// [a-z][a-z0-9_]*, at most kMaxNameLength characters: plugin names.
 bool is_lower_snake(const std::string& name);
 
 /// The instance mapping `field`, named `instance`; `directory` resolves `library`.

@@ -10,6 +10,7 @@
 namespace foresight {
 namespace {
 
+using config_testing::all_messages;
 using config_testing::diagnostics_of;
 using config_testing::expect_diagnostic;
 using config_testing::expect_only_diagnostic;
@@ -32,8 +33,32 @@ TEST(PipelineFile, DeepNestingIsInvalidYamlNotACrash) {
   const std::string deep = "seed: " + std::string(5000, '[') + std::string(5000, ']') + "\n";
   const auto diagnostics = diagnostics_of(deep);
   ASSERT_EQ(diagnostics.size(), 1u);
-  EXPECT_NE(diagnostics[0].message.find("invalid YAML: nested more than"), std::string::npos)
+  EXPECT_NE(diagnostics[0].message.find("invalid YAML: nested too deeply (yaml-cpp reads about "
+                                        "500 levels of lists and mappings"),
+            std::string::npos)
       << diagnostics[0].message;
+}
+
+// The limit the message and docs/config-reference.md state: 498 levels under the top-level
+// mapping read (and are refused as the wrong type), 500 do not, whatever the style.
+TEST(PipelineFile, NestingLimitIsAbout500LevelsAsDocumented) {
+  using Nested = std::string (*)(std::size_t);
+  const Nested flow = [](std::size_t levels) {
+    return "seed: " + std::string(levels, '[') + std::string(levels, ']') + "\n";
+  };
+  const Nested block = [](std::size_t levels) {
+    std::string text = "seed:\n";
+    for (std::size_t i = 1; i < levels; ++i) text += std::string(i, ' ') + "-\n";
+    return text + std::string(levels, ' ') + "- 1\n";
+  };
+  for (const Nested nested : {flow, block}) {
+    EXPECT_EQ(all_messages(diagnostics_of(nested(496))).find("nested too deeply"),
+              std::string::npos)
+        << nested(3);
+    EXPECT_NE(all_messages(diagnostics_of(nested(500))).find("nested too deeply"),
+              std::string::npos)
+        << nested(3);
+  }
 }
 
 TEST(PipelineFile, ASecondDocumentIsAnErrorNotIgnored) {
@@ -121,7 +146,7 @@ TEST(UnknownKeys, InAnAgent) {
 
 TEST(WrongType, TextWhereARealBelongs) {
   expect_only_diagnostic(kMinimalPipeline + "clock: {step: fast}\n", "clock.step", kAfterMinimal,
-                         {"expected real in (0, 1] (s), got \"fast\""});
+                         {"expected real in [1e-06, 1] (s), got \"fast\""});
 }
 
 TEST(WrongType, ScalarWhereAPointBelongs) {
@@ -131,7 +156,8 @@ TEST(WrongType, ScalarWhereAPointBelongs) {
       "planners: {straight: {plugin: direct}}\n"
       "agents:\n"
       "  - {name: uav0, start: 3, goal: [90, 0, 1], predictor: pof, planner: straight}\n",
-      "agents[0].start", 5, {"expected list of reals, of length 3 (m), got the single value 3"});
+      "agents[0].start", 5,
+      {"expected list of reals, each in [-1e+06, 1e+06], of length 3 (m), got the single value 3"});
 }
 
 TEST(WrongType, PointOfTheWrongLength) {
@@ -146,7 +172,8 @@ TEST(WrongType, PointOfTheWrongLength) {
       "    predictor: pof\n"
       "    planner: straight\n",
       "agents[0].goal", 7,
-      {"wrong length: expected list of reals, of length 3 (m), got 2 elements"});
+      {"wrong length: expected list of reals, each in [-1e+06, 1e+06], of length 3 (m), got 2 "
+       "elements"});
 }
 
 TEST(WrongType, NegativeSeed) {
@@ -182,7 +209,7 @@ TEST(WrongType, NonFiniteReal) {
 
 TEST(OutOfRange, ZeroStep) {
   expect_only_diagnostic(kMinimalPipeline + "clock: {step: 0}\n", "clock.step", kAfterMinimal,
-                         {"out of range: expected real in (0, 1] (s), got 0"});
+                         {"out of range: expected real in [1e-06, 1] (s), got 0"});
 }
 
 TEST(OutOfRange, DropRateAboveOne) {
@@ -209,7 +236,7 @@ TEST(OutOfRange, EmptyLookaheads) {
 
 TEST(OutOfRange, NegativeLookahead) {
   expect_only_diagnostic(kMinimalPipeline + "metrics: {lookaheads: [1, -2]}\n",
-                         "metrics.lookaheads", kAfterMinimal, {"each in (0, inf)"});
+                         "metrics.lookaheads", kAfterMinimal, {"each in (0, 1e+07]"});
 }
 
 TEST(Choices, UnknownClockModeListsTheChoices) {

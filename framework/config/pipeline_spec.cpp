@@ -3,10 +3,14 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <stdexcept>
 #include <system_error>
 
 #include "config/instance_section.hpp"
+#include "config/limits_section.hpp"
+#include "config/value_ranges.hpp"
 #include "config/world_section.hpp"
 #include "config/yaml_reader.hpp"
 
@@ -22,9 +26,17 @@ using detail::real_rule;
 using detail::text_rule;
 using detail::vec3_rule;
 
-const std::vector<std::string> kTopLevelKeys = {"seed",    "plugin_paths", "clock",      "planning",
-                                                "world",   "sensing",      "predictors", "planners",
-                                                "outputs", "comm",         "agents",     "metrics"};
+const std::vector<std::string> kTopLevelKeys = {
+    "seed",     "plugin_paths", "clock", "planning", "world",   "sensing", "predictors",
+    "planners", "outputs",      "comm",  "agents",   "metrics", "limits"};
+
+ParamSpec time_rule() { return real_rule("s").at_least(0.0).at_most(detail::kMaxTime); }
+ParamSpec positive_time_rule() {
+  return real_rule("s").greater_than(0.0).at_most(detail::kMaxTime);
+}
+ParamSpec positive_length_rule() {
+  return real_rule("m").greater_than(0.0).at_most(detail::kMaxLength);
+}
 
 std::vector<std::string> names_of(const std::vector<PluginInstanceSpec>& instances) {
   std::vector<std::string> names;
@@ -35,10 +47,17 @@ std::vector<std::string> names_of(const std::vector<PluginInstanceSpec>& instanc
 std::vector<std::string> read_plugin_paths(Diagnostics& diagnostics, const Field& field,
                                            const std::string& directory) {
   std::vector<std::string> paths;
-  for (const Field& item : detail::sequence_items(diagnostics, field, "directories")) {
+  for (const Field& item :
+       detail::sequence_items(diagnostics, field, "directories", detail::kMaxPluginPaths)) {
     if (!item.node.IsScalar() || item.node.Scalar().empty()) {
       diagnostics.add(item.where, "expected a directory (a non-empty string), got " +
                                       detail::describe(item.node));
+      continue;
+    }
+    if (item.node.Scalar().size() > detail::kMaxPathLength) {
+      diagnostics.add(item.where, "expected a directory of at most " +
+                                      std::to_string(detail::kMaxPathLength) + " characters, got " +
+                                      std::to_string(item.node.Scalar().size()));
       continue;
     }
     paths.push_back(detail::resolve_path(directory, item.node.Scalar()));
@@ -46,12 +65,14 @@ std::vector<std::string> read_plugin_paths(Diagnostics& diagnostics, const Field
   return paths;
 }
 
-ClockSpec read_clock(Diagnostics& diagnostics, const Field& field) {
+ClockSpec read_clock(Diagnostics& diagnostics, const Field& field,
+                     SourceLocation* max_duration_at) {
   MapReader mapping(diagnostics, field, {"mode", "step", "max_duration"});
+  *max_duration_at = mapping.field("max_duration").where;
   ClockSpec clock;
   mapping.read_choice("mode", {"sim", "realtime"}, clock.mode);
-  mapping.read("step", real_rule("s").greater_than(0.0).at_most(1.0), clock.step);
-  mapping.read("max_duration", real_rule("s").greater_than(0.0), clock.max_duration);
+  mapping.read("step", real_rule("s").at_least(detail::kMinStep).at_most(1.0), clock.step);
+  mapping.read("max_duration", positive_time_rule(), clock.max_duration);
   return clock;
 }
 
@@ -59,7 +80,7 @@ PlanningSpec read_planning(Diagnostics& diagnostics, const Field& field) {
   MapReader mapping(diagnostics, field, {"latency", "fixed_latency", "budget", "replan_phase"});
   PlanningSpec planning;
   mapping.read_choice("latency", {"fixed", "measured"}, planning.latency);
-  mapping.read("fixed_latency", real_rule("s").at_least(0.0), planning.fixed_latency);
+  mapping.read("fixed_latency", time_rule(), planning.fixed_latency);
   mapping.read("budget", real_rule("s").greater_than(0.0), planning.budget);
   mapping.read_choice("replan_phase", {"aligned", "staggered"}, planning.replan_phase);
   return planning;
@@ -68,10 +89,12 @@ PlanningSpec read_planning(Diagnostics& diagnostics, const Field& field) {
 CommSpec read_comm(Diagnostics& diagnostics, const Field& field) {
   MapReader mapping(diagnostics, field, {"delay", "delay_jitter", "drop_rate", "clock_offsets"});
   CommSpec comm;
-  mapping.read("delay", real_rule("s").at_least(0.0), comm.delay);
-  mapping.read("delay_jitter", real_rule("s").at_least(0.0), comm.delay_jitter);
+  mapping.read("delay", time_rule(), comm.delay);
+  mapping.read("delay_jitter", time_rule(), comm.delay_jitter);
   mapping.read("drop_rate", real_rule().at_least(0.0).at_most(1.0), comm.drop_rate);
-  mapping.read("clock_offsets", real_list_rule("s"), comm.clock_offsets);
+  mapping.read("clock_offsets",
+               real_list_rule("s").at_least(-detail::kMaxTime).at_most(detail::kMaxTime),
+               comm.clock_offsets);
   comm.clock_offsets_at = mapping.field("clock_offsets").where;
   return comm;
 }
@@ -79,7 +102,12 @@ CommSpec read_comm(Diagnostics& diagnostics, const Field& field) {
 MetricsSpec read_metrics(Diagnostics& diagnostics, const Field& field) {
   MapReader mapping(diagnostics, field, {"lookaheads"});
   MetricsSpec metrics;
-  mapping.read("lookaheads", real_list_rule("s").greater_than(0.0), metrics.lookaheads);
+  mapping.read("lookaheads", real_list_rule("s").greater_than(0.0).at_most(detail::kMaxTime),
+               metrics.lookaheads);
+  if (metrics.lookaheads.size() > detail::kMaxLookaheads)
+    diagnostics.add(mapping.field("lookaheads").where,
+                    "expected at most " + std::to_string(detail::kMaxLookaheads) +
+                        " lookaheads, got " + std::to_string(metrics.lookaheads.size()));
   if (metrics.lookaheads.empty())
     diagnostics.add(mapping.field("lookaheads").where,
                     "expected at least one lookahead (s, each > 0), got []");
@@ -90,6 +118,7 @@ MetricsSpec read_metrics(Diagnostics& diagnostics, const Field& field) {
 struct ReadAgent {
   AgentSpec spec;
   SourceLocation name_at, predictor_at, planner_at;
+  bool route_read = false;  ///< start and goal were both given and allowed
 };
 
 void read_agent_name(MapReader& mapping, AgentSpec& agent) {
@@ -100,7 +129,7 @@ void read_agent_name(MapReader& mapping, AgentSpec& agent) {
   if (!detail::is_identifier(name)) {
     mapping.diagnostics().add(
         mapping.field("name").where,
-        "agent names are identifiers ([A-Za-z_][A-Za-z0-9_-]*), got \"" + name + "\"");
+        "agent names are " + detail::identifier_rule() + ", got " + detail::excerpt(name));
     return;
   }
   agent.name = name;
@@ -119,13 +148,14 @@ ReadAgent read_agent(Diagnostics& diagnostics, const Field& field) {
   mapping.required("goal", "[x, y, z] in m");
   mapping.required("predictor", "the name of an instance in `predictors`");
   mapping.required("planner", "the name of an instance in `planners`");
-  mapping.read("start", vec3_rule(), agent.start);
-  mapping.read("goal", vec3_rule(), agent.goal);
-  mapping.read("radius", real_rule("m").greater_than(0.0), agent.radius);
-  mapping.read("perception_range", real_rule("m").greater_than(0.0), agent.perception_range);
-  mapping.read("grace_period", real_rule("s").at_least(0.0), agent.grace_period);
-  mapping.read("goal_tolerance", real_rule("m").greater_than(0.0), agent.goal_tolerance);
-  mapping.read("replan_period", real_rule("s").greater_than(0.0), agent.replan_period);
+  const bool start_read = mapping.read("start", detail::point_rule(), agent.start);
+  const bool goal_read = mapping.read("goal", detail::point_rule(), agent.goal);
+  read.route_read = start_read && goal_read;
+  mapping.read("radius", positive_length_rule(), agent.radius);
+  mapping.read("perception_range", positive_length_rule(), agent.perception_range);
+  mapping.read("grace_period", time_rule(), agent.grace_period);
+  mapping.read("goal_tolerance", positive_length_rule(), agent.goal_tolerance);
+  mapping.read("replan_period", positive_time_rule(), agent.replan_period);
   mapping.read("predictor", text_rule(), agent.predictor);
   mapping.read("planner", text_rule(), agent.planner);
   read.name_at = mapping.field("name").where;
@@ -137,7 +167,8 @@ ReadAgent read_agent(Diagnostics& diagnostics, const Field& field) {
 std::vector<ReadAgent> read_agents(Diagnostics& diagnostics, MapReader& top) {
   const Field field = top.required("agents", "a list of agent mappings, at least one");
   std::vector<ReadAgent> agents;
-  for (const Field& item : detail::sequence_items(diagnostics, field, "agent mappings"))
+  for (const Field& item :
+       detail::sequence_items(diagnostics, field, "agent mappings", detail::kMaxAgents))
     agents.push_back(read_agent(diagnostics, item));
   if (field.present && field.node.IsSequence() && agents.empty())
     diagnostics.add(field.where, "expected at least one agent, got an empty list");
@@ -191,8 +222,10 @@ void check_clock_offsets(Diagnostics& diagnostics, const PipelineSpec& spec) {
                       std::to_string(spec.agents.size()) + "), got " + std::to_string(given));
 }
 
-/// world.layout.agent must name an agent; it defaults to the first one.
-void place_layout(Diagnostics& diagnostics, const detail::WorldSection& world, PipelineSpec& spec) {
+/// world.layout.agent must name an agent; it defaults to the first one. Its route must have a
+/// length (an agent whose start or goal was refused has been reported already).
+void place_layout(Diagnostics& diagnostics, const detail::WorldSection& world,
+                  const std::vector<ReadAgent>& agents, PipelineSpec& spec) {
   if (!spec.world || !spec.world->layout) return;
   std::string& agent = spec.world->layout->agent;
   std::vector<std::string> names;
@@ -207,10 +240,11 @@ void place_layout(Diagnostics& diagnostics, const detail::WorldSection& world, P
                                                "; agents: " + detail::join_names(names));
     return;
   }
-  for (const AgentSpec& each : spec.agents) {
-    if (each.name != agent || each.start != each.goal) continue;
-    diagnostics.add(each.where, "world.layout places obstacles across the route of agent '" +
-                                    agent + "', whose start and goal are the same point");
+  for (const ReadAgent& each : agents) {
+    if (each.spec.name != agent) continue;
+    if (each.route_read && each.spec.start == each.spec.goal)
+      diagnostics.add(each.spec.where, "world.layout places obstacles across the route of agent '" +
+                                           agent + "', whose start and goal are the same point");
     return;
   }
 }
@@ -241,7 +275,7 @@ void read_sections(Diagnostics& diagnostics, MapReader& top, PipelineSpec& spec)
   top.read("seed", integer_rule().at_least(0), seed);
   spec.seed = static_cast<std::uint64_t>(seed);
   spec.plugin_paths = read_plugin_paths(diagnostics, top.field("plugin_paths"), directory);
-  spec.clock = read_clock(diagnostics, top.field("clock"));
+  spec.clock = read_clock(diagnostics, top.field("clock"), &spec.limits_places.max_duration);
   spec.planning = read_planning(diagnostics, top.field("planning"));
   detail::WorldSection world;
   if (top.has("world")) {
@@ -257,13 +291,45 @@ void read_sections(Diagnostics& diagnostics, MapReader& top, PipelineSpec& spec)
   spec.comm = read_comm(diagnostics, top.field("comm"));
   const std::vector<ReadAgent> agents = read_agents(diagnostics, top);
   for (const ReadAgent& agent : agents) spec.agents.push_back(agent.spec);
+  spec.limits_places.agents = top.field("agents").where;
   spec.metrics = read_metrics(diagnostics, top.field("metrics"));
+  spec.limits = detail::read_limits(diagnostics, top.field("limits"));
   check_agents(diagnostics, agents, spec);
   check_clock_offsets(diagnostics, spec);
-  place_layout(diagnostics, world, spec);
+  place_layout(diagnostics, world, agents, spec);
+  detail::check_run_size(diagnostics, spec);
 }
 
 }  // namespace
+
+double step_count(const ClockSpec& clock) {
+  // The tolerance keeps a duration that is a whole number of steps (60 / 0.01) from gaining one.
+  return std::ceil(clock.max_duration / clock.step - 1e-9);
+}
+
+std::int64_t run_step_count(const ClockSpec& clock) {
+  const double steps = step_count(clock);
+  if (!(steps >= 0.0 && steps <= 0x1p53))
+    throw std::invalid_argument("a run of " + format_value(clock.max_duration) + " s in steps of " +
+                                format_value(clock.step) + " s has no representable step count");
+  return static_cast<std::int64_t>(steps);
+}
+
+std::int64_t world_obstacle_count(const PipelineSpec& spec) {
+  if (!spec.world) return 0;
+  const std::int64_t listed = static_cast<std::int64_t>(spec.world->obstacles.size());
+  return spec.world->layout ? listed + spec.world->layout->layout.count : listed;
+}
+
+RunBounds run_bounds(const PipelineSpec& spec) {
+  RunBounds bounds;
+  bounds.step = spec.clock.step;
+  bounds.duration = spec.clock.max_duration;
+  bounds.steps = run_step_count(spec.clock);
+  bounds.agents = static_cast<std::int64_t>(spec.agents.size());
+  bounds.limits = spec.limits;
+  return bounds;
+}
 
 PipelineSpec parse_pipeline(const std::string& yaml_text, const std::string& name,
                             const std::string& directory) {

@@ -7,6 +7,7 @@
 // docs/config-reference.md documents every key.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -16,6 +17,7 @@
 #include "config/config_error.hpp"
 #include "foresight/geometry.hpp"
 #include "foresight/params.hpp"
+#include "foresight/run_bounds.hpp"
 #include "world/layout.hpp"
 #include "world/obstacle_spec.hpp"
 
@@ -65,6 +67,11 @@ struct WorldSpec {
   std::vector<ObstacleSpec> obstacles;
   std::vector<AxisAlignedBox> static_boxes;
   SourceLocation where;
+  SourceLocation layout_where;                  ///< of `layout`, when there is one
+  std::vector<SourceLocation> obstacles_where;  ///< of each of `obstacles`, in order
+  /// Of each of `obstacles`' x, y and z (expression motions), in order; where the obstacle is for
+  /// the others.
+  std::vector<std::array<SourceLocation, 3>> expressions_where;
 };
 
 struct CommSpec {
@@ -95,6 +102,12 @@ struct MetricsSpec {
   std::vector<double> lookaheads{0.5, 1.0, 2.0};
 };
 
+/// Where the values behind the derived limits are written, to place a refusal at its cause.
+struct LimitsPlaces {
+  SourceLocation max_duration;  ///< clock.max_duration (the clock's place when it is not given)
+  SourceLocation agents;
+};
+
 struct PipelineSpec {
   std::string path;       ///< the file as given
   std::string directory;  ///< its directory: relative paths in it resolve against this
@@ -110,7 +123,23 @@ struct PipelineSpec {
   CommSpec comm;
   std::vector<AgentSpec> agents;
   MetricsSpec metrics;
+  RunLimits limits;  ///< `limits:`, the bounds on the work of the run (foresight/run_bounds.hpp)
+  LimitsPlaces limits_places;
 };
+
+/// The step instants after t = 0 of a run with `clock`: ceil(max_duration / step), as the run loop
+/// counts them, as a double (inf or beyond 2^63 for a clock nobody checked).
+double step_count(const ClockSpec& clock);
+
+/// step_count() as an integer. Throws std::invalid_argument when it is not a finite number of at
+/// most 2^53 (load_pipeline() refuses such a clock long before, against limits.max_steps).
+std::int64_t run_step_count(const ClockSpec& clock);
+
+/// The obstacles of the world: the layout's and the listed ones.
+std::int64_t world_obstacle_count(const PipelineSpec& spec);
+
+/// The run's bounds as plugins are told them (PluginContext::run).
+RunBounds run_bounds(const PipelineSpec& spec);
 
 /// Parses and checks `path`; throws ConfigError listing every problem found.
 PipelineSpec load_pipeline(const std::string& path);

@@ -5,10 +5,15 @@
 #include <cmath>
 #include <system_error>
 
+#include "config/yaml_reader.hpp"
+
 namespace foresight::detail {
 namespace {
 
-std::string quoted(const std::string& text) { return '"' + text + '"'; }
+std::string quoted(const std::string& text) { return excerpt(text); }
+
+/// A number as written, cut like excerpt() when it is too long to show.
+std::string as_written(const std::string& text) { return text.size() <= 64 ? text : excerpt(text); }
 
 bool is_one_of(const std::string& text, std::initializer_list<const char*> spellings) {
   for (const char* spelling : spellings)
@@ -45,9 +50,10 @@ std::optional<std::int64_t> parse_integer(const std::string& text, std::string* 
   const auto [end, error] = std::from_chars(view.data(), view.data() + view.size(), value);
   if (error == std::errc() && end == view.data() + view.size() && !view.empty()) return value;
   if (error == std::errc::result_out_of_range) {
-    *problem = "got " + text + " (outside the 64-bit integer range)";
+    *problem = "got " + as_written(text) + " (outside the 64-bit integer range)";
   } else if (looks_like_a_real(text)) {
-    *problem = "got " + text + " (an integer is written without a decimal point or exponent)";
+    *problem =
+        "got " + as_written(text) + " (an integer is written without a decimal point or exponent)";
   } else {
     *problem = "got " + quoted(text);
   }
@@ -65,7 +71,7 @@ std::optional<double> parse_real(const std::string& text, std::string* problem) 
   if (lower.find("inf") != std::string::npos || lower.find("nan") != std::string::npos) {
     *problem = "got " + quoted(text) + " (numbers must be finite)";
   } else if (error == std::errc::result_out_of_range && whole_text) {
-    *problem = "got " + text + " (outside the range of a double)";
+    *problem = "got " + as_written(text) + " (outside the range of a double)";
   } else {
     *problem = "got " + quoted(text);
   }

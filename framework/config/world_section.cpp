@@ -6,6 +6,8 @@
 #include <map>
 #include <optional>
 
+#include "config/value_ranges.hpp"
+
 namespace foresight::detail {
 namespace {
 
@@ -16,8 +18,8 @@ const Kinds kPaperMotions = {MotionKind::straight, MotionKind::sinusoid, MotionK
 const Kinds kPeriodicMotions = {MotionKind::sinusoid, MotionKind::vertical_wave,
                                 MotionKind::trefoil};
 
-constexpr std::int64_t kMaxLayoutCount = 100000;
 constexpr double kMaxFirstId = 1e12;           // keeps first_id + count far from overflow
+constexpr double kMinWavelength = 1e-3;        // m: the sinusoid's omega is 2 pi B / wavelength
 constexpr double kHorizontalTolerance = 1e-9;  // the world module's test for a horizontal heading
 
 std::string motion_name(MotionKind kind) { return kMotionKindNames[static_cast<int>(kind)]; }
@@ -66,11 +68,17 @@ void report_keys_not_for(MapReader& mapping, const std::vector<KeyUse>& uses, Mo
   }
 }
 
+ParamSpec length_rule() { return real_rule("m").greater_than(0.0).at_most(kMaxLength); }
+ParamSpec speed_rule() { return real_rule("m/s").greater_than(0.0).at_most(kMaxSpeed); }
+ParamSpec size_rule() { return vec3_rule().greater_than(0.0).at_most(kMaxLength); }
+
 void read_shape_keys(MapReader& mapping, MotionShape& shape) {
-  mapping.read("sinusoid_amplitude", real_rule("m").greater_than(0.0), shape.sinusoid_amplitude);
-  mapping.read("sinusoid_wavelength", real_rule("m").greater_than(0.0), shape.sinusoid_wavelength);
-  mapping.read("vertical_amplitude", real_rule("m").greater_than(0.0), shape.vertical_amplitude);
-  mapping.read("trefoil_scale", real_rule().greater_than(0.0), shape.trefoil_scale);
+  mapping.read("sinusoid_amplitude", length_rule(), shape.sinusoid_amplitude);
+  mapping.read("sinusoid_wavelength", real_rule("m").at_least(kMinWavelength).at_most(kMaxLength),
+               shape.sinusoid_wavelength);
+  mapping.read("vertical_amplitude", length_rule(), shape.vertical_amplitude);
+  mapping.read("trefoil_scale", real_rule().greater_than(0.0).at_most(kMaxLength),
+               shape.trefoil_scale);
 }
 
 /// An obstacle's shape: a key for another motion would be silently ignored, so it is an error.
@@ -91,7 +99,7 @@ void read_layout_shape(Diagnostics& diagnostics, const Field& field, MotionShape
 /// `size` (full edge lengths) as a half extent.
 void read_size(MapReader& mapping, Vec3& half_extent) {
   Vec3 size = 2.0 * half_extent;
-  mapping.read("size", vec3_rule().greater_than(0.0), size);
+  mapping.read("size", size_rule(), size);
   half_extent = 0.5 * size;
 }
 
@@ -107,7 +115,7 @@ LayoutPlacement read_layout(Diagnostics& diagnostics, const Field& field,
   mapping.read("count", integer_rule().at_least(0).at_most(kMaxLayoutCount), count);
   layout.count = static_cast<int>(count);
   mapping.read_choice("motion", motion_names(kPaperMotions), layout.motion);
-  mapping.read("speed", real_rule("m/s").greater_than(0.0), layout.speed);
+  mapping.read("speed", speed_rule(), layout.speed);
   read_size(mapping, layout.half_extent);
   read_layout_shape(diagnostics, mapping.field("shape"), layout.shape);
   mapping.read("first_fraction", real_rule().at_least(0.0).at_most(1.0), layout.first_fraction);
@@ -117,9 +125,10 @@ LayoutPlacement read_layout(Diagnostics& diagnostics, const Field& field,
                     "last_fraction must be at least first_fraction (" +
                         format_value(layout.first_fraction) + "), got " +
                         format_value(layout.last_fraction));
-  mapping.read("jitter", real_rule("m").at_least(0.0), layout.jitter);
-  mapping.read("nominal_speed", real_rule("m/s").greater_than(0.0), layout.nominal_speed);
-  mapping.read("nominal_acceleration", real_rule("m/s^2").greater_than(0.0),
+  mapping.read("jitter", real_rule("m").at_least(0.0).at_most(kMaxLength), layout.jitter);
+  mapping.read("nominal_speed", speed_rule(), layout.nominal_speed);
+  mapping.read("nominal_acceleration",
+               real_rule("m/s^2").greater_than(0.0).at_most(kMaxAcceleration),
                layout.nominal_acceleration);
   mapping.read("max_heading_deviation", real_rule("rad").at_least(0.0).at_most(kPi),
                layout.max_heading_deviation);
@@ -132,10 +141,12 @@ LayoutPlacement read_layout(Diagnostics& diagnostics, const Field& field,
 void read_paper_motion(MapReader& mapping, ObstacleSpec& obstacle) {
   mapping.required("anchor", "[x, y, z] in m: where a " + motion_name(obstacle.kind) +
                                  " obstacle is at anchor_time");
-  mapping.read("speed", real_rule("m/s").greater_than(0.0), obstacle.speed);
-  mapping.read("anchor", vec3_rule(), obstacle.anchor);
-  mapping.read("anchor_time", real_rule("s"), obstacle.anchor_time);
-  mapping.read("heading", vec3_rule(), obstacle.heading);
+  mapping.read("speed", speed_rule(), obstacle.speed);
+  mapping.read("anchor", point_rule(), obstacle.anchor);
+  mapping.read("anchor_time", real_rule("s").at_least(-kMaxTime).at_most(kMaxTime),
+               obstacle.anchor_time);
+  mapping.read("heading", vec3_rule().at_least(-kMaxCoordinate).at_most(kMaxCoordinate),
+               obstacle.heading);
   if (!(obstacle.heading.norm() > 0.0)) {
     mapping.diagnostics().add(mapping.field("heading").where,
                               "heading is a direction and must not be [0, 0, 0]");
@@ -147,23 +158,33 @@ void read_paper_motion(MapReader& mapping, ObstacleSpec& obstacle) {
                                   format_value(std::vector<double>(obstacle.heading.data(),
                                                                    obstacle.heading.data() + 3)));
   }
-  mapping.read("phase", real_rule("rad"), obstacle.phase);
+  mapping.read("phase", real_rule("rad").at_least(-kMaxAngle).at_most(kMaxAngle), obstacle.phase);
   read_obstacle_shape(mapping.diagnostics(), mapping.field("shape"), obstacle.kind, obstacle.shape);
 }
 
-void read_expressions(MapReader& mapping, ObstacleSpec& obstacle) {
+void read_expressions(MapReader& mapping, ObstacleSpec& obstacle,
+                      std::array<SourceLocation, 3>& where) {
   const char* const axes[] = {"x", "y", "z"};
   for (std::size_t axis = 0; axis < 3; ++axis) {
     mapping.required(axes[axis], "a muparser expression of t (s) giving the obstacle's " +
                                      std::string(axes[axis]) + " in m");
-    mapping.read(axes[axis], text_rule(), obstacle.expressions[axis]);
+    std::string expression;
+    mapping.read(axes[axis], text_rule(), expression);
+    where[axis] = mapping.field(axes[axis]).where;
+    if (expression.size() > kMaxExpressionLength)
+      mapping.diagnostics().add(where[axis],
+                                "an expression of at most " + std::to_string(kMaxExpressionLength) +
+                                    " characters, got " + std::to_string(expression.size()));
+    else
+      obstacle.expressions[axis] = expression;
   }
 }
 
-/// An obstacle as read, with the place of its id when the id is valid.
+/// An obstacle as read, with the place of its id when the id is valid, and of its expressions.
 struct ReadObstacle {
   ObstacleSpec spec;
   std::optional<SourceLocation> id_at;
+  std::array<SourceLocation, 3> expressions_at;
 };
 
 ReadObstacle read_obstacle(Diagnostics& diagnostics, const Field& field,
@@ -172,6 +193,7 @@ ReadObstacle read_obstacle(Diagnostics& diagnostics, const Field& field,
   for (const std::string& key : keys_of(kObstacleKeyUses)) keys.push_back(key);
   MapReader mapping(diagnostics, field, keys);
   ReadObstacle read;
+  read.expressions_at.fill(field.where);
   ObstacleSpec& obstacle = read.spec;
   if (!mapping.is_mapping()) return read;
   mapping.required("id", "a unique integer >= 0");
@@ -197,7 +219,7 @@ ReadObstacle read_obstacle(Diagnostics& diagnostics, const Field& field,
       mapping.read_existing_file("file", directory, obstacle.samples_file);
       break;
     case MotionKind::expression:
-      read_expressions(mapping, obstacle);
+      read_expressions(mapping, obstacle, read.expressions_at);
       break;
   }
   return read;
@@ -208,7 +230,7 @@ AxisAlignedBox read_static_box(Diagnostics& diagnostics, const Field& field) {
   AxisAlignedBox box;
   mapping.required("center", "[x, y, z] in m");
   mapping.required("size", "full edge lengths [x, y, z] in m, each > 0");
-  mapping.read("center", vec3_rule(), box.center);
+  mapping.read("center", point_rule(), box.center);
   read_size(mapping, box.half_extent);
   return box;
 }
@@ -247,16 +269,23 @@ WorldSection read_world(Diagnostics& diagnostics, const Field& field,
   WorldSpec& world = section.spec;
   world.where = field.where;
   MapReader mapping(diagnostics, field, {"layout", "obstacles", "static_boxes"});
+  world.layout_where = mapping.field("layout").where;
   if (mapping.has("layout"))
     world.layout = read_layout(diagnostics, mapping.field("layout"), &section.layout_agent_at);
   std::vector<ReadObstacle> obstacles;
-  for (const Field& obstacle :
-       sequence_items(diagnostics, mapping.field("obstacles"), "obstacle mappings"))
+  for (const Field& obstacle : sequence_items(diagnostics, mapping.field("obstacles"),
+                                              "obstacle mappings", kMaxListedObstacles)) {
     obstacles.push_back(read_obstacle(diagnostics, obstacle, directory));
+    world.obstacles_where.push_back(obstacle.where);
+  }
   report_repeated_ids(diagnostics, world.layout, obstacles);
-  for (ReadObstacle& obstacle : obstacles) world.obstacles.push_back(std::move(obstacle.spec));
-  for (const Field& box : sequence_items(diagnostics, mapping.field("static_boxes"),
-                                         "box mappings {center: [x, y, z], size: [x, y, z]}"))
+  for (ReadObstacle& obstacle : obstacles) {
+    world.obstacles.push_back(std::move(obstacle.spec));
+    world.expressions_where.push_back(obstacle.expressions_at);
+  }
+  for (const Field& box :
+       sequence_items(diagnostics, mapping.field("static_boxes"),
+                      "box mappings {center: [x, y, z], size: [x, y, z]}", kMaxStaticBoxes))
     world.static_boxes.push_back(read_static_box(diagnostics, box));
   return section;
 }

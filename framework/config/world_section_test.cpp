@@ -70,12 +70,12 @@ TEST(Layout, ShapeMaySetEveryMotionsKeys) {
 TEST(Layout, ShapeKeysAreChecked) {
   expect_only_diagnostic(with_world("  layout:\n    shape: {vertical_amplitude: 0}\n"),
                          "world.layout.shape.vertical_amplitude", kFirstWorldLine + 1,
-                         {"(0, inf)"});
+                         {"(0, 10000]"});
 }
 
 TEST(Layout, SizeIsFullEdgeLengthsEachPositive) {
   expect_only_diagnostic(with_world("  layout: {size: [0.3, 0, 0.3]}\n"), "world.layout.size",
-                         kFirstWorldLine, {"each in (0, inf)", "got [0.3, 0, 0.3]"});
+                         kFirstWorldLine, {"each in (0, 10000]", "got [0.3, 0, 0.3]"});
 }
 
 TEST(Layout, CountIsANonNegativeInteger) {
@@ -193,7 +193,7 @@ TEST(StaticBoxes, NeedCenterAndPositiveSize) {
   expect_diagnostic(diagnostics, "world.static_boxes[0].size", kFirstWorldLine + 1,
                     {"missing required key 'size'"});
   expect_diagnostic(diagnostics, "world.static_boxes[1].size", kFirstWorldLine + 2,
-                    {"out of range", "each in (0, inf)"});
+                    {"out of range", "each in (0, 10000]"});
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "config/raw_param.hpp"
+#include "config/value_ranges.hpp"
 
 namespace foresight::detail {
 namespace {
@@ -38,7 +39,9 @@ void Diagnostics::throw_if_any() {
 }
 
 std::string key_path(const std::string& parent, const std::string& key) {
-  return parent.empty() ? key : parent + "." + key;
+  // A key too long to be one the file means is cut, as excerpt() cuts values.
+  const std::string shown = key.size() <= 64 ? key : key.substr(0, 64) + "...";
+  return parent.empty() ? shown : parent + "." + shown;
 }
 
 std::string index_path(const std::string& parent, std::size_t index) {
@@ -52,12 +55,18 @@ std::string describe(const YAML::Node& node) {
     case YAML::NodeType::Sequence:
       return "a list";
     case YAML::NodeType::Scalar:
-      return '"' + node.Scalar() + '"';
+      return excerpt(node.Scalar());
     case YAML::NodeType::Null:
     case YAML::NodeType::Undefined:
       break;
   }
   return "nothing";
+}
+
+std::string excerpt(const std::string& text) {
+  constexpr std::size_t kShown = 64;
+  if (text.size() <= kShown) return '"' + text + '"';
+  return '"' + text.substr(0, kShown) + "...\" (" + std::to_string(text.size()) + " characters)";
 }
 
 std::optional<RawParam> to_raw_param(const Field& field, std::string* problem) {
@@ -72,6 +81,11 @@ std::optional<RawParam> to_raw_param(const Field& field, std::string* problem) {
     return std::nullopt;
   }
   raw.is_list = true;
+  if (field.node.size() > kMaxListItems) {
+    *problem = "got a list of " + std::to_string(field.node.size()) + " elements (at most " +
+               std::to_string(kMaxListItems) + ")";
+    return std::nullopt;
+  }
   for (const YAML::Node& element : field.node) {
     if (!element.IsScalar()) {
       *problem = "got a list holding " + describe(element);
@@ -83,11 +97,16 @@ std::optional<RawParam> to_raw_param(const Field& field, std::string* problem) {
 }
 
 std::vector<Field> sequence_items(Diagnostics& diagnostics, const Field& field,
-                                  const std::string& what) {
+                                  const std::string& what, std::size_t max_items) {
   std::vector<Field> items;
   if (!field.present) return items;
   if (!field.node.IsSequence()) {
     diagnostics.add(field.where, "expected a list of " + what + ", got " + describe(field.node));
+    return items;
+  }
+  if (field.node.size() > max_items) {
+    diagnostics.add(field.where, "a list of at most " + std::to_string(max_items) + " " + what +
+                                     ", got " + std::to_string(field.node.size()));
     return items;
   }
   for (const YAML::Node& element : field.node) {
@@ -104,6 +123,7 @@ ParamSpec real_list_rule(std::string unit) {
   return ParamSpec::real_list("", {}, "").in(std::move(unit));
 }
 ParamSpec vec3_rule(std::string unit) { return real_list_rule(std::move(unit)).sizes({3}); }
+ParamSpec point_rule() { return vec3_rule().at_least(-kMaxCoordinate).at_most(kMaxCoordinate); }
 
 MapReader::MapReader(Diagnostics& diagnostics, const Field& field,
                      std::vector<std::string> known_keys)
@@ -125,6 +145,11 @@ void MapReader::collect_entries(const Field& field, const std::string& descripti
     return;
   }
   is_mapping_ = true;
+  if (field.node.size() > kMaxMappingEntries) {
+    diagnostics_.add(where_, "a mapping of at most " + std::to_string(kMaxMappingEntries) +
+                                 " keys, got " + std::to_string(field.node.size()));
+    return;
+  }
   for (auto it = field.node.begin(); it != field.node.end(); ++it) {
     const YAML::Node key = it->first;
     const YAML::Node value = it->second;
@@ -196,6 +221,12 @@ std::optional<ParamValue> MapReader::value(const std::string& key, const ParamSp
     diagnostics_.add(found.where, "expected a non-empty " + rule.allowed() + ", got \"\"");
     return std::nullopt;
   }
+  if (rule.type == ParamType::text && std::get<std::string>(*value).size() > kMaxPathLength) {
+    diagnostics_.add(found.where, "expected a string of at most " + std::to_string(kMaxPathLength) +
+                                      " characters, got " +
+                                      std::to_string(std::get<std::string>(*value).size()));
+    return std::nullopt;
+  }
   if (std::string not_allowed = rule.problem_with(*value); !not_allowed.empty()) {
     if (!rule.choices.empty()) not_allowed += did_you_mean(found.node.Scalar(), rule.choices);
     diagnostics_.add(found.where, not_allowed);
@@ -204,28 +235,37 @@ std::optional<ParamValue> MapReader::value(const std::string& key, const ParamSp
   return value;
 }
 
-void MapReader::read(const std::string& key, const ParamSpec& rule, double& out) {
-  if (const auto found = value(key, rule)) out = std::get<double>(*found);
+bool MapReader::read(const std::string& key, const ParamSpec& rule, double& out) {
+  const auto found = value(key, rule);
+  if (found) out = std::get<double>(*found);
+  return found.has_value();
 }
 
-void MapReader::read(const std::string& key, const ParamSpec& rule, std::int64_t& out) {
-  if (const auto found = value(key, rule)) out = std::get<std::int64_t>(*found);
+bool MapReader::read(const std::string& key, const ParamSpec& rule, std::int64_t& out) {
+  const auto found = value(key, rule);
+  if (found) out = std::get<std::int64_t>(*found);
+  return found.has_value();
 }
 
-void MapReader::read(const std::string& key, const ParamSpec& rule, std::string& out) {
-  if (const auto found = value(key, rule)) out = std::get<std::string>(*found);
+bool MapReader::read(const std::string& key, const ParamSpec& rule, std::string& out) {
+  const auto found = value(key, rule);
+  if (found) out = std::get<std::string>(*found);
+  return found.has_value();
 }
 
-void MapReader::read(const std::string& key, const ParamSpec& rule, Vec3& out) {
-  if (const auto found = value(key, rule)) {
-    const auto& list = std::get<std::vector<double>>(*found);
-    if (list.size() != 3) throw std::logic_error("MapReader: a Vec3 rule must have size 3");
-    out = Vec3(list[0], list[1], list[2]);
-  }
+bool MapReader::read(const std::string& key, const ParamSpec& rule, Vec3& out) {
+  const auto found = value(key, rule);
+  if (!found) return false;
+  const auto& list = std::get<std::vector<double>>(*found);
+  if (list.size() != 3) throw std::logic_error("MapReader: a Vec3 rule must have size 3");
+  out = Vec3(list[0], list[1], list[2]);
+  return true;
 }
 
-void MapReader::read(const std::string& key, const ParamSpec& rule, std::vector<double>& out) {
-  if (const auto found = value(key, rule)) out = std::get<std::vector<double>>(*found);
+bool MapReader::read(const std::string& key, const ParamSpec& rule, std::vector<double>& out) {
+  const auto found = value(key, rule);
+  if (found) out = std::get<std::vector<double>>(*found);
+  return found.has_value();
 }
 
 void MapReader::read_existing_file(const std::string& key, const std::string& directory,
@@ -273,10 +313,16 @@ std::string read_config_file(const std::string& path, const std::string& what) {
   if (std::filesystem::is_directory(path, error)) fail("is a directory, not a " + what);
   std::ifstream file(path, std::ios::binary);
   if (!file) fail("cannot open the " + what + ": " + std::generic_category().message(errno));
-  std::ostringstream text;
-  text << file.rdbuf();
+  // Read one byte more than allowed, so that a larger file (or a stream such as /dev/zero) is
+  // refused without reading it all.
+  std::string text(kMaxConfigFileBytes + 1, '\0');
+  file.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (file.bad()) fail("cannot read the " + what + ": " + std::generic_category().message(errno));
-  return text.str();
+  text.resize(static_cast<std::size_t>(file.gcount()));
+  if (text.size() > kMaxConfigFileBytes)
+    fail("is larger than " + std::to_string(kMaxConfigFileBytes) + " bytes (1 MiB), the most a " +
+         what + " may hold");
+  return text;
 }
 
 std::optional<YAML::Node> parse_single_document(Diagnostics& diagnostics,
@@ -286,10 +332,11 @@ std::optional<YAML::Node> parse_single_document(Diagnostics& diagnostics,
   try {
     documents = YAML::LoadAll(yaml_text);
   } catch (const YAML::DeepRecursion& error) {
-    // yaml-cpp 0.7 gives this one the message "bad file".
-    diagnostics.add(
-        diagnostics.at(error.mark, ""),
-        "invalid YAML: nested more than " + std::to_string(error.depth() - 1) + " levels deep");
+    // yaml-cpp 0.7 gives this one the message "bad file". Its guard counts nested parser calls
+    // and stops at 2000, which is 498 to 500 levels of lists and mappings depending on their style.
+    diagnostics.add(diagnostics.at(error.mark, ""),
+                    "invalid YAML: nested too deeply (yaml-cpp reads about 500 levels of lists "
+                    "and mappings; a pipeline needs 5)");
     return std::nullopt;
   } catch (const YAML::Exception& error) {
     diagnostics.add(diagnostics.at(error.mark, ""), "invalid YAML: " + error.msg);

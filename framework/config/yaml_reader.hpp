@@ -53,13 +53,17 @@ struct Field {
 /// What a node holds, for "got ..." messages: nothing, a mapping, a list, "text".
 std::string describe(const YAML::Node& node);
 
+/// `text` quoted for a message, cut after 64 characters with its length said: a 50 MB name makes
+/// a message of 100 characters, not 50 MB.
+std::string excerpt(const std::string& text);
+
 /// `field` as a scalar or a list of scalars; otherwise nullopt and *problem ("got a mapping").
 std::optional<RawParam> to_raw_param(const Field& field, std::string* problem);
 
-/// The elements of a list, each with the path key[i]. A field that is not a list is reported,
-/// with `what` saying what belongs there, and has no elements.
+/// The elements of a list, each with the path key[i]. A field that is not a list, or one longer
+/// than `max_items`, is reported, with `what` saying what belongs there, and has no elements.
 std::vector<Field> sequence_items(Diagnostics& diagnostics, const Field& field,
-                                  const std::string& what);
+                                  const std::string& what, std::size_t max_items);
 
 /// Rules for the pipeline's own values, refined with ParamSpec's builders (greater_than, ...).
 ParamSpec real_rule(std::string unit = {});
@@ -67,6 +71,8 @@ ParamSpec integer_rule();
 ParamSpec text_rule();
 ParamSpec real_list_rule(std::string unit = {});
 ParamSpec vec3_rule(std::string unit = "m");
+/// A point of the world: [x, y, z] in m, each within kMaxCoordinate.
+ParamSpec point_rule();
 
 /// One YAML mapping. A field that is not a mapping is reported and reads as empty.
 class MapReader {
@@ -98,13 +104,13 @@ class MapReader {
   /// `key` read by `rule` (type, range, choices): the value, or nullopt when absent or reported.
   std::optional<ParamValue> value(const std::string& key, const ParamSpec& rule);
 
-  // Each stores the value of `key` in `out` when it is present and allowed, and leaves `out` (the
-  // default) as it is otherwise. The rule's type must match `out`.
-  void read(const std::string& key, const ParamSpec& rule, double& out);
-  void read(const std::string& key, const ParamSpec& rule, std::int64_t& out);
-  void read(const std::string& key, const ParamSpec& rule, std::string& out);
-  void read(const std::string& key, const ParamSpec& rule, Vec3& out);
-  void read(const std::string& key, const ParamSpec& rule, std::vector<double>& out);
+  // Each stores the value of `key` in `out` when it is present and allowed (and returns true), and
+  // leaves `out` (the default) as it is otherwise. The rule's type must match `out`.
+  bool read(const std::string& key, const ParamSpec& rule, double& out);
+  bool read(const std::string& key, const ParamSpec& rule, std::int64_t& out);
+  bool read(const std::string& key, const ParamSpec& rule, std::string& out);
+  bool read(const std::string& key, const ParamSpec& rule, Vec3& out);
+  bool read(const std::string& key, const ParamSpec& rule, std::vector<double>& out);
 
   /// Reads a path; a relative one is resolved against `directory`. The file must exist.
   void read_existing_file(const std::string& key, const std::string& directory, std::string& out);

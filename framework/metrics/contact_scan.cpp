@@ -37,7 +37,7 @@ class ContactScan {
       if (a.touching()) add(t0, t0);
       return;
     }
-    refine(a, sample(t1));
+    refine(a, sample(t1), 0);
   }
 
  private:
@@ -71,7 +71,7 @@ class ContactScan {
            (at_a + at_b - displacement) / 2.0 < *minimum - kRelativeMotionTolerance;
   }
 
-  void refine(const Sample& a, const Sample& b) {
+  void refine(const Sample& a, const Sample& b, int depth) {
     const double displacement = displacement_bound(a, b);
     const double sum = a.clearance + b.clearance;
     const bool contact_undecided = !(sum > displacement) && !(sum + displacement <= 0.0);
@@ -80,10 +80,10 @@ class ContactScan {
         could_beat(minima_.separation, a.separation, b.separation, displacement) ||
         could_beat(minima_.clearance, a.clearance, b.clearance, displacement);
     if (worth_halving && displacement > kRelativeMotionTolerance &&
-        b.time - a.time > kShortestSubinterval) {
+        b.time - a.time > kShortestSubinterval && depth < kMaxRefinementDepth) {
       const Sample middle = sample(0.5 * (a.time + b.time));
-      refine(a, middle);
-      refine(middle, b);
+      refine(a, middle, depth + 1);
+      refine(middle, b, depth + 1);
       return;
     }
     if (a.touching() && b.touching()) {

@@ -13,6 +13,14 @@
 // when D <= kRelativeMotionTolerance (1 mm); contact boundaries inside such a sub-interval are
 // located by bisection to kCrossingTimeTolerance.
 //
+// Halving also stops kMaxRefinementDepth (14) halvings down, so a scan of one interval costs at
+// most 2^14 + 1 samples whatever the motion: a relative speed of 1e200 m/s would otherwise halve
+// until kShortestSubinterval, 2^23 samples for each pair at every step of 0.01 s. The bound is far
+// from binding: at a step of 0.01 s a leaf of 1 mm is reached at that depth for relative speeds up
+// to 1000 m/s (the simulation's obstacles fly at most 1000 m/s; the paper's scenarios reach 15 m/s,
+// depth 8). Beyond it, a leaf's contact boundaries are still located by bisection, and a contact
+// shallower than the leaf's motion can go unseen.
+//
 // D is not known exactly (the motion is only sampled), so it is estimated as
 // kDisplacementSafety * (b - a) * max(|rate(a)|, |rate(b)|, |offset(b) - offset(a)| / (b - a)):
 // safe whenever the relative speed inside a sub-interval stays below kDisplacementSafety times the
@@ -32,6 +40,7 @@ inline constexpr double kRelativeMotionTolerance = 1e-3;  ///< m of relative mot
 inline constexpr double kCrossingTimeTolerance = 1e-9;    ///< s, contact boundary accuracy
 inline constexpr double kDisplacementSafety = 1.5;        ///< see the header comment
 inline constexpr double kShortestSubinterval = 1e-9;      ///< s: stop halving (discontinuous input)
+inline constexpr int kMaxRefinementDepth = 14;            ///< halvings of one scanned interval
 
 struct RelativeState {
   Vec3 offset = Vec3::Zero();    ///< centre of A minus centre of B (m)

@@ -67,6 +67,23 @@ TEST(ContactScan, TeleportingBodyTerminates) {
   EXPECT_TRUE(contacts.empty());
 }
 
+TEST(ContactScan, RefinementIsBoundedWhateverTheSpeed) {
+  // Grazing contact at every instant with a relative speed of 1e11 m/s: every sub-interval is
+  // undecided, and halving down to kShortestSubinterval alone would take 2^23 samples of this
+  // 0.01 s interval (a layout speed of 1e200 m/s never finished a run).
+  int calls = 0;
+  const RelativeMotion buzzing = [&calls](double t) {
+    ++calls;
+    return RelativeState{Vec3(0.1 * std::sin(1e12 * t), 0, 0),
+                         Vec3(1e11 * std::cos(1e12 * t), 0, 0)};
+  };
+  std::vector<TimeInterval> contacts;
+  scan_contacts(buzzing, {Vec3::Zero(), 0.1}, 0.0, 0.01, {}, contacts);
+  // 2^14 leaves, each with at most one bisection of about log2(0.01 / 2^14 / 1e-9) steps.
+  EXPECT_LE(calls, (1 << kMaxRefinementDepth) * 12);
+  EXPECT_FALSE(contacts.empty());
+}
+
 TEST(ContactScan, NonFiniteMotionIsAnError) {
   const RelativeMotion broken = [](double t) {
     return RelativeState{Vec3(t > 0.3 ? std::nan("") : 1.0, 0, 0), Vec3::Zero()};

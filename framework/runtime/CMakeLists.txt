@@ -8,5 +8,5 @@ target_link_libraries(foresight_runtime
   PRIVATE spdlog::spdlog fmt::fmt foresight_warnings)
 
 foresight_add_test(runtime_test
-  SOURCES commit_check_test.cpp seeds_test.cpp run_loop_test.cpp
+  SOURCES commit_check_test.cpp seeds_test.cpp run_loop_test.cpp run_limits_test.cpp
   LIBS foresight_runtime)

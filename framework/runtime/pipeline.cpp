@@ -1,7 +1,10 @@
 #include "runtime/pipeline.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "loader/boundary.hpp"
@@ -91,6 +94,7 @@ class Builder {
     context.logger = made.logger.get();
     context.base_directory = spec_.directory;
     context.output_directory = pipeline_.output_directory;
+    context.run = run_bounds(spec_);
     try {
       call_plugin(made.who, "configure()", [&] { made.plugin->configure(params, context); });
     } catch (const PluginError& error) {
@@ -131,7 +135,72 @@ void for_each_instance(Pipeline& pipeline, const char* operation, Operation&& ap
   for (Instance<Output>& output : pipeline.outputs) call(output);
 }
 
+/// Samples of the validation's world check (docs/config-reference.md, "Limits"): per obstacle at
+/// most kWorldCheckSamples, and kWorldCheckBudget over all the obstacles checked.
+constexpr std::int64_t kWorldCheckSamples = 10001;
+constexpr std::int64_t kWorldCheckBudget = 1'000'000;
+
+/// The times the world is checked at: the step grid over [0, max_duration + the longest
+/// lookahead] (the span over which the run and its metrics evaluate it), or evenly spaced
+/// samples of it when the grid has more than `samples` points.
+std::vector<double> world_check_times(const PipelineSpec& spec, std::int64_t samples) {
+  const double lookahead =
+      *std::max_element(spec.metrics.lookaheads.begin(), spec.metrics.lookaheads.end());
+  const double end = spec.clock.max_duration + lookahead;
+  const auto grid_points = static_cast<std::int64_t>(std::ceil(end / spec.clock.step - 1e-9)) + 1;
+  std::vector<double> times;
+  if (grid_points <= samples) {
+    for (std::int64_t k = 0; k < grid_points; ++k)
+      times.push_back(static_cast<double>(k) * spec.clock.step);
+    return times;
+  }
+  for (std::int64_t k = 0; k < samples; ++k)
+    times.push_back(end * static_cast<double>(k) / static_cast<double>(samples - 1));
+  return times;
+}
+
+/// Obstacles whose motion may leave its domain: a formula or a sampled spline. The paper's four
+/// motions are finite at every time of a run, with the ranges their keys allow.
+std::vector<std::size_t> motions_to_check(const std::vector<ObstacleSpec>& obstacles) {
+  std::vector<std::size_t> indices;
+  for (std::size_t i = 0; i < obstacles.size(); ++i)
+    if (obstacles[i].kind == MotionKind::expression || obstacles[i].kind == MotionKind::samples)
+      indices.push_back(i);
+  return indices;
+}
+
+std::optional<Diagnostic> world_span_problem(const PipelineSpec& spec, const World& world,
+                                             const std::vector<ObstacleSpec>& obstacles) {
+  const std::vector<std::size_t> indices = motions_to_check(obstacles);
+  if (indices.empty()) return std::nullopt;
+  const std::int64_t samples = std::clamp<std::int64_t>(
+      kWorldCheckBudget / static_cast<std::int64_t>(indices.size()), 2, kWorldCheckSamples);
+  const std::optional<WorldFailure> failure =
+      first_failure_at(world, indices, world_check_times(spec, samples));
+  if (!failure) return std::nullopt;
+  return Diagnostic{obstacle_location(spec, failure->index, failure->axis),
+                    describe_world_failure(*failure)};
+}
+
 }  // namespace
+
+SourceLocation obstacle_location(const PipelineSpec& spec, std::size_t index, int axis) {
+  if (!spec.world) return {};
+  const WorldSpec& world = *spec.world;
+  const std::size_t from_layout =
+      world.layout ? static_cast<std::size_t>(world.layout->layout.count) : 0;
+  if (index < from_layout) return world.layout_where;
+  const std::size_t listed = index - from_layout;
+  if (listed >= world.obstacles_where.size()) return world.where;
+  if (axis >= 0 && axis < 3 && listed < world.expressions_where.size())
+    return world.expressions_where[listed][static_cast<std::size_t>(axis)];
+  return world.obstacles_where[listed];
+}
+
+std::string describe_world_failure(const WorldFailure& failure) {
+  return fmt::format("the world cannot be evaluated at t = {:.6g} s of the run (obstacle {}): {}",
+                     failure.time, failure.id, failure.message);
+}
 
 std::vector<ObstacleSpec> world_obstacles(const PipelineSpec& spec, std::uint64_t seed) {
   std::vector<ObstacleSpec> obstacles;
@@ -157,10 +226,13 @@ Pipeline build_pipeline(const PipelineSpec& spec, PluginRegistry& registry,
   Builder builder(spec, registry, pipeline);
   if (spec.world) {
     try {
-      pipeline.world = std::make_unique<World>(
-          build_world(world_obstacles(spec, pipeline.seed), spec.directory));
+      const std::vector<ObstacleSpec> obstacles = world_obstacles(spec, pipeline.seed);
+      pipeline.world = std::make_unique<World>(build_world(obstacles, spec.directory));
+      if (auto problem = world_span_problem(spec, *pipeline.world, obstacles))
+        builder.add_problem(std::move(*problem));
     } catch (const std::invalid_argument& error) {
-      builder.add_problem({spec.world->where, error.what()});
+      // Plugins that measure or forecast the world would only say it is missing.
+      throw ConfigError({{spec.world->where, error.what()}});
     }
   }
   pipeline.sensing = builder.make<Sensing>(spec.sensing, "", "sensing");

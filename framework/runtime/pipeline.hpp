@@ -7,7 +7,16 @@
 //
 // build_pipeline() reports every problem it finds as one ConfigError with file and line: unknown
 // plugins (with the closest name), parameters that do not fit the schema, world specs that cannot
-// be built, and plugins that refuse their configuration.
+// be built, a world that cannot be evaluated over the run's span, and plugins that refuse their
+// configuration. Plugins are told the run's bounds and limits (PluginContext::run).
+//
+// The world check: the paper's four motions are finite at every time with the ranges their keys
+// allow, so only expression and samples motions are evaluated, on the step grid over
+// [0, max_duration + the longest lookahead] (the times the run and its metrics evaluate the world),
+// or on evenly spaced samples of it: at most 10001 per obstacle and 10^6 over all of them (about
+// 10 ms per expression obstacle and 1000 steps). A failure between the samples, or outside that
+// span (sim_mocap's start_time before 0, the oracle's horizon), is reported when the run meets it,
+// naming the same key (run_loop.hpp).
 #pragma once
 
 #include <cstdint>
@@ -65,7 +74,15 @@ struct Pipeline {
 Pipeline build_pipeline(const PipelineSpec& spec, PluginRegistry& registry,
                         const RunOptions& options);
 
-/// The obstacle specs of the world section, the seeded layout included (for the given run seed).
+/// The obstacle specs of the world section, the seeded layout included (for the given run seed):
+/// the layout's first, then the listed ones.
 std::vector<ObstacleSpec> world_obstacles(const PipelineSpec& spec, std::uint64_t seed);
+
+/// Where the world's obstacle `index` is written: world.layout for the layout's, the obstacle's
+/// mapping for a listed one, or its `x`, `y` or `z` when `axis` (0, 1, 2) names an expression's.
+SourceLocation obstacle_location(const PipelineSpec& spec, std::size_t index, int axis);
+
+/// "the world cannot be evaluated at t = ... s of the run (obstacle ID): why".
+std::string describe_world_failure(const WorldFailure& failure);
 
 }  // namespace foresight

@@ -91,10 +91,10 @@ class RunLoop {
 
   RunMetrics run() {
     begin();
-    const auto last_step = static_cast<long>(std::ceil(spec_.clock.max_duration / step_ - 1e-9));
+    const std::int64_t last_step = run_step_count(spec_.clock);
     bool timed_out = false;
     double t = 0.0;
-    for (long k = 0;; ++k) {
+    for (std::int64_t k = 0;; ++k) {
       t = static_cast<double>(k) * step_;
       clock_->wait_until(t);
       try {
@@ -105,15 +105,45 @@ class RunLoop {
           break;
         }
         metrics_.record_interval(t, t + step_, motions_, pipeline_.world.get());
-      } catch (const std::domain_error& error) {
-        throw RunError(
-            fmt::format("the simulated world failed at t = {:.3f} s: {}", t, error.what()));
+      } catch (const WorldEvaluationError& error) {
+        throw world_error(error.failure());
+      } catch (const PluginError&) {
+        // A plugin that asked the world (sim_mocap, oracle) failed because the world did.
+        if (pipeline_.world && pipeline_.world->first_failure())
+          throw world_error(*pipeline_.world->first_failure());
+        throw;
       }
     }
     return finish(t, timed_out);
   }
 
  private:
+  /// limits.max_measurements, for a sensing source that does not check it in configure().
+  void check_measurement_count(double t) {
+    measurements_delivered_ += static_cast<std::int64_t>(measurements_.size());
+    const std::int64_t limit = spec_.limits.max_measurements;
+    if (measurements_delivered_ > limit)
+      throw PluginError(fmt::format(
+          "{} delivered {} measurements by t = {} s, more than limits.max_measurements ({})",
+          pipeline_.sensing.who, measurements_delivered_, t, limit));
+  }
+
+  /// limits.max_forecast_samples, for a predictor that does not check it in configure().
+  void check_forecast_sizes(const AgentRun& agent, const std::vector<Forecast>& forecasts) const {
+    const std::int64_t limit = spec_.limits.max_forecast_samples;
+    for (const Forecast& forecast : forecasts)
+      if (static_cast<std::int64_t>(forecast.means.size()) > limit)
+        throw PluginError(fmt::format(
+            "{} made a forecast of {} points for obstacle {}, more than "
+            "limits.max_forecast_samples ({})",
+            agent.plugins.predictor.who, forecast.means.size(), forecast.obstacle, limit));
+  }
+
+  RunError world_error(const WorldFailure& failure) const {
+    return RunError(format_diagnostic(
+        {obstacle_location(spec_, failure.index, failure.axis), describe_world_failure(failure)}));
+  }
+
   static CommOptions comm_options(const CommSpec& comm) {
     CommOptions options;
     options.delay = comm.delay;
@@ -156,6 +186,7 @@ class RunLoop {
     measurements_.clear();
     call_plugin(pipeline_.sensing.who, "poll()",
                 [&] { pipeline_.sensing.plugin->poll(t, measurements_); });
+    check_measurement_count(t);
     for (std::size_t i = 0; i < agents_.size(); ++i) {
       AgentRun& agent = agents_[i];
       receive(static_cast<AgentIndex>(i), agent, t);
@@ -202,6 +233,7 @@ class RunLoop {
     problem.radius = agent.spec.radius;
     call_plugin(agent.plugins.predictor.who, "forecast()",
                 [&] { agent.tracks.forecasts(t, problem.obstacles); });
+    check_forecast_sizes(agent, problem.obstacles);
     problem.others.clear();
     for (const auto& [sender, message] : agent.committed_of_others)
       problem.others.push_back(message);
@@ -388,6 +420,7 @@ class RunLoop {
   std::vector<AgentRun> agents_;
   std::vector<Trajectory> motions_;  ///< each agent's committed trajectory, for the metrics
   std::vector<Measurement> measurements_;
+  std::int64_t measurements_delivered_ = 0;
 };
 
 }  // namespace

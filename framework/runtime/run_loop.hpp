@@ -29,13 +29,18 @@
 namespace foresight {
 
 /// The run could not go on for a reason outside any plugin, e.g. an obstacle's expression path
-/// leaving its domain (sqrt of a negative number) at some time of the run.
+/// leaving its domain (sqrt of a negative number) at some time of the run. A world failure is
+/// described as a configuration diagnostic, "file:line:column: key: the world cannot be evaluated
+/// at t = ...", naming the obstacle's key (its x, y or z for an expression), also when a plugin
+/// that asked the world (sim_mocap, oracle) is the one that failed.
 class RunError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
-/// Runs `pipeline` once. Plugin failures during the run propagate as PluginError, and a failing
+/// Runs `pipeline` once, for run_step_count(clock) steps at most. Plugin failures during the run
+/// propagate as PluginError (also a sensing source that delivers more than limits.max_measurements
+/// measurements, or a predictor a forecast longer than limits.max_forecast_samples), and a failing
 /// world as RunError (after the pipeline has been deactivated and cleaned up); a planner that
 /// throws inside plan() is a failed replan (status crash), not a failed run.
 RunMetrics run_pipeline(Pipeline& pipeline);

@@ -116,9 +116,11 @@ class ExpressionMotion final : public Motion {
 
   double finite_or_throw(std::size_t axis, const char* what, double t, double value) const {
     if (std::isfinite(value)) return value;
-    throw std::domain_error("expression motion: the " + std::string(kAxisNames[axis]) + " " + what +
-                            " of " + quoted(expressions_[axis]) + " is not finite at t = " +
-                            number_text(t) + " (got " + number_text(value) + ")");
+    throw MotionUndefinedError(static_cast<int>(axis),
+                               "expression motion: the " + std::string(kAxisNames[axis]) + " " +
+                                   what + " of " + quoted(expressions_[axis]) +
+                                   " is not finite at t = " + number_text(t) + " (got " +
+                                   number_text(value) + ")");
   }
 
   std::array<std::string, 3> expressions_;

@@ -19,7 +19,7 @@
 namespace foresight::detail {
 
 /// Throws std::invalid_argument on an invalid expression. position() and velocity() throw
-/// std::domain_error naming the axis, expression and t when the result is not finite.
+/// MotionUndefinedError naming the axis, expression and t when the result is not finite.
 std::unique_ptr<Motion> make_expression_motion(const std::array<std::string, 3>& expressions);
 
 }  // namespace foresight::detail

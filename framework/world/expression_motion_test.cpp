@@ -76,5 +76,17 @@ TEST(ExpressionMotion, ThrowsWhenItLeavesItsDomainLater) {
   EXPECT_THROW(motion->velocity(2.0), std::domain_error);
 }
 
+TEST(ExpressionMotion, SaysWhichAxisLeftItsDomain) {
+  const auto motion = make_motion(expression_spec("t", "0", "sqrt(1 - t)"), "");
+  try {
+    motion->position(2.0);
+    FAIL() << "no MotionUndefinedError";
+  } catch (const MotionUndefinedError& error) {
+    EXPECT_EQ(error.axis(), 2);
+    EXPECT_THAT(error.what(),
+                HasSubstr("the z position of \"sqrt(1 - t)\" is not finite at t = 2"));
+  }
+}
+
 }  // namespace
 }  // namespace foresight

@@ -5,12 +5,24 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "foresight/types.hpp"
 #include "world/obstacle_spec.hpp"
 
 namespace foresight {
+
+/// A motion has no finite value at some time (an expression leaving its domain). `axis` is the
+/// axis (0, 1, 2) whose formula failed, or -1 when the failure is not one axis'.
+class MotionUndefinedError : public std::domain_error {
+ public:
+  MotionUndefinedError(int axis, const std::string& what) : std::domain_error(what), axis_(axis) {}
+  int axis() const { return axis_; }
+
+ private:
+  int axis_;
+};
 
 class Motion {
  public:

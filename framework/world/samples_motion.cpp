@@ -18,6 +18,8 @@ namespace {
 
 constexpr std::array<std::string_view, 4> kColumns = {"t", "x", "y", "z"};
 constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
+/// Rows a samples file may hold: the spline keeps 7 numbers a row, so 10^6 rows are ~60 MB.
+constexpr std::size_t kMaxSampleRows = 1'000'000;
 
 std::string_view trim(std::string_view text) {
   constexpr std::string_view kBlank = " \t\r\n";
@@ -94,6 +96,10 @@ class SamplesReader {
       }
       header_seen_ = true;
       return;
+    }
+    if (table_.times.size() >= kMaxSampleRows) {
+      fail("more than " + std::to_string(kMaxSampleRows) +
+           " data rows, the most a samples file holds");
     }
     if (cells.size() != kColumns.size()) {
       fail("expected 4 cells (t,x,y,z), found " + std::to_string(cells.size()));

@@ -41,14 +41,46 @@ ObstacleTruth World::obstacle(std::size_t index, double t) const {
                             std::to_string(obstacles_.size()));
   }
   const Obstacle& obstacle = obstacles_[index];
-  return ObstacleTruth{obstacle.id, obstacle.motion->position(t), obstacle.motion->velocity(t),
-                       obstacle.half_extent};
+  ObstacleTruth truth{obstacle.id, Vec3::Zero(), Vec3::Zero(), obstacle.half_extent};
+  try {
+    truth.position = obstacle.motion->position(t);
+    truth.velocity = obstacle.motion->velocity(t);
+  } catch (const MotionUndefinedError& error) {
+    fail(index, t, error.axis(), error.what());
+  }
+  if (!truth.position.allFinite() || !truth.velocity.allFinite())
+    fail(index, t, -1,
+         "position " + detail::number_text(truth.position) + ", velocity " +
+             detail::number_text(truth.velocity) + " at t = " + detail::number_text(t) +
+             " are not finite (the motion's numbers overflow)");
+  return truth;
+}
+
+void World::fail(std::size_t index, double t, int axis, const std::string& what) const {
+  WorldFailure failure{index, obstacles_[index].id, t, axis, what};
+  if (!first_failure_) first_failure_ = failure;
+  throw WorldEvaluationError(std::move(failure));
 }
 
 std::optional<std::size_t> World::index_of(ObstacleId id) const {
   const auto found = index_by_id_.find(id);
   if (found == index_by_id_.end()) return std::nullopt;
   return found->second;
+}
+
+std::optional<WorldFailure> first_failure_at(const World& world,
+                                             const std::vector<std::size_t>& indices,
+                                             const std::vector<double>& times) {
+  for (const double t : times) {
+    for (const std::size_t index : indices) {
+      try {
+        world.obstacle(index, t);
+      } catch (const WorldEvaluationError& error) {
+        return error.failure();
+      }
+    }
+  }
+  return std::nullopt;
 }
 
 World build_world(const std::vector<ObstacleSpec>& specs, const std::string& base_directory) {

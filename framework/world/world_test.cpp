@@ -88,5 +88,68 @@ TEST(World, RejectsAMissingMotionOrANegativeSize) {
   EXPECT_THAT(rejection({spec}), HasSubstr("obstacle 5: size must be finite and >= 0"));
 }
 
+ObstacleSpec expression(ObstacleId id, const std::string& x) {
+  ObstacleSpec spec;
+  spec.id = id;
+  spec.kind = MotionKind::expression;
+  spec.expressions = {x, "0", "1"};
+  return spec;
+}
+
+TEST(World, AnExpressionLeavingItsDomainIsAWorldFailureNamingTheAxis) {
+  const World world = build_world({straight(1, Vec3::Zero()), expression(8, "sqrt(10 - t)")}, "");
+  EXPECT_FALSE(world.first_failure());
+  EXPECT_NO_THROW(world.obstacle(1, 10.0));
+  try {
+    world.obstacle(1, 12.0);
+    FAIL() << "no WorldEvaluationError";
+  } catch (const WorldEvaluationError& error) {
+    EXPECT_EQ(error.failure().index, 1u);
+    EXPECT_EQ(error.failure().id, 8);
+    EXPECT_EQ(error.failure().time, 12.0);
+    EXPECT_EQ(error.failure().axis, 0);
+    EXPECT_THAT(error.what(), HasSubstr("\"sqrt(10 - t)\" is not finite at t = 12"));
+  }
+  ASSERT_TRUE(world.first_failure());
+  EXPECT_EQ(world.first_failure()->time, 12.0);
+  EXPECT_THROW(world.obstacle(1, 13.0), WorldEvaluationError);
+  EXPECT_EQ(world.first_failure()->time, 12.0) << "the first failure is kept";
+}
+
+TEST(World, AnOverflowingMotionIsAWorldFailureNotANonFiniteTruth) {
+  const World world = build_world({expression(3, "1e300 * t * t")}, "");
+  EXPECT_NO_THROW(world.obstacle(0, 1.0));
+  try {
+    world.obstacle(0, 1e10);
+    FAIL() << "no WorldEvaluationError";
+  } catch (const WorldEvaluationError& error) {
+    EXPECT_EQ(error.failure().axis, 0) << "muparser's inf is the x axis' failure";
+  }
+}
+
+TEST(World, AnAnalyticMotionOutsideTheConfigRangesFailsAsAWhole) {
+  ObstacleSpec fast = straight(4, Vec3::Zero());
+  fast.speed = 1e308;
+  const World world = build_world({fast}, "");
+  try {
+    world.obstacle(0, 10.0);
+    FAIL() << "no WorldEvaluationError";
+  } catch (const WorldEvaluationError& error) {
+    EXPECT_EQ(error.failure().axis, -1);
+    EXPECT_THAT(error.what(), HasSubstr("are not finite (the motion's numbers overflow)"));
+  }
+}
+
+TEST(World, FirstFailureAtFindsTheEarliestTime) {
+  const World world = build_world(
+      {expression(1, "sqrt(5 - t)"), straight(2, Vec3::Zero()), expression(3, "sqrt(3 - t)")}, "");
+  EXPECT_FALSE(first_failure_at(world, {0, 1, 2}, {0.0, 1.0, 2.0, 3.0}));
+  const auto failure = first_failure_at(world, {0, 1, 2}, {0.0, 2.0, 4.0, 6.0});
+  ASSERT_TRUE(failure);
+  EXPECT_EQ(failure->id, 3);
+  EXPECT_EQ(failure->time, 4.0);
+  EXPECT_FALSE(first_failure_at(world, {1}, {0.0, 100.0}));
+}
+
 }  // namespace
 }  // namespace foresight

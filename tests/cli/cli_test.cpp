@@ -84,6 +84,17 @@ TEST(Cli, ConfigurationErrorsExitWithThreeAndNameTheLine) {
   EXPECT_THAT(result.output, HasSubstr("did you mean 'kf_cv'?"));
 }
 
+TEST(Cli, ARunBeyondTheLimitsIsAConfigurationErrorNamingTheLimit) {
+  const std::string config = kSource + "/tests/cli/configs/endless_run.yaml";
+  for (const char* command : {"validate ", "run "}) {
+    const Result result = foresight(command + config);
+    EXPECT_EQ(result.exit_code, 3) << result.output;
+    EXPECT_THAT(result.output, HasSubstr("endless_run.yaml:3:"));
+    EXPECT_THAT(result.output, HasSubstr("clock.max_duration: a run of 1e+07 s in steps of 0.01 s "
+                                         "has 1000000000 steps, more than limits.max_steps"));
+  }
+}
+
 TEST(Cli, RunPrintsTheMetricsAndWritesTheRunLog) {
   const std::string out = std::string(FORESIGHT_BINARY_DIR) + "/tests/cli_run";
   const Result result = foresight(

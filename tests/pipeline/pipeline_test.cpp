@@ -199,6 +199,84 @@ TEST_F(PipelineTest, EveryShippedConfigRuns) {
   }
 }
 
+/// A one-agent pipeline of 2 s with one expression obstacle (x given) and `sensing` options.
+PipelineSpec with_expression(const std::string& x, const std::string& sensing,
+                             const std::string& directory) {
+  const std::string text =
+      "clock: {step: 0.01, max_duration: 2}\n"
+      "world:\n"
+      "  obstacles:\n"
+      "    - id: 7\n"
+      "      motion: expression\n"
+      "      x: \"" +
+      x +
+      "\"\n"
+      "      y: \"0\"\n"
+      "      z: \"1\"\n"
+      "sensing: {plugin: sim_mocap" +
+      sensing +
+      "}\n"
+      "predictors: {pof: {plugin: kf_cv}}\n"
+      "planners: {p: {plugin: direct}}\n"
+      "agents:\n  - {name: uav0, start: [0, 0, 1], goal: [10, 0, 1], predictor: pof, planner: p}\n";
+  return parse_pipeline(text, "inline.yaml", directory);
+}
+
+// Issue 15: a world the run cannot evaluate is refused at validation, at the obstacle's key.
+TEST_F(PipelineTest, AWorldThatLeavesItsDomainDuringTheRunIsRefusedAtItsKey) {
+  RunOptions options;
+  options.output_directory = (scratch_ / "refused").string();
+  try {
+    build_pipeline(with_expression("40+sqrt(1-t)", "", scratch_.string()), registry_, options);
+    FAIL() << "the world was not checked over the run";
+  } catch (const ConfigError& error) {
+    ASSERT_EQ(error.diagnostics().size(), 1u) << error.what();
+    const Diagnostic& problem = error.diagnostics()[0];
+    EXPECT_EQ(problem.where.key, "world.obstacles[0].x");
+    EXPECT_EQ(problem.where.line, 6);
+    // At the step instant t = 1 the five-point derivative of sqrt(1 - t) reaches past t = 1.
+    EXPECT_THAT(problem.message,
+                HasSubstr("the world cannot be evaluated at t = 1 s of the run (obstacle 7)"));
+  }
+}
+
+// Issue 15, point 3: `speed: 1e308` was "internal error: RunMetricsRecorder: ... non-finite
+// position", without a key. A failure outside the span validation checks (sim_mocap measuring
+// before t = 0) ends the run naming the key, though the plugin that asked is the one that failed.
+TEST_F(PipelineTest, AWorldFailureDuringTheRunNamesTheKeyNotThePlugin) {
+  const PipelineSpec spec =
+      with_expression("sqrt(t + 0.01)", ", start_time: -1", scratch_.string());
+  try {
+    run(spec, 1, "failing");
+    FAIL() << "the run went on with an undefined world";
+  } catch (const RunError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("inline.yaml:6:"));
+    EXPECT_THAT(error.what(), HasSubstr("world.obstacles[0].x: the world cannot be evaluated at "
+                                        "t = -1 s of the run (obstacle 7)"));
+    EXPECT_THAT(error.what(), HasSubstr("\"sqrt(t + 0.01)\" is not finite"));
+  }
+}
+
+// Issue 15, point 3: an obstacle at 1e200 m/s never let a run finish (the contact scan halved
+// every step's interval 2^23 times).
+TEST_F(PipelineTest, AnObstacleAt1e200MetresASecondDoesNotStopTheRun) {
+  const RunMetrics metrics = run(with_expression("1e200*(t-1)", "", scratch_.string()), 1, "fast");
+  EXPECT_FALSE(metrics.agents.empty());
+}
+
+// Issue 15, point 2: a sensing rate of 1e308 filled memory; it is refused at the sensing key.
+TEST_F(PipelineTest, ASensingRateBeyondTheRunsMeasurementLimitIsRefused) {
+  RunOptions options;
+  options.output_directory = (scratch_ / "refused").string();
+  try {
+    build_pipeline(with_expression("t", ", rate: 1e308", scratch_.string()), registry_, options);
+    FAIL() << "the measurement limit was not checked";
+  } catch (const ConfigError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("inline.yaml:9:"));
+    EXPECT_THAT(error.what(), HasSubstr("more than limits.max_measurements (10000000)"));
+  }
+}
+
 struct Misbehaviour {
   const char* planner;
   const char* reason;

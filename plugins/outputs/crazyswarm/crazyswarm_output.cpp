@@ -96,6 +96,16 @@ void CrazyswarmOutput::configure(const Params& params, const PluginContext& cont
     throw ConfigurationError(
         "crazyswarm: bridge_host sends the setpoint stream, which mode upload does not make; "
         "use mode stream or both, or leave bridge_host empty");
+  // setpoints.csv: a row of 14 numbers (at most 350 bytes) per agent at every 1 / stream_rate.
+  const double setpoint_bytes = (std::floor(context.run.duration * stream_rate_) + 1.0) *
+                                static_cast<double>(context.run.agents) * 350.0;
+  if (stream_ && setpoint_bytes > static_cast<double>(context.run.limits.max_output_bytes))
+    throw ConfigurationError(fmt::format(
+        "crazyswarm: {} agent(s) streamed at {} Hz for {} s would write about {:.3g} bytes of "
+        "setpoints, more than limits.max_output_bytes ({}): lower stream_rate, shorten the run "
+        "or raise the limit",
+        context.run.agents, stream_rate_, context.run.duration, setpoint_bytes,
+        context.run.limits.max_output_bytes));
 
   std::error_code error;
   std::filesystem::create_directories(directory_, error);

@@ -177,5 +177,20 @@ TEST(CrazyswarmOutput, InconsistentParametersAreConfigurationErrors) {
   EXPECT_FALSE(resolve(CrazyswarmOutput().parameters(), {{"stream_rate", 5.0}}, &issues));
 }
 
+// Issue 15: the setpoint stream of a long run is held and written whole; it is bounded by the
+// run's limits.max_output_bytes.
+TEST(CrazyswarmOutput, AStreamLargerThanTheOutputLimitIsRefused) {
+  testing::ScratchDirectory scratch;
+  RunBounds run;  // 60 s, 1 agent: 6001 setpoints at 100 Hz, at most 350 bytes each
+  run.limits.max_output_bytes = 6001 * 350;
+  EXPECT_NO_THROW(testing::configured_output(scratch.path(), {}, run));
+  run.limits.max_output_bytes = 6001 * 350 - 1;
+  EXPECT_THAT([&] { testing::configured_output(scratch.path(), {}, run); },
+              ::testing::ThrowsMessage<ConfigurationError>(
+                  HasSubstr("more than limits.max_output_bytes (2100349)")));
+  EXPECT_NO_THROW(
+      testing::configured_output(scratch.path(), {{"mode", std::string("upload")}}, run));
+}
+
 }  // namespace
 }  // namespace foresight::crazyswarm

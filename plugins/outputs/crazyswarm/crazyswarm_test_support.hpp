@@ -165,13 +165,15 @@ class ScratchDirectory {
 
 /// A configured, activated `crazyswarm` output writing under `directory`.
 inline std::unique_ptr<CrazyswarmOutput> configured_output(
-    const std::filesystem::path& directory, const std::map<std::string, ParamValue>& given) {
+    const std::filesystem::path& directory, const std::map<std::string, ParamValue>& given,
+    const RunBounds& run = {}) {
   auto output = std::make_unique<CrazyswarmOutput>();
   std::vector<ParamIssue> issues;
   const std::optional<Params> params = resolve(output->parameters(), given, &issues);
   if (!params) throw std::logic_error(issues.front().message);
   PluginContext context;
   context.output_directory = directory.string();
+  context.run = run;
   output->configure(*params, context);
   output->activate();
   return output;

@@ -1,10 +1,13 @@
 #include "run_log.hpp"
 
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
 
 #include "foresight/errors.hpp"
+#include "foresight/ground_truth.hpp"
 #include "run_log_rows.hpp"
 #include "run_summary.hpp"
 
@@ -34,6 +37,15 @@ void RunLog::configure(const Params& params, const PluginContext& context) {
   timing_name_ = params.text("timing_file");
   truth_every_ = params.integer("truth_every");
   forecast_ends_only_ = params.text("forecast_points") == "ends";
+  const std::size_t obstacles = context.world ? context.world->obstacle_count() : 0;
+  const double truth_bytes = detail::estimated_truth_bytes(context.run, obstacles, truth_every_);
+  if (truth_bytes > static_cast<double>(context.run.limits.max_output_bytes))
+    throw ConfigurationError(fmt::format(
+        "run_log: {} steps of {} agent(s) and {} obstacle(s), every {} step(s), would write about "
+        "{:.3g} bytes of truth rows, more than limits.max_output_bytes ({}): raise truth_every, "
+        "shorten the run or raise the limit",
+        context.run.steps, context.run.agents, obstacles, truth_every_, truth_bytes,
+        context.run.limits.max_output_bytes));
 
   std::error_code error;
   std::filesystem::create_directories(directory_, error);

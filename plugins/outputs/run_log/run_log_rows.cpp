@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <iterator>
 
 namespace foresight::detail {
@@ -65,6 +66,14 @@ void append_row(const RunLogRow& row, std::string& out) {
   else
     append_text(row.extra_text, out);
   out.push_back('\n');
+}
+
+double estimated_truth_bytes(const RunBounds& run, std::size_t obstacles,
+                             std::int64_t truth_every) {
+  const double truth_steps =
+      std::floor(static_cast<double>(run.steps) / static_cast<double>(truth_every)) + 1.0;
+  return truth_steps * (static_cast<double>(run.agents) + static_cast<double>(obstacles)) *
+         kTruthRowBytes;
 }
 
 }  // namespace foresight::detail

@@ -21,6 +21,7 @@
 #include <string>
 #include <string_view>
 
+#include "foresight/run_bounds.hpp"
 #include "foresight/types.hpp"
 
 namespace foresight::detail {
@@ -46,5 +47,13 @@ struct RunLogRow {
 
 /// Appends `row` to `out` as one CSV line.
 void append_row(const RunLogRow& row, std::string& out);
+
+/// Bytes of one agent or obstacle row, a little above the longest of the main job's (about 124
+/// on average, 163 at most), for the estimate below.
+inline constexpr double kTruthRowBytes = 160.0;
+
+/// The bytes of the truth rows of a run: its agents and `obstacles` at step 0 and every
+/// `truth_every`-th step after, kTruthRowBytes each.
+double estimated_truth_bytes(const RunBounds& run, std::size_t obstacles, std::int64_t truth_every);
 
 }  // namespace foresight::detail

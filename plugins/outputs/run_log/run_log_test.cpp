@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "foresight/errors.hpp"
+#include "run_log_rows.hpp"
 
 namespace foresight {
 namespace {
@@ -190,13 +191,15 @@ class RunLogTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(root_); }
 
   std::unique_ptr<RunLog> configured(const std::string& directory,
-                                     const std::map<std::string, ParamValue>& given = {}) const {
+                                     const std::map<std::string, ParamValue>& given = {},
+                                     const RunBounds& run = {}) const {
     auto log = std::make_unique<RunLog>();
     std::vector<ParamIssue> issues;
     const std::optional<Params> params = resolve(log->parameters(), given, &issues);
     if (!params) throw std::logic_error(issues.front().message);
     PluginContext context;
     context.output_directory = directory;
+    context.run = run;
     log->configure(*params, context);
     return log;
   }
@@ -382,6 +385,31 @@ TEST_F(RunLogTest, UnusableDirectoryIsAConfigurationErrorNamingIt) {
       EXPECT_NE(std::string(error.what()).find(directory), std::string::npos) << error.what();
     }
   }
+}
+
+// Issue 15, point 4: a step of 1e-9 s or 100000 obstacles wrote gigabytes within a minute.
+TEST_F(RunLogTest, RefusesARunWhoseTruthRowsWouldExceedTheOutputLimit) {
+  RunBounds run;
+  run.steps = 999;
+  run.agents = 4;
+  // (999 + 1) steps x 4 agents x 160 bytes = 640000 bytes of truth rows.
+  EXPECT_DOUBLE_EQ(detail::estimated_truth_bytes(run, 0, 1), 640000.0);
+  EXPECT_DOUBLE_EQ(detail::estimated_truth_bytes(run, 0, 10), 100 * 4 * 160.0);
+  run.limits.max_output_bytes = 640000;
+  EXPECT_NO_THROW(configured(dir("out"), {}, run));
+  run.limits.max_output_bytes = 639999;
+  try {
+    configured(dir("out"), {}, run);
+    FAIL() << "expected a ConfigurationError";
+  } catch (const ConfigurationError& error) {
+    EXPECT_NE(std::string(error.what())
+                  .find("999 steps of 4 agent(s) and 0 obstacle(s), every 1 step(s), would write "
+                        "about 6.4e+05 bytes of truth rows, more than limits.max_output_bytes "
+                        "(639999)"),
+              std::string::npos)
+        << error.what();
+  }
+  EXPECT_NO_THROW(configured(dir("out"), {{"truth_every", std::int64_t{2}}}, run));
 }
 
 TEST_F(RunLogTest, UnwritableFileIsAnErrorNamingIt) {

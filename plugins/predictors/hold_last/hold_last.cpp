@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 #include "common/forecast_grid.hpp"
+#include "common/forecast_limit.hpp"
 #include "common/measurement_screen.hpp"
 
 namespace foresight::hold_last {
@@ -50,12 +52,17 @@ ParamSchema HoldLastPredictor::parameters() const {
   return schema;
 }
 
-void HoldLastPredictor::configure(const Params& params, const PluginContext& /*context*/) {
+void HoldLastPredictor::configure(const Params& params, const PluginContext& context) {
   HoldLastOptions options;
   options.measurement_covariance = params.text("covariance") == "measurement";
   options.horizon = params.real("horizon");
   options.forecast_step = params.real("forecast_step");
   options.margin = params.real("margin");
+  predictors::check_forecast_points(
+      "hold_last",
+      "a horizon of " + std::to_string(options.horizon) + " s in steps of " +
+          std::to_string(options.forecast_step) + " s",
+      predictors::points_covering_horizon(options.horizon, options.forecast_step), context.run);
   options_ = options;
 }
 

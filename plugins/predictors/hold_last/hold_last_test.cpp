@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <vector>
 
+#include "foresight/errors.hpp"
 #include "foresight/testing/predictor_conformance.hpp"
 
 namespace foresight::hold_last {
@@ -80,6 +82,20 @@ TEST(HoldLast, RejectsAndCountsUnusableAndOutOfOrderMeasurements) {
   EXPECT_EQ(filter.counts().of(UpdateResult::rejected_out_of_order), 1u);
   EXPECT_EQ(filter.estimate().state.head<3>(), Vec3(4, 5, 6));
   EXPECT_DOUBLE_EQ(filter.estimate().time, 1.0);
+}
+
+// Issue 15: a horizon of 600 s on a microsecond grid would allocate 6e8 points a forecast.
+TEST(HoldLast, RefusesForecastsLongerThanTheRunAllows) {
+  HoldLastPredictor predictor;
+  std::vector<ParamIssue> issues;
+  const auto params =
+      resolve(predictor.parameters(), {{"horizon", 2.0}, {"forecast_step", 0.1}}, &issues);
+  ASSERT_TRUE(params);
+  PluginContext context;
+  context.run.limits.max_forecast_samples = 21;  // 2 s / 0.1 s + 1
+  EXPECT_NO_THROW(predictor.configure(*params, context));
+  context.run.limits.max_forecast_samples = 20;
+  EXPECT_THROW(predictor.configure(*params, context), ConfigurationError);
 }
 
 TEST(HoldLast, RefusesToMakeFiltersBeforeConfigure) {

@@ -1,14 +1,19 @@
 #include "imm/imm_predictor.hpp"
 
 #include <stdexcept>
+#include <string>
 
+#include "common/forecast_limit.hpp"
 #include "imm/imm_filter.hpp"
 #include "kf_cv/kf_cv_filter.hpp"
 
 namespace foresight::imm {
 
-void ImmPredictor::configure(const Params& params, const PluginContext& /*context*/) {
+void ImmPredictor::configure(const Params& params, const PluginContext& context) {
   options_ = imm_options(params);
+  // A forecast has l_max + 1 points at most (eq. 19's horizon, clamped).
+  predictors::check_forecast_points("imm", "l_max " + std::to_string(options_->shared.l_max),
+                                    static_cast<double>(options_->shared.l_max) + 1.0, context.run);
 }
 
 std::unique_ptr<TrackFilter> ImmPredictor::create_filter(const Measurement& first) {

@@ -1,13 +1,18 @@
 #include "kf_cv/kf_cv_predictor.hpp"
 
 #include <stdexcept>
+#include <string>
 
+#include "common/forecast_limit.hpp"
 #include "kf_cv/kf_cv_filter.hpp"
 
 namespace foresight::kf_cv {
 
-void KfCvPredictor::configure(const Params& params, const PluginContext& /*context*/) {
+void KfCvPredictor::configure(const Params& params, const PluginContext& context) {
   options_ = kf_cv_options(params);
+  // A forecast has l_max + 1 points at most (eq. 19's horizon, clamped).
+  predictors::check_forecast_points("kf_cv", "l_max " + std::to_string(options_->l_max),
+                                    static_cast<double>(options_->l_max) + 1.0, context.run);
 }
 
 std::unique_ptr<TrackFilter> KfCvPredictor::create_filter(const Measurement& first) {

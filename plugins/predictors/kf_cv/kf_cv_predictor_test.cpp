@@ -44,6 +44,26 @@ TEST(KfCvPredictor, RefusesCombinationsTheSchemaCannotCatch) {
   EXPECT_NO_THROW(configure({{"l_min", std::int64_t{20}}, {"l_max", std::int64_t{20}}}));
 }
 
+// Issue 15: the samples of one forecast are bounded by the run's limits.max_forecast_samples.
+TEST(KfCvPredictor, RefusesForecastsLongerThanTheRunAllows) {
+  auto configure = [](std::int64_t l_max, std::int64_t limit) {
+    KfCvPredictor predictor;
+    std::vector<ParamIssue> issues;
+    PluginContext context;
+    context.run.limits.max_forecast_samples = limit;
+    predictor.configure(*resolve(predictor.parameters(), {{"l_max", l_max}}, &issues), context);
+  };
+  EXPECT_NO_THROW(configure(200, 201));
+  try {
+    configure(200, 200);
+    FAIL() << "no ConfigurationError";
+  } catch (const ConfigurationError& error) {
+    EXPECT_STREQ(error.what(),
+                 "kf_cv: l_max 200 makes forecasts of up to 201 points, more than "
+                 "limits.max_forecast_samples (200)");
+  }
+}
+
 TEST(KfCvPredictor, SchemaRejectsOutOfRangeValuesWithTheirNames) {
   KfCvPredictor predictor;
   std::vector<ParamIssue> issues;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/forecast_grid.hpp"
+#include "common/forecast_limit.hpp"
 #include "common/measurement_screen.hpp"
 #include "foresight/errors.hpp"
 
@@ -60,6 +61,11 @@ void OraclePredictor::configure(const Params& params, const PluginContext& conte
   world_ = context.world;
   options_ =
       OracleOptions{params.real("horizon"), params.real("forecast_step"), params.real("margin")};
+  predictors::check_forecast_points(
+      "oracle",
+      "a horizon of " + std::to_string(options_->horizon) + " s in steps of " +
+          std::to_string(options_->forecast_step) + " s",
+      predictors::points_covering_horizon(options_->horizon, options_->forecast_step), context.run);
 }
 
 void OraclePredictor::cleanup() {

@@ -49,7 +49,7 @@ void Replay::configure(const Params& params, const PluginContext& context) {
 
   measurements_.clear();
   next_ = 0;
-  for (const RecordedPosition& row : read_replay_file(path_)) {
+  for (const RecordedPosition& row : read_replay_file(path_, context.run.limits.max_measurements)) {
     Measurement m;
     m.obstacle = row.obstacle;
     m.time = row.time + time_offset;

@@ -16,6 +16,25 @@ namespace foresight {
 namespace {
 
 constexpr std::array<std::string_view, 5> kColumns = {"t", "id", "x", "y", "z"};
+constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
+
+/// `text` with every byte that does not print as itself (control characters, bytes of non-ASCII
+/// characters) written as \xHH, so that a message shows what differs.
+std::string visible(std::string_view text) {
+  static constexpr char kHex[] = "0123456789ABCDEF";
+  std::string shown;
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte < 0x7F) {
+      shown += c;
+    } else {
+      shown += "\\x";
+      shown += kHex[byte >> 4];
+      shown += kHex[byte & 0xF];
+    }
+  }
+  return shown;
+}
 
 std::string_view trimmed(std::string_view text) {
   const auto first = text.find_first_not_of(" \t");
@@ -47,7 +66,8 @@ std::optional<T> parsed(std::string_view text) {
 
 class FileReader {
  public:
-  explicit FileReader(std::string path) : path_(std::move(path)) {}
+  FileReader(std::string path, std::int64_t max_rows)
+      : path_(std::move(path)), max_rows_(max_rows) {}
 
   std::vector<RecordedPosition> read() {
     check_readable();
@@ -57,12 +77,18 @@ class FileReader {
     std::string raw;
     while (std::getline(in, raw)) {
       ++line_;
+      // Editors on Windows start a UTF-8 file with a byte-order mark; it is not part of the header.
+      if (line_ == 1 && raw.compare(0, kUtf8ByteOrderMark.size(), kUtf8ByteOrderMark) == 0)
+        raw.erase(0, kUtf8ByteOrderMark.size());
       const std::string_view content = without_comment(raw);
       if (content.empty()) continue;
       if (!have_header) {
         check_header(content);
         have_header = true;
       } else {
+        if (static_cast<std::int64_t>(rows_.size()) >= max_rows_)
+          fail_line("more than " + std::to_string(max_rows_) +
+                    " measurements, the run's limits.max_measurements");
         rows_.push_back(row(content));
       }
     }
@@ -90,8 +116,7 @@ class FileReader {
     const std::vector<std::string_view> fields = fields_of(content);
     const bool matches = fields.size() == kColumns.size() &&
                          std::equal(fields.begin(), fields.end(), kColumns.begin());
-    if (!matches)
-      fail_line("expected the header `t,id,x,y,z`, found `" + std::string(content) + "`");
+    if (!matches) fail_line("expected the header `t,id,x,y,z`, found `" + visible(content) + "`");
   }
 
   RecordedPosition row(std::string_view content) {
@@ -115,15 +140,15 @@ class FileReader {
 
   double real(std::string_view text, std::string_view column) const {
     const std::optional<double> value = parsed<double>(text);
-    if (!value) fail_line(in_column(column) + "`" + std::string(text) + "` is not a number");
+    if (!value) fail_line(in_column(column) + "`" + visible(text) + "` is not a number");
     if (!std::isfinite(*value))
-      fail_line(in_column(column) + "`" + std::string(text) + "` is not finite");
+      fail_line(in_column(column) + "`" + visible(text) + "` is not finite");
     return *value;
   }
 
   ObstacleId identifier(std::string_view text) const {
     const std::optional<ObstacleId> value = parsed<ObstacleId>(text);
-    if (!value) fail_line(in_column("id") + "`" + std::string(text) + "` is not an integer");
+    if (!value) fail_line(in_column("id") + "`" + visible(text) + "` is not an integer");
     return *value;
   }
 
@@ -140,14 +165,15 @@ class FileReader {
   }
 
   std::string path_;
+  std::int64_t max_rows_;
   int line_ = 0;
   std::vector<RecordedPosition> rows_;
 };
 
 }  // namespace
 
-std::vector<RecordedPosition> read_replay_file(const std::string& path) {
-  return FileReader(path).read();
+std::vector<RecordedPosition> read_replay_file(const std::string& path, std::int64_t max_rows) {
+  return FileReader(path, max_rows).read();
 }
 
 }  // namespace foresight

@@ -37,7 +37,8 @@ class ReplayTest : public ::testing::Test {
 
   /// A replay configured with `file` relative to the test's directory.
   std::unique_ptr<Replay> configured(const std::string& file,
-                                     std::map<std::string, ParamValue> given = {}) const {
+                                     std::map<std::string, ParamValue> given = {},
+                                     const RunBounds& run = {}) const {
     auto replay = std::make_unique<Replay>();
     given.emplace("file", file);
     std::vector<ParamIssue> issues;
@@ -45,15 +46,16 @@ class ReplayTest : public ::testing::Test {
     if (!params) throw std::logic_error(issues.front().message);
     PluginContext context;
     context.base_directory = directory_.string();
+    context.run = run;
     replay->configure(*params, context);
     return replay;
   }
 
   /// The message of the ConfigurationError that configuring with `contents` throws.
-  std::string error_for(const std::string& contents) const {
+  std::string error_for(const std::string& contents, const RunBounds& run = {}) const {
     write("bad.csv", contents);
     try {
-      configured("bad.csv");
+      configured("bad.csv", {}, run);
     } catch (const ConfigurationError& error) {
       return error.what();
     }
@@ -175,6 +177,31 @@ TEST_F(ReplayTest, EveryDefectIsReportedWithItsLine) {
   expect_error_at(error_for("t,id,x,y,z\n0,1,0,0,0\n\n# gap\n0.5,1,0,0,0\n0.4,2,0,0,0\n"), file, 6,
                   "time 0.4 is earlier than the time on line 5");
   expect_error_at(error_for("t,id,x,y,z\n0,1,1e9,0,0\n"), file, 2, "implausibly far");
+}
+
+// Issue 15: a file saved with a UTF-8 byte-order mark was refused with a message showing no
+// difference ("expected the header `t,id,x,y,z`, found `t,id,x,y,z`").
+TEST_F(ReplayTest, AByteOrderMarkIsAcceptedAndInvisibleBytesAreShown) {
+  write("bom.csv", "\xEF\xBB\xBFt,id,x,y,z\r\n0,1,2,3,4\r\n");
+  const auto replay = configured("bom.csv");
+  const std::vector<Measurement> all = poll(*replay, 1.0);
+  ASSERT_EQ(all.size(), 1u);
+  EXPECT_EQ(all[0].position, Vec3(2.0, 3.0, 4.0));
+  const std::string file = path_of("bad.csv");
+  expect_error_at(error_for("t,id,x,y,z\xC2\xA0\n0,1,0,0,0\n"), file, 1,
+                  "found `t,id,x,y,z\\xC2\\xA0`");
+  expect_error_at(error_for("t,id,x,y,z\n0,1,0\x01,0,0\n"), file, 2,
+                  "column `x`: `0\\x01` is not a number");
+}
+
+TEST_F(ReplayTest, RefusesMoreRowsThanTheRunsMeasurementLimit) {
+  RunBounds run;
+  run.limits.max_measurements = 2;
+  write("two.csv", "t,id,x,y,z\n0,1,0,0,0\n0.1,1,0,0,0\n");
+  EXPECT_NO_THROW(configured("two.csv", {}, run));
+  expect_error_at(error_for("t,id,x,y,z\n0,1,0,0,0\n0.1,1,0,0,0\n0.2,1,0,0,0\n", run),
+                  path_of("bad.csv"), 4,
+                  "more than 2 measurements, the run's limits.max_measurements");
 }
 
 TEST_F(ReplayTest, EmptyFilesAreErrors) {

@@ -1,6 +1,7 @@
 #include "sim_mocap.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -25,6 +26,23 @@ MocapNoise noise_from(const Params& params) {
     noise.variance = kCrazyflieNoiseVariance;
   }
   return noise;
+}
+
+/// Refuses a run in which measurements at start_time + k / rate, of every obstacle, up to the
+/// run's end, would be more than the run's limit.
+void check_measurement_count(double rate, double start_time, std::size_t obstacles,
+                             const RunBounds& run) {
+  const double span = run.duration - start_time;
+  const double times = span < 0.0 ? 0.0 : std::floor(span * rate) + 1.0;
+  const double count = times * static_cast<double>(obstacles);
+  if (count <= static_cast<double>(run.limits.max_measurements)) return;
+  std::ostringstream message;
+  message << "sim_mocap would take " << count << " measurements (" << obstacles
+          << " obstacle(s) at " << rate << " Hz from start_time " << start_time
+          << " s to the run's end at " << run.duration << " s), more than limits.max_measurements ("
+          << run.limits.max_measurements
+          << "): lower the rate, start later, shorten clock.max_duration or raise the limit";
+  throw ConfigurationError(message.str());
 }
 
 }  // namespace
@@ -68,6 +86,7 @@ void SimMocap::configure(const Params& params, const PluginContext& context) {
   world_ = context.world;
   rate_ = params.real("rate");
   start_time_ = params.real("start_time");
+  check_measurement_count(rate_, start_time_, world_->obstacle_count(), context.run);
   noise_ = noise_from(params);
   standard_deviation_ = noise_.variance.cwiseSqrt();
   report_covariance_ = params.boolean("report_covariance");

@@ -48,7 +48,7 @@ class LinearWorld final : public GroundTruth {
 
 std::unique_ptr<SimMocap> configured(const GroundTruth* world,
                                      const std::map<std::string, ParamValue>& given,
-                                     std::uint64_t seed = kSeed) {
+                                     std::uint64_t seed = kSeed, const RunBounds& run = {}) {
   auto mocap = std::make_unique<SimMocap>();
   std::vector<ParamIssue> issues;
   const std::optional<Params> params = resolve(mocap->parameters(), given, &issues);
@@ -56,8 +56,20 @@ std::unique_ptr<SimMocap> configured(const GroundTruth* world,
   PluginContext context;
   context.seed = seed;
   context.world = world;
+  context.run = run;
   mocap->configure(*params, context);
   return mocap;
+}
+
+/// The message configure() refuses with; empty when it does not.
+std::string refusal(const GroundTruth* world, const std::map<std::string, ParamValue>& given,
+                    const RunBounds& run = {}) {
+  try {
+    configured(world, given, kSeed, run);
+  } catch (const ConfigurationError& error) {
+    return error.what();
+  }
+  return {};
 }
 
 std::vector<Measurement> poll_every(SimMocap& mocap, double step, double until) {
@@ -248,6 +260,25 @@ TEST(SimMocap, DropoutOfOneMissesEverything) {
   std::vector<Measurement> out;
   mocap->poll(2.0, out);
   EXPECT_TRUE(out.empty());
+}
+
+// Issue 15, point 2: rate 1e308 or start_time -1e308 filled memory with measurements.
+TEST(SimMocap, RefusesARunWithMoreMeasurementsThanItsLimit) {
+  const LinearWorld world(5);
+  RunBounds run;  // 60 s; at most 10^7 measurements
+  EXPECT_EQ(refusal(&world, {{"rate", 100.0}}, run), "");
+  const std::string fast = refusal(&world, {{"rate", 1e308}}, run);
+  EXPECT_NE(fast.find("more than limits.max_measurements (10000000)"), std::string::npos) << fast;
+  EXPECT_NE(fast.find("5 obstacle(s) at 1e+308 Hz"), std::string::npos) << fast;
+  const std::string early = refusal(&world, {{"start_time", -1e308}}, run);
+  EXPECT_NE(early.find("more than limits.max_measurements"), std::string::npos) << early;
+  // 5 obstacles x (60 s x 100 Hz + 1) = 30005 measurements: the limit is exact.
+  run.limits.max_measurements = 30005;
+  EXPECT_EQ(refusal(&world, {{"rate", 100.0}}, run), "");
+  run.limits.max_measurements = 30004;
+  EXPECT_NE(refusal(&world, {{"rate", 100.0}}, run), "");
+  EXPECT_EQ(refusal(&world, {{"rate", 100.0}, {"start_time", 61.0}}, run), "")
+      << "no measurement after the run's end";
 }
 
 TEST(SimMocap, SchemaRejectsOutOfRangeValues) {

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "foresight/params.hpp"
+#include "foresight/run_bounds.hpp"
 
 namespace foresight {
 
@@ -52,6 +53,7 @@ struct PluginContext {
   Logger* logger = nullptr;            ///< never nullptr when the host configures a plugin
   std::string base_directory;          ///< relative file paths in parameters are relative to this
   std::string output_directory;        ///< where this run's files go (outputs write here)
+  RunBounds run;  ///< the run's duration, step and agents, and the limits on its work
 };
 
 class Plugin {
