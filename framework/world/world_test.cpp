@@ -99,7 +99,7 @@ ObstacleSpec expression(ObstacleId id, const std::string& x) {
 TEST(World, AnExpressionLeavingItsDomainIsAWorldFailureNamingTheAxis) {
   const World world = build_world({straight(1, Vec3::Zero()), expression(8, "sqrt(10 - t)")}, "");
   EXPECT_FALSE(world.first_failure());
-  EXPECT_NO_THROW(world.obstacle(1, 10.0));
+  EXPECT_NO_THROW(world.obstacle(1, 9.99));  // the velocity's stencil reaches 2 ms ahead
   try {
     world.obstacle(1, 12.0);
     FAIL() << "no WorldEvaluationError";
@@ -143,7 +143,7 @@ TEST(World, AnAnalyticMotionOutsideTheConfigRangesFailsAsAWhole) {
 TEST(World, FirstFailureAtFindsTheEarliestTime) {
   const World world = build_world(
       {expression(1, "sqrt(5 - t)"), straight(2, Vec3::Zero()), expression(3, "sqrt(3 - t)")}, "");
-  EXPECT_FALSE(first_failure_at(world, {0, 1, 2}, {0.0, 1.0, 2.0, 3.0}));
+  EXPECT_FALSE(first_failure_at(world, {0, 1, 2}, {0.0, 1.0, 2.0, 2.9}));
   const auto failure = first_failure_at(world, {0, 1, 2}, {0.0, 2.0, 4.0, 6.0});
   ASSERT_TRUE(failure);
   EXPECT_EQ(failure->id, 3);

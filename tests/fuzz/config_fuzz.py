@@ -169,7 +169,7 @@ class Fuzzer:
             for arguments in steps:
                 code, output, _ = self.command(arguments, tree, self.options.time_limit)
                 record["codes"].append(code)
-                record["ran"] = record["ran"] or arguments[0] in ("run", "bench")
+                record["ran"] = record["ran"] or (arguments[0] in ("run", "bench") and code == 0)
                 problems = self.problems_of(code, output)
                 if arguments[0] == "bench" and code == 0:
                     problems += bench_run_problems(out / "bench" / "runs.csv")
@@ -230,6 +230,12 @@ def main():
                     free.append(tree)
             for record in pool.map(one, range(options.mutants)):
                 records.append(record)
+                if record["problems"]:
+                    print(f"FINDING mutant {record['number']}: {record['file']} "
+                          f"{record['mutation']}: {'; '.join(record['problems'])}", flush=True)
+                if len(records) % 100 == 0:
+                    print(f"config_fuzz: {len(records)} of {options.mutants} mutants, "
+                          f"{time.monotonic() - started:.0f} s", file=sys.stderr, flush=True)
     codes = {}
     for record in records:
         for code in record["codes"]:
@@ -237,11 +243,8 @@ def main():
     findings = [r for r in records if r["problems"]]
     ran = sum(1 for r in records if r["ran"])
     print(f"config_fuzz: seed {options.seed}, {len(records)} mutants of {len(fuzzer.configs)} "
-          f"files, {ran} run, exit codes {dict(sorted(codes.items()))}, "
+          f"files, {ran} ran to their end, exit codes {dict(sorted(codes.items()))}, "
           f"{time.monotonic() - started:.0f} s")
-    for record in findings:
-        print(f"FINDING mutant {record['number']}: {record['file']} {record['mutation']}: "
-              f"{'; '.join(record['problems'])}")
     return 1 if findings else 0
 
 
