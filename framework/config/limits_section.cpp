@@ -12,7 +12,7 @@ std::string count_text(double count) {
   return count < 1e15 ? std::to_string(static_cast<std::int64_t>(count)) : format_value(count);
 }
 
-/// "more than limits.NAME (VALUE); " for messages.
+/// "more than limits.NAME (VALUE)", for messages.
 std::string more_than(const char* name, std::int64_t limit) {
   return std::string("more than limits.") + name + " (" + std::to_string(limit) + ")";
 }
@@ -34,6 +34,8 @@ RunLimits read_limits(Diagnostics& diagnostics, const Field& field) {
 }
 
 void check_run_size(Diagnostics& diagnostics, const PipelineSpec& spec) {
+  // A refused step or duration would be counted with its default, which the file does not say.
+  if (!spec.limits_places.clock_read) return;
   const ClockSpec& clock = spec.clock;
   const double steps = step_count(clock);
   if (steps > static_cast<double>(spec.limits.max_steps)) {

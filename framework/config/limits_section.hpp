@@ -1,7 +1,7 @@
 // The `limits` section of the pipeline YAML, and the checks of what a run would cost against it.
 //
-//   limits: {max_steps: 10000000, max_pair_steps: 1000000000, max_measurements: 100000000,
-//            max_forecast_samples: 100000, max_output_bytes: 1000000000}
+//   limits: {max_steps: 10000000, max_pair_steps: 1000000000, max_measurements: 10000000,
+//            max_forecast_samples: 10000, max_output_bytes: 1000000000}
 //
 // The host checks here what the pipeline file alone decides: the run's step count
 // (ceil(max_duration / step)) and the contact pairs its metrics scan (steps x agents x (obstacles

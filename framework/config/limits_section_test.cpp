@@ -68,6 +68,13 @@ TEST(Limits, TheStepCountIsCheckedAgainstMaxSteps) {
             2000);
 }
 
+TEST(Limits, ARefusedClockValueIsNotCountedWithItsDefault) {
+  // The step is refused; 1e7 s at the default 0.01 s would exceed max_steps, but the file does
+  // not ask for that.
+  expect_only_diagnostic(kMinimalPipeline + "clock: {step: 1e-9, max_duration: 1e7}\n",
+                         "clock.step", kFirstAddedLine, {"expected real in [1e-06, 1] (s)"});
+}
+
 TEST(Limits, TheStepCountOfAClockNobodyCheckedIsRefusedNotOverflowed) {
   ClockSpec clock;
   clock.max_duration = 1e17;
@@ -204,6 +211,11 @@ TEST(Sizes, ListsOfThePipelineAreBounded) {
   for (int i = 0; i < 101; ++i) lookaheads += (i ? ", " : "") + std::string("0.5");
   expect_only_diagnostic(kMinimalPipeline + lookaheads + "]}\n", "metrics.lookaheads",
                          kFirstAddedLine, {"expected at most 100 lookaheads, got 101"});
+  // Beyond the bound of a plugin parameter's list too, the message is the lookaheads' own.
+  std::string many = "metrics: {lookaheads: [";
+  for (int i = 0; i < 20000; ++i) many += (i ? "," : "") + std::string("0.5");
+  expect_only_diagnostic(kMinimalPipeline + many + "]}\n", "metrics.lookaheads", kFirstAddedLine,
+                         {"expected at most 100 lookaheads, got 20000"});
   std::string obstacles = "world:\n  obstacles: [";
   for (int i = 0; i < 10001; ++i) obstacles += (i ? ", " : "") + std::string("{}");
   expect_only_diagnostic(kMinimalPipeline + obstacles + "]\n", "world.obstacles",

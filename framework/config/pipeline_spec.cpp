@@ -65,14 +65,17 @@ std::vector<std::string> read_plugin_paths(Diagnostics& diagnostics, const Field
   return paths;
 }
 
-ClockSpec read_clock(Diagnostics& diagnostics, const Field& field,
-                     SourceLocation* max_duration_at) {
+ClockSpec read_clock(Diagnostics& diagnostics, const Field& field, LimitsPlaces& places) {
   MapReader mapping(diagnostics, field, {"mode", "step", "max_duration"});
-  *max_duration_at = mapping.field("max_duration").where;
+  places.max_duration = mapping.field("max_duration").where;
   ClockSpec clock;
   mapping.read_choice("mode", {"sim", "realtime"}, clock.mode);
-  mapping.read("step", real_rule("s").at_least(detail::kMinStep).at_most(1.0), clock.step);
-  mapping.read("max_duration", positive_time_rule(), clock.max_duration);
+  const bool step_read =
+      !mapping.has("step") ||
+      mapping.read("step", real_rule("s").at_least(detail::kMinStep).at_most(1.0), clock.step);
+  const bool duration_read = !mapping.has("max_duration") ||
+                             mapping.read("max_duration", positive_time_rule(), clock.max_duration);
+  places.clock_read = step_read && duration_read;
   return clock;
 }
 
@@ -102,12 +105,18 @@ CommSpec read_comm(Diagnostics& diagnostics, const Field& field) {
 MetricsSpec read_metrics(Diagnostics& diagnostics, const Field& field) {
   MapReader mapping(diagnostics, field, {"lookaheads"});
   MetricsSpec metrics;
+  // Counted before the elements are read: a long list costs its reading, and the list rule's own
+  // bound (kMaxListItems) is not this one.
+  const Field lookaheads = mapping.field("lookaheads");
+  if (lookaheads.present && lookaheads.node.IsSequence() &&
+      lookaheads.node.size() > detail::kMaxLookaheads) {
+    diagnostics.add(lookaheads.where, "expected at most " + std::to_string(detail::kMaxLookaheads) +
+                                          " lookaheads, got " +
+                                          std::to_string(lookaheads.node.size()));
+    return metrics;
+  }
   mapping.read("lookaheads", real_list_rule("s").greater_than(0.0).at_most(detail::kMaxTime),
                metrics.lookaheads);
-  if (metrics.lookaheads.size() > detail::kMaxLookaheads)
-    diagnostics.add(mapping.field("lookaheads").where,
-                    "expected at most " + std::to_string(detail::kMaxLookaheads) +
-                        " lookaheads, got " + std::to_string(metrics.lookaheads.size()));
   if (metrics.lookaheads.empty())
     diagnostics.add(mapping.field("lookaheads").where,
                     "expected at least one lookahead (s, each > 0), got []");
@@ -275,7 +284,7 @@ void read_sections(Diagnostics& diagnostics, MapReader& top, PipelineSpec& spec)
   top.read("seed", integer_rule().at_least(0), seed);
   spec.seed = static_cast<std::uint64_t>(seed);
   spec.plugin_paths = read_plugin_paths(diagnostics, top.field("plugin_paths"), directory);
-  spec.clock = read_clock(diagnostics, top.field("clock"), &spec.limits_places.max_duration);
+  spec.clock = read_clock(diagnostics, top.field("clock"), spec.limits_places);
   spec.planning = read_planning(diagnostics, top.field("planning"));
   detail::WorldSection world;
   if (top.has("world")) {

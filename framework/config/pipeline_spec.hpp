@@ -106,6 +106,7 @@ struct MetricsSpec {
 struct LimitsPlaces {
   SourceLocation max_duration;  ///< clock.max_duration (the clock's place when it is not given)
   SourceLocation agents;
+  bool clock_read = true;  ///< false when step or max_duration was refused (reported already)
 };
 
 struct PipelineSpec {

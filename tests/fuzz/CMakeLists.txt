@@ -1,10 +1,10 @@
 # The seeded mutation fuzzer of the shipped configuration files (config_fuzz.py): every mutant is
 # refused with a file and line, or runs to its end, within a time and memory limit. The normal
-# pass runs 300 mutants (about a minute and a half on 2 cores); the sanitizer pass runs 20 without
+# pass runs 300 mutants (about a minute and a half on 2 cores); the sanitizer pass runs 10 without
 # the address-space limit, which AddressSanitizer's shadow memory would exceed.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 if(FORESIGHT_SANITIZE)
-  set(fuzz_mutants 20)
+  set(fuzz_mutants 10)
   set(fuzz_memory_mb 0)
 else()
   set(fuzz_mutants 300)

@@ -177,6 +177,9 @@ class Fuzzer:
                     record["problems"] = problems
                     self.keep(record, arguments, text, output)
                     break
+                if code == 4:
+                    # Allowed (the run failed and said why), and worth a look.
+                    record["failure"] = output.strip().splitlines()[-1][:300] if output.strip() else ""
                 if code != 0:
                     break
             return record
@@ -233,6 +236,9 @@ def main():
                 if record["problems"]:
                     print(f"FINDING mutant {record['number']}: {record['file']} "
                           f"{record['mutation']}: {'; '.join(record['problems'])}", flush=True)
+                if record.get("failure") is not None:
+                    print(f"run failed (exit 4), mutant {record['number']}: {record['file']} "
+                          f"{record['mutation']}: {record['failure']}", flush=True)
                 if len(records) % 100 == 0:
                     print(f"config_fuzz: {len(records)} of {options.mutants} mutants, "
                           f"{time.monotonic() - started:.0f} s", file=sys.stderr, flush=True)

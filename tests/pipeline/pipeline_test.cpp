@@ -277,6 +277,23 @@ TEST_F(PipelineTest, ASensingRateBeyondTheRunsMeasurementLimitIsRefused) {
   }
 }
 
+// Issue 15, point 4: the documented maximum layout.count validated, then wrote gigabytes.
+TEST_F(PipelineTest, TheDocumentedMostObstaclesAreRefusedForWhatTheyWouldCost) {
+  PipelineSpec spec = load_pipeline(kConfigs + "/short_crossing.yaml");
+  spec.world->layout->layout.count = 100000;
+  RunOptions options;
+  options.output_directory = (scratch_ / "crowded").string();
+  try {
+    build_pipeline(spec, registry_, options);
+    FAIL() << "100000 obstacles were not refused";
+  } catch (const ConfigError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("short_crossing.yaml:7:"));
+    EXPECT_THAT(error.what(), HasSubstr("more than limits.max_measurements"));
+    EXPECT_THAT(error.what(), HasSubstr("short_crossing.yaml:13:"));
+    EXPECT_THAT(error.what(), HasSubstr("more than limits.max_output_bytes"));
+  }
+}
+
 struct Misbehaviour {
   const char* planner;
   const char* reason;

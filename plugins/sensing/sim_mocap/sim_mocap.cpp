@@ -37,10 +37,14 @@ void check_measurement_count(double rate, double start_time, std::size_t obstacl
   const double count = times * static_cast<double>(obstacles);
   if (count <= static_cast<double>(run.limits.max_measurements)) return;
   std::ostringstream message;
-  message << "sim_mocap would take " << count << " measurements (" << obstacles
-          << " obstacle(s) at " << rate << " Hz from start_time " << start_time
-          << " s to the run's end at " << run.duration << " s), more than limits.max_measurements ("
-          << run.limits.max_measurements
+  message << "sim_mocap would take ";
+  if (std::isfinite(count))
+    message << count;
+  else
+    message << "unboundedly many";
+  message << " measurements (" << obstacles << " obstacle(s) at " << rate << " Hz from start_time "
+          << start_time << " s to the run's end at " << run.duration
+          << " s), more than limits.max_measurements (" << run.limits.max_measurements
           << "): lower the rate, start later, shorten clock.max_duration or raise the limit";
   throw ConfigurationError(message.str());
 }

@@ -269,7 +269,10 @@ TEST(SimMocap, RefusesARunWithMoreMeasurementsThanItsLimit) {
   EXPECT_EQ(refusal(&world, {{"rate", 100.0}}, run), "");
   const std::string fast = refusal(&world, {{"rate", 1e308}}, run);
   EXPECT_NE(fast.find("more than limits.max_measurements (10000000)"), std::string::npos) << fast;
-  EXPECT_NE(fast.find("5 obstacle(s) at 1e+308 Hz"), std::string::npos) << fast;
+  EXPECT_NE(fast.find("unboundedly many measurements (5 obstacle(s) at 1e+308 Hz"),
+            std::string::npos)
+      << fast;
+  EXPECT_NE(refusal(&world, {{"rate", 1e7}}, run).find("3e+09 measurements"), std::string::npos);
   const std::string early = refusal(&world, {{"start_time", -1e308}}, run);
   EXPECT_NE(early.find("more than limits.max_measurements"), std::string::npos) << early;
   // 5 obstacles x (60 s x 100 Hz + 1) = 30005 measurements: the limit is exact.
