@@ -1,5 +1,10 @@
-# plugins/planners/common: header-only helpers shared by the built-in planners' benchmarks (SDK
-# and Google Benchmark only).
+# plugins/planners/common: what the built-in planners share, with its include root here (never
+# plugins/planners, which would put every planner's folder on its users' path):
+#   spline/               foresight_planner_spline, the B-spline maths of mader, rmader and ego
+#   replan_benchmark.hpp  foresight_planner_common, the problems every planner benchmark times
+#                         (header only: the SDK and Google Benchmark)
+add_subdirectory(spline)
+
 add_library(foresight_planner_common INTERFACE)
-target_include_directories(foresight_planner_common INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/..")
+target_include_directories(foresight_planner_common INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(foresight_planner_common INTERFACE Foresight::sdk)

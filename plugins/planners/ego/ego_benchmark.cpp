@@ -7,8 +7,8 @@
 //   ./build/bench/ego_benchmark --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
-#include "common/replan_benchmark.hpp"
 #include "core/ego_replanner.hpp"
+#include "replan_benchmark.hpp"
 
 namespace foresight::ego {
 namespace {

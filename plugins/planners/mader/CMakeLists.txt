@@ -1,13 +1,13 @@
 # plugins/planners/mader: MADER and RMADER in one plugin library (plugins `mader` and `rmader`).
-#   core/spline        clamped uniform cubic B-splines, MINVO/Bezier/B-spline bases, time allocation
 #   core/separation    separating planes between point sets, obstacle and agent hulls per interval
 #   core/problem       SplineProblem: one replan as the search and the optimisers see it (header)
 #   core/search        the "octopus" initial-guess search
 #   core/optimization  the optimiser backends (fixed_planes, nlopt_joint)
 #   core/replan        one replan from the host's problem to a candidate; the parameter schema
-# Each core folder is a static library depending only on the folders above it and the SDK; the
-# planner classes (this folder) depend on all of them.
-add_subdirectory(core/spline)
+# Each core folder is a static library depending only on the folders above it, the SDK and the
+# planners' common B-spline library (plugins/planners/common/spline: clamped uniform cubic
+# B-splines, MINVO/Bezier/B-spline bases, time allocation); the planner classes (this folder)
+# depend on all of them.
 add_subdirectory(core/separation)
 add_subdirectory(core/problem)
 add_subdirectory(core/search)

@@ -6,8 +6,8 @@
 //   ./build/bench/mader_benchmark --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
-#include "common/replan_benchmark.hpp"
 #include "replan/replanner.hpp"
+#include "replan_benchmark.hpp"
 
 namespace foresight::mader {
 namespace {

@@ -44,7 +44,7 @@ void attach_bodies(const Surroundings& surroundings, SplineCost& cost) {
 
 /// The cost of a plan with segments of delta_t from t0 towards the target, with the bodies at
 /// the times of its clearance samples.
-SplineCost spline_cost(const mader::SplineBasis& basis, double delta_t, double t0,
+SplineCost spline_cost(const planners::SplineBasis& basis, double delta_t, double t0,
                        const Vec3& target, const Surroundings& surroundings,
                        const EgoOptions& options) {
   SplineCost cost;
@@ -76,7 +76,7 @@ AstarRebound astar_rebound(const PlanningProblem& problem, const Surroundings& s
 /// q_0, q_1, q_2 from the start state at this delta_t.
 void set_start_points(const TrajectoryPoint& from, double delta_t, ControlPoints& q) {
   const auto start =
-      mader::initial_control_points(from.position, from.velocity, from.acceleration, delta_t);
+      planners::initial_control_points(from.position, from.velocity, from.acceleration, delta_t);
   for (int i = 0; i < 3; ++i) q.col(i) = start[static_cast<std::size_t>(i)];
 }
 
@@ -99,9 +99,9 @@ std::string input_problem(const PlanningProblem& problem) {
 
 }  // namespace
 
-const mader::SplineBasis& EgoReplanner::basis_for(int segments) {
+const planners::SplineBasis& EgoReplanner::basis_for(int segments) {
   auto it = bases_.find(segments);
-  if (it == bases_.end()) it = bases_.emplace(segments, mader::SplineBasis(segments)).first;
+  if (it == bases_.end()) it = bases_.emplace(segments, planners::SplineBasis(segments)).first;
   return it->second;
 }
 
@@ -134,7 +134,7 @@ PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& de
   surroundings.add_agents(problem.others, options_.swarm_clearance);
   surroundings.add_boxes(problem.static_boxes, options_.obstacle_clearance);
 
-  const mader::SplineBasis& basis = basis_for(segments);
+  const planners::SplineBasis& basis = basis_for(segments);
   ControlPoints q = initial_guess(from, target, segments, duration / segments);
 
   const SolverSettings settings{options_.max_iterations, options_.lbfgs_memory,
@@ -173,7 +173,7 @@ PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& de
       if (!ratios.within(options_.feasibility_tolerance)) break;
 
       const auto check_start = Clock::now();
-      const Trajectory candidate = mader::to_trajectory(q, basis, t0, delta_t);
+      const Trajectory candidate = planners::to_trajectory(q, basis, t0, delta_t);
       const std::optional<std::string> collision =
           first_collision(candidate, surroundings, options_.check_step);
       check_seconds += seconds_since(check_start);

@@ -47,10 +47,10 @@ class EgoReplanner {
                       const std::vector<SharedTrajectory>& arrived) const;
 
  private:
-  const mader::SplineBasis& basis_for(int segments);
+  const planners::SplineBasis& basis_for(int segments);
 
   EgoOptions options_;
-  std::map<int, mader::SplineBasis> bases_;  // by segment count: built once, reused every replan
+  std::map<int, planners::SplineBasis> bases_;  // by segment count: built once, reused every replan
 };
 
 }  // namespace foresight::ego

@@ -29,10 +29,10 @@ Eigen::Matrix<double, 3, 6> quintic_to_rest(const TrajectoryPoint& start, const 
 ControlPoints initial_guess(const TrajectoryPoint& start, const Vec3& target, int segments,
                             double delta_t) {
   const Eigen::Matrix<double, 3, 6> quintic = quintic_to_rest(start, target, segments * delta_t);
-  const std::vector<double> knots = mader::detail::clamped_uniform_knots(3, segments);
+  const std::vector<double> knots = planners::detail::clamped_uniform_knots(3, segments);
   ControlPoints q(3, segments + 3);
   const auto fixed =
-      mader::initial_control_points(start.position, start.velocity, start.acceleration, delta_t);
+      planners::initial_control_points(start.position, start.velocity, start.acceleration, delta_t);
   for (int i = 0; i < 3; ++i) q.col(i) = fixed[static_cast<std::size_t>(i)];
   for (Eigen::Index i = 3; i < q.cols() - 3; ++i) {
     const auto k = static_cast<std::size_t>(i);

@@ -46,7 +46,7 @@ TEST(InitialGuess, StartsInTheStartStateAndEndsAtRestOnTheTarget) {
   const int segments = 8;
   const double dt = 0.2;
   const ControlPoints q = initial_guess(start, target, segments, dt);
-  const Trajectory t = mader::to_trajectory(q, mader::SplineBasis(segments), 0.0, dt);
+  const Trajectory t = planners::to_trajectory(q, planners::SplineBasis(segments), 0.0, dt);
   EXPECT_TRUE(t.position(0.0).isApprox(start.position));
   EXPECT_TRUE(t.derivative(0.0, 1).isApprox(start.velocity));
   EXPECT_TRUE(t.derivative(0.0, 2).isApprox(start.acceleration));

@@ -44,7 +44,7 @@ class QuadraticSolve : public ::testing::TestWithParam<EndCondition> {
     return Eigen::Map<const Eigen::VectorXd>(free.data(), free.size());
   }
 
-  mader::SplineBasis basis_;
+  planners::SplineBasis basis_;
   SplineCost cost_;
   CostWeights weights_;
   ControlPoints q_;

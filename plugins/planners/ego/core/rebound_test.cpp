@@ -38,7 +38,7 @@ class ReboundTest : public ::testing::Test {
     }
   }
 
-  mader::SplineBasis basis_;
+  planners::SplineBasis basis_;
   SplineCost cost_;
   ControlPoints q_;
 };

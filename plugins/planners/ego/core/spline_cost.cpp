@@ -6,7 +6,7 @@
 namespace foresight::ego {
 namespace {
 
-using mader::Basis;
+using planners::Basis;
 
 /// (|x| - limit)^2 summed over the entries above the limit; adds d/dx to *gradient.
 template <typename Matrix>
@@ -135,7 +135,7 @@ LimitRatios limit_ratios(const SplineCost& cost, const ControlPoints& q) {
   return {speed / cost.max_vel, acceleration / cost.max_acc};
 }
 
-std::vector<ClearanceSample> clearance_samples(const mader::SplineBasis& basis, int per_segment,
+std::vector<ClearanceSample> clearance_samples(const planners::SplineBasis& basis, int per_segment,
                                                double t_start, double delta_t) {
   std::vector<ClearanceSample> samples;
   samples.reserve(static_cast<std::size_t>(basis.num_pol() * per_segment));

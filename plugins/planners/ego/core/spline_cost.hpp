@@ -1,7 +1,8 @@
 // SplineCost: EGO's cost of the control points of one plan, term by term, with analytic gradients.
 //
-// The plan is a clamped uniform cubic B-spline (mader's SplineBasis: one library for the B-spline
-// maths of every planner) with segments of delta_t seconds from the replan's start time. Clamped,
+// The plan is a clamped uniform cubic B-spline (SplineBasis, plugins/planners/common/spline: one
+// library for the B-spline maths of every planner) with segments of delta_t seconds from the
+// replan's start time. Clamped,
 // its first three control points encode the start state and its last three coincide, so it ends
 // at rest where the host needs every committed trajectory to end. Terms (EGO-Swarm's, section 1.4
 // of the reference notes):
@@ -34,7 +35,7 @@
 
 namespace foresight::ego {
 
-using ControlPoints = mader::ControlPoints;
+using ControlPoints = planners::ControlPoints;
 
 /// One instant of the plan at which clearance is penalised: position = W_segment * weights.
 struct ClearanceSample {
@@ -46,7 +47,7 @@ struct ClearanceSample {
 };
 
 struct SplineCost {
-  const mader::SplineBasis* basis = nullptr;
+  const planners::SplineBasis* basis = nullptr;
   double delta_t = 0.1;
   double max_vel = 2.0;
   double max_acc = 3.0;
@@ -81,7 +82,7 @@ LimitRatios limit_ratios(const SplineCost& cost, const ControlPoints& q);
 
 /// The samples of segment j at u = (k + 1) / per_segment, k = 0 .. per_segment - 1, at times
 /// t_start + (j + u) delta_t, without bodies (first_target = end_target = 0).
-std::vector<ClearanceSample> clearance_samples(const mader::SplineBasis& basis, int per_segment,
+std::vector<ClearanceSample> clearance_samples(const planners::SplineBasis& basis, int per_segment,
                                                double t_start, double delta_t);
 
 }  // namespace foresight::ego

@@ -63,7 +63,7 @@ class SplineCostTest : public ::testing::Test {
     }
   }
 
-  mader::SplineBasis basis_;
+  planners::SplineBasis basis_;
   SplineCost cost_;
   ControlPoints q_;
 };
@@ -110,7 +110,7 @@ TEST_F(SplineCostTest, StretchingTheDurationByTheLimitRatioBringsItToOne) {
 }
 
 TEST(MinimiseFreePoints, ReturnsToTheZeroCostPolygonAndKeepsTheFixedPoints) {
-  const mader::SplineBasis basis(5);
+  const planners::SplineBasis basis(5);
   SplineCost cost;
   cost.basis = &basis;
   cost.delta_t = 0.3;
@@ -132,7 +132,7 @@ TEST(MinimiseFreePoints, ReturnsToTheZeroCostPolygonAndKeepsTheFixedPoints) {
 }
 
 TEST(MinimiseFreePoints, AFixedEndStaysWhereItIs) {
-  const mader::SplineBasis basis(5);
+  const planners::SplineBasis basis(5);
   SplineCost cost;
   cost.basis = &basis;
   cost.delta_t = 0.3;

@@ -131,7 +131,7 @@ TEST(NloptJoint, FreeSpaceReachesTheGoalNearTheClosedFormMinimum) {
     const SplineModel model(scenario.problem);
     const Eigen::VectorXd x = model.cost_hessian().ldlt().solve(-model.cost_linear());
     EXPECT_NEAR(result.cost, model.cost(x), 1e-4 * model.cost(x)) << "num_pol " << num_pol;
-    const ControlPoints& q = result.solution.control_points;
+    const planners::ControlPoints& q = result.solution.control_points;
     EXPECT_LT((q.col(q.cols() - 1) - scenario.problem.goal).norm(), kGoalTolerance)
         << "num_pol " << num_pol;
     EXPECT_LE(check_contract(scenario.problem, result.solution).violation, 1e-6);

@@ -25,7 +25,7 @@ inline constexpr double kGoalTolerance = 0.05;
 
 /// A problem with the basis it points to.
 struct Scenario {
-  std::unique_ptr<SplineBasis> basis;
+  std::unique_ptr<planners::SplineBasis> basis;
   SplineProblem problem;
   SplineSolution guess;
   std::uint64_t seed = 0;
@@ -60,15 +60,15 @@ inline Eigen::Matrix3Xd swept_box(const Vec3& a, const Vec3& b, double half_side
 
 /// The own position vertices of collision interval c (segment c with one piece a segment).
 inline Eigen::Matrix<double, 3, 4> own_vertices(const SplineProblem& problem,
-                                                const ControlPoints& points, int c) {
-  const SplineBasis& basis = *problem.basis;
+                                                const planners::ControlPoints& points, int c) {
+  const planners::SplineBasis& basis = *problem.basis;
   return points.middleCols<4>(basis.segment_of_piece(c)) *
          basis.piece_vertices(c, problem.hull_basis);
 }
 
 /// The guess's planes (Separator, max-margin) if every pair is separable, else nullopt.
 inline std::optional<PlaneSet> separating_planes(const SplineProblem& problem,
-                                                 const ControlPoints& points) {
+                                                 const planners::ControlPoints& points) {
   Separator separator;
   PlaneSet planes(problem.obstacles.size());
   for (std::size_t o = 0; o < problem.obstacles.size(); ++o) {
@@ -83,12 +83,12 @@ inline std::optional<PlaneSet> separating_planes(const SplineProblem& problem,
 }
 
 /// Control points for the start state with the free points q_3 .. q_{N-2} given.
-inline ControlPoints with_free_points(const SplineProblem& problem,
-                                      const std::vector<Vec3>& free_points) {
+inline planners::ControlPoints with_free_points(const SplineProblem& problem,
+                                                const std::vector<Vec3>& free_points) {
   const int num_pol = problem.basis->num_pol();
-  ControlPoints points(3, num_pol + 3);
+  planners::ControlPoints points(3, num_pol + 3);
   const auto initial =
-      initial_control_points(problem.p0, problem.v0, problem.a0, problem.grid.delta_t);
+      planners::initial_control_points(problem.p0, problem.v0, problem.a0, problem.grid.delta_t);
   for (int i = 0; i < 3; ++i) points.col(i) = initial[static_cast<std::size_t>(i)];
   for (std::size_t b = 0; b < free_points.size(); ++b) {
     points.col(3 + static_cast<Eigen::Index>(b)) = free_points[b];
@@ -99,11 +99,11 @@ inline ControlPoints with_free_points(const SplineProblem& problem,
 }
 
 /// A guess bent sideways or up by `offset` in its middle, ending at the goal.
-inline ControlPoints bent_guess(const SplineProblem& problem, const Vec3& offset) {
+inline planners::ControlPoints bent_guess(const SplineProblem& problem, const Vec3& offset) {
   const int free = problem.basis->num_pol() - 2;
   std::vector<Vec3> points;
   const Vec3 start =
-      initial_control_points(problem.p0, problem.v0, problem.a0, problem.grid.delta_t)[2];
+      planners::initial_control_points(problem.p0, problem.v0, problem.a0, problem.grid.delta_t)[2];
   for (int b = 0; b < free; ++b) {
     const double s = static_cast<double>(b + 1) / free;
     const double bend = b + 1 == free ? 0.0 : 1.0;
@@ -126,15 +126,15 @@ struct ContractCheck {
 
 inline ContractCheck check_contract(const SplineProblem& problem, const SplineSolution& solution) {
   ContractCheck check;
-  const SplineBasis& basis = *problem.basis;
-  const ControlPoints& q = solution.control_points;
+  const planners::SplineBasis& basis = *problem.basis;
+  const planners::ControlPoints& q = solution.control_points;
   const int num_pol = basis.num_pol();
   const double dt = problem.grid.delta_t;
   if (q.cols() != num_pol + 3) {
     check.add(1e300, "control point count");
     return check;
   }
-  const auto initial = initial_control_points(problem.p0, problem.v0, problem.a0, dt);
+  const auto initial = planners::initial_control_points(problem.p0, problem.v0, problem.a0, dt);
   for (int i = 0; i < 3; ++i) {
     check.add((q.col(i) - initial[static_cast<std::size_t>(i)]).norm(), "start state");
   }
@@ -192,7 +192,7 @@ inline Scenario crossing_scenario(const ScenarioOptions& options, std::uint64_t 
   for (std::uint64_t attempt = 0;; ++attempt) {
     Scenario scenario;
     scenario.seed = seed + 7919 * attempt;
-    scenario.basis = std::make_unique<SplineBasis>(options.num_pol, options.pieces);
+    scenario.basis = std::make_unique<planners::SplineBasis>(options.num_pol, options.pieces);
     SplineProblem& problem = scenario.problem;
     problem.basis = scenario.basis.get();
     const double delta_t = options.duration / options.num_pol;

@@ -79,12 +79,12 @@ double Violation::max() const { return std::max({planes, sphere, bounds, kinemat
 
 SplineModel::SplineModel(const SplineProblem& problem) : problem_(&problem) {
   check_problem(problem);
-  const SplineBasis& basis = *problem.basis;
+  const planners::SplineBasis& basis = *problem.basis;
   num_segments_ = basis.num_pol();
   num_intervals_ = basis.num_pieces();
   num_free_points_ = num_segments_ - 2;
   const double dt = problem.grid.delta_t;
-  const auto initial = initial_control_points(problem.p0, problem.v0, problem.a0, dt);
+  const auto initial = planners::initial_control_points(problem.p0, problem.v0, problem.a0, dt);
   fixed_points_.assign(initial.begin(), initial.end());
 
   const int n = num_variables();
@@ -207,7 +207,7 @@ void SplineModel::add_box_rows(const AffinePoint& point, const Vec3& limit,
   }
 }
 
-Eigen::VectorXd SplineModel::free_variables(const ControlPoints& control_points) const {
+Eigen::VectorXd SplineModel::free_variables(const planners::ControlPoints& control_points) const {
   if (control_points.cols() != num_segments_ + 3) {
     throw std::invalid_argument(
         "SplineModel: " + std::to_string(control_points.cols()) +
@@ -218,8 +218,8 @@ Eigen::VectorXd SplineModel::free_variables(const ControlPoints& control_points)
   return x;
 }
 
-ControlPoints SplineModel::control_points(const Eigen::VectorXd& x) const {
-  ControlPoints points(3, num_segments_ + 3);
+planners::ControlPoints SplineModel::control_points(const Eigen::VectorXd& x) const {
+  planners::ControlPoints points(3, num_segments_ + 3);
   for (int i = 0; i < 3; ++i) points.col(i) = fixed_points_[static_cast<std::size_t>(i)];
   for (int b = 0; b < num_free_points_; ++b) points.col(3 + b) = x.segment<3>(3 * b);
   points.col(num_segments_ + 1) = points.col(num_segments_);

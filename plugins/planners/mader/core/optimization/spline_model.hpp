@@ -70,9 +70,9 @@ class SplineModel {
   int num_variables() const { return 3 * num_free_points_; }
 
   /// x from all control points (throws std::invalid_argument if their count is wrong).
-  Eigen::VectorXd free_variables(const ControlPoints& control_points) const;
+  Eigen::VectorXd free_variables(const planners::ControlPoints& control_points) const;
   /// All num_pol + 3 control points for x.
-  ControlPoints control_points(const Eigen::VectorXd& x) const;
+  planners::ControlPoints control_points(const Eigen::VectorXd& x) const;
 
   const Eigen::MatrixXd& cost_hessian() const { return hessian_; }
   const Eigen::VectorXd& cost_linear() const { return linear_; }

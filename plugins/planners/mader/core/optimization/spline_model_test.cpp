@@ -37,9 +37,9 @@ PlaneSet random_planes(const SplineProblem& problem, std::mt19937_64& random) {
 
 // The cost written out independently: the jerk of the exact piecewise polynomial (to_trajectory),
 // times delta_t^3 as MADER leaves the factor out, plus the terminal term.
-double trajectory_cost(const SplineProblem& problem, const ControlPoints& points) {
+double trajectory_cost(const SplineProblem& problem, const planners::ControlPoints& points) {
   const double dt = problem.grid.delta_t;
-  const Trajectory trajectory = to_trajectory(points, *problem.basis, 0.0, dt);
+  const Trajectory trajectory = planners::to_trajectory(points, *problem.basis, 0.0, dt);
   double cost = 0.0;
   for (int j = 0; j < problem.basis->num_pol(); ++j) {
     cost += (trajectory.derivative((j + 0.5) * dt, 3) * dt * dt * dt).squaredNorm();
@@ -53,7 +53,7 @@ TEST(SplineModel, FreeVariablesRoundTripThroughTheControlPoints) {
     const Scenario scenario = scenario_for(num_pol, 1, 11);
     const SplineModel model(scenario.problem);
     EXPECT_EQ(model.num_variables(), 3 * (num_pol - 2));
-    const ControlPoints& points = scenario.guess.control_points;
+    const planners::ControlPoints& points = scenario.guess.control_points;
     EXPECT_TRUE(model.control_points(model.free_variables(points)).isApprox(points, 1e-15))
         << "num_pol " << num_pol;
   }
@@ -135,7 +135,7 @@ TEST(SplineModel, SphereConstraintsAndGradients) {
     const Scenario scenario = scenario_for(4, 0, 2, pieces);
     const SplineModel model(scenario.problem);
     const Eigen::VectorXd x = random_x(model, scenario, 2.0, random);
-    const ControlPoints points = model.control_points(x);
+    const planners::ControlPoints points = model.control_points(x);
     const double radius = scenario.problem.sphere_radius;
     const double h = 1e-5;
     for (int j = 0; j < model.num_intervals(); ++j) {
@@ -164,7 +164,7 @@ TEST(SplineModel, PlaneRowsAreThePlaneValuesInMetres) {
     const PlaneSet planes = random_planes(scenario.problem, random);
     const LinearRows rows = model.plane_rows(planes);
     const Eigen::VectorXd x = random_x(model, scenario, 1.0, random);
-    const ControlPoints points = model.control_points(x);
+    const planners::ControlPoints points = model.control_points(x);
     const Eigen::VectorXd values = rows.G * x - rows.h;
     Eigen::Index r = 0;
     for (std::size_t o = 0; o < planes.size(); ++o) {
@@ -227,7 +227,7 @@ TEST(SplineModel, RejectsMalformedProblems) {
   rejects(problem, "a zero jerk limit");
 
   const SplineModel model(scenario.problem);
-  EXPECT_THROW(model.free_variables(ControlPoints::Zero(3, 6)), std::invalid_argument);
+  EXPECT_THROW(model.free_variables(planners::ControlPoints::Zero(3, 6)), std::invalid_argument);
   EXPECT_THROW(model.plane_rows(PlaneSet{}), std::invalid_argument);
 }
 

@@ -40,8 +40,8 @@ struct KinematicLimits {
 };
 
 struct SplineProblem {
-  const SplineBasis* basis = nullptr;
-  Basis hull_basis = Basis::minvo;
+  const planners::SplineBasis* basis = nullptr;
+  planners::Basis hull_basis = planners::Basis::minvo;
   IntervalGrid grid;  ///< t_start = the start point A's time, delta_t, intervals = num_pol
   Vec3 p0 = Vec3::Zero();
   Vec3 v0 = Vec3::Zero();
@@ -67,7 +67,7 @@ using PlaneSet = std::vector<std::vector<Plane>>;
 /// A candidate solution: all num_pol + 3 control points and, when it is collision-free, the
 /// planes that show it.
 struct SplineSolution {
-  ControlPoints control_points;
+  planners::ControlPoints control_points;
   PlaneSet planes;
   bool collision_free = false;  ///< every (obstacle, interval) pair has a separating plane
   bool reached_goal = false;    ///< the last control point is within the search's goal tolerance

@@ -188,7 +188,7 @@ MaderOptions mader_options(const Params& params) {
   o.limits.j_max = as_vec3(params.real_list("j_max"));
   o.num_pol = static_cast<int>(params.integer("num_pol"));
   o.separation_pieces = static_cast<int>(params.integer("separation_pieces"));
-  o.basis = basis_from_string(params.text("basis"));
+  o.basis = planners::basis_from_string(params.text("basis"));
   o.planning_radius = params.real("planning_radius");
   o.terminal_weight = params.real("weight");
   o.factor_alpha = params.real("factor_alpha");

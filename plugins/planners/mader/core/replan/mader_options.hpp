@@ -23,7 +23,7 @@ struct MaderOptions {
   int num_pol = 4;
   /// Collision intervals per segment (spline_problem.hpp): 1 is MADER's one plane per segment.
   int separation_pieces = 1;
-  Basis basis = Basis::minvo;
+  planners::Basis basis = planners::Basis::minvo;
   double planning_radius = 4.0;  ///< R_a: the plan stays in this sphere around its start A
   double terminal_weight = 1000.0;
   double factor_alpha = 1.5;  ///< A is this many expected latencies ahead of now

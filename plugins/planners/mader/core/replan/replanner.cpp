@@ -117,8 +117,8 @@ std::optional<double> Replanner::interval_length(const TrajectoryPoint& a, const
                             ? options_.factor_alloc_close
                             : options_.factor_alloc;
   const double total =
-      factor * min_time_double_integrator(a.position, a.velocity, sub_goal, options_.limits.v_max,
-                                          options_.limits.a_max);
+      factor * planners::min_time_double_integrator(a.position, a.velocity, sub_goal,
+                                                    options_.limits.v_max, options_.limits.a_max);
   double delta_t = std::max(total / options_.num_pol, kMinimumDeltaT);
   // The second B-spline velocity control point is v0 + a0 delta_t / 2; it must respect v_max.
   for (int axis = 0; axis < 3; ++axis) {
@@ -335,8 +335,8 @@ PlanResult Replanner::attempt(const PlanningProblem& problem,
   }
 
   const Stopwatch check_time;
-  Trajectory trajectory = to_trajectory(solution->control_points, basis_,
-                                        spline_problem_.grid.t_start, spline_problem_.grid.delta_t);
+  Trajectory trajectory = planners::to_trajectory(
+      solution->control_points, basis_, spline_problem_.grid.t_start, spline_problem_.grid.delta_t);
   const std::string problem_found = check(trajectory, obstacles, problem.radius);
   result.stats.phases.push_back({"check", check_time.seconds()});
   if (!problem_found.empty()) {

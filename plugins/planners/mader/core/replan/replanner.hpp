@@ -78,7 +78,7 @@ class Replanner {
  private:
   struct Candidate {
     IntervalGrid grid;
-    ControlPoints control_points;
+    planners::ControlPoints control_points;
   };
 
   PlanResult keep_committed(const PlanningProblem& problem, double t_a);
@@ -104,7 +104,7 @@ class Replanner {
   MaderOptions options_;
   std::uint64_t seed_;
   std::uint64_t replans_ = 0;
-  SplineBasis basis_;
+  planners::SplineBasis basis_;
   OctopusSearch search_;
   std::unique_ptr<Optimizer> optimizer_;
   Separator separator_;

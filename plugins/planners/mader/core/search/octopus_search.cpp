@@ -110,7 +110,8 @@ void validate(const SplineProblem& p) {
   require(p.basis != nullptr, "problem.basis is null");
   const int num_pol = p.basis->num_pol();
   const int hull_basis = static_cast<int>(p.hull_basis);
-  require(hull_basis >= 0 && hull_basis < kBasisCount, "problem.hull_basis is not a basis");
+  require(hull_basis >= 0 && hull_basis < planners::kBasisCount,
+          "problem.hull_basis is not a basis");
   if (p.grid.intervals != num_pol) {
     fail("problem.grid.intervals is " + std::to_string(p.grid.intervals) + ", num_pol is " +
          std::to_string(num_pol));
@@ -206,16 +207,16 @@ struct OctopusSearch::Workspace {
   Outcome expand_last(std::int32_t node, const detail::VelocityWindow& window,
                       const OctopusOptions& options, const Deadline& deadline, SearchStats& stats);
   bool complete_path_feasible(std::int32_t node, const Vec3& q_last);
-  ControlPoints control_points_of(std::int32_t node) const;
+  planners::ControlPoints control_points_of(std::int32_t node) const;
 };
 
 void OctopusSearch::Workspace::prepare(const SplineProblem& p, const OctopusOptions& options,
                                        std::uint64_t seed) {
   problem = &p;
-  const SplineBasis& basis = *p.basis;
+  const planners::SplineBasis& basis = *p.basis;
   const double dt = p.grid.delta_t;
   knots = {basis.num_pol(), dt};
-  shrink = p.hull_basis == Basis::minvo ? options.alpha_shrink : 1.0;
+  shrink = p.hull_basis == planners::Basis::minvo ? options.alpha_shrink : 1.0;
   bias = options.bias;
 
   segment_maps.resize(static_cast<std::size_t>(num_pol()));
@@ -256,7 +257,7 @@ void OctopusSearch::Workspace::prepare(const SplineProblem& p, const OctopusOpti
 
 void OctopusSearch::Workspace::add_fixed_control_points() {
   const SplineProblem& p = *problem;
-  const std::array<Vec3, 3> q = initial_control_points(p.p0, p.v0, p.a0, p.grid.delta_t);
+  const std::array<Vec3, 3> q = planners::initial_control_points(p.p0, p.v0, p.a0, p.grid.delta_t);
   const Vec3 v0 = 3.0 * (q[1] - q[0]) / knots.position_span(0);
   const Vec3 v1 = 3.0 * (q[2] - q[1]) / knots.position_span(1);
   for (int i = 0; i <= kRootIndex; ++i) {
@@ -376,7 +377,7 @@ bool OctopusSearch::Workspace::within_limits(int segment, const Window4& window)
 }
 
 bool OctopusSearch::Workspace::separable(int segment, const Window4& window) {
-  const SplineBasis& basis = *problem->basis;
+  const planners::SplineBasis& basis = *problem->basis;
   const auto pieces = static_cast<std::size_t>(basis.num_pieces());
   const int per_segment = basis.pieces_per_segment();
   for (int piece = segment * per_segment; piece < (segment + 1) * per_segment; ++piece) {
@@ -541,8 +542,8 @@ void OctopusSearch::Workspace::search(const OctopusOptions& options, const Deadl
   }
 }
 
-ControlPoints OctopusSearch::Workspace::control_points_of(std::int32_t node) const {
-  ControlPoints q(3, num_pol() + 3);
+planners::ControlPoints OctopusSearch::Workspace::control_points_of(std::int32_t node) const {
+  planners::ControlPoints q(3, num_pol() + 3);
   const int last = nodes[static_cast<std::size_t>(node)].index;
   for (int column = last; column >= 0; --column) {
     q.col(column) = nodes[static_cast<std::size_t>(node)].q;
@@ -563,7 +564,7 @@ std::optional<SplineSolution> OctopusSearch::Workspace::solution(const OctopusOp
   if (!complete) return result;
 
   // Every pair passed the search's test; the Separator now gives each its plane.
-  const SplineBasis& basis = *problem->basis;
+  const planners::SplineBasis& basis = *problem->basis;
   result.planes.assign(problem->obstacles.size(),
                        std::vector<Plane>(static_cast<std::size_t>(basis.num_pieces())));
   for (int piece = 0; piece < basis.num_pieces(); ++piece) {

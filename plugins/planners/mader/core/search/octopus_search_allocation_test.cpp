@@ -42,7 +42,7 @@ Eigen::Matrix3Xd box_corners(const Vec3& centre, const Vec3& half) {
 }
 
 TEST(Allocation, AWarmSearchAllocatesOnlyItsSolution) {
-  const SplineBasis basis(5);
+  const planners::SplineBasis basis(5);
   SplineProblem problem;
   problem.basis = &basis;
   problem.goal = Vec3(3.5, 0.0, 0.0);

@@ -25,11 +25,12 @@ constexpr double kTolerance = OctopusSearch::kLimitTolerance;
 /// One replan: a basis of its own, limits of a small quadrotor, delta_t from MADER's time
 /// allocation (the time-optimal double integrator to the goal, times `factor_alloc`).
 struct Scenario {
-  std::shared_ptr<const SplineBasis> basis;
+  std::shared_ptr<const planners::SplineBasis> basis;
   SplineProblem problem;
 
-  Scenario(int num_pol, const Vec3& goal, double factor_alloc = 1.5, Basis hull = Basis::minvo)
-      : basis(std::make_shared<SplineBasis>(num_pol)) {
+  Scenario(int num_pol, const Vec3& goal, double factor_alloc = 1.5,
+           planners::Basis hull = planners::Basis::minvo)
+      : basis(std::make_shared<planners::SplineBasis>(num_pol)) {
     problem.basis = basis.get();
     problem.hull_basis = hull;
     problem.goal = goal;
@@ -45,8 +46,8 @@ struct Scenario {
     problem.v0 = v0;
     problem.a0 = a0;
     const double total =
-        factor_alloc * min_time_double_integrator(p0, v0, problem.goal, problem.limits.v_max,
-                                                  problem.limits.a_max);
+        factor_alloc * planners::min_time_double_integrator(
+                           p0, v0, problem.goal, problem.limits.v_max, problem.limits.a_max);
     problem.grid = {0.0, total / basis->num_pol(), basis->num_pol()};
   }
 };
@@ -61,7 +62,7 @@ IntervalHulls static_box(const Vec3& centre, const Vec3& half, int intervals) {
   return IntervalHulls(static_cast<std::size_t>(intervals), corners);
 }
 
-std::string describe(const ControlPoints& q) {
+std::string describe(const planners::ControlPoints& q) {
   std::ostringstream out;
   out << q.transpose();
   return out.str();
@@ -69,8 +70,8 @@ std::string describe(const ControlPoints& q) {
 
 /// Every segment within the limits (velocity vertices in the problem's hull basis, acceleration
 /// ends, jerk) and its position vertices within the sphere, all up to kLimitTolerance.
-void expect_feasible(const SplineProblem& p, const ControlPoints& q) {
-  const SplineBasis& basis = *p.basis;
+void expect_feasible(const SplineProblem& p, const planners::ControlPoints& q) {
+  const planners::SplineBasis& basis = *p.basis;
   const double dt = p.grid.delta_t;
   ASSERT_EQ(q.cols(), basis.num_control_points());
   for (int j = 0; j < basis.num_pol(); ++j) {
@@ -98,8 +99,9 @@ void expect_feasible(const SplineProblem& p, const ControlPoints& q) {
   }
 }
 
-void expect_starts_and_stops(const SplineProblem& p, const ControlPoints& q) {
-  const std::array<Vec3, 3> start = initial_control_points(p.p0, p.v0, p.a0, p.grid.delta_t);
+void expect_starts_and_stops(const SplineProblem& p, const planners::ControlPoints& q) {
+  const std::array<Vec3, 3> start =
+      planners::initial_control_points(p.p0, p.v0, p.a0, p.grid.delta_t);
   for (int k = 0; k < 3; ++k) EXPECT_EQ(q.col(k), start[static_cast<std::size_t>(k)]) << k;
   const Eigen::Index n = q.cols() - 1;
   EXPECT_EQ(q.col(n), q.col(n - 1));
@@ -127,9 +129,9 @@ void expect_planes_separate(const SplineProblem& p, const SplineSolution& s) {
 }
 
 /// The spline sampled densely stays out of every static box (inflated by nothing).
-void expect_clear_of_boxes(const SplineProblem& p, const ControlPoints& q,
+void expect_clear_of_boxes(const SplineProblem& p, const planners::ControlPoints& q,
                            const std::vector<std::pair<Vec3, Vec3>>& boxes) {
-  const Trajectory trajectory = to_trajectory(q, *p.basis, 0.0, p.grid.delta_t);
+  const Trajectory trajectory = planners::to_trajectory(q, *p.basis, 0.0, p.grid.delta_t);
   const double end = p.grid.delta_t * p.basis->num_pol();
   for (int k = 0; k <= 1000; ++k) {
     const double t = end * k / 1000.0;
@@ -164,7 +166,7 @@ TEST_P(FreeSpace, ReachesTheGoalWithinTheLimits) {
 
 INSTANTIATE_TEST_SUITE_P(NumPol, FreeSpace, ::testing::Values(3, 4, 5, 6));
 
-class HullBases : public ::testing::TestWithParam<Basis> {};
+class HullBases : public ::testing::TestWithParam<planners::Basis> {};
 
 TEST_P(HullBases, FeasibleInTheirOwnVertices) {
   Scenario scenario(4, Vec3(3.0, -1.0, 0.0), 1.5, GetParam());
@@ -178,7 +180,8 @@ TEST_P(HullBases, FeasibleInTheirOwnVertices) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Bases, HullBases,
-                         ::testing::Values(Basis::minvo, Basis::bezier, Basis::b_spline));
+                         ::testing::Values(planners::Basis::minvo, planners::Basis::bezier,
+                                           planners::Basis::b_spline));
 
 /// A wall of three static columns across the straight line from the start to the goal.
 Scenario wall_scenario(int num_pol, std::vector<std::pair<Vec3, Vec3>>& boxes) {
@@ -258,8 +261,8 @@ Scenario slab_scenario(std::vector<std::pair<Vec3, Vec3>>& boxes) {
 /// A floor 0.3 m below the start: the way under the slab is closed.
 Eigen::AlignedBox3d above_the_floor() { return {Vec3(-5.0, -5.0, -0.3), Vec3(5.0, 5.0, 3.0)}; }
 
-double lowest_point(const SplineProblem& p, const ControlPoints& q) {
-  const Trajectory trajectory = to_trajectory(q, *p.basis, 0.0, p.grid.delta_t);
+double lowest_point(const SplineProblem& p, const planners::ControlPoints& q) {
+  const Trajectory trajectory = planners::to_trajectory(q, *p.basis, 0.0, p.grid.delta_t);
   const double end = p.grid.delta_t * p.basis->num_pol();
   double lowest = std::numeric_limits<double>::infinity();
   for (int k = 0; k <= 1000; ++k)
@@ -406,12 +409,12 @@ TEST(Determinism, SeedsCanChangeTheGuess) {
   std::vector<std::pair<Vec3, Vec3>> boxes;
   const Scenario scenario = wall_scenario(4, boxes);
   OctopusSearch search({});
-  std::vector<ControlPoints> distinct;
+  std::vector<planners::ControlPoints> distinct;
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
     const auto s = search.run(scenario.problem, Deadline::never(), seed);
     ASSERT_TRUE(s.has_value()) << "seed " << seed;
     bool seen = false;
-    for (const ControlPoints& q : distinct) seen = seen || q == s->control_points;
+    for (const planners::ControlPoints& q : distinct) seen = seen || q == s->control_points;
     if (!seen) distinct.push_back(s->control_points);
   }
   EXPECT_GE(distinct.size(), 2u);

@@ -67,7 +67,7 @@ struct WindowCase {
   int i = 0;
   double dt = 0.4;
   KinematicLimits limits;
-  ControlPoints prefix;  // q_0 .. q_i
+  planners::ControlPoints prefix;  // q_0 .. q_i
 };
 
 WindowCase make_case(int num_pol, int i) {
@@ -78,8 +78,8 @@ WindowCase make_case(int num_pol, int i) {
   s.limits.a_max = Vec3(6.0, 5.0, 4.0);
   s.limits.j_max = Vec3(20.0, 15.0, 25.0);
   s.prefix.resize(3, i + 1);
-  const std::array<Vec3, 3> q =
-      initial_control_points(Vec3::Zero(), Vec3(1.0, -0.5, 0.3), Vec3(0.5, 1.0, -0.8), s.dt);
+  const std::array<Vec3, 3> q = planners::initial_control_points(Vec3::Zero(), Vec3(1.0, -0.5, 0.3),
+                                                                 Vec3(0.5, 1.0, -0.8), s.dt);
   for (int k = 0; k < 3; ++k) s.prefix.col(k) = q[static_cast<std::size_t>(k)];
   for (int k = 3; k <= i; ++k) s.prefix.col(k) = s.prefix.col(k - 1) + Vec3(0.5, 0.1, -0.05);
   return s;
@@ -87,10 +87,10 @@ WindowCase make_case(int num_pol, int i) {
 
 /// min over the window's constraints of (limit - |value|) / limit along `axis`, with v_i = v.
 double smallest_margin(const WindowCase& s, const Vec3& v, int axis) {
-  const SplineBasis basis(s.num_pol);
+  const planners::SplineBasis basis(s.num_pol);
   const ClampedKnots knots{s.num_pol, s.dt};
   const bool stop = s.i + 1 == knots.last_free_index();
-  ControlPoints q(3, s.num_pol + 3);
+  planners::ControlPoints q(3, s.num_pol + 3);
   q.leftCols(s.i + 1) = s.prefix;
   q.col(s.i + 1) = s.prefix.col(s.i) + knots.position_span(s.i) * v / 3.0;
   for (int k = s.i + 2; k < q.cols(); ++k) q.col(k) = stop ? q.col(s.i + 1) : q.col(k - 1);

@@ -43,7 +43,7 @@ Forecast crossing_forecast(int k, int n) {
 }
 
 struct Replan {
-  SplineBasis basis{kNumPol};
+  planners::SplineBasis basis{kNumPol};
   SplineProblem problem;
 
   explicit Replan(int obstacles) {
@@ -55,9 +55,9 @@ struct Replan {
     problem.limits.v_max = Vec3::Constant(10.0);
     problem.limits.a_max = Vec3::Constant(20.0);
     problem.limits.j_max = Vec3::Constant(30.0);
-    const double total =
-        kFactorAlloc * min_time_double_integrator(problem.p0, problem.v0, problem.goal,
-                                                  problem.limits.v_max, problem.limits.a_max);
+    const double total = kFactorAlloc * planners::min_time_double_integrator(
+                                            problem.p0, problem.v0, problem.goal,
+                                            problem.limits.v_max, problem.limits.a_max);
     problem.grid = {0.0, total / kNumPol, kNumPol};
     for (int k = 0; k < obstacles; ++k) {
       problem.obstacles.push_back(

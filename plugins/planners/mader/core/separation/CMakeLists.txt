@@ -1,16 +1,17 @@
 # core/separation: separating planes between point sets (GJK), and the obstacle and agent hulls
-# per planning interval. Depends on: spline (the MINVO and Bernstein bases).
+# per planning interval. Depends on: the planners' common spline library (the MINVO and Bernstein
+# bases).
 add_library(foresight_mader_separation STATIC separator.cpp interval_hulls.cpp)
 set_target_properties(foresight_mader_separation PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(foresight_mader_separation PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(foresight_mader_separation
   PUBLIC Foresight::sdk
-  PRIVATE foresight_mader_spline foresight_warnings)
+  PRIVATE foresight_planner_spline foresight_warnings)
 
 foresight_add_test(mader_separation_test
   SOURCES separator_test.cpp interval_hulls_test.cpp
-  LIBS foresight_mader_separation foresight_mader_spline)
+  LIBS foresight_mader_separation foresight_planner_spline)
 
 # The separator compiled again with Eigen's allocation guard on (and NDEBUG off, since the guard
 # is an eigen_assert), so the test can forbid heap allocation inside a call; the guard needs every

@@ -95,9 +95,9 @@ const Eigen::MatrixXd& inverse_enclosing_basis(int degree) {
   static const std::array<Eigen::MatrixXd, TrajectoryPiece::kCoefficients> inverses = [] {
     std::array<Eigen::MatrixXd, TrajectoryPiece::kCoefficients> result;
     for (int n = 0; n <= TrajectoryPiece::kMaxDegree; ++n) {
-      const Eigen::MatrixXd basis = n == 3   ? Eigen::MatrixXd(minvo_cubic())
-                                    : n == 2 ? Eigen::MatrixXd(minvo_quadratic())
-                                             : bernstein(n);
+      const Eigen::MatrixXd basis = n == 3   ? Eigen::MatrixXd(planners::minvo_cubic())
+                                    : n == 2 ? Eigen::MatrixXd(planners::minvo_quadratic())
+                                             : planners::bernstein(n);
       result[static_cast<std::size_t>(n)] = basis.inverse();
     }
     return result;

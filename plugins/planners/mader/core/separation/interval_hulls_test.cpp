@@ -256,8 +256,8 @@ TEST(AgentHulls, CubicPieceGivesItsFourMinvoVertices) {
   const IntervalHulls hulls =
       agent_hulls(shared(Trajectory({piece(0.0, 1.0, c)})), IntervalGrid{0.0, 1.0, 1}, 0.05);
   ASSERT_EQ(hulls[0].cols(), 32);
-  EXPECT_TRUE(decoded(hulls[0], minvo_cubic()).isApprox(c, 1e-12))
-      << decoded(hulls[0], minvo_cubic());
+  EXPECT_TRUE(decoded(hulls[0], planners::minvo_cubic()).isApprox(c, 1e-12))
+      << decoded(hulls[0], planners::minvo_cubic());
   EXPECT_TRUE(box_half_size(hulls[0]).isApprox(Vec3::Constant(0.2), 1e-12));
   const std::vector<Vec3> m = box_centres(hulls[0]);
   const double bezier = tetrahedron_volume(Vec3(0, 0, 0), Vec3(1.0 / 3.0, 0, 0),
@@ -277,7 +277,7 @@ TEST(AgentHulls, PartOfAPieceIsReparameterised) {
   ASSERT_EQ(hulls[0].cols(), 24);
   Eigen::Matrix3d expected = Eigen::Matrix3d::Zero();
   expected.row(0) << 0.25, 0.5, 0.25;
-  EXPECT_TRUE(decoded(hulls[0], minvo_quadratic()).isApprox(expected, 1e-12));
+  EXPECT_TRUE(decoded(hulls[0], planners::minvo_quadratic()).isApprox(expected, 1e-12));
 }
 
 // Degrees other than 2 and 3 use the Bernstein points: x = tau^4, y = tau on [0, 1] give

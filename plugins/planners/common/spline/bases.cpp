@@ -7,7 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace foresight::mader {
+namespace foresight::planners {
 namespace {
 
 constexpr const char* kBasisNames[kBasisCount] = {"MINVO", "BEZIER", "B_SPLINE"};
@@ -93,4 +93,4 @@ Eigen::MatrixXd bernstein(int degree) {
   return a;
 }
 
-}  // namespace foresight::mader
+}  // namespace foresight::planners

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace foresight::mader {
+namespace foresight::planners {
 namespace {
 
 using ::testing::HasSubstr;
@@ -135,4 +135,4 @@ TEST(Bases, AnUnknownNameListsTheChoices) {
 }
 
 }  // namespace
-}  // namespace foresight::mader
+}  // namespace foresight::planners

@@ -15,7 +15,7 @@
 
 #include "spline/clamped_bspline.hpp"
 
-namespace foresight::mader {
+namespace foresight::planners {
 namespace {
 
 constexpr int kDegree = 3;
@@ -168,4 +168,4 @@ Trajectory to_trajectory(const ControlPoints& control_points, const SplineBasis&
   return Trajectory(std::move(pieces));
 }
 
-}  // namespace foresight::mader
+}  // namespace foresight::planners

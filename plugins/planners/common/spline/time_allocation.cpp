@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace foresight::mader {
+namespace foresight::planners {
 namespace {
 
 /// Accelerate from v0 (<= v_max, possibly negative: moving away) to a peak, coast if the peak
@@ -74,4 +74,4 @@ double min_time_double_integrator(const Vec3& p0, const Vec3& v0, const Vec3& pf
   return time;
 }
 
-}  // namespace foresight::mader
+}  // namespace foresight::planners

@@ -9,7 +9,7 @@
 #include <string>
 #include <utility>
 
-namespace foresight::mader::detail {
+namespace foresight::planners::detail {
 namespace {
 
 using Polynomial = Eigen::VectorXd;  // ascending powers of u
@@ -71,4 +71,4 @@ Eigen::MatrixXd clamped_segment_basis(int degree, int num_segments, int segment)
   return basis;
 }
 
-}  // namespace foresight::mader::detail
+}  // namespace foresight::planners::detail

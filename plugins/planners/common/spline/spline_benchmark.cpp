@@ -6,7 +6,7 @@
 
 #include "spline/spline_basis.hpp"
 
-namespace foresight::mader {
+namespace foresight::planners {
 namespace {
 
 ControlPoints random_control_points(int count) {
@@ -59,6 +59,6 @@ void BM_SplineBasisConstruction(benchmark::State& state) {
 BENCHMARK(BM_SplineBasisConstruction)->Arg(4)->Arg(8);
 
 }  // namespace
-}  // namespace foresight::mader
+}  // namespace foresight::planners
 
 BENCHMARK_MAIN();

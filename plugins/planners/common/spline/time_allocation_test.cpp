@@ -6,7 +6,7 @@
 #include <random>
 #include <stdexcept>
 
-namespace foresight::mader {
+namespace foresight::planners {
 namespace {
 
 // Hand-derived cases (v_max, a_max in the comments' units): each names its profile.
@@ -154,4 +154,4 @@ TEST(MinTimeDoubleIntegrator, RejectsNonPositiveLimitsAndNonFiniteStates) {
 }
 
 }  // namespace
-}  // namespace foresight::mader
+}  // namespace foresight::planners

@@ -1,5 +1,6 @@
-// SplineBasis: everything MADER needs to know about a clamped uniform cubic B-spline with num_pol
-// segments, as constant matrices that act on a window of four control points.
+// SplineBasis: everything a B-spline planner (mader, rmader, ego) needs to know about a clamped
+// uniform cubic B-spline with num_pol segments, as constant matrices that act on a window of four
+// control points.
 //
 // Control points are the columns q_0 .. q_N of a 3 x (num_pol + 3) matrix (N = num_pol + 2).
 // Knots: t_start four times, t_start + k delta_t for k = 1 .. num_pol - 1, t_end four times.
@@ -28,7 +29,7 @@
 #include "foresight/trajectory.hpp"
 #include "spline/bases.hpp"
 
-namespace foresight::mader {
+namespace foresight::planners {
 
 using ControlPoints = Eigen::Matrix3Xd;
 
@@ -77,4 +78,4 @@ std::array<Vec3, 3> initial_control_points(const Vec3& p0, const Vec3& v0, const
 Trajectory to_trajectory(const ControlPoints& control_points, const SplineBasis& basis,
                          double t_start, double delta_t);
 
-}  // namespace foresight::mader
+}  // namespace foresight::planners

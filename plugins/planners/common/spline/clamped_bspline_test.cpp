@@ -6,7 +6,7 @@
 
 #include "spline/bspline_reference.hpp"
 
-namespace foresight::mader::detail {
+namespace foresight::planners::detail {
 namespace {
 
 Eigen::VectorXd powers(int degree, double u) {
@@ -87,4 +87,4 @@ TEST(ClampedBspline, RejectsASegmentOutOfRange) {
 }
 
 }  // namespace
-}  // namespace foresight::mader::detail
+}  // namespace foresight::planners::detail

@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-namespace foresight::mader::reference {
+namespace foresight::planners::reference {
 
 /// t_start four times, t_start + k delta_t for k = 1 .. num_pol - 1, t_end four times.
 inline std::vector<double> clamped_cubic_knots(int num_pol, double t_start, double delta_t) {
@@ -55,4 +55,4 @@ inline Eigen::Vector3d evaluate_bspline(const std::vector<double>& knots,
   return value;
 }
 
-}  // namespace foresight::mader::reference
+}  // namespace foresight::planners::reference

@@ -12,7 +12,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-namespace foresight::mader::detail {
+namespace foresight::planners::detail {
 
 /// The clamped uniform knot vector (num_segments + 2 degree + 1 knots); num_segments >= 1.
 std::vector<double> clamped_uniform_knots(int degree, int num_segments);
@@ -23,4 +23,4 @@ std::vector<double> clamped_uniform_knots(int degree, int num_segments);
 /// range.
 Eigen::MatrixXd clamped_segment_basis(int degree, int num_segments, int segment);
 
-}  // namespace foresight::mader::detail
+}  // namespace foresight::planners::detail

@@ -12,7 +12,7 @@
 #include "spline/bspline_reference.hpp"
 #include "spline/clamped_bspline.hpp"
 
-namespace foresight::mader {
+namespace foresight::planners {
 namespace {
 
 constexpr unsigned kSeed = 20240611;
@@ -385,4 +385,4 @@ TEST(SplineBasis, ToTrajectoryRejectsAWrongShapeOrTimeStep) {
 }
 
 }  // namespace
-}  // namespace foresight::mader
+}  // namespace foresight::planners

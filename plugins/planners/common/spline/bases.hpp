@@ -11,7 +11,7 @@
 #include <Eigen/Core>
 #include <string>
 
-namespace foresight::mader {
+namespace foresight::planners {
 
 enum class Basis { minvo = 0, bezier = 1, b_spline = 2 };
 inline constexpr int kBasisCount = 3;
@@ -29,4 +29,4 @@ const Eigen::Matrix3d& bernstein_quadratic();
 /// Bernstein basis of any degree (for hulls of other agents' pieces, degree up to 7).
 Eigen::MatrixXd bernstein(int degree);
 
-}  // namespace foresight::mader
+}  // namespace foresight::planners
