@@ -1,7 +1,23 @@
-# plugins/predictors/common: header-only helpers shared by the built-in predictors (SDK only).
-add_library(foresight_predictor_common INTERFACE)
-target_include_directories(foresight_predictor_common INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/..")
-target_link_libraries(foresight_predictor_common INTERFACE Foresight::sdk)
+# plugins/predictors/common: what the built-in predictors share, one static library with its
+# include root here (never plugins/predictors, which would put every predictor's folder on its
+# users' path). Namespace foresight::predictors; it uses the SDK and Boost.Math only.
+#   forecast_grid, measurement_screen, update_counts   the forecast grid, the measurement screen and
+#                                                      outcome counts of every predictor (headers)
+#   cv_gaussian, cholesky3, covariance_guard           the constant-velocity Gaussian of kf_cv's
+#                                                      POF and the IMM's cv mode, the 3x3 Cholesky
+#                                                      and the covariance guard of both filters
+#   filter_settings                                    the settings kf_cv and imm share: R, sigma_v0,
+#                                                      the NIS gate and restart, eq. 19's horizon
+#   dense_reference_kf, chi_squared_band               test-only references
+add_library(foresight_predictor_common STATIC cv_gaussian.cpp covariance_guard.cpp filter_settings.cpp)
+set_target_properties(foresight_predictor_common PROPERTIES
+  POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(foresight_predictor_common PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(foresight_predictor_common PUBLIC Foresight::sdk PRIVATE Boost::headers foresight_warnings)
+
+foresight_add_test(predictor_common_test
+  SOURCES cholesky3_test.cpp cv_gaussian_test.cpp covariance_guard_test.cpp filter_settings_test.cpp
+  LIBS foresight_predictor_common Foresight::sdk_testing)
 
 # The SDK's predictor conformance check, run against deliberately broken predictors.
 foresight_add_test(predictor_conformance_test SOURCES predictor_conformance_test.cpp

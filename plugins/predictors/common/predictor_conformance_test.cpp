@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "common/measurement_screen.hpp"
+#include "measurement_screen.hpp"
 
 namespace foresight {
 namespace {

@@ -2,6 +2,7 @@
 add_library(foresight_hold_last_core STATIC hold_last.cpp)
 set_target_properties(foresight_hold_last_core PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(foresight_hold_last_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(foresight_hold_last_core
   PUBLIC Foresight::sdk foresight_predictor_common
   PRIVATE foresight_warnings)

@@ -1,10 +1,10 @@
-#include "hold_last/hold_last.hpp"
+#include "hold_last.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "common/forecast_grid.hpp"
-#include "common/measurement_screen.hpp"
+#include "forecast_grid.hpp"
+#include "measurement_screen.hpp"
 
 namespace foresight::hold_last {
 

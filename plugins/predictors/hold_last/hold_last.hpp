@@ -11,8 +11,8 @@
 #include <memory>
 #include <optional>
 
-#include "common/update_counts.hpp"
 #include "foresight/predictor.hpp"
+#include "update_counts.hpp"
 
 namespace foresight::hold_last {
 

@@ -1,4 +1,4 @@
-#include "hold_last/hold_last.hpp"
+#include "hold_last.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The hold_last plugin library's manifest.
 #include "foresight/manifest.hpp"
-#include "hold_last/hold_last.hpp"
+#include "hold_last.hpp"
 
 FORESIGHT_PLUGIN_LIBRARY(FORESIGHT_PLUGIN(foresight::hold_last::HoldLastPredictor, "hold_last",
                                           "1.0.0",

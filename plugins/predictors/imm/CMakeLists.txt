@@ -1,10 +1,14 @@
-# plugins/predictors/imm: interacting multiple model predictor (cv, ca, ct) on kf_cv's pieces.
+# plugins/predictors/imm: interacting multiple model predictor (cv, ca, ct). What it shares with
+# kf_cv (the constant-velocity Gaussian, the covariance guard, R, the NIS gate and restart, the
+# forecast grid and eq. 19's horizon) comes from plugins/predictors/common; tests/predictors holds
+# its comparisons with kf_cv.
 add_library(foresight_imm_core STATIC
   motion_models.cpp mode_forecast.cpp mode_probabilities.cpp imm_options.cpp imm_filter.cpp imm_predictor.cpp)
 set_target_properties(foresight_imm_core PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(foresight_imm_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(foresight_imm_core
-  PUBLIC Foresight::sdk foresight_predictor_common foresight_kf_cv_core
+  PUBLIC Foresight::sdk foresight_predictor_common
   PRIVATE foresight_warnings)
 
 foresight_add_plugin(foresight_imm SOURCES plugin.cpp LIBS foresight_imm_core)
@@ -15,11 +19,3 @@ foresight_add_test(imm_test
   LIBS foresight_imm_core Foresight::sdk_testing Boost::headers)
 
 foresight_add_benchmark(imm_benchmark SOURCES imm_benchmark.cpp LIBS foresight_imm_core)
-
-# The forecast RMSE table of docs/benchmarks.md: kf_cv against imm on the paper's four motions.
-if(FORESIGHT_BUILD_BENCHMARKS AND TARGET foresight_world)
-  add_executable(imm_forecast_accuracy imm_forecast_accuracy.cpp)
-  target_link_libraries(imm_forecast_accuracy PRIVATE foresight_imm_core foresight_world Foresight::sdk_testing
-                        foresight_warnings)
-  set_target_properties(imm_forecast_accuracy PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")
-endif()

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "foresight/params.hpp"
-#include "imm/imm_filter.hpp"
+#include "imm_filter.hpp"
 
 namespace foresight::imm {
 namespace {

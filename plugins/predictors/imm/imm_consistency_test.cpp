@@ -12,9 +12,9 @@
 #include <random>
 #include <vector>
 
-#include "common/chi_squared_band.hpp"
-#include "imm/imm_filter.hpp"
-#include "imm/imm_test_support.hpp"
+#include "chi_squared_band.hpp"
+#include "imm_filter.hpp"
+#include "imm_test_support.hpp"
 
 namespace foresight::imm {
 namespace {

@@ -1,4 +1,4 @@
-#include "imm/imm_filter.hpp"
+#include "imm_filter.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,17 +7,17 @@
 #include <string>
 #include <type_traits>
 
-#include "common/forecast_grid.hpp"
-#include "common/measurement_screen.hpp"
-#include "imm/mode_forecast.hpp"
-#include "kf_cv/cholesky3.hpp"
-#include "kf_cv/covariance_guard.hpp"
-#include "kf_cv/kf_cv_filter.hpp"
+#include "cholesky3.hpp"
+#include "covariance_guard.hpp"
+#include "filter_settings.hpp"
+#include "forecast_grid.hpp"
+#include "measurement_screen.hpp"
+#include "mode_forecast.hpp"
 
 namespace foresight::imm {
 namespace {
 
-using kf_cv::Cholesky3;
+using predictors::Cholesky3;
 
 /// The components each model owns: cv and ca a prefix of [p, v, a, omega] (6 and 9), ct p, v and
 /// omega (7), so the owned count names the model. The rest of a mode's mean and covariance is
@@ -250,7 +250,7 @@ bool correct(ModeBelief& belief, const ModeInnovation& innovation, const Vec3& z
   const Eigen::Matrix<double, N, 3> kept_h_minus_kr = kept.template leftCols<3>() - gain * noise;
   const Compact<N> joseph = kept - kept_h_minus_kr.lazyProduct(gain.transpose());
   Compact<N> updated = 0.5 * (joseph + joseph.transpose());
-  const bool repaired = !factorises(updated) && kf_cv::ensure_positive_definite<N>(updated);
+  const bool repaired = !factorises(updated) && predictors::ensure_positive_definite<N>(updated);
   scatter(updated, belief.covariance);
   return repaired;
 }
@@ -282,7 +282,7 @@ double mixture_nis(const std::array<ModeInnovation, kMaxModes>& innovations,
 
 ImmFilter::ImmFilter(const ImmOptions& options, const Measurement& first)
     : options_(options), obstacle_(first.obstacle) {
-  const std::optional<Mat3> noise = kf_cv::measurement_noise(options_.shared, first);
+  const std::optional<Mat3> noise = predictors::measurement_noise(options_.shared, first);
   if (!noise)
     throw std::invalid_argument(
         "imm: the first measurement of obstacle " + std::to_string(first.obstacle) +
@@ -312,7 +312,7 @@ void ImmFilter::start_from(const Measurement& m, const Mat3& noise) {
 UpdateOutcome ImmFilter::update(const Measurement& measurement) {
   if (const auto rejection = predictors::screen_measurement(measurement, obstacle_, time_))
     return counts_.record({*rejection});
-  const std::optional<Mat3> noise = kf_cv::measurement_noise(options_.shared, measurement);
+  const std::optional<Mat3> noise = predictors::measurement_noise(options_.shared, measurement);
   if (!noise) return counts_.record({UpdateResult::rejected_invalid});
 
   const double dt = measurement.time - time_;
@@ -360,7 +360,7 @@ void ImmFilter::forecast(double now, Forecast& out) const {
   for (std::size_t j = 0; j < mode_count(); ++j)
     velocity +=
         probabilities_(static_cast<Eigen::Index>(j)) * modes()[j].mean.segment<3>(kVelocity);
-  const std::size_t steps = kf_cv::adaptive_horizon_steps(velocity.norm(), options_.shared);
+  const std::size_t steps = predictors::adaptive_horizon_steps(velocity.norm(), options_.shared);
   predictors::prepare_forecast(out, obstacle_, start, options_.shared.forecast_step, steps + 1,
                                half_extent_, options_.shared.margin);
   std::array<std::optional<ModeForecast>, kMaxModes> ahead;

@@ -2,17 +2,17 @@
 // over the constant-velocity, constant-acceleration and coordinated-turn models of
 // motion_models.hpp, mixed on their common augmented state.
 //
-// update(z), for a screened measurement (measurement_screen.hpp) with a usable R (kf_cv's
-// measurement_noise()):
+// update(z), for a screened measurement (measurement_screen.hpp) with a usable R
+// (predictors::measurement_noise(), filter_settings.hpp, as kf_cv's):
 //   1. interaction: each mode starts from the mixture of all modes under the mixing weights of
 //      the Markov chain (mode_probabilities.hpp), projected onto the components it owns;
 //   2. mode-matched prediction to the measurement's time (EKF for ct) and innovation;
 //   3. gate: the NIS of the moment-matched mixture of the modes' predicted measurements (mean and
-//      covariance, spread of the modes included) against kf_cv's chi-square threshold, with
-//      kf_cv's restart after max_consecutive_outliers; with one model this is kf_cv's gate;
+//      covariance, spread of the modes included) against the chi-square threshold, with the
+//      restart after max_consecutive_outliers (both kf_cv's); with one model this is kf_cv's gate;
 //   4. an accepted measurement updates every mode (Joseph form) and the mode probabilities (from
-//      log-likelihoods); kf_cv's covariance guard repairs a mode whose owned block is no longer
-//      positive definite. A rejected one changes nothing.
+//      log-likelihoods); the covariance guard (covariance_guard.hpp) repairs a mode whose owned
+//      block is no longer positive definite. A rejected one changes nothing.
 //
 // Every step works on each mode's owned components only (6 for cv, 9 for ca, 7 for ct), the rest
 // being zero; cv's and ca's predictions use their F's blocks, multiples of I.
@@ -22,16 +22,16 @@
 // and ca) and the forecast is their mixture under the current mode probabilities: its mean and
 // the covariance sum_j mu_j (P_j + (m_j - m)(m_j - m)'), which covers the spread of the modes. The
 // grid, the adaptive horizon (eq. 19, from the mixture's speed) and the margin are kf_cv's
-// (kf_cv_filter.hpp). Mode switches within the horizon are not modelled: the mode probabilities are
-// held at their last values.
+// (filter_settings.hpp). Mode switches within the horizon are not modelled: the mode probabilities
+// are held at their last values.
 #pragma once
 
 #include <array>
 #include <cstddef>
 
-#include "common/update_counts.hpp"
 #include "foresight/predictor.hpp"
-#include "imm/imm_options.hpp"
+#include "imm_options.hpp"
+#include "update_counts.hpp"
 
 namespace foresight::imm {
 

@@ -1,67 +1,20 @@
-#include "imm/imm_options.hpp"
+#include "imm_options.hpp"
 
 #include <algorithm>
-#include <map>
 #include <numeric>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "foresight/errors.hpp"
 
 namespace foresight::imm {
 namespace {
 
-/// kf_cv's keys whose meaning the IMM shares; their specs come from kf_cv_parameters().
-const std::vector<std::string>& shared_keys() {
-  static const std::vector<std::string> keys = {"accel_noise_density",
-                                                "measurement_variance",
-                                                "measurement_noise",
-                                                "initial_velocity_sigma",
-                                                "gate_probability",
-                                                "max_consecutive_outliers",
-                                                "forecast_step",
-                                                "l_min",
-                                                "l_max",
-                                                "t_plan",
-                                                "d_step",
-                                                "margin"};
-  return keys;
-}
-
-constexpr double kDefaultCvNoise = 0.5;
-
-ParamSpec shared_spec(const ParamSchema& kf_cv_schema, const std::string& key) {
-  for (ParamSpec spec : kf_cv_schema.specs()) {
-    if (spec.name != key) continue;
-    if (key == "accel_noise_density") {
-      spec.default_value = ParamValue(kDefaultCvNoise);
-      spec.doc =
-          "q_cv: white-noise acceleration PSD of the constant-velocity mode (as kf_cv's q; "
-          "smaller by default, since the ca and ct modes take the manoeuvres)";
-    }
-    return spec;
-  }
-  throw std::logic_error("imm: kf_cv declares no parameter '" + key + "'");
-}
-
 std::string trimmed(const std::string& s) {
   const auto first = s.find_first_not_of(" \t");
   if (first == std::string::npos) return {};
   return s.substr(first, s.find_last_not_of(" \t") - first + 1);
-}
-
-kf_cv::KfCvOptions shared_options(const Params& params) {
-  std::map<std::string, ParamValue> given;
-  for (const std::string& key : shared_keys()) given.emplace(key, params.values().at(key));
-  given.emplace("initialisation", std::string("single_point"));
-  std::vector<ParamIssue> issues;
-  const std::optional<Params> kf_cv_params = resolve(kf_cv::kf_cv_parameters(), given, &issues);
-  if (!kf_cv_params) throw ConfigurationError("imm: " + issues.front().message);
-  try {
-    return kf_cv::kf_cv_options(*kf_cv_params);
-  } catch (const ConfigurationError& e) {
-    throw ConfigurationError(std::string("imm (a setting shared with kf_cv): ") + e.what());
-  }
 }
 
 ModeMatrix transition_of(const std::vector<double>& values, double persistence, Eigen::Index n) {
@@ -152,8 +105,14 @@ ParamSchema imm_parameters() {
                            "of models; [] = equal")
           .at_least(0.0)
           .at_most(1.0));
-  const ParamSchema kf_cv_schema = kf_cv::kf_cv_parameters();
-  for (const std::string& key : shared_keys()) schema.add(shared_spec(kf_cv_schema, key));
+  schema.add(ParamSpec::real("accel_noise_density", 0.5,
+                             "q_cv: white-noise acceleration PSD of the constant-velocity mode (as "
+                             "kf_cv's q; smaller by default, since the ca and ct modes take the "
+                             "manoeuvres)")
+                 .greater_than(0.0)
+                 .at_most(1e6)
+                 .in("m^2/s^3"));
+  for (ParamSpec spec : predictors::filter_settings_parameters()) schema.add(std::move(spec));
   schema.add(ParamSpec::real("ca_jerk_density", 20.0,
                              "q_ca: white-noise jerk PSD of the constant-acceleration mode")
                  .greater_than(0.0)
@@ -186,7 +145,7 @@ ParamSchema imm_parameters() {
 
 ImmOptions imm_options(const Params& params) {
   ImmOptions options;
-  options.shared = shared_options(params);
+  options.shared = predictors::filter_settings(params, "imm");
   options.models = parse_models(params.text("models"));
   const auto n = static_cast<Eigen::Index>(options.models.size());
   options.transition =

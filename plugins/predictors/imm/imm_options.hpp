@@ -2,10 +2,11 @@
 // Params.
 //
 // What the IMM shares with kf_cv (measurement noise R, the NIS gate and its outlier restart, the
-// forecast grid and eq. 19's adaptive horizon, the inflation margin, sigma_v0) is declared by
-// kf_cv's own specs and translated by kf_cv_options(), so the two predictors read those keys
-// identically; `accel_noise_density` is the CV mode's q, with a smaller default than kf_cv's
-// because the other modes take the manoeuvres. The IMM always starts single-point: x0 = [z1; 0; 0;
+// forecast grid and eq. 19's adaptive horizon, the inflation margin, sigma_v0) is
+// predictors::FilterSettings, declared and read by plugins/predictors/common/filter_settings.hpp
+// for both, so the two predictors read those keys identically; `accel_noise_density` is the CV
+// mode's q (kf_cv's key), with a smaller default than kf_cv's because the other modes take the
+// manoeuvres. The IMM always starts single-point: x0 = [z1; 0; 0;
 // 0] with P0 = blkdiag(R1, sigma_v0^2 I, sigma_a0^2 I, sigma_omega0^2).
 //
 // Its own keys: the models (a comma-separated subset of cv, ca, ct in any order), the Markov
@@ -16,15 +17,16 @@
 
 #include <vector>
 
+#include "filter_settings.hpp"
 #include "foresight/params.hpp"
-#include "imm/mode_probabilities.hpp"
-#include "imm/motion_models.hpp"
-#include "kf_cv/kf_cv_options.hpp"
+#include "mode_probabilities.hpp"
+#include "motion_models.hpp"
 
 namespace foresight::imm {
 
 struct ImmOptions {
-  kf_cv::KfCvOptions shared;  ///< noise, gate, forecast grid and horizon (initialisation unused)
+  predictors::FilterSettings
+      shared;  ///< R, sigma_v0, gate and restart, forecast grid, horizon, margin
   std::vector<MotionModel> models = {MotionModel::cv, MotionModel::ca, MotionModel::ct};
   ModeMatrix transition;             ///< models.size() square, row-stochastic
   ModeVector initial_probabilities;  ///< models.size(), sums to 1

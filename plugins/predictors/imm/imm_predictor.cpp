@@ -1,9 +1,9 @@
-#include "imm/imm_predictor.hpp"
+#include "imm_predictor.hpp"
 
 #include <stdexcept>
 
-#include "imm/imm_filter.hpp"
-#include "kf_cv/kf_cv_filter.hpp"
+#include "filter_settings.hpp"
+#include "imm_filter.hpp"
 
 namespace foresight::imm {
 
@@ -14,7 +14,7 @@ void ImmPredictor::configure(const Params& params, const PluginContext& /*contex
 std::unique_ptr<TrackFilter> ImmPredictor::create_filter(const Measurement& first) {
   if (!options_) throw std::logic_error("imm: create_filter() called before configure()");
   // A measurement without a usable R cannot start a filter; the host counts it as invalid.
-  if (!kf_cv::measurement_noise(options_->shared, first)) return nullptr;
+  if (!predictors::measurement_noise(options_->shared, first)) return nullptr;
   return std::make_unique<ImmFilter>(*options_, first);
 }
 

@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "foresight/predictor.hpp"
-#include "imm/imm_options.hpp"
+#include "imm_options.hpp"
 
 namespace foresight::imm {
 

@@ -1,13 +1,13 @@
 // The imm plugin: the SDK's conformance suite, and the configurations its schema cannot refuse
 // (models, the transition matrix's shape and rows, the initial probabilities, kf_cv's shared
 // combinations), each refused with a message naming the key.
-#include "imm/imm_predictor.hpp"
+#include "imm_predictor.hpp"
 
 #include <gtest/gtest.h>
 
 #include "foresight/errors.hpp"
 #include "foresight/testing/predictor_conformance.hpp"
-#include "imm/imm_test_support.hpp"
+#include "imm_test_support.hpp"
 
 namespace foresight::imm {
 namespace {
@@ -74,10 +74,10 @@ TEST(ImmPredictor, RefusesInitialProbabilitiesThatAreNotADistributionOverTheMode
 
 TEST(ImmPredictor, RefusesKfCvsSharedCombinationsInItsOwnName) {
   expect_refused({{"l_min", std::int64_t{50}}, {"l_max", std::int64_t{20}}},
-                 "imm (a setting shared with kf_cv)");
+                 "imm: l_max (20) is smaller than l_min (50)");
   expect_refused({{"measurement_noise", std::string("configured")},
                   {"measurement_variance", std::vector<double>{}}},
-                 "imm (a setting shared with kf_cv)");
+                 "imm: measurement_noise is 'configured' but measurement_variance is empty");
 }
 
 TEST(ImmPredictor, DefaultTransitionMatrixHasThePersistenceOnItsDiagonal) {

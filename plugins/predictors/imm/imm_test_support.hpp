@@ -7,7 +7,7 @@
 #include "foresight/measurement.hpp"
 #include "foresight/testing/plugin_inputs.hpp"
 #include "foresight/testing/predictor_conformance.hpp"  // prints UpdateResult by name
-#include "imm/imm_options.hpp"
+#include "imm_options.hpp"
 
 namespace foresight::imm::test {
 

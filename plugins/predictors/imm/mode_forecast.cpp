@@ -1,4 +1,4 @@
-#include "imm/mode_forecast.hpp"
+#include "mode_forecast.hpp"
 
 #include <cmath>
 

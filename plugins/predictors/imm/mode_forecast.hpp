@@ -23,7 +23,7 @@
 #include <array>
 #include <cstddef>
 
-#include "imm/motion_models.hpp"
+#include "motion_models.hpp"
 
 namespace foresight::imm {
 

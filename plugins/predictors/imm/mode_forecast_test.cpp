@@ -3,13 +3,13 @@
 // covariance that couples every pair of owned components, and for ct at turn angles on both sides
 // of the series switch of the trigonometric ratios; and its grid walk, which is at() along the
 // grid.
-#include "imm/mode_forecast.hpp"
+#include "mode_forecast.hpp"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "imm/imm_test_support.hpp"
+#include "imm_test_support.hpp"
 
 namespace foresight::imm {
 namespace {

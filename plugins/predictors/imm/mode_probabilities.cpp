@@ -1,4 +1,4 @@
-#include "imm/mode_probabilities.hpp"
+#include "mode_probabilities.hpp"
 
 #include <cmath>
 #include <limits>

@@ -1,5 +1,5 @@
 // The Markov chain's validation and the mode-probability arithmetic, against hand-computed values.
-#include "imm/mode_probabilities.hpp"
+#include "mode_probabilities.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "imm/motion_models.hpp"
+#include "motion_models.hpp"
 
 #include <cmath>
 

@@ -1,16 +1,16 @@
 // The motion models against independent derivations: Jacobians by central differences, cv and ca
-// against kf_cv's closed-form CV prediction and against each other, the coordinated turn's flow
-// against its geometry (a full circle) and its process noise against numerical integration of
-// the continuous model, and the omega -> 0 limit.
-#include "imm/motion_models.hpp"
+// against the closed-form CV prediction (cv_gaussian.hpp, kf_cv's) and against each other, the
+// coordinated turn's flow against its geometry (a full circle) and its process noise against
+// numerical integration of the continuous model, and the omega -> 0 limit.
+#include "motion_models.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "imm/imm_test_support.hpp"
-#include "kf_cv/cv_gaussian.hpp"
+#include "cv_gaussian.hpp"
+#include "imm_test_support.hpp"
 
 namespace foresight::imm {
 namespace {
@@ -66,8 +66,8 @@ TEST(MotionModels, CvIsKfCvsModel) {
   const Transition t = propagate(MotionModel::cv, x, dt, densities());
   const StateMatrix predicted = t.jacobian * p * t.jacobian.transpose() + t.noise;
 
-  kf_cv::CvGaussian belief = kf_cv::CvGaussian::from(x.head<6>(), p6);
-  kf_cv::predict(belief, dt, Vec3::Constant(densities().cv_acceleration));
+  predictors::CvGaussian belief = predictors::CvGaussian::from(x.head<6>(), p6);
+  predictors::predict(belief, dt, Vec3::Constant(densities().cv_acceleration));
   EXPECT_LT((t.mean.head<6>() - belief.state()).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_LT((predicted.topLeftCorner<6, 6>() - belief.covariance()).cwiseAbs().maxCoeff(), 1e-12);
   EXPECT_EQ(predicted.bottomRows<4>().cwiseAbs().maxCoeff(), 0.0) << "cv owns no a or omega";

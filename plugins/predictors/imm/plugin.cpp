@@ -1,6 +1,6 @@
 // The imm plugin library's manifest.
 #include "foresight/manifest.hpp"
-#include "imm/imm_predictor.hpp"
+#include "imm_predictor.hpp"
 
 FORESIGHT_PLUGIN_LIBRARY(FORESIGHT_PLUGIN(foresight::imm::ImmPredictor, "imm", "1.0.0",
                                           "IMM: constant-velocity, constant-acceleration and "

@@ -1,25 +1,20 @@
-# plugins/predictors/kf_cv: the paper's Probabilistic Obstacle Filter (constant-velocity KF).
+# plugins/predictors/kf_cv: the paper's Probabilistic Obstacle Filter (constant-velocity KF). Its
+# Gaussian kernels and the settings it shares with imm are in plugins/predictors/common.
 add_library(foresight_kf_cv_core STATIC
-  cv_gaussian.cpp cv_update.cpp covariance_guard.cpp process_noise_adapter.cpp kf_cv_options.cpp kf_cv_filter.cpp
-  kf_cv_predictor.cpp velocity_reversion.cpp)
+  cv_update.cpp process_noise_adapter.cpp kf_cv_options.cpp kf_cv_filter.cpp kf_cv_predictor.cpp
+  velocity_reversion.cpp)
 set_target_properties(foresight_kf_cv_core PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(foresight_kf_cv_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(foresight_kf_cv_core
   PUBLIC Foresight::sdk foresight_predictor_common
-  PRIVATE Boost::headers foresight_warnings)
+  PRIVATE foresight_warnings)
 
 foresight_add_plugin(foresight_kf_cv SOURCES plugin.cpp LIBS foresight_kf_cv_core)
 
 foresight_add_test(kf_cv_test
-  SOURCES cholesky3_test.cpp cv_gaussian_test.cpp cv_update_test.cpp covariance_guard_test.cpp
-          kf_cv_filter_test.cpp kf_cv_consistency_test.cpp kf_cv_predictor_test.cpp process_noise_adapter_test.cpp
-          velocity_reversion_test.cpp
+  SOURCES cv_update_test.cpp kf_cv_filter_test.cpp kf_cv_consistency_test.cpp kf_cv_predictor_test.cpp
+          process_noise_adapter_test.cpp velocity_reversion_test.cpp
   LIBS foresight_kf_cv_core Foresight::sdk_testing Boost::headers)
-
-if(TARGET foresight_world)
-  foresight_add_test(kf_cv_motion_test
-    SOURCES kf_cv_motion_test.cpp
-    LIBS foresight_kf_cv_core foresight_hold_last_core foresight_world Foresight::sdk_testing)
-endif()
 
 foresight_add_benchmark(kf_cv_benchmark SOURCES kf_cv_benchmark.cpp LIBS foresight_kf_cv_core)

@@ -1,17 +1,17 @@
-#include "kf_cv/cv_update.hpp"
+#include "cv_update.hpp"
 
 namespace foresight::kf_cv {
 
-Innovation compute_innovation(const CvGaussian& belief, const Vec3& z,
+Innovation compute_innovation(const predictors::CvGaussian& belief, const Vec3& z,
                               const Mat3& measurement_noise) {
   Innovation result;
   result.residual = z - belief.position;
-  result.factor = Cholesky3(belief.pp + measurement_noise);
+  result.factor = predictors::Cholesky3(belief.pp + measurement_noise);
   if (result.valid()) result.nis = result.factor.solve_lower(result.residual).squaredNorm();
   return result;
 }
 
-void joseph_update(CvGaussian& belief, const Innovation& innovation,
+void joseph_update(predictors::CvGaussian& belief, const Innovation& innovation,
                    const Mat3& measurement_noise) {
   // K' = S^-1 H P = S^-1 [Ppp, Ppv]: the gain's position rows Kp and velocity rows Kv.
   Eigen::Matrix<double, 3, 6> hp;

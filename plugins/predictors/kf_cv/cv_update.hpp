@@ -7,14 +7,14 @@
 // symmetric and positive semi-definite under rounding, where eq. 16's (I - K H) P does not.
 #pragma once
 
-#include "kf_cv/cholesky3.hpp"
-#include "kf_cv/cv_gaussian.hpp"
+#include "cholesky3.hpp"
+#include "cv_gaussian.hpp"
 
 namespace foresight::kf_cv {
 
 struct Innovation {
   Vec3 residual = Vec3::Zero();  ///< y = z - H x (eq. 12)
-  Cholesky3 factor;              ///< Cholesky factor of S (eq. 13)
+  predictors::Cholesky3 factor;  ///< Cholesky factor of S (eq. 13)
   double nis = 0.0;              ///< y' S^-1 y
 
   /// False when S is not numerically positive definite (then nothing else is meaningful).
@@ -22,11 +22,12 @@ struct Innovation {
 };
 
 /// Eqs. 12-13 and the NIS, for the prior `belief`.
-Innovation compute_innovation(const CvGaussian& belief, const Vec3& z,
+Innovation compute_innovation(const predictors::CvGaussian& belief, const Vec3& z,
                               const Mat3& measurement_noise);
 
 /// Eqs. 14-15 and the Joseph form of eq. 16, in place. `innovation` must be valid and computed
 /// from this `belief` and `measurement_noise`.
-void joseph_update(CvGaussian& belief, const Innovation& innovation, const Mat3& measurement_noise);
+void joseph_update(predictors::CvGaussian& belief, const Innovation& innovation,
+                   const Mat3& measurement_noise);
 
 }  // namespace foresight::kf_cv

@@ -1,10 +1,10 @@
-#include "kf_cv/cv_update.hpp"
+#include "cv_update.hpp"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "kf_cv/dense_reference_kf.hpp"
+#include "dense_reference_kf.hpp"
 
 namespace foresight::kf_cv {
 namespace {
@@ -19,12 +19,12 @@ constexpr std::uint64_t kUpdateSeed = 7781;
 //   Ppp+ = Ppp R/S = 25/37, Ppv+ = Ppv R/S = 27/37, Pvv+ = 5 - (9/4)^2/S = 497/148.
 // Residuals y = (1, -2, 0.5) per axis, so NIS = (1 + 4 + 0.25) / S = 63/37.
 TEST(CvUpdate, OnePredictUpdateStepMatchesTheHandDerivation) {
-  CvGaussian belief;
+  predictors::CvGaussian belief;
   belief.position = Vec3::Constant(1.0);
   belief.velocity = Vec3::Constant(2.0);
   belief.pp = Mat3::Identity();
   belief.vv = 4.0 * Mat3::Identity();
-  predict(belief, 0.5, Vec3::Constant(2.0));
+  predictors::predict(belief, 0.5, Vec3::Constant(2.0));
   EXPECT_TRUE(belief.pp.isApprox(25.0 / 12.0 * Mat3::Identity(), 1e-15));
   EXPECT_TRUE(belief.pv.isApprox(9.0 / 4.0 * Mat3::Identity(), 1e-15));
   EXPECT_TRUE(belief.vv.isApprox(5.0 * Mat3::Identity(), 1e-15));
@@ -61,11 +61,11 @@ TEST(CvUpdate, BlockJosephUpdateEqualsTheDenseTextbookUpdate) {
     const Mat6 p = m * m.transpose() + 0.05 * Mat6::Identity();
     const Mat3 r = a * a.transpose() + 0.01 * Mat3::Identity();
 
-    CvGaussian belief = CvGaussian::from(x, p);
+    predictors::CvGaussian belief = predictors::CvGaussian::from(x, p);
     const Innovation innovation = compute_innovation(belief, z, r);
     ASSERT_TRUE(innovation.valid());
     joseph_update(belief, innovation, r);
-    reference::DenseKf dense{x, p};
+    predictors::reference::DenseKf dense{x, p};
     const double nis = dense.update(z, r);
 
     EXPECT_NEAR(innovation.nis, nis, 1e-9 * (1.0 + nis));
@@ -78,7 +78,7 @@ TEST(CvUpdate, BlockJosephUpdateEqualsTheDenseTextbookUpdate) {
 }
 
 TEST(CvUpdate, InnovationReportsANonPositiveDefiniteS) {
-  CvGaussian belief;  // Ppp = 0
+  predictors::CvGaussian belief;  // Ppp = 0
   EXPECT_FALSE(compute_innovation(belief, Vec3::Zero(), Mat3::Zero()).valid());
 }
 

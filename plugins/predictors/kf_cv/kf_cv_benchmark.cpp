@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "foresight/params.hpp"
-#include "kf_cv/kf_cv_filter.hpp"
+#include "kf_cv_filter.hpp"
 
 namespace foresight::kf_cv {
 namespace {

@@ -9,9 +9,9 @@
 #include <random>
 #include <vector>
 
-#include "common/chi_squared_band.hpp"
-#include "kf_cv/kf_cv_filter.hpp"
-#include "kf_cv/kf_cv_test_options.hpp"
+#include "chi_squared_band.hpp"
+#include "kf_cv_filter.hpp"
+#include "kf_cv_test_options.hpp"
 
 namespace foresight::kf_cv {
 namespace {

@@ -1,32 +1,23 @@
-#include "kf_cv/kf_cv_filter.hpp"
+#include "kf_cv_filter.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
-#include "common/forecast_grid.hpp"
-#include "common/measurement_screen.hpp"
-#include "kf_cv/cholesky3.hpp"
-#include "kf_cv/covariance_guard.hpp"
-#include "kf_cv/cv_update.hpp"
+#include "covariance_guard.hpp"
+#include "cv_update.hpp"
+#include "filter_settings.hpp"
+#include "forecast_grid.hpp"
+#include "measurement_screen.hpp"
 
 namespace foresight::kf_cv {
-
-std::size_t adaptive_horizon_steps(double speed, const KfCvOptions& options) {
-  const double steps = std::ceil(speed * options.t_plan / options.d_step);
-  // Clamped as a double first: a huge speed must not overflow the integer conversion.
-  const double clamped =
-      std::clamp(steps, static_cast<double>(options.l_min), static_cast<double>(options.l_max));
-  return static_cast<std::size_t>(clamped);
-}
 
 KfCvFilter::KfCvFilter(const KfCvOptions& options, const Measurement& first)
     : options_(options),
       obstacle_(first.obstacle),
       process_noise_(options.accel_noise_density, options.adaptation) {
-  const std::optional<Mat3> noise = measurement_noise(options_, first);
+  const std::optional<Mat3> noise = predictors::measurement_noise(options_, first);
   if (!noise)
     throw std::invalid_argument(
         "kf_cv: the first measurement of obstacle " + std::to_string(first.obstacle) +
@@ -35,20 +26,8 @@ KfCvFilter::KfCvFilter(const KfCvOptions& options, const Measurement& first)
   start_from(first, *noise);
 }
 
-std::optional<Mat3> measurement_noise(const KfCvOptions& options, const Measurement& m) {
-  Mat3 noise;
-  if (options.noise_source == NoiseSource::sensing && !m.covariance.isZero(0.0))
-    noise = 0.5 * (m.covariance + m.covariance.transpose());
-  else if (options.configured_noise)
-    noise = *options.configured_noise;
-  else
-    return std::nullopt;
-  if (!Cholesky3(noise).ok()) return std::nullopt;
-  return noise;
-}
-
 void KfCvFilter::start_from(const Measurement& m, const Mat3& noise) {
-  belief_ = CvGaussian();
+  belief_ = predictors::CvGaussian();
   belief_.position = m.position;
   belief_.pp = noise;
   belief_.vv.diagonal().setConstant(options_.initial_velocity_sigma *
@@ -62,7 +41,7 @@ void KfCvFilter::start_from(const Measurement& m, const Mat3& noise) {
 
 void KfCvFilter::take_second_fix(const Measurement& m, const Mat3& noise) {
   const double dt = m.time - time_;
-  CvGaussian two_point;
+  predictors::CvGaussian two_point;
   two_point.position = m.position;
   two_point.velocity = (m.position - belief_.position) / dt;
   two_point.pp = noise;
@@ -76,12 +55,12 @@ void KfCvFilter::take_second_fix(const Measurement& m, const Mat3& noise) {
 UpdateOutcome KfCvFilter::update(const Measurement& measurement) {
   if (const auto rejection = predictors::screen_measurement(measurement, obstacle_, time_))
     return counts_.record({*rejection});
-  const std::optional<Mat3> noise = measurement_noise(options_, measurement);
+  const std::optional<Mat3> noise = predictors::measurement_noise(options_, measurement);
   if (!noise) return counts_.record({UpdateResult::rejected_invalid});
 
   const double dt = measurement.time - time_;
-  CvGaussian prior = belief_;
-  predict(prior, dt, process_noise_.density());
+  predictors::CvGaussian prior = belief_;
+  predictors::predict(prior, dt, process_noise_.density());
   const Innovation innovation = compute_innovation(prior, measurement.position, *noise);
   if (!innovation.valid()) return counts_.record({UpdateResult::rejected_invalid});
 
@@ -101,7 +80,7 @@ UpdateOutcome KfCvFilter::update(const Measurement& measurement) {
     joseph_update(prior, innovation, *noise);
     belief_ = prior;
   }
-  if (ensure_positive_definite(belief_)) ++covariance_repairs_;
+  if (predictors::ensure_positive_definite(belief_)) ++covariance_repairs_;
   time_ = measurement.time;
   half_extent_ = measurement.half_extent;
   return counts_.record({UpdateResult::accepted, innovation.nis});
@@ -111,10 +90,10 @@ void KfCvFilter::forecast(double now, Forecast& out) const {
   // The filter does not retrodict: a `now` before the last update forecasts from that update.
   const double start = std::max(now, time_);
   const double lead = start - time_;
-  const std::size_t steps = adaptive_horizon_steps(belief_.velocity.norm(), options_);
+  const std::size_t steps = predictors::adaptive_horizon_steps(belief_.velocity.norm(), options_);
   predictors::prepare_forecast(out, obstacle_, start, options_.forecast_step, steps + 1,
                                half_extent_, options_.margin);
-  const PositionCovarianceAhead covariance_ahead(belief_, process_noise_.density());
+  const predictors::PositionCovarianceAhead covariance_ahead(belief_, process_noise_.density());
   for (std::size_t k = 0; k <= steps; ++k) {
     const double tau = lead + static_cast<double>(k) * options_.forecast_step;
     const double gain = options_.forecast_velocity.displacement_gain(tau);

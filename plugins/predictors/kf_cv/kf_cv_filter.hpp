@@ -2,7 +2,7 @@
 // obstacle: a constant-velocity Kalman filter with a chi-square innovation gate and the adaptive
 // forecast horizon of eq. 19.
 //
-// update(z): a screened measurement (measurement_screen.hpp) with a usable R (kf_cv_options.hpp)
+// update(z): a screened measurement (measurement_screen.hpp) with a usable R (filter_settings.hpp)
 // is predicted to (eqs. 10-11) and gated on its NIS; an accepted one updates the state (eqs.
 // 12-16, Joseph form, cv_update.hpp). A rejected one changes nothing. After
 // max_consecutive_outliers rejected outliers in a row, the next outlier restarts the filter from
@@ -28,25 +28,19 @@
 #pragma once
 
 #include <cstddef>
-#include <optional>
 
-#include "common/update_counts.hpp"
+#include "cv_gaussian.hpp"
 #include "foresight/predictor.hpp"
-#include "kf_cv/cv_gaussian.hpp"
-#include "kf_cv/kf_cv_options.hpp"
-#include "kf_cv/process_noise_adapter.hpp"
+#include "kf_cv_options.hpp"
+#include "process_noise_adapter.hpp"
+#include "update_counts.hpp"
 
 namespace foresight::kf_cv {
 
-/// L of eq. 19 for an obstacle moving at `speed`, clamped to [l_min, l_max].
-std::size_t adaptive_horizon_steps(double speed, const KfCvOptions& options);
-
-/// The R to use for `m`, or nullopt when there is none or it is not positive definite.
-std::optional<Mat3> measurement_noise(const KfCvOptions& options, const Measurement& m);
-
 class KfCvFilter final : public TrackFilter {
  public:
-  /// `first` has passed measurement_defect() and has a usable R (measurement_noise()); throws
+  /// `first` has passed measurement_defect() and has a usable R (predictors::measurement_noise());
+  /// throws
   /// std::invalid_argument otherwise.
   KfCvFilter(const KfCvOptions& options, const Measurement& first);
 
@@ -66,7 +60,7 @@ class KfCvFilter final : public TrackFilter {
 
   KfCvOptions options_;
   ObstacleId obstacle_;
-  CvGaussian belief_;
+  predictors::CvGaussian belief_;
   ProcessNoiseAdapter process_noise_;
   double time_ = 0.0;
   Vec3 half_extent_ = Vec3::Zero();

@@ -1,4 +1,4 @@
-#include "kf_cv/kf_cv_filter.hpp"
+#include "kf_cv_filter.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 #include <limits>
 #include <random>
 
-#include "kf_cv/dense_reference_kf.hpp"
-#include "kf_cv/kf_cv_test_options.hpp"
+#include "dense_reference_kf.hpp"
+#include "kf_cv_test_options.hpp"
 
 namespace foresight::kf_cv {
 namespace {
@@ -160,7 +160,7 @@ TEST(KfCvFilter, RejectsUnusableOutlyingAndLateMeasurementsWithoutChangingTheSta
   Mat3 indefinite = r;  // symmetric with a positive diagonal, but not positive definite
   indefinite(0, 1) = indefinite(1, 0) = 0.02;
   // A 50-sigma jump along x: NIS = 2500 S_xx (S^-1)_xx >= 2500.
-  reference::DenseKf dense{before.state, before.covariance};
+  predictors::reference::DenseKf dense{before.state, before.covariance};
   dense.predict(t - before.time, options_with({}).accel_noise_density);
   const double sigma_x = std::sqrt(dense.p(0, 0) + r(0, 0));
 
@@ -234,22 +234,10 @@ TEST(KfCvFilter, IsolatedOutliersDoNotAddUpToAReinitialisation) {
   }
 }
 
-TEST(KfCvFilter, AdaptiveHorizonFollowsEquation19) {
-  // L = clamp(max(L_min, ceil(|v| T_plan / d_step)), L_min, L_max), T_plan = 2 s, d_step = 0.5 m.
+TEST(KfCvFilter, ForecastLengthFollowsTheAdaptiveHorizonOfEquation19) {
+  // The velocity of an exact two-point start sets the forecast length (filter_settings_test has
+  // eq. 19 itself; sigma_v0 raised so that the second fix of a 75 m/s obstacle passes the gate).
   const KfCvOptions options = options_with({});
-  EXPECT_EQ(adaptive_horizon_steps(0.0, options), 10u);    // L_min
-  EXPECT_EQ(adaptive_horizon_steps(1.0, options), 10u);    // ceil(4) < L_min
-  EXPECT_EQ(adaptive_horizon_steps(2.6, options), 11u);    // ceil(10.4)
-  EXPECT_EQ(adaptive_horizon_steps(3.3, options), 14u);    // ceil(13.2)
-  EXPECT_EQ(adaptive_horizon_steps(10.0, options), 40u);   // ceil(40)
-  EXPECT_EQ(adaptive_horizon_steps(99.9, options), 200u);  // ceil(399.6) capped at L_max
-  EXPECT_EQ(adaptive_horizon_steps(1e300, options), 200u);
-  const KfCvOptions other =
-      options_with({{"t_plan", 1.5}, {"d_step", 0.25}, {"l_min", std::int64_t{3}}});
-  EXPECT_EQ(adaptive_horizon_steps(0.7, other), 5u);  // ceil(4.2)
-
-  // Through the filter: the velocity of an exact two-point start sets the forecast length
-  // (sigma_v0 raised so that the second fix of a 75 m/s obstacle passes the gate).
   const KfCvOptions fast = options_with({{"initial_velocity_sigma", 100.0}});
   for (const double speed : {0.5, 2.6, 3.3, 10.0, 75.0}) {
     const Vec3 direction = Vec3(2.0, -1.0, 2.0) / 3.0;
@@ -259,7 +247,8 @@ TEST(KfCvFilter, AdaptiveHorizonFollowsEquation19) {
         UpdateResult::accepted);
     Forecast f;
     filter.forecast(0.01, f);
-    EXPECT_EQ(f.size(), adaptive_horizon_steps(speed, options) + 1) << "speed " << speed;
+    EXPECT_EQ(f.size(), predictors::adaptive_horizon_steps(speed, options) + 1)
+        << "speed " << speed;
   }
 }
 
@@ -276,7 +265,7 @@ TEST(KfCvFilter, ForecastIsTheOpenLoopRecursionOfEquations17And18) {
   EXPECT_EQ(f.obstacle, 5);
   EXPECT_DOUBLE_EQ(f.margin, 0.3);
   EXPECT_EQ(f.half_extent, Vec3::Constant(0.15));
-  reference::DenseKf dense{e.state, e.covariance};
+  predictors::reference::DenseKf dense{e.state, e.covariance};
   dense.predict(now - e.time, options.accel_noise_density);
   for (std::size_t k = 0; k < f.size(); ++k) {
     EXPECT_TRUE(f.means[k].isApprox(dense.x.head<3>(), 1e-12)) << k;
@@ -346,7 +335,7 @@ TEST(KfCvFilter, IrregularlyTimedRunEqualsTheDenseReferenceFilter) {
   };
   const Mat3 r0 = random_r();
   KfCvFilter filter(options, position_fix(0.0, Vec3(1, 2, 3), r0));
-  reference::DenseKf dense;
+  predictors::reference::DenseKf dense;
   dense.x << 1, 2, 3, 0, 0, 0;
   dense.p.setZero();
   dense.p.topLeftCorner<3, 3>() = r0;

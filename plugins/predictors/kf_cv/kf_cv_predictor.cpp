@@ -1,8 +1,9 @@
-#include "kf_cv/kf_cv_predictor.hpp"
+#include "kf_cv_predictor.hpp"
 
 #include <stdexcept>
 
-#include "kf_cv/kf_cv_filter.hpp"
+#include "filter_settings.hpp"
+#include "kf_cv_filter.hpp"
 
 namespace foresight::kf_cv {
 
@@ -13,7 +14,7 @@ void KfCvPredictor::configure(const Params& params, const PluginContext& /*conte
 std::unique_ptr<TrackFilter> KfCvPredictor::create_filter(const Measurement& first) {
   if (!options_) throw std::logic_error("kf_cv: create_filter() called before configure()");
   // A measurement without a usable R cannot start a filter; the host counts it as invalid.
-  if (!measurement_noise(*options_, first)) return nullptr;
+  if (!predictors::measurement_noise(*options_, first)) return nullptr;
   return std::make_unique<KfCvFilter>(*options_, first);
 }
 

@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "foresight/predictor.hpp"
-#include "kf_cv/kf_cv_options.hpp"
+#include "kf_cv_options.hpp"
 
 namespace foresight::kf_cv {
 

@@ -1,10 +1,10 @@
-#include "kf_cv/kf_cv_predictor.hpp"
+#include "kf_cv_predictor.hpp"
 
 #include <gtest/gtest.h>
 
 #include "foresight/errors.hpp"
 #include "foresight/testing/predictor_conformance.hpp"
-#include "kf_cv/kf_cv_test_options.hpp"
+#include "kf_cv_test_options.hpp"
 
 namespace foresight::kf_cv {
 namespace {
@@ -21,13 +21,6 @@ TEST(KfCvPredictor, ConformsWithSinglePointInitialisationAndConfiguredNoise) {
                     {"measurement_noise", std::string("configured")},
                     {"measurement_variance", std::vector<double>{0.01, 0.01, 0.01}}};
   testing::expect_predictor_conforms(predictor, options);
-}
-
-TEST(KfCvPredictor, GateThresholdIsTheChiSquareQuantileWith3Dof) {
-  EXPECT_NEAR(nis_gate_threshold(0.95), 7.814728, 1e-6);
-  EXPECT_NEAR(nis_gate_threshold(0.99), 11.344867, 1e-6);
-  EXPECT_NEAR(test::options_with({}).gate_threshold, 21.107513, 1e-6);  // the default 0.9999
-  EXPECT_EQ(nis_gate_threshold(1.0), std::numeric_limits<double>::infinity());
 }
 
 TEST(KfCvPredictor, RefusesCombinationsTheSchemaCannotCatch) {

@@ -8,7 +8,7 @@
 #include "foresight/measurement.hpp"
 #include "foresight/testing/plugin_inputs.hpp"
 #include "foresight/testing/predictor_conformance.hpp"  // prints UpdateResult by name
-#include "kf_cv/kf_cv_options.hpp"
+#include "kf_cv_options.hpp"
 
 namespace foresight::kf_cv::test {
 

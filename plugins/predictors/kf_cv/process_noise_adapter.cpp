@@ -1,4 +1,4 @@
-#include "kf_cv/process_noise_adapter.hpp"
+#include "process_noise_adapter.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,11 +1,11 @@
-#include "kf_cv/process_noise_adapter.hpp"
+#include "process_noise_adapter.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "kf_cv/kf_cv_filter.hpp"
-#include "kf_cv/kf_cv_test_options.hpp"
+#include "kf_cv_filter.hpp"
+#include "kf_cv_test_options.hpp"
 
 namespace foresight::kf_cv {
 namespace {

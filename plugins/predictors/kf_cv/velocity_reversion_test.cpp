@@ -1,4 +1,4 @@
-#include "kf_cv/velocity_reversion.hpp"
+#include "velocity_reversion.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,12 @@
-#include "oracle/oracle.hpp"
+#include "oracle.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 #include <string>
 
-#include "common/forecast_grid.hpp"
-#include "common/measurement_screen.hpp"
+#include "forecast_grid.hpp"
 #include "foresight/errors.hpp"
+#include "measurement_screen.hpp"
 
 namespace foresight::oracle {
 

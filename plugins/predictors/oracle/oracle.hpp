@@ -12,9 +12,9 @@
 #include <memory>
 #include <optional>
 
-#include "common/update_counts.hpp"
 #include "foresight/ground_truth.hpp"
 #include "foresight/predictor.hpp"
+#include "update_counts.hpp"
 
 namespace foresight::oracle {
 

@@ -1,4 +1,4 @@
-#include "oracle/oracle.hpp"
+#include "oracle.hpp"
 
 #include <gtest/gtest.h>
 

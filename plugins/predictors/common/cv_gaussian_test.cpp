@@ -1,12 +1,12 @@
-#include "kf_cv/cv_gaussian.hpp"
+#include "cv_gaussian.hpp"
 
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "kf_cv/dense_reference_kf.hpp"
+#include "dense_reference_kf.hpp"
 
-namespace foresight::kf_cv {
+namespace foresight::predictors {
 namespace {
 
 constexpr std::uint64_t kGaussianSeed = 20240611;
@@ -83,4 +83,4 @@ TEST(CvGaussian, ClosedFormPositionCovarianceEqualsTheRecursionOfEquation18) {
 }
 
 }  // namespace
-}  // namespace foresight::kf_cv
+}  // namespace foresight::predictors

@@ -1,5 +1,6 @@
 // CvGaussian: the POF's belief about one obstacle, a Gaussian over the paper's state [q; q_dot],
-// and its motion model (section IV-B, eqs. 8, 10, 11, 17, 18).
+// and its motion model (section IV-B, eqs. 8, 10, 11, 17, 18). kf_cv filters with it; the IMM's cv
+// mode is the same model (its test checks it against predict()).
 //
 // The motion model is constant velocity driven by continuous white-noise acceleration of power
 // spectral density q_i (m^2/s^3) on axis i (one q on every axis in the paper; the adaptive POF
@@ -16,7 +17,7 @@
 
 #include "foresight/types.hpp"
 
-namespace foresight::kf_cv {
+namespace foresight::predictors {
 
 struct CvGaussian {
   Vec3 position = Vec3::Zero();  ///< mean of q
@@ -61,4 +62,4 @@ class PositionCovarianceAhead {
   Vec3 process_noise_;
 };
 
-}  // namespace foresight::kf_cv
+}  // namespace foresight::predictors

@@ -1,8 +1,8 @@
-#include "kf_cv/covariance_guard.hpp"
+#include "covariance_guard.hpp"
 
-#include "kf_cv/cholesky3.hpp"
+#include "cholesky3.hpp"
 
-namespace foresight::kf_cv {
+namespace foresight::predictors {
 
 bool ensure_positive_definite(Mat6& covariance) { return ensure_positive_definite<6>(covariance); }
 
@@ -21,4 +21,4 @@ bool ensure_positive_definite(CvGaussian& belief) {
   return true;
 }
 
-}  // namespace foresight::kf_cv
+}  // namespace foresight::predictors

@@ -1,7 +1,8 @@
 // Cholesky3: the Cholesky factorisation A = L L' of a 3x3 symmetric positive definite matrix, and
 // solves with it, written out for the 3x3 case.
 //
-// The POF factorises S (and checks R and P) on every measurement of every obstacle. Eigen's LLT
+// The filters (kf_cv, imm) factorise S (and check R and P) on every measurement of every obstacle.
+// Eigen's LLT
 // takes its generic path even for a fixed 3x3 matrix (an unblocked loop and a general triangular
 // solver), which made the factorisation and the gain solve most of the update's cost. Unrolled,
 // they are a few dozen flops.
@@ -11,7 +12,7 @@
 
 #include "foresight/types.hpp"
 
-namespace foresight::kf_cv {
+namespace foresight::predictors {
 
 class Cholesky3 {
  public:
@@ -69,4 +70,4 @@ class Cholesky3 {
   bool ok_ = false;
 };
 
-}  // namespace foresight::kf_cv
+}  // namespace foresight::predictors

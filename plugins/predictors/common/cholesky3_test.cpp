@@ -1,11 +1,11 @@
-#include "kf_cv/cholesky3.hpp"
+#include "cholesky3.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
 #include <random>
 
-namespace foresight::kf_cv {
+namespace foresight::predictors {
 namespace {
 
 constexpr std::uint64_t kCholeskySeed = 8080;
@@ -45,4 +45,4 @@ TEST(Cholesky3, RefusesMatricesThatAreNotPositiveDefinite) {
 }
 
 }  // namespace
-}  // namespace foresight::kf_cv
+}  // namespace foresight::predictors

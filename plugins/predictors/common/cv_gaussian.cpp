@@ -1,6 +1,6 @@
-#include "kf_cv/cv_gaussian.hpp"
+#include "cv_gaussian.hpp"
 
-namespace foresight::kf_cv {
+namespace foresight::predictors {
 
 Vec6 CvGaussian::state() const {
   Vec6 x;
@@ -35,4 +35,4 @@ void predict(CvGaussian& belief, double dt, const Vec3& process_noise) {
   belief.vv.diagonal() += process_noise * dt;
 }
 
-}  // namespace foresight::kf_cv
+}  // namespace foresight::predictors

@@ -21,8 +21,8 @@
 #include <vector>
 
 #include "foresight/testing/plugin_inputs.hpp"
-#include "imm/imm_filter.hpp"
-#include "kf_cv/kf_cv_filter.hpp"
+#include "imm_filter.hpp"
+#include "kf_cv_filter.hpp"
 #include "world/motion.hpp"
 
 namespace foresight {

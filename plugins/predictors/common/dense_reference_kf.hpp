@@ -7,7 +7,7 @@
 
 #include "foresight/types.hpp"
 
-namespace foresight::kf_cv::reference {
+namespace foresight::predictors::reference {
 
 inline Mat6 transition(double dt) {
   Mat6 a = Mat6::Identity();
@@ -52,4 +52,4 @@ struct DenseKf {
   }
 };
 
-}  // namespace foresight::kf_cv::reference
+}  // namespace foresight::predictors::reference

@@ -1,4 +1,4 @@
-#include "kf_cv/covariance_guard.hpp"
+#include "covariance_guard.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <Eigen/QR>
 #include <random>
 
-namespace foresight::kf_cv {
+namespace foresight::predictors {
 namespace {
 
 constexpr std::uint64_t kGuardSeed = 5501;
@@ -73,4 +73,4 @@ TEST(CovarianceGuard, RepairsABeliefThroughItsBlocks) {
 }
 
 }  // namespace
-}  // namespace foresight::kf_cv
+}  // namespace foresight::predictors

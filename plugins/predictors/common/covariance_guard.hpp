@@ -1,4 +1,5 @@
-// The guard that keeps the POF's covariance positive definite.
+// The guard that keeps a track filter's covariance positive definite (kf_cv's POF, the IMM's
+// modes).
 //
 // The Joseph-form update and the prediction keep P symmetric positive definite in exact arithmetic
 // and, with the symmetrisation they apply, in practice. If rounding ever defeats them (a Cholesky
@@ -13,15 +14,15 @@
 #include <algorithm>
 #include <limits>
 
-#include "kf_cv/cv_gaussian.hpp"
+#include "cv_gaussian.hpp"
 
-namespace foresight::kf_cv {
+namespace foresight::predictors {
 
 /// Relative floor on the eigenvalues of a repaired covariance.
 inline constexpr double kEigenvalueFloor = 1e-10;
 
 /// Repairs `covariance` if its Cholesky factorisation fails; returns whether it did. For any fixed
-/// size, so that other predictors (imm) repair their covariances by the same rule.
+/// size, so that every filter (the IMM's modes too) repairs its covariance by the same rule.
 template <int N>
 bool ensure_positive_definite(Eigen::Matrix<double, N, N>& covariance) {
   using Matrix = Eigen::Matrix<double, N, N>;
@@ -47,4 +48,4 @@ bool is_positive_definite(const CvGaussian& belief);
 /// The same repair for a belief's covariance blocks.
 bool ensure_positive_definite(CvGaussian& belief);
 
-}  // namespace foresight::kf_cv
+}  // namespace foresight::predictors

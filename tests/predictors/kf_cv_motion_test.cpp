@@ -14,9 +14,9 @@
 #include <random>
 #include <string>
 
-#include "hold_last/hold_last.hpp"
-#include "kf_cv/kf_cv_filter.hpp"
-#include "kf_cv/kf_cv_test_options.hpp"
+#include "hold_last.hpp"
+#include "kf_cv_filter.hpp"
+#include "kf_cv_test_options.hpp"
 #include "world/motion.hpp"
 
 namespace foresight::kf_cv {
