@@ -77,3 +77,7 @@ if(FORESIGHT_BUILD_TESTS)
 endif()
 
 include(cmake/ForesightInstall.cmake)
+
+# Last, once every target exists: no plugin links or includes another plugin's folder or the host.
+include(cmake/ForesightPluginBoundaries.cmake)
+foresight_check_plugin_boundaries("${PROJECT_SOURCE_DIR}/plugins")
