@@ -8,7 +8,8 @@ packages=(
   libeigen3-dev libceres-dev libnlopt-cxx-dev
   libboost-dev libboost-filesystem-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
-  libtbb-dev libccd-dev libmuparser-dev
+  libmuparser-dev
+  libtbb-dev  # not linked by anything yet: kept for the parallel replanning of many agents to come
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy
 )
