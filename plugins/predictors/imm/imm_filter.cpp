@@ -208,13 +208,13 @@ ModeInnovation innovation_of(const ModeBelief& prior, const Vec3& z, const Mat3&
   return result;
 }
 
-/// Whether `a` has a Cholesky factor (every pivot positive and finite): the test of kf_cv's
-/// covariance guard, written out for a fixed size because Eigen's LLT takes its generic path on
-/// these blocks, which made the test a tenth of the update. It factorises a = L D L' (L unit
-/// lower), whose pivots D are the squares of the Cholesky factor's diagonal, so it needs no square
-/// roots and one division per column: only the pivots' signs matter here. Only a block that fails
-/// it goes on to kf_cv::ensure_positive_definite, which repeats Eigen's test before it repairs
-/// anything.
+/// Whether `a` has a Cholesky factor (every pivot positive and finite): the covariance guard's
+/// test (covariance_guard.hpp), written out for a fixed size because Eigen's LLT takes its generic
+/// path on these blocks, which made the test a tenth of the update. It factorises a = L D L' (L
+/// unit lower), whose pivots D are the squares of the Cholesky factor's diagonal, so it needs no
+/// square roots and one division per column: only the pivots' signs matter here. Only a block
+/// that fails it goes on to predictors::ensure_positive_definite, which repeats Eigen's test
+/// before it repairs anything.
 template <int N>
 bool factorises(const Eigen::Matrix<double, N, N>& a) {
   Eigen::Matrix<double, N, N> l = Eigen::Matrix<double, N, N>::Zero();   // L below the diagonal
@@ -235,7 +235,7 @@ bool factorises(const Eigen::Matrix<double, N, N>& a) {
 }
 
 /// The Kalman update of one mode with H = [I 0] on its owned block, covariance in the Joseph form
-/// (I - K H) P (I - K H)' + K R K' (as kf_cv's cv_update.hpp), then kf_cv's covariance guard on
+/// (I - K H) P (I - K H)' + K R K' (as kf_cv's cv_update.hpp), then the covariance guard on
 /// that block. Returns whether the guard had to repair it.
 template <int N>
 bool correct(ModeBelief& belief, const ModeInnovation& innovation, const Vec3& z, const Mat3& noise,
