@@ -23,5 +23,13 @@ set_target_properties(foresight_sdk_testing PROPERTIES EXPORT_NAME sdk_testing)
 
 foresight_add_test(sdk_test
   SOURCES tests/trajectory_test.cpp tests/forecast_test.cpp tests/params_test.cpp
-          tests/geometry_test.cpp tests/manifest_test.cpp
+          tests/geometry_test.cpp tests/manifest_test.cpp tests/commit_check_test.cpp
+          tests/peak_norm_test.cpp tests/kinematic_limits_test.cpp tests/minimum_jerk_test.cpp
+          tests/predictor_helpers_test.cpp tests/configured_test.cpp
   LIBS foresight_sdk)
+
+# The conformance suites must be able to fail: each runs against deliberately broken plugins.
+foresight_add_test(sdk_conformance_test
+  SOURCES testing/tests/predictor_conformance_test.cpp testing/tests/planner_conformance_test.cpp
+          testing/tests/sensing_conformance_test.cpp testing/tests/output_conformance_test.cpp
+  LIBS foresight_sdk_testing)

@@ -3,9 +3,12 @@
 // An alpha-beta tracker per axis: after predicting x and v to the measurement's time, the
 // residual r corrects them by x += alpha r and v += (beta / dt) r. It has no covariance of its
 // own, so its forecasts inflate obstacles by a fixed `margin` that grows at `margin_growth` m/s
-// of look-ahead: the uncertainty a user accepts for a filter this simple.
-#include <cmath>
+// of look-ahead: the uncertainty a user accepts for a filter this simple. The SDK's measurement
+// screen refuses what every predictor refuses (unusable, another obstacle's, older than the state);
+// a second fix of the same instant corrects the position only.
+#include <foresight/forecast_grid.hpp>
 #include <foresight/manifest.hpp>
+#include <foresight/measurement_screen.hpp>
 
 namespace example {
 
@@ -36,28 +39,23 @@ class AlphaBetaFilter final : public foresight::TrackFilter {
         obstacle_(first.obstacle) {}
 
   UpdateOutcome update(const Measurement& m) override {
-    if (foresight::measurement_defect(m) != nullptr) return {UpdateResult::rejected_invalid};
-    if (m.time <= time_) return {UpdateResult::rejected_out_of_order};
+    if (const auto rejection = foresight::screen_measurement(m, obstacle_, time_))
+      return {*rejection};
     const double dt = m.time - time_;
     const Vec3 predicted = position_ + velocity_ * dt;
     const Vec3 residual = m.position - predicted;
     position_ = predicted + settings_.alpha * residual;
-    velocity_ += (settings_.beta / dt) * residual;
+    if (dt > 0.0) velocity_ += (settings_.beta / dt) * residual;
     time_ = m.time;
     half_extent_ = m.half_extent;
     return {UpdateResult::accepted};
   }
 
   void forecast(double now, Forecast& out) const override {
-    const auto steps = static_cast<std::size_t>(std::ceil(settings_.horizon / settings_.step));
-    out.obstacle = obstacle_;
-    out.start_time = now;
-    out.step = settings_.step;
-    out.half_extent = half_extent_;
-    out.margin = settings_.margin;
-    out.means.resize(steps + 1);
-    out.covariances.resize(steps + 1);
-    for (std::size_t k = 0; k <= steps; ++k) {
+    const std::size_t points = foresight::points_covering(settings_.horizon, settings_.step);
+    foresight::prepare_forecast(out, obstacle_, now, settings_.step, points, half_extent_,
+                                settings_.margin);
+    for (std::size_t k = 0; k < points; ++k) {
       const double ahead = now - time_ + static_cast<double>(k) * settings_.step;
       out.means[k] = position_ + velocity_ * ahead;
       const double spread = settings_.margin_growth * static_cast<double>(k) * settings_.step;

@@ -9,10 +9,10 @@
 #include <optional>
 
 #include "comm/comm_bus.hpp"
+#include "foresight/commit_check.hpp"
 #include "loader/boundary.hpp"
 #include "metrics/run_metrics_recorder.hpp"
 #include "runtime/clock.hpp"
-#include "runtime/commit_check.hpp"
 #include "runtime/seeds.hpp"
 #include "tracking/track_manager.hpp"
 
@@ -154,14 +154,20 @@ class RunLoop {
 
   void process_instant(double t) {
     measurements_.clear();
+    updates_.clear();
+    // Outputs get every track update with its estimate; without outputs nobody reads them.
+    std::vector<TrackUpdate>* updates = pipeline_.outputs.empty() ? nullptr : &updates_;
     call_plugin(pipeline_.sensing.who, "poll()",
                 [&] { pipeline_.sensing.plugin->poll(t, measurements_); });
     for (std::size_t i = 0; i < agents_.size(); ++i) {
       AgentRun& agent = agents_[i];
       receive(static_cast<AgentIndex>(i), agent, t);
       const Vec3 position = agent.committed.position(t);
+      const std::size_t first = updates_.size();
       call_plugin(agent.plugins.predictor.who, "a track update",
-                  [&] { agent.tracks.process(measurements_, position, t); });
+                  [&] { agent.tracks.process(measurements_, position, t, updates); });
+      for (std::size_t u = first; u < updates_.size(); ++u)
+        updates_[u].agent = static_cast<AgentIndex>(i);
     }
     for (std::size_t i = 0; i < agents_.size(); ++i) {
       AgentRun& agent = agents_[i];
@@ -351,6 +357,7 @@ class RunLoop {
       for (std::size_t j = 0; j < pipeline_.world->obstacle_count(); ++j)
         record.obstacles.push_back(pipeline_.world->obstacle(j, t));
     record.measurements = measurements_;
+    record.updates = updates_;
     for (auto& output : pipeline_.outputs)
       call_plugin(output.who, "on_step()", [&] { output.plugin->on_step(record); });
   }
@@ -388,6 +395,7 @@ class RunLoop {
   std::vector<AgentRun> agents_;
   std::vector<Trajectory> motions_;  ///< each agent's committed trajectory, for the metrics
   std::vector<Measurement> measurements_;
+  std::vector<TrackUpdate> updates_;  ///< this step's, for the outputs
 };
 
 }  // namespace

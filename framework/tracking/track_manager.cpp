@@ -33,7 +33,7 @@ TrackManager::TrackManager(std::shared_ptr<Predictor> predictor, TrackManagerOpt
 }
 
 void TrackManager::process(const std::vector<Measurement>& batch, const Vec3& agent_position,
-                           double now) {
+                           double now, std::vector<TrackUpdate>* updates) {
   // A non-finite agent position would make every distance NaN and so pass no gate silently.
   if (!agent_position.allFinite())
     throw std::invalid_argument("TrackManager::process: the agent position is not finite");
@@ -49,12 +49,16 @@ void TrackManager::process(const std::vector<Measurement>& batch, const Vec3& ag
       if (tracks_.erase(measurement.obstacle) > 0) ++counts_.tracks_dropped;
       continue;
     }
-    admit(measurement);
+    admit(measurement, updates);
   }
   drop_unmeasured_since(now - options_.grace_period);
 }
 
-void TrackManager::admit(const Measurement& measurement) {
+void TrackManager::admit(const Measurement& measurement, std::vector<TrackUpdate>* updates) {
+  const auto record = [&](const UpdateOutcome& outcome, const TrackFilter& filter) {
+    if (updates != nullptr)
+      updates->push_back({0, measurement.obstacle, measurement.time, outcome, filter.estimate()});
+  };
   ++counts_.measurements;
   const auto found = tracks_.find(measurement.obstacle);
   if (found == tracks_.end()) {
@@ -63,15 +67,18 @@ void TrackManager::admit(const Measurement& measurement) {
       ++counts_.rejected_invalid;
       return;
     }
+    record(UpdateOutcome{}, *filter);
     tracks_.emplace(measurement.obstacle, Track{std::move(filter), measurement.time});
     ++counts_.tracks_created;
     ++counts_.accepted;
     return;
   }
   Track& track = found->second;
-  const UpdateResult result = track.filter->update(measurement).result;
-  ++counter(result);
-  if (is_used(result)) track.last_measured = std::max(track.last_measured, measurement.time);
+  const UpdateOutcome outcome = track.filter->update(measurement);
+  ++counter(outcome.result);
+  if (is_used(outcome.result))
+    track.last_measured = std::max(track.last_measured, measurement.time);
+  record(outcome, *track.filter);
 }
 
 std::size_t& TrackManager::counter(UpdateResult result) {

@@ -20,6 +20,7 @@
 #include <memory>
 #include <vector>
 
+#include "foresight/output.hpp"
 #include "foresight/predictor.hpp"
 #include "foresight/run_metrics.hpp"
 
@@ -43,7 +44,12 @@ class TrackManager {
   /// is not counted (it only ends its obstacle's track, if any). A valid one inside r_p counts in
   /// `measurements` and in exactly one outcome: the first of a track counts as accepted (it
   /// initialised the filter), the others by their UpdateResult.
-  void process(const std::vector<Measurement>& batch, const Vec3& agent_position, double now);
+  ///
+  /// With `updates`, every measurement given to a track (the first of a track included) is
+  /// appended to it with its outcome and the filter's estimate() after it; `agent` is left 0 for
+  /// the caller, which knows whose tracks these are.
+  void process(const std::vector<Measurement>& batch, const Vec3& agent_position, double now,
+               std::vector<TrackUpdate>* updates = nullptr);
 
   /// The forecast of every live track from `now` on, ordered by obstacle id; `out` is reused.
   void forecasts(double now, std::vector<Forecast>& out) const;
@@ -57,7 +63,7 @@ class TrackManager {
     double last_measured = 0.0;  ///< time of the last measurement the filter used
   };
 
-  void admit(const Measurement& measurement);
+  void admit(const Measurement& measurement, std::vector<TrackUpdate>* updates);
   std::size_t& counter(UpdateResult result);
   void drop_unmeasured_since(double time);
 

@@ -1,5 +1,7 @@
 #include "run_log.hpp"
 
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
@@ -28,7 +30,8 @@ ParamSchema RunLog::parameters() const {
 
 void RunLog::configure(const Params& params, const PluginContext& context) {
   csv_.discard();
-  directory_ = context.output_directory.empty() ? "." : context.output_directory;
+  const std::string directory = context.output_directory.empty() ? "." : context.output_directory;
+  directory_ = directory;
   csv_name_ = params.text("csv_file");
   summary_name_ = params.text("summary_file");
   timing_name_ = params.text("timing_file");
@@ -36,16 +39,16 @@ void RunLog::configure(const Params& params, const PluginContext& context) {
   forecast_ends_only_ = params.text("forecast_points") == "ends";
 
   std::error_code error;
-  std::filesystem::create_directories(directory_, error);
-  if (error || !std::filesystem::is_directory(directory_))
-    throw ConfigurationError("run_log: cannot create the output directory " + directory_ +
+  std::filesystem::create_directories(directory, error);
+  if (error || !std::filesystem::is_directory(directory))
+    throw ConfigurationError("run_log: cannot create the output directory " + directory +
                              (error ? ": " + error.message() : ": a file of that name exists"));
 }
 
 void RunLog::cleanup() { csv_.discard(); }
 
 std::string RunLog::path_of(const std::string& name) const {
-  return (std::filesystem::path(directory_) / name).string();
+  return (std::filesystem::path(directory_.in("a file path")) / name).string();
 }
 
 void RunLog::require_run(const char* call) const {
@@ -62,7 +65,7 @@ const std::string& RunLog::agent_name(AgentIndex agent) const {
 }
 
 void RunLog::begin_run(const RunInfo& info) {
-  if (directory_.empty()) throw std::logic_error("run_log: begin_run before configure");
+  directory_.require("begin_run()");
   info_ = info;
   step_index_ = 0;
   csv_.open(csv_path());
@@ -92,6 +95,20 @@ void RunLog::on_step(const StepRecord& step) {
     row.object = m.obstacle;
     row.position = &m.position;
     row.covariance = &m.covariance;
+    append_row(row, row_);
+  }
+  for (const TrackUpdate& update : step.updates) {
+    const Vec3 position = update.estimate.state.head<3>();
+    const Vec3 velocity = update.estimate.state.tail<3>();
+    const Mat3 covariance = update.estimate.covariance.topLeftCorner<3, 3>();
+    const std::string outcome =
+        fmt::format("{}:{}", to_string(update.outcome.result), update.outcome.nis);
+    RunLogRow row{"estimate", update.time, agent_name(update.agent)};
+    row.object = update.obstacle;
+    row.position = &position;
+    row.velocity = &velocity;
+    row.covariance = &covariance;
+    row.extra_text = outcome;
     append_row(row, row_);
   }
   csv_.append(row_);

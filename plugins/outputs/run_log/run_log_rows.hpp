@@ -5,6 +5,12 @@
 //   obstacle     true obstacle state at a step: t, object = obstacle id, x..z, vx..vz
 //   measurement  what sensing delivered, before any perception gate: t = its time, object,
 //                x..z, cov_* = its covariance R
+//   estimate     one measurement an agent's track was given and the filter's estimate after it
+//                (TrackFilter::estimate(); for a rejected measurement, the estimate it left
+//                unchanged): t = the measurement's time, agent, object, x..z and vx..vz = the
+//                estimated position and velocity, cov_* = their position covariance, extra =
+//                outcome:NIS (e.g. "accepted:0.83", "rejected_outlier:31.2"; a track's first
+//                measurement is "accepted:nan")
 //   forecast     one grid point of an agent's forecast of an obstacle: t = the point's time
 //                (start + k * step, so the k = 0 row's t is when the forecast was made), agent,
 //                object, k = grid index, x..z = mean there, cov_* = position covariance there,

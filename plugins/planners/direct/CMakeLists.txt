@@ -1,6 +1,6 @@
 # plugins/planners/direct: the no-avoidance floor of every benchmark, a minimum-jerk flight to the
 # goal within v_max and a_max.
-add_library(foresight_direct_core STATIC direct_planner.cpp minimum_jerk.cpp peak_norm.cpp)
+add_library(foresight_direct_core STATIC direct_planner.cpp)
 target_include_directories(foresight_direct_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(foresight_direct_core PUBLIC Foresight::sdk PRIVATE foresight_warnings)
 set_target_properties(foresight_direct_core PROPERTIES
@@ -8,9 +8,8 @@ set_target_properties(foresight_direct_core PROPERTIES
 
 foresight_add_plugin(foresight_direct SOURCES plugin.cpp LIBS foresight_direct_core)
 
-foresight_add_test(direct_planner_test
-  SOURCES peak_norm_test.cpp minimum_jerk_test.cpp direct_planner_test.cpp
-  LIBS foresight_direct_core)
+foresight_add_test(direct_planner_test SOURCES direct_planner_test.cpp
+  LIBS foresight_direct_core Foresight::sdk_testing)
 foresight_add_benchmark(direct_planner_benchmark
   SOURCES direct_planner_benchmark.cpp
   LIBS foresight_direct_core)

@@ -1,6 +1,5 @@
 #include "direct_planner.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -48,7 +47,6 @@ void DirectPlanner::configure(const Params& params, const PluginContext& context
 }
 
 PlanResult DirectPlanner::plan(const PlanningProblem& problem, const Deadline& deadline) {
-  const auto started = std::chrono::steady_clock::now();
   const double t0 = problem.earliest_start;
   if (!std::isfinite(t0)) return failure(PlanStatus::invalid_input, "earliest_start is not finite");
   if (!problem.goal.allFinite())
@@ -74,9 +72,6 @@ PlanResult DirectPlanner::plan(const PlanningProblem& problem, const Deadline& d
   const DurationSearch search =
       shortest_feasible_duration(start, problem.goal, limits_, deadline, remaining);
   result.stats.iterations = search.evaluations;
-  result.stats.phases.push_back(
-      {"duration_search",
-       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()});
   if (!search.duration) {
     if (search.deadline_expired)
       return failure(PlanStatus::timeout, "the deadline expired before a feasible duration");

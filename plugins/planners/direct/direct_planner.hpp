@@ -4,18 +4,18 @@
 //
 // plan() starts from the committed trajectory at problem.earliest_start (position, velocity and
 // acceleration there, so the candidate is C2-continuous where the host splices it) and flies the
-// quintic of minimum_jerk.hpp to rest at the goal, over the shortest duration within v_max and
-// a_max. It costs a few dozen peak evaluations of a quintic: about 6 us from hover, 50 us in
-// flight (direct_planner_benchmark). The candidate keeps the committed yaw at the start; direct
-// does not plan yaw.
+// quintic of the SDK's foresight/minimum_jerk.hpp to rest at the goal, over the shortest duration
+// within v_max and a_max. It costs a few dozen peak evaluations of a quintic: about 6 us from
+// hover, 50 us in flight (direct_planner_benchmark). The candidate keeps the committed yaw at the
+// start; direct does not plan yaw.
 //
 // Each replan takes the shortest duration from where the flight is. Past the speed-limited
 // middle of a long flight that is shorter than what the first plan left: the replan may brake
 // harder, up to a_max, so a flight replanned often arrives sooner than one planned once.
 #pragma once
 
+#include "foresight/minimum_jerk.hpp"
 #include "foresight/planner.hpp"
-#include "minimum_jerk.hpp"
 
 namespace foresight {
 

@@ -6,6 +6,8 @@
 #include <limits>
 #include <memory>
 
+#include "foresight/testing/planner_conformance.hpp"
+
 namespace foresight {
 namespace {
 
@@ -160,6 +162,16 @@ TEST(DirectPlanner, StartAboveTheSpeedLimitIsInfeasible) {
   EXPECT_EQ(result.status, PlanStatus::infeasible);
   EXPECT_NE(result.message.find("v_max"), std::string::npos) << result.message;
   EXPECT_FALSE(has_solution(result.status));
+}
+
+// The SDK's planner suite, with the limits direct promises: every candidate within v_max and a_max.
+TEST(DirectPlanner, ConformsToThePlannerContract) {
+  DirectPlanner planner;
+  testing::PlannerConformanceOptions options;
+  options.params = {{"v_max", 4.0}, {"a_max", 5.0}};
+  options.limits.max_speed = 4.0;
+  options.limits.max_acceleration = 5.0;
+  testing::expect_planner_conforms(planner, options);
 }
 
 }  // namespace

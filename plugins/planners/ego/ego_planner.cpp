@@ -1,7 +1,5 @@
 #include "ego_planner.hpp"
 
-#include <stdexcept>
-
 #include "core/ego_options.hpp"
 
 namespace foresight {
@@ -16,14 +14,12 @@ void EgoPlanner::configure(const Params& params, const PluginContext& context) {
 void EgoPlanner::cleanup() { replanner_.reset(); }
 
 PlanResult EgoPlanner::plan(const PlanningProblem& problem, const Deadline& deadline) {
-  if (!replanner_) throw std::logic_error("ego: plan() before configure()");
-  return replanner_->plan(problem, deadline);
+  return replanner_.in("plan()").plan(problem, deadline);
 }
 
 Validation EgoPlanner::validate(const PlanningProblem& problem, const Trajectory& candidate,
                                 const std::vector<SharedTrajectory>& arrived) {
-  if (!replanner_) throw std::logic_error("ego: validate() before configure()");
-  return replanner_->validate(problem, candidate, arrived);
+  return replanner_.in("validate()").validate(problem, candidate, arrived);
 }
 
 }  // namespace foresight

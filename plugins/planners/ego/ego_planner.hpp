@@ -6,9 +6,8 @@
 // obstacles. core/ego_replanner.hpp describes one replan.
 #pragma once
 
-#include <optional>
-
 #include "core/ego_replanner.hpp"
+#include "foresight/configured.hpp"
 #include "foresight/planner.hpp"
 
 namespace foresight {
@@ -23,7 +22,7 @@ class EgoPlanner final : public Planner {
                       const std::vector<SharedTrajectory>& arrived) override;
 
  private:
-  std::optional<ego::EgoReplanner> replanner_;
+  Configured<ego::EgoReplanner> replanner_{"ego"};
 };
 
 }  // namespace foresight

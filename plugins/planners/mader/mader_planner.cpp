@@ -10,7 +10,7 @@ ParamSchema MaderPlanner::parameters() const { return mader_parameters(); }
 
 void MaderPlanner::configure(const Params& params, const PluginContext& context) {
   try {
-    replanner_ = std::make_unique<Replanner>(mader_options(params), context.seed);
+    replanner_.emplace(mader_options(params), context.seed);
   } catch (const std::invalid_argument& error) {
     throw ConfigurationError(std::string("mader: ") + error.what());
   }
@@ -19,13 +19,12 @@ void MaderPlanner::configure(const Params& params, const PluginContext& context)
 void MaderPlanner::cleanup() { replanner_.reset(); }
 
 PlanResult MaderPlanner::plan(const PlanningProblem& problem, const Deadline& deadline) {
-  if (!replanner_) throw std::logic_error("mader: plan() called before configure()");
-  return replanner_->plan(problem, deadline);
+  return replanner_.in("plan()").plan(problem, deadline);
 }
 
-Validation MaderPlanner::validate(const PlanningProblem& problem, const Trajectory&,
+Validation MaderPlanner::validate(const PlanningProblem& problem, const Trajectory& candidate,
                                   const std::vector<SharedTrajectory>& arrived) {
-  const std::string conflict = replanner_->conflict(arrived, problem.radius);
+  const std::string conflict = replanner_.in("validate()").conflict(problem, candidate, arrived);
   return {conflict.empty(), conflict.empty() ? conflict : conflict + " received while planning"};
 }
 

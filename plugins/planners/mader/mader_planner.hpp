@@ -1,12 +1,12 @@
 // MaderPlanner (plugin `mader`): MADER's planner as a Foresight planner plugin.
 //
 // plan() is one replan (core/replan/replanner.hpp). validate() is MADER's check/recheck over the
-// host's two-phase commit: the candidate is refused when it conflicts with a committed trajectory
-// that another agent published while this one was planning.
+// host's two-phase commit: the candidate it is given is refused when it conflicts with a committed
+// trajectory that another agent published while this one was planning. MADER keeps no state from
+// plan() to validate().
 #pragma once
 
-#include <memory>
-
+#include "foresight/configured.hpp"
 #include "foresight/planner.hpp"
 #include "replan/replanner.hpp"
 
@@ -22,7 +22,7 @@ class MaderPlanner final : public Planner {
                       const std::vector<SharedTrajectory>& arrived) override;
 
  private:
-  std::unique_ptr<Replanner> replanner_;
+  Configured<Replanner> replanner_{"mader"};
 };
 
 }  // namespace foresight::mader

@@ -11,7 +11,7 @@ ParamSchema RmaderPlanner::parameters() const { return rmader_parameters(); }
 void RmaderPlanner::configure(const Params& params, const PluginContext& context) {
   try {
     options_ = rmader_options(params);
-    replanner_ = std::make_unique<Replanner>(options_.mader, context.seed);
+    replanner_.emplace(options_.mader, context.seed);
   } catch (const std::invalid_argument& error) {
     throw ConfigurationError(std::string("rmader: ") + error.what());
   }
@@ -31,24 +31,24 @@ void RmaderPlanner::store_all(const std::vector<SharedTrajectory>& messages) {
 }
 
 PlanResult RmaderPlanner::plan(const PlanningProblem& problem, const Deadline& deadline) {
-  if (!replanner_) throw std::logic_error("rmader: plan() called before configure()");
+  Replanner& replanner = replanner_.in("plan()");
   store_all(problem.others);
   validations_ = 0;
   const double delay_check = duration_->seconds();
   PlanResult result =
-      replanner_->plan(problem, deadline, ReplanRequest{&store_.entries(), delay_check});
+      replanner.plan(problem, deadline, ReplanRequest{&store_.entries(), delay_check});
   if (has_solution(result.status)) result.delay_check = {delay_check, options_.rechecks};
   return result;
 }
 
-Validation RmaderPlanner::validate(const PlanningProblem& problem, const Trajectory&,
+Validation RmaderPlanner::validate(const PlanningProblem& problem, const Trajectory& candidate,
                                    const std::vector<SharedTrajectory>& arrived) {
-  if (!replanner_) throw std::logic_error("rmader: validate() called before configure()");
+  Replanner& replanner = replanner_.in("validate()");
   store_all(arrived);
   const bool publication = validations_++ == 0;
   if (publication && !options_.check) return {};
   const std::string conflict =
-      replanner_->conflict(store_.entries(), problem.radius, CheckedTrajectories::all);
+      replanner.conflict(problem, candidate, store_.entries(), CheckedTrajectories::all);
   if (conflict.empty()) return {};
   return {false, conflict + (publication ? " (check at publication)" : " (delay check)")};
 }

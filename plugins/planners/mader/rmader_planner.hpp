@@ -13,9 +13,9 @@
 // delay check (planner.hpp): RMADER's two-step publication.
 #pragma once
 
-#include <memory>
 #include <optional>
 
+#include "foresight/configured.hpp"
 #include "foresight/planner.hpp"
 #include "replan/delay_check_duration.hpp"
 #include "replan/replanner.hpp"
@@ -42,7 +42,7 @@ class RmaderPlanner final : public Planner {
   void store_all(const std::vector<SharedTrajectory>& messages);
 
   RmaderOptions options_;
-  std::unique_ptr<Replanner> replanner_;
+  Configured<Replanner> replanner_{"rmader"};
   TrajectoryStore store_;
   std::optional<DelayCheckDuration> duration_;
   int validations_ = 0;  ///< since the last plan(): 0 is the publication instant

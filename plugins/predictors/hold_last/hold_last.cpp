@@ -1,10 +1,10 @@
 #include "hold_last/hold_last.hpp"
 
 #include <algorithm>
-#include <stdexcept>
 
 #include "common/forecast_grid.hpp"
-#include "common/measurement_screen.hpp"
+#include "foresight/forecast_grid.hpp"
+#include "foresight/measurement_screen.hpp"
 
 namespace foresight::hold_last {
 
@@ -12,17 +12,16 @@ HoldLastFilter::HoldLastFilter(const HoldLastOptions& options, const Measurement
     : options_(options), last_(first) {}
 
 UpdateOutcome HoldLastFilter::update(const Measurement& measurement) {
-  if (const auto rejection =
-          predictors::screen_measurement(measurement, last_.obstacle, last_.time))
+  if (const auto rejection = screen_measurement(measurement, last_.obstacle, last_.time))
     return counts_.record({*rejection});
   last_ = measurement;
   return counts_.record({UpdateResult::accepted});
 }
 
 void HoldLastFilter::forecast(double now, Forecast& out) const {
-  const std::size_t points = predictors::points_covering(options_.horizon, options_.forecast_step);
-  predictors::prepare_forecast(out, last_.obstacle, std::max(now, last_.time),
-                               options_.forecast_step, points, last_.half_extent, options_.margin);
+  const std::size_t points = points_covering(options_.horizon, options_.forecast_step);
+  prepare_forecast(out, last_.obstacle, std::max(now, last_.time), options_.forecast_step, points,
+                   last_.half_extent, options_.margin);
   const Mat3 covariance = options_.measurement_covariance
                               ? (0.5 * (last_.covariance + last_.covariance.transpose())).eval()
                               : Mat3::Zero();
@@ -60,8 +59,7 @@ void HoldLastPredictor::configure(const Params& params, const PluginContext& /*c
 }
 
 std::unique_ptr<TrackFilter> HoldLastPredictor::create_filter(const Measurement& first) {
-  if (!options_) throw std::logic_error("hold_last: create_filter() called before configure()");
-  return std::make_unique<HoldLastFilter>(*options_, first);
+  return std::make_unique<HoldLastFilter>(options_.in("create_filter()"), first);
 }
 
 }  // namespace foresight::hold_last

@@ -9,10 +9,10 @@
 #pragma once
 
 #include <memory>
-#include <optional>
 
-#include "common/update_counts.hpp"
+#include "foresight/configured.hpp"
 #include "foresight/predictor.hpp"
+#include "foresight/update_counts.hpp"
 
 namespace foresight::hold_last {
 
@@ -32,12 +32,12 @@ class HoldLastFilter final : public TrackFilter {
   /// [last position; 0] with covariance blkdiag(last R, 0), at the last measurement's time.
   TrackEstimate estimate() const override;
 
-  const predictors::UpdateCounts& counts() const { return counts_; }
+  const UpdateCounts& counts() const { return counts_; }
 
  private:
   HoldLastOptions options_;
   Measurement last_;
-  predictors::UpdateCounts counts_;
+  UpdateCounts counts_;
 };
 
 class HoldLastPredictor final : public Predictor {
@@ -49,7 +49,7 @@ class HoldLastPredictor final : public Predictor {
   std::unique_ptr<TrackFilter> create_filter(const Measurement& first) override;
 
  private:
-  std::optional<HoldLastOptions> options_;
+  Configured<HoldLastOptions> options_{"hold_last"};
 };
 
 }  // namespace foresight::hold_last

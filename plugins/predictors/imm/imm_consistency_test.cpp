@@ -12,7 +12,7 @@
 #include <random>
 #include <vector>
 
-#include "common/chi_squared_band.hpp"
+#include "foresight/testing/chi_squared_band.hpp"
 #include "imm/imm_filter.hpp"
 #include "imm/imm_test_support.hpp"
 
@@ -23,8 +23,8 @@ constexpr std::uint64_t kSeed = 24680;
 constexpr int kRuns = 100;
 constexpr int kSteps = 100;
 
-using predictor_testing::Band;
-using predictor_testing::mean_chi_squared_band;
+using foresight::testing::Band;
+using foresight::testing::mean_chi_squared_band;
 
 /// A draw from N(0, q) for a positive semi-definite q (by its symmetric square root).
 StateVector sample(const StateMatrix& q, std::mt19937_64& rng) {

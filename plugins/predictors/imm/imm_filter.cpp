@@ -7,8 +7,8 @@
 #include <string>
 #include <type_traits>
 
-#include "common/forecast_grid.hpp"
-#include "common/measurement_screen.hpp"
+#include "foresight/forecast_grid.hpp"
+#include "foresight/measurement_screen.hpp"
 #include "imm/mode_forecast.hpp"
 #include "kf_cv/cholesky3.hpp"
 #include "kf_cv/covariance_guard.hpp"
@@ -281,7 +281,9 @@ double mixture_nis(const std::array<ModeInnovation, kMaxModes>& innovations,
 }  // namespace
 
 ImmFilter::ImmFilter(const ImmOptions& options, const Measurement& first)
-    : options_(options), obstacle_(first.obstacle) {
+    : options_(options),
+      obstacle_(first.obstacle),
+      gate_(options.shared.gate_threshold, options.shared.max_consecutive_outliers) {
   const std::optional<Mat3> noise = kf_cv::measurement_noise(options_.shared, first);
   if (!noise)
     throw std::invalid_argument(
@@ -306,11 +308,11 @@ void ImmFilter::start_from(const Measurement& m, const Mat3& noise) {
   probabilities_ = options_.initial_probabilities;
   time_ = m.time;
   half_extent_ = m.half_extent;
-  consecutive_outliers_ = 0;
+  gate_.reset();
 }
 
 UpdateOutcome ImmFilter::update(const Measurement& measurement) {
-  if (const auto rejection = predictors::screen_measurement(measurement, obstacle_, time_))
+  if (const auto rejection = screen_measurement(measurement, obstacle_, time_))
     return counts_.record({*rejection});
   const std::optional<Mat3> noise = kf_cv::measurement_noise(options_.shared, measurement);
   if (!noise) return counts_.record({UpdateResult::rejected_invalid});
@@ -331,15 +333,13 @@ UpdateOutcome ImmFilter::update(const Measurement& measurement) {
   const double nis = mixture_nis(innovations, mixing.predicted, z, valid);
   if (!valid) return counts_.record({UpdateResult::rejected_invalid});
 
-  // Written so that a NaN NIS counts as an outlier rather than slipping through the gate.
-  if (!(nis <= options_.shared.gate_threshold)) {
-    if (++consecutive_outliers_ <= options_.shared.max_consecutive_outliers)
-      return counts_.record({UpdateResult::rejected_outlier, nis});
+  const UpdateResult verdict = gate_.judge(nis);
+  if (verdict == UpdateResult::rejected_outlier) return counts_.record({verdict, nis});
+  if (verdict == UpdateResult::reinitialised) {
     start_from(measurement, *noise);
-    return counts_.record({UpdateResult::reinitialised, nis});
+    return counts_.record({verdict, nis});
   }
 
-  consecutive_outliers_ = 0;
   ModeVector log_likelihoods(static_cast<Eigen::Index>(mode_count()));
   for (std::size_t j = 0; j < mode_count(); ++j) {
     if (correct(priors[j], options_.models[j], innovations[j], z, *noise)) ++covariance_repairs_;
@@ -361,8 +361,8 @@ void ImmFilter::forecast(double now, Forecast& out) const {
     velocity +=
         probabilities_(static_cast<Eigen::Index>(j)) * modes()[j].mean.segment<3>(kVelocity);
   const std::size_t steps = kf_cv::adaptive_horizon_steps(velocity.norm(), options_.shared);
-  predictors::prepare_forecast(out, obstacle_, start, options_.shared.forecast_step, steps + 1,
-                               half_extent_, options_.shared.margin);
+  prepare_forecast(out, obstacle_, start, options_.shared.forecast_step, steps + 1, half_extent_,
+                   options_.shared.margin);
   std::array<std::optional<ModeForecast>, kMaxModes> ahead;
   for (std::size_t j = 0; j < mode_count(); ++j) {
     ahead[j].emplace(options_.models[j], modes()[j].mean, modes()[j].covariance,

@@ -29,8 +29,9 @@
 #include <array>
 #include <cstddef>
 
-#include "common/update_counts.hpp"
+#include "foresight/nis_gate.hpp"
 #include "foresight/predictor.hpp"
+#include "foresight/update_counts.hpp"
 #include "imm/imm_options.hpp"
 
 namespace foresight::imm {
@@ -55,7 +56,7 @@ class ImmFilter final : public TrackFilter {
   const ModeVector& mode_probabilities() const { return probabilities_; }
   const ModeBelief& mode(std::size_t j) const { return modes()[j]; }
   const std::vector<MotionModel>& models() const { return options_.models; }
-  const predictors::UpdateCounts& counts() const { return counts_; }
+  const UpdateCounts& counts() const { return counts_; }
   /// How often the covariance guard repaired a mode; 0 in a healthy run.
   std::size_t covariance_repairs() const { return covariance_repairs_; }
 
@@ -75,9 +76,9 @@ class ImmFilter final : public TrackFilter {
   ModeVector probabilities_;
   double time_ = 0.0;
   Vec3 half_extent_ = Vec3::Zero();
-  int consecutive_outliers_ = 0;
+  NisGate gate_;
   std::size_t covariance_repairs_ = 0;
-  predictors::UpdateCounts counts_;
+  UpdateCounts counts_;
 };
 
 }  // namespace foresight::imm

@@ -1,7 +1,5 @@
 #include "imm/imm_predictor.hpp"
 
-#include <stdexcept>
-
 #include "imm/imm_filter.hpp"
 #include "kf_cv/kf_cv_filter.hpp"
 
@@ -12,10 +10,10 @@ void ImmPredictor::configure(const Params& params, const PluginContext& /*contex
 }
 
 std::unique_ptr<TrackFilter> ImmPredictor::create_filter(const Measurement& first) {
-  if (!options_) throw std::logic_error("imm: create_filter() called before configure()");
+  const ImmOptions& options = options_.in("create_filter()");
   // A measurement without a usable R cannot start a filter; the host counts it as invalid.
-  if (!kf_cv::measurement_noise(options_->shared, first)) return nullptr;
-  return std::make_unique<ImmFilter>(*options_, first);
+  if (!kf_cv::measurement_noise(options.shared, first)) return nullptr;
+  return std::make_unique<ImmFilter>(options, first);
 }
 
 }  // namespace foresight::imm

@@ -3,8 +3,8 @@
 #pragma once
 
 #include <memory>
-#include <optional>
 
+#include "foresight/configured.hpp"
 #include "foresight/predictor.hpp"
 #include "imm/imm_options.hpp"
 
@@ -19,7 +19,7 @@ class ImmPredictor final : public Predictor {
   std::unique_ptr<TrackFilter> create_filter(const Measurement& first) override;
 
  private:
-  std::optional<ImmOptions> options_;
+  Configured<ImmOptions> options_{"imm"};
 };
 
 }  // namespace foresight::imm

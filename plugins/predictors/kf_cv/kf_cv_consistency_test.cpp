@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "common/chi_squared_band.hpp"
+#include "foresight/testing/chi_squared_band.hpp"
 #include "kf_cv/kf_cv_filter.hpp"
 #include "kf_cv/kf_cv_test_options.hpp"
 
@@ -21,8 +21,8 @@ constexpr int kRuns = 100;
 constexpr int kSteps = 100;
 constexpr double kTrueProcessNoise = 1.0;
 
-using predictor_testing::Band;
-using predictor_testing::mean_chi_squared_band;
+using foresight::testing::Band;
+using foresight::testing::mean_chi_squared_band;
 
 struct Consistency {
   std::vector<double> nees_by_step;  ///< mean over runs, steps 1..kSteps-1

@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "common/forecast_grid.hpp"
-#include "common/measurement_screen.hpp"
+#include "foresight/forecast_grid.hpp"
+#include "foresight/measurement_screen.hpp"
 #include "kf_cv/cholesky3.hpp"
 #include "kf_cv/covariance_guard.hpp"
 #include "kf_cv/cv_update.hpp"
@@ -25,7 +25,8 @@ std::size_t adaptive_horizon_steps(double speed, const KfCvOptions& options) {
 KfCvFilter::KfCvFilter(const KfCvOptions& options, const Measurement& first)
     : options_(options),
       obstacle_(first.obstacle),
-      process_noise_(options.accel_noise_density, options.adaptation) {
+      process_noise_(options.accel_noise_density, options.adaptation),
+      gate_(options.gate_threshold, options.max_consecutive_outliers) {
   const std::optional<Mat3> noise = measurement_noise(options_, first);
   if (!noise)
     throw std::invalid_argument(
@@ -57,7 +58,7 @@ void KfCvFilter::start_from(const Measurement& m, const Mat3& noise) {
   half_extent_ = m.half_extent;
   awaiting_second_fix_ = options_.initialisation == Initialisation::two_point;
   process_noise_.reset();
-  consecutive_outliers_ = 0;
+  gate_.reset();
 }
 
 void KfCvFilter::take_second_fix(const Measurement& m, const Mat3& noise) {
@@ -74,7 +75,7 @@ void KfCvFilter::take_second_fix(const Measurement& m, const Mat3& noise) {
 }
 
 UpdateOutcome KfCvFilter::update(const Measurement& measurement) {
-  if (const auto rejection = predictors::screen_measurement(measurement, obstacle_, time_))
+  if (const auto rejection = screen_measurement(measurement, obstacle_, time_))
     return counts_.record({*rejection});
   const std::optional<Mat3> noise = measurement_noise(options_, measurement);
   if (!noise) return counts_.record({UpdateResult::rejected_invalid});
@@ -85,15 +86,13 @@ UpdateOutcome KfCvFilter::update(const Measurement& measurement) {
   const Innovation innovation = compute_innovation(prior, measurement.position, *noise);
   if (!innovation.valid()) return counts_.record({UpdateResult::rejected_invalid});
 
-  // Written so that a NaN NIS counts as an outlier rather than slipping through the gate.
-  if (!(innovation.nis <= options_.gate_threshold)) {
-    if (++consecutive_outliers_ <= options_.max_consecutive_outliers)
-      return counts_.record({UpdateResult::rejected_outlier, innovation.nis});
+  const UpdateResult verdict = gate_.judge(innovation.nis);
+  if (verdict == UpdateResult::rejected_outlier) return counts_.record({verdict, innovation.nis});
+  if (verdict == UpdateResult::reinitialised) {
     start_from(measurement, *noise);
-    return counts_.record({UpdateResult::reinitialised, innovation.nis});
+    return counts_.record({verdict, innovation.nis});
   }
 
-  consecutive_outliers_ = 0;
   if (awaiting_second_fix_ && dt > 0.0) {
     take_second_fix(measurement, *noise);
   } else {
@@ -112,8 +111,8 @@ void KfCvFilter::forecast(double now, Forecast& out) const {
   const double start = std::max(now, time_);
   const double lead = start - time_;
   const std::size_t steps = adaptive_horizon_steps(belief_.velocity.norm(), options_);
-  predictors::prepare_forecast(out, obstacle_, start, options_.forecast_step, steps + 1,
-                               half_extent_, options_.margin);
+  prepare_forecast(out, obstacle_, start, options_.forecast_step, steps + 1, half_extent_,
+                   options_.margin);
   const PositionCovarianceAhead covariance_ahead(belief_, process_noise_.density());
   for (std::size_t k = 0; k <= steps; ++k) {
     const double tau = lead + static_cast<double>(k) * options_.forecast_step;

@@ -30,8 +30,9 @@
 #include <cstddef>
 #include <optional>
 
-#include "common/update_counts.hpp"
+#include "foresight/nis_gate.hpp"
 #include "foresight/predictor.hpp"
+#include "foresight/update_counts.hpp"
 #include "kf_cv/cv_gaussian.hpp"
 #include "kf_cv/kf_cv_options.hpp"
 #include "kf_cv/process_noise_adapter.hpp"
@@ -54,7 +55,7 @@ class KfCvFilter final : public TrackFilter {
   void forecast(double now, Forecast& out) const override;
   TrackEstimate estimate() const override;
 
-  const predictors::UpdateCounts& counts() const { return counts_; }
+  const UpdateCounts& counts() const { return counts_; }
   /// How often the covariance guard had to repair P (covariance_guard.hpp); 0 in a healthy run.
   std::size_t covariance_repairs() const { return covariance_repairs_; }
   /// False while two_point initialisation waits for its second measurement.
@@ -71,9 +72,9 @@ class KfCvFilter final : public TrackFilter {
   double time_ = 0.0;
   Vec3 half_extent_ = Vec3::Zero();
   bool awaiting_second_fix_ = false;
-  int consecutive_outliers_ = 0;
+  NisGate gate_;
   std::size_t covariance_repairs_ = 0;
-  predictors::UpdateCounts counts_;
+  UpdateCounts counts_;
 };
 
 }  // namespace foresight::kf_cv

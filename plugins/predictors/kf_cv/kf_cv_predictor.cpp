@@ -1,7 +1,5 @@
 #include "kf_cv/kf_cv_predictor.hpp"
 
-#include <stdexcept>
-
 #include "kf_cv/kf_cv_filter.hpp"
 
 namespace foresight::kf_cv {
@@ -11,10 +9,10 @@ void KfCvPredictor::configure(const Params& params, const PluginContext& /*conte
 }
 
 std::unique_ptr<TrackFilter> KfCvPredictor::create_filter(const Measurement& first) {
-  if (!options_) throw std::logic_error("kf_cv: create_filter() called before configure()");
+  const KfCvOptions& options = options_.in("create_filter()");
   // A measurement without a usable R cannot start a filter; the host counts it as invalid.
-  if (!measurement_noise(*options_, first)) return nullptr;
-  return std::make_unique<KfCvFilter>(*options_, first);
+  if (!measurement_noise(options, first)) return nullptr;
+  return std::make_unique<KfCvFilter>(options, first);
 }
 
 }  // namespace foresight::kf_cv

@@ -3,8 +3,8 @@
 #pragma once
 
 #include <memory>
-#include <optional>
 
+#include "foresight/configured.hpp"
 #include "foresight/predictor.hpp"
 #include "kf_cv/kf_cv_options.hpp"
 
@@ -19,7 +19,7 @@ class KfCvPredictor final : public Predictor {
   std::unique_ptr<TrackFilter> create_filter(const Measurement& first) override;
 
  private:
-  std::optional<KfCvOptions> options_;
+  Configured<KfCvOptions> options_{"kf_cv"};
 };
 
 }  // namespace foresight::kf_cv

@@ -5,8 +5,9 @@
 #include <string>
 
 #include "common/forecast_grid.hpp"
-#include "common/measurement_screen.hpp"
 #include "foresight/errors.hpp"
+#include "foresight/forecast_grid.hpp"
+#include "foresight/measurement_screen.hpp"
 
 namespace foresight::oracle {
 
@@ -19,7 +20,7 @@ OracleFilter::OracleFilter(const OracleOptions& options, const GroundTruth& worl
       time_(first.time) {}
 
 UpdateOutcome OracleFilter::update(const Measurement& measurement) {
-  if (const auto rejection = predictors::screen_measurement(measurement, obstacle_, time_))
+  if (const auto rejection = screen_measurement(measurement, obstacle_, time_))
     return counts_.record({*rejection});
   time_ = measurement.time;
   return counts_.record({UpdateResult::accepted});
@@ -27,10 +28,10 @@ UpdateOutcome OracleFilter::update(const Measurement& measurement) {
 
 void OracleFilter::forecast(double now, Forecast& out) const {
   const double start = std::max(now, time_);
-  const std::size_t points = predictors::points_covering(options_.horizon, options_.forecast_step);
+  const std::size_t points = points_covering(options_.horizon, options_.forecast_step);
   const Vec3 half_extent = world_->obstacle(index_, start).half_extent;
-  predictors::prepare_forecast(out, obstacle_, start, options_.forecast_step, points, half_extent,
-                               options_.margin);
+  prepare_forecast(out, obstacle_, start, options_.forecast_step, points, half_extent,
+                   options_.margin);
   for (std::size_t k = 0; k < points; ++k)
     out.means[k] = world_->obstacle(index_, out.time_at(k)).position;
   std::fill(out.covariances.begin(), out.covariances.end(), Mat3::Zero());
@@ -68,13 +69,13 @@ void OraclePredictor::cleanup() {
 }
 
 std::unique_ptr<TrackFilter> OraclePredictor::create_filter(const Measurement& first) {
-  if (!options_) throw std::logic_error("oracle: create_filter() called before configure()");
+  const OracleOptions& options = options_.in("create_filter()");
   const std::optional<std::size_t> index = world_->index_of(first.obstacle);
   if (!index)
     throw std::runtime_error(
         "oracle: the simulated world has no obstacle with id " + std::to_string(first.obstacle) +
         ", but the sensing source measured one; their obstacle lists disagree");
-  return std::make_unique<OracleFilter>(*options_, *world_, *index, first);
+  return std::make_unique<OracleFilter>(options, *world_, *index, first);
 }
 
 }  // namespace foresight::oracle

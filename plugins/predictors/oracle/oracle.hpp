@@ -10,11 +10,11 @@
 
 #include <cstddef>
 #include <memory>
-#include <optional>
 
-#include "common/update_counts.hpp"
+#include "foresight/configured.hpp"
 #include "foresight/ground_truth.hpp"
 #include "foresight/predictor.hpp"
+#include "foresight/update_counts.hpp"
 
 namespace foresight::oracle {
 
@@ -34,7 +34,7 @@ class OracleFilter final : public TrackFilter {
   /// The world's true [q; q_dot] at the last measurement's time, with zero covariance.
   TrackEstimate estimate() const override;
 
-  const predictors::UpdateCounts& counts() const { return counts_; }
+  const UpdateCounts& counts() const { return counts_; }
 
  private:
   OracleOptions options_;
@@ -42,7 +42,7 @@ class OracleFilter final : public TrackFilter {
   std::size_t index_;
   ObstacleId obstacle_;
   double time_;
-  predictors::UpdateCounts counts_;
+  UpdateCounts counts_;
 };
 
 class OraclePredictor final : public Predictor {
@@ -57,7 +57,7 @@ class OraclePredictor final : public Predictor {
   std::unique_ptr<TrackFilter> create_filter(const Measurement& first) override;
 
  private:
-  std::optional<OracleOptions> options_;
+  Configured<OracleOptions> options_{"oracle"};
   const GroundTruth* world_ = nullptr;
 };
 

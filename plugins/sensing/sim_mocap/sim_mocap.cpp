@@ -77,20 +77,21 @@ void SimMocap::configure(const Params& params, const PluginContext& context) {
 }
 
 void SimMocap::poll(double now, std::vector<Measurement>& out) {
-  if (world_ == nullptr) throw std::logic_error("sim_mocap: poll() before configure()");
+  const GroundTruth& world = *world_.in("poll()");
   if (!std::isfinite(now))
     throw std::invalid_argument("sim_mocap: poll time " + std::to_string(now) + " is not finite");
   for (double time = time_of(next_index_); time <= now; time = time_of(++next_index_))
-    measure_every_obstacle(time, out);
+    measure_every_obstacle(world, time, out);
 }
 
-void SimMocap::measure_every_obstacle(double time, std::vector<Measurement>& out) {
+void SimMocap::measure_every_obstacle(const GroundTruth& world, double time,
+                                      std::vector<Measurement>& out) {
   const Mat3 covariance = report_covariance_ ? Mat3(noise_.variance.asDiagonal()) : Mat3::Zero();
-  for (std::size_t index = 0; index < world_->obstacle_count(); ++index) {
+  for (std::size_t index = 0; index < world.obstacle_count(); ++index) {
     const bool dropped = random_.uniform() < dropout_probability_;
     const Vec3 unit_noise(random_.normal(), random_.normal(), random_.normal());
     if (dropped) continue;
-    const ObstacleTruth truth = world_->obstacle(index, time);
+    const ObstacleTruth truth = world.obstacle(index, time);
     Measurement m;
     m.obstacle = truth.id;
     m.time = time;

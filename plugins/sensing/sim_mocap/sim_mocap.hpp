@@ -29,6 +29,7 @@
 
 #include <cstdint>
 
+#include "foresight/configured.hpp"
 #include "foresight/ground_truth.hpp"
 #include "foresight/sensing.hpp"
 #include "seeded_random.hpp"
@@ -50,6 +51,7 @@ class SimMocap final : public Sensing {
   ParamSchema parameters() const override;
   /// Throws ConfigurationError when the pipeline has no simulated world.
   void configure(const Params& params, const PluginContext& context) override;
+  void cleanup() override { world_.reset(); }
   /// Throws std::invalid_argument when `now` is not finite.
   void poll(double now, std::vector<Measurement>& out) override;
 
@@ -59,9 +61,9 @@ class SimMocap final : public Sensing {
   double time_of(std::uint64_t index) const {
     return start_time_ + static_cast<double>(index) / rate_;
   }
-  void measure_every_obstacle(double time, std::vector<Measurement>& out);
+  void measure_every_obstacle(const GroundTruth& world, double time, std::vector<Measurement>& out);
 
-  const GroundTruth* world_ = nullptr;
+  Configured<const GroundTruth*> world_{"sim_mocap"};
   double rate_ = 100.0;
   double start_time_ = 0.0;
   MocapNoise noise_;

@@ -72,10 +72,10 @@ void UdpMocap::activate() {
   const auto address = boost::asio::ip::make_address(host_, error);
   if (error)
     throw std::runtime_error("udp_mocap: '" + host_ + "' is not an IP address: " + error.message());
-  socket_ = std::make_unique<udp::socket>(*io_);
-  socket_->open(address.is_v4() ? udp::v4() : udp::v6(), error);
-  if (!error) socket_->bind(udp::endpoint(address, requested_port_), error);
-  if (!error) socket_->non_blocking(true, error);
+  udp::socket& socket = socket_.emplace(*io_);
+  socket.open(address.is_v4() ? udp::v4() : udp::v6(), error);
+  if (!error) socket.bind(udp::endpoint(address, requested_port_), error);
+  if (!error) socket.non_blocking(true, error);
   if (error)
     throw std::runtime_error(fmt::format("udp_mocap: cannot listen on {}:{}: {}", host_,
                                          requested_port_, error.message()));
@@ -89,7 +89,7 @@ void UdpMocap::activate() {
 }
 
 void UdpMocap::deactivate() {
-  if (socket_ && logger_ != nullptr)
+  if (socket_.has_value() && logger_ != nullptr)
     logger_->log(
         LogLevel::info,
         fmt::format(
@@ -101,10 +101,7 @@ void UdpMocap::deactivate() {
   io_.reset();
 }
 
-std::uint16_t UdpMocap::port() const {
-  if (!socket_) throw std::logic_error("udp_mocap: port() before activate()");
-  return socket_->local_endpoint().port();
-}
+std::uint16_t UdpMocap::port() const { return socket_.in("port()").local_endpoint().port(); }
 
 UdpMocap::UdpMocap(WallClock wall_clock) : wall_clock_(std::move(wall_clock)) {}
 
@@ -117,7 +114,8 @@ void UdpMocap::receive_waiting() {
   for (;;) {
     boost::system::error_code error;
     udp::endpoint sender;
-    const std::size_t size = socket_->receive_from(boost::asio::buffer(buffer), sender, 0, error);
+    const std::size_t size =
+        socket_.in("poll()").receive_from(boost::asio::buffer(buffer), sender, 0, error);
     if (error == boost::asio::error::would_block || error == boost::asio::error::try_again) break;
     // An ICMP error from an earlier send does not concern this socket's input.
     if (error == boost::asio::error::connection_refused) continue;
@@ -143,7 +141,7 @@ void UdpMocap::count_sequence(std::uint32_t sequence) {
 }
 
 void UdpMocap::poll(double now, std::vector<Measurement>& out) {
-  if (!socket_) throw std::logic_error("udp_mocap: poll() before activate()");
+  socket_.require("poll()");
   if (!std::isfinite(now))
     throw std::invalid_argument("udp_mocap: poll() at a time that is not finite");
   const double polled_at = wall_clock_();

@@ -38,6 +38,7 @@
 #include <string>
 #include <vector>
 
+#include "foresight/configured.hpp"
 #include "foresight/sensing.hpp"
 #include "mocap_packet.hpp"
 
@@ -90,7 +91,7 @@ class UdpMocap final : public Sensing {
 
   WallClock wall_clock_;
   std::unique_ptr<boost::asio::io_context> io_;
-  std::unique_ptr<boost::asio::ip::udp::socket> socket_;
+  Configured<boost::asio::ip::udp::socket> socket_{"udp_mocap", LifecycleWindow::active};
   std::vector<MocapPacket> waiting_;      ///< read, not yet delivered or dropped
   std::optional<double> bridge_to_wall_;  ///< min over packets of (wall read time - t)
   std::optional<double> run_to_wall_;     ///< min over polls of (wall poll time - now)

@@ -2,7 +2,8 @@
 // writes or streams it: run logs, Crazyswarm files and setpoint streams, plots.
 //
 // Calls arrive in run order from the runtime thread: begin_run, then per step on_step and, when an
-// agent replans, on_forecasts and on_plan; finally end_run with the metrics.
+// agent replans, on_forecasts and on_plan; finally end_run with the metrics. Records are valid for
+// the call only: an output copies what it keeps.
 #pragma once
 
 #include <string>
@@ -14,6 +15,7 @@
 #include "foresight/measurement.hpp"
 #include "foresight/planner.hpp"
 #include "foresight/plugin.hpp"
+#include "foresight/predictor.hpp"
 #include "foresight/run_metrics.hpp"
 #include "foresight/trajectory.hpp"
 
@@ -35,11 +37,23 @@ struct RunInfo {
   std::vector<AgentDescription> agents;
 };
 
+/// One measurement an agent's track of an obstacle was given, and the filter's estimate after it.
+struct TrackUpdate {
+  AgentIndex agent = 0;
+  ObstacleId obstacle = 0;
+  double time = 0.0;       ///< the measurement's time
+  UpdateOutcome outcome;   ///< a track's first measurement: accepted (it created the filter)
+  TrackEstimate estimate;  ///< TrackFilter::estimate() after the update
+};
+
 struct StepRecord {
   double time = 0.0;
   std::vector<AgentState> agents;         ///< true vehicle states
   std::vector<ObstacleTruth> obstacles;   ///< true obstacle states; empty outside simulation
   std::vector<Measurement> measurements;  ///< taken since the previous step, before gating
+  /// Every measurement an agent's perception gate let through to a track this step, in order
+  /// (agent by agent), with its outcome and the estimate after it.
+  std::vector<TrackUpdate> updates;
 };
 
 struct PlanRecord {

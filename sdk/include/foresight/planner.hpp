@@ -3,20 +3,43 @@
 //
 // The host calls plan() at each replan. Expected failures are statuses, not exceptions (OMPL's
 // PlannerStatus): a planner that cannot find a safe trajectory returns infeasible or timeout, and
-// the agent keeps flying its committed trajectory, which always ends at rest.
+// one given a malformed problem (a goal that is not finite, an empty committed trajectory, a
+// negative radius, a forecast without grid points) returns invalid_input with a message naming
+// what is wrong. The agent then keeps flying its committed trajectory, which always ends at rest.
+// An exception from plan() is a bug: the host records the replan as `crash` with its message.
 //
 // Commit is two-phase, so that MADER's check/recheck and RMADER's delay check are the planner's
 // decision over the host's protocol:
 //   1. plan(problem, deadline)             -> candidate (status exact or approximate)
 //   2. the host publishes the candidate as not committed, delivers the other agents' trajectories
 //      that arrived while planning, and asks validate(problem, candidate, arrived)
-//   3. only if validate accepts, and the candidate starts at or after problem.earliest_start on the
-//      committed trajectory (position, velocity and acceleration continuous), does the host commit
-//      it and broadcast it as committed. The host never commits an unvalidated candidate.
-// A plan may ask for RMADER's delay check (PlanResult::delay_check): between steps 2 and 3 the
-// host keeps flying the committed trajectory for the check's duration and calls validate() again
-// at each of its instants, with everything that arrived so far; any rejection discards the
-// candidate, which must then start no earlier than earliest_start + the duration.
+//   3. only if validate accepts does the host commit the candidate and broadcast it as committed,
+//      and only if it passes the host's commit check (commit_check.hpp, the same function a
+//      planner's tests can call). The host never commits an unvalidated candidate.
+//
+// The contract a candidate must keep (commit_refusal() says which part it broke):
+//   - it starts no earlier than problem.earliest_start: the host commits the result then (now +
+//     the planning latency it charges, on its step grid), and the past cannot change;
+//   - at its start it continues problem.committed in position, velocity and acceleration (to
+//     1e-6 m, 1e-6 m/s, 1e-5 m/s^2): start from problem.committed.at(t0) for the t0 you choose;
+//   - it is continuous in position, velocity and acceleration across its own pieces;
+//   - it ends at rest (zero velocity and acceleration), so that the agent can always keep it when
+//     every later plan fails. minimum_jerk.hpp gives flights and stops to rest within limits.
+// A refused candidate counts as a failed replan, with the reason in the run's report.
+//
+// The delay check rule: a plan may ask for RMADER's delay check (PlanResult::delay_check). Between
+// steps 2 and 3 the host keeps flying the committed trajectory for the check's duration and calls
+// validate() again at each of its instants, with everything that arrived so far; any rejection
+// discards the candidate. The candidate is committed at the end of the check, so it must start no
+// earlier than earliest_start + the duration (earliest_commit() in commit_check.hpp), which the
+// host rounds up to its step: ask for a whole number of steps, or start a little later.
+//
+// State between plan() and validate(): the host passes validate() the candidate that the plan()
+// just before it returned, unchanged, and the same problem; plan() is not called again until the
+// candidate is committed or discarded. A planner may keep state across the calls (what it has
+// learned of the other agents, as RMADER's store of received trajectories; a cache of its own
+// representation of a candidate), but validate() must judge the candidate it is given: its
+// verdict on a candidate may not depend on which plan() came last. Calls come from one thread.
 #pragma once
 
 #include <string>
@@ -87,14 +110,8 @@ struct PlanningProblem {
   std::vector<AxisAlignedBox> static_boxes;
 };
 
-struct PlanPhase {
-  std::string name;
-  double seconds = 0.0;
-};
-
 struct PlanStats {
-  int iterations = 0;
-  std::vector<PlanPhase> phases;  ///< wall time per phase, as the planner measured it
+  int iterations = 0;  ///< the planner's own measure of the work done (expansions, evaluations)
 };
 
 /// RMADER's delay check as a plan asks for it. After publishing the candidate as not committed
@@ -126,9 +143,10 @@ class Planner : public Plugin {
   static constexpr PluginKind kKind = PluginKind::planner;
   PluginKind kind() const final { return kKind; }
   virtual PlanResult plan(const PlanningProblem& problem, const Deadline& deadline) = 0;
-  /// Phase two of the commit; `arrived` holds the trajectories received since plan() began: at the
-  /// publication instant those received while planning, at each delay-check instant (if the plan
-  /// asked for one) also those received since, in order.
+  /// Phase two of the commit, judging `candidate` (see the file comment); `arrived` holds the
+  /// trajectories received since plan() began: at the publication instant those received while
+  /// planning, at each delay-check instant (if the plan asked for one) also those received since,
+  /// in order. The default accepts every candidate (a planner that ignores other agents).
   virtual Validation validate(const PlanningProblem& problem, const Trajectory& candidate,
                               const std::vector<SharedTrajectory>& arrived) {
     (void)problem;

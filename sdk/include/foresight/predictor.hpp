@@ -6,9 +6,12 @@
 // the obstacle leaves the range (or is not seen for the grace period) the filter is destroyed.
 // Before each replan the host asks every live filter for a forecast from the planning time on.
 //
-// update() is gated: a measurement that cannot be used (non-finite, implausible, older than the
-// filter's state) or that is a statistical outlier is rejected and reported in the outcome, never
-// absorbed into the state. The host counts the outcomes.
+// update() is gated: a measurement that cannot be used (non-finite, implausible, of another
+// obstacle, older than the filter's state) or that is a statistical outlier is rejected and
+// reported in the outcome, never absorbed into the state; a measurement at the time of the last
+// one is usable. measurement_screen.hpp makes the first checks, nis_gate.hpp the statistical one.
+// The host counts the outcomes, and after every update hands outputs the filter's estimate()
+// (StepRecord::updates; the run log writes them as `estimate` rows).
 #pragma once
 
 #include <limits>
@@ -64,6 +67,8 @@ class TrackFilter {
   /// Writes the forecast from `now` (>= the last update time) into `out`, reusing its storage.
   /// The filter chooses the horizon (for kf_cv, the adaptive horizon of eq. 19).
   virtual void forecast(double now, Forecast& out) const = 0;
+  /// The posterior at the last update (a filter without a velocity or a covariance reports zeros
+  /// there); the host records it after every update.
   virtual TrackEstimate estimate() const = 0;
 };
 

@@ -1,7 +1,6 @@
 #include "ego_replanner.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -17,12 +16,6 @@ namespace {
 /// A start this close to the goal and this still is already there: the plan is to stay.
 constexpr double kAtRestTolerance = 1e-9;
 constexpr int kMinSegments = 4;  // the fewest with a free point when the end is fixed
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 PlanResult failure(PlanStatus status, std::string message) {
   PlanResult result;
@@ -139,11 +132,8 @@ PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& de
 
   const SolverSettings settings{options_.max_iterations, options_.lbfgs_memory,
                                 options_.gradient_tolerance};
-  double optimisation_seconds = 0.0;
-  double check_seconds = 0.0;
   const auto finish = [&](PlanResult out) {
     out.stats.iterations = result.stats.iterations;
-    out.stats.phases = {{"optimisation", optimisation_seconds}, {"collision_check", check_seconds}};
     return out;
   };
 
@@ -161,9 +151,7 @@ PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& de
     weights.feasibility = feasibility_weight;
     LimitRatios ratios;
     for (int restart = 0;; ++restart) {
-      const auto optimisation_start = Clock::now();
       const SolveSummary summary = minimise_free_points(cost, weights, end, q, settings);
-      optimisation_seconds += seconds_since(optimisation_start);
       result.stats.iterations += summary.iterations;
       if (!summary.usable)
         return finish(failure(PlanStatus::infeasible, "L-BFGS found no usable point"));
@@ -172,11 +160,9 @@ PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& de
       ratios = limit_ratios(cost, q);
       if (!ratios.within(options_.feasibility_tolerance)) break;
 
-      const auto check_start = Clock::now();
       const Trajectory candidate = mader::to_trajectory(q, basis, t0, delta_t);
       const std::optional<std::string> collision =
           first_collision(candidate, surroundings, options_.check_step);
-      check_seconds += seconds_since(check_start);
       if (!collision) {
         result.status = PlanStatus::exact;
         result.trajectory = with_yaw(candidate, from.yaw);

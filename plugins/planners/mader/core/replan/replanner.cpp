@@ -1,7 +1,6 @@
 #include "replan/replanner.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -27,16 +26,6 @@ std::uint64_t mix(std::uint64_t x) {
   x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
   return x ^ (x >> 31);
 }
-
-class Stopwatch {
- public:
-  double seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-
- private:
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
 
 Deadline within(double seconds, const Deadline& outer) {
   return Deadline::in_seconds(std::max(0.0, std::min(seconds, outer.remaining_seconds())));
@@ -87,6 +76,25 @@ PlanResult failure(PlanStatus status, std::string message) {
   return result;
 }
 
+/// The candidate's spline segments, taken as its pieces (see Replanner::conflict()).
+IntervalGrid segment_grid(const Trajectory& candidate) {
+  const double span = candidate.end_time() - candidate.start_time();
+  if (!(span > 0.0)) return {candidate.start_time(), 1.0, 0};  // a hold: its rest alone
+  const int segments = static_cast<int>(candidate.pieces().size());
+  return {candidate.start_time(), span / segments, segments};
+}
+
+bool same_pieces(const Trajectory& a, const Trajectory& b) {
+  if (a.pieces().size() != b.pieces().size()) return false;
+  for (std::size_t i = 0; i < a.pieces().size(); ++i) {
+    const TrajectoryPiece& p = a.pieces()[i];
+    const TrajectoryPiece& q = b.pieces()[i];
+    if (p.start_time != q.start_time || p.duration != q.duration || p.position != q.position)
+      return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 Replanner::Replanner(const MaderOptions& options, std::uint64_t seed)
@@ -103,7 +111,6 @@ Replanner::Replanner(const MaderOptions& options, std::uint64_t seed)
 }
 
 PlanResult Replanner::keep_committed(const PlanningProblem& problem, double t_a) {
-  last_.reset();
   PlanResult result;
   result.status = PlanStatus::exact;
   result.trajectory = problem.committed.after(t_a);
@@ -201,7 +208,6 @@ std::string Replanner::bound_positions(const PlanningProblem& problem, const Vec
 
 PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadline,
                            const ReplanRequest& request) {
-  const Stopwatch total;
   ++replans_;
   if (!problem.goal.allFinite() || !(problem.radius >= 0.0) || problem.committed.empty())
     return failure(
@@ -246,8 +252,6 @@ PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadl
     cap = std::max(cap / 2.0, options_.uncertainty_cap);
     PlanResult capped =
         attempt(problem, capped_uncertainty(problem.obstacles, cap), replan_deadline, request);
-    capped.stats.phases.insert(capped.stats.phases.begin(), result.stats.phases.begin(),
-                               result.stats.phases.end());
     capped.stats.iterations += result.stats.iterations;
     capped.message = has_solution(capped.status)
                          ? "planned with the forecast uncertainty capped at " +
@@ -258,7 +262,6 @@ PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadl
   }
   if (has_solution(result.status))
     result.status = goal_in_reach ? PlanStatus::exact : PlanStatus::approximate;
-  result.stats.phases.push_back({"total", total.seconds()});
   return result;
 }
 
@@ -301,14 +304,12 @@ PlanResult Replanner::attempt(const PlanningProblem& problem,
       if (other.committed) add_relevant(agent_hulls(other, intervals, own_radius), a);
 
   const double budget = deadline.remaining_seconds();
-  const Stopwatch search_time;
   const std::optional<SplineSolution> guess =
       search_.run(spline_problem_,
                   options_.realtime_budget ? within(options_.kappa * budget, deadline) : deadline,
                   mix(seed_ ^ mix(replans_)));
   PlanResult result;
   result.stats.iterations = static_cast<int>(search_.stats().expansions);
-  result.stats.phases.push_back({"search", search_time.seconds()});
   if (!guess || (!guess->collision_free && options_.optimizer == OptimizerKind::fixed_planes)) {
     result.status = search_.stats().timed_out ? PlanStatus::timeout : PlanStatus::infeasible;
     result.message = (guess ? "the search found no collision-free guess"
@@ -317,11 +318,9 @@ PlanResult Replanner::attempt(const PlanningProblem& problem,
     return result;
   }
 
-  const Stopwatch optimization_time;
   OptimizerResult optimized = optimizer_->optimize(
       spline_problem_, *guess,
       options_.realtime_budget ? within(options_.mu * budget, deadline) : deadline);
-  result.stats.phases.push_back({"optimization", optimization_time.seconds()});
   const SplineSolution* solution = &optimized.solution;
   if (!optimized.solved) {
     if (!guess->collision_free) {
@@ -334,59 +333,56 @@ PlanResult Replanner::attempt(const PlanningProblem& problem,
     result.message = "the optimiser failed (" + optimized.message + "); using the search's guess";
   }
 
-  const Stopwatch check_time;
   Trajectory trajectory = to_trajectory(solution->control_points, basis_,
                                         spline_problem_.grid.t_start, spline_problem_.grid.delta_t);
   const std::string problem_found = check(trajectory, obstacles, problem.radius);
-  result.stats.phases.push_back({"check", check_time.seconds()});
   if (!problem_found.empty()) {
     result.status = PlanStatus::infeasible;
     result.message = problem_found;
     return result;
   }
-  last_ = Candidate{spline_problem_.grid, solution->control_points};
   result.status = PlanStatus::approximate;
   result.trajectory = std::move(trajectory);
   return result;
 }
 
-std::string Replanner::conflict(const std::vector<SharedTrajectory>& others, double own_radius,
+std::string Replanner::conflict(const PlanningProblem& problem, const Trajectory& candidate,
+                                const std::vector<SharedTrajectory>& others,
                                 CheckedTrajectories checked) {
-  if (!last_) return {};
+  if (candidate.empty()) return "the candidate is empty";
+  if (!problem.committed.empty() &&
+      same_pieces(candidate, problem.committed.after(candidate.start_time())))
+    return {};
+  const IntervalGrid segments = segment_grid(candidate);
+  const IntervalGrid intervals = collision_grid(segments, basis_.pieces_per_segment());
+  const IntervalHulls own = trajectory_hulls(candidate, intervals);
   for (const SharedTrajectory& other : others) {
     if (!other.committed && checked == CheckedTrajectories::committed) continue;
     const std::string whose = std::string(other.committed ? "committed" : "uncommitted") +
                               " trajectory of agent " + std::to_string(other.agent);
-    const IntervalHulls hulls =
-        agent_hulls(other, collision_grid(last_->grid, basis_.pieces_per_segment()),
-                    own_radius + options_.inflation);
-    for (int c = 0; c < basis_.num_pieces(); ++c) {
-      const Eigen::Matrix<double, 3, 4> own =
-          last_->control_points.middleCols<4>(basis_.segment_of_piece(c)) *
-          basis_.piece_vertices(c, options_.basis);
-      if (!separator_.separate(hulls[static_cast<std::size_t>(c)], own))
+    const IntervalHulls hulls = agent_hulls(other, intervals, problem.radius + options_.inflation);
+    for (int c = 0; c < intervals.intervals; ++c)
+      if (!separator_.separate(hulls[static_cast<std::size_t>(c)],
+                               own[static_cast<std::size_t>(c)]))
         return "conflicts in interval " + std::to_string(c) + " with the " + whose;
-    }
-    if (!rest_clear_of(other, own_radius))
+    if (!rest_clear_of(candidate, other, problem.radius, segments.delta_t))
       return "conflicts, at rest after its end, with the " + whose;
   }
   return {};
 }
 
-bool Replanner::rest_clear_of(const SharedTrajectory& other, double own_radius) {
-  // After its last interval the candidate rests at its last control point for good, while the
-  // other agent may still be moving: its hulls from then until it too is at rest must keep clear
-  // of that point.
-  const IntervalGrid& grid = last_->grid;
-  const double own_end = grid.end(grid.intervals - 1);
+bool Replanner::rest_clear_of(const Trajectory& candidate, const SharedTrajectory& other,
+                              double own_radius, double delta_t) {
+  // After its end the candidate rests at its end point for good, while the other agent may still
+  // be moving: its hulls from then until it too is at rest must keep clear of that point.
+  const double own_end = candidate.end_time();
   const double other_end = other.trajectory.end_time();
   if (!(other_end > own_end)) return true;
-  const IntervalGrid tail{own_end, grid.delta_t,
-                          static_cast<int>(std::ceil((other_end - own_end) / grid.delta_t))};
-  const Vec3 rest = last_->control_points.col(last_->control_points.cols() - 1);
-  const Eigen::Matrix<double, 3, 4> own = rest.replicate<1, 4>();
+  const IntervalGrid tail{own_end, delta_t,
+                          static_cast<int>(std::ceil((other_end - own_end) / delta_t))};
+  const Eigen::Matrix<double, 3, 4> rest = candidate.position(own_end).replicate<1, 4>();
   for (const Eigen::Matrix3Xd& hull : agent_hulls(other, tail, own_radius + options_.inflation))
-    if (!separator_.separate(hull, own)) return false;
+    if (!separator_.separate(hull, rest)) return false;
   return true;
 }
 

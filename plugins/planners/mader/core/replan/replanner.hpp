@@ -65,25 +65,28 @@ class Replanner {
   PlanResult plan(const PlanningProblem& problem, const Deadline& deadline,
                   const ReplanRequest& request = {});
 
-  /// Why the last candidate conflicts with one of `others` (the committed ones, or all), or an
-  /// empty string: MADER's check against what was received while planning, and RMADER's delay
-  /// check against everything stored. Separation is tested per interval between the candidate's
-  /// hulls and the other's, inflated by both radii (and `inflation`), and then between the point
-  /// where the candidate ends at rest and the other's hulls until the other is at rest too.
-  std::string conflict(const std::vector<SharedTrajectory>& others, double own_radius,
+  /// Why `candidate` (planned for `problem`) conflicts with one of `others` (the committed ones,
+  /// or all), or an empty string: MADER's check against what was received while planning, and
+  /// RMADER's delay check against everything stored. It judges the candidate it is given, from
+  /// the candidate alone: its collision intervals are its pieces (a plan's spline segments) cut
+  /// into separation_pieces, and its hull per interval is the enclosing simplex agent_hulls()
+  /// takes of another agent's trajectory. Separation is tested per interval between that hull and
+  /// the other's, inflated by both radii (and `inflation`), and then between the point where the
+  /// candidate ends at rest and the other's hulls until the other is at rest too. A candidate
+  /// that keeps the committed trajectory (problem.committed from its start on) needs no check:
+  /// it is what a refusal leaves the agent flying.
+  std::string conflict(const PlanningProblem& problem, const Trajectory& candidate,
+                       const std::vector<SharedTrajectory>& others,
                        CheckedTrajectories checked = CheckedTrajectories::committed);
 
   const MaderOptions& options() const { return options_; }
 
  private:
-  struct Candidate {
-    IntervalGrid grid;
-    ControlPoints control_points;
-  };
-
   PlanResult keep_committed(const PlanningProblem& problem, double t_a);
-  /// Whether `other` keeps clear of the last candidate's rest point after the candidate's end.
-  bool rest_clear_of(const SharedTrajectory& other, double own_radius);
+  /// Whether `other` keeps clear of `candidate`'s rest point after its end; `delta_t` is the
+  /// length of the intervals the other's motion is cut into (the candidate's segments).
+  bool rest_clear_of(const Trajectory& candidate, const SharedTrajectory& other, double own_radius,
+                     double delta_t);
   std::optional<double> interval_length(const TrajectoryPoint& a, const Vec3& sub_goal,
                                         double distance_to_goal, std::string* why) const;
   void add_relevant(IntervalHulls hulls, const Vec3& centre);
@@ -109,7 +112,6 @@ class Replanner {
   std::unique_ptr<Optimizer> optimizer_;
   Separator separator_;
   SplineProblem spline_problem_;  ///< reused across replans
-  std::optional<Candidate> last_;
 };
 
 }  // namespace foresight::mader

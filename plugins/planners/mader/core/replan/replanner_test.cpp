@@ -181,18 +181,20 @@ TEST(Replanner, RetriesWithLessUncertaintyWhenAllOfItLeavesNoPlan) {
 TEST(Replanner, ReportsTheConflictWithATrajectoryReceivedWhilePlanning) {
   Replanner replanner(arriving_options(), 1);
   const PlanningProblem problem = hovering_at(Vec3(0, 0, 1), Vec3(90, 0, 1));
-  ASSERT_TRUE(has_solution(replanner.plan(problem, Deadline::in_seconds(1.0)).status));
+  const PlanResult result = replanner.plan(problem, Deadline::in_seconds(1.0));
+  ASSERT_TRUE(has_solution(result.status));
+  const Trajectory& candidate = result.trajectory;
   SharedTrajectory blocker;
   blocker.agent = 3;
   blocker.radius = 0.15;
   blocker.committed = true;
   blocker.trajectory = Trajectory::hold(0.0, Vec3(2.0, 0, 1));
-  EXPECT_THAT(replanner.conflict({blocker}, problem.radius), HasSubstr("agent 3"));
+  EXPECT_THAT(replanner.conflict(problem, candidate, {blocker}), HasSubstr("agent 3"));
   blocker.trajectory = Trajectory::hold(0.0, Vec3(2.0, 8.0, 1));
-  EXPECT_EQ(replanner.conflict({blocker}, problem.radius), "");
+  EXPECT_EQ(replanner.conflict(problem, candidate, {blocker}), "");
   blocker.committed = false;
   blocker.trajectory = Trajectory::hold(0.0, Vec3(2.0, 0, 1));
-  EXPECT_EQ(replanner.conflict({blocker}, problem.radius), "")
+  EXPECT_EQ(replanner.conflict(problem, candidate, {blocker}), "")
       << "MADER ignores uncommitted candidates";
 }
 
@@ -228,9 +230,10 @@ TEST(Replanner, ReportsAnAgentArrivingWhereTheCandidateRestsAfterItsEnd) {
   crosser.radius = 0.15;
   crosser.committed = true;
   crosser.trajectory = crossing_after(result.trajectory.end_time() + 0.5, Vec3(2.0, 6.0, 1.0));
-  EXPECT_THAT(replanner.conflict({crosser}, problem.radius), HasSubstr("at rest after its end"));
+  EXPECT_THAT(replanner.conflict(problem, result.trajectory, {crosser}),
+              HasSubstr("at rest after its end"));
   crosser.trajectory = crossing_after(result.trajectory.end_time() + 0.5, Vec3(4.0, 6.0, 1.0));
-  EXPECT_EQ(replanner.conflict({crosser}, problem.radius), "")
+  EXPECT_EQ(replanner.conflict(problem, result.trajectory, {crosser}), "")
       << "crossing 2 m beside the rest point";
 }
 
@@ -256,16 +259,17 @@ TEST(Replanner, ARequestsAgentsAreAvoidedCommittedOrNot) {
   problem.others = stored;
 
   Replanner mader(arriving_options(), 1);
-  ASSERT_TRUE(has_solution(mader.plan(problem, Deadline::in_seconds(1.0)).status));
-  EXPECT_EQ(mader.conflict(stored, problem.radius), "");
-  EXPECT_THAT(mader.conflict(stored, problem.radius, CheckedTrajectories::all),
+  const PlanResult direct = mader.plan(problem, Deadline::in_seconds(1.0));
+  ASSERT_TRUE(has_solution(direct.status));
+  EXPECT_EQ(mader.conflict(problem, direct.trajectory, stored), "");
+  EXPECT_THAT(mader.conflict(problem, direct.trajectory, stored, CheckedTrajectories::all),
               HasSubstr("with the uncommitted trajectory of agent 3"));
 
   Replanner rmader(arriving_options(), 1);
   const PlanResult avoiding =
       rmader.plan(problem, Deadline::in_seconds(1.0), ReplanRequest{&stored, 0.0});
   ASSERT_TRUE(has_solution(avoiding.status)) << avoiding.message;
-  EXPECT_EQ(rmader.conflict(stored, problem.radius, CheckedTrajectories::all), "");
+  EXPECT_EQ(rmader.conflict(problem, avoiding.trajectory, stored, CheckedTrajectories::all), "");
   for (double t = avoiding.trajectory.start_time(); t <= avoiding.trajectory.end_time(); t += 0.001)
     EXPECT_GE((avoiding.trajectory.position(t) - Vec3(2.0, 0, 1)).norm(), 0.3 - 1e-9)
         << "t = " << t;

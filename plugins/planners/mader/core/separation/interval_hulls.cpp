@@ -203,4 +203,19 @@ IntervalHulls agent_hulls(const SharedTrajectory& other, const IntervalGrid& gri
   return hulls;
 }
 
+IntervalHulls trajectory_hulls(const Trajectory& trajectory, const IntervalGrid& grid) {
+  check_grid(grid, 0.0, "trajectory_hulls");
+  if (trajectory.empty()) throw std::invalid_argument("trajectory_hulls: empty trajectory");
+  IntervalHulls hulls;
+  hulls.reserve(static_cast<std::size_t>(grid.intervals));
+  for (int j = 0; j < grid.intervals; ++j) {
+    const std::vector<Vec3> points = trajectory_points(trajectory, grid.start(j), grid.end(j));
+    Eigen::Matrix3Xd vertices(3, static_cast<Eigen::Index>(points.size()));
+    for (std::size_t i = 0; i < points.size(); ++i)
+      vertices.col(static_cast<Eigen::Index>(i)) = points[i];
+    hulls.push_back(std::move(vertices));
+  }
+  return hulls;
+}
+
 }  // namespace foresight::mader

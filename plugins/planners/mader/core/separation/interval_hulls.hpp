@@ -27,7 +27,9 @@
 // and beyond its end a trajectory holds its end positions, which are curve points of its first
 // and last pieces; an interval wholly outside the span gets the one held position.
 //
-// Both functions throw std::invalid_argument, naming the obstacle or agent, for a grid with
+// The own candidate's hulls are its own enclosing simplices, without the cubes (trajectory_hulls).
+//
+// The functions throw std::invalid_argument, naming the obstacle or agent, for a grid with
 // delta_t <= 0 or intervals < 0, a negative radius, an empty or non-finite forecast or an empty
 // trajectory.
 #pragma once
@@ -61,5 +63,10 @@ IntervalHulls obstacle_hulls(const Forecast& forecast, const IntervalGrid& grid,
 
 IntervalHulls agent_hulls(const SharedTrajectory& other, const IntervalGrid& grid,
                           double own_radius);
+
+/// The vertices of the enclosing simplices of `trajectory` per interval, not inflated: the own
+/// candidate's hulls, as agent_hulls() takes another agent's before inflating them. Throws
+/// std::invalid_argument for an empty trajectory or a grid agent_hulls() refuses.
+IntervalHulls trajectory_hulls(const Trajectory& trajectory, const IntervalGrid& grid);
 
 }  // namespace foresight::mader

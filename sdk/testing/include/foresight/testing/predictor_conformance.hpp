@@ -10,10 +10,12 @@
 // values in the options); that the lifecycle configure, activate, deactivate, cleanup can be run
 // twice; that a filter fed a clean straight-line track accepts every measurement and forecasts a
 // grid that starts at `now`, has a positive step, finite means and symmetric positive
-// semi-definite covariances, and is the same whatever the reused Forecast held before; and that
-// unusable (NaN, infinite, implausible) and out-of-order measurements are rejected with the right
-// UpdateResult and change neither the forecast nor the estimate. Failures are reported through
-// GoogleTest (EXPECT/ADD_FAILURE) with the lifecycle cycle and the measurement concerned.
+// semi-definite covariances, and is the same whatever the reused Forecast held before; that
+// unusable (NaN, infinite, implausible, another obstacle's) and out-of-order measurements are
+// rejected with the right UpdateResult (measurement_screen.hpp) and change neither the forecast nor
+// the estimate; and that a measurement at the time of the last one is not refused as out of order.
+// Failures are reported through GoogleTest (EXPECT/ADD_FAILURE) with the lifecycle cycle and the
+// measurement concerned.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -33,6 +35,7 @@
 #include "foresight/params.hpp"
 #include "foresight/plugin.hpp"
 #include "foresight/predictor.hpp"
+#include "foresight/testing/plugin_checks.hpp"
 
 namespace foresight {
 
@@ -79,11 +82,6 @@ inline Measurement track_measurement(const PredictorConformanceOptions& options,
 
 namespace detail {
 
-class SilentLogger final : public Logger {
- public:
-  void log(LogLevel /*level*/, const std::string& /*message*/) override {}
-};
-
 inline bool symmetric(const Mat3& c) {
   return (c - c.transpose()).cwiseAbs().maxCoeff() <= 1e-9 * (1.0 + c.cwiseAbs().maxCoeff());
 }
@@ -102,17 +100,6 @@ inline bool identical(const Forecast& a, const Forecast& b) {
 
 inline bool identical(const TrackEstimate& a, const TrackEstimate& b) {
   return a.time == b.time && a.state == b.state && a.covariance == b.covariance;
-}
-
-inline void expect_well_formed_schema(const ParamSchema& schema) {
-  for (const ParamSpec& spec : schema.specs()) {
-    EXPECT_FALSE(spec.name.empty()) << "a parameter has no name";
-    EXPECT_FALSE(spec.doc.empty()) << "parameter '" << spec.name << "' has no doc line";
-    if (!spec.is_required()) {
-      EXPECT_EQ(spec.problem_with(*spec.default_value), "")
-          << "parameter '" << spec.name << "': its default is not allowed by its own spec";
-    }
-  }
 }
 
 inline void expect_valid_forecast(const Forecast& f, double now,
@@ -184,6 +171,9 @@ inline std::vector<BadMeasurement> bad_measurements(const Measurement& next,
   with(
       "a negative variance", [&](Measurement& m) { m.covariance(0, 0) = -1.0; },
       UpdateResult::rejected_invalid);
+  with(
+      "another obstacle's id", [&](Measurement& m) { m.obstacle = next.obstacle + 1; },
+      UpdateResult::rejected_invalid);
   Measurement old = last;
   old.time = last.time - period;
   bad.push_back({"a time before the last update", old, UpdateResult::rejected_out_of_order});
@@ -232,9 +222,16 @@ inline void exercise_filter(Predictor& predictor, const PredictorConformanceOpti
     EXPECT_TRUE(identical(estimate, filter->estimate()))
         << "a measurement with " << bad.what << " changed the estimate";
   }
-  const UpdateOutcome resumed = filter->update(track_measurement(o, o.measurements));
+  const Measurement next = track_measurement(o, o.measurements);
+  const UpdateOutcome resumed = filter->update(next);
   EXPECT_EQ(resumed.result, UpdateResult::accepted)
       << "after the rejected measurements, the next clean one was " << to_string(resumed.result);
+  const UpdateOutcome same_time = filter->update(next);
+  EXPECT_NE(same_time.result, UpdateResult::rejected_out_of_order)
+      << "a measurement at the time of the last one was refused as out of order; only older "
+         "ones are (two sources may report the same instant)";
+  EXPECT_NE(same_time.result, UpdateResult::rejected_invalid)
+      << "a clean measurement at the time of the last one was refused as invalid";
 }
 
 }  // namespace detail
@@ -243,16 +240,9 @@ inline void exercise_filter(Predictor& predictor, const PredictorConformanceOpti
 inline void expect_predictor_conforms(Predictor& predictor,
                                       PredictorConformanceOptions options = {}) {
   EXPECT_EQ(predictor.kind(), PluginKind::predictor);
-  const ParamSchema schema = predictor.parameters();
-  detail::expect_well_formed_schema(schema);
-  std::vector<ParamIssue> issues;
-  const std::optional<Params> params = resolve(schema, options.params, &issues);
-  if (!params) {
-    for (const ParamIssue& issue : issues)
-      ADD_FAILURE() << "parameters do not resolve: " << issue.message;
-    return;
-  }
-  detail::SilentLogger logger;
+  const std::optional<Params> params = conformance_params(predictor, options.params);
+  if (!params) return;
+  SilentLogger logger;
   if (options.context.logger == nullptr) options.context.logger = &logger;
   for (int cycle = 1; cycle <= 2; ++cycle) {
     SCOPED_TRACE("lifecycle cycle " + std::to_string(cycle) +

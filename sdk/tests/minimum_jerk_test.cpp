@@ -1,8 +1,9 @@
-#include "minimum_jerk.hpp"
+#include "foresight/minimum_jerk.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace foresight {
 namespace {
@@ -171,6 +172,89 @@ TEST(MinimumJerk, ExpiredDeadlineBeforeABracketFindsNothing) {
       shortest_feasible_duration(start, Vec3(100.0, 0.0, 0.0), limits, Deadline::in_seconds(0.0));
   EXPECT_FALSE(search.duration);
   EXPECT_TRUE(search.deadline_expired);
+}
+
+// From v0 with no acceleration the stop is v0 (1 - 3 s^2 + 2 s^3): peak acceleration 1.5 v0 / T at
+// s = 1/2, so the acceleration limit gives T = 1.5 v0 / a_max, and it rests at p0 + v0 T / 2.
+TEST(MinimumJerkStop, StopsFromCruiseInClosedForm) {
+  KinematicLimits limits;
+  limits.max_speed = 10.0;
+  limits.max_acceleration = 3.0;
+  TrajectoryPoint from;
+  from.time = 4.0;
+  from.position = Vec3(1.0, 2.0, 1.0);
+  from.velocity = Vec3(6.0, 0.0, 0.0);
+  from.yaw = 0.5;
+  const std::optional<Trajectory> stop = stop_at_rest(from, limits);
+  ASSERT_TRUE(stop);
+  const double T = 1.5 * 6.0 / 3.0;
+  EXPECT_NEAR(stop->end_time() - 4.0, T, 2.0 * kDurationTolerance * T);
+  const TrajectoryPoint end = stop->at(stop->end_time());
+  EXPECT_TRUE(end.position.isApprox(Vec3(1.0 + 6.0 * T / 2.0, 2.0, 1.0), 1e-6));
+  EXPECT_LT(end.velocity.norm(), 1e-9);
+  EXPECT_LT(end.acceleration.norm(), 1e-9);
+  const TrajectoryPoint start = stop->at(4.0);
+  EXPECT_TRUE(start.velocity.isApprox(from.velocity, 1e-12));
+  EXPECT_EQ(start.yaw, 0.5);
+  EXPECT_EQ(limit_violation(*stop, limits, 1e-6), "");
+}
+
+// With an acceleration at the start the stop point moves by a T^2 / 12 (the free-end optimum).
+TEST(MinimumJerkStop, TheStopPointIsTheFreeEndOptimum) {
+  const FlightStart start{Vec3::Zero(), Vec3(2.0, 0.0, 0.0), Vec3(0.0, 1.0, 0.0)};
+  const double T = 3.0;
+  const Vec3 rest = minimum_jerk_stop_point(start, T);
+  EXPECT_TRUE(rest.isApprox(Vec3(3.0, 0.75, 0.0), 1e-15));
+  // The quintic to that point has no s^5 term: the optimal jerk is linear in time.
+  const TrajectoryPiece piece = minimum_jerk_piece(0.0, start, rest, T);
+  EXPECT_LT(piece.position.col(5).norm(), 1e-12);
+}
+
+TEST(MinimumJerkStop, AtRestItHoldsAndFasterThanTheLimitItCannotStop) {
+  KinematicLimits limits;
+  limits.max_speed = 1.0;
+  limits.max_acceleration = 1.0;
+  TrajectoryPoint from;
+  from.time = 2.0;
+  from.position = Vec3(1.0, 1.0, 1.0);
+  const std::optional<Trajectory> hold = stop_at_rest(from, limits);
+  ASSERT_TRUE(hold);
+  EXPECT_EQ(hold->start_time(), 2.0);
+  EXPECT_EQ(hold->end_time(), 2.0);
+  from.velocity = Vec3(2.0, 0.0, 0.0);  // already above max_speed at the start
+  EXPECT_FALSE(stop_at_rest(from, limits));
+}
+
+TEST(MinimumJerkFlight, FliesToRestWithinEveryKindOfLimit) {
+  KinematicLimits limits;
+  limits.max_speed = 5.0;
+  limits.max_acceleration = 4.0;
+  limits.max_jerk = 6.0;
+  limits.max_axis_velocity = Vec3(3.0, 5.0, 5.0);
+  TrajectoryPoint from;
+  from.time = 1.0;
+  from.position = Vec3(0.0, 0.0, 1.0);
+  from.velocity = Vec3(1.0, 0.5, 0.0);
+  const Vec3 goal(12.0, 4.0, 2.0);
+  const std::optional<Trajectory> flight = flight_to_rest(from, goal, limits);
+  ASSERT_TRUE(flight);
+  EXPECT_EQ(limit_violation(*flight, limits, 1e-6), "");
+  EXPECT_LT((flight->position(flight->end_time()) - goal).norm(), 1e-9);
+  // One limit binds: 1% faster breaks one.
+  const double T = flight->end_time() - 1.0;
+  const Trajectory faster({minimum_jerk_piece(1.0, FlightStart::of(from), goal, 0.99 * T)});
+  EXPECT_NE(limit_violation(faster, limits, 1e-6), "");
+}
+
+TEST(MinimumJerkFlight, NothingFromOrToAPointThatIsNotFinite) {
+  KinematicLimits limits;
+  limits.max_speed = 5.0;
+  limits.max_acceleration = 4.0;
+  TrajectoryPoint from;
+  EXPECT_FALSE(flight_to_rest(from, Vec3(std::nan(""), 0.0, 0.0), limits));
+  from.velocity.y() = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(flight_to_rest(from, Vec3::Ones(), limits));
+  EXPECT_FALSE(stop_at_rest(from, limits));
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "peak_norm.hpp"
+#include "foresight/detail/peak_norm.hpp"
 
 #include <gtest/gtest.h>
 

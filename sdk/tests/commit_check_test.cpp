@@ -1,4 +1,4 @@
-#include "runtime/commit_check.hpp"
+#include "foresight/commit_check.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

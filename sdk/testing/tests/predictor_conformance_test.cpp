@@ -7,12 +7,12 @@
 
 #include <string>
 
-#include "common/measurement_screen.hpp"
+#include "foresight/measurement_screen.hpp"
 
 namespace foresight {
 namespace {
 
-enum class Flaw {
+enum class PredictorFlaw {
   none,
   accepts_unusable,        ///< takes NaN and implausible measurements
   accepts_late,            ///< takes measurements older than its state
@@ -22,18 +22,25 @@ enum class Flaw {
   keeps_old_grid,          ///< does not resize a reused Forecast
   reconfigure_fails,       ///< configure() throws on the second lifecycle cycle
   undocumented_parameter,  ///< a parameter without a doc line
+  takes_any_obstacle,      ///< takes another obstacle's measurements
+  refuses_same_time,       ///< refuses a measurement at the time of the last one
 };
 
 class FlawedFilter final : public TrackFilter {
  public:
-  FlawedFilter(Flaw flaw, const Measurement& first) : flaw_(flaw), last_(first) {}
+  FlawedFilter(PredictorFlaw flaw, const Measurement& first) : flaw_(flaw), last_(first) {}
 
   UpdateOutcome update(const Measurement& m) override {
-    const auto rejection = predictors::screen_measurement(m, last_.obstacle, last_.time);
+    if (flaw_ == PredictorFlaw::refuses_same_time && m.time <= last_.time)
+      return {UpdateResult::rejected_out_of_order};
+    const ObstacleId track =
+        flaw_ == PredictorFlaw::takes_any_obstacle ? m.obstacle : last_.obstacle;
+    const auto rejection = screen_measurement(m, track, last_.time);
     const bool take =
         !rejection ||
-        (*rejection == UpdateResult::rejected_invalid && flaw_ == Flaw::accepts_unusable) ||
-        (*rejection == UpdateResult::rejected_out_of_order && flaw_ == Flaw::accepts_late);
+        (*rejection == UpdateResult::rejected_invalid &&
+         flaw_ == PredictorFlaw::accepts_unusable) ||
+        (*rejection == UpdateResult::rejected_out_of_order && flaw_ == PredictorFlaw::accepts_late);
     if (!take) return {*rejection};
     last_ = m;
     return {UpdateResult::accepted};
@@ -41,14 +48,14 @@ class FlawedFilter final : public TrackFilter {
 
   void forecast(double now, Forecast& out) const override {
     out.obstacle = last_.obstacle;
-    out.start_time = flaw_ == Flaw::shifted_start ? last_.time : now;
+    out.start_time = flaw_ == PredictorFlaw::shifted_start ? last_.time : now;
     out.step = 0.1;
-    if (flaw_ != Flaw::keeps_old_grid || out.means.empty()) {
+    if (flaw_ != PredictorFlaw::keeps_old_grid || out.means.empty()) {
       out.means.assign(5, last_.position);
       out.covariances.assign(5, Mat3::Identity());
     }
-    if (flaw_ == Flaw::asymmetric_covariance) out.covariances[2](0, 1) = 0.5;
-    if (flaw_ == Flaw::indefinite_covariance) out.covariances[3](2, 2) = -1.0;
+    if (flaw_ == PredictorFlaw::asymmetric_covariance) out.covariances[2](0, 1) = 0.5;
+    if (flaw_ == PredictorFlaw::indefinite_covariance) out.covariances[3](2, 2) = -1.0;
     out.half_extent = last_.half_extent;
     out.margin = 0.0;
   }
@@ -61,20 +68,21 @@ class FlawedFilter final : public TrackFilter {
   }
 
  private:
-  Flaw flaw_;
+  PredictorFlaw flaw_;
   Measurement last_;
 };
 
 class FlawedPredictor final : public Predictor {
  public:
-  explicit FlawedPredictor(Flaw flaw) : flaw_(flaw) {}
+  explicit FlawedPredictor(PredictorFlaw flaw) : flaw_(flaw) {}
   ParamSchema parameters() const override {
     ParamSchema schema;
-    schema.add(ParamSpec::real("gain", 1.0, flaw_ == Flaw::undocumented_parameter ? "" : "a gain"));
+    schema.add(ParamSpec::real("gain", 1.0,
+                               flaw_ == PredictorFlaw::undocumented_parameter ? "" : "a gain"));
     return schema;
   }
   void configure(const Params&, const PluginContext&) override {
-    if (flaw_ == Flaw::reconfigure_fails && configured_once_)
+    if (flaw_ == PredictorFlaw::reconfigure_fails && configured_once_)
       throw std::runtime_error("cannot configure twice");
     configured_once_ = true;
   }
@@ -83,12 +91,12 @@ class FlawedPredictor final : public Predictor {
   }
 
  private:
-  Flaw flaw_;
+  PredictorFlaw flaw_;
   bool configured_once_ = false;
 };
 
 /// The messages of the failures the conformance check reports for `flaw`.
-std::string failures_for(Flaw flaw) {
+std::string failures_of_predictor(PredictorFlaw flaw) {
   ::testing::TestPartResultArray results;
   {
     ::testing::ScopedFakeTestPartResultReporter reporter(
@@ -102,24 +110,29 @@ std::string failures_for(Flaw flaw) {
   return messages;
 }
 
-TEST(PredictorConformance, PassesACorrectPredictor) { EXPECT_EQ(failures_for(Flaw::none), ""); }
+TEST(PredictorConformance, PassesACorrectPredictor) {
+  EXPECT_EQ(failures_of_predictor(PredictorFlaw::none), "");
+}
 
 TEST(PredictorConformance, CatchesEachKindOfBrokenPredictor) {
   const struct {
-    Flaw flaw;
+    PredictorFlaw flaw;
     const char* expected;
   } cases[] = {
-      {Flaw::accepts_unusable, "a measurement with a NaN position was accepted"},
-      {Flaw::accepts_late, "a measurement with a time before the last update was accepted"},
-      {Flaw::shifted_start, "does not start at `now`"},
-      {Flaw::asymmetric_covariance, "covariance 2 is not symmetric"},
-      {Flaw::indefinite_covariance, "covariance 3 is not positive semi-definite"},
-      {Flaw::keeps_old_grid, "held other data gave a different result"},
-      {Flaw::reconfigure_fails, "configure() threw: cannot configure twice"},
-      {Flaw::undocumented_parameter, "parameter 'gain' has no doc line"},
+      {PredictorFlaw::accepts_unusable, "a measurement with a NaN position was accepted"},
+      {PredictorFlaw::accepts_late,
+       "a measurement with a time before the last update was accepted"},
+      {PredictorFlaw::shifted_start, "does not start at `now`"},
+      {PredictorFlaw::asymmetric_covariance, "covariance 2 is not symmetric"},
+      {PredictorFlaw::indefinite_covariance, "covariance 3 is not positive semi-definite"},
+      {PredictorFlaw::keeps_old_grid, "held other data gave a different result"},
+      {PredictorFlaw::reconfigure_fails, "configure() threw: cannot configure twice"},
+      {PredictorFlaw::undocumented_parameter, "parameter 'gain' has no doc line"},
+      {PredictorFlaw::takes_any_obstacle, "a measurement with another obstacle's id was accepted"},
+      {PredictorFlaw::refuses_same_time, "a measurement at the time of the last one was refused"},
   };
   for (const auto& c : cases) {
-    const std::string failures = failures_for(c.flaw);
+    const std::string failures = failures_of_predictor(c.flaw);
     EXPECT_NE(failures.find(c.expected), std::string::npos)
         << "flaw " << static_cast<int>(c.flaw) << " should report \"" << c.expected
         << "\"; reported:\n"

@@ -1,17 +1,36 @@
-#include "peak_norm.hpp"
+// The largest Euclidean norm a 3-vector polynomial reaches on the unit interval: the exact limit
+// check behind kinematic_limits.hpp and minimum_jerk.hpp.
+//
+// Limits on norms (|v| <= v_max, |a| <= a_max) need max_{s in [0,1]} |V(s)| for a vector
+// polynomial V. The square q(s) = |V(s)|^2 is a scalar polynomial; its maximum is at an end of the
+// interval or at a real root of q'(s) where q' changes sign. Those roots are isolated exactly by
+// the derivative cascade: between two consecutive sign changes of q'' (found the same way, down to
+// a linear polynomial), q' is monotone and has at most one root, which a safeguarded Newton
+// iteration (bisection whenever a Newton step would leave the bracket or converge slowly) pins to
+// the last bit. Roots of even multiplicity, where a derivative touches zero without changing sign,
+// are not extrema and are not needed as dividers, so missing them is harmless. No eigensolver, no
+// allocation: a degree-8 peak costs a few microseconds.
+#pragma once
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <utility>
 
 namespace foresight::detail {
-namespace {
 
-constexpr int kMaxDegree = 8;  // |V|^2 for V of degree 4
-constexpr int kSamples = 16;   // intervals of the sampling pre-check
-constexpr int kMaxRootIterations = 100;
+/// Column k holds the coefficients of s^k for the three components; at most degree 6 (the
+/// velocity of a degree-7 trajectory piece).
+using VectorPolynomial = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 7>;
+
+namespace peak_norm {
+
+inline constexpr int kMaxDegree = 12;  // |V|^2 for V of degree 6
+inline constexpr int kSamples = 16;    // intervals of the sampling pre-check
+inline constexpr int kMaxRootIterations = 100;
 
 /// A scalar polynomial of degree <= kMaxDegree in ascending powers.
 struct Polynomial {
@@ -48,8 +67,8 @@ struct Roots {
 /// inside the bracket and at least halve the step before last, bisection otherwise (the
 /// safeguarded Newton iteration of Numerical Recipes' rtsafe). Bisection takes over near a
 /// multiple root, where Newton alone converges only linearly.
-double bracketed_root(const Polynomial& p, const Polynomial& slope, double a, double b,
-                      double value_at_a) {
+inline double bracketed_root(const Polynomial& p, const Polynomial& slope, double a, double b,
+                             double value_at_a) {
   if (value_at_a > 0.0) std::swap(a, b);  // now p(a) < 0 < p(b), whichever is left
   double x = 0.5 * (a + b);
   double step_before = std::abs(b - a);
@@ -77,7 +96,7 @@ double bracketed_root(const Polynomial& p, const Polynomial& slope, double a, do
   return x;
 }
 
-Roots sign_changes_on_unit_interval(const Polynomial& p) {
+inline Roots sign_changes_on_unit_interval(const Polynomial& p) {
   Roots roots;
   if (p.degree == 0) return roots;
   // p is monotone between consecutive sign changes of p'.
@@ -101,7 +120,7 @@ Roots sign_changes_on_unit_interval(const Polynomial& p) {
 }
 
 /// |V(s)|^2 as one scalar polynomial.
-Polynomial squared_norm(const VectorPolynomial& v) {
+inline Polynomial squared_norm(const VectorPolynomial& v) {
   Polynomial q;
   q.degree = std::max(0, 2 * (static_cast<int>(v.cols()) - 1));
   for (Eigen::Index i = 0; i < v.cols(); ++i)
@@ -110,28 +129,35 @@ Polynomial squared_norm(const VectorPolynomial& v) {
   return q;
 }
 
-double squared_norm_at(const VectorPolynomial& v, double s) {
+inline double squared_norm_at(const VectorPolynomial& v, double s) {
   Eigen::Vector3d value = Eigen::Vector3d::Zero();
   for (Eigen::Index k = v.cols() - 1; k >= 0; --k) value = value * s + v.col(k);
   return value.squaredNorm();
 }
 
-}  // namespace
+}  // namespace peak_norm
 
-double peak_norm_on_unit_interval(const VectorPolynomial& coefficients) {
+/// max over s in [0, 1] of |V(s)|; NaN when a coefficient is not finite.
+inline double peak_norm_on_unit_interval(const VectorPolynomial& coefficients) {
+  using peak_norm::Polynomial;
   if (coefficients.cols() == 0) return 0.0;
-  const Polynomial q = squared_norm(coefficients);
+  if (!coefficients.allFinite()) return std::numeric_limits<double>::quiet_NaN();
+  const Polynomial q = peak_norm::squared_norm(coefficients);
   double peak = std::max(q(0.0), q(1.0));
-  const Roots extrema = sign_changes_on_unit_interval(q.derivative());
+  const peak_norm::Roots extrema = peak_norm::sign_changes_on_unit_interval(q.derivative());
   for (int i = 0; i < extrema.count; ++i)
     peak = std::max(peak, q(extrema.at[static_cast<std::size_t>(i)]));
   return std::sqrt(std::max(0.0, peak));
 }
 
-bool norm_within_on_unit_interval(const VectorPolynomial& coefficients, double bound) {
+/// Whether |V(s)| <= bound for every s in [0, 1] (false for coefficients that are not finite).
+/// Cheaper than peak_norm_on_unit_interval() when the answer is no: evenly spaced samples are
+/// checked before the exact peak is computed.
+inline bool norm_within_on_unit_interval(const VectorPolynomial& coefficients, double bound) {
   const double squared_bound = bound * bound;
-  for (int i = 0; i <= kSamples; ++i)
-    if (squared_norm_at(coefficients, static_cast<double>(i) / kSamples) > squared_bound)
+  for (int i = 0; i <= peak_norm::kSamples; ++i)
+    if (peak_norm::squared_norm_at(coefficients, static_cast<double>(i) / peak_norm::kSamples) >
+        squared_bound)
       return false;
   return peak_norm_on_unit_interval(coefficients) <= bound;
 }

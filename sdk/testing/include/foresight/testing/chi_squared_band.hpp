@@ -1,11 +1,12 @@
-// Test-only: the acceptance band of a filter consistency test. The mean of `samples` independent
-// chi-square(dof) variables (NEES over runs, NIS over runs and steps) lies, for a consistent
-// filter, inside this two-sided 95% band; the sum is chi-square(dof * samples). Needs Boost.Math.
+// The acceptance band of a filter consistency test, for predictor authors' own tests. The mean of
+// `samples` independent chi-square(dof) variables (NEES over runs, NIS over runs and steps) lies,
+// for a consistent filter, inside this two-sided 95% band; the sum is chi-square(dof * samples).
+// Unlike the rest of the SDK it needs Boost.Math (header-only; Debian's libboost-dev).
 #pragma once
 
 #include <boost/math/distributions/chi_squared.hpp>
 
-namespace foresight::predictor_testing {
+namespace foresight::testing {
 
 struct Band {
   double low;
@@ -19,4 +20,4 @@ inline Band mean_chi_squared_band(int dof, int samples) {
           boost::math::quantile(chi2, 0.975) / samples};
 }
 
-}  // namespace foresight::predictor_testing
+}  // namespace foresight::testing

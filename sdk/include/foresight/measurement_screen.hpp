@@ -1,9 +1,11 @@
-// The checks every built-in filter applies to a measurement before looking at its value.
+// Measurement screen: the checks a filter applies to a measurement before looking at its value,
+// so that every predictor refuses the same measurements with the same UpdateResult.
 //
 // A measurement is refused without touching the filter when it is unusable (measurement_defect(),
 // or it belongs to another obstacle: a host bug that must not corrupt a track) or when it is older
-// than the filter's state (the filters do not retrodict). A measurement at the filter's own time
-// is usable: two sources may report the same instant.
+// than the filter's state (filters do not retrodict). A measurement at the filter's own time is
+// usable: two sources may report the same instant. The predictor conformance suite holds every
+// predictor to this screen.
 #pragma once
 
 #include <optional>
@@ -11,7 +13,7 @@
 #include "foresight/measurement.hpp"
 #include "foresight/predictor.hpp"
 
-namespace foresight::predictors {
+namespace foresight {
 
 /// The rejection for `m` given the track's obstacle and the filter's time, or nullopt if usable.
 inline std::optional<UpdateResult> screen_measurement(const Measurement& m, ObstacleId track,
@@ -22,4 +24,4 @@ inline std::optional<UpdateResult> screen_measurement(const Measurement& m, Obst
   return std::nullopt;
 }
 
-}  // namespace foresight::predictors
+}  // namespace foresight

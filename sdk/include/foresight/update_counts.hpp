@@ -1,4 +1,4 @@
-// How many updates of one filter ended in each UpdateResult.
+// Update counts: how many updates of one filter ended in each UpdateResult.
 //
 // The host counts outcomes across all tracks; a filter keeps its own tally so that its tests (and
 // a plugin author debugging one track) can see what happened to every measurement it was given.
@@ -9,7 +9,7 @@
 
 #include "foresight/predictor.hpp"
 
-namespace foresight::predictors {
+namespace foresight {
 
 class UpdateCounts {
  public:
@@ -31,4 +31,4 @@ class UpdateCounts {
   std::array<std::size_t, kResults> counts_{};
 };
 
-}  // namespace foresight::predictors
+}  // namespace foresight

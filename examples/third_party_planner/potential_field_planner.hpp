@@ -1,0 +1,105 @@
+// potential_field: a third-party planner written against the Foresight SDK alone.
+//
+// Each replan walks down a potential field from where the committed trajectory is at
+// earliest_start: the goal pulls with unit strength, and every obstacle box (at its forecast
+// position when the walk gets there) and every other agent pushes within `influence` metres with
+// Khatib's repulsion gain (1/d - 1/influence) / d^2. `lookahead` metres of 0.25 m steps give a
+// sub-goal; the candidate is the SDK's minimum-jerk flight to rest there within v_max and a_max
+// (foresight/minimum_jerk.hpp), so it continues the committed trajectory and ends at rest, as the
+// host requires. A local planner: where the field cancels, it stops.
+#pragma once
+
+#include <foresight/geometry.hpp>
+#include <foresight/minimum_jerk.hpp>
+#include <foresight/planner.hpp>
+
+namespace example {
+
+using namespace foresight;
+
+class PotentialFieldPlanner final : public Planner {
+ public:
+  ParamSchema parameters() const override {
+    return {ParamSpec::real("v_max", 3.0, "largest speed").greater_than(0.0).in("m/s"),
+            ParamSpec::real("a_max", 4.0, "largest acceleration").greater_than(0.0).in("m/s^2"),
+            ParamSpec::real("lookahead", 3.0, "walk to the sub-goal").greater_than(0.0).in("m"),
+            ParamSpec::real("influence", 2.0, "reach of repulsion").greater_than(0.0).in("m"),
+            ParamSpec::real("gain", 4.0, "strength of repulsion").at_least(0.0)};
+  }
+
+  void configure(const Params& params, const PluginContext&) override {
+    limits_.max_speed = params.real("v_max");
+    limits_.max_acceleration = params.real("a_max");
+    lookahead_ = params.real("lookahead");
+    influence_ = params.real("influence");
+    gain_ = params.real("gain");
+  }
+
+  PlanResult plan(const PlanningProblem& problem, const Deadline& deadline) override {
+    PlanResult result;
+    if (!problem.goal.allFinite() || problem.committed.empty() ||
+        !std::isfinite(problem.earliest_start) || !(problem.radius >= 0.0)) {
+      result.status = PlanStatus::invalid_input;
+      result.message = "the goal, earliest_start or radius is not finite, or nothing is committed";
+      return result;
+    }
+    const TrajectoryPoint from = problem.committed.at(problem.earliest_start);
+    const Vec3 sub_goal = walk(problem, from.position, from.time);
+    std::optional<Trajectory> flight = flight_to_rest(from, sub_goal, limits_, deadline);
+    if (!flight) flight = stop_at_rest(from, limits_, deadline);
+    if (!flight) {
+      result.status = deadline.expired() ? PlanStatus::timeout : PlanStatus::infeasible;
+      result.message = "no flight or stop within v_max and a_max from the committed state";
+      return result;
+    }
+    result.status = sub_goal == problem.goal ? PlanStatus::exact : PlanStatus::approximate;
+    result.trajectory = *flight;
+    return result;
+  }
+
+ private:
+  static constexpr double kStep = 0.25;  // m per step of the walk
+
+  /// Repulsion from the nearest point `near` at distance d (0 beyond the influence).
+  Vec3 push(const Vec3& p, const Vec3& near, double d) const {
+    if (!(d > 1e-6) || d >= influence_) return Vec3::Zero();
+    return gain_ * (1.0 / d - 1.0 / influence_) / (d * d) * (p - near) / d;
+  }
+
+  Vec3 force(const PlanningProblem& problem, const Vec3& p, double t) const {
+    const Vec3 to_goal = problem.goal - p;
+    Vec3 f = to_goal.norm() > 1.0 ? to_goal.normalized() : to_goal;
+    for (const Forecast& obstacle : problem.obstacles) {
+      if (obstacle.means.empty() || !obstacle.mean_at(t).allFinite()) continue;
+      const AxisAlignedBox box{obstacle.mean_at(t),
+                               obstacle.half_extent + Vec3::Constant(problem.radius)};
+      f += push(p, box.closest_point(p), box.distance_to(p));
+    }
+    for (const SharedTrajectory& other : problem.others) {
+      if (other.trajectory.empty()) continue;
+      const Vec3 centre = other.trajectory.position(t);
+      const double d = (p - centre).norm() - other.radius - problem.radius;
+      f += push(p, centre + (p - centre).normalized() * (other.radius + problem.radius), d);
+    }
+    return f;
+  }
+
+  /// Steps down the field for `lookahead` metres (or to the goal), as fast as v_max allows.
+  Vec3 walk(const PlanningProblem& problem, Vec3 p, double t) const {
+    for (double walked = 0.0; walked < lookahead_; walked += kStep) {
+      if ((problem.goal - p).norm() <= kStep) return problem.goal;
+      const Vec3 f = force(problem, p, t);
+      if (f.norm() < 1e-3) break;  // a minimum of the field: stop here
+      p += kStep * f.normalized();
+      t += kStep / limits_.max_speed;
+    }
+    return p;
+  }
+
+  KinematicLimits limits_;
+  double lookahead_ = 3.0;
+  double influence_ = 2.0;
+  double gain_ = 4.0;
+};
+
+}  // namespace example
