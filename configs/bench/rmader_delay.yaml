@@ -1,4 +1,5 @@
-# The RMADER paper's delay benchmark (mader-rmader-notes section 3.1): 10 agents on a 10 m circle
+# The delay benchmark of the RMADER paper ("Robust MADER: Decentralized Multiagent Trajectory
+# Planner Robust to Communication Delay in Dynamic Environments", RA-L): 10 agents on a 10 m circle
 # swap to their antipodal points with every message between agents delayed by 0, 50, 100, 200 or
 # 300 ms; RMADER's delay check is delta_DC = delay + 75 ms. MADER against RMADER (and EGO), 20
 # seeds a cell. A run succeeds when every agent arrives without touching another (there are no

@@ -1,12 +1,12 @@
 // potential_field: a third-party planner written against the Foresight SDK alone.
 //
-// Each replan walks down a potential field from where the committed trajectory is at
-// earliest_start: the goal pulls with unit strength, and every obstacle box (at its forecast
-// position when the walk gets there) and every other agent pushes within `influence` metres with
-// Khatib's repulsion gain (1/d - 1/influence) / d^2. `lookahead` metres of 0.25 m steps give a
-// sub-goal; the candidate is the SDK's minimum-jerk flight to rest there within v_max and a_max
-// (foresight/minimum_jerk.hpp), so it continues the committed trajectory and ends at rest, as the
-// host requires. A local planner: where the field cancels, it stops.
+// Each replan walks down a potential field from the committed state at earliest_start: the goal
+// pulls with unit strength; every obstacle box (at its forecast position when the walk gets there)
+// and every other agent pushes within `influence` metres with Khatib's gain (1/d - 1/influence) /
+// d^2. `lookahead` metres of 0.25 m steps give a sub-goal, and the candidate is the SDK's
+// minimum-jerk flight to rest there within v_max and a_max (foresight/minimum_jerk.hpp): it
+// continues the committed trajectory and ends at rest, as the host requires. Where the field
+// cancels, it stops.
 #pragma once
 
 #include <foresight/geometry.hpp>
@@ -40,7 +40,7 @@ class PotentialFieldPlanner final : public Planner {
     if (!problem.goal.allFinite() || problem.committed.empty() ||
         !std::isfinite(problem.earliest_start) || !(problem.radius >= 0.0)) {
       result.status = PlanStatus::invalid_input;
-      result.message = "the goal, earliest_start or radius is not finite, or nothing is committed";
+      result.message = "a goal, earliest_start or radius that is not finite, or nothing committed";
       return result;
     }
     const TrajectoryPoint from = problem.committed.at(problem.earliest_start);
@@ -48,8 +48,8 @@ class PotentialFieldPlanner final : public Planner {
     std::optional<Trajectory> flight = flight_to_rest(from, sub_goal, limits_, deadline);
     if (!flight) flight = stop_at_rest(from, limits_, deadline);
     if (!flight) {
-      result.status = deadline.expired() ? PlanStatus::timeout : PlanStatus::infeasible;
-      result.message = "no flight or stop within v_max and a_max from the committed state";
+      result.status = PlanStatus::infeasible;
+      result.message = "no flight or stop to rest within v_max and a_max";
       return result;
     }
     result.status = sub_goal == problem.goal ? PlanStatus::exact : PlanStatus::approximate;

@@ -49,7 +49,11 @@ class FakeFilter final : public TrackFilter {
     (void)obstacle_;
   }
 
-  TrackEstimate estimate() const override { return {}; }
+  TrackEstimate estimate() const override {
+    TrackEstimate estimate;
+    estimate.state.head<3>() = last_;
+    return estimate;
+  }
 
  private:
   std::shared_ptr<FakeLedger> ledger_;
@@ -110,6 +114,27 @@ TEST_F(TrackManagerTest, MeasurementInsideRangeCreatesOneTrack) {
   EXPECT_EQ(ledger->filters_created, 1);
   EXPECT_EQ(ledger->updated, std::vector<ObstacleId>{3});
   EXPECT_EQ(manager.counts().accepted, 2u);
+}
+
+TEST_F(TrackManagerTest, RecordsEveryMeasurementGivenToATrackWithTheEstimateAfterIt) {
+  ledger->scripted_outcomes = {UpdateResult::rejected_outlier};
+  std::vector<TrackUpdate> updates;
+  manager.process(
+      {at(3, 0.0, Vec3(1, 0, 0)), at(3, 0.1, Vec3(2, 0, 0)), at(3, 0.2, Vec3(3, 0, 0)),
+       at(4, 0.2, Vec3(20, 0, 0)), at(FakePredictor::kUnusableObstacle, 0.2, Vec3(1, 1, 0))},
+      origin, 0.2, &updates);
+  // Outside the range (4) and refused by the predictor (404): no track, nothing recorded.
+  ASSERT_EQ(updates.size(), 3u);
+  EXPECT_EQ(updates[0].obstacle, 3);
+  EXPECT_EQ(updates[0].time, 0.0);
+  EXPECT_EQ(updates[0].outcome.result, UpdateResult::accepted) << "the first creates the filter";
+  EXPECT_EQ(updates[0].estimate.state.head<3>(), Vec3(1, 0, 0));
+  EXPECT_EQ(updates[1].outcome.result, UpdateResult::rejected_outlier);
+  EXPECT_EQ(updates[1].estimate.state.head<3>(), Vec3(1, 0, 0)) << "left unchanged";
+  EXPECT_EQ(updates[2].time, 0.2);
+  EXPECT_EQ(updates[2].estimate.state.head<3>(), Vec3(3, 0, 0));
+  manager.process({at(3, 0.3, Vec3(4, 0, 0))}, origin, 0.3);  // without a list: nothing recorded
+  EXPECT_EQ(updates.size(), 3u);
 }
 
 TEST_F(TrackManagerTest, MeasurementThePredictorCannotStartFromIsCountedInvalid) {

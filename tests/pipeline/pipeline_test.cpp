@@ -98,6 +98,9 @@ TEST_F(PipelineTest, DefaultScenarioFliesToTheGoalWithForecasts) {
   EXPECT_GT(metrics.forecast.samples[0], 0u);
   EXPECT_TRUE(std::isfinite(metrics.forecast.rmse[0]));
   EXPECT_FALSE(read("default/run.csv").empty());
+  // Every measurement the perception gate let through reached a track (kf_cv starts a filter from
+  // each), so each has its estimate row.
+  EXPECT_EQ(rows_of("default/run.csv", "estimate").size(), metrics.tracking.measurements);
   EXPECT_THAT(read("default/summary.json"), HasSubstr("\"seed\": 1"));
 }
 

@@ -16,4 +16,4 @@ foresight_add_plugin(foresight_crazyswarm SOURCES plugin.cpp LIBS foresight_craz
 foresight_add_test(crazyswarm_test
   SOURCES upload_test.cpp raw_piece_packer_test.cpp full_state_setpoint_test.cpp udp_stream_test.cpp
           crazyswarm_output_test.cpp
-  LIBS foresight_crazyswarm_core fmt::fmt)
+  LIBS foresight_crazyswarm_core fmt::fmt Foresight::sdk_testing)

@@ -7,6 +7,7 @@
 
 #include "crazyswarm_test_support.hpp"
 #include "foresight/errors.hpp"
+#include "foresight/testing/output_conformance.hpp"
 
 namespace foresight::crazyswarm {
 namespace {
@@ -175,6 +176,11 @@ TEST(CrazyswarmOutput, InconsistentParametersAreConfigurationErrors) {
       ::testing::ThrowsMessage<ConfigurationError>(HasSubstr("mode upload")));
   std::vector<ParamIssue> issues;
   EXPECT_FALSE(resolve(CrazyswarmOutput().parameters(), {{"stream_rate", 5.0}}, &issues));
+}
+
+TEST(CrazyswarmOutput, ConformsToTheOutputContract) {
+  CrazyswarmOutput output;
+  foresight::testing::expect_output_conforms(output);
 }
 
 }  // namespace

@@ -11,4 +11,5 @@ set_target_properties(foresight_run_log_core PROPERTIES
 
 foresight_add_plugin(foresight_run_log SOURCES plugin.cpp LIBS foresight_run_log_core)
 
-foresight_add_test(run_log_test SOURCES run_log_test.cpp LIBS foresight_run_log_core)
+foresight_add_test(run_log_test SOURCES run_log_test.cpp
+  LIBS foresight_run_log_core Foresight::sdk_testing)

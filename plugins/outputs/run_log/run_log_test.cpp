@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "foresight/errors.hpp"
+#include "foresight/testing/output_conformance.hpp"
 
 namespace foresight {
 namespace {
@@ -130,6 +131,17 @@ struct SyntheticRun {
       m.position = Vec3(5.01, 7.02, 0.99);
       m.covariance << 0.04, 0.001, 0.002, 0.001, 0.05, 0.003, 0.002, 0.003, 0.06;
       step.measurements.push_back(m);
+      if (i == 2) {  // agent 1's track of obstacle 7 rejects this one as an outlier
+        TrackUpdate update;
+        update.agent = 1;
+        update.obstacle = 7;
+        update.time = m.time;
+        update.outcome = {UpdateResult::rejected_outlier, 31.5};
+        update.estimate.time = 0.095;
+        update.estimate.state << 5.0, 7.0, 1.0, 0.0, -1.0, 0.25;
+        update.estimate.covariance.diagonal() << 0.02, 0.03, 0.04, 1.0, 1.0, 1.0;
+        step.updates.push_back(update);
+      }
       steps.push_back(step);
     }
     forecast.obstacle = 7;
@@ -218,7 +230,8 @@ TEST_F(RunLogTest, WritesEveryRecordOfTheRun) {
   EXPECT_EQ(csv.of("measurement").size(), 3u);
   EXPECT_EQ(csv.of("forecast").size(), 4u);
   EXPECT_EQ(csv.of("plan").size(), 1u);
-  EXPECT_EQ(csv.rows.size(), 20u);
+  EXPECT_EQ(csv.of("estimate").size(), 1u);
+  EXPECT_EQ(csv.rows.size(), 21u);
 
   const CsvRow agent = csv.of("agent")[3];  // step 1, agent 1
   EXPECT_EQ(agent.at("t"), "0.1");
@@ -247,6 +260,16 @@ TEST_F(RunLogTest, WritesEveryRecordOfTheRun) {
   EXPECT_EQ(number(measurement, "cov_yy"), 0.05);
   EXPECT_EQ(number(measurement, "cov_yz"), 0.003);
   EXPECT_EQ(number(measurement, "cov_zz"), 0.06);
+
+  const CsvRow estimate = csv.of("estimate")[0];
+  EXPECT_EQ(number(estimate, "t"), 0.2 - 0.005) << "the measurement's time";
+  EXPECT_EQ(estimate.at("agent"), "beta, \"the second\"");
+  EXPECT_EQ(estimate.at("object"), "7");
+  EXPECT_EQ(number(estimate, "y"), 7.0);
+  EXPECT_EQ(number(estimate, "vy"), -1.0);
+  EXPECT_EQ(number(estimate, "vz"), 0.25);
+  EXPECT_EQ(number(estimate, "cov_zz"), 0.04);
+  EXPECT_EQ(estimate.at("extra"), "rejected_outlier:31.5");
 
   const std::vector<CsvRow> forecast = csv.of("forecast");
   for (std::size_t k = 0; k < forecast.size(); ++k) {
@@ -409,6 +432,11 @@ TEST_F(RunLogTest, CallsOutsideARunAreProgrammingErrors) {
   const auto log = configured(dir("out"));
   EXPECT_THROW(log->on_step(StepRecord{}), std::logic_error);
   EXPECT_THROW(log->end_run(RunMetrics{}), std::logic_error);
+}
+
+TEST(RunLog, ConformsToTheOutputContract) {
+  RunLog log;
+  testing::expect_output_conforms(log);
 }
 
 }  // namespace

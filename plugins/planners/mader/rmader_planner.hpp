@@ -1,4 +1,5 @@
-// RmaderPlanner (plugin `rmader`): RMADER's planner (mader-rmader-notes section 3) on MADER's core.
+// RmaderPlanner (plugin `rmader`): RMADER's planner ("Robust MADER: Decentralized Multiagent
+// Trajectory Planner Robust to Communication Delay in Dynamic Environments") on MADER's core.
 //
 //   plan():     the received trajectories join the store (replan/trajectory_store.hpp); one MADER
 //               replan that avoids every stored trajectory, committed or not, and starts late

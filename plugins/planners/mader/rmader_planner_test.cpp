@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "foresight/testing/planner_conformance.hpp"
 #include "mader_planner.hpp"
 
 namespace foresight {
@@ -178,6 +179,30 @@ TEST(RmaderPlanner, WithCheckTheCandidateIsAlsoCheckedAtPublication) {
       planners[0].validate(crossing(0), c0.trajectory, arrivals_from(1, c1.trajectory));
   EXPECT_FALSE(verdict.accepted);
   EXPECT_THAT(verdict.reason, HasSubstr("(check at publication)"));
+}
+
+/// The SDK's planner suite with the limits both planners promise: every candidate within v_max,
+/// a_max and j_max on each axis.
+testing::PlannerConformanceOptions conformance_options() {
+  testing::PlannerConformanceOptions options;
+  options.params = {{"v_max", std::vector<double>{3, 3, 3}},
+                    {"a_max", std::vector<double>{4, 4, 4}},
+                    {"j_max", std::vector<double>{30, 30, 30}}};
+  options.limits.max_axis_velocity = Vec3::Constant(3.0);
+  options.limits.max_axis_acceleration = Vec3::Constant(4.0);
+  options.limits.max_axis_jerk = Vec3::Constant(30.0);
+  options.context.seed = 3;
+  return options;
+}
+
+TEST(MaderPlanner, ConformsToThePlannerContract) {
+  mader::MaderPlanner planner;
+  testing::expect_planner_conforms(planner, conformance_options());
+}
+
+TEST(RmaderPlanner, ConformsToThePlannerContract) {
+  mader::RmaderPlanner planner;
+  testing::expect_planner_conforms(planner, conformance_options());
 }
 
 }  // namespace

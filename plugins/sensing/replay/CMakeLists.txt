@@ -7,4 +7,5 @@ set_target_properties(foresight_replay_core PROPERTIES
 
 foresight_add_plugin(foresight_replay SOURCES plugin.cpp LIBS foresight_replay_core)
 
-foresight_add_test(replay_test SOURCES replay_test.cpp LIBS foresight_replay_core)
+foresight_add_test(replay_test SOURCES replay_test.cpp
+  LIBS foresight_replay_core Foresight::sdk_testing)

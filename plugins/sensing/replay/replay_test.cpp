@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "foresight/errors.hpp"
+#include "foresight/testing/sensing_conformance.hpp"
 
 namespace foresight {
 namespace {
@@ -206,6 +207,16 @@ TEST_F(ReplayTest, SchemaRequiresTheFileAndChecksLists) {
   EXPECT_FALSE(resolve(
       replay.parameters(),
       {{"file", std::string("a.csv")}, {"size", std::vector<double>{0.3, -0.3, 0.3}}}, &issues));
+}
+
+TEST_F(ReplayTest, ConformsToTheSensingContract) {
+  write("flight.csv", "t,id,x,y,z\n0,1,0,0,0\n0.05,1,0.1,0,0\n0.05,2,3,0,0\n0.5,1,1,0,0\n");
+  Replay replay;
+  testing::SensingConformanceOptions options;
+  options.params = {{"file", std::string("flight.csv")}};
+  options.context.base_directory = directory_.string();
+  options.polls = 30;
+  testing::expect_sensing_conforms(replay, options);
 }
 
 }  // namespace

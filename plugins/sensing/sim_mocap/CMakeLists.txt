@@ -9,4 +9,4 @@ foresight_add_plugin(foresight_sim_mocap SOURCES plugin.cpp LIBS foresight_sim_m
 
 foresight_add_test(sim_mocap_test
   SOURCES seeded_random_test.cpp sim_mocap_test.cpp
-  LIBS foresight_sim_mocap_core)
+  LIBS foresight_sim_mocap_core Foresight::sdk_testing)

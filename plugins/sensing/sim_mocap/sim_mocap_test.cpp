@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "foresight/errors.hpp"
+#include "foresight/testing/sensing_conformance.hpp"
 
 namespace foresight {
 namespace {
@@ -259,6 +260,16 @@ TEST(SimMocap, SchemaRejectsOutOfRangeValues) {
       resolve(mocap.parameters(), {{"variance", std::vector<double>{0.1, -0.1, 0.1}}}, &issues));
   EXPECT_FALSE(resolve(mocap.parameters(), {{"mean", std::vector<double>{0.1, 0.1}}}, &issues));
   EXPECT_FALSE(resolve(mocap.parameters(), {{"dropout_probability", 1.5}}, &issues));
+}
+
+TEST(SimMocap, ConformsToTheSensingContract) {
+  const LinearWorld world(2);
+  SimMocap mocap;
+  testing::SensingConformanceOptions options;
+  options.params = {{"rate", 60.0}, {"dropout_probability", 0.1}};
+  options.context.world = &world;
+  options.context.seed = kSeed;
+  testing::expect_sensing_conforms(mocap, options);
 }
 
 }  // namespace

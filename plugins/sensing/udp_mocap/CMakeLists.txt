@@ -9,4 +9,5 @@ set_target_properties(foresight_udp_mocap_core PROPERTIES
 
 foresight_add_plugin(foresight_udp_mocap SOURCES plugin.cpp LIBS foresight_udp_mocap_core)
 
-foresight_add_test(udp_mocap_test SOURCES udp_mocap_test.cpp LIBS foresight_udp_mocap_core)
+foresight_add_test(udp_mocap_test SOURCES udp_mocap_test.cpp
+  LIBS foresight_udp_mocap_core Foresight::sdk_testing)

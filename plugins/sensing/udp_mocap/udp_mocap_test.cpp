@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "foresight/errors.hpp"
+#include "foresight/testing/sensing_conformance.hpp"
 
 namespace foresight::udp_mocap {
 namespace {
@@ -170,6 +171,29 @@ TEST_F(UdpMocapTest, ASilentBridgeNeverBlocksAPoll) {
   for (int k = 0; k < 100; ++k) mocap_.poll(0.01 * k, out);
   EXPECT_TRUE(out.empty());
   EXPECT_EQ(mocap_.counts().received, 0u);
+}
+
+// A live feed through the SDK's sensing suite: before each poll the test sends the obstacle's
+// position stamped with the poll's time, the wall clock running with the run clock. What arrives
+// when is up to the network, so the two cycles need not deliver the same measurements.
+TEST(UdpMocap, ConformsToTheSensingContract) {
+  double wall = 0.0;
+  UdpMocap mocap([&wall] { return wall; });
+  boost::asio::io_context io;
+  udp::socket sender(io);
+  sender.open(udp::v4());
+  std::uint32_t sequence = 0;
+  testing::SensingConformanceOptions options;
+  options.params = {{"port", std::int64_t{0}}};
+  options.polls = 20;
+  options.deterministic = false;
+  options.before_poll = [&](double now) {
+    wall = now;
+    const udp::endpoint target(boost::asio::ip::make_address("127.0.0.1"), mocap.port());
+    sender.send_to(boost::asio::buffer(packet_bytes(++sequence, now, 5, Vec3(now, 0.0, 1.0))),
+                   target);
+  };
+  testing::expect_sensing_conforms(mocap, options);
 }
 
 }  // namespace

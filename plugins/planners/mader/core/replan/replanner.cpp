@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "foresight/geometry.hpp"
 #include "spline/time_allocation.hpp"
@@ -209,10 +210,11 @@ std::string Replanner::bound_positions(const PlanningProblem& problem, const Vec
 PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadline,
                            const ReplanRequest& request) {
   ++replans_;
-  if (!problem.goal.allFinite() || !(problem.radius >= 0.0) || problem.committed.empty())
-    return failure(
-        PlanStatus::invalid_input,
-        "the problem has a non-finite goal, a negative radius or no committed trajectory");
+  if (!problem.goal.allFinite() || !(problem.radius >= 0.0) || problem.committed.empty() ||
+      !std::isfinite(problem.earliest_start))
+    return failure(PlanStatus::invalid_input,
+                   "the problem has a non-finite goal or earliest_start, a negative radius or no "
+                   "committed trajectory");
 
   const double ready = problem.earliest_start + request.commit_delay;
   const double t_a = std::max(ready, problem.now + options_.factor_alpha * (ready - problem.now));
@@ -248,7 +250,7 @@ PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadl
   const std::string full_failure = result.message;
   double cap = largest_uncertainty(problem.obstacles);
   while (!has_solution(result.status) && result.status != PlanStatus::timeout &&
-         cap > options_.uncertainty_cap) {
+         result.status != PlanStatus::invalid_input && cap > options_.uncertainty_cap) {
     cap = std::max(cap / 2.0, options_.uncertainty_cap);
     PlanResult capped =
         attempt(problem, capped_uncertainty(problem.obstacles, cap), replan_deadline, request);
@@ -293,15 +295,20 @@ PlanResult Replanner::attempt(const PlanningProblem& problem,
   const double own_radius = problem.radius + options_.inflation;
   const Vec3& a = spline_problem_.p0;
   const IntervalGrid intervals = collision_grid(spline_problem_.grid, basis_.pieces_per_segment());
-  for (const Forecast& forecast : obstacles)
-    add_relevant(obstacle_hulls(forecast, intervals, own_radius, options_.uncertainty_inflation),
-                 a);
-  if (request.agents)
-    for (const SharedTrajectory& other : *request.agents)
-      add_relevant(agent_hulls(other, intervals, own_radius), a);
-  else
-    for (const SharedTrajectory& other : problem.others)
-      if (other.committed) add_relevant(agent_hulls(other, intervals, own_radius), a);
+  try {
+    for (const Forecast& forecast : obstacles)
+      add_relevant(obstacle_hulls(forecast, intervals, own_radius, options_.uncertainty_inflation),
+                   a);
+    if (request.agents)
+      for (const SharedTrajectory& other : *request.agents)
+        add_relevant(agent_hulls(other, intervals, own_radius), a);
+    else
+      for (const SharedTrajectory& other : problem.others)
+        if (other.committed) add_relevant(agent_hulls(other, intervals, own_radius), a);
+  } catch (const std::invalid_argument& malformed) {
+    // A forecast without grid points or with non-finite values, an agent without a trajectory.
+    return failure(PlanStatus::invalid_input, malformed.what());
+  }
 
   const double budget = deadline.remaining_seconds();
   const std::optional<SplineSolution> guess =
@@ -349,6 +356,10 @@ PlanResult Replanner::attempt(const PlanningProblem& problem,
 std::string Replanner::conflict(const PlanningProblem& problem, const Trajectory& candidate,
                                 const std::vector<SharedTrajectory>& others,
                                 CheckedTrajectories checked) {
+  const auto is_checked = [checked](const SharedTrajectory& other) {
+    return other.committed || checked == CheckedTrajectories::all;
+  };
+  if (std::none_of(others.begin(), others.end(), is_checked)) return {};
   if (candidate.empty()) return "the candidate is empty";
   if (!problem.committed.empty() &&
       same_pieces(candidate, problem.committed.after(candidate.start_time())))
@@ -357,7 +368,7 @@ std::string Replanner::conflict(const PlanningProblem& problem, const Trajectory
   const IntervalGrid intervals = collision_grid(segments, basis_.pieces_per_segment());
   const IntervalHulls own = trajectory_hulls(candidate, intervals);
   for (const SharedTrajectory& other : others) {
-    if (!other.committed && checked == CheckedTrajectories::committed) continue;
+    if (!is_checked(other)) continue;
     const std::string whose = std::string(other.committed ? "committed" : "uncommitted") +
                               " trajectory of agent " + std::to_string(other.agent);
     const IntervalHulls hulls = agent_hulls(other, intervals, problem.radius + options_.inflation);

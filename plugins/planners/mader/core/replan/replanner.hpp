@@ -2,7 +2,8 @@
 // check of that candidate against other agents' trajectories. mader and rmader share it; a
 // ReplanRequest says where RMADER departs (what it avoids, how late its plan may start).
 //
-// A replan (mader-rmader-notes section 2, with the POF+MADER forecasts of the paper's IV-C):
+// A replan (MADER's, "MADER: Trajectory Planner in Multi-Agent and Dynamic Environments", with the
+// POF+MADER forecasts of the POF+MADER paper's IV-C):
 //   1. the start point A on the committed trajectory, factor_alpha expected latencies ahead of now
 //      (never before problem.earliest_start), and the state there; with a commit delay (RMADER's
 //      delay check) the latency counts the delay too, and A is never before earliest_start + it;

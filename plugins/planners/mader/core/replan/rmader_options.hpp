@@ -2,7 +2,7 @@
 // MADER's as the `rmader` plugin's schema.
 //
 // The shared settings keep mader's defaults, so that an A/B run of the two planners differs only
-// in what RMADER adds. RMADER's own defaults are from mit-acl/rmader (mader-rmader-notes 4.2):
+// in what RMADER adds. RMADER's own defaults are those of its authors' code (mit-acl/rmader):
 // no MADER-style check (master; the RA-L runs turned it on), the adaptive delay check off with a
 // window of 10 messages and a weight of 0.5; the delay check itself is set per run upstream, and
 // defaults here to 75 ms, the RMADER paper's delta_DC with no introduced delay.

@@ -1,5 +1,5 @@
 // TrajectoryStore: what an RMADER agent knows of the other agents' trajectories, kept by RMADER's
-// storing rules (mader-rmader-notes section 3, item 3).
+// storing rules (the RMADER paper's trajectory-storing-and-checking approach).
 //
 //   - a committed message replaces that agent's stored committed trajectory and every candidate
 //     it sent no later than the message: the candidate it confirms, and older ones it abandoned;
