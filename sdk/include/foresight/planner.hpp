@@ -3,10 +3,10 @@
 //
 // The host calls plan() at each replan. Expected failures are statuses, not exceptions (OMPL's
 // PlannerStatus): a planner that cannot find a safe trajectory returns infeasible or timeout, and
-// one given a malformed problem (a goal that is not finite, an empty committed trajectory, a
-// negative radius, a forecast without grid points) returns invalid_input with a message naming
-// what is wrong. The agent then keeps flying its committed trajectory, which always ends at rest.
-// An exception from plan() is a bug: the host records the replan as `crash` with its message.
+// one given a malformed problem (goal or earliest_start not finite, no committed trajectory; a
+// negative radius, an empty forecast or agent trajectory where it uses them) returns invalid_input
+// with a message naming what is wrong. The agent then keeps flying its committed trajectory, which
+// always ends at rest. An exception from plan() is a bug: the host records the replan as `crash`.
 //
 // Commit is two-phase, so that MADER's check/recheck and RMADER's delay check are the planner's
 // decision over the host's protocol:

@@ -8,10 +8,12 @@
 //     foresight::testing::expect_planner_conforms(planner, options);
 //   }
 //
-// Over two lifecycle cycles (configure, activate, the checks, deactivate, cleanup) it poses the
-// problems of planning_problems.hpp: free space, an obstacle crossing the path, another agent
-// flying head-on, and a flight replanned every replan_period from the trajectory it committed
-// (toward a goal that moves halfway). For every result it checks that
+// It poses the problems of planning_problems.hpp: free space, an obstacle crossing the path,
+// another agent crossing it, and a flight replanned every replan_period from the trajectory it
+// committed (toward a goal that moves halfway). Each group of checks runs on a planner fresh from
+// configure() (configure, activate, the checks, deactivate, cleanup), so that what a stateful
+// planner learned from one problem does not carry into the next, and the whole set runs twice. For
+// every result it checks that
 //   - plan() returns a status and does not throw; a failure says why in its message;
 //   - a solution passes the host's own commit check (commit_check.hpp: starts no earlier than
 //     earliest_start and its delay check, continues the committed trajectory, continuous, ends at
@@ -20,7 +22,7 @@
 //     publication instant and at each delay-check instant), and when only an agent 100 m away has;
 //   - validate() judges the candidate it is given: its verdicts on a candidate with an agent
 //     hovering on its path are the same before and after another plan();
-//   - the same configuration, seed and problem give the same candidate in both cycles;
+//   - the same configuration, seed and problem give the same candidate in both rounds;
 // that free space and every replan of the flight have a solution; that an expired deadline gives a
 // status (timeout, or a solution that keeps the contract); and that malformed problems (a goal
 // that is not finite, no committed trajectory, an earliest_start that is not finite) give
@@ -213,9 +215,10 @@ inline std::vector<Scenario> scenarios(const PlannerConformanceOptions& o) {
       moving_obstacle(1, middle - 6.0 * across, 2.0 * across, free_space.now));
   list.push_back(crossing);
   Scenario agent{"another agent", free_space};
-  // Flies head-on from just beside the goal to just beside the start.
-  agent.problem.others.push_back(
-      other_agent(1, o.goal + 0.3 * across, o.start + 0.3 * across, free_space.now, o.radius));
+  // Crosses the straight path three quarters of the way along, 3 s from now, at 2 m/s.
+  const Vec3 crossing_point = o.start + 0.75 * (o.goal - o.start);
+  agent.problem.others.push_back(other_agent(
+      1, crossing_point - 6.0 * across, crossing_point + 6.0 * across, free_space.now, o.radius));
   list.push_back(agent);
   return list;
 }
@@ -312,18 +315,9 @@ inline void expect_validation_of_the_given_candidate(Planner& planner,
       << "); it must judge the candidate it is given, not the one planned last";
 }
 
-/// One lifecycle cycle's checks; the candidates of the scenarios, for the determinism check.
-inline std::vector<std::optional<Trajectory>> exercise(Planner& planner,
-                                                       const PlannerConformanceOptions& o) {
-  std::vector<std::optional<Trajectory>> candidates;
-  for (const Scenario& s : scenarios(o)) {
-    const Call call = plan(planner, s.problem, Deadline::in_seconds(o.budget));
-    const bool valid =
-        expect_valid_result(planner, s.name, s.problem, call, o, s.name == "free space");
-    candidates.push_back(valid ? std::optional<Trajectory>(call.result.trajectory) : std::nullopt);
-  }
-  for (const Trajectory& candidate : fly(planner, o)) candidates.push_back(candidate);
-
+/// The problems with a malformed part, and an expired deadline.
+inline void expect_statuses_for_malformed_problems(Planner& planner,
+                                                   const PlannerConformanceOptions& o) {
   const PlanningProblem free_space = scenarios(o).front().problem;
   const Call expired = plan(planner, free_space, Deadline::in_seconds(0.0));
   expect_valid_result(planner, "free space with an expired deadline", free_space, expired, o,
@@ -345,8 +339,36 @@ inline std::vector<std::optional<Trajectory>> exercise(Planner& planner,
       ADD_FAILURE() << name << ": plan() threw: " << call.thrown;
     }
   }
-  expect_validation_of_the_given_candidate(planner, o);
-  return candidates;
+}
+
+/// The sessions of checks, each run on a planner fresh from configure() so that what a stateful
+/// planner learned in one (RMADER's store of other agents) does not carry into the next. Each
+/// returns the candidates it saw, for the determinism check.
+inline std::vector<std::function<std::vector<std::optional<Trajectory>>(Planner&)>> sessions(
+    const PlannerConformanceOptions& o) {
+  using Candidates = std::vector<std::optional<Trajectory>>;
+  std::vector<std::function<Candidates(Planner&)>> list;
+  for (const Scenario& s : scenarios(o))
+    list.push_back([s, o](Planner& planner) {
+      const Call call = plan(planner, s.problem, Deadline::in_seconds(o.budget));
+      const bool valid =
+          expect_valid_result(planner, s.name, s.problem, call, o, s.name == "free space");
+      return Candidates{valid ? std::optional<Trajectory>(call.result.trajectory) : std::nullopt};
+    });
+  list.push_back([o](Planner& planner) {
+    Candidates candidates;
+    for (const Trajectory& candidate : fly(planner, o)) candidates.push_back(candidate);
+    return candidates;
+  });
+  list.push_back([o](Planner& planner) {
+    expect_statuses_for_malformed_problems(planner, o);
+    return Candidates{};
+  });
+  list.push_back([o](Planner& planner) {
+    expect_validation_of_the_given_candidate(planner, o);
+    return Candidates{};
+  });
+  return list;
 }
 
 }  // namespace detail::planner_conformance
@@ -359,27 +381,32 @@ inline void expect_planner_conforms(Planner& planner, PlannerConformanceOptions 
   if (!params) return;
   SilentLogger logger;
   if (options.context.logger == nullptr) options.context.logger = &logger;
-  std::vector<std::optional<Trajectory>> first_cycle;
-  for (int cycle = 1; cycle <= 2; ++cycle) {
-    SCOPED_TRACE("lifecycle cycle " + std::to_string(cycle) +
-                 " (configure, activate, plan and validate, deactivate, cleanup)");
-    try {
-      planner.configure(*params, options.context);
-    } catch (const std::exception& e) {
-      ADD_FAILURE() << "configure() threw: " << e.what();
-      return;
+  std::vector<std::optional<Trajectory>> first_round;
+  for (int round = 1; round <= 2; ++round) {
+    std::vector<std::optional<Trajectory>> candidates;
+    const auto sessions = check::sessions(options);
+    for (std::size_t i = 0; i < sessions.size(); ++i) {
+      SCOPED_TRACE("round " + std::to_string(round) + ", session " + std::to_string(i + 1) +
+                   " (configure, activate, plan and validate, deactivate, cleanup)");
+      try {
+        planner.configure(*params, options.context);
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << "configure() threw: " << e.what();
+        return;
+      }
+      planner.activate();
+      for (std::optional<Trajectory>& candidate : sessions[i](planner))
+        candidates.push_back(std::move(candidate));
+      planner.deactivate();
+      planner.cleanup();
     }
-    planner.activate();
-    const std::vector<std::optional<Trajectory>> candidates = check::exercise(planner, options);
-    if (cycle == 1) first_cycle = candidates;
-    for (std::size_t i = 0; cycle == 2 && i < candidates.size() && i < first_cycle.size(); ++i)
-      EXPECT_TRUE(candidates[i].has_value() == first_cycle[i].has_value() &&
-                  (!candidates[i] || check::identical(*candidates[i], *first_cycle[i])))
+    if (round == 1) first_round = candidates;
+    for (std::size_t i = 0; round == 2 && i < candidates.size() && i < first_round.size(); ++i)
+      EXPECT_TRUE(candidates[i].has_value() == first_round[i].has_value() &&
+                  (!candidates[i] || check::identical(*candidates[i], *first_round[i])))
           << "problem " << i + 1
           << ": plan() gave another candidate after configure() with the same parameters and "
              "seed; plans must be a function of the configuration, the seed and the problem";
-    planner.deactivate();
-    planner.cleanup();
   }
 }
 
