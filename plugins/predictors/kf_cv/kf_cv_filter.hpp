@@ -30,10 +30,11 @@
 #include <cstddef>
 
 #include "cv_gaussian.hpp"
+#include "foresight/nis_gate.hpp"
 #include "foresight/predictor.hpp"
+#include "foresight/update_counts.hpp"
 #include "kf_cv_options.hpp"
 #include "process_noise_adapter.hpp"
-#include "update_counts.hpp"
 
 namespace foresight::kf_cv {
 
@@ -48,7 +49,7 @@ class KfCvFilter final : public TrackFilter {
   void forecast(double now, Forecast& out) const override;
   TrackEstimate estimate() const override;
 
-  const predictors::UpdateCounts& counts() const { return counts_; }
+  const UpdateCounts& counts() const { return counts_; }
   /// How often the covariance guard had to repair P (covariance_guard.hpp); 0 in a healthy run.
   std::size_t covariance_repairs() const { return covariance_repairs_; }
   /// False while two_point initialisation waits for its second measurement.
@@ -65,9 +66,9 @@ class KfCvFilter final : public TrackFilter {
   double time_ = 0.0;
   Vec3 half_extent_ = Vec3::Zero();
   bool awaiting_second_fix_ = false;
-  int consecutive_outliers_ = 0;
+  NisGate gate_;
   std::size_t covariance_repairs_ = 0;
-  predictors::UpdateCounts counts_;
+  UpdateCounts counts_;
 };
 
 }  // namespace foresight::kf_cv
