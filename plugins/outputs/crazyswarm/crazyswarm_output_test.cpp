@@ -7,6 +7,7 @@
 
 #include "crazyswarm_test_support.hpp"
 #include "foresight/errors.hpp"
+#include "foresight/testing/output_conformance.hpp"
 
 namespace foresight::crazyswarm {
 namespace {
@@ -190,6 +191,11 @@ TEST(CrazyswarmOutput, AStreamLargerThanTheOutputLimitIsRefused) {
                   HasSubstr("more than limits.max_output_bytes (2100349)")));
   EXPECT_NO_THROW(
       testing::configured_output(scratch.path(), {{"mode", std::string("upload")}}, run));
+}
+
+TEST(CrazyswarmOutput, ConformsToTheOutputContract) {
+  CrazyswarmOutput output;
+  foresight::testing::expect_output_conforms(output);
 }
 
 }  // namespace

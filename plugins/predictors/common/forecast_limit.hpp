@@ -27,8 +27,8 @@ inline void check_forecast_points(const std::string& predictor, const std::strin
   throw ConfigurationError(message.str());
 }
 
-/// The points of a grid reaching `horizon` at `step` (forecast_grid.hpp, points_covering), as a
-/// double.
+/// The points of a grid reaching `horizon` at `step` (foresight/forecast_grid.hpp,
+/// points_covering), as a double, so that a horizon of 1e7 s in steps of 1e-9 s does not overflow.
 inline double points_covering_horizon(double horizon, double step) {
   return 1.0 + std::max(0.0, std::ceil(horizon / step - 1e-9));
 }

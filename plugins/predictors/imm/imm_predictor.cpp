@@ -1,26 +1,27 @@
-#include "imm/imm_predictor.hpp"
+#include "imm_predictor.hpp"
 
-#include <stdexcept>
 #include <string>
+#include <utility>
 
-#include "common/forecast_limit.hpp"
-#include "imm/imm_filter.hpp"
-#include "kf_cv/kf_cv_filter.hpp"
+#include "filter_settings.hpp"
+#include "forecast_limit.hpp"
+#include "imm_filter.hpp"
 
 namespace foresight::imm {
 
 void ImmPredictor::configure(const Params& params, const PluginContext& context) {
-  options_ = imm_options(params);
+  ImmOptions options = imm_options(params);
   // A forecast has l_max + 1 points at most (eq. 19's horizon, clamped).
-  predictors::check_forecast_points("imm", "l_max " + std::to_string(options_->shared.l_max),
-                                    static_cast<double>(options_->shared.l_max) + 1.0, context.run);
+  predictors::check_forecast_points("imm", "l_max " + std::to_string(options.shared.l_max),
+                                    static_cast<double>(options.shared.l_max) + 1.0, context.run);
+  options_ = std::move(options);
 }
 
 std::unique_ptr<TrackFilter> ImmPredictor::create_filter(const Measurement& first) {
-  if (!options_) throw std::logic_error("imm: create_filter() called before configure()");
+  const ImmOptions& options = options_.in("create_filter()");
   // A measurement without a usable R cannot start a filter; the host counts it as invalid.
-  if (!kf_cv::measurement_noise(options_->shared, first)) return nullptr;
-  return std::make_unique<ImmFilter>(*options_, first);
+  if (!predictors::measurement_noise(options.shared, first)) return nullptr;
+  return std::make_unique<ImmFilter>(options, first);
 }
 
 }  // namespace foresight::imm

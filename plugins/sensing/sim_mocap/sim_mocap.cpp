@@ -90,7 +90,7 @@ void SimMocap::configure(const Params& params, const PluginContext& context) {
   world_ = context.world;
   rate_ = params.real("rate");
   start_time_ = params.real("start_time");
-  check_measurement_count(rate_, start_time_, world_->obstacle_count(), context.run);
+  check_measurement_count(rate_, start_time_, context.world->obstacle_count(), context.run);
   noise_ = noise_from(params);
   standard_deviation_ = noise_.variance.cwiseSqrt();
   report_covariance_ = params.boolean("report_covariance");
@@ -100,20 +100,21 @@ void SimMocap::configure(const Params& params, const PluginContext& context) {
 }
 
 void SimMocap::poll(double now, std::vector<Measurement>& out) {
-  if (world_ == nullptr) throw std::logic_error("sim_mocap: poll() before configure()");
+  const GroundTruth& world = *world_.in("poll()");
   if (!std::isfinite(now))
     throw std::invalid_argument("sim_mocap: poll time " + std::to_string(now) + " is not finite");
   for (double time = time_of(next_index_); time <= now; time = time_of(++next_index_))
-    measure_every_obstacle(time, out);
+    measure_every_obstacle(world, time, out);
 }
 
-void SimMocap::measure_every_obstacle(double time, std::vector<Measurement>& out) {
+void SimMocap::measure_every_obstacle(const GroundTruth& world, double time,
+                                      std::vector<Measurement>& out) {
   const Mat3 covariance = report_covariance_ ? Mat3(noise_.variance.asDiagonal()) : Mat3::Zero();
-  for (std::size_t index = 0; index < world_->obstacle_count(); ++index) {
+  for (std::size_t index = 0; index < world.obstacle_count(); ++index) {
     const bool dropped = random_.uniform() < dropout_probability_;
     const Vec3 unit_noise(random_.normal(), random_.normal(), random_.normal());
     if (dropped) continue;
-    const ObstacleTruth truth = world_->obstacle(index, time);
+    const ObstacleTruth truth = world.obstacle(index, time);
     Measurement m;
     m.obstacle = truth.id;
     m.time = time;
