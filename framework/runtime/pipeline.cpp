@@ -7,6 +7,7 @@
 #include <cmath>
 #include <set>
 
+#include "config/value_ranges.hpp"
 #include "loader/boundary.hpp"
 #include "runtime/seeds.hpp"
 #include "world/layout.hpp"
@@ -175,9 +176,13 @@ std::optional<Diagnostic> world_span_problem(const PipelineSpec& spec, const Wor
   if (indices.empty()) return std::nullopt;
   const std::int64_t samples = std::clamp<std::int64_t>(
       kWorldCheckBudget / static_cast<std::int64_t>(indices.size()), 2, kWorldCheckSamples);
-  const std::optional<WorldFailure> failure =
-      first_failure_at(world, indices, world_check_times(spec, samples));
+  // The coordinates the pipeline file may write (kMaxCoordinate): a motion beyond them has numbers
+  // the metrics cannot square (a forecast error of 1e300 m is an RMSE of inf).
+  std::optional<WorldFailure> failure =
+      first_failure_at(world, indices, world_check_times(spec, samples), detail::kMaxCoordinate);
   if (!failure) return std::nullopt;
+  // Only an expression has a key per axis; a samples motion is reported at its obstacle.
+  if (obstacles[failure->index].kind != MotionKind::expression) failure->axis = -1;
   return Diagnostic{obstacle_location(spec, failure->index, failure->axis),
                     describe_world_failure(*failure)};
 }

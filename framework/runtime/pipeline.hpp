@@ -14,7 +14,9 @@
 // allow, so only expression and samples motions are evaluated, on the step grid over
 // [0, max_duration + the longest lookahead] (the times the run and its metrics evaluate the world),
 // or on evenly spaced samples of it: at most 10001 per obstacle and 10^6 over all of them (about
-// 0.4 us a point, half a second at most). A failure between the samples, or outside that
+// 0.4 us a point, half a second at most). A value that is not finite, or a position beyond the
+// coordinates the pipeline file may write (+-1e6 m), is refused. A failure between the samples, or
+// outside that
 // span (sim_mocap's start_time before 0, the oracle's horizon), is reported when the run meets it,
 // naming the same key (run_loop.hpp).
 #pragma once

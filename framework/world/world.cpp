@@ -70,13 +70,24 @@ std::optional<std::size_t> World::index_of(ObstacleId id) const {
 
 std::optional<WorldFailure> first_failure_at(const World& world,
                                              const std::vector<std::size_t>& indices,
-                                             const std::vector<double>& times) {
+                                             const std::vector<double>& times,
+                                             double max_coordinate) {
   for (const double t : times) {
     for (const std::size_t index : indices) {
+      ObstacleTruth truth;
       try {
-        world.obstacle(index, t);
+        truth = world.obstacle(index, t);
       } catch (const WorldEvaluationError& error) {
         return error.failure();
+      }
+      for (int axis = 0; axis < 3; ++axis) {
+        const double coordinate = truth.position[axis];
+        if (std::abs(coordinate) <= max_coordinate) continue;
+        return WorldFailure{
+            index, truth.id, t, axis,
+            std::string("the position's ") + "xyz"[axis] + " = " + detail::number_text(coordinate) +
+                " m at t = " + detail::number_text(t) + " is outside the world (each coordinate " +
+                "within +-" + detail::number_text(max_coordinate) + " m)"};
       }
     }
   }

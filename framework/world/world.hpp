@@ -9,6 +9,7 @@
 // cause, to name the key of the obstacle in the pipeline file instead of the plugin.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -71,10 +72,11 @@ class World final : public GroundTruth {
 };
 
 /// Evaluates obstacles `indices` at each of `times` and returns the first failure (the earliest
-/// time, then the lowest index), or nothing when every value is finite.
-std::optional<WorldFailure> first_failure_at(const World& world,
-                                             const std::vector<std::size_t>& indices,
-                                             const std::vector<double>& times);
+/// time, then the lowest index): a value that is not finite, or a coordinate of the position
+/// beyond +-max_coordinate (its axis is the failure's), or nothing when there is none.
+std::optional<WorldFailure> first_failure_at(
+    const World& world, const std::vector<std::size_t>& indices, const std::vector<double>& times,
+    double max_coordinate = std::numeric_limits<double>::infinity());
 
 /// Builds every spec's motion; errors name the obstacle id and the problem.
 World build_world(const std::vector<ObstacleSpec>& specs, const std::string& base_directory);

@@ -88,11 +88,11 @@ TEST(World, RejectsAMissingMotionOrANegativeSize) {
   EXPECT_THAT(rejection({spec}), HasSubstr("obstacle 5: size must be finite and >= 0"));
 }
 
-ObstacleSpec expression(ObstacleId id, const std::string& x) {
+ObstacleSpec expression(ObstacleId id, const std::string& x, const std::string& y = "0") {
   ObstacleSpec spec;
   spec.id = id;
   spec.kind = MotionKind::expression;
-  spec.expressions = {x, "0", "1"};
+  spec.expressions = {x, y, "1"};
   return spec;
 }
 
@@ -149,6 +149,19 @@ TEST(World, FirstFailureAtFindsTheEarliestTime) {
   EXPECT_EQ(failure->id, 3);
   EXPECT_EQ(failure->time, 4.0);
   EXPECT_FALSE(first_failure_at(world, {1}, {0.0, 100.0}));
+}
+
+TEST(World, FirstFailureAtFindsAPositionOutsideTheCoordinateBound) {
+  const World world =
+      build_world({expression(1, "t"), expression(2, "0", "-1e6*t"), expression(3, "1e300*t")}, "");
+  const auto failure = first_failure_at(world, {0, 1}, {0.0, 1.0, 2.0}, 1e6);
+  ASSERT_TRUE(failure);
+  EXPECT_EQ(failure->id, 2);
+  EXPECT_EQ(failure->time, 2.0);
+  EXPECT_EQ(failure->axis, 1);
+  EXPECT_THAT(failure->message, HasSubstr("y = -2000000 m at t = 2 is outside the world"));
+  EXPECT_FALSE(first_failure_at(world, {0, 1}, {0.0, 1.0}, 1e6)) << "the bound is inclusive";
+  EXPECT_FALSE(first_failure_at(world, {2}, {0.0, 1.0})) << "no bound by default";
 }
 
 }  // namespace

@@ -263,8 +263,29 @@ TEST_F(PipelineTest, AWorldFailureDuringTheRunNamesTheKeyNotThePlugin) {
 // Issue 15, point 3: an obstacle at 1e200 m/s never let a run finish (the contact scan halved
 // every step's interval 2^23 times).
 TEST_F(PipelineTest, AnObstacleAt1e200MetresASecondDoesNotStopTheRun) {
-  const RunMetrics metrics = run(with_expression("1e200*(t-1)", "", scratch_.string()), 1, "fast");
+  // Within the world's coordinates (+-1e6 m), crossing the agent's route back and forth.
+  const RunMetrics metrics =
+      run(with_expression("1e6*sin(1e194*t)", "", scratch_.string()), 1, "fast");
   EXPECT_FALSE(metrics.agents.empty());
+}
+
+// A motion far outside the coordinates the file may write made the forecast RMSE inf.
+TEST_F(PipelineTest, AWorldThatLeavesTheCoordinateRangeIsRefusedAtItsKey) {
+  RunOptions options;
+  options.output_directory = (scratch_ / "far").string();
+  try {
+    build_pipeline(with_expression("1e300*t*t*t", "", scratch_.string()), registry_, options);
+    FAIL() << "a motion reaching 1e300 m was not refused";
+  } catch (const ConfigError& error) {
+    ASSERT_EQ(error.diagnostics().size(), 1u) << error.what();
+    const Diagnostic& problem = error.diagnostics()[0];
+    EXPECT_EQ(problem.where.key, "world.obstacles[0].x");
+    EXPECT_EQ(problem.where.line, 6);
+    EXPECT_THAT(problem.message,
+                HasSubstr("(obstacle 7): the position's x = 1e+294 m at t = 0.01"));
+    EXPECT_THAT(problem.message,
+                HasSubstr("outside the world (each coordinate within +-1000000 m)"));
+  }
 }
 
 // Issue 15, point 2: a sensing rate of 1e308 filled memory; it is refused at the sensing key.
