@@ -47,6 +47,18 @@ TEST(Params, ResolveReportsEveryProblem) {
   EXPECT_NE(message_for("file").find("missing required"), std::string::npos);
 }
 
+TEST(Params, ListLengthsPrintConsecutiveRunsAsARange) {
+  EXPECT_EQ(ParamSpec::real_list("v", {}, "").sizes({0, 3}).allowed_sizes(), "0 or 3");
+  EXPECT_EQ(ParamSpec::real_list("v", {}, "").sizes({0, 1, 4, 9}).allowed_sizes(),
+            "0 or 1 or 4 or 9");
+  EXPECT_EQ(ParamSpec::real_list("v", {}, "").sizes_up_to(256).allowed_sizes(), "0 to 256");
+  const ParamSpec ids = ParamSpec::real_list("ids", {}, "").sizes_up_to(2);
+  EXPECT_EQ(ids.allowed(), "list of reals, of length 0 to 2");
+  EXPECT_TRUE(ids.problem_with(std::vector<double>{1.0, 2.0}).empty());
+  EXPECT_EQ(ids.problem_with(std::vector<double>{1.0, 2.0, 3.0}),
+            "wrong length: expected list of reals, of length 0 to 2, got 3 elements");
+}
+
 TEST(Params, ExclusiveMinimumRejectsTheBound) {
   const ParamSpec spec = ParamSpec::real("q", 1.0, "").greater_than(0.0);
   EXPECT_FALSE(spec.problem_with(0.0).empty());

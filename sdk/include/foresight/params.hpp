@@ -125,6 +125,12 @@ struct ParamSpec {
     list_sizes = std::move(allowed);
     return *this;
   }
+  /// Any length from 0 to `longest`: a bound on the work a list can cause.
+  ParamSpec& sizes_up_to(std::size_t longest) {
+    list_sizes.clear();
+    for (std::size_t n = 0; n <= longest; ++n) list_sizes.push_back(n);
+    return *this;
+  }
   ParamSpec& in(std::string unit_name) {
     unit = std::move(unit_name);
     return *this;
@@ -151,15 +157,29 @@ struct ParamSpec {
           out << "inf)";
       }
     }
-    if (!list_sizes.empty()) {
-      out << ", of length ";
-      for (std::size_t i = 0; i < list_sizes.size(); ++i) out << (i ? " or " : "") << list_sizes[i];
-    }
+    if (!list_sizes.empty()) out << ", of length " << allowed_sizes();
     if (!choices.empty()) {
       out << ", one of: ";
       for (std::size_t i = 0; i < choices.size(); ++i) out << (i ? ", " : "") << choices[i];
     }
     if (!unit.empty()) out << " (" << unit << ')';
+    return out.str();
+  }
+
+  /// The allowed list lengths, e.g. "0 or 3"; three or more consecutive ones as "0 to 256".
+  std::string allowed_sizes() const {
+    std::ostringstream out;
+    for (std::size_t i = 0; i < list_sizes.size();) {
+      std::size_t last = i;
+      while (last + 1 < list_sizes.size() && list_sizes[last + 1] == list_sizes[last] + 1) ++last;
+      out << (i ? " or " : "") << list_sizes[i];
+      if (last >= i + 2) {
+        out << " to " << list_sizes[last];
+        i = last + 1;
+      } else {
+        ++i;
+      }
+    }
     return out.str();
   }
 
