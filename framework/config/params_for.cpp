@@ -17,7 +17,7 @@ Params params_for(const PluginInstanceSpec& instance, const ParamSchema& schema)
       continue;
     }
     std::string problem;
-    if (auto value = detail::convert_raw_param(raw, spec->type, &problem)) {
+    if (auto value = detail::convert_raw_param(raw, *spec, &problem)) {
       given.emplace(name, std::move(*value));
       continue;
     }

@@ -97,7 +97,8 @@ TEST(ParamsFor, TypeErrors) {
   expect_diagnostic(diagnostics, "predictors.pof.adaptive", 7, {"expected bool, got \"maybe\""});
   expect_diagnostic(diagnostics, "predictors.pof.accel_noise_density", 8, {"must be finite"});
   expect_diagnostic(diagnostics, "predictors.pof.variance", 9,
-                    {"expected list of reals, of length 3, got the single value 0.2"});
+                    {"expected list of reals, of length 3, got the single value 0.2 (write a "
+                     "list of 3, e.g. [0.2, 0.2, 0.2])"});
   expect_diagnostic(diagnostics, "predictors.pof.mode", 10, {"got the list [fast]"});
 }
 

@@ -1,5 +1,6 @@
 #include "config/raw_param.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -109,14 +110,29 @@ std::optional<ParamValue> convert_list(const RawParam& raw, std::string* problem
   return ParamValue(std::move(values));
 }
 
+/// How to write the single value `item` as a list of a length `sizes` allows (empty: any): "write
+/// [10] for a list of one", or "write a list of 3, e.g. [10, 10, 10]" when one is not allowed.
+std::string as_list_hint(const std::string& item, const std::vector<std::size_t>& sizes) {
+  if (sizes.empty() || std::find(sizes.begin(), sizes.end(), 1) != sizes.end())
+    return "write [" + item + "] for a list of one";
+  std::size_t length = 0;
+  for (std::size_t size : sizes)
+    if (size > 0 && (length == 0 || size < length)) length = size;
+  if (length == 0) return "write []";
+  std::string example = "[";
+  for (std::size_t i = 0; i < length; ++i) example += (i ? ", " : "") + item;
+  return "write a list of " + std::to_string(length) + ", e.g. " + example + "]";
+}
+
 }  // namespace
 
-std::optional<ParamValue> convert_raw_param(const RawParam& raw, ParamType type,
+std::optional<ParamValue> convert_raw_param(const RawParam& raw, const ParamSpec& spec,
                                             std::string* problem) {
+  const ParamType type = spec.type;
   if (type == ParamType::real_list) {
     if (raw.is_list) return convert_list(raw, problem);
     const std::string item = raw.items.empty() ? std::string() : raw.items.front();
-    *problem = "got the single value " + item + " (write [" + item + "] for a list of one)";
+    *problem = "got the single value " + item + " (" + as_list_hint(item, spec.list_sizes) + ")";
     return std::nullopt;
   }
   if (raw.is_list || raw.items.size() != 1) {

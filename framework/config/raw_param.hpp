@@ -5,7 +5,8 @@
 //   real     any finite number, integers included, e.g. 1, 0.5, 2e-3 (inf and nan are rejected)
 //   text     any scalar
 //   list     a YAML sequence of reals; a scalar where a list belongs, or a list where a scalar
-//            belongs, is a type error (write [3] for a list of one)
+//            belongs, is a type error (the message shows the scalar as a list of a length the
+//            spec allows: [3] for a list of one, [3, 3, 3] where only 3 elements are allowed)
 // Quoting does not change how a scalar is read: "0.5" is the real 0.5 where a real is expected.
 #pragma once
 
@@ -17,9 +18,10 @@
 
 namespace foresight::detail {
 
-/// `raw` as a value of `type`; when it is not one, nullopt and *problem says what was given
-/// instead (e.g. `got "fast"`), for the caller to put after "expected <what is allowed>, ".
-std::optional<ParamValue> convert_raw_param(const RawParam& raw, ParamType type,
+/// `raw` as a value of `spec`'s type; when it is not one, nullopt and *problem says what was
+/// given instead (e.g. `got "fast"`), for the caller to put after "expected <what is allowed>, ".
+/// Only the type is checked here (and the list lengths, for the hint); ranges are the caller's.
+std::optional<ParamValue> convert_raw_param(const RawParam& raw, const ParamSpec& spec,
                                             std::string* problem);
 
 /// The value as written, for messages: 3, "fast", [1, 2].

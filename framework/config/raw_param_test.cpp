@@ -8,10 +8,17 @@ namespace {
 RawParam scalar(const std::string& text) { return RawParam{false, {text}, {}}; }
 RawParam list(std::vector<std::string> items) { return RawParam{true, std::move(items), {}}; }
 
+/// A spec of `type` with any value allowed (a list of any length).
+ParamSpec spec_of(ParamType type) {
+  ParamSpec spec;
+  spec.type = type;
+  return spec;
+}
+
 /// The converted value; a test failure (with the problem) when the conversion fails.
 ParamValue converted(const RawParam& raw, ParamType type) {
   std::string problem;
-  auto value = convert_raw_param(raw, type, &problem);
+  auto value = convert_raw_param(raw, spec_of(type), &problem);
   if (!value) {
     ADD_FAILURE() << format_raw(raw) << " as " << to_string(type) << ": " << problem;
     return ParamValue(false);
@@ -20,10 +27,14 @@ ParamValue converted(const RawParam& raw, ParamType type) {
 }
 
 /// Why the conversion fails; a test failure when it does not.
-std::string problem_of(const RawParam& raw, ParamType type) {
+std::string problem_of(const RawParam& raw, const ParamSpec& spec) {
   std::string problem;
-  EXPECT_FALSE(convert_raw_param(raw, type, &problem)) << format_raw(raw);
+  EXPECT_FALSE(convert_raw_param(raw, spec, &problem)) << format_raw(raw);
   return problem;
+}
+
+std::string problem_of(const RawParam& raw, ParamType type) {
+  return problem_of(raw, spec_of(type));
 }
 
 TEST(ConvertRawParam, Booleans) {
@@ -77,6 +88,21 @@ TEST(ConvertRawParam, AScalarForAListOrAListForAScalarIsATypeError) {
   EXPECT_EQ(problem_of(list({"1", "2"}), ParamType::real), "got the list [1, 2]");
   EXPECT_EQ(problem_of(list({"true"}), ParamType::boolean), "got the list [true]");
   EXPECT_EQ(problem_of(list({"a"}), ParamType::text), "got the list [a]");
+}
+
+TEST(ConvertRawParam, TheHintForAScalarWritesAListOfALengthTheSpecAllows) {
+  ParamSpec per_axis = spec_of(ParamType::real_list);
+  per_axis.sizes({3});
+  EXPECT_EQ(problem_of(scalar("10"), per_axis),
+            "got the single value 10 (write a list of 3, e.g. [10, 10, 10])");
+  per_axis.sizes({0, 3});
+  EXPECT_EQ(problem_of(scalar("10"), per_axis),
+            "got the single value 10 (write a list of 3, e.g. [10, 10, 10])");
+  per_axis.sizes({0, 1, 4, 9});
+  EXPECT_EQ(problem_of(scalar("0.5"), per_axis),
+            "got the single value 0.5 (write [0.5] for a list of one)");
+  per_axis.sizes({0});
+  EXPECT_EQ(problem_of(scalar("1"), per_axis), "got the single value 1 (write [])");
 }
 
 }  // namespace

@@ -187,7 +187,7 @@ std::optional<ParamValue> MapReader::value(const std::string& key, const ParamSp
   std::string problem;
   std::optional<ParamValue> value;
   if (const auto raw = to_raw_param(found, &problem))
-    value = convert_raw_param(*raw, rule.type, &problem);
+    value = convert_raw_param(*raw, rule, &problem);
   if (!value) {
     diagnostics_.add(found.where, "expected " + rule.allowed() + ", " + problem);
     return std::nullopt;
