@@ -59,6 +59,15 @@ TEST(Params, ListLengthsPrintConsecutiveRunsAsARange) {
             "wrong length: expected list of reals, of length 0 to 2, got 3 elements");
 }
 
+TEST(Params, IntegerBoundsAreWrittenInFull) {
+  EXPECT_EQ(ParamSpec::integer("n", 1, "").at_least(1).at_most(1e6).allowed(),
+            "integer in [1, 1000000]");
+  EXPECT_EQ(ParamSpec::real("x", 1, "").at_least(0.5).at_most(4294967295.0).allowed(),
+            "real in [0.5, 4294967295]");
+  EXPECT_EQ(ParamSpec::real("x", 1, "").greater_than(0.0).at_most(1e308).allowed(),
+            "real in (0, 1e+308]");
+}
+
 TEST(Params, ExclusiveMinimumRejectsTheBound) {
   const ParamSpec spec = ParamSpec::real("q", 1.0, "").greater_than(0.0);
   EXPECT_FALSE(spec.problem_with(0.0).empty());

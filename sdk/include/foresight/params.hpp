@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iomanip>
 #include <limits>
 #include <map>
 #include <optional>
@@ -147,12 +148,12 @@ struct ParamSpec {
         out << (type == ParamType::real_list ? ", each in " : " in ")
             << (minimum_exclusive ? '(' : '[');
         if (std::isfinite(minimum))
-          out << minimum;
+          out << bound_text(minimum);
         else
           out << "-inf";
         out << ", ";
         if (std::isfinite(maximum))
-          out << maximum << ']';
+          out << bound_text(maximum) << ']';
         else
           out << "inf)";
       }
@@ -163,6 +164,17 @@ struct ParamSpec {
       for (std::size_t i = 0; i < choices.size(); ++i) out << (i ? ", " : "") << choices[i];
     }
     if (!unit.empty()) out << " (" << unit << ')';
+    return out.str();
+  }
+
+  /// A finite bound as written in messages: an integer's in full (1000000), a real's to 12
+  /// significant digits (a stream's default 6 would print 4294967295 as 4.29497e+09).
+  std::string bound_text(double bound) const {
+    std::ostringstream out;
+    if (type == ParamType::integer && std::abs(bound) < 1e18)
+      out << static_cast<std::int64_t>(bound);
+    else
+      out << std::setprecision(12) << bound;
     return out.str();
   }
 
