@@ -6,13 +6,12 @@
 // of look-ahead: the uncertainty a user accepts for a filter this simple.
 #include <cmath>
 #include <foresight/manifest.hpp>
+#include <foresight/param_binding.hpp>
 
 namespace example {
 
 using foresight::Forecast;
 using foresight::Measurement;
-using foresight::ParamSchema;
-using foresight::ParamSpec;
 using foresight::UpdateOutcome;
 using foresight::UpdateResult;
 using foresight::Vec3;
@@ -25,6 +24,22 @@ struct AlphaBetaSettings {
   double margin = 0.1;
   double margin_growth = 0.2;
 };
+
+/// Each parameter once: key, member (its initialiser is the default), doc, range and unit.
+foresight::ParamBinding<AlphaBetaSettings> declared() {
+  foresight::ParamBinding<AlphaBetaSettings> p;
+  using S = AlphaBetaSettings;
+  p.add("alpha", &S::alpha, "position correction gain").greater_than(0.0).at_most(1.0);
+  p.add("beta", &S::beta, "velocity correction gain").greater_than(0.0).at_most(2.0);
+  p.add("horizon", &S::horizon, "forecast horizon").greater_than(0.0).at_most(60.0).in("s");
+  p.add("step", &S::step, "forecast grid step").at_least(0.01).at_most(1.0).in("s");
+  p.add("margin", &S::margin, "inflation at the start").at_least(0.0).at_most(10.0).in("m");
+  p.add("margin_growth", &S::margin_growth, "standard deviation added per second of look-ahead")
+      .at_least(0.0)
+      .at_most(10.0)
+      .in("m/s");
+  return p;
+}
 
 class AlphaBetaFilter final : public foresight::TrackFilter {
  public:
@@ -83,21 +98,10 @@ class AlphaBetaFilter final : public foresight::TrackFilter {
 
 class AlphaBetaPredictor final : public foresight::Predictor {
  public:
-  ParamSchema parameters() const override {
-    return {
-        ParamSpec::real("alpha", 0.5, "position correction gain").greater_than(0.0).at_most(1.0),
-        ParamSpec::real("beta", 0.1, "velocity correction gain").greater_than(0.0).at_most(2.0),
-        ParamSpec::real("horizon", 2.0, "forecast horizon").greater_than(0.0).at_most(60.0).in("s"),
-        ParamSpec::real("step", 0.1, "forecast grid step").greater_than(0.0).at_most(1.0).in("s"),
-        ParamSpec::real("margin", 0.1, "inflation at the forecast's start").at_least(0.0).in("m"),
-        ParamSpec::real("margin_growth", 0.2, "standard deviation added per second of look-ahead")
-            .at_least(0.0)
-            .in("m/s")};
-  }
+  foresight::ParamSchema parameters() const override { return declared().schema(); }
 
   void configure(const foresight::Params& params, const foresight::PluginContext&) override {
-    settings_ = {params.real("alpha"), params.real("beta"),   params.real("horizon"),
-                 params.real("step"),  params.real("margin"), params.real("margin_growth")};
+    settings_ = declared().read(params);
     // Kalata's stability region of the alpha-beta tracker: 0 < alpha, 0 < beta < 4 - 2 alpha.
     if (settings_.beta >= 4.0 - 2.0 * settings_.alpha)
       throw foresight::ConfigurationError("beta must be below 4 - 2 alpha for a stable tracker");

@@ -19,72 +19,77 @@ namespace {
 
 constexpr double kArenaCheckStep = 0.01;  // s between the flown trajectory's arena checks
 
-Vec3 point_of(const std::vector<double>& values) { return {values[0], values[1], values[2]}; }
-
 }  // namespace
 
-ParamSchema CrazyswarmOutput::parameters() const {
-  return {
-      ParamSpec::text(
-          "mode", "both",
-          "upload: uav_trajectory CSVs and an upload plan; stream: full-state setpoints; both")
-          .one_of({"upload", "stream", "both"}),
-      ParamSpec::text("directory", "crazyswarm",
-                      "where the files go, relative to the run's output directory"),
-      ParamSpec::real("stream_rate", 100.0, "full-state setpoints per second")
-          .at_least(10.0)
-          .at_most(1000.0)
-          .in("Hz"),
-      ParamSpec::text("bridge_host", "",
-                      "where the bridge listens for setpoints over UDP (empty: do not send)"),
-      ParamSpec::integer("bridge_port", 50100, "the bridge's UDP port").at_least(1).at_most(65535),
-      ParamSpec::integer("memory_bytes", 4096, "the firmware's trajectory memory")
-          .at_least(1)
-          .in("bytes"),
-      ParamSpec::integer("max_pieces", 31, "raw pieces the trajectory memory holds").at_least(1),
-      ParamSpec::integer(
-          "trajectory_ids", 31,
-          "trajectory ids the firmware defines (31 from firmware 2024.10, 10 before)")
-          .at_least(1)
-          .at_most(255),
-      ParamSpec::integer("first_crazyflie_id", 1,
-                         "the radio id of the first agent's Crazyflie; agent i gets this + i")
-          .at_least(0)
-          .at_most(255),
-      ParamSpec::integer("radio_channel", 80, "the Crazyradio channel of every Crazyflie")
-          .at_least(0)
-          .at_most(125),
-      ParamSpec::real_list("arena_min", {}, "the arena's lower corner (empty: no arena)")
-          .sizes({0, 3})
-          .in("m"),
-      ParamSpec::real_list("arena_max", {}, "the arena's upper corner (empty: no arena)")
-          .sizes({0, 3})
-          .in("m"),
-  };
+ParamBinding<CrazyswarmOptions> crazyswarm_parameters() {
+  ParamBinding<CrazyswarmOptions> p;
+  p.add(
+      "mode", &CrazyswarmOptions::mode,
+      {{"upload", ExportMode::upload}, {"stream", ExportMode::stream}, {"both", ExportMode::both}},
+      "upload: uav_trajectory CSVs and an upload plan; stream: full-state setpoints; both");
+  p.add("directory", &CrazyswarmOptions::directory,
+        "where the files go, relative to the run's output directory");
+  p.add("stream_rate", &CrazyswarmOptions::stream_rate, "full-state setpoints per second")
+      .at_least(10.0)
+      .at_most(1000.0)
+      .in("Hz");
+  p.add("bridge_host", &CrazyswarmOptions::bridge_host,
+        "where the bridge listens for setpoints over UDP (empty: do not send)");
+  p.add("bridge_port", &CrazyswarmOptions::bridge_port, "the bridge's UDP port")
+      .at_least(1)
+      .at_most(65535);
+  // Any flight fits in 6 pieces of 132 bytes and 2 ids (two halves of 3 pieces, used in turn:
+  // upload_plan.hpp), so a smaller memory could only fail the run at its end; 1 MB is 250 times a
+  // Crazyflie's.
+  p.add("memory_bytes", member(&CrazyswarmOptions::limits, &FirmwareLimits::memory_bytes),
+        "the firmware's trajectory memory")
+      .at_least(6 * kRawPieceBytes)
+      .at_most(1e6)
+      .in("bytes");
+  p.add("max_pieces", member(&CrazyswarmOptions::limits, &FirmwareLimits::max_pieces),
+        "raw pieces the trajectory memory holds")
+      .at_least(6)
+      .at_most(10000);
+  p.add("trajectory_ids", member(&CrazyswarmOptions::limits, &FirmwareLimits::trajectory_ids),
+        "trajectory ids the firmware defines (31 from firmware 2024.10, 10 before)")
+      .at_least(2)
+      .at_most(255);
+  p.add("first_crazyflie_id", member(&CrazyswarmOptions::radio, &SwarmRadio::first_id),
+        "the radio id of the first agent's Crazyflie; agent i gets this + i")
+      .at_least(0)
+      .at_most(255);
+  p.add("radio_channel", member(&CrazyswarmOptions::radio, &SwarmRadio::channel),
+        "the Crazyradio channel of every Crazyflie")
+      .at_least(0)
+      .at_most(125);
+  // Setpoints are packed in +-32.767 m (setpoint_packet.hpp): a larger arena is never reached.
+  p.add("arena_min", &CrazyswarmOptions::arena_min, "the arena's lower corner (empty: no arena)")
+      .at_least(-1e4)
+      .at_most(1e4)
+      .in("m");
+  p.add("arena_max", &CrazyswarmOptions::arena_max, "the arena's upper corner (empty: no arena)")
+      .at_least(-1e4)
+      .at_most(1e4)
+      .in("m");
+  return p;
 }
 
+ParamSchema CrazyswarmOutput::parameters() const { return crazyswarm_parameters().schema(); }
+
 void CrazyswarmOutput::configure(const Params& params, const PluginContext& context) {
-  const std::string& mode = params.text("mode");
-  upload_ = mode != "stream";
-  stream_ = mode != "upload";
+  options_ = crazyswarm_parameters().read(params);
+  upload_ = options_.mode != ExportMode::stream;
+  stream_ = options_.mode != ExportMode::upload;
   const std::filesystem::path base =
       context.output_directory.empty() ? "." : context.output_directory;
-  directory_ = (base / params.text("directory")).string();
-  stream_rate_ = params.real("stream_rate");
-  bridge_host_ = params.text("bridge_host");
-  bridge_port_ = static_cast<std::uint16_t>(params.integer("bridge_port"));
-  limits_ = {params.integer("memory_bytes"), params.integer("max_pieces"),
-             params.integer("trajectory_ids")};
-  radio_ = {params.integer("first_crazyflie_id"), params.integer("radio_channel")};
+  directory_ = (base / options_.directory).string();
 
-  const auto& low = params.real_list("arena_min");
-  const auto& high = params.real_list("arena_max");
   arena_.reset();
-  if (low.size() != high.size())
+  if (options_.arena_min.has_value() != options_.arena_max.has_value())
     throw ConfigurationError(
         "crazyswarm: arena_min and arena_max must be given together (3 values each)");
-  if (!low.empty()) {
-    arena_ = Arena{point_of(low), point_of(high)};
+  if (options_.arena_min) {
+    arena_ = Arena{*options_.arena_min, *options_.arena_max};
     for (int axis = 0; axis < 3; ++axis)
       if (!(arena_->min(axis) < arena_->max(axis)))
         throw ConfigurationError(
@@ -92,7 +97,7 @@ void CrazyswarmOutput::configure(const Params& params, const PluginContext& cont
                         "{} >= {})",
                         "xyz"[axis], arena_ -> min(axis), arena_ -> max(axis)));
   }
-  if (!bridge_host_.empty() && !stream_)
+  if (!options_.bridge_host.empty() && !stream_)
     throw ConfigurationError(
         "crazyswarm: bridge_host sends the setpoint stream, which mode upload does not make; "
         "use mode stream or both, or leave bridge_host empty");
@@ -105,7 +110,8 @@ void CrazyswarmOutput::configure(const Params& params, const PluginContext& cont
 }
 
 void CrazyswarmOutput::activate() {
-  if (!bridge_host_.empty()) sender_ = std::make_unique<UdpSender>(bridge_host_, bridge_port_);
+  if (!options_.bridge_host.empty())
+    sender_ = std::make_unique<UdpSender>(options_.bridge_host, options_.bridge_port);
 }
 
 void CrazyswarmOutput::deactivate() { sender_.reset(); }
@@ -117,7 +123,7 @@ void CrazyswarmOutput::begin_run(const RunInfo& info) {
     AgentFlight flight;
     flight.description = info.agents[i];
     flight.crazyflie_id =
-        static_cast<std::uint32_t>(radio_.first_id + static_cast<std::int64_t>(i));
+        static_cast<std::uint32_t>(options_.radio.first_id + static_cast<std::int64_t>(i));
     // The run loop's flown trajectory starts the same way (framework/runtime/run_loop.cpp).
     flight.flown = Trajectory::hold(0.0, info.agents[i].start);
     flight.setpoints_csv = setpoint_csv_header() + "\n";
@@ -147,7 +153,7 @@ void CrazyswarmOutput::on_step(const StepRecord& step) {
 /// are final.
 void CrazyswarmOutput::stream_until(AgentFlight& flight, double now) {
   for (;; ++flight.next_sample) {
-    const double time = static_cast<double>(flight.next_sample) / stream_rate_;
+    const double time = static_cast<double>(flight.next_sample) / options_.stream_rate;
     if (time > now + 1e-9) break;
     const FullStateSetpoint setpoint = full_state_at(flight.flown, time);
     const std::string problem = int16_range_problem(setpoint);
@@ -198,7 +204,7 @@ nlohmann::json CrazyswarmOutput::write_upload(const AgentFlight& flight) const {
   const std::string& name = flight.description.name;
   const UploadPieces pieces = upload_pieces(flight.flown);
   if (!pieces.error.empty()) throw std::runtime_error("crazyswarm: " + name + ": " + pieces.error);
-  const UploadPlan plan = plan_upload(pieces.pieces, pieces.start_time, limits_);
+  const UploadPlan plan = plan_upload(pieces.pieces, pieces.start_time, options_.limits);
   if (!plan.error.empty())
     throw std::runtime_error("crazyswarm: " + name + ": cannot upload: " + plan.error);
   nlohmann::json segments = nlohmann::json::array();
@@ -241,16 +247,17 @@ void CrazyswarmOutput::end_run(const RunMetrics& metrics) {
   }
   if (upload_) {
     const nlohmann::json plan = {{"firmware",
-                                  {{"memory_bytes", limits_.memory_bytes},
-                                   {"max_pieces", limits_.max_pieces},
-                                   {"trajectory_ids", limits_.trajectory_ids}}},
+                                  {{"memory_bytes", options_.limits.memory_bytes},
+                                   {"max_pieces", options_.limits.max_pieces},
+                                   {"trajectory_ids", options_.limits.trajectory_ids}}},
                                  {"agents", upload_agents}};
     write_file("upload_plan.json", plan.dump(2) + "\n");
   }
   std::vector<AgentDescription> descriptions;
   for (const AgentFlight& flight : agents_) descriptions.push_back(flight.description);
-  write_file("crazyflies.yaml", crazyswarm_crazyflies_yaml(descriptions, radio_));
-  write_file("crazyflies_crazyswarm2.yaml", crazyswarm2_crazyflies_yaml(descriptions, radio_));
+  write_file("crazyflies.yaml", crazyswarm_crazyflies_yaml(descriptions, options_.radio));
+  write_file("crazyflies_crazyswarm2.yaml",
+             crazyswarm2_crazyflies_yaml(descriptions, options_.radio));
 }
 
 }  // namespace foresight::crazyswarm

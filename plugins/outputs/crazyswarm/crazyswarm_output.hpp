@@ -30,6 +30,7 @@
 
 #include "firmware_limits.hpp"
 #include "foresight/output.hpp"
+#include "foresight/param_binding.hpp"
 #include "full_state_setpoint.hpp"
 #include "swarm_files.hpp"
 #include "udp_sender.hpp"
@@ -41,6 +42,23 @@ struct Arena {
   Vec3 min = Vec3::Zero();
   Vec3 max = Vec3::Zero();
 };
+
+enum class ExportMode { upload, stream, both };
+
+/// The parameters, as crazyswarm_parameters() declares them; the initialisers are their defaults.
+struct CrazyswarmOptions {
+  ExportMode mode = ExportMode::both;
+  std::string directory = "crazyswarm";  ///< relative to the run's output directory
+  double stream_rate = 100.0;            ///< Hz
+  std::string bridge_host;               ///< empty: no UDP
+  std::uint16_t bridge_port = 50100;
+  FirmwareLimits limits;          ///< memory_bytes, max_pieces, trajectory_ids
+  SwarmRadio radio;               ///< first_crazyflie_id, radio_channel
+  std::optional<Vec3> arena_min;  ///< m; none: no arena (with arena_max)
+  std::optional<Vec3> arena_max;
+};
+
+ParamBinding<CrazyswarmOptions> crazyswarm_parameters();
 
 class CrazyswarmOutput final : public Output {
  public:
@@ -79,14 +97,10 @@ class CrazyswarmOutput final : public Output {
       const AgentFlight& flight) const;  ///< the agent's upload_plan.json entry
   void write_file(const std::string& relative, const std::string& text) const;
 
-  bool upload_ = true;
-  bool stream_ = true;
-  std::string directory_;
-  double stream_rate_ = 100.0;
-  std::string bridge_host_;
-  std::uint16_t bridge_port_ = 0;
-  FirmwareLimits limits_;
-  SwarmRadio radio_;
+  CrazyswarmOptions options_;
+  bool upload_ = true;     ///< mode upload or both
+  bool stream_ = true;     ///< mode stream or both
+  std::string directory_;  ///< options_.directory in the run's output directory
   std::optional<Arena> arena_;
 
   std::unique_ptr<UdpSender> sender_;

@@ -12,28 +12,27 @@ namespace foresight {
 
 using detail::RunLogRow;
 
-ParamSchema RunLog::parameters() const {
-  return {
-      ParamSpec::text("csv_file", "run.csv",
-                      "the long-format CSV of the run, in the output directory"),
-      ParamSpec::text("summary_file", "summary.json", "the run's metrics except compute latency"),
-      ParamSpec::text("timing_file", "timing.json", "the compute latency of plan() per agent"),
-      ParamSpec::integer("truth_every", 1, "write agent and obstacle truth every N-th step")
-          .at_least(1),
-      ParamSpec::text("forecast_points", "all",
-                      "forecast grid points to write: all, or ends (the first and the last)")
-          .one_of({"all", "ends"}),
-  };
+ParamBinding<RunLogOptions> run_log_parameters() {
+  ParamBinding<RunLogOptions> p;
+  p.add("csv_file", &RunLogOptions::csv_file,
+        "the long-format CSV of the run, in the output directory");
+  p.add("summary_file", &RunLogOptions::summary_file, "the run's metrics except compute latency");
+  p.add("timing_file", &RunLogOptions::timing_file, "the compute latency of plan() per agent");
+  p.add("truth_every", &RunLogOptions::truth_every,
+        "write agent and obstacle truth every N-th step")
+      .at_least(1)
+      .at_most(1e6);
+  p.add("forecast_points", &RunLogOptions::forecast_ends_only, {{"all", false}, {"ends", true}},
+        "forecast grid points to write: all, or ends (the first and the last)");
+  return p;
 }
+
+ParamSchema RunLog::parameters() const { return run_log_parameters().schema(); }
 
 void RunLog::configure(const Params& params, const PluginContext& context) {
   csv_.discard();
   directory_ = context.output_directory.empty() ? "." : context.output_directory;
-  csv_name_ = params.text("csv_file");
-  summary_name_ = params.text("summary_file");
-  timing_name_ = params.text("timing_file");
-  truth_every_ = params.integer("truth_every");
-  forecast_ends_only_ = params.text("forecast_points") == "ends";
+  options_ = run_log_parameters().read(params);
 
   std::error_code error;
   std::filesystem::create_directories(directory_, error);
@@ -72,7 +71,7 @@ void RunLog::begin_run(const RunInfo& info) {
 void RunLog::on_step(const StepRecord& step) {
   require_run("on_step");
   row_.clear();
-  if (step_index_ % truth_every_ == 0) {
+  if (step_index_ % options_.truth_every == 0) {
     for (const AgentState& agent : step.agents) {
       RunLogRow row{"agent", step.time, agent_name(agent.agent)};
       row.position = &agent.position;
@@ -106,7 +105,7 @@ void RunLog::on_forecasts(double time, AgentIndex agent, const std::vector<Forec
   for (const Forecast& forecast : forecasts) {
     for (std::size_t k = 0; k < forecast.size(); ++k) {
       const bool is_end = k == 0 || k + 1 == forecast.size();
-      if (forecast_ends_only_ && !is_end) continue;
+      if (options_.forecast_ends_only && !is_end) continue;
       RunLogRow row{"forecast", forecast.time_at(k), name};
       row.object = forecast.obstacle;
       row.k = k;

@@ -18,8 +18,20 @@
 
 #include "buffered_file.hpp"
 #include "foresight/output.hpp"
+#include "foresight/param_binding.hpp"
 
 namespace foresight {
+
+/// The parameters, as run_log_parameters() declares them; the initialisers are their defaults.
+struct RunLogOptions {
+  std::string csv_file = "run.csv";
+  std::string summary_file = "summary.json";
+  std::string timing_file = "timing.json";
+  std::int64_t truth_every = 1;
+  bool forecast_ends_only = false;  ///< forecast_points: ends
+};
+
+ParamBinding<RunLogOptions> run_log_parameters();
 
 class RunLog final : public Output {
  public:
@@ -34,9 +46,9 @@ class RunLog final : public Output {
   void on_plan(const PlanRecord& plan) override;
   void end_run(const RunMetrics& metrics) override;
 
-  std::string csv_path() const { return path_of(csv_name_); }
-  std::string summary_path() const { return path_of(summary_name_); }
-  std::string timing_path() const { return path_of(timing_name_); }
+  std::string csv_path() const { return path_of(options_.csv_file); }
+  std::string summary_path() const { return path_of(options_.summary_file); }
+  std::string timing_path() const { return path_of(options_.timing_file); }
 
  private:
   std::string path_of(const std::string& name) const;
@@ -45,11 +57,7 @@ class RunLog final : public Output {
   void require_run(const char* call) const;
 
   std::string directory_;
-  std::string csv_name_ = "run.csv";
-  std::string summary_name_ = "summary.json";
-  std::string timing_name_ = "timing.json";
-  std::int64_t truth_every_ = 1;
-  bool forecast_ends_only_ = false;
+  RunLogOptions options_;
 
   RunInfo info_;
   std::int64_t step_index_ = 0;

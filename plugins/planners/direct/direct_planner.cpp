@@ -29,22 +29,25 @@ std::string describe(const Vec3& v) {
 
 }  // namespace
 
-ParamSchema DirectPlanner::parameters() const {
-  return {
-      ParamSpec::real("v_max", 10.0,
-                      "largest speed |v| of the flight (the paper's simulation value)")
-          .greater_than(0.0)
-          .in("m/s"),
-      ParamSpec::real("a_max", 20.0, "largest acceleration |a| of the flight (the paper's value)")
-          .greater_than(0.0)
-          .in("m/s^2"),
-  };
+ParamBinding<KinematicLimits> direct_parameters() {
+  ParamBinding<KinematicLimits> p;
+  p.add("v_max", &KinematicLimits::max_speed,
+        "largest speed |v| of the flight (the paper's simulation value)")
+      .at_least(0.01)
+      .at_most(100.0)
+      .in("m/s");
+  p.add("a_max", &KinematicLimits::max_acceleration,
+        "largest acceleration |a| of the flight (the paper's value)")
+      .at_least(0.01)
+      .at_most(1000.0)
+      .in("m/s^2");
+  return p;
 }
 
-void DirectPlanner::configure(const Params& params, const PluginContext& context) {
-  (void)context;
-  limits_.max_speed = params.real("v_max");
-  limits_.max_acceleration = params.real("a_max");
+ParamSchema DirectPlanner::parameters() const { return direct_parameters().schema(); }
+
+void DirectPlanner::configure(const Params& params, const PluginContext& /*context*/) {
+  limits_ = direct_parameters().read(params);
 }
 
 PlanResult DirectPlanner::plan(const PlanningProblem& problem, const Deadline& deadline) {

@@ -14,10 +14,14 @@
 // harder, up to a_max, so a flight replanned often arrives sooner than one planned once.
 #pragma once
 
+#include "foresight/param_binding.hpp"
 #include "foresight/planner.hpp"
 #include "minimum_jerk.hpp"
 
 namespace foresight {
+
+/// The parameters v_max and a_max, bound to KinematicLimits (its initialisers are the defaults).
+ParamBinding<KinematicLimits> direct_parameters();
 
 class DirectPlanner final : public Planner {
  public:

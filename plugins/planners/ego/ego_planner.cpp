@@ -6,7 +6,7 @@
 
 namespace foresight {
 
-ParamSchema EgoPlanner::parameters() const { return ego::ego_parameters(); }
+ParamSchema EgoPlanner::parameters() const { return ego::ego_parameters().schema(); }
 
 void EgoPlanner::configure(const Params& params, const PluginContext& context) {
   (void)context;

@@ -6,7 +6,7 @@
 
 namespace foresight::mader {
 
-ParamSchema MaderPlanner::parameters() const { return mader_parameters(); }
+ParamSchema MaderPlanner::parameters() const { return mader_parameters().schema(); }
 
 void MaderPlanner::configure(const Params& params, const PluginContext& context) {
   try {

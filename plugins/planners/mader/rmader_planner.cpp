@@ -6,7 +6,7 @@
 
 namespace foresight::mader {
 
-ParamSchema RmaderPlanner::parameters() const { return rmader_parameters(); }
+ParamSchema RmaderPlanner::parameters() const { return rmader_parameters().schema(); }
 
 void RmaderPlanner::configure(const Params& params, const PluginContext& context) {
   try {

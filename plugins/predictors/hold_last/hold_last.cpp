@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "common/forecast_grid.hpp"
+#include "common/forecast_params.hpp"
 #include "common/measurement_screen.hpp"
 
 namespace foresight::hold_last {
@@ -38,24 +39,22 @@ TrackEstimate HoldLastFilter::estimate() const {
   return estimate;
 }
 
-ParamSchema HoldLastPredictor::parameters() const {
-  ParamSchema schema;
-  schema.add(
-      ParamSpec::text("covariance", "zero",
-                      "forecast covariance: zero (what MADER sees) or the last measurement's R")
-          .one_of({"zero", "measurement"}));
-  schema.add(predictors::horizon_param(10.0));
-  schema.add(predictors::forecast_step_param());
-  schema.add(predictors::margin_param());
-  return schema;
+ParamBinding<HoldLastOptions> hold_last_parameters() {
+  ParamBinding<HoldLastOptions> p;
+  p.add("covariance", &HoldLastOptions::measurement_covariance,
+        {{"zero", false}, {"measurement", true}},
+        "forecast covariance: zero (what MADER sees) or the last measurement's R");
+  predictors::add_horizon(p, &HoldLastOptions::horizon);
+  predictors::add_forecast_step(p, &HoldLastOptions::forecast_step);
+  predictors::add_margin(p, &HoldLastOptions::margin);
+  return p;
 }
 
+ParamSchema HoldLastPredictor::parameters() const { return hold_last_parameters().schema(); }
+
 void HoldLastPredictor::configure(const Params& params, const PluginContext& /*context*/) {
-  HoldLastOptions options;
-  options.measurement_covariance = params.text("covariance") == "measurement";
-  options.horizon = params.real("horizon");
-  options.forecast_step = params.real("forecast_step");
-  options.margin = params.real("margin");
+  const HoldLastOptions options = hold_last_parameters().read(params);
+  predictors::check_forecast_steps("hold_last", options.horizon, options.forecast_step);
   options_ = options;
 }
 

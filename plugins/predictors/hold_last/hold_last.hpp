@@ -12,16 +12,20 @@
 #include <optional>
 
 #include "common/update_counts.hpp"
+#include "foresight/param_binding.hpp"
 #include "foresight/predictor.hpp"
 
 namespace foresight::hold_last {
 
+/// The parameters, as hold_last_parameters() declares them; the initialisers are their defaults.
 struct HoldLastOptions {
   bool measurement_covariance = false;  ///< covariance: measurement
   double horizon = 10.0;                ///< s
   double forecast_step = 0.1;           ///< s
   double margin = 0.0;                  ///< m
 };
+
+ParamBinding<HoldLastOptions> hold_last_parameters();
 
 class HoldLastFilter final : public TrackFilter {
  public:

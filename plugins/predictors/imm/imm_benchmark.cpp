@@ -17,7 +17,7 @@ namespace {
 ImmOptions benchmark_options(const std::string& models) {
   std::vector<ParamIssue> issues;
   const auto params = resolve(
-      imm_parameters(),
+      imm_parameters().schema(),
       {{"models", models}, {"l_min", std::int64_t{20}}, {"l_max", std::int64_t{20}}}, &issues);
   return imm_options(*params);
 }

@@ -47,14 +47,15 @@ Options options_from(const ParamSchema& schema, Options (*translate)(const Param
 
 FilterFactory kf_cv_factory(const std::map<std::string, ParamValue>& given) {
   const kf_cv::KfCvOptions options =
-      options_from(kf_cv::kf_cv_parameters(), kf_cv::kf_cv_options, given);
+      options_from(kf_cv::kf_cv_parameters().schema(), kf_cv::kf_cv_options, given);
   return [options](const Measurement& first) {
     return std::make_unique<kf_cv::KfCvFilter>(options, first);
   };
 }
 
 FilterFactory imm_factory(const std::map<std::string, ParamValue>& given) {
-  const imm::ImmOptions options = options_from(imm::imm_parameters(), imm::imm_options, given);
+  const imm::ImmOptions options =
+      options_from(imm::imm_parameters().schema(), imm::imm_options, given);
   return [options](const Measurement& first) {
     return std::make_unique<imm::ImmFilter>(options, first);
   };

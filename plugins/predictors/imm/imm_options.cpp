@@ -11,10 +11,9 @@
 namespace foresight::imm {
 namespace {
 
-/// kf_cv's keys whose meaning the IMM shares; their specs come from kf_cv_parameters().
+/// kf_cv's keys whose meaning the IMM shares, in the order they are listed.
 const std::vector<std::string>& shared_keys() {
-  static const std::vector<std::string> keys = {"accel_noise_density",
-                                                "measurement_variance",
+  static const std::vector<std::string> keys = {"measurement_variance",
                                                 "measurement_noise",
                                                 "initial_velocity_sigma",
                                                 "gate_probability",
@@ -28,40 +27,10 @@ const std::vector<std::string>& shared_keys() {
   return keys;
 }
 
-constexpr double kDefaultCvNoise = 0.5;
-
-ParamSpec shared_spec(const ParamSchema& kf_cv_schema, const std::string& key) {
-  for (ParamSpec spec : kf_cv_schema.specs()) {
-    if (spec.name != key) continue;
-    if (key == "accel_noise_density") {
-      spec.default_value = ParamValue(kDefaultCvNoise);
-      spec.doc =
-          "q_cv: white-noise acceleration PSD of the constant-velocity mode (as kf_cv's q; "
-          "smaller by default, since the ca and ct modes take the manoeuvres)";
-    }
-    return spec;
-  }
-  throw std::logic_error("imm: kf_cv declares no parameter '" + key + "'");
-}
-
 std::string trimmed(const std::string& s) {
   const auto first = s.find_first_not_of(" \t");
   if (first == std::string::npos) return {};
   return s.substr(first, s.find_last_not_of(" \t") - first + 1);
-}
-
-kf_cv::KfCvOptions shared_options(const Params& params) {
-  std::map<std::string, ParamValue> given;
-  for (const std::string& key : shared_keys()) given.emplace(key, params.values().at(key));
-  given.emplace("initialisation", std::string("single_point"));
-  std::vector<ParamIssue> issues;
-  const std::optional<Params> kf_cv_params = resolve(kf_cv::kf_cv_parameters(), given, &issues);
-  if (!kf_cv_params) throw ConfigurationError("imm: " + issues.front().message);
-  try {
-    return kf_cv::kf_cv_options(*kf_cv_params);
-  } catch (const ConfigurationError& e) {
-    throw ConfigurationError(std::string("imm (a setting shared with kf_cv): ") + e.what());
-  }
 }
 
 ModeMatrix transition_of(const std::vector<double>& values, double persistence, Eigen::Index n) {
@@ -127,78 +96,82 @@ std::vector<MotionModel> parse_models(const std::string& text) {
   return models;
 }
 
-ParamSchema imm_parameters() {
-  ParamSchema schema;
-  schema.add(
-      ParamSpec::text("models", "cv, ca, ct",
-                      "the IMM's motion models, a comma-separated subset of cv (constant "
-                      "velocity), ca (constant acceleration), ct (horizontal coordinated turn)"));
-  schema.add(
-      ParamSpec::real_list("transition_matrix", {},
-                           "Markov matrix per measurement, row-major, entry (i, j) = P(model j "
-                           "next | model i now), rows sum to 1; [] = mode_persistence on the "
-                           "diagonal, the rest shared equally")
-          .at_least(0.0)
-          .at_most(1.0));
-  schema.add(
-      ParamSpec::real("mode_persistence", 0.98,
-                      "with transition_matrix []: probability of staying in a model from one "
-                      "measurement to the next")
-          .greater_than(0.0)
-          .at_most(1.0));
-  schema.add(
-      ParamSpec::real_list("initial_mode_probabilities", {},
-                           "probability of each model at the first measurement, in the order "
-                           "of models; [] = equal")
-          .at_least(0.0)
-          .at_most(1.0));
-  const ParamSchema kf_cv_schema = kf_cv::kf_cv_parameters();
-  for (const std::string& key : shared_keys()) schema.add(shared_spec(kf_cv_schema, key));
-  schema.add(ParamSpec::real("ca_jerk_density", 20.0,
-                             "q_ca: white-noise jerk PSD of the constant-acceleration mode")
-                 .greater_than(0.0)
-                 .at_most(1e6)
-                 .in("m^2/s^5"));
-  schema.add(ParamSpec::real("ct_accel_noise_density", 0.5,
-                             "q_ct: white-noise acceleration PSD of the coordinated-turn mode")
-                 .greater_than(0.0)
-                 .at_most(1e6)
-                 .in("m^2/s^3"));
-  schema.add(ParamSpec::real("ct_turn_rate_density", 0.5,
-                             "q_omega: white-noise PSD of the coordinated-turn mode's turn rate")
-                 .greater_than(0.0)
-                 .at_most(1e6)
-                 .in("rad^2/s^3"));
-  schema.add(ParamSpec::real(
-                 "initial_acceleration_sigma", 5.0,
-                 "sigma_a0: standard deviation of the unknown initial acceleration per axis (ca)")
-                 .greater_than(0.0)
-                 .at_most(1e4)
-                 .in("m/s^2"));
-  schema.add(
-      ParamSpec::real("initial_turn_rate_sigma", 1.0,
-                      "sigma_omega0: standard deviation of the unknown initial turn rate (ct)")
-          .greater_than(0.0)
-          .at_most(100.0)
-          .in("rad/s"));
-  return schema;
+std::string format_models(const std::vector<MotionModel>& models) {
+  std::string text;
+  for (std::size_t i = 0; i < models.size(); ++i)
+    text += std::string(i ? ", " : "") + to_string(models[i]);
+  return text;
+}
+
+ParamBinding<ImmOptions> imm_parameters() {
+  ParamBinding<ImmOptions> p;
+  p.add_parsed("models", &ImmOptions::models, parse_models, format_models,
+               "the IMM's motion models, a comma-separated subset of cv (constant velocity), ca "
+               "(constant acceleration), ct (horizontal coordinated turn)");
+  p.add("transition_matrix", &ImmOptions::transition_matrix,
+        "Markov matrix per measurement, row-major, entry (i, j) = P(model j next | model i now), "
+        "rows sum to 1; [] = mode_persistence on the diagonal, the rest shared equally")
+      .sizes({0, 1, 4, 9})
+      .at_least(0.0)
+      .at_most(1.0);
+  p.add("mode_persistence", &ImmOptions::mode_persistence,
+        "with transition_matrix []: probability of staying in a model from one measurement to the "
+        "next")
+      .greater_than(0.0)
+      .at_most(1.0);
+  p.add("initial_mode_probabilities", &ImmOptions::initial_mode_probabilities,
+        "probability of each model at the first measurement, in the order of models; [] = equal")
+      .sizes({0, 1, 2, 3})
+      .at_least(0.0)
+      .at_most(1.0);
+  p.add("accel_noise_density",
+        member(&ImmOptions::process_noise, &ProcessNoiseDensities::cv_acceleration),
+        "q_cv: white-noise acceleration PSD of the constant-velocity mode (as kf_cv's q; smaller "
+        "by default, since the ca and ct modes take the manoeuvres)")
+      .greater_than(0.0)
+      .at_most(1e6)
+      .in("m^2/s^3");
+  p.include(kf_cv::kf_cv_parameters(), &ImmOptions::shared, shared_keys());
+  p.add("ca_jerk_density", member(&ImmOptions::process_noise, &ProcessNoiseDensities::ca_jerk),
+        "q_ca: white-noise jerk PSD of the constant-acceleration mode")
+      .greater_than(0.0)
+      .at_most(1e6)
+      .in("m^2/s^5");
+  p.add("ct_accel_noise_density",
+        member(&ImmOptions::process_noise, &ProcessNoiseDensities::ct_acceleration),
+        "q_ct: white-noise acceleration PSD of the coordinated-turn mode")
+      .greater_than(0.0)
+      .at_most(1e6)
+      .in("m^2/s^3");
+  p.add("ct_turn_rate_density",
+        member(&ImmOptions::process_noise, &ProcessNoiseDensities::ct_turn_rate),
+        "q_omega: white-noise PSD of the coordinated-turn mode's turn rate")
+      .greater_than(0.0)
+      .at_most(1e6)
+      .in("rad^2/s^3");
+  p.add("initial_acceleration_sigma", &ImmOptions::initial_acceleration_sigma,
+        "sigma_a0: standard deviation of the unknown initial acceleration per axis (ca)")
+      .greater_than(0.0)
+      .at_most(1e4)
+      .in("m/s^2");
+  p.add("initial_turn_rate_sigma", &ImmOptions::initial_turn_rate_sigma,
+        "sigma_omega0: standard deviation of the unknown initial turn rate (ct)")
+      .greater_than(0.0)
+      .at_most(100.0)
+      .in("rad/s");
+  return p;
 }
 
 ImmOptions imm_options(const Params& params) {
-  ImmOptions options;
-  options.shared = shared_options(params);
-  options.models = parse_models(params.text("models"));
+  ImmOptions options = imm_parameters().read(params);
+  try {
+    kf_cv::complete_options(options.shared);
+  } catch (const ConfigurationError& e) {
+    throw ConfigurationError(std::string("imm (a setting shared with kf_cv): ") + e.what());
+  }
   const auto n = static_cast<Eigen::Index>(options.models.size());
-  options.transition =
-      transition_of(params.real_list("transition_matrix"), params.real("mode_persistence"), n);
-  options.initial_probabilities =
-      initial_probabilities_of(params.real_list("initial_mode_probabilities"), n);
-  options.process_noise.cv_acceleration = params.real("accel_noise_density");
-  options.process_noise.ca_jerk = params.real("ca_jerk_density");
-  options.process_noise.ct_acceleration = params.real("ct_accel_noise_density");
-  options.process_noise.ct_turn_rate = params.real("ct_turn_rate_density");
-  options.initial_acceleration_sigma = params.real("initial_acceleration_sigma");
-  options.initial_turn_rate_sigma = params.real("initial_turn_rate_sigma");
+  options.transition = transition_of(options.transition_matrix, options.mode_persistence, n);
+  options.initial_probabilities = initial_probabilities_of(options.initial_mode_probabilities, n);
   return options;
 }
 

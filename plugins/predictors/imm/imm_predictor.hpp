@@ -12,7 +12,7 @@ namespace foresight::imm {
 
 class ImmPredictor final : public Predictor {
  public:
-  ParamSchema parameters() const override { return imm_parameters(); }
+  ParamSchema parameters() const override { return imm_parameters().schema(); }
   void configure(const Params& params, const PluginContext& context) override;
   void cleanup() override { options_.reset(); }
   /// Throws std::logic_error before configure().

@@ -12,7 +12,7 @@
 namespace foresight::imm::test {
 
 inline ImmOptions options_with(const std::map<std::string, ParamValue>& given) {
-  return imm_options(testing::resolved_params(imm_parameters(), given));
+  return imm_options(testing::resolved_params(imm_parameters().schema(), given));
 }
 
 using testing::position_fix;

@@ -14,7 +14,7 @@ namespace {
 
 KfCvOptions benchmark_options() {
   std::vector<ParamIssue> issues;
-  const auto params = resolve(kf_cv_parameters(),
+  const auto params = resolve(kf_cv_parameters().schema(),
                               {{"l_min", std::int64_t{20}}, {"l_max", std::int64_t{20}}}, &issues);
   return kf_cv_options(*params);
 }

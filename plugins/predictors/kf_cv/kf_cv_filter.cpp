@@ -39,8 +39,8 @@ std::optional<Mat3> measurement_noise(const KfCvOptions& options, const Measurem
   Mat3 noise;
   if (options.noise_source == NoiseSource::sensing && !m.covariance.isZero(0.0))
     noise = 0.5 * (m.covariance + m.covariance.transpose());
-  else if (options.configured_noise)
-    noise = *options.configured_noise;
+  else if (options.measurement_variance)
+    noise = options.measurement_variance->asDiagonal();
   else
     return std::nullopt;
   if (!Cholesky3(noise).ok()) return std::nullopt;
@@ -117,10 +117,10 @@ void KfCvFilter::forecast(double now, Forecast& out) const {
   const PositionCovarianceAhead covariance_ahead(belief_, process_noise_.density());
   for (std::size_t k = 0; k <= steps; ++k) {
     const double tau = lead + static_cast<double>(k) * options_.forecast_step;
-    const double gain = options_.forecast_velocity.displacement_gain(tau);
+    const double gain = options_.velocity_reversion.displacement_gain(tau);
     out.means[k] = belief_.position + gain * belief_.velocity;
     out.covariances[k] =
-        covariance_ahead.with_gains(gain, options_.forecast_velocity.noise_position_variance(tau));
+        covariance_ahead.with_gains(gain, options_.velocity_reversion.noise_position_variance(tau));
   }
 }
 

@@ -295,7 +295,7 @@ TEST(KfCvFilter, MeanRevertingForecastPropagatesTheEstimateThroughTheOrnsteinUhl
   const KfCvOptions options = options_with({{"accel_noise_density", q},
                                             {"forecast_velocity", std::string("mean_reverting")},
                                             {"velocity_time_constant", time_constant}});
-  EXPECT_EQ(options.forecast_velocity.time_constant(), time_constant);
+  EXPECT_EQ(options.velocity_reversion.time_constant(), time_constant);
   KfCvFilter filter = straight_line_filter(options, 20, 0.02 * Mat3::Identity());
   const TrackEstimate e = filter.estimate();
   const double now = e.time + 0.037;
@@ -314,7 +314,7 @@ TEST(KfCvFilter, MeanRevertingForecastPropagatesTheEstimateThroughTheOrnsteinUhl
     EXPECT_TRUE(f.means[k].isApprox((a * e.state).head<3>(), 1e-12)) << k;
     EXPECT_TRUE(f.covariances[k].isApprox(expected, 1e-12)) << k;
   }
-  EXPECT_TRUE(std::isinf(options_with({}).forecast_velocity.time_constant()))
+  EXPECT_TRUE(std::isinf(options_with({}).velocity_reversion.time_constant()))
       << "the default forecast is the paper's constant velocity";
 }
 

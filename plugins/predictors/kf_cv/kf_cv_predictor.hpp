@@ -12,7 +12,7 @@ namespace foresight::kf_cv {
 
 class KfCvPredictor final : public Predictor {
  public:
-  ParamSchema parameters() const override { return kf_cv_parameters(); }
+  ParamSchema parameters() const override { return kf_cv_parameters().schema(); }
   void configure(const Params& params, const PluginContext& context) override;
   void cleanup() override { options_.reset(); }
   /// Throws std::logic_error before configure(), std::invalid_argument as KfCvFilter does.

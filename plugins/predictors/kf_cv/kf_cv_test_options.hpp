@@ -13,7 +13,7 @@
 namespace foresight::kf_cv::test {
 
 inline KfCvOptions options_with(const std::map<std::string, ParamValue>& given) {
-  return kf_cv_options(testing::resolved_params(kf_cv_parameters(), given));
+  return kf_cv_options(testing::resolved_params(kf_cv_parameters().schema(), given));
 }
 
 using testing::position_fix;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/forecast_grid.hpp"
+#include "common/forecast_params.hpp"
 #include "common/measurement_screen.hpp"
 #include "foresight/errors.hpp"
 
@@ -44,22 +45,25 @@ TrackEstimate OracleFilter::estimate() const {
   return estimate;
 }
 
-ParamSchema OraclePredictor::parameters() const {
-  ParamSchema schema;
-  schema.add(predictors::horizon_param(10.0));
-  schema.add(predictors::forecast_step_param());
-  schema.add(predictors::margin_param());
-  return schema;
+ParamBinding<OracleOptions> oracle_parameters() {
+  ParamBinding<OracleOptions> p;
+  predictors::add_horizon(p, &OracleOptions::horizon);
+  predictors::add_forecast_step(p, &OracleOptions::forecast_step);
+  predictors::add_margin(p, &OracleOptions::margin);
+  return p;
 }
+
+ParamSchema OraclePredictor::parameters() const { return oracle_parameters().schema(); }
 
 void OraclePredictor::configure(const Params& params, const PluginContext& context) {
   if (context.world == nullptr)
     throw ConfigurationError(
         "oracle needs a simulated world (PluginContext::world is null): it cannot run on replayed "
         "or live data; use kf_cv or hold_last");
+  const OracleOptions options = oracle_parameters().read(params);
+  predictors::check_forecast_steps("oracle", options.horizon, options.forecast_step);
   world_ = context.world;
-  options_ =
-      OracleOptions{params.real("horizon"), params.real("forecast_step"), params.real("margin")};
+  options_ = options;
 }
 
 void OraclePredictor::cleanup() {

@@ -14,15 +14,19 @@
 
 #include "common/update_counts.hpp"
 #include "foresight/ground_truth.hpp"
+#include "foresight/param_binding.hpp"
 #include "foresight/predictor.hpp"
 
 namespace foresight::oracle {
 
+/// The parameters, as oracle_parameters() declares them; the initialisers are their defaults.
 struct OracleOptions {
   double horizon = 10.0;       ///< s
   double forecast_step = 0.1;  ///< s
   double margin = 0.0;         ///< m
 };
+
+ParamBinding<OracleOptions> oracle_parameters();
 
 class OracleFilter final : public TrackFilter {
  public:

@@ -17,42 +17,44 @@ std::string resolved(const std::string& file, const std::string& base_directory)
 
 }  // namespace
 
-ParamSchema Replay::parameters() const {
-  return {
-      ParamSpec::text("file", "",
-                      "the recording (CSV with header t,id,x,y,z), relative to the "
-                      "pipeline file's directory")
-          .required(),
-      ParamSpec::real_list("variance", {},
-                           "per-axis measurement variance reported with every measurement (x, y, "
-                           "z); empty: unknown, predictors use their configured R")
-          .sizes({0, 3})
-          .at_least(0.0)
-          .in("m^2"),
-      ParamSpec::real_list("size", {0.3, 0.3, 0.3}, "edge lengths of every obstacle's box")
-          .sizes({3})
-          .at_least(0.0)
-          .in("m"),
-      ParamSpec::real("time_offset", 0.0, "added to every recorded time").in("s"),
-  };
+// time_offset reaches a recording stamped in Unix time (about 1.7e9 s) from the run's t = 0.
+ParamBinding<ReplayOptions> replay_parameters() {
+  ParamBinding<ReplayOptions> p;
+  p.add("file", &ReplayOptions::file,
+        "the recording (CSV with header t,id,x,y,z), relative to the pipeline file's directory")
+      .required();
+  p.add("variance", &ReplayOptions::variance,
+        "per-axis measurement variance reported with every measurement (x, y, z); empty: unknown, "
+        "predictors use their configured R")
+      .at_least(0.0)
+      .at_most(1e4)
+      .in("m^2");
+  p.add("size", &ReplayOptions::size, "edge lengths of every obstacle's box")
+      .at_least(0.0)
+      .at_most(1000.0)
+      .in("m");
+  p.add("time_offset", &ReplayOptions::time_offset, "added to every recorded time")
+      .at_least(-1e10)
+      .at_most(1e10)
+      .in("s");
+  return p;
 }
 
+ParamSchema Replay::parameters() const { return replay_parameters().schema(); }
+
 void Replay::configure(const Params& params, const PluginContext& context) {
-  path_ = resolved(params.text("file"), context.base_directory);
-  const std::vector<double>& variance = params.real_list("variance");
-  const std::vector<double>& size = params.real_list("size");
-  const double time_offset = params.real("time_offset");
-  const Mat3 covariance = variance.empty()
-                              ? Mat3::Zero()
-                              : Mat3(Vec3(variance[0], variance[1], variance[2]).asDiagonal());
-  const Vec3 half_extent = 0.5 * Vec3(size[0], size[1], size[2]);
+  const ReplayOptions options = replay_parameters().read(params);
+  path_ = resolved(options.file, context.base_directory);
+  const Mat3 covariance =
+      options.variance ? Mat3(options.variance->asDiagonal()) : Mat3(Mat3::Zero());
+  const Vec3 half_extent = 0.5 * options.size;
 
   measurements_.clear();
   next_ = 0;
   for (const RecordedPosition& row : read_replay_file(path_)) {
     Measurement m;
     m.obstacle = row.obstacle;
-    m.time = row.time + time_offset;
+    m.time = row.time + options.time_offset;
     m.position = row.position;
     m.covariance = covariance;
     m.half_extent = half_extent;

@@ -9,12 +9,24 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "foresight/param_binding.hpp"
 #include "foresight/sensing.hpp"
 
 namespace foresight {
+
+/// The parameters, as replay_parameters() declares them; the initialisers are their defaults.
+struct ReplayOptions {
+  std::string file;                 ///< required
+  std::optional<Vec3> variance;     ///< m^2; none: zero covariance (unknown)
+  Vec3 size = Vec3::Constant(0.3);  ///< m, edge lengths of every obstacle's box
+  double time_offset = 0.0;         ///< s
+};
+
+ParamBinding<ReplayOptions> replay_parameters();
 
 class Replay final : public Sensing {
  public:

@@ -9,56 +9,73 @@
 namespace foresight {
 namespace {
 
-Vec3 as_vector(const std::vector<double>& values) { return Vec3(values[0], values[1], values[2]); }
-
-MocapNoise noise_from(const Params& params) {
-  const std::string& model = params.text("noise");
+MocapNoise noise_from(const SimMocapOptions& options) {
   MocapNoise noise;
-  if (model == "isotropic") {
-    const double sigma = params.real("sigma");
-    noise.variance = Vec3::Constant(sigma * sigma);
-  } else if (model == "per_axis") {
-    noise.bias = as_vector(params.real_list("mean"));
-    noise.variance = as_vector(params.real_list("variance"));
-  } else if (model == "crazyflie") {
-    noise.bias = kCrazyflieNoiseMean;
-    noise.variance = kCrazyflieNoiseVariance;
+  switch (options.noise) {
+    case NoiseModel::none:
+      break;
+    case NoiseModel::isotropic:
+      noise.variance = Vec3::Constant(options.sigma * options.sigma);
+      break;
+    case NoiseModel::per_axis:
+      noise.bias = options.mean;
+      noise.variance = options.variance;
+      break;
+    case NoiseModel::crazyflie:
+      noise.bias = kCrazyflieNoiseMean;
+      noise.variance = kCrazyflieNoiseVariance;
+      break;
   }
   return noise;
 }
 
 }  // namespace
 
-ParamSchema SimMocap::parameters() const {
-  return {
-      ParamSpec::real("rate", 100.0, "measurements per second of every obstacle")
-          .greater_than(0.0)
-          .in("Hz"),
-      ParamSpec::text("noise", "isotropic",
-                      "noise model: none, isotropic (sigma), per_axis (mean, variance), or "
-                      "crazyflie (the paper's measured per-axis mean and variance)")
-          .one_of({"none", "isotropic", "per_axis", "crazyflie"}),
-      ParamSpec::real("sigma", 0.2,
-                      "isotropic noise standard deviation per axis (the paper's lowest level)")
-          .at_least(0.0)
-          .in("m"),
-      ParamSpec::real_list("mean", {0.0, 0.0, 0.0}, "per_axis noise bias (x, y, z)")
-          .sizes({3})
-          .in("m"),
-      ParamSpec::real_list("variance", {0.0, 0.0, 0.0}, "per_axis noise variances (x, y, z)")
-          .sizes({3})
-          .at_least(0.0)
-          .in("m^2"),
-      ParamSpec::boolean("report_covariance", true,
-                         "report the noise variance as each measurement's covariance; false "
-                         "reports zero (unknown), so predictors use their configured R"),
-      ParamSpec::real("start_time", 0.0, "time of the first measurement").in("s"),
-      ParamSpec::real("dropout_probability", 0.0,
-                      "probability that a measurement is missing, independently of the others")
-          .at_least(0.0)
-          .at_most(1.0),
-  };
+// rate and start_time bound the measurements: a poll at time t delivers (t - start_time) * rate
+// times per obstacle, from start_time >= 0 on (an earlier start would deliver the whole history
+// at once on the first poll), and 10 kHz is ten times any motion-capture system's rate. The noise
+// is at most 100 m (the measurements stay finite for any filter).
+ParamBinding<SimMocapOptions> sim_mocap_parameters() {
+  ParamBinding<SimMocapOptions> p;
+  p.add("rate", &SimMocapOptions::rate, "measurements per second of every obstacle")
+      .greater_than(0.0)
+      .at_most(1e4)
+      .in("Hz");
+  p.add("noise", &SimMocapOptions::noise,
+        {{"none", NoiseModel::none},
+         {"isotropic", NoiseModel::isotropic},
+         {"per_axis", NoiseModel::per_axis},
+         {"crazyflie", NoiseModel::crazyflie}},
+        "noise model: none, isotropic (sigma), per_axis (mean, variance), or crazyflie (the "
+        "paper's measured per-axis mean and variance)");
+  p.add("sigma", &SimMocapOptions::sigma,
+        "isotropic noise standard deviation per axis (the paper's lowest level)")
+      .at_least(0.0)
+      .at_most(100.0)
+      .in("m");
+  p.add("mean", &SimMocapOptions::mean, "per_axis noise bias (x, y, z)")
+      .at_least(-100.0)
+      .at_most(100.0)
+      .in("m");
+  p.add("variance", &SimMocapOptions::variance, "per_axis noise variances (x, y, z)")
+      .at_least(0.0)
+      .at_most(1e4)
+      .in("m^2");
+  p.add("report_covariance", &SimMocapOptions::report_covariance,
+        "report the noise variance as each measurement's covariance; false reports zero "
+        "(unknown), so predictors use their configured R");
+  p.add("start_time", &SimMocapOptions::start_time, "time of the first measurement")
+      .at_least(0.0)
+      .at_most(1e6)
+      .in("s");
+  p.add("dropout_probability", &SimMocapOptions::dropout_probability,
+        "probability that a measurement is missing, independently of the others")
+      .at_least(0.0)
+      .at_most(1.0);
+  return p;
 }
+
+ParamSchema SimMocap::parameters() const { return sim_mocap_parameters().schema(); }
 
 void SimMocap::configure(const Params& params, const PluginContext& context) {
   if (context.world == nullptr)
@@ -66,12 +83,9 @@ void SimMocap::configure(const Params& params, const PluginContext& context) {
         "sim_mocap measures the simulated world; this pipeline has none — add a `world:` "
         "section, or use `replay`");
   world_ = context.world;
-  rate_ = params.real("rate");
-  start_time_ = params.real("start_time");
-  noise_ = noise_from(params);
+  options_ = sim_mocap_parameters().read(params);
+  noise_ = noise_from(options_);
   standard_deviation_ = noise_.variance.cwiseSqrt();
-  report_covariance_ = params.boolean("report_covariance");
-  dropout_probability_ = params.real("dropout_probability");
   next_index_ = 0;
   random_ = detail::SeededRandom(context.seed);
 }
@@ -85,9 +99,10 @@ void SimMocap::poll(double now, std::vector<Measurement>& out) {
 }
 
 void SimMocap::measure_every_obstacle(double time, std::vector<Measurement>& out) {
-  const Mat3 covariance = report_covariance_ ? Mat3(noise_.variance.asDiagonal()) : Mat3::Zero();
+  const Mat3 covariance =
+      options_.report_covariance ? Mat3(noise_.variance.asDiagonal()) : Mat3::Zero();
   for (std::size_t index = 0; index < world_->obstacle_count(); ++index) {
-    const bool dropped = random_.uniform() < dropout_probability_;
+    const bool dropped = random_.uniform() < options_.dropout_probability;
     const Vec3 unit_noise(random_.normal(), random_.normal(), random_.normal());
     if (dropped) continue;
     const ObstacleTruth truth = world_->obstacle(index, time);

@@ -30,6 +30,7 @@
 #include <cstdint>
 
 #include "foresight/ground_truth.hpp"
+#include "foresight/param_binding.hpp"
 #include "foresight/sensing.hpp"
 #include "seeded_random.hpp"
 
@@ -45,6 +46,22 @@ struct MocapNoise {
   Vec3 variance = Vec3::Zero();
 };
 
+enum class NoiseModel { none, isotropic, per_axis, crazyflie };
+
+/// The parameters, as sim_mocap_parameters() declares them; the initialisers are their defaults.
+struct SimMocapOptions {
+  double rate = 100.0;  ///< Hz
+  NoiseModel noise = NoiseModel::isotropic;
+  double sigma = 0.2;            ///< m, isotropic
+  Vec3 mean = Vec3::Zero();      ///< m, per_axis
+  Vec3 variance = Vec3::Zero();  ///< m^2, per_axis
+  bool report_covariance = true;
+  double start_time = 0.0;  ///< s
+  double dropout_probability = 0.0;
+};
+
+ParamBinding<SimMocapOptions> sim_mocap_parameters();
+
 class SimMocap final : public Sensing {
  public:
   ParamSchema parameters() const override;
@@ -57,17 +74,14 @@ class SimMocap final : public Sensing {
 
  private:
   double time_of(std::uint64_t index) const {
-    return start_time_ + static_cast<double>(index) / rate_;
+    return options_.start_time + static_cast<double>(index) / options_.rate;
   }
   void measure_every_obstacle(double time, std::vector<Measurement>& out);
 
   const GroundTruth* world_ = nullptr;
-  double rate_ = 100.0;
-  double start_time_ = 0.0;
+  SimMocapOptions options_;
   MocapNoise noise_;
   Vec3 standard_deviation_ = Vec3::Zero();
-  bool report_covariance_ = true;
-  double dropout_probability_ = 0.0;
   std::uint64_t next_index_ = 0;  ///< the first measurement time not yet delivered
   detail::SeededRandom random_;
 };

@@ -261,5 +261,19 @@ TEST(SimMocap, SchemaRejectsOutOfRangeValues) {
   EXPECT_FALSE(resolve(mocap.parameters(), {{"dropout_probability", 1.5}}, &issues));
 }
 
+// Issue 15: values that validated, then filled memory with measurements within seconds.
+TEST(SimMocap, RatesAndStartTimesThatWouldFloodTheRunAreRefusedByTheSchema) {
+  const SimMocap mocap;
+  for (const auto& [key, value] : std::vector<std::pair<std::string, double>>{
+           {"rate", 1e308}, {"rate", 1e7}, {"start_time", -1e308}, {"start_time", -1.0}}) {
+    std::vector<ParamIssue> issues;
+    EXPECT_FALSE(resolve(mocap.parameters(), {{key, value}}, &issues)) << key << " " << value;
+    ASSERT_EQ(issues.size(), 1u);
+    EXPECT_NE(issues[0].message.find("out of range"), std::string::npos) << issues[0].message;
+  }
+  std::vector<ParamIssue> issues;
+  EXPECT_TRUE(resolve(mocap.parameters(), {{"rate", 1e4}, {"start_time", 0.0}}, &issues));
+}
+
 }  // namespace
 }  // namespace foresight

@@ -16,47 +16,45 @@ namespace foresight::udp_mocap {
 
 using boost::asio::ip::udp;
 
-ParamSchema UdpMocap::parameters() const {
-  return {
-      ParamSpec::text("host", "127.0.0.1", "the address to listen on (0.0.0.0: every interface)"),
-      ParamSpec::integer("port", 50200,
-                         "the UDP port the bridge sends positions to (0: any free port)")
-          .at_least(0)
-          .at_most(65535),
-      ParamSpec::real("max_age", 0.1,
-                      "a packet older than this when it is read is late, and dropped")
-          .greater_than(0.0)
-          .in("s"),
-      ParamSpec::real_list(
-          "variance", {0.0197, 0.0215, 0.0034},
-          "per-axis variance reported as each measurement's covariance (default: the paper's "
-          "measured Crazyflie localisation noise; [] reports zero, i.e. unknown)")
-          .sizes({0, 3})
-          .at_least(0.0)
-          .in("m^2"),
-      ParamSpec::real_list(
-          "half_extent", {0.15, 0.15, 0.15},
-          "every obstacle's box half-size (default: the paper's 0.15 m drones inflated to 0.3 m)")
-          .sizes({3})
-          .at_least(0.0)
-          .in("m"),
-      ParamSpec::real_list("agent_ids", {},
-                           "ids of the agents' own Crazyflies: received, counted, not obstacles")
-          .at_least(0.0),
-  };
+ParamBinding<UdpMocapOptions> udp_mocap_parameters() {
+  ParamBinding<UdpMocapOptions> p;
+  p.add("host", &UdpMocapOptions::host, "the address to listen on (0.0.0.0: every interface)");
+  p.add("port", &UdpMocapOptions::port,
+        "the UDP port the bridge sends positions to (0: any free port)")
+      .at_least(0)
+      .at_most(65535);
+  // Waiting packets are bounded by what arrives within max_age.
+  p.add("max_age", &UdpMocapOptions::max_age,
+        "a packet older than this when it is read is late, and dropped")
+      .greater_than(0.0)
+      .at_most(60.0)
+      .in("s");
+  p.add("variance", &UdpMocapOptions::variance,
+        "per-axis variance reported as each measurement's covariance (default: the paper's "
+        "measured Crazyflie localisation noise; [] reports zero, i.e. unknown)")
+      .at_least(0.0)
+      .at_most(1e4)
+      .in("m^2");
+  p.add("half_extent", &UdpMocapOptions::half_extent,
+        "every obstacle's box half-size (default: the paper's 0.15 m drones inflated to 0.3 m)")
+      .at_least(0.0)
+      .at_most(1000.0)
+      .in("m");
+  p.add("agent_ids", &UdpMocapOptions::agent_ids,
+        "ids of the agents' own Crazyflies: received, counted, not obstacles")
+      .sizes_up_to(256)
+      .at_least(0.0)
+      .at_most(4294967295.0);
+  return p;
 }
 
+ParamSchema UdpMocap::parameters() const { return udp_mocap_parameters().schema(); }
+
 void UdpMocap::configure(const Params& params, const PluginContext& context) {
-  host_ = params.text("host");
-  requested_port_ = static_cast<std::uint16_t>(params.integer("port"));
-  max_age_ = params.real("max_age");
-  const std::vector<double>& variance = params.real_list("variance");
-  covariance_ = variance.empty() ? Mat3::Zero()
-                                 : Mat3(Vec3(variance[0], variance[1], variance[2]).asDiagonal());
-  const std::vector<double>& half = params.real_list("half_extent");
-  half_extent_ = Vec3(half[0], half[1], half[2]);
+  options_ = udp_mocap_parameters().read(params);
+  covariance_ = options_.variance ? Mat3(options_.variance->asDiagonal()) : Mat3(Mat3::Zero());
   agent_ids_.clear();
-  for (double id : params.real_list("agent_ids")) {
+  for (double id : options_.agent_ids) {
     if (id != std::floor(id))
       throw ConfigurationError(
           fmt::format("udp_mocap: agent_ids must be whole radio ids, got {}", id));
@@ -69,16 +67,17 @@ void UdpMocap::configure(const Params& params, const PluginContext& context) {
 void UdpMocap::activate() {
   io_ = std::make_unique<boost::asio::io_context>();
   boost::system::error_code error;
-  const auto address = boost::asio::ip::make_address(host_, error);
+  const auto address = boost::asio::ip::make_address(options_.host, error);
   if (error)
-    throw std::runtime_error("udp_mocap: '" + host_ + "' is not an IP address: " + error.message());
+    throw std::runtime_error("udp_mocap: '" + options_.host +
+                             "' is not an IP address: " + error.message());
   socket_ = std::make_unique<udp::socket>(*io_);
   socket_->open(address.is_v4() ? udp::v4() : udp::v6(), error);
-  if (!error) socket_->bind(udp::endpoint(address, requested_port_), error);
+  if (!error) socket_->bind(udp::endpoint(address, options_.port), error);
   if (!error) socket_->non_blocking(true, error);
   if (error)
-    throw std::runtime_error(fmt::format("udp_mocap: cannot listen on {}:{}: {}", host_,
-                                         requested_port_, error.message()));
+    throw std::runtime_error(fmt::format("udp_mocap: cannot listen on {}:{}: {}", options_.host,
+                                         options_.port, error.message()));
   counts_ = {};
   waiting_.clear();
   bridge_to_wall_.reset();
@@ -173,8 +172,8 @@ bool UdpMocap::take(const MocapPacket& packet, double run_time, double now,
   if (run_time > now) return false;
   const auto last = last_time_.find(id);
   const bool already_delivered = previous_poll_ && run_time <= *previous_poll_;
-  const bool stale =
-      now - run_time > max_age_ || (last != last_time_.end() && packet.time <= last->second);
+  const bool stale = now - run_time > options_.max_age ||
+                     (last != last_time_.end() && packet.time <= last->second);
   if (already_delivered || stale) {
     ++counts_.late;
     return true;
@@ -186,7 +185,7 @@ bool UdpMocap::take(const MocapPacket& packet, double run_time, double now,
   measurement.time = run_time;
   measurement.position = packet.position;
   measurement.covariance = covariance_;
-  measurement.half_extent = half_extent_;
+  measurement.half_extent = options_.half_extent;
   out.push_back(measurement);
   return true;
 }

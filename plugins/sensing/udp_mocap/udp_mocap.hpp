@@ -38,6 +38,7 @@
 #include <string>
 #include <vector>
 
+#include "foresight/param_binding.hpp"
 #include "foresight/sensing.hpp"
 #include "mocap_packet.hpp"
 
@@ -51,6 +52,19 @@ struct PacketCounts {
   std::uint64_t malformed = 0;
   std::uint64_t missing = 0;
 };
+
+/// The parameters, as udp_mocap_parameters() declares them; the initialisers are their defaults.
+struct UdpMocapOptions {
+  std::string host = "127.0.0.1";
+  std::uint16_t port = 50200;  ///< 0: any free port
+  double max_age = 0.1;        ///< s
+  /// m^2 per axis, each measurement's covariance diagonal; none: zero (unknown)
+  std::optional<Vec3> variance = Vec3(0.0197, 0.0215, 0.0034);
+  Vec3 half_extent = Vec3::Constant(0.15);  ///< m
+  std::vector<double> agent_ids;            ///< whole radio ids
+};
+
+ParamBinding<UdpMocapOptions> udp_mocap_parameters();
 
 class UdpMocap final : public Sensing {
  public:
@@ -79,11 +93,8 @@ class UdpMocap final : public Sensing {
   /// Delivers or drops `packet`; false when its run time is after `now` (it waits).
   bool take(const MocapPacket& packet, double run_time, double now, std::vector<Measurement>& out);
 
-  std::string host_;
-  std::uint16_t requested_port_ = 0;
-  double max_age_ = 0.1;
+  UdpMocapOptions options_;
   Mat3 covariance_ = Mat3::Zero();
-  Vec3 half_extent_ = Vec3::Zero();
   std::set<ObstacleId> agent_ids_;
   Logger* logger_ = nullptr;
   std::string name_;

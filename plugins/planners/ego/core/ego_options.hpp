@@ -1,13 +1,14 @@
 // EgoOptions: every setting of an EGO-style replan, with EGO-Swarm's own defaults
 // (advanced_param.xml and run_in_sim.launch of ego-planner-swarm), declared once as the plugin's
-// parameter schema.
+// parameters (ego_parameters() binds each key to its member here; the initialisers are the
+// defaults).
 //
 // The paper's simulation values (v 10 m/s, a 20 m/s^2) belong in the pipeline configs, not here:
 // the defaults are EGO's. Limits are per axis, as in EGO's feasibility check (a diagonal speed may
 // reach sqrt(3) max_vel; MADER's limits follow the same convention).
 #pragma once
 
-#include "foresight/params.hpp"
+#include "foresight/param_binding.hpp"
 
 namespace foresight::ego {
 
@@ -23,6 +24,7 @@ enum class StaticRebound {
   sideways,  ///< as moving bodies: the side the path already passes the box on
 };
 
+/// The keys are lambda_smooth, lambda_collision, lambda_feasibility, lambda_terminal.
 struct CostWeights {
   double smoothness = 1.0;   ///< EGO's lambda_smooth (lambda1)
   double collision = 0.5;    ///< EGO's lambda_collision (lambda2): obstacles and agents
@@ -30,6 +32,7 @@ struct CostWeights {
   double terminal = 0.5;     ///< EGO-Swarm reuses lambda2 for the pull to the local target
 };
 
+/// The parameters (each member's comment names its key where the two differ).
 struct EgoOptions {
   double max_vel = 2.0;                  ///< m/s per axis
   double max_acc = 3.0;                  ///< m/s^2 per axis
@@ -37,7 +40,7 @@ struct EgoOptions {
   double planning_horizon = 7.5;         ///< m: the local target is at most this far
   double control_points_distance = 0.4;  ///< m: sets the number of segments over the horizon
   CostWeights weights;
-  double obstacle_clearance = 0.5;  ///< m: EGO's dist0, gap kept to obstacles and boxes
+  double obstacle_clearance = 0.5;  ///< dist0 (m): EGO's gap kept to obstacles and boxes
   double swarm_clearance = 0.5;     ///< m: gap kept to other agents
   int samples_per_segment = 3;      ///< clearance samples on each B-spline segment
   UncertaintyInflation uncertainty_inflation = UncertaintyInflation::axes;
@@ -52,7 +55,7 @@ struct EgoOptions {
   double astar_margin = 1.5;      ///< m: the A* grid reaches this far beyond a run's two ends
 };
 
-ParamSchema ego_parameters();
+ParamBinding<EgoOptions> ego_parameters();
 
 /// Reads validated params; throws ConfigurationError for combinations the schema cannot express.
 EgoOptions ego_options(const Params& params);

@@ -9,7 +9,7 @@ namespace {
 
 Params defaults() {
   Params params;
-  const ParamSchema schema = ego_parameters();
+  const ParamSchema schema = ego_parameters().schema();
   for (const ParamSpec& spec : schema.specs()) params.set(spec.name, *spec.default_value);
   return params;
 }

@@ -16,7 +16,7 @@ using ::testing::HasSubstr;
 /// plugin's).
 MaderOptions options_for(const std::map<std::string, ParamValue>& given) {
   std::vector<ParamIssue> issues;
-  const std::optional<Params> params = resolve(mader_parameters(), given, &issues);
+  const std::optional<Params> params = resolve(mader_parameters().schema(), given, &issues);
   if (!params) throw ConfigurationError(issues.front().message);
   return mader_options(*params);
 }
@@ -62,6 +62,15 @@ TEST(MaderOptions, ACornerOfTheWrongLengthIsRefusedByTheSchema) {
   EXPECT_THAT(configuration_error({{"workspace_min", std::vector<double>{0, 0}},
                                    {"workspace_max", std::vector<double>{1, 1, 1}}}),
               HasSubstr("parameter 'workspace_min': wrong length"));
+}
+
+TEST(MaderOptions, ASearchThatCouldOutgrowItsNodeLimitIsRefusedNamingItsKeys) {
+  EXPECT_EQ(configuration_error({{"max_expansions", std::int64_t{80000}}}), "accepted")
+      << "5 x 5 x 5 samples and 80000 expansions: 10^7 nodes";
+  EXPECT_THAT(configuration_error({{"max_expansions", std::int64_t{80001}}}),
+              HasSubstr("samples_x * samples_y * samples_z * max_expansions is 1.00001e+07"));
+  EXPECT_THAT(configuration_error({{"samples_x", std::int64_t{50}}}),
+              HasSubstr("lower max_expansions or the samples"));
 }
 
 }  // namespace

@@ -18,12 +18,13 @@ using ::testing::HasSubstr;
 /// The host's validation against the schema: the first issue, or "accepted".
 std::string first_issue(const std::map<std::string, ParamValue>& given) {
   std::vector<ParamIssue> issues;
-  return resolve(rmader_parameters(), given, &issues) ? "accepted" : issues.front().message;
+  return resolve(rmader_parameters().schema(), given, &issues) ? "accepted"
+                                                               : issues.front().message;
 }
 
 TEST(RmaderOptions, DefaultsAreRmadersAndMadersOwn) {
   std::vector<ParamIssue> issues;
-  const std::optional<Params> params = resolve(rmader_parameters(), {}, &issues);
+  const std::optional<Params> params = resolve(rmader_parameters().schema(), {}, &issues);
   ASSERT_TRUE(params);
   const RmaderOptions o = rmader_options(*params);
   EXPECT_EQ(o.delay_check, 0.075);
