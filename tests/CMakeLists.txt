@@ -6,6 +6,7 @@ add_subdirectory(third_party)
 add_subdirectory(scenarios)
 add_subdirectory(bench)
 add_subdirectory(crazyswarm)
+add_subdirectory(params)
 
 # The formatter is one of the build's checks: every C++ source must match .clang-format
 # (scripts/format.sh rewrites them; this test only reads).
