@@ -30,6 +30,14 @@ namespace {
 
 namespace fs = boost::filesystem;
 
+// Under AddressSanitizer, which runs 10-20 times slower and is there for memory errors and
+// undefined behaviour on the same paths, the runs are shorter (still a few replans each).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr const char* kSimulatedSeconds = "0.5";
+#else
+constexpr const char* kSimulatedSeconds = "2";
+#endif
+
 const std::vector<std::string> kBuiltIns = {
     "kf_cv", "imm",       "hold_last", "oracle",    "direct",  "mader",     "rmader",
     "ego",   "sim_mocap", "replay",    "udp_mocap", "run_log", "crazyswarm"};
@@ -67,6 +75,12 @@ std::string yaml_value(const ParamSpec& spec, double value) {
   return list + "]";
 }
 
+/// Same name, allowed values, default and doc: a parameter taken over from another plugin.
+bool same_spec(const ParamSpec& a, const ParamSpec& b) {
+  return a.name == b.name && a.allowed() == b.allowed() && a.default_value == b.default_value &&
+         a.doc == b.doc;
+}
+
 bool is_numeric(const ParamSpec& spec) {
   return spec.type == ParamType::integer || spec.type == ParamType::real ||
          spec.type == ParamType::real_list;
@@ -85,7 +99,8 @@ std::string fixed_parameters(const std::string& plugin, const std::string& key) 
   return "";
 }
 
-/// A one-agent, one-obstacle crossing of 2 s in which `plugin` (of `kind`) has `parameters`
+/// A one-agent, one-obstacle crossing of kSimulatedSeconds in which `plugin` (of `kind`) has
+/// `parameters`
 /// ("key: value, ..."), the first of them `key`.
 std::string pipeline_with(PluginKind kind, const std::string& plugin, const std::string& key,
                           const std::string& parameters) {
@@ -93,7 +108,8 @@ std::string pipeline_with(PluginKind kind, const std::string& plugin, const std:
     if (slot != kind) return "{plugin: " + fallback + "}";
     return "{plugin: " + plugin + fixed_parameters(plugin, key) + ", " + parameters + "}";
   };
-  return "clock: {step: 0.01, max_duration: 2}\n"
+  return "clock: {step: 0.01, max_duration: " + std::string(kSimulatedSeconds) +
+         "}\n"
          "world:\n"
          "  layout: {count: 1, motion: straight, speed: 2.0}\n"
          "sensing: " +
@@ -128,6 +144,20 @@ class ParameterRanges : public ::testing::TestWithParam<std::string> {
     info_ = registry_->find(GetParam());
     ASSERT_NE(info_, nullptr) << GetParam() << " is not among the built-in plugins";
     schema_ = registry_->create(info_->kind, info_->name)->parameters();
+    for (const std::string& earlier : kBuiltIns) {
+      if (earlier == GetParam()) break;
+      const PluginInfo* other = registry_->find(earlier);
+      if (other == nullptr || other->library != info_->library) continue;
+      const ParamSchema schema = registry_->create(other->kind, earlier)->parameters();
+      earlier_specs_.insert(earlier_specs_.end(), schema.specs().begin(), schema.specs().end());
+    }
+  }
+
+  /// A parameter taken over from an earlier plugin of the same library (rmader's of mader): its
+  /// ends are run under the plugin that declares it, on the same code.
+  bool taken_over(const ParamSpec& spec) const {
+    return std::any_of(earlier_specs_.begin(), earlier_specs_.end(),
+                       [&](const ParamSpec& earlier) { return same_spec(earlier, spec); });
   }
   void TearDown() override { fs::remove_all(scratch_); }
 
@@ -160,6 +190,7 @@ class ParameterRanges : public ::testing::TestWithParam<std::string> {
   fs::path scratch_;
   const PluginInfo* info_ = nullptr;
   ParamSchema schema_;
+  std::vector<ParamSpec> earlier_specs_;  ///< of the plugins of the same library listed before
 };
 
 PluginRegistry* ParameterRanges::registry_ = nullptr;
@@ -178,7 +209,7 @@ TEST_P(ParameterRanges, EveryNumericParameterHasAFiniteRangeAndEveryListABounded
 
 TEST_P(ParameterRanges, BothEndsOfEveryRangeRunOrAreRefusedByConfigureNamingTheKey) {
   for (const ParamSpec& spec : schema_.specs()) {
-    if (!is_numeric(spec)) continue;
+    if (!is_numeric(spec) || taken_over(spec)) continue;
     for (const double end : {least_allowed(spec), spec.maximum}) {
       const std::string value = yaml_value(spec, end);
       const std::string problem = outcome(spec.name, value);
@@ -210,12 +241,6 @@ const std::string kBegin =
     "<!-- plugin parameters: made from the plugins' declarations by tests/params "
     "(FORESIGHT_UPDATE_DOCS=1 build/tests/parameter_ranges_test rewrites it) -->\n";
 const std::string kEnd = "<!-- end of plugin parameters -->\n";
-
-/// Same name, allowed values, default and doc: a parameter taken over from another plugin.
-bool same_spec(const ParamSpec& a, const ParamSpec& b) {
-  return a.name == b.name && a.allowed() == b.allowed() && a.default_value == b.default_value &&
-         a.doc == b.doc;
-}
 
 struct Listed {
   PluginKind kind;
