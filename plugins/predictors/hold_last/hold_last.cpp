@@ -1,11 +1,11 @@
-#include "hold_last/hold_last.hpp"
+#include "hold_last.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "common/forecast_grid.hpp"
-#include "common/forecast_params.hpp"
-#include "common/measurement_screen.hpp"
+#include "forecast_grid.hpp"
+#include "forecast_params.hpp"
+#include "measurement_screen.hpp"
 
 namespace foresight::hold_last {
 

@@ -11,9 +11,9 @@
 #include <memory>
 #include <optional>
 
-#include "common/update_counts.hpp"
 #include "foresight/param_binding.hpp"
 #include "foresight/predictor.hpp"
+#include "update_counts.hpp"
 
 namespace foresight::hold_last {
 

@@ -1,4 +1,4 @@
-#include "imm/imm_filter.hpp"
+#include "imm_filter.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,17 +7,17 @@
 #include <string>
 #include <type_traits>
 
-#include "common/forecast_grid.hpp"
-#include "common/measurement_screen.hpp"
-#include "imm/mode_forecast.hpp"
-#include "kf_cv/cholesky3.hpp"
-#include "kf_cv/covariance_guard.hpp"
-#include "kf_cv/kf_cv_filter.hpp"
+#include "cholesky3.hpp"
+#include "covariance_guard.hpp"
+#include "filter_settings.hpp"
+#include "forecast_grid.hpp"
+#include "measurement_screen.hpp"
+#include "mode_forecast.hpp"
 
 namespace foresight::imm {
 namespace {
 
-using kf_cv::Cholesky3;
+using predictors::Cholesky3;
 
 /// The components each model owns: cv and ca a prefix of [p, v, a, omega] (6 and 9), ct p, v and
 /// omega (7), so the owned count names the model. The rest of a mode's mean and covariance is
@@ -208,13 +208,13 @@ ModeInnovation innovation_of(const ModeBelief& prior, const Vec3& z, const Mat3&
   return result;
 }
 
-/// Whether `a` has a Cholesky factor (every pivot positive and finite): the test of kf_cv's
-/// covariance guard, written out for a fixed size because Eigen's LLT takes its generic path on
-/// these blocks, which made the test a tenth of the update. It factorises a = L D L' (L unit
-/// lower), whose pivots D are the squares of the Cholesky factor's diagonal, so it needs no square
-/// roots and one division per column: only the pivots' signs matter here. Only a block that fails
-/// it goes on to kf_cv::ensure_positive_definite, which repeats Eigen's test before it repairs
-/// anything.
+/// Whether `a` has a Cholesky factor (every pivot positive and finite): the covariance guard's
+/// test (covariance_guard.hpp), written out for a fixed size because Eigen's LLT takes its generic
+/// path on these blocks, which made the test a tenth of the update. It factorises a = L D L' (L
+/// unit lower), whose pivots D are the squares of the Cholesky factor's diagonal, so it needs no
+/// square roots and one division per column: only the pivots' signs matter here. Only a block
+/// that fails it goes on to predictors::ensure_positive_definite, which repeats Eigen's test
+/// before it repairs anything.
 template <int N>
 bool factorises(const Eigen::Matrix<double, N, N>& a) {
   Eigen::Matrix<double, N, N> l = Eigen::Matrix<double, N, N>::Zero();   // L below the diagonal
@@ -235,7 +235,7 @@ bool factorises(const Eigen::Matrix<double, N, N>& a) {
 }
 
 /// The Kalman update of one mode with H = [I 0] on its owned block, covariance in the Joseph form
-/// (I - K H) P (I - K H)' + K R K' (as kf_cv's cv_update.hpp), then kf_cv's covariance guard on
+/// (I - K H) P (I - K H)' + K R K' (as kf_cv's cv_update.hpp), then the covariance guard on
 /// that block. Returns whether the guard had to repair it.
 template <int N>
 bool correct(ModeBelief& belief, const ModeInnovation& innovation, const Vec3& z, const Mat3& noise,
@@ -250,7 +250,7 @@ bool correct(ModeBelief& belief, const ModeInnovation& innovation, const Vec3& z
   const Eigen::Matrix<double, N, 3> kept_h_minus_kr = kept.template leftCols<3>() - gain * noise;
   const Compact<N> joseph = kept - kept_h_minus_kr.lazyProduct(gain.transpose());
   Compact<N> updated = 0.5 * (joseph + joseph.transpose());
-  const bool repaired = !factorises(updated) && kf_cv::ensure_positive_definite<N>(updated);
+  const bool repaired = !factorises(updated) && predictors::ensure_positive_definite<N>(updated);
   scatter(updated, belief.covariance);
   return repaired;
 }
@@ -282,7 +282,7 @@ double mixture_nis(const std::array<ModeInnovation, kMaxModes>& innovations,
 
 ImmFilter::ImmFilter(const ImmOptions& options, const Measurement& first)
     : options_(options), obstacle_(first.obstacle) {
-  const std::optional<Mat3> noise = kf_cv::measurement_noise(options_.shared, first);
+  const std::optional<Mat3> noise = predictors::measurement_noise(options_.shared, first);
   if (!noise)
     throw std::invalid_argument(
         "imm: the first measurement of obstacle " + std::to_string(first.obstacle) +
@@ -312,7 +312,7 @@ void ImmFilter::start_from(const Measurement& m, const Mat3& noise) {
 UpdateOutcome ImmFilter::update(const Measurement& measurement) {
   if (const auto rejection = predictors::screen_measurement(measurement, obstacle_, time_))
     return counts_.record({*rejection});
-  const std::optional<Mat3> noise = kf_cv::measurement_noise(options_.shared, measurement);
+  const std::optional<Mat3> noise = predictors::measurement_noise(options_.shared, measurement);
   if (!noise) return counts_.record({UpdateResult::rejected_invalid});
 
   const double dt = measurement.time - time_;
@@ -360,7 +360,7 @@ void ImmFilter::forecast(double now, Forecast& out) const {
   for (std::size_t j = 0; j < mode_count(); ++j)
     velocity +=
         probabilities_(static_cast<Eigen::Index>(j)) * modes()[j].mean.segment<3>(kVelocity);
-  const std::size_t steps = kf_cv::adaptive_horizon_steps(velocity.norm(), options_.shared);
+  const std::size_t steps = predictors::adaptive_horizon_steps(velocity.norm(), options_.shared);
   predictors::prepare_forecast(out, obstacle_, start, options_.shared.forecast_step, steps + 1,
                                half_extent_, options_.shared.margin);
   std::array<std::optional<ModeForecast>, kMaxModes> ahead;

@@ -1,31 +1,15 @@
-#include "imm/imm_options.hpp"
+#include "imm_options.hpp"
 
 #include <algorithm>
-#include <map>
 #include <numeric>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "foresight/errors.hpp"
 
 namespace foresight::imm {
 namespace {
-
-/// kf_cv's keys whose meaning the IMM shares, in the order they are listed.
-const std::vector<std::string>& shared_keys() {
-  static const std::vector<std::string> keys = {"measurement_variance",
-                                                "measurement_noise",
-                                                "initial_velocity_sigma",
-                                                "gate_probability",
-                                                "max_consecutive_outliers",
-                                                "forecast_step",
-                                                "l_min",
-                                                "l_max",
-                                                "t_plan",
-                                                "d_step",
-                                                "margin"};
-  return keys;
-}
 
 std::string trimmed(const std::string& s) {
   const auto first = s.find_first_not_of(" \t");
@@ -131,7 +115,7 @@ ParamBinding<ImmOptions> imm_parameters() {
       .greater_than(0.0)
       .at_most(1e6)
       .in("m^2/s^3");
-  p.include(kf_cv::kf_cv_parameters(), &ImmOptions::shared, shared_keys());
+  predictors::add_filter_settings(p, &ImmOptions::shared);
   p.add("ca_jerk_density", member(&ImmOptions::process_noise, &ProcessNoiseDensities::ca_jerk),
         "q_ca: white-noise jerk PSD of the constant-acceleration mode")
       .greater_than(0.0)
@@ -164,11 +148,7 @@ ParamBinding<ImmOptions> imm_parameters() {
 
 ImmOptions imm_options(const Params& params) {
   ImmOptions options = imm_parameters().read(params);
-  try {
-    kf_cv::complete_options(options.shared);
-  } catch (const ConfigurationError& e) {
-    throw ConfigurationError(std::string("imm (a setting shared with kf_cv): ") + e.what());
-  }
+  predictors::complete_filter_settings(options.shared, "imm");
   const auto n = static_cast<Eigen::Index>(options.models.size());
   options.transition = transition_of(options.transition_matrix, options.mode_persistence, n);
   options.initial_probabilities = initial_probabilities_of(options.initial_mode_probabilities, n);

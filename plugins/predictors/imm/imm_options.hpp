@@ -2,12 +2,13 @@
 // and what imm_options() derives from them.
 //
 // What the IMM shares with kf_cv (measurement noise R, the NIS gate and its outlier restart, the
-// forecast grid and eq. 19's adaptive horizon, the inflation margin, sigma_v0) is kf_cv's own
-// declaration taken over (ParamBinding::include) and checked by kf_cv's complete_options(), so the
-// two predictors read those keys identically; `accel_noise_density` is the CV mode's q, declared
-// here with a smaller default than kf_cv's because the other modes take the manoeuvres. The IMM
-// always starts single-point: x0 = [z1; 0; 0; 0] with P0 = blkdiag(R1, sigma_v0^2 I, sigma_a0^2 I,
-// sigma_omega0^2).
+// forecast grid and eq. 19's adaptive horizon, the inflation margin, sigma_v0) is
+// predictors::FilterSettings, declared by add_filter_settings() and checked by
+// complete_filter_settings() in plugins/predictors/common/filter_settings.hpp for both, so the two
+// predictors read those keys identically; `accel_noise_density` is the CV mode's q (kf_cv's key),
+// declared here with a smaller default than kf_cv's because the other modes take the manoeuvres.
+// The IMM always starts single-point: x0 = [z1; 0; 0; 0] with P0 = blkdiag(R1, sigma_v0^2 I,
+// sigma_a0^2 I, sigma_omega0^2).
 //
 // Its own keys: the models (a comma-separated subset of cv, ca, ct in any order), the Markov
 // transition matrix (row-major, rows sum to 1; empty: mode_persistence on the diagonal and the
@@ -17,17 +18,17 @@
 
 #include <vector>
 
+#include "filter_settings.hpp"
 #include "foresight/param_binding.hpp"
-#include "imm/mode_probabilities.hpp"
-#include "imm/motion_models.hpp"
-#include "kf_cv/kf_cv_options.hpp"
+#include "mode_probabilities.hpp"
+#include "motion_models.hpp"
 
 namespace foresight::imm {
 
 /// The parameters (each member's comment names its key where the two differ), then what
 /// imm_options() derives from them.
 struct ImmOptions {
-  kf_cv::KfCvOptions shared;  ///< kf_cv's keys the IMM shares (its initialisation is unused)
+  predictors::FilterSettings shared;  ///< R, sigma_v0, gate and restart, grid, horizon, margin
   std::vector<MotionModel> models = {MotionModel::cv, MotionModel::ca, MotionModel::ct};
   std::vector<double> transition_matrix;  ///< row-major; empty: from mode_persistence
   double mode_persistence = 0.98;

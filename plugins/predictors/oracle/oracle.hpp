@@ -12,10 +12,10 @@
 #include <memory>
 #include <optional>
 
-#include "common/update_counts.hpp"
 #include "foresight/ground_truth.hpp"
 #include "foresight/param_binding.hpp"
 #include "foresight/predictor.hpp"
+#include "update_counts.hpp"
 
 namespace foresight::oracle {
 

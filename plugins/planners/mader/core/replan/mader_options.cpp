@@ -67,7 +67,9 @@ ParamBinding<MaderOptions> mader_parameters() {
       .at_least(1)
       .at_most(8);
   p.add("basis", &MaderOptions::basis,
-        {{"MINVO", Basis::minvo}, {"BEZIER", Basis::bezier}, {"B_SPLINE", Basis::b_spline}},
+        {{"MINVO", planners::Basis::minvo},
+         {"BEZIER", planners::Basis::bezier},
+         {"B_SPLINE", planners::Basis::b_spline}},
         "basis of the hulls of the own trajectory");
   p.add("planning_radius", &MaderOptions::planning_radius,
         "R_a: the planning sphere's radius around the start point A")
