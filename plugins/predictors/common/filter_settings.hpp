@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "foresight/measurement.hpp"
-#include "forecast_params.hpp"
+#include "forecast_grid.hpp"
 #include "foresight/param_binding.hpp"
 #include "foresight/types.hpp"
 

@@ -9,11 +9,11 @@
 #pragma once
 
 #include <memory>
-#include <optional>
 
+#include "foresight/configured.hpp"
 #include "foresight/param_binding.hpp"
 #include "foresight/predictor.hpp"
-#include "update_counts.hpp"
+#include "foresight/update_counts.hpp"
 
 namespace foresight::hold_last {
 
@@ -36,12 +36,12 @@ class HoldLastFilter final : public TrackFilter {
   /// [last position; 0] with covariance blkdiag(last R, 0), at the last measurement's time.
   TrackEstimate estimate() const override;
 
-  const predictors::UpdateCounts& counts() const { return counts_; }
+  const UpdateCounts& counts() const { return counts_; }
 
  private:
   HoldLastOptions options_;
   Measurement last_;
-  predictors::UpdateCounts counts_;
+  UpdateCounts counts_;
 };
 
 class HoldLastPredictor final : public Predictor {
@@ -53,7 +53,7 @@ class HoldLastPredictor final : public Predictor {
   std::unique_ptr<TrackFilter> create_filter(const Measurement& first) override;
 
  private:
-  std::optional<HoldLastOptions> options_;
+  Configured<HoldLastOptions> options_{"hold_last"};
 };
 
 }  // namespace foresight::hold_last

@@ -1,7 +1,5 @@
 #include "imm_predictor.hpp"
 
-#include <stdexcept>
-
 #include "filter_settings.hpp"
 #include "imm_filter.hpp"
 
@@ -12,10 +10,10 @@ void ImmPredictor::configure(const Params& params, const PluginContext& /*contex
 }
 
 std::unique_ptr<TrackFilter> ImmPredictor::create_filter(const Measurement& first) {
-  if (!options_) throw std::logic_error("imm: create_filter() called before configure()");
+  const ImmOptions& options = options_.in("create_filter()");
   // A measurement without a usable R cannot start a filter; the host counts it as invalid.
-  if (!predictors::measurement_noise(options_->shared, first)) return nullptr;
-  return std::make_unique<ImmFilter>(*options_, first);
+  if (!predictors::measurement_noise(options.shared, first)) return nullptr;
+  return std::make_unique<ImmFilter>(options, first);
 }
 
 }  // namespace foresight::imm

@@ -10,12 +10,12 @@
 
 #include <cstddef>
 #include <memory>
-#include <optional>
 
+#include "foresight/configured.hpp"
 #include "foresight/ground_truth.hpp"
 #include "foresight/param_binding.hpp"
 #include "foresight/predictor.hpp"
-#include "update_counts.hpp"
+#include "foresight/update_counts.hpp"
 
 namespace foresight::oracle {
 
@@ -38,7 +38,7 @@ class OracleFilter final : public TrackFilter {
   /// The world's true [q; q_dot] at the last measurement's time, with zero covariance.
   TrackEstimate estimate() const override;
 
-  const predictors::UpdateCounts& counts() const { return counts_; }
+  const UpdateCounts& counts() const { return counts_; }
 
  private:
   OracleOptions options_;
@@ -46,7 +46,7 @@ class OracleFilter final : public TrackFilter {
   std::size_t index_;
   ObstacleId obstacle_;
   double time_;
-  predictors::UpdateCounts counts_;
+  UpdateCounts counts_;
 };
 
 class OraclePredictor final : public Predictor {
@@ -61,7 +61,7 @@ class OraclePredictor final : public Predictor {
   std::unique_ptr<TrackFilter> create_filter(const Measurement& first) override;
 
  private:
-  std::optional<OracleOptions> options_;
+  Configured<OracleOptions> options_{"oracle"};
   const GroundTruth* world_ = nullptr;
 };
 

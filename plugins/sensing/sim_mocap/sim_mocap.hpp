@@ -29,6 +29,7 @@
 
 #include <cstdint>
 
+#include "foresight/configured.hpp"
 #include "foresight/ground_truth.hpp"
 #include "foresight/param_binding.hpp"
 #include "foresight/sensing.hpp"
@@ -67,6 +68,7 @@ class SimMocap final : public Sensing {
   ParamSchema parameters() const override;
   /// Throws ConfigurationError when the pipeline has no simulated world.
   void configure(const Params& params, const PluginContext& context) override;
+  void cleanup() override { world_.reset(); }
   /// Throws std::invalid_argument when `now` is not finite.
   void poll(double now, std::vector<Measurement>& out) override;
 
@@ -76,9 +78,9 @@ class SimMocap final : public Sensing {
   double time_of(std::uint64_t index) const {
     return options_.start_time + static_cast<double>(index) / options_.rate;
   }
-  void measure_every_obstacle(double time, std::vector<Measurement>& out);
+  void measure_every_obstacle(const GroundTruth& world, double time, std::vector<Measurement>& out);
 
-  const GroundTruth* world_ = nullptr;
+  Configured<const GroundTruth*> world_{"sim_mocap"};
   SimMocapOptions options_;
   MocapNoise noise_;
   Vec3 standard_deviation_ = Vec3::Zero();

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "foresight/errors.hpp"
+#include "foresight/testing/sensing_conformance.hpp"
 
 namespace foresight {
 namespace {
@@ -273,6 +274,16 @@ TEST(SimMocap, RatesAndStartTimesThatWouldFloodTheRunAreRefusedByTheSchema) {
   }
   std::vector<ParamIssue> issues;
   EXPECT_TRUE(resolve(mocap.parameters(), {{"rate", 1e4}, {"start_time", 0.0}}, &issues));
+}
+
+TEST(SimMocap, ConformsToTheSensingContract) {
+  const LinearWorld world(2);
+  SimMocap mocap;
+  testing::SensingConformanceOptions options;
+  options.params = {{"rate", 60.0}, {"dropout_probability", 0.1}};
+  options.context.world = &world;
+  options.context.seed = kSeed;
+  testing::expect_sensing_conforms(mocap, options);
 }
 
 }  // namespace
