@@ -18,7 +18,7 @@ namespace example {
 
 using namespace foresight;
 
-/// The parameters; the initialisers are their defaults (no jerk limit).
+/// The parameters, declared once in declared(); the initialisers are the defaults (no jerk limit).
 struct PotentialFieldSettings {
   KinematicLimits limits{3.0, 4.0};  ///< v_max, a_max
   double lookahead = 3.0;
@@ -26,7 +26,6 @@ struct PotentialFieldSettings {
   double gain = 4.0;
 };
 
-/// Each parameter once: key, member, doc, range (it bounds the walk: lookahead / 0.25 m steps).
 inline ParamBinding<PotentialFieldSettings> declared() {
   using S = PotentialFieldSettings;
   ParamBinding<S> p;
@@ -38,7 +37,7 @@ inline ParamBinding<PotentialFieldSettings> declared() {
       .greater_than(0.0)
       .at_most(1000.0)
       .in("m/s^2");
-  p.add("lookahead", &S::lookahead, "walk to the sub-goal").greater_than(0.0).at_most(100.0).in("m");
+  p.add("lookahead", &S::lookahead, "walk to sub-goal").greater_than(0.0).at_most(100.0).in("m");
   p.add("influence", &S::influence, "reach of repulsion").greater_than(0.0).at_most(100.0).in("m");
   p.add("gain", &S::gain, "strength of repulsion").at_least(0.0).at_most(1000.0);
   return p;

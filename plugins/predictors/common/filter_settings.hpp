@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "foresight/measurement.hpp"
 #include "forecast_grid.hpp"
+#include "foresight/measurement.hpp"
 #include "foresight/param_binding.hpp"
 #include "foresight/types.hpp"
 
@@ -53,9 +53,9 @@ struct FilterSettings {
 };
 
 /// Declares measurement_variance, measurement_noise, initial_velocity_sigma, gate_probability,
-/// max_consecutive_outliers, forecast_step, l_min, l_max, t_plan, d_step and margin in `p`, bound to
-/// the FilterSettings that `prefix` leads to: member pointers from Options (ImmOptions::shared), or
-/// none when Options derives from FilterSettings (KfCvOptions).
+/// max_consecutive_outliers, forecast_step, l_min, l_max, t_plan, d_step and margin in `p`, bound
+/// to the FilterSettings that `prefix` leads to: member pointers from Options (ImmOptions::shared),
+/// or none when Options derives from FilterSettings (KfCvOptions).
 template <typename Options, typename... Prefix>
 void add_filter_settings(ParamBinding<Options>& p, Prefix... prefix) {
   using S = FilterSettings;
