@@ -29,7 +29,8 @@ std::string describe(const Vec3& v) {
 }  // namespace
 
 ParamBinding<KinematicLimits> direct_parameters() {
-  ParamBinding<KinematicLimits> p;
+  // The paper's simulation limits; the SDK's KinematicLimits has none (infinity) by default.
+  ParamBinding<KinematicLimits> p(KinematicLimits{10.0, 20.0});
   p.add("v_max", &KinematicLimits::max_speed,
         "largest speed |v| of the flight (the paper's simulation value)")
       .at_least(0.01)
