@@ -20,8 +20,8 @@
 
 namespace foresight {
 
-/// The parameters v_max and a_max, bound to KinematicLimits, with the paper's 10 m/s and 20 m/s^2 as
-/// their defaults (the SDK's KinematicLimits itself has no limit).
+/// The parameters v_max and a_max, bound to KinematicLimits, with the paper's 10 m/s and 20 m/s^2
+/// as their defaults (the SDK's KinematicLimits itself has no limit).
 ParamBinding<KinematicLimits> direct_parameters();
 
 class DirectPlanner final : public Planner {
