@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "bench/bench_error.hpp"
 #include "bench/bench_summary.hpp"
@@ -18,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr int kManifestVersion = 1;
+constexpr int kManifestVersion = 2;
 constexpr const char* kManifest = "bench.json";
 constexpr const char* kJournal = "journal.jsonl";
 
@@ -35,16 +37,68 @@ std::vector<double> speeds_from_json(const json& list) {
   return speeds;
 }
 
-json manifest(const BenchAxes& axes, const std::string& fingerprint,
-              const std::string& bench_file) {
+json manifest(const BenchAxes& axes, const BenchIdentity& identity) {
   json pairs = json::array();
   for (const auto& [a, b] : axes.pairs) pairs.push_back({a, b});
-  return {{"version", kManifestVersion},   {"fingerprint", fingerprint},
-          {"bench", bench_file},           {"algorithms", axes.algorithms},
-          {"motions", axes.motions},       {"speeds", speeds_to_json(axes.speeds)},
-          {"noises", axes.noises},         {"first_seed", axes.first_seed},
-          {"seed_count", axes.seed_count}, {"pairs", pairs},
+  json plugins = json::array();
+  for (const BenchPlugin& plugin : identity.plugins)
+    plugins.push_back({{"name", plugin.name},
+                       {"version", plugin.version},
+                       {"library", plugin.library},
+                       {"hash", plugin.hash}});
+  return {{"version", kManifestVersion},
+          {"fingerprint", identity.fingerprint},
+          {"bench", identity.bench_file},
+          {"shard", {identity.shard.number, identity.shard.count}},
+          {"plugins", plugins},
+          {"algorithms", axes.algorithms},
+          {"motions", axes.motions},
+          {"speeds", speeds_to_json(axes.speeds)},
+          {"noises", axes.noises},
+          {"first_seed", axes.first_seed},
+          {"seed_count", axes.seed_count},
+          {"pairs", pairs},
           {"lookaheads", axes.lookaheads}};
+}
+
+BenchIdentity identity_from_manifest(const json& in) {
+  BenchIdentity identity;
+  identity.fingerprint = in.at("fingerprint").get<std::string>();
+  identity.bench_file = in.at("bench").get<std::string>();
+  identity.shard =
+      Shard{in.at("shard").at(0).get<std::uint64_t>(), in.at("shard").at(1).get<std::uint64_t>()};
+  for (const json& plugin : in.at("plugins"))
+    identity.plugins.push_back(
+        {plugin.at("name").get<std::string>(), plugin.at("version").get<std::string>(),
+         plugin.at("library").get<std::string>(), plugin.at("hash").get<std::string>()});
+  return identity;
+}
+
+std::string describe_plugin(const BenchPlugin& plugin) {
+  return fmt::format("{} {} ({}, hash {})", plugin.name, plugin.version, plugin.library,
+                     plugin.hash);
+}
+
+/// What differs between the plugins a directory's runs used and this bench's, or empty.
+std::string plugin_changes(const std::vector<BenchPlugin>& recorded,
+                           const std::vector<BenchPlugin>& now) {
+  std::string changes;
+  const auto add = [&changes](const std::string& change) {
+    changes += (changes.empty() ? "" : "; ") + change;
+  };
+  for (const BenchPlugin& plugin : now) {
+    const auto old = std::find_if(recorded.begin(), recorded.end(),
+                                  [&](const BenchPlugin& p) { return p.name == plugin.name; });
+    if (old == recorded.end())
+      add("plugin " + plugin.name + " was not used then");
+    else if (!(*old == plugin))
+      add("plugin " + describe_plugin(*old) + " is now " + describe_plugin(plugin));
+  }
+  for (const BenchPlugin& plugin : recorded)
+    if (std::none_of(now.begin(), now.end(),
+                     [&](const BenchPlugin& p) { return p.name == plugin.name; }))
+      add("plugin " + plugin.name + " is no longer used");
+  return changes;
 }
 
 BenchAxes axes_from_manifest(const json& in) {
@@ -97,39 +151,41 @@ void end_last_line(const fs::path& journal) {
 
 }  // namespace
 
-BenchDirectory::BenchDirectory(std::string path, BenchAxes axes, std::string fingerprint,
-                               std::string bench_file)
-    : path_(std::move(path)),
-      axes_(std::move(axes)),
-      fingerprint_(std::move(fingerprint)),
-      bench_file_(std::move(bench_file)) {}
+BenchDirectory::BenchDirectory(std::string path, BenchAxes axes, BenchIdentity identity)
+    : path_(std::move(path)), axes_(std::move(axes)), identity_(std::move(identity)) {}
 
-BenchDirectory BenchDirectory::for_bench(const std::string& path, const BenchPlan& plan) {
-  return for_manifest(path, plan.axes(), plan.fingerprint(),
-                      fs::absolute(plan.spec().path).lexically_normal().string());
-}
-
-BenchDirectory BenchDirectory::for_manifest(const std::string& path, const BenchAxes& axes,
-                                            const std::string& fingerprint,
-                                            const std::string& bench_file) {
+BenchDirectory BenchDirectory::for_bench(const std::string& path, const BenchAxes& axes,
+                                         const BenchIdentity& identity) {
   std::error_code error;
   fs::create_directories(path, error);
   if (error)
     throw BenchError("cannot create the results directory " + path + ": " + error.message());
   const fs::path manifest_path = fs::path(path) / kManifest;
   if (fs::exists(manifest_path)) {
-    const BenchDirectory found = existing(path);
-    if (found.fingerprint() != fingerprint)
+    const BenchIdentity found = existing(path).identity();
+    const std::string start_over = " Use another --out, or delete the directory to start over.";
+    if (found.fingerprint != identity.fingerprint)
       throw BenchError(fmt::format(
           "{} holds the results of another bench (fingerprint {}, this bench is {}): the bench "
-          "file or one of its "
-          "pipelines has changed since. Use another --out, or delete the directory to start over.",
-          path, found.fingerprint(), fingerprint));
+          "file or one of its pipelines has changed since.{}",
+          path, found.fingerprint, identity.fingerprint, start_over));
+    if (found.shard.number != identity.shard.number || found.shard.count != identity.shard.count)
+      throw BenchError(fmt::format(
+          "{} holds shard {}/{} of this bench, and this is shard {}/{}: give the shard it holds "
+          "(--shard {}/{}), or another --out.",
+          path, found.shard.number, found.shard.count, identity.shard.number, identity.shard.count,
+          found.shard.number, found.shard.count));
+    if (const std::string changes = plugin_changes(found.plugins, identity.plugins);
+        !changes.empty())
+      throw BenchError(fmt::format(
+          "{} holds results made with other plugins than this bench would use: {}. Its runs "
+          "would not be comparable with new ones.{}",
+          path, changes, start_over));
   } else {
-    write_text(manifest_path, manifest(axes, fingerprint, bench_file).dump(2) + "\n");
+    write_text(manifest_path, manifest(axes, identity).dump(2) + "\n");
   }
   end_last_line(fs::path(path) / kJournal);
-  BenchDirectory directory(path, axes, fingerprint, bench_file);
+  BenchDirectory directory(path, axes, identity);
   directory.journal_.open(fs::path(path) / kJournal, std::ios::binary | std::ios::app);
   if (!directory.journal_)
     throw BenchError("cannot open " + (fs::path(path) / kJournal).string() + " for writing");
@@ -143,10 +199,10 @@ BenchDirectory BenchDirectory::existing(const std::string& path) {
   try {
     const json in = json::parse(read_text(manifest_path));
     if (in.at("version").get<int>() != kManifestVersion)
-      throw BenchError("manifest version " + in.at("version").dump() + ", this program reads " +
-                       std::to_string(kManifestVersion));
-    return BenchDirectory(path, axes_from_manifest(in), in.at("fingerprint").get<std::string>(),
-                          in.at("bench").get<std::string>());
+      throw BenchError(manifest_path.string() + ": manifest version " + in.at("version").dump() +
+                       ", this program reads version " + std::to_string(kManifestVersion) +
+                       " (the results of an older foresight: rerun the bench into another --out)");
+    return BenchDirectory(path, axes_from_manifest(in), identity_from_manifest(in));
   } catch (const json::exception& error) {
     throw BenchError(manifest_path.string() + " is not a bench manifest: " + error.what());
   }
@@ -154,18 +210,33 @@ BenchDirectory BenchDirectory::existing(const std::string& path) {
 
 std::vector<RunRecord> BenchDirectory::records(std::vector<std::string>* warnings) const {
   std::vector<RunRecord> found;
-  std::ifstream journal(fs::path(path_) / kJournal, std::ios::binary);
+  const std::string journal_path = (fs::path(path_) / kJournal).string();
+  std::ifstream journal(journal_path, std::ios::binary);
+  std::map<std::tuple<std::string, std::string, double, std::string, std::uint64_t>, int>
+      line_of_run;
   std::string line;
   for (int number = 1; std::getline(journal, line); ++number) {
     if (line.empty()) continue;
+    RunRecord record;
     try {
-      found.push_back(record_from_json_line(line));
+      record = record_from_json_line(line);
     } catch (const std::runtime_error& error) {
       if (warnings != nullptr)
         warnings->push_back(
             fmt::format("{}:{}: not a whole run record ({}); that run will be run again",
-                        (fs::path(path_) / kJournal).string(), number, error.what()));
+                        journal_path, number, error.what()));
+      continue;
     }
+    const auto [first, inserted] = line_of_run.emplace(
+        std::make_tuple(record.algorithm, record.motion, record.speed, record.noise, record.seed),
+        number);
+    if (!inserted)
+      throw BenchError(fmt::format(
+          "{}:{}: run {} / {} / {} m/s / {} / seed {} is recorded twice (first on line {}); a "
+          "journal holds each run once: remove one of the two lines",
+          journal_path, number, record.algorithm, record.motion, record.speed, record.noise,
+          record.seed, first->second));
+    found.push_back(std::move(record));
   }
   return found;
 }

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <optional>
 #include <set>
@@ -14,6 +15,8 @@
 #include "bench/bench_error.hpp"
 #include "bench/process_pool.hpp"
 #include "bench/progress.hpp"
+#include "loader/crash_guard.hpp"
+#include "runtime/output_folder.hpp"
 #include "runtime/pipeline.hpp"
 #include "runtime/run_loop.hpp"
 
@@ -39,19 +42,20 @@ RunRecord record_skeleton(const BenchAxes& axes, const BenchRun& run) {
 }
 
 /// Builds each distinct pipeline of the bench once, so that configuration problems surface
-/// before the first run, each under the combination it belongs to.
-void preflight(const BenchPlan& plan, PluginRegistry& registry, const std::string& directory) {
+/// before the first run, each under the combination it belongs to. Its outputs write into a
+/// scratch folder, removed after.
+void preflight(const BenchPlan& plan, PluginRegistry& registry) {
   const BenchAxes& axes = plan.axes();
   std::vector<Diagnostic> problems;
-  const std::string scratch = (fs::path(directory) / "logs" / ".preflight").string();
   for (std::size_t a = 0; a < axes.algorithms.size(); ++a)
     for (std::size_t m = 0; m < axes.motions.size(); ++m)
       for (std::size_t s = 0; s < axes.speeds.size(); ++s)
         for (std::size_t n = 0; n < axes.noises.size(); ++n) {
           const BenchRun run{0, a, m, s, n, axes.first_seed};
           try {
+            const OutputFolder scratch = OutputFolder::scratch();
             RunOptions options;
-            options.output_directory = scratch;
+            options.output_directory = scratch.staging();
             Pipeline pipeline = build_pipeline(plan.pipeline_for(run), registry, options);
             pipeline.cleanup();
           } catch (const ConfigError& error) {
@@ -62,31 +66,97 @@ void preflight(const BenchPlan& plan, PluginRegistry& registry, const std::strin
             problems.insert(problems.end(), error.diagnostics().begin(), error.diagnostics().end());
           }
         }
-  std::error_code ignored;
-  fs::remove_all(scratch, ignored);
   if (!problems.empty()) throw ConfigError(problems);
 }
 
-/// The child's work: one run, as a journal line. Every failure becomes a record.
+/// 64-bit FNV-1a of a file's bytes, as 16 hex digits.
+std::string file_hash(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw BenchError("cannot read the plugin library " + path + " to fingerprint it");
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  std::vector<char> block(1 << 20);
+  while (file) {
+    file.read(block.data(), static_cast<std::streamsize>(block.size()));
+    const auto count = static_cast<std::size_t>(file.gcount());
+    for (std::size_t i = 0; i < count; ++i) {
+      hash ^= static_cast<unsigned char>(block[i]);
+      hash *= 0x100000001b3ULL;
+    }
+  }
+  return fmt::format("{:016x}", hash);
+}
+
+const PluginInstanceSpec* instance_in(const std::vector<PluginInstanceSpec>& instances,
+                                      const std::string& name) {
+  for (const PluginInstanceSpec& instance : instances)
+    if (instance.instance == name) return &instance;
+  return nullptr;
+}
+
+/// The plugin libraries the bench's runs use (the pipelines' sensing, outputs and every agent's
+/// predictor and planner), as `registry` serves them once the preflight has built each pipeline.
+std::vector<BenchPlugin> bench_plugins(const BenchPlan& plan, const PluginRegistry& registry) {
+  std::map<std::string, BenchPlugin> used;
+  const auto note = [&](const PluginInstanceSpec* instance) {
+    if (instance == nullptr || used.count(instance->plugin) != 0) return;
+    const PluginInfo* info = registry.find(instance->plugin);
+    if (info == nullptr) return;  // the preflight has reported it
+    const std::string library = instance->library.empty()
+                                    ? info->library
+                                    : fs::weakly_canonical(instance->library).string();
+    used[instance->plugin] = {instance->plugin, info->version, library, file_hash(library)};
+  };
+  for (std::size_t a = 0; a < plan.axes().algorithms.size(); ++a) {
+    const PipelineSpec pipeline = plan.pipeline_for({0, a, 0, 0, 0, plan.axes().first_seed});
+    note(&pipeline.sensing);
+    for (const PluginInstanceSpec& output : pipeline.outputs) note(&output);
+    for (const AgentSpec& agent : pipeline.agents) {
+      note(instance_in(pipeline.predictors, agent.predictor));
+      note(instance_in(pipeline.planners, agent.planner));
+    }
+  }
+  std::vector<BenchPlugin> plugins;
+  for (auto& [name, plugin] : used) plugins.push_back(std::move(plugin));
+  return plugins;
+}
+
+/// The child's work: one run, as a journal line. Every failure becomes a record; a plugin that
+/// crashes is recorded as crashed, naming the instance and the call (crash_guard.hpp).
 std::string run_one(const BenchPlan& plan, PluginRegistry& registry, const std::string& directory,
                     std::uint64_t index) {
+  install_crash_guard();
   const BenchRun run = bench_run_at(plan.axes(), index);
   RunRecord record = record_skeleton(plan.axes(), run);
   const auto started = std::chrono::steady_clock::now();
+  const auto elapsed = [&started] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
   try {
+    const PipelineSpec spec = plan.pipeline_for(run);
+    std::optional<OutputFolder> folder;
+    if (!spec.outputs.empty()) folder.emplace(plan.output_directory(run, directory));
     RunOptions options;
     options.seed = run.seed;
-    options.output_directory = plan.output_directory(run, directory);
-    Pipeline pipeline = build_pipeline(plan.pipeline_for(run), registry, options);
-    const RunMetrics metrics = run_pipeline(pipeline);
+    options.output_directory = folder ? folder->staging() : plan.output_directory(run, directory);
+    Pipeline pipeline = build_pipeline(spec, registry, options);
+    RunMetrics metrics;
+    try {
+      metrics = run_pipeline(pipeline);
+    } catch (...) {
+      if (folder) folder->publish();  // the run's log up to its failure, in its own folder
+      throw;
+    }
+    if (folder) folder->publish();
     record.outcome = fold_run_metrics(metrics);
-    record.timing = run_timing(
-        metrics, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+    record.timing = run_timing(metrics, elapsed());
+  } catch (const PluginCrash& crash) {
+    record.status = RunStatus::crashed;
+    record.detail = crash.what();
+    record.timing.wall_seconds = elapsed();
   } catch (const std::exception& error) {
     record.status = RunStatus::error;
     record.detail = error.what();
-    record.timing.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    record.timing.wall_seconds = elapsed();
   }
   return to_json_line(record);
 }
@@ -106,8 +176,13 @@ RunRecord record_of(const BenchAxes& axes, const JobResult& result) {
 BenchRunSummary run_bench(const BenchPlan& plan, PluginRegistry& registry,
                           const BenchRunOptions& options) {
   BenchRunSummary summary;
-  BenchDirectory directory = BenchDirectory::for_bench(options.directory, plan);
-  preflight(plan, registry, options.directory);
+  preflight(plan, registry);
+  BenchIdentity identity;
+  identity.fingerprint = plan.fingerprint();
+  identity.bench_file = fs::absolute(plan.spec().path).lexically_normal().string();
+  identity.shard = options.shard;
+  identity.plugins = bench_plugins(plan, registry);
+  BenchDirectory directory = BenchDirectory::for_bench(options.directory, plan.axes(), identity);
   std::set<RunKey> done;
   for (const RunRecord& record : directory.records(&summary.warnings)) done.insert(key_of(record));
   std::vector<std::uint64_t> to_run;
@@ -144,18 +219,72 @@ BenchRunSummary run_bench(const BenchPlan& plan, PluginRegistry& registry,
   return summary;
 }
 
+namespace {
+
+/// Refuses a merge that misses shards of the bench; warns of shards cut short.
+void check_shards(const std::vector<std::string>& inputs, const std::vector<BenchDirectory>& shards,
+                  std::vector<std::string>* warnings) {
+  const std::uint64_t count = shards.front().identity().shard.count;
+  std::set<std::uint64_t> present;
+  for (std::size_t i = 0; i < shards.size(); ++i) {
+    const Shard& shard = shards[i].identity().shard;
+    if (shard.count != count)
+      throw BenchError(fmt::format(
+          "{} holds shard {}/{} and {} shard {}/{}: merge combines the shards of one split",
+          inputs.front(), shards.front().identity().shard.number, count, inputs[i], shard.number,
+          shard.count));
+    present.insert(shard.number);
+  }
+  std::vector<std::string> missing;
+  for (std::uint64_t k = 1; k <= count; ++k)
+    if (present.count(k) == 0) missing.push_back(std::to_string(k));
+  if (!missing.empty()) {
+    std::string list;
+    for (const std::string& k : missing) list += (list.empty() ? "" : ", ") + k;
+    throw BenchError(fmt::format(
+        "shard{} {} of {} {} missing: merge needs every shard of the bench (run the missing "
+        "ones, or pass their directories too)",
+        missing.size() == 1 ? "" : "s", list, count, missing.size() == 1 ? "is" : "are"));
+  }
+  if (warnings == nullptr) return;
+  for (std::size_t i = 0; i < shards.size(); ++i) {
+    const Shard& shard = shards[i].identity().shard;
+    std::uint64_t expected = 0;
+    for (std::uint64_t index = 0; index < shards[i].axes().run_count(); ++index)
+      expected += shard.contains(index) ? 1 : 0;
+    const std::size_t recorded = shards[i].records(nullptr).size();
+    if (recorded < expected)
+      warnings->push_back(fmt::format(
+          "{} (shard {}/{}) holds {} of its {} runs: it was cut short; rerun it with the same "
+          "--out to finish it, then merge again",
+          inputs[i], shard.number, shard.count, recorded, expected));
+  }
+}
+
+}  // namespace
+
 std::uint64_t merge_benches(const std::vector<std::string>& inputs, const std::string& output,
                             std::vector<std::string>* warnings) {
   if (inputs.empty()) throw BenchError("merge needs at least one results directory");
-  const BenchDirectory first = BenchDirectory::existing(inputs.front());
-  std::map<RunKey, RunRecord> merged;
-  for (const std::string& input : inputs) {
-    const BenchDirectory shard = BenchDirectory::existing(input);
+  std::vector<BenchDirectory> shards;
+  for (const std::string& input : inputs) shards.push_back(BenchDirectory::existing(input));
+  const BenchDirectory& first = shards.front();
+  for (std::size_t i = 1; i < shards.size(); ++i) {
+    const BenchDirectory& shard = shards[i];
     if (shard.fingerprint() != first.fingerprint() || !(shard.axes() == first.axes()))
       throw BenchError(
           fmt::format("{} and {} hold different benches (fingerprints {} and {}); merge combines "
                       "shards of one bench",
-                      inputs.front(), input, first.fingerprint(), shard.fingerprint()));
+                      inputs.front(), inputs[i], first.fingerprint(), shard.fingerprint()));
+    if (!(shard.identity().plugins == first.identity().plugins))
+      throw BenchError(fmt::format(
+          "{} and {} were run with different plugin libraries (a plugin rebuilt or changed "
+          "between the shards; bench.json lists each one's): their runs are not comparable",
+          inputs.front(), inputs[i]));
+  }
+  check_shards(inputs, shards, warnings);
+  std::map<RunKey, RunRecord> merged;
+  for (const BenchDirectory& shard : shards) {
     for (RunRecord& record : shard.records(warnings)) {
       const auto [it, inserted] = merged.emplace(key_of(record), record);
       // Timings differ between machines; the deterministic part must not.
@@ -169,8 +298,9 @@ std::uint64_t merge_benches(const std::vector<std::string>& inputs, const std::s
   }
   if (fs::exists(fs::path(output) / "journal.jsonl"))
     throw BenchError(output + " already holds a journal; merge writes into a new directory");
-  BenchDirectory out =
-      BenchDirectory::for_manifest(output, first.axes(), first.fingerprint(), first.bench_file());
+  BenchIdentity identity = first.identity();
+  identity.shard = Shard{};
+  BenchDirectory out = BenchDirectory::for_bench(output, first.axes(), identity);
   std::vector<RunRecord> records;
   for (const auto& [key, record] : merged) {
     out.append(record);

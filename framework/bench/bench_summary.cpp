@@ -105,8 +105,8 @@ PairComparison compare(const std::string& a, const std::string& b, std::string s
   return comparison;
 }
 
-std::string percent(double rate) {
-  return std::isnan(rate) ? "-" : fmt::format("{:.0f}", 100.0 * rate);
+std::string percent(double rate, int decimals = 0) {
+  return std::isnan(rate) ? "-" : fmt::format("{:.{}f}", 100.0 * rate, decimals);
 }
 std::string fixed(double value, int decimals = 2) {
   if (std::isnan(value)) return "-";
@@ -286,7 +286,7 @@ std::string totals_section(const BenchSummary& summary) {
       "|\n|---|---:|---:|---:|---:|\n";
   for (const AlgorithmTotal& t : summary.totals)
     out += fmt::format("| {} | {} | {} | {} | {} |\n", t.algorithm, t.runs, t.successes,
-                       percent(t.success_rate), fixed(t.navigation_duration));
+                       percent(t.success_rate, 1), fixed(t.navigation_duration));
   return out;
 }
 

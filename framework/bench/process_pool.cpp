@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,6 +24,7 @@ using Clock = std::chrono::steady_clock;
 constexpr std::size_t kStderrTail = 4000;  ///< bytes of a crashed job's stderr kept in its detail
 constexpr int kPollMilliseconds = 50;
 constexpr int kUncaughtExceptionExit = 70;
+constexpr int kOrphanExit = 71;
 
 [[noreturn]] void throw_errno(const char* what) {
   throw std::system_error(errno, std::generic_category(), what);
@@ -39,11 +41,15 @@ void write_all(int fd, const std::string& text) {
 }
 
 /// The child's side: run the job, send its result, leave without running the parent's exit
-/// handlers (they belong to the parent's state).
+/// handlers (they belong to the parent's state). It dies with its parent: a bench killed with
+/// SIGKILL leaves no run behind (the parent may have died before prctl, hence the check after).
 [[noreturn]] void run_child(std::uint64_t job,
                             const std::function<std::string(std::uint64_t)>& work, int result_fd,
-                            int stderr_fd) {
+                            int stderr_fd, pid_t parent) {
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(kOrphanExit);
   ::signal(SIGINT, SIG_IGN);
+  ::signal(SIGTERM, SIG_DFL);
   ::dup2(stderr_fd, STDERR_FILENO);
   ::close(stderr_fd);
   int code = 0;
@@ -100,6 +106,7 @@ Child start_child(std::uint64_t job, const std::function<std::string(std::uint64
   std::cout.flush();
   std::cerr.flush();
   std::fflush(nullptr);
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     for (int fd : {result_pipe[0], result_pipe[1], stderr_pipe[0], stderr_pipe[1]}) ::close(fd);
@@ -108,7 +115,7 @@ Child start_child(std::uint64_t job, const std::function<std::string(std::uint64
   if (pid == 0) {
     ::close(result_pipe[0]);
     ::close(stderr_pipe[0]);
-    run_child(job, work, result_pipe[1], stderr_pipe[1]);
+    run_child(job, work, result_pipe[1], stderr_pipe[1], parent);
   }
   ::close(result_pipe[1]);
   ::close(stderr_pipe[1]);

@@ -9,7 +9,8 @@
 //   overran:  it ran longer than time_limit seconds of wall time and was killed (SIGKILL).
 // When *stop becomes true (the bench sets it on Ctrl-C), no new job starts, the running ones are
 // killed and not reported, and run() returns false. Children ignore SIGINT: the terminal sends it
-// to the whole process group, and the parent decides what stops.
+// to the whole process group, and the parent decides what stops. Children die with the parent
+// (PR_SET_PDEATHSIG): a bench killed with SIGKILL leaves no run going on alone.
 //
 // POSIX only (fork, pipe, poll, waitpid). The caller must not be running other threads when it
 // calls run(): a forked child holds only the forking thread.

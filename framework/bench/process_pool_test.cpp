@@ -2,8 +2,12 @@
 
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <fstream>
 #include <map>
 #include <stdexcept>
 #include <thread>
@@ -70,6 +74,51 @@ TEST(ProcessPool, StoppingKillsTheRunningJobsAndReportsNoneOfThem) {
   EXPECT_FALSE(finished);
   ASSERT_EQ(results.size(), 1U);
   EXPECT_EQ(results.begin()->first, 0U);  // the hanging jobs were killed, not waited for
+}
+
+/// Whether process `pid` is still there (a zombie, dead but not yet reaped, counts as gone).
+bool is_running(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text;
+  if (!std::getline(stat, text)) return false;
+  const std::size_t after_name = text.rfind(')');
+  return after_name != std::string::npos && after_name + 2 < text.size() &&
+         text[after_name + 2] != 'Z' && text[after_name + 2] != 'X';
+}
+
+TEST(ProcessPool, AJobDiesWithItsParentKilledBySigkill) {
+  int pipe_fds[2];
+  ASSERT_EQ(::pipe(pipe_fds), 0);
+  const pid_t parent = ::fork();
+  ASSERT_GE(parent, 0);
+  if (parent == 0) {  // a bench parent whose one job reports its pid, then hangs
+    ::close(pipe_fds[0]);
+    ProcessPoolOptions options;
+    options.time_limit = 100.0;
+    run_in_processes(
+        {0},
+        [&](std::uint64_t) -> std::string {
+          const pid_t job = ::getpid();
+          (void)!::write(pipe_fds[1], &job, sizeof job);
+          for (;;) ::pause();
+        },
+        [](const JobResult&) {}, options);
+    ::_exit(0);
+  }
+  ::close(pipe_fds[1]);
+  pid_t job = 0;
+  ASSERT_EQ(::read(pipe_fds[0], &job, sizeof job), static_cast<ssize_t>(sizeof job));
+  ::close(pipe_fds[0]);
+  ASSERT_TRUE(is_running(job));
+  ::kill(parent, SIGKILL);
+  ::waitpid(parent, nullptr, 0);
+  bool gone = false;  // the kernel delivers the job's SIGKILL as its parent exits
+  for (int i = 0; i < 500 && !gone; ++i) {
+    gone = !is_running(job);
+    if (!gone) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_TRUE(gone) << "job " << job << " outlived its parent";
+  if (!gone) ::kill(job, SIGKILL);
 }
 
 TEST(ProcessPool, BadOptionsAreRefused) {

@@ -6,11 +6,15 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
 #include <boost/filesystem.hpp>
+#include <cctype>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <thread>
 
@@ -23,14 +27,28 @@
 #include "config/pipeline_spec.hpp"
 #include "foresight/version.hpp"
 #include "loader/boundary.hpp"
+#include "loader/crash_guard.hpp"
 #include "loader/plugin_registry.hpp"
+#include "runtime/output_folder.hpp"
 #include "runtime/pipeline.hpp"
 #include "runtime/run_loop.hpp"
 
 namespace foresight {
 namespace {
 
-/// Exit codes, documented in docs/architecture.md.
+/// Exit codes, documented in docs/architecture.md and README.md (the same words as here).
+constexpr const char* kExitCodes =
+    "Exit codes: 0 success (also a run whose agents collide or miss their goals, or whose\n"
+    "planner never commits: the report and a warning say so; a bench some of whose runs crashed);\n"
+    "1 internal error; 2 usage error (the command line); 3 configuration error (the pipeline or\n"
+    "bench file, plugin parameters, an unknown or unloadable plugin, a plugin refusing its\n"
+    "configuration, an output folder that cannot be made, a results folder that holds another\n"
+    "bench or another shard, shards missing from a merge); 4 the run failed (a plugin failed or\n"
+    "crashed while running, or the simulated world failed: the run's outputs up to then are kept\n"
+    "and say so); 130 stopped by Ctrl-C or SIGTERM (a run keeps its outputs up to then, a bench\n"
+    "its finished runs). Plugins are searched in the pipeline's plugin_paths, then\n"
+    "FORESIGHT_PLUGIN_PATH (colon-separated), then the install location.";
+
 enum ExitCode : int {
   kSuccess = 0,
   kInternalError = 1,
@@ -41,13 +59,20 @@ enum ExitCode : int {
 };
 
 std::atomic<bool> g_stop_requested{false};
+std::atomic<int> g_stop_signal{0};
 
-extern "C" void request_stop(int) { g_stop_requested.store(true); }
+extern "C" void request_stop(int signal) {
+  g_stop_signal.store(signal);
+  g_stop_requested.store(true);
+}
 
-/// Ctrl-C (and SIGTERM, as a batch scheduler sends) stops a bench cleanly instead of killing it.
+/// Ctrl-C (and SIGTERM, as a batch scheduler sends) stops a run or a bench cleanly instead of
+/// killing it: a run keeps its log up to then, a bench its finished runs. A second one kills at
+/// once (SA_RESETHAND).
 void stop_on_interrupt() {
   struct sigaction action {};
   action.sa_handler = request_stop;
+  action.sa_flags = SA_RESETHAND;
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
@@ -59,6 +84,42 @@ std::string default_output_directory(const std::string& config_path, std::uint64
       .string();
 }
 
+/// The exit code and the message for the exception in flight, once a run has started.
+int report_run_failure() {
+  try {
+    throw;
+  } catch (const RunInterrupted& error) {
+    std::cerr << "foresight: the run was " << error.what() << "\n";
+    return kInterrupted;
+  } catch (const PluginCrash& error) {
+    std::cerr << "foresight: the run failed: " << error.what() << "\n";
+    return kRunFailed;
+  } catch (const PluginError& error) {
+    std::cerr << "foresight: the run failed: " << error.what() << "\n";
+    return kRunFailed;
+  } catch (const RunError& error) {
+    std::cerr << "foresight: the run failed: " << error.what() << "\n";
+    return kRunFailed;
+  } catch (const std::exception& error) {
+    std::cerr << "foresight: internal error: " << error.what() << "\n";
+    return kInternalError;
+  }
+}
+
+/// A warning for every agent none of whose replans was committed: its planner never gave a plan
+/// the host accepts, which the metrics alone (FAILURE, a count) do not say.
+void warn_about_planners(const PipelineSpec& spec, const std::vector<ReplanTally>& tallies) {
+  for (std::size_t i = 0; i < tallies.size() && i < spec.agents.size(); ++i) {
+    const ReplanTally& tally = tallies[i];
+    if (tally.replans == 0 || tally.not_committed < tally.replans) continue;
+    std::cerr << fmt::format(
+        "warning: none of the {} replans of {} was committed (planner '{}'): {}{}\n", tally.replans,
+        spec.agents[i].name, spec.agents[i].planner,
+        tally.reasons.empty() ? "" : tally.reasons.front().example,
+        tally.reasons.size() > 1 || tally.other > 0 ? " (and other reasons, listed above)" : "");
+  }
+}
+
 int run_command(const std::string& config_path, const std::optional<std::uint64_t>& seed,
                 std::string output_directory, bool quiet) {
   const PipelineSpec spec = load_pipeline(config_path);
@@ -66,14 +127,35 @@ int run_command(const std::string& config_path, const std::optional<std::uint64_
   registry.scan(plugin_search_path(spec.plugin_paths));
   RunOptions options;
   options.seed = seed;
-  options.output_directory = output_directory.empty()
-                                 ? default_output_directory(config_path, seed.value_or(spec.seed))
-                                 : output_directory;
+  const std::string folder_path =
+      output_directory.empty() ? default_output_directory(config_path, seed.value_or(spec.seed))
+                               : output_directory;
+  std::optional<OutputFolder> folder;
+  if (!spec.outputs.empty()) folder.emplace(folder_path);
+  options.output_directory = folder ? folder->staging() : folder_path;
   Pipeline pipeline = build_pipeline(spec, registry, options);
-  const RunMetrics metrics = run_pipeline(pipeline);
-  if (!quiet) std::cout << format_run_report(metrics, config_path);
-  if (!quiet && !spec.outputs.empty())
-    std::cout << "  outputs written to " << options.output_directory << "\n";
+  std::vector<ReplanTally> tallies;
+  RunControls controls;
+  controls.stop_signal = &g_stop_signal;
+  controls.tallies = &tallies;
+  stop_on_interrupt();
+  RunMetrics metrics;
+  try {
+    metrics = run_pipeline(pipeline, controls);
+  } catch (...) {
+    const int code = report_run_failure();
+    if (folder) {
+      folder->publish();
+      std::cerr << "  the run's outputs up to then are in " << folder_path << "\n";
+    }
+    if (!quiet) std::cerr << format_replan_problems(spec, tallies);
+    return code;
+  }
+  if (folder) folder->publish();
+  if (!quiet)
+    std::cout << format_run_report(metrics, config_path) << format_replan_problems(spec, tallies);
+  if (!quiet && folder) std::cout << "  outputs written to " << folder_path << "\n";
+  warn_about_planners(spec, tallies);
   return kSuccess;
 }
 
@@ -81,10 +163,17 @@ int validate_command(const std::string& config_path) {
   const PipelineSpec spec = load_pipeline(config_path);
   PluginRegistry registry;
   registry.scan(plugin_search_path(spec.plugin_paths));
+  // Configuring the outputs must not create the run's folder: they get a scratch one.
+  OutputFolder scratch = OutputFolder::scratch();
   RunOptions options;
-  options.output_directory = default_output_directory(config_path, spec.seed);
+  options.output_directory = scratch.staging();
   Pipeline pipeline = build_pipeline(spec, registry, options);
   pipeline.cleanup();
+  if (!spec.outputs.empty()) {
+    const std::string folder = default_output_directory(config_path, spec.seed);
+    if (const std::string problem = output_folder_problem(folder); !problem.empty())
+      throw OutputFolderError("the run's output folder: " + problem);
+  }
   std::cout << config_path << ": valid (" << spec.agents.size() << " agent"
             << (spec.agents.size() == 1 ? "" : "s") << ", sensing " << spec.sensing.plugin << ", "
             << spec.outputs.size() << " output" << (spec.outputs.size() == 1 ? "" : "s") << ")\n";
@@ -137,18 +226,53 @@ int plugins_command(const std::vector<std::string>& directories, const std::stri
   return kSuccess;
 }
 
-/// --shard: "k/N", or "slurm" for the task of a Slurm job array (its task id among the array's).
-Shard shard_from_option(const std::string& text) {
-  if (text != "slurm") return parse_shard(text);
-  const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
-  const char* first = std::getenv("SLURM_ARRAY_TASK_MIN");
-  const char* count = std::getenv("SLURM_ARRAY_TASK_COUNT");
-  if (id == nullptr || first == nullptr || count == nullptr)
+/// A Slurm array variable as a whole number; throws std::invalid_argument naming it.
+std::optional<long long> slurm_number(const char* name) {
+  const char* text = std::getenv(name);
+  if (text == nullptr) return std::nullopt;
+  try {
+    std::size_t used = 0;
+    const long long value = std::stoll(text, &used);
+    if (used == std::strlen(text) && value >= 0) return value;
+  } catch (const std::logic_error&) {
+  }
+  throw std::invalid_argument(fmt::format(
+      "--shard slurm: {} is \"{}\", not a task index (a whole number >= 0)", name, text));
+}
+
+/// The shard of this Slurm array task: its position in the array (the array must be one range,
+/// with or without a step: --array=1-8, 0-15, 1-7:2), of as many shards as the array has tasks.
+Shard slurm_shard() {
+  const auto id = slurm_number("SLURM_ARRAY_TASK_ID");
+  const auto first = slurm_number("SLURM_ARRAY_TASK_MIN");
+  const auto last = slurm_number("SLURM_ARRAY_TASK_MAX");
+  const auto count = slurm_number("SLURM_ARRAY_TASK_COUNT");
+  const long long step = slurm_number("SLURM_ARRAY_TASK_STEP").value_or(1);
+  if (!id || !first || !last || !count)
     throw std::invalid_argument(
-        "--shard slurm needs SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_MIN and SLURM_ARRAY_TASK_COUNT "
-        "(run it inside a "
-        "Slurm job array, sbatch --array=1-N)");
-  return parse_shard(std::to_string(std::stoll(id) - std::stoll(first) + 1) + "/" + count);
+        "--shard slurm needs SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_MIN, SLURM_ARRAY_TASK_MAX and "
+        "SLURM_ARRAY_TASK_COUNT (run it inside a Slurm job array, sbatch --array=1-N)");
+  const std::string array =
+      fmt::format("(SLURM_ARRAY_TASK_MIN {}, _MAX {}, _STEP {}, _COUNT {}, this task {})", *first,
+                  *last, step, *count, *id);
+  if (*count == 1 && *id > 1)
+    throw std::invalid_argument(fmt::format(
+        "--shard slurm: this Slurm array is the one task {} {}, which would be shard 1/1, the "
+        "whole bench. To rerun one task of an N-task array, give its shard: --shard {}/N",
+        *id, array, *id));
+  if (step < 1 || *last < *first || (*last - *first) % step != 0 ||
+      (*last - *first) / step + 1 != *count || *id < *first || (*id - *first) % step != 0)
+    throw std::invalid_argument(fmt::format(
+        "--shard slurm: this Slurm array is not one range of task ids {}; submit --array=A-B or "
+        "A-B:S, or give each task its shard with --shard k/N",
+        array));
+  return Shard{static_cast<std::uint64_t>((*id - *first) / step + 1),
+               static_cast<std::uint64_t>(*count)};
+}
+
+/// --shard: "k/N", or "slurm" for the task of a Slurm job array.
+Shard shard_from_option(const std::string& text) {
+  return text == "slurm" ? slurm_shard() : parse_shard(text);
 }
 
 std::string default_bench_directory(const std::string& bench_path, const Shard& shard) {
@@ -167,7 +291,9 @@ void print_bench_totals(const BenchDirectory& directory) {
                              total.runs, total.successes, 100.0 * total.success_rate,
                              total.navigation_duration);
   for (const PairComparison& pair : summary.pairs)
-    if (pair.scope == "all")
+    if (pair.scope == "all" && pair.paired_seeds == 0)
+      std::cout << fmt::format("{} vs {}: no seed has runs of both yet\n", pair.a, pair.b);
+    else if (pair.scope == "all")
       std::cout << fmt::format(
           "{} vs {}: {:+.1f} points of success on {} paired seeds (McNemar p = {:.3g}), navigation "
           "time {:+.1f}%\n",
@@ -180,8 +306,7 @@ int bench_command(const std::string& bench_path, int jobs, std::string directory
   Shard shard;
   try {
     if (!shard_text.empty()) shard = shard_from_option(shard_text);
-  } catch (
-      const std::logic_error& error) {  // invalid_argument, and out_of_range from the Slurm numbers
+  } catch (const std::invalid_argument& error) {
     std::cerr << "foresight: " << error.what() << "\n";
     return kUsageError;
   }
@@ -222,6 +347,32 @@ int bench_command(const std::string& bench_path, int jobs, std::string directory
   return summary.interrupted ? kInterrupted : kSuccess;
 }
 
+/// --seed as the file's `seed` takes it: a whole number in [0, 2^63 - 1], nothing else.
+CLI::Validator seed_validator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const bool digits =
+            !text.empty() && text.size() <= 19 && std::all_of(text.begin(), text.end(), [](char c) {
+              return std::isdigit(static_cast<unsigned char>(c)) != 0;
+            });
+        if (digits && std::stoull(text) <= static_cast<unsigned long long>(INT64_MAX)) return {};
+        return "takes a whole number in [0, 2^63 - 1], as the pipeline file's `seed` does; got \"" +
+               text + "\"";
+      },
+      "SEED", "seed");
+}
+
+/// --jobs: how many runs at once.
+CLI::Validator jobs_validator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        int jobs = 0;
+        if (CLI::detail::lexical_cast(text, jobs) && jobs >= 1 && jobs <= 1024) return {};
+        return "takes the number of runs at once, 1 to 1024; got \"" + text + "\"";
+      },
+      "N", "jobs");
+}
+
 int merge_command(const std::vector<std::string>& inputs, std::string output) {
   if (output.empty())
     output = (boost::filesystem::path(inputs.front()).parent_path() / "merged").string();
@@ -258,6 +409,12 @@ int reporting_failures(Command&& command) {
   } catch (const BenchError& error) {
     std::cerr << "foresight: " << error.what() << "\n";
     return kConfigurationError;
+  } catch (const OutputFolderError& error) {
+    std::cerr << "foresight: " << error.what() << "\n";
+    return kConfigurationError;
+  } catch (const PluginCrash& error) {
+    std::cerr << "foresight: " << error.what() << "\n";
+    return kRunFailed;
   } catch (const std::exception& error) {
     std::cerr << "foresight: internal error: " << error.what() << "\n";
     return kInternalError;
@@ -269,6 +426,7 @@ int reporting_failures(Command&& command) {
 
 int main(int argc, char** argv) {
   using namespace foresight;
+  install_crash_guard();
   spdlog::set_default_logger(spdlog::stderr_color_mt("foresight"));
   spdlog::set_pattern("[%l] %v");
 
@@ -278,26 +436,18 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("foresight ") + kVersion + " (plugin ABI " +
                                         std::to_string(kAbiVersion) + ")");
   app.require_subcommand(1);
-  app.footer(
-      "Exit codes: 0 success; 1 internal error; 2 usage error; 3 configuration error (pipeline or "
-      "bench file,\n"
-      "plugin parameters, unknown or unloadable plugin, a plugin refusing its configuration, a "
-      "results\n"
-      "directory that holds another bench); 4 the run failed (a plugin failed while running); 130 "
-      "a bench\n"
-      "stopped by Ctrl-C (its finished runs are kept). Plugins are searched in the pipeline's "
-      "plugin_paths, then\n"
-      "FORESIGHT_PLUGIN_PATH (colon-separated), then the install location.");
+  app.footer(kExitCodes);
 
   std::string config_path;
-  std::optional<std::uint64_t> seed;
+  std::string seed_text;
   std::string output_directory;
   bool quiet = false;
   auto* run = app.add_subcommand("run", "Run a pipeline once and print its metrics.");
   run->add_option("config", config_path, "The pipeline YAML file.")
       ->required()
       ->check(CLI::ExistingFile);
-  run->add_option("--seed", seed, "Run seed (overrides the file's `seed`).");
+  run->add_option("--seed", seed_text, "Run seed (overrides the file's `seed`): 0 to 2^63 - 1.")
+      ->check(seed_validator());
   run->add_option("--out", output_directory,
                   "Directory for the outputs (default out/<config>/seed-<N>).");
   run->add_flag("--quiet", quiet, "Do not print the report.");
@@ -324,8 +474,8 @@ int main(int argc, char** argv) {
                                    "noise x seeds) into a results directory.");
   bench->add_option("bench", bench_path, "The bench YAML file (configs/bench/*.yaml).")
       ->check(CLI::ExistingFile);
-  bench->add_option("--jobs,-j", jobs, "Runs at once (default: every core).")
-      ->check(CLI::PositiveNumber);
+  bench->add_option("--jobs,-j", jobs, "Runs at once, 1 to 1024 (default: every core).")
+      ->check(jobs_validator());
   bench->add_option("--out", bench_directory,
                     "Results directory (default out/bench/<bench>, or "
                     "out/bench/<bench>/shard-k-of-N). Rerunning into "
@@ -351,9 +501,12 @@ int main(int argc, char** argv) {
     const int code = app.exit(error);
     return code == 0 ? kSuccess : kUsageError;
   }
-  if (*run)
+  if (*run) {
+    const std::optional<std::uint64_t> seed =
+        seed_text.empty() ? std::nullopt : std::optional<std::uint64_t>(std::stoull(seed_text));
     return reporting_failures(
         [&] { return run_command(config_path, seed, output_directory, quiet); });
+  }
   if (*validate) return reporting_failures([&] { return validate_command(config_path); });
   if (*merge) return reporting_failures([&] { return merge_command(merge_inputs, merge_output); });
   if (*bench)

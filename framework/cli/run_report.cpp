@@ -54,4 +54,21 @@ std::string format_run_report(const RunMetrics& metrics, const std::string& conf
   return out;
 }
 
+std::string format_replan_problems(const PipelineSpec& spec,
+                                   const std::vector<ReplanTally>& tallies) {
+  std::string out;
+  for (std::size_t i = 0; i < tallies.size() && i < spec.agents.size(); ++i) {
+    const ReplanTally& tally = tallies[i];
+    if (tally.not_committed == 0) continue;
+    out += fmt::format("  replans of {} not committed: {} of {}\n", spec.agents[i].name,
+                       tally.not_committed, tally.replans);
+    for (const ReplanTally::Reason& reason : tally.reasons)
+      out += fmt::format("    {} x {}\n", reason.count, reason.example);
+    if (tally.other > 0)
+      out += fmt::format("    {} x for other reasons (the run log's plan records have each)\n",
+                         tally.other);
+  }
+  return out;
+}
+
 }  // namespace foresight

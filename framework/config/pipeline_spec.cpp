@@ -56,11 +56,13 @@ ClockSpec read_clock(Diagnostics& diagnostics, const Field& field) {
 }
 
 PlanningSpec read_planning(Diagnostics& diagnostics, const Field& field) {
-  MapReader mapping(diagnostics, field, {"latency", "fixed_latency", "budget", "replan_phase"});
+  MapReader mapping(diagnostics, field,
+                    {"latency", "fixed_latency", "budget", "budget_in_sim", "replan_phase"});
   PlanningSpec planning;
   mapping.read_choice("latency", {"fixed", "measured"}, planning.latency);
   mapping.read("fixed_latency", real_rule("s").at_least(0.0), planning.fixed_latency);
   mapping.read("budget", real_rule("s").greater_than(0.0), planning.budget);
+  mapping.read_choice("budget_in_sim", {"false", "true"}, planning.budget_in_sim);
   mapping.read_choice("replan_phase", {"aligned", "staggered"}, planning.replan_phase);
   return planning;
 }

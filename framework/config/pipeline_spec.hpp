@@ -52,6 +52,9 @@ struct PlanningSpec {
   Latency latency = Latency::fixed;
   double fixed_latency = 0.05;  ///< s charged per replan in fixed mode
   double budget = 0.5;          ///< s of wall time given to plan() as its deadline
+  /// Whether `budget` applies to a run on the simulated clock with fixed latency too; by default
+  /// plan() gets no wall-clock deadline there, so the run's result does not depend on the machine.
+  bool budget_in_sim = false;
   Phase replan_phase = Phase::aligned;
 };
 

@@ -235,6 +235,10 @@ void MapReader::read_existing_file(const std::string& key, const std::string& di
   if (written.empty()) return;
   const std::string path = resolve_path(directory, written);
   std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    diagnostics_.add(field(key).where, path + " is a directory; name a file (in it)");
+    return;
+  }
   if (!std::filesystem::is_regular_file(path, error)) {
     diagnostics_.add(field(key).where, "no such file: " + path +
                                            " (a relative path is taken from the directory of " +

@@ -9,10 +9,12 @@
 #include <cctype>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <sstream>
 
 #include "foresight/manifest.hpp"
 #include "loader/boundary.hpp"
+#include "loader/plugin_probe.hpp"
 
 #ifndef FORESIGHT_PLUGIN_INSTALL_SUBDIR
 #error "FORESIGHT_PLUGIN_INSTALL_SUBDIR must be defined by the build"
@@ -125,6 +127,10 @@ std::string entries_problem(const Manifest& manifest) {
 std::shared_ptr<LoadedLibrary> open_library(const std::string& path) {
   boost::system::error_code error;
   if (!fs::exists(path, error)) throw LoadError("plugin library " + path + ": no such file");
+  if (fs::is_directory(path, error))
+    throw LoadError("plugin library " + path +
+                    ": is a directory; name the library file in it (lib<name>.so), or list the "
+                    "directory in plugin_paths");
   if (!fs::is_regular_file(path, error))
     throw LoadError("plugin library " + path + ": not a regular file");
   dlerror();
@@ -179,19 +185,61 @@ std::string canonical_or_self(const std::string& path) {
   return error ? path : canonical.string();
 }
 
+/// `directory` without "." and ".." steps or a trailing separator, as "searched:" lists it.
+std::string spelled_plainly(const std::string& directory) {
+  std::filesystem::path normal = std::filesystem::path(directory).lexically_normal();
+  if (!normal.has_filename() && normal.has_parent_path() && normal != normal.root_path())
+    normal = normal.parent_path();
+  return normal.string();
+}
+
+/// Whether two spellings name one directory (the same path, or one reached through a link).
+bool same_directory(const std::string& a, const std::string& b) {
+  if (spelled_plainly(a) == spelled_plainly(b)) return true;
+  std::error_code error_a;
+  std::error_code error_b;
+  const auto canonical_a = std::filesystem::canonical(a, error_a);
+  const auto canonical_b = std::filesystem::canonical(b, error_b);
+  return !error_a && !error_b && canonical_a == canonical_b;
+}
+
 }  // namespace
 
 PluginRegistry::PluginRegistry() = default;
 PluginRegistry::~PluginRegistry() = default;
 
 void PluginRegistry::scan(const std::vector<std::string>& directories) {
-  for (const std::string& directory : directories) {
-    searched_.push_back(directory);
-    std::vector<std::string> names_in_directory;
+  std::vector<std::string> unique;
+  for (const std::string& directory : directories)
+    if (std::none_of(searched_.begin(), searched_.end(),
+                     [&](const std::string& known) { return same_directory(known, directory); })) {
+      searched_.push_back(spelled_plainly(directory));
+      unique.push_back(searched_.back());
+    }
+  std::vector<std::vector<std::string>> libraries;
+  std::vector<std::string> to_probe;
+  for (const std::string& directory : unique) {
+    libraries.emplace_back();
     for (const std::string& path : libraries_in(directory)) {
       if (is_loaded(path)) continue;
+      libraries.back().push_back(canonical_or_self(path));
+      to_probe.push_back(libraries.back().back());
+    }
+  }
+  // One child process opens them all first: a library that kills its process when opened is a
+  // problem here, not the end of this program (plugin_probe.hpp).
+  const std::vector<std::string> verdicts = probe_libraries(to_probe);
+  std::size_t next = 0;
+  for (const std::vector<std::string>& in_directory : libraries) {
+    std::vector<std::string> names_in_directory;
+    for (const std::string& path : in_directory) {
+      const std::string& verdict = verdicts[next++];
+      if (!verdict.empty()) {
+        problems_.push_back({path, "plugin library " + path + ": " + verdict + "; it is skipped"});
+        continue;
+      }
       try {
-        add_library(open_library(canonical_or_self(path)), false, &names_in_directory);
+        add_library(open_library(path), false, &names_in_directory);
       } catch (const LoadError& error) {
         problems_.push_back({path, error.what()});
       }
@@ -199,31 +247,44 @@ void PluginRegistry::scan(const std::vector<std::string>& directories) {
   }
 }
 
-void PluginRegistry::load_library(const std::string& path) {
-  if (is_loaded(path)) return;
-  add_library(open_library(canonical_or_self(path)), true, nullptr);
+std::vector<PluginInfo> PluginRegistry::load_library(const std::string& path) {
+  const std::string canonical = canonical_or_self(path);
+  std::shared_ptr<LoadedLibrary> library = loaded(canonical);
+  if (!library) {
+    boost::system::error_code error;
+    if (fs::is_regular_file(canonical, error)) {
+      const std::string verdict = probe_libraries({canonical}).front();
+      if (!verdict.empty()) throw LoadError("plugin library " + path + ": " + verdict);
+    }
+    library = open_library(canonical);
+  }
+  add_library(library, true, nullptr);
+  std::vector<PluginInfo> offered;
+  const Manifest& manifest = library->manifest();
+  for (std::uint32_t i = 0; i < manifest.entry_count; ++i) offered.push_back(info_of(*library, i));
+  return offered;
+}
+
+std::shared_ptr<LoadedLibrary> PluginRegistry::loaded(const std::string& canonical) const {
+  for (const std::shared_ptr<LoadedLibrary>& library : libraries_)
+    if (library->path() == canonical) return library;
+  return nullptr;
 }
 
 bool PluginRegistry::is_loaded(const std::string& path) const {
-  const std::string canonical = canonical_or_self(path);
-  return std::any_of(entries_.begin(), entries_.end(),
-                     [&](const Entry& e) { return e.library->path() == canonical; }) ||
-         std::find(shadowed_libraries_.begin(), shadowed_libraries_.end(), canonical) !=
-             shadowed_libraries_.end();
+  return loaded(canonical_or_self(path)) != nullptr;
 }
 
 void PluginRegistry::add_library(const std::shared_ptr<LoadedLibrary>& library,
                                  bool shadow_existing,
                                  std::vector<std::string>* names_in_directory) {
+  if (!loaded(library->path())) libraries_.push_back(library);
   const Manifest& manifest = library->manifest();
-  bool used = false;
   for (std::uint32_t i = 0; i < manifest.entry_count; ++i) {
-    const PluginEntry& plugin = manifest.entries[i];
-    PluginInfo info{plugin.kind,     plugin.name,
-                    plugin.version,  plugin.description,
-                    library->path(), manifest.build.build_type ? manifest.build.build_type : ""};
+    const PluginInfo info = info_of(*library, i);
     auto existing = std::find_if(entries_.begin(), entries_.end(),
                                  [&](const Entry& e) { return e.info.name == info.name; });
+    if (existing != entries_.end() && existing->library == library) continue;
     const bool same_directory = names_in_directory != nullptr &&
                                 std::find(names_in_directory->begin(), names_in_directory->end(),
                                           info.name) != names_in_directory->end();
@@ -245,14 +306,20 @@ void PluginRegistry::add_library(const std::shared_ptr<LoadedLibrary>& library,
     }
     if (names_in_directory != nullptr) names_in_directory->push_back(info.name);
     entries_.push_back({info, library, i, {}});
-    used = true;
   }
-  if (!used) shadowed_libraries_.push_back(library->path());
   plugins_.clear();
   for (const Entry& entry : entries_) plugins_.push_back(entry.info);
   std::sort(plugins_.begin(), plugins_.end(), [](const PluginInfo& a, const PluginInfo& b) {
     return std::make_pair(a.kind, a.name) < std::make_pair(b.kind, b.name);
   });
+}
+
+PluginInfo PluginRegistry::info_of(const LoadedLibrary& library, std::uint32_t index) {
+  const Manifest& manifest = library.manifest();
+  const PluginEntry& plugin = manifest.entries[index];
+  return {plugin.kind,    plugin.name,
+          plugin.version, plugin.description,
+          library.path(), manifest.build.build_type ? manifest.build.build_type : ""};
 }
 
 const PluginInfo* PluginRegistry::find(const std::string& name) const {

@@ -13,6 +13,7 @@
 // name later. Two libraries in one directory offering one name is an error for that name.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -57,12 +58,15 @@ class PluginRegistry {
   PluginRegistry(const PluginRegistry&) = delete;
   PluginRegistry& operator=(const PluginRegistry&) = delete;
 
-  /// Loads every *.so in each directory, in order. A library that fails is recorded in problems()
-  /// and does not stop the scan; a directory that does not exist is skipped.
+  /// Loads every *.so in each directory, in order (a directory listed twice is searched once). A
+  /// library that fails, or whose opening kills the probe's child process (plugin_probe.hpp), is
+  /// recorded in problems() and does not stop the scan; a directory that does not exist is
+  /// skipped.
   void scan(const std::vector<std::string>& directories);
 
-  /// Loads one library explicitly; throws LoadError. Its plugins shadow all scanned ones.
-  void load_library(const std::string& path);
+  /// Loads one library explicitly (or takes it again if loaded) and returns the plugins it
+  /// offers; throws LoadError. Its plugins shadow all others of the same names.
+  std::vector<PluginInfo> load_library(const std::string& path);
 
   const std::vector<PluginInfo>& plugins() const { return plugins_; }
   const std::vector<LoadProblem>& problems() const { return problems_; }
@@ -84,7 +88,9 @@ class PluginRegistry {
  private:
   void add_library(const std::shared_ptr<LoadedLibrary>& library, bool shadow_existing,
                    std::vector<std::string>* names_in_directory);
+  std::shared_ptr<LoadedLibrary> loaded(const std::string& canonical) const;
   bool is_loaded(const std::string& path) const;
+  static PluginInfo info_of(const LoadedLibrary& library, std::uint32_t index);
   std::string unknown_plugin_message(PluginKind kind, const std::string& name) const;
 
   struct Entry {
@@ -97,7 +103,7 @@ class PluginRegistry {
   std::vector<PluginInfo> plugins_;
   std::vector<LoadProblem> problems_;
   std::vector<PluginInfo> shadowed_;
-  std::vector<std::string> shadowed_libraries_;  // loaded, but every plugin in them shadowed
+  std::vector<std::shared_ptr<LoadedLibrary>> libraries_;  // every library opened, in order
   std::vector<std::string> searched_;
 };
 

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <set>
 
 #include "loader/boundary.hpp"
@@ -35,6 +36,14 @@ class SpdlogLogger final : public Logger {
   std::string who_;
 };
 
+/// "mader (planner), rmader (planner)".
+std::string plugin_list(const std::vector<PluginInfo>& plugins) {
+  std::string list;
+  for (const PluginInfo& info : plugins)
+    list += (list.empty() ? "" : ", ") + info.name + " (" + to_string(info.kind) + ")";
+  return list;
+}
+
 SourceLocation key_location(const SourceLocation& where, const std::string& key) {
   SourceLocation location = where;
   location.key = where.key.empty() ? key : where.key + "." + key;
@@ -60,11 +69,19 @@ class Builder {
       return Instance<Interface>{};
     };
     if (!instance.library.empty()) {
+      std::vector<PluginInfo> offered;
       try {
-        registry_.load_library(instance.library);
+        offered = registry_.load_library(instance.library);
       } catch (const LoadError& error) {
         return fail(key_location(instance.where, "library"), error.what());
       }
+      if (std::none_of(offered.begin(), offered.end(),
+                       [&](const PluginInfo& info) { return info.name == instance.plugin; }))
+        return fail(key_location(instance.where, "library"),
+                    "the library " + instance.library + " holds no plugin '" + instance.plugin +
+                        "'; it holds " + plugin_list(offered) +
+                        " (name one of them as plugin, or leave library out to search the "
+                        "plugin path)");
     }
     try {
       made.plugin = registry_.create_as<Interface>(instance.plugin);

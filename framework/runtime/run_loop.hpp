@@ -21,7 +21,10 @@
 // track their committed trajectory exactly (simulation).
 #pragma once
 
+#include <atomic>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "foresight/run_metrics.hpp"
 #include "runtime/pipeline.hpp"
@@ -35,9 +38,49 @@ class RunError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Runs `pipeline` once. Plugin failures during the run propagate as PluginError, and a failing
-/// world as RunError (after the pipeline has been deactivated and cleaned up); a planner that
-/// throws inside plan() is a failed replan (status crash), not a failed run.
-RunMetrics run_pipeline(Pipeline& pipeline);
+/// The run was stopped by a signal (Ctrl-C, SIGTERM) before its end.
+class RunInterrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Why one agent's replans did not commit, for the report of `foresight run`: the first few
+/// distinct reasons, with how often each came. Reasons that differ only in their numbers ("does
+/// not end at rest: speed 1.5 m/s" and "... speed 1.4 m/s") are one; the first is kept as the
+/// example.
+struct ReplanTally {
+  static constexpr std::size_t kReasonsKept = 3;
+  struct Reason {
+    std::string example;
+    std::string shape;  ///< the example with every number as '#'
+    int count = 0;
+  };
+  int replans = 0;
+  int not_committed = 0;
+  std::vector<Reason> reasons;  ///< in order of first appearance, at most kReasonsKept
+  int other = 0;                ///< not committed for a reason not among `reasons`
+
+  void add(const std::string& reason);
+};
+
+/// What the caller of run_pipeline() may watch or ask for.
+struct RunControls {
+  /// When it becomes non-zero (the number of the signal that asked for it), the run stops at the
+  /// next step with RunInterrupted.
+  const std::atomic<int>* stop_signal = nullptr;
+  /// Filled with one tally per agent (in the order of the pipeline's agents), also when the run
+  /// fails.
+  std::vector<ReplanTally>* tallies = nullptr;
+};
+
+/// Runs `pipeline` once. Plugin failures during the run propagate as PluginError, a crash inside
+/// a plugin as PluginCrash, a failing world as RunError and a stop request as RunInterrupted;
+/// before they do, every output gets abort_run() with the metrics so far and the reason, and the
+/// pipeline is deactivated and cleaned up. A planner that throws inside plan() is a failed replan
+/// (status crash), not a failed run.
+///
+/// With the simulated clock and fixed latency, plan() gets no wall-clock deadline unless
+/// planning.budget_in_sim asks for it, so such a run's result does not depend on the machine.
+RunMetrics run_pipeline(Pipeline& pipeline, const RunControls& controls = {});
 
 }  // namespace foresight

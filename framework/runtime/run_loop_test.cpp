@@ -10,7 +10,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <csignal>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -102,7 +104,14 @@ class Recorder final : public Output {
   ParamSchema parameters() const override { return {}; }
   void configure(const Params&, const PluginContext&) override {}
   void on_plan(const PlanRecord& plan) override { plans.push_back(plan); }
-  void on_step(const StepRecord& step) override { steps.push_back(step); }
+  void on_step(const StepRecord& step) override {
+    steps.push_back(step);
+    if (stop_at_step > 0 && steps.size() == stop_at_step && stop != nullptr) *stop = SIGINT;
+  }
+  void abort_run(const RunMetrics& metrics, const std::string& reason) override {
+    aborted_after = metrics.duration;
+    abort_reason = reason;
+  }
   const StepRecord& step_at(double t) const {
     for (const StepRecord& step : steps)
       if (std::abs(step.time - t) < 1e-6) return step;
@@ -110,6 +119,10 @@ class Recorder final : public Output {
   }
   std::vector<PlanRecord> plans;
   std::vector<StepRecord> steps;
+  std::atomic<int>* stop = nullptr;  ///< set to SIGINT after stop_at_step steps, as a handler would
+  std::size_t stop_at_step = 0;
+  double aborted_after = -1.0;
+  std::string abort_reason;
 };
 
 const std::string kTwoAgents =
@@ -131,10 +144,9 @@ struct ScriptedRun {
   RunMetrics metrics;
 };
 
-ScriptedRun run_with(const std::vector<std::shared_ptr<ScriptedPlanner>>& planners,
-                     const std::string& yaml = kTwoAgents) {
-  ScriptedRun run;
-  run.planners = planners;
+Pipeline pipeline_with(const std::vector<std::shared_ptr<ScriptedPlanner>>& planners,
+                       const std::shared_ptr<Recorder>& recorder,
+                       const std::string& yaml = kTwoAgents) {
   Pipeline pipeline;
   pipeline.spec = parse_pipeline(yaml, "two_agents.yaml", ".");
   pipeline.seed = 1;
@@ -142,7 +154,15 @@ ScriptedRun run_with(const std::vector<std::shared_ptr<ScriptedPlanner>>& planne
   for (std::size_t i = 0; i < planners.size(); ++i)
     pipeline.agents.push_back({{"predictor", nullptr, std::make_shared<NoPredictor>()},
                                {"planner", nullptr, planners[i]}});
-  pipeline.outputs.push_back({"recorder", nullptr, run.recorder});
+  pipeline.outputs.push_back({"recorder", nullptr, recorder});
+  return pipeline;
+}
+
+ScriptedRun run_with(const std::vector<std::shared_ptr<ScriptedPlanner>>& planners,
+                     const std::string& yaml = kTwoAgents) {
+  ScriptedRun run;
+  run.planners = planners;
+  Pipeline pipeline = pipeline_with(planners, run.recorder, yaml);
   run.metrics = run_pipeline(pipeline);
   return run;
 }
@@ -269,6 +289,66 @@ TEST(RunLoopReplanPhase, StaggeredAgentsFirstReplanAtTheirShareOfThePeriod) {
   const auto staggered = times_with("staggered");
   EXPECT_THAT(staggered[0], ElementsAre(near(0.0), near(0.6), near(1.2)));
   EXPECT_THAT(staggered[1], ElementsAre(near(0.3), near(0.9)));
+}
+
+TEST(RunLoopStop, AStopRequestEndsTheRunAtTheNextStepAndTheOutputsAreToldWhy) {
+  std::atomic<int> stop{0};
+  const auto recorder = std::make_shared<Recorder>();
+  recorder->stop = &stop;
+  recorder->stop_at_step = 51;  // set while the step at t = 0.5 s is emitted
+  Pipeline pipeline = pipeline_with({std::make_shared<ScriptedPlanner>(DelayCheck{}, 0.0, false),
+                                     std::make_shared<ScriptedPlanner>(DelayCheck{}, 0.0, false)},
+                                    recorder);
+  RunControls controls;
+  controls.stop_signal = &stop;
+  try {
+    run_pipeline(pipeline, controls);
+    FAIL() << "the run went on after the stop request";
+  } catch (const RunInterrupted& interrupted) {
+    EXPECT_THAT(interrupted.what(), HasSubstr("stopped by signal 2"));
+    EXPECT_THAT(interrupted.what(), HasSubstr("at t = 0.510 s"));
+  }
+  EXPECT_EQ(recorder->steps.size(), 51u);
+  EXPECT_NEAR(recorder->aborted_after, 0.51, kTolerance);
+  EXPECT_THAT(recorder->abort_reason, HasSubstr("stopped by signal 2"));
+}
+
+TEST(RunLoopTally, ReasonsThatDifferOnlyInTheirNumbersAreOne) {
+  ReplanTally tally;
+  tally.add("");
+  tally.add("does not end at rest: speed 1.5 m/s");
+  tally.add("does not end at rest: speed 1.25e-3 m/s");
+  tally.add("late: the candidate starts at t = 0.0500 s");
+  tally.add("no solution (timeout): search stopped");
+  tally.add("rejected by the planner's validation: a candidate of agent 2");
+  tally.add("does not end at rest: speed -4 m/s");
+  EXPECT_EQ(tally.replans, 7);
+  EXPECT_EQ(tally.not_committed, 6);
+  ASSERT_EQ(tally.reasons.size(), ReplanTally::kReasonsKept);
+  EXPECT_EQ(tally.reasons[0].example, "does not end at rest: speed 1.5 m/s");
+  EXPECT_EQ(tally.reasons[0].count, 3);
+  EXPECT_EQ(tally.reasons[1].count, 1);
+  EXPECT_EQ(tally.reasons[2].example, "no solution (timeout): search stopped");
+  EXPECT_EQ(tally.other, 1);
+}
+
+TEST(RunLoopTally, EveryRefusalOfARunIsCounted) {
+  // A check of zero rechecks is refused at publication, every time.
+  std::vector<ReplanTally> tallies;
+  RunControls controls;
+  controls.tallies = &tallies;
+  const auto recorder = std::make_shared<Recorder>();
+  Pipeline pipeline = pipeline_with(
+      {std::make_shared<ScriptedPlanner>(DelayCheck{kDelayCheck, 0}, kDelayCheck, false),
+       std::make_shared<ScriptedPlanner>(DelayCheck{}, 0.0, false)},
+      recorder);
+  run_pipeline(pipeline, controls);
+  ASSERT_EQ(tallies.size(), 2u);
+  EXPECT_EQ(tallies[0].replans, 1);
+  EXPECT_EQ(tallies[0].not_committed, 1);
+  ASSERT_EQ(tallies[0].reasons.size(), 1u);
+  EXPECT_THAT(tallies[0].reasons[0].example, HasSubstr("invalid delay check"));
+  EXPECT_EQ(tallies[1].not_committed, 0);
 }
 
 }  // namespace

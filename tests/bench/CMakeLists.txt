@@ -6,7 +6,20 @@ target_link_libraries(unruly_planners PRIVATE Foresight::sdk foresight_warnings)
 set_target_properties(unruly_planners PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
                       LIBRARY_OUTPUT_DIRECTORY "${BENCH_FIXTURES}")
 
+# One planner in two builds (versions 1.0.0 and 1.1.0), each in a folder of its own: a plugin
+# rebuilt between two runs of a bench.
+foreach(version 1.0.0 1.1.0)
+  string(REPLACE "." "_" suffix "${version}")
+  add_library(versioned_planner_${suffix} MODULE fixtures/versioned_planner.cpp)
+  target_link_libraries(versioned_planner_${suffix} PRIVATE Foresight::sdk foresight_warnings)
+  target_compile_definitions(versioned_planner_${suffix} PRIVATE FIXTURE_VERSION="${version}")
+  set_target_properties(versioned_planner_${suffix} PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
+                        OUTPUT_NAME versioned_planner
+                        LIBRARY_OUTPUT_DIRECTORY "${BENCH_FIXTURES}/version-${version}")
+endforeach()
+
 foresight_add_test(bench_command_test SOURCES bench_command_test.cpp LIBS foresight_bench)
 target_compile_definitions(bench_command_test PRIVATE FORESIGHT_BENCH_FIXTURES="${BENCH_FIXTURES}")
-add_dependencies(bench_command_test unruly_planners foresight_mader foresight_kf_cv foresight_hold_last
+add_dependencies(bench_command_test unruly_planners versioned_planner_1_0_0 versioned_planner_1_1_0
+                 foresight_mader foresight_kf_cv foresight_hold_last
                  foresight_oracle foresight_sim_mocap)

@@ -280,19 +280,21 @@ TEST_F(BenchCommand, RunsThatCrashHangOrFailAreRecordedAsSuch) {
          "sensing: {plugin: sim_mocap, noise: none}\n"
          "predictors: {hold: {plugin: hold_last}}\n"
          "planners: {crash: {plugin: crashing_planner}, hang: {plugin: hanging_planner},\n"
-         "           fail: {plugin: failing_activation_planner}}\n"
+         "           fail: {plugin: failing_activation_planner}, segv: {plugin: "
+         "segfaulting_planner}}\n"
          "agents: [{name: uav0, start: [0, 0, 1], goal: [10, 0, 1], predictor: hold, planner: "
          "crash}]\n";
   const BenchPlan plan = plan_of(
       "pipeline: unruly.yaml\n"
-      "algorithms: {CRASH: {planner: crash}, HANG: {planner: hang}, FAIL: {planner: fail}}\n"
+      "algorithms: {CRASH: {planner: crash}, HANG: {planner: hang}, FAIL: {planner: fail},\n"
+      "             SEGV: {planner: segv}}\n"
       "seeds: 1\n"
       "run_time_limit: 1\n");
   const BenchRunSummary summary = run(plan, "unruly", 3);
-  EXPECT_EQ(summary.ran, 3U);
-  EXPECT_EQ(summary.not_completed, 3U);
+  EXPECT_EQ(summary.ran, 4U);
+  EXPECT_EQ(summary.not_completed, 4U);
   const auto runs = read_csv(root_ / "unruly" / "runs.csv");
-  ASSERT_EQ(runs.size(), 3U);
+  ASSERT_EQ(runs.size(), 4U);
   EXPECT_EQ(runs[0].at("status"), "crashed");
   EXPECT_NE(runs[0].at("detail").find("killed by signal 9"), std::string::npos)
       << runs[0].at("detail");
@@ -300,6 +302,11 @@ TEST_F(BenchCommand, RunsThatCrashHangOrFailAreRecordedAsSuch) {
   EXPECT_EQ(runs[2].at("status"), "error");
   EXPECT_NE(runs[2].at("detail").find("the solver licence has expired"), std::string::npos)
       << runs[2].at("detail");
+  EXPECT_EQ(runs[3].at("status"), "crashed");
+  EXPECT_NE(runs[3].at("detail").find(
+                "planner 'segv' (segfaulting_planner) of agent uav0 crashed in plan(): signal 11"),
+            std::string::npos)
+      << runs[3].at("detail");
   const auto cells = read_csv(root_ / "unruly" / "summary.csv");
   for (const auto& cell : cells) {
     EXPECT_EQ(cell.at("runs"), "1");
@@ -325,6 +332,95 @@ TEST_F(BenchCommand, APipelineThatCannotBeBuiltIsReportedBeforeAnyRun) {
     EXPECT_NE(text.find("sigma"), std::string::npos) << text;
   }
   EXPECT_FALSE(fs::exists(root_ / "bad" / "runs.csv"));
+}
+
+TEST_F(BenchCommand, ARunRecordedTwiceInTheJournalIsRefusedNamingBothLines) {
+  const BenchPlan plan = plan_of(kTinyBench);
+  run(plan, "twice", 2);
+  std::istringstream journal(read_file(root_ / "twice" / "journal.jsonl"));
+  std::string first;
+  std::getline(journal, first);
+  std::ofstream(root_ / "twice" / "journal.jsonl", std::ios::app) << first << "\n";
+  try {
+    run(plan, "twice", 2);
+    FAIL() << "a journal with a run recorded twice was read";
+  } catch (const BenchError& error) {
+    EXPECT_NE(std::string(error.what()).find("journal.jsonl:7: run "), std::string::npos)
+        << error.what();
+    EXPECT_NE(std::string(error.what()).find("is recorded twice (first on line 1)"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
+TEST_F(BenchCommand, ADirectoryOfAnotherShardIsRefused) {
+  const BenchPlan plan = plan_of(kTinyBench);
+  run(plan, "shard", 1, Shard{2, 3});
+  try {
+    run(plan, "shard", 1, Shard{1, 1});
+    FAIL() << "the whole bench ran into the folder of one of its shards";
+  } catch (const BenchError& error) {
+    EXPECT_NE(std::string(error.what())
+                  .find("holds shard 2/3 of this bench, and this is shard "
+                        "1/1"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
+TEST_F(BenchCommand, AMergeMissingAShardIsRefusedNamingIt) {
+  const BenchPlan plan = plan_of(kTinyBench);
+  run(plan, "first", 1, Shard{1, 2});
+  try {
+    merge_benches({(root_ / "first").string()}, (root_ / "merged").string(), nullptr);
+    FAIL() << "half a bench was merged";
+  } catch (const BenchError& error) {
+    EXPECT_NE(std::string(error.what()).find("shard 2 of 2 is missing"), std::string::npos)
+        << error.what();
+  }
+}
+
+/// Puts the planner library of `version` where the bench's pipeline finds it, as a rebuild
+/// would: a new file renamed over the old one (so a library still mapped keeps its file).
+void install_versioned_planner(const fs::path& folder, const std::string& version) {
+  fs::create_directories(folder);
+  const fs::path built =
+      fs::path(FORESIGHT_BENCH_FIXTURES) / ("version-" + version) / "libversioned_planner.so";
+  fs::copy_file(built, folder / "incoming.so", fs::copy_options::overwrite_existing);
+  fs::rename(folder / "incoming.so", folder / "libversioned_planner.so");
+}
+
+TEST_F(BenchCommand, APluginRebuiltSinceTheResultsIsRefusedInTheirDirectory) {
+  const fs::path plugins = root_ / "plugins";
+  install_versioned_planner(plugins, "1.0.0");
+  std::ofstream(root_ / "held.yaml")
+      << "clock: {mode: sim, step: 0.01, max_duration: 1}\n"
+         "world: {layout: {count: 1, motion: straight, speed: 1.0}}\n"
+         "sensing: {plugin: sim_mocap, noise: none}\n"
+         "predictors: {hold: {plugin: hold_last}}\n"
+         "planners: {held: {plugin: versioned_planner}}\n"
+         "agents: [{name: uav0, start: [0, 0, 1], goal: [10, 0, 1], predictor: hold, planner: "
+         "held}]\n";
+  const std::string bench = "pipeline: held.yaml\nalgorithms: {HELD: {}}\nseeds: 2\n";
+  const auto run_with_plugins = [&] {
+    PluginRegistry registry;  // a fresh process would scan afresh
+    registry.scan(plugin_search_path({plugins.string()}));
+    BenchRunOptions options;
+    options.directory = (root_ / "results").string();
+    return run_bench(plan_of(bench), registry, options);
+  };
+  EXPECT_EQ(run_with_plugins().ran, 2U);
+  EXPECT_EQ(run_with_plugins().already_done, 2U);  // the same build: resumed
+  install_versioned_planner(plugins, "1.1.0");
+  try {
+    run_with_plugins();
+    FAIL() << "results of the old build were reused for the rebuilt plugin";
+  } catch (const BenchError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("holds results made with other plugins"), std::string::npos) << message;
+    EXPECT_NE(message.find("plugin versioned_planner 1.0.0"), std::string::npos) << message;
+    EXPECT_NE(message.find("is now versioned_planner 1.1.0"), std::string::npos) << message;
+  }
 }
 
 }  // namespace

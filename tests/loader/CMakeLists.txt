@@ -23,6 +23,10 @@ loader_fixture(unresolved_symbol broken)
 loader_fixture(throwing_factory throwing)
 loader_fixture(duplicate_a twins)
 loader_fixture(duplicate_b twins)
+# Libraries that kill the process that opens them: in a directory of their own, which no other
+# suite scans.
+loader_fixture(aborting_initialiser crashing_init)
+loader_fixture(segfaulting_initialiser crashing_init)
 configure_file(fixtures/not_elf.so.in "${FIXTURE_ROOT}/broken/libnot_elf.so" COPYONLY)
 # The same plugins again, in a directory searched after `good`: they must be shadowed.
 add_library(good_again MODULE fixtures/good.cpp)

@@ -3,12 +3,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdlib>
 
 #include "foresight/planner.hpp"
 #include "foresight/predictor.hpp"
 #include "foresight/version.hpp"
 #include "loader/boundary.hpp"
+#include "loader/crash_guard.hpp"
 #include "loader/plugin_registry.hpp"
 
 namespace foresight {
@@ -184,6 +186,86 @@ TEST(Loader, LibraryOutlivesTheRegistryWhileAnInstanceLives) {
   EXPECT_EQ(predictor->parameters().specs().size(), 1u);  // plugin code still callable
   predictor.reset();
   EXPECT_FALSE(library_is_mapped(path)) << "the library stayed loaded after its last instance";
+}
+
+volatile std::uintptr_t g_unmapped_address = 16;  // volatile: the compiler cannot see it is bad
+
+TEST(CrashGuard, AFatalSignalInsideAPluginCallBecomesACrashNamingTheCallAndTheProgramGoesOn) {
+  install_crash_guard();
+  for (int attempt = 0; attempt < 2; ++attempt) {  // the guard still works after a crash
+    try {
+      call_plugin("predictor 'pof' (kf_cv) of agent uav0", "forecast()",
+                  [] { *reinterpret_cast<volatile int*>(g_unmapped_address) = 1; });
+      FAIL() << "no crash reported";
+    } catch (const PluginCrash& crash) {
+      EXPECT_THAT(crash.what(), HasSubstr("predictor 'pof' (kf_cv) of agent uav0 crashed in "
+                                          "forecast(): signal 11"));
+    }
+  }
+  try {  // nested: the crash is the inner call's, and stays a crash through the outer one
+    call_plugin("outer", "a track update",
+                [] { call_plugin("inner", "update()", [] { std::abort(); }); });
+    FAIL() << "no crash reported";
+  } catch (const PluginCrash& crash) {
+    EXPECT_THAT(crash.what(), HasSubstr("inner crashed in update(): signal 6"));
+  }
+  EXPECT_THROW(call_plugin("p", "plan()", [] { throw std::runtime_error("no"); }), PluginError);
+}
+
+TEST(Loader, ALibraryThatKillsItsProcessWhenOpenedIsAProblemNotTheEnd) {
+  PluginRegistry registry;
+  registry.scan({kFixtures + "/crashing_init", kFixtures + "/good"});
+  EXPECT_NE(registry.find("fixture_predictor"), nullptr) << "the scan stopped at the crash";
+  EXPECT_EQ(registry.find("aborting_predictor"), nullptr);
+  EXPECT_EQ(registry.find("segfaulting_predictor"), nullptr);
+  ASSERT_EQ(registry.problems().size(), 2u);
+  const std::string aborting = registry.problems()[0].message;
+  EXPECT_THAT(aborting, HasSubstr(fixture("crashing_init", "aborting_initialiser")));
+  EXPECT_THAT(aborting, HasSubstr("crashed while being opened (signal 6, Aborted)"));
+  EXPECT_THAT(aborting, HasSubstr("licence server unreachable"));  // what it printed
+  const std::string segfaulting = registry.problems()[1].message;
+  EXPECT_THAT(segfaulting, HasSubstr(fixture("crashing_init", "segfaulting_initialiser")));
+  EXPECT_THAT(segfaulting, HasSubstr("(signal 11, Segmentation fault)"));
+  // A second registry of the same process reuses the verdicts, and says the same.
+  PluginRegistry again;
+  again.scan({kFixtures + "/crashing_init"});
+  ASSERT_EQ(again.problems().size(), 2u);
+  EXPECT_EQ(again.problems()[1].message, segfaulting);
+}
+
+TEST(Loader, AnExplicitLibraryThatKillsItsProcessIsALoadError) {
+  const std::string message = load_error_of(fixture("crashing_init", "segfaulting_initialiser"));
+  EXPECT_THAT(message, HasSubstr("libsegfaulting_initialiser.so"));
+  EXPECT_THAT(message, HasSubstr("signal 11"));
+}
+
+TEST(Loader, AnExplicitLibraryListsWhatItOffers) {
+  PluginRegistry registry;
+  const std::vector<PluginInfo> offered = registry.load_library(fixture("good", "good"));
+  ASSERT_EQ(offered.size(), 2u);
+  EXPECT_EQ(offered[0].name, "fixture_predictor");
+  EXPECT_EQ(offered[1].name, "fixture_planner");
+  EXPECT_EQ(registry.load_library(fixture("good", "good")).size(), 2u);  // again: the same
+}
+
+TEST(Loader, AnExplicitLibraryPromotesItsPluginsOverAnEarlierDirectory) {
+  PluginRegistry registry;
+  registry.scan({kFixtures + "/good", kFixtures + "/shadow"});
+  registry.load_library(fixture("shadow", "good_again"));
+  ASSERT_NE(registry.find("fixture_predictor"), nullptr);
+  EXPECT_THAT(registry.find("fixture_predictor")->library, HasSubstr("/shadow/"));
+}
+
+TEST(Loader, ADirectoryNamedAsALibraryIsSaidToBeOne) {
+  EXPECT_THAT(load_error_of(kFixtures + "/good"), HasSubstr("is a directory"));
+}
+
+TEST(Loader, ADirectoryListedTwiceIsSearchedOnce) {
+  PluginRegistry registry;
+  registry.scan({kFixtures + "/good", kFixtures + "/good/", kFixtures + "/shadow"});
+  EXPECT_EQ(registry.searched(),
+            (std::vector<std::string>{kFixtures + "/good", kFixtures + "/shadow"}));
+  EXPECT_TRUE(registry.problems().empty());
 }
 
 TEST(Loader, SearchPathOrderIsPipelineThenEnvironmentThenInstallLocation) {

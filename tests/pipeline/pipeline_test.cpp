@@ -8,9 +8,11 @@
 #include <boost/filesystem.hpp>
 #include <chrono>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "config/pipeline_spec.hpp"
+#include "loader/boundary.hpp"
 #include "loader/plugin_registry.hpp"
 #include "runtime/run_loop.hpp"
 
@@ -58,7 +60,7 @@ class PipelineTest : public ::testing::Test {
     return rows;
   }
 
-  /// A one-agent pipeline flying 10 m with `planner` from the fixture library.
+  /// A one-agent pipeline flying 10 m with `planner` from the fixture libraries.
   PipelineSpec with_planner(const std::string& planner) const {
     const std::string text =
         "clock: {step: 0.01, max_duration: 2}\n"
@@ -197,6 +199,120 @@ TEST_F(PipelineTest, EveryShippedConfigRuns) {
     EXPECT_FALSE(metrics.agents.empty());
     EXPECT_GT(metrics.tracking.tracks_created, 0u);
   }
+}
+
+/// A one-agent run toward a far goal among `world` and with these plugins (sensing, predictor,
+/// planner), logged by a run_log.
+PipelineSpec failing_spec(const fs::path& scratch, const std::string& world,
+                          const std::string& sensing, const std::string& predictor,
+                          double max_duration = 12.0) {
+  const std::string text = "clock: {step: 0.01, max_duration: " + std::to_string(max_duration) +
+                           "}\n" + world + "sensing: {" + sensing +
+                           "}\n"
+                           "predictors:\n  pof: {" +
+                           predictor +
+                           "}\n"
+                           "planners:\n  p: {plugin: direct, v_max: 2.0}\n"
+                           "outputs:\n  log: {plugin: run_log}\n"
+                           "agents:\n  - {name: uav0, start: [0, 0, 1], goal: [100, 0, 1], "
+                           "predictor: pof, planner: p}\n";
+  return parse_pipeline(text, "failing.yaml", scratch.string());
+}
+
+/// The times of the agent rows of a run.csv.
+std::vector<double> agent_times(const std::vector<std::string>& rows) {
+  std::vector<double> times;
+  for (const std::string& row : rows) times.push_back(std::stod(row.substr(row.find(',') + 1)));
+  return times;
+}
+
+TEST_F(PipelineTest, AWorldThatFailsPartWayKeepsEveryRowAndTheSummarySaysWhy) {
+  // sqrt(10 - t) has no value after t = 10 s: the world fails there, after 1001 steps of rows,
+  // all still in the run log's buffer (it writes in blocks of 1 MiB).
+  const PipelineSpec spec = failing_spec(
+      scratch_,
+      "world:\n  obstacles:\n    - {id: 7, motion: expression, x: \"40+sqrt(10-t)\", y: \"3\", "
+      "z: \"1\"}\n",
+      "plugin: sim_mocap, rate: 100, noise: none", "plugin: kf_cv");
+  EXPECT_THROW(run(spec, 1, "world_fails"), RunError);
+  const std::vector<double> times = agent_times(rows_of("world_fails/run.csv", "agent"));
+  ASSERT_FALSE(times.empty());
+  EXPECT_EQ(times.size(), 1001u)
+      << "a row per step from t = 0 to 10 s, the last before the failure";
+  EXPECT_NEAR(times.back(), 10.0, 1e-9);
+  const auto summary = nlohmann::json::parse(read("world_fails/summary.json"));
+  EXPECT_EQ(summary["completed"], false);
+  EXPECT_EQ(summary["success"], false);
+  EXPECT_THAT(summary["failure"].get<std::string>(),
+              HasSubstr("the simulated world failed at t = 10.0"));
+  EXPECT_NEAR(summary["duration"].get<double>(), 10.0, 0.011);
+}
+
+TEST_F(PipelineTest, APluginThatThrowsPartWayKeepsEveryRowAndTheSummarySaysWhy) {
+  const PipelineSpec spec =
+      failing_spec(scratch_, "", "plugin: throwing_sensing, fail_at: 3.0", "plugin: kf_cv");
+  EXPECT_THROW(run(spec, 1, "sensing_fails"), PluginError);
+  const std::vector<double> times = agent_times(rows_of("sensing_fails/run.csv", "agent"));
+  ASSERT_EQ(times.size(), 300u);
+  EXPECT_NEAR(times.back(), 2.99, 1e-9);
+  const auto summary = nlohmann::json::parse(read("sensing_fails/summary.json"));
+  EXPECT_EQ(summary["completed"], false);
+  EXPECT_THAT(summary["failure"].get<std::string>(),
+              HasSubstr("sensing 'sensing' (throwing_sensing) failed in poll(): the "
+                        "motion-capture link dropped"));
+  EXPECT_TRUE(fs::exists(scratch_ / "sensing_fails/timing.json"));
+}
+
+TEST_F(PipelineTest, ACompletedRunsSummarySaysItCompleted) {
+  run(load_pipeline(kConfigs + "/short_crossing.yaml"), 2, "completed");
+  const auto summary = nlohmann::json::parse(read("completed/summary.json"));
+  EXPECT_EQ(summary["completed"], true);
+  EXPECT_TRUE(summary["failure"].is_null());
+}
+
+TEST_F(PipelineTest, ALibraryWithoutTheNamedPluginIsAConfigurationErrorNamingWhatItHolds) {
+  const std::string mader = std::string(FORESIGHT_PLUGIN_BUILD_DIR) + "/libforesight_mader.so";
+  try {
+    run(failing_spec(scratch_, "", "plugin: sim_mocap", "plugin: kf_cv, library: " + mader), 1,
+        "wrong_library");
+    FAIL() << "the built-in kf_cv was used in place of the named library's";
+  } catch (const ConfigError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("predictors.pof.library"));
+    EXPECT_THAT(error.what(), HasSubstr("holds no plugin 'kf_cv'"));
+    EXPECT_THAT(error.what(), HasSubstr(mader));
+    EXPECT_THAT(error.what(), HasSubstr("mader (planner), rmader (planner)"));
+  }
+}
+
+TEST_F(PipelineTest, ALibraryThatIsADirectoryIsSaidToBeOne) {
+  try {
+    run(failing_spec(scratch_, "", "plugin: sim_mocap",
+                     "plugin: kf_cv, library: " FORESIGHT_PIPELINE_FIXTURES),
+        1, "directory_library");
+    FAIL() << "a directory was taken for a library";
+  } catch (const ConfigError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("predictors.pof.library"));
+    EXPECT_THAT(error.what(), HasSubstr("is a directory"));
+  }
+}
+
+TEST_F(PipelineTest, ASlowMachineDoesNotChangeASimulatedRunWithFixedLatency) {
+  // The planner needs 10 s of wall time a plan (an injected slow clock) or almost none; the
+  // pipeline keeps the default 0.5 s budget. On the simulated clock with fixed latency plan()
+  // gets no wall-clock deadline, so both runs are the same.
+  const RunMetrics slow =
+      run(with_planner("slow_machine_planner, seconds_per_plan: 10"), 1, "slow");
+  const RunMetrics fast =
+      run(with_planner("slow_machine_planner, seconds_per_plan: 1e-9"), 1, "fast");
+  EXPECT_GT(slow.agents[0].replans, 5);
+  EXPECT_EQ(slow.agents[0].replan_failures, 0) << "the wall-clock budget cut a simulated run short";
+  EXPECT_EQ(slow.agents[0].commits, fast.agents[0].commits);
+  EXPECT_EQ(read("slow/run.csv"), read("fast/run.csv"));
+  // Asked for explicitly, the budget applies, and the slow machine runs out of it.
+  PipelineSpec asked = with_planner("slow_machine_planner, seconds_per_plan: 10");
+  asked.planning.budget_in_sim = true;
+  const RunMetrics bound = run(asked, 1, "bound");
+  EXPECT_EQ(bound.agents[0].replan_failures, bound.agents[0].replans);
 }
 
 struct Misbehaviour {

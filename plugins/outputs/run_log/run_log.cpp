@@ -26,12 +26,32 @@ ParamSchema RunLog::parameters() const {
   };
 }
 
+namespace {
+
+/// A file name of the output folder: refused when empty or with a folder part, which would make
+/// the run fail only when it opens the file (or write outside the run's folder).
+std::string checked_file_name(const Params& params, const char* key) {
+  const std::string name = params.text(key);
+  if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos)
+    throw ConfigurationError(std::string("run_log: ") + key +
+                             " must be a file name in the run's output folder (not empty, no "
+                             "'/'), got \"" +
+                             name + "\"");
+  return name;
+}
+
+}  // namespace
+
 void RunLog::configure(const Params& params, const PluginContext& context) {
   csv_.discard();
   directory_ = context.output_directory.empty() ? "." : context.output_directory;
-  csv_name_ = params.text("csv_file");
-  summary_name_ = params.text("summary_file");
-  timing_name_ = params.text("timing_file");
+  csv_name_ = checked_file_name(params, "csv_file");
+  summary_name_ = checked_file_name(params, "summary_file");
+  timing_name_ = checked_file_name(params, "timing_file");
+  if (csv_name_ == summary_name_ || csv_name_ == timing_name_ || summary_name_ == timing_name_)
+    throw ConfigurationError("run_log: csv_file, summary_file and timing_file must differ, got \"" +
+                             csv_name_ + "\", \"" + summary_name_ + "\" and \"" + timing_name_ +
+                             "\"");
   truth_every_ = params.integer("truth_every");
   forecast_ends_only_ = params.text("forecast_points") == "ends";
 
@@ -134,6 +154,13 @@ void RunLog::end_run(const RunMetrics& metrics) {
   require_run("end_run");
   csv_.close();
   write_json(summary_path(), detail::summary_json(metrics).dump(2) + "\n");
+  write_json(timing_path(), detail::timing_json(metrics).dump(2) + "\n");
+}
+
+void RunLog::abort_run(const RunMetrics& metrics, const std::string& reason) {
+  if (directory_.empty()) return;  // never configured: there is no folder to write to
+  csv_.close();                    // every row up to the failure
+  write_json(summary_path(), detail::summary_json(metrics, reason).dump(2) + "\n");
   write_json(timing_path(), detail::timing_json(metrics).dump(2) + "\n");
 }
 

@@ -7,10 +7,13 @@
 //   timing.json   the compute latency of plan() per agent: the only output that is not a function
 //                 of the config and the seed, kept apart so that the other two are byte-identical
 //                 for identical runs.
-// run.csv is flushed and closed, and the JSON files written, in end_run. A failure to create,
-// write or close a file throws std::runtime_error naming it. truth_every thins the truth records
-// (every N-th step; measurements, forecasts and plans are always written); forecast_points `ends`
-// keeps only the first and last grid point of each forecast.
+// run.csv is flushed and closed, and the JSON files written, in end_run; a run that stops before
+// its end (abort_run) keeps every row written up to then, and its summary.json says
+// `"completed": false` and why (`"failure"`). A failure to create, write or close a file throws
+// std::runtime_error naming it; a file name with a folder part is refused at configure().
+// truth_every thins the truth records (every N-th step; measurements, forecasts and plans are
+// always written); forecast_points `ends` keeps only the first and last grid point of each
+// forecast.
 #pragma once
 
 #include <cstdint>
@@ -33,6 +36,7 @@ class RunLog final : public Output {
   void on_forecasts(double time, AgentIndex agent, const std::vector<Forecast>& forecasts) override;
   void on_plan(const PlanRecord& plan) override;
   void end_run(const RunMetrics& metrics) override;
+  void abort_run(const RunMetrics& metrics, const std::string& reason) override;
 
   std::string csv_path() const { return path_of(csv_name_); }
   std::string summary_path() const { return path_of(summary_name_); }

@@ -315,8 +315,10 @@ TEST_F(RunLogTest, SummaryKeysAreInAFixedOrder) {
       nlohmann::ordered_json::parse(contents(log->summary_path()));
   std::vector<std::string> keys;
   for (const auto& item : summary.items()) keys.push_back(item.key());
-  EXPECT_EQ(keys, (std::vector<std::string>{"seed", "duration", "success", "timed_out", "agents",
-                                            "forecast", "tracking"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"seed", "completed", "failure", "duration", "success",
+                                            "timed_out", "agents", "forecast", "tracking"}));
+  EXPECT_EQ(summary["completed"], true);
+  EXPECT_TRUE(summary["failure"].is_null());
 }
 
 TEST_F(RunLogTest, IdenticalRunsGiveByteIdenticalFiles) {
@@ -336,6 +338,53 @@ TEST_F(RunLogTest, IdenticalRunsGiveByteIdenticalFiles) {
   }());
   run.feed(*first);
   EXPECT_EQ(contents(first->csv_path()), contents(second->csv_path()));
+}
+
+TEST_F(RunLogTest, AnAbortedRunKeepsEveryRowAndItsSummarySaysWhy) {
+  const SyntheticRun run;
+  const auto log = configured(dir("out"));
+  log->begin_run(run.info);
+  for (const StepRecord& step : run.steps) log->on_step(step);
+  log->on_plan(run.plan);
+  RunMetrics so_far = run.metrics;
+  so_far.duration = 0.2;
+  log->abort_run(so_far, "predictor 'pof' (kf_cv) of agent alpha failed in forecast(): boom");
+  log->cleanup();  // as the host does after: nothing is lost to it
+  const Csv csv = read_csv(log->csv_path());
+  EXPECT_EQ(csv.of("agent").size(), 6u);
+  EXPECT_EQ(csv.of("plan").size(), 1u);
+  const nlohmann::json summary = nlohmann::json::parse(contents(log->summary_path()));
+  EXPECT_EQ(summary["completed"], false);
+  EXPECT_EQ(summary["failure"],
+            "predictor 'pof' (kf_cv) of agent alpha failed in forecast(): boom");
+  EXPECT_EQ(summary["duration"], 0.2);
+  EXPECT_TRUE(fs::exists(log->timing_path()));
+}
+
+TEST_F(RunLogTest, ARunAbortedBeforeItBeganStillGetsASummary) {
+  const auto log = configured(dir("out"));
+  RunMetrics nothing;
+  nothing.seed = 9;
+  log->abort_run(nothing, "sensing 's' (udp_mocap) failed in activate(): address in use");
+  const nlohmann::json summary = nlohmann::json::parse(contents(log->summary_path()));
+  EXPECT_EQ(summary["completed"], false);
+  EXPECT_EQ(summary["seed"], 9);
+  EXPECT_FALSE(fs::exists(log->csv_path()));
+}
+
+TEST_F(RunLogTest, AFileNameThatIsEmptyOrHasAFolderIsRefusedAtConfiguration) {
+  for (const std::string& name : {std::string(), std::string("missing/run.csv"),
+                                  std::string("/tmp/run.csv"), std::string("..")}) {
+    try {
+      configured(dir("out"), {{"csv_file", name}});
+      ADD_FAILURE() << "csv_file \"" << name << "\" was accepted";
+    } catch (const ConfigurationError& error) {
+      EXPECT_NE(std::string(error.what()).find("csv_file must be a file name"), std::string::npos)
+          << error.what();
+    }
+  }
+  EXPECT_THROW(configured(dir("out"), {{"timing_file", std::string("summary.json")}}),
+               ConfigurationError);
 }
 
 TEST_F(RunLogTest, TruthEveryThinsOnlyTheTruth) {

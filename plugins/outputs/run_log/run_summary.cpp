@@ -69,9 +69,11 @@ Json tracking(const TrackingCounts& t) {
 
 }  // namespace
 
-Json summary_json(const RunMetrics& metrics) {
+Json summary_json(const RunMetrics& metrics, const std::string& failure) {
   Json j;
   j["seed"] = metrics.seed;
+  j["completed"] = failure.empty();
+  j["failure"] = failure.empty() ? Json(nullptr) : Json(failure);
   j["duration"] = number(metrics.duration);
   j["success"] = metrics.success;
   j["timed_out"] = metrics.timed_out;

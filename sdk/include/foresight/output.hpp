@@ -2,7 +2,11 @@
 // writes or streams it: run logs, Crazyswarm files and setpoint streams, plots.
 //
 // Calls arrive in run order from the runtime thread: begin_run, then per step on_step and, when an
-// agent replans, on_forecasts and on_plan; finally end_run with the metrics.
+// agent replans, on_forecasts and on_plan; finally end_run with the metrics of a run that reached
+// its end, or abort_run when it stopped before (a plugin failed or crashed, the simulated world
+// failed, the run was interrupted): then nothing more of the run arrives, and an output saves
+// what it holds, marked incomplete, and writes nothing that only a whole run may give (a flight
+// plan).
 #pragma once
 
 #include <string>
@@ -65,6 +69,13 @@ class Output : public Plugin {
   }
   virtual void on_plan(const PlanRecord& plan) { (void)plan; }
   virtual void end_run(const RunMetrics& metrics) { (void)metrics; }
+  /// The run stopped before its end, for `reason` (e.g. "predictor 'pof' (kf_cv) of agent uav0
+  /// failed in forecast(): ..."); `metrics` covers it up to then (its duration is when it stopped).
+  /// Called instead of end_run, also when begin_run was never called (activate() failed).
+  virtual void abort_run(const RunMetrics& metrics, const std::string& reason) {
+    (void)metrics;
+    (void)reason;
+  }
 };
 
 }  // namespace foresight

@@ -1,0 +1,33 @@
+// The plugin probe: opens plugin libraries in a child process before the registry opens them, so
+// that a library whose loading kills its process is reported instead of killing the program.
+//
+// Opening a shared library runs its static initialisers before dlopen() returns, that is before
+// any manifest can be read and checked: a library in the search path that segfaults or aborts
+// there would end `foresight plugins`, `validate` and every `run`, even when no pipeline uses it.
+// probe_libraries() forks one child that opens each library in turn (dlopen with RTLD_NOW, then
+// the manifest function; nothing else) and reports its progress through a pipe. A library during
+// which the child dies of a signal, exits, or spends more than kProbeSeconds is a problem, named
+// with what happened; a new child goes on with the libraries after it. The child dies with its
+// parent (PR_SET_PDEATHSIG).
+//
+// The verdicts are cached by file identity (device, inode, size, modification time) for the life
+// of the process: `foresight run` and every bench scan the plugins, and one process probes a
+// library once however many registries scan it. A library the probe opened is opened again by
+// the registry, which then checks its manifest as before (plugin_registry.hpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace foresight {
+
+/// s one library may take to open in the probe before it is called hung.
+inline constexpr double kProbeSeconds = 20.0;
+
+/// For each of `paths`, in order: empty when opening it in a child process ended normally (it may
+/// still fail to load; the registry says why), else why it is unusable, e.g. "crashed while
+/// being opened (signal 11, Segmentation fault) ...". Throws std::system_error when no child
+/// process can be made.
+std::vector<std::string> probe_libraries(const std::vector<std::string>& paths);
+
+}  // namespace foresight
