@@ -1,5 +1,6 @@
 #include "bench/bench_summary.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "bench/bench_error.hpp"
@@ -133,6 +134,16 @@ TEST(BenchSummary, TheMarkdownHasThePapersColumnsForEverySpeed) {
     EXPECT_NE(markdown.find(column), std::string::npos) << column;
   EXPECT_NE(markdown.find("| straight | A | 100 | 75 |"), std::string::npos) << markdown;
   EXPECT_NE(markdown.find("75 [30, 95] (3/4)"), std::string::npos) << markdown;
+}
+
+TEST(BenchSummary, TheTotalsGiveSuccessToATenthOfAPercentAsTheTerminalDoes) {
+  const BenchSummary summary = summarise_bench(two_by_two(), sample_runs());
+  const std::string markdown = summary_markdown(summary);
+  const AlgorithmTotal& a = summary.totals[0];
+  EXPECT_NE(markdown.find(fmt::format("| A | {} | {} | {:.1f} |", a.runs, a.successes,
+                                      100.0 * a.success_rate)),
+            std::string::npos)
+      << markdown;
 }
 
 }  // namespace

@@ -116,7 +116,7 @@ void warn_about_planners(const PipelineSpec& spec, const std::vector<ReplanTally
         "warning: none of the {} replans of {} was committed (planner '{}'): {}{}\n", tally.replans,
         spec.agents[i].name, spec.agents[i].planner,
         tally.reasons.empty() ? "" : tally.reasons.front().example,
-        tally.reasons.size() > 1 || tally.other > 0 ? " (and other reasons, listed above)" : "");
+        tally.reasons.size() > 1 || tally.other > 0 ? " (and other reasons)" : "");
   }
 }
 
@@ -145,8 +145,12 @@ int run_command(const std::string& config_path, const std::optional<std::uint64_
   } catch (...) {
     const int code = report_run_failure();
     if (folder) {
-      folder->publish();
-      std::cerr << "  the run's outputs up to then are in " << folder_path << "\n";
+      try {
+        folder->publish();
+        std::cerr << "  the run's outputs up to then are in " << folder_path << "\n";
+      } catch (const OutputFolderError& error) {
+        std::cerr << "  and its outputs could not be kept: " << error.what() << "\n";
+      }
     }
     if (!quiet) std::cerr << format_replan_problems(spec, tallies);
     return code;

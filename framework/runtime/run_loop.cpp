@@ -65,26 +65,29 @@ struct AgentRun {
   ReplanTally tally;
 };
 
-/// `text` with every number as '#', so that reasons differing only in their numbers group.
+/// `text` with every number (sign, digits, decimals, exponent) as '#', so that reasons differing
+/// only in their numbers group.
 std::string number_shape(const std::string& text) {
+  const auto digit = [&text](std::size_t i) {
+    return i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])) != 0;
+  };
+  const auto sign = [&text](std::size_t i) {
+    return i < text.size() && (text[i] == '-' || text[i] == '+');
+  };
   std::string shape;
   for (std::size_t i = 0; i < text.size();) {
-    if (!std::isdigit(static_cast<unsigned char>(text[i]))) {
+    const bool signed_number =
+        sign(i) && digit(i + 1) &&
+        (i == 0 || std::isalnum(static_cast<unsigned char>(text[i - 1])) == 0);
+    if (!digit(i) && !signed_number) {
       shape += text[i++];
       continue;
     }
     shape += '#';
-    while (i < text.size()) {
-      const char c = text[i];
-      const bool exponent = (c == 'e' || c == 'E') && i + 1 < text.size() &&
-                            (std::isdigit(static_cast<unsigned char>(text[i + 1])) ||
-                             text[i + 1] == '-' || text[i + 1] == '+');
-      const bool exponent_sign =
-          (c == '-' || c == '+') && (text[i - 1] == 'e' || text[i - 1] == 'E');
-      if (!std::isdigit(static_cast<unsigned char>(c)) && c != '.' && !exponent && !exponent_sign)
-        break;
-      ++i;
-    }
+    i += signed_number ? 1 : 0;
+    while (digit(i) || text[i] == '.' ||
+           ((text[i] == 'e' || text[i] == 'E') && (digit(i + 1) || (sign(i + 1) && digit(i + 2)))))
+      i += (text[i] == 'e' || text[i] == 'E') && sign(i + 1) ? 2 : 1;
   }
   return shape;
 }

@@ -227,8 +227,9 @@ std::vector<double> agent_times(const std::vector<std::string>& rows) {
 }
 
 TEST_F(PipelineTest, AWorldThatFailsPartWayKeepsEveryRowAndTheSummarySaysWhy) {
-  // sqrt(10 - t) has no value after t = 10 s: the world fails there, after 1001 steps of rows,
-  // all still in the run log's buffer (it writes in blocks of 1 MiB).
+  // sqrt(10 - t) has no finite velocity from t = 10 s on: the world fails when the metrics of
+  // [9.99, 10] need it, after 1000 steps of rows, all still in the run log's buffer (it writes in
+  // blocks of 1 MiB).
   const PipelineSpec spec = failing_spec(
       scratch_,
       "world:\n  obstacles:\n    - {id: 7, motion: expression, x: \"40+sqrt(10-t)\", y: \"3\", "
@@ -236,16 +237,15 @@ TEST_F(PipelineTest, AWorldThatFailsPartWayKeepsEveryRowAndTheSummarySaysWhy) {
       "plugin: sim_mocap, rate: 100, noise: none", "plugin: kf_cv");
   EXPECT_THROW(run(spec, 1, "world_fails"), RunError);
   const std::vector<double> times = agent_times(rows_of("world_fails/run.csv", "agent"));
-  ASSERT_FALSE(times.empty());
-  EXPECT_EQ(times.size(), 1001u)
-      << "a row per step from t = 0 to 10 s, the last before the failure";
-  EXPECT_NEAR(times.back(), 10.0, 1e-9);
+  ASSERT_EQ(times.size(), 1000u) << "a row per step from t = 0 to the failure";
+  EXPECT_NEAR(times.back(), 9.99, 1e-9);
   const auto summary = nlohmann::json::parse(read("world_fails/summary.json"));
   EXPECT_EQ(summary["completed"], false);
   EXPECT_EQ(summary["success"], false);
   EXPECT_THAT(summary["failure"].get<std::string>(),
-              HasSubstr("the simulated world failed at t = 10.0"));
-  EXPECT_NEAR(summary["duration"].get<double>(), 10.0, 0.011);
+              HasSubstr("the simulated world failed at t = 9.990 s"));
+  EXPECT_THAT(summary["failure"].get<std::string>(), HasSubstr("40+sqrt(10-t)"));
+  EXPECT_NEAR(summary["duration"].get<double>(), 9.99, 1e-9);
 }
 
 TEST_F(PipelineTest, APluginThatThrowsPartWayKeepsEveryRowAndTheSummarySaysWhy) {
