@@ -3,9 +3,10 @@
 //
 // run_bench() first builds every distinct pipeline of the bench once (algorithm x motion x speed x
 // noise, at the first seed), so a bad parameter or plugin is reported before any run starts and
-// names the combination. It then runs the runs the directory does not yet hold, each in its own
-// process (process_pool.hpp), appends each record to the journal as it ends, and rewrites the
-// tables when it stops.
+// names the combination. It then opens the directory for the bench, its shard and the plugin
+// libraries those pipelines use (bench_directory.hpp), runs the runs the directory does not yet
+// hold, each in its own process (process_pool.hpp) with the crash guard installed, appends each
+// record to the journal as it ends, and rewrites the tables when it stops.
 #pragma once
 
 #include <atomic>
@@ -38,13 +39,15 @@ struct BenchRunSummary {
 };
 
 /// Throws ConfigError when a pipeline of the bench cannot be built, BenchError when the
-/// directory holds another bench or cannot be written.
+/// directory holds another bench, another shard or results of other plugin builds, or cannot be
+/// written.
 BenchRunSummary run_bench(const BenchPlan& plan, PluginRegistry& registry,
                           const BenchRunOptions& options);
 
-/// Merges the results directories `inputs` (shards of one bench) into `output`, writing its
-/// manifest, journal and tables. Throws BenchError when they hold different benches or
-/// record the same run differently. Returns the number of runs merged.
+/// Merges the results directories `inputs` (every shard of one bench) into `output`, writing its
+/// manifest, journal and tables. Throws BenchError when they hold different benches or plugin
+/// builds, miss a shard (naming it), or record the same run differently; a shard cut short is a
+/// warning. Returns the number of runs merged.
 std::uint64_t merge_benches(const std::vector<std::string>& inputs, const std::string& output,
                             std::vector<std::string>* warnings);
 

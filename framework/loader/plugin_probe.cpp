@@ -13,7 +13,9 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <map>
+#include <optional>
 #include <system_error>
 #include <tuple>
 
@@ -66,7 +68,7 @@ void write_line(int fd, std::size_t index) {
   const int null = ::open("/dev/null", O_WRONLY);
   if (null >= 0) ::dup2(null, STDOUT_FILENO);
   for (std::size_t i = first; i < paths.size(); ++i) {
-    if (void* handle = ::dlopen(paths[i].c_str(), RTLD_NOW | RTLD_LOCAL)) {
+    if (void* handle = ::dlopen(paths[i].c_str(), RTLD_LAZY | RTLD_LOCAL)) {
       if (void* symbol = ::dlsym(handle, kManifestSymbol))
         (void)reinterpret_cast<ManifestFunction*>(symbol)();
     }
@@ -100,8 +102,10 @@ struct ChildEnd {
   std::string stderr_of_current;  ///< what it printed since the last library it finished
 };
 
-/// Runs one child over paths[first..] until it ends, and says how far it got.
-ChildEnd run_child(const std::vector<std::string>& paths, std::size_t first) {
+/// Runs one child over paths[first..] until it ends, and says how far it got; `on_opened(k)` is
+/// called for each library k the child has opened, while it goes on with the next ones.
+ChildEnd run_child(const std::vector<std::string>& paths, std::size_t first,
+                   const std::function<void(std::size_t)>& on_opened) {
   int report[2];
   int errors[2];
   if (::pipe(report) != 0) throw std::system_error(errno, std::generic_category(), "pipe");
@@ -140,9 +144,9 @@ ChildEnd run_child(const std::vector<std::string>& paths, std::size_t first) {
     if ((fds[0].revents & (POLLIN | POLLHUP | POLLERR)) != 0) ended = !read_some(report[0], lines);
     for (std::size_t newline; (newline = lines.find('\n')) != std::string::npos;) {
       lines.erase(0, newline + 1);
-      ++end.done;
       end.stderr_of_current.clear();
-      last_progress = Clock::now();
+      on_opened(first + end.done++);
+      last_progress = Clock::now();  // the caller's time in on_opened is not the child's
     }
     if (ended) break;
     if (std::chrono::duration<double>(Clock::now() - last_progress).count() > kProbeSeconds) {
@@ -179,14 +183,18 @@ std::string what_happened(const ChildEnd& end) {
 
 }  // namespace
 
-std::vector<std::string> probe_libraries(const std::vector<std::string>& paths) {
-  std::vector<std::string> verdicts(paths.size());
+void probe_libraries(const std::vector<std::string>& paths, const ProbeVerdict& on_verdict) {
+  // Each library's verdict, once known: from the cache, or from the child as it gets through them.
+  std::vector<std::optional<std::string>> verdicts(paths.size());
   std::vector<std::string> to_probe;
   std::vector<std::size_t> positions;
   std::vector<FileIdentity> identities;
   for (std::size_t i = 0; i < paths.size(); ++i) {
     FileIdentity identity;
-    if (!identity_of(paths[i], identity)) continue;  // the registry reports a missing file
+    if (!identity_of(paths[i], identity)) {
+      verdicts[i] = std::string();  // the registry reports a missing file
+      continue;
+    }
     const auto cached = verdict_cache().find(identity);
     if (cached != verdict_cache().end()) {
       verdicts[i] = cached->second;
@@ -196,19 +204,25 @@ std::vector<std::string> probe_libraries(const std::vector<std::string>& paths) 
     positions.push_back(i);
     identities.push_back(identity);
   }
-  std::vector<std::string> probed(to_probe.size());
+  std::size_t delivered = 0;
+  const auto deliver_known = [&] {
+    for (; delivered < paths.size() && verdicts[delivered]; ++delivered)
+      on_verdict(delivered, *verdicts[delivered]);
+  };
+  const auto settle = [&](std::size_t k, const std::string& verdict) {
+    verdict_cache()[identities[k]] = verdict;
+    verdicts[positions[k]] = verdict;
+    deliver_known();
+  };
+  deliver_known();
   for (std::size_t first = 0; first < to_probe.size();) {
-    const ChildEnd end = run_child(to_probe, first);
+    const ChildEnd end = run_child(to_probe, first, [&](std::size_t k) { settle(k, {}); });
     const std::size_t current = first + end.done;
     if (current >= to_probe.size()) break;  // every library opened (whatever came after)
-    probed[current] = what_happened(end) + printed(end.stderr_of_current);
+    settle(current, what_happened(end) + printed(end.stderr_of_current));
     first = current + 1;
   }
-  for (std::size_t k = 0; k < to_probe.size(); ++k) {
-    verdict_cache()[identities[k]] = probed[k];
-    verdicts[positions[k]] = probed[k];
-  }
-  return verdicts;
+  deliver_known();
 }
 
 }  // namespace foresight

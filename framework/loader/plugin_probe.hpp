@@ -11,11 +11,14 @@
 // parent (PR_SET_PDEATHSIG).
 //
 // The verdicts are cached by file identity (device, inode, size, modification time) for the life
-// of the process: `foresight run` and every bench scan the plugins, and one process probes a
+// of the process, and delivered as they come, so the caller opens one library while the child
+// opens the next: `foresight run` and every bench scan the plugins, and one process probes a
 // library once however many registries scan it. A library the probe opened is opened again by
 // the registry, which then checks its manifest as before (plugin_registry.hpp).
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,10 +27,15 @@ namespace foresight {
 /// s one library may take to open in the probe before it is called hung.
 inline constexpr double kProbeSeconds = 20.0;
 
-/// For each of `paths`, in order: empty when opening it in a child process ended normally (it may
+/// The verdict on paths[index]: empty when opening it in a child process ended normally (it may
 /// still fail to load; the registry says why), else why it is unusable, e.g. "crashed while
-/// being opened (signal 11, Segmentation fault) ...". Throws std::system_error when no child
+/// being opened (signal 11, Segmentation fault) ...".
+using ProbeVerdict = std::function<void(std::size_t index, const std::string& verdict)>;
+
+/// Calls `on_verdict` for each of `paths`, in order, as soon as its verdict is known: the caller
+/// opens library k while the child goes on with k + 1, so the probe costs little more wall time
+/// than the opening itself on a machine of two cores. Throws std::system_error when no child
 /// process can be made.
-std::vector<std::string> probe_libraries(const std::vector<std::string>& paths);
+void probe_libraries(const std::vector<std::string>& paths, const ProbeVerdict& on_verdict);
 
 }  // namespace foresight

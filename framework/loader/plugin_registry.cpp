@@ -226,25 +226,24 @@ void PluginRegistry::scan(const std::vector<std::string>& directories) {
       to_probe.push_back(libraries.back().back());
     }
   }
-  // One child process opens them all first: a library that kills its process when opened is a
-  // problem here, not the end of this program (plugin_probe.hpp).
-  const std::vector<std::string> verdicts = probe_libraries(to_probe);
-  std::size_t next = 0;
-  for (const std::vector<std::string>& in_directory : libraries) {
-    std::vector<std::string> names_in_directory;
-    for (const std::string& path : in_directory) {
-      const std::string& verdict = verdicts[next++];
-      if (!verdict.empty()) {
-        problems_.push_back({path, "plugin library " + path + ": " + verdict + "; it is skipped"});
-        continue;
-      }
-      try {
-        add_library(open_library(path), false, &names_in_directory);
-      } catch (const LoadError& error) {
-        problems_.push_back({path, error.what()});
-      }
+  // A child process opens each library first, one step ahead of this one: a library that kills
+  // its process when opened is a problem here, not the end of this program (plugin_probe.hpp).
+  std::vector<std::size_t> directory_of;
+  for (std::size_t d = 0; d < libraries.size(); ++d)
+    directory_of.insert(directory_of.end(), libraries[d].size(), d);
+  std::vector<std::vector<std::string>> names_in_directory(libraries.size());
+  probe_libraries(to_probe, [&](std::size_t index, const std::string& verdict) {
+    const std::string& path = to_probe[index];
+    if (!verdict.empty()) {
+      problems_.push_back({path, "plugin library " + path + ": " + verdict + "; it is skipped"});
+      return;
     }
-  }
+    try {
+      add_library(open_library(path), false, &names_in_directory[directory_of[index]]);
+    } catch (const LoadError& error) {
+      problems_.push_back({path, error.what()});
+    }
+  });
 }
 
 std::vector<PluginInfo> PluginRegistry::load_library(const std::string& path) {
@@ -252,10 +251,10 @@ std::vector<PluginInfo> PluginRegistry::load_library(const std::string& path) {
   std::shared_ptr<LoadedLibrary> library = loaded(canonical);
   if (!library) {
     boost::system::error_code error;
-    if (fs::is_regular_file(canonical, error)) {
-      const std::string verdict = probe_libraries({canonical}).front();
-      if (!verdict.empty()) throw LoadError("plugin library " + path + ": " + verdict);
-    }
+    std::string verdict;
+    if (fs::is_regular_file(canonical, error))
+      probe_libraries({canonical}, [&verdict](std::size_t, const std::string& v) { verdict = v; });
+    if (!verdict.empty()) throw LoadError("plugin library " + path + ": " + verdict);
     library = open_library(canonical);
   }
   add_library(library, true, nullptr);
