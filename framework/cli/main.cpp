@@ -84,6 +84,27 @@ std::string default_output_directory(const std::string& config_path, std::uint64
       .string();
 }
 
+/// Ends the program after a plugin crashed, once its report is out and its outputs saved: the
+/// crash skipped destructors, so neither static destructors (the plugins' own among them) nor
+/// exit handlers may run in this state (crash_guard.hpp).
+[[noreturn]] void exit_after_crash(int code) {
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  ::_exit(code);
+}
+
+/// Whether the exception in flight is a plugin's crash.
+bool is_crash() {
+  try {
+    throw;
+  } catch (const PluginCrash&) {
+    return true;
+  } catch (...) {
+    return false;
+  }
+}
+
 /// The exit code and the message for the exception in flight, once a run has started.
 int report_run_failure() {
   try {
@@ -143,6 +164,7 @@ int run_command(const std::string& config_path, const std::optional<std::uint64_
   try {
     metrics = run_pipeline(pipeline, controls);
   } catch (...) {
+    const bool crashed = is_crash();
     const int code = report_run_failure();
     if (folder) {
       try {
@@ -153,6 +175,7 @@ int run_command(const std::string& config_path, const std::optional<std::uint64_
       }
     }
     if (!quiet) std::cerr << format_replan_problems(spec, tallies);
+    if (crashed) exit_after_crash(code);
     return code;
   }
   if (folder) folder->publish();
@@ -418,7 +441,7 @@ int reporting_failures(Command&& command) {
     return kConfigurationError;
   } catch (const PluginCrash& error) {
     std::cerr << "foresight: " << error.what() << "\n";
-    return kRunFailed;
+    exit_after_crash(kRunFailed);
   } catch (const std::exception& error) {
     std::cerr << "foresight: internal error: " << error.what() << "\n";
     return kInternalError;

@@ -236,7 +236,7 @@ void MapReader::read_existing_file(const std::string& key, const std::string& di
   const std::string path = resolve_path(directory, written);
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) {
-    diagnostics_.add(field(key).where, path + " is a directory; name a file (in it)");
+    diagnostics_.add(field(key).where, path + " is a directory, not a file");
     return;
   }
   if (!std::filesystem::is_regular_file(path, error)) {

@@ -10,11 +10,14 @@
 // installed, the signal takes its previous course: the program dies as it would have, or a
 // sanitizer reports it.
 //
-// After a crash the process is suspect: the destructors of the plugin's frames did not run and
-// its state may be broken. The host therefore only reports the crash, lets its outputs save what
-// they hold and ends the run; it never plans with the crashed plugin again. Should that saving
-// crash too, outside any frame, the handler writes the first crash's report to stderr before the
-// program dies, so the report is never lost.
+// After a crash the process is suspect: the destructors of the frames in between did not run
+// (what they held is leaked) and the plugin's state may be broken. The host therefore only
+// reports the crash, lets its outputs save what they hold and ends the run, never calling the
+// crashed plugin to plan again; `foresight` then leaves with _exit, running no static destructor
+// or exit handler in that state. Should the saving crash too, outside any frame, the handler
+// writes the first crash's report to stderr before the program dies, so the report is never lost.
+// A second abort() in the same process is not caught (glibc's abort goes straight to the default
+// action the second time), which only matters after the first crash, when the program is ending.
 #pragma once
 
 #include <csetjmp>
