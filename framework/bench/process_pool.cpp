@@ -48,8 +48,10 @@ void write_all(int fd, const std::string& text) {
                             int stderr_fd, pid_t parent) {
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (::getppid() != parent) ::_exit(kOrphanExit);
+  // The terminal's Ctrl-C and a scheduler's SIGTERM reach the whole process group: the parent
+  // decides what stops, and a run killed by them must not be recorded as crashed.
   ::signal(SIGINT, SIG_IGN);
-  ::signal(SIGTERM, SIG_DFL);
+  ::signal(SIGTERM, SIG_IGN);
   ::dup2(stderr_fd, STDERR_FILENO);
   ::close(stderr_fd);
   int code = 0;

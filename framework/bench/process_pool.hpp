@@ -8,8 +8,9 @@
 //   crashed:  it died from a signal, or exited without a result (the tail of its stderr is kept);
 //   overran:  it ran longer than time_limit seconds of wall time and was killed (SIGKILL).
 // When *stop becomes true (the bench sets it on Ctrl-C), no new job starts, the running ones are
-// killed and not reported, and run() returns false. Children ignore SIGINT: the terminal sends it
-// to the whole process group, and the parent decides what stops. Children die with the parent
+// killed and not reported, and run() returns false. Children ignore SIGINT and SIGTERM: the
+// terminal and a batch scheduler send them to the whole process group, and the parent decides what
+// stops. Children die with the parent
 // (PR_SET_PDEATHSIG): a bench killed with SIGKILL leaves no run going on alone.
 //
 // POSIX only (fork, pipe, poll, waitpid). The caller must not be running other threads when it
