@@ -3,8 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstring>
 #include <map>
 #include <optional>
 
@@ -59,7 +62,35 @@ struct AgentRun {
   std::map<AgentIndex, SharedTrajectory> committed_of_others;
   std::map<AgentIndex, SharedTrajectory> candidates_of_others;
   double last_compute_seconds = 0.0;
+  ReplanTally tally;
 };
+
+/// `text` with every number (sign, digits, decimals, exponent) as '#', so that reasons differing
+/// only in their numbers group.
+std::string number_shape(const std::string& text) {
+  const auto digit = [&text](std::size_t i) {
+    return i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])) != 0;
+  };
+  const auto sign = [&text](std::size_t i) {
+    return i < text.size() && (text[i] == '-' || text[i] == '+');
+  };
+  std::string shape;
+  for (std::size_t i = 0; i < text.size();) {
+    const bool signed_number =
+        sign(i) && digit(i + 1) &&
+        (i == 0 || std::isalnum(static_cast<unsigned char>(text[i - 1])) == 0);
+    if (!digit(i) && !signed_number) {
+      shape += text[i++];
+      continue;
+    }
+    shape += '#';
+    i += signed_number ? 1 : 0;
+    while (digit(i) || text[i] == '.' ||
+           ((text[i] == 'e' || text[i] == 'E') && (digit(i + 1) || (sign(i + 1) && digit(i + 2)))))
+      i += (text[i] == 'e' || text[i] == 'E') && sign(i + 1) ? 2 : 1;
+  }
+  return shape;
+}
 
 AgentState state_on(const Trajectory& trajectory, AgentIndex agent, double t) {
   const TrajectoryPoint point = trajectory.at(t);
@@ -75,8 +106,9 @@ AgentState state_on(const Trajectory& trajectory, AgentIndex agent, double t) {
 
 class RunLoop {
  public:
-  explicit RunLoop(Pipeline& pipeline)
+  RunLoop(Pipeline& pipeline, const RunControls& controls)
       : pipeline_(pipeline),
+        controls_(controls),
         spec_(pipeline.spec),
         step_(spec_.clock.step),
         clock_(make_clock(spec_.clock)),
@@ -96,7 +128,9 @@ class RunLoop {
     double t = 0.0;
     for (long k = 0;; ++k) {
       t = static_cast<double>(k) * step_;
+      now_ = t;
       clock_->wait_until(t);
+      stop_if_asked(t);
       try {
         process_instant(t);
         if (metrics_.all_reached_goal()) break;
@@ -113,7 +147,39 @@ class RunLoop {
     return finish(t, timed_out);
   }
 
+  /// The metrics up to the moment the run stopped, for the outputs' abort_run() (never a success).
+  RunMetrics metrics_so_far() const {
+    RunMetrics metrics = metrics_.finish(now_, false, tracking_counts(), pipeline_.seed);
+    metrics.success = false;
+    return metrics;
+  }
+
+  std::vector<ReplanTally> tallies() const {
+    std::vector<ReplanTally> tallies;
+    for (const AgentRun& agent : agents_) tallies.push_back(agent.tally);
+    return tallies;
+  }
+
  private:
+  void stop_if_asked(double t) const {
+    if (controls_.stop_signal == nullptr) return;
+    const int signal = controls_.stop_signal->load();
+    if (signal == 0) return;
+    const char* name = ::strsignal(signal);
+    throw RunInterrupted(fmt::format("stopped by signal {} ({}) at t = {:.3f} s", signal,
+                                     name != nullptr ? name : "unknown", t));
+  }
+
+  /// plan()'s deadline. A run on the simulated clock with fixed latency gives none unless the
+  /// pipeline asks (planning.budget_in_sim): there a wall-clock deadline would make the result
+  /// depend on how fast the machine is (a replan cut short under valgrind), and nothing else does.
+  Deadline plan_deadline() const {
+    const bool machine_independent = spec_.clock.mode == ClockSpec::Mode::sim &&
+                                     spec_.planning.latency == PlanningSpec::Latency::fixed;
+    if (machine_independent && !spec_.planning.budget_in_sim) return Deadline::never();
+    return Deadline::in_seconds(spec_.planning.budget);
+  }
+
   static CommOptions comm_options(const CommSpec& comm) {
     CommOptions options;
     options.delay = comm.delay;
@@ -223,9 +289,9 @@ class RunLoop {
     pending.started = t;
     const auto wall_start = std::chrono::steady_clock::now();
     try {
+      const Deadline deadline = plan_deadline();
       pending.result = call_plugin(agent.plugins.planner.who, "plan()", [&] {
-        return agent.plugins.planner.plugin->plan(problem,
-                                                  Deadline::in_seconds(spec_.planning.budget));
+        return agent.plugins.planner.plugin->plan(problem, deadline);
       });
     } catch (const PluginError& error) {
       pending.result = PlanResult();
@@ -312,6 +378,7 @@ class RunLoop {
     }
     metrics_.record_replan(index, pending.charged_latency, pending.compute_seconds,
                            refusal.empty());
+    agent.tally.add(refusal);
     PlanRecord record;
     record.time = pending.started;
     record.agent = index;
@@ -362,7 +429,7 @@ class RunLoop {
       call_plugin(output.who, "on_step()", [&] { output.plugin->on_step(record); });
   }
 
-  RunMetrics finish(double t, bool timed_out) {
+  TrackingCounts tracking_counts() const {
     TrackingCounts tracking;
     for (const AgentRun& agent : agents_) {
       const TrackingCounts& c = agent.tracks.counts();
@@ -375,7 +442,11 @@ class RunLoop {
       tracking.tracks_created += c.tracks_created;
       tracking.tracks_dropped += c.tracks_dropped;
     }
-    RunMetrics metrics = metrics_.finish(t, timed_out, tracking, pipeline_.seed);
+    return tracking;
+  }
+
+  RunMetrics finish(double t, bool timed_out) {
+    RunMetrics metrics = metrics_.finish(t, timed_out, tracking_counts(), pipeline_.seed);
     for (auto& output : pipeline_.outputs)
       call_plugin(output.who, "end_run()", [&] { output.plugin->end_run(metrics); });
     return metrics;
@@ -387,6 +458,7 @@ class RunLoop {
   static constexpr double kTimeEpsilon = 1e-9;
 
   Pipeline& pipeline_;
+  const RunControls& controls_;
   const PipelineSpec& spec_;
   const double step_;
   std::unique_ptr<Clock> clock_;
@@ -396,24 +468,88 @@ class RunLoop {
   std::vector<Trajectory> motions_;  ///< each agent's committed trajectory, for the metrics
   std::vector<Measurement> measurements_;
   std::vector<TrackUpdate> updates_;  ///< this step's, for the outputs
+  double now_ = 0.0;                  ///< the step being processed
 };
+
+/// What stopped the run, from the exception in flight (for abort_run()).
+std::string failure_reason() {
+  try {
+    throw;
+  } catch (const std::exception& error) {
+    return error.what();
+  } catch (...) {
+    return "an exception of unknown type";
+  }
+}
+
+/// The run stopped before its end: every output saves what it has, marked incomplete; then the
+/// pipeline is wound down. Failures on the way are dropped: the run's own failure is the one
+/// worth reporting.
+void abort_run(Pipeline& pipeline, const RunMetrics& so_far, const std::string& reason,
+               bool active) {
+  for (auto& output : pipeline.outputs) {
+    try {
+      call_plugin(output.who, "abort_run()", [&] { output.plugin->abort_run(so_far, reason); });
+    } catch (const std::exception&) {
+    }
+  }
+  try {
+    if (active) pipeline.deactivate();
+  } catch (const std::exception&) {
+  }
+  try {
+    pipeline.cleanup();
+  } catch (const std::exception&) {
+  }
+}
 
 }  // namespace
 
-RunMetrics run_pipeline(Pipeline& pipeline) {
-  pipeline.activate();
+void ReplanTally::add(const std::string& reason) {
+  ++replans;
+  if (reason.empty()) return;
+  ++not_committed;
+  const std::string shape = number_shape(reason);
+  for (Reason& known : reasons)
+    if (known.shape == shape) {
+      ++known.count;
+      return;
+    }
+  if (reasons.size() < kReasonsKept)
+    reasons.push_back({reason, shape, 1});
+  else
+    ++other;
+}
+
+RunMetrics run_pipeline(Pipeline& pipeline, const RunControls& controls) {
+  RunMetrics empty;
+  empty.seed = pipeline.seed;
   try {
-    RunMetrics metrics = RunLoop(pipeline).run();
+    pipeline.activate();
+  } catch (...) {
+    abort_run(pipeline, empty, failure_reason(), false);
+    throw;
+  }
+  std::optional<RunLoop> loop;
+  try {
+    loop.emplace(pipeline, controls);
+    RunMetrics metrics = loop->run();
+    if (controls.tallies != nullptr) *controls.tallies = loop->tallies();
     pipeline.deactivate();
     pipeline.cleanup();
     return metrics;
   } catch (...) {
-    try {
-      pipeline.deactivate();
-      pipeline.cleanup();
-    } catch (const PluginError&) {
-      // The run's own failure is the one worth reporting.
+    const std::string reason = failure_reason();
+    RunMetrics so_far = empty;
+    if (loop) {
+      if (controls.tallies != nullptr) *controls.tallies = loop->tallies();
+      try {
+        so_far = loop->metrics_so_far();
+      } catch (const std::exception&) {
+        // No metrics to give (the recorder itself failed): the outputs get the reason only.
+      }
     }
+    abort_run(pipeline, so_far, reason, true);
     throw;
   }
 }
