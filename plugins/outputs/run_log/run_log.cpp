@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "candidate_rows.hpp"
 #include "foresight/errors.hpp"
 #include "run_log_rows.hpp"
 #include "run_summary.hpp"
@@ -23,6 +24,16 @@ ParamSchema RunLog::parameters() const {
       ParamSpec::text("forecast_points", "all",
                       "forecast grid points to write: all, or ends (the first and the last)")
           .one_of({"all", "ends"}),
+      ParamSpec::boolean("measurements", true, "write the measurement rows (sensing's output)"),
+      ParamSpec::text("info_file", "run_info.json",
+                      "what the run was (seed, pipeline file, agents, obstacle sizes)"),
+      ParamSpec::text("candidates", "all",
+                      "the plans whose candidate trajectory is written as candidate rows: all, "
+                      "committed, or none")
+          .one_of({"all", "committed", "none"}),
+      ParamSpec::real("candidate_step", 0.1, "s between the samples of a candidate trajectory")
+          .greater_than(0.0)
+          .in("s"),
   };
 }
 
@@ -34,6 +45,10 @@ void RunLog::configure(const Params& params, const PluginContext& context) {
   timing_name_ = params.text("timing_file");
   truth_every_ = params.integer("truth_every");
   forecast_ends_only_ = params.text("forecast_points") == "ends";
+  write_measurements_ = params.boolean("measurements");
+  info_name_ = params.text("info_file");
+  candidates_ = params.text("candidates");
+  candidate_step_ = params.real("candidate_step");
 
   std::error_code error;
   std::filesystem::create_directories(directory_, error);
@@ -65,6 +80,7 @@ void RunLog::begin_run(const RunInfo& info) {
   if (directory_.empty()) throw std::logic_error("run_log: begin_run before configure");
   info_ = info;
   step_index_ = 0;
+  obstacle_sizes_.clear();
   csv_.open(csv_path());
   csv_.append(detail::kRunLogHeader);
 }
@@ -72,6 +88,9 @@ void RunLog::begin_run(const RunInfo& info) {
 void RunLog::on_step(const StepRecord& step) {
   require_run("on_step");
   row_.clear();
+  if (step_index_ == 0)
+    for (const ObstacleTruth& obstacle : step.obstacles)
+      obstacle_sizes_.emplace_back(obstacle.id, obstacle.half_extent);
   if (step_index_ % truth_every_ == 0) {
     for (const AgentState& agent : step.agents) {
       RunLogRow row{"agent", step.time, agent_name(agent.agent)};
@@ -87,15 +106,19 @@ void RunLog::on_step(const StepRecord& step) {
       append_row(row, row_);
     }
   }
-  for (const Measurement& m : step.measurements) {
+  if (write_measurements_) append_measurements(step.measurements);
+  csv_.append(row_);
+  ++step_index_;
+}
+
+void RunLog::append_measurements(const std::vector<Measurement>& measurements) {
+  for (const Measurement& m : measurements) {
     RunLogRow row{"measurement", m.time};
     row.object = m.obstacle;
     row.position = &m.position;
     row.covariance = &m.covariance;
     append_row(row, row_);
   }
-  csv_.append(row_);
-  ++step_index_;
 }
 
 void RunLog::on_forecasts(double time, AgentIndex agent, const std::vector<Forecast>& forecasts) {
@@ -127,6 +150,8 @@ void RunLog::on_plan(const PlanRecord& plan) {
   row.extra_text = outcome;
   row_.clear();
   append_row(row, row_);
+  if (candidates_ == "all" || (candidates_ == "committed" && plan.committed))
+    detail::append_candidate_rows(plan, row.agent, candidate_step_, row_);
   csv_.append(row_);
 }
 
@@ -135,6 +160,7 @@ void RunLog::end_run(const RunMetrics& metrics) {
   csv_.close();
   write_json(summary_path(), detail::summary_json(metrics).dump(2) + "\n");
   write_json(timing_path(), detail::timing_json(metrics).dump(2) + "\n");
+  write_json(info_path(), detail::run_info_json(info_, obstacle_sizes_).dump(2) + "\n");
 }
 
 void RunLog::write_json(const std::string& path, const std::string& text) const {

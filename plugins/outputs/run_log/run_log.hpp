@@ -1,23 +1,29 @@
 // RunLog (plugin `run_log`): one run's record on disk, for analysis and plots.
 //
 // In context.output_directory (created if missing; empty means the current directory) it writes
-//   run.csv       a long-format CSV of agent and obstacle truth, measurements, forecasts and plans
-//                 (columns and records in run_log_rows.hpp), written as the run goes, in blocks;
+//   run.csv       a long-format CSV of agent and obstacle truth, measurements, forecasts, plans and
+//                 their candidate trajectories (columns and records in run_log_rows.hpp), written
+//                 as the run goes, in blocks;
 //   summary.json  the run's metrics except compute latency (run_summary.hpp);
+//   run_info.json what the run was: seed, pipeline file, agents, obstacle sizes (run_info.hpp);
 //   timing.json   the compute latency of plan() per agent: the only output that is not a function
-//                 of the config and the seed, kept apart so that the other two are byte-identical
+//                 of the config and the seed, kept apart so that the others are byte-identical
 //                 for identical runs.
 // run.csv is flushed and closed, and the JSON files written, in end_run. A failure to create,
 // write or close a file throws std::runtime_error naming it. truth_every thins the truth records
-// (every N-th step; measurements, forecasts and plans are always written); forecast_points `ends`
-// keeps only the first and last grid point of each forecast.
+// (every N-th step; forecasts and plans are always written), `measurements` false leaves the
+// measurement rows out; forecast_points `ends`
+// keeps only the first and last grid point of each forecast; `candidates` selects the plans whose
+// candidate trajectory is sampled (every candidate_step s) into `candidate` rows.
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "buffered_file.hpp"
 #include "foresight/output.hpp"
+#include "run_info.hpp"
 
 namespace foresight {
 
@@ -37,22 +43,29 @@ class RunLog final : public Output {
   std::string csv_path() const { return path_of(csv_name_); }
   std::string summary_path() const { return path_of(summary_name_); }
   std::string timing_path() const { return path_of(timing_name_); }
+  std::string info_path() const { return path_of(info_name_); }
 
  private:
   std::string path_of(const std::string& name) const;
   const std::string& agent_name(AgentIndex agent) const;
   void write_json(const std::string& path, const std::string& text) const;
   void require_run(const char* call) const;
+  void append_measurements(const std::vector<Measurement>& measurements);
 
   std::string directory_;
   std::string csv_name_ = "run.csv";
   std::string summary_name_ = "summary.json";
   std::string timing_name_ = "timing.json";
+  std::string info_name_ = "run_info.json";
   std::int64_t truth_every_ = 1;
   bool forecast_ends_only_ = false;
+  bool write_measurements_ = true;
+  std::string candidates_ = "all";  ///< all, committed or none
+  double candidate_step_ = 0.1;
 
   RunInfo info_;
   std::int64_t step_index_ = 0;
+  std::vector<detail::ObstacleSize> obstacle_sizes_;  ///< as the first step's truth listed them
   detail::BufferedFile csv_;
   std::string row_;  ///< reused for each row
 };

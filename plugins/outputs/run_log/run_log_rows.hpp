@@ -11,7 +11,13 @@
 //                extra = inflation radius there
 //   plan         one plan() call: t = when planning started, agent, extra = status:committed or
 //                status:kept: reason (e.g. "exact:committed", "infeasible:kept: no solution ...")
-// Fields that do not apply to a record are empty. Numbers are written as the shortest text that
+//   candidate    one sample of the trajectory the plan row just before it (same agent) proposed,
+//                committed or not: t = the sample's time (from the trajectory's start, every
+//                candidate_step s, and its end), agent, k = sample index, x..z = position there;
+//                on the k = 0 row extra = when the host decided on it (committed or refused;
+//                candidate_rows.hpp). Plans without a trajectory have none.
+// Fields that do not apply to a record are empty. Readers skip records they do not know, so new
+// kinds can be added without breaking them. Numbers are written as the shortest text that
 // reads back to the same double (fmt's "{}"; nan and inf as such), so identical runs give
 // byte-identical files. Text fields are quoted as RFC 4180 says when they hold a comma, a quote
 // or a line break.

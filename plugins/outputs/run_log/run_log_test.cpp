@@ -122,6 +122,7 @@ struct SyntheticRun {
         o.id = id;
         o.position = Vec3(5.0, static_cast<double>(id), 1.0);
         o.velocity = Vec3(0.0, -1.0, 0.0);
+        o.half_extent = Vec3(0.15, 0.2, 0.25 * static_cast<double>(id));
         step.obstacles.push_back(o);
       }
       Measurement m;
@@ -307,6 +308,110 @@ TEST_F(RunLogTest, SummaryHoldsTheMetricsWithNullForNonFinite) {
   EXPECT_EQ(timing["agents"][1]["compute_latency"]["count"], 0);
 }
 
+/// x(t) = 1 + 2 (t - 1), y = 3, z = (t - 1)^2 on [1, 1.25].
+PlanRecord plan_with_candidate(bool committed) {
+  TrajectoryPiece piece;
+  piece.start_time = 1.0;
+  piece.duration = 0.25;
+  piece.position.col(0) = Vec3(1.0, 3.0, 0.0);
+  piece.position(0, 1) = 2.0;
+  piece.position(2, 2) = 1.0;
+  PlanRecord plan;
+  plan.time = 0.9;
+  plan.agent = 0;
+  plan.status = PlanStatus::exact;
+  plan.committed = committed;
+  plan.commit_time = 0.95;
+  plan.reason = committed ? "" : "rejected by the planner's validation: too close";
+  plan.trajectory = Trajectory({piece});
+  return plan;
+}
+
+TEST_F(RunLogTest, CandidateRowsSampleTheTrajectoryToItsEnd) {
+  const SyntheticRun run;
+  const auto log = configured(dir("out"));
+  log->begin_run(run.info);
+  log->on_plan(plan_with_candidate(true));
+  log->end_run(run.metrics);
+  const Csv csv = read_csv(log->csv_path());
+  ASSERT_EQ(csv.rows.size(), 5u);
+  EXPECT_EQ(csv.rows[0].at("record"), "plan");  // the candidate follows its plan row
+  const std::vector<CsvRow> samples = csv.of("candidate");
+  const std::vector<double> times = {1.0, 1.1, 1.2, 1.25};  // every 0.1 s, then the end
+  ASSERT_EQ(samples.size(), times.size());
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const double t = number(samples[k], "t");
+    EXPECT_NEAR(t, times[k], 1e-12);
+    EXPECT_EQ(samples[k].at("agent"), "alpha");
+    EXPECT_EQ(samples[k].at("k"), std::to_string(k));
+    EXPECT_NEAR(number(samples[k], "x"), 1.0 + 2.0 * (t - 1.0), 1e-12);
+    EXPECT_EQ(number(samples[k], "y"), 3.0);
+    EXPECT_NEAR(number(samples[k], "z"), (t - 1.0) * (t - 1.0), 1e-12);
+    EXPECT_EQ(samples[k].at("vx"), "");
+    EXPECT_EQ(samples[k].at("extra"), k == 0 ? "0.95" : "");  // the decision time, once
+  }
+  EXPECT_EQ(number(samples.back(), "t"), 1.25);  // exactly the end
+}
+
+TEST_F(RunLogTest, CandidatesParameterSelectsThePlans) {
+  const SyntheticRun run;
+  const std::map<std::string, std::size_t> expected = {{"all", 8}, {"committed", 4}, {"none", 0}};
+  for (const auto& [choice, rows] : expected) {
+    const auto log = configured(dir(choice), {{"candidates", choice}});
+    log->begin_run(run.info);
+    log->on_plan(plan_with_candidate(true));
+    log->on_plan(plan_with_candidate(false));
+    log->on_plan(run.plan);  // no trajectory: no candidate rows under any choice
+    log->end_run(run.metrics);
+    const Csv csv = read_csv(log->csv_path());
+    EXPECT_EQ(csv.of("candidate").size(), rows) << choice;
+    EXPECT_EQ(csv.of("plan").size(), 3u) << choice;
+  }
+}
+
+TEST_F(RunLogTest, CandidateStepSetsTheSpacingAndAHoldIsOneSample) {
+  const SyntheticRun run;
+  const auto log = configured(dir("out"), {{"candidate_step", 0.05}});
+  log->begin_run(run.info);
+  log->on_plan(plan_with_candidate(true));
+  PlanRecord hold = plan_with_candidate(true);
+  hold.trajectory = Trajectory::hold(2.0, Vec3(4.0, 5.0, 6.0));
+  log->on_plan(hold);
+  log->end_run(run.metrics);
+  const std::vector<CsvRow> samples = read_csv(log->csv_path()).of("candidate");
+  ASSERT_EQ(samples.size(), 7u);  // 1.0, 1.05, ..., 1.25; then the hold's one sample
+  EXPECT_NEAR(number(samples[1], "t"), 1.05, 1e-12);
+  EXPECT_EQ(number(samples[5], "t"), 1.25);
+  EXPECT_EQ(samples[6].at("k"), "0");
+  EXPECT_EQ(number(samples[6], "t"), 2.0);
+  EXPECT_EQ(number(samples[6], "z"), 6.0);
+}
+
+TEST_F(RunLogTest, RunInfoDescribesTheAgentsAndTheObstacleSizes) {
+  SyntheticRun run;
+  run.info.config_path = "configs/some.yaml";
+  const auto log = configured(dir("out"));
+  run.feed(*log);
+  EXPECT_EQ(log->info_path(), dir("out") + "/run_info.json");
+  const nlohmann::ordered_json info = nlohmann::ordered_json::parse(contents(log->info_path()));
+  std::vector<std::string> keys;
+  for (const auto& item : info.items()) keys.push_back(item.key());
+  EXPECT_EQ(keys, (std::vector<std::string>{"seed", "config", "step", "agents", "obstacles"}));
+  EXPECT_EQ(info["seed"], 1234);
+  EXPECT_EQ(info["config"], "configs/some.yaml");
+  EXPECT_EQ(info["step"], 0.1);
+  ASSERT_EQ(info["agents"].size(), 2u);
+  EXPECT_EQ(info["agents"][1]["name"], "beta, \"the second\"");
+  EXPECT_EQ(info["agents"][1]["radius"], 0.15);
+  EXPECT_EQ(info["agents"][1]["goal"], nlohmann::ordered_json({0.0, 90.0, 0.0}));
+  EXPECT_EQ(info["agents"][1]["predictor"], "kf");
+  EXPECT_EQ(info["agents"][1]["planner"], "direct");
+  ASSERT_EQ(info["obstacles"].size(), 2u);  // listed once, not once per step
+  EXPECT_EQ(info["obstacles"][0]["id"], 7);
+  EXPECT_EQ(info["obstacles"][1]["id"], 8);
+  EXPECT_EQ(info["obstacles"][1]["half_extent"], nlohmann::ordered_json({0.15, 0.2, 2.0}));
+}
+
 TEST_F(RunLogTest, SummaryKeysAreInAFixedOrder) {
   const SyntheticRun run;
   const auto log = configured(dir("out"));
@@ -328,6 +433,7 @@ TEST_F(RunLogTest, IdenticalRunsGiveByteIdenticalFiles) {
   EXPECT_EQ(contents(first->csv_path()), contents(second->csv_path()));
   EXPECT_EQ(contents(first->summary_path()), contents(second->summary_path()));
   EXPECT_EQ(contents(first->timing_path()), contents(second->timing_path()));
+  EXPECT_EQ(contents(first->info_path()), contents(second->info_path()));
   // The same instance, configured again for a second run, starts its files afresh.
   first->configure(*resolve(first->parameters(), {}, nullptr), [&] {
     PluginContext context;
@@ -349,6 +455,16 @@ TEST_F(RunLogTest, TruthEveryThinsOnlyTheTruth) {
   EXPECT_EQ(number(csv.of("agent")[2], "t"), 0.2);
 }
 
+TEST_F(RunLogTest, MeasurementsCanBeLeftOut) {
+  const SyntheticRun run;
+  const auto log = configured(dir("out"), {{"measurements", false}});
+  run.feed(*log);
+  const Csv csv = read_csv(log->csv_path());
+  EXPECT_TRUE(csv.of("measurement").empty());
+  EXPECT_EQ(csv.of("agent").size(), 6u);  // the rest as before
+  EXPECT_EQ(csv.of("forecast").size(), 4u);
+}
+
 TEST_F(RunLogTest, ForecastEndsKeepsTheFirstAndLastPoint) {
   const SyntheticRun run;
   const auto log = configured(dir("out"), {{"forecast_points", std::string("ends")}});
@@ -363,8 +479,10 @@ TEST_F(RunLogTest, CustomFileNames) {
   const SyntheticRun run;
   const auto log = configured(dir("out"), {{"csv_file", std::string("log.csv")},
                                            {"summary_file", std::string("s.json")},
-                                           {"timing_file", std::string("t.json")}});
+                                           {"timing_file", std::string("t.json")},
+                                           {"info_file", std::string("i.json")}});
   run.feed(*log);
+  EXPECT_TRUE(fs::exists(dir("out/i.json")));
   EXPECT_TRUE(fs::exists(dir("out/log.csv")));
   EXPECT_TRUE(fs::exists(dir("out/s.json")));
   EXPECT_TRUE(fs::exists(dir("out/t.json")));
