@@ -1,9 +1,13 @@
-"""Draw the success-rate bar charts of the paper's Figures 5 and 6 from a bench summary.csv.
+"""Draw a bench's success rates (summary.csv) as a heat map: the paper's Table 1 at a glance.
 
-One subplot per obstacle speed; in each, one group of bars per motion (per noise value when the
-noise varies instead, per (motion, noise) when both vary) and one bar per algorithm: the success
-rate in percent with its 95% Wilson interval as error bars. Algorithms, motions, noise values and
-speeds keep the order of their first appearance in the file.
+A row per algorithm and a column per cell of the bench (motion, noise setting, obstacle speed),
+the columns grouped by motion and noise setting with the speeds inside each group. Each cell shows
+the success rate in percent, coloured from red (0%) to green (100%), and under it its 95% Wilson
+interval. A combination the summary has no row for (the bench did not run it) is grey, hatched and
+marked "no runs", so a 0% cell and a missing one cannot be taken for each other; a cell whose
+rate is not a number (no recorded run) is marked "n/a". Algorithms, motions, noise settings and
+speeds keep the order of their first appearance in the file. Table 1 (10 algorithms, 4 motions,
+4 speeds) comes out at about 1500 x 700 pixels.
 
 Usage: /usr/bin/python3 scripts/plot_bench.py SUMMARY.csv [--out FILE.png] [--title TEXT]
 """
@@ -17,10 +21,14 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.patches import Patch  # noqa: E402
+from matplotlib.patches import Rectangle  # noqa: E402
 
 REQUIRED = ["motion", "noise", "algorithm", "speed", "success_rate", "success_low",
             "success_high"]
+CELL_WIDTH = 0.62  # inches
+CELL_HEIGHT = 0.44
+DPI = 110
+MISSING = "no runs"
 
 
 class BadInput(Exception):
@@ -78,97 +86,111 @@ def first_seen(rows, key):
     return list(dict.fromkeys(key(row) for row in rows))
 
 
-def group_key(rows):
-    """How bars are grouped on the x axis: (function row -> group, axis label)."""
-    several_motions = len(first_seen(rows, lambda r: r["motion"])) > 1
-    several_noises = len(first_seen(rows, lambda r: r["noise"])) > 1
-    if several_motions and several_noises:
-        return (lambda r: f"{r['motion']}\nnoise {r['noise']}"), "motion, noise"
-    if several_noises:
-        return (lambda r: r["noise"]), "noise"
-    return (lambda r: r["motion"]), "motion"
-
-
-def speed_title(speed):
-    """'obstacles at 5 m/s' for the speed field's text."""
+def speed_text(speed):
+    """'5 m/s' for the speed field's text ('configured' and 'nan' as such)."""
     try:
-        return f"obstacles at {float(speed):g} m/s"
+        value = float(speed)
     except ValueError:
-        return f"obstacles at {speed} m/s"
+        return speed
+    return "configured" if math.isnan(value) else f"{value:g} m/s"
 
 
-def index_cells(rows, group_of):
-    """{(speed, group, algorithm): row}; BadInput when a cell appears twice."""
-    cells = {}
-    for row in rows:
-        key = (row["speed"], group_of(row), row["algorithm"])
-        if key in cells:
-            raise BadInput("two rows for the cell motion={motion}, noise={noise}, "
-                           "algorithm={algorithm}, speed={speed}".format(**row))
-        cells[key] = row
-    return cells
+class Layout:
+    """Where each cell goes: rows are algorithms; columns are (group, speed), a group being a
+    (motion, noise) pair, labelled by the parts that vary in the file."""
+
+    def __init__(self, rows):
+        self.algorithms = first_seen(rows, lambda r: r["algorithm"])
+        self.groups = first_seen(rows, lambda r: (r["motion"], r["noise"]))
+        self.speeds = first_seen(rows, lambda r: r["speed"])
+        self.columns = [(g, s) for g in self.groups for s in self.speeds]
+        self.several_motions = len(first_seen(rows, lambda r: r["motion"])) > 1
+        self.several_noises = len(first_seen(rows, lambda r: r["noise"])) > 1
+        self.cells = {}
+        for row in rows:
+            key = (row["algorithm"], (row["motion"], row["noise"]), row["speed"])
+            if key in self.cells:
+                raise BadInput("two rows for the cell motion={motion}, noise={noise}, "
+                               "algorithm={algorithm}, speed={speed}".format(**row))
+            self.cells[key] = row
+
+    def group_label(self, group):
+        motion, noise = group
+        parts = ([motion] if self.several_motions or not self.several_noises else []) + \
+                ([f"noise {noise}"] if self.several_noises else [])
+        return "\n".join(parts)
+
+    def cell(self, algorithm, column):
+        """(rate or None, main text, interval text): None for a missing cell."""
+        group, speed = column
+        row = self.cells.get((algorithm, group, speed))
+        if row is None:
+            return None, MISSING, ""
+        rate = row["success_rate"]
+        if math.isnan(rate):
+            return None, "n/a", ""
+        low, high = row["success_low"], row["success_high"]
+        interval = "" if math.isnan(low) or math.isnan(high) else \
+            f"[{100 * low:.0f}, {100 * high:.0f}]"
+        return rate, f"{100 * rate:.0f}%", interval
 
 
-def draw_speed(ax, cells, speed, groups, algorithms, colours):
-    """The bars of one speed: a group per x position, a bar per algorithm, Wilson error bars."""
-    width = 0.8 / len(algorithms)
-    for a, algorithm in enumerate(algorithms):
-        xs, rates, below, above = [], [], [], []
-        for g, group in enumerate(groups):
-            row = cells.get((speed, group, algorithm))
-            x = g - 0.4 + width * (a + 0.5)
-            if row is None:
-                continue
-            rate = row["success_rate"]
-            if math.isnan(rate):
-                ax.text(x, 1, "n/a", ha="center", va="bottom", fontsize=8)
-                continue
-            xs.append(x)
-            rates.append(100 * rate)
-            low, high = row["success_low"], row["success_high"]
-            below.append(0.0 if math.isnan(low) else max(0.0, 100 * (rate - low)))
-            above.append(0.0 if math.isnan(high) else max(0.0, 100 * (high - rate)))
-        ax.bar(xs, rates, width, color=colours[a], label=algorithm,
-               yerr=[below, above], capsize=3, error_kw={"elinewidth": 1})
-    ax.set_title(speed_title(speed))
-    ax.set_xticks(range(len(groups)))
-    ax.set_xticklabels(groups)
-    ax.set_xlim(-0.5, len(groups) - 0.5)
-    ax.set_ylim(0, 105)
-    ax.grid(axis="y", alpha=0.3)
+def text_colour(rgba):
+    """Black on light cells, white on dark ones."""
+    r, g, b = rgba[:3]
+    return "black" if 0.299 * r + 0.587 * g + 0.114 * b > 0.5 else "white"
 
 
 def plot(rows, out, title):
-    """Draws the grid of subplots, one per speed, and saves it to `out`."""
-    group_of, group_label = group_key(rows)
-    cells = index_cells(rows, group_of)
-    speeds = first_seen(rows, lambda r: r["speed"])
-    groups = first_seen(rows, group_of)
-    algorithms = first_seen(rows, lambda r: r["algorithm"])
-    colours = [f"C{i % 10}" for i in range(len(algorithms))]
-
-    ncols = math.ceil(math.sqrt(len(speeds)))
-    nrows = math.ceil(len(speeds) / ncols)
-    width = max(5.0, 0.5 * len(groups) * len(algorithms) + 1.5)
-    fig, axes = plt.subplots(nrows, ncols, figsize=(width * ncols, 3.6 * nrows + 1.0),
-                             sharey=True, squeeze=False)
-    for i, speed in enumerate(speeds):
-        ax = axes[i // ncols][i % ncols]
-        draw_speed(ax, cells, speed, groups, algorithms, colours)
-        if i % ncols == 0:
-            ax.set_ylabel("success rate (%)")
-        if i + ncols >= len(speeds):  # the lowest subplot of its column
-            ax.set_xlabel(group_label)
-    for i in range(len(speeds), nrows * ncols):
-        axes[i // ncols][i % ncols].set_visible(False)
-    handles = [Patch(color=colour, label=name) for name, colour in zip(algorithms, colours)]
-    height = fig.get_figheight()  # the top 0.7 inch holds the title and, under it, the legend
-    fig.tight_layout(rect=(0, 0, 1, 1 - 0.7 / height))
-    fig.suptitle(title, y=1 - 0.05 / height, va="top")
-    fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 1 - 0.3 / height),
-               ncol=len(algorithms), frameon=False)
-    fig.savefig(out, dpi=150)
+    """Draws the heat map and saves it to `out`; returns the figure's size in pixels."""
+    layout = Layout(rows)
+    n_rows, n_columns = len(layout.algorithms), len(layout.columns)
+    label_width = 0.09 * max(len(a) for a in layout.algorithms) + 0.5
+    width = label_width + CELL_WIDTH * n_columns + 0.4
+    height = CELL_HEIGHT * n_rows + 1.5
+    fig = plt.figure(figsize=(width, height), dpi=DPI)
+    ax = fig.add_axes([label_width / width, 0.62 / height, CELL_WIDTH * n_columns / width,
+                       CELL_HEIGHT * n_rows / height])
+    colours = plt.get_cmap("RdYlGn")
+    for i, algorithm in enumerate(layout.algorithms):
+        for j, column in enumerate(layout.columns):
+            rate, text, interval = layout.cell(algorithm, column)
+            y = n_rows - 1 - i
+            if rate is None:
+                ax.add_patch(Rectangle((j, y), 1, 1, facecolor="#e4e4e4", edgecolor="#b0b0b0",
+                                       hatch="///", lw=0))
+                ax.text(j + 0.5, y + 0.5, text, ha="center", va="center", fontsize=6.5,
+                        color="#555555")
+                continue
+            face = colours(rate)
+            ax.add_patch(Rectangle((j, y), 1, 1, facecolor=face, lw=0))
+            ax.text(j + 0.5, y + 0.6, text, ha="center", va="center", fontsize=8.5,
+                    fontweight="bold", color=text_colour(face))
+            ax.text(j + 0.5, y + 0.24, interval, ha="center", va="center", fontsize=6,
+                    color=text_colour(face))
+    per_group = len(layout.speeds)
+    for g, group in enumerate(layout.groups):
+        if g:
+            ax.axvline(g * per_group, color="white", lw=3)
+        ax.text((g + 0.5) * per_group, n_rows + 0.15, layout.group_label(group), ha="center",
+                va="bottom", fontsize=9, fontweight="bold")
+    ax.set_xlim(0, n_columns)
+    ax.set_ylim(0, n_rows)
+    ax.set_xticks([j + 0.5 for j in range(n_columns)])
+    ax.set_xticklabels([speed_text(s) for _, s in layout.columns], fontsize=7.5)
+    ax.set_yticks([n_rows - 0.5 - i for i in range(n_rows)])
+    ax.set_yticklabels(layout.algorithms, fontsize=8.5)
+    ax.tick_params(length=0)
+    for side in ax.spines.values():
+        side.set_visible(False)
+    ax.set_xlabel("obstacle speed", fontsize=8.5)
+    fig.suptitle(title, fontsize=11, y=1 - 0.12 / height, va="top")
+    fig.text(0.5, 0.04 / height, "success rate, 95% Wilson interval below; hatched: no runs in "
+             "the bench for that cell", ha="center", va="bottom", fontsize=7.5, color="#444444")
+    fig.savefig(out, dpi=DPI)
+    size = fig.get_size_inches() * DPI
     plt.close(fig)
+    return int(round(size[0])), int(round(size[1]))
 
 
 def main(argv=None):
@@ -176,13 +198,16 @@ def main(argv=None):
     parser.add_argument("summary", metavar="SUMMARY.csv", help="the bench's summary.csv")
     parser.add_argument("--out", metavar="FILE.png",
                         help="the picture to write (default: success.png next to the csv)")
-    parser.add_argument("--title", metavar="TEXT", default="Success rate (95% Wilson interval)",
-                        help="the figure's title")
+    parser.add_argument("--title", metavar="TEXT",
+                        help="the figure's title (default: 'Success rate: ' and the bench "
+                             "folder's name)")
     args = parser.parse_args(argv)
-    out = args.out or os.path.join(os.path.dirname(os.path.abspath(args.summary)), "success.png")
+    folder = os.path.dirname(os.path.abspath(args.summary))
+    out = args.out or os.path.join(folder, "success.png")
+    title = args.title or f"Success rate: {os.path.basename(folder)}"
     try:
         rows = read_summary(args.summary)
-        plot(rows, out, args.title)
+        plot(rows, out, title)
     except BadInput as error:
         print(f"{parser.prog}: error: {error}", file=sys.stderr)
         return 2

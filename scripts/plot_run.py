@@ -1,17 +1,23 @@
 """Draw the trajectory picture of one run from its run log (run.csv of the run_log output plugin).
 
 Two panels, the top view (x-y) and the side view (x-z): each agent's flown path, each obstacle's
-true path (thin, one colour each), a subsample of the agents' forecasts of the obstacles (dashed,
-in the obstacle's colour) with their 1-sigma uncertainty (sqrt of the covariance's diagonal for
-the panel's two axes) as translucent ellipses at a few points along each, the start and end of
-each agent's path (and its goal when --goal is given; run.csv does not hold it), and the closest
-approach: the smallest centre distance between an agent and an obstacle at a logged step.
+true path (one colour each), a subsample of the agents' forecasts of the obstacles (dashed, in
+the obstacle's colour) with their 1-sigma uncertainty (sqrt of the covariance's diagonal for the
+panel's two axes) as thin unfilled ellipses at a few points along each, drawn under the true paths
+so that they never hide them, the start, end and goal of each agent, and the closest approach: the
+smallest centre distance between an agent and an obstacle at a logged step.
+
+The title names the run: its algorithm (--label, the bench's algorithm for a run under a bench's
+logs/ folder, or the agents' predictor and planner instances), the pipeline file, the seed and
+the outcome, from run_info.json and summary.json beside run.csv when they are there. Goals come
+from run_info.json too (--goal adds others).
 
 Usage: /usr/bin/python3 scripts/plot_run.py RUN.csv [--out FILE.png] [--time-window T0 T1]
-           [--every N] [--goal X Y Z]
+           [--every N] [--goal X Y Z] [--label TEXT]
 """
 import argparse
 import csv
+import json
 import math
 import os
 import sys
@@ -27,6 +33,8 @@ PANELS = [("x", "y", "top view"), ("x", "z", "side view")]
 AXIS = {"x": 0, "y": 1, "z": 2}
 FORECASTS_PER_OBSTACLE = 20
 ELLIPSES_PER_FORECAST = 3
+# Drawing order: uncertainty at the bottom, then forecasts, the true paths, and the markers.
+Z_UNCERTAINTY, Z_FORECAST, Z_TRUTH, Z_MARKS = 1, 2, 3, 5
 
 
 class BadInput(Exception):
@@ -152,7 +160,7 @@ def draw_forecast(ax, forecast, a, b, colour):
     """One forecast: its mean as a dashed line, and 1-sigma ellipses at a few grid points."""
     points = forecast["points"]
     ax.plot([p[1 + AXIS[a]] for p in points], [p[1 + AXIS[b]] for p in points], "--",
-            color=colour, lw=0.8, alpha=0.8)
+            color=colour, lw=0.7, alpha=0.7, zorder=Z_FORECAST)
     last = len(points) - 1
     picks = {last * (i + 1) // ELLIPSES_PER_FORECAST for i in range(ELLIPSES_PER_FORECAST)}
     for i in sorted(picks):
@@ -160,32 +168,32 @@ def draw_forecast(ax, forecast, a, b, colour):
         var_a, var_b = p[4 + AXIS[a]], p[4 + AXIS[b]]
         if math.isfinite(var_a) and math.isfinite(var_b) and var_a >= 0 and var_b >= 0:
             ax.add_patch(Ellipse((p[1 + AXIS[a]], p[1 + AXIS[b]]), 2 * math.sqrt(var_a),
-                                 2 * math.sqrt(var_b), fc=colour, ec=colour, alpha=0.07,
-                                 lw=0.5))
+                                 2 * math.sqrt(var_b), fill=False, ec=colour, alpha=0.35,
+                                 lw=0.5, zorder=Z_UNCERTAINTY))
 
 
 def draw_panel(ax, log, forecasts, closest, goals, a, b, colours):
     """One view (axes a, b): truth paths, forecasts, start/end/goal markers, closest approach."""
     for ident, path in log["obstacles"].items():
         ax.plot([p[1 + AXIS[a]] for p in path], [p[1 + AXIS[b]] for p in path], "-",
-                color=colours[ident], lw=0.8, label=f"obstacle {ident}")
+                color=colours[ident], lw=1.1, label=f"obstacle {ident}", zorder=Z_TRUTH)
     for forecast in forecasts:
         draw_forecast(ax, forecast, a, b, colours.get(forecast["object"], "grey"))
     for i, (name, path) in enumerate(log["agents"].items()):
         style = ["-", "-.", ":"][i % 3]
         ax.plot([p[1 + AXIS[a]] for p in path], [p[1 + AXIS[b]] for p in path], style,
-                color="black", lw=1.8, label=f"agent {name}")
+                color="black", lw=1.8, label=f"agent {name}", zorder=Z_TRUTH + 1)
         ax.plot(path[0][1 + AXIS[a]], path[0][1 + AXIS[b]], "o", color="green", ms=8,
-                label="start" if i == 0 else None)
+                label="start" if i == 0 else None, zorder=Z_MARKS)
         ax.plot(path[-1][1 + AXIS[a]], path[-1][1 + AXIS[b]], "s", color="red", ms=7,
-                mfc="none", label="end" if i == 0 else None)
+                mfc="none", label="end" if i == 0 else None, zorder=Z_MARKS)
     for i, goal in enumerate(goals):
         ax.plot(goal[AXIS[a]], goal[AXIS[b]], "*", color="red", ms=14,
-                label="goal" if i == 0 else None)
+                label="goal" if i == 0 else None, zorder=Z_MARKS)
     if closest:
         d, t, name, ident, p, q = closest
         ax.plot([p[AXIS[a]], q[AXIS[a]]], [p[AXIS[b]], q[AXIS[b]]], "-x", color="magenta",
-                ms=10, mew=2, lw=1.5,
+                ms=10, mew=2, lw=1.5, zorder=Z_MARKS,
                 label=f"closest: {d:.2f} m, t = {t:.2f} s ({name}, obstacle {ident})")
     ax.set_xlim(*limits(log, a))
     ax.set_ylim(*limits(log, b))
@@ -206,12 +214,45 @@ def plot(log, every, goals, out, title):
     handles, labels = axes[0].get_legend_handles_labels()
     handles.append(plt.Line2D([], [], ls="--", color="grey", lw=0.8))
     which = "all" if every == 1 else f"1 in {every} per obstacle"
-    labels.append(f"forecasts ({which}: {len(forecasts)}), 1-sigma ellipses")
+    labels.append(f"forecasts ({which}: {len(forecasts)}), 1-sigma ellipses (outlines)")
     fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=8, frameon=False)
     fig.suptitle(title)
     fig.tight_layout(rect=(0, 0.1, 1, 1))
     fig.savefig(out, dpi=130)
     plt.close(fig)
+
+
+def run_description(run_csv, label=None):
+    """(title, goals) of the run whose log is `run_csv`: its label, pipeline file, seed and
+    outcome from run_info.json and summary.json beside it, when they are there."""
+    folder = os.path.dirname(os.path.abspath(run_csv))
+    info = read_json_beside(folder, "run_info.json")
+    summary = read_json_beside(folder, "summary.json")
+    parts = folder.split(os.sep)
+    if label is None and "logs" in parts[:-1]:  # a bench's logs/<algorithm>/<motion>/...
+        at = len(parts) - 1 - parts[::-1].index("logs")
+        label = " / ".join(p.replace("_", " ") for p in parts[at + 1:-1])  # not seed-N
+    if label is None and info:
+        pairs = dict.fromkeys(f"{a['predictor']}/{a['planner']}" for a in info.get("agents", []))
+        label = ", ".join(pairs)
+    title = label or os.path.basename(folder)
+    if info:
+        title += f" · {os.path.basename(info.get('config', '?'))} · seed {info.get('seed', '?')}"
+    elif summary and "seed" in summary:
+        title += f" · seed {summary['seed']}"
+    if summary and "success" in summary:
+        title += " · " + ("success" if summary["success"] else "failure")
+    goals = [tuple(a["goal"]) for a in info.get("agents", [])] if info else []
+    return title, goals
+
+
+def read_json_beside(folder, name):
+    """The JSON file `name` in `folder`, or None when it is not there or not JSON."""
+    try:
+        with open(os.path.join(folder, name), encoding="utf-8") as file:
+            return json.load(file)
+    except (OSError, ValueError):
+        return None
 
 
 def main(argv=None):
@@ -226,19 +267,21 @@ def main(argv=None):
                              f"{FORECASTS_PER_OBSTACLE} per obstacle)")
     parser.add_argument("--goal", nargs=3, type=float, action="append", default=[],
                         metavar=("X", "Y", "Z"), help="mark a goal (repeat for several agents)")
+    parser.add_argument("--label", metavar="TEXT",
+                        help="the algorithm's name for the title (default: from the run's files)")
     args = parser.parse_args(argv)
     if args.every is not None and args.every < 1:
         parser.error("--every must be at least 1")
     if args.time_window and not args.time_window[0] <= args.time_window[1]:
         parser.error("--time-window needs T0 <= T1")
     out = args.out or os.path.join(os.path.dirname(os.path.abspath(args.run)), "run.png")
-    title = os.path.basename(args.run)
+    title, goals = run_description(args.run, args.label)
     try:
         log = read_log(args.run)
         if args.time_window:
             log = restrict(log, *args.time_window)
             title += " (t = {:g} to {:g} s)".format(*args.time_window)
-        plot(log, args.every, args.goal, out, title)
+        plot(log, args.every, goals + [tuple(g) for g in args.goal], out, title)
     except BadInput as error:
         print(f"{parser.prog}: error: {error}", file=sys.stderr)
         return 2
