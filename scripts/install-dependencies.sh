@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs, from Debian 12's own packages, everything Foresight needs to build, test and plot.
+# Installs, from Debian 12's own packages, everything Foresight needs to build, test, plot and
+# view runs.
 # Run as root. Does nothing (and needs no network) when everything is already installed.
 set -euo pipefail
 
@@ -9,8 +10,11 @@ packages=(
   libboost-dev libboost-filesystem-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libtbb-dev libccd-dev libmuparser-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
-  python3 python3-matplotlib python3-numpy
+  libgtest-dev libgmock-dev libbenchmark-dev libcsv-dev zlib1g-dev
+  python3 python3-matplotlib python3-numpy python3-pil
+  # foresight view: three.js r111 (inlined into its pages at build time) and, for its test,
+  # a headless browser
+  libjs-three chromium
 )
 
 missing=()

@@ -6,6 +6,8 @@ add_subdirectory(third_party)
 add_subdirectory(scenarios)
 add_subdirectory(bench)
 add_subdirectory(crazyswarm)
+add_subdirectory(plots)
+add_subdirectory(viewer)
 
 # The formatter is one of the build's checks: every C++ source must match .clang-format
 # (scripts/format.sh rewrites them; this test only reads).

@@ -10,7 +10,8 @@ add_library(foresight_bench STATIC
   process_pool.cpp
   progress.cpp
   bench_directory.cpp
-  bench_runner.cpp)
+  bench_runner.cpp
+  kept_logs.cpp)
 target_include_directories(foresight_bench PUBLIC "${PROJECT_SOURCE_DIR}/framework")
 target_link_libraries(foresight_bench
   PUBLIC foresight_runtime

@@ -228,12 +228,17 @@ PipelineSpec BenchPlan::pipeline_for(const BenchRun& run) const {
   return pipeline;
 }
 
-std::string BenchPlan::output_directory(const BenchRun& run, const std::string& output_root) const {
+std::string run_output_directory(const BenchAxes& axes, const BenchRun& run,
+                                 const std::string& output_root) {
   std::string path = fmt::format("{}/logs/{}/{}/{}ms/{}/seed-{}", output_root,
-                                 axes_.algorithms[run.algorithm], axes_.motions[run.motion],
-                                 axes_.speeds[run.speed], axes_.noises[run.noise], run.seed);
+                                 axes.algorithms[run.algorithm], axes.motions[run.motion],
+                                 axes.speeds[run.speed], axes.noises[run.noise], run.seed);
   std::replace(path.begin(), path.end(), ' ', '_');
   return path;
+}
+
+std::string BenchPlan::output_directory(const BenchRun& run, const std::string& output_root) const {
+  return run_output_directory(axes_, run, output_root);
 }
 
 }  // namespace foresight

@@ -64,6 +64,11 @@ std::uint64_t canonical_index(const BenchAxes& axes, const BenchRun& run);
 /// "POF+MADER / sinusoid / 5 m/s / sigma 0.2 / seed 3", for messages and progress.
 std::string describe_run(const BenchAxes& axes, const BenchRun& run);
 
+/// Where `run` writes its outputs (if its pipeline has any) under the results directory
+/// `output_root`: logs/<algorithm>/<motion>/<speed>ms/<noise>/seed-N, spaces as underscores.
+std::string run_output_directory(const BenchAxes& axes, const BenchRun& run,
+                                 const std::string& output_root);
+
 /// A shard of a bench: runs with index mod count == number - 1 (1 <= number <= count).
 struct Shard {
   std::uint64_t number = 1;
@@ -93,7 +98,7 @@ class BenchPlan {
   /// The pipeline of `run` (see the file comment), with the run seed as its seed.
   PipelineSpec pipeline_for(const BenchRun& run) const;
 
-  /// Where `run` writes its outputs (if its pipeline has any), under `output_root`.
+  /// run_output_directory() of `run` on this bench's axes.
   std::string output_directory(const BenchRun& run, const std::string& output_root) const;
 
  private:

@@ -38,9 +38,15 @@ RunRecord record_skeleton(const BenchAxes& axes, const BenchRun& run) {
   return record;
 }
 
+PipelineSpec pipeline_of(const BenchPlan& plan, const BenchRun& run, bool keep_log) {
+  PipelineSpec pipeline = plan.pipeline_for(run);
+  return keep_log ? with_kept_log(std::move(pipeline), plan.spec().path) : pipeline;
+}
+
 /// Builds each distinct pipeline of the bench once, so that configuration problems surface
 /// before the first run, each under the combination it belongs to.
-void preflight(const BenchPlan& plan, PluginRegistry& registry, const std::string& directory) {
+void preflight(const BenchPlan& plan, PluginRegistry& registry, const std::string& directory,
+               bool keep_logs) {
   const BenchAxes& axes = plan.axes();
   std::vector<Diagnostic> problems;
   const std::string scratch = (fs::path(directory) / "logs" / ".preflight").string();
@@ -52,7 +58,8 @@ void preflight(const BenchPlan& plan, PluginRegistry& registry, const std::strin
           try {
             RunOptions options;
             options.output_directory = scratch;
-            Pipeline pipeline = build_pipeline(plan.pipeline_for(run), registry, options);
+            Pipeline pipeline =
+                build_pipeline(pipeline_of(plan, run, keep_logs), registry, options);
             pipeline.cleanup();
           } catch (const ConfigError& error) {
             const std::string what = fmt::format("{} / {} / {} m/s / {}", axes.algorithms[a],
@@ -69,7 +76,7 @@ void preflight(const BenchPlan& plan, PluginRegistry& registry, const std::strin
 
 /// The child's work: one run, as a journal line. Every failure becomes a record.
 std::string run_one(const BenchPlan& plan, PluginRegistry& registry, const std::string& directory,
-                    std::uint64_t index) {
+                    std::uint64_t index, bool keep_log) {
   const BenchRun run = bench_run_at(plan.axes(), index);
   RunRecord record = record_skeleton(plan.axes(), run);
   const auto started = std::chrono::steady_clock::now();
@@ -77,7 +84,7 @@ std::string run_one(const BenchPlan& plan, PluginRegistry& registry, const std::
     RunOptions options;
     options.seed = run.seed;
     options.output_directory = plan.output_directory(run, directory);
-    Pipeline pipeline = build_pipeline(plan.pipeline_for(run), registry, options);
+    Pipeline pipeline = build_pipeline(pipeline_of(plan, run, keep_log), registry, options);
     const RunMetrics metrics = run_pipeline(pipeline);
     record.outcome = fold_run_metrics(metrics);
     record.timing = run_timing(
@@ -107,7 +114,10 @@ BenchRunSummary run_bench(const BenchPlan& plan, PluginRegistry& registry,
                           const BenchRunOptions& options) {
   BenchRunSummary summary;
   BenchDirectory directory = BenchDirectory::for_bench(options.directory, plan);
-  preflight(plan, registry, options.directory);
+  preflight(plan, registry, options.directory, options.keep_logs);
+  const std::string logs = (fs::path(options.directory) / "logs").string();
+  LogBudget budget(options.log_budget, options.keep_logs ? directory_bytes(logs) : 0);
+  std::uint64_t without_log = 0;
   std::set<RunKey> done;
   for (const RunRecord& record : directory.records(&summary.warnings)) done.insert(key_of(record));
   std::vector<std::uint64_t> to_run;
@@ -127,9 +137,18 @@ BenchRunSummary run_bench(const BenchPlan& plan, PluginRegistry& registry,
   pool.stop = options.stop;
   const bool finished = run_in_processes(
       to_run,
-      [&](std::uint64_t index) { return run_one(plan, registry, options.directory, index); },
+      [&](std::uint64_t index) {  // in the child, with the parent's budget as it forked
+        return run_one(plan, registry, options.directory, index,
+                       options.keep_logs && budget.has_room());
+      },
       [&](const JobResult& result) {
         const RunRecord record = record_of(plan.axes(), result);
+        if (options.keep_logs) {
+          const std::string log =
+              plan.output_directory(bench_run_at(plan.axes(), result.job), options.directory);
+          budget.add(directory_bytes(log));
+          without_log += fs::exists(fs::path(log) / "run.csv") ? 0 : 1;
+        }
         directory.append(record);
         ++summary.ran;
         const bool not_completed = record.status != RunStatus::completed;
@@ -138,6 +157,14 @@ BenchRunSummary run_bench(const BenchPlan& plan, PluginRegistry& registry,
       },
       pool);
   summary.interrupted = !finished;
+  if (options.keep_logs) {
+    summary.kept_log_bytes = directory_bytes(logs);
+    if (without_log > 0)
+      summary.warnings.push_back(fmt::format(
+          "--keep-logs: {} of the {} runs kept no log (the logs reached the budget of {} MB, or "
+          "the run failed before its log began); --log-budget raises it",
+          without_log, summary.ran, budget.budget() / 1000000));
+  }
   if (progress) progress->finish(summary.interrupted);
   write_bench_tables(options.directory, plan.axes(),
                      directory.records(nullptr));  // its warnings are in already

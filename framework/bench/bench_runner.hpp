@@ -5,7 +5,8 @@
 // noise, at the first seed), so a bad parameter or plugin is reported before any run starts and
 // names the combination. It then runs the runs the directory does not yet hold, each in its own
 // process (process_pool.hpp), appends each record to the journal as it ends, and rewrites the
-// tables when it stops.
+// tables when it stops. With keep_logs, runs also keep a run log for foresight view while the
+// logs fit the budget (kept_logs.hpp).
 #pragma once
 
 #include <atomic>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "bench/bench_plan.hpp"
+#include "bench/kept_logs.hpp"
 #include "loader/plugin_registry.hpp"
 
 namespace foresight {
@@ -26,6 +28,8 @@ struct BenchRunOptions {
   std::ostream* progress = nullptr;         ///< where progress goes (none when null)
   bool interactive = false;                 ///< draw a progress bar (a terminal)
   const std::atomic<bool>* stop = nullptr;  ///< set on Ctrl-C
+  bool keep_logs = false;                   ///< --keep-logs (kept_logs.hpp)
+  std::uint64_t log_budget = kDefaultLogBudgetBytes;
 };
 
 struct BenchRunSummary {
@@ -35,6 +39,7 @@ struct BenchRunSummary {
   std::uint64_t not_completed = 0;  ///< of those: crashed, overran or error
   bool interrupted = false;
   std::vector<std::string> warnings;  ///< e.g. a cut-off journal line
+  std::uint64_t kept_log_bytes = 0;   ///< under logs/ at the end, with keep_logs
 };
 
 /// Throws ConfigError when a pipeline of the bench cannot be built, BenchError when the

@@ -26,6 +26,8 @@
 #include "loader/plugin_registry.hpp"
 #include "runtime/pipeline.hpp"
 #include "runtime/run_loop.hpp"
+#include "view/view_command.hpp"
+#include "view/view_error.hpp"
 
 namespace foresight {
 namespace {
@@ -176,7 +178,7 @@ void print_bench_totals(const BenchDirectory& directory) {
 }
 
 int bench_command(const std::string& bench_path, int jobs, std::string directory,
-                  const std::string& shard_text) {
+                  const std::string& shard_text, bool keep_logs, double log_budget_mb) {
   Shard shard;
   try {
     if (!shard_text.empty()) shard = shard_from_option(shard_text);
@@ -201,6 +203,8 @@ int bench_command(const std::string& bench_path, int jobs, std::string directory
   options.progress = &std::cerr;
   options.interactive = isatty(STDERR_FILENO) != 0;
   options.stop = &g_stop_requested;
+  options.keep_logs = keep_logs;
+  options.log_budget = static_cast<std::uint64_t>(log_budget_mb * 1e6);
   stop_on_interrupt();
   std::cerr << fmt::format(
       "bench {}: {} runs ({} algorithms x {} motions x {} speeds x {} noise x {} seeds){}, {} at "
@@ -217,6 +221,11 @@ int bench_command(const std::string& bench_path, int jobs, std::string directory
     std::cerr << fmt::format("bench: {} runs were already in {} and were not run again\n",
                              summary.already_done, options.directory);
   print_bench_totals(BenchDirectory::existing(options.directory));
+  if (keep_logs)
+    std::cout << fmt::format(
+        "run logs in {}/logs: {:.1f} MB (budget {:.0f} MB); `foresight view` "
+        "shows a run or an A/B pair\n",
+        options.directory, static_cast<double>(summary.kept_log_bytes) / 1e6, log_budget_mb);
   std::cout << "tables in " << options.directory
             << ": runs.csv, summary.md, summary.csv, pairs.csv, timing.csv\n";
   return summary.interrupted ? kInterrupted : kSuccess;
@@ -257,6 +266,9 @@ int reporting_failures(Command&& command) {
     return kRunFailed;
   } catch (const BenchError& error) {
     std::cerr << "foresight: " << error.what() << "\n";
+    return kConfigurationError;
+  } catch (const ViewError& error) {
+    std::cerr << "foresight view: " << error.what() << "\n";
     return kConfigurationError;
   } catch (const std::exception& error) {
     std::cerr << "foresight: internal error: " << error.what() << "\n";
@@ -332,6 +344,15 @@ int main(int argc, char** argv) {
                     "it resumes.");
   bench->add_option("--shard", shard,
                     "Run only shard k of N (k/N), or `slurm` for this Slurm array task's shard.");
+  bool keep_logs = false;
+  double log_budget_mb = static_cast<double>(kDefaultLogBudgetBytes) / 1e6;
+  bench->add_flag("--keep-logs", keep_logs,
+                  "Keep each run's log (what `foresight view` replays) under logs/, within "
+                  "--log-budget.");
+  bench
+      ->add_option("--log-budget", log_budget_mb,
+                   "MB the kept logs may take (default 2000); later runs keep none.")
+      ->check(CLI::PositiveNumber);
   std::vector<std::string> merge_inputs;
   std::string merge_output;
   auto* merge =
@@ -342,6 +363,9 @@ int main(int argc, char** argv) {
   merge->add_option("--out", merge_output,
                     "Directory for the merged results (default: merged/ beside the first).");
   bench->require_subcommand(0, 1);
+
+  ViewOptions view_options;
+  CLI::App* view = add_view_subcommand(app, view_options);
 
   try {
     app.parse(argc, argv);
@@ -354,10 +378,12 @@ int main(int argc, char** argv) {
   if (*run)
     return reporting_failures(
         [&] { return run_command(config_path, seed, output_directory, quiet); });
+  if (*view) return reporting_failures([&] { return view_command(view_options, std::cout); });
   if (*validate) return reporting_failures([&] { return validate_command(config_path); });
   if (*merge) return reporting_failures([&] { return merge_command(merge_inputs, merge_output); });
   if (*bench)
-    return reporting_failures(
-        [&] { return bench_command(bench_path, jobs, bench_directory, shard); });
+    return reporting_failures([&] {
+      return bench_command(bench_path, jobs, bench_directory, shard, keep_logs, log_budget_mb);
+    });
   return reporting_failures([&] { return plugins_command(plugin_directories, describe); });
 }
