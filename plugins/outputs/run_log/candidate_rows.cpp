@@ -1,8 +1,5 @@
 #include "candidate_rows.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 #include "run_log_rows.hpp"
 
 namespace foresight::detail {
@@ -20,18 +17,20 @@ void append_sample(const PlanRecord& plan, std::string_view agent, std::size_t k
 
 }  // namespace
 
-void append_candidate_rows(const PlanRecord& plan, std::string_view agent, double step,
+void append_candidate_rows(const PlanRecord& plan, std::string_view agent, std::size_t points,
                            std::string& out) {
   if (plan.trajectory.empty()) return;
   const double start = plan.trajectory.start_time();
-  const double duration = plan.trajectory.end_time() - start;
-  // The samples before the end (at least the start), then the end itself: the last sample is
-  // exactly the end, not a rounding error before it, and a hold (no duration) is one sample.
-  const double before_end = std::max(1.0, std::ceil(duration / step - 1e-9));
-  const auto count = static_cast<std::size_t>(before_end);
-  for (std::size_t k = 0; k < count; ++k)
-    append_sample(plan, agent, k, start + static_cast<double>(k) * step, out);
-  if (duration > 0.0) append_sample(plan, agent, count, plan.trajectory.end_time(), out);
+  const double end = plan.trajectory.end_time();
+  if (!(end > start)) {
+    append_sample(plan, agent, 0, start, out);
+    return;
+  }
+  // The last sample is the end itself, not a rounding error before it.
+  const double last = static_cast<double>(points - 1);
+  for (std::size_t k = 0; k + 1 < points; ++k)
+    append_sample(plan, agent, k, start + (end - start) * static_cast<double>(k) / last, out);
+  append_sample(plan, agent, points - 1, end, out);
 }
 
 }  // namespace foresight::detail

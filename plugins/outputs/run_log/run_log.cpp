@@ -31,9 +31,9 @@ ParamSchema RunLog::parameters() const {
                       "the plans whose candidate trajectory is written as candidate rows: all, "
                       "committed, or none")
           .one_of({"all", "committed", "none"}),
-      ParamSpec::real("candidate_step", 0.1, "s between the samples of a candidate trajectory")
-          .greater_than(0.0)
-          .in("s"),
+      ParamSpec::integer("candidate_points", 16,
+                         "samples of each candidate trajectory, evenly spaced in time")
+          .at_least(2),
   };
 }
 
@@ -48,7 +48,7 @@ void RunLog::configure(const Params& params, const PluginContext& context) {
   write_measurements_ = params.boolean("measurements");
   info_name_ = params.text("info_file");
   candidates_ = params.text("candidates");
-  candidate_step_ = params.real("candidate_step");
+  candidate_points_ = static_cast<std::size_t>(params.integer("candidate_points"));
 
   std::error_code error;
   std::filesystem::create_directories(directory_, error);
@@ -151,7 +151,7 @@ void RunLog::on_plan(const PlanRecord& plan) {
   row_.clear();
   append_row(row, row_);
   if (candidates_ == "all" || (candidates_ == "committed" && plan.committed))
-    detail::append_candidate_rows(plan, row.agent, candidate_step_, row_);
+    detail::append_candidate_rows(plan, row.agent, candidate_points_, row_);
   csv_.append(row_);
 }
 

@@ -14,7 +14,7 @@
 // (every N-th step; forecasts and plans are always written), `measurements` false leaves the
 // measurement rows out; forecast_points `ends`
 // keeps only the first and last grid point of each forecast; `candidates` selects the plans whose
-// candidate trajectory is sampled (every candidate_step s) into `candidate` rows.
+// candidate trajectory is sampled (candidate_points samples) into `candidate` rows.
 #pragma once
 
 #include <cstdint>
@@ -61,7 +61,7 @@ class RunLog final : public Output {
   bool forecast_ends_only_ = false;
   bool write_measurements_ = true;
   std::string candidates_ = "all";  ///< all, committed or none
-  double candidate_step_ = 0.1;
+  std::size_t candidate_points_ = 16;
 
   RunInfo info_;
   std::int64_t step_index_ = 0;

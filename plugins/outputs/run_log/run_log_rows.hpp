@@ -12,8 +12,8 @@
 //   plan         one plan() call: t = when planning started, agent, extra = status:committed or
 //                status:kept: reason (e.g. "exact:committed", "infeasible:kept: no solution ...")
 //   candidate    one sample of the trajectory the plan row just before it (same agent) proposed,
-//                committed or not: t = the sample's time (from the trajectory's start, every
-//                candidate_step s, and its end), agent, k = sample index, x..z = position there;
+//                committed or not: t = the sample's time (candidate_points of them, evenly from
+//                the trajectory's start to its end), agent, k = sample index, x..z = position;
 //                on the k = 0 row extra = when the host decided on it (committed or refused;
 //                candidate_rows.hpp). Plans without a trajectory have none.
 // Fields that do not apply to a record are empty. Readers skip records they do not know, so new

@@ -329,19 +329,18 @@ PlanRecord plan_with_candidate(bool committed) {
 
 TEST_F(RunLogTest, CandidateRowsSampleTheTrajectoryToItsEnd) {
   const SyntheticRun run;
-  const auto log = configured(dir("out"));
+  const auto log = configured(dir("out"), {{"candidate_points", std::int64_t{6}}});
   log->begin_run(run.info);
   log->on_plan(plan_with_candidate(true));
   log->end_run(run.metrics);
   const Csv csv = read_csv(log->csv_path());
-  ASSERT_EQ(csv.rows.size(), 5u);
+  ASSERT_EQ(csv.rows.size(), 7u);
   EXPECT_EQ(csv.rows[0].at("record"), "plan");  // the candidate follows its plan row
   const std::vector<CsvRow> samples = csv.of("candidate");
-  const std::vector<double> times = {1.0, 1.1, 1.2, 1.25};  // every 0.1 s, then the end
-  ASSERT_EQ(samples.size(), times.size());
+  ASSERT_EQ(samples.size(), 6u);  // evenly over [1, 1.25], ends included
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const double t = number(samples[k], "t");
-    EXPECT_NEAR(t, times[k], 1e-12);
+    EXPECT_NEAR(t, 1.0 + 0.05 * static_cast<double>(k), 1e-12);
     EXPECT_EQ(samples[k].at("agent"), "alpha");
     EXPECT_EQ(samples[k].at("k"), std::to_string(k));
     EXPECT_NEAR(number(samples[k], "x"), 1.0 + 2.0 * (t - 1.0), 1e-12);
@@ -350,12 +349,13 @@ TEST_F(RunLogTest, CandidateRowsSampleTheTrajectoryToItsEnd) {
     EXPECT_EQ(samples[k].at("vx"), "");
     EXPECT_EQ(samples[k].at("extra"), k == 0 ? "0.95" : "");  // the decision time, once
   }
+  EXPECT_EQ(number(samples.front(), "t"), 1.0);
   EXPECT_EQ(number(samples.back(), "t"), 1.25);  // exactly the end
 }
 
 TEST_F(RunLogTest, CandidatesParameterSelectsThePlans) {
   const SyntheticRun run;
-  const std::map<std::string, std::size_t> expected = {{"all", 8}, {"committed", 4}, {"none", 0}};
+  const std::map<std::string, std::size_t> expected = {{"all", 32}, {"committed", 16}, {"none", 0}};
   for (const auto& [choice, rows] : expected) {
     const auto log = configured(dir(choice), {{"candidates", choice}});
     log->begin_run(run.info);
@@ -364,27 +364,24 @@ TEST_F(RunLogTest, CandidatesParameterSelectsThePlans) {
     log->on_plan(run.plan);  // no trajectory: no candidate rows under any choice
     log->end_run(run.metrics);
     const Csv csv = read_csv(log->csv_path());
-    EXPECT_EQ(csv.of("candidate").size(), rows) << choice;
+    EXPECT_EQ(csv.of("candidate").size(), rows) << choice;  // 16 samples by default
     EXPECT_EQ(csv.of("plan").size(), 3u) << choice;
   }
 }
 
-TEST_F(RunLogTest, CandidateStepSetsTheSpacingAndAHoldIsOneSample) {
+TEST_F(RunLogTest, AHoldIsOneSample) {
   const SyntheticRun run;
-  const auto log = configured(dir("out"), {{"candidate_step", 0.05}});
+  const auto log = configured(dir("out"));
   log->begin_run(run.info);
-  log->on_plan(plan_with_candidate(true));
   PlanRecord hold = plan_with_candidate(true);
   hold.trajectory = Trajectory::hold(2.0, Vec3(4.0, 5.0, 6.0));
   log->on_plan(hold);
   log->end_run(run.metrics);
   const std::vector<CsvRow> samples = read_csv(log->csv_path()).of("candidate");
-  ASSERT_EQ(samples.size(), 7u);  // 1.0, 1.05, ..., 1.25; then the hold's one sample
-  EXPECT_NEAR(number(samples[1], "t"), 1.05, 1e-12);
-  EXPECT_EQ(number(samples[5], "t"), 1.25);
-  EXPECT_EQ(samples[6].at("k"), "0");
-  EXPECT_EQ(number(samples[6], "t"), 2.0);
-  EXPECT_EQ(number(samples[6], "z"), 6.0);
+  ASSERT_EQ(samples.size(), 1u);
+  EXPECT_EQ(samples[0].at("k"), "0");
+  EXPECT_EQ(number(samples[0], "t"), 2.0);
+  EXPECT_EQ(number(samples[0], "z"), 6.0);
 }
 
 TEST_F(RunLogTest, RunInfoDescribesTheAgentsAndTheObstacleSizes) {
