@@ -19,4 +19,5 @@ target_link_libraries(foresight_bench
 
 foresight_add_test(bench_test
   SOURCES statistics_test.cpp run_record_test.cpp bench_plan_test.cpp bench_summary_test.cpp process_pool_test.cpp
+          kept_logs_test.cpp
   LIBS foresight_bench)

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 
 #include "config/pipeline_spec.hpp"
@@ -45,17 +46,13 @@ class LogBudget {
   /// Whether the next run to start keeps a log.
   bool has_room() const { return used_ < budget_; }
   void add(std::uint64_t bytes) { used_ += bytes; }
-  /// A run started without a log because the budget was used up.
-  void count_skipped() { ++skipped_; }
 
   std::uint64_t budget() const { return budget_; }
   std::uint64_t used() const { return used_; }
-  std::uint64_t skipped() const { return skipped_; }
 
  private:
   std::uint64_t budget_;
   std::uint64_t used_;
-  std::uint64_t skipped_ = 0;
 };
 
 }  // namespace foresight

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "view/bench_selection.hpp"
 #include "view/page_data.hpp"
@@ -52,10 +53,14 @@ Plan bench_plan(const ViewOptions& options) {
   const std::string& description = runs.front().description;
   const std::string cell = description.substr(description.find(" / ") + 3);
   plan.title = labels + " · " + cell;
+  // The log is logs/<algorithm>/<motion>/<speed>ms/<noise>/seed-N: its last four parts, then the
+  // algorithms, e.g. views/sinusoid_5ms_configured_seed-4_MADER_vs_POF+MADER.html.
+  const fs::path log = runs.front().directory;
   std::string name;
-  for (const SelectedRun& run : runs) name += (name.empty() ? "" : "_vs_") + run.label;
-  plan.default_out =
-      (fs::path(directory) / "views" / file_name_part(cell + "_" + name + ".html")).string();
+  for (auto part = std::prev(log.end(), 4); part != log.end(); ++part)
+    name += (name.empty() ? "" : "_") + part->string();
+  for (const SelectedRun& run : runs) name += (&run == &runs.front() ? "_" : "_vs_") + run.label;
+  plan.default_out = (fs::path(directory) / "views" / file_name_part(name + ".html")).string();
   return plan;
 }
 
@@ -116,7 +121,7 @@ CLI::App* add_view_subcommand(CLI::App& app, ViewOptions& options) {
       ->check(CLI::ExistingDirectory);
   view->add_option("--out", options.out,
                    "The page to write (default: view.html in RUN_DIR, compare.html for two runs, "
-                   "views/<cell>_<A>_vs_<B>.html in BENCH_DIR).");
+                   "views/<motion>_<speed>ms_<noise>_seed-N_<A>_vs_<B>.html in BENCH_DIR).");
   view->add_option("--config", options.config,
                    "The pipeline file for the perception spheres, static boxes and arena "
                    "(default: the one the run log names).");

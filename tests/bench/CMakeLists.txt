@@ -1,12 +1,13 @@
 # The bench command end to end: configs/bench/smoke.yaml as CI runs it, determinism over --jobs,
-# shards and merge, resume, Ctrl-C, and runs that crash, hang or fail (fixture planners).
+# shards and merge, resume, Ctrl-C, runs that crash, hang or fail (fixture planners), and the run
+# logs kept for foresight view (--keep-logs, kept_logs_test.cpp).
 set(BENCH_FIXTURES "${PROJECT_BINARY_DIR}/tests/bench_fixtures")
 add_library(unruly_planners MODULE fixtures/unruly_planners.cpp)
 target_link_libraries(unruly_planners PRIVATE Foresight::sdk foresight_warnings)
 set_target_properties(unruly_planners PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
                       LIBRARY_OUTPUT_DIRECTORY "${BENCH_FIXTURES}")
 
-foresight_add_test(bench_command_test SOURCES bench_command_test.cpp LIBS foresight_bench)
+foresight_add_test(bench_command_test SOURCES bench_command_test.cpp kept_logs_test.cpp LIBS foresight_bench)
 target_compile_definitions(bench_command_test PRIVATE FORESIGHT_BENCH_FIXTURES="${BENCH_FIXTURES}")
 add_dependencies(bench_command_test unruly_planners foresight_mader foresight_kf_cv foresight_hold_last
-                 foresight_oracle foresight_sim_mocap)
+                 foresight_oracle foresight_sim_mocap foresight_run_log)

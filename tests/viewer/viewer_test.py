@@ -10,7 +10,8 @@ For each page it checks that no console error, uncaught exception or failed load
 the page requests nothing but itself; that the scene holds the run's agents and obstacles (the
 page exposes them as data: window.foresightView.scene()); that moving the time slider puts every
 agent and obstacle at the run log's position for that time within 1 mm, at logged times between
-the page's own samples too (it interpolates); and that a screenshot is not blank.
+the page's own samples too (it interpolates); and that a screenshot is not blank. It also checks
+that inputs the command cannot use are refused with exit code 3 and a message naming them.
 
 With --screenshots DIR it also writes the two screenshots the docs show (docs/images/), and with
 --measure RUN_DIR it only times how long the page of RUN_DIR takes to load (the 60 s, 32-agent
@@ -60,6 +61,22 @@ def run(command, cwd):
     return result.stdout
 
 
+def check_refusals(foresight, work, source):
+    """Inputs foresight view cannot use are refused with exit code 3 and a message naming them."""
+    empty = os.path.join(work, "not-a-run")
+    os.makedirs(empty)
+    cases = [([empty], "holds no run.csv"),
+             ([os.path.join(work, "bench"), "--cell", "sinusoid/7", "--seed", "4", "--algorithms", "MADER"],
+              "'7' is none of the bench's motions (sinusoid), speeds (5 m/s)"),
+             ([os.path.join(work, "bench"), "--cell", "sinusoid", "--seed", "9", "--algorithms", "MADER"],
+              "--seed 9 is not one of the bench's seeds (4 to 4)")]
+    for arguments, expected in cases:
+        result = subprocess.run([foresight, "view", *arguments], cwd=source, capture_output=True, text=True)
+        check(result.returncode == 3 and expected in result.stderr,
+              f"foresight view {' '.join(arguments)}: exit {result.returncode}, {result.stderr.strip()!r}; "
+              f"expected exit 3 and {expected!r}")
+
+
 def truth_rows(run_csv):
     """{t: {"agents": {name: (x, y, z)}, "obstacles": {id: (x, y, z)}}} from a run log."""
     rows = {}
@@ -98,12 +115,14 @@ class PageCheck:
 
     def load(self):
         self.first_event = len(self.browser.events)
+        cpu_before = cpu_seconds(self.browser.process.pid)
         self.browser.command("Page.navigate", {"url": self.url})
         self.browser.wait_for_event("Page.loadEventFired", timeout=60)
         deadline = time.monotonic() + 60
         while not self.browser.evaluate("!!(window.foresightView && window.foresightView.ready)"):
             check(time.monotonic() < deadline, f"{self.url} never became ready")
             time.sleep(0.05)
+        self.cpu = cpu_seconds(self.browser.process.pid) - cpu_before
         return self.browser.evaluate("window.foresightView.loadMilliseconds")
 
     def check_console_and_network(self):
@@ -178,6 +197,29 @@ class PageCheck:
         return drawn / len(pixels)
 
 
+def cpu_seconds(root_pid):
+    """CPU time (user + system) used so far by process root_pid and its descendants: what the
+    browser spent, which, unlike the time on the clock, does not grow with a busy machine's load."""
+    parents, times = {}, {}
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat") as file:
+                fields = file.read().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        parents[int(entry)] = int(fields[1])
+        times[int(entry)] = (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    def descends(pid):
+        while pid > 1:
+            if pid == root_pid:
+                return True
+            pid = parents.get(pid, 0)
+        return False
+    return sum(t for pid, t in times.items() if descends(pid))
+
+
 def pick_times(log, page_step=0.05):
     """Logged times to move the slider to: one on the page's own samples, one between them (the
     page interpolates there), and one late in the run."""
@@ -210,9 +252,15 @@ def check_page(browser, page, run_dirs, screenshot_path=None, follow=None):
     shot_time = closest_approach_time(check_.logs[0])
     check_.check_positions_at(min(check_.logs[0], key=lambda t: abs(t - shot_time)))
     drawn = check_.screenshot(screenshot_path)
+    if len(run_dirs) == 2:  # the pair in one scene too
+        browser.evaluate("window.foresightView.setMode('overlay')")
+        check(browser.evaluate("window.foresightView.scene().mode") == "overlay", "the page did not switch to one scene")
+        check_.check_positions_at(times[1])
+        check_.screenshot()
     check_.check_console_and_network()
     size = os.path.getsize(page) / 1e6
-    print(f"  {os.path.basename(page)}: {size:.1f} MB, ready {load_ms:.0f} ms after navigation, "
+    print(f"  {os.path.basename(page)}: {size:.1f} MB, ready {load_ms:.0f} ms after navigation "
+          f"(Chromium used {check_.cpu:.2f} s of CPU; load average {os.getloadavg()[0]:.1f}), "
           f"positions within {1000 * worst:.3f} mm of the log at t = {', '.join(f'{t:g}' for t in times)}; "
           f"{100 * drawn:.0f}% of the 3D view drawn")
 
@@ -252,6 +300,7 @@ def main():
              "MADER", "POF+MADER", "--out", ab_page], source)
         ab_runs = [os.path.join(bench, "logs", name, "sinusoid", "5ms", "configured", "seed-4")
                    for name in ("MADER", "POF+MADER")]
+        check_refusals(foresight, work, source)
         started = time.monotonic()
         with Chromium(args.chromium) as browser:
             browser.open_page()
