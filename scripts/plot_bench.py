@@ -7,7 +7,7 @@ interval. A combination the summary has no row for (the bench did not run it) is
 marked "no runs", so a 0% cell and a missing one cannot be taken for each other; a cell whose
 rate is not a number (no recorded run) is marked "n/a". Algorithms, motions, noise settings and
 speeds keep the order of their first appearance in the file. Table 1 (10 algorithms, 4 motions,
-4 speeds) comes out at about 1500 x 700 pixels.
+4 speeds) comes out at about 1400 x 650 pixels.
 
 Usage: /usr/bin/python3 scripts/plot_bench.py SUMMARY.csv [--out FILE.png] [--title TEXT]
 """

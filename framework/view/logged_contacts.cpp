@@ -32,10 +32,13 @@ std::vector<LoggedContact> logged_contacts(const RecordedRun& run) {
   if (run.agents.empty()) return contacts;
   const std::vector<double>& times = run.agents.front().truth.times;
   auto same_times = [&](const TimedPath& path) { return path.times == times; };
-  const bool aligned = std::all_of(run.agents.begin(), run.agents.end(),
-                                   [&](const RecordedAgent& a) { return same_times(a.truth); }) &&
-                       std::all_of(run.obstacles.begin(), run.obstacles.end(),
-                                   [&](const RecordedObstacle& o) { return same_times(o.truth); });
+  // Obstacles known only by forecasts (no simulated world) have no truth to touch.
+  auto truthless = [](const RecordedObstacle& o) { return o.truth.times.empty(); };
+  const bool aligned =
+      std::all_of(run.agents.begin(), run.agents.end(),
+                  [&](const RecordedAgent& a) { return same_times(a.truth); }) &&
+      std::all_of(run.obstacles.begin(), run.obstacles.end(),
+                  [&](const RecordedObstacle& o) { return truthless(o) || same_times(o.truth); });
   if (!aligned)
     throw ViewError(run.directory +
                     "/run.csv: the agents and obstacles are not logged at the same steps");
@@ -43,6 +46,7 @@ std::vector<LoggedContact> logged_contacts(const RecordedRun& run) {
     const RecordedAgent& agent = run.agents[a];
     for (std::size_t o = 0; o < run.obstacles.size(); ++o) {
       const RecordedObstacle& obstacle = run.obstacles[o];
+      if (truthless(obstacle)) continue;
       add_contact_runs(
           times, LoggedContact{a, false, o, 0.0, 0.0},
           [&](std::size_t i) {

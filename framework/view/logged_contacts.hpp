@@ -25,8 +25,9 @@ struct LoggedContact {
 };
 
 /// Every contact, ordered by start time (then agent, then other). An agent-agent contact is listed
-/// once, under the lower agent index. Throws ViewError when the agents' and obstacles' truth are
-/// not logged at the same times (a log that is not one run_log wrote).
+/// once, under the lower agent index; obstacles without truth (no simulated world) have none.
+/// Throws ViewError when the agents' and obstacles' truth are not logged at the same times (a log
+/// that is not one run_log wrote).
 std::vector<LoggedContact> logged_contacts(const RecordedRun& run);
 
 }  // namespace foresight

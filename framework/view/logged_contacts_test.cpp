@@ -76,6 +76,16 @@ TEST(LoggedContacts, TouchingCountsAndMissingIsNone) {
   EXPECT_TRUE(logged_contacts(run).empty());
 }
 
+TEST(LoggedContacts, AnObstacleWithoutTruthTouchesNothing) {
+  RecordedRun run = crossing_run();
+  RecordedObstacle forecast_only;  // a run without a simulated world knows it by its forecasts
+  forecast_only.id = 9;
+  run.obstacles.insert(run.obstacles.begin(), forecast_only);
+  const std::vector<LoggedContact> contacts = logged_contacts(run);
+  ASSERT_EQ(contacts.size(), 2u);
+  EXPECT_EQ(contacts[0].other, 1u);  // the box, now second
+}
+
 TEST(LoggedContacts, TruthAtOtherStepsIsAnError) {
   RecordedRun run = crossing_run();
   run.obstacles[0].truth.times[3] += 0.05;

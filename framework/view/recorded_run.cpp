@@ -130,9 +130,22 @@ class RowSorter {
     path.velocities.push_back(*row.velocity);
   }
 
+  /// The obstacle a forecast is of. Without a simulated world (replayed or live data) the run
+  /// lists no obstacles: they are known by their forecasts only, without truth or size.
+  std::size_t forecast_obstacle(const RunCsvRow& row) {
+    if (!row.object) fail(row, "forecast row without an object");
+    const auto [found, added] = obstacles_.emplace(*row.object, run_.obstacles.size());
+    if (added) {
+      RecordedObstacle unseen;
+      unseen.id = *row.object;
+      run_.obstacles.push_back(unseen);
+    }
+    return found->second;
+  }
+
   void add_forecast(const RunCsvRow& row) {
     const std::size_t a = agent(row);
-    const ObstacleId id = run_.obstacles[obstacle(row)].id;
+    const ObstacleId id = run_.obstacles[forecast_obstacle(row)].id;
     if (!row.k || !row.position || !row.covariance)
       fail(row, "a forecast row needs k, x..z and cov_*");
     const auto pair = std::make_pair(a, id);

@@ -36,6 +36,8 @@ struct RecordedAgent {
   TimedPath truth;
 };
 
+/// An obstacle of the run: from run_info.json with its size and its truth, or, for a run without
+/// a simulated world, known only by the forecasts of it (zero size, no truth).
 struct RecordedObstacle {
   ObstacleId id = 0;
   Vec3 half_extent = Vec3::Zero();
@@ -93,8 +95,8 @@ struct ReadOptions {
 };
 
 /// Reads the run in `directory`. Throws ViewError naming the file (and line) and what is wrong:
-/// a missing file, a row naming an agent or obstacle run_info.json does not list, a candidate row
-/// without its plan row, truth times that go backwards.
+/// a missing file, a row naming an agent run_info.json does not list, truth of an obstacle it
+/// does not list, a candidate row without its plan row, truth times that go backwards.
 RecordedRun read_recorded_run(const std::string& directory, const ReadOptions& options = {});
 
 }  // namespace foresight

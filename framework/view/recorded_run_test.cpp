@@ -132,6 +132,19 @@ TEST_F(RecordedRunTest, ReadsWhatTheRunLogHolds) {
   EXPECT_FALSE(r.obstacle_index(4));
 }
 
+TEST_F(RecordedRunTest, WithoutAWorldObstaclesAreKnownByTheirForecasts) {
+  const std::string no_world = R"({"seed": 7, "config": "c.yaml", "step": 0.01, "agents": [
+    {"name": "uav0", "radius": 0.15, "start": [0, 0, 1], "goal": [10, 0, 1], "predictor": "pof", "planner": "mader"}],
+    "obstacles": []})";
+  const RecordedRun r = read_recorded_run(run(forecast_rows("uav0", 42, 0.0), no_world));
+  ASSERT_EQ(r.obstacles.size(), 1u);
+  EXPECT_EQ(r.obstacles[0].id, 42);
+  EXPECT_TRUE(r.obstacles[0].truth.times.empty());
+  ASSERT_EQ(r.forecasts.size(), 1u);
+  EXPECT_EQ(error_of("obstacle,0,,42,,5,1,1,0,-1,0,,,,,,,\n", no_world),
+            csv() + ":2: obstacle 42 is not one of the run's obstacles in run_info.json");
+}
+
 TEST_F(RecordedRunTest, TimingIsOptional) {
   const RecordedRun r = read_recorded_run(run("", kRunInfo, false));
   EXPECT_TRUE(r.timing.is_null());

@@ -244,7 +244,8 @@
             `box ${h.map((x) => (2 * x).toFixed(2)).join(' × ')} m`;
           view.edges = wireBox(h, colour, 1);
           view.marker = marker(colour, 6);
-          this.layers.obstacles.add(view.box, view.edges, view.marker);
+          // Without a simulated world an obstacle is known by its forecasts only: no box, no path.
+          if (obstacle.truth.t.length) this.layers.obstacles.add(view.box, view.edges, view.marker);
           view.path = new THREE.Line(lineGeometry(obstacle.truth.p),
             new THREE.LineBasicMaterial({ color: colour, transparent: true, opacity: 0.45 }));
           this.layers.obstaclePaths.add(view.path);
@@ -364,6 +365,7 @@
         this.time = t;
         this.agents.forEach((view, a) => this.placeAgent(view, a, t));
         this.obstacles.forEach((view) => {
+          if (!view.obstacle.truth.t.length) return;  // known by its forecasts only
           truthAt(view.obstacle.truth, t, view.position);
           view.box.position.copy(view.position);
           view.edges.position.copy(view.position);
@@ -896,8 +898,9 @@
         const found = run.contacts.filter((c) => c.kind === 'obstacle').length +
           2 * run.contacts.filter((c) => c.kind === 'agent').length;
         if (counted !== found)
-          box.appendChild(element('div', { class: 'muted' }, `${run.label}: the metrics count ${counted} collisions (an agent-agent contact counts for both); ` +
-            `${found} are seen at the logged steps (every ${run.logged_truth_step} s).`));
+          box.appendChild(element('div', { class: 'muted' }, `${run.label}: the metrics count ${counted} ` +
+            `collision${counted === 1 ? '' : 's'} (in continuous time; a contact between two agents counts for each); ` +
+            `the logged steps (every ${run.logged_truth_step} s) show ${found}.`));
       }
       if (!any) box.appendChild(element('div', { class: 'muted' }, 'none'));
     }
