@@ -295,10 +295,8 @@ int main(int argc, char** argv) {
       "bench file,\n"
       "plugin parameters, unknown or unloadable plugin, a plugin refusing its configuration, a "
       "results\n"
-      "directory that holds another bench, a run log `view` cannot use); 4 the run failed (a "
-      "plugin "
-      "failed while running); 130 "
-      "a bench\n"
+      "directory that holds another bench, a run log `view` cannot use); 4 the run failed (a\n"
+      "plugin failed while running); 130 a bench\n"
       "stopped by Ctrl-C (its finished runs are kept). Plugins are searched in the pipeline's "
       "plugin_paths, then\n"
       "FORESIGHT_PLUGIN_PATH (colon-separated), then the install location.");

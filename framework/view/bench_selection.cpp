@@ -110,6 +110,18 @@ Cell parse_cell(const BenchAxes& axes, const std::string& text) {
   return cell;
 }
 
+std::vector<std::string> cell_parts(const BenchAxes& axes, const BenchRun& run) {
+  std::vector<std::string> parts;
+  const std::string& motion = axes.motions[run.motion];
+  const std::string& noise = axes.noises[run.noise];
+  if (motion != "configured") parts.push_back(motion);
+  if (!std::isnan(axes.speeds[run.speed]))
+    parts.push_back(speed_text(axes.speeds[run.speed]) + " m/s");
+  if (noise != "configured") parts.push_back(noise);
+  parts.push_back(fmt::format("seed {}", run.seed));
+  return parts;
+}
+
 }  // namespace
 
 bool is_bench_directory(const std::string& directory) {
@@ -139,7 +151,7 @@ std::vector<SelectedRun> select_bench_runs(const std::string& directory,
     BenchRun run{0, *index, *cell.motion, *cell.speed, *cell.noise, selection.seed};
     run.index = canonical_index(axes, run);
     SelectedRun selected{algorithm, run_output_directory(axes, run, directory),
-                         describe_run(axes, run)};
+                         describe_run(axes, run), cell_parts(axes, run)};
     if (!fs::is_regular_file(fs::path(selected.directory) / "run.csv"))
       throw ViewError(fmt::format(
           "the bench in {} kept no log of {} (looked in {}): run the bench with --keep-logs into "

@@ -25,6 +25,9 @@ struct SelectedRun {
   std::string label;        ///< the algorithm
   std::string directory;    ///< its log
   std::string description;  ///< "POF+MADER / sinusoid / 5 m/s / nominal / seed 4"
+  /// The cell's motion, speed and noise as far as the bench sweeps them, and the seed:
+  /// {"sinusoid", "5 m/s", "nominal", "seed 4"}; a pipeline's own value ("configured") left out.
+  std::vector<std::string> cell;
 };
 
 /// Whether `directory` is a bench's results directory (it holds bench.json).

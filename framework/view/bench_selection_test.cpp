@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -65,6 +66,7 @@ TEST_F(BenchSelectionTest, FindsAnABPairByCellSeedAndAlgorithms) {
     EXPECT_EQ(runs[0].label, "POF+MADER");
     EXPECT_EQ(runs[0].directory, root_ + "/logs/POF+MADER/sinusoid/5ms/sigma_0.2/seed-4");
     EXPECT_EQ(runs[0].description, "POF+MADER / sinusoid / 5 m/s / sigma 0.2 / seed 4");
+    EXPECT_EQ(runs[0].cell, (std::vector<std::string>{"sinusoid", "5 m/s", "sigma 0.2", "seed 4"}));
     EXPECT_EQ(runs[1].label, "MADER");
   }
 }
@@ -90,6 +92,18 @@ TEST_F(BenchSelectionTest, EveryMistakeSaysWhatIsAllowed) {
             std::string::npos)
       << missing;
   EXPECT_NE(missing.find("--keep-logs"), std::string::npos);
+}
+
+TEST_F(BenchSelectionTest, AxesThePipelinesSetAreLeftOutOfTheCell) {
+  axes_.motions = {"configured"};
+  axes_.speeds = {std::nan("")};
+  axes_.noises = {"configured"};
+  fs::remove_all(root_);
+  BenchDirectory::for_manifest(root_, axes_, "fingerprint", "/somewhere/bench.yaml");
+  keep_log(1, 0, 0, 3);
+  const std::vector<SelectedRun> runs = select_bench_runs(root_, {"", 3, {"POF+MADER"}});
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_EQ(runs[0].cell, std::vector<std::string>{"seed 3"});
 }
 
 TEST_F(BenchSelectionTest, ARunDirectoryIsNotABench) {

@@ -2,9 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 
 #include "view/bench_selection.hpp"
 #include "view/page_data.hpp"
@@ -49,16 +49,10 @@ Plan bench_plan(const ViewOptions& options) {
     plan.sources.push_back({run.label, run.directory});
     labels += (labels.empty() ? "" : " vs ") + run.label;
   }
-  // "MADER / sinusoid / 5 m/s / nominal / seed 4" without its algorithm.
-  const std::string& description = runs.front().description;
-  const std::string cell = description.substr(description.find(" / ") + 3);
-  plan.title = labels + " · " + cell;
-  // The log is logs/<algorithm>/<motion>/<speed>ms/<noise>/seed-N: its last four parts, then the
-  // algorithms, e.g. views/sinusoid_5ms_configured_seed-4_MADER_vs_POF+MADER.html.
-  const fs::path log = runs.front().directory;
-  std::string name;
-  for (auto part = std::prev(log.end(), 4); part != log.end(); ++part)
-    name += (name.empty() ? "" : "_") + part->string();
+  const std::vector<std::string>& cell = runs.front().cell;
+  plan.title = labels + " · " + fmt::format("{}", fmt::join(cell, ", "));
+  // e.g. views/sinusoid_5_m_s_seed_4_MADER_vs_POF+MADER.html
+  std::string name = fmt::format("{}", fmt::join(cell, "_"));
   for (const SelectedRun& run : runs) name += (&run == &runs.front() ? "_" : "_vs_") + run.label;
   plan.default_out = (fs::path(directory) / "views" / file_name_part(name + ".html")).string();
   return plan;
@@ -121,7 +115,7 @@ CLI::App* add_view_subcommand(CLI::App& app, ViewOptions& options) {
       ->check(CLI::ExistingDirectory);
   view->add_option("--out", options.out,
                    "The page to write (default: view.html in RUN_DIR, compare.html for two runs, "
-                   "views/<motion>_<speed>ms_<noise>_seed-N_<A>_vs_<B>.html in BENCH_DIR).");
+                   "views/<cell>_seed_N_<A>_vs_<B>.html in BENCH_DIR).");
   view->add_option("--config", options.config,
                    "The pipeline file for the perception spheres, static boxes and arena "
                    "(default: the one the run log names).");
