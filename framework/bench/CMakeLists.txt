@@ -10,7 +10,8 @@ add_library(foresight_bench STATIC
   process_pool.cpp
   progress.cpp
   bench_directory.cpp
-  bench_runner.cpp)
+  bench_runner.cpp
+  kept_logs.cpp)
 target_include_directories(foresight_bench PUBLIC "${PROJECT_SOURCE_DIR}/framework")
 target_link_libraries(foresight_bench
   PUBLIC foresight_runtime
@@ -18,4 +19,5 @@ target_link_libraries(foresight_bench
 
 foresight_add_test(bench_test
   SOURCES statistics_test.cpp run_record_test.cpp bench_plan_test.cpp bench_summary_test.cpp process_pool_test.cpp
+          kept_logs_test.cpp
   LIBS foresight_bench fmt::fmt)

@@ -306,8 +306,8 @@ TEST(Cli, ARefusedRunIntoAnEarlierRunsFolderLeavesOnlyItsOwnFiles) {
   for (const auto& entry : std::filesystem::directory_iterator(out))
     files.push_back(entry.path().filename().string());
   std::sort(files.begin(), files.end());
-  EXPECT_EQ(files,
-            (std::vector<std::string>{".foresight-run", "run.csv", "summary.json", "timing.json"}));
+  EXPECT_EQ(files, (std::vector<std::string>{".foresight-run", "run.csv", "run_info.json",
+                                             "summary.json", "timing.json"}));
   EXPECT_THAT(read_text(out + "/summary.json"), HasSubstr("\"completed\": false"));
   EXPECT_EQ(count_rows(read_text(out + "/run.csv"), "agent"), 100u);  // t = 0 .. 0.99 s
 }
