@@ -29,6 +29,14 @@ world:
     nominal_speed: 0.8
     nominal_acceleration: 2.0
     max_heading_deviation: 0.2
+  # The straight line flies exactly along the agent's route, head-on: an agent that does not
+  # dodge is hit in every run. straight_offset is the same line moved sideways, square to the
+  # route, by an offset drawn for every obstacle of every seed (configs/bench/arena_crazyflie.yaml
+  # keeps the head-on line as its own cell).
+  motions:
+    straight_offset: {motion: straight, lateral_offset: {uniform: [-0.5, 0.5]}}
+  # The referee's bounds: the arena's walls, floor and ceiling (a flight that leaves them fails).
+  bounds: {min: [-3.115, -1.8, 0.0], max: [3.115, 1.8, 2.2]}
 
 sensing: {plugin: sim_mocap, rate: 100, noise: crazyflie}
 

@@ -13,6 +13,76 @@ planning: {latency: fixed, fixed_latency: 0.05, budget: 60}
 
 world:
   layout: {count: 5, motion: sinusoid, speed: 5.0, size: [0.3, 0.3, 0.3], nominal_speed: 8.0, nominal_acceleration: 20.0}
+  # Motions nobody tuned for (configs/bench/random_motions.yaml): smooth random paths drawn afresh
+  # for every obstacle of every seed, random Fourier series of three harmonics per axis on a 20 s
+  # period of their own clock, with a random time warp (the obstacle speeds up and slows down).
+  # Written in the layout's frame: x points back along the route (at the agent coming), y to its
+  # side, z up; own time 0 falls on the encounter. The layout retimes them to its speed (their
+  # mean speed over the period) and moves them onto the route; the paper's four motions above are
+  # not affected. docs/world.md has the expression motion's keys.
+  motions:
+    random_fourier:
+      motion: expression
+      speed_window: [0, 20]
+      parameters:
+        ax1: {normal: [0, 3.0]}
+        ax2: {normal: [0, 1.5]}
+        ax3: {normal: [0, 0.75]}
+        ay1: {normal: [0, 3.0]}
+        ay2: {normal: [0, 1.5]}
+        ay3: {normal: [0, 0.75]}
+        az1: {normal: [0, 0.4]}
+        az2: {normal: [0, 0.2]}
+        az3: {normal: [0, 0.1]}
+        px1: {uniform: [0, 6.283185307179586]}
+        px2: {uniform: [0, 6.283185307179586]}
+        px3: {uniform: [0, 6.283185307179586]}
+        py1: {uniform: [0, 6.283185307179586]}
+        py2: {uniform: [0, 6.283185307179586]}
+        py3: {uniform: [0, 6.283185307179586]}
+        pz1: {uniform: [0, 6.283185307179586]}
+        pz2: {uniform: [0, 6.283185307179586]}
+        pz3: {uniform: [0, 6.283185307179586]}
+        kw: {choice: [2, 3]}        # warp cycles per period
+        pw: {uniform: [0, 6.283185307179586]}
+        c: {uniform: [0, 0.6]}      # how far the warp speeds up and slows down (1: stops)
+      definitions: &fourier_definitions
+        om: "2*_pi/20"
+        w: "t - c*sin(kw*om*t + pw)/(kw*om)"
+      x: &fourier_x "ax1*sin(om*w + px1) + ax2*sin(2*om*w + px2) + ax3*sin(3*om*w + px3)"
+      y: &fourier_y "ay1*sin(om*w + py1) + ay2*sin(2*om*w + py2) + ay3*sin(3*om*w + py3)"
+      z: &fourier_z "az1*sin(om*w + pz1) + az2*sin(2*om*w + pz2) + az3*sin(3*om*w + pz3)"
+    # The same paths with full stops: with c = 1 the warp's rate 1 - cos(...) reaches 0 two or
+    # three times a period, so the obstacle halts, then accelerates again.
+    stop_and_go:
+      motion: expression
+      speed_window: [0, 20]
+      parameters:
+        ax1: {normal: [0, 3.0]}
+        ax2: {normal: [0, 1.5]}
+        ax3: {normal: [0, 0.75]}
+        ay1: {normal: [0, 3.0]}
+        ay2: {normal: [0, 1.5]}
+        ay3: {normal: [0, 0.75]}
+        az1: {normal: [0, 0.4]}
+        az2: {normal: [0, 0.2]}
+        az3: {normal: [0, 0.1]}
+        px1: {uniform: [0, 6.283185307179586]}
+        px2: {uniform: [0, 6.283185307179586]}
+        px3: {uniform: [0, 6.283185307179586]}
+        py1: {uniform: [0, 6.283185307179586]}
+        py2: {uniform: [0, 6.283185307179586]}
+        py3: {uniform: [0, 6.283185307179586]}
+        pz1: {uniform: [0, 6.283185307179586]}
+        pz2: {uniform: [0, 6.283185307179586]}
+        pz3: {uniform: [0, 6.283185307179586]}
+        kw: {choice: [2, 3]}        # warp cycles per period
+        pw: {uniform: [0, 6.283185307179586]}
+        c: 1
+      definitions: *fourier_definitions
+      x: *fourier_x
+      y: *fourier_y
+      z: *fourier_z
 
 sensing: {plugin: sim_mocap, rate: 100, noise: none}
 

@@ -39,12 +39,18 @@ json manifest(const BenchAxes& axes, const std::string& fingerprint,
               const std::string& bench_file) {
   json pairs = json::array();
   for (const auto& [a, b] : axes.pairs) pairs.push_back({a, b});
-  return {{"version", kManifestVersion},   {"fingerprint", fingerprint},
-          {"bench", bench_file},           {"algorithms", axes.algorithms},
-          {"motions", axes.motions},       {"speeds", speeds_to_json(axes.speeds)},
-          {"noises", axes.noises},         {"first_seed", axes.first_seed},
-          {"seed_count", axes.seed_count}, {"pairs", pairs},
-          {"lookaheads", axes.lookaheads}};
+  json out = {{"version", kManifestVersion},   {"fingerprint", fingerprint},
+              {"bench", bench_file},           {"algorithms", axes.algorithms},
+              {"motions", axes.motions},       {"speeds", speeds_to_json(axes.speeds)},
+              {"noises", axes.noises},         {"first_seed", axes.first_seed},
+              {"seed_count", axes.seed_count}, {"pairs", pairs},
+              {"lookaheads", axes.lookaheads}};
+  // Only a bench with a sweep has these, so the manifests of the others stay as they were.
+  if (!axes.sweep_keys.empty()) {
+    out["sweep_keys"] = axes.sweep_keys;
+    out["sweep_points"] = axes.sweep_points;
+  }
+  return out;
 }
 
 BenchAxes axes_from_manifest(const json& in) {
@@ -58,6 +64,10 @@ BenchAxes axes_from_manifest(const json& in) {
   for (const json& pair : in.at("pairs"))
     axes.pairs.emplace_back(pair.at(0).get<std::string>(), pair.at(1).get<std::string>());
   axes.lookaheads = in.at("lookaheads").get<std::vector<double>>();
+  if (in.contains("sweep_keys")) {
+    axes.sweep_keys = in.at("sweep_keys").get<std::vector<std::string>>();
+    axes.sweep_points = in.at("sweep_points").get<std::vector<std::vector<std::string>>>();
+  }
   return axes;
 }
 
@@ -180,14 +190,14 @@ void write_bench_tables(const std::string& directory, const BenchAxes& axes,
                         std::vector<RunRecord> records) {
   std::vector<std::pair<std::uint64_t, const RunRecord*>> ordered;
   for (const RunRecord& record : records)
-    ordered.emplace_back(
-        locate_run(axes, record.algorithm, record.motion, record.speed, record.noise, record.seed)
-            .index,
-        &record);
+    ordered.emplace_back(locate_run(axes, record.algorithm, record.motion, record.speed,
+                                    record.noise, record.seed, record.sweep)
+                             .index,
+                         &record);
   std::sort(ordered.begin(), ordered.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::string runs = runs_csv_header(axes.lookaheads);
-  std::string timing = timing_csv_header();
+  std::string runs = runs_csv_header(axes.lookaheads, axes.sweep_keys);
+  std::string timing = timing_csv_header(axes.sweep_keys);
   std::vector<RunRecord> sorted;
   for (const auto& [index, record] : ordered) {
     runs += runs_csv_row(*record, axes.lookaheads);

@@ -113,6 +113,80 @@ TEST_F(BenchPlanTest, SweepingTheMotionNeedsALayout) {
   }
 }
 
+TEST_F(BenchPlanTest, ASweepIsTheOutermostAxisWithAPipelinePerPoint) {
+  const BenchPlan bench = plan(
+      "pipeline: base.yaml\n"
+      "algorithms: {A: {predictor: hold}, B: {predictor: pof}}\n"
+      "sweep: {agents.perception_range: [4, 8], world.layout.count: [1, 3, 5]}\n"
+      "seeds: 2\n");
+  const BenchAxes& axes = bench.axes();
+  EXPECT_EQ(axes.sweep_keys,
+            (std::vector<std::string>{"agents.perception_range", "world.layout.count"}));
+  ASSERT_EQ(axes.sweep_points.size(), 6u);
+  EXPECT_EQ(axes.sweep_points[1], (std::vector<std::string>{"4", "3"}));
+  EXPECT_EQ(axes.sweep_points[3], (std::vector<std::string>{"8", "1"}));
+  ASSERT_EQ(axes.run_count(), 6u * 2 * 2);
+  const std::vector<BenchRun> runs = bench.runs();
+  EXPECT_EQ(describe_run(axes, runs[0]),
+            "A / straight / 2 m/s / configured / seed 1 / agents.perception_range=4, "
+            "world.layout.count=1");
+  EXPECT_EQ(runs[4].sweep, 1u);  // 2 algorithms x 2 seeds a point
+  for (const BenchRun& run : runs) {
+    EXPECT_EQ(canonical_index(axes, run), run.index);
+    EXPECT_EQ(locate_run(axes, axes.algorithms[run.algorithm], axes.motions[run.motion],
+                         axes.speeds[run.speed], axes.noises[run.noise], run.seed,
+                         axes.sweep_points[run.sweep])
+                  .index,
+              run.index);
+    const PipelineSpec pipeline = bench.pipeline_for(run);
+    const std::vector<std::string>& point = axes.sweep_points[run.sweep];
+    EXPECT_EQ(pipeline.agents[1].perception_range, std::stod(point[0]));
+    EXPECT_EQ(pipeline.world->layout->layout.count, std::stoi(point[1]));
+  }
+  EXPECT_EQ(bench.output_directory(runs[0], "/r"),
+            "/r/logs/A/straight/2ms/configured/agents.perception_range=4,_world.layout.count=1/"
+            "seed-1");
+}
+
+TEST_F(BenchPlanTest, ASweepValueThePipelineRefusesIsNamedInTheBench) {
+  try {
+    plan("pipeline: base.yaml\nalgorithms: {A: }\nsweep:\n  agents.radius: [0.2, -1]\n");
+    FAIL() << "a negative radius was swept";
+  } catch (const ConfigError& error) {
+    const std::string text = error.what();
+    EXPECT_NE(text.find("bench.yaml:4:3"), std::string::npos) << text;
+    EXPECT_NE(text.find("with agents.radius = -1"), std::string::npos) << text;
+  }
+}
+
+TEST_F(BenchPlanTest, AMotionSweepMayNameThePipelinesOwnMotions) {
+  directory_.write("named.yaml",
+                   "world:\n"
+                   "  layout: {count: 2, motion: straight}\n"
+                   "  motions:\n"
+                   "    loop: {motion: expression, x: \"cos(t)\", y: \"sin(t)\", z: \"0\"}\n"
+                   "    aside: {motion: straight, lateral_offset: 1}\n" +
+                       kLayoutPipeline.substr(kLayoutPipeline.find("sensing")));
+  const BenchPlan bench =
+      plan("pipeline: named.yaml\nalgorithms: {A: }\nmotions: [straight, loop, aside]\n");
+  EXPECT_EQ(bench.axes().motions, (std::vector<std::string>{"straight", "loop", "aside"}));
+  const PipelineSpec loop =
+      bench.pipeline_for(locate_run(bench.axes(), "A", "loop", 5.0, "configured", 1));
+  EXPECT_EQ(loop.world->layout->layout.motion, MotionKind::expression);
+  const PipelineSpec aside =
+      bench.pipeline_for(locate_run(bench.axes(), "A", "aside", 5.0, "configured", 1));
+  EXPECT_EQ(aside.world->layout->layout.motion, MotionKind::straight);
+  EXPECT_EQ(aside.world->layout->layout.lateral_offset.value(), 1.0);
+  try {
+    plan("pipeline: named.yaml\nalgorithms: {A: }\nmotions: [lop]\n");
+    FAIL() << "an unknown motion was accepted";
+  } catch (const ConfigError& error) {
+    const std::string text = error.what();
+    EXPECT_NE(text.find("motion 'lop' is neither"), std::string::npos) << text;
+    EXPECT_NE(text.find("did you mean 'loop'"), std::string::npos) << text;
+  }
+}
+
 TEST_F(BenchPlanTest, TheFingerprintFollowsTheFilesContents) {
   const std::string before = plan(kBench).fingerprint();
   EXPECT_EQ(plan(kBench).fingerprint(), before);

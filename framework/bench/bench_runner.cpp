@@ -22,10 +22,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-using RunKey = std::tuple<std::string, std::string, double, std::string, std::uint64_t>;
+using RunKey = std::tuple<std::string, std::string, double, std::string, std::uint64_t,
+                          std::vector<std::string>>;
 
 RunKey key_of(const RunRecord& record) {
-  return {record.algorithm, record.motion, record.speed, record.noise, record.seed};
+  return {record.algorithm, record.motion, record.speed, record.noise, record.seed, record.sweep};
 }
 
 RunRecord record_skeleton(const BenchAxes& axes, const BenchRun& run) {
@@ -35,6 +36,7 @@ RunRecord record_skeleton(const BenchAxes& axes, const BenchRun& run) {
   record.speed = axes.speeds[run.speed];
   record.noise = axes.noises[run.noise];
   record.seed = run.seed;
+  record.sweep = axes.sweep_points[run.sweep];
   return record;
 }
 
@@ -44,24 +46,28 @@ void preflight(const BenchPlan& plan, PluginRegistry& registry, const std::strin
   const BenchAxes& axes = plan.axes();
   std::vector<Diagnostic> problems;
   const std::string scratch = (fs::path(directory) / "logs" / ".preflight").string();
-  for (std::size_t a = 0; a < axes.algorithms.size(); ++a)
-    for (std::size_t m = 0; m < axes.motions.size(); ++m)
-      for (std::size_t s = 0; s < axes.speeds.size(); ++s)
-        for (std::size_t n = 0; n < axes.noises.size(); ++n) {
-          const BenchRun run{0, a, m, s, n, axes.first_seed};
-          try {
-            RunOptions options;
-            options.output_directory = scratch;
-            Pipeline pipeline = build_pipeline(plan.pipeline_for(run), registry, options);
-            pipeline.cleanup();
-          } catch (const ConfigError& error) {
-            const std::string what = fmt::format("{} / {} / {} m/s / {}", axes.algorithms[a],
-                                                 axes.motions[m], axes.speeds[s], axes.noises[n]);
-            problems.push_back({SourceLocation{plan.spec().path, 0, 0, ""},
-                                "the pipeline of " + what + " cannot be built:"});
-            problems.insert(problems.end(), error.diagnostics().begin(), error.diagnostics().end());
+  for (std::size_t p = 0; p < axes.sweep_points.size(); ++p)
+    for (std::size_t a = 0; a < axes.algorithms.size(); ++a)
+      for (std::size_t m = 0; m < axes.motions.size(); ++m)
+        for (std::size_t s = 0; s < axes.speeds.size(); ++s)
+          for (std::size_t n = 0; n < axes.noises.size(); ++n) {
+            const BenchRun run{0, a, m, s, n, axes.first_seed, p};
+            try {
+              RunOptions options;
+              options.output_directory = scratch;
+              Pipeline pipeline = build_pipeline(plan.pipeline_for(run), registry, options);
+              pipeline.cleanup();
+            } catch (const ConfigError& error) {
+              const std::string point = sweep_label(axes.sweep_keys, axes.sweep_points[p]);
+              const std::string what =
+                  fmt::format("{} / {} / {} m/s / {}{}", axes.algorithms[a], axes.motions[m],
+                              axes.speeds[s], axes.noises[n], point.empty() ? "" : " / " + point);
+              problems.push_back({SourceLocation{plan.spec().path, 0, 0, ""},
+                                  "the pipeline of " + what + " cannot be built:"});
+              problems.insert(problems.end(), error.diagnostics().begin(),
+                              error.diagnostics().end());
+            }
           }
-        }
   std::error_code ignored;
   fs::remove_all(scratch, ignored);
   if (!problems.empty()) throw ConfigError(problems);
@@ -78,8 +84,10 @@ std::string run_one(const BenchPlan& plan, PluginRegistry& registry, const std::
     options.seed = run.seed;
     options.output_directory = plan.output_directory(run, directory);
     Pipeline pipeline = build_pipeline(plan.pipeline_for(run), registry, options);
-    const RunMetrics metrics = run_pipeline(pipeline);
+    std::uint64_t digest = 0;
+    const RunMetrics metrics = run_pipeline(pipeline, &digest);
     record.outcome = fold_run_metrics(metrics);
+    record.input_digest = fmt::format("{:016x}", digest);
     record.timing = run_timing(
         metrics, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   } catch (const std::exception& error) {
@@ -161,10 +169,12 @@ std::uint64_t merge_benches(const std::vector<std::string>& inputs, const std::s
       // Timings differ between machines; the deterministic part must not.
       if (!inserted && runs_csv_row(it->second, first.axes().lookaheads) !=
                            runs_csv_row(record, first.axes().lookaheads))
-        throw BenchError(
-            fmt::format("run {} / {} / {} m/s / {} / seed {} is recorded differently in two of the "
-                        "directories (one of them is from a changed build?)",
-                        record.algorithm, record.motion, record.speed, record.noise, record.seed));
+        throw BenchError(fmt::format(
+            "run {} is recorded differently in two of the directories (one of them is "
+            "from a changed build?)",
+            describe_run(first.axes(),
+                         locate_run(first.axes(), record.algorithm, record.motion, record.speed,
+                                    record.noise, record.seed, record.sweep))));
     }
   }
   if (fs::exists(fs::path(output) / "journal.jsonl"))

@@ -16,7 +16,8 @@ namespace foresight {
 namespace {
 
 BenchRun locate(const BenchAxes& axes, const RunRecord& record) {
-  return locate_run(axes, record.algorithm, record.motion, record.speed, record.noise, record.seed);
+  return locate_run(axes, record.algorithm, record.motion, record.speed, record.noise, record.seed,
+                    record.sweep);
 }
 
 /// Running sums of the cell metrics.
@@ -26,6 +27,9 @@ struct Accumulator {
   int separation_runs = 0;
   double collision_time = 0.0, navigation = 0.0, velocity = 0.0;
   int reached = 0, collisions = 0, failures = 0, agent_collision_free = 0;
+  int obstacle_collisions = 0, agent_collisions = 0, bounds_exits = 0;
+  int with_obstacle_collision = 0, with_agent_collision = 0, with_bounds_exit = 0;
+  int not_arrived = 0;
 
   void add(const RunRecord& record) {
     ++runs;
@@ -49,6 +53,13 @@ struct Accumulator {
     collisions += o.obstacle_collisions + o.agent_collisions;
     failures += o.replan_failures;
     agent_collision_free += o.agent_collisions == 0 ? 1 : 0;
+    obstacle_collisions += o.obstacle_collisions;
+    agent_collisions += o.agent_collisions;
+    bounds_exits += o.bounds_exits;
+    with_obstacle_collision += o.obstacle_collisions > 0 ? 1 : 0;
+    with_agent_collision += o.agent_collisions > 0 ? 1 : 0;
+    with_bounds_exit += o.bounds_exits > 0 ? 1 : 0;
+    not_arrived += o.reached_goal ? 0 : 1;
   }
   double navigation_mean() const { return mean_or_nan(navigation, reached); }
 };
@@ -59,6 +70,7 @@ CellSummary cell_summary(const BenchAxes& axes, const BenchRun& key, const Accum
   cell.noise = axes.noises[key.noise];
   cell.algorithm = axes.algorithms[key.algorithm];
   cell.speed = axes.speeds[key.speed];
+  cell.sweep = axes.sweep_points[key.sweep];
   cell.runs = sums.runs;
   cell.completed = sums.completed;
   cell.successes = sums.successes;
@@ -75,6 +87,14 @@ CellSummary cell_summary(const BenchAxes& axes, const BenchRun& key, const Accum
   cell.collisions_per_10_runs = mean_or_nan(10.0 * sums.collisions, sums.completed);
   cell.replan_failures = mean_or_nan(sums.failures, sums.completed);
   cell.agent_collision_free_rate = mean_or_nan(sums.agent_collision_free, sums.completed);
+  cell.obstacle_collisions_per_10_runs =
+      mean_or_nan(10.0 * sums.obstacle_collisions, sums.completed);
+  cell.agent_collisions_per_10_runs = mean_or_nan(10.0 * sums.agent_collisions, sums.completed);
+  cell.bounds_exits_per_10_runs = mean_or_nan(10.0 * sums.bounds_exits, sums.completed);
+  cell.runs_with_obstacle_collision = sums.with_obstacle_collision;
+  cell.runs_with_agent_collision = sums.with_agent_collision;
+  cell.runs_with_bounds_exit = sums.with_bounds_exit;
+  cell.runs_not_arrived = sums.not_arrived;
   return cell;
 }
 
@@ -120,6 +140,42 @@ std::string signed_percent(double value) {
   return std::isnan(value) ? "-" : fmt::format("{:+.1f}%", 100.0 * value);
 }
 
+std::string seed_list(const std::vector<std::uint64_t>& seeds) {
+  std::string text;
+  for (std::uint64_t seed : seeds) text += (text.empty() ? "" : ", ") + std::to_string(seed);
+  return text;
+}
+
+/// One warning per group of two or more seeds of one (sweep point, motion, noise, speed) whose
+/// completed runs had the same input digest.
+std::vector<std::string> fake_replicates(const BenchAxes& axes,
+                                         const std::vector<RunRecord>& records) {
+  using Scene = std::tuple<std::size_t, std::size_t, std::size_t, std::size_t, std::string>;
+  std::map<Scene, std::vector<std::uint64_t>> seeds_of;
+  for (const RunRecord& record : records) {
+    if (record.status != RunStatus::completed || record.input_digest.empty()) continue;
+    const BenchRun key = locate(axes, record);
+    std::vector<std::uint64_t>& seeds =
+        seeds_of[{key.sweep, key.motion, key.noise, key.speed, record.input_digest}];
+    if (std::find(seeds.begin(), seeds.end(), record.seed) == seeds.end())
+      seeds.push_back(record.seed);
+  }
+  std::vector<std::string> warnings;
+  for (auto& [scene, seeds] : seeds_of) {
+    if (seeds.size() < 2) continue;
+    std::sort(seeds.begin(), seeds.end());
+    const auto& [sweep, motion, noise, speed, digest] = scene;
+    const std::string point = sweep_label(axes.sweep_keys, axes.sweep_points[sweep]);
+    warnings.push_back(fmt::format(
+        "{} / {} / {}{}: seeds {} were given the same world and the same sensing (input digest "
+        "{}): they are one sample, not {}. Draw what should vary per seed (a layout, drawn "
+        "parameters, sensing noise).",
+        axes.motions[motion], axes.noises[noise], speed_label(axes.speeds[speed]),
+        point.empty() ? "" : " / " + point, seed_list(seeds), digest, seeds.size()));
+  }
+  return warnings;
+}
+
 }  // namespace
 
 BenchSummary summarise_bench(const BenchAxes& axes, const std::vector<RunRecord>& records) {
@@ -127,32 +183,33 @@ BenchSummary summarise_bench(const BenchAxes& axes, const std::vector<RunRecord>
   summary.axes = axes;
   summary.expected_runs = axes.run_count();
   summary.recorded_runs = records.size();
-  using CellIndex = std::tuple<std::size_t, std::size_t, std::size_t,
-                               std::size_t>;  // motion, noise, algorithm, speed
+  using CellIndex = std::tuple<std::size_t, std::size_t, std::size_t, std::size_t,
+                               std::size_t>;  // sweep, motion, noise, algorithm, speed
   std::map<CellIndex, Accumulator> cells;
-  std::map<std::tuple<std::size_t, std::size_t, std::size_t, std::uint64_t, std::size_t>,
-           const RunRecord*>
+  std::map<
+      std::tuple<std::size_t, std::size_t, std::size_t, std::size_t, std::uint64_t, std::size_t>,
+      const RunRecord*>
       by_seed;
   std::map<std::size_t, Accumulator> per_algorithm;
   for (const RunRecord& record : records) {
     const BenchRun key = locate(axes, record);
     if (!by_seed
-             .emplace(std::make_tuple(key.motion, key.noise, key.speed, key.seed, key.algorithm),
+             .emplace(std::make_tuple(key.sweep, key.motion, key.noise, key.speed, key.seed,
+                                      key.algorithm),
                       &record)
              .second)
-      throw BenchError(fmt::format("run {} / {} / {} m/s / {} / seed {} is recorded twice",
-                                   record.algorithm, record.motion, record.speed, record.noise,
-                                   record.seed));
-    cells[{key.motion, key.noise, key.algorithm, key.speed}].add(record);
+      throw BenchError(fmt::format("run {} is recorded twice", describe_run(axes, key)));
+    cells[{key.sweep, key.motion, key.noise, key.algorithm, key.speed}].add(record);
     per_algorithm[key.algorithm].add(record);
     if (record.status != RunStatus::completed) summary.unfinished.push_back(record);
   }
-  for (std::size_t m = 0; m < axes.motions.size(); ++m)
-    for (std::size_t n = 0; n < axes.noises.size(); ++n)
-      for (std::size_t a = 0; a < axes.algorithms.size(); ++a)
-        for (std::size_t s = 0; s < axes.speeds.size(); ++s)
-          summary.cells.push_back(
-              cell_summary(axes, BenchRun{0, a, m, s, n, 0}, cells[{m, n, a, s}]));
+  for (std::size_t p = 0; p < axes.sweep_points.size(); ++p)
+    for (std::size_t m = 0; m < axes.motions.size(); ++m)
+      for (std::size_t n = 0; n < axes.noises.size(); ++n)
+        for (std::size_t a = 0; a < axes.algorithms.size(); ++a)
+          for (std::size_t s = 0; s < axes.speeds.size(); ++s)
+            summary.cells.push_back(
+                cell_summary(axes, BenchRun{0, a, m, s, n, 0, p}, cells[{p, m, n, a, s}]));
   for (std::size_t a = 0; a < axes.algorithms.size(); ++a) {
     const Accumulator& sums = per_algorithm[a];
     summary.totals.push_back({axes.algorithms[a], sums.runs, sums.successes,
@@ -167,45 +224,60 @@ BenchSummary summarise_bench(const BenchAxes& axes, const std::vector<RunRecord>
                                  axes.algorithms.begin());
     std::vector<std::pair<const RunRecord*, const RunRecord*>> all;
     std::vector<PairComparison> per_cell;
-    for (std::size_t m = 0; m < axes.motions.size(); ++m)
-      for (std::size_t n = 0; n < axes.noises.size(); ++n)
-        for (std::size_t s = 0; s < axes.speeds.size(); ++s) {
-          std::vector<std::pair<const RunRecord*, const RunRecord*>> paired;
-          for (std::uint64_t seed = axes.first_seed; seed < axes.first_seed + axes.seed_count;
-               ++seed) {
-            const auto ra = by_seed.find({m, n, s, seed, ia});
-            const auto rb = by_seed.find({m, n, s, seed, ib});
-            if (ra != by_seed.end() && rb != by_seed.end())
-              paired.emplace_back(ra->second, rb->second);
+    for (std::size_t p = 0; p < axes.sweep_points.size(); ++p)
+      for (std::size_t m = 0; m < axes.motions.size(); ++m)
+        for (std::size_t n = 0; n < axes.noises.size(); ++n)
+          for (std::size_t s = 0; s < axes.speeds.size(); ++s) {
+            std::vector<std::pair<const RunRecord*, const RunRecord*>> paired;
+            for (std::uint64_t seed = axes.first_seed; seed < axes.first_seed + axes.seed_count;
+                 ++seed) {
+              const auto ra = by_seed.find({p, m, n, s, seed, ia});
+              const auto rb = by_seed.find({p, m, n, s, seed, ib});
+              if (ra != by_seed.end() && rb != by_seed.end())
+                paired.emplace_back(ra->second, rb->second);
+            }
+            all.insert(all.end(), paired.begin(), paired.end());
+            const std::string point = sweep_label(axes.sweep_keys, axes.sweep_points[p]);
+            per_cell.push_back(compare(
+                name_a, name_b,
+                fmt::format("{} / {} / {}{}", axes.motions[m], axes.noises[n],
+                            speed_label(axes.speeds[s]), point.empty() ? "" : " / " + point),
+                paired));
           }
-          all.insert(all.end(), paired.begin(), paired.end());
-          per_cell.push_back(compare(name_a, name_b,
-                                     fmt::format("{} / {} / {}", axes.motions[m], axes.noises[n],
-                                                 speed_label(axes.speeds[s])),
-                                     paired));
-        }
     summary.pairs.push_back(compare(name_a, name_b, "all", all));
     summary.pairs.insert(summary.pairs.end(), per_cell.begin(), per_cell.end());
   }
+  summary.warnings = fake_replicates(axes, records);
   return summary;
 }
 
 std::string summary_csv(const BenchSummary& summary) {
-  std::string out =
-      "motion,noise,algorithm,speed,runs,completed,successes,success_rate,success_low,success_high,"
+  std::string out = "motion,noise,algorithm,speed";
+  for (const std::string& key : summary.axes.sweep_keys) out += "," + csv_cell(key);
+  out +=
+      ",runs,completed,successes,success_rate,success_low,success_high,"
       "min_obstacle_separation,time_in_collision,navigation_duration,mean_velocity,collisions_per_"
       "10_runs,"
-      "replan_failures,crashed,overran,errors,agent_collision_free_rate\n";
-  for (const CellSummary& c : summary.cells)
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
-                       csv_cell(c.motion), csv_cell(c.noise), csv_cell(c.algorithm),
-                       csv_number(c.speed), c.runs, c.completed, c.successes,
-                       csv_number(c.success_rate), csv_number(c.success_interval.low),
-                       csv_number(c.success_interval.high), csv_number(c.min_obstacle_separation),
-                       csv_number(c.time_in_collision), csv_number(c.navigation_duration),
-                       csv_number(c.mean_velocity), csv_number(c.collisions_per_10_runs),
-                       csv_number(c.replan_failures), c.crashed, c.overran, c.errors,
-                       csv_number(c.agent_collision_free_rate));
+      "replan_failures,crashed,overran,errors,agent_collision_free_rate,"
+      "obstacle_collisions_per_10_runs,agent_collisions_per_10_runs,bounds_exits_per_10_runs,"
+      "runs_with_obstacle_collision,runs_with_agent_collision,runs_with_bounds_exit,"
+      "runs_not_arrived\n";
+  for (const CellSummary& c : summary.cells) {
+    out += fmt::format("{},{},{},{}", csv_cell(c.motion), csv_cell(c.noise), csv_cell(c.algorithm),
+                       csv_number(c.speed));
+    for (const std::string& value : c.sweep) out += "," + csv_cell(value);
+    out += fmt::format(",{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                       c.runs, c.completed, c.successes, csv_number(c.success_rate),
+                       csv_number(c.success_interval.low), csv_number(c.success_interval.high),
+                       csv_number(c.min_obstacle_separation), csv_number(c.time_in_collision),
+                       csv_number(c.navigation_duration), csv_number(c.mean_velocity),
+                       csv_number(c.collisions_per_10_runs), csv_number(c.replan_failures),
+                       c.crashed, c.overran, c.errors, csv_number(c.agent_collision_free_rate),
+                       csv_number(c.obstacle_collisions_per_10_runs),
+                       csv_number(c.agent_collisions_per_10_runs),
+                       csv_number(c.bounds_exits_per_10_runs), c.runs_with_obstacle_collision,
+                       c.runs_with_agent_collision, c.runs_with_bounds_exit, c.runs_not_arrived);
+  }
   return out;
 }
 
@@ -242,16 +314,25 @@ const MetricColumn kTableColumns[] = {
      [](const CellSummary& c) { return fixed(c.collisions_per_10_runs, 1); }},
 };
 
-const CellSummary& cell_at(const BenchSummary& summary, std::size_t motion, std::size_t noise,
-                           std::size_t algorithm, std::size_t speed) {
-  const BenchAxes& axes = summary.axes;
-  return summary
-      .cells[((motion * axes.noises.size() + noise) * axes.algorithms.size() + algorithm) *
-                 axes.speeds.size() +
-             speed];
+/// What failed the cell's completed runs: with an obstacle collision, an agent collision, a bounds
+/// exit, without arrival (a run may count under several).
+std::string causes_cell(const CellSummary& c) {
+  if (c.completed == 0) return "-";
+  return fmt::format("{}/{}/{}/{}", c.runs_with_obstacle_collision, c.runs_with_agent_collision,
+                     c.runs_with_bounds_exit, c.runs_not_arrived);
 }
 
-std::string table_for_noise(const BenchSummary& summary, std::size_t noise,
+const CellSummary& cell_at(const BenchSummary& summary, std::size_t point, std::size_t motion,
+                           std::size_t noise, std::size_t algorithm, std::size_t speed) {
+  const BenchAxes& axes = summary.axes;
+  return summary.cells[(((point * axes.motions.size() + motion) * axes.noises.size() + noise) *
+                            axes.algorithms.size() +
+                        algorithm) *
+                           axes.speeds.size() +
+                       speed];
+}
+
+std::string table_for_noise(const BenchSummary& summary, std::size_t point, std::size_t noise,
                             const std::vector<MetricColumn>& columns) {
   const BenchAxes& axes = summary.axes;
   std::string header = "| Obstacle motion | Method |";
@@ -267,7 +348,7 @@ std::string table_for_noise(const BenchSummary& summary, std::size_t noise,
       out += fmt::format("| {} | {} |", a == 0 ? axes.motions[m] : "", axes.algorithms[a]);
       for (const MetricColumn& column : columns)
         for (std::size_t s = 0; s < axes.speeds.size(); ++s)
-          out += " " + column.value(cell_at(summary, m, noise, a, s)) + " |";
+          out += " " + column.value(cell_at(summary, point, m, noise, a, s)) + " |";
       out += "\n";
     }
   return out;
@@ -307,16 +388,25 @@ std::string pairs_section(const BenchSummary& summary) {
 
 std::string unfinished_section(const BenchSummary& summary) {
   if (summary.unfinished.empty()) return "Every recorded run completed.\n";
-  std::string out =
-      "| Method | Motion | Speed | Noise | Seed | Status | Detail "
-      "|\n|---|---|---|---|---:|---|---|\n";
+  const bool swept = !summary.axes.sweep_keys.empty();
+  std::string out = std::string("| Method | Motion | Speed | Noise | Seed |") +
+                    (swept ? " Sweep |" : "") + " Status | Detail |\n|---|---|---|---|---:|" +
+                    (swept ? "---|" : "") + "---|---|\n";
   for (const RunRecord& r : summary.unfinished) {
     std::string detail = r.detail;
     std::replace(detail.begin(), detail.end(), '\n', ' ');
     std::replace(detail.begin(), detail.end(), '|', '/');
-    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", r.algorithm, r.motion,
-                       speed_label(r.speed), r.noise, r.seed, run_status_name(r.status), detail);
+    out += fmt::format("| {} | {} | {} | {} | {} |{} {} | {} |\n", r.algorithm, r.motion,
+                       speed_label(r.speed), r.noise, r.seed,
+                       swept ? " " + sweep_label(summary.axes.sweep_keys, r.sweep) + " |" : "",
+                       run_status_name(r.status), detail);
   }
+  return out;
+}
+
+std::string warnings_section(const BenchSummary& summary) {
+  std::string out;
+  for (const std::string& warning : summary.warnings) out += "- " + warning + "\n";
   return out;
 }
 
@@ -331,14 +421,25 @@ std::string summary_markdown(const BenchSummary& summary) {
   if (summary.recorded_runs < summary.expected_runs)
     out += " **Incomplete: cells with fewer runs are marked by their counts.**";
   out += " Definitions: docs/benchmarks.md.\n";
+  if (!summary.warnings.empty())
+    out += "\n## Warnings: fake replicates\n\n" + warnings_section(summary);
   const std::vector<MetricColumn> columns(std::begin(kTableColumns), std::end(kTableColumns));
-  for (std::size_t n = 0; n < axes.noises.size(); ++n) {
-    out += fmt::format("\n## Noise: {}\n\n### Table 1 layout\n\n", axes.noises[n]) +
-           table_for_noise(summary, n, columns);
-    const std::vector<MetricColumn> wilson = {{"Success % [95% Wilson] (s/n)", wilson_cell}};
-    out +=
-        "\n### Success rates with 95% Wilson intervals\n\n" + table_for_noise(summary, n, wilson);
-  }
+  const std::vector<MetricColumn> wilson = {{"Success % [95% Wilson] (s/n)", wilson_cell}};
+  const std::vector<MetricColumn> causes = {
+      {"Failed runs: obstacle/agent/bounds/not arrived", causes_cell}};
+  for (std::size_t p = 0; p < axes.sweep_points.size(); ++p)
+    for (std::size_t n = 0; n < axes.noises.size(); ++n) {
+      const std::string point = sweep_label(axes.sweep_keys, axes.sweep_points[p]);
+      out += fmt::format("\n## {}Noise: {}\n\n### Table 1 layout\n\n",
+                         point.empty() ? "" : point + " / ", axes.noises[n]) +
+             table_for_noise(summary, p, n, columns);
+      out += "\n### Success rates with 95% Wilson intervals\n\n" +
+             table_for_noise(summary, p, n, wilson);
+      out +=
+          "\n### Why runs failed (completed runs with an obstacle collision / an agent "
+          "collision / a bounds exit / no arrival)\n\n" +
+          table_for_noise(summary, p, n, causes);
+    }
   out += "\n## Totals over the bench\n\n" + totals_section(summary);
   out += "\n## Paired comparisons (same seeds)\n\n" + pairs_section(summary);
   out += "\n## Runs that did not complete\n\n" + unfinished_section(summary);

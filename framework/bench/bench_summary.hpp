@@ -1,10 +1,14 @@
 // BenchSummary: the bench's runs reduced to the paper's tables.
 //
-// A cell is one (motion, noise, algorithm, speed). Its success rate counts every run of the cell
-// that was recorded, so a run that crashed, overran or stopped with an error counts as a failure;
-// the other metrics are means over the cell's completed runs (docs/benchmarks.md, "Bench
-// metrics"). A pair (A, B) is compared on the seeds where both were recorded: the paired
+// A cell is one (sweep point, motion, noise, algorithm, speed). Its success rate counts every run
+// of the cell that was recorded, so a run that crashed, overran or stopped with an error counts as
+// a failure; the other metrics are means over the cell's completed runs (docs/benchmarks.md,
+// "Bench metrics"). A pair (A, B) is compared on the seeds where both were recorded: the paired
 // difference in success and McNemar's exact test, per cell of the pair and over the whole bench.
+//
+// Seeds are meant to be samples: when two seeds of a cell's runs were given the same world and
+// sensing (equal input digests, runtime/input_digest.hpp), they are one sample counted twice, and
+// the summary warns.
 #pragma once
 
 #include <string>
@@ -19,8 +23,9 @@ namespace foresight {
 struct CellSummary {
   std::string motion, noise, algorithm;
   double speed = 0.0;
-  int runs = 0;       ///< recorded runs (any status)
-  int completed = 0;  ///< of which completed
+  std::vector<std::string> sweep;  ///< the sweep point's values (empty without a sweep)
+  int runs = 0;                    ///< recorded runs (any status)
+  int completed = 0;               ///< of which completed
   int successes = 0;
   int crashed = 0, overran = 0, errors = 0;
   double success_rate = 0.0;             ///< successes / runs (NaN for no runs)
@@ -33,6 +38,15 @@ struct CellSummary {
   double replan_failures = 0.0;          ///< mean per completed run
   /// share of the completed runs in which no two agents touched (NaN for none completed)
   double agent_collision_free_rate = 0.0;
+  // The referee's three counts apart, 10 x total / completed runs.
+  double obstacle_collisions_per_10_runs = 0.0;
+  double agent_collisions_per_10_runs = 0.0;
+  double bounds_exits_per_10_runs = 0.0;
+  // Completed runs with each cause of failure (a run may have several) and without arrival.
+  int runs_with_obstacle_collision = 0;
+  int runs_with_agent_collision = 0;
+  int runs_with_bounds_exit = 0;
+  int runs_not_arrived = 0;
 };
 
 struct PairComparison {
@@ -62,6 +76,9 @@ struct BenchSummary {
   std::vector<AlgorithmTotal> totals;
   std::vector<PairComparison> pairs;  ///< per pair: "all" first, then each cell
   std::vector<RunRecord> unfinished;  ///< runs that did not complete
+  /// Fake replicates: seeds of one (sweep point, motion, noise, speed) whose runs were given the
+  /// same world and sensing, one line per group.
+  std::vector<std::string> warnings;
 };
 
 /// Records are matched to the grid by their key; a record outside the grid is an error

@@ -135,5 +135,67 @@ TEST(BenchSummary, TheMarkdownHasThePapersColumnsForEverySpeed) {
   EXPECT_NE(markdown.find("75 [30, 95] (3/4)"), std::string::npos) << markdown;
 }
 
+TEST(BenchSummary, TheRefereesCausesAreCountedApart) {
+  std::vector<RunRecord> records = sample_runs();
+  records[0].outcome.success = false;
+  records[0].outcome.bounds_exits = 2;
+  records[0].outcome.agent_collisions = 1;
+  records[0].outcome.reached_goal = false;
+  const BenchSummary summary = summarise_bench(two_by_two(), records);
+  const CellSummary& a1 = summary.cells[0];
+  EXPECT_EQ(a1.runs_with_bounds_exit, 1);
+  EXPECT_EQ(a1.runs_with_agent_collision, 1);
+  EXPECT_EQ(a1.runs_with_obstacle_collision, 0);
+  EXPECT_EQ(a1.runs_not_arrived, 1);
+  EXPECT_DOUBLE_EQ(a1.bounds_exits_per_10_runs, 10.0 * 2 / 4);
+  EXPECT_DOUBLE_EQ(summary.cells[2].obstacle_collisions_per_10_runs, 10.0 * 2 / 4);  // B at 1 m/s
+  EXPECT_NE(summary_markdown(summary).find("| straight | A | 0/1/1/1 |"), std::string::npos)
+      << summary_markdown(summary);
+}
+
+TEST(BenchSummary, SeedsGivenTheSameWorldAndSensingAreReportedAsOneSample) {
+  std::vector<RunRecord> records = sample_runs();
+  for (RunRecord& record : records)
+    record.input_digest =
+        record.speed == 1.0 && record.seed <= 3 ? "aaaa" : std::to_string(record.seed);
+  const BenchSummary summary = summarise_bench(two_by_two(), records);
+  ASSERT_EQ(summary.warnings.size(), 1u);
+  EXPECT_NE(summary.warnings[0].find("straight / none / 1 m/s: seeds 1, 2, 3 were given the same "
+                                     "world and the same sensing (input digest aaaa)"),
+            std::string::npos)
+      << summary.warnings[0];
+  EXPECT_NE(summary_markdown(summary).find("## Warnings: fake replicates"), std::string::npos);
+  for (RunRecord& record : records) record.input_digest = std::to_string(record.seed);
+  EXPECT_TRUE(summarise_bench(two_by_two(), records).warnings.empty());
+}
+
+TEST(BenchSummary, ASweptBenchHasACellPerPointAndAColumnPerKey) {
+  BenchAxes axes = two_by_two();
+  axes.sweep_keys = {"agents.count"};
+  axes.sweep_points = {{"4"}, {"8"}};
+  std::vector<RunRecord> records;
+  for (const char* count : {"4", "8"})
+    for (RunRecord record : sample_runs()) {
+      record.sweep = {count};
+      record.outcome.success = record.outcome.success && std::string(count) == "4";
+      records.push_back(record);
+    }
+  const BenchSummary summary = summarise_bench(axes, records);
+  ASSERT_EQ(summary.cells.size(), 8u);
+  EXPECT_EQ(summary.cells[0].sweep, std::vector<std::string>{"4"});
+  EXPECT_EQ(summary.cells[0].successes, 4);
+  EXPECT_EQ(summary.cells[4].sweep, std::vector<std::string>{"8"});
+  EXPECT_EQ(summary.cells[4].successes, 0);
+  const std::string csv = summary_csv(summary);
+  EXPECT_EQ(csv.find("motion,noise,algorithm,speed,agents.count,runs,"), 0u) << csv;
+  EXPECT_NE(csv.find("straight,none,A,1,8,4,4,0,"), std::string::npos) << csv;
+  const std::string markdown = summary_markdown(summary);
+  EXPECT_NE(markdown.find("## agents.count=8 / Noise: none"), std::string::npos) << markdown;
+  bool scoped = false;
+  for (const PairComparison& pair : summary.pairs)
+    scoped = scoped || pair.scope == "straight / none / 1 m/s / agents.count=8";
+  EXPECT_TRUE(scoped);
+}
+
 }  // namespace
 }  // namespace foresight

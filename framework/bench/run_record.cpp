@@ -63,6 +63,7 @@ void visit_outcome(RunOutcome& o, Visitor&& visit) {
   visit("obstacle_collisions", o.obstacle_collisions);
   visit("min_agent_separation", o.min_agent_separation);
   visit("agent_collisions", o.agent_collisions);
+  visit("bounds_exits", o.bounds_exits);
   visit("replans", o.replans);
   visit("replan_failures", o.replan_failures);
   visit("commits", o.commits);
@@ -78,6 +79,9 @@ void visit_timing(RunTiming& t, Visitor&& visit) {
   visit("compute_latency_median", t.compute_latency_median);
   visit("compute_latency_p99", t.compute_latency_p99);
   visit("compute_latency_max", t.compute_latency_max);
+  visit("cpu_latency_median", t.cpu_latency_median);
+  visit("cpu_latency_p99", t.cpu_latency_p99);
+  visit("cpu_latency_max", t.cpu_latency_max);
 }
 
 struct JsonWriter {
@@ -138,8 +142,17 @@ RunStatus status_from_name(const std::string& name) {
 }
 
 std::string key_cells(const RunRecord& record) {
-  return fmt::format("{},{},{},{},{}", csv_cell(record.algorithm), csv_cell(record.motion),
-                     csv_number(record.speed), csv_cell(record.noise), record.seed);
+  std::string cells =
+      fmt::format("{},{},{},{},{}", csv_cell(record.algorithm), csv_cell(record.motion),
+                  csv_number(record.speed), csv_cell(record.noise), record.seed);
+  for (const std::string& value : record.sweep) cells += "," + csv_cell(value);
+  return cells;
+}
+
+std::string key_header(const std::vector<std::string>& sweep_keys) {
+  std::string header = "algorithm,motion,speed,noise,seed";
+  for (const std::string& key : sweep_keys) header += "," + csv_cell(key);
+  return header;
 }
 
 }  // namespace
@@ -172,6 +185,7 @@ RunOutcome fold_run_metrics(const RunMetrics& metrics) {
     o.time_in_collision += agent.time_in_collision;
     o.obstacle_collisions += agent.obstacle_collisions;
     o.agent_collisions += agent.agent_collisions;
+    o.bounds_exits += agent.bounds_exits;
     o.replans += agent.replans;
     o.replan_failures += agent.replan_failures;
     o.commits += agent.commits;
@@ -191,10 +205,14 @@ RunTiming run_timing(const RunMetrics& metrics, double wall_seconds) {
   RunTiming t;
   t.wall_seconds = wall_seconds;
   t.compute_latency_median = t.compute_latency_p99 = t.compute_latency_max = kNaN;
+  t.cpu_latency_median = t.cpu_latency_p99 = t.cpu_latency_max = kNaN;
   for (const AgentMetrics& agent : metrics.agents) {
     t.compute_latency_median = std::fmax(t.compute_latency_median, agent.compute_latency.median);
     t.compute_latency_p99 = std::fmax(t.compute_latency_p99, agent.compute_latency.p99);
     t.compute_latency_max = std::fmax(t.compute_latency_max, agent.compute_latency.max);
+    t.cpu_latency_median = std::fmax(t.cpu_latency_median, agent.compute_cpu_latency.median);
+    t.cpu_latency_p99 = std::fmax(t.cpu_latency_p99, agent.compute_cpu_latency.p99);
+    t.cpu_latency_max = std::fmax(t.cpu_latency_max, agent.compute_cpu_latency.max);
   }
   return t;
 }
@@ -207,6 +225,9 @@ std::string to_json_line(const RunRecord& record) {
               {"seed", record.seed},
               {"status", run_status_name(record.status)},
               {"detail", record.detail}};
+  // Written only when there is one, so that the journals of benches without them stay as they were.
+  if (!record.sweep.empty()) out["sweep"] = record.sweep;
+  if (!record.input_digest.empty()) out["input_digest"] = record.input_digest;
   RunOutcome outcome = record.outcome;
   RunTiming timing = record.timing;
   json metrics, timings;
@@ -235,6 +256,8 @@ RunRecord record_from_json_line(const std::string& line) {
     record.seed = top.at("seed").get<std::uint64_t>();
     record.status = status_from_name(top.at("status").get<std::string>());
     record.detail = top.at("detail").get<std::string>();
+    if (in.contains("sweep")) record.sweep = in.at("sweep").get<std::vector<std::string>>();
+    if (in.contains("input_digest")) record.input_digest = in.at("input_digest").get<std::string>();
     visit_outcome(record.outcome, JsonReader{top.at("metrics")});
     visit_timing(record.timing, JsonReader{top.at("timing")});
     return record;
@@ -256,8 +279,9 @@ std::string csv_number(double value) {
   return fmt::format("{}", value);
 }
 
-std::string runs_csv_header(const std::vector<double>& lookaheads) {
-  std::string header = "algorithm,motion,speed,noise,seed,status,detail";
+std::string runs_csv_header(const std::vector<double>& lookaheads,
+                            const std::vector<std::string>& sweep_keys) {
+  std::string header = key_header(sweep_keys) + ",status,detail";
   RunOutcome names;
   visit_outcome(names, CsvHeader{header});
   for (double lookahead : lookaheads) header += fmt::format(",forecast_rmse_{}s", lookahead);
@@ -283,17 +307,19 @@ std::string runs_csv_row(const RunRecord& record, const std::vector<double>& loo
   return row + "\n";
 }
 
-std::string timing_csv_header() {
-  return "algorithm,motion,speed,noise,seed,status,wall_seconds,compute_latency_median,compute_"
-         "latency_p99,"
-         "compute_latency_max\n";
+std::string timing_csv_header(const std::vector<std::string>& sweep_keys) {
+  return key_header(sweep_keys) +
+         ",status,wall_seconds,compute_latency_median,compute_latency_p99,compute_latency_max,"
+         "cpu_latency_median,cpu_latency_p99,cpu_latency_max\n";
 }
 
 std::string timing_csv_row(const RunRecord& record) {
   const RunTiming& t = record.timing;
-  return fmt::format("{},{},{},{},{},{}\n", key_cells(record), run_status_name(record.status),
-                     csv_number(t.wall_seconds), csv_number(t.compute_latency_median),
-                     csv_number(t.compute_latency_p99), csv_number(t.compute_latency_max));
+  return fmt::format("{},{},{},{},{},{},{},{},{}\n", key_cells(record),
+                     run_status_name(record.status), csv_number(t.wall_seconds),
+                     csv_number(t.compute_latency_median), csv_number(t.compute_latency_p99),
+                     csv_number(t.compute_latency_max), csv_number(t.cpu_latency_median),
+                     csv_number(t.cpu_latency_p99), csv_number(t.cpu_latency_max));
 }
 
 }  // namespace foresight

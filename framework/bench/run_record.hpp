@@ -7,11 +7,11 @@
 // `overran`: it took longer than the bench's run_time_limit of wall time and was stopped. Only
 // completed runs have metrics; every other run still counts, as a failure, in the success rates.
 //
-// Several agents fold as: success and reached_goal of every agent; collisions, replans, failures,
-// commits and time in collision summed; separations and clearances the minimum; navigation
-// duration, path length and mean velocity the mean over the agents that reached their goal (NaN
-// if none did); charged replan latency the largest median and p99. runs.csv gets every field but
-// the timings; timing.csv gets the timings (docs/benchmarks.md has the columns).
+// Several agents fold as: success and reached_goal of every agent; collisions, bounds exits,
+// replans, failures, commits and time in collision summed; separations and clearances the minimum;
+// navigation duration, path length and mean velocity the mean over the agents that reached their
+// goal (NaN if none did); charged replan latency the largest median and p99. runs.csv gets every
+// field but the timings; timing.csv gets the timings (docs/benchmarks.md has the columns).
 #pragma once
 
 #include <cstdint>
@@ -42,6 +42,7 @@ struct RunOutcome {
   int obstacle_collisions = 0;
   double min_agent_separation = 0.0;
   int agent_collisions = 0;
+  int bounds_exits = 0;
   int replans = 0;
   int replan_failures = 0;
   int commits = 0;
@@ -56,6 +57,9 @@ struct RunTiming {
   double compute_latency_median = 0.0;  ///< s inside plan(), largest over the agents
   double compute_latency_p99 = 0.0;
   double compute_latency_max = 0.0;
+  double cpu_latency_median = 0.0;  ///< s of the planning thread's CPU time in plan(), the same
+  double cpu_latency_p99 = 0.0;
+  double cpu_latency_max = 0.0;
 };
 
 struct RunRecord {
@@ -64,8 +68,12 @@ struct RunRecord {
   double speed = 0.0;
   std::string noise;
   std::uint64_t seed = 0;
+  std::vector<std::string> sweep;  ///< the sweep point's values, in the bench's key order
   RunStatus status = RunStatus::completed;
   std::string detail;  ///< why a run did not complete; empty for completed runs
+  /// runtime/input_digest.hpp, in hex: equal for two seeds that gave the run the same world and
+  /// sensing; empty when the run did not complete
+  std::string input_digest;
   RunOutcome outcome;  ///< meaningful for completed runs only
   RunTiming timing;
 };
@@ -81,12 +89,14 @@ std::string to_json_line(const RunRecord& record);
 /// The inverse; throws std::runtime_error naming what is missing or malformed.
 RunRecord record_from_json_line(const std::string& line);
 
-/// runs.csv: the header for these forecast look-aheads, and a record's row (status and detail
-/// included; a run that did not complete has empty metric cells).
-std::string runs_csv_header(const std::vector<double>& lookaheads);
+/// runs.csv: the header for these forecast look-aheads and swept keys (a column each, after the
+/// seed), and a record's row (status and detail included; a run that did not complete has empty
+/// metric cells).
+std::string runs_csv_header(const std::vector<double>& lookaheads,
+                            const std::vector<std::string>& sweep_keys = {});
 std::string runs_csv_row(const RunRecord& record, const std::vector<double>& lookaheads);
 /// timing.csv: the key columns, status, and the timings.
-std::string timing_csv_header();
+std::string timing_csv_header(const std::vector<std::string>& sweep_keys = {});
 std::string timing_csv_row(const RunRecord& record);
 
 /// A CSV cell: quoted (with doubled quotes) when it holds a comma, a quote or a line break.

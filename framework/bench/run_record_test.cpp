@@ -72,6 +72,32 @@ TEST(RunRecord, EveryRowHasTheHeadersColumns) {
   EXPECT_EQ(cells(timing_csv_row(record)), cells(timing_csv_header()));
 }
 
+TEST(RunRecord, ASweepPointHasAColumnPerKeyAndTheDigestStaysInTheJournal) {
+  RunRecord record = sample_record();
+  record.sweep = {"8", "[5, 5, 5]"};
+  record.input_digest = "00ff00ff00ff00ff";
+  const std::vector<std::string> keys = {"agents.count", "planners.mader.v_max"};
+  const std::string header = runs_csv_header({0.5}, keys);
+  EXPECT_EQ(header.find("algorithm,motion,speed,noise,seed,agents.count,planners.mader.v_max,"
+                        "status,"),
+            0u);
+  const std::string row = runs_csv_row(record, {0.5});
+  EXPECT_EQ(cells(row), cells(header) + 2);  // the quoted "[5, 5, 5]" holds two commas
+  EXPECT_NE(row.find("POF+MADER,sinusoid,5,sigma 0.2,7,8,\"[5, 5, 5]\",completed"),
+            std::string::npos)
+      << row;
+  EXPECT_EQ(row.find("00ff00ff"), std::string::npos);
+  EXPECT_NE(timing_csv_header(keys).find("seed,agents.count,planners.mader.v_max,status"),
+            std::string::npos);
+  const RunRecord back = record_from_json_line(to_json_line(record));
+  EXPECT_EQ(back.sweep, record.sweep);
+  EXPECT_EQ(back.input_digest, record.input_digest);
+  // A record without them (a bench without a sweep) writes neither.
+  const std::string plain = to_json_line(sample_record());
+  EXPECT_EQ(plain.find("\"sweep\""), std::string::npos);
+  EXPECT_EQ(plain.find("\"input_digest\""), std::string::npos);
+}
+
 TEST(RunRecord, ALookaheadTheRunDidNotScoreIsAnEmptyCell) {
   const std::string row = runs_csv_row(sample_record(), {0.5, 1.0, 2.0});
   EXPECT_EQ(row.substr(row.size() - 10), ",0.1,nan,\n");

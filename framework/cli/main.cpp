@@ -160,6 +160,7 @@ std::string default_bench_directory(const std::string& bench_path, const Shard& 
 
 void print_bench_totals(const BenchDirectory& directory) {
   const BenchSummary summary = summarise_bench(directory.axes(), directory.records(nullptr));
+  for (const std::string& warning : summary.warnings) std::cerr << "warning: " << warning << "\n";
   std::cout << fmt::format("{:<22} {:>6} {:>10} {:>9} {:>12}\n", "algorithm", "runs", "successes",
                            "success", "nav time");
   for (const AlgorithmTotal& total : summary.totals)
@@ -203,11 +204,14 @@ int bench_command(const std::string& bench_path, int jobs, std::string directory
   options.stop = &g_stop_requested;
   stop_on_interrupt();
   std::cerr << fmt::format(
-      "bench {}: {} runs ({} algorithms x {} motions x {} speeds x {} noise x {} seeds){}, {} at "
+      "bench {}: {} runs ({} algorithms x {} motions x {} speeds x {} noise{} x {} seeds){}, {} at "
       "once, "
       "into {}\n",
       bench_path, plan.runs(shard).size(), plan.axes().algorithms.size(),
       plan.axes().motions.size(), plan.axes().speeds.size(), plan.axes().noises.size(),
+      plan.axes().sweep_keys.empty()
+          ? std::string()
+          : fmt::format(" x {} sweep points", plan.axes().sweep_points.size()),
       plan.axes().seed_count,
       shard.count > 1 ? fmt::format(" in shard {}/{}", shard.number, shard.count) : "",
       options.jobs, options.directory);

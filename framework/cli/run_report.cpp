@@ -21,22 +21,28 @@ std::string format_run_report(const RunMetrics& metrics, const std::string& conf
   std::string out = fmt::format("{} (seed {}): {} after {:.2f} s{}\n", config_path, metrics.seed,
                                 metrics.success ? "SUCCESS" : "FAILURE", metrics.duration,
                                 metrics.timed_out ? " (time limit reached)" : "");
-  out += fmt::format("  {:<12} {:>7} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>8} {:>8}\n",
-                     "agent", "goal", "nav time", "mean vel", "min sep", "min clear", "t collide",
-                     "collisions", "replans", "failed");
+  out += fmt::format(
+      "  {:<12} {:>7} {:>10} {:>10} {:>10} {:>10} {:>10} {:>9} {:>9} {:>9} {:>8} {:>8}\n", "agent",
+      "goal", "nav time", "mean vel", "min sep", "min clear", "t collide", "obstacle", "agent",
+      "bounds", "replans", "failed");
   for (const AgentMetrics& agent : metrics.agents)
     out += fmt::format(
-        "  {:<12} {:>7} {:>10} {:>10} {:>10} {:>10} {:>10} {:>10} {:>8} {:>8}\n", agent.name,
-        agent.reached_goal ? "reached" : "missed", number(agent.navigation_duration, " s"),
-        number(agent.mean_velocity, " m/s"), number(agent.min_obstacle_separation, " m"),
-        number(agent.min_obstacle_clearance, " m"), number(agent.time_in_collision, " s"),
-        agent.obstacle_collisions + agent.agent_collisions, agent.replans, agent.replan_failures);
+        "  {:<12} {:>7} {:>10} {:>10} {:>10} {:>10} {:>10} {:>9} {:>9} {:>9} {:>8} {:>8}\n",
+        agent.name, agent.reached_goal ? "reached" : "missed",
+        number(agent.navigation_duration, " s"), number(agent.mean_velocity, " m/s"),
+        number(agent.min_obstacle_separation, " m"), number(agent.min_obstacle_clearance, " m"),
+        number(agent.time_in_collision, " s"), agent.obstacle_collisions, agent.agent_collisions,
+        agent.bounds_exits, agent.replans, agent.replan_failures);
+  out +=
+      "  (obstacle: collisions with obstacles and static boxes; agent: with other agents; bounds: "
+      "exits from the world's bounds; each fails the agent)\n";
   for (const AgentMetrics& agent : metrics.agents)
     out += fmt::format(
-        "  replan latency of {}: charged median {} p99 {}; compute (wall) median {} p99 {} max "
-        "{}\n",
+        "  replan latency of {}: charged median {} p99 {}; thread CPU median {} p99 {}; wall "
+        "median {} p99 {} max {}\n",
         agent.name, milliseconds(agent.replan_latency.median),
-        milliseconds(agent.replan_latency.p99), milliseconds(agent.compute_latency.median),
+        milliseconds(agent.replan_latency.p99), milliseconds(agent.compute_cpu_latency.median),
+        milliseconds(agent.compute_cpu_latency.p99), milliseconds(agent.compute_latency.median),
         milliseconds(agent.compute_latency.p99), milliseconds(agent.compute_latency.max));
   out += "  forecast accuracy (position RMSE against truth):";
   if (metrics.forecast.lookahead.empty()) out += " no forecasts";

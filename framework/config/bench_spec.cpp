@@ -8,6 +8,8 @@
 #include <set>
 #include <string_view>
 
+#include "config/pipeline_override.hpp"
+#include "config/raw_param.hpp"
 #include "config/yaml_reader.hpp"
 
 namespace foresight {
@@ -17,10 +19,10 @@ using detail::Diagnostics;
 using detail::Field;
 using detail::MapReader;
 
-const std::vector<std::string> kBenchKeys = {"pipeline", "algorithms", "motions",        "speeds",
-                                             "noise",    "seeds",      "run_time_limit", "pairs"};
-const std::vector<std::string> kPaperMotionNames = {"straight", "sinusoid", "vertical_wave",
-                                                    "trefoil"};
+const std::vector<std::string> kBenchKeys = {"pipeline", "algorithms",     "motions",
+                                             "speeds",   "noise",          "sweep",
+                                             "seeds",    "run_time_limit", "pairs"};
+constexpr std::size_t kMaxSweepValues = 1000;
 
 /// Names end up in CSV cells and Markdown tables: letters, digits, space and _ + - . ( ).
 bool is_table_name(const std::string& name) {
@@ -86,27 +88,99 @@ std::vector<BenchAlgorithm> read_algorithms(Diagnostics& diagnostics, MapReader&
   return algorithms;
 }
 
-std::vector<MotionKind> read_motions(Diagnostics& diagnostics, const Field& field) {
-  std::vector<MotionKind> motions;
+/// Motion names; whether each pipeline knows them is checked when the bench is planned.
+std::vector<std::string> read_motions(Diagnostics& diagnostics, const Field& field) {
+  std::vector<std::string> motions;
   for (const Field& item : detail::sequence_items(diagnostics, field, "motion names")) {
     const std::string name = item.node.IsScalar() ? item.node.Scalar() : "";
-    const auto found = std::find(kPaperMotionNames.begin(), kPaperMotionNames.end(), name);
-    if (found == kPaperMotionNames.end()) {
-      diagnostics.add(item.where, "expected one of " + detail::join_names(kPaperMotionNames) +
-                                      ", got " + detail::describe(item.node) +
-                                      did_you_mean(name, kPaperMotionNames));
+    if (!item.node.IsScalar()) {
+      diagnostics.add(item.where,
+                      "expected a motion name (straight, sinusoid, vertical_wave, "
+                      "trefoil, or one of the pipelines' world.motions), got " +
+                          detail::describe(item.node));
       continue;
     }
-    const auto kind = static_cast<MotionKind>(found - kPaperMotionNames.begin());
-    if (std::find(motions.begin(), motions.end(), kind) != motions.end())
+    check_table_name(diagnostics, item.where, name, "motion");
+    if (std::find(motions.begin(), motions.end(), name) != motions.end())
       diagnostics.add(item.where, "motion " + name + " is listed twice");
     else
-      motions.push_back(kind);
+      motions.push_back(name);
   }
   if (field.present && field.node.IsSequence() && field.node.size() == 0)
     diagnostics.add(field.where,
                     "an empty list; leave `motions` out to keep each pipeline's own motion");
   return motions;
+}
+
+/// A sweep key that one of the bench's own axes sets already, or empty.
+std::string axis_owning(const std::string& key, const BenchSpec& spec) {
+  if (!spec.motions.empty() && key == "world.layout.motion") return "motions";
+  if (!spec.speeds.empty() && key == "world.layout.speed") return "speeds";
+  const std::string sensing = "sensing.";
+  if (key.compare(0, sensing.size(), sensing) == 0)
+    for (const BenchNoise& noise : spec.noises)
+      if (noise.sensing.count(key.substr(sensing.size())) != 0) return "noise";
+  return {};
+}
+
+std::vector<BenchSweep> read_sweeps(Diagnostics& diagnostics, const Field& field,
+                                    const BenchSpec& spec) {
+  std::vector<BenchSweep> sweeps;
+  MapReader mapping(diagnostics, field, MapReader::AnyKeys{},
+                    "a mapping of pipeline key -> [values], e.g. {agents.perception_range: [5, "
+                    "10]}");
+  for (const MapReader::Entry& entry : mapping.entries()) {
+    BenchSweep sweep{entry.key, {}, entry.key_where};
+    if (const std::string problem = override_key_problem(entry.key); !problem.empty()) {
+      diagnostics.add(entry.key_where,
+                      "a sweep key is a dotted pipeline path such as "
+                      "planners.mader.planning_radius or agents[0].radius: " +
+                          problem);
+      continue;
+    }
+    if (const std::string axis = axis_owning(entry.key, spec); !axis.empty()) {
+      diagnostics.add(entry.key_where, "the bench's `" + axis + "` already sets " + entry.key +
+                                           "; sweep it there or leave `" + axis + "` out");
+      continue;
+    }
+    const Field& values = entry.value;
+    if (!values.node.IsSequence() || values.node.size() == 0) {
+      diagnostics.add(values.where, "expected a non-empty list of the values " + entry.key +
+                                        " takes, got " + detail::describe(values.node));
+      continue;
+    }
+    if (values.node.size() > kMaxSweepValues) {
+      diagnostics.add(values.where, "a sweep key takes at most " + std::to_string(kMaxSweepValues) +
+                                        " values, got " + std::to_string(values.node.size()));
+      continue;
+    }
+    std::set<std::string> seen;
+    for (const Field& item : detail::sequence_items(diagnostics, values, "values")) {
+      std::string problem;
+      const std::optional<RawParam> raw = detail::to_raw_param(item, &problem);
+      if (!raw) {
+        diagnostics.add(item.where, "a sweep value is a scalar or a list of scalars, " + problem);
+        continue;
+      }
+      const std::string text = detail::format_raw(*raw);
+      if (!seen.insert(text).second) {
+        diagnostics.add(item.where, "value " + text + " of " + entry.key + " is listed twice");
+        continue;
+      }
+      if (text.find_first_of("|\"\r\n") != std::string::npos) {
+        diagnostics.add(item.where,
+                        "sweep values label the tables' rows, so they hold no |, "
+                        "quote or line break, got " +
+                            text);
+        continue;
+      }
+      sweep.values.push_back(*raw);
+    }
+    if (!sweep.values.empty()) sweeps.push_back(std::move(sweep));
+  }
+  if (mapping.is_mapping() && mapping.entries().empty())
+    diagnostics.add(field.where, "an empty mapping; leave `sweep` out to sweep no other key");
+  return sweeps;
 }
 
 std::vector<double> read_speeds(MapReader& top) {
@@ -217,6 +291,7 @@ void read_bench(Diagnostics& diagnostics, MapReader& top, const std::string& dir
   spec.speeds = read_speeds(top);
   spec.speeds_where = top.field("speeds").where;
   spec.noises = read_noises(diagnostics, top.field("noise"));
+  if (top.has("sweep")) spec.sweeps = read_sweeps(diagnostics, top.field("sweep"), spec);
   read_seeds(diagnostics, top, spec);
   top.read("run_time_limit", detail::real_rule("s").greater_than(0.0), spec.run_time_limit);
   spec.pairs = read_pairs(diagnostics, top.field("pairs"), spec.algorithms);

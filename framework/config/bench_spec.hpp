@@ -1,6 +1,7 @@
 // BenchSpec: a bench file, parsed and checked for structure. A bench is a sweep over algorithms
-// (named pipeline variants), obstacle motions, obstacle speeds, sensing-noise settings and seeds;
-// `foresight bench` runs every combination (docs/benchmarks.md, "The bench command").
+// (named pipeline variants), obstacle motions, obstacle speeds, sensing-noise settings, any other
+// pipeline keys (`sweep`) and seeds; `foresight bench` runs every combination (docs/benchmarks.md,
+// "The bench command").
 //
 //   pipeline: ../scenarios/paper_crossing.yaml   # the base pipeline (relative to this file)
 //   algorithms:
@@ -10,6 +11,7 @@
 //   speeds: [1, 3, 5, 10]
 //   noise:
 //     - {name: sigma 0.2, noise: isotropic, sigma: 0.2}   # sensing parameters to set
+//   sweep: {agents.perception_range: [5, 10]}      # any pipeline key (pipeline_override.hpp)
 //   seeds: {first: 1, count: 10}
 //   pairs: [[POF+MADER, MADER]]
 //
@@ -42,6 +44,13 @@ struct BenchNoise {
   SourceLocation where;
 };
 
+/// One key of `sweep`: a pipeline key and the values it takes, each its own column of the tables.
+struct BenchSweep {
+  std::string key;               ///< a dotted pipeline path (config/pipeline_override.hpp)
+  std::vector<RawParam> values;  ///< as written, in order
+  SourceLocation where;
+};
+
 struct BenchPair {
   std::string a;  ///< the algorithm compared ...
   std::string b;  ///< ... against this one, on the same seeds
@@ -52,11 +61,14 @@ struct BenchSpec {
   std::string path;  ///< the file as given
   std::string text;  ///< its contents (part of the bench's fingerprint)
   std::vector<BenchAlgorithm> algorithms;
-  std::vector<MotionKind> motions;  ///< empty: each pipeline's own layout motion
+  /// Motion names: the paper's four or the pipelines' world.motions; empty: each pipeline's own.
+  std::vector<std::string> motions;
   SourceLocation motions_where;
   std::vector<double> speeds;  ///< m/s; empty: each pipeline's own layout speed
   SourceLocation speeds_where;
   std::vector<BenchNoise> noises;  ///< empty: the sensing as configured
+  /// The swept keys; every combination of their values is a point of one more axis.
+  std::vector<BenchSweep> sweeps;
   std::uint64_t first_seed = 1;
   std::uint64_t seed_count = 10;
   double run_time_limit = 600.0;  ///< s of wall time one run may take before it is stopped

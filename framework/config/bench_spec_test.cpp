@@ -51,7 +51,7 @@ TEST_F(BenchFile, AGoodBenchParsesToItsAxes) {
   EXPECT_EQ(spec.algorithms[1].pipeline, pipeline_);
   EXPECT_EQ(spec.algorithms[1].planner, "mader");
   EXPECT_EQ(spec.algorithms[0].planner, "");
-  EXPECT_EQ(spec.motions, (std::vector<MotionKind>{MotionKind::straight, MotionKind::trefoil}));
+  EXPECT_EQ(spec.motions, (std::vector<std::string>{"straight", "trefoil"}));
   EXPECT_EQ(spec.speeds, (std::vector<double>{1.0, 3.5}));
   ASSERT_EQ(spec.noises.size(), 1U);
   EXPECT_EQ(spec.noises[0].name, "sigma 0.3");
@@ -74,20 +74,20 @@ TEST_F(BenchFile, SeedsMayBeJustACountAndAxesMayBeLeftOut) {
 
 TEST_F(BenchFile, EveryMistakeIsReportedAtItsPlace) {
   const auto found = problems(
-      "pipeline: base.yaml\n"                      // 1
-      "algorithms:\n"                              // 2
-      "  A: {predicter: hold}\n"                   // 3
-      "  B|C: {}\n"                                // 4
-      "motions: [straight, sinusiod, straight]\n"  // 5
-      "speeds: [1, 1]\n"                           // 6
-      "noise:\n"                                   // 7
-      "  - {sigma: 0.2}\n"                         // 8
-      "pairs: [[A, D], [A, A]]\n"                  // 9
-      "seed: 3\n");                                // 10
+      "pipeline: base.yaml\n"                   // 1
+      "algorithms:\n"                           // 2
+      "  A: {predicter: hold}\n"                // 3
+      "  B|C: {}\n"                             // 4
+      "motions: [straight, sin|e, straight]\n"  // 5
+      "speeds: [1, 1]\n"                        // 6
+      "noise:\n"                                // 7
+      "  - {sigma: 0.2}\n"                      // 8
+      "pairs: [[A, D], [A, A]]\n"               // 9
+      "seed: 3\n");                             // 10
   const std::string all = all_messages(found);
   expect_diagnostic(found, "algorithms.A.predicter", 3, {"did you mean 'predictor'"});
   expect_diagnostic(found, "algorithms.B|C", 4, {"algorithm names are letters", "\"B|C\""});
-  expect_diagnostic(found, "motions[1]", 5, {"did you mean 'sinusoid'"});
+  expect_diagnostic(found, "motions[1]", 5, {"motion names are letters", "\"sin|e\""});
   expect_diagnostic(found, "motions[2]", 5, {"motion straight is listed twice"});
   expect_diagnostic(found, "speeds", 6, {"speed 1 is listed twice"});
   expect_diagnostic(found, "noise[0].name", 8, {"missing required key 'name'"});

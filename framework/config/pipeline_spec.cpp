@@ -6,7 +6,9 @@
 #include <filesystem>
 #include <system_error>
 
+#include "config/agent_generator.hpp"
 #include "config/instance_section.hpp"
+#include "config/world_scenarios.hpp"
 #include "config/world_section.hpp"
 #include "config/yaml_reader.hpp"
 
@@ -135,8 +137,16 @@ ReadAgent read_agent(Diagnostics& diagnostics, const Field& field) {
 }
 
 std::vector<ReadAgent> read_agents(Diagnostics& diagnostics, MapReader& top) {
-  const Field field = top.required("agents", "a list of agent mappings, at least one");
+  const Field field = top.required(
+      "agents", "a list of agent mappings, at least one, or a generator {swap: circle, ...}");
   std::vector<ReadAgent> agents;
+  if (field.present && field.node.IsMap()) {
+    SourceLocation predictor_at, planner_at;
+    for (AgentSpec& agent :
+         detail::read_agent_generator(diagnostics, field, &predictor_at, &planner_at))
+      agents.push_back(ReadAgent{std::move(agent), field.where, predictor_at, planner_at});
+    return agents;
+  }
   for (const Field& item : detail::sequence_items(diagnostics, field, "agent mappings"))
     agents.push_back(read_agent(diagnostics, item));
   if (field.present && field.node.IsSequence() && agents.empty())
@@ -261,6 +271,7 @@ void read_sections(Diagnostics& diagnostics, MapReader& top, PipelineSpec& spec)
   check_agents(diagnostics, agents, spec);
   check_clock_offsets(diagnostics, spec);
   place_layout(diagnostics, world, spec);
+  detail::check_agents_in_bounds(diagnostics, spec);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "config/config_error.hpp"
 #include "foresight/geometry.hpp"
 #include "foresight/params.hpp"
+#include "world/forest.hpp"
 #include "world/layout.hpp"
 #include "world/obstacle_spec.hpp"
 
@@ -58,14 +59,46 @@ struct PlanningSpec {
 struct LayoutPlacement {
   CrossingLayoutSpec layout;
   std::string agent;  ///< whose route the obstacles cross (default: the first agent)
+  /// The layout's motion by name: one of the paper's four, or a motion of world.motions.
+  std::string motion = "sinusoid";
+  /// The layout's own lateral_offset key, which a named motion's lateral offset replaces.
+  Draw own_lateral_offset = Draw::fixed(0.0);
+};
+
+/// A motion of world.motions: one of the paper's four or a path (expression, samples), flown by
+/// the layout, by obstacle groups and by a bench's motion sweep under its name.
+struct NamedMotion {
+  std::string name;
+  /// Its kind; for a path its file or formulas, parameters, definitions, path.speed_window and
+  /// path.path_time (the own time put on a layout's encounter).
+  ObstacleSpec motion;
+  std::optional<Draw> lateral_offset;  ///< for a layout: replaces the layout's own
+  SourceLocation where;
+};
+
+/// world.bounds: where the agents' spheres must stay (a floor, and optionally a box); the run's
+/// referee counts every exit (metrics/run_metrics_recorder.hpp).
+struct BoundsSpec {
+  double floor = 0.0;       ///< m, the z the spheres must stay above
+  std::optional<Vec3> min;  ///< the box, both or neither
+  std::optional<Vec3> max;
+  SourceLocation where;
 };
 
 struct WorldSpec {
   std::optional<LayoutPlacement> layout;
-  std::vector<ObstacleSpec> obstacles;
+  std::vector<ObstacleSpec> obstacles;  ///< world.obstacles, then every obstacle of world.groups
   std::vector<AxisAlignedBox> static_boxes;
+  std::vector<NamedMotion> motions;
+  std::optional<ForestSpec> forest;  ///< drawn per run seed (world_static_boxes() in runtime)
+  BoundsSpec bounds;
   SourceLocation where;
 };
+
+/// Gives world.layout the motion `name`: one of the paper's four, or a motion of world.motions
+/// (its kind, path and lateral offset). Throws std::invalid_argument naming the motions there are
+/// when there is no such motion; the world must have a layout.
+void set_layout_motion(WorldSpec& world, const std::string& name);
 
 struct CommSpec {
   double delay = 0.0;

@@ -5,6 +5,9 @@
 #include <iterator>
 #include <map>
 #include <optional>
+#include <set>
+
+#include "config/world_scenarios.hpp"
 
 namespace foresight::detail {
 namespace {
@@ -34,12 +37,24 @@ struct KeyUse {
   Kinds kinds;
 };
 
+const Kinds kPaths = {MotionKind::samples, MotionKind::expression};
+const Kinds kAllMotions = {MotionKind::straight, MotionKind::sinusoid, MotionKind::vertical_wave,
+                           MotionKind::trefoil,  MotionKind::samples,  MotionKind::expression};
+
 const std::vector<KeyUse> kObstacleKeyUses = {
-    {"speed", kPaperMotions},        {"anchor", kPaperMotions},
-    {"anchor_time", kPaperMotions},  {"heading", {MotionKind::straight, MotionKind::sinusoid}},
-    {"phase", kPeriodicMotions},     {"shape", kPeriodicMotions},
-    {"file", {MotionKind::samples}}, {"x", {MotionKind::expression}},
-    {"y", {MotionKind::expression}}, {"z", {MotionKind::expression}},
+    {"speed", kAllMotions},
+    {"anchor", kPaperMotions},
+    {"anchor_time", kPaperMotions},
+    {"heading", {MotionKind::straight, MotionKind::sinusoid}},
+    {"phase", kPeriodicMotions},
+    {"shape", kPeriodicMotions},
+    {"file", {MotionKind::samples}},
+    {"x", {MotionKind::expression}},
+    {"y", {MotionKind::expression}},
+    {"z", {MotionKind::expression}},
+    {"parameters", {MotionKind::expression}},
+    {"definitions", {MotionKind::expression}},
+    {"speed_window", kPaths},
 };
 
 const std::vector<KeyUse> kShapeKeyUses = {
@@ -96,17 +111,18 @@ void read_size(MapReader& mapping, Vec3& half_extent) {
 }
 
 LayoutPlacement read_layout(Diagnostics& diagnostics, const Field& field,
-                            SourceLocation* agent_at) {
-  MapReader mapping(
-      diagnostics, field,
-      {"count", "motion", "speed", "size", "shape", "first_fraction", "last_fraction", "jitter",
-       "nominal_speed", "nominal_acceleration", "max_heading_deviation", "first_id", "agent"});
+                            const std::vector<NamedMotion>& motions, SourceLocation* agent_at) {
+  MapReader mapping(diagnostics, field,
+                    {"count", "motion", "speed", "size", "shape", "first_fraction", "last_fraction",
+                     "jitter", "nominal_speed", "nominal_acceleration", "max_heading_deviation",
+                     "first_id", "agent", "lateral_offset"});
   LayoutPlacement placement;
   CrossingLayoutSpec& layout = placement.layout;
   std::int64_t count = layout.count;
   mapping.read("count", integer_rule().at_least(0).at_most(kMaxLayoutCount), count);
   layout.count = static_cast<int>(count);
-  mapping.read_choice("motion", motion_names(kPaperMotions), layout.motion);
+  mapping.read("motion", text_rule(), placement.motion);
+  read_draw(mapping, "lateral_offset", DrawRule{"m", false, 1e6}, placement.own_lateral_offset);
   mapping.read("speed", real_rule("m/s").greater_than(0.0), layout.speed);
   read_size(mapping, layout.half_extent);
   read_layout_shape(diagnostics, mapping.field("shape"), layout.shape);
@@ -126,7 +142,15 @@ LayoutPlacement read_layout(Diagnostics& diagnostics, const Field& field,
   mapping.read("first_id", integer_rule().at_least(0).at_most(kMaxFirstId), layout.first_id);
   mapping.read("agent", text_rule(), placement.agent);
   *agent_at = mapping.field("agent").where;
-  return placement;
+  WorldSpec world;
+  world.motions = motions;
+  world.layout = placement;
+  try {
+    set_layout_motion(world, placement.motion);
+  } catch (const std::invalid_argument& error) {
+    diagnostics.add(mapping.field("motion").where, error.what());
+  }
+  return *world.layout;
 }
 
 void read_paper_motion(MapReader& mapping, ObstacleSpec& obstacle) {
@@ -151,13 +175,12 @@ void read_paper_motion(MapReader& mapping, ObstacleSpec& obstacle) {
   read_obstacle_shape(mapping.diagnostics(), mapping.field("shape"), obstacle.kind, obstacle.shape);
 }
 
-void read_expressions(MapReader& mapping, ObstacleSpec& obstacle) {
-  const char* const axes[] = {"x", "y", "z"};
-  for (std::size_t axis = 0; axis < 3; ++axis) {
-    mapping.required(axes[axis], "a muparser expression of t (s) giving the obstacle's " +
-                                     std::string(axes[axis]) + " in m");
-    mapping.read(axes[axis], text_rule(), obstacle.expressions[axis]);
-  }
+/// A path obstacle: its formulas or file, and an optional speed that retimes it.
+void read_path_obstacle(MapReader& mapping, const std::string& directory, ObstacleSpec& obstacle) {
+  read_path_keys(mapping, directory, obstacle);
+  if (const auto speed =
+          mapping.value("speed", real_rule("m/s").greater_than(0.0).at_most(kLargestPathSpeed)))
+    obstacle.path.speed = std::get<double>(*speed);
 }
 
 /// An obstacle as read, with the place of its id when the id is valid.
@@ -193,11 +216,8 @@ ReadObstacle read_obstacle(Diagnostics& diagnostics, const Field& field,
       read_paper_motion(mapping, obstacle);
       break;
     case MotionKind::samples:
-      mapping.required("file", "a CSV file with header t,x,y,z");
-      mapping.read_existing_file("file", directory, obstacle.samples_file);
-      break;
     case MotionKind::expression:
-      read_expressions(mapping, obstacle);
+      read_path_obstacle(mapping, directory, obstacle);
       break;
   }
   return read;
@@ -221,6 +241,7 @@ void report_repeated_ids(Diagnostics& diagnostics, const std::optional<LayoutPla
            id - layout->layout.first_id < layout->layout.count;
   };
   std::map<ObstacleId, int> first_line;
+  std::set<std::pair<int, int>> reported;  // a group's obstacles share one place: report it once
   for (const ReadObstacle& obstacle : obstacles) {
     if (!obstacle.id_at) continue;
     const ObstacleId id = obstacle.spec.id;
@@ -234,6 +255,7 @@ void report_repeated_ids(Diagnostics& diagnostics, const std::optional<LayoutPla
       first_line.emplace(id, obstacle.id_at->line);
       continue;
     }
+    if (!reported.emplace(obstacle.id_at->line, obstacle.id_at->column).second) continue;
     diagnostics.add(*obstacle.id_at,
                     "duplicate obstacle id " + std::to_string(id) + " (" + conflict + ")");
   }
@@ -246,18 +268,30 @@ WorldSection read_world(Diagnostics& diagnostics, const Field& field,
   WorldSection section;
   WorldSpec& world = section.spec;
   world.where = field.where;
-  MapReader mapping(diagnostics, field, {"layout", "obstacles", "static_boxes"});
+  MapReader mapping(
+      diagnostics, field,
+      {"layout", "obstacles", "static_boxes", "motions", "groups", "forest", "bounds"});
+  world.motions = read_named_motions(diagnostics, mapping.field("motions"), directory);
   if (mapping.has("layout"))
-    world.layout = read_layout(diagnostics, mapping.field("layout"), &section.layout_agent_at);
+    world.layout =
+        read_layout(diagnostics, mapping.field("layout"), world.motions, &section.layout_agent_at);
   std::vector<ReadObstacle> obstacles;
   for (const Field& obstacle :
        sequence_items(diagnostics, mapping.field("obstacles"), "obstacle mappings"))
     obstacles.push_back(read_obstacle(diagnostics, obstacle, directory));
+  std::vector<SourceLocation> group_places;
+  std::vector<ObstacleSpec> grouped =
+      read_groups(diagnostics, mapping.field("groups"), world.motions, &group_places);
+  for (std::size_t k = 0; k < grouped.size(); ++k)
+    obstacles.push_back(ReadObstacle{std::move(grouped[k]), group_places[k]});
   report_repeated_ids(diagnostics, world.layout, obstacles);
   for (ReadObstacle& obstacle : obstacles) world.obstacles.push_back(std::move(obstacle.spec));
   for (const Field& box : sequence_items(diagnostics, mapping.field("static_boxes"),
                                          "box mappings {center: [x, y, z], size: [x, y, z]}"))
     world.static_boxes.push_back(read_static_box(diagnostics, box));
+  if (mapping.has("forest")) world.forest = read_forest(diagnostics, mapping.field("forest"));
+  world.bounds = read_bounds(diagnostics, mapping.field("bounds"));
+  if (!mapping.has("bounds")) world.bounds.where = field.where;
   return section;
 }
 

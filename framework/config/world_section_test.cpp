@@ -19,10 +19,10 @@ std::string with_world(const std::string& world_lines) {
 }
 constexpr int kFirstWorldLine = 7;
 
-TEST(Layout, MotionIsOneOfThePapersFour) {
-  expect_only_diagnostic(with_world("  layout: {motion: samples}\n"), "world.layout.motion",
-                         kFirstWorldLine,
-                         {"one of: straight, sinusoid, vertical_wave, trefoil", "got \"samples\""});
+TEST(Layout, MotionIsOneOfThePapersFourOrANamedOne) {
+  expect_only_diagnostic(
+      with_world("  layout: {motion: samples}\n"), "world.layout.motion", kFirstWorldLine,
+      {"no motion named 'samples'", "the motions are straight, sinusoid, vertical_wave, trefoil"});
 }
 
 TEST(Layout, UnknownKeySuggestsTheClosest) {

@@ -148,4 +148,17 @@ double union_length(std::vector<TimeInterval> intervals) {
   return length;
 }
 
+std::vector<TimeInterval> merged_intervals(std::vector<TimeInterval> intervals) {
+  std::sort(intervals.begin(), intervals.end(),
+            [](const TimeInterval& x, const TimeInterval& y) { return x.begin < y.begin; });
+  std::vector<TimeInterval> merged;
+  for (const TimeInterval& interval : intervals) {
+    if (!merged.empty() && interval.begin <= merged.back().end)
+      merged.back().end = std::max(merged.back().end, interval.end);
+    else
+      merged.push_back(interval);
+  }
+  return merged;
+}
+
 }  // namespace foresight::detail

@@ -68,4 +68,8 @@ int new_contacts(const std::vector<TimeInterval>& contacts, double t0, bool touc
 /// Length of the union of the intervals (overlaps counted once).
 double union_length(std::vector<TimeInterval> intervals);
 
+/// The union of the intervals as disjoint intervals in time order (overlapping or touching ones
+/// merged): the contacts of several bodies with one agent as one contact indicator.
+std::vector<TimeInterval> merged_intervals(std::vector<TimeInterval> intervals);
+
 }  // namespace foresight::detail

@@ -20,6 +20,10 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kTimeSlack = 1e-9;
 /// Longest sub-interval of the path-length quadrature (s).
 constexpr double kPathQuadratureStep = 0.01;
+/// A half-space (the region beyond one face of the bounds) is scanned as a box this deep behind
+/// the face: the contact scan's box test then measures the distance to the face exactly, to about
+/// 1e-10 m, for every position within this distance of it.
+constexpr double kHalfSpaceDepth = 1e6;
 
 [[noreturn]] void invalid(const std::string& what) {
   throw std::invalid_argument("RunMetricsRecorder: " + what);
@@ -76,17 +80,46 @@ void scan_pair(const detail::RelativeMotion& motion, const detail::ContactShape&
   }
 }
 
+void check_static_world(const StaticWorld& world) {
+  for (std::size_t k = 0; k < world.boxes.size(); ++k) {
+    const AxisAlignedBox& box = world.boxes[k];
+    if (!box.center.allFinite() || !box.half_extent.allFinite() ||
+        (box.half_extent.array() < 0.0).any())
+      invalid("static box " + std::to_string(k) + " must have a finite centre and size >= 0");
+  }
+  const FlightBounds& bounds = world.bounds;
+  for (int axis = 0; axis < 3; ++axis)
+    if (std::isnan(bounds.min[axis]) || std::isnan(bounds.max[axis]) ||
+        !(bounds.min[axis] < bounds.max[axis]))
+      invalid("bounds on axis " + std::to_string(axis) + " must have min < max, got [" +
+              std::to_string(bounds.min[axis]) + ", " + std::to_string(bounds.max[axis]) + "]");
+}
+
+/// The agent's offset from one face of the bounds, as the contact scan's box test reads it: the
+/// box of half-depth kHalfSpaceDepth behind the face holds every position beyond it.
+detail::RelativeMotion beyond_face(const Trajectory& motion, int axis, double face, double side) {
+  return [&motion, axis, face, side](double t) {
+    detail::RelativeState state;
+    state.offset[axis] = side * (motion.position(t)[axis] - face) + kHalfSpaceDepth;
+    state.velocity[axis] = side * motion.derivative(t, 1)[axis];
+    return state;
+  };
+}
+
 }  // namespace
 
 RunMetricsRecorder::RunMetricsRecorder(std::vector<AgentMetricsSetup> agents,
-                                       std::vector<double> lookaheads, double start_time)
-    : lookaheads_(std::move(lookaheads)),
+                                       std::vector<double> lookaheads, double start_time,
+                                       StaticWorld static_world)
+    : static_world_(std::move(static_world)),
+      lookaheads_(std::move(lookaheads)),
       squared_error_sums_(lookaheads_.size(), 0.0),
       error_samples_(lookaheads_.size(), 0),
       start_time_(start_time),
       recorded_until_(start_time) {
   if (agents.empty()) invalid("no agents");
   if (!std::isfinite(start_time)) invalid("start_time is not finite");
+  check_static_world(static_world_);
   for (std::size_t k = 0; k < lookaheads_.size(); ++k)
     if (!(std::isfinite(lookaheads_[k]) && lookaheads_[k] >= 0.0))
       invalid("lookaheads[" + std::to_string(k) + "] must be finite and >= 0 s, got " +
@@ -127,7 +160,9 @@ void RunMetricsRecorder::record_interval(double t0, double t1,
 
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     record_goal_and_path(agents_[i], motions[i], t0, t1);
-    if (world != nullptr) record_obstacles(agents_[i], motions[i], t0, t1, *world);
+    if (world != nullptr || !static_world_.boxes.empty())
+      record_obstacles(agents_[i], motions[i], t0, t1, world);
+    record_bounds(agents_[i], motions[i], t0, t1);
   }
   for (AgentPairRecord& pair : pairs_) record_agent_pair(pair, motions, t0, t1);
   recorded_until_ = t1;
@@ -157,30 +192,68 @@ void RunMetricsRecorder::record_goal_and_path(AgentRecord& agent, const Trajecto
 }
 
 void RunMetricsRecorder::record_obstacles(AgentRecord& agent, const Trajectory& motion, double t0,
-                                          double t1, const GroundTruth& world) {
-  const std::size_t count = world.obstacle_count();
+                                          double t1, const GroundTruth* world) {
+  const std::size_t count = world != nullptr ? world->obstacle_count() : 0;
   agent.touching.resize(count, 0);
+  agent.touching_box.resize(static_world_.boxes.size(), 0);
   std::vector<detail::TimeInterval> pair_contacts;
   std::vector<detail::TimeInterval> all_contacts;
   for (std::size_t j = 0; j < count; ++j) {
-    const detail::RelativeMotion relative = [&motion, &world, j](double t) {
-      const ObstacleTruth truth = world.obstacle(j, t);
+    const detail::RelativeMotion relative = [&motion, world, j](double t) {
+      const ObstacleTruth truth = world->obstacle(j, t);
       return detail::RelativeState{motion.position(t) - truth.position,
                                    motion.derivative(t, 1) - truth.velocity};
     };
-    const detail::ContactShape shape{world.obstacle(j, t0).half_extent, agent.setup.radius};
+    const detail::ContactShape shape{world->obstacle(j, t0).half_extent, agent.setup.radius};
     const detail::ScanMinima minima{&agent.metrics.min_obstacle_separation,
                                     &agent.metrics.min_obstacle_clearance};
     scan_pair(relative, shape, t0, t1, minima, pair_contacts, [&] {
       return "agent '" + agent.setup.name + "' and obstacle " +
-             std::to_string(world.obstacle(j, t0).id);
+             std::to_string(world->obstacle(j, t0).id);
     });
     agent.metrics.obstacle_collisions +=
         detail::new_contacts(pair_contacts, t0, agent.touching[j] != 0);
     agent.touching[j] = !pair_contacts.empty() && pair_contacts.back().end >= t1;
     all_contacts.insert(all_contacts.end(), pair_contacts.begin(), pair_contacts.end());
   }
+  for (std::size_t k = 0; k < static_world_.boxes.size(); ++k) {
+    const AxisAlignedBox& box = static_world_.boxes[k];
+    const detail::RelativeMotion relative = [&motion, &box](double t) {
+      return detail::RelativeState{motion.position(t) - box.center, motion.derivative(t, 1)};
+    };
+    const detail::ScanMinima minima{nullptr, &agent.metrics.min_obstacle_clearance};
+    scan_pair(relative, {box.half_extent, agent.setup.radius}, t0, t1, minima, pair_contacts, [&] {
+      return "agent '" + agent.setup.name + "' and static box " + std::to_string(k);
+    });
+    agent.metrics.obstacle_collisions +=
+        detail::new_contacts(pair_contacts, t0, agent.touching_box[k] != 0);
+    agent.touching_box[k] = !pair_contacts.empty() && pair_contacts.back().end >= t1;
+    all_contacts.insert(all_contacts.end(), pair_contacts.begin(), pair_contacts.end());
+  }
   agent.metrics.time_in_collision += detail::union_length(std::move(all_contacts));
+}
+
+void RunMetricsRecorder::record_bounds(AgentRecord& agent, const Trajectory& motion, double t0,
+                                       double t1) {
+  const FlightBounds& bounds = static_world_.bounds;
+  std::vector<detail::TimeInterval> face_contacts;
+  std::vector<detail::TimeInterval> outside;
+  for (int axis = 0; axis < 3; ++axis)
+    for (const auto& [face, side] : {std::pair<double, double>{bounds.min[axis], 1.0},
+                                     std::pair<double, double>{bounds.max[axis], -1.0}}) {
+      if (!std::isfinite(face)) continue;
+      Vec3 depth = Vec3::Zero();
+      depth[axis] = kHalfSpaceDepth;
+      scan_pair(beyond_face(motion, axis, face, side), {depth, agent.setup.radius}, t0, t1, {},
+                face_contacts, [&] {
+                  return "agent '" + agent.setup.name + "' and the world's bounds on axis " +
+                         std::to_string(axis);
+                });
+      outside.insert(outside.end(), face_contacts.begin(), face_contacts.end());
+    }
+  const std::vector<detail::TimeInterval> exits = detail::merged_intervals(std::move(outside));
+  agent.metrics.bounds_exits += detail::new_contacts(exits, t0, agent.outside);
+  agent.outside = !exits.empty() && exits.back().end >= t1;
 }
 
 void RunMetricsRecorder::record_agent_pair(AgentPairRecord& pair,
@@ -229,16 +302,19 @@ void RunMetricsRecorder::record_forecasts(const std::vector<Forecast>& forecasts
 }
 
 void RunMetricsRecorder::record_replan(AgentIndex agent, double charged_latency,
-                                       double compute_seconds, bool committed) {
+                                       double compute_seconds, double cpu_seconds, bool committed) {
   AgentRecord& record = agents_[checked_agent(agent)];
   if (!(std::isfinite(charged_latency) && charged_latency >= 0.0))
     invalid("charged_latency must be finite and >= 0 s, got " + std::to_string(charged_latency));
   if (!(std::isfinite(compute_seconds) && compute_seconds >= 0.0))
     invalid("compute_seconds must be finite and >= 0 s, got " + std::to_string(compute_seconds));
+  if (!(std::isfinite(cpu_seconds) && cpu_seconds >= 0.0))
+    invalid("cpu_seconds must be finite and >= 0 s, got " + std::to_string(cpu_seconds));
   ++record.metrics.replans;
   ++(committed ? record.metrics.commits : record.metrics.replan_failures);
   record.charged_latency.push_back(charged_latency);
   record.compute_latency.push_back(compute_seconds);
+  record.cpu_latency.push_back(cpu_seconds);
 }
 
 bool RunMetricsRecorder::reached_goal(AgentIndex agent) const {
@@ -263,10 +339,11 @@ RunMetrics RunMetricsRecorder::finish(double end_time, bool timed_out,
   run.success = true;
   for (const AgentRecord& record : agents_) {
     AgentMetrics metrics = record.metrics;
-    metrics.success =
-        metrics.reached_goal && metrics.obstacle_collisions == 0 && metrics.agent_collisions == 0;
+    metrics.success = metrics.reached_goal && metrics.obstacle_collisions == 0 &&
+                      metrics.agent_collisions == 0 && metrics.bounds_exits == 0;
     metrics.replan_latency = LatencySummary::of(record.charged_latency);
     metrics.compute_latency = LatencySummary::of(record.compute_latency);
+    metrics.compute_cpu_latency = LatencySummary::of(record.cpu_latency);
     run.success = run.success && metrics.success;
     run.agents.push_back(std::move(metrics));
   }

@@ -6,21 +6,42 @@
 // is subdivided until the relative motion per sub-interval is below 1 mm, so a fast obstacle never
 // passes through the agent between two simulation steps unnoticed (metrics/contact_scan.hpp).
 //
+// The recorder is also the referee: besides the moving obstacles (the GroundTruth of each interval)
+// it knows the world's static boxes, which count as obstacles (collisions, time in collision and
+// clearance; not the centre-to-centre separation, meaningless for a wall), and the world's bounds,
+// a box the agents' spheres must stay in (a floor at least), whose exits it counts. An obstacle
+// collision, an agent collision and a bounds exit each fail the agent.
+//
 // The recorder is fed contiguous intervals [t0, t1] from start_time on; collisions and separations
 // count over everything recorded (also after an agent reached its goal and hovers there), the path
 // length only until the goal.
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "foresight/forecast.hpp"
+#include "foresight/geometry.hpp"
 #include "foresight/ground_truth.hpp"
 #include "foresight/run_metrics.hpp"
 #include "foresight/trajectory.hpp"
 
 namespace foresight {
+
+/// The region the agents' spheres must stay in: min and max per axis, infinite where unbounded.
+/// A sphere touching a bound has left it (as touching an obstacle is a collision).
+struct FlightBounds {
+  Vec3 min = Vec3::Constant(-std::numeric_limits<double>::infinity());
+  Vec3 max = Vec3::Constant(std::numeric_limits<double>::infinity());
+};
+
+/// What of the world does not move: static boxes and the bounds.
+struct StaticWorld {
+  std::vector<AxisAlignedBox> boxes;
+  FlightBounds bounds;
+};
 
 struct AgentMetricsSetup {
   std::string name;
@@ -32,9 +53,10 @@ struct AgentMetricsSetup {
 class RunMetricsRecorder {
  public:
   /// Throws std::invalid_argument for no agents, a radius <= 0, a non-finite goal, a negative
-  /// tolerance or look-ahead, or a non-finite start time (the message names the field).
+  /// tolerance or look-ahead, a non-finite start time, a static box that is not finite and >= 0 in
+  /// size, or bounds with a NaN or min above max (the message names the field).
   RunMetricsRecorder(std::vector<AgentMetricsSetup> agents, std::vector<double> lookaheads,
-                     double start_time);
+                     double start_time, StaticWorld static_world = {});
 
   /// Accounts for [t0, t1]: agents move along `motions` (each valid over the interval), obstacles
   /// as `world` says (nullptr: no obstacle truth, e.g. replay). t0 must be where the previous
@@ -48,10 +70,10 @@ class RunMetricsRecorder {
   /// skipped and counted in unscored_forecasts().
   void record_forecasts(const std::vector<Forecast>& forecasts, const GroundTruth& world);
 
-  /// One replan of `agent`: the latency charged on the run clock, the wall time spent, and whether
-  /// it ended in a commit.
+  /// One replan of `agent`: the latency charged on the run clock, the wall time and the planning
+  /// thread's CPU time spent, and whether it ended in a commit.
   void record_replan(AgentIndex agent, double charged_latency, double compute_seconds,
-                     bool committed);
+                     double cpu_seconds, bool committed);
 
   bool reached_goal(AgentIndex agent) const;
   bool all_reached_goal() const;
@@ -64,10 +86,13 @@ class RunMetricsRecorder {
   struct AgentRecord {
     AgentMetricsSetup setup;
     AgentMetrics metrics;
-    double goal_time = 0.0;      ///< valid once metrics.reached_goal
-    std::vector<char> touching;  ///< per obstacle index, at the end of the last interval
+    double goal_time = 0.0;          ///< valid once metrics.reached_goal
+    std::vector<char> touching;      ///< per obstacle index, at the end of the last interval
+    std::vector<char> touching_box;  ///< per static box, the same
+    bool outside = false;            ///< beyond the bounds at the end of the last interval
     std::vector<double> charged_latency;
     std::vector<double> compute_latency;
+    std::vector<double> cpu_latency;
   };
 
   struct AgentPairRecord {
@@ -78,14 +103,17 @@ class RunMetricsRecorder {
   };
 
   void record_goal_and_path(AgentRecord& agent, const Trajectory& motion, double t0, double t1);
+  /// Contacts with the moving obstacles (`world`, may be null) and the static boxes.
   void record_obstacles(AgentRecord& agent, const Trajectory& motion, double t0, double t1,
-                        const GroundTruth& world);
+                        const GroundTruth* world);
+  void record_bounds(AgentRecord& agent, const Trajectory& motion, double t0, double t1);
   void record_agent_pair(AgentPairRecord& pair, const std::vector<Trajectory>& motions, double t0,
                          double t1);
   std::size_t checked_agent(AgentIndex agent) const;
 
   std::vector<AgentRecord> agents_;
   std::vector<AgentPairRecord> pairs_;
+  StaticWorld static_world_;
   std::vector<double> lookaheads_;
   std::vector<double> squared_error_sums_;
   std::vector<std::size_t> error_samples_;

@@ -290,8 +290,8 @@ TEST(RunMetricsRecorder, LatencySummaryUsesNearestRank) {
   std::mt19937_64 shuffler(7);
   std::shuffle(values.begin(), values.end(), shuffler);
   for (std::size_t k = 0; k < values.size(); ++k)
-    recorder.record_replan(0, values[k], 2.0 * values[k], k % 10 != 0);
-  for (double v : {0.3, 0.1, 0.2}) recorder.record_replan(1, v, v, true);
+    recorder.record_replan(0, values[k], 2.0 * values[k], values[k], k % 10 != 0);
+  for (double v : {0.3, 0.1, 0.2}) recorder.record_replan(1, v, v, v, true);
 
   const RunMetrics run = recorder.finish(1.0, false, {}, 1);
   const AgentMetrics& a = run.agents[0];
@@ -342,6 +342,72 @@ TEST(RunMetricsRecorder, SameInputsGiveIdenticalMetrics) {
   EXPECT_GT(first.obstacle_collisions, 0);
 }
 
+TEST(RunMetricsRecorder, StaticBoxesAreObstacles) {
+  // Through a 1 m box at 2 m/s along x: in contact while |x - 5| <= 0.5 + r.
+  const double r = 0.15;
+  StaticWorld walls;
+  walls.boxes = {{Vec3(5.0, 0.0, 1.0), Vec3(0.5, 0.5, 0.5)}};
+  RunMetricsRecorder recorder({agent_setup("a", r, Vec3(10.0, 0.0, 1.0))}, {}, 0.0, walls);
+  const std::vector<Trajectory> motion{polynomial(0.0, 6.0, Vec3(0, 0, 1), Vec3(2, 0, 0))};
+  record_span(recorder, 0.0, 5.0, 0.01, motion, nullptr);
+  const AgentMetrics a = recorder.finish(5.0, false, {}, 1).agents[0];
+  EXPECT_TRUE(a.reached_goal);
+  EXPECT_EQ(a.obstacle_collisions, 1);
+  EXPECT_NEAR(a.time_in_collision, (1.0 + 2.0 * r) / 2.0, 1e-6);
+  EXPECT_NEAR(a.min_obstacle_clearance, -r, kTolerance);
+  EXPECT_TRUE(std::isinf(a.min_obstacle_separation)) << "centre distances are for moving bodies";
+  EXPECT_FALSE(a.success);
+}
+
+TEST(RunMetricsRecorder, LeavingTheBoundsIsCountedAndFails) {
+  // Down through the floor at 1 m/s: the sphere touches z = 0 when its centre is at z = r.
+  const double r = 0.15;
+  StaticWorld floor;
+  floor.bounds.min.z() = 0.0;
+  RunMetricsRecorder recorder({agent_setup("a", r, Vec3(0.0, 0.0, -1.0))}, {}, 0.0, floor);
+  record_span(recorder, 0.0, 2.0, 0.01, {polynomial(0.0, 3.0, Vec3(0, 0, 1), Vec3(0, 0, -1))},
+              nullptr);
+  const AgentMetrics a = recorder.finish(2.0, false, {}, 1).agents[0];
+  EXPECT_TRUE(a.reached_goal);
+  EXPECT_EQ(a.bounds_exits, 1);
+  EXPECT_EQ(a.obstacle_collisions, 0);
+  EXPECT_FALSE(a.success);
+}
+
+TEST(RunMetricsRecorder, EachExitFromABoxOfBoundsIsOne) {
+  // Oscillating along x through the face x = 1 twice, and once through a corner (two faces).
+  StaticWorld arena;
+  arena.bounds.min = Vec3(-1.0, -1.0, 0.0);
+  arena.bounds.max = Vec3(1.0, 1.0, 2.0);
+  const double r = 0.1;
+  RunMetricsRecorder recorder({agent_setup("a", r), agent_setup("b", r)}, {}, 0.0, arena);
+  TrajectoryPiece wave;
+  wave.start_time = 0.0;
+  wave.duration = 10.0;
+  // x(t) = 1 - 0.2 (t - 1)^2 (t - 3)^2: at the face (x = 1) at t = 1 and 3, inside between.
+  wave.position.col(0) = Vec3(-0.8, 0.0, 1.0);
+  wave.position.col(1) = Vec3(4.8, 0.0, 0.0);
+  wave.position.col(2) = Vec3(-4.4, 0.0, 0.0);
+  wave.position.col(3) = Vec3(1.6, 0.0, 0.0);
+  wave.position.col(4) = Vec3(-0.2, 0.0, 0.0);
+  const Trajectory corner = polynomial(0.0, 10.0, Vec3(0.0, 0.0, 1.0), Vec3(0.5, 0.5, 0.0));
+  record_span(recorder, 0.0, 4.0, 0.01, {Trajectory({wave}), corner}, nullptr);
+  const RunMetrics run = recorder.finish(4.0, false, {}, 1);
+  EXPECT_EQ(run.agents[0].bounds_exits, 2);
+  EXPECT_EQ(run.agents[1].bounds_exits, 1);
+}
+
+TEST(RunMetricsRecorder, ReportsTheThreadCpuTimeApartFromTheWallTime) {
+  RunMetricsRecorder recorder({agent_setup("a")}, {}, 0.0);
+  recorder.record_replan(0, 0.05, 0.004, 0.001, true);
+  recorder.record_replan(0, 0.05, 0.008, 0.003, true);
+  const AgentMetrics a = recorder.finish(1.0, false, {}, 1).agents[0];
+  EXPECT_DOUBLE_EQ(a.compute_cpu_latency.median, 0.001);
+  EXPECT_DOUBLE_EQ(a.compute_cpu_latency.max, 0.003);
+  EXPECT_DOUBLE_EQ(a.compute_latency.max, 0.008);
+  EXPECT_DOUBLE_EQ(a.replan_latency.median, 0.05);
+}
+
 /// `action` throws std::invalid_argument whose message mentions `mentions`.
 #define EXPECT_INVALID(action, mentions) \
   EXPECT_THAT([&] { action; },           \
@@ -355,6 +421,13 @@ TEST(RunMetricsRecorder, RejectsBadSetupsAndInputs) {
   EXPECT_INVALID(RunMetricsRecorder({agent_setup("x", 0.1, Vec3::Zero(), -1)}, {}, 0.0),
                  "goal_tolerance");
   EXPECT_INVALID(RunMetricsRecorder({agent_setup("x")}, {0.5, -1.0}, 0.0), "lookaheads[1]");
+  StaticWorld inverted;
+  inverted.bounds.min.x() = 2.0;
+  inverted.bounds.max.x() = 1.0;
+  EXPECT_INVALID(RunMetricsRecorder({agent_setup("x")}, {}, 0.0, inverted), "bounds on axis 0");
+  StaticWorld bad_box;
+  bad_box.boxes = {{Vec3::Zero(), Vec3(-1.0, 1.0, 1.0)}};
+  EXPECT_INVALID(RunMetricsRecorder({agent_setup("x")}, {}, 0.0, bad_box), "static box 0");
 
   RunMetricsRecorder recorder({agent_setup("x")}, {}, 0.0);
   const std::vector<Trajectory> one{Trajectory::hold(0.0, Vec3::Zero())};
@@ -362,9 +435,10 @@ TEST(RunMetricsRecorder, RejectsBadSetupsAndInputs) {
   EXPECT_INVALID(recorder.record_interval(0.0, -0.1, one, nullptr), "ordered");
   EXPECT_INVALID(recorder.record_interval(0.0, 0.1, {}, nullptr), "0 motions for 1");
   EXPECT_INVALID(recorder.record_interval(0.0, 0.1, {Trajectory()}, nullptr), "empty");
-  EXPECT_INVALID(recorder.record_replan(3, 0.1, 0.1, true), "agent index 3");
-  EXPECT_INVALID(recorder.record_replan(0, -0.1, 0.1, true), "charged_latency");
-  EXPECT_INVALID(recorder.record_replan(0, 0.1, std::nan(""), true), "compute_seconds");
+  EXPECT_INVALID(recorder.record_replan(3, 0.1, 0.1, 0.1, true), "agent index 3");
+  EXPECT_INVALID(recorder.record_replan(0, -0.1, 0.1, 0.1, true), "charged_latency");
+  EXPECT_INVALID(recorder.record_replan(0, 0.1, std::nan(""), 0.1, true), "compute_seconds");
+  EXPECT_INVALID(recorder.record_replan(0, 0.1, 0.1, -1.0, true), "cpu_seconds");
   EXPECT_INVALID(recorder.finish(-1.0, false, {}, 1), "end_time");
 
   FakeWorld broken;

@@ -6,6 +6,7 @@
 
 #include "loader/boundary.hpp"
 #include "runtime/seeds.hpp"
+#include "world/forest.hpp"
 #include "world/layout.hpp"
 
 namespace foresight {
@@ -142,10 +143,29 @@ std::vector<ObstacleSpec> world_obstacles(const PipelineSpec& spec, std::uint64_
       agent = std::find_if(spec.agents.begin(), spec.agents.end(),
                            [&](const AgentSpec& a) { return a.name == placement->agent; });
     obstacles = crossing_layout(placement->layout, agent->start, agent->goal, 0.0,
-                                derive_seed(seed, "world"));
+                                derive_seed(seed, "world"), derive_seed(seed, "world/offsets"));
   }
   obstacles.insert(obstacles.end(), spec.world->obstacles.begin(), spec.world->obstacles.end());
+  for (ObstacleSpec& obstacle : obstacles)
+    if (!obstacle.parameters.empty())
+      draw_parameters(obstacle, derive_seed(seed, "world/obstacle/" + std::to_string(obstacle.id)));
   return obstacles;
+}
+
+std::vector<AxisAlignedBox> world_static_boxes(const PipelineSpec& spec, std::uint64_t seed) {
+  if (!spec.world) return {};
+  std::vector<AxisAlignedBox> boxes = spec.world->static_boxes;
+  if (spec.world->forest) {
+    std::vector<Vec3> keep_free;
+    for (const AgentSpec& agent : spec.agents) {
+      keep_free.push_back(agent.start);
+      keep_free.push_back(agent.goal);
+    }
+    const std::vector<AxisAlignedBox> trees =
+        forest_trees(*spec.world->forest, keep_free, derive_seed(seed, "world/forest"));
+    boxes.insert(boxes.end(), trees.begin(), trees.end());
+  }
+  return boxes;
 }
 
 Pipeline build_pipeline(const PipelineSpec& spec, PluginRegistry& registry,
@@ -159,6 +179,7 @@ Pipeline build_pipeline(const PipelineSpec& spec, PluginRegistry& registry,
     try {
       pipeline.world = std::make_unique<World>(
           build_world(world_obstacles(spec, pipeline.seed), spec.directory));
+      pipeline.static_boxes = world_static_boxes(spec, pipeline.seed);
     } catch (const std::invalid_argument& error) {
       builder.add_problem({spec.world->where, error.what()});
     }

@@ -50,6 +50,8 @@ struct Pipeline {
   std::uint64_t seed = 0;
   std::string output_directory;
   std::unique_ptr<World> world;  ///< null when the file has no world section
+  /// The world's static boxes for this run: world.static_boxes and the forest drawn for the seed.
+  std::vector<AxisAlignedBox> static_boxes;
   Instance<Sensing> sensing;
   std::vector<AgentPlugins> agents;  ///< in the order of spec.agents
   std::vector<Instance<Output>> outputs;
@@ -65,7 +67,12 @@ struct Pipeline {
 Pipeline build_pipeline(const PipelineSpec& spec, PluginRegistry& registry,
                         const RunOptions& options);
 
-/// The obstacle specs of the world section, the seeded layout included (for the given run seed).
+/// The obstacle specs of the world section for the given run seed: the seeded layout's, the
+/// file's and the groups', each with its drawn parameters drawn (from the seed and its id).
 std::vector<ObstacleSpec> world_obstacles(const PipelineSpec& spec, std::uint64_t seed);
+
+/// The static boxes of the world section for the given run seed: world.static_boxes, then the
+/// forest's trees, drawn clear of every agent's start and goal.
+std::vector<AxisAlignedBox> world_static_boxes(const PipelineSpec& spec, std::uint64_t seed);
 
 }  // namespace foresight

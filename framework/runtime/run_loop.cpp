@@ -13,6 +13,8 @@
 #include "metrics/run_metrics_recorder.hpp"
 #include "runtime/clock.hpp"
 #include "runtime/commit_check.hpp"
+#include "runtime/cpu_time.hpp"
+#include "runtime/input_digest.hpp"
 #include "runtime/seeds.hpp"
 #include "tracking/track_manager.hpp"
 
@@ -27,6 +29,7 @@ struct PendingPlan {
   double commit_time = 0.0;
   double charged_latency = 0.0;
   double compute_seconds = 0.0;
+  double cpu_seconds = 0.0;
   PlanResult result;
   std::vector<SharedTrajectory> arrived;  ///< received while the plan was in flight
   bool published = false;                 ///< broadcast as not committed; in its delay check
@@ -81,7 +84,8 @@ class RunLoop {
         step_(spec_.clock.step),
         clock_(make_clock(spec_.clock)),
         comm_(spec_.agents.size(), comm_options(spec_.comm), derive_seed(pipeline.seed, "comm")),
-        metrics_(metrics_setup(spec_), spec_.metrics.lookaheads, 0.0) {
+        metrics_(metrics_setup(spec_), spec_.metrics.lookaheads, 0.0,
+                 StaticWorld{pipeline.static_boxes, flight_bounds(spec_)}) {
     agents_.reserve(spec_.agents.size());
     for (std::size_t i = 0; i < spec_.agents.size(); ++i)
       agents_.emplace_back(spec_.agents[i], pipeline.agents[i]);
@@ -89,7 +93,10 @@ class RunLoop {
     for (const AgentRun& agent : agents_) motions_.push_back(agent.committed);
   }
 
-  RunMetrics run() {
+  RunMetrics run(std::uint64_t* input_digest) {
+    digest_ = input_digest != nullptr ? &digest_storage_ : nullptr;
+    if (digest_ != nullptr && pipeline_.world)
+      digest_->add_world(*pipeline_.world, pipeline_.static_boxes, spec_.clock.max_duration);
     begin();
     const auto last_step = static_cast<long>(std::ceil(spec_.clock.max_duration / step_ - 1e-9));
     bool timed_out = false;
@@ -110,10 +117,24 @@ class RunLoop {
             fmt::format("the simulated world failed at t = {:.3f} s: {}", t, error.what()));
       }
     }
+    if (input_digest != nullptr) *input_digest = digest_storage_.value();
     return finish(t, timed_out);
   }
 
  private:
+  /// The world's bounds as the referee reads them: the floor, and the box when there is one.
+  static FlightBounds flight_bounds(const PipelineSpec& spec) {
+    FlightBounds bounds;
+    if (!spec.world) return bounds;
+    const BoundsSpec& given = spec.world->bounds;
+    bounds.min.z() = given.floor;
+    if (given.min && given.max) {
+      bounds.min = bounds.min.cwiseMax(*given.min);
+      bounds.max = *given.max;
+    }
+    return bounds;
+  }
+
   static CommOptions comm_options(const CommSpec& comm) {
     CommOptions options;
     options.delay = comm.delay;
@@ -156,6 +177,8 @@ class RunLoop {
     measurements_.clear();
     call_plugin(pipeline_.sensing.who, "poll()",
                 [&] { pipeline_.sensing.plugin->poll(t, measurements_); });
+    if (digest_ != nullptr && t <= kSensingDigestSeconds + kTimeEpsilon)
+      digest_->add_measurements(measurements_);
     for (std::size_t i = 0; i < agents_.size(); ++i) {
       AgentRun& agent = agents_[i];
       receive(static_cast<AgentIndex>(i), agent, t);
@@ -207,7 +230,7 @@ class RunLoop {
       problem.others.push_back(message);
     for (const auto& [sender, message] : agent.candidates_of_others)
       problem.others.push_back(message);
-    problem.static_boxes = spec_.world ? spec_.world->static_boxes : std::vector<AxisAlignedBox>{};
+    problem.static_boxes = pipeline_.static_boxes;
     for (auto& output : pipeline_.outputs)
       call_plugin(output.who, "on_forecasts()",
                   [&] { output.plugin->on_forecasts(t, index, problem.obstacles); });
@@ -216,6 +239,7 @@ class RunLoop {
     PendingPlan pending;
     pending.started = t;
     const auto wall_start = std::chrono::steady_clock::now();
+    const double cpu_start = thread_cpu_seconds();
     try {
       pending.result = call_plugin(agent.plugins.planner.who, "plan()", [&] {
         return agent.plugins.planner.plugin->plan(problem,
@@ -228,6 +252,7 @@ class RunLoop {
     }
     pending.compute_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    pending.cpu_seconds = std::max(0.0, thread_cpu_seconds() - cpu_start);
     agent.last_compute_seconds = pending.compute_seconds;
     pending.charged_latency = fixed ? spec_.planning.fixed_latency : pending.compute_seconds;
     pending.commit_time = on_grid(t + pending.charged_latency);
@@ -305,7 +330,7 @@ class RunLoop {
       broadcast(index, agent.committed, true, t);
     }
     metrics_.record_replan(index, pending.charged_latency, pending.compute_seconds,
-                           refusal.empty());
+                           pending.cpu_seconds, refusal.empty());
     PlanRecord record;
     record.time = pending.started;
     record.agent = index;
@@ -388,14 +413,16 @@ class RunLoop {
   std::vector<AgentRun> agents_;
   std::vector<Trajectory> motions_;  ///< each agent's committed trajectory, for the metrics
   std::vector<Measurement> measurements_;
+  InputDigest digest_storage_;
+  InputDigest* digest_ = nullptr;  ///< null when nobody asked for the digest
 };
 
 }  // namespace
 
-RunMetrics run_pipeline(Pipeline& pipeline) {
+RunMetrics run_pipeline(Pipeline& pipeline, std::uint64_t* input_digest) {
   pipeline.activate();
   try {
-    RunMetrics metrics = RunLoop(pipeline).run();
+    RunMetrics metrics = RunLoop(pipeline).run(input_digest);
     pipeline.deactivate();
     pipeline.cleanup();
     return metrics;

@@ -16,11 +16,13 @@
 //   the commit scheduled at
 //      t + latency (rounded up to a step), where latency is fixed or the measured compute time;
 //   6. outputs: the step's truth and measurements;
-//   7. metrics over [t, t + step].
+//   7. metrics over [t, t + step]: the referee (metrics/run_metrics_recorder.hpp) checks every
+//      agent against the obstacles, the static boxes, the other agents and the world's bounds.
 // The run ends when every agent has reached its goal or at max_duration (timed out). Vehicles
 // track their committed trajectory exactly (simulation).
 #pragma once
 
+#include <cstdint>
 #include <stdexcept>
 
 #include "foresight/run_metrics.hpp"
@@ -37,7 +39,8 @@ class RunError : public std::runtime_error {
 
 /// Runs `pipeline` once. Plugin failures during the run propagate as PluginError, and a failing
 /// world as RunError (after the pipeline has been deactivated and cleaned up); a planner that
-/// throws inside plan() is a failed replan (status crash), not a failed run.
-RunMetrics run_pipeline(Pipeline& pipeline);
+/// throws inside plan() is a failed replan (status crash), not a failed run. `input_digest`, when
+/// given, receives the digest of what the seed gave the run (runtime/input_digest.hpp).
+RunMetrics run_pipeline(Pipeline& pipeline, std::uint64_t* input_digest = nullptr);
 
 }  // namespace foresight

@@ -76,5 +76,85 @@ TEST(ExpressionMotion, ThrowsWhenItLeavesItsDomainLater) {
   EXPECT_THROW(motion->velocity(2.0), std::domain_error);
 }
 
+ObstacleSpec warped_spec() {
+  ObstacleSpec spec = expression_spec("a*cos(w)", "a*sin(w)", "h");
+  spec.parameters = {{"a", Draw::fixed(3.0)}, {"h", Draw::fixed(1.5)}, {"c", Draw::fixed(0.5)}};
+  spec.definitions = {{"w", "t - c*sin(t)"}};
+  return spec;
+}
+
+TEST(ExpressionMotion, ParametersAreConstantsAndDefinitionsStandForTheirFormulas) {
+  const auto motion = make_motion(warped_spec(), "");
+  for (double t = 0.0; t < 10.0; t += 0.9) {
+    const double w = t - 0.5 * std::sin(t);
+    EXPECT_LT((motion->position(t) - Vec3(3.0 * std::cos(w), 3.0 * std::sin(w), 1.5)).norm(), 1e-14)
+        << t;
+    const double rate = 1.0 - 0.5 * std::cos(t);
+    EXPECT_LT(
+        (motion->velocity(t) - Vec3(-3.0 * std::sin(w), 3.0 * std::cos(w), 0.0) * rate).norm(),
+        1e-9)
+        << t;
+  }
+}
+
+TEST(ExpressionMotion, DefinitionsUseTheOnesBeforeThem) {
+  ObstacleSpec spec = expression_spec("v", "0", "0");
+  spec.definitions = {{"u", "2*t"}, {"v", "u + u"}};
+  EXPECT_NEAR(make_motion(spec, "")->position(1.5).x(), 6.0, 1e-15);
+  spec.definitions = {{"v", "u + 1"}, {"u", "2*t"}};
+  EXPECT_THAT(motion_rejection(spec),
+              HasSubstr("the definition v \"u + 1\" uses the variable(s) \"u\""));
+  EXPECT_THAT(motion_rejection(spec), HasSubstr("u is defined after it"));
+}
+
+TEST(ExpressionMotion, AnAxisUsingAnUnknownNameListsTheNamesItMayUse) {
+  ObstacleSpec spec = warped_spec();
+  spec.expressions[2] = "h + b";
+  EXPECT_THAT(motion_rejection(spec),
+              HasSubstr("the z expression \"h + b\" uses the variable(s) \"b\"; the names a "
+                        "formula may use are t (seconds), the parameters a, h, c, the definitions "
+                        "before it: w"));
+}
+
+TEST(ExpressionMotion, AParseErrorInADefinitionNamesIt) {
+  ObstacleSpec spec = warped_spec();
+  spec.definitions = {{"w", "t - c*sin(t"}};
+  EXPECT_THAT(motion_rejection(spec), HasSubstr("the definition w \"t - c*sin(t\" does not parse"));
+  spec = warped_spec();
+  spec.expressions[0] = "a*cos(w";
+  EXPECT_THAT(motion_rejection(spec),
+              HasSubstr("(with its definitions substituted: \"a*cos((t - c*sin(t))\")"));
+}
+
+TEST(ExpressionMotion, NamesMustBeFreeAndUnique) {
+  ObstacleSpec spec = warped_spec();
+  spec.parameters.push_back({"sin", Draw::fixed(1.0)});
+  EXPECT_THAT(motion_rejection(spec), HasSubstr("the parameter name \"sin\" is taken"));
+  spec = warped_spec();
+  spec.parameters.push_back({"t", Draw::fixed(1.0)});
+  EXPECT_THAT(motion_rejection(spec), HasSubstr("\"t\" is taken"));
+  spec = warped_spec();
+  spec.definitions.push_back({"a", "2"});
+  EXPECT_THAT(motion_rejection(spec), HasSubstr("\"a\" is given twice"));
+  spec = warped_spec();
+  spec.parameters.push_back({"2x", Draw::fixed(1.0)});
+  EXPECT_THAT(motion_rejection(spec), HasSubstr("is not a name"));
+}
+
+TEST(ExpressionMotion, ASubstitutionThatExplodesIsRefused) {
+  ObstacleSpec spec = expression_spec("d20", "0", "0");
+  spec.definitions = {{"d0", "t"}};
+  for (int k = 1; k <= 20; ++k)
+    spec.definitions.push_back(
+        {"d" + std::to_string(k), "d" + std::to_string(k - 1) + "+d" + std::to_string(k - 1)});
+  EXPECT_THAT(motion_rejection(spec), HasSubstr("characters once its definitions are substituted"));
+}
+
+TEST(ExpressionMotion, ADrawnParameterMustBeDrawnFirst) {
+  ObstacleSpec spec = warped_spec();
+  spec.parameters[0].value = Draw{Draw::Kind::uniform, {1.0, 3.0}};
+  EXPECT_THROW(make_motion(spec, ""), std::logic_error);
+}
+
 }  // namespace
 }  // namespace foresight

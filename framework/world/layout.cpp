@@ -1,12 +1,12 @@
 #include "world/layout.hpp"
 
 #include <cmath>
-#include <random>
 #include <stdexcept>
 #include <string>
 
 #include "world/analytic_motions.hpp"
 #include "world/number_text.hpp"
+#include "world/seeded_stream.hpp"
 
 namespace foresight {
 namespace {
@@ -49,11 +49,10 @@ void check_layout(const CrossingLayoutSpec& layout, const Vec3& start, const Vec
   if (!layout.half_extent.allFinite() || (layout.half_extent.array() < 0.0).any()) {
     reject("size", "finite and >= 0 on every axis", detail::number_text(2.0 * layout.half_extent));
   }
-  const MotionKind kind = layout.motion;
-  if (kind != MotionKind::straight && kind != MotionKind::sinusoid &&
-      kind != MotionKind::vertical_wave && kind != MotionKind::trefoil) {
-    reject("motion", "one of straight, sinusoid, vertical_wave, trefoil", motion_kind_name(kind));
-  }
+  if (const std::string problem = layout.lateral_offset.problem(); !problem.empty())
+    reject("lateral_offset", "a valid draw", problem);
+  if (layout.motion == MotionKind::samples || layout.motion == MotionKind::expression)
+    require_positive("speed", layout.speed);
   if (!start.allFinite()) reject("the agent's start", "finite", detail::number_text(start));
   if (!goal.allFinite()) reject("the agent's goal", "finite", detail::number_text(goal));
   if (start == goal)
@@ -61,36 +60,41 @@ void check_layout(const CrossingLayoutSpec& layout, const Vec3& start, const Vec
   if (!std::isfinite(start_time)) reject("start_time", "finite", detail::number_text(start_time));
 }
 
-/// Uniform doubles in [0, 1) from the 53 high bits of mt19937_64, whose output sequence the
-/// standard fixes (std::uniform_real_distribution's is implementation-defined).
-class UnitDraws {
- public:
-  explicit UnitDraws(std::uint64_t seed) : engine_(seed) {}
-  double next() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  double symmetric() { return 2.0 * next() - 1.0; }
-
-  /// Uniform in the unit ball, by rejection from the cube (arithmetic only, so exact everywhere).
-  Vec3 in_unit_ball() {
-    while (true) {
-      const double x = symmetric();
-      const double y = symmetric();
-      const double z = symmetric();
-      if (x * x + y * y + z * z <= 1.0) return Vec3(x, y, z);
-    }
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
-
 Vec3 rotated_about_z(const Vec3& v, double angle) {
   const double c = std::cos(angle);
   const double s = std::sin(angle);
   return Vec3(c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z());
 }
 
+bool is_path(MotionKind kind) {
+  return kind == MotionKind::samples || kind == MotionKind::expression;
+}
+
+/// The horizontal part of `v`, normalised; zero when `v` is vertical.
+Vec3 horizontal_direction(const Vec3& v) {
+  const Vec3 horizontal(v.x(), v.y(), 0.0);
+  return horizontal.norm() <= 1e-9 ? Vec3::Zero() : horizontal.normalized();
+}
+
+/// A path's copy: the layout's path, retimed to the layout's speed and turned so that its x axis
+/// points back along the route (world x for a vertical route).
+ObstacleSpec path_prototype(const CrossingLayoutSpec& layout, const Vec3& route_direction) {
+  ObstacleSpec spec = layout.path;
+  spec.kind = layout.motion;
+  spec.path.speed = layout.speed;
+  spec.path.anchored = true;
+  const Vec3 back = horizontal_direction(-route_direction);
+  spec.path.yaw = back.isZero() ? 0.0 : std::atan2(back.y(), back.x());
+  return spec;
+}
+
 /// The obstacle every placement starts from: everything but where and when it meets the agent.
 ObstacleSpec prototype(const CrossingLayoutSpec& layout, const Vec3& route_direction) {
+  if (is_path(layout.motion)) {
+    ObstacleSpec spec = path_prototype(layout, route_direction);
+    spec.half_extent = layout.half_extent;
+    return spec;
+  }
   ObstacleSpec spec;
   spec.kind = layout.motion;
   spec.speed = layout.speed;
@@ -109,20 +113,24 @@ ObstacleSpec prototype(const CrossingLayoutSpec& layout, const Vec3& route_direc
   return spec;
 }
 
-/// Phases `spec` so that its motion is at `point` at `spec.anchor_time`.
-void place(ObstacleSpec& spec, const Vec3& point, double max_heading_deviation, UnitDraws& draws) {
+/// Phases `spec` so that its motion is at `point` at `spec.anchor_time` (a path draws nothing).
+void place(ObstacleSpec& spec, const Vec3& point, double max_heading_deviation,
+           SeededStream& draws) {
   spec.anchor = point;
   switch (spec.kind) {
+    case MotionKind::samples:
+    case MotionKind::expression:
+      break;
     case MotionKind::straight:
       spec.heading = rotated_about_z(spec.heading, max_heading_deviation * draws.symmetric());
       break;
     case MotionKind::sinusoid:
     case MotionKind::vertical_wave:
       // sin(0) = sin(pi) = 0: on the centre line at anchor_time, going up (0) or down (pi).
-      spec.phase = draws.next() < 0.5 ? 0.0 : kPi;
+      spec.phase = draws.uniform() < 0.5 ? 0.0 : kPi;
       break;
     default:
-      spec.phase = 2.0 * kPi * draws.next();
+      spec.phase = 2.0 * kPi * draws.uniform();
       spec.anchor = point - spec.shape.trefoil_scale * detail::trefoil_curve(spec.phase);
       break;
   }
@@ -143,22 +151,32 @@ double nominal_arrival_time(double distance, double speed, double acceleration) 
 }
 
 std::vector<ObstacleSpec> crossing_layout(const CrossingLayoutSpec& layout, const Vec3& start,
-                                          const Vec3& goal, double start_time, std::uint64_t seed) {
+                                          const Vec3& goal, double start_time, std::uint64_t seed,
+                                          std::uint64_t offset_seed) {
   check_layout(layout, start, goal, start_time);
   const Vec3 route = goal - start;
   const ObstacleSpec base = prototype(layout, route.normalized());
-  try {
-    detail::check_analytic_spec(base);
-  } catch (const std::invalid_argument& error) {
-    throw std::invalid_argument(kWhere + std::string(error.what()));
+  if (!is_path(base.kind)) {
+    try {
+      detail::check_analytic_spec(base);
+    } catch (const std::invalid_argument& error) {
+      throw std::invalid_argument(kWhere + std::string(error.what()));
+    }
   }
+  const Vec3 ahead = horizontal_direction(route);
+  const Vec3 left(-ahead.y(), ahead.x(), 0.0);  // z cross ahead
+  if (left.isZero() && !(layout.lateral_offset.is_fixed() && layout.lateral_offset.value() == 0.0))
+    throw std::invalid_argument(std::string(kWhere) +
+                                "a lateral offset is horizontal and square to the route, so a "
+                                "vertical route (start and goal differ only in z) cannot have one");
 
-  UnitDraws draws(seed);
+  SeededStream draws(seed);
+  SeededStream offsets(offset_seed);
   std::vector<ObstacleSpec> specs;
   specs.reserve(static_cast<std::size_t>(layout.count));
   const double span = layout.last_fraction - layout.first_fraction;
   for (int k = 0; k < layout.count; ++k) {
-    const double fraction = layout.first_fraction + span * (k + draws.next()) / layout.count;
+    const double fraction = layout.first_fraction + span * (k + draws.uniform()) / layout.count;
     const Vec3 encounter = start + fraction * route;
     ObstacleSpec spec = base;
     spec.id = layout.first_id + k;
@@ -166,7 +184,8 @@ std::vector<ObstacleSpec> crossing_layout(const CrossingLayoutSpec& layout, cons
         start_time + nominal_arrival_time((encounter - start).norm(), layout.nominal_speed,
                                           layout.nominal_acceleration);
     const Vec3 offset = layout.jitter * draws.in_unit_ball();
-    place(spec, encounter + offset, layout.max_heading_deviation, draws);
+    const Vec3 lateral = layout.lateral_offset.sample(offsets) * left;
+    place(spec, encounter + offset + lateral, layout.max_heading_deviation, draws);
     specs.push_back(spec);
   }
   return specs;

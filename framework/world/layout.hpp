@@ -5,7 +5,11 @@
 // Encounter points are stratified along the route between first_fraction and last_fraction; the
 // moment the agent reaches one is estimated from a nominal speed profile (from rest, accelerating
 // at nominal_acceleration up to nominal_speed, then cruising). Each obstacle is then phased so that
-// it is at that point, plus a random offset of at most `jitter` metres, at that moment.
+// it is at that point, plus a random offset of at most `jitter` metres and a lateral offset
+// (drawn per obstacle, horizontal and square to the route), at that moment. Any motion can be
+// placed: the paper's four by their phase and anchor, a path (expression or samples) by moving it
+// so that its own time `path.path_time` falls on the encounter, turned so that its x axis points
+// back along the route (towards the agent coming), and retimed to the layout's speed.
 // docs/world.md gives the algorithm and the order of the random draws; the same seed gives the same
 // layout on any standard library.
 #pragma once
@@ -19,9 +23,13 @@ namespace foresight {
 
 struct CrossingLayoutSpec {
   int count = 5;
-  MotionKind motion = MotionKind::sinusoid;  ///< one of the paper's four
-  double speed = 5.0;                        ///< obstacle mean speed along its path (m/s)
+  MotionKind motion = MotionKind::sinusoid;
+  /// motion expression or samples: the path every obstacle flies (its file, or its formulas,
+  /// parameters and definitions; path.path_time and path.speed_window), copied into each.
+  ObstacleSpec path;
+  double speed = 5.0;  ///< obstacle mean speed along its path (m/s)
   MotionShape shape;
+  Draw lateral_offset = Draw::fixed(0.0);  ///< m, towards the route's left, drawn per obstacle
   Vec3 half_extent = Vec3::Constant(0.15);
   double first_fraction = 0.2;
   double last_fraction = 0.8;
@@ -39,8 +47,11 @@ struct CrossingLayoutSpec {
 double nominal_arrival_time(double distance, double speed, double acceleration);
 
 /// Throws std::invalid_argument naming the field (count, first_fraction, motion, ...) when the
-/// layout, start, goal or start_time cannot be used.
+/// layout, start, goal or start_time cannot be used. `seed` seeds the placements (docs/world.md
+/// gives the order of the draws), `offset_seed` the lateral offsets (one stream of its own, so
+/// that a drawn offset changes no other draw; unused when the offset is fixed).
 std::vector<ObstacleSpec> crossing_layout(const CrossingLayoutSpec& layout, const Vec3& start,
-                                          const Vec3& goal, double start_time, std::uint64_t seed);
+                                          const Vec3& goal, double start_time, std::uint64_t seed,
+                                          std::uint64_t offset_seed = 0);
 
 }  // namespace foresight

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <ostream>
 #include <random>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -194,16 +195,73 @@ TEST(CrossingLayout, NamesTheFieldOfABadLayout) {
   layout = layout_of(MotionKind::straight);
   layout.jitter = -1.0;
   EXPECT_THAT(rejection(layout), HasSubstr("jitter must be finite and >= 0"));
-  layout = layout_of(MotionKind::samples);
-  EXPECT_THAT(rejection(layout),
-              HasSubstr("motion must be one of straight, sinusoid, vertical_wave, trefoil (got "
-                        "samples)"));
+  layout = layout_of(MotionKind::expression);
+  layout.speed = -3.0;
+  EXPECT_THAT(rejection(layout), HasSubstr("crossing layout: speed must be finite and > 0"));
+  layout = layout_of(MotionKind::straight);
+  layout.lateral_offset = Draw{Draw::Kind::uniform, {1.0, -1.0}};
+  EXPECT_THAT(rejection(layout), HasSubstr("lateral_offset must be a valid draw"));
   layout = layout_of(MotionKind::trefoil);
   layout.speed = -3.0;
   EXPECT_THAT(rejection(layout), HasSubstr("crossing layout: trefoil motion: speed must be"));
   layout = layout_of(MotionKind::vertical_wave);
   layout.shape.vertical_amplitude = 0.0;
   EXPECT_THAT(rejection(layout), HasSubstr("shape.vertical_amplitude must be finite and > 0"));
+}
+
+/// A circle of radius 3 m flown at 1.5 m/s on its own clock, as a layout's path.
+CrossingLayoutSpec circling_layout() {
+  CrossingLayoutSpec layout = layout_of(MotionKind::expression, 6);
+  layout.path.expressions = {"3*cos(0.5*t)", "3*sin(0.5*t)", "0"};
+  layout.speed = 3.0;  // twice its own speed
+  return layout;
+}
+
+TEST(CrossingLayout, PlacesAPathOnTheRouteAtTheEncounterRetimedToTheSpeed) {
+  const CrossingLayoutSpec layout = circling_layout();
+  const auto specs = crossing_layout(layout, kStart, kGoal, 0.0, kSeed);
+  ASSERT_EQ(specs.size(), 6u);
+  for (const ObstacleSpec& spec : specs) {
+    SCOPED_TRACE("obstacle " + std::to_string(spec.id));
+    EXPECT_EQ(spec.kind, MotionKind::expression);
+    EXPECT_TRUE(spec.path.anchored);
+    const auto motion = make_motion(spec, "");
+    const double distance = nominal_distance(spec.anchor_time, 10.0, 20.0);
+    EXPECT_LE((motion->position(spec.anchor_time) - (kStart + distance * Vec3::UnitX())).norm(),
+              layout.jitter + 1e-9);
+    // Own time 0 falls on the encounter, where the circle moves along +y at 1.5 m/s; at twice
+    // the speed, turned so that the path's x axis points back along the route (-x).
+    EXPECT_LT((motion->velocity(spec.anchor_time) - Vec3(0.0, -3.0, 0.0)).norm(), 1e-4);
+    for (double t = 0.0; t < 20.0; t += 1.3) EXPECT_NEAR(motion->velocity(t).norm(), 3.0, 1e-4);
+  }
+}
+
+TEST(CrossingLayout, LateralOffsetsMoveTheEncounterSquareToTheRoute) {
+  CrossingLayoutSpec layout = layout_of(MotionKind::straight, 5);
+  const auto head_on = crossing_layout(layout, kStart, kGoal, 0.0, kSeed, 7);
+  layout.lateral_offset = Draw::fixed(2.0);
+  const auto fixed = crossing_layout(layout, kStart, kGoal, 0.0, kSeed, 7);
+  layout.lateral_offset = Draw{Draw::Kind::uniform, {-1.0, 1.0}};
+  const auto drawn = crossing_layout(layout, kStart, kGoal, 0.0, kSeed, 7);
+  const auto redrawn = crossing_layout(layout, kStart, kGoal, 0.0, kSeed, 8);
+  std::set<double> offsets;
+  for (std::size_t k = 0; k < head_on.size(); ++k) {
+    // Left of a route along +x is +y; nothing else moves (the offsets have a stream of their own).
+    EXPECT_LT((fixed[k].anchor - head_on[k].anchor - Vec3(0.0, 2.0, 0.0)).norm(), 1e-12);
+    EXPECT_EQ(drawn[k].anchor_time, head_on[k].anchor_time);
+    EXPECT_EQ(drawn[k].heading, head_on[k].heading);
+    const Vec3 shift = drawn[k].anchor - head_on[k].anchor;
+    EXPECT_NEAR(shift.x(), 0.0, 1e-12);
+    EXPECT_NEAR(shift.z(), 0.0, 1e-12);
+    EXPECT_LE(std::abs(shift.y()), 1.0);
+    EXPECT_NE(redrawn[k].anchor.y(), drawn[k].anchor.y());
+    offsets.insert(shift.y());
+  }
+  EXPECT_EQ(offsets.size(), head_on.size());
+  EXPECT_THAT(testing::rejection_message([&] {
+                crossing_layout(layout, kStart, kStart + Vec3(0.0, 0.0, 30.0), 0.0, kSeed);
+              }),
+              HasSubstr("a vertical route"));
 }
 
 TEST(CrossingLayout, NeedsARoute) {

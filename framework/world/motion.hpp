@@ -4,7 +4,9 @@
 // a message naming the problem (and file:line for a samples file) when it cannot.
 #pragma once
 
+#include <array>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "foresight/types.hpp"
@@ -17,9 +19,13 @@ class Motion {
   virtual ~Motion() = default;
   virtual Vec3 position(double t) const = 0;
   virtual Vec3 velocity(double t) const = 0;
+  /// The times between which data define the motion (a samples file's first and last time), or
+  /// none for a formula, defined at every time.
+  virtual std::optional<std::array<double, 2>> data_span() const { return std::nullopt; }
 };
 
-/// `base_directory` resolves a relative samples_file.
+/// `base_directory` resolves a relative samples_file. A path (expression, samples) is flown as its
+/// `path` timing says. Every expression parameter must be fixed (drawn: draw_parameters()).
 std::unique_ptr<Motion> make_motion(const ObstacleSpec& spec, const std::string& base_directory);
 
 }  // namespace foresight

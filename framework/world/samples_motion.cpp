@@ -133,6 +133,9 @@ class SamplesMotion final : public Motion {
     if (t < spline_.first_time() || t > spline_.last_time()) return Vec3::Zero();
     return spline_.derivative(t);
   }
+  std::optional<std::array<double, 2>> data_span() const override {
+    return std::array<double, 2>{spline_.first_time(), spline_.last_time()};
+  }
 
  private:
   NaturalCubicSpline spline_;

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "world/number_text.hpp"
+#include "world/seeded_stream.hpp"
 
 namespace foresight {
 namespace {
@@ -49,6 +50,12 @@ std::optional<std::size_t> World::index_of(ObstacleId id) const {
   const auto found = index_by_id_.find(id);
   if (found == index_by_id_.end()) return std::nullopt;
   return found->second;
+}
+
+void draw_parameters(ObstacleSpec& spec, std::uint64_t seed) {
+  SeededStream stream(seed);
+  for (ExpressionParameter& parameter : spec.parameters)
+    parameter.value = Draw::fixed(parameter.value.sample(stream));
 }
 
 World build_world(const std::vector<ObstacleSpec>& specs, const std::string& base_directory) {

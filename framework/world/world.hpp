@@ -2,6 +2,7 @@
 // measures and the oracle forecasts with, and that the metrics check collisions against.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -37,5 +38,10 @@ class World final : public GroundTruth {
 
 /// Builds every spec's motion; errors name the obstacle id and the problem.
 World build_world(const std::vector<ObstacleSpec>& specs, const std::string& base_directory);
+
+/// Draws every drawn parameter of `spec` (in order) from a stream seeded with `seed`, and fixes it
+/// at the value drawn, so that make_motion() can build it. The runtime seeds it from the run seed
+/// and the obstacle's id, so each obstacle of each seed flies its own sample.
+void draw_parameters(ObstacleSpec& spec, std::uint64_t seed);
 
 }  // namespace foresight

@@ -88,5 +88,24 @@ TEST(World, RejectsAMissingMotionOrANegativeSize) {
   EXPECT_THAT(rejection({spec}), HasSubstr("obstacle 5: size must be finite and >= 0"));
 }
 
+TEST(World, DrawnParametersAreOneSamplePerSeed) {
+  ObstacleSpec spec;
+  spec.kind = MotionKind::expression;
+  spec.expressions = {"a*t", "b", "0"};
+  spec.parameters = {{"a", Draw{Draw::Kind::uniform, {1.0, 3.0}}},
+                     {"b", Draw{Draw::Kind::choice, {-1.0, 1.0}}}};
+  ObstacleSpec first = spec, again = spec, other = spec;
+  draw_parameters(first, 5);
+  draw_parameters(again, 5);
+  draw_parameters(other, 6);
+  for (const ObstacleSpec* drawn : {&first, &again, &other})
+    for (const ExpressionParameter& parameter : drawn->parameters)
+      EXPECT_TRUE(parameter.value.is_fixed());
+  EXPECT_EQ(first.parameters[0].value.value(), again.parameters[0].value.value());
+  EXPECT_NE(first.parameters[0].value.value(), other.parameters[0].value.value());
+  const World world = build_world({first}, "");
+  EXPECT_NEAR(world.obstacle(0, 2.0).position.x(), 2.0 * first.parameters[0].value.value(), 1e-12);
+}
+
 }  // namespace
 }  // namespace foresight

@@ -7,12 +7,14 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <streambuf>
 
 #include "bench/bench_directory.hpp"
 #include "bench/bench_error.hpp"
 #include "bench/bench_runner.hpp"
+#include "bench/bench_summary.hpp"
 #include "config/bench_spec.hpp"
 
 namespace foresight {
@@ -142,6 +144,57 @@ TEST_F(BenchCommand, SmokeBenchTablesAgreeWithItsRuns) {
   EXPECT_NE(markdown.find("| POF+MADER | MADER | all | " + std::to_string(runs.size() / 2) + " |"),
             std::string::npos)
       << markdown;
+}
+
+TEST_F(BenchCommand, ABenchOverACustomMotionNeedsOnlyItsPipelineAndItsSeedsAreSamples) {
+  const BenchPlan plan = plan_of("pipeline: " + std::string(FORESIGHT_SOURCE_DIR) +
+                                 "/tests/bench/configs/custom_motion.yaml\n"
+                                 "algorithms: {MADER: {predictor: hold}, POF+MADER: {predictor: "
+                                 "pof}}\nmotions: [weave]\nspeeds: [3]\nseeds: 3\n");
+  const BenchRunSummary summary = run(plan, "custom", 2);
+  EXPECT_EQ(summary.not_completed, 0U);
+  const std::vector<RunRecord> records =
+      BenchDirectory::existing((root_ / "custom").string()).records(nullptr);
+  ASSERT_EQ(records.size(), 6U);
+  std::map<std::uint64_t, std::set<std::string>> digests_of_seed;
+  std::set<std::string> digests;
+  for (const RunRecord& record : records) {
+    EXPECT_EQ(record.motion, "weave");
+    digests_of_seed[record.seed].insert(record.input_digest);
+    digests.insert(record.input_digest);
+  }
+  for (const auto& [seed, seen] : digests_of_seed)
+    EXPECT_EQ(seen.size(), 1U) << "both algorithms of seed " << seed << " see one world";
+  EXPECT_EQ(digests.size(), 3U) << "each seed is a sample of its own";
+  EXPECT_TRUE(summarise_bench(plan.axes(), records).warnings.empty());
+  EXPECT_EQ(read_file(root_ / "custom" / "summary.md").find("fake replicates"), std::string::npos);
+}
+
+TEST_F(BenchCommand, SeedsThatAreNotSamplesAreReported) {
+  // An expression of t alone: every seed flies the same world; with noise-free sensing the seeds
+  // are one sample, with noise they are not.
+  std::ofstream(root_ / "fixed_world.yaml")
+      << "clock: {step: 0.01, max_duration: 3}\n"
+         "planning: {latency: fixed, fixed_latency: 0.05, budget: 60}\n"
+         "world: {obstacles: [{id: 1, motion: expression, x: \"8\", y: \"2*sin(t)\", z: \"1\"}]}\n"
+         "sensing: {plugin: sim_mocap, noise: none}\n"
+         "predictors: {hold: {plugin: hold_last}}\n"
+         "planners: {mader: {plugin: mader}}\n"
+         "agents: [{name: uav0, start: [0, 0, 1], goal: [12, 0, 1], predictor: hold, planner: "
+         "mader}]\n";
+  const BenchPlan plan = plan_of(
+      "pipeline: fixed_world.yaml\nalgorithms: {MADER: }\nseeds: 3\n"
+      "noise: [{name: none, noise: none}, {name: noisy, noise: isotropic, sigma: 0.1}]\n");
+  run(plan, "fixed", 2);
+  const BenchSummary summary = summarise_bench(
+      plan.axes(), BenchDirectory::existing((root_ / "fixed").string()).records(nullptr));
+  ASSERT_EQ(summary.warnings.size(), 1U);
+  EXPECT_NE(summary.warnings[0].find("configured / none / configured: seeds 1, 2, 3 were given "
+                                     "the same world and the same sensing"),
+            std::string::npos)
+      << summary.warnings[0];
+  EXPECT_NE(read_file(root_ / "fixed" / "summary.md").find("## Warnings: fake replicates"),
+            std::string::npos);
 }
 
 TEST_F(BenchCommand, RunsCsvIsTheSameWithOneOrTwoJobs) {

@@ -8,5 +8,5 @@ set_target_properties(misbehaving_planners PROPERTIES PREFIX "lib" CXX_VISIBILIT
 
 foresight_add_test(pipeline_test SOURCES pipeline_test.cpp LIBS foresight_runtime Boost::filesystem)
 target_compile_definitions(pipeline_test PRIVATE FORESIGHT_PIPELINE_FIXTURES="${PIPELINE_FIXTURES}")
-add_dependencies(pipeline_test misbehaving_planners foresight_kf_cv foresight_hold_last foresight_oracle
+add_dependencies(pipeline_test misbehaving_planners foresight_mader foresight_kf_cv foresight_hold_last foresight_oracle
                  foresight_direct foresight_sim_mocap foresight_replay foresight_run_log)

@@ -13,6 +13,7 @@
 #include "config/pipeline_spec.hpp"
 #include "loader/plugin_registry.hpp"
 #include "runtime/run_loop.hpp"
+#include "world/world.hpp"
 
 namespace foresight {
 namespace {
@@ -110,6 +111,42 @@ TEST_F(PipelineTest, SameSeedGivesByteIdenticalRunLogAndAnotherSeedDiffers) {
   EXPECT_EQ(read("first/run.csv"), read("second/run.csv"));
   EXPECT_EQ(read("first/summary.json"), read("second/summary.json"));
   EXPECT_NE(read("first/run.csv"), read("other/run.csv"));
+}
+
+TEST_F(PipelineTest, RandomMotionsAreANewWorldEverySeedAndTheSameBytesOnTheSameSeed) {
+  PipelineSpec spec =
+      load_pipeline(std::string(FORESIGHT_SOURCE_DIR) + "/configs/scenarios/paper_crossing.yaml");
+  set_layout_motion(*spec.world, "random_fourier");
+  spec.world->layout->layout.speed = 3.0;
+  spec.clock.max_duration = 2.0;
+  PluginInstanceSpec log;
+  log.instance = "log";
+  log.plugin = "run_log";
+  spec.outputs.push_back(log);
+  run(spec, 1, "first");
+  run(spec, 1, "again");
+  run(spec, 2, "other");
+  ASSERT_FALSE(read("first/run.csv").empty());
+  EXPECT_EQ(read("first/run.csv"), read("again/run.csv"));
+  EXPECT_EQ(read("first/summary.json"), read("again/summary.json"));
+  EXPECT_NE(rows_of("first/run.csv", "obstacle"), rows_of("other/run.csv", "obstacle"));
+  // Not only placed elsewhere: each obstacle of each seed flies a path of its own.
+  RunOptions options;
+  options.output_directory = (scratch_ / "worlds").string();
+  options.seed = 1;
+  Pipeline one = build_pipeline(spec, registry_, options);
+  options.seed = 2;
+  Pipeline two = build_pipeline(spec, registry_, options);
+  ASSERT_EQ(one.world->obstacle_count(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    const Vec3 v1 = one.world->obstacle(i, 6.0).velocity;
+    EXPECT_NE(v1, two.world->obstacle(i, 6.0).velocity) << "obstacle " << i;
+    if (i > 0) {
+      EXPECT_NE(v1, one.world->obstacle(i - 1, 6.0).velocity) << "obstacle " << i;
+    }
+  }
+  one.cleanup();
+  two.cleanup();
 }
 
 TEST_F(PipelineTest, PairedSeedsGiveEveryAlgorithmTheSameObstaclesAndNoise) {

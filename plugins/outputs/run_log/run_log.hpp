@@ -4,9 +4,9 @@
 //   run.csv       a long-format CSV of agent and obstacle truth, measurements, forecasts and plans
 //                 (columns and records in run_log_rows.hpp), written as the run goes, in blocks;
 //   summary.json  the run's metrics except compute latency (run_summary.hpp);
-//   timing.json   the compute latency of plan() per agent: the only output that is not a function
-//                 of the config and the seed, kept apart so that the other two are byte-identical
-//                 for identical runs.
+//   timing.json   the compute latency of plan() per agent, wall and thread CPU time: the only
+//                 output that is not a function of the config and the seed, kept apart so that
+//                 the other two are byte-identical for identical runs.
 // run.csv is flushed and closed, and the JSON files written, in end_run. A failure to create,
 // write or close a file throws std::runtime_error naming it. truth_every thins the truth records
 // (every N-th step; measurements, forecasts and plans are always written); forecast_points `ends`

@@ -160,6 +160,8 @@ struct SyntheticRun {
     a.replans = 12;
     a.replan_latency = {12, 0.01, 0.01, 0.01, 0.01};
     a.compute_latency = {12, 1e-5, 9e-6, 3e-5, 4e-5};
+    a.compute_cpu_latency = {12, 8e-6, 7e-6, 2e-5, 3e-5};
+    a.bounds_exits = 1;
     AgentMetrics b;
     b.name = "beta, \"the second\"";  // never arrived: NaN duration and velocity
     metrics.agents = {a, b};
@@ -288,8 +290,10 @@ TEST_F(RunLogTest, SummaryHoldsTheMetricsWithNullForNonFinite) {
   EXPECT_EQ(alpha["replans"], 12);
   EXPECT_EQ(alpha["replan_latency"]["count"], 12);
   EXPECT_EQ(alpha["replan_latency"]["p99"], 0.01);
+  EXPECT_EQ(alpha["bounds_exits"], 1);
   EXPECT_FALSE(alpha.contains("compute_latency"));
-  EXPECT_EQ(alpha.size(), 16u);  // every AgentMetrics field but compute_latency
+  EXPECT_FALSE(alpha.contains("compute_cpu_latency"));
+  EXPECT_EQ(alpha.size(), 17u);  // every AgentMetrics field but the two compute latencies
   const nlohmann::json& beta = summary["agents"][1];
   EXPECT_EQ(beta["name"], "beta, \"the second\"");
   EXPECT_TRUE(beta["navigation_duration"].is_null());
@@ -304,6 +308,7 @@ TEST_F(RunLogTest, SummaryHoldsTheMetricsWithNullForNonFinite) {
   const nlohmann::json timing = nlohmann::json::parse(contents(log->timing_path()));
   EXPECT_EQ(timing["agents"][0]["name"], "alpha");
   EXPECT_EQ(timing["agents"][0]["compute_latency"]["max"], 4e-5);
+  EXPECT_EQ(timing["agents"][0]["compute_cpu_latency"]["max"], 3e-5);
   EXPECT_EQ(timing["agents"][1]["compute_latency"]["count"], 0);
 }
 

@@ -39,6 +39,7 @@ Json agent(const AgentMetrics& a) {
   j["obstacle_collisions"] = a.obstacle_collisions;
   j["min_agent_separation"] = number(a.min_agent_separation);
   j["agent_collisions"] = a.agent_collisions;
+  j["bounds_exits"] = a.bounds_exits;
   j["replans"] = a.replans;
   j["replan_failures"] = a.replan_failures;
   j["commits"] = a.commits;
@@ -90,6 +91,7 @@ Json timing_json(const RunMetrics& metrics) {
     Json entry;
     entry["name"] = a.name;
     entry["compute_latency"] = latency(a.compute_latency);
+    entry["compute_cpu_latency"] = latency(a.compute_cpu_latency);
     j["agents"].push_back(entry);
   }
   return j;

@@ -1,5 +1,5 @@
 // The run log's JSON files: summary.json, everything RunMetrics holds that is a function of the
-// config and the seed, and timing.json, the wall-clock compute latency of plan().
+// config and the seed, and timing.json, the compute latency of plan() (wall and thread CPU time).
 //
 // They are separate because the run log must be byte-identical for one config and seed, and
 // compute_latency is not: it is this machine's time inside plan(). Keys are in a fixed order

@@ -2,7 +2,8 @@
 // exactly). The host computes it; outputs receive it at the end of the run.
 //
 // Everything here is a function of the config and the seed, byte-for-byte reproducible, except
-// `compute_latency`, which is the wall-clock time plan() took on this machine.
+// `compute_latency` and `compute_cpu_latency`, the wall-clock and CPU time plan() took on this
+// machine.
 #pragma once
 
 #include <algorithm>
@@ -52,7 +53,7 @@ struct LatencySummary {
 struct AgentMetrics {
   std::string name;
   bool reached_goal = false;
-  bool success = false;  ///< reached the goal with no collision with an obstacle or an agent
+  bool success = false;  ///< reached the goal with no obstacle or agent collision nor bounds exit
   double navigation_duration = std::numeric_limits<double>::quiet_NaN();  ///< s, start to goal
   double path_length = 0.0;                                               ///< m, until the goal
   double mean_velocity = std::numeric_limits<double>::quiet_NaN();  ///< path_length / duration
@@ -61,14 +62,17 @@ struct AgentMetrics {
   double min_obstacle_clearance =
       std::numeric_limits<double>::infinity();  ///< surface to surface, m
   double time_in_collision = 0.0;               ///< s in contact with any obstacle
-  int obstacle_collisions = 0;  ///< distinct contacts (an obstacle touching the agent once = 1)
+  /// distinct contacts with moving obstacles and static boxes (an obstacle touching once = 1)
+  int obstacle_collisions = 0;
   double min_agent_separation = std::numeric_limits<double>::infinity();  ///< centre to centre, m
   int agent_collisions = 0;
+  int bounds_exits = 0;     ///< times the agent's sphere left the world's bounds (the floor, a box)
   int replans = 0;          ///< plan() calls
   int replan_failures = 0;  ///< plans without a solution, late, rejected or discontinuous
   int commits = 0;
-  LatencySummary replan_latency;   ///< s, as charged on the run's clock (fixed or measured)
-  LatencySummary compute_latency;  ///< s of wall time inside plan(); machine-dependent
+  LatencySummary replan_latency;       ///< s, as charged on the run's clock (fixed or measured)
+  LatencySummary compute_latency;      ///< s of wall time inside plan(); machine-dependent
+  LatencySummary compute_cpu_latency;  ///< s of the planning thread's CPU time inside plan()
 };
 
 /// Forecast error against truth at fixed look-ahead times, over every forecast made in the run.

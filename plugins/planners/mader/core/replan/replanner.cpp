@@ -149,7 +149,7 @@ void Replanner::add_relevant(IntervalHulls hulls, const Vec3& centre) {
 }
 
 std::string Replanner::check(const Trajectory& trajectory, const std::vector<Forecast>& obstacles,
-                             double radius) const {
+                             const std::vector<AxisAlignedBox>& static_boxes, double radius) const {
   const double start = trajectory.start_time();
   const double end = trajectory.end_time();
   const auto samples = static_cast<int>(std::ceil((end - start) / options_.check_step));
@@ -169,6 +169,13 @@ std::string Replanner::check(const Trajectory& trajectory, const std::vector<For
       if (sphere_intersects_box(point.position, radius, box))
         return "the check found the plan inside obstacle " + std::to_string(forecast.obstacle) +
                "'s inflated box at t = " + std::to_string(t);
+    }
+    for (std::size_t b = 0; b < static_boxes.size(); ++b) {
+      const AxisAlignedBox box{static_boxes[b].center,
+                               static_boxes[b].half_extent + Vec3::Constant(options_.inflation)};
+      if (sphere_intersects_box(point.position, radius, box))
+        return "the check found the plan inside static box " + std::to_string(b) +
+               " at t = " + std::to_string(t);
     }
     if (spline_problem_.position_bounds &&
         !inside(*spline_problem_.position_bounds, point.position))
@@ -293,6 +300,8 @@ PlanResult Replanner::attempt(const PlanningProblem& problem,
   for (const Forecast& forecast : obstacles)
     add_relevant(obstacle_hulls(forecast, intervals, own_radius, options_.uncertainty_inflation),
                  a);
+  for (const AxisAlignedBox& box : problem.static_boxes)
+    add_relevant(static_box_hulls(box, intervals, own_radius), a);
   if (request.agents)
     for (const SharedTrajectory& other : *request.agents)
       add_relevant(agent_hulls(other, intervals, own_radius), a);
@@ -337,7 +346,8 @@ PlanResult Replanner::attempt(const PlanningProblem& problem,
   const Stopwatch check_time;
   Trajectory trajectory = to_trajectory(solution->control_points, basis_,
                                         spline_problem_.grid.t_start, spline_problem_.grid.delta_t);
-  const std::string problem_found = check(trajectory, obstacles, problem.radius);
+  const std::string problem_found =
+      check(trajectory, obstacles, problem.static_boxes, problem.radius);
   result.stats.phases.push_back({"check", check_time.seconds()});
   if (!problem_found.empty()) {
     result.status = PlanStatus::infeasible;

@@ -15,15 +15,16 @@
 //   4. time allocation: factor_alloc (or factor_alloc_close near the goal) times the
 //      time-optimal double-integrator time from A to G, split into num_pol intervals, shortened
 //      if needed so that the second velocity control point respects v_max;
-//   5. hulls per interval of every forecast obstacle and every other agent's committed trajectory
+//   5. hulls per interval of every forecast obstacle, every static box of the problem (as MADER
+//      treats static obstacles) and every other agent's committed trajectory
 //      (with a request's agents: every trajectory listed, committed or not), inflated by the own
 //      radius (plus `inflation`); those that cannot reach the cube of half-side R_a around A in any
 //      interval are dropped;
 //   6. the octopus search (kappa of the budget), then the optimiser (mu of the budget); when the
 //      optimiser fails but the search's guess is collision-free and feasible, the guess is used;
 //   7. a check of the resulting trajectory, sampled every check_step, against every forecast's
-//      inflated box, the kinematic limits and the workspace: the last line of defence, which
-//      should never fire;
+//      inflated box, the static boxes, the kinematic limits and the workspace: the last line of
+//      defence, which should never fire;
 //   8. the exact conversion to an SDK trajectory that starts at A and ends at rest;
 //   9. if steps 5 to 8 found nothing, they run again with every covariance scaled so that
 //      sqrt(lambda_max(P)) is at most half the largest one, then a quarter, ..., down to
@@ -96,7 +97,7 @@ class Replanner {
   static std::vector<Forecast> capped_uncertainty(const std::vector<Forecast>& obstacles,
                                                   double cap);
   std::string check(const Trajectory& trajectory, const std::vector<Forecast>& obstacles,
-                    double radius) const;
+                    const std::vector<AxisAlignedBox>& static_boxes, double radius) const;
   /// The workspace shrunk by `radius` into spline_problem_.position_bounds; why A or the goal
   /// cannot be planned for in it, or an empty string.
   std::string bound_positions(const PlanningProblem& problem, const Vec3& a);

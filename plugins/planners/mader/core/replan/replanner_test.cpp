@@ -103,6 +103,23 @@ TEST(Replanner, AvoidsAnObstacleStandingOnTheRoute) {
         << "t = " << t;
 }
 
+TEST(Replanner, AvoidsAStaticBoxOnTheRouteAndChecksAgainstIt) {
+  // A tree (a 0.5 m x 0.5 m x 4 m trunk standing on the floor) 2 m ahead, known as a static box.
+  Replanner replanner(paper_options(), 1);
+  PlanningProblem problem = hovering_at(Vec3(0, 0, 1), Vec3(90, 0, 1));
+  const AxisAlignedBox tree{Vec3(2.0, 0.0, 2.0), Vec3(0.25, 0.25, 2.0)};
+  problem.static_boxes.push_back(tree);
+  const PlanResult result = replanner.plan(problem, Deadline::in_seconds(1.0));
+  ASSERT_TRUE(has_solution(result.status)) << result.message;
+  for (double t = result.trajectory.start_time(); t <= result.trajectory.end_time(); t += 0.001)
+    EXPECT_FALSE(sphere_intersects_box(result.trajectory.position(t), problem.radius, tree))
+        << "t = " << t;
+  // A box the agent's start is wrapped in leaves no plan the final check would accept.
+  problem.static_boxes = {{Vec3(0.5, 0.0, 1.0), Vec3(1.0, 1.0, 1.0)}};
+  const PlanResult boxed = replanner.plan(problem, Deadline::in_seconds(1.0));
+  EXPECT_FALSE(has_solution(boxed.status));
+}
+
 /// Cruising at 8 m/s along +x from (0, 0, 1).
 PlanningProblem cruising_towards(const Vec3& goal) {
   PlanningProblem p = hovering_at(Vec3(0, 0, 1), goal);

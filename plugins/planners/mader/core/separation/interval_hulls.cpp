@@ -203,4 +203,15 @@ IntervalHulls agent_hulls(const SharedTrajectory& other, const IntervalGrid& gri
   return hulls;
 }
 
+IntervalHulls static_box_hulls(const AxisAlignedBox& box, const IntervalGrid& grid,
+                               double own_radius) {
+  check_grid(grid, own_radius, "static_box_hulls");
+  if (!box.center.allFinite() || !box.half_extent.allFinite() ||
+      (box.half_extent.array() < 0.0).any())
+    throw std::invalid_argument("static_box_hulls: a static box needs a finite centre and size");
+  const Eigen::Matrix3Xd corners =
+      box_corners({box.center}, box.half_extent + Vec3::Constant(own_radius));
+  return IntervalHulls(static_cast<std::size_t>(grid.intervals), corners);
+}
+
 }  // namespace foresight::mader

@@ -27,7 +27,10 @@
 // and beyond its end a trajectory holds its end positions, which are curve points of its first
 // and last pieces; an interval wholly outside the span gets the one held position.
 //
-// Both functions throw std::invalid_argument, naming the obstacle or agent, for a grid with
+// Static boxes (the world's known boxes: walls, a forest's trees, as MADER treats static
+// obstacles): every interval gets the box's 8 corners grown by the own radius.
+//
+// The functions throw std::invalid_argument, naming the obstacle or agent, for a grid with
 // delta_t <= 0 or intervals < 0, a negative radius, an empty or non-finite forecast or an empty
 // trajectory.
 #pragma once
@@ -36,6 +39,7 @@
 #include <vector>
 
 #include "foresight/forecast.hpp"
+#include "foresight/geometry.hpp"
 #include "foresight/planner.hpp"
 
 namespace foresight::mader {
@@ -61,5 +65,8 @@ IntervalHulls obstacle_hulls(const Forecast& forecast, const IntervalGrid& grid,
 
 IntervalHulls agent_hulls(const SharedTrajectory& other, const IntervalGrid& grid,
                           double own_radius);
+
+IntervalHulls static_box_hulls(const AxisAlignedBox& box, const IntervalGrid& grid,
+                               double own_radius);
 
 }  // namespace foresight::mader

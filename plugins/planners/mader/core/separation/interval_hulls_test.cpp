@@ -248,6 +248,19 @@ double tetrahedron_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec
 // The moment curve x = tau, y = tau^2, z = tau^3 on [0, 1]: a cubic (the trailing coefficients are
 // zero) gives its four MINVO vertices, which reproduce it in the MINVO basis and enclose 2.36x
 // less volume than its Bezier points (0, 0, 0), (1/3, 0, 0), (2/3, 1/3, 0), (1, 1, 1).
+TEST(StaticBoxHulls, EveryIntervalHoldsTheBoxGrownByTheOwnRadius) {
+  const AxisAlignedBox tree{Vec3(2.0, -1.0, 2.0), Vec3(0.25, 0.25, 2.0)};
+  const IntervalHulls hulls = static_box_hulls(tree, IntervalGrid{1.0, 0.5, 3}, 0.15);
+  ASSERT_EQ(hulls.size(), 3u);
+  for (const Eigen::Matrix3Xd& hull : hulls) {
+    ASSERT_EQ(hull.cols(), 8);
+    EXPECT_TRUE(box_centres(hull)[0].isApprox(tree.center, 1e-15));
+    EXPECT_TRUE(box_half_size(hull).isApprox(tree.half_extent + Vec3::Constant(0.15), 1e-15));
+  }
+  EXPECT_THROW(static_box_hulls({Vec3::Zero(), Vec3(-1, 1, 1)}, IntervalGrid{1.0, 0.5, 3}, 0.15),
+               std::invalid_argument);
+}
+
 TEST(AgentHulls, CubicPieceGivesItsFourMinvoVertices) {
   Eigen::Matrix<double, 3, 4> c;
   c << 0, 1, 0, 0,  //
