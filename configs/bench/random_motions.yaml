@@ -22,6 +22,10 @@ speeds: [1, 3, 5]
 noise:
   - {name: nominal, noise: none}
   - {name: sigma 0.2, noise: isotropic, sigma: 0.2}
+# The referee's floor at z = 0, which the paper's scenario (and Table 1) leaves out: a dodge
+# under an obstacle into the ground fails the run. One value: a column of the tables, no more runs.
+sweep:
+  world.bounds.floor: [0]
 seeds: {first: 1, count: 30}
 run_time_limit: 300
 pairs:

@@ -4,10 +4,12 @@
 # trees are known to the planners as static boxes (world.static_boxes, a map: EGO-Planner's home
 # ground; MADER treats them as static obstacles), not sensed. The crossing layout adds obstacles
 # on random paths (paper_crossing.yaml's random_fourier) at 2 m/s; the bench sweeps their count
-# (0: the forest alone). The agent has the paper's limits but flies at most 5 m/s among the trees.
+# (0: the forest alone). The agent has the paper's limits but flies at most 5 m/s among the trees,
+# between the ground and a canopy at 3.5 m (the world's bounds, which the referee holds every
+# flight to; mader knows them as its workspace, ego has no such setting).
 # `foresight run configs/scenarios/forest.yaml` flies MADER through seed 1's forest.
 seed: 1
-clock: {mode: sim, step: 0.01, max_duration: 40}
+clock: {mode: sim, step: 0.01, max_duration: 60}
 planning: {latency: fixed, fixed_latency: 0.05, budget: 60}
 
 world:
@@ -19,6 +21,7 @@ world:
     width: {uniform: [0.3, 0.6]}
     height: 4
     keep_clear: 2
+  bounds: {min: [-5, -10, 0], max: [65, 10, 3.5]}
   layout: {count: 5, motion: random_fourier, speed: 2.0, size: [0.3, 0.3, 0.3], nominal_speed: 4.0, nominal_acceleration: 10.0}
   motions:
     random_fourier:
@@ -70,6 +73,8 @@ planners:
     factor_alloc: 1.5
     separation_pieces: 4
     uncertainty_cap: 0.05
+    workspace_min: [-5, -10, 0]
+    workspace_max: [65, 10, 3.5]
   ego:
     plugin: ego
     max_vel: 5.0

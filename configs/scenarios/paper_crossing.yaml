@@ -13,6 +13,10 @@ planning: {latency: fixed, fixed_latency: 0.05, budget: 60}
 
 world:
   layout: {count: 5, motion: sinusoid, speed: 5.0, size: [0.3, 0.3, 0.3], nominal_speed: 8.0, nominal_acceleration: 20.0}
+  # No floor: the paper's simulation is open space, and Tables 1 and 2 keep it. With the
+  # referee's default floor at z = 0, 270 of Table 1's 1600 runs leave it (dodging under an
+  # obstacle; docs/benchmarks.md, "The floor"); configs/bench/random_motions.yaml sets it.
+  bounds: {floor: none}
   # Motions nobody tuned for (configs/bench/random_motions.yaml): smooth random paths drawn afresh
   # for every obstacle of every seed, random Fourier series of three harmonics per axis on a 20 s
   # period of their own clock, with a random time warp (the obstacle speeds up and slows down).

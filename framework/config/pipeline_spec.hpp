@@ -79,8 +79,8 @@ struct NamedMotion {
 /// world.bounds: where the agents' spheres must stay (a floor, and optionally a box); the run's
 /// referee counts every exit (metrics/run_metrics_recorder.hpp).
 struct BoundsSpec {
-  double floor = 0.0;       ///< m, the z the spheres must stay above
-  std::optional<Vec3> min;  ///< the box, both or neither
+  std::optional<double> floor = 0.0;  ///< m, the z the spheres must stay above; none: no floor
+  std::optional<Vec3> min;            ///< the box, both or neither
   std::optional<Vec3> max;
   SourceLocation where;
 };

@@ -319,8 +319,18 @@ BoundsSpec read_bounds(Diagnostics& diagnostics, const Field& field) {
   MapReader mapping(diagnostics, field, {"floor", "min", "max"});
   BoundsSpec bounds;
   bounds.where = field.where;
-  mapping.read("floor", real_rule("m").at_least(-kLargestCoordinate).at_most(kLargestCoordinate),
-               bounds.floor);
+  // floor: a height, or none for open space (the paper's simulation: Tables 1 and 2).
+  const Field floor = mapping.field("floor");
+  double height = 0.0;
+  if (floor.present && floor.node.IsScalar() && floor.node.Scalar() == "none") {
+    bounds.floor.reset();
+  } else if (floor.present && !YAML::convert<double>::decode(floor.node, height)) {
+    diagnostics.add(floor.where,
+                    "expected a real (m) or none (no floor), got " + describe(floor.node));
+  } else {
+    mapping.read("floor", real_rule("m").at_least(-kLargestCoordinate).at_most(kLargestCoordinate),
+                 *bounds.floor);
+  }
   if (mapping.has("min") != mapping.has("max")) {
     diagnostics.add(mapping.field(mapping.has("min") ? "min" : "max").where,
                     "the bounds' box needs both min and max (or neither)");
@@ -354,8 +364,8 @@ void check_agents_in_bounds(Diagnostics& diagnostics, const PipelineSpec& spec) 
          {std::pair<const char*, Vec3>{"start", agent.start}, {"goal", agent.goal}}) {
       const double r = agent.radius;
       std::string problem;
-      if (!(point.z() - r > bounds.floor))
-        problem = "is not above world.bounds.floor (z = " + format_value(bounds.floor) + ")";
+      if (bounds.floor && !(point.z() - r > *bounds.floor))
+        problem = "is not above world.bounds.floor (z = " + format_value(*bounds.floor) + ")";
       else if (bounds.min && bounds.max &&
                !((point.array() - r > bounds.min->array()).all() &&
                  (point.array() + r < bounds.max->array()).all()))

@@ -164,11 +164,16 @@ TEST(Bounds, TheFloorIsAtZeroUnlessSaidOtherwise) {
   const PipelineSpec boxed =
       parse(scenario_world("  bounds: {floor: -1, min: [-5, -5, 0], max: [100, 5, 3]}\n"));
   EXPECT_EQ(boxed.world->bounds.floor, -1.0);
+  EXPECT_FALSE(parse(scenario_world("  bounds: {floor: none}\n")).world->bounds.floor.has_value());
   EXPECT_EQ(*boxed.world->bounds.max, Vec3(100, 5, 3));
   expect_only_diagnostic(scenario_world("  bounds: {min: [0, 0, 0]}\n"), "world.bounds.min",
                          kFirstScenarioLine, {"needs both min and max"});
   expect_only_diagnostic(scenario_world("  bounds: {min: [0, 0, 0], max: [1, 0, 1]}\n"),
                          "world.bounds.max", kFirstScenarioLine, {"min < max on every axis"});
+  expect_only_diagnostic(scenario_world("  bounds: {floor: nothing}\n"), "world.bounds.floor",
+                         kFirstScenarioLine, {"a real (m) or none", "got \"nothing\""});
+  expect_only_diagnostic(scenario_world("  bounds: {floor: 2e6}\n"), "world.bounds.floor",
+                         kFirstScenarioLine, {"expected real in [-1e+06, 1e+06]"});
 }
 
 TEST(Bounds, AnAgentMustStartAndEndInsideThem) {
@@ -180,6 +185,14 @@ TEST(Bounds, AnAgentMustStartAndEndInsideThem) {
       "  - {name: uav0, start: [0, 0, 0.1], goal: [90, 0, 1], predictor: pof, planner: straight}\n"
       "world: {obstacles: []}\n",
       "agents[0]", 5, {"at its start [0, 0, 0.1]", "not above world.bounds.floor"});
+  // Without a floor (open space) the same start is allowed.
+  EXPECT_NO_THROW(parse(
+      "sensing: {plugin: sim_mocap}\n"
+      "predictors: {pof: {plugin: kf_cv}}\n"
+      "planners: {straight: {plugin: direct}}\n"
+      "agents:\n"
+      "  - {name: uav0, start: [0, 0, 0.1], goal: [90, 0, 1], predictor: pof, planner: straight}\n"
+      "world: {obstacles: [], bounds: {floor: none}}\n"));
 }
 
 const std::string kGeneratedAgents =

@@ -127,7 +127,7 @@ class RunLoop {
     FlightBounds bounds;
     if (!spec.world) return bounds;
     const BoundsSpec& given = spec.world->bounds;
-    bounds.min.z() = given.floor;
+    if (given.floor) bounds.min.z() = *given.floor;
     if (given.min && given.max) {
       bounds.min = bounds.min.cwiseMax(*given.min);
       bounds.max = *given.max;

@@ -92,6 +92,9 @@ TEST(Cli, RunPrintsTheMetricsAndWritesTheRunLog) {
   EXPECT_THAT(result.output, HasSubstr("(seed 2)"));
   EXPECT_THAT(result.output, HasSubstr("forecast accuracy"));
   EXPECT_THAT(result.output, HasSubstr("replan latency"));
+  EXPECT_THAT(result.output, HasSubstr("thread CPU median"));
+  // The referee's three causes have a column each.
+  EXPECT_THAT(result.output, HasSubstr("obstacle     agent    bounds"));
   EXPECT_THAT(result.output, HasSubstr(out));
 }
 

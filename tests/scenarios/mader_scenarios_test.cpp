@@ -27,11 +27,15 @@ const KinematicLimits kPaperLimits{Vec3::Constant(10.0), Vec3::Constant(20.0),
 const KinematicLimits kCircleLimits{Vec3::Constant(2.5), Vec3(30.0, 30.0, 9.6),
                                     Vec3::Constant(30.0)};
 
+// Both pipelines are the paper's open space, without the referee's floor: these bars were set for
+// the planner's avoidance, and its dodges below an obstacle reach under 0.15 m of height (the
+// floor's effect is measured by the benches, docs/benchmarks.md "The floor").
 std::string single_agent_pipeline(const std::string& motion, double speed,
                                   const std::string& predictor) {
   return "clock: {mode: sim, step: 0.01, max_duration: 40}\n"
          "planning: {latency: fixed, fixed_latency: 0.05, budget: 0.5}\n"
          "world:\n"
+         "  bounds: {floor: none}\n"
          "  layout: {count: 5, motion: " +
          motion + ", speed: " + std::to_string(speed) +
          ", nominal_speed: 8.0, nominal_acceleration: 20.0}\n"
@@ -50,7 +54,7 @@ std::string circle_swap_pipeline(int agents, double radius) {
   std::string text =
       "clock: {mode: sim, step: 0.01, max_duration: 30}\n"
       "planning: {latency: fixed, fixed_latency: 0.05, budget: 0.5}\n"
-      "world: {obstacles: []}\n"
+      "world: {obstacles: [], bounds: {floor: none}}\n"
       "sensing: {plugin: sim_mocap}\n"
       "predictors:\n  none: {plugin: hold_last}\n"
       "planners:\n  mader: {plugin: mader, v_max: [2.5, 2.5, 2.5], a_max: [30, 30, 9.6], j_max: "

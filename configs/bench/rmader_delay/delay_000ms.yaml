@@ -9,7 +9,9 @@ clock: {mode: sim, step: 0.01, max_duration: 40}
 # Fixed latency and a plan() budget that never binds: results do not depend on the machine.
 # Staggered replans: agent i first replans at i/10 of its period, as unsynchronised agents do.
 planning: {latency: fixed, fixed_latency: 0.05, budget: 60, replan_phase: staggered}
-world: {obstacles: []}
+# No floor, as the RMADER paper's open space: the referee's default floor at z = 0 would fail
+# most of these runs (agents dodge each other below 0.15 m; docs/benchmarks.md, "The floor").
+world: {obstacles: [], bounds: {floor: none}}
 sensing: {plugin: sim_mocap, noise: none}
 predictors:
   none: {plugin: hold_last}
