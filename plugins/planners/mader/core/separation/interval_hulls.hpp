@@ -30,6 +30,8 @@
 // Static boxes (the world's known boxes: walls, a forest's trees, as MADER treats static
 // obstacles): every interval gets the box's 8 corners grown by the own radius.
 //
+// The own candidate's hulls are its own enclosing simplices, without the cubes (trajectory_hulls).
+//
 // The functions throw std::invalid_argument, naming the obstacle or agent, for a grid with
 // delta_t <= 0 or intervals < 0, a negative radius, an empty or non-finite forecast or an empty
 // trajectory.
@@ -68,5 +70,10 @@ IntervalHulls agent_hulls(const SharedTrajectory& other, const IntervalGrid& gri
 
 IntervalHulls static_box_hulls(const AxisAlignedBox& box, const IntervalGrid& grid,
                                double own_radius);
+
+/// The vertices of the enclosing simplices of `trajectory` per interval, not inflated: the own
+/// candidate's hulls, as agent_hulls() takes another agent's before inflating them. Throws
+/// std::invalid_argument for an empty trajectory or a grid agent_hulls() refuses.
+IntervalHulls trajectory_hulls(const Trajectory& trajectory, const IntervalGrid& grid);
 
 }  // namespace foresight::mader
