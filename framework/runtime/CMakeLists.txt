@@ -1,7 +1,8 @@
 # framework/runtime: the pipeline builder, clocks and the run loop (its commit check is the SDK's
 # foresight/commit_check.hpp).
 # Depends on: every other framework module (world, tracking, comm, metrics, loader, config).
-add_library(foresight_runtime STATIC clock.cpp seeds.cpp pipeline.cpp run_loop.cpp output_folder.cpp)
+add_library(foresight_runtime STATIC
+  clock.cpp cpu_time.cpp seeds.cpp pipeline.cpp input_digest.cpp run_loop.cpp output_folder.cpp)
 target_include_directories(foresight_runtime PUBLIC "${PROJECT_SOURCE_DIR}/framework")
 target_link_libraries(foresight_runtime
   PUBLIC Foresight::sdk foresight_config foresight_loader foresight_world foresight_tracking

@@ -16,12 +16,14 @@
 //   the commit scheduled at
 //      t + latency (rounded up to a step), where latency is fixed or the measured compute time;
 //   6. outputs: the step's truth and measurements;
-//   7. metrics over [t, t + step].
+//   7. metrics over [t, t + step]: the referee (metrics/run_metrics_recorder.hpp) checks every
+//      agent against the obstacles, the static boxes, the other agents and the world's bounds.
 // The run ends when every agent has reached its goal or at max_duration (timed out). Vehicles
 // track their committed trajectory exactly (simulation).
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -71,6 +73,8 @@ struct RunControls {
   /// Filled with one tally per agent (in the order of the pipeline's agents), also when the run
   /// fails.
   std::vector<ReplanTally>* tallies = nullptr;
+  /// When given, receives the digest of what the seed gave the run (runtime/input_digest.hpp).
+  std::uint64_t* input_digest = nullptr;
 };
 
 /// Runs `pipeline` once. Plugin failures during the run propagate as PluginError, a crash inside

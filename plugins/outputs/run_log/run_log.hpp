@@ -6,9 +6,9 @@
 //                 run_log_rows.hpp), written as the run goes, in blocks;
 //   summary.json  the run's metrics except compute latency (run_summary.hpp);
 //   run_info.json what the run was: seed, pipeline file, agents, obstacle sizes (run_info.hpp);
-//   timing.json   the compute latency of plan() per agent: the only output that is not a function
-//                 of the config and the seed, kept apart so that the others are byte-identical
-//                 for identical runs.
+//   timing.json   the compute latency of plan() per agent, wall and thread CPU time: the only
+//                 output that is not a function of the config and the seed, kept apart so that
+//                 the others are byte-identical for identical runs.
 // run.csv is flushed and closed, and the JSON files written, in end_run; a run that stops before
 // its end (abort_run) keeps every row written up to then, and its summary.json says
 // `"completed": false` and why (`"failure"`). A failure to create, write or close a file throws
