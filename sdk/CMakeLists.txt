@@ -23,5 +23,5 @@ set_target_properties(foresight_sdk_testing PROPERTIES EXPORT_NAME sdk_testing)
 
 foresight_add_test(sdk_test
   SOURCES tests/trajectory_test.cpp tests/forecast_test.cpp tests/params_test.cpp
-          tests/geometry_test.cpp tests/manifest_test.cpp
+          tests/geometry_test.cpp tests/manifest_test.cpp tests/rest_approach_test.cpp
   LIBS foresight_sdk)

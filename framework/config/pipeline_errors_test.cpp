@@ -165,6 +165,17 @@ TEST(WrongType, MappingWhereAScalarBelongs) {
                          kAfterMinimal, {"expected real in (0, inf) (s), got a mapping"});
 }
 
+TEST(WrongType, AFinalApproachNeedsAllThreePositiveLimits) {
+  expect_only_diagnostic(
+      kMinimalPipeline + "planning: {final_approach: {v_max: [1, 1, 1], a_max: [2, 2, 2]}}\n",
+      "planning.final_approach.j_max", kAfterMinimal,
+      {"missing required key 'j_max' ([x, y, z] in m/s^3, each > 0)"});
+  expect_only_diagnostic(
+      kMinimalPipeline +
+          "planning: {final_approach: {v_max: [1, 0, 1], a_max: [2, 2, 2], j_max: [5, 5, 5]}}\n",
+      "planning.final_approach.v_max", kAfterMinimal, {"out of range", "(0, inf)"});
+}
+
 TEST(WrongType, ScalarWhereAMappingBelongs) {
   expect_only_diagnostic(kMinimalPipeline + "clock: sim\n", "clock", kAfterMinimal,
                          {"expected a mapping (keys: mode, step, max_duration), got \"sim\""});

@@ -55,13 +55,28 @@ ClockSpec read_clock(Diagnostics& diagnostics, const Field& field) {
   return clock;
 }
 
+MotionLimits read_final_approach(Diagnostics& diagnostics, const Field& field) {
+  MapReader mapping(diagnostics, field, {"v_max", "a_max", "j_max"});
+  MotionLimits limits;
+  mapping.required("v_max", "[x, y, z] in m/s, each > 0");
+  mapping.required("a_max", "[x, y, z] in m/s^2, each > 0");
+  mapping.required("j_max", "[x, y, z] in m/s^3, each > 0");
+  mapping.read("v_max", vec3_rule("m/s").greater_than(0.0), limits.velocity);
+  mapping.read("a_max", vec3_rule("m/s^2").greater_than(0.0), limits.acceleration);
+  mapping.read("j_max", vec3_rule("m/s^3").greater_than(0.0), limits.jerk);
+  return limits;
+}
+
 PlanningSpec read_planning(Diagnostics& diagnostics, const Field& field) {
-  MapReader mapping(diagnostics, field, {"latency", "fixed_latency", "budget", "replan_phase"});
+  MapReader mapping(diagnostics, field,
+                    {"latency", "fixed_latency", "budget", "replan_phase", "final_approach"});
   PlanningSpec planning;
   mapping.read_choice("latency", {"fixed", "measured"}, planning.latency);
   mapping.read("fixed_latency", real_rule("s").at_least(0.0), planning.fixed_latency);
   mapping.read("budget", real_rule("s").greater_than(0.0), planning.budget);
   mapping.read_choice("replan_phase", {"aligned", "staggered"}, planning.replan_phase);
+  if (mapping.has("final_approach"))
+    planning.final_approach = read_final_approach(diagnostics, mapping.field("final_approach"));
   return planning;
 }
 

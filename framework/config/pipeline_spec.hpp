@@ -16,6 +16,7 @@
 #include "config/config_error.hpp"
 #include "foresight/geometry.hpp"
 #include "foresight/params.hpp"
+#include "foresight/rest_approach.hpp"
 #include "world/layout.hpp"
 #include "world/obstacle_spec.hpp"
 
@@ -53,6 +54,10 @@ struct PlanningSpec {
   double fixed_latency = 0.05;  ///< s charged per replan in fixed mode
   double budget = 0.5;          ///< s of wall time given to plan() as its deadline
   Phase replan_phase = Phase::aligned;
+  /// With limits: once an agent passes its goal test, its flight is ended at the goal, at rest,
+  /// within these limits, and the run goes on until every agent rests there
+  /// (runtime/final_approach.hpp). Without: the run ends at the goal test, as the paper's.
+  std::optional<MotionLimits> final_approach;
 };
 
 struct LayoutPlacement {

@@ -243,6 +243,17 @@ TEST(MinimalPipeline, DefaultsApply) {
   EXPECT_DOUBLE_EQ(spec.agents[0].replan_period, agent_defaults.replan_period);
 }
 
+TEST(MinimalPipeline, NoFinalApproachUnlessItsLimitsAreGiven) {
+  EXPECT_FALSE(config_testing::parse(kMinimalPipeline).planning.final_approach);
+  const PipelineSpec spec = config_testing::parse(
+      kMinimalPipeline +
+      "planning: {final_approach: {v_max: [1, 1, 0.5], a_max: [2, 2, 1], j_max: [5, 5, 4]}}\n");
+  ASSERT_TRUE(spec.planning.final_approach);
+  EXPECT_EQ(spec.planning.final_approach->velocity, Vec3(1, 1, 0.5));
+  EXPECT_EQ(spec.planning.final_approach->acceleration, Vec3(2, 2, 1));
+  EXPECT_EQ(spec.planning.final_approach->jerk, Vec3(5, 5, 4));
+}
+
 TEST(MinimalPipeline, LayoutDefaultsToTheFirstAgent) {
   const PipelineSpec spec =
       config_testing::parse(kMinimalPipeline + "world: {layout: {count: 2}}\n");

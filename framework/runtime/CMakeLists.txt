@@ -1,6 +1,7 @@
 # framework/runtime: the pipeline builder, clocks, the run loop and the host's commit checks.
 # Depends on: every other framework module (world, tracking, comm, metrics, loader, config).
-add_library(foresight_runtime STATIC clock.cpp seeds.cpp commit_check.cpp pipeline.cpp run_loop.cpp)
+add_library(foresight_runtime STATIC clock.cpp seeds.cpp commit_check.cpp final_approach.cpp pipeline.cpp
+  run_loop.cpp)
 target_include_directories(foresight_runtime PUBLIC "${PROJECT_SOURCE_DIR}/framework")
 target_link_libraries(foresight_runtime
   PUBLIC Foresight::sdk foresight_config foresight_loader foresight_world foresight_tracking
@@ -8,5 +9,5 @@ target_link_libraries(foresight_runtime
   PRIVATE spdlog::spdlog fmt::fmt foresight_warnings)
 
 foresight_add_test(runtime_test
-  SOURCES commit_check_test.cpp seeds_test.cpp run_loop_test.cpp
+  SOURCES commit_check_test.cpp seeds_test.cpp run_loop_test.cpp final_approach_test.cpp
   LIBS foresight_runtime)

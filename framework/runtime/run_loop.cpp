@@ -13,6 +13,7 @@
 #include "metrics/run_metrics_recorder.hpp"
 #include "runtime/clock.hpp"
 #include "runtime/commit_check.hpp"
+#include "runtime/final_approach.hpp"
 #include "runtime/seeds.hpp"
 #include "tracking/track_manager.hpp"
 
@@ -59,6 +60,10 @@ struct AgentRun {
   std::map<AgentIndex, SharedTrajectory> committed_of_others;
   std::map<AgentIndex, SharedTrajectory> candidates_of_others;
   double last_compute_seconds = 0.0;
+  /// planning.final_approach: from when the agent's flight rests at its goal (once its approach is
+  /// committed), and when to try the approach again after a refusal.
+  std::optional<double> rests_at_goal;
+  double next_approach = 0.0;
 };
 
 AgentState state_on(const Trajectory& trajectory, AgentIndex agent, double t) {
@@ -99,9 +104,9 @@ class RunLoop {
       clock_->wait_until(t);
       try {
         process_instant(t);
-        if (metrics_.all_reached_goal()) break;
+        if (metrics_.all_reached_goal() && flights_over(t)) break;
         if (k >= last_step) {
-          timed_out = true;
+          timed_out = !metrics_.all_reached_goal();
           break;
         }
         metrics_.record_interval(t, t + step_, motions_, pipeline_.world.get());
@@ -170,6 +175,10 @@ class RunLoop {
       if (!agent.pending && !metrics_.reached_goal(static_cast<AgentIndex>(i)) &&
           t >= agent.next_replan - kTimeEpsilon)
         replan(static_cast<AgentIndex>(i), agent, t);
+      if (spec_.planning.final_approach && !agent.pending && !agent.rests_at_goal &&
+          metrics_.reached_goal(static_cast<AgentIndex>(i)) &&
+          t >= agent.next_approach - kTimeEpsilon)
+        approach_goal(static_cast<AgentIndex>(i), agent, t);
     }
     emit_step(t);
   }
@@ -200,14 +209,7 @@ class RunLoop {
     problem.committed = agent.committed.without_past(t);
     problem.goal = agent.spec.goal;
     problem.radius = agent.spec.radius;
-    call_plugin(agent.plugins.predictor.who, "forecast()",
-                [&] { agent.tracks.forecasts(t, problem.obstacles); });
-    problem.others.clear();
-    for (const auto& [sender, message] : agent.committed_of_others)
-      problem.others.push_back(message);
-    for (const auto& [sender, message] : agent.candidates_of_others)
-      problem.others.push_back(message);
-    problem.static_boxes = spec_.world ? spec_.world->static_boxes : std::vector<AxisAlignedBox>{};
+    gather_surroundings(agent, t);
     for (auto& output : pipeline_.outputs)
       call_plugin(output.who, "on_forecasts()",
                   [&] { output.plugin->on_forecasts(t, index, problem.obstacles); });
@@ -234,6 +236,67 @@ class RunLoop {
     agent.pending = std::move(pending);
     agent.next_replan = t + agent.spec.replan_period;
     if (agent.pending->commit_time <= t + kTimeEpsilon) advance(index, agent, t);
+  }
+
+  /// What agent.problem holds of the agent's surroundings at t: forecasts of every track, the
+  /// other agents' latest trajectories, the static boxes.
+  void gather_surroundings(AgentRun& agent, double t) {
+    PlanningProblem& problem = agent.problem;
+    call_plugin(agent.plugins.predictor.who, "forecast()",
+                [&] { agent.tracks.forecasts(t, problem.obstacles); });
+    problem.others.clear();
+    for (const auto& [sender, message] : agent.committed_of_others)
+      problem.others.push_back(message);
+    for (const auto& [sender, message] : agent.candidates_of_others)
+      problem.others.push_back(message);
+    problem.static_boxes = spec_.world ? spec_.world->static_boxes : std::vector<AxisAlignedBox>{};
+  }
+
+  /// planning.final_approach (runtime/final_approach.hpp): the flight of an agent that has passed
+  /// its goal test, with no plan pending, is ended at its goal at rest by an approach from its
+  /// state now, committed and broadcast as a plan is; a refused approach is tried again a replan
+  /// period later. Each attempt reaches the outputs as a plan made and settled at t.
+  void approach_goal(AgentIndex index, AgentRun& agent, double t) {
+    PlanningProblem& problem = agent.problem;
+    problem.agent = index;
+    problem.now = t;
+    problem.earliest_start = t;
+    problem.state = state_on(agent.committed, index, t);
+    problem.committed = agent.committed.without_past(t);
+    problem.goal = agent.spec.goal;
+    problem.radius = agent.spec.radius;
+    gather_surroundings(agent, t);
+    const FinalApproach approach =
+        plan_final_approach(problem, *spec_.planning.final_approach, step_);
+    PlanRecord record;
+    record.time = t;
+    record.agent = index;
+    record.commit_time = t;
+    record.committed = approach.refusal.empty();
+    if (record.committed) {
+      agent.committed = agent.committed.without_past(t).spliced(t, approach.trajectory);
+      agent.flown = agent.flown.spliced(t, approach.trajectory);
+      motions_[static_cast<std::size_t>(index)] = agent.committed;
+      broadcast(index, agent.committed, true, t);
+      agent.rests_at_goal = approach.trajectory.end_time();
+      record.status = PlanStatus::exact;
+      record.trajectory = approach.trajectory;
+    } else {
+      agent.next_approach = t + agent.spec.replan_period;
+      record.status = PlanStatus::infeasible;
+      record.reason = "final approach: " + approach.refusal;
+    }
+    for (auto& output : pipeline_.outputs)
+      call_plugin(output.who, "on_plan()", [&] { output.plugin->on_plan(record); });
+  }
+
+  /// Whether the run may end at t once every agent has passed its goal test: at once without a
+  /// final approach; with one, when every agent's flight rests at its goal.
+  bool flights_over(double t) const {
+    if (!spec_.planning.final_approach) return true;
+    return std::all_of(agents_.begin(), agents_.end(), [t](const AgentRun& agent) {
+      return agent.rests_at_goal && t >= *agent.rests_at_goal - kTimeEpsilon;
+    });
   }
 
   /// The second phase of the commit at the plan's commit time (publish, validate) and at each of

@@ -15,9 +15,12 @@
 //   5. replans due at t (for agents with no plan pending): forecasts from every track, plan(), and
 //   the commit scheduled at
 //      t + latency (rounded up to a step), where latency is fixed or the measured compute time;
+//      with planning.final_approach, an agent that has passed its goal test and has no plan
+//      pending gets instead its final approach to the goal, at rest (runtime/final_approach.hpp);
 //   6. outputs: the step's truth and measurements;
 //   7. metrics over [t, t + step].
-// The run ends when every agent has reached its goal or at max_duration (timed out). Vehicles
+// The run ends when every agent has reached its goal (with planning.final_approach: and rests at
+// it) or at max_duration (timed out if an agent had not reached its goal). Vehicles
 // track their committed trajectory exactly (simulation).
 #pragma once
 
