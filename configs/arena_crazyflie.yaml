@@ -5,12 +5,19 @@
 # flies the trefoil at 1.5 m/s). Sensing has the localisation noise the paper measured on a
 # Crazyflie (section IV-D). The agent flies with Crazyflie limits; the planner keeps its plans in
 # the arena (workspace_min/max) and the `crazyswarm` output still refuses a flight that leaves it,
-# as an independent check, and writes the upload CSVs,
-# the setpoint stream and the swarm files to out/arena_crazyflie/seed-1/crazyswarm/.
+# as an independent check, and writes the upload CSVs of the agent and the obstacle drones, the
+# upload plan with the run's verdict and the swarm files to out/arena_crazyflie/seed-1/crazyswarm/.
 seed: 1
 clock: {mode: sim, step: 0.01, max_duration: 40}
 # As in the paper_crossing benches: fixed charged latency, a wall-clock budget that never binds.
-planning: {latency: fixed, fixed_latency: 0.05, budget: 60}
+# A flight to be flown ends at its goal at rest: once the agent passes its goal test (0.15 m),
+# the host appends a final approach within the Crazyflie limits below, checked against the
+# forecasts, and the run goes on until the agent rests at the goal.
+planning:
+  latency: fixed
+  fixed_latency: 0.05
+  budget: 60
+  final_approach: {v_max: &v_max [1.0, 1.0, 1.0], a_max: &a_max [2.0, 2.0, 2.0], j_max: &j_max [5.0, 5.0, 5.0]}
 
 world:
   layout:
@@ -44,9 +51,9 @@ planners:
   # perception range, which is the arena's half length.
   mader:
     plugin: mader
-    v_max: [1.0, 1.0, 1.0]
-    a_max: [2.0, 2.0, 2.0]
-    j_max: [5.0, 5.0, 5.0]
+    v_max: *v_max
+    a_max: *a_max
+    j_max: *j_max
     planning_radius: 3.0
     factor_alloc: 1.5
     # The arena box: every plan keeps the agent's sphere inside it (the crazyswarm output's
@@ -56,11 +63,19 @@ planners:
 
 outputs:
   # The arena's walls, floor and ceiling: a flight whose sphere leaves them is refused (the run
-  # fails, and a bench counts it as an error).
+  # fails, and a bench counts it as an error). The obstacle drones fly the world's obstacles where
+  # they are inside the arena; the verdict in upload_plan.json checks the flight against the same
+  # limits.
   crazyswarm:
     plugin: crazyswarm
+    mode: upload                # a flight planned beforehand; examples/crazyswarm/live_flight.yaml streams
     arena_min: [-3.115, -1.8, 0.0]
     arena_max: [3.115, 1.8, 2.2]
+    v_max: *v_max
+    a_max: *a_max
+    j_max: *j_max
+  # The obstacles' true paths, the agent's flight and the forecasts' ends, every 50 ms.
+  log: {plugin: run_log, truth_every: 5, forecast_points: ends}
 
 agents:
   - {name: cf1, start: [-2.6, 0, 1.1], goal: [2.6, 0, 1.1], radius: 0.05, perception_range: 3.0, replan_period: 0.1,

@@ -1,10 +1,20 @@
-# Written by foresight's crazyswarm output: one Crazyflie per agent.
+# Written by foresight's crazyswarm output: the agents' Crazyflies, then the obstacle drones'.
 fileversion: 3
 robots:
   cf1:  # agent cf1
     enabled: true
     uri: radio://0/80/2M/E7E7E7E701
     initial_position: [-2.6, 0, 0.0]
+    type: cf21
+  cf2:  # obstacle 1
+    enabled: true
+    uri: radio://0/80/2M/E7E7E7E702
+    initial_position: [-0.8997290774042364, 0.014243483226367426, 0.0]
+    type: cf21
+  cf3:  # obstacle 2
+    enabled: true
+    uri: radio://0/80/2M/E7E7E7E703
+    initial_position: [1.8485848745670952, 0.05249730335273983, 0.0]
     type: cf21
 robot_types:
   cf21:

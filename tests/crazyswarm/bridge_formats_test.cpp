@@ -61,9 +61,15 @@ TEST_F(BridgeFormats, TheBridgeUnpacksTheSetpointAndEndDatagrams) {
   EXPECT_EQ(fields,
             "(b'FSP1', 41, 3, 1.25, -2.5, 0.125, 1.1, 0.5, -0.25, 0.0625, 1.5, 0.0, -0.75, 0.3, "
             "0.01, -0.02, 0.3)\n");
+  crazyswarm::EndVerdict verdict;
+  verdict.flags = 1 | 4 | 8 | 16;
+  verdict.obstacle_collisions = 2;
+  verdict.agent_collisions = 1;
+  verdict.min_obstacle_clearance = -0.125;
+  verdict.end_distance = 0.0078125;
   EXPECT_EQ(python("print(repr(bridge.END.unpack(bytes.fromhex('" +
-                   hex(crazyswarm::end_packet(42, 3)) + "'))))"),
-            "(b'FSPE', 42, 3)\n");
+                   hex(crazyswarm::end_packet(42, 3, verdict)) + "'))))"),
+            "(b'FSPE', 42, 3, 29, 2, 1, -0.125, 0.0078125)\n");
 }
 
 TEST_F(BridgeFormats, TheMocapDatagramTheBridgePacksDecodes) {

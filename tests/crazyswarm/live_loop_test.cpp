@@ -103,7 +103,7 @@ ReceivedStream receive_setpoints(udp::socket& socket) {
     }
     std::uint32_t sequence = 0;
     std::memcpy(&sequence, buffer.data() + 4, 4);
-    if (size == 12 && std::memcmp(buffer.data(), "FSPE", 4) == 0) {
+    if (size == 40 && std::memcmp(buffer.data(), "FSPE", 4) == 0) {
       stream.ended = true;
     } else if (size == 124 && std::memcmp(buffer.data(), "FSP1", 4) == 0) {
       double t = 0.0;

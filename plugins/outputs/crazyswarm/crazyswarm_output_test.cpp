@@ -7,6 +7,7 @@
 
 #include "crazyswarm_test_support.hpp"
 #include "foresight/errors.hpp"
+#include "foresight/rest_approach.hpp"
 
 namespace foresight::crazyswarm {
 namespace {
@@ -109,13 +110,15 @@ TEST(CrazyswarmOutput, ALongFlightIsSegmentedUnderTheConfiguredLimits) {
   const nlohmann::json plan =
       nlohmann::json::parse(testing::read_text(scratch.path() / "crazyswarm/upload_plan.json"));
   const auto& segments = plan["agents"][0]["segments"];
-  ASSERT_EQ(segments.size(), 5u) << "21 pieces in halves of 5: 5 5 5 4 2";
+  // 21 pieces of 0.1 s in halves of 5, each segment with 0.2 s (2 pieces) of the next one's path
+  // past its handover: 7 segments of 3 pieces (the last without a continuation).
+  ASSERT_EQ(segments.size(), 7u);
   int pieces = 0;
-  for (const auto& segment : segments) {
-    EXPECT_LE(segment["pieces"].get<int>(), 5);
-    EXPECT_GE(segment["pieces"].get<int>(), 2);
+  for (std::size_t k = 0; k < segments.size(); ++k) {
+    const auto& segment = segments[k];
+    EXPECT_LE(segment["pieces"].get<int>(), 5) << "a segment and its continuation fit a half";
     EXPECT_LT(segment["trajectory_id"].get<int>(), 10);
-    pieces += segment["pieces"].get<int>();
+    pieces += segment["pieces"].get<int>() - (k + 1 < segments.size() ? 2 : 0);
   }
   EXPECT_EQ(pieces, 21);
   EXPECT_FALSE(std::filesystem::exists(scratch.path() / "crazyswarm/cf1/setpoints.csv"))
@@ -153,6 +156,109 @@ TEST(CrazyswarmOutput, ASetpointOutsideTheInt16RangeStopsTheStream) {
       ::testing::ThrowsMessage<std::runtime_error>(HasSubstr("velocity x = 39.99")));
 }
 
+/// From rest at `from` to rest 1 m further along x in 2 s, from t = 0.05.
+Trajectory metre_at_rest(const Vec3& from) {
+  TrajectoryPoint a;
+  a.position = from;
+  TrajectoryPoint b;
+  b.position = from + Vec3::UnitX();
+  return Trajectory({septic_hermite_piece(a, b, 0.05, 2.0)});
+}
+
+nlohmann::json verdict_in(const std::filesystem::path& scratch) {
+  return nlohmann::json::parse(
+      testing::read_text(scratch / "crazyswarm/upload_plan.json"))["verdict"];
+}
+
+TEST(CrazyswarmOutput, AFlightEndingAtItsGoalAtRestAfterASuccessfulRunIsFlyable) {
+  testing::ScratchDirectory scratch;
+  auto output =
+      testing::configured_output(scratch.path(), {{"v_max", std::vector<double>{1.2, 1, 1}},
+                                                  {"a_max", std::vector<double>{2, 2, 2}},
+                                                  {"j_max", std::vector<double>{7, 7, 7}}});
+  testing::fly(*output, Vec3(0, 0, 1), metre_at_rest(Vec3(0, 0, 1)), 2.5);
+  const nlohmann::json verdict = verdict_in(scratch.path());
+  EXPECT_TRUE(verdict["flyable"]) << verdict.dump(2);
+  EXPECT_TRUE(verdict["ends_at_goal"]);
+  EXPECT_EQ(verdict["limits_respected"], true);
+  // The septic rest-to-rest metre in 2 s peaks at 35/16 x 0.5 = 1.09 m/s (2.19 x 0.5), 1.88 m/s^2
+  // and 6.56 m/s^3.
+  testing::ScratchDirectory strict;
+  auto slow = testing::configured_output(strict.path(), {{"v_max", std::vector<double>{0.5, 1, 1}},
+                                                         {"a_max", std::vector<double>{2, 2, 2}},
+                                                         {"j_max", std::vector<double>{7, 7, 7}}});
+  testing::fly(*slow, Vec3(0, 0, 1), metre_at_rest(Vec3(0, 0, 1)), 2.5);
+  const nlohmann::json broken = verdict_in(strict.path());
+  EXPECT_FALSE(broken["flyable"]);
+  EXPECT_EQ(broken["limits_respected"], false);
+  EXPECT_THAT(broken["reasons"].dump(), HasSubstr("exceeds its limits by a factor 2.18"));
+}
+
+TEST(CrazyswarmOutput, AColludingRunOrAFlightShortOfItsGoalIsMarkedNotFlyable) {
+  testing::ScratchDirectory scratch;
+  auto output = testing::configured_output(scratch.path(), {{"mode", std::string("upload")}});
+  RunMetrics collided = testing::succeeded();
+  collided.success = false;
+  collided.agents[0].success = false;
+  collided.agents[0].obstacle_collisions = 2;
+  collided.agents[0].min_obstacle_clearance = -0.04;
+  testing::fly(*output, Vec3(0, 0, 1), metre_at_rest(Vec3(0, 0, 1)), 2.5, collided);
+  const nlohmann::json verdict = verdict_in(scratch.path());
+  EXPECT_FALSE(verdict["flyable"]);
+  EXPECT_FALSE(verdict["success"]);
+  EXPECT_EQ(verdict["obstacle_collisions"], 2);
+  EXPECT_EQ(verdict["min_obstacle_clearance"], -0.04);
+  EXPECT_EQ(verdict["limits_respected"], nullptr) << "no limits given";
+  EXPECT_THAT(verdict["reasons"][0].get<std::string>(),
+              HasSubstr("the run failed: 1 of 1 agents reached the goal, 2 obstacle"));
+  // A flight that stops 5 cm short of the goal.
+  testing::ScratchDirectory short_of;
+  auto second = testing::configured_output(short_of.path(), {{"mode", std::string("upload")}});
+  RunInfo info = testing::one_agent_run(Vec3(0, 0, 1), Vec3(1.05, 0, 1));
+  second->begin_run(info);
+  PlanRecord record;
+  record.committed = true;
+  record.trajectory = metre_at_rest(Vec3(0, 0, 1));
+  second->on_plan(record);
+  second->end_run(testing::succeeded());
+  EXPECT_THAT(verdict_in(short_of.path())["reasons"].dump(),
+              HasSubstr("cf1's flight ends 0.050 m from its goal at 0.000 m/s"));
+}
+
+TEST(CrazyswarmOutput, ARefusedRunLeavesNoPlanBehindNotEvenAnEarlierRunsFiles) {
+  testing::ScratchDirectory scratch;
+  const std::filesystem::path directory = scratch.path() / "crazyswarm";
+  {
+    auto good = testing::configured_output(scratch.path(), {});
+    testing::fly(*good, Vec3(0, 0, 1), metre_at_rest(Vec3(0, 0, 1)), 2.5);
+    good->deactivate();
+  }
+  ASSERT_TRUE(std::filesystem::exists(directory / "upload_plan.json"));
+  ASSERT_TRUE(std::filesystem::exists(directory / "cf1/segment_0.csv"));
+  // The same folder, a flight that leaves the arena: refused in the stream at t = 1.2 s.
+  auto refused = testing::configured_output(scratch.path(),
+                                            {{"arena_min", std::vector<double>{-1.0, -1.0, 0.0}},
+                                             {"arena_max", std::vector<double>{0.6, 1.0, 2.0}}});
+  EXPECT_THROW(testing::fly(*refused, Vec3(0, 0, 1), metre_at_rest(Vec3(0, 0, 1)), 2.5),
+               std::runtime_error);
+  refused->deactivate();  // what the host does after a failed run
+  EXPECT_FALSE(std::filesystem::exists(directory)) << "the earlier run's plan is gone";
+  EXPECT_FALSE(std::filesystem::exists(scratch.path() / ".crazyswarm.partial"))
+      << "and no half-written folder stays";
+}
+
+TEST(CrazyswarmOutput, TheRawPiecesBesideEachCsvAreThePackedPieces) {
+  testing::ScratchDirectory scratch;
+  auto output = testing::configured_output(scratch.path(), {{"mode", std::string("upload")}});
+  testing::fly(*output, Vec3(0, 0, 1), metre_at_rest(Vec3(0, 0, 1)), 2.5);
+  const nlohmann::json segment = nlohmann::json::parse(testing::read_text(
+      scratch.path() / "crazyswarm/upload_plan.json"))["agents"][0]["segments"][0];
+  const std::string raw =
+      testing::read_text(scratch.path() / "crazyswarm" / segment["raw"].get<std::string>());
+  EXPECT_EQ(raw.size(), segment["bytes"].get<std::size_t>());
+  EXPECT_EQ(raw.size(), 132u * segment["pieces"].get<std::size_t>());
+}
+
 TEST(CrazyswarmOutput, InconsistentParametersAreConfigurationErrors) {
   testing::ScratchDirectory scratch;
   EXPECT_THAT(
@@ -173,6 +279,20 @@ TEST(CrazyswarmOutput, InconsistentParametersAreConfigurationErrors) {
                                                     {"bridge_host", std::string("localhost")}});
       },
       ::testing::ThrowsMessage<ConfigurationError>(HasSubstr("mode upload")));
+  for (const char* directory : {".", "../elsewhere", "/tmp/crazyswarm", "a/../.."})
+    EXPECT_THAT(
+        [&] {
+          testing::configured_output(scratch.path(), {{"directory", std::string(directory)}});
+        },
+        ::testing::ThrowsMessage<ConfigurationError>(
+            HasSubstr("directory must be a folder inside the run's output directory")))
+        << directory;
+  EXPECT_THAT(
+      [&] {
+        testing::configured_output(scratch.path(), {{"v_max", std::vector<double>{1, 1, 1}}});
+      },
+      ::testing::ThrowsMessage<ConfigurationError>(
+          HasSubstr("v_max, a_max and j_max must be given together")));
   std::vector<ParamIssue> issues;
   EXPECT_FALSE(resolve(CrazyswarmOutput().parameters(), {{"stream_rate", 5.0}}, &issues));
 }

@@ -163,36 +163,52 @@ class ScratchDirectory {
   std::filesystem::path path_;
 };
 
-/// A configured, activated `crazyswarm` output writing under `directory`.
+/// A configured, activated `crazyswarm` output writing under `directory`, in the simulated `world`
+/// when one is given.
 inline std::unique_ptr<CrazyswarmOutput> configured_output(
-    const std::filesystem::path& directory, const std::map<std::string, ParamValue>& given) {
+    const std::filesystem::path& directory, const std::map<std::string, ParamValue>& given,
+    const GroundTruth* world = nullptr) {
   auto output = std::make_unique<CrazyswarmOutput>();
   std::vector<ParamIssue> issues;
   const std::optional<Params> params = resolve(output->parameters(), given, &issues);
   if (!params) throw std::logic_error(issues.front().message);
   PluginContext context;
   context.output_directory = directory.string();
+  context.world = world;
   output->configure(*params, context);
   output->activate();
   return output;
 }
 
-/// One agent `cf1` of radius 0.05 starting at `start`.
-inline RunInfo one_agent_run(const Vec3& start) {
+/// The metrics of a run of one agent that reached its goal without a collision.
+inline RunMetrics succeeded() {
+  RunMetrics metrics;
+  metrics.success = true;
+  AgentMetrics agent;
+  agent.name = "cf1";
+  agent.reached_goal = agent.success = true;
+  metrics.agents.push_back(agent);
+  return metrics;
+}
+
+/// One agent `cf1` of radius 0.05 going from `start` to `goal`.
+inline RunInfo one_agent_run(const Vec3& start, const Vec3& goal = Vec3::Zero()) {
   RunInfo info;
   info.step = 0.01;
   AgentDescription agent;
   agent.name = "cf1";
   agent.radius = 0.05;
   agent.start = start;
+  agent.goal = goal;
   info.agents.push_back(agent);
   return info;
 }
 
 /// Drives `output` through a run in which agent 0 commits `plan` at its start time, with steps of
-/// 0.01 s up to `end`.
-inline void fly(CrazyswarmOutput& output, const Vec3& start, const Trajectory& plan, double end) {
-  output.begin_run(one_agent_run(start));
+/// 0.01 s up to `end`, then ends it with `metrics` (default: a run that succeeded).
+inline void fly(CrazyswarmOutput& output, const Vec3& start, const Trajectory& plan, double end,
+                RunMetrics metrics = succeeded()) {
+  output.begin_run(one_agent_run(start, plan.position(plan.end_time())));
   bool committed = false;
   for (long k = 0; static_cast<double>(k) * 0.01 <= end + 1e-9; ++k) {
     const double t = static_cast<double>(k) * 0.01;
@@ -211,7 +227,7 @@ inline void fly(CrazyswarmOutput& output, const Vec3& start, const Trajectory& p
     step.time = t;
     output.on_step(step);
   }
-  output.end_run(RunMetrics{});
+  output.end_run(metrics);
 }
 
 }  // namespace foresight::crazyswarm::testing

@@ -5,4 +5,5 @@
 FORESIGHT_PLUGIN_LIBRARY(
     FORESIGHT_PLUGIN(foresight::crazyswarm::CrazyswarmOutput, "crazyswarm", "1.0.0",
                      "Crazyswarm files and streams: uav_trajectory CSVs with an upload "
-                     "plan, full-state setpoints over UDP, swarm files"))
+                     "plan and the run's verdict, full-state setpoints over UDP, obstacle "
+                     "drones, swarm files"))

@@ -27,10 +27,16 @@ std::vector<std::uint8_t> setpoint_packet(std::uint32_t sequence, std::uint32_t 
   return packet;
 }
 
-std::vector<std::uint8_t> end_packet(std::uint32_t sequence, std::uint32_t crazyflie_id) {
+std::vector<std::uint8_t> end_packet(std::uint32_t sequence, std::uint32_t crazyflie_id,
+                                     const EndVerdict& verdict) {
   std::vector<std::uint8_t> packet;
   packet.reserve(kEndPacketBytes);
   append_header("FSPE", sequence, crazyflie_id, packet);
+  append_little_endian(verdict.flags, packet);
+  append_little_endian(verdict.obstacle_collisions, packet);
+  append_little_endian(verdict.agent_collisions, packet);
+  append_little_endian(verdict.min_obstacle_clearance, packet);
+  append_little_endian(verdict.end_distance, packet);
   return packet;
 }
 

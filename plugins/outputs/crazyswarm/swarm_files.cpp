@@ -5,37 +5,33 @@
 namespace foresight::crazyswarm {
 namespace {
 
-std::int64_t id_of(const SwarmRadio& radio, std::size_t agent) {
-  return radio.first_id + static_cast<std::int64_t>(agent);
+std::string on_floor(const SwarmCrazyflie& crazyflie) {
+  return fmt::format("[{}, {}, 0.0]", crazyflie.start.x(), crazyflie.start.y());
 }
 
-std::string on_floor(const AgentDescription& agent) {
-  return fmt::format("[{}, {}, 0.0]", agent.start.x(), agent.start.y());
-}
+constexpr const char* kHeader =
+    "# Written by foresight's crazyswarm output: the agents' Crazyflies, then the obstacle "
+    "drones'.\n";
 
 }  // namespace
 
-std::string crazyswarm_crazyflies_yaml(const std::vector<AgentDescription>& agents,
-                                       const SwarmRadio& radio) {
-  std::string text =
-      "# Written by foresight's crazyswarm output: one Crazyflie per agent.\ncrazyflies:\n";
-  for (std::size_t i = 0; i < agents.size(); ++i)
-    text +=
-        fmt::format("- id: {}  # agent {}\n  channel: {}\n  initialPosition: {}\n  type: default\n",
-                    id_of(radio, i), agents[i].name, radio.channel, on_floor(agents[i]));
+std::string crazyswarm_crazyflies_yaml(const std::vector<SwarmCrazyflie>& crazyflies,
+                                       std::int64_t channel) {
+  std::string text = std::string(kHeader) + "crazyflies:\n";
+  for (const SwarmCrazyflie& crazyflie : crazyflies)
+    text += fmt::format("- id: {}  # {}\n  channel: {}\n  initialPosition: {}\n  type: default\n",
+                        crazyflie.id, crazyflie.role, channel, on_floor(crazyflie));
   return text;
 }
 
-std::string crazyswarm2_crazyflies_yaml(const std::vector<AgentDescription>& agents,
-                                        const SwarmRadio& radio) {
-  std::string text =
-      "# Written by foresight's crazyswarm output: one Crazyflie per agent.\nfileversion: "
-      "3\nrobots:\n";
-  for (std::size_t i = 0; i < agents.size(); ++i)
+std::string crazyswarm2_crazyflies_yaml(const std::vector<SwarmCrazyflie>& crazyflies,
+                                        std::int64_t channel) {
+  std::string text = std::string(kHeader) + "fileversion: 3\nrobots:\n";
+  for (const SwarmCrazyflie& crazyflie : crazyflies)
     text += fmt::format(
-        "  cf{0}:  # agent {1}\n    enabled: true\n    uri: radio://0/{2}/2M/E7E7E7E7{0:02X}\n"
+        "  cf{0}:  # {1}\n    enabled: true\n    uri: radio://0/{2}/2M/E7E7E7E7{0:02X}\n"
         "    initial_position: {3}\n    type: cf21\n",
-        id_of(radio, i), agents[i].name, radio.channel, on_floor(agents[i]));
+        crazyflie.id, crazyflie.role, channel, on_floor(crazyflie));
   text +=
       "robot_types:\n"
       "  cf21:\n"

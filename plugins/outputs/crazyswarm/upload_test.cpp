@@ -163,6 +163,42 @@ TEST(UploadPlan, ALongerFlightAlternatesBetweenTheMemorysHalves) {
   EXPECT_EQ(next_piece, pieces.size());
 }
 
+TEST(UploadPlan, EachHandoverStoresTheNextSegmentsPathForTheContinuationWithinItsHalf) {
+  const std::vector<UploadPiece> pieces = pieces_of(40);  // 0.25 s each
+  const UploadPlan plan = plan_upload(pieces, 1.0, FirmwareLimits{}, 0.3);
+  ASSERT_TRUE(plan.error.empty()) << plan.error;
+  // Halves of 15: 13 pieces and 2 of continuation (0.25 s and 0.05 s of the next piece), twice,
+  // then the last 14 without a continuation.
+  ASSERT_EQ(plan.segments.size(), 3u);
+  std::size_t own = 0;
+  for (std::size_t k = 0; k < plan.segments.size(); ++k) {
+    const UploadSegment& segment = plan.segments[k];
+    SCOPED_TRACE(k);
+    EXPECT_LE(segment.stored_pieces(), 15u);
+    EXPECT_EQ(segment.bytes(), static_cast<std::int64_t>(segment.stored_pieces()) * 132);
+    const std::vector<UploadPiece> stored = stored_pieces(pieces, segment);
+    ASSERT_EQ(stored.size(), segment.stored_pieces());
+    double total = 0.0;
+    for (const UploadPiece& piece : stored) total += piece.duration;
+    const bool last = k + 1 == plan.segments.size();
+    EXPECT_NEAR(segment.continuation, last ? 0.0 : 0.3, 1e-12);
+    EXPECT_NEAR(total, segment.duration + segment.continuation, 1e-12);
+    if (!last) {
+      EXPECT_EQ(segment.continuation_pieces, 2u);
+      EXPECT_NEAR(stored.back().duration, 0.05, 1e-12) << "the last one cut at 0.3 s";
+      // The continuation is the next segment's first pieces, polynomial for polynomial.
+      EXPECT_EQ(stored[segment.piece_count].coefficients,
+                pieces[plan.segments[k + 1].first_piece].coefficients);
+    }
+    own += segment.piece_count;
+  }
+  EXPECT_EQ(own, pieces.size());
+  FirmwareLimits small;
+  small.max_pieces = 7;  // halves of 3: a segment of 2 and 2 pieces of continuation do not fit
+  EXPECT_THAT(plan_upload(pieces_of(8), 0.0, small, 0.3).error,
+              HasSubstr("cannot hold a segment of 2 pieces and the 0.3 s continuation"));
+}
+
 TEST(UploadPlan, TheMemoryByteLimitBindsBeforeThePieceLimit) {
   FirmwareLimits limits;
   limits.memory_bytes = 1000;  // 7 pieces of 132 bytes
