@@ -274,10 +274,7 @@ class RunLoop {
     record.commit_time = t;
     record.committed = approach.refusal.empty();
     if (record.committed) {
-      agent.committed = agent.committed.without_past(t).spliced(t, approach.trajectory);
-      agent.flown = agent.flown.spliced(t, approach.trajectory);
-      motions_[static_cast<std::size_t>(index)] = agent.committed;
-      broadcast(index, agent.committed, true, t);
+      commit(index, agent, approach.trajectory, t);
       agent.rests_at_goal = approach.trajectory.end_time();
       record.status = PlanStatus::exact;
       record.trajectory = approach.trajectory;
@@ -360,13 +357,7 @@ class RunLoop {
     const PlanResult& result = pending.result;
     const double commit_time = pending.final_time();
     if (refusal.empty()) refusal = commit_refusal(agent.committed, result.trajectory, commit_time);
-    if (refusal.empty()) {
-      const double start = result.trajectory.start_time();
-      agent.committed = agent.committed.without_past(t).spliced(start, result.trajectory);
-      agent.flown = agent.flown.spliced(start, result.trajectory);
-      motions_[static_cast<std::size_t>(index)] = agent.committed;
-      broadcast(index, agent.committed, true, t);
-    }
+    if (refusal.empty()) commit(index, agent, result.trajectory, t);
     metrics_.record_replan(index, pending.charged_latency, pending.compute_seconds,
                            refusal.empty());
     PlanRecord record;
@@ -379,6 +370,16 @@ class RunLoop {
     record.trajectory = result.trajectory;
     for (auto& output : pipeline_.outputs)
       call_plugin(output.who, "on_plan()", [&] { output.plugin->on_plan(record); });
+  }
+
+  /// Splices `trajectory` (checked) into the agent's committed and flown trajectories at its start
+  /// and broadcasts the committed one at t.
+  void commit(AgentIndex index, AgentRun& agent, const Trajectory& trajectory, double t) {
+    const double start = trajectory.start_time();
+    agent.committed = agent.committed.without_past(t).spliced(start, trajectory);
+    agent.flown = agent.flown.spliced(start, trajectory);
+    motions_[static_cast<std::size_t>(index)] = agent.committed;
+    broadcast(index, agent.committed, true, t);
   }
 
   std::string validation_refusal(AgentRun& agent, const Trajectory& candidate,

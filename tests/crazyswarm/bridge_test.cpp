@@ -66,7 +66,7 @@ class Bridge : public ::testing::Test {
   cs::ScratchDirectory scratch_;
 };
 
-TEST_F(Bridge, RefusesAColludingRunsPlanUnlessForced) {
+TEST_F(Bridge, RefusesACollidingRunsPlanUnlessForced) {
   RunMetrics collided = cs::succeeded();
   collided.success = false;
   collided.agents[0].success = false;

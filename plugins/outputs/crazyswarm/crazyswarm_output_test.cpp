@@ -194,7 +194,7 @@ TEST(CrazyswarmOutput, AFlightEndingAtItsGoalAtRestAfterASuccessfulRunIsFlyable)
   EXPECT_THAT(broken["reasons"].dump(), HasSubstr("exceeds its limits by a factor 2.18"));
 }
 
-TEST(CrazyswarmOutput, AColludingRunOrAFlightShortOfItsGoalIsMarkedNotFlyable) {
+TEST(CrazyswarmOutput, ACollidingRunOrAFlightShortOfItsGoalIsMarkedNotFlyable) {
   testing::ScratchDirectory scratch;
   auto output = testing::configured_output(scratch.path(), {{"mode", std::string("upload")}});
   RunMetrics collided = testing::succeeded();

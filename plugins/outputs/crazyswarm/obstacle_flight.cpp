@@ -35,6 +35,16 @@ Vec3 end_position(const TrajectoryPiece& piece) { return state_of(piece, piece.d
 
 double up_to_grid(double t) { return std::ceil(t / kGrid - 1e-9) * kGrid; }
 
+/// The limits of a ramp onto, or a stop from, `state`: the given ones, raised per axis to the
+/// state's own acceleration and jerk where the obstacle's motion exceeds them (a stop cannot start
+/// gentler than the motion it stops).
+MotionLimits limits_at(const TrajectoryPoint& state, MotionLimits limits) {
+  limits.velocity = limits.velocity.cwiseMax(state.velocity.cwiseAbs());
+  limits.acceleration = limits.acceleration.cwiseMax(state.acceleration.cwiseAbs());
+  limits.jerk = limits.jerk.cwiseMax(state.jerk.cwiseAbs());
+  return limits;
+}
+
 }  // namespace
 
 ObstacleFlight::ObstacleFlight(const GroundTruth& world, std::size_t index,
@@ -100,8 +110,8 @@ bool ObstacleFlight::inside(const TrajectoryPiece& piece) const {
 }
 
 std::optional<TrajectoryPiece> ObstacleFlight::stop_after(const TrajectoryPiece& piece) const {
-  std::optional<TrajectoryPiece> stop =
-      stop_at_rest(state_of(piece, piece.duration), options_.ramp_limits);
+  const TrajectoryPoint end = state_of(piece, piece.duration);
+  std::optional<TrajectoryPiece> stop = stop_at_rest(end, limits_at(end, options_.ramp_limits));
   if (stop && !inside(*stop)) stop.reset();
   return stop;
 }
@@ -130,7 +140,7 @@ void ObstacleFlight::start() {
     reversed.velocity = -state.velocity;
     reversed.jerk = -state.jerk;
     const std::optional<TrajectoryPiece> reverse_stop =
-        stop_at_rest(reversed, options_.ramp_limits);
+        stop_at_rest(reversed, limits_at(state, options_.ramp_limits));
     if (!reverse_stop) continue;
     const double ramp_start = t_on - reverse_stop->duration;
     if (ramp_start < *entry - 1e-9) {

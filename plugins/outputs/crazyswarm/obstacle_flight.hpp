@@ -19,7 +19,8 @@
 // The arena is shrunk by the drone's radius and checked every 10 ms. The flight is built forward
 // on demand (extend_to()), kLookahead ahead of what the stream needs, from the world's truth, which
 // is known at any time: a stop is chosen before the stream reaches it. The limits bound the ramp
-// and the stop; where the truth itself exceeds them, a ramp or stop cannot start there. Adjacent
+// and the stop, raised per axis to the obstacle's own acceleration and jerk where its motion
+// exceeds them (the drone must fly that motion anyway). Adjacent
 // pieces share the state at their join, so the flight is continuous in position, velocity,
 // acceleration and jerk.
 #pragma once
@@ -38,7 +39,7 @@ namespace foresight::crazyswarm {
 struct ObstacleFlightOptions {
   std::optional<AxisAlignedBox> arena;  ///< none: the drone may go anywhere
   double radius = 0.05;                 ///< m, the drone's, kept from the arena's walls
-  MotionLimits ramp_limits;             ///< for the ramp and the stop
+  MotionLimits ramp_limits;             ///< for the ramp and the stop (see above)
   double piece_duration = 0.5;          ///< s, the longest truth piece
   double shortest_piece = 0.02;         ///< s, below which a piece is not halved
   double fit_tolerance = 5e-7;          ///< m
