@@ -55,15 +55,15 @@ ClockSpec read_clock(Diagnostics& diagnostics, const Field& field) {
   return clock;
 }
 
-MotionLimits read_final_approach(Diagnostics& diagnostics, const Field& field) {
+KinematicLimits read_final_approach(Diagnostics& diagnostics, const Field& field) {
   MapReader mapping(diagnostics, field, {"v_max", "a_max", "j_max"});
-  MotionLimits limits;
+  KinematicLimits limits;
   mapping.required("v_max", "[x, y, z] in m/s, each > 0");
   mapping.required("a_max", "[x, y, z] in m/s^2, each > 0");
   mapping.required("j_max", "[x, y, z] in m/s^3, each > 0");
-  mapping.read("v_max", vec3_rule("m/s").greater_than(0.0), limits.velocity);
-  mapping.read("a_max", vec3_rule("m/s^2").greater_than(0.0), limits.acceleration);
-  mapping.read("j_max", vec3_rule("m/s^3").greater_than(0.0), limits.jerk);
+  mapping.read("v_max", vec3_rule("m/s").greater_than(0.0), limits.max_axis_velocity);
+  mapping.read("a_max", vec3_rule("m/s^2").greater_than(0.0), limits.max_axis_acceleration);
+  mapping.read("j_max", vec3_rule("m/s^3").greater_than(0.0), limits.max_axis_jerk);
   return limits;
 }
 

@@ -15,8 +15,8 @@
 
 #include "config/config_error.hpp"
 #include "foresight/geometry.hpp"
+#include "foresight/kinematic_limits.hpp"
 #include "foresight/params.hpp"
-#include "foresight/rest_approach.hpp"
 #include "world/layout.hpp"
 #include "world/obstacle_spec.hpp"
 
@@ -57,7 +57,7 @@ struct PlanningSpec {
   /// With limits: once an agent passes its goal test, its flight is ended at the goal, at rest,
   /// within these limits, and the run goes on until every agent rests there
   /// (runtime/final_approach.hpp). Without: the run ends at the goal test, as the paper's.
-  std::optional<MotionLimits> final_approach;
+  std::optional<KinematicLimits> final_approach;  ///< per-axis limits only
 };
 
 struct LayoutPlacement {

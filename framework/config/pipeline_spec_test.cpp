@@ -249,9 +249,9 @@ TEST(MinimalPipeline, NoFinalApproachUnlessItsLimitsAreGiven) {
       kMinimalPipeline +
       "planning: {final_approach: {v_max: [1, 1, 0.5], a_max: [2, 2, 1], j_max: [5, 5, 4]}}\n");
   ASSERT_TRUE(spec.planning.final_approach);
-  EXPECT_EQ(spec.planning.final_approach->velocity, Vec3(1, 1, 0.5));
-  EXPECT_EQ(spec.planning.final_approach->acceleration, Vec3(2, 2, 1));
-  EXPECT_EQ(spec.planning.final_approach->jerk, Vec3(5, 5, 4));
+  EXPECT_EQ(spec.planning.final_approach->max_axis_velocity, Vec3(1, 1, 0.5));
+  EXPECT_EQ(spec.planning.final_approach->max_axis_acceleration, Vec3(2, 2, 1));
+  EXPECT_EQ(spec.planning.final_approach->max_axis_jerk, Vec3(5, 5, 4));
 }
 
 TEST(MinimalPipeline, LayoutDefaultsToTheFirstAgent) {

@@ -5,8 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "foresight/commit_check.hpp"
 #include "foresight/geometry.hpp"
-#include "runtime/commit_check.hpp"
+#include "foresight/minimum_jerk.hpp"
 
 namespace foresight {
 namespace {
@@ -52,19 +53,18 @@ std::string final_approach_conflict(const Trajectory& approach, const PlanningPr
   return {};
 }
 
-FinalApproach plan_final_approach(const PlanningProblem& problem, const MotionLimits& limits,
+FinalApproach plan_final_approach(const PlanningProblem& problem, const KinematicLimits& limits,
                                   double check_step) {
   FinalApproach result;
   const TrajectoryPoint from = problem.committed.at(problem.now);
-  const std::optional<TrajectoryPiece> piece = approach_at_rest(from, problem.goal, limits);
-  if (!piece) {
+  const std::optional<Trajectory> flight = flight_to_rest(from, problem.goal, limits);
+  if (!flight) {
     result.refusal = fmt::format(
-        "no approach from {} at {:.3f} m/s to the goal {} keeps within the limits in {:.0f} s",
-        describe_point(from.position), from.velocity.norm(), describe_point(problem.goal),
-        RestTiming{}.max_duration);
+        "no approach from {} at {:.3f} m/s to the goal {} keeps within the limits",
+        describe_point(from.position), from.velocity.norm(), describe_point(problem.goal));
     return result;
   }
-  const Trajectory approach({*piece});
+  const Trajectory& approach = *flight;
   double until = approach.end_time();
   for (const Forecast& forecast : problem.obstacles) until = std::max(until, forecast.end_time());
   result.refusal = final_approach_conflict(approach, problem, until, check_step);

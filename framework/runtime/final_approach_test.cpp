@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "config/pipeline_spec.hpp"
+#include "foresight/septic_hermite.hpp"
 #include "runtime/pipeline.hpp"
 #include "runtime/run_loop.hpp"
 
@@ -18,11 +19,11 @@ namespace {
 
 using ::testing::HasSubstr;
 
-MotionLimits crazyflie_limits() {
-  MotionLimits limits;
-  limits.velocity = Vec3::Constant(1.0);
-  limits.acceleration = Vec3::Constant(2.0);
-  limits.jerk = Vec3::Constant(5.0);
+KinematicLimits crazyflie_limits() {
+  KinematicLimits limits;
+  limits.max_axis_velocity = Vec3::Constant(1.0);
+  limits.max_axis_acceleration = Vec3::Constant(2.0);
+  limits.max_axis_jerk = Vec3::Constant(5.0);
   return limits;
 }
 
@@ -62,7 +63,7 @@ TEST(FinalApproach, EndsAtTheGoalAtRestContinuingTheCommittedMotion) {
   EXPECT_LT((end.position - problem.goal).norm(), 1e-9);
   EXPECT_LT(end.velocity.norm(), 1e-9);
   EXPECT_LT(end.acceleration.norm(), 1e-9);
-  EXPECT_LE(limit_ratio(path.pieces().front(), crazyflie_limits()), 1.0);
+  EXPECT_EQ(limit_violation(path, crazyflie_limits()), "");
 }
 
 TEST(FinalApproach, IsRefusedWhereAForecastOrAnotherAgentStands) {
@@ -88,8 +89,8 @@ TEST(FinalApproach, IsRefusedWhereAForecastOrAnotherAgentStands) {
 
 TEST(FinalApproach, ARefusalSaysWhenNoApproachKeepsWithinTheLimits) {
   PlanningProblem problem = near_the_goal();
-  MotionLimits slow = crazyflie_limits();
-  slow.velocity = Vec3::Constant(0.01);  // the committed motion itself is faster
+  KinematicLimits slow = crazyflie_limits();
+  slow.max_axis_velocity = Vec3::Constant(0.01);  // the committed motion itself is faster
   EXPECT_THAT(plan_final_approach(problem, slow, 0.01).refusal,
               HasSubstr("keeps within the limits"));
 }

@@ -17,7 +17,7 @@
 
 #include "bridge_test_support.hpp"
 #include "crazyswarm_test_support.hpp"
-#include "foresight/rest_approach.hpp"
+#include "foresight/septic_hermite.hpp"
 #include "setpoint_packet.hpp"
 #include "udp_sender.hpp"
 

@@ -35,7 +35,17 @@ bool is_plain_subfolder(const std::filesystem::path& relative) {
   return true;
 }
 
-std::optional<MotionLimits> limits_of(const Params& params) {
+/// The per-axis limit `key` (3 values, each > 0).
+Vec3 positive_limit(const Params& params, const char* key) {
+  const Vec3 limit = point_of(params.real_list(key));
+  for (int axis = 0; axis < 3; ++axis)
+    if (!(limit(axis) > 0.0))
+      throw ConfigurationError(fmt::format("crazyswarm: {} on axis {} is {}; it must be > 0", key,
+                                           "xyz"[axis], limit(axis)));
+  return limit;
+}
+
+std::optional<KinematicLimits> limits_of(const Params& params) {
   const auto& v = params.real_list("v_max");
   const auto& a = params.real_list("a_max");
   const auto& j = params.real_list("j_max");
@@ -43,12 +53,10 @@ std::optional<MotionLimits> limits_of(const Params& params) {
   if (v.empty() || a.empty() || j.empty())
     throw ConfigurationError(
         "crazyswarm: v_max, a_max and j_max must be given together (3 values each) or not at all");
-  MotionLimits limits;
-  limits.velocity = point_of(v);
-  limits.acceleration = point_of(a);
-  limits.jerk = point_of(j);
-  const std::string problem = limits.problem();
-  if (!problem.empty()) throw ConfigurationError("crazyswarm: the " + problem);
+  KinematicLimits limits;
+  limits.max_axis_velocity = positive_limit(params, "v_max");
+  limits.max_axis_acceleration = positive_limit(params, "a_max");
+  limits.max_axis_jerk = positive_limit(params, "j_max");
   return limits;
 }
 
@@ -121,8 +129,8 @@ ParamSchema CrazyswarmOutput::parameters() const {
           .at_least(0.0)
           .in("m"),
       ParamSpec::real("obstacle_a_max", 4.0,
-                      "the obstacle drones' acceleration limit for their ramp and stop (a ramp or "
-                      "stop starts only where the obstacle's own motion is within the limits)")
+                      "the obstacle drones' acceleration limit (per axis) for their ramp and stop, "
+                      "raised to the obstacle's own acceleration where its motion exceeds it")
           .greater_than(0.0)
           .in("m/s^2"),
       ParamSpec::real("obstacle_j_max", 20.0,
@@ -181,8 +189,8 @@ void CrazyswarmOutput::configure(const Params& params, const PluginContext& cont
     drone_options_.arena =
         AxisAlignedBox{(arena_->min + arena_->max) / 2.0, (arena_->max - arena_->min) / 2.0};
   drone_options_.radius = params.real("obstacle_radius");
-  drone_options_.ramp_limits.acceleration = Vec3::Constant(params.real("obstacle_a_max"));
-  drone_options_.ramp_limits.jerk = Vec3::Constant(params.real("obstacle_j_max"));
+  drone_options_.ramp_limits.max_axis_acceleration = Vec3::Constant(params.real("obstacle_a_max"));
+  drone_options_.ramp_limits.max_axis_jerk = Vec3::Constant(params.real("obstacle_j_max"));
 
   std::error_code error;
   const std::filesystem::path parent = files_.target().parent_path();

@@ -130,7 +130,7 @@ class CrazyswarmOutput final : public Output {
   double max_start_offset_ = 0.1;
   SwarmRadio radio_;
   std::optional<Arena> arena_;
-  std::optional<MotionLimits> agent_limits_;
+  std::optional<KinematicLimits> agent_limits_;
   const GroundTruth* world_ = nullptr;  ///< set when obstacle drones fly
   std::int64_t first_obstacle_id_ = -1;
   ObstacleFlightOptions drone_options_;

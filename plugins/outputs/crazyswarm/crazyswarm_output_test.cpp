@@ -7,7 +7,8 @@
 
 #include "crazyswarm_test_support.hpp"
 #include "foresight/errors.hpp"
-#include "foresight/rest_approach.hpp"
+#include "foresight/septic_hermite.hpp"
+#include "foresight/testing/output_conformance.hpp"
 
 namespace foresight::crazyswarm {
 namespace {
@@ -295,6 +296,11 @@ TEST(CrazyswarmOutput, InconsistentParametersAreConfigurationErrors) {
           HasSubstr("v_max, a_max and j_max must be given together")));
   std::vector<ParamIssue> issues;
   EXPECT_FALSE(resolve(CrazyswarmOutput().parameters(), {{"stream_rate", 5.0}}, &issues));
+}
+
+TEST(CrazyswarmOutput, ConformsToTheOutputContract) {
+  CrazyswarmOutput output;
+  foresight::testing::expect_output_conforms(output);
 }
 
 }  // namespace

@@ -15,13 +15,6 @@ nlohmann::json finite_or_null(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
-double limit_ratio_at(const Trajectory& flown, double t, const MotionLimits& limits) {
-  const TrajectoryPoint point = flown.at(t);
-  return std::max({point.velocity.cwiseAbs().cwiseQuotient(limits.velocity).maxCoeff(),
-                   point.acceleration.cwiseAbs().cwiseQuotient(limits.acceleration).maxCoeff(),
-                   point.jerk.cwiseAbs().cwiseQuotient(limits.jerk).maxCoeff()});
-}
-
 }  // namespace
 
 bool FlightVerdict::ends_at_goal() const {
@@ -69,20 +62,14 @@ std::uint32_t FlightVerdict::flags() const {
 }
 
 AgentFlightCheck check_agent_flight(const std::string& name, const Trajectory& flown,
-                                    const Vec3& goal, const std::optional<MotionLimits>& limits) {
+                                    const Vec3& goal,
+                                    const std::optional<KinematicLimits>& limits) {
   AgentFlightCheck check;
   check.name = name;
   const TrajectoryPoint end = flown.at(flown.end_time());
   check.end_distance = (end.position - goal).norm();
   check.end_speed = end.velocity.norm();
-  if (limits) {
-    double ratio = 0.0;
-    for (double t = flown.start_time(); t < flown.end_time(); t += kCheckStep)
-      ratio = std::max(ratio, limit_ratio_at(flown, t, *limits));
-    for (const TrajectoryPiece& piece : flown.pieces())
-      ratio = std::max(ratio, limit_ratio_at(flown, piece.end_time(), *limits));
-    check.limit_ratio = ratio;
-  }
+  if (limits) check.limit_ratio = limit_ratio(flown, *limits);
   return check;
 }
 

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "foresight/geometry.hpp"
-#include "foresight/rest_approach.hpp"
+#include "foresight/kinematic_limits.hpp"
 #include "foresight/run_metrics.hpp"
 #include "foresight/trajectory.hpp"
 
@@ -60,10 +60,9 @@ struct FlightVerdict {
 };
 
 /// The checks of one agent's flight `flown` (of an agent of `radius` going to `goal`): where it
-/// ends and, when `limits` is given, how close it comes to them (sampled every 10 ms and at every
-/// piece's end).
+/// ends and, when `limits` is given, how close it comes to them (limit_ratio(): the exact peaks).
 AgentFlightCheck check_agent_flight(const std::string& name, const Trajectory& flown,
-                                    const Vec3& goal, const std::optional<MotionLimits>& limits);
+                                    const Vec3& goal, const std::optional<KinematicLimits>& limits);
 
 /// Updates `check` with the smallest clearance between the agent's sphere on `flown` and the box
 /// (half-size `half_extent`) of the obstacle drone `crazyflie_id` on `drone`, every 10 ms over the

@@ -9,7 +9,8 @@
 
 #include "crazyswarm_test_support.hpp"
 #include "firmware_mirror_test_support.hpp"
-#include "foresight/rest_approach.hpp"
+#include "foresight/minimum_jerk.hpp"
+#include "foresight/septic_hermite.hpp"
 
 namespace foresight::crazyswarm {
 namespace {
@@ -40,12 +41,12 @@ Trajectory replanning_flight(double duration) {
   std::vector<TrajectoryPiece> pieces;
   for (double t = 0.0; t < duration - 1e-9; t += 0.1)
     pieces.push_back(septic_hermite_piece(state(t), state(t + 0.1), t, 0.1));
-  MotionLimits limits;
-  limits.acceleration = Vec3::Constant(4.0);
-  limits.jerk = Vec3::Constant(20.0);
+  KinematicLimits limits;
+  limits.max_axis_acceleration = Vec3::Constant(4.0);
+  limits.max_axis_jerk = Vec3::Constant(20.0);
   TrajectoryPoint end = state(pieces.back().end_time());
   end.time = pieces.back().end_time();
-  pieces.push_back(*stop_at_rest(end, limits));
+  pieces.push_back(stop_at_rest(end, limits)->pieces().front());
   return Trajectory(pieces);
 }
 

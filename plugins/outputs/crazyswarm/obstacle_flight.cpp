@@ -6,6 +6,8 @@
 #include <cmath>
 #include <utility>
 
+#include "foresight/minimum_jerk.hpp"
+
 namespace foresight::crazyswarm {
 namespace {
 
@@ -36,13 +38,46 @@ Vec3 end_position(const TrajectoryPiece& piece) { return state_of(piece, piece.d
 double up_to_grid(double t) { return std::ceil(t / kGrid - 1e-9) * kGrid; }
 
 /// The limits of a ramp onto, or a stop from, `state`: the given ones, raised per axis to the
-/// state's own acceleration and jerk where the obstacle's motion exceeds them (a stop cannot start
-/// gentler than the motion it stops).
-MotionLimits limits_at(const TrajectoryPoint& state, MotionLimits limits) {
-  limits.velocity = limits.velocity.cwiseMax(state.velocity.cwiseAbs());
-  limits.acceleration = limits.acceleration.cwiseMax(state.acceleration.cwiseAbs());
-  limits.jerk = limits.jerk.cwiseMax(state.jerk.cwiseAbs());
+/// state's own velocity and acceleration where the obstacle's motion exceeds them (a stop cannot
+/// start gentler than the motion it stops).
+KinematicLimits limits_at(const TrajectoryPoint& state, KinematicLimits limits) {
+  limits.max_axis_velocity = limits.max_axis_velocity.cwiseMax(state.velocity.cwiseAbs());
+  limits.max_axis_acceleration =
+      limits.max_axis_acceleration.cwiseMax(state.acceleration.cwiseAbs());
   return limits;
+}
+
+/// The minimum-jerk stop from `state` (foresight/minimum_jerk.hpp) within `limits` raised to the
+/// state's own motion, as one piece starting at 0, or none when there is no such stop.
+std::optional<TrajectoryPiece> stop_piece(const TrajectoryPoint& state,
+                                          const KinematicLimits& limits) {
+  const std::optional<Trajectory> stop = stop_at_rest(state, limits_at(state, limits));
+  if (!stop || stop->pieces().size() != 1 || !(stop->pieces().front().duration > 0.0))
+    return std::nullopt;
+  TrajectoryPiece piece = stop->pieces().front();
+  piece.start_time = 0.0;
+  return piece;
+}
+
+/// `piece` played backwards from `start_time`: p(tau) becomes p(duration - tau), whose k-th
+/// derivative is (-1)^k times the original's, so it keeps the same limits.
+TrajectoryPiece reversed_in_time(const TrajectoryPiece& piece, double start_time) {
+  TrajectoryPiece reversed = piece;
+  reversed.start_time = start_time;
+  reversed.position.setZero();
+  reversed.yaw.setZero();
+  const double duration = piece.duration;
+  for (int k = 0; k < TrajectoryPiece::kCoefficients; ++k) {
+    // (duration - tau)^k = sum_j C(k, j) duration^(k - j) (-tau)^j
+    double binomial = 1.0;
+    for (int j = 0; j <= k; ++j) {
+      const double factor = binomial * std::pow(duration, k - j) * ((j % 2 == 0) ? 1.0 : -1.0);
+      reversed.position.col(j) += factor * piece.position.col(k);
+      reversed.yaw(j) += factor * piece.yaw(k);
+      binomial = binomial * static_cast<double>(k - j) / static_cast<double>(j + 1);
+    }
+  }
+  return reversed;
 }
 
 }  // namespace
@@ -111,7 +146,7 @@ bool ObstacleFlight::inside(const TrajectoryPiece& piece) const {
 
 std::optional<TrajectoryPiece> ObstacleFlight::stop_after(const TrajectoryPiece& piece) const {
   const TrajectoryPoint end = state_of(piece, piece.duration);
-  std::optional<TrajectoryPiece> stop = stop_at_rest(end, limits_at(end, options_.ramp_limits));
+  std::optional<TrajectoryPiece> stop = stop_piece(end, options_.ramp_limits);
   if (stop && !inside(*stop)) stop.reset();
   return stop;
 }
@@ -138,26 +173,21 @@ void ObstacleFlight::start() {
     const TrajectoryPoint state = state_of(first.piece, 0.0);
     TrajectoryPoint reversed = state;
     reversed.velocity = -state.velocity;
-    reversed.jerk = -state.jerk;
-    const std::optional<TrajectoryPiece> reverse_stop =
-        stop_at_rest(reversed, limits_at(state, options_.ramp_limits));
+    const std::optional<TrajectoryPiece> reverse_stop = stop_piece(reversed, options_.ramp_limits);
     if (!reverse_stop) continue;
     const double ramp_start = t_on - reverse_stop->duration;
     if (ramp_start < *entry - 1e-9) {
       t_on = std::max(t_on, up_to_grid(*entry + reverse_stop->duration)) - kGrid;
       continue;
     }
-    TrajectoryPoint rest;
-    rest.position = end_position(*reverse_stop);
-    const TrajectoryPiece ramp =
-        septic_hermite_piece(rest, state, ramp_start, reverse_stop->duration);
+    const TrajectoryPiece ramp = reversed_in_time(*reverse_stop, ramp_start);
     if (!inside(ramp)) continue;
     const std::optional<TrajectoryPiece> stop = stop_after(first.piece);
     if (!stop) continue;
     if (ramp_start > 0.0) {
       TrajectoryPiece hold;
       hold.duration = ramp_start;
-      hold.position.col(0) = rest.position;
+      hold.position.col(0) = end_position(*reverse_stop);
       pieces_.push_back(hold);
     }
     pieces_.push_back(ramp);

@@ -4,25 +4,25 @@
 // arena's straight and sinusoid obstacles cross 15 m in a run); a drone starts at rest and must
 // stay in the arena. So in run time an obstacle drone's flight is:
 //   - at rest from t = 0 where its ramp begins;
-//   - the ramp: one degree-7 piece from rest onto the obstacle's true position, velocity,
-//     acceleration and jerk at truth_from() (the reverse of a stop_at_rest(), so within the ramp
-//     limits), starting no earlier than t = 0 nor than the first instant the truth is inside the
-//     arena;
+//   - the ramp: one quintic from rest onto the obstacle's true position, velocity and
+//     acceleration at truth_from() (the minimum-jerk stop_at_rest() of foresight/minimum_jerk.hpp
+//     from the reversed motion, played backwards, so within the ramp limits), starting no earlier
+//     than t = 0 nor than the first instant the truth is inside the arena;
 //   - the truth from truth_from(): septic Hermite pieces (septic_hermite_piece()) between the
 //     world's states at their ends (position and velocity as the world gives them, acceleration
 //     and jerk by central differences of its velocity), each within fit_tolerance of the truth at
 //     64 instants inside it (a piece is halved until it is, down to shortest_piece), for as long as
 //     the pieces keep inside the arena;
-//   - a stop at rest (stop_at_rest()) from truth_until(): the latest piece end (or the run's end,
-//     finish()) before the truth leaves the arena from which a stop within the limits keeps
-//     inside it.
+//   - a minimum-jerk stop at rest (stop_at_rest()) from truth_until(): the latest piece end (or
+//     the run's end, finish()) before the truth leaves the arena from which a stop within the
+//     limits keeps inside it.
 // The arena is shrunk by the drone's radius and checked every 10 ms. The flight is built forward
 // on demand (extend_to()), kLookahead ahead of what the stream needs, from the world's truth, which
 // is known at any time: a stop is chosen before the stream reaches it. The limits bound the ramp
-// and the stop, raised per axis to the obstacle's own acceleration and jerk where its motion
-// exceeds them (the drone must fly that motion anyway). Adjacent
-// pieces share the state at their join, so the flight is continuous in position, velocity,
-// acceleration and jerk.
+// and the stop, raised per axis to the obstacle's own velocity and acceleration where its motion
+// exceeds them (the drone must fly that motion anyway). Adjacent pieces share the state at their
+// join, so the flight is continuous in position, velocity and acceleration, and in jerk too
+// between truth pieces.
 #pragma once
 
 #include <optional>
@@ -31,7 +31,8 @@
 
 #include "foresight/geometry.hpp"
 #include "foresight/ground_truth.hpp"
-#include "foresight/rest_approach.hpp"
+#include "foresight/kinematic_limits.hpp"
+#include "foresight/septic_hermite.hpp"
 #include "foresight/trajectory.hpp"
 
 namespace foresight::crazyswarm {
@@ -39,7 +40,7 @@ namespace foresight::crazyswarm {
 struct ObstacleFlightOptions {
   std::optional<AxisAlignedBox> arena;  ///< none: the drone may go anywhere
   double radius = 0.05;                 ///< m, the drone's, kept from the arena's walls
-  MotionLimits ramp_limits;             ///< for the ramp and the stop (see above)
+  KinematicLimits ramp_limits;          ///< for the ramp and the stop (see above)
   double piece_duration = 0.5;          ///< s, the longest truth piece
   double shortest_piece = 0.02;         ///< s, below which a piece is not halved
   double fit_tolerance = 5e-7;          ///< m

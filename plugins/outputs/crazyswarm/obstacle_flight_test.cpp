@@ -45,8 +45,8 @@ class ClosedFormWorld final : public GroundTruth {
 ObstacleFlightOptions in_the_arena() {
   ObstacleFlightOptions options;
   options.arena = AxisAlignedBox{Vec3(0, 0, 1.1), Vec3(3.115, 1.8, 1.1)};
-  options.ramp_limits.acceleration = Vec3::Constant(4.0);
-  options.ramp_limits.jerk = Vec3::Constant(20.0);
+  options.ramp_limits.max_axis_acceleration = Vec3::Constant(4.0);
+  options.ramp_limits.max_axis_jerk = Vec3::Constant(20.0);
   return options;
 }
 
@@ -58,7 +58,8 @@ bool inside(const ObstacleFlightOptions& options, const Vec3& p) {
 }
 
 /// The checks every obstacle flight must pass: at rest at t = 0, on the truth within 1e-6 m over
-/// [truth_from, truth_until], continuous, inside the arena, at rest at its end.
+/// [truth_from, truth_until], continuous in position, velocity and acceleration, inside the arena,
+/// the ramp and the stop within the limits, at rest at its end.
 void expect_flyable(const ObstacleFlight& flight, const ClosedFormWorld& world, std::size_t index,
                     const ObstacleFlightOptions& options) {
   ASSERT_TRUE(flight.flown()) << flight.problem();
@@ -68,7 +69,7 @@ void expect_flyable(const ObstacleFlight& flight, const ClosedFormWorld& world, 
   const TrajectoryPoint end = path.at(path.end_time());
   EXPECT_LT(end.velocity.norm(), 1e-9);
   EXPECT_LT(end.acceleration.norm(), 1e-9);
-  for (int order = 0; order <= 3; ++order)
+  for (int order = 0; order <= 2; ++order)
     EXPECT_LT(path.largest_jump(order), 1e-6) << "derivative " << order;
   EXPECT_LT(flight.fit_error(), 1e-6);
   for (double t = flight.truth_from(); t <= flight.truth_until(); t += 0.003)
@@ -76,7 +77,13 @@ void expect_flyable(const ObstacleFlight& flight, const ClosedFormWorld& world, 
         << "t " << t;
   for (double t = 0.0; t <= path.end_time(); t += 0.01)
     EXPECT_TRUE(inside(options, path.position(t))) << "t " << t;
-  EXPECT_LE(limit_ratio(path.pieces().front(), options.ramp_limits), 1.0);
+  // The ramp and the stop (the pieces before truth_from and after truth_until) keep the limits.
+  for (const TrajectoryPiece& piece : path.pieces())
+    if (piece.end_time() <= flight.truth_from() + 1e-9 ||
+        piece.start_time >= flight.truth_until() - 1e-9) {
+      EXPECT_EQ(limit_violation(Trajectory({piece}), options.ramp_limits), "")
+          << "piece at t = " << piece.start_time;
+    }
 }
 
 TEST(ObstacleFlight, AnObstacleInsideTheArenaRampsOntoItsPathAndStopsAtTheRunsEnd) {

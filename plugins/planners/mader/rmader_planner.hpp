@@ -1,4 +1,5 @@
-// RmaderPlanner (plugin `rmader`): RMADER's planner (mader-rmader-notes section 3) on MADER's core.
+// RmaderPlanner (plugin `rmader`): RMADER's planner ("Robust MADER: Decentralized Multiagent
+// Trajectory Planner Robust to Communication Delay in Dynamic Environments") on MADER's core.
 //
 //   plan():     the received trajectories join the store (replan/trajectory_store.hpp); one MADER
 //               replan that avoids every stored trajectory, committed or not, and starts late
@@ -13,9 +14,9 @@
 // delay check (planner.hpp): RMADER's two-step publication.
 #pragma once
 
-#include <memory>
 #include <optional>
 
+#include "foresight/configured.hpp"
 #include "foresight/planner.hpp"
 #include "replan/delay_check_duration.hpp"
 #include "replan/replanner.hpp"
@@ -42,7 +43,7 @@ class RmaderPlanner final : public Planner {
   void store_all(const std::vector<SharedTrajectory>& messages);
 
   RmaderOptions options_;
-  std::unique_ptr<Replanner> replanner_;
+  Configured<Replanner> replanner_{"rmader"};
   TrajectoryStore store_;
   std::optional<DelayCheckDuration> duration_;
   int validations_ = 0;  ///< since the last plan(): 0 is the publication instant

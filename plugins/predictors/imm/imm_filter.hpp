@@ -2,17 +2,17 @@
 // over the constant-velocity, constant-acceleration and coordinated-turn models of
 // motion_models.hpp, mixed on their common augmented state.
 //
-// update(z), for a screened measurement (measurement_screen.hpp) with a usable R (kf_cv's
-// measurement_noise()):
+// update(z), for a screened measurement (measurement_screen.hpp) with a usable R
+// (predictors::measurement_noise(), filter_settings.hpp, as kf_cv's):
 //   1. interaction: each mode starts from the mixture of all modes under the mixing weights of
 //      the Markov chain (mode_probabilities.hpp), projected onto the components it owns;
 //   2. mode-matched prediction to the measurement's time (EKF for ct) and innovation;
 //   3. gate: the NIS of the moment-matched mixture of the modes' predicted measurements (mean and
-//      covariance, spread of the modes included) against kf_cv's chi-square threshold, with
-//      kf_cv's restart after max_consecutive_outliers; with one model this is kf_cv's gate;
+//      covariance, spread of the modes included) against the chi-square threshold, with the
+//      restart after max_consecutive_outliers (both kf_cv's); with one model this is kf_cv's gate;
 //   4. an accepted measurement updates every mode (Joseph form) and the mode probabilities (from
-//      log-likelihoods); kf_cv's covariance guard repairs a mode whose owned block is no longer
-//      positive definite. A rejected one changes nothing.
+//      log-likelihoods); the covariance guard (covariance_guard.hpp) repairs a mode whose owned
+//      block is no longer positive definite. A rejected one changes nothing.
 //
 // Every step works on each mode's owned components only (6 for cv, 9 for ca, 7 for ct), the rest
 // being zero; cv's and ca's predictions use their F's blocks, multiples of I.
@@ -22,16 +22,17 @@
 // and ca) and the forecast is their mixture under the current mode probabilities: its mean and
 // the covariance sum_j mu_j (P_j + (m_j - m)(m_j - m)'), which covers the spread of the modes. The
 // grid, the adaptive horizon (eq. 19, from the mixture's speed) and the margin are kf_cv's
-// (kf_cv_filter.hpp). Mode switches within the horizon are not modelled: the mode probabilities are
-// held at their last values.
+// (filter_settings.hpp). Mode switches within the horizon are not modelled: the mode probabilities
+// are held at their last values.
 #pragma once
 
 #include <array>
 #include <cstddef>
 
-#include "common/update_counts.hpp"
+#include "foresight/nis_gate.hpp"
 #include "foresight/predictor.hpp"
-#include "imm/imm_options.hpp"
+#include "foresight/update_counts.hpp"
+#include "imm_options.hpp"
 
 namespace foresight::imm {
 
@@ -55,7 +56,7 @@ class ImmFilter final : public TrackFilter {
   const ModeVector& mode_probabilities() const { return probabilities_; }
   const ModeBelief& mode(std::size_t j) const { return modes()[j]; }
   const std::vector<MotionModel>& models() const { return options_.models; }
-  const predictors::UpdateCounts& counts() const { return counts_; }
+  const UpdateCounts& counts() const { return counts_; }
   /// How often the covariance guard repaired a mode; 0 in a healthy run.
   std::size_t covariance_repairs() const { return covariance_repairs_; }
 
@@ -75,9 +76,9 @@ class ImmFilter final : public TrackFilter {
   ModeVector probabilities_;
   double time_ = 0.0;
   Vec3 half_extent_ = Vec3::Zero();
-  int consecutive_outliers_ = 0;
+  NisGate gate_;
   std::size_t covariance_repairs_ = 0;
-  predictors::UpdateCounts counts_;
+  UpdateCounts counts_;
 };
 
 }  // namespace foresight::imm

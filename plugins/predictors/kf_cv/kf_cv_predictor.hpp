@@ -3,10 +3,10 @@
 #pragma once
 
 #include <memory>
-#include <optional>
 
+#include "foresight/configured.hpp"
 #include "foresight/predictor.hpp"
-#include "kf_cv/kf_cv_options.hpp"
+#include "kf_cv_options.hpp"
 
 namespace foresight::kf_cv {
 
@@ -19,7 +19,7 @@ class KfCvPredictor final : public Predictor {
   std::unique_ptr<TrackFilter> create_filter(const Measurement& first) override;
 
  private:
-  std::optional<KfCvOptions> options_;
+  Configured<KfCvOptions> options_{"kf_cv"};
 };
 
 }  // namespace foresight::kf_cv

@@ -95,9 +95,9 @@ const Eigen::MatrixXd& inverse_enclosing_basis(int degree) {
   static const std::array<Eigen::MatrixXd, TrajectoryPiece::kCoefficients> inverses = [] {
     std::array<Eigen::MatrixXd, TrajectoryPiece::kCoefficients> result;
     for (int n = 0; n <= TrajectoryPiece::kMaxDegree; ++n) {
-      const Eigen::MatrixXd basis = n == 3   ? Eigen::MatrixXd(minvo_cubic())
-                                    : n == 2 ? Eigen::MatrixXd(minvo_quadratic())
-                                             : bernstein(n);
+      const Eigen::MatrixXd basis = n == 3   ? Eigen::MatrixXd(planners::minvo_cubic())
+                                    : n == 2 ? Eigen::MatrixXd(planners::minvo_quadratic())
+                                             : planners::bernstein(n);
       result[static_cast<std::size_t>(n)] = basis.inverse();
     }
     return result;
@@ -200,6 +200,21 @@ IntervalHulls agent_hulls(const SharedTrajectory& other, const IntervalGrid& gri
   for (int j = 0; j < grid.intervals; ++j)
     hulls.push_back(
         box_corners(trajectory_points(other.trajectory, grid.start(j), grid.end(j)), half));
+  return hulls;
+}
+
+IntervalHulls trajectory_hulls(const Trajectory& trajectory, const IntervalGrid& grid) {
+  check_grid(grid, 0.0, "trajectory_hulls");
+  if (trajectory.empty()) throw std::invalid_argument("trajectory_hulls: empty trajectory");
+  IntervalHulls hulls;
+  hulls.reserve(static_cast<std::size_t>(grid.intervals));
+  for (int j = 0; j < grid.intervals; ++j) {
+    const std::vector<Vec3> points = trajectory_points(trajectory, grid.start(j), grid.end(j));
+    Eigen::Matrix3Xd vertices(3, static_cast<Eigen::Index>(points.size()));
+    for (std::size_t i = 0; i < points.size(); ++i)
+      vertices.col(static_cast<Eigen::Index>(i)) = points[i];
+    hulls.push_back(std::move(vertices));
+  }
   return hulls;
 }
 
