@@ -15,6 +15,7 @@
 
 #include "config/config_error.hpp"
 #include "foresight/geometry.hpp"
+#include "foresight/kinematic_limits.hpp"
 #include "foresight/params.hpp"
 #include "world/forest.hpp"
 #include "world/layout.hpp"
@@ -57,6 +58,10 @@ struct PlanningSpec {
   /// plan() gets no wall-clock deadline there, so the run's result does not depend on the machine.
   bool budget_in_sim = false;
   Phase replan_phase = Phase::aligned;
+  /// With limits: once an agent passes its goal test, its flight is ended at the goal, at rest,
+  /// within these limits, and the run goes on until every agent rests there
+  /// (runtime/final_approach.hpp). Without: the run ends at the goal test, as the paper's.
+  std::optional<KinematicLimits> final_approach;  ///< per-axis limits only
 };
 
 struct LayoutPlacement {

@@ -17,6 +17,7 @@
 #include "metrics/run_metrics_recorder.hpp"
 #include "runtime/clock.hpp"
 #include "runtime/cpu_time.hpp"
+#include "runtime/final_approach.hpp"
 #include "runtime/input_digest.hpp"
 #include "runtime/seeds.hpp"
 #include "tracking/track_manager.hpp"
@@ -66,6 +67,10 @@ struct AgentRun {
   std::map<AgentIndex, SharedTrajectory> candidates_of_others;
   double last_compute_seconds = 0.0;
   ReplanTally tally;
+  /// planning.final_approach: from when the agent's flight rests at its goal (once its approach is
+  /// committed), and when to try the approach again after a refusal.
+  std::optional<double> rests_at_goal;
+  double next_approach = 0.0;
 };
 
 /// `text` with every number (sign, digits, decimals, exponent) as '#', so that reasons differing
@@ -141,9 +146,9 @@ class RunLoop {
       stop_if_asked(t);
       try {
         process_instant(t);
-        if (metrics_.all_reached_goal()) break;
+        if (metrics_.all_reached_goal() && flights_over(t)) break;
         if (k >= last_step) {
-          timed_out = true;
+          timed_out = !metrics_.all_reached_goal();
           break;
         }
         metrics_.record_interval(t, t + step_, motions_, pipeline_.world.get());
@@ -266,6 +271,10 @@ class RunLoop {
       if (!agent.pending && !metrics_.reached_goal(static_cast<AgentIndex>(i)) &&
           t >= agent.next_replan - kTimeEpsilon)
         replan(static_cast<AgentIndex>(i), agent, t);
+      if (spec_.planning.final_approach && !agent.pending && !agent.rests_at_goal &&
+          metrics_.reached_goal(static_cast<AgentIndex>(i)) &&
+          t >= agent.next_approach - kTimeEpsilon)
+        approach_goal(static_cast<AgentIndex>(i), agent, t);
     }
     emit_step(t);
   }
@@ -296,14 +305,7 @@ class RunLoop {
     problem.committed = agent.committed.without_past(t);
     problem.goal = agent.spec.goal;
     problem.radius = agent.spec.radius;
-    call_plugin(agent.plugins.predictor.who, "forecast()",
-                [&] { agent.tracks.forecasts(t, problem.obstacles); });
-    problem.others.clear();
-    for (const auto& [sender, message] : agent.committed_of_others)
-      problem.others.push_back(message);
-    for (const auto& [sender, message] : agent.candidates_of_others)
-      problem.others.push_back(message);
-    problem.static_boxes = pipeline_.static_boxes;
+    gather_surroundings(agent, t);
     for (auto& output : pipeline_.outputs)
       call_plugin(output.who, "on_forecasts()",
                   [&] { output.plugin->on_forecasts(t, index, problem.obstacles); });
@@ -332,6 +334,64 @@ class RunLoop {
     agent.pending = std::move(pending);
     agent.next_replan = t + agent.spec.replan_period;
     if (agent.pending->commit_time <= t + kTimeEpsilon) advance(index, agent, t);
+  }
+
+  /// What agent.problem holds of the agent's surroundings at t: forecasts of every track, the
+  /// other agents' latest trajectories, the static boxes.
+  void gather_surroundings(AgentRun& agent, double t) {
+    PlanningProblem& problem = agent.problem;
+    call_plugin(agent.plugins.predictor.who, "forecast()",
+                [&] { agent.tracks.forecasts(t, problem.obstacles); });
+    problem.others.clear();
+    for (const auto& [sender, message] : agent.committed_of_others)
+      problem.others.push_back(message);
+    for (const auto& [sender, message] : agent.candidates_of_others)
+      problem.others.push_back(message);
+    problem.static_boxes = pipeline_.static_boxes;
+  }
+
+  /// planning.final_approach (runtime/final_approach.hpp): the flight of an agent that has passed
+  /// its goal test, with no plan pending, is ended at its goal at rest by an approach from its
+  /// state now, committed and broadcast as a plan is; a refused approach is tried again a replan
+  /// period later. Each attempt reaches the outputs as a plan made and settled at t.
+  void approach_goal(AgentIndex index, AgentRun& agent, double t) {
+    PlanningProblem& problem = agent.problem;
+    problem.agent = index;
+    problem.now = t;
+    problem.earliest_start = t;
+    problem.state = state_on(agent.committed, index, t);
+    problem.committed = agent.committed.without_past(t);
+    problem.goal = agent.spec.goal;
+    problem.radius = agent.spec.radius;
+    gather_surroundings(agent, t);
+    const FinalApproach approach =
+        plan_final_approach(problem, *spec_.planning.final_approach, step_);
+    PlanRecord record;
+    record.time = t;
+    record.agent = index;
+    record.commit_time = t;
+    record.committed = approach.refusal.empty();
+    if (record.committed) {
+      commit(index, agent, approach.trajectory, t);
+      agent.rests_at_goal = approach.trajectory.end_time();
+      record.status = PlanStatus::exact;
+      record.trajectory = approach.trajectory;
+    } else {
+      agent.next_approach = t + agent.spec.replan_period;
+      record.status = PlanStatus::infeasible;
+      record.reason = "final approach: " + approach.refusal;
+    }
+    for (auto& output : pipeline_.outputs)
+      call_plugin(output.who, "on_plan()", [&] { output.plugin->on_plan(record); });
+  }
+
+  /// Whether the run may end at t once every agent has passed its goal test: at once without a
+  /// final approach; with one, when every agent's flight rests at its goal.
+  bool flights_over(double t) const {
+    if (!spec_.planning.final_approach) return true;
+    return std::all_of(agents_.begin(), agents_.end(), [t](const AgentRun& agent) {
+      return agent.rests_at_goal && t >= *agent.rests_at_goal - kTimeEpsilon;
+    });
   }
 
   /// The second phase of the commit at the plan's commit time (publish, validate) and at each of
@@ -395,13 +455,7 @@ class RunLoop {
     const PlanResult& result = pending.result;
     const double commit_time = pending.final_time();
     if (refusal.empty()) refusal = commit_refusal(agent.committed, result.trajectory, commit_time);
-    if (refusal.empty()) {
-      const double start = result.trajectory.start_time();
-      agent.committed = agent.committed.without_past(t).spliced(start, result.trajectory);
-      agent.flown = agent.flown.spliced(start, result.trajectory);
-      motions_[static_cast<std::size_t>(index)] = agent.committed;
-      broadcast(index, agent.committed, true, t);
-    }
+    if (refusal.empty()) commit(index, agent, result.trajectory, t);
     metrics_.record_replan(index, pending.charged_latency, pending.compute_seconds,
                            pending.cpu_seconds, refusal.empty());
     agent.tally.add(refusal);
@@ -415,6 +469,16 @@ class RunLoop {
     record.trajectory = result.trajectory;
     for (auto& output : pipeline_.outputs)
       call_plugin(output.who, "on_plan()", [&] { output.plugin->on_plan(record); });
+  }
+
+  /// Splices `trajectory` (checked) into the agent's committed and flown trajectories at its start
+  /// and broadcasts the committed one at t.
+  void commit(AgentIndex index, AgentRun& agent, const Trajectory& trajectory, double t) {
+    const double start = trajectory.start_time();
+    agent.committed = agent.committed.without_past(t).spliced(start, trajectory);
+    agent.flown = agent.flown.spliced(start, trajectory);
+    motions_[static_cast<std::size_t>(index)] = agent.committed;
+    broadcast(index, agent.committed, true, t);
   }
 
   std::string validation_refusal(AgentRun& agent, const Trajectory& candidate,
