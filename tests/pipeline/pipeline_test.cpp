@@ -5,9 +5,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <boost/filesystem.hpp>
 #include <chrono>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -227,6 +229,16 @@ TEST_F(PipelineTest, RealTimeClockNeverRunsAheadOfTheWallClock) {
   EXPECT_GT(metrics.agents[0].commits, 0);
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+// Under the sanitizers a swarm config flies its first 10 s only (swarm_32.yaml's 60 s took 346 s
+// of the pass): enough for every plugin's code paths, with tracks and replans; the whole flight is
+// the normal pass's.
+constexpr double kSwarmSecondsChecked = 10.0;
+#else
+constexpr double kSwarmSecondsChecked = std::numeric_limits<double>::infinity();
+#endif
+constexpr std::size_t kSwarmAgents = 8;
+
 TEST_F(PipelineTest, EveryShippedConfigRuns) {
   std::vector<fs::path> configs;
   for (const char* folder : {"configs", "configs/scenarios"})
@@ -235,7 +247,10 @@ TEST_F(PipelineTest, EveryShippedConfigRuns) {
   ASSERT_GE(configs.size(), 3u);
   for (const fs::path& config : configs) {
     SCOPED_TRACE(config.string());
-    const RunMetrics metrics = run(load_pipeline(config.string()), 1, config.stem().string());
+    PipelineSpec spec = load_pipeline(config.string());
+    if (spec.agents.size() > kSwarmAgents)
+      spec.clock.max_duration = std::min(spec.clock.max_duration, kSwarmSecondsChecked);
+    const RunMetrics metrics = run(spec, 1, config.stem().string());
     EXPECT_FALSE(metrics.agents.empty());
     EXPECT_GT(metrics.tracking.tracks_created, 0u);
   }
