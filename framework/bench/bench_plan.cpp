@@ -11,6 +11,7 @@
 
 #include "bench/bench_error.hpp"
 #include "config/pipeline_override.hpp"
+#include "runtime/fnv1a.hpp"
 
 namespace foresight {
 namespace {
@@ -87,15 +88,6 @@ std::vector<std::string> motion_names(const PipelineSpec& pipeline) {
 bool knows_motion(const PipelineSpec& pipeline, const std::string& name) {
   const std::vector<std::string> names = motion_names(pipeline);
   return std::find(names.begin(), names.end(), name) != names.end();
-}
-
-/// 64-bit FNV-1a, continued over `text`.
-std::uint64_t fnv1a(std::uint64_t hash, const std::string& text) {
-  for (const char c : text) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 0x100000001b3ULL;
-  }
-  return hash;
 }
 
 }  // namespace
@@ -205,7 +197,7 @@ Shard parse_shard(const std::string& text) {
 
 BenchPlan::BenchPlan(BenchSpec spec) : spec_(std::move(spec)) {
   std::vector<Diagnostic> problems;
-  std::uint64_t hash = fnv1a(0xcbf29ce484222325ULL, spec_.text);
+  std::uint64_t hash = fnv1a(kFnv1aOffset, spec_.text);
   std::set<std::string> hashed;
   const std::vector<std::vector<PipelineOverride>> points = sweep_points(spec_.sweeps);
   for (const BenchAlgorithm& algorithm : spec_.algorithms) {

@@ -16,6 +16,7 @@
 #include "bench/process_pool.hpp"
 #include "bench/progress.hpp"
 #include "loader/crash_guard.hpp"
+#include "runtime/fnv1a.hpp"
 #include "runtime/output_folder.hpp"
 #include "runtime/pipeline.hpp"
 #include "runtime/run_loop.hpp"
@@ -85,15 +86,11 @@ void preflight(const BenchPlan& plan, PluginRegistry& registry, bool keep_logs) 
 std::string file_hash(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw BenchError("cannot read the plugin library " + path + " to fingerprint it");
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  std::uint64_t hash = kFnv1aOffset;
   std::vector<char> block(1 << 20);
   while (file) {
     file.read(block.data(), static_cast<std::streamsize>(block.size()));
-    const auto count = static_cast<std::size_t>(file.gcount());
-    for (std::size_t i = 0; i < count; ++i) {
-      hash ^= static_cast<unsigned char>(block[i]);
-      hash *= 0x100000001b3ULL;
-    }
+    hash = fnv1a(hash, block.data(), static_cast<std::size_t>(file.gcount()));
   }
   return fmt::format("{:016x}", hash);
 }

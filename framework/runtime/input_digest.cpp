@@ -3,13 +3,15 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "runtime/fnv1a.hpp"
+
 namespace foresight {
 
 void InputDigest::add(std::uint64_t value) {
-  for (int byte = 0; byte < 8; ++byte) {
-    hash_ ^= (value >> (8 * byte)) & 0xffU;
-    hash_ *= 0x100000001b3ULL;
-  }
+  char bytes[8];  // least significant first, whatever the machine's byte order
+  for (int byte = 0; byte < 8; ++byte)
+    bytes[byte] = static_cast<char>((value >> (8 * byte)) & 0xffU);
+  hash_ = fnv1a(hash_, bytes, sizeof bytes);
 }
 
 void InputDigest::add(double value) {

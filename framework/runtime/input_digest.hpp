@@ -15,6 +15,7 @@
 #include "foresight/geometry.hpp"
 #include "foresight/ground_truth.hpp"
 #include "foresight/measurement.hpp"
+#include "runtime/fnv1a.hpp"
 
 namespace foresight {
 
@@ -33,7 +34,7 @@ class InputDigest {
   std::uint64_t value() const { return hash_; }
 
  private:
-  std::uint64_t hash_ = 0xcbf29ce484222325ULL;
+  std::uint64_t hash_ = kFnv1aOffset;
 };
 
 }  // namespace foresight

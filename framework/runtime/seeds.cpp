@@ -1,16 +1,9 @@
 #include "runtime/seeds.hpp"
 
+#include "runtime/fnv1a.hpp"
+
 namespace foresight {
 namespace {
-
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t hash = 14695981039346656037ULL;
-  for (const char c : text) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 1099511628211ULL;
-  }
-  return hash;
-}
 
 std::uint64_t splitmix64(std::uint64_t x) {
   x += 0x9E3779B97F4A7C15ULL;
@@ -22,7 +15,7 @@ std::uint64_t splitmix64(std::uint64_t x) {
 }  // namespace
 
 std::uint64_t derive_seed(std::uint64_t run_seed, const std::string& role) {
-  return splitmix64(run_seed ^ splitmix64(fnv1a(role)));
+  return splitmix64(run_seed ^ splitmix64(fnv1a(kFnv1aOffset, role)));
 }
 
 }  // namespace foresight
