@@ -3,8 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstring>
 #include <map>
 #include <optional>
 
@@ -13,6 +16,9 @@
 #include "loader/boundary.hpp"
 #include "metrics/run_metrics_recorder.hpp"
 #include "runtime/clock.hpp"
+#include "runtime/cpu_time.hpp"
+#include "runtime/final_approach.hpp"
+#include "runtime/input_digest.hpp"
 #include "runtime/seeds.hpp"
 #include "tracking/track_manager.hpp"
 
@@ -27,6 +33,7 @@ struct PendingPlan {
   double commit_time = 0.0;
   double charged_latency = 0.0;
   double compute_seconds = 0.0;
+  double cpu_seconds = 0.0;
   PlanResult result;
   std::vector<SharedTrajectory> arrived;  ///< received while the plan was in flight
   bool published = false;                 ///< broadcast as not committed; in its delay check
@@ -59,7 +66,39 @@ struct AgentRun {
   std::map<AgentIndex, SharedTrajectory> committed_of_others;
   std::map<AgentIndex, SharedTrajectory> candidates_of_others;
   double last_compute_seconds = 0.0;
+  ReplanTally tally;
+  /// planning.final_approach: from when the agent's flight rests at its goal (once its approach is
+  /// committed), and when to try the approach again after a refusal.
+  std::optional<double> rests_at_goal;
+  double next_approach = 0.0;
 };
+
+/// `text` with every number (sign, digits, decimals, exponent) as '#', so that reasons differing
+/// only in their numbers group.
+std::string number_shape(const std::string& text) {
+  const auto digit = [&text](std::size_t i) {
+    return i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])) != 0;
+  };
+  const auto sign = [&text](std::size_t i) {
+    return i < text.size() && (text[i] == '-' || text[i] == '+');
+  };
+  std::string shape;
+  for (std::size_t i = 0; i < text.size();) {
+    const bool signed_number =
+        sign(i) && digit(i + 1) &&
+        (i == 0 || std::isalnum(static_cast<unsigned char>(text[i - 1])) == 0);
+    if (!digit(i) && !signed_number) {
+      shape += text[i++];
+      continue;
+    }
+    shape += '#';
+    i += signed_number ? 1 : 0;
+    while (digit(i) || text[i] == '.' ||
+           ((text[i] == 'e' || text[i] == 'E') && (digit(i + 1) || (sign(i + 1) && digit(i + 2)))))
+      i += (text[i] == 'e' || text[i] == 'E') && sign(i + 1) ? 2 : 1;
+  }
+  return shape;
+}
 
 AgentState state_on(const Trajectory& trajectory, AgentIndex agent, double t) {
   const TrajectoryPoint point = trajectory.at(t);
@@ -75,13 +114,15 @@ AgentState state_on(const Trajectory& trajectory, AgentIndex agent, double t) {
 
 class RunLoop {
  public:
-  explicit RunLoop(Pipeline& pipeline)
+  RunLoop(Pipeline& pipeline, const RunControls& controls)
       : pipeline_(pipeline),
+        controls_(controls),
         spec_(pipeline.spec),
         step_(spec_.clock.step),
         clock_(make_clock(spec_.clock)),
         comm_(spec_.agents.size(), comm_options(spec_.comm), derive_seed(pipeline.seed, "comm")),
-        metrics_(metrics_setup(spec_), spec_.metrics.lookaheads, 0.0) {
+        metrics_(metrics_setup(spec_), spec_.metrics.lookaheads, 0.0,
+                 StaticWorld{pipeline.static_boxes, flight_bounds(spec_)}) {
     agents_.reserve(spec_.agents.size());
     for (std::size_t i = 0; i < spec_.agents.size(); ++i)
       agents_.emplace_back(spec_.agents[i], pipeline.agents[i]);
@@ -90,18 +131,24 @@ class RunLoop {
   }
 
   RunMetrics run() {
+    std::uint64_t* const input_digest = controls_.input_digest;
+    digest_ = input_digest != nullptr ? &digest_storage_ : nullptr;
+    if (digest_ != nullptr && pipeline_.world)
+      digest_->add_world(*pipeline_.world, pipeline_.static_boxes, spec_.clock.max_duration);
     begin();
     const auto last_step = static_cast<long>(std::ceil(spec_.clock.max_duration / step_ - 1e-9));
     bool timed_out = false;
     double t = 0.0;
     for (long k = 0;; ++k) {
       t = static_cast<double>(k) * step_;
+      now_ = t;
       clock_->wait_until(t);
+      stop_if_asked(t);
       try {
         process_instant(t);
-        if (metrics_.all_reached_goal()) break;
+        if (metrics_.all_reached_goal() && flights_over(t)) break;
         if (k >= last_step) {
-          timed_out = true;
+          timed_out = !metrics_.all_reached_goal();
           break;
         }
         metrics_.record_interval(t, t + step_, motions_, pipeline_.world.get());
@@ -110,10 +157,56 @@ class RunLoop {
             fmt::format("the simulated world failed at t = {:.3f} s: {}", t, error.what()));
       }
     }
+    if (input_digest != nullptr) *input_digest = digest_storage_.value();
     return finish(t, timed_out);
   }
 
+  /// The metrics up to the moment the run stopped, for the outputs' abort_run() (never a success).
+  RunMetrics metrics_so_far() const {
+    RunMetrics metrics = metrics_.finish(now_, false, tracking_counts(), pipeline_.seed);
+    metrics.success = false;
+    return metrics;
+  }
+
+  std::vector<ReplanTally> tallies() const {
+    std::vector<ReplanTally> tallies;
+    for (const AgentRun& agent : agents_) tallies.push_back(agent.tally);
+    return tallies;
+  }
+
  private:
+  void stop_if_asked(double t) const {
+    if (controls_.stop_signal == nullptr) return;
+    const int signal = controls_.stop_signal->load();
+    if (signal == 0) return;
+    const char* name = ::strsignal(signal);
+    throw RunInterrupted(fmt::format("stopped by signal {} ({}) at t = {:.3f} s", signal,
+                                     name != nullptr ? name : "unknown", t));
+  }
+
+  /// plan()'s deadline. A run on the simulated clock with fixed latency gives none unless the
+  /// pipeline asks (planning.budget_in_sim): there a wall-clock deadline would make the result
+  /// depend on how fast the machine is (a replan cut short under valgrind), and nothing else does.
+  Deadline plan_deadline() const {
+    const bool machine_independent = spec_.clock.mode == ClockSpec::Mode::sim &&
+                                     spec_.planning.latency == PlanningSpec::Latency::fixed;
+    if (machine_independent && !spec_.planning.budget_in_sim) return Deadline::never();
+    return Deadline::in_seconds(spec_.planning.budget);
+  }
+
+  /// The world's bounds as the referee reads them: the floor, and the box when there is one.
+  static FlightBounds flight_bounds(const PipelineSpec& spec) {
+    FlightBounds bounds;
+    if (!spec.world) return bounds;
+    const BoundsSpec& given = spec.world->bounds;
+    if (given.floor) bounds.min.z() = *given.floor;
+    if (given.min && given.max) {
+      bounds.min = bounds.min.cwiseMax(*given.min);
+      bounds.max = *given.max;
+    }
+    return bounds;
+  }
+
   static CommOptions comm_options(const CommSpec& comm) {
     CommOptions options;
     options.delay = comm.delay;
@@ -159,6 +252,8 @@ class RunLoop {
     std::vector<TrackUpdate>* updates = pipeline_.outputs.empty() ? nullptr : &updates_;
     call_plugin(pipeline_.sensing.who, "poll()",
                 [&] { pipeline_.sensing.plugin->poll(t, measurements_); });
+    if (digest_ != nullptr && t <= kSensingDigestSeconds + kTimeEpsilon)
+      digest_->add_measurements(measurements_);
     for (std::size_t i = 0; i < agents_.size(); ++i) {
       AgentRun& agent = agents_[i];
       receive(static_cast<AgentIndex>(i), agent, t);
@@ -176,6 +271,10 @@ class RunLoop {
       if (!agent.pending && !metrics_.reached_goal(static_cast<AgentIndex>(i)) &&
           t >= agent.next_replan - kTimeEpsilon)
         replan(static_cast<AgentIndex>(i), agent, t);
+      if (spec_.planning.final_approach && !agent.pending && !agent.rests_at_goal &&
+          metrics_.reached_goal(static_cast<AgentIndex>(i)) &&
+          t >= agent.next_approach - kTimeEpsilon)
+        approach_goal(static_cast<AgentIndex>(i), agent, t);
     }
     emit_step(t);
   }
@@ -206,14 +305,7 @@ class RunLoop {
     problem.committed = agent.committed.without_past(t);
     problem.goal = agent.spec.goal;
     problem.radius = agent.spec.radius;
-    call_plugin(agent.plugins.predictor.who, "forecast()",
-                [&] { agent.tracks.forecasts(t, problem.obstacles); });
-    problem.others.clear();
-    for (const auto& [sender, message] : agent.committed_of_others)
-      problem.others.push_back(message);
-    for (const auto& [sender, message] : agent.candidates_of_others)
-      problem.others.push_back(message);
-    problem.static_boxes = spec_.world ? spec_.world->static_boxes : std::vector<AxisAlignedBox>{};
+    gather_surroundings(agent, t);
     for (auto& output : pipeline_.outputs)
       call_plugin(output.who, "on_forecasts()",
                   [&] { output.plugin->on_forecasts(t, index, problem.obstacles); });
@@ -222,10 +314,11 @@ class RunLoop {
     PendingPlan pending;
     pending.started = t;
     const auto wall_start = std::chrono::steady_clock::now();
+    const double cpu_start = thread_cpu_seconds();
     try {
+      const Deadline deadline = plan_deadline();
       pending.result = call_plugin(agent.plugins.planner.who, "plan()", [&] {
-        return agent.plugins.planner.plugin->plan(problem,
-                                                  Deadline::in_seconds(spec_.planning.budget));
+        return agent.plugins.planner.plugin->plan(problem, deadline);
       });
     } catch (const PluginError& error) {
       pending.result = PlanResult();
@@ -234,12 +327,71 @@ class RunLoop {
     }
     pending.compute_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    pending.cpu_seconds = std::max(0.0, thread_cpu_seconds() - cpu_start);
     agent.last_compute_seconds = pending.compute_seconds;
     pending.charged_latency = fixed ? spec_.planning.fixed_latency : pending.compute_seconds;
     pending.commit_time = on_grid(t + pending.charged_latency);
     agent.pending = std::move(pending);
     agent.next_replan = t + agent.spec.replan_period;
     if (agent.pending->commit_time <= t + kTimeEpsilon) advance(index, agent, t);
+  }
+
+  /// What agent.problem holds of the agent's surroundings at t: forecasts of every track, the
+  /// other agents' latest trajectories, the static boxes.
+  void gather_surroundings(AgentRun& agent, double t) {
+    PlanningProblem& problem = agent.problem;
+    call_plugin(agent.plugins.predictor.who, "forecast()",
+                [&] { agent.tracks.forecasts(t, problem.obstacles); });
+    problem.others.clear();
+    for (const auto& [sender, message] : agent.committed_of_others)
+      problem.others.push_back(message);
+    for (const auto& [sender, message] : agent.candidates_of_others)
+      problem.others.push_back(message);
+    problem.static_boxes = pipeline_.static_boxes;
+  }
+
+  /// planning.final_approach (runtime/final_approach.hpp): the flight of an agent that has passed
+  /// its goal test, with no plan pending, is ended at its goal at rest by an approach from its
+  /// state now, committed and broadcast as a plan is; a refused approach is tried again a replan
+  /// period later. Each attempt reaches the outputs as a plan made and settled at t.
+  void approach_goal(AgentIndex index, AgentRun& agent, double t) {
+    PlanningProblem& problem = agent.problem;
+    problem.agent = index;
+    problem.now = t;
+    problem.earliest_start = t;
+    problem.state = state_on(agent.committed, index, t);
+    problem.committed = agent.committed.without_past(t);
+    problem.goal = agent.spec.goal;
+    problem.radius = agent.spec.radius;
+    gather_surroundings(agent, t);
+    const FinalApproach approach =
+        plan_final_approach(problem, *spec_.planning.final_approach, step_);
+    PlanRecord record;
+    record.time = t;
+    record.agent = index;
+    record.commit_time = t;
+    record.committed = approach.refusal.empty();
+    if (record.committed) {
+      commit(index, agent, approach.trajectory, t);
+      agent.rests_at_goal = approach.trajectory.end_time();
+      record.status = PlanStatus::exact;
+      record.trajectory = approach.trajectory;
+    } else {
+      agent.next_approach = t + agent.spec.replan_period;
+      record.status = PlanStatus::infeasible;
+      record.reason = "final approach: " + approach.refusal;
+    }
+    for (auto& output : pipeline_.outputs)
+      call_plugin(output.who, "on_plan()", [&] { output.plugin->on_plan(record); });
+  }
+
+  /// Whether the run may end at t once every agent has passed its goal test: at once without a
+  /// final approach; with one, when every agent's flight rests at its goal.
+  bool flights_over(double t) const {
+    if (!spec_.planning.final_approach) return true;
+    return std::all_of(agents_.begin(), agents_.end(), [t](const AgentRun& agent) {
+      return agent.rests_at_goal && t >= *agent.rests_at_goal - kTimeEpsilon;
+    });
   }
 
   /// The second phase of the commit at the plan's commit time (publish, validate) and at each of
@@ -303,15 +455,10 @@ class RunLoop {
     const PlanResult& result = pending.result;
     const double commit_time = pending.final_time();
     if (refusal.empty()) refusal = commit_refusal(agent.committed, result.trajectory, commit_time);
-    if (refusal.empty()) {
-      const double start = result.trajectory.start_time();
-      agent.committed = agent.committed.without_past(t).spliced(start, result.trajectory);
-      agent.flown = agent.flown.spliced(start, result.trajectory);
-      motions_[static_cast<std::size_t>(index)] = agent.committed;
-      broadcast(index, agent.committed, true, t);
-    }
+    if (refusal.empty()) commit(index, agent, result.trajectory, t);
     metrics_.record_replan(index, pending.charged_latency, pending.compute_seconds,
-                           refusal.empty());
+                           pending.cpu_seconds, refusal.empty());
+    agent.tally.add(refusal);
     PlanRecord record;
     record.time = pending.started;
     record.agent = index;
@@ -322,6 +469,16 @@ class RunLoop {
     record.trajectory = result.trajectory;
     for (auto& output : pipeline_.outputs)
       call_plugin(output.who, "on_plan()", [&] { output.plugin->on_plan(record); });
+  }
+
+  /// Splices `trajectory` (checked) into the agent's committed and flown trajectories at its start
+  /// and broadcasts the committed one at t.
+  void commit(AgentIndex index, AgentRun& agent, const Trajectory& trajectory, double t) {
+    const double start = trajectory.start_time();
+    agent.committed = agent.committed.without_past(t).spliced(start, trajectory);
+    agent.flown = agent.flown.spliced(start, trajectory);
+    motions_[static_cast<std::size_t>(index)] = agent.committed;
+    broadcast(index, agent.committed, true, t);
   }
 
   std::string validation_refusal(AgentRun& agent, const Trajectory& candidate,
@@ -362,7 +519,7 @@ class RunLoop {
       call_plugin(output.who, "on_step()", [&] { output.plugin->on_step(record); });
   }
 
-  RunMetrics finish(double t, bool timed_out) {
+  TrackingCounts tracking_counts() const {
     TrackingCounts tracking;
     for (const AgentRun& agent : agents_) {
       const TrackingCounts& c = agent.tracks.counts();
@@ -375,7 +532,11 @@ class RunLoop {
       tracking.tracks_created += c.tracks_created;
       tracking.tracks_dropped += c.tracks_dropped;
     }
-    RunMetrics metrics = metrics_.finish(t, timed_out, tracking, pipeline_.seed);
+    return tracking;
+  }
+
+  RunMetrics finish(double t, bool timed_out) {
+    RunMetrics metrics = metrics_.finish(t, timed_out, tracking_counts(), pipeline_.seed);
     for (auto& output : pipeline_.outputs)
       call_plugin(output.who, "end_run()", [&] { output.plugin->end_run(metrics); });
     return metrics;
@@ -387,6 +548,7 @@ class RunLoop {
   static constexpr double kTimeEpsilon = 1e-9;
 
   Pipeline& pipeline_;
+  const RunControls& controls_;
   const PipelineSpec& spec_;
   const double step_;
   std::unique_ptr<Clock> clock_;
@@ -396,24 +558,90 @@ class RunLoop {
   std::vector<Trajectory> motions_;  ///< each agent's committed trajectory, for the metrics
   std::vector<Measurement> measurements_;
   std::vector<TrackUpdate> updates_;  ///< this step's, for the outputs
+  double now_ = 0.0;                  ///< the step being processed
+  InputDigest digest_storage_;
+  InputDigest* digest_ = nullptr;  ///< null when nobody asked for the digest
 };
+
+/// What stopped the run, from the exception in flight (for abort_run()).
+std::string failure_reason() {
+  try {
+    throw;
+  } catch (const std::exception& error) {
+    return error.what();
+  } catch (...) {
+    return "an exception of unknown type";
+  }
+}
+
+/// The run stopped before its end: every output saves what it has, marked incomplete; then the
+/// pipeline is wound down. Failures on the way are dropped: the run's own failure is the one
+/// worth reporting.
+void abort_run(Pipeline& pipeline, const RunMetrics& so_far, const std::string& reason,
+               bool active) {
+  for (auto& output : pipeline.outputs) {
+    try {
+      call_plugin(output.who, "abort_run()", [&] { output.plugin->abort_run(so_far, reason); });
+    } catch (const std::exception&) {
+    }
+  }
+  try {
+    if (active) pipeline.deactivate();
+  } catch (const std::exception&) {
+  }
+  try {
+    pipeline.cleanup();
+  } catch (const std::exception&) {
+  }
+}
 
 }  // namespace
 
-RunMetrics run_pipeline(Pipeline& pipeline) {
-  pipeline.activate();
+void ReplanTally::add(const std::string& reason) {
+  ++replans;
+  if (reason.empty()) return;
+  ++not_committed;
+  const std::string shape = number_shape(reason);
+  for (Reason& known : reasons)
+    if (known.shape == shape) {
+      ++known.count;
+      return;
+    }
+  if (reasons.size() < kReasonsKept)
+    reasons.push_back({reason, shape, 1});
+  else
+    ++other;
+}
+
+RunMetrics run_pipeline(Pipeline& pipeline, const RunControls& controls) {
+  RunMetrics empty;
+  empty.seed = pipeline.seed;
   try {
-    RunMetrics metrics = RunLoop(pipeline).run();
+    pipeline.activate();
+  } catch (...) {
+    abort_run(pipeline, empty, failure_reason(), false);
+    throw;
+  }
+  std::optional<RunLoop> loop;
+  try {
+    loop.emplace(pipeline, controls);
+    RunMetrics metrics = loop->run();
+    if (controls.tallies != nullptr) *controls.tallies = loop->tallies();
     pipeline.deactivate();
     pipeline.cleanup();
     return metrics;
   } catch (...) {
-    try {
-      pipeline.deactivate();
-      pipeline.cleanup();
-    } catch (const PluginError&) {
-      // The run's own failure is the one worth reporting.
+    const std::string reason = failure_reason();
+    RunMetrics so_far = empty;
+    if (loop) {
+      if (controls.tallies != nullptr) *controls.tallies = loop->tallies();
+      try {
+        so_far = loop->metrics_so_far();
+      } catch (const std::exception&) {
+        // No metrics to give (the recorder itself failed): the outputs get the reason only.
+      }
     }
+    abort_run(pipeline, so_far, reason, true);
     throw;
   }
 }

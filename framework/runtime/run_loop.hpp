@@ -15,13 +15,21 @@
 //   5. replans due at t (for agents with no plan pending): forecasts from every track, plan(), and
 //   the commit scheduled at
 //      t + latency (rounded up to a step), where latency is fixed or the measured compute time;
+//      with planning.final_approach, an agent that has passed its goal test and has no plan
+//      pending gets instead its final approach to the goal, at rest (runtime/final_approach.hpp);
 //   6. outputs: the step's truth and measurements;
-//   7. metrics over [t, t + step].
-// The run ends when every agent has reached its goal or at max_duration (timed out). Vehicles
+//   7. metrics over [t, t + step]: the referee (metrics/run_metrics_recorder.hpp) checks every
+//      agent against the obstacles, the static boxes, the other agents and the world's bounds.
+// The run ends when every agent has reached its goal (with planning.final_approach: and rests at
+// it) or at max_duration (timed out if an agent had not reached its goal). Vehicles
 // track their committed trajectory exactly (simulation).
 #pragma once
 
+#include <atomic>
+#include <cstdint>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "foresight/run_metrics.hpp"
 #include "runtime/pipeline.hpp"
@@ -35,9 +43,51 @@ class RunError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Runs `pipeline` once. Plugin failures during the run propagate as PluginError, and a failing
-/// world as RunError (after the pipeline has been deactivated and cleaned up); a planner that
-/// throws inside plan() is a failed replan (status crash), not a failed run.
-RunMetrics run_pipeline(Pipeline& pipeline);
+/// The run was stopped by a signal (Ctrl-C, SIGTERM) before its end.
+class RunInterrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Why one agent's replans did not commit, for the report of `foresight run`: the first few
+/// distinct reasons, with how often each came. Reasons that differ only in their numbers ("does
+/// not end at rest: speed 1.5 m/s" and "... speed 1.4 m/s") are one; the first is kept as the
+/// example.
+struct ReplanTally {
+  static constexpr std::size_t kReasonsKept = 3;
+  struct Reason {
+    std::string example;
+    std::string shape;  ///< the example with every number as '#'
+    int count = 0;
+  };
+  int replans = 0;
+  int not_committed = 0;
+  std::vector<Reason> reasons;  ///< in order of first appearance, at most kReasonsKept
+  int other = 0;                ///< not committed for a reason not among `reasons`
+
+  void add(const std::string& reason);
+};
+
+/// What the caller of run_pipeline() may watch or ask for.
+struct RunControls {
+  /// When it becomes non-zero (the number of the signal that asked for it), the run stops at the
+  /// next step with RunInterrupted.
+  const std::atomic<int>* stop_signal = nullptr;
+  /// Filled with one tally per agent (in the order of the pipeline's agents), also when the run
+  /// fails.
+  std::vector<ReplanTally>* tallies = nullptr;
+  /// When given, receives the digest of what the seed gave the run (runtime/input_digest.hpp).
+  std::uint64_t* input_digest = nullptr;
+};
+
+/// Runs `pipeline` once. Plugin failures during the run propagate as PluginError, a crash inside
+/// a plugin as PluginCrash, a failing world as RunError and a stop request as RunInterrupted;
+/// before they do, every output gets abort_run() with the metrics so far and the reason, and the
+/// pipeline is deactivated and cleaned up. A planner that throws inside plan() is a failed replan
+/// (status crash), not a failed run.
+///
+/// With the simulated clock and fixed latency, plan() gets no wall-clock deadline unless
+/// planning.budget_in_sim asks for it, so such a run's result does not depend on the machine.
+RunMetrics run_pipeline(Pipeline& pipeline, const RunControls& controls = {});
 
 }  // namespace foresight

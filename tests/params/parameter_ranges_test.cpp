@@ -162,7 +162,7 @@ class ParameterRanges : public ::testing::TestWithParam<std::string> {
   void TearDown() override { fs::remove_all(scratch_); }
 
   /// Runs the pipeline with `key: value` and `more` ("key: value, ..."); an empty string when it
-  /// ran or was refused naming the key, else what went wrong.
+  /// ran or was refused naming the key (by configure(), or by begin_run()), else what went wrong.
   std::string outcome(const std::string& key, const std::string& value,
                       const std::string& more = "") {
     const std::string parameters = key + ": " + value + (more.empty() ? "" : ", " + more);
@@ -182,7 +182,13 @@ class ParameterRanges : public ::testing::TestWithParam<std::string> {
       if (refused_by_configure && message.find(key) != std::string::npos) return {};
       return "a configuration error that is not configure()'s naming " + key + ": " + message;
     } catch (const std::exception& error) {
-      return std::string("an exception: ") + error.what();
+      // begin_run() is where a plugin first sees the agents: a value that only the run's size
+      // makes impossible (a radio id past 255) is refused there, before the first step.
+      const std::string message = error.what();
+      if (message.find("failed in begin_run()") != std::string::npos &&
+          message.find(key) != std::string::npos)
+        return {};
+      return "an exception: " + message;
     }
   }
 

@@ -5,14 +5,19 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <boost/filesystem.hpp>
 #include <chrono>
 #include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "config/pipeline_spec.hpp"
+#include "loader/boundary.hpp"
 #include "loader/plugin_registry.hpp"
 #include "runtime/run_loop.hpp"
+#include "world/world.hpp"
 
 namespace foresight {
 namespace {
@@ -58,7 +63,7 @@ class PipelineTest : public ::testing::Test {
     return rows;
   }
 
-  /// A one-agent pipeline flying 10 m with `planner` from the fixture library.
+  /// A one-agent pipeline flying 10 m with `planner` from the fixture libraries.
   PipelineSpec with_planner(const std::string& planner) const {
     const std::string text =
         "clock: {step: 0.01, max_duration: 2}\n"
@@ -113,6 +118,42 @@ TEST_F(PipelineTest, SameSeedGivesByteIdenticalRunLogAndAnotherSeedDiffers) {
   EXPECT_EQ(read("first/run.csv"), read("second/run.csv"));
   EXPECT_EQ(read("first/summary.json"), read("second/summary.json"));
   EXPECT_NE(read("first/run.csv"), read("other/run.csv"));
+}
+
+TEST_F(PipelineTest, RandomMotionsAreANewWorldEverySeedAndTheSameBytesOnTheSameSeed) {
+  PipelineSpec spec =
+      load_pipeline(std::string(FORESIGHT_SOURCE_DIR) + "/configs/scenarios/paper_crossing.yaml");
+  set_layout_motion(*spec.world, "random_fourier");
+  spec.world->layout->layout.speed = 3.0;
+  spec.clock.max_duration = 2.0;
+  PluginInstanceSpec log;
+  log.instance = "log";
+  log.plugin = "run_log";
+  spec.outputs.push_back(log);
+  run(spec, 1, "first");
+  run(spec, 1, "again");
+  run(spec, 2, "other");
+  ASSERT_FALSE(read("first/run.csv").empty());
+  EXPECT_EQ(read("first/run.csv"), read("again/run.csv"));
+  EXPECT_EQ(read("first/summary.json"), read("again/summary.json"));
+  EXPECT_NE(rows_of("first/run.csv", "obstacle"), rows_of("other/run.csv", "obstacle"));
+  // Not only placed elsewhere: each obstacle of each seed flies a path of its own.
+  RunOptions options;
+  options.output_directory = (scratch_ / "worlds").string();
+  options.seed = 1;
+  Pipeline one = build_pipeline(spec, registry_, options);
+  options.seed = 2;
+  Pipeline two = build_pipeline(spec, registry_, options);
+  ASSERT_EQ(one.world->obstacle_count(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    const Vec3 v1 = one.world->obstacle(i, 6.0).velocity;
+    EXPECT_NE(v1, two.world->obstacle(i, 6.0).velocity) << "obstacle " << i;
+    if (i > 0) {
+      EXPECT_NE(v1, one.world->obstacle(i - 1, 6.0).velocity) << "obstacle " << i;
+    }
+  }
+  one.cleanup();
+  two.cleanup();
 }
 
 TEST_F(PipelineTest, PairedSeedsGiveEveryAlgorithmTheSameObstaclesAndNoise) {
@@ -188,6 +229,16 @@ TEST_F(PipelineTest, RealTimeClockNeverRunsAheadOfTheWallClock) {
   EXPECT_GT(metrics.agents[0].commits, 0);
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+// Under the sanitizers a swarm config flies its first 10 s only (swarm_32.yaml's 60 s took 346 s
+// of the pass): enough for every plugin's code paths, with tracks and replans; the whole flight is
+// the normal pass's.
+constexpr double kSwarmSecondsChecked = 10.0;
+#else
+constexpr double kSwarmSecondsChecked = std::numeric_limits<double>::infinity();
+#endif
+constexpr std::size_t kSwarmAgents = 8;
+
 TEST_F(PipelineTest, EveryShippedConfigRuns) {
   std::vector<fs::path> configs;
   for (const char* folder : {"configs", "configs/scenarios"})
@@ -196,10 +247,127 @@ TEST_F(PipelineTest, EveryShippedConfigRuns) {
   ASSERT_GE(configs.size(), 3u);
   for (const fs::path& config : configs) {
     SCOPED_TRACE(config.string());
-    const RunMetrics metrics = run(load_pipeline(config.string()), 1, config.stem().string());
+    PipelineSpec spec = load_pipeline(config.string());
+    if (spec.agents.size() > kSwarmAgents)
+      spec.clock.max_duration = std::min(spec.clock.max_duration, kSwarmSecondsChecked);
+    const RunMetrics metrics = run(spec, 1, config.stem().string());
     EXPECT_FALSE(metrics.agents.empty());
     EXPECT_GT(metrics.tracking.tracks_created, 0u);
   }
+}
+
+/// A one-agent run toward a far goal among `world` and with these plugins (sensing, predictor,
+/// planner), logged by a run_log.
+PipelineSpec failing_spec(const fs::path& scratch, const std::string& world,
+                          const std::string& sensing, const std::string& predictor,
+                          double max_duration = 12.0) {
+  const std::string text = "clock: {step: 0.01, max_duration: " + std::to_string(max_duration) +
+                           "}\n" + world + "sensing: {" + sensing +
+                           "}\n"
+                           "predictors:\n  pof: {" +
+                           predictor +
+                           "}\n"
+                           "planners:\n  p: {plugin: direct, v_max: 2.0}\n"
+                           "outputs:\n  log: {plugin: run_log}\n"
+                           "agents:\n  - {name: uav0, start: [0, 0, 1], goal: [100, 0, 1], "
+                           "predictor: pof, planner: p}\n";
+  return parse_pipeline(text, "failing.yaml", scratch.string());
+}
+
+/// The times of the agent rows of a run.csv.
+std::vector<double> agent_times(const std::vector<std::string>& rows) {
+  std::vector<double> times;
+  for (const std::string& row : rows) times.push_back(std::stod(row.substr(row.find(',') + 1)));
+  return times;
+}
+
+TEST_F(PipelineTest, AWorldThatFailsPartWayKeepsEveryRowAndTheSummarySaysWhy) {
+  // sqrt(10 - t) has no finite velocity from t = 10 s on: the world fails when the metrics of
+  // [9.99, 10] need it, after 1000 steps of rows, all still in the run log's buffer (it writes in
+  // blocks of 1 MiB).
+  const PipelineSpec spec = failing_spec(
+      scratch_,
+      "world:\n  obstacles:\n    - {id: 7, motion: expression, x: \"40+sqrt(10-t)\", y: \"3\", "
+      "z: \"1\"}\n",
+      "plugin: sim_mocap, rate: 100, noise: none", "plugin: kf_cv");
+  EXPECT_THROW(run(spec, 1, "world_fails"), RunError);
+  const std::vector<double> times = agent_times(rows_of("world_fails/run.csv", "agent"));
+  ASSERT_EQ(times.size(), 1000u) << "a row per step from t = 0 to the failure";
+  EXPECT_NEAR(times.back(), 9.99, 1e-9);
+  const auto summary = nlohmann::json::parse(read("world_fails/summary.json"));
+  EXPECT_EQ(summary["completed"], false);
+  EXPECT_EQ(summary["success"], false);
+  EXPECT_THAT(summary["failure"].get<std::string>(),
+              HasSubstr("the simulated world failed at t = 9.990 s"));
+  EXPECT_THAT(summary["failure"].get<std::string>(), HasSubstr("40+sqrt(10-t)"));
+  EXPECT_NEAR(summary["duration"].get<double>(), 9.99, 1e-9);
+}
+
+TEST_F(PipelineTest, APluginThatThrowsPartWayKeepsEveryRowAndTheSummarySaysWhy) {
+  const PipelineSpec spec =
+      failing_spec(scratch_, "", "plugin: throwing_sensing, fail_at: 3.0", "plugin: kf_cv");
+  EXPECT_THROW(run(spec, 1, "sensing_fails"), PluginError);
+  const std::vector<double> times = agent_times(rows_of("sensing_fails/run.csv", "agent"));
+  ASSERT_EQ(times.size(), 300u);
+  EXPECT_NEAR(times.back(), 2.99, 1e-9);
+  const auto summary = nlohmann::json::parse(read("sensing_fails/summary.json"));
+  EXPECT_EQ(summary["completed"], false);
+  EXPECT_THAT(summary["failure"].get<std::string>(),
+              HasSubstr("sensing 'sensing' (throwing_sensing) failed in poll(): the "
+                        "motion-capture link dropped"));
+  EXPECT_TRUE(fs::exists(scratch_ / "sensing_fails/timing.json"));
+}
+
+TEST_F(PipelineTest, ACompletedRunsSummarySaysItCompleted) {
+  run(load_pipeline(kConfigs + "/short_crossing.yaml"), 2, "completed");
+  const auto summary = nlohmann::json::parse(read("completed/summary.json"));
+  EXPECT_EQ(summary["completed"], true);
+  EXPECT_TRUE(summary["failure"].is_null());
+}
+
+TEST_F(PipelineTest, ALibraryWithoutTheNamedPluginIsAConfigurationErrorNamingWhatItHolds) {
+  const std::string mader = std::string(FORESIGHT_PLUGIN_BUILD_DIR) + "/libforesight_mader.so";
+  try {
+    run(failing_spec(scratch_, "", "plugin: sim_mocap", "plugin: kf_cv, library: " + mader), 1,
+        "wrong_library");
+    FAIL() << "the built-in kf_cv was used in place of the named library's";
+  } catch (const ConfigError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("predictors.pof.library"));
+    EXPECT_THAT(error.what(), HasSubstr("holds no plugin 'kf_cv'"));
+    EXPECT_THAT(error.what(), HasSubstr(mader));
+    EXPECT_THAT(error.what(), HasSubstr("mader (planner), rmader (planner)"));
+  }
+}
+
+TEST_F(PipelineTest, ALibraryThatIsADirectoryIsSaidToBeOne) {
+  try {
+    run(failing_spec(scratch_, "", "plugin: sim_mocap",
+                     "plugin: kf_cv, library: " FORESIGHT_PIPELINE_FIXTURES),
+        1, "directory_library");
+    FAIL() << "a directory was taken for a library";
+  } catch (const ConfigError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("predictors.pof.library"));
+    EXPECT_THAT(error.what(), HasSubstr("is a directory"));
+  }
+}
+
+TEST_F(PipelineTest, ASlowMachineDoesNotChangeASimulatedRunWithFixedLatency) {
+  // The planner needs 10 s of wall time a plan (an injected slow clock) or almost none; the
+  // pipeline keeps the default 0.5 s budget. On the simulated clock with fixed latency plan()
+  // gets no wall-clock deadline, so both runs are the same.
+  const RunMetrics slow =
+      run(with_planner("slow_machine_planner, seconds_per_plan: 10"), 1, "slow");
+  const RunMetrics fast =
+      run(with_planner("slow_machine_planner, seconds_per_plan: 1e-9"), 1, "fast");
+  EXPECT_GT(slow.agents[0].replans, 5);
+  EXPECT_EQ(slow.agents[0].replan_failures, 0) << "the wall-clock budget cut a simulated run short";
+  EXPECT_EQ(slow.agents[0].commits, fast.agents[0].commits);
+  EXPECT_EQ(read("slow/run.csv"), read("fast/run.csv"));
+  // Asked for explicitly, the budget applies, and the slow machine runs out of it.
+  PipelineSpec asked = with_planner("slow_machine_planner, seconds_per_plan: 10");
+  asked.planning.budget_in_sim = true;
+  const RunMetrics bound = run(asked, 1, "bound");
+  EXPECT_EQ(bound.agents[0].replan_failures, bound.agents[0].replans);
 }
 
 struct Misbehaviour {

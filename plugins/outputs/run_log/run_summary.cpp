@@ -39,6 +39,7 @@ Json agent(const AgentMetrics& a) {
   j["obstacle_collisions"] = a.obstacle_collisions;
   j["min_agent_separation"] = number(a.min_agent_separation);
   j["agent_collisions"] = a.agent_collisions;
+  j["bounds_exits"] = a.bounds_exits;
   j["replans"] = a.replans;
   j["replan_failures"] = a.replan_failures;
   j["commits"] = a.commits;
@@ -69,9 +70,11 @@ Json tracking(const TrackingCounts& t) {
 
 }  // namespace
 
-Json summary_json(const RunMetrics& metrics) {
+Json summary_json(const RunMetrics& metrics, const std::string& failure) {
   Json j;
   j["seed"] = metrics.seed;
+  j["completed"] = failure.empty();
+  j["failure"] = failure.empty() ? Json(nullptr) : Json(failure);
   j["duration"] = number(metrics.duration);
   j["success"] = metrics.success;
   j["timed_out"] = metrics.timed_out;
@@ -90,6 +93,7 @@ Json timing_json(const RunMetrics& metrics) {
     Json entry;
     entry["name"] = a.name;
     entry["compute_latency"] = latency(a.compute_latency);
+    entry["compute_cpu_latency"] = latency(a.compute_cpu_latency);
     j["agents"].push_back(entry);
   }
   return j;
