@@ -11,28 +11,44 @@
 
 #include <foresight/geometry.hpp>
 #include <foresight/minimum_jerk.hpp>
+#include <foresight/param_binding.hpp>
 #include <foresight/planner.hpp>
 
 namespace example {
 
 using namespace foresight;
 
+/// The parameters, declared once in declared(); the initialisers are the defaults (no jerk limit).
+struct PotentialFieldSettings {
+  KinematicLimits limits{3.0, 4.0};  ///< v_max, a_max
+  double lookahead = 3.0;
+  double influence = 2.0;
+  double gain = 4.0;
+};
+
+inline ParamBinding<PotentialFieldSettings> declared() {
+  using S = PotentialFieldSettings;
+  ParamBinding<S> p;
+  p.add("v_max", member(&S::limits, &KinematicLimits::max_speed), "largest speed")
+      .greater_than(0.0)
+      .at_most(100.0)
+      .in("m/s");
+  p.add("a_max", member(&S::limits, &KinematicLimits::max_acceleration), "largest acceleration")
+      .greater_than(0.0)
+      .at_most(1000.0)
+      .in("m/s^2");
+  p.add("lookahead", &S::lookahead, "walk to sub-goal").greater_than(0.0).at_most(100.0).in("m");
+  p.add("influence", &S::influence, "reach of repulsion").greater_than(0.0).at_most(100.0).in("m");
+  p.add("gain", &S::gain, "strength of repulsion").at_least(0.0).at_most(1000.0);
+  return p;
+}
+
 class PotentialFieldPlanner final : public Planner {
  public:
-  ParamSchema parameters() const override {
-    return {ParamSpec::real("v_max", 3.0, "largest speed").greater_than(0.0).in("m/s"),
-            ParamSpec::real("a_max", 4.0, "largest acceleration").greater_than(0.0).in("m/s^2"),
-            ParamSpec::real("lookahead", 3.0, "walk to the sub-goal").greater_than(0.0).in("m"),
-            ParamSpec::real("influence", 2.0, "reach of repulsion").greater_than(0.0).in("m"),
-            ParamSpec::real("gain", 4.0, "strength of repulsion").at_least(0.0)};
-  }
+  ParamSchema parameters() const override { return declared().schema(); }
 
   void configure(const Params& params, const PluginContext&) override {
-    limits_.max_speed = params.real("v_max");
-    limits_.max_acceleration = params.real("a_max");
-    lookahead_ = params.real("lookahead");
-    influence_ = params.real("influence");
-    gain_ = params.real("gain");
+    settings_ = declared().read(params);
   }
 
   PlanResult plan(const PlanningProblem& problem, const Deadline& deadline) override {
@@ -45,8 +61,8 @@ class PotentialFieldPlanner final : public Planner {
     }
     const TrajectoryPoint from = problem.committed.at(problem.earliest_start);
     const Vec3 sub_goal = walk(problem, from.position, from.time);
-    std::optional<Trajectory> flight = flight_to_rest(from, sub_goal, limits_, deadline);
-    if (!flight) flight = stop_at_rest(from, limits_, deadline);
+    std::optional<Trajectory> flight = flight_to_rest(from, sub_goal, settings_.limits, deadline);
+    if (!flight) flight = stop_at_rest(from, settings_.limits, deadline);
     if (!flight) {
       result.status = PlanStatus::infeasible;
       result.message = "no flight or stop to rest within v_max and a_max";
@@ -62,8 +78,8 @@ class PotentialFieldPlanner final : public Planner {
 
   /// Repulsion from the nearest point `near` at distance d (0 beyond the influence).
   Vec3 push(const Vec3& p, const Vec3& near, double d) const {
-    if (!(d > 1e-6) || d >= influence_) return Vec3::Zero();
-    return gain_ * (1.0 / d - 1.0 / influence_) / (d * d) * (p - near) / d;
+    if (!(d > 1e-6) || d >= settings_.influence) return Vec3::Zero();
+    return settings_.gain * (1.0 / d - 1.0 / settings_.influence) / (d * d) * (p - near) / d;
   }
 
   Vec3 force(const PlanningProblem& problem, const Vec3& p, double t) const {
@@ -86,20 +102,17 @@ class PotentialFieldPlanner final : public Planner {
 
   /// Steps down the field for `lookahead` metres (or to the goal), as fast as v_max allows.
   Vec3 walk(const PlanningProblem& problem, Vec3 p, double t) const {
-    for (double walked = 0.0; walked < lookahead_; walked += kStep) {
+    for (double walked = 0.0; walked < settings_.lookahead; walked += kStep) {
       if ((problem.goal - p).norm() <= kStep) return problem.goal;
       const Vec3 f = force(problem, p, t);
       if (f.norm() < 1e-3) break;  // a minimum of the field: stop here
       p += kStep * f.normalized();
-      t += kStep / limits_.max_speed;
+      t += kStep / settings_.limits.max_speed;
     }
     return p;
   }
 
-  KinematicLimits limits_;
-  double lookahead_ = 3.0;
-  double influence_ = 2.0;
-  double gain_ = 4.0;
+  PotentialFieldSettings settings_;
 };
 
 }  // namespace example

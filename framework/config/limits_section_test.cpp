@@ -46,7 +46,8 @@ TEST(Limits, AreSettings) {
 
 TEST(Limits, AreWholeNumbersOfAtLeastOne) {
   expect_only_diagnostic(kMinimalPipeline + "limits: {max_steps: 0}\n", "limits.max_steps",
-                         kFirstAddedLine, {"out of range: expected integer in [1, 1e+15], got 0"});
+                         kFirstAddedLine,
+                         {"out of range: expected integer in [1, 1000000000000000], got 0"});
   expect_only_diagnostic(kMinimalPipeline + "limits: {max_stepz: 3}\n", "limits.max_stepz",
                          kFirstAddedLine, {"unknown key 'max_stepz' (did you mean 'max_steps'?)"});
 }
@@ -58,7 +59,7 @@ TEST(Limits, TheStepCountIsCheckedAgainstMaxSteps) {
                          {"a run of 1e+07 s in steps of 0.01 s has 1000000000 steps",
                           "more than limits.max_steps (10000000)", "or raise the limit"});
   expect_only_diagnostic(kMinimalPipeline + "clock: {max_duration: 1e17}\n", "clock.max_duration",
-                         kFirstAddedLine, {"out of range: expected real in (0, 1e+07] (s)"});
+                         kFirstAddedLine, {"out of range: expected real in (0, 10000000] (s)"});
   expect_only_diagnostic(
       kMinimalPipeline + "clock: {max_duration: 20}\nlimits: {max_steps: 1999}\n",
       "clock.max_duration", kFirstAddedLine, {"has 2000 steps, more than limits.max_steps (1999)"});
@@ -123,7 +124,7 @@ TEST(Ranges, AHugeGoalIsRefusedAtTheGoal) {
       "straight}\n"
       "world: {layout: {count: 2}}\n";
   expect_only_diagnostic(text, "agents[0].goal", 5,
-                         {"each in [-1e+06, 1e+06]", "got [1e+308, 0, 1]"});
+                         {"each in [-1000000, 1000000]", "got [1e+308, 0, 1]"});
 }
 
 // Smaller one: a NaN start added "start and goal are the same point".
@@ -144,11 +145,11 @@ TEST(Ranges, EveryHostNumberIsBounded) {
     std::string key;
     std::string allowed;
   } cases[] = {
-      {"planning: {fixed_latency: 1e308}\n", "planning.fixed_latency", "[0, 1e+07] (s)"},
-      {"comm: {delay: 1e308}\n", "comm.delay", "[0, 1e+07] (s)"},
-      {"comm: {delay_jitter: 1e308}\n", "comm.delay_jitter", "[0, 1e+07] (s)"},
-      {"comm: {clock_offsets: [-1e308]}\n", "comm.clock_offsets", "[-1e+07, 1e+07] (s)"},
-      {"metrics: {lookaheads: [1e308]}\n", "metrics.lookaheads", "(0, 1e+07] (s)"},
+      {"planning: {fixed_latency: 1e308}\n", "planning.fixed_latency", "[0, 10000000] (s)"},
+      {"comm: {delay: 1e308}\n", "comm.delay", "[0, 10000000] (s)"},
+      {"comm: {delay_jitter: 1e308}\n", "comm.delay_jitter", "[0, 10000000] (s)"},
+      {"comm: {clock_offsets: [-1e308]}\n", "comm.clock_offsets", "[-10000000, 10000000] (s)"},
+      {"metrics: {lookaheads: [1e308]}\n", "metrics.lookaheads", "(0, 10000000] (s)"},
       {"world: {layout: {size: [1, 1, 1e308]}}\n", "world.layout.size", "each in (0, 10000]"},
       {"world: {layout: {jitter: 1e308}}\n", "world.layout.jitter", "[0, 10000] (m)"},
       {"world: {layout: {nominal_speed: 1e308}}\n", "world.layout.nominal_speed", "(0, 1000]"},
@@ -159,7 +160,7 @@ TEST(Ranges, EveryHostNumberIsBounded) {
       {"world: {layout: {shape: {trefoil_scale: 1e308}}}\n", "world.layout.shape.trefoil_scale",
        "(0, 10000]"},
       {"world: {static_boxes: [{center: [1e308, 0, 0], size: [1, 1, 1]}]}\n",
-       "world.static_boxes[0].center", "each in [-1e+06, 1e+06]"},
+       "world.static_boxes[0].center", "each in [-1000000, 1000000]"},
   };
   for (const auto& each : cases)
     expect_only_diagnostic(kMinimalPipeline + each.yaml, each.key, kFirstAddedLine, {each.allowed});
@@ -177,7 +178,7 @@ TEST(Ranges, AnAgentsNumbersAreBounded) {
                            {"(0, 10000] (m)"});
   for (const char* key : {"grace_period", "replan_period"})
     expect_only_diagnostic(agent + key + ": 1e308}\n", std::string("agents[0].") + key, 5,
-                           {"1e+07] (s)"});
+                           {"10000000] (s)"});
 }
 
 // Point 4: a 50 MB agent name validated, and its messages would quote all of it.

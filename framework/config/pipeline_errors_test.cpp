@@ -157,7 +157,8 @@ TEST(WrongType, ScalarWhereAPointBelongs) {
       "agents:\n"
       "  - {name: uav0, start: 3, goal: [90, 0, 1], predictor: pof, planner: straight}\n",
       "agents[0].start", 5,
-      {"expected list of reals, each in [-1e+06, 1e+06], of length 3 (m), got the single value 3"});
+      {"expected list of reals, each in [-1000000, 1000000], of length 3 (m), got the single value "
+       "3"});
 }
 
 TEST(WrongType, PointOfTheWrongLength) {
@@ -172,7 +173,7 @@ TEST(WrongType, PointOfTheWrongLength) {
       "    predictor: pof\n"
       "    planner: straight\n",
       "agents[0].goal", 7,
-      {"wrong length: expected list of reals, each in [-1e+06, 1e+06], of length 3 (m), got 2 "
+      {"wrong length: expected list of reals, each in [-1000000, 1000000], of length 3 (m), got 2 "
        "elements"});
 }
 
@@ -190,6 +191,17 @@ TEST(WrongType, FractionalSeed) {
 TEST(WrongType, MappingWhereAScalarBelongs) {
   expect_only_diagnostic(kMinimalPipeline + "planning: {budget: {value: 1}}\n", "planning.budget",
                          kAfterMinimal, {"expected real in (0, inf) (s), got a mapping"});
+}
+
+TEST(WrongType, AFinalApproachNeedsAllThreePositiveLimits) {
+  expect_only_diagnostic(
+      kMinimalPipeline + "planning: {final_approach: {v_max: [1, 1, 1], a_max: [2, 2, 2]}}\n",
+      "planning.final_approach.j_max", kAfterMinimal,
+      {"missing required key 'j_max' ([x, y, z] in m/s^3, each > 0)"});
+  expect_only_diagnostic(
+      kMinimalPipeline +
+          "planning: {final_approach: {v_max: [1, 0, 1], a_max: [2, 2, 2], j_max: [5, 5, 5]}}\n",
+      "planning.final_approach.v_max", kAfterMinimal, {"out of range", "(0, inf)"});
 }
 
 TEST(WrongType, ScalarWhereAMappingBelongs) {
@@ -236,7 +248,7 @@ TEST(OutOfRange, EmptyLookaheads) {
 
 TEST(OutOfRange, NegativeLookahead) {
   expect_only_diagnostic(kMinimalPipeline + "metrics: {lookaheads: [1, -2]}\n",
-                         "metrics.lookaheads", kAfterMinimal, {"each in (0, 1e+07]"});
+                         "metrics.lookaheads", kAfterMinimal, {"each in (0, 10000000]"});
 }
 
 TEST(Choices, UnknownClockModeListsTheChoices) {

@@ -8,9 +8,11 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "config/agent_generator.hpp"
 #include "config/instance_section.hpp"
 #include "config/limits_section.hpp"
 #include "config/value_ranges.hpp"
+#include "config/world_scenarios.hpp"
 #include "config/world_section.hpp"
 #include "config/yaml_reader.hpp"
 
@@ -79,13 +81,30 @@ ClockSpec read_clock(Diagnostics& diagnostics, const Field& field, LimitsPlaces&
   return clock;
 }
 
+KinematicLimits read_final_approach(Diagnostics& diagnostics, const Field& field) {
+  MapReader mapping(diagnostics, field, {"v_max", "a_max", "j_max"});
+  KinematicLimits limits;
+  mapping.required("v_max", "[x, y, z] in m/s, each > 0");
+  mapping.required("a_max", "[x, y, z] in m/s^2, each > 0");
+  mapping.required("j_max", "[x, y, z] in m/s^3, each > 0");
+  mapping.read("v_max", vec3_rule("m/s").greater_than(0.0), limits.max_axis_velocity);
+  mapping.read("a_max", vec3_rule("m/s^2").greater_than(0.0), limits.max_axis_acceleration);
+  mapping.read("j_max", vec3_rule("m/s^3").greater_than(0.0), limits.max_axis_jerk);
+  return limits;
+}
+
 PlanningSpec read_planning(Diagnostics& diagnostics, const Field& field) {
-  MapReader mapping(diagnostics, field, {"latency", "fixed_latency", "budget", "replan_phase"});
+  MapReader mapping(
+      diagnostics, field,
+      {"latency", "fixed_latency", "budget", "budget_in_sim", "replan_phase", "final_approach"});
   PlanningSpec planning;
   mapping.read_choice("latency", {"fixed", "measured"}, planning.latency);
   mapping.read("fixed_latency", time_rule(), planning.fixed_latency);
   mapping.read("budget", real_rule("s").greater_than(0.0), planning.budget);
+  mapping.read_choice("budget_in_sim", {"false", "true"}, planning.budget_in_sim);
   mapping.read_choice("replan_phase", {"aligned", "staggered"}, planning.replan_phase);
+  if (mapping.has("final_approach"))
+    planning.final_approach = read_final_approach(diagnostics, mapping.field("final_approach"));
   return planning;
 }
 
@@ -174,8 +193,16 @@ ReadAgent read_agent(Diagnostics& diagnostics, const Field& field) {
 }
 
 std::vector<ReadAgent> read_agents(Diagnostics& diagnostics, MapReader& top) {
-  const Field field = top.required("agents", "a list of agent mappings, at least one");
+  const Field field = top.required(
+      "agents", "a list of agent mappings, at least one, or a generator {swap: circle, ...}");
   std::vector<ReadAgent> agents;
+  if (field.present && field.node.IsMap()) {
+    SourceLocation predictor_at, planner_at;
+    for (AgentSpec& agent :
+         detail::read_agent_generator(diagnostics, field, &predictor_at, &planner_at))
+      agents.push_back(ReadAgent{std::move(agent), field.where, predictor_at, planner_at, true});
+    return agents;
+  }
   for (const Field& item :
        detail::sequence_items(diagnostics, field, "agent mappings", detail::kMaxAgents))
     agents.push_back(read_agent(diagnostics, item));
@@ -306,6 +333,8 @@ void read_sections(Diagnostics& diagnostics, MapReader& top, PipelineSpec& spec)
   check_agents(diagnostics, agents, spec);
   check_clock_offsets(diagnostics, spec);
   place_layout(diagnostics, world, agents, spec);
+  for (const ReadAgent& agent : agents)
+    if (agent.route_read) detail::check_agent_in_bounds(diagnostics, spec, agent.spec);
   detail::check_run_size(diagnostics, spec);
 }
 

@@ -14,7 +14,7 @@ namespace foresight::detail {
 inline constexpr double kMaxCoordinate = 1e6;
 /// m: body sizes and distances (obstacle and box edges, radii, ranges, jitter, amplitudes).
 inline constexpr double kMaxLength = 1e4;
-/// m/s: obstacle speeds and the layout's nominal agent speed.
+/// m/s: obstacle speeds (a path's retimed speed too) and the layout's nominal agent speed.
 inline constexpr double kMaxSpeed = 1e3;
 /// m/s^2: the layout's nominal agent acceleration.
 inline constexpr double kMaxAcceleration = 1e4;
@@ -23,6 +23,8 @@ inline constexpr double kMaxTime = 1e7;
 /// s: the shortest clock step. The run loop compares times to 1e-9 s; a step far above that keeps
 /// every step instant distinct.
 inline constexpr double kMinStep = 1e-6;
+/// The largest first id of the layout or a group: keeps first_id + count far from overflow.
+inline constexpr double kMaxFirstId = 1e12;
 /// rad: a phase or heading deviation.
 inline constexpr double kMaxAngle = 1e6;
 
@@ -45,6 +47,7 @@ inline constexpr std::size_t kMaxMappingEntries = 1000;  ///< keys of any one ma
 
 /// Entries of a bench's axes.
 inline constexpr std::size_t kMaxBenchAlgorithms = 100;
+inline constexpr std::size_t kMaxBenchMotions = 100;
 inline constexpr std::size_t kMaxBenchSpeeds = 100;
 inline constexpr std::size_t kMaxBenchNoises = 100;
 /// s: the longest wall time a bench may give one run.

@@ -5,8 +5,10 @@
 #include <iterator>
 #include <map>
 #include <optional>
+#include <set>
 
 #include "config/value_ranges.hpp"
+#include "config/world_scenarios.hpp"
 
 namespace foresight::detail {
 namespace {
@@ -18,7 +20,6 @@ const Kinds kPaperMotions = {MotionKind::straight, MotionKind::sinusoid, MotionK
 const Kinds kPeriodicMotions = {MotionKind::sinusoid, MotionKind::vertical_wave,
                                 MotionKind::trefoil};
 
-constexpr double kMaxFirstId = 1e12;           // keeps first_id + count far from overflow
 constexpr double kMinWavelength = 1e-3;        // m: the sinusoid's omega is 2 pi B / wavelength
 constexpr double kHorizontalTolerance = 1e-9;  // the world module's test for a horizontal heading
 
@@ -36,12 +37,24 @@ struct KeyUse {
   Kinds kinds;
 };
 
+const Kinds kPaths = {MotionKind::samples, MotionKind::expression};
+const Kinds kAllMotions = {MotionKind::straight, MotionKind::sinusoid, MotionKind::vertical_wave,
+                           MotionKind::trefoil,  MotionKind::samples,  MotionKind::expression};
+
 const std::vector<KeyUse> kObstacleKeyUses = {
-    {"speed", kPaperMotions},        {"anchor", kPaperMotions},
-    {"anchor_time", kPaperMotions},  {"heading", {MotionKind::straight, MotionKind::sinusoid}},
-    {"phase", kPeriodicMotions},     {"shape", kPeriodicMotions},
-    {"file", {MotionKind::samples}}, {"x", {MotionKind::expression}},
-    {"y", {MotionKind::expression}}, {"z", {MotionKind::expression}},
+    {"speed", kAllMotions},
+    {"anchor", kPaperMotions},
+    {"anchor_time", kPaperMotions},
+    {"heading", {MotionKind::straight, MotionKind::sinusoid}},
+    {"phase", kPeriodicMotions},
+    {"shape", kPeriodicMotions},
+    {"file", {MotionKind::samples}},
+    {"x", {MotionKind::expression}},
+    {"y", {MotionKind::expression}},
+    {"z", {MotionKind::expression}},
+    {"parameters", {MotionKind::expression}},
+    {"definitions", {MotionKind::expression}},
+    {"speed_window", kPaths},
 };
 
 const std::vector<KeyUse> kShapeKeyUses = {
@@ -104,17 +117,19 @@ void read_size(MapReader& mapping, Vec3& half_extent) {
 }
 
 LayoutPlacement read_layout(Diagnostics& diagnostics, const Field& field,
-                            SourceLocation* agent_at) {
-  MapReader mapping(
-      diagnostics, field,
-      {"count", "motion", "speed", "size", "shape", "first_fraction", "last_fraction", "jitter",
-       "nominal_speed", "nominal_acceleration", "max_heading_deviation", "first_id", "agent"});
+                            const std::vector<NamedMotion>& motions, SourceLocation* agent_at) {
+  MapReader mapping(diagnostics, field,
+                    {"count", "motion", "speed", "size", "shape", "first_fraction", "last_fraction",
+                     "jitter", "nominal_speed", "nominal_acceleration", "max_heading_deviation",
+                     "first_id", "agent", "lateral_offset"});
   LayoutPlacement placement;
   CrossingLayoutSpec& layout = placement.layout;
   std::int64_t count = layout.count;
   mapping.read("count", integer_rule().at_least(0).at_most(kMaxLayoutCount), count);
   layout.count = static_cast<int>(count);
-  mapping.read_choice("motion", motion_names(kPaperMotions), layout.motion);
+  mapping.read("motion", text_rule(), placement.motion);
+  read_draw(mapping, "lateral_offset", DrawRule{"m", false, kMaxCoordinate},
+            placement.own_lateral_offset);
   mapping.read("speed", speed_rule(), layout.speed);
   read_size(mapping, layout.half_extent);
   read_layout_shape(diagnostics, mapping.field("shape"), layout.shape);
@@ -135,7 +150,15 @@ LayoutPlacement read_layout(Diagnostics& diagnostics, const Field& field,
   mapping.read("first_id", integer_rule().at_least(0).at_most(kMaxFirstId), layout.first_id);
   mapping.read("agent", text_rule(), placement.agent);
   *agent_at = mapping.field("agent").where;
-  return placement;
+  WorldSpec world;
+  world.motions = motions;
+  world.layout = placement;
+  try {
+    set_layout_motion(world, placement.motion);
+  } catch (const std::invalid_argument& error) {
+    diagnostics.add(mapping.field("motion").where, error.what());
+  }
+  return *world.layout;
 }
 
 void read_paper_motion(MapReader& mapping, ObstacleSpec& obstacle) {
@@ -162,22 +185,13 @@ void read_paper_motion(MapReader& mapping, ObstacleSpec& obstacle) {
   read_obstacle_shape(mapping.diagnostics(), mapping.field("shape"), obstacle.kind, obstacle.shape);
 }
 
-void read_expressions(MapReader& mapping, ObstacleSpec& obstacle,
-                      std::array<SourceLocation, 3>& where) {
-  const char* const axes[] = {"x", "y", "z"};
-  for (std::size_t axis = 0; axis < 3; ++axis) {
-    mapping.required(axes[axis], "a muparser expression of t (s) giving the obstacle's " +
-                                     std::string(axes[axis]) + " in m");
-    std::string expression;
-    mapping.read(axes[axis], text_rule(), expression);
-    where[axis] = mapping.field(axes[axis]).where;
-    if (expression.size() > kMaxExpressionLength)
-      mapping.diagnostics().add(where[axis],
-                                "an expression of at most " + std::to_string(kMaxExpressionLength) +
-                                    " characters, got " + std::to_string(expression.size()));
-    else
-      obstacle.expressions[axis] = expression;
-  }
+/// A path obstacle: its formulas or file, where its expressions are, and an optional speed that
+/// retimes it.
+void read_path_obstacle(MapReader& mapping, const std::string& directory, ObstacleSpec& obstacle,
+                        std::array<SourceLocation, 3>& expressions_at) {
+  read_path_keys(mapping, directory, obstacle, &expressions_at);
+  if (const auto speed = mapping.value("speed", speed_rule()))
+    obstacle.path.speed = std::get<double>(*speed);
 }
 
 /// An obstacle as read, with the place of its id when the id is valid, and of its expressions.
@@ -215,11 +229,8 @@ ReadObstacle read_obstacle(Diagnostics& diagnostics, const Field& field,
       read_paper_motion(mapping, obstacle);
       break;
     case MotionKind::samples:
-      mapping.required("file", "a CSV file with header t,x,y,z");
-      mapping.read_existing_file("file", directory, obstacle.samples_file);
-      break;
     case MotionKind::expression:
-      read_expressions(mapping, obstacle, read.expressions_at);
+      read_path_obstacle(mapping, directory, obstacle, read.expressions_at);
       break;
   }
   return read;
@@ -243,6 +254,7 @@ void report_repeated_ids(Diagnostics& diagnostics, const std::optional<LayoutPla
            id - layout->layout.first_id < layout->layout.count;
   };
   std::map<ObstacleId, int> first_line;
+  std::set<std::pair<int, int>> reported;  // a group's obstacles share one place: report it once
   for (const ReadObstacle& obstacle : obstacles) {
     if (!obstacle.id_at) continue;
     const ObstacleId id = obstacle.spec.id;
@@ -256,6 +268,7 @@ void report_repeated_ids(Diagnostics& diagnostics, const std::optional<LayoutPla
       first_line.emplace(id, obstacle.id_at->line);
       continue;
     }
+    if (!reported.emplace(obstacle.id_at->line, obstacle.id_at->column).second) continue;
     diagnostics.add(*obstacle.id_at,
                     "duplicate obstacle id " + std::to_string(id) + " (" + conflict + ")");
   }
@@ -268,15 +281,28 @@ WorldSection read_world(Diagnostics& diagnostics, const Field& field,
   WorldSection section;
   WorldSpec& world = section.spec;
   world.where = field.where;
-  MapReader mapping(diagnostics, field, {"layout", "obstacles", "static_boxes"});
+  MapReader mapping(
+      diagnostics, field,
+      {"layout", "obstacles", "static_boxes", "motions", "groups", "forest", "bounds"});
   world.layout_where = mapping.field("layout").where;
+  world.motions = read_named_motions(diagnostics, mapping.field("motions"), directory);
   if (mapping.has("layout"))
-    world.layout = read_layout(diagnostics, mapping.field("layout"), &section.layout_agent_at);
+    world.layout =
+        read_layout(diagnostics, mapping.field("layout"), world.motions, &section.layout_agent_at);
   std::vector<ReadObstacle> obstacles;
   for (const Field& obstacle : sequence_items(diagnostics, mapping.field("obstacles"),
                                               "obstacle mappings", kMaxListedObstacles)) {
     obstacles.push_back(read_obstacle(diagnostics, obstacle, directory));
     world.obstacles_where.push_back(obstacle.where);
+  }
+  std::vector<SourceLocation> group_places;
+  std::vector<ObstacleSpec> grouped =
+      read_groups(diagnostics, mapping.field("groups"), world.motions, &group_places);
+  for (std::size_t k = 0; k < grouped.size(); ++k) {
+    ReadObstacle read{std::move(grouped[k]), group_places[k], {}};
+    read.expressions_at.fill(group_places[k]);
+    obstacles.push_back(std::move(read));
+    world.obstacles_where.push_back(group_places[k]);
   }
   report_repeated_ids(diagnostics, world.layout, obstacles);
   for (ReadObstacle& obstacle : obstacles) {
@@ -287,6 +313,9 @@ WorldSection read_world(Diagnostics& diagnostics, const Field& field,
        sequence_items(diagnostics, mapping.field("static_boxes"),
                       "box mappings {center: [x, y, z], size: [x, y, z]}", kMaxStaticBoxes))
     world.static_boxes.push_back(read_static_box(diagnostics, box));
+  if (mapping.has("forest")) world.forest = read_forest(diagnostics, mapping.field("forest"));
+  world.bounds = read_bounds(diagnostics, mapping.field("bounds"));
+  if (!mapping.has("bounds")) world.bounds.where = field.where;
   return section;
 }
 

@@ -212,7 +212,7 @@ std::optional<ParamValue> MapReader::value(const std::string& key, const ParamSp
   std::string problem;
   std::optional<ParamValue> value;
   if (const auto raw = to_raw_param(found, &problem))
-    value = convert_raw_param(*raw, rule.type, &problem);
+    value = convert_raw_param(*raw, rule, &problem);
   if (!value) {
     diagnostics_.add(found.where, "expected " + rule.allowed() + ", " + problem);
     return std::nullopt;
@@ -275,6 +275,10 @@ void MapReader::read_existing_file(const std::string& key, const std::string& di
   if (written.empty()) return;
   const std::string path = resolve_path(directory, written);
   std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    diagnostics_.add(field(key).where, path + " is a directory, not a file");
+    return;
+  }
   if (!std::filesystem::is_regular_file(path, error)) {
     diagnostics_.add(field(key).where, "no such file: " + path +
                                            " (a relative path is taken from the directory of " +

@@ -10,6 +10,7 @@
 #include "config/value_ranges.hpp"
 #include "loader/boundary.hpp"
 #include "runtime/seeds.hpp"
+#include "world/forest.hpp"
 #include "world/layout.hpp"
 
 namespace foresight {
@@ -39,6 +40,14 @@ class SpdlogLogger final : public Logger {
   std::string who_;
 };
 
+/// "mader (planner), rmader (planner)".
+std::string plugin_list(const std::vector<PluginInfo>& plugins) {
+  std::string list;
+  for (const PluginInfo& info : plugins)
+    list += (list.empty() ? "" : ", ") + info.name + " (" + to_string(info.kind) + ")";
+  return list;
+}
+
 SourceLocation key_location(const SourceLocation& where, const std::string& key) {
   SourceLocation location = where;
   location.key = where.key.empty() ? key : where.key + "." + key;
@@ -64,11 +73,19 @@ class Builder {
       return Instance<Interface>{};
     };
     if (!instance.library.empty()) {
+      std::vector<PluginInfo> offered;
       try {
-        registry_.load_library(instance.library);
+        offered = registry_.load_library(instance.library);
       } catch (const LoadError& error) {
         return fail(key_location(instance.where, "library"), error.what());
       }
+      if (std::none_of(offered.begin(), offered.end(),
+                       [&](const PluginInfo& info) { return info.name == instance.plugin; }))
+        return fail(key_location(instance.where, "library"),
+                    "the library " + instance.library + " holds no plugin '" + instance.plugin +
+                        "'; it holds " + plugin_list(offered) +
+                        " (name one of them as plugin, or leave library out to search the "
+                        "plugin path)");
     }
     try {
       made.plugin = registry_.create_as<Interface>(instance.plugin);
@@ -216,10 +233,29 @@ std::vector<ObstacleSpec> world_obstacles(const PipelineSpec& spec, std::uint64_
       agent = std::find_if(spec.agents.begin(), spec.agents.end(),
                            [&](const AgentSpec& a) { return a.name == placement->agent; });
     obstacles = crossing_layout(placement->layout, agent->start, agent->goal, 0.0,
-                                derive_seed(seed, "world"));
+                                derive_seed(seed, "world"), derive_seed(seed, "world/offsets"));
   }
   obstacles.insert(obstacles.end(), spec.world->obstacles.begin(), spec.world->obstacles.end());
+  for (ObstacleSpec& obstacle : obstacles)
+    if (!obstacle.parameters.empty())
+      draw_parameters(obstacle, derive_seed(seed, "world/obstacle/" + std::to_string(obstacle.id)));
   return obstacles;
+}
+
+std::vector<AxisAlignedBox> world_static_boxes(const PipelineSpec& spec, std::uint64_t seed) {
+  if (!spec.world) return {};
+  std::vector<AxisAlignedBox> boxes = spec.world->static_boxes;
+  if (spec.world->forest) {
+    std::vector<Vec3> keep_free;
+    for (const AgentSpec& agent : spec.agents) {
+      keep_free.push_back(agent.start);
+      keep_free.push_back(agent.goal);
+    }
+    const std::vector<AxisAlignedBox> trees =
+        forest_trees(*spec.world->forest, keep_free, derive_seed(seed, "world/forest"));
+    boxes.insert(boxes.end(), trees.begin(), trees.end());
+  }
+  return boxes;
 }
 
 Pipeline build_pipeline(const PipelineSpec& spec, PluginRegistry& registry,
@@ -235,6 +271,7 @@ Pipeline build_pipeline(const PipelineSpec& spec, PluginRegistry& registry,
       pipeline.world = std::make_unique<World>(build_world(obstacles, spec.directory));
       if (auto problem = world_span_problem(spec, *pipeline.world, obstacles))
         builder.add_problem(std::move(*problem));
+      pipeline.static_boxes = world_static_boxes(spec, pipeline.seed);
     } catch (const std::invalid_argument& error) {
       // Plugins that measure or forecast the world would only say it is missing.
       throw ConfigError({{spec.world->where, error.what()}});

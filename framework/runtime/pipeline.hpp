@@ -61,6 +61,8 @@ struct Pipeline {
   std::uint64_t seed = 0;
   std::string output_directory;
   std::unique_ptr<World> world;  ///< null when the file has no world section
+  /// The world's static boxes for this run: world.static_boxes and the forest drawn for the seed.
+  std::vector<AxisAlignedBox> static_boxes;
   Instance<Sensing> sensing;
   std::vector<AgentPlugins> agents;  ///< in the order of spec.agents
   std::vector<Instance<Output>> outputs;
@@ -76,12 +78,17 @@ struct Pipeline {
 Pipeline build_pipeline(const PipelineSpec& spec, PluginRegistry& registry,
                         const RunOptions& options);
 
-/// The obstacle specs of the world section, the seeded layout included (for the given run seed):
-/// the layout's first, then the listed ones.
+/// The obstacle specs of the world section for the given run seed: the seeded layout's, the
+/// file's and the groups', each with its drawn parameters drawn (from the seed and its id).
 std::vector<ObstacleSpec> world_obstacles(const PipelineSpec& spec, std::uint64_t seed);
 
+/// The static boxes of the world section for the given run seed: world.static_boxes, then the
+/// forest's trees, drawn clear of every agent's start and goal.
+std::vector<AxisAlignedBox> world_static_boxes(const PipelineSpec& spec, std::uint64_t seed);
+
 /// Where the world's obstacle `index` is written: world.layout for the layout's, the obstacle's
-/// mapping for a listed one, or its `x`, `y` or `z` when `axis` (0, 1, 2) names an expression's.
+/// mapping for a listed one or a group's, or its `x`, `y` or `z` when `axis` (0, 1, 2) names an
+/// expression's.
 SourceLocation obstacle_location(const PipelineSpec& spec, std::size_t index, int axis);
 
 /// "the world cannot be evaluated at t = ... s of the run (obstacle ID): why".

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "world/number_text.hpp"
+#include "world/seeded_stream.hpp"
 
 namespace foresight {
 namespace {
@@ -92,6 +93,12 @@ std::optional<WorldFailure> first_failure_at(const World& world,
     }
   }
   return std::nullopt;
+}
+
+void draw_parameters(ObstacleSpec& spec, std::uint64_t seed) {
+  SeededStream stream(seed);
+  for (ExpressionParameter& parameter : spec.parameters)
+    parameter.value = Draw::fixed(parameter.value.sample(stream));
 }
 
 World build_world(const std::vector<ObstacleSpec>& specs, const std::string& base_directory) {

@@ -9,6 +9,7 @@
 // cause, to name the key of the obstacle in the pipeline file instead of the plugin.
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -80,5 +81,10 @@ std::optional<WorldFailure> first_failure_at(
 
 /// Builds every spec's motion; errors name the obstacle id and the problem.
 World build_world(const std::vector<ObstacleSpec>& specs, const std::string& base_directory);
+
+/// Draws every drawn parameter of `spec` (in order) from a stream seeded with `seed`, and fixes it
+/// at the value drawn, so that make_motion() can build it. The runtime seeds it from the run seed
+/// and the obstacle's id, so each obstacle of each seed flies its own sample.
+void draw_parameters(ObstacleSpec& spec, std::uint64_t seed);
 
 }  // namespace foresight

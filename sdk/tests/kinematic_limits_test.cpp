@@ -46,6 +46,19 @@ TEST(KinematicLimits, PeaksCoverEveryPieceAndAHoldHasNone) {
   EXPECT_EQ(hold.acceleration.norm, 0.0);
 }
 
+TEST(KinematicLimits, TheLimitRatioIsTheLargestPeakOverItsLimit) {
+  const Trajectory flight = rest_to_rest(Vec3(3.0, 4.0, 0.0), 2.0);
+  KinematicLimits limits;
+  EXPECT_EQ(limit_ratio(flight, limits), 0.0) << "no limit, nothing counts";
+  limits.max_speed = 9.375;  // peak speed 4.6875 m/s: ratio 0.5
+  EXPECT_NEAR(limit_ratio(flight, limits), 0.5, 1e-12);
+  limits.max_axis_acceleration.x() = 1.0;  // peak along x 10 / sqrt(3) 3 / 4 m/s^2
+  EXPECT_NEAR(limit_ratio(flight, limits), 10.0 / std::sqrt(3.0) * 0.75, 1e-12);
+  limits.max_jerk = 60.0 * 5.0 / 8.0;  // the jerk norm's peak, exactly: ratio 1
+  limits.max_axis_acceleration.x() = 100.0;
+  EXPECT_NEAR(limit_ratio(flight, limits), 1.0, 1e-12);
+}
+
 TEST(KinematicLimits, NamesTheFirstLimitBrokenAndHowFar) {
   const Trajectory flight = rest_to_rest(Vec3(3.0, 4.0, 0.0), 2.0);  // peak speed 4.6875 m/s
   KinematicLimits limits;

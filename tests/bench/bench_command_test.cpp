@@ -7,12 +7,14 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <streambuf>
 
 #include "bench/bench_directory.hpp"
 #include "bench/bench_error.hpp"
 #include "bench/bench_runner.hpp"
+#include "bench/bench_summary.hpp"
 #include "config/bench_spec.hpp"
 
 namespace foresight {
@@ -142,6 +144,57 @@ TEST_F(BenchCommand, SmokeBenchTablesAgreeWithItsRuns) {
   EXPECT_NE(markdown.find("| POF+MADER | MADER | all | " + std::to_string(runs.size() / 2) + " |"),
             std::string::npos)
       << markdown;
+}
+
+TEST_F(BenchCommand, ABenchOverACustomMotionNeedsOnlyItsPipelineAndItsSeedsAreSamples) {
+  const BenchPlan plan = plan_of("pipeline: " + std::string(FORESIGHT_SOURCE_DIR) +
+                                 "/tests/bench/configs/custom_motion.yaml\n"
+                                 "algorithms: {MADER: {predictor: hold}, POF+MADER: {predictor: "
+                                 "pof}}\nmotions: [weave]\nspeeds: [3]\nseeds: 3\n");
+  const BenchRunSummary summary = run(plan, "custom", 2);
+  EXPECT_EQ(summary.not_completed, 0U);
+  const std::vector<RunRecord> records =
+      BenchDirectory::existing((root_ / "custom").string()).records(nullptr);
+  ASSERT_EQ(records.size(), 6U);
+  std::map<std::uint64_t, std::set<std::string>> digests_of_seed;
+  std::set<std::string> digests;
+  for (const RunRecord& record : records) {
+    EXPECT_EQ(record.motion, "weave");
+    digests_of_seed[record.seed].insert(record.input_digest);
+    digests.insert(record.input_digest);
+  }
+  for (const auto& [seed, seen] : digests_of_seed)
+    EXPECT_EQ(seen.size(), 1U) << "both algorithms of seed " << seed << " see one world";
+  EXPECT_EQ(digests.size(), 3U) << "each seed is a sample of its own";
+  EXPECT_TRUE(summarise_bench(plan.axes(), records).warnings.empty());
+  EXPECT_EQ(read_file(root_ / "custom" / "summary.md").find("fake replicates"), std::string::npos);
+}
+
+TEST_F(BenchCommand, SeedsThatAreNotSamplesAreReported) {
+  // An expression of t alone: every seed flies the same world; with noise-free sensing the seeds
+  // are one sample, with noise they are not.
+  std::ofstream(root_ / "fixed_world.yaml")
+      << "clock: {step: 0.01, max_duration: 3}\n"
+         "planning: {latency: fixed, fixed_latency: 0.05, budget: 60}\n"
+         "world: {obstacles: [{id: 1, motion: expression, x: \"8\", y: \"2*sin(t)\", z: \"1\"}]}\n"
+         "sensing: {plugin: sim_mocap, noise: none}\n"
+         "predictors: {hold: {plugin: hold_last}}\n"
+         "planners: {mader: {plugin: mader}}\n"
+         "agents: [{name: uav0, start: [0, 0, 1], goal: [12, 0, 1], predictor: hold, planner: "
+         "mader}]\n";
+  const BenchPlan plan = plan_of(
+      "pipeline: fixed_world.yaml\nalgorithms: {MADER: }\nseeds: 3\n"
+      "noise: [{name: none, noise: none}, {name: noisy, noise: isotropic, sigma: 0.1}]\n");
+  run(plan, "fixed", 2);
+  const BenchSummary summary = summarise_bench(
+      plan.axes(), BenchDirectory::existing((root_ / "fixed").string()).records(nullptr));
+  ASSERT_EQ(summary.warnings.size(), 1U);
+  EXPECT_NE(summary.warnings[0].find("configured / none / configured: seeds 1, 2, 3 were given "
+                                     "the same world and the same sensing"),
+            std::string::npos)
+      << summary.warnings[0];
+  EXPECT_NE(read_file(root_ / "fixed" / "summary.md").find("## Warnings: fake replicates"),
+            std::string::npos);
 }
 
 TEST_F(BenchCommand, RunsCsvIsTheSameWithOneOrTwoJobs) {
@@ -280,19 +333,21 @@ TEST_F(BenchCommand, RunsThatCrashHangOrFailAreRecordedAsSuch) {
          "sensing: {plugin: sim_mocap, noise: none}\n"
          "predictors: {hold: {plugin: hold_last}}\n"
          "planners: {crash: {plugin: crashing_planner}, hang: {plugin: hanging_planner},\n"
-         "           fail: {plugin: failing_activation_planner}}\n"
+         "           fail: {plugin: failing_activation_planner}, segv: {plugin: "
+         "segfaulting_planner}}\n"
          "agents: [{name: uav0, start: [0, 0, 1], goal: [10, 0, 1], predictor: hold, planner: "
          "crash}]\n";
   const BenchPlan plan = plan_of(
       "pipeline: unruly.yaml\n"
-      "algorithms: {CRASH: {planner: crash}, HANG: {planner: hang}, FAIL: {planner: fail}}\n"
+      "algorithms: {CRASH: {planner: crash}, HANG: {planner: hang}, FAIL: {planner: fail},\n"
+      "             SEGV: {planner: segv}}\n"
       "seeds: 1\n"
       "run_time_limit: 1\n");
   const BenchRunSummary summary = run(plan, "unruly", 3);
-  EXPECT_EQ(summary.ran, 3U);
-  EXPECT_EQ(summary.not_completed, 3U);
+  EXPECT_EQ(summary.ran, 4U);
+  EXPECT_EQ(summary.not_completed, 4U);
   const auto runs = read_csv(root_ / "unruly" / "runs.csv");
-  ASSERT_EQ(runs.size(), 3U);
+  ASSERT_EQ(runs.size(), 4U);
   EXPECT_EQ(runs[0].at("status"), "crashed");
   EXPECT_NE(runs[0].at("detail").find("killed by signal 9"), std::string::npos)
       << runs[0].at("detail");
@@ -300,6 +355,11 @@ TEST_F(BenchCommand, RunsThatCrashHangOrFailAreRecordedAsSuch) {
   EXPECT_EQ(runs[2].at("status"), "error");
   EXPECT_NE(runs[2].at("detail").find("the solver licence has expired"), std::string::npos)
       << runs[2].at("detail");
+  EXPECT_EQ(runs[3].at("status"), "crashed");
+  EXPECT_NE(runs[3].at("detail").find(
+                "planner 'segv' (segfaulting_planner) of agent uav0 crashed in plan(): signal 11"),
+            std::string::npos)
+      << runs[3].at("detail");
   const auto cells = read_csv(root_ / "unruly" / "summary.csv");
   for (const auto& cell : cells) {
     EXPECT_EQ(cell.at("runs"), "1");
@@ -325,6 +385,95 @@ TEST_F(BenchCommand, APipelineThatCannotBeBuiltIsReportedBeforeAnyRun) {
     EXPECT_NE(text.find("sigma"), std::string::npos) << text;
   }
   EXPECT_FALSE(fs::exists(root_ / "bad" / "runs.csv"));
+}
+
+TEST_F(BenchCommand, ARunRecordedTwiceInTheJournalIsRefusedNamingBothLines) {
+  const BenchPlan plan = plan_of(kTinyBench);
+  run(plan, "twice", 2);
+  std::istringstream journal(read_file(root_ / "twice" / "journal.jsonl"));
+  std::string first;
+  std::getline(journal, first);
+  std::ofstream(root_ / "twice" / "journal.jsonl", std::ios::app) << first << "\n";
+  try {
+    run(plan, "twice", 2);
+    FAIL() << "a journal with a run recorded twice was read";
+  } catch (const BenchError& error) {
+    EXPECT_NE(std::string(error.what()).find("journal.jsonl:7: run "), std::string::npos)
+        << error.what();
+    EXPECT_NE(std::string(error.what()).find("is recorded twice (first on line 1)"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
+TEST_F(BenchCommand, ADirectoryOfAnotherShardIsRefused) {
+  const BenchPlan plan = plan_of(kTinyBench);
+  run(plan, "shard", 1, Shard{2, 3});
+  try {
+    run(plan, "shard", 1, Shard{1, 1});
+    FAIL() << "the whole bench ran into the folder of one of its shards";
+  } catch (const BenchError& error) {
+    EXPECT_NE(std::string(error.what())
+                  .find("holds shard 2/3 of this bench, and this is shard "
+                        "1/1"),
+              std::string::npos)
+        << error.what();
+  }
+}
+
+TEST_F(BenchCommand, AMergeMissingAShardIsRefusedNamingIt) {
+  const BenchPlan plan = plan_of(kTinyBench);
+  run(plan, "first", 1, Shard{1, 2});
+  try {
+    merge_benches({(root_ / "first").string()}, (root_ / "merged").string(), nullptr);
+    FAIL() << "half a bench was merged";
+  } catch (const BenchError& error) {
+    EXPECT_NE(std::string(error.what()).find("shard 2 of 2 is missing"), std::string::npos)
+        << error.what();
+  }
+}
+
+/// Puts the planner library of `version` where the bench's pipeline finds it, as a rebuild
+/// would: a new file renamed over the old one (so a library still mapped keeps its file).
+void install_versioned_planner(const fs::path& folder, const std::string& version) {
+  fs::create_directories(folder);
+  const fs::path built =
+      fs::path(FORESIGHT_BENCH_FIXTURES) / ("version-" + version) / "libversioned_planner.so";
+  fs::copy_file(built, folder / "incoming.so", fs::copy_options::overwrite_existing);
+  fs::rename(folder / "incoming.so", folder / "libversioned_planner.so");
+}
+
+TEST_F(BenchCommand, APluginRebuiltSinceTheResultsIsRefusedInTheirDirectory) {
+  const fs::path plugins = root_ / "plugins";
+  install_versioned_planner(plugins, "1.0.0");
+  std::ofstream(root_ / "held.yaml")
+      << "clock: {mode: sim, step: 0.01, max_duration: 1}\n"
+         "world: {layout: {count: 1, motion: straight, speed: 1.0}}\n"
+         "sensing: {plugin: sim_mocap, noise: none}\n"
+         "predictors: {hold: {plugin: hold_last}}\n"
+         "planners: {held: {plugin: versioned_planner}}\n"
+         "agents: [{name: uav0, start: [0, 0, 1], goal: [10, 0, 1], predictor: hold, planner: "
+         "held}]\n";
+  const std::string bench = "pipeline: held.yaml\nalgorithms: {HELD: {}}\nseeds: 2\n";
+  const auto run_with_plugins = [&] {
+    PluginRegistry registry;  // a fresh process would scan afresh
+    registry.scan(plugin_search_path({plugins.string()}));
+    BenchRunOptions options;
+    options.directory = (root_ / "results").string();
+    return run_bench(plan_of(bench), registry, options);
+  };
+  EXPECT_EQ(run_with_plugins().ran, 2U);
+  EXPECT_EQ(run_with_plugins().already_done, 2U);  // the same build: resumed
+  install_versioned_planner(plugins, "1.1.0");
+  try {
+    run_with_plugins();
+    FAIL() << "results of the old build were reused for the rebuilt plugin";
+  } catch (const BenchError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("holds results made with other plugins"), std::string::npos) << message;
+    EXPECT_NE(message.find("plugin versioned_planner 1.0.0"), std::string::npos) << message;
+    EXPECT_NE(message.find("is now versioned_planner 1.1.0"), std::string::npos) << message;
+  }
 }
 
 }  // namespace

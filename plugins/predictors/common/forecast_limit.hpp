@@ -33,4 +33,13 @@ inline double points_covering_horizon(double horizon, double step) {
   return 1.0 + std::max(0.0, std::ceil(horizon / step - 1e-9));
 }
 
+/// check_forecast_points() for a fixed horizon on a grid of forecast_step: the cause names both
+/// keys, e.g. "horizon 10 s at forecast_step 0.001 s".
+inline void check_forecast_horizon(const std::string& predictor, double horizon, double step,
+                                   const RunBounds& run) {
+  std::ostringstream cause;
+  cause << "horizon " << horizon << " s at forecast_step " << step << " s";
+  check_forecast_points(predictor, cause.str(), points_covering_horizon(horizon, step), run);
+}
+
 }  // namespace foresight::predictors

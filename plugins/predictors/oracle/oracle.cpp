@@ -46,27 +46,24 @@ TrackEstimate OracleFilter::estimate() const {
   return estimate;
 }
 
-ParamSchema OraclePredictor::parameters() const {
-  ParamSchema schema;
-  schema.add(predictors::horizon_param(10.0));
-  schema.add(predictors::forecast_step_param());
-  schema.add(predictors::margin_param());
-  return schema;
+ParamBinding<OracleOptions> oracle_parameters() {
+  ParamBinding<OracleOptions> p;
+  predictors::add_horizon(p, &OracleOptions::horizon);
+  predictors::add_forecast_step(p, &OracleOptions::forecast_step);
+  predictors::add_margin(p, &OracleOptions::margin);
+  return p;
 }
+
+ParamSchema OraclePredictor::parameters() const { return oracle_parameters().schema(); }
 
 void OraclePredictor::configure(const Params& params, const PluginContext& context) {
   if (context.world == nullptr)
     throw ConfigurationError(
         "oracle needs a simulated world (PluginContext::world is null): it cannot run on replayed "
         "or live data; use kf_cv or hold_last");
+  const OracleOptions options = oracle_parameters().read(params);
+  predictors::check_forecast_horizon("oracle", options.horizon, options.forecast_step, context.run);
   world_ = context.world;
-  const OracleOptions options{params.real("horizon"), params.real("forecast_step"),
-                              params.real("margin")};
-  predictors::check_forecast_points(
-      "oracle",
-      "a horizon of " + std::to_string(options.horizon) + " s in steps of " +
-          std::to_string(options.forecast_step) + " s",
-      predictors::points_covering_horizon(options.horizon, options.forecast_step), context.run);
   options_ = options;
 }
 

@@ -265,23 +265,22 @@ TEST(SimMocap, DropoutOfOneMissesEverything) {
 
 // Issue 15, point 2: rate 1e308 or start_time -1e308 filled memory with measurements.
 TEST(SimMocap, RefusesARunWithMoreMeasurementsThanItsLimit) {
-  const LinearWorld world(5);
   RunBounds run;  // 60 s; at most 10^7 measurements
-  EXPECT_EQ(refusal(&world, {{"rate", 100.0}}, run), "");
-  const std::string fast = refusal(&world, {{"rate", 1e308}}, run);
+  const LinearWorld five(5);
+  EXPECT_EQ(refusal(&five, {{"rate", 100.0}}, run), "");
+  EXPECT_EQ(refusal(&five, {{"rate", 10000.0}}, run), "") << "5 x 600001 measurements";
+  // The largest rate on 20 obstacles: 20 x (60 s x 10 kHz + 1) = 12000020.
+  const LinearWorld twenty(20);
+  const std::string fast = refusal(&twenty, {{"rate", 10000.0}}, run);
   EXPECT_NE(fast.find("more than limits.max_measurements (10000000)"), std::string::npos) << fast;
-  EXPECT_NE(fast.find("unboundedly many measurements (5 obstacle(s) at 1e+308 Hz"),
-            std::string::npos)
+  EXPECT_NE(fast.find("1.2e+07 measurements (20 obstacle(s) at 10000 Hz"), std::string::npos)
       << fast;
-  EXPECT_NE(refusal(&world, {{"rate", 1e7}}, run).find("3e+09 measurements"), std::string::npos);
-  const std::string early = refusal(&world, {{"start_time", -1e308}}, run);
-  EXPECT_NE(early.find("more than limits.max_measurements"), std::string::npos) << early;
   // 5 obstacles x (60 s x 100 Hz + 1) = 30005 measurements: the limit is exact.
   run.limits.max_measurements = 30005;
-  EXPECT_EQ(refusal(&world, {{"rate", 100.0}}, run), "");
+  EXPECT_EQ(refusal(&five, {{"rate", 100.0}}, run), "");
   run.limits.max_measurements = 30004;
-  EXPECT_NE(refusal(&world, {{"rate", 100.0}}, run), "");
-  EXPECT_EQ(refusal(&world, {{"rate", 100.0}, {"start_time", 61.0}}, run), "")
+  EXPECT_NE(refusal(&five, {{"rate", 100.0}}, run), "");
+  EXPECT_EQ(refusal(&five, {{"rate", 100.0}, {"start_time", 61.0}}, run), "")
       << "no measurement after the run's end";
 }
 
@@ -294,6 +293,20 @@ TEST(SimMocap, SchemaRejectsOutOfRangeValues) {
       resolve(mocap.parameters(), {{"variance", std::vector<double>{0.1, -0.1, 0.1}}}, &issues));
   EXPECT_FALSE(resolve(mocap.parameters(), {{"mean", std::vector<double>{0.1, 0.1}}}, &issues));
   EXPECT_FALSE(resolve(mocap.parameters(), {{"dropout_probability", 1.5}}, &issues));
+}
+
+// Issue 15: values that validated, then filled memory with measurements within seconds.
+TEST(SimMocap, RatesAndStartTimesThatWouldFloodTheRunAreRefusedByTheSchema) {
+  const SimMocap mocap;
+  for (const auto& [key, value] : std::vector<std::pair<std::string, double>>{
+           {"rate", 1e308}, {"rate", 1e7}, {"start_time", -1e308}, {"start_time", -1.0}}) {
+    std::vector<ParamIssue> issues;
+    EXPECT_FALSE(resolve(mocap.parameters(), {{key, value}}, &issues)) << key << " " << value;
+    ASSERT_EQ(issues.size(), 1u);
+    EXPECT_NE(issues[0].message.find("out of range"), std::string::npos) << issues[0].message;
+  }
+  std::vector<ParamIssue> issues;
+  EXPECT_TRUE(resolve(mocap.parameters(), {{"rate", 1e4}, {"start_time", 0.0}}, &issues));
 }
 
 TEST(SimMocap, ConformsToTheSensingContract) {

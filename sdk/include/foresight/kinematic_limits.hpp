@@ -5,8 +5,9 @@
 // velocity, acceleration and jerk. peaks() finds the largest value of each over a whole
 // trajectory exactly (detail/peak_norm.hpp: the end points and every critical point of each
 // piece), so limit_violation() neither misses a peak between samples nor flags rounding: it allows
-// a relative `tolerance`. The planner conformance suite checks every candidate with it, and a
-// planner can check its own before returning them.
+// a relative `tolerance`; limit_ratio() says how close to its limits a trajectory comes. The
+// planner conformance suite checks every candidate with limit_violation(), and a planner can check
+// its own before returning them.
 #pragma once
 
 #include <algorithm>
@@ -127,6 +128,23 @@ inline std::string limit_violation(const Trajectory& trajectory, const Kinematic
                                tolerance);
   }
   return problem;
+}
+
+/// The largest ratio of a peak of `trajectory` to its limit (the norms and every axis of velocity,
+/// acceleration and jerk; unbounded quantities do not count): at most 1 when it keeps every limit.
+inline double limit_ratio(const Trajectory& trajectory, const KinematicLimits& limits) {
+  const TrajectoryPeaks p = peaks(trajectory);
+  const DerivativePeak* peak[3] = {&p.velocity, &p.acceleration, &p.jerk};
+  const double norm_limit[3] = {limits.max_speed, limits.max_acceleration, limits.max_jerk};
+  const Vec3* axis_limit[3] = {&limits.max_axis_velocity, &limits.max_axis_acceleration,
+                               &limits.max_axis_jerk};
+  double ratio = 0.0;
+  for (int order = 0; order < 3; ++order) {
+    ratio = std::max(ratio, peak[order]->norm / norm_limit[order]);
+    for (int axis = 0; axis < 3; ++axis)
+      ratio = std::max(ratio, peak[order]->axis(axis) / (*axis_limit[order])(axis));
+  }
+  return ratio;
 }
 
 }  // namespace foresight

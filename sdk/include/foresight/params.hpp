@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iomanip>
 #include <limits>
 #include <map>
 #include <optional>
@@ -125,6 +126,12 @@ struct ParamSpec {
     list_sizes = std::move(allowed);
     return *this;
   }
+  /// Any length from 0 to `longest`: a bound on the work a list can cause.
+  ParamSpec& sizes_up_to(std::size_t longest) {
+    list_sizes.clear();
+    for (std::size_t n = 0; n <= longest; ++n) list_sizes.push_back(n);
+    return *this;
+  }
   ParamSpec& in(std::string unit_name) {
     unit = std::move(unit_name);
     return *this;
@@ -141,25 +148,50 @@ struct ParamSpec {
         out << (type == ParamType::real_list ? ", each in " : " in ")
             << (minimum_exclusive ? '(' : '[');
         if (std::isfinite(minimum))
-          out << minimum;
+          out << bound_text(minimum);
         else
           out << "-inf";
         out << ", ";
         if (std::isfinite(maximum))
-          out << maximum << ']';
+          out << bound_text(maximum) << ']';
         else
           out << "inf)";
       }
     }
-    if (!list_sizes.empty()) {
-      out << ", of length ";
-      for (std::size_t i = 0; i < list_sizes.size(); ++i) out << (i ? " or " : "") << list_sizes[i];
-    }
+    if (!list_sizes.empty()) out << ", of length " << allowed_sizes();
     if (!choices.empty()) {
       out << ", one of: ";
       for (std::size_t i = 0; i < choices.size(); ++i) out << (i ? ", " : "") << choices[i];
     }
     if (!unit.empty()) out << " (" << unit << ')';
+    return out.str();
+  }
+
+  /// A finite bound as written in messages: an integer's in full (1000000), a real's to 12
+  /// significant digits (a stream's default 6 would print 4294967295 as 4.29497e+09).
+  std::string bound_text(double bound) const {
+    std::ostringstream out;
+    if (type == ParamType::integer && std::abs(bound) < 1e18)
+      out << static_cast<std::int64_t>(bound);
+    else
+      out << std::setprecision(12) << bound;
+    return out.str();
+  }
+
+  /// The allowed list lengths, e.g. "0 or 3"; three or more consecutive ones as "0 to 256".
+  std::string allowed_sizes() const {
+    std::ostringstream out;
+    for (std::size_t i = 0; i < list_sizes.size();) {
+      std::size_t last = i;
+      while (last + 1 < list_sizes.size() && list_sizes[last + 1] == list_sizes[last] + 1) ++last;
+      out << (i ? " or " : "") << list_sizes[i];
+      if (last >= i + 2) {
+        out << " to " << list_sizes[last];
+        i = last + 1;
+      } else {
+        ++i;
+      }
+    }
     return out.str();
   }
 
