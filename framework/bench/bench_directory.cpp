@@ -1,6 +1,7 @@
 #include "bench/bench_directory.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -222,7 +223,9 @@ std::vector<RunRecord> BenchDirectory::records(std::vector<std::string>* warning
   std::vector<RunRecord> found;
   const std::string journal_path = (fs::path(path_) / kJournal).string();
   std::ifstream journal(journal_path, std::ios::binary);
-  std::map<std::tuple<std::string, std::string, double, std::string, std::uint64_t>, int>
+  std::map<std::tuple<std::string, std::string, double, std::string, std::uint64_t,
+                      std::vector<std::string>>,
+           int>
       line_of_run;
   std::string line;
   for (int number = 1; std::getline(journal, line); ++number) {
@@ -237,14 +240,17 @@ std::vector<RunRecord> BenchDirectory::records(std::vector<std::string>* warning
                         journal_path, number, error.what()));
       continue;
     }
-    const auto [first, inserted] = line_of_run.emplace(
-        std::make_tuple(record.algorithm, record.motion, record.speed, record.noise, record.seed),
-        number);
+    const auto [first, inserted] =
+        line_of_run.emplace(std::make_tuple(record.algorithm, record.motion, record.speed,
+                                            record.noise, record.seed, record.sweep),
+                            number);
     if (!inserted)
       throw BenchError(fmt::format(
-          "{}:{}: run {} / {} / {} m/s / {} / seed {} is recorded twice (first on line {}); a "
+          "{}:{}: run {} / {} / {} m/s / {}{} / seed {} is recorded twice (first on line {}); a "
           "journal holds each run once: remove one of the two lines",
           journal_path, number, record.algorithm, record.motion, record.speed, record.noise,
+          record.sweep.empty() ? ""
+                               : " / sweep " + fmt::format("{}", fmt::join(record.sweep, ", ")),
           record.seed, first->second));
     found.push_back(std::move(record));
   }

@@ -406,6 +406,23 @@ TEST_F(BenchCommand, ARunRecordedTwiceInTheJournalIsRefusedNamingBothLines) {
   }
 }
 
+// configs/bench/forest.yaml ran all its runs, then refused its own journal: two runs that differ
+// only in their sweep point were taken for one run recorded twice.
+TEST_F(BenchCommand, RunsThatDifferOnlyInTheirSweepPointAreTwoRuns) {
+  const BenchPlan plan = plan_of("pipeline: " + kShortPipeline +
+                                 "\n"
+                                 "algorithms: {MADER: {predictor: hold}}\n"
+                                 "motions: [straight]\n"
+                                 "speeds: [5]\n"
+                                 "sweep: {planning.fixed_latency: [0.05, 0.1]}\n"
+                                 "seeds: 1\n");
+  run(plan, "swept", 2);
+  EXPECT_EQ(read_csv(root_ / "swept" / "runs.csv").size(), 2u);
+  const std::string first_tables = read_file(root_ / "swept" / "summary.csv");
+  run(plan, "swept", 2);  // the journal is read back: both runs are done
+  EXPECT_EQ(read_file(root_ / "swept" / "summary.csv"), first_tables);
+}
+
 TEST_F(BenchCommand, ADirectoryOfAnotherShardIsRefused) {
   const BenchPlan plan = plan_of(kTinyBench);
   run(plan, "shard", 1, Shard{2, 3});
