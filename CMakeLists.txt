@@ -35,8 +35,13 @@ set(FORESIGHT_PLUGIN_INSTALL_SUBDIR "${CMAKE_INSTALL_LIBDIR}/foresight/plugins")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(FORESIGHT_PLUGIN_BUILD_DIR "${CMAKE_BINARY_DIR}/${FORESIGHT_PLUGIN_INSTALL_SUBDIR}")
 
+# UBSan's vptr check is left out: it checks a polymorphic object's dynamic type at every downcast
+# and member call, the code has no downcast (no static_cast or dynamic_cast to a derived plugin,
+# motion or filter type), and it costs a quarter of the sanitizer build's compile time (measured
+# on kf_cv_filter_test.cpp at -O1: 75 s with it, 56 s without; ASan alone 30 s, UBSan alone 42 s).
 if(FORESIGHT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
