@@ -4,6 +4,4 @@
 #include "potential_field_planner.hpp"
 
 FORESIGHT_PLUGIN_LIBRARY(FORESIGHT_PLUGIN(example::PotentialFieldPlanner, "potential_field",
-                                          "1.0.0",
-                                          "Potential-field sub-goal and a minimum-jerk flight to "
-                                          "rest (example plugin)"))
+                                          "1.0.0", "Potential-field sub-goal, flight to rest"))

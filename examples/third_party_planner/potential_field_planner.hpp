@@ -1,45 +1,37 @@
-// potential_field: a third-party planner written against the Foresight SDK alone.
-//
-// Each replan walks down a potential field from the committed state at earliest_start: the goal
-// pulls with unit strength; every obstacle box (at its forecast position when the walk gets there)
-// and every other agent pushes within `influence` metres with Khatib's gain (1/d - 1/influence) /
-// d^2. `lookahead` metres of 0.25 m steps give a sub-goal, and the candidate is the SDK's
-// minimum-jerk flight to rest there within v_max and a_max (foresight/minimum_jerk.hpp): it
-// continues the committed trajectory and ends at rest, as the host requires. Where the field
-// cancels, it stops.
+// potential_field: a third-party planner written against the Foresight SDK alone. Each replan
+// walks down a potential field from the committed state at earliest_start: the goal pulls with unit
+// strength, every obstacle box (at its forecast position then) and other agent pushes within
+// `influence` m with Khatib's gain (1/d - 1/influence) / d^2. `lookahead` m of 0.25 m steps give a
+// sub-goal; the candidate is the SDK's minimum-jerk flight to rest there within v_max and a_max
+// (foresight/minimum_jerk.hpp), continuing the committed trajectory, as the host requires.
 #pragma once
 
 #include <foresight/geometry.hpp>
+#include <foresight/limit_parameters.hpp>
 #include <foresight/minimum_jerk.hpp>
-#include <foresight/param_binding.hpp>
 #include <foresight/planner.hpp>
 
 namespace example {
 
 using namespace foresight;
 
-/// The parameters, declared once in declared(); the initialisers are the defaults (no jerk limit).
-struct PotentialFieldSettings {
-  KinematicLimits limits{3.0, 4.0};  ///< v_max, a_max
+/// The parameters, declared once in declared(); the initialisers are the defaults.
+struct Settings {
+  KinematicLimits limits{3.0, 4.0};  ///< v_max, a_max (no jerk limit)
   double lookahead = 3.0;
   double influence = 2.0;
   double gain = 4.0;
 };
 
-inline ParamBinding<PotentialFieldSettings> declared() {
-  using S = PotentialFieldSettings;
-  ParamBinding<S> p;
-  p.add("v_max", member(&S::limits, &KinematicLimits::max_speed), "largest speed")
-      .greater_than(0.0)
+inline ParamBinding<Settings> declared() {
+  ParamBinding<Settings> p;
+  p.include(speed_and_acceleration_parameters(), &Settings::limits);
+  p.add("lookahead", &Settings::lookahead, "walk to sub-goal")
+      .at_least(0.25)
       .at_most(100.0)
-      .in("m/s");
-  p.add("a_max", member(&S::limits, &KinematicLimits::max_acceleration), "largest acceleration")
-      .greater_than(0.0)
-      .at_most(1000.0)
-      .in("m/s^2");
-  p.add("lookahead", &S::lookahead, "walk to sub-goal").greater_than(0.0).at_most(100.0).in("m");
-  p.add("influence", &S::influence, "reach of repulsion").greater_than(0.0).at_most(100.0).in("m");
-  p.add("gain", &S::gain, "strength of repulsion").at_least(0.0).at_most(1000.0);
+      .in("m");
+  p.add("influence", &Settings::influence, "repulsion reach").at_least(0.1).at_most(100.0).in("m");
+  p.add("gain", &Settings::gain, "strength of repulsion").at_least(0.0).at_most(1000.0);
   return p;
 }
 
@@ -112,7 +104,7 @@ class PotentialFieldPlanner final : public Planner {
     return p;
   }
 
-  PotentialFieldSettings settings_;
+  Settings settings_;
 };
 
 }  // namespace example

@@ -8,6 +8,6 @@
 TEST(PotentialFieldPlanner, ConformsToThePlannerContract) {
   example::PotentialFieldPlanner planner;
   foresight::testing::PlannerConformanceOptions options;
-  options.limits = example::PotentialFieldSettings().limits;  // the defaults of v_max and a_max
+  options.limits = example::Settings().limits;  // the defaults of v_max and a_max
   foresight::testing::expect_planner_conforms(planner, options);
 }

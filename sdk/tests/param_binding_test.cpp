@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "foresight/errors.hpp"
+#include "foresight/limit_parameters.hpp"
 
 namespace foresight {
 namespace {
@@ -306,6 +307,29 @@ TEST(ParamBinding, IncludingEverythingKeepsTheInnerOrder) {
   ParamBinding<Outer> outer;
   outer.include(binding(), &Outer::inner);
   EXPECT_EQ(outer.schema().names(), binding().schema().names());
+}
+
+TEST(SpeedAndAccelerationParameters, DeclareVMaxAndAMaxWithTheIncludingMembersDefaults) {
+  const ParamSchema alone = speed_and_acceleration_parameters().schema();
+  EXPECT_EQ(alone.names(), (std::vector<std::string>{"v_max", "a_max"}));
+  EXPECT_EQ(*spec_of(alone, "v_max").default_value, ParamValue(10.0));
+  EXPECT_EQ(spec_of(alone, "v_max").allowed(), "real in [0.01, 100] (m/s)");
+  EXPECT_EQ(spec_of(alone, "a_max").allowed(), "real in [0.01, 1000] (m/s^2)");
+
+  struct Planner {
+    KinematicLimits limits{3.0, 4.0};
+  };
+  ParamBinding<Planner> p;
+  p.include(speed_and_acceleration_parameters(), &Planner::limits);
+  EXPECT_EQ(*spec_of(p.schema(), "a_max").default_value, ParamValue(4.0));
+  std::vector<ParamIssue> issues;
+  const auto params = resolve(p.schema(), {{"v_max", 2.5}}, &issues);
+  ASSERT_TRUE(params);
+  const Planner read = p.read(*params);
+  EXPECT_EQ(read.limits.max_speed, 2.5);
+  EXPECT_EQ(read.limits.max_acceleration, 4.0);
+  EXPECT_EQ(read.limits.max_jerk, KinematicLimits().max_jerk) << "no jerk parameter";
+  EXPECT_FALSE(resolve(p.schema(), {{"v_max", 0.0}}, &issues));
 }
 
 }  // namespace

@@ -28,26 +28,13 @@ std::string describe(const Vec3& v) {
 
 }  // namespace
 
-ParamBinding<KinematicLimits> direct_parameters() {
-  // The paper's simulation limits; the SDK's KinematicLimits has none (infinity) by default.
-  ParamBinding<KinematicLimits> p(KinematicLimits{10.0, 20.0});
-  p.add("v_max", &KinematicLimits::max_speed,
-        "largest speed |v| of the flight (the paper's simulation value)")
-      .at_least(0.01)
-      .at_most(100.0)
-      .in("m/s");
-  p.add("a_max", &KinematicLimits::max_acceleration,
-        "largest acceleration |a| of the flight (the paper's value)")
-      .at_least(0.01)
-      .at_most(1000.0)
-      .in("m/s^2");
-  return p;
+// The paper's simulation limits are the binding's defaults.
+ParamSchema DirectPlanner::parameters() const {
+  return speed_and_acceleration_parameters().schema();
 }
 
-ParamSchema DirectPlanner::parameters() const { return direct_parameters().schema(); }
-
 void DirectPlanner::configure(const Params& params, const PluginContext& /*context*/) {
-  limits_ = direct_parameters().read(params);
+  limits_ = speed_and_acceleration_parameters().read(params);
 }
 
 PlanResult DirectPlanner::plan(const PlanningProblem& problem, const Deadline& deadline) {

@@ -14,15 +14,11 @@
 // harder, up to a_max, so a flight replanned often arrives sooner than one planned once.
 #pragma once
 
+#include "foresight/limit_parameters.hpp"
 #include "foresight/minimum_jerk.hpp"
-#include "foresight/param_binding.hpp"
 #include "foresight/planner.hpp"
 
 namespace foresight {
-
-/// The parameters v_max and a_max, bound to KinematicLimits, with the paper's 10 m/s and 20 m/s^2
-/// as their defaults (the SDK's KinematicLimits itself has no limit).
-ParamBinding<KinematicLimits> direct_parameters();
 
 class DirectPlanner final : public Planner {
  public:
