@@ -1,6 +1,7 @@
 #include "bench/bench_runner.hpp"
 
 #include <fmt/format.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <filesystem>
@@ -22,6 +23,16 @@
 
 namespace foresight {
 namespace {
+
+/// CPU time (user and system) this process has used so far, every thread of it.
+double process_cpu_seconds() {
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
 
 namespace fs = std::filesystem;
 
@@ -123,7 +134,7 @@ std::vector<BenchPlugin> bench_plugins(const BenchPlan& plan, const PluginRegist
 /// The child's work: one run, as a journal line. Every failure becomes a record; a plugin that
 /// crashes is recorded as crashed, naming the instance and the call (crash_guard.hpp).
 std::string run_one(const BenchPlan& plan, PluginRegistry& registry, const std::string& directory,
-                    std::uint64_t index) {
+                    std::uint64_t index, int threads) {
   install_crash_guard();
   const BenchRun run = bench_run_at(plan.axes(), index);
   RunRecord record = record_skeleton(plan.axes(), run);
@@ -141,14 +152,16 @@ std::string run_one(const BenchPlan& plan, PluginRegistry& registry, const std::
     Pipeline pipeline = build_pipeline(spec, registry, options);
     RunMetrics metrics;
     try {
-      metrics = run_pipeline(pipeline);
+      RunControls controls;
+      controls.threads = threads;
+      metrics = run_pipeline(pipeline, controls);
     } catch (...) {
       if (folder) folder->publish();  // the run's log up to its failure, in its own folder
       throw;
     }
     if (folder) folder->publish();
     record.outcome = fold_run_metrics(metrics);
-    record.timing = run_timing(metrics, elapsed());
+    record.timing = run_timing(metrics, elapsed(), process_cpu_seconds(), threads);
   } catch (const PluginCrash& crash) {
     record.status = RunStatus::crashed;
     record.detail = crash.what();
@@ -202,7 +215,9 @@ BenchRunSummary run_bench(const BenchPlan& plan, PluginRegistry& registry,
   pool.stop = options.stop;
   const bool finished = run_in_processes(
       to_run,
-      [&](std::uint64_t index) { return run_one(plan, registry, options.directory, index); },
+      [&](std::uint64_t index) {
+        return run_one(plan, registry, options.directory, index, options.threads);
+      },
       [&](const JobResult& result) {
         const RunRecord record = record_of(plan.axes(), result);
         directory.append(record);

@@ -23,6 +23,7 @@ namespace foresight {
 struct BenchRunOptions {
   std::string directory;  ///< the results directory
   int jobs = 1;
+  int threads = 1;  ///< planning threads of each run (RunControls::threads)
   Shard shard;
   std::ostream* progress = nullptr;         ///< where progress goes (none when null)
   bool interactive = false;                 ///< draw a progress bar (a terminal)

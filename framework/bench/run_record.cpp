@@ -75,6 +75,8 @@ void visit_outcome(RunOutcome& o, Visitor&& visit) {
 template <typename Visitor>
 void visit_timing(RunTiming& t, Visitor&& visit) {
   visit("wall_seconds", t.wall_seconds);
+  visit("cpu_seconds", t.cpu_seconds);
+  visit("threads", t.threads);
   visit("compute_latency_median", t.compute_latency_median);
   visit("compute_latency_p99", t.compute_latency_p99);
   visit("compute_latency_max", t.compute_latency_max);
@@ -187,9 +189,12 @@ RunOutcome fold_run_metrics(const RunMetrics& metrics) {
   return o;
 }
 
-RunTiming run_timing(const RunMetrics& metrics, double wall_seconds) {
+RunTiming run_timing(const RunMetrics& metrics, double wall_seconds, double cpu_seconds,
+                     int threads) {
   RunTiming t;
   t.wall_seconds = wall_seconds;
+  t.cpu_seconds = cpu_seconds;
+  t.threads = threads;
   t.compute_latency_median = t.compute_latency_p99 = t.compute_latency_max = kNaN;
   for (const AgentMetrics& agent : metrics.agents) {
     t.compute_latency_median = std::fmax(t.compute_latency_median, agent.compute_latency.median);
@@ -284,16 +289,17 @@ std::string runs_csv_row(const RunRecord& record, const std::vector<double>& loo
 }
 
 std::string timing_csv_header() {
-  return "algorithm,motion,speed,noise,seed,status,wall_seconds,compute_latency_median,compute_"
-         "latency_p99,"
-         "compute_latency_max\n";
+  return "algorithm,motion,speed,noise,seed,status,threads,wall_seconds,cpu_seconds,compute_"
+         "latency_"
+         "median,compute_latency_p99,compute_latency_max\n";
 }
 
 std::string timing_csv_row(const RunRecord& record) {
   const RunTiming& t = record.timing;
-  return fmt::format("{},{},{},{},{},{}\n", key_cells(record), run_status_name(record.status),
-                     csv_number(t.wall_seconds), csv_number(t.compute_latency_median),
-                     csv_number(t.compute_latency_p99), csv_number(t.compute_latency_max));
+  return fmt::format("{},{},{},{},{},{},{},{}\n", key_cells(record), run_status_name(record.status),
+                     t.threads, csv_number(t.wall_seconds), csv_number(t.cpu_seconds),
+                     csv_number(t.compute_latency_median), csv_number(t.compute_latency_p99),
+                     csv_number(t.compute_latency_max));
 }
 
 }  // namespace foresight

@@ -53,7 +53,9 @@ struct RunOutcome {
 
 struct RunTiming {
   double wall_seconds = 0.0;            ///< the whole run, as the bench measured it
-  double compute_latency_median = 0.0;  ///< s inside plan(), largest over the agents
+  double cpu_seconds = 0.0;             ///< CPU time of the run's process, every thread of it
+  int threads = 1;                      ///< planning threads the run had
+  double compute_latency_median = 0.0;  ///< s of thread CPU time in plan(), largest over agents
   double compute_latency_p99 = 0.0;
   double compute_latency_max = 0.0;
 };
@@ -73,7 +75,8 @@ struct RunRecord {
 /// Folds `metrics` over its agents (see the file comment).
 RunOutcome fold_run_metrics(const RunMetrics& metrics);
 /// The machine-dependent part of `metrics`, with the run's wall time.
-RunTiming run_timing(const RunMetrics& metrics, double wall_seconds);
+RunTiming run_timing(const RunMetrics& metrics, double wall_seconds, double cpu_seconds,
+                     int threads);
 
 /// One JSON object, on one line (the journal's format). Non-finite numbers are written as the
 /// strings "nan", "inf" and "-inf", which JSON numbers cannot hold.

@@ -31,6 +31,7 @@
 #include "loader/plugin_registry.hpp"
 #include "runtime/output_folder.hpp"
 #include "runtime/pipeline.hpp"
+#include "runtime/plan_workers.hpp"
 #include "runtime/run_loop.hpp"
 
 namespace foresight {
@@ -141,8 +142,14 @@ void warn_about_planners(const PipelineSpec& spec, const std::vector<ReplanTally
   }
 }
 
+/// Every core of the machine, as planning threads (at most PlanWorkers::kMaxThreads).
+int machine_threads() {
+  return static_cast<int>(std::min<unsigned>(std::max(1U, std::thread::hardware_concurrency()),
+                                             PlanWorkers::kMaxThreads));
+}
+
 int run_command(const std::string& config_path, const std::optional<std::uint64_t>& seed,
-                std::string output_directory, bool quiet) {
+                std::string output_directory, bool quiet, int threads) {
   const PipelineSpec spec = load_pipeline(config_path);
   PluginRegistry registry;
   registry.scan(plugin_search_path(spec.plugin_paths));
@@ -159,6 +166,7 @@ int run_command(const std::string& config_path, const std::optional<std::uint64_
   RunControls controls;
   controls.stop_signal = &g_stop_signal;
   controls.tallies = &tallies;
+  controls.threads = threads > 0 ? threads : machine_threads();
   stop_on_interrupt();
   RunMetrics metrics;
   try {
@@ -328,7 +336,7 @@ void print_bench_totals(const BenchDirectory& directory) {
           100.0 * pair.navigation_change);
 }
 
-int bench_command(const std::string& bench_path, int jobs, std::string directory,
+int bench_command(const std::string& bench_path, int jobs, int threads, std::string directory,
                   const std::string& shard_text) {
   Shard shard;
   try {
@@ -349,6 +357,8 @@ int bench_command(const std::string& bench_path, int jobs, std::string directory
   options.directory = directory.empty() ? default_bench_directory(bench_path, shard) : directory;
   options.jobs =
       jobs > 0 ? jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+  // The cores are shared out: `jobs` runs at once, each with its share of the threads.
+  options.threads = threads > 0 ? threads : std::max(1, machine_threads() / options.jobs);
   options.shard = shard;
   options.progress = &std::cerr;
   options.interactive = isatty(STDERR_FILENO) != 0;
@@ -356,13 +366,12 @@ int bench_command(const std::string& bench_path, int jobs, std::string directory
   stop_on_interrupt();
   std::cerr << fmt::format(
       "bench {}: {} runs ({} algorithms x {} motions x {} speeds x {} noise x {} seeds){}, {} at "
-      "once, "
-      "into {}\n",
+      "once with {} planning thread{} each, into {}\n",
       bench_path, plan.runs(shard).size(), plan.axes().algorithms.size(),
       plan.axes().motions.size(), plan.axes().speeds.size(), plan.axes().noises.size(),
       plan.axes().seed_count,
       shard.count > 1 ? fmt::format(" in shard {}/{}", shard.number, shard.count) : "",
-      options.jobs, options.directory);
+      options.jobs, options.threads, options.threads == 1 ? "" : "s", options.directory);
   const BenchRunSummary summary = run_bench(plan, registry, options);
   for (const std::string& warning : summary.warnings) std::cerr << "warning: " << warning << "\n";
   if (summary.already_done > 0)
@@ -398,6 +407,21 @@ CLI::Validator jobs_validator() {
         return "takes the number of runs at once, 1 to 1024; got \"" + text + "\"";
       },
       "N", "jobs");
+}
+
+/// --threads: planning threads per run.
+CLI::Validator threads_validator() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        int threads = 0;
+        if (CLI::detail::lexical_cast(text, threads) && threads >= 1 &&
+            threads <= PlanWorkers::kMaxThreads)
+          return {};
+        return fmt::format(
+            "takes the number of threads that compute plans in a run, 1 to {}; got \"{}\"",
+            PlanWorkers::kMaxThreads, text);
+      },
+      "N", "threads");
 }
 
 int merge_command(const std::vector<std::string>& inputs, std::string output) {
@@ -478,6 +502,11 @@ int main(int argc, char** argv) {
   run->add_option("--out", output_directory,
                   "Directory for the outputs (default out/<config>/seed-<N>).");
   run->add_flag("--quiet", quiet, "Do not print the report.");
+  int threads = 0;
+  run->add_option("--threads", threads,
+                  "Threads that compute plans, 1 to 256 (default: every core); the results are the "
+                  "same for any number.")
+      ->check(threads_validator());
 
   auto* validate =
       app.add_subcommand("validate", "Check a pipeline: YAML, plugins, parameters, configuration.");
@@ -503,6 +532,11 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   bench->add_option("--jobs,-j", jobs, "Runs at once, 1 to 1024 (default: every core).")
       ->check(jobs_validator());
+  bench
+      ->add_option("--threads", threads,
+                   "Planning threads of each run, 1 to 256 (default: the cores shared out among "
+                   "the jobs); the results are the same for any number.")
+      ->check(threads_validator());
   bench->add_option("--out", bench_directory,
                     "Results directory (default out/bench/<bench>, or "
                     "out/bench/<bench>/shard-k-of-N). Rerunning into "
@@ -532,12 +566,12 @@ int main(int argc, char** argv) {
     const std::optional<std::uint64_t> seed =
         seed_text.empty() ? std::nullopt : std::optional<std::uint64_t>(std::stoull(seed_text));
     return reporting_failures(
-        [&] { return run_command(config_path, seed, output_directory, quiet); });
+        [&] { return run_command(config_path, seed, output_directory, quiet, threads); });
   }
   if (*validate) return reporting_failures([&] { return validate_command(config_path); });
   if (*merge) return reporting_failures([&] { return merge_command(merge_inputs, merge_output); });
   if (*bench)
     return reporting_failures(
-        [&] { return bench_command(bench_path, jobs, bench_directory, shard); });
+        [&] { return bench_command(bench_path, jobs, threads, bench_directory, shard); });
   return reporting_failures([&] { return plugins_command(plugin_directories, describe); });
 }

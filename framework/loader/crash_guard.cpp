@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstring>
+#include <memory>
 
 namespace foresight {
 namespace detail {
@@ -81,6 +82,17 @@ void use_alternate_stack() {
   ::sigaltstack(&stack, nullptr);
 }
 
+/// A host thread's alternate signal stack, switched off before its memory goes with the thread.
+struct ThreadAlternateStack {
+  std::unique_ptr<char[]> memory;
+  ~ThreadAlternateStack() {
+    if (!memory) return;
+    stack_t off{};
+    off.ss_flags = SS_DISABLE;
+    ::sigaltstack(&off, nullptr);
+  }
+};
+
 }  // namespace
 
 void on_fatal_signal_in_frame(CrashFrame& frame, int signal) {
@@ -114,6 +126,18 @@ void CrashFrame::throw_crash() const {
 }
 
 }  // namespace detail
+
+void guard_this_thread() {
+  thread_local detail::ThreadAlternateStack alternate;
+  if (alternate.memory) return;
+  stack_t current{};
+  if (::sigaltstack(nullptr, &current) == 0 && (current.ss_flags & SS_DISABLE) == 0) return;
+  alternate.memory = std::make_unique<char[]>(detail::kAlternateStackBytes);
+  stack_t stack{};
+  stack.ss_sp = alternate.memory.get();
+  stack.ss_size = detail::kAlternateStackBytes;
+  ::sigaltstack(&stack, nullptr);
+}
 
 void install_crash_guard() {
   if (detail::g_installed) return;

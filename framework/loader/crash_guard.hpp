@@ -38,6 +38,11 @@ class PluginCrash : public std::runtime_error {
 /// start-up, before any thread is started.
 void install_crash_guard();
 
+/// Gives the calling thread its own alternate signal stack (once per thread), so that a plugin's
+/// stack overflow on a thread the host started is caught as it is on the main thread. Every host
+/// thread that calls plugins calls it first.
+void guard_this_thread();
+
 namespace detail {
 
 /// One call into a plugin, open for as long as the call runs. Frames nest (a plugin call inside

@@ -1,6 +1,7 @@
 #include "runtime/run_loop.hpp"
 
 #include <fmt/format.h>
+#include <time.h>
 
 #include <algorithm>
 #include <cctype>
@@ -16,6 +17,7 @@
 #include "loader/boundary.hpp"
 #include "metrics/run_metrics_recorder.hpp"
 #include "runtime/clock.hpp"
+#include "runtime/plan_workers.hpp"
 #include "runtime/seeds.hpp"
 #include "tracking/track_manager.hpp"
 
@@ -29,7 +31,9 @@ struct PendingPlan {
   double started = 0.0;
   double commit_time = 0.0;
   double charged_latency = 0.0;
-  double compute_seconds = 0.0;
+  double compute_seconds = 0.0;  ///< wall time of plan()
+  double cpu_seconds = 0.0;      ///< CPU time of the thread that ran plan()
+  bool computed = false;         ///< `result` is in: taken back from the planning threads
   PlanResult result;
   std::vector<SharedTrajectory> arrived;  ///< received while the plan was in flight
   bool published = false;                 ///< broadcast as not committed; in its delay check
@@ -41,6 +45,21 @@ struct PendingPlan {
   /// When it is committed if nothing refuses it.
   double final_time() const { return recheck_times.empty() ? commit_time : recheck_times.back(); }
 };
+
+/// What a planning thread hands back for one plan() call.
+struct PlanOutput {
+  PlanResult result;
+  double wall_seconds = 0.0;
+  double cpu_seconds = 0.0;
+};
+
+/// CPU time the calling thread has used, in seconds (its share of a loaded machine, unlike the
+/// wall time).
+double thread_cpu_seconds() {
+  timespec now{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
 
 struct AgentRun {
   AgentRun(const AgentSpec& agent_spec, AgentPlugins& agent_plugins)
@@ -58,7 +77,8 @@ struct AgentRun {
   Trajectory flown;      ///< every committed piece as spliced together
   double next_replan = 0.0;
   std::optional<PendingPlan> pending;
-  PlanningProblem problem;  ///< reused across replans
+  PlanningProblem problem;  ///< reused across replans; the planning thread's while a plan runs
+  PlanOutput plan_output;   ///< written by the planning thread, read once its job has finished
   std::map<AgentIndex, SharedTrajectory> committed_of_others;
   std::map<AgentIndex, SharedTrajectory> candidates_of_others;
   double last_compute_seconds = 0.0;
@@ -113,7 +133,8 @@ class RunLoop {
         step_(spec_.clock.step),
         clock_(make_clock(spec_.clock)),
         comm_(spec_.agents.size(), comm_options(spec_.comm), derive_seed(pipeline.seed, "comm")),
-        metrics_(metrics_setup(spec_), spec_.metrics.lookaheads, 0.0) {
+        metrics_(metrics_setup(spec_), spec_.metrics.lookaheads, 0.0),
+        workers_(controls.threads, spec_.agents.size()) {
     agents_.reserve(spec_.agents.size());
     for (std::size_t i = 0; i < spec_.agents.size(); ++i)
       agents_.emplace_back(spec_.agents[i], pipeline.agents[i]);
@@ -122,6 +143,30 @@ class RunLoop {
   }
 
   RunMetrics run() {
+    try {
+      return run_steps();
+    } catch (...) {
+      // Plans still running use the agents' planners: they end before the pipeline winds down.
+      workers_.finish_all_quietly();
+      throw;
+    }
+  }
+
+  /// The metrics up to the moment the run stopped, for the outputs' abort_run() (never a success).
+  RunMetrics metrics_so_far() const {
+    RunMetrics metrics = metrics_.finish(now_, false, tracking_counts(), pipeline_.seed);
+    metrics.success = false;
+    return metrics;
+  }
+
+  std::vector<ReplanTally> tallies() const {
+    std::vector<ReplanTally> tallies;
+    for (const AgentRun& agent : agents_) tallies.push_back(agent.tally);
+    return tallies;
+  }
+
+ private:
+  RunMetrics run_steps() {
     begin();
     const auto last_step = static_cast<long>(std::ceil(spec_.clock.max_duration / step_ - 1e-9));
     bool timed_out = false;
@@ -144,23 +189,11 @@ class RunLoop {
             fmt::format("the simulated world failed at t = {:.3f} s: {}", t, error.what()));
       }
     }
+    // A plan still in flight is never committed, but a crash inside it is still the run's end.
+    for (std::size_t i = 0; i < agents_.size(); ++i) workers_.finish(i);
     return finish(t, timed_out);
   }
 
-  /// The metrics up to the moment the run stopped, for the outputs' abort_run() (never a success).
-  RunMetrics metrics_so_far() const {
-    RunMetrics metrics = metrics_.finish(now_, false, tracking_counts(), pipeline_.seed);
-    metrics.success = false;
-    return metrics;
-  }
-
-  std::vector<ReplanTally> tallies() const {
-    std::vector<ReplanTally> tallies;
-    for (const AgentRun& agent : agents_) tallies.push_back(agent.tally);
-    return tallies;
-  }
-
- private:
   void stop_if_asked(double t) const {
     if (controls_.stop_signal == nullptr) return;
     const int signal = controls_.stop_signal->load();
@@ -243,6 +276,7 @@ class RunLoop {
           t >= agent.next_replan - kTimeEpsilon)
         replan(static_cast<AgentIndex>(i), agent, t);
     }
+    commit_measured_plans(t);
     emit_step(t);
   }
 
@@ -287,25 +321,68 @@ class RunLoop {
 
     PendingPlan pending;
     pending.started = t;
-    const auto wall_start = std::chrono::steady_clock::now();
-    try {
-      const Deadline deadline = plan_deadline();
-      pending.result = call_plugin(agent.plugins.planner.who, "plan()", [&] {
-        return agent.plugins.planner.plugin->plan(problem, deadline);
-      });
-    } catch (const PluginError& error) {
-      pending.result = PlanResult();
-      pending.result.status = PlanStatus::crash;
-      pending.result.message = error.what();
-    }
-    pending.compute_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    agent.last_compute_seconds = pending.compute_seconds;
-    pending.charged_latency = fixed ? spec_.planning.fixed_latency : pending.compute_seconds;
-    pending.commit_time = on_grid(t + pending.charged_latency);
     agent.pending = std::move(pending);
     agent.next_replan = t + agent.spec.replan_period;
+    workers_.start(static_cast<std::size_t>(index), [this, &agent] { compute_plan(agent); });
+    if (!fixed) {
+      measured_plans_.push_back(index);  // its commit time is known once it has run
+      return;
+    }
+    agent.pending->charged_latency = spec_.planning.fixed_latency;
+    agent.pending->commit_time = on_grid(t + agent.pending->charged_latency);
     if (agent.pending->commit_time <= t + kTimeEpsilon) advance(index, agent, t);
+  }
+
+  /// On a planning thread: plan() on the problem the loop prepared for the agent. It touches the
+  /// agent's problem, planner and plan_output only, which the loop leaves alone until it takes the
+  /// plan back (collect()).
+  void compute_plan(AgentRun& agent) const {
+    guard_this_thread();
+    PlanOutput& output = agent.plan_output;
+    const auto wall_start = std::chrono::steady_clock::now();
+    const double cpu_start = thread_cpu_seconds();
+    try {
+      const Deadline deadline = plan_deadline();
+      output.result = call_plugin(agent.plugins.planner.who, "plan()", [&] {
+        return agent.plugins.planner.plugin->plan(agent.problem, deadline);
+      });
+    } catch (const PluginError& error) {
+      output.result = PlanResult();
+      output.result.status = PlanStatus::crash;
+      output.result.message = error.what();
+    }
+    output.cpu_seconds = thread_cpu_seconds() - cpu_start;
+    output.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  }
+
+  /// Takes the agent's pending plan back from the planning threads (waiting for it if it is still
+  /// running); a crash inside plan() is rethrown here. With measured latency, its commit time is
+  /// set now.
+  void collect(AgentIndex index, AgentRun& agent) {
+    PendingPlan& pending = *agent.pending;
+    if (pending.computed) return;
+    workers_.finish(static_cast<std::size_t>(index));
+    pending.computed = true;
+    pending.result = std::move(agent.plan_output.result);
+    pending.compute_seconds = agent.plan_output.wall_seconds;
+    pending.cpu_seconds = agent.plan_output.cpu_seconds;
+    agent.last_compute_seconds = pending.compute_seconds;
+    if (spec_.planning.latency == PlanningSpec::Latency::measured) {
+      pending.charged_latency = pending.compute_seconds;
+      pending.commit_time = on_grid(pending.started + pending.charged_latency);
+    }
+  }
+
+  /// With measured latency, the plans started at t, in the agents' order once all have run (they
+  /// run at once): their commit times, and the commit of those due at t already.
+  void commit_measured_plans(double t) {
+    for (const AgentIndex index : measured_plans_) {
+      AgentRun& agent = agents_[static_cast<std::size_t>(index)];
+      collect(index, agent);
+      if (agent.pending->commit_time <= t + kTimeEpsilon) advance(index, agent, t);
+    }
+    measured_plans_.clear();
   }
 
   /// The second phase of the commit at the plan's commit time (publish, validate) and at each of
@@ -315,6 +392,7 @@ class RunLoop {
     // Commits of other agents earlier in this same instant have been broadcast by now: deliver
     // them first, so that two agents never both validate against each other's old trajectories.
     receive(index, agent, t);
+    collect(index, agent);
     PendingPlan& pending = *agent.pending;
     const PlanResult& result = pending.result;
     std::string refusal;
@@ -376,8 +454,7 @@ class RunLoop {
       motions_[static_cast<std::size_t>(index)] = agent.committed;
       broadcast(index, agent.committed, true, t);
     }
-    metrics_.record_replan(index, pending.charged_latency, pending.compute_seconds,
-                           refusal.empty());
+    metrics_.record_replan(index, pending.charged_latency, pending.cpu_seconds, refusal.empty());
     agent.tally.add(refusal);
     PlanRecord record;
     record.time = pending.started;
@@ -467,8 +544,11 @@ class RunLoop {
   std::vector<AgentRun> agents_;
   std::vector<Trajectory> motions_;  ///< each agent's committed trajectory, for the metrics
   std::vector<Measurement> measurements_;
-  std::vector<TrackUpdate> updates_;  ///< this step's, for the outputs
-  double now_ = 0.0;                  ///< the step being processed
+  std::vector<TrackUpdate> updates_;        ///< this step's, for the outputs
+  double now_ = 0.0;                        ///< the step being processed
+  std::vector<AgentIndex> measured_plans_;  ///< started at this step, with measured latency
+  /// Last, so that it is destroyed first: its running jobs use the members above.
+  PlanWorkers workers_;
 };
 
 /// What stopped the run, from the exception in flight (for abort_run()).

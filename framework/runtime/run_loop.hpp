@@ -12,11 +12,20 @@
 //      committed trajectory (no replan meanwhile), and spliced, checked and broadcast committed
 //      only after the last; a rejection at any instant discards it (without retracting it:
 //      receivers keep it until the agent's next commit, as in RMADER);
-//   5. replans due at t (for agents with no plan pending): forecasts from every track, plan(), and
-//   the commit scheduled at
-//      t + latency (rounded up to a step), where latency is fixed or the measured compute time;
+//   5. replans due at t (for agents with no plan pending): forecasts from every track and the
+//      problem, handed to the planning threads (plan_workers.hpp) for plan(); the commit is
+//      scheduled at t + latency (rounded up to a step), where latency is fixed or the measured
+//      compute time;
 //   6. outputs: the step's truth and measurements;
 //   7. metrics over [t, t + step].
+// Planning threads: plan() runs off the loop's thread, and the loop takes its result back when it
+// needs it: at the commit time with fixed latency (so plans overlapping in simulated time run at
+// once, whatever instant each started at), at the end of step 5 with measured latency (whose
+// commit time is the compute time; plans started at the same instant run at once). The problem
+// a plan sees is made in step 5 and the loop reads the result at a fixed point of the schedule,
+// so the run is the same for any number of threads (RunControls::threads); a plugin's half of
+// this contract is in planner.hpp ("Threads"). A crash inside plan() stops the run when its
+// result is taken back, also with one thread.
 // The run ends when every agent has reached its goal or at max_duration (timed out). Vehicles
 // track their committed trajectory exactly (simulation).
 #pragma once
@@ -71,6 +80,9 @@ struct RunControls {
   /// Filled with one tally per agent (in the order of the pipeline's agents), also when the run
   /// fails.
   std::vector<ReplanTally>* tallies = nullptr;
+  /// Threads that compute plans (1 to PlanWorkers::kMaxThreads): the plans of agents in flight at
+  /// the same time run at once. The run's results are the same for every count.
+  int threads = 1;
 };
 
 /// Runs `pipeline` once. Plugin failures during the run propagate as PluginError, a crash inside

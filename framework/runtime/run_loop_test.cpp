@@ -192,6 +192,74 @@ TEST(RunLoopDelayCheck, TheCandidateIsCommittedAndFlownOnlyAfterTheCheck) {
   EXPECT_EQ(run.metrics.agents[0].commits, 1);
 }
 
+/// Six agents replanning every 0.1 s, staggered, each plan with a delay check: plans of several
+/// agents are in flight at every instant.
+const std::string kSixStaggeredAgents = [] {
+  std::string yaml =
+      "clock: {mode: sim, step: 0.01, max_duration: 1.5}\n"
+      "planning: {latency: fixed, fixed_latency: 0.05, budget: 1.0, replan_phase: staggered}\n"
+      "sensing: {plugin: none}\n"
+      "predictors: {none: {plugin: none}}\n"
+      "planners: {scripted: {plugin: scripted}}\n"
+      "comm: {delay: 0.03}\n"
+      "agents:\n";
+  for (int i = 0; i < 6; ++i)
+    yaml += "  - {name: uav" + std::to_string(i) + ", start: [0, " + std::to_string(2 * i) +
+            ", 1], goal: [50, " + std::to_string(2 * i) +
+            ", 1], replan_period: 0.1, predictor: none, planner: scripted}\n";
+  return yaml;
+}();
+
+TEST(RunLoopThreads, EveryAgentSeesAndDoesTheSameWhateverTheThreadCount) {
+  const auto run_on = [](int threads) {
+    ScriptedRun run;
+    for (int i = 0; i < 6; ++i)
+      run.planners.push_back(std::make_shared<ScriptedPlanner>(DelayCheck{0.02, 2}, 0.02, i == 3));
+    Pipeline pipeline = pipeline_with(run.planners, run.recorder, kSixStaggeredAgents);
+    RunControls controls;
+    controls.threads = threads;
+    run.metrics = run_pipeline(pipeline, controls);
+    return run;
+  };
+  const ScriptedRun one = run_on(1);
+  ASSERT_GT(one.recorder->plans.size(), 50U);
+  for (const int threads : {2, 4}) {
+    const ScriptedRun many = run_on(threads);
+    ASSERT_EQ(many.recorder->plans.size(), one.recorder->plans.size()) << threads << " threads";
+    for (std::size_t k = 0; k < one.recorder->plans.size(); ++k) {
+      const PlanRecord& a = one.recorder->plans[k];
+      const PlanRecord& b = many.recorder->plans[k];
+      EXPECT_EQ(b.agent, a.agent) << "plan record " << k << ", " << threads << " threads";
+      EXPECT_EQ(b.time, a.time) << "plan record " << k;
+      EXPECT_EQ(b.commit_time, a.commit_time) << "plan record " << k;
+      EXPECT_EQ(b.committed, a.committed) << "plan record " << k;
+      EXPECT_EQ(b.reason, a.reason) << "plan record " << k;
+    }
+    for (std::size_t i = 0; i < one.planners.size(); ++i)
+      EXPECT_EQ(many.planners[i]->arrived_per_call, one.planners[i]->arrived_per_call)
+          << "agent " << i << ", " << threads << " threads";
+    ASSERT_EQ(many.recorder->steps.size(), one.recorder->steps.size());
+    for (std::size_t k = 0; k < one.recorder->steps.size(); ++k)
+      for (std::size_t i = 0; i < 6; ++i)
+        EXPECT_EQ(many.recorder->steps[k].agents[i].position,
+                  one.recorder->steps[k].agents[i].position);
+  }
+}
+
+TEST(RunLoopThreads, AThreadCountOutsideItsRangeStopsTheRunNamingIt) {
+  Pipeline pipeline = pipeline_with({std::make_shared<ScriptedPlanner>(DelayCheck{}, 0.0, false),
+                                     std::make_shared<ScriptedPlanner>(DelayCheck{}, 0.0, false)},
+                                    std::make_shared<Recorder>());
+  RunControls controls;
+  controls.threads = 0;
+  try {
+    run_pipeline(pipeline, controls);
+    ADD_FAILURE() << "0 threads accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_THAT(error.what(), HasSubstr("planning threads must be 1 to 256, got 0"));
+  }
+}
+
 TEST(RunLoopDelayCheck, AConflictArrivingDuringTheCheckDiscardsTheCandidate) {
   const auto accepting = std::make_shared<ScriptedPlanner>(kCheck, kDelayCheck, false);
   const auto rejecting = std::make_shared<ScriptedPlanner>(kCheck, kDelayCheck, true);

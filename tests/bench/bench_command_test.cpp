@@ -26,6 +26,10 @@ const std::string kPaperPipeline =
 const std::string kShortPipeline =
     std::string(FORESIGHT_SOURCE_DIR) + "/tests/bench/configs/short_route.yaml";
 
+/// Four agents swapping past obstacles, logged by run_log: the thread-count test's pipeline.
+const std::string kSwarmPipeline =
+    std::string(FORESIGHT_SOURCE_DIR) + "/tests/bench/configs/swarm_swap.yaml";
+
 /// 6 runs: two algorithms, one motion, one speed, three seeds.
 const std::string kTinyBench =
     "pipeline: " + kShortPipeline +
@@ -91,10 +95,11 @@ class BenchCommand : public ::testing::Test {
 
   BenchRunSummary run(const BenchPlan& plan, const std::string& directory, int jobs,
                       Shard shard = {}, std::ostream* progress = nullptr,
-                      const std::atomic<bool>* stop = nullptr) {
+                      const std::atomic<bool>* stop = nullptr, int threads = 1) {
     BenchRunOptions options;
     options.directory = (root_ / directory).string();
     options.jobs = jobs;
+    options.threads = threads;
     options.shard = shard;
     options.progress = progress;
     options.stop = stop;
@@ -152,6 +157,50 @@ TEST_F(BenchCommand, RunsCsvIsTheSameWithOneOrTwoJobs) {
   EXPECT_EQ(one, read_file(root_ / "two" / "runs.csv"));
   EXPECT_EQ(read_file(root_ / "one" / "summary.csv"), read_file(root_ / "two" / "summary.csv"));
   EXPECT_EQ(std::count(one.begin(), one.end(), '\n'), 7);
+}
+
+/// Every file of a results directory that must not depend on the machine, by relative path: the
+/// tables and each run's log, but not the journal, timing.csv or the runs' timing.json.
+std::map<std::string, std::string> machine_independent_files(const fs::path& directory) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(directory)) {
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_regular_file() || name == "journal.jsonl" || name == "timing.csv" ||
+        name == "timing.json" || name == "bench.json")
+      continue;
+    files[fs::relative(entry.path(), directory).string()] = read_file(entry.path());
+  }
+  return files;
+}
+
+TEST_F(BenchCommand, RunsCsvAndRunLogsAreTheSameForOneTwoAndFourThreads) {
+  const BenchPlan plan = plan_of("pipeline: " + kSwarmPipeline +
+                                 "\nalgorithms: {MADER: {planner: mader}, RMADER: {planner: "
+                                 "rmader}}\nseeds: 1\n");
+  std::map<int, std::map<std::string, std::string>> files;
+  for (const int threads : {1, 2, 4}) {
+    const std::string folder = "threads-" + std::to_string(threads);
+    const BenchRunSummary summary = run(plan, folder, 1, {}, nullptr, nullptr, threads);
+    EXPECT_EQ(summary.not_completed, 0U) << threads << " threads";
+    files[threads] = machine_independent_files(root_ / folder);
+    const auto timing = read_csv(root_ / folder / "timing.csv");
+    ASSERT_EQ(timing.size(), 2U);
+    EXPECT_EQ(timing.front().at("threads"), std::to_string(threads));
+  }
+  const auto& one = files[1];
+  ASSERT_EQ(one.count("runs.csv"), 1U);
+  std::size_t logs = 0;
+  for (const auto& [path, text] : one) logs += fs::path(path).filename() == "run.csv" ? 1 : 0;
+  EXPECT_EQ(logs, 2U) << "a run log per run";
+  const auto runs = read_csv(root_ / "threads-1" / "runs.csv");
+  ASSERT_EQ(runs.size(), 2U);
+  for (const auto& row : runs) EXPECT_EQ(row.at("agents"), "4");
+  for (const int threads : {2, 4}) {
+    ASSERT_EQ(files[threads].size(), one.size()) << threads << " threads";
+    for (const auto& [path, text] : one)
+      EXPECT_TRUE(files[threads][path] == text)
+          << path << " differs with " << threads << " threads";
+  }
 }
 
 TEST_F(BenchCommand, TwoNamesForOneAlgorithmSeeTheSameWorldAndNoiseOnEachSeed) {
