@@ -22,4 +22,4 @@ foresight_add_test(bench_command_test SOURCES bench_command_test.cpp LIBS foresi
 target_compile_definitions(bench_command_test PRIVATE FORESIGHT_BENCH_FIXTURES="${BENCH_FIXTURES}")
 add_dependencies(bench_command_test unruly_planners versioned_planner_1_0_0 versioned_planner_1_1_0
                  foresight_mader foresight_kf_cv foresight_hold_last
-                 foresight_oracle foresight_sim_mocap)
+                 foresight_oracle foresight_sim_mocap foresight_run_log)

@@ -39,8 +39,7 @@
 // candidate is committed or discarded. A planner may keep state across the calls (what it has
 // learned of the other agents, as RMADER's store of received trajectories; a cache of its own
 // representation of a candidate), but validate() must judge the candidate it is given: its
-// verdict on a candidate may not depend on which plan() came last. plan() and the validate() calls
-// after it may come from different threads, never at once (plugin.hpp, "Threads").
+// verdict on a candidate may not depend on which plan() came last. Threads: see plugin.hpp's end.
 #pragma once
 
 #include <string>

@@ -7,20 +7,7 @@
 //   deactivate()                stop them, keep state.
 //   cleanup()                   free everything; configure() may be called again afterwards.
 // New optional methods get default bodies, so existing plugins keep building (and the ABI version
-// is bumped, see version.hpp).
-//
-// Threads: the host calls one instance from one thread at a time, never two of its calls at once,
-// and each call sees everything the instance's earlier calls did (the host orders them); one
-// instance's calls may come from different threads over a run. Different instances are called at
-// the same time: every agent has its own predictor and planner objects, and an agent's plan()
-// runs on a planning thread while the host calls other agents' planners, the predictors, the
-// sensing source and the outputs. One instance per agent is therefore the whole rule for state a
-// plugin keeps in its instance: no lock is needed. State shared between instances (a static or
-// global variable, a cache in the library, a third-party library that is not thread-safe) must
-// be safe to use from several threads at once, and must not make a result depend on which
-// instance used it first, or the run would depend on the number of threads (`foresight run
-// --threads 1` and `--threads 4` on your pipeline show it: their logs must be identical). Threads
-// a plugin starts itself (in activate()) are its own to synchronise.
+// is bumped, see version.hpp). Threads: the contract is at the end of this file.
 #pragma once
 
 #include <cstdint>
@@ -84,3 +71,16 @@ class Plugin {
 };
 
 }  // namespace foresight
+
+// Threads: the host calls one instance from one thread at a time, never two of its calls at once,
+// and each call sees everything the instance's earlier calls did (the host orders them); one
+// instance's calls may come from different threads over a run. Different instances are called at
+// the same time: every agent has its own predictor and planner objects, and an agent's plan()
+// runs on a planning thread while the host calls other agents' planners, the predictors, the
+// sensing source and the outputs. One instance per agent is therefore the whole rule for state a
+// plugin keeps in its instance: no lock is needed. State shared between instances (a static or
+// global variable, a cache in the library, a third-party library that is not thread-safe) must
+// be safe to use from several threads at once, and must not make a result depend on which
+// instance used it first, or the run would depend on the number of threads (`foresight run
+// --threads 1` and `--threads 4` on your pipeline show it: their logs must be identical). Threads
+// a plugin starts itself (in activate()) are its own to synchronise.
