@@ -52,10 +52,15 @@ RunRecord record_skeleton(const BenchAxes& axes, const BenchRun& run) {
   return record;
 }
 
+PipelineSpec pipeline_of(const BenchPlan& plan, const BenchRun& run, bool keep_log) {
+  PipelineSpec pipeline = plan.pipeline_for(run);
+  return keep_log ? with_kept_log(std::move(pipeline), plan.spec().path) : pipeline;
+}
+
 /// Builds each distinct pipeline of the bench once, so that configuration problems surface
 /// before the first run, each under the combination it belongs to. Its outputs write into a
 /// scratch folder, removed after.
-void preflight(const BenchPlan& plan, PluginRegistry& registry) {
+void preflight(const BenchPlan& plan, PluginRegistry& registry, bool keep_logs) {
   const BenchAxes& axes = plan.axes();
   std::vector<Diagnostic> problems;
   for (std::size_t a = 0; a < axes.algorithms.size(); ++a)
@@ -67,7 +72,8 @@ void preflight(const BenchPlan& plan, PluginRegistry& registry) {
             const OutputFolder scratch = OutputFolder::scratch();
             RunOptions options;
             options.output_directory = scratch.staging();
-            Pipeline pipeline = build_pipeline(plan.pipeline_for(run), registry, options);
+            Pipeline pipeline =
+                build_pipeline(pipeline_of(plan, run, keep_logs), registry, options);
             pipeline.cleanup();
           } catch (const ConfigError& error) {
             const std::string what = fmt::format("{} / {} / {} m/s / {}", axes.algorithms[a],
@@ -134,7 +140,7 @@ std::vector<BenchPlugin> bench_plugins(const BenchPlan& plan, const PluginRegist
 /// The child's work: one run, as a journal line. Every failure becomes a record; a plugin that
 /// crashes is recorded as crashed, naming the instance and the call (crash_guard.hpp).
 std::string run_one(const BenchPlan& plan, PluginRegistry& registry, const std::string& directory,
-                    std::uint64_t index, int threads) {
+                    std::uint64_t index, bool keep_log, int threads) {
   install_crash_guard();
   const BenchRun run = bench_run_at(plan.axes(), index);
   RunRecord record = record_skeleton(plan.axes(), run);
@@ -143,7 +149,7 @@ std::string run_one(const BenchPlan& plan, PluginRegistry& registry, const std::
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   };
   try {
-    const PipelineSpec spec = plan.pipeline_for(run);
+    const PipelineSpec spec = pipeline_of(plan, run, keep_log);
     std::optional<OutputFolder> folder;
     if (!spec.outputs.empty()) folder.emplace(plan.output_directory(run, directory));
     RunOptions options;
@@ -189,13 +195,16 @@ RunRecord record_of(const BenchAxes& axes, const JobResult& result) {
 BenchRunSummary run_bench(const BenchPlan& plan, PluginRegistry& registry,
                           const BenchRunOptions& options) {
   BenchRunSummary summary;
-  preflight(plan, registry);
+  preflight(plan, registry, options.keep_logs);
   BenchIdentity identity;
   identity.fingerprint = plan.fingerprint();
   identity.bench_file = fs::absolute(plan.spec().path).lexically_normal().string();
   identity.shard = options.shard;
   identity.plugins = bench_plugins(plan, registry);
   BenchDirectory directory = BenchDirectory::for_bench(options.directory, plan.axes(), identity);
+  const std::string logs = (fs::path(options.directory) / "logs").string();
+  LogBudget budget(options.log_budget, options.keep_logs ? directory_bytes(logs) : 0);
+  std::uint64_t without_log = 0;
   std::set<RunKey> done;
   for (const RunRecord& record : directory.records(&summary.warnings)) done.insert(key_of(record));
   std::vector<std::uint64_t> to_run;
@@ -215,11 +224,18 @@ BenchRunSummary run_bench(const BenchPlan& plan, PluginRegistry& registry,
   pool.stop = options.stop;
   const bool finished = run_in_processes(
       to_run,
-      [&](std::uint64_t index) {
-        return run_one(plan, registry, options.directory, index, options.threads);
+      [&](std::uint64_t index) {  // in the child, with the parent's budget as it forked
+        return run_one(plan, registry, options.directory, index,
+                       options.keep_logs && budget.has_room(), options.threads);
       },
       [&](const JobResult& result) {
         const RunRecord record = record_of(plan.axes(), result);
+        if (options.keep_logs) {
+          const std::string log =
+              plan.output_directory(bench_run_at(plan.axes(), result.job), options.directory);
+          budget.add(directory_bytes(log));
+          without_log += fs::exists(fs::path(log) / "run.csv") ? 0 : 1;
+        }
         directory.append(record);
         ++summary.ran;
         const bool not_completed = record.status != RunStatus::completed;
@@ -228,6 +244,14 @@ BenchRunSummary run_bench(const BenchPlan& plan, PluginRegistry& registry,
       },
       pool);
   summary.interrupted = !finished;
+  if (options.keep_logs) {
+    summary.kept_log_bytes = directory_bytes(logs);
+    if (without_log > 0)
+      summary.warnings.push_back(fmt::format(
+          "--keep-logs: {} of the {} runs kept no log (the logs reached the budget of {} MB, or "
+          "the run failed before its log began); --log-budget raises it",
+          without_log, summary.ran, budget.budget() / 1000000));
+  }
   if (progress) progress->finish(summary.interrupted);
   write_bench_tables(options.directory, plan.axes(),
                      directory.records(nullptr));  // its warnings are in already

@@ -6,7 +6,8 @@
 // names the combination. It then opens the directory for the bench, its shard and the plugin
 // libraries those pipelines use (bench_directory.hpp), runs the runs the directory does not yet
 // hold, each in its own process (process_pool.hpp) with the crash guard installed, appends each
-// record to the journal as it ends, and rewrites the tables when it stops.
+// record to the journal as it ends, and rewrites the tables when it stops. With keep_logs, runs
+// also keep a run log for foresight view while the logs fit the budget (kept_logs.hpp).
 #pragma once
 
 #include <atomic>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "bench/bench_plan.hpp"
+#include "bench/kept_logs.hpp"
 #include "loader/plugin_registry.hpp"
 
 namespace foresight {
@@ -28,6 +30,8 @@ struct BenchRunOptions {
   std::ostream* progress = nullptr;         ///< where progress goes (none when null)
   bool interactive = false;                 ///< draw a progress bar (a terminal)
   const std::atomic<bool>* stop = nullptr;  ///< set on Ctrl-C
+  bool keep_logs = false;                   ///< --keep-logs (kept_logs.hpp)
+  std::uint64_t log_budget = kDefaultLogBudgetBytes;
 };
 
 struct BenchRunSummary {
@@ -37,6 +41,7 @@ struct BenchRunSummary {
   std::uint64_t not_completed = 0;  ///< of those: crashed, overran or error
   bool interrupted = false;
   std::vector<std::string> warnings;  ///< e.g. a cut-off journal line
+  std::uint64_t kept_log_bytes = 0;   ///< under logs/ at the end, with keep_logs
 };
 
 /// Throws ConfigError when a pipeline of the bench cannot be built, BenchError when the

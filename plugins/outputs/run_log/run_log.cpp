@@ -3,9 +3,12 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <set>
 #include <stdexcept>
+#include <string>
 #include <system_error>
 
+#include "candidate_rows.hpp"
 #include "foresight/errors.hpp"
 #include "run_log_rows.hpp"
 #include "run_summary.hpp"
@@ -25,6 +28,16 @@ ParamSchema RunLog::parameters() const {
       ParamSpec::text("forecast_points", "all",
                       "forecast grid points to write: all, or ends (the first and the last)")
           .one_of({"all", "ends"}),
+      ParamSpec::boolean("measurements", true, "write the measurement rows (sensing's output)"),
+      ParamSpec::text("info_file", "run_info.json",
+                      "what the run was (seed, pipeline file, agents, obstacle sizes)"),
+      ParamSpec::text("candidates", "all",
+                      "the plans whose candidate trajectory is written as candidate rows: all, "
+                      "committed, or none")
+          .one_of({"all", "committed", "none"}),
+      ParamSpec::integer("candidate_points", 16,
+                         "samples of each candidate trajectory, evenly spaced in time")
+          .at_least(2),
   };
 }
 
@@ -51,12 +64,19 @@ void RunLog::configure(const Params& params, const PluginContext& context) {
   csv_name_ = checked_file_name(params, "csv_file");
   summary_name_ = checked_file_name(params, "summary_file");
   timing_name_ = checked_file_name(params, "timing_file");
-  if (csv_name_ == summary_name_ || csv_name_ == timing_name_ || summary_name_ == timing_name_)
-    throw ConfigurationError("run_log: csv_file, summary_file and timing_file must differ, got \"" +
-                             csv_name_ + "\", \"" + summary_name_ + "\" and \"" + timing_name_ +
-                             "\"");
   truth_every_ = params.integer("truth_every");
   forecast_ends_only_ = params.text("forecast_points") == "ends";
+  write_measurements_ = params.boolean("measurements");
+  info_name_ = checked_file_name(params, "info_file");
+  const std::set<std::string> names{csv_name_, summary_name_, timing_name_, info_name_};
+  if (names.size() != 4)
+    throw ConfigurationError(
+        "run_log: csv_file, summary_file, timing_file and info_file must differ, "
+        "got \"" +
+        csv_name_ + "\", \"" + summary_name_ + "\", \"" + timing_name_ + "\" and \"" + info_name_ +
+        "\"");
+  candidates_ = params.text("candidates");
+  candidate_points_ = static_cast<std::size_t>(params.integer("candidate_points"));
 
   std::error_code error;
   std::filesystem::create_directories(directory, error);
@@ -88,6 +108,7 @@ void RunLog::begin_run(const RunInfo& info) {
   directory_.require("begin_run()");
   info_ = info;
   step_index_ = 0;
+  obstacle_sizes_.clear();
   csv_.open(csv_path());
   csv_.append(detail::kRunLogHeader);
 }
@@ -95,6 +116,9 @@ void RunLog::begin_run(const RunInfo& info) {
 void RunLog::on_step(const StepRecord& step) {
   require_run("on_step");
   row_.clear();
+  if (step_index_ == 0)
+    for (const ObstacleTruth& obstacle : step.obstacles)
+      obstacle_sizes_.emplace_back(obstacle.id, obstacle.half_extent);
   if (step_index_ % truth_every_ == 0) {
     for (const AgentState& agent : step.agents) {
       RunLogRow row{"agent", step.time, agent_name(agent.agent)};
@@ -110,14 +134,24 @@ void RunLog::on_step(const StepRecord& step) {
       append_row(row, row_);
     }
   }
-  for (const Measurement& m : step.measurements) {
+  if (write_measurements_) append_measurements(step.measurements);
+  append_estimates(step.updates);
+  csv_.append(row_);
+  ++step_index_;
+}
+
+void RunLog::append_measurements(const std::vector<Measurement>& measurements) {
+  for (const Measurement& m : measurements) {
     RunLogRow row{"measurement", m.time};
     row.object = m.obstacle;
     row.position = &m.position;
     row.covariance = &m.covariance;
     append_row(row, row_);
   }
-  for (const TrackUpdate& update : step.updates) {
+}
+
+void RunLog::append_estimates(const std::vector<TrackUpdate>& updates) {
+  for (const TrackUpdate& update : updates) {
     const Vec3 position = update.estimate.state.head<3>();
     const Vec3 velocity = update.estimate.state.tail<3>();
     const Mat3 covariance = update.estimate.covariance.topLeftCorner<3, 3>();
@@ -131,8 +165,6 @@ void RunLog::on_step(const StepRecord& step) {
     row.extra_text = outcome;
     append_row(row, row_);
   }
-  csv_.append(row_);
-  ++step_index_;
 }
 
 void RunLog::on_forecasts(double time, AgentIndex agent, const std::vector<Forecast>& forecasts) {
@@ -164,6 +196,8 @@ void RunLog::on_plan(const PlanRecord& plan) {
   row.extra_text = outcome;
   row_.clear();
   append_row(row, row_);
+  if (candidates_ == "all" || (candidates_ == "committed" && plan.committed))
+    detail::append_candidate_rows(plan, row.agent, candidate_points_, row_);
   csv_.append(row_);
 }
 
@@ -172,6 +206,7 @@ void RunLog::end_run(const RunMetrics& metrics) {
   csv_.close();
   write_json(summary_path(), detail::summary_json(metrics).dump(2) + "\n");
   write_json(timing_path(), detail::timing_json(metrics).dump(2) + "\n");
+  write_json(info_path(), detail::run_info_json(info_, obstacle_sizes_).dump(2) + "\n");
 }
 
 void RunLog::abort_run(const RunMetrics& metrics, const std::string& reason) {
@@ -179,6 +214,7 @@ void RunLog::abort_run(const RunMetrics& metrics, const std::string& reason) {
   csv_.close();                         // every row up to the failure
   write_json(summary_path(), detail::summary_json(metrics, reason).dump(2) + "\n");
   write_json(timing_path(), detail::timing_json(metrics).dump(2) + "\n");
+  write_json(info_path(), detail::run_info_json(info_, obstacle_sizes_).dump(2) + "\n");
 }
 
 void RunLog::write_json(const std::string& path, const std::string& text) const {
