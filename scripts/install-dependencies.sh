@@ -10,7 +10,6 @@ packages=(
   libboost-dev libboost-filesystem-dev
   libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libmuparser-dev
-  libtbb-dev  # not linked by anything yet: kept for the parallel replanning of many agents to come
   libgtest-dev libgmock-dev libbenchmark-dev libcsv-dev zlib1g-dev
   python3 python3-matplotlib python3-numpy python3-pil
   # foresight view: three.js r111 (inlined into its pages at build time) and, for its test,
