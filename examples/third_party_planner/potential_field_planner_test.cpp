@@ -8,7 +8,6 @@
 TEST(PotentialFieldPlanner, ConformsToThePlannerContract) {
   example::PotentialFieldPlanner planner;
   foresight::testing::PlannerConformanceOptions options;
-  options.limits.max_speed = 3.0;  // the defaults of v_max and a_max
-  options.limits.max_acceleration = 4.0;
+  options.limits = example::PotentialFieldSettings().limits;  // the defaults of v_max and a_max
   foresight::testing::expect_planner_conforms(planner, options);
 }

@@ -1,6 +1,7 @@
 #include "bench/bench_directory.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -46,19 +47,25 @@ json manifest(const BenchAxes& axes, const BenchIdentity& identity) {
                        {"version", plugin.version},
                        {"library", plugin.library},
                        {"hash", plugin.hash}});
-  return {{"version", kManifestVersion},
-          {"fingerprint", identity.fingerprint},
-          {"bench", identity.bench_file},
-          {"shard", {identity.shard.number, identity.shard.count}},
-          {"plugins", plugins},
-          {"algorithms", axes.algorithms},
-          {"motions", axes.motions},
-          {"speeds", speeds_to_json(axes.speeds)},
-          {"noises", axes.noises},
-          {"first_seed", axes.first_seed},
-          {"seed_count", axes.seed_count},
-          {"pairs", pairs},
-          {"lookaheads", axes.lookaheads}};
+  json out = {{"version", kManifestVersion},
+              {"fingerprint", identity.fingerprint},
+              {"bench", identity.bench_file},
+              {"shard", {identity.shard.number, identity.shard.count}},
+              {"plugins", plugins},
+              {"algorithms", axes.algorithms},
+              {"motions", axes.motions},
+              {"speeds", speeds_to_json(axes.speeds)},
+              {"noises", axes.noises},
+              {"first_seed", axes.first_seed},
+              {"seed_count", axes.seed_count},
+              {"pairs", pairs},
+              {"lookaheads", axes.lookaheads}};
+  // Only a bench with a sweep has these, so the manifests of the others stay as they were.
+  if (!axes.sweep_keys.empty()) {
+    out["sweep_keys"] = axes.sweep_keys;
+    out["sweep_points"] = axes.sweep_points;
+  }
+  return out;
 }
 
 BenchIdentity identity_from_manifest(const json& in) {
@@ -112,6 +119,10 @@ BenchAxes axes_from_manifest(const json& in) {
   for (const json& pair : in.at("pairs"))
     axes.pairs.emplace_back(pair.at(0).get<std::string>(), pair.at(1).get<std::string>());
   axes.lookaheads = in.at("lookaheads").get<std::vector<double>>();
+  if (in.contains("sweep_keys")) {
+    axes.sweep_keys = in.at("sweep_keys").get<std::vector<std::string>>();
+    axes.sweep_points = in.at("sweep_points").get<std::vector<std::vector<std::string>>>();
+  }
   return axes;
 }
 
@@ -212,7 +223,9 @@ std::vector<RunRecord> BenchDirectory::records(std::vector<std::string>* warning
   std::vector<RunRecord> found;
   const std::string journal_path = (fs::path(path_) / kJournal).string();
   std::ifstream journal(journal_path, std::ios::binary);
-  std::map<std::tuple<std::string, std::string, double, std::string, std::uint64_t>, int>
+  std::map<std::tuple<std::string, std::string, double, std::string, std::uint64_t,
+                      std::vector<std::string>>,
+           int>
       line_of_run;
   std::string line;
   for (int number = 1; std::getline(journal, line); ++number) {
@@ -227,14 +240,17 @@ std::vector<RunRecord> BenchDirectory::records(std::vector<std::string>* warning
                         journal_path, number, error.what()));
       continue;
     }
-    const auto [first, inserted] = line_of_run.emplace(
-        std::make_tuple(record.algorithm, record.motion, record.speed, record.noise, record.seed),
-        number);
+    const auto [first, inserted] =
+        line_of_run.emplace(std::make_tuple(record.algorithm, record.motion, record.speed,
+                                            record.noise, record.seed, record.sweep),
+                            number);
     if (!inserted)
       throw BenchError(fmt::format(
-          "{}:{}: run {} / {} / {} m/s / {} / seed {} is recorded twice (first on line {}); a "
+          "{}:{}: run {} / {} / {} m/s / {}{} / seed {} is recorded twice (first on line {}); a "
           "journal holds each run once: remove one of the two lines",
           journal_path, number, record.algorithm, record.motion, record.speed, record.noise,
+          record.sweep.empty() ? ""
+                               : " / sweep " + fmt::format("{}", fmt::join(record.sweep, ", ")),
           record.seed, first->second));
     found.push_back(std::move(record));
   }
@@ -251,14 +267,14 @@ void write_bench_tables(const std::string& directory, const BenchAxes& axes,
                         std::vector<RunRecord> records) {
   std::vector<std::pair<std::uint64_t, const RunRecord*>> ordered;
   for (const RunRecord& record : records)
-    ordered.emplace_back(
-        locate_run(axes, record.algorithm, record.motion, record.speed, record.noise, record.seed)
-            .index,
-        &record);
+    ordered.emplace_back(locate_run(axes, record.algorithm, record.motion, record.speed,
+                                    record.noise, record.seed, record.sweep)
+                             .index,
+                         &record);
   std::sort(ordered.begin(), ordered.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::string runs = runs_csv_header(axes.lookaheads);
-  std::string timing = timing_csv_header();
+  std::string runs = runs_csv_header(axes.lookaheads, axes.sweep_keys);
+  std::string timing = timing_csv_header(axes.sweep_keys);
   std::vector<RunRecord> sorted;
   for (const auto& [index, record] : ordered) {
     runs += runs_csv_row(*record, axes.lookaheads);

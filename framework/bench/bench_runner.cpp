@@ -17,6 +17,7 @@
 #include "bench/process_pool.hpp"
 #include "bench/progress.hpp"
 #include "loader/crash_guard.hpp"
+#include "runtime/fnv1a.hpp"
 #include "runtime/output_folder.hpp"
 #include "runtime/pipeline.hpp"
 #include "runtime/run_loop.hpp"
@@ -36,10 +37,11 @@ double process_cpu_seconds() {
 
 namespace fs = std::filesystem;
 
-using RunKey = std::tuple<std::string, std::string, double, std::string, std::uint64_t>;
+using RunKey = std::tuple<std::string, std::string, double, std::string, std::uint64_t,
+                          std::vector<std::string>>;
 
 RunKey key_of(const RunRecord& record) {
-  return {record.algorithm, record.motion, record.speed, record.noise, record.seed};
+  return {record.algorithm, record.motion, record.speed, record.noise, record.seed, record.sweep};
 }
 
 RunRecord record_skeleton(const BenchAxes& axes, const BenchRun& run) {
@@ -49,6 +51,7 @@ RunRecord record_skeleton(const BenchAxes& axes, const BenchRun& run) {
   record.speed = axes.speeds[run.speed];
   record.noise = axes.noises[run.noise];
   record.seed = run.seed;
+  record.sweep = axes.sweep_points[run.sweep];
   return record;
 }
 
@@ -63,26 +66,30 @@ PipelineSpec pipeline_of(const BenchPlan& plan, const BenchRun& run, bool keep_l
 void preflight(const BenchPlan& plan, PluginRegistry& registry, bool keep_logs) {
   const BenchAxes& axes = plan.axes();
   std::vector<Diagnostic> problems;
-  for (std::size_t a = 0; a < axes.algorithms.size(); ++a)
-    for (std::size_t m = 0; m < axes.motions.size(); ++m)
-      for (std::size_t s = 0; s < axes.speeds.size(); ++s)
-        for (std::size_t n = 0; n < axes.noises.size(); ++n) {
-          const BenchRun run{0, a, m, s, n, axes.first_seed};
-          try {
-            const OutputFolder scratch = OutputFolder::scratch();
-            RunOptions options;
-            options.output_directory = scratch.staging();
-            Pipeline pipeline =
-                build_pipeline(pipeline_of(plan, run, keep_logs), registry, options);
-            pipeline.cleanup();
-          } catch (const ConfigError& error) {
-            const std::string what = fmt::format("{} / {} / {} m/s / {}", axes.algorithms[a],
-                                                 axes.motions[m], axes.speeds[s], axes.noises[n]);
-            problems.push_back({SourceLocation{plan.spec().path, 0, 0, ""},
-                                "the pipeline of " + what + " cannot be built:"});
-            problems.insert(problems.end(), error.diagnostics().begin(), error.diagnostics().end());
+  for (std::size_t p = 0; p < axes.sweep_points.size(); ++p)
+    for (std::size_t a = 0; a < axes.algorithms.size(); ++a)
+      for (std::size_t m = 0; m < axes.motions.size(); ++m)
+        for (std::size_t s = 0; s < axes.speeds.size(); ++s)
+          for (std::size_t n = 0; n < axes.noises.size(); ++n) {
+            const BenchRun run{0, a, m, s, n, axes.first_seed, p};
+            try {
+              const OutputFolder scratch = OutputFolder::scratch();
+              RunOptions options;
+              options.output_directory = scratch.staging();
+              Pipeline pipeline =
+                  build_pipeline(pipeline_of(plan, run, keep_logs), registry, options);
+              pipeline.cleanup();
+            } catch (const ConfigError& error) {
+              const std::string point = sweep_label(axes.sweep_keys, axes.sweep_points[p]);
+              const std::string what =
+                  fmt::format("{} / {} / {} m/s / {}{}", axes.algorithms[a], axes.motions[m],
+                              axes.speeds[s], axes.noises[n], point.empty() ? "" : " / " + point);
+              problems.push_back({SourceLocation{plan.spec().path, 0, 0, ""},
+                                  "the pipeline of " + what + " cannot be built:"});
+              problems.insert(problems.end(), error.diagnostics().begin(),
+                              error.diagnostics().end());
+            }
           }
-        }
   if (!problems.empty()) throw ConfigError(problems);
 }
 
@@ -90,15 +97,11 @@ void preflight(const BenchPlan& plan, PluginRegistry& registry, bool keep_logs) 
 std::string file_hash(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw BenchError("cannot read the plugin library " + path + " to fingerprint it");
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  std::uint64_t hash = kFnv1aOffset;
   std::vector<char> block(1 << 20);
   while (file) {
     file.read(block.data(), static_cast<std::streamsize>(block.size()));
-    const auto count = static_cast<std::size_t>(file.gcount());
-    for (std::size_t i = 0; i < count; ++i) {
-      hash ^= static_cast<unsigned char>(block[i]);
-      hash *= 0x100000001b3ULL;
-    }
+    hash = fnv1a(hash, block.data(), static_cast<std::size_t>(file.gcount()));
   }
   return fmt::format("{:016x}", hash);
 }
@@ -123,15 +126,17 @@ std::vector<BenchPlugin> bench_plugins(const BenchPlan& plan, const PluginRegist
                                     : fs::weakly_canonical(instance->library).string();
     used[instance->plugin] = {instance->plugin, info->version, library, file_hash(library)};
   };
-  for (std::size_t a = 0; a < plan.axes().algorithms.size(); ++a) {
-    const PipelineSpec pipeline = plan.pipeline_for({0, a, 0, 0, 0, plan.axes().first_seed});
-    note(&pipeline.sensing);
-    for (const PluginInstanceSpec& output : pipeline.outputs) note(&output);
-    for (const AgentSpec& agent : pipeline.agents) {
-      note(instance_in(pipeline.predictors, agent.predictor));
-      note(instance_in(pipeline.planners, agent.planner));
+  const BenchAxes& axes = plan.axes();
+  for (std::size_t p = 0; p < axes.sweep_points.size(); ++p)  // a sweep may change a plugin
+    for (std::size_t a = 0; a < axes.algorithms.size(); ++a) {
+      const PipelineSpec pipeline = plan.pipeline_for({0, a, 0, 0, 0, axes.first_seed, p});
+      note(&pipeline.sensing);
+      for (const PluginInstanceSpec& output : pipeline.outputs) note(&output);
+      for (const AgentSpec& agent : pipeline.agents) {
+        note(instance_in(pipeline.predictors, agent.predictor));
+        note(instance_in(pipeline.planners, agent.planner));
+      }
     }
-  }
   std::vector<BenchPlugin> plugins;
   for (auto& [name, plugin] : used) plugins.push_back(std::move(plugin));
   return plugins;
@@ -157,9 +162,11 @@ std::string run_one(const BenchPlan& plan, PluginRegistry& registry, const std::
     options.output_directory = folder ? folder->staging() : plan.output_directory(run, directory);
     Pipeline pipeline = build_pipeline(spec, registry, options);
     RunMetrics metrics;
+    std::uint64_t digest = 0;
     try {
       RunControls controls;
       controls.threads = threads;
+      controls.input_digest = &digest;
       metrics = run_pipeline(pipeline, controls);
     } catch (...) {
       if (folder) folder->publish();  // the run's log up to its failure, in its own folder
@@ -167,6 +174,7 @@ std::string run_one(const BenchPlan& plan, PluginRegistry& registry, const std::
     }
     if (folder) folder->publish();
     record.outcome = fold_run_metrics(metrics);
+    record.input_digest = fmt::format("{:016x}", digest);
     record.timing = run_timing(metrics, elapsed(), process_cpu_seconds(), threads);
   } catch (const PluginCrash& crash) {
     record.status = RunStatus::crashed;
@@ -329,10 +337,12 @@ std::uint64_t merge_benches(const std::vector<std::string>& inputs, const std::s
       // Timings differ between machines; the deterministic part must not.
       if (!inserted && runs_csv_row(it->second, first.axes().lookaheads) !=
                            runs_csv_row(record, first.axes().lookaheads))
-        throw BenchError(
-            fmt::format("run {} / {} / {} m/s / {} / seed {} is recorded differently in two of the "
-                        "directories (one of them is from a changed build?)",
-                        record.algorithm, record.motion, record.speed, record.noise, record.seed));
+        throw BenchError(fmt::format(
+            "run {} is recorded differently in two of the directories (one of them is "
+            "from a changed build?)",
+            describe_run(first.axes(),
+                         locate_run(first.axes(), record.algorithm, record.motion, record.speed,
+                                    record.noise, record.seed, record.sweep))));
     }
   }
   if (fs::exists(fs::path(output) / "journal.jsonl"))

@@ -5,9 +5,13 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <limits>
 #include <set>
 #include <string_view>
 
+#include "config/pipeline_override.hpp"
+#include "config/raw_param.hpp"
+#include "config/value_ranges.hpp"
 #include "config/yaml_reader.hpp"
 
 namespace foresight {
@@ -17,10 +21,10 @@ using detail::Diagnostics;
 using detail::Field;
 using detail::MapReader;
 
-const std::vector<std::string> kBenchKeys = {"pipeline", "algorithms", "motions",        "speeds",
-                                             "noise",    "seeds",      "run_time_limit", "pairs"};
-const std::vector<std::string> kPaperMotionNames = {"straight", "sinusoid", "vertical_wave",
-                                                    "trefoil"};
+const std::vector<std::string> kBenchKeys = {"pipeline", "algorithms", "motions", "speeds",
+                                             "noise",    "sweep",      "seeds",   "run_time_limit",
+                                             "pairs",    "limits"};
+constexpr std::size_t kMaxSweepValues = 1000;
 
 /// Names end up in CSV cells and Markdown tables: letters, digits, space and _ + - . ( ).
 bool is_table_name(const std::string& name) {
@@ -28,17 +32,17 @@ bool is_table_name(const std::string& name) {
     return std::isalnum(static_cast<unsigned char>(c)) != 0 ||
            std::string_view(" _+-.()").find(c) != std::string_view::npos;
   };
-  return !name.empty() && name.front() != ' ' && name.back() != ' ' &&
-         std::all_of(name.begin(), name.end(), allowed);
+  return !name.empty() && name.size() <= detail::kMaxNameLength && name.front() != ' ' &&
+         name.back() != ' ' && std::all_of(name.begin(), name.end(), allowed);
 }
 
 void check_table_name(Diagnostics& diagnostics, const SourceLocation& where,
                       const std::string& name, const std::string& what) {
   if (!is_table_name(name))
-    diagnostics.add(where, what +
-                               " names are letters, digits, spaces and _ + - . ( ) (no leading or "
-                               "trailing space), got \"" +
-                               name + "\"");
+    diagnostics.add(where,
+                    what + " names are letters, digits, spaces and _ + - . ( ) (no leading " +
+                        "or trailing space, at most " + std::to_string(detail::kMaxNameLength) +
+                        " characters), got " + detail::excerpt(name));
 }
 
 BenchAlgorithm read_algorithm(Diagnostics& diagnostics, const MapReader::Entry& entry,
@@ -78,6 +82,12 @@ std::vector<BenchAlgorithm> read_algorithms(Diagnostics& diagnostics, MapReader&
   MapReader mapping(
       diagnostics, field, MapReader::AnyKeys{},
       "a mapping of algorithm name -> {predictor: INSTANCE, planner: INSTANCE, pipeline: FILE}");
+  if (mapping.entries().size() > detail::kMaxBenchAlgorithms) {
+    diagnostics.add(field.where,
+                    "a bench has at most " + std::to_string(detail::kMaxBenchAlgorithms) +
+                        " algorithms, got " + std::to_string(mapping.entries().size()));
+    return algorithms;
+  }
   for (const MapReader::Entry& entry : mapping.entries())
     algorithms.push_back(
         read_algorithm(diagnostics, entry, directory, default_pipeline, default_given));
@@ -86,22 +96,24 @@ std::vector<BenchAlgorithm> read_algorithms(Diagnostics& diagnostics, MapReader&
   return algorithms;
 }
 
-std::vector<MotionKind> read_motions(Diagnostics& diagnostics, const Field& field) {
-  std::vector<MotionKind> motions;
-  for (const Field& item : detail::sequence_items(diagnostics, field, "motion names")) {
+/// Motion names; whether each pipeline knows them is checked when the bench is planned.
+std::vector<std::string> read_motions(Diagnostics& diagnostics, const Field& field) {
+  std::vector<std::string> motions;
+  for (const Field& item :
+       detail::sequence_items(diagnostics, field, "motion names", detail::kMaxBenchMotions)) {
     const std::string name = item.node.IsScalar() ? item.node.Scalar() : "";
-    const auto found = std::find(kPaperMotionNames.begin(), kPaperMotionNames.end(), name);
-    if (found == kPaperMotionNames.end()) {
-      diagnostics.add(item.where, "expected one of " + detail::join_names(kPaperMotionNames) +
-                                      ", got " + detail::describe(item.node) +
-                                      did_you_mean(name, kPaperMotionNames));
+    if (!item.node.IsScalar()) {
+      diagnostics.add(item.where,
+                      "expected a motion name (straight, sinusoid, vertical_wave, "
+                      "trefoil, or one of the pipelines' world.motions), got " +
+                          detail::describe(item.node));
       continue;
     }
-    const auto kind = static_cast<MotionKind>(found - kPaperMotionNames.begin());
-    if (std::find(motions.begin(), motions.end(), kind) != motions.end())
+    check_table_name(diagnostics, item.where, name, "motion");
+    if (std::find(motions.begin(), motions.end(), name) != motions.end())
       diagnostics.add(item.where, "motion " + name + " is listed twice");
     else
-      motions.push_back(kind);
+      motions.push_back(name);
   }
   if (field.present && field.node.IsSequence() && field.node.size() == 0)
     diagnostics.add(field.where,
@@ -109,10 +121,84 @@ std::vector<MotionKind> read_motions(Diagnostics& diagnostics, const Field& fiel
   return motions;
 }
 
+/// A sweep key that one of the bench's own axes sets already, or empty.
+std::string axis_owning(const std::string& key, const BenchSpec& spec) {
+  if (!spec.motions.empty() && key == "world.layout.motion") return "motions";
+  if (!spec.speeds.empty() && key == "world.layout.speed") return "speeds";
+  const std::string sensing = "sensing.";
+  if (key.compare(0, sensing.size(), sensing) == 0)
+    for (const BenchNoise& noise : spec.noises)
+      if (noise.sensing.count(key.substr(sensing.size())) != 0) return "noise";
+  return {};
+}
+
+std::vector<BenchSweep> read_sweeps(Diagnostics& diagnostics, const Field& field,
+                                    const BenchSpec& spec) {
+  std::vector<BenchSweep> sweeps;
+  MapReader mapping(diagnostics, field, MapReader::AnyKeys{},
+                    "a mapping of pipeline key -> [values], e.g. {agents.perception_range: [5, "
+                    "10]}");
+  for (const MapReader::Entry& entry : mapping.entries()) {
+    BenchSweep sweep{entry.key, {}, entry.key_where};
+    if (const std::string problem = override_key_problem(entry.key); !problem.empty()) {
+      diagnostics.add(entry.key_where,
+                      "a sweep key is a dotted pipeline path such as "
+                      "planners.mader.planning_radius or agents[0].radius: " +
+                          problem);
+      continue;
+    }
+    if (const std::string axis = axis_owning(entry.key, spec); !axis.empty()) {
+      diagnostics.add(entry.key_where, "the bench's `" + axis + "` already sets " + entry.key +
+                                           "; sweep it there or leave `" + axis + "` out");
+      continue;
+    }
+    const Field& values = entry.value;
+    if (!values.node.IsSequence() || values.node.size() == 0) {
+      diagnostics.add(values.where, "expected a non-empty list of the values " + entry.key +
+                                        " takes, got " + detail::describe(values.node));
+      continue;
+    }
+    std::set<std::string> seen;
+    for (const Field& item :
+         detail::sequence_items(diagnostics, values, "values", kMaxSweepValues)) {
+      std::string problem;
+      const std::optional<RawParam> raw = detail::to_raw_param(item, &problem);
+      if (!raw) {
+        diagnostics.add(item.where, "a sweep value is a scalar or a list of scalars, " + problem);
+        continue;
+      }
+      const std::string text = detail::format_raw(*raw);
+      if (!seen.insert(text).second) {
+        diagnostics.add(item.where, "value " + text + " of " + entry.key + " is listed twice");
+        continue;
+      }
+      if (text.find_first_of("|\"\r\n") != std::string::npos) {
+        diagnostics.add(item.where,
+                        "sweep values label the tables' rows, so they hold no |, "
+                        "quote or line break, got " +
+                            text);
+        continue;
+      }
+      sweep.values.push_back(*raw);
+    }
+    if (!sweep.values.empty()) sweeps.push_back(std::move(sweep));
+  }
+  if (mapping.is_mapping() && mapping.entries().empty())
+    diagnostics.add(field.where, "an empty mapping; leave `sweep` out to sweep no other key");
+  return sweeps;
+}
+
 std::vector<double> read_speeds(MapReader& top) {
   std::vector<double> speeds;
-  top.read("speeds", detail::real_list_rule("m/s").greater_than(0.0), speeds);
+  top.read("speeds", detail::real_list_rule("m/s").greater_than(0.0).at_most(detail::kMaxSpeed),
+           speeds);
   const Field field = top.field("speeds");
+  if (speeds.size() > detail::kMaxBenchSpeeds) {
+    top.diagnostics().add(field.where, "a bench sweeps at most " +
+                                           std::to_string(detail::kMaxBenchSpeeds) +
+                                           " speeds, got " + std::to_string(speeds.size()));
+    return {};
+  }
   for (std::size_t i = 0; i < speeds.size(); ++i)
     if (std::find(speeds.begin(), speeds.begin() + static_cast<std::ptrdiff_t>(i), speeds[i]) !=
         speeds.begin() + static_cast<std::ptrdiff_t>(i))
@@ -148,7 +234,8 @@ BenchNoise read_noise(Diagnostics& diagnostics, const Field& item) {
 std::vector<BenchNoise> read_noises(Diagnostics& diagnostics, const Field& field) {
   std::vector<BenchNoise> noises;
   std::set<std::string> names;
-  for (const Field& item : detail::sequence_items(diagnostics, field, "noise settings")) {
+  for (const Field& item :
+       detail::sequence_items(diagnostics, field, "noise settings", detail::kMaxBenchNoises)) {
     BenchNoise noise = read_noise(diagnostics, item);
     if (!noise.name.empty() && !names.insert(noise.name).second)
       diagnostics.add(item.where, "noise setting \"" + noise.name + "\" is defined twice");
@@ -172,8 +259,41 @@ void read_seeds(Diagnostics& diagnostics, MapReader& top, BenchSpec& spec) {
     mapping.read("first", detail::integer_rule().at_least(0), first);
     mapping.read("count", detail::integer_rule().at_least(1), count);
   }
+  // A run's seed is a pipeline seed, at most 2^63 - 1.
+  if (count - 1 > std::numeric_limits<std::int64_t>::max() - first) {
+    diagnostics.add(field.where,
+                    "the last seed, first + count - 1, must be at most 2^63 - 1, got " +
+                        std::to_string(first) + " + " + std::to_string(count) + " - 1");
+    return;
+  }
   spec.first_seed = static_cast<std::uint64_t>(first);
   spec.seed_count = static_cast<std::uint64_t>(count);
+}
+
+std::int64_t read_max_runs(Diagnostics& diagnostics, const Field& field) {
+  MapReader mapping(diagnostics, field, {"max_runs"});
+  std::int64_t max_runs = detail::kDefaultMaxBenchRuns;
+  mapping.read("max_runs", detail::integer_rule().at_least(1).at_most(1e12), max_runs);
+  return max_runs;
+}
+
+/// The runs the axes ask for against limits.max_runs (a list left out is one value).
+void check_run_count(Diagnostics& diagnostics, const SourceLocation& where, const BenchSpec& spec,
+                     std::int64_t max_runs) {
+  const auto axis = [](std::size_t size) {
+    return static_cast<double>(std::max<std::size_t>(size, 1));
+  };
+  double sweep_points = 1.0;
+  for (const BenchSweep& sweep : spec.sweeps) sweep_points *= axis(sweep.values.size());
+  const double runs = static_cast<double>(spec.algorithms.size()) * axis(spec.motions.size()) *
+                      axis(spec.speeds.size()) * axis(spec.noises.size()) * sweep_points *
+                      static_cast<double>(spec.seed_count);
+  if (runs <= static_cast<double>(max_runs)) return;
+  diagnostics.add(where, "the bench asks for " + format_value(runs) +
+                             " runs (algorithms x motions x speeds x noise x sweep points x "
+                             "seeds), more than "
+                             "limits.max_runs (" +
+                             std::to_string(max_runs) + "): use fewer seeds or raise the limit");
 }
 
 std::vector<BenchPair> read_pairs(Diagnostics& diagnostics, const Field& field,
@@ -182,7 +302,8 @@ std::vector<BenchPair> read_pairs(Diagnostics& diagnostics, const Field& field,
   for (const BenchAlgorithm& algorithm : algorithms) names.push_back(algorithm.name);
   std::vector<BenchPair> pairs;
   for (const Field& item :
-       detail::sequence_items(diagnostics, field, "pairs [A, B] of algorithm names")) {
+       detail::sequence_items(diagnostics, field, "pairs [A, B] of algorithm names",
+                              detail::kMaxBenchAlgorithms * detail::kMaxBenchAlgorithms)) {
     if (!item.node.IsSequence() || item.node.size() != 2 || !item.node[0].IsScalar() ||
         !item.node[1].IsScalar()) {
       diagnostics.add(item.where, "expected a pair [A, B] of algorithm names, got " +
@@ -217,9 +338,14 @@ void read_bench(Diagnostics& diagnostics, MapReader& top, const std::string& dir
   spec.speeds = read_speeds(top);
   spec.speeds_where = top.field("speeds").where;
   spec.noises = read_noises(diagnostics, top.field("noise"));
+  if (top.has("sweep")) spec.sweeps = read_sweeps(diagnostics, top.field("sweep"), spec);
   read_seeds(diagnostics, top, spec);
-  top.read("run_time_limit", detail::real_rule("s").greater_than(0.0), spec.run_time_limit);
+  top.read("run_time_limit",
+           detail::real_rule("s").greater_than(0.0).at_most(detail::kMaxRunTimeLimit),
+           spec.run_time_limit);
   spec.pairs = read_pairs(diagnostics, top.field("pairs"), spec.algorithms);
+  const std::int64_t max_runs = read_max_runs(diagnostics, top.field("limits"));
+  check_run_count(diagnostics, top.field("seeds").where, spec, max_runs);
 }
 
 }  // namespace

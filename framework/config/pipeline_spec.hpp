@@ -7,6 +7,7 @@
 // docs/config-reference.md documents every key.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -15,7 +16,10 @@
 
 #include "config/config_error.hpp"
 #include "foresight/geometry.hpp"
+#include "foresight/kinematic_limits.hpp"
 #include "foresight/params.hpp"
+#include "foresight/run_bounds.hpp"
+#include "world/forest.hpp"
 #include "world/layout.hpp"
 #include "world/obstacle_spec.hpp"
 
@@ -56,19 +60,60 @@ struct PlanningSpec {
   /// plan() gets no wall-clock deadline there, so the run's result does not depend on the machine.
   bool budget_in_sim = false;
   Phase replan_phase = Phase::aligned;
+  /// With limits: once an agent passes its goal test, its flight is ended at the goal, at rest,
+  /// within these limits, and the run goes on until every agent rests there
+  /// (runtime/final_approach.hpp). Without: the run ends at the goal test, as the paper's.
+  std::optional<KinematicLimits> final_approach;  ///< per-axis limits only
 };
 
 struct LayoutPlacement {
   CrossingLayoutSpec layout;
   std::string agent;  ///< whose route the obstacles cross (default: the first agent)
+  /// The layout's motion by name: one of the paper's four, or a motion of world.motions.
+  std::string motion = "sinusoid";
+  /// The layout's own lateral_offset key, which a named motion's lateral offset replaces.
+  Draw own_lateral_offset = Draw::fixed(0.0);
+};
+
+/// A motion of world.motions: one of the paper's four or a path (expression, samples), flown by
+/// the layout, by obstacle groups and by a bench's motion sweep under its name.
+struct NamedMotion {
+  std::string name;
+  /// Its kind; for a path its file or formulas, parameters, definitions, path.speed_window and
+  /// path.path_time (the own time put on a layout's encounter).
+  ObstacleSpec motion;
+  std::optional<Draw> lateral_offset;  ///< for a layout: replaces the layout's own
+  SourceLocation where;
+};
+
+/// world.bounds: where the agents' spheres must stay (a floor, and optionally a box); the run's
+/// referee counts every exit (metrics/run_metrics_recorder.hpp).
+struct BoundsSpec {
+  std::optional<double> floor = 0.0;  ///< m, the z the spheres must stay above; none: no floor
+  std::optional<Vec3> min;            ///< the box, both or neither
+  std::optional<Vec3> max;
+  SourceLocation where;
 };
 
 struct WorldSpec {
   std::optional<LayoutPlacement> layout;
-  std::vector<ObstacleSpec> obstacles;
+  std::vector<ObstacleSpec> obstacles;  ///< world.obstacles, then every obstacle of world.groups
   std::vector<AxisAlignedBox> static_boxes;
+  std::vector<NamedMotion> motions;
+  std::optional<ForestSpec> forest;  ///< drawn per run seed (world_static_boxes() in runtime)
+  BoundsSpec bounds;
   SourceLocation where;
+  SourceLocation layout_where;                  ///< of `layout`, when there is one
+  std::vector<SourceLocation> obstacles_where;  ///< of each of `obstacles`, in order
+  /// Of each of `obstacles`' x, y and z (expression motions), in order; where the obstacle is for
+  /// the others.
+  std::vector<std::array<SourceLocation, 3>> expressions_where;
 };
+
+/// Gives world.layout the motion `name`: one of the paper's four, or a motion of world.motions
+/// (its kind, path and lateral offset). Throws std::invalid_argument naming the motions there are
+/// when there is no such motion; the world must have a layout.
+void set_layout_motion(WorldSpec& world, const std::string& name);
 
 struct CommSpec {
   double delay = 0.0;
@@ -98,6 +143,13 @@ struct MetricsSpec {
   std::vector<double> lookaheads{0.5, 1.0, 2.0};
 };
 
+/// Where the values behind the derived limits are written, to place a refusal at its cause.
+struct LimitsPlaces {
+  SourceLocation max_duration;  ///< clock.max_duration (the clock's place when it is not given)
+  SourceLocation agents;
+  bool clock_read = true;  ///< false when step or max_duration was refused (reported already)
+};
+
 struct PipelineSpec {
   std::string path;       ///< the file as given
   std::string directory;  ///< its directory: relative paths in it resolve against this
@@ -113,7 +165,23 @@ struct PipelineSpec {
   CommSpec comm;
   std::vector<AgentSpec> agents;
   MetricsSpec metrics;
+  RunLimits limits;  ///< `limits:`, the bounds on the work of the run (foresight/run_bounds.hpp)
+  LimitsPlaces limits_places;
 };
+
+/// The step instants after t = 0 of a run with `clock`: ceil(max_duration / step), as the run loop
+/// counts them, as a double (inf or beyond 2^63 for a clock nobody checked).
+double step_count(const ClockSpec& clock);
+
+/// step_count() as an integer. Throws std::invalid_argument when it is not a finite number of at
+/// most 2^53 (load_pipeline() refuses such a clock long before, against limits.max_steps).
+std::int64_t run_step_count(const ClockSpec& clock);
+
+/// The obstacles of the world: the layout's and the listed ones.
+std::int64_t world_obstacle_count(const PipelineSpec& spec);
+
+/// The run's bounds as plugins are told them (PluginContext::run).
+RunBounds run_bounds(const PipelineSpec& spec);
 
 /// Parses and checks `path`; throws ConfigError listing every problem found.
 PipelineSpec load_pipeline(const std::string& path);

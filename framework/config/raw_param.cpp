@@ -1,14 +1,20 @@
 #include "config/raw_param.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <system_error>
 
+#include "config/yaml_reader.hpp"
+
 namespace foresight::detail {
 namespace {
 
-std::string quoted(const std::string& text) { return '"' + text + '"'; }
+std::string quoted(const std::string& text) { return excerpt(text); }
+
+/// A number as written, cut like excerpt() when it is too long to show.
+std::string as_written(const std::string& text) { return text.size() <= 64 ? text : excerpt(text); }
 
 bool is_one_of(const std::string& text, std::initializer_list<const char*> spellings) {
   for (const char* spelling : spellings)
@@ -45,9 +51,10 @@ std::optional<std::int64_t> parse_integer(const std::string& text, std::string* 
   const auto [end, error] = std::from_chars(view.data(), view.data() + view.size(), value);
   if (error == std::errc() && end == view.data() + view.size() && !view.empty()) return value;
   if (error == std::errc::result_out_of_range) {
-    *problem = "got " + text + " (outside the 64-bit integer range)";
+    *problem = "got " + as_written(text) + " (outside the 64-bit integer range)";
   } else if (looks_like_a_real(text)) {
-    *problem = "got " + text + " (an integer is written without a decimal point or exponent)";
+    *problem =
+        "got " + as_written(text) + " (an integer is written without a decimal point or exponent)";
   } else {
     *problem = "got " + quoted(text);
   }
@@ -65,7 +72,7 @@ std::optional<double> parse_real(const std::string& text, std::string* problem) 
   if (lower.find("inf") != std::string::npos || lower.find("nan") != std::string::npos) {
     *problem = "got " + quoted(text) + " (numbers must be finite)";
   } else if (error == std::errc::result_out_of_range && whole_text) {
-    *problem = "got " + text + " (outside the range of a double)";
+    *problem = "got " + as_written(text) + " (outside the range of a double)";
   } else {
     *problem = "got " + quoted(text);
   }
@@ -109,14 +116,29 @@ std::optional<ParamValue> convert_list(const RawParam& raw, std::string* problem
   return ParamValue(std::move(values));
 }
 
+/// How to write the single value `item` as a list of a length `sizes` allows (empty: any): "write
+/// [10] for a list of one", or "write a list of 3, e.g. [10, 10, 10]" when one is not allowed.
+std::string as_list_hint(const std::string& item, const std::vector<std::size_t>& sizes) {
+  if (sizes.empty() || std::find(sizes.begin(), sizes.end(), 1) != sizes.end())
+    return "write [" + item + "] for a list of one";
+  std::size_t length = 0;
+  for (std::size_t size : sizes)
+    if (size > 0 && (length == 0 || size < length)) length = size;
+  if (length == 0) return "write []";
+  std::string example = "[";
+  for (std::size_t i = 0; i < length; ++i) example += (i ? ", " : "") + item;
+  return "write a list of " + std::to_string(length) + ", e.g. " + example + "]";
+}
+
 }  // namespace
 
-std::optional<ParamValue> convert_raw_param(const RawParam& raw, ParamType type,
+std::optional<ParamValue> convert_raw_param(const RawParam& raw, const ParamSpec& spec,
                                             std::string* problem) {
+  const ParamType type = spec.type;
   if (type == ParamType::real_list) {
     if (raw.is_list) return convert_list(raw, problem);
     const std::string item = raw.items.empty() ? std::string() : raw.items.front();
-    *problem = "got the single value " + item + " (write [" + item + "] for a list of one)";
+    *problem = "got the single value " + item + " (" + as_list_hint(item, spec.list_sizes) + ")";
     return std::nullopt;
   }
   if (raw.is_list || raw.items.size() != 1) {

@@ -37,7 +37,7 @@ class ContactScan {
       if (a.touching()) add(t0, t0);
       return;
     }
-    refine(a, sample(t1));
+    refine(a, sample(t1), 0);
   }
 
  private:
@@ -71,7 +71,7 @@ class ContactScan {
            (at_a + at_b - displacement) / 2.0 < *minimum - kRelativeMotionTolerance;
   }
 
-  void refine(const Sample& a, const Sample& b) {
+  void refine(const Sample& a, const Sample& b, int depth) {
     const double displacement = displacement_bound(a, b);
     const double sum = a.clearance + b.clearance;
     const bool contact_undecided = !(sum > displacement) && !(sum + displacement <= 0.0);
@@ -80,10 +80,10 @@ class ContactScan {
         could_beat(minima_.separation, a.separation, b.separation, displacement) ||
         could_beat(minima_.clearance, a.clearance, b.clearance, displacement);
     if (worth_halving && displacement > kRelativeMotionTolerance &&
-        b.time - a.time > kShortestSubinterval) {
+        b.time - a.time > kShortestSubinterval && depth < kMaxRefinementDepth) {
       const Sample middle = sample(0.5 * (a.time + b.time));
-      refine(a, middle);
-      refine(middle, b);
+      refine(a, middle, depth + 1);
+      refine(middle, b, depth + 1);
       return;
     }
     if (a.touching() && b.touching()) {
@@ -146,6 +146,19 @@ double union_length(std::vector<TimeInterval> intervals) {
     covered_until = std::max(covered_until, interval.end);
   }
   return length;
+}
+
+std::vector<TimeInterval> merged_intervals(std::vector<TimeInterval> intervals) {
+  std::sort(intervals.begin(), intervals.end(),
+            [](const TimeInterval& x, const TimeInterval& y) { return x.begin < y.begin; });
+  std::vector<TimeInterval> merged;
+  for (const TimeInterval& interval : intervals) {
+    if (!merged.empty() && interval.begin <= merged.back().end)
+      merged.back().end = std::max(merged.back().end, interval.end);
+    else
+      merged.push_back(interval);
+  }
+  return merged;
 }
 
 }  // namespace foresight::detail

@@ -1,7 +1,6 @@
 #include "runtime/run_loop.hpp"
 
 #include <fmt/format.h>
-#include <time.h>
 
 #include <algorithm>
 #include <cctype>
@@ -17,6 +16,9 @@
 #include "loader/boundary.hpp"
 #include "metrics/run_metrics_recorder.hpp"
 #include "runtime/clock.hpp"
+#include "runtime/cpu_time.hpp"
+#include "runtime/final_approach.hpp"
+#include "runtime/input_digest.hpp"
 #include "runtime/plan_workers.hpp"
 #include "runtime/seeds.hpp"
 #include "tracking/track_manager.hpp"
@@ -53,14 +55,6 @@ struct PlanOutput {
   double cpu_seconds = 0.0;
 };
 
-/// CPU time the calling thread has used, in seconds (its share of a loaded machine, unlike the
-/// wall time).
-double thread_cpu_seconds() {
-  timespec now{};
-  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
-
 struct AgentRun {
   AgentRun(const AgentSpec& agent_spec, AgentPlugins& agent_plugins)
       : spec(agent_spec),
@@ -83,6 +77,10 @@ struct AgentRun {
   std::map<AgentIndex, SharedTrajectory> candidates_of_others;
   double last_compute_seconds = 0.0;
   ReplanTally tally;
+  /// planning.final_approach: from when the agent's flight rests at its goal (once its approach is
+  /// committed), and when to try the approach again after a refusal.
+  std::optional<double> rests_at_goal;
+  double next_approach = 0.0;
 };
 
 /// `text` with every number (sign, digits, decimals, exponent) as '#', so that reasons differing
@@ -133,7 +131,8 @@ class RunLoop {
         step_(spec_.clock.step),
         clock_(make_clock(spec_.clock)),
         comm_(spec_.agents.size(), comm_options(spec_.comm), derive_seed(pipeline.seed, "comm")),
-        metrics_(metrics_setup(spec_), spec_.metrics.lookaheads, 0.0),
+        metrics_(metrics_setup(spec_), spec_.metrics.lookaheads, 0.0,
+                 StaticWorld{pipeline.static_boxes, flight_bounds(spec_)}),
         workers_(controls.threads, spec_.agents.size()) {
     agents_.reserve(spec_.agents.size());
     for (std::size_t i = 0; i < spec_.agents.size(); ++i)
@@ -167,33 +166,67 @@ class RunLoop {
 
  private:
   RunMetrics run_steps() {
+    std::uint64_t* const input_digest = controls_.input_digest;
+    digest_ = input_digest != nullptr ? &digest_storage_ : nullptr;
+    if (digest_ != nullptr && pipeline_.world)
+      digest_->add_world(*pipeline_.world, pipeline_.static_boxes, spec_.clock.max_duration);
     begin();
-    const auto last_step = static_cast<long>(std::ceil(spec_.clock.max_duration / step_ - 1e-9));
+    const std::int64_t last_step = run_step_count(spec_.clock);
     bool timed_out = false;
     double t = 0.0;
-    for (long k = 0;; ++k) {
+    for (std::int64_t k = 0;; ++k) {
       t = static_cast<double>(k) * step_;
       now_ = t;
       clock_->wait_until(t);
       stop_if_asked(t);
       try {
         process_instant(t);
-        if (metrics_.all_reached_goal()) break;
+        if (metrics_.all_reached_goal() && flights_over(t)) break;
         if (k >= last_step) {
-          timed_out = true;
+          timed_out = !metrics_.all_reached_goal();
           break;
         }
         metrics_.record_interval(t, t + step_, motions_, pipeline_.world.get());
-      } catch (const std::domain_error& error) {
-        throw RunError(
-            fmt::format("the simulated world failed at t = {:.3f} s: {}", t, error.what()));
+      } catch (const WorldEvaluationError& error) {
+        throw world_error(error.failure());
+      } catch (const PluginError&) {
+        // A plugin that asked the world (sim_mocap, oracle) failed because the world did.
+        if (pipeline_.world && pipeline_.world->first_failure())
+          throw world_error(*pipeline_.world->first_failure());
+        throw;
       }
     }
     // A plan still in flight is never committed, but a crash inside it is still the run's end.
     for (std::size_t i = 0; i < agents_.size(); ++i) workers_.finish(i);
+    if (input_digest != nullptr) *input_digest = digest_storage_.value();
     return finish(t, timed_out);
   }
 
+  /// limits.max_measurements, for a sensing source that does not check it in configure().
+  void check_measurement_count(double t) {
+    measurements_delivered_ += static_cast<std::int64_t>(measurements_.size());
+    const std::int64_t limit = spec_.limits.max_measurements;
+    if (measurements_delivered_ > limit)
+      throw PluginError(fmt::format(
+          "{} delivered {} measurements by t = {} s, more than limits.max_measurements ({})",
+          pipeline_.sensing.who, measurements_delivered_, t, limit));
+  }
+
+  /// limits.max_forecast_samples, for a predictor that does not check it in configure().
+  void check_forecast_sizes(const AgentRun& agent, const std::vector<Forecast>& forecasts) const {
+    const std::int64_t limit = spec_.limits.max_forecast_samples;
+    for (const Forecast& forecast : forecasts)
+      if (static_cast<std::int64_t>(forecast.means.size()) > limit)
+        throw PluginError(fmt::format(
+            "{} made a forecast of {} points for obstacle {}, more than "
+            "limits.max_forecast_samples ({})",
+            agent.plugins.predictor.who, forecast.means.size(), forecast.obstacle, limit));
+  }
+
+  RunError world_error(const WorldFailure& failure) const {
+    return RunError(format_diagnostic(
+        {obstacle_location(spec_, failure.index, failure.axis), describe_world_failure(failure)}));
+  }
   void stop_if_asked(double t) const {
     if (controls_.stop_signal == nullptr) return;
     const int signal = controls_.stop_signal->load();
@@ -211,6 +244,19 @@ class RunLoop {
                                      spec_.planning.latency == PlanningSpec::Latency::fixed;
     if (machine_independent && !spec_.planning.budget_in_sim) return Deadline::never();
     return Deadline::in_seconds(spec_.planning.budget);
+  }
+
+  /// The world's bounds as the referee reads them: the floor, and the box when there is one.
+  static FlightBounds flight_bounds(const PipelineSpec& spec) {
+    FlightBounds bounds;
+    if (!spec.world) return bounds;
+    const BoundsSpec& given = spec.world->bounds;
+    if (given.floor) bounds.min.z() = *given.floor;
+    if (given.min && given.max) {
+      bounds.min = bounds.min.cwiseMax(*given.min);
+      bounds.max = *given.max;
+    }
+    return bounds;
   }
 
   static CommOptions comm_options(const CommSpec& comm) {
@@ -258,6 +304,9 @@ class RunLoop {
     std::vector<TrackUpdate>* updates = pipeline_.outputs.empty() ? nullptr : &updates_;
     call_plugin(pipeline_.sensing.who, "poll()",
                 [&] { pipeline_.sensing.plugin->poll(t, measurements_); });
+    check_measurement_count(t);
+    if (digest_ != nullptr && t <= kSensingDigestSeconds + kTimeEpsilon)
+      digest_->add_measurements(measurements_);
     for (std::size_t i = 0; i < agents_.size(); ++i) {
       AgentRun& agent = agents_[i];
       receive(static_cast<AgentIndex>(i), agent, t);
@@ -275,6 +324,10 @@ class RunLoop {
       if (!agent.pending && !metrics_.reached_goal(static_cast<AgentIndex>(i)) &&
           t >= agent.next_replan - kTimeEpsilon)
         replan(static_cast<AgentIndex>(i), agent, t);
+      if (spec_.planning.final_approach && !agent.pending && !agent.rests_at_goal &&
+          metrics_.reached_goal(static_cast<AgentIndex>(i)) &&
+          t >= agent.next_approach - kTimeEpsilon)
+        approach_goal(static_cast<AgentIndex>(i), agent, t);
     }
     commit_measured_plans(t);
     emit_step(t);
@@ -306,14 +359,7 @@ class RunLoop {
     problem.committed = agent.committed.without_past(t);
     problem.goal = agent.spec.goal;
     problem.radius = agent.spec.radius;
-    call_plugin(agent.plugins.predictor.who, "forecast()",
-                [&] { agent.tracks.forecasts(t, problem.obstacles); });
-    problem.others.clear();
-    for (const auto& [sender, message] : agent.committed_of_others)
-      problem.others.push_back(message);
-    for (const auto& [sender, message] : agent.candidates_of_others)
-      problem.others.push_back(message);
-    problem.static_boxes = spec_.world ? spec_.world->static_boxes : std::vector<AxisAlignedBox>{};
+    gather_surroundings(agent, t);
     for (auto& output : pipeline_.outputs)
       call_plugin(output.who, "on_forecasts()",
                   [&] { output.plugin->on_forecasts(t, index, problem.obstacles); });
@@ -351,7 +397,7 @@ class RunLoop {
       output.result.status = PlanStatus::crash;
       output.result.message = error.what();
     }
-    output.cpu_seconds = thread_cpu_seconds() - cpu_start;
+    output.cpu_seconds = std::max(0.0, thread_cpu_seconds() - cpu_start);
     output.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   }
@@ -383,6 +429,67 @@ class RunLoop {
       if (agent.pending->commit_time <= t + kTimeEpsilon) advance(index, agent, t);
     }
     measured_plans_.clear();
+  }
+
+  /// What agent.problem holds of the agent's surroundings at t: forecasts of every track, the
+  /// other agents' latest trajectories, the static boxes.
+  void gather_surroundings(AgentRun& agent, double t) {
+    PlanningProblem& problem = agent.problem;
+    call_plugin(agent.plugins.predictor.who, "forecast()",
+                [&] { agent.tracks.forecasts(t, problem.obstacles); });
+    check_forecast_sizes(agent, problem.obstacles);
+    problem.others.clear();
+    for (const auto& [sender, message] : agent.committed_of_others)
+      problem.others.push_back(message);
+    for (const auto& [sender, message] : agent.candidates_of_others)
+      problem.others.push_back(message);
+    problem.static_boxes = pipeline_.static_boxes;
+  }
+
+  /// planning.final_approach (runtime/final_approach.hpp): the flight of an agent that has passed
+  /// its goal test, with no plan pending, is ended at its goal at rest by an approach from its
+  /// state now, committed and broadcast as a plan is; a refused approach is tried again a replan
+  /// period later. Each attempt reaches the outputs as a plan made and settled at t. It runs on the
+  /// loop's thread: with no plan pending, no planning thread holds the agent's problem or planner
+  /// (a plan is pending from its start until settle(), which takes it back first).
+  void approach_goal(AgentIndex index, AgentRun& agent, double t) {
+    PlanningProblem& problem = agent.problem;
+    problem.agent = index;
+    problem.now = t;
+    problem.earliest_start = t;
+    problem.state = state_on(agent.committed, index, t);
+    problem.committed = agent.committed.without_past(t);
+    problem.goal = agent.spec.goal;
+    problem.radius = agent.spec.radius;
+    gather_surroundings(agent, t);
+    const FinalApproach approach =
+        plan_final_approach(problem, *spec_.planning.final_approach, step_);
+    PlanRecord record;
+    record.time = t;
+    record.agent = index;
+    record.commit_time = t;
+    record.committed = approach.refusal.empty();
+    if (record.committed) {
+      commit(index, agent, approach.trajectory, t);
+      agent.rests_at_goal = approach.trajectory.end_time();
+      record.status = PlanStatus::exact;
+      record.trajectory = approach.trajectory;
+    } else {
+      agent.next_approach = t + agent.spec.replan_period;
+      record.status = PlanStatus::infeasible;
+      record.reason = "final approach: " + approach.refusal;
+    }
+    for (auto& output : pipeline_.outputs)
+      call_plugin(output.who, "on_plan()", [&] { output.plugin->on_plan(record); });
+  }
+
+  /// Whether the run may end at t once every agent has passed its goal test: at once without a
+  /// final approach; with one, when every agent's flight rests at its goal.
+  bool flights_over(double t) const {
+    if (!spec_.planning.final_approach) return true;
+    return std::all_of(agents_.begin(), agents_.end(), [t](const AgentRun& agent) {
+      return agent.rests_at_goal && t >= *agent.rests_at_goal - kTimeEpsilon;
+    });
   }
 
   /// The second phase of the commit at the plan's commit time (publish, validate) and at each of
@@ -447,14 +554,9 @@ class RunLoop {
     const PlanResult& result = pending.result;
     const double commit_time = pending.final_time();
     if (refusal.empty()) refusal = commit_refusal(agent.committed, result.trajectory, commit_time);
-    if (refusal.empty()) {
-      const double start = result.trajectory.start_time();
-      agent.committed = agent.committed.without_past(t).spliced(start, result.trajectory);
-      agent.flown = agent.flown.spliced(start, result.trajectory);
-      motions_[static_cast<std::size_t>(index)] = agent.committed;
-      broadcast(index, agent.committed, true, t);
-    }
-    metrics_.record_replan(index, pending.charged_latency, pending.cpu_seconds, refusal.empty());
+    if (refusal.empty()) commit(index, agent, result.trajectory, t);
+    metrics_.record_replan(index, pending.charged_latency, pending.compute_seconds,
+                           pending.cpu_seconds, refusal.empty());
     agent.tally.add(refusal);
     PlanRecord record;
     record.time = pending.started;
@@ -466,6 +568,16 @@ class RunLoop {
     record.trajectory = result.trajectory;
     for (auto& output : pipeline_.outputs)
       call_plugin(output.who, "on_plan()", [&] { output.plugin->on_plan(record); });
+  }
+
+  /// Splices `trajectory` (checked) into the agent's committed and flown trajectories at its start
+  /// and broadcasts the committed one at t.
+  void commit(AgentIndex index, AgentRun& agent, const Trajectory& trajectory, double t) {
+    const double start = trajectory.start_time();
+    agent.committed = agent.committed.without_past(t).spliced(start, trajectory);
+    agent.flown = agent.flown.spliced(start, trajectory);
+    motions_[static_cast<std::size_t>(index)] = agent.committed;
+    broadcast(index, agent.committed, true, t);
   }
 
   std::string validation_refusal(AgentRun& agent, const Trajectory& candidate,
@@ -544,9 +656,12 @@ class RunLoop {
   std::vector<AgentRun> agents_;
   std::vector<Trajectory> motions_;  ///< each agent's committed trajectory, for the metrics
   std::vector<Measurement> measurements_;
+  std::int64_t measurements_delivered_ = 0;
   std::vector<TrackUpdate> updates_;        ///< this step's, for the outputs
   double now_ = 0.0;                        ///< the step being processed
   std::vector<AgentIndex> measured_plans_;  ///< started at this step, with measured latency
+  InputDigest digest_storage_;
+  InputDigest* digest_ = nullptr;  ///< null when nobody asked for the digest
   /// Last, so that it is destroyed first: its running jobs use the members above.
   PlanWorkers workers_;
 };

@@ -18,6 +18,8 @@ namespace {
 
 constexpr std::array<std::string_view, 4> kColumns = {"t", "x", "y", "z"};
 constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
+/// Rows a samples file may hold: the spline keeps 7 numbers a row, so 10^6 rows are ~60 MB.
+constexpr std::size_t kMaxSampleRows = 1'000'000;
 
 std::string_view trim(std::string_view text) {
   constexpr std::string_view kBlank = " \t\r\n";
@@ -95,6 +97,10 @@ class SamplesReader {
       header_seen_ = true;
       return;
     }
+    if (table_.times.size() >= kMaxSampleRows) {
+      fail("more than " + std::to_string(kMaxSampleRows) +
+           " data rows, the most a samples file holds");
+    }
     if (cells.size() != kColumns.size()) {
       fail("expected 4 cells (t,x,y,z), found " + std::to_string(cells.size()));
     }
@@ -132,6 +138,9 @@ class SamplesMotion final : public Motion {
   Vec3 velocity(double t) const override {
     if (t < spline_.first_time() || t > spline_.last_time()) return Vec3::Zero();
     return spline_.derivative(t);
+  }
+  std::optional<std::array<double, 2>> data_span() const override {
+    return std::array<double, 2>{spline_.first_time(), spline_.last_time()};
   }
 
  private:

@@ -5,9 +5,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <boost/filesystem.hpp>
 #include <chrono>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -15,6 +17,7 @@
 #include "loader/boundary.hpp"
 #include "loader/plugin_registry.hpp"
 #include "runtime/run_loop.hpp"
+#include "world/world.hpp"
 
 namespace foresight {
 namespace {
@@ -117,6 +120,42 @@ TEST_F(PipelineTest, SameSeedGivesByteIdenticalRunLogAndAnotherSeedDiffers) {
   EXPECT_NE(read("first/run.csv"), read("other/run.csv"));
 }
 
+TEST_F(PipelineTest, RandomMotionsAreANewWorldEverySeedAndTheSameBytesOnTheSameSeed) {
+  PipelineSpec spec =
+      load_pipeline(std::string(FORESIGHT_SOURCE_DIR) + "/configs/scenarios/paper_crossing.yaml");
+  set_layout_motion(*spec.world, "random_fourier");
+  spec.world->layout->layout.speed = 3.0;
+  spec.clock.max_duration = 2.0;
+  PluginInstanceSpec log;
+  log.instance = "log";
+  log.plugin = "run_log";
+  spec.outputs.push_back(log);
+  run(spec, 1, "first");
+  run(spec, 1, "again");
+  run(spec, 2, "other");
+  ASSERT_FALSE(read("first/run.csv").empty());
+  EXPECT_EQ(read("first/run.csv"), read("again/run.csv"));
+  EXPECT_EQ(read("first/summary.json"), read("again/summary.json"));
+  EXPECT_NE(rows_of("first/run.csv", "obstacle"), rows_of("other/run.csv", "obstacle"));
+  // Not only placed elsewhere: each obstacle of each seed flies a path of its own.
+  RunOptions options;
+  options.output_directory = (scratch_ / "worlds").string();
+  options.seed = 1;
+  Pipeline one = build_pipeline(spec, registry_, options);
+  options.seed = 2;
+  Pipeline two = build_pipeline(spec, registry_, options);
+  ASSERT_EQ(one.world->obstacle_count(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    const Vec3 v1 = one.world->obstacle(i, 6.0).velocity;
+    EXPECT_NE(v1, two.world->obstacle(i, 6.0).velocity) << "obstacle " << i;
+    if (i > 0) {
+      EXPECT_NE(v1, one.world->obstacle(i - 1, 6.0).velocity) << "obstacle " << i;
+    }
+  }
+  one.cleanup();
+  two.cleanup();
+}
+
 TEST_F(PipelineTest, PairedSeedsGiveEveryAlgorithmTheSameObstaclesAndNoise) {
   PipelineSpec pof = load_pipeline(kConfigs + "/short_crossing.yaml");
   PipelineSpec baseline = pof;
@@ -190,6 +229,16 @@ TEST_F(PipelineTest, RealTimeClockNeverRunsAheadOfTheWallClock) {
   EXPECT_GT(metrics.agents[0].commits, 0);
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+// Under the sanitizers a swarm config flies its first 10 s only (swarm_32.yaml's 60 s took 346 s
+// of the pass): enough for every plugin's code paths, with tracks and replans; the whole flight is
+// the normal pass's.
+constexpr double kSwarmSecondsChecked = 10.0;
+#else
+constexpr double kSwarmSecondsChecked = std::numeric_limits<double>::infinity();
+#endif
+constexpr std::size_t kSwarmAgents = 8;
+
 TEST_F(PipelineTest, EveryShippedConfigRuns) {
   std::vector<fs::path> configs;
   for (const char* folder : {"configs", "configs/scenarios"})
@@ -198,9 +247,131 @@ TEST_F(PipelineTest, EveryShippedConfigRuns) {
   ASSERT_GE(configs.size(), 3u);
   for (const fs::path& config : configs) {
     SCOPED_TRACE(config.string());
-    const RunMetrics metrics = run(load_pipeline(config.string()), 1, config.stem().string());
+    PipelineSpec spec = load_pipeline(config.string());
+    if (spec.agents.size() > kSwarmAgents)
+      spec.clock.max_duration = std::min(spec.clock.max_duration, kSwarmSecondsChecked);
+    const RunMetrics metrics = run(spec, 1, config.stem().string());
     EXPECT_FALSE(metrics.agents.empty());
     EXPECT_GT(metrics.tracking.tracks_created, 0u);
+  }
+}
+
+/// A one-agent pipeline of 2 s with one expression obstacle (x given) and `sensing` options.
+PipelineSpec with_expression(const std::string& x, const std::string& sensing,
+                             const std::string& directory) {
+  const std::string text =
+      "clock: {step: 0.01, max_duration: 2}\n"
+      "world:\n"
+      "  obstacles:\n"
+      "    - id: 7\n"
+      "      motion: expression\n"
+      "      x: \"" +
+      x +
+      "\"\n"
+      "      y: \"0\"\n"
+      "      z: \"1\"\n"
+      "sensing: {plugin: sim_mocap" +
+      sensing +
+      "}\n"
+      "predictors: {pof: {plugin: kf_cv}}\n"
+      "planners: {p: {plugin: direct}}\n"
+      "agents:\n  - {name: uav0, start: [0, 0, 1], goal: [10, 0, 1], predictor: pof, planner: p}\n";
+  return parse_pipeline(text, "inline.yaml", directory);
+}
+
+// Issue 15: a world the run cannot evaluate is refused at validation, at the obstacle's key.
+TEST_F(PipelineTest, AWorldThatLeavesItsDomainDuringTheRunIsRefusedAtItsKey) {
+  RunOptions options;
+  options.output_directory = (scratch_ / "refused").string();
+  try {
+    build_pipeline(with_expression("40+sqrt(1-t)", "", scratch_.string()), registry_, options);
+    FAIL() << "the world was not checked over the run";
+  } catch (const ConfigError& error) {
+    ASSERT_EQ(error.diagnostics().size(), 1u) << error.what();
+    const Diagnostic& problem = error.diagnostics()[0];
+    EXPECT_EQ(problem.where.key, "world.obstacles[0].x");
+    EXPECT_EQ(problem.where.line, 6);
+    // At the step instant t = 1 the five-point derivative of sqrt(1 - t) reaches past t = 1.
+    EXPECT_THAT(problem.message,
+                HasSubstr("the world cannot be evaluated at t = 1 s of the run (obstacle 7)"));
+  }
+}
+
+// Issue 15, point 3: `speed: 1e308` was "internal error: RunMetricsRecorder: ... non-finite
+// position", without a key. A failure the validation's check misses (sqrt(|t - 0.505| - 0.001)
+// is undefined only between the step instants 0.50 and 0.51, where sim_mocap at 1 kHz measures)
+// ends the run naming the key, though the plugin that asked is the one that failed.
+TEST_F(PipelineTest, AWorldFailureDuringTheRunNamesTheKeyNotThePlugin) {
+  const PipelineSpec spec =
+      with_expression("sqrt(abs(t - 0.505) - 0.001)", ", rate: 1000", scratch_.string());
+  try {
+    run(spec, 1, "failing");
+    FAIL() << "the run went on with an undefined world";
+  } catch (const RunError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("inline.yaml:6:"));
+    // The velocity's five-point stencil reaches the gap from t = 0.503 s on.
+    EXPECT_THAT(error.what(), HasSubstr("world.obstacles[0].x: the world cannot be evaluated at "
+                                        "t = 0.503 s of the run (obstacle 7)"));
+    EXPECT_THAT(error.what(), HasSubstr("\"sqrt(abs(t - 0.505) - 0.001)\" is not finite"));
+  }
+}
+
+// Issue 15, point 3: an obstacle at 1e200 m/s never let a run finish (the contact scan halved
+// every step's interval 2^23 times).
+TEST_F(PipelineTest, AnObstacleAt1e200MetresASecondDoesNotStopTheRun) {
+  // Within the world's coordinates (+-1e6 m), crossing the agent's route back and forth.
+  const RunMetrics metrics =
+      run(with_expression("1e6*sin(1e194*t)", "", scratch_.string()), 1, "fast");
+  EXPECT_FALSE(metrics.agents.empty());
+}
+
+// A motion far outside the coordinates the file may write made the forecast RMSE inf.
+TEST_F(PipelineTest, AWorldThatLeavesTheCoordinateRangeIsRefusedAtItsKey) {
+  RunOptions options;
+  options.output_directory = (scratch_ / "far").string();
+  try {
+    build_pipeline(with_expression("1e300*t*t*t", "", scratch_.string()), registry_, options);
+    FAIL() << "a motion reaching 1e300 m was not refused";
+  } catch (const ConfigError& error) {
+    ASSERT_EQ(error.diagnostics().size(), 1u) << error.what();
+    const Diagnostic& problem = error.diagnostics()[0];
+    EXPECT_EQ(problem.where.key, "world.obstacles[0].x");
+    EXPECT_EQ(problem.where.line, 6);
+    EXPECT_THAT(problem.message,
+                HasSubstr("(obstacle 7): the position's x = 1e+294 m at t = 0.01"));
+    EXPECT_THAT(problem.message,
+                HasSubstr("outside the world (each coordinate within +-1000000 m)"));
+  }
+}
+
+// Issue 15, point 2: a sensing rate of 1e308 filled memory; it is refused at the sensing key.
+TEST_F(PipelineTest, ASensingRateBeyondItsRangeIsRefusedAtTheKey) {
+  RunOptions options;
+  options.output_directory = (scratch_ / "refused").string();
+  try {
+    build_pipeline(with_expression("t", ", rate: 1e308", scratch_.string()), registry_, options);
+    FAIL() << "the rate was not checked";
+  } catch (const ConfigError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("inline.yaml:9:"));
+    EXPECT_THAT(error.what(), HasSubstr("sensing.rate"));
+    EXPECT_THAT(error.what(), HasSubstr("expected real in (0, 10000] (Hz)"));
+  }
+}
+
+// Issue 15, point 4: the documented maximum layout.count validated, then wrote gigabytes.
+TEST_F(PipelineTest, TheDocumentedMostObstaclesAreRefusedForWhatTheyWouldCost) {
+  PipelineSpec spec = load_pipeline(kConfigs + "/short_crossing.yaml");
+  spec.world->layout->layout.count = 100000;
+  RunOptions options;
+  options.output_directory = (scratch_ / "crowded").string();
+  try {
+    build_pipeline(spec, registry_, options);
+    FAIL() << "100000 obstacles were not refused";
+  } catch (const ConfigError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("short_crossing.yaml:7:"));
+    EXPECT_THAT(error.what(), HasSubstr("more than limits.max_measurements"));
+    EXPECT_THAT(error.what(), HasSubstr("short_crossing.yaml:13:"));
+    EXPECT_THAT(error.what(), HasSubstr("more than limits.max_output_bytes"));
   }
 }
 
@@ -230,14 +401,15 @@ std::vector<double> agent_times(const std::vector<std::string>& rows) {
 }
 
 TEST_F(PipelineTest, AWorldThatFailsPartWayKeepsEveryRowAndTheSummarySaysWhy) {
-  // sqrt(10 - t) has no finite velocity from t = 10 s on: the world fails when the metrics of
-  // [9.99, 10] need it, after 1000 steps of rows, all still in the run log's buffer (it writes in
-  // blocks of 1 MiB).
+  // The motion is undefined only for t in (9.994, 9.996), between two step instants, so the
+  // validation's check on the step grid passes; sim_mocap at 1 kHz measures there, at 9.995 s,
+  // in the step at t = 10 s. The world fails after 1000 steps of rows, all still in the run log's
+  // buffer (it writes in blocks of 1 MiB).
   const PipelineSpec spec = failing_spec(
       scratch_,
-      "world:\n  obstacles:\n    - {id: 7, motion: expression, x: \"40+sqrt(10-t)\", y: \"3\", "
-      "z: \"1\"}\n",
-      "plugin: sim_mocap, rate: 100, noise: none", "plugin: kf_cv");
+      "world:\n  obstacles:\n    - {id: 7, motion: expression, x: \"40+sqrt(abs(t-9.995)-0.001)\", "
+      "y: \"3\", z: \"1\"}\n",
+      "plugin: sim_mocap, rate: 1000, noise: none", "plugin: kf_cv");
   EXPECT_THROW(run(spec, 1, "world_fails"), RunError);
   const std::vector<double> times = agent_times(rows_of("world_fails/run.csv", "agent"));
   ASSERT_EQ(times.size(), 1000u) << "a row per step from t = 0 to the failure";
@@ -246,9 +418,9 @@ TEST_F(PipelineTest, AWorldThatFailsPartWayKeepsEveryRowAndTheSummarySaysWhy) {
   EXPECT_EQ(summary["completed"], false);
   EXPECT_EQ(summary["success"], false);
   EXPECT_THAT(summary["failure"].get<std::string>(),
-              HasSubstr("the simulated world failed at t = 9.990 s"));
-  EXPECT_THAT(summary["failure"].get<std::string>(), HasSubstr("40+sqrt(10-t)"));
-  EXPECT_NEAR(summary["duration"].get<double>(), 9.99, 1e-9);
+              HasSubstr("world.obstacles[0].x: the world cannot be evaluated at t = 9.995 s"));
+  EXPECT_THAT(summary["failure"].get<std::string>(), HasSubstr("40+sqrt(abs(t-9.995)-0.001)"));
+  EXPECT_NEAR(summary["duration"].get<double>(), 9.99, 1e-9) << "the last step completed";
 }
 
 TEST_F(PipelineTest, APluginThatThrowsPartWayKeepsEveryRowAndTheSummarySaysWhy) {

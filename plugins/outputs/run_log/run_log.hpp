@@ -6,9 +6,9 @@
 //                 run_log_rows.hpp), written as the run goes, in blocks;
 //   summary.json  the run's metrics except compute latency (run_summary.hpp);
 //   run_info.json what the run was: seed, pipeline file, agents, obstacle sizes (run_info.hpp);
-//   timing.json   the compute latency of plan() per agent: the only output that is not a function
-//                 of the config and the seed, kept apart so that the others are byte-identical
-//                 for identical runs.
+//   timing.json   the compute latency of plan() per agent, wall and thread CPU time: the only
+//                 output that is not a function of the config and the seed, kept apart so that
+//                 the others are byte-identical for identical runs.
 // run.csv is flushed and closed, and the JSON files written, in end_run; a run that stops before
 // its end (abort_run) keeps every row written up to then, and its summary.json says
 // `"completed": false` and why (`"failure"`). A failure to create, write or close a file throws
@@ -26,9 +26,28 @@
 #include "buffered_file.hpp"
 #include "foresight/configured.hpp"
 #include "foresight/output.hpp"
+#include "foresight/param_binding.hpp"
 #include "run_info.hpp"
 
 namespace foresight {
+
+/// Which plans' candidate trajectories are written as candidate rows.
+enum class CandidateRows { all, committed, none };
+
+/// The parameters, as run_log_parameters() declares them; the initialisers are their defaults.
+struct RunLogOptions {
+  std::string csv_file = "run.csv";
+  std::string summary_file = "summary.json";
+  std::string timing_file = "timing.json";
+  std::string info_file = "run_info.json";
+  std::int64_t truth_every = 1;
+  bool forecast_ends_only = false;  ///< forecast_points: ends
+  bool measurements = true;
+  CandidateRows candidates = CandidateRows::all;
+  std::int64_t candidate_points = 16;
+};
+
+ParamBinding<RunLogOptions> run_log_parameters();
 
 class RunLog final : public Output {
  public:
@@ -44,10 +63,10 @@ class RunLog final : public Output {
   void end_run(const RunMetrics& metrics) override;
   void abort_run(const RunMetrics& metrics, const std::string& reason) override;
 
-  std::string csv_path() const { return path_of(csv_name_); }
-  std::string summary_path() const { return path_of(summary_name_); }
-  std::string timing_path() const { return path_of(timing_name_); }
-  std::string info_path() const { return path_of(info_name_); }
+  std::string csv_path() const { return path_of(options_.csv_file); }
+  std::string summary_path() const { return path_of(options_.summary_file); }
+  std::string timing_path() const { return path_of(options_.timing_file); }
+  std::string info_path() const { return path_of(options_.info_file); }
 
  private:
   std::string path_of(const std::string& name) const;
@@ -58,15 +77,7 @@ class RunLog final : public Output {
   void append_estimates(const std::vector<TrackUpdate>& updates);
 
   Configured<std::string> directory_{"run_log"};
-  std::string csv_name_ = "run.csv";
-  std::string summary_name_ = "summary.json";
-  std::string timing_name_ = "timing.json";
-  std::string info_name_ = "run_info.json";
-  std::int64_t truth_every_ = 1;
-  bool forecast_ends_only_ = false;
-  bool write_measurements_ = true;
-  std::string candidates_ = "all";  ///< all, committed or none
-  std::size_t candidate_points_ = 16;
+  RunLogOptions options_;
 
   RunInfo info_;
   std::int64_t step_index_ = 0;

@@ -17,6 +17,7 @@
 
 #include "foresight/errors.hpp"
 #include "foresight/testing/output_conformance.hpp"
+#include "run_log_rows.hpp"
 
 namespace foresight {
 namespace {
@@ -173,6 +174,8 @@ struct SyntheticRun {
     a.replans = 12;
     a.replan_latency = {12, 0.01, 0.01, 0.01, 0.01};
     a.compute_latency = {12, 1e-5, 9e-6, 3e-5, 4e-5};
+    a.compute_cpu_latency = {12, 8e-6, 7e-6, 2e-5, 3e-5};
+    a.bounds_exits = 1;
     AgentMetrics b;
     b.name = "beta, \"the second\"";  // never arrived: NaN duration and velocity
     metrics.agents = {a, b};
@@ -203,13 +206,15 @@ class RunLogTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(root_); }
 
   std::unique_ptr<RunLog> configured(const std::string& directory,
-                                     const std::map<std::string, ParamValue>& given = {}) const {
+                                     const std::map<std::string, ParamValue>& given = {},
+                                     const RunBounds& run = {}) const {
     auto log = std::make_unique<RunLog>();
     std::vector<ParamIssue> issues;
     const std::optional<Params> params = resolve(log->parameters(), given, &issues);
     if (!params) throw std::logic_error(issues.front().message);
     PluginContext context;
     context.output_directory = directory;
+    context.run = run;
     log->configure(*params, context);
     return log;
   }
@@ -312,8 +317,10 @@ TEST_F(RunLogTest, SummaryHoldsTheMetricsWithNullForNonFinite) {
   EXPECT_EQ(alpha["replans"], 12);
   EXPECT_EQ(alpha["replan_latency"]["count"], 12);
   EXPECT_EQ(alpha["replan_latency"]["p99"], 0.01);
+  EXPECT_EQ(alpha["bounds_exits"], 1);
   EXPECT_FALSE(alpha.contains("compute_latency"));
-  EXPECT_EQ(alpha.size(), 16u);  // every AgentMetrics field but compute_latency
+  EXPECT_FALSE(alpha.contains("compute_cpu_latency"));
+  EXPECT_EQ(alpha.size(), 17u);  // every AgentMetrics field but the two compute latencies
   const nlohmann::json& beta = summary["agents"][1];
   EXPECT_EQ(beta["name"], "beta, \"the second\"");
   EXPECT_TRUE(beta["navigation_duration"].is_null());
@@ -328,6 +335,7 @@ TEST_F(RunLogTest, SummaryHoldsTheMetricsWithNullForNonFinite) {
   const nlohmann::json timing = nlohmann::json::parse(contents(log->timing_path()));
   EXPECT_EQ(timing["agents"][0]["name"], "alpha");
   EXPECT_EQ(timing["agents"][0]["compute_latency"]["max"], 4e-5);
+  EXPECT_EQ(timing["agents"][0]["compute_cpu_latency"]["max"], 3e-5);
   EXPECT_EQ(timing["agents"][1]["compute_latency"]["count"], 0);
 }
 
@@ -569,6 +577,31 @@ TEST_F(RunLogTest, UnusableDirectoryIsAConfigurationErrorNamingIt) {
       EXPECT_NE(std::string(error.what()).find(directory), std::string::npos) << error.what();
     }
   }
+}
+
+// Issue 15, point 4: a step of 1e-9 s or 100000 obstacles wrote gigabytes within a minute.
+TEST_F(RunLogTest, RefusesARunWhoseTruthRowsWouldExceedTheOutputLimit) {
+  RunBounds run;
+  run.steps = 999;
+  run.agents = 4;
+  // (999 + 1) steps x 4 agents x 160 bytes = 640000 bytes of truth rows.
+  EXPECT_DOUBLE_EQ(detail::estimated_truth_bytes(run, 0, 1), 640000.0);
+  EXPECT_DOUBLE_EQ(detail::estimated_truth_bytes(run, 0, 10), 100 * 4 * 160.0);
+  run.limits.max_output_bytes = 640000;
+  EXPECT_NO_THROW(configured(dir("out"), {}, run));
+  run.limits.max_output_bytes = 639999;
+  try {
+    configured(dir("out"), {}, run);
+    FAIL() << "expected a ConfigurationError";
+  } catch (const ConfigurationError& error) {
+    EXPECT_NE(std::string(error.what())
+                  .find("999 steps of 4 agent(s) and 0 obstacle(s), every 1 step(s), would write "
+                        "about 6.4e+05 bytes of truth rows, more than limits.max_output_bytes "
+                        "(639999)"),
+              std::string::npos)
+        << error.what();
+  }
+  EXPECT_NO_THROW(configured(dir("out"), {{"truth_every", std::int64_t{2}}}, run));
 }
 
 TEST_F(RunLogTest, UnwritableFileIsAnErrorNamingIt) {

@@ -1,5 +1,5 @@
 // The run log's JSON files: summary.json, everything RunMetrics holds that is a function of the
-// config and the seed, and timing.json, the wall-clock compute latency of plan().
+// config and the seed, and timing.json, the compute latency of plan() (wall and thread CPU time).
 //
 // summary.json opens with the seed, whether the run completed and, if not, why. The two files are
 // separate because the run log must be byte-identical for one config and seed, and

@@ -10,6 +10,8 @@
 #                                                      and the covariance guard of both filters
 #   filter_settings                                    the settings kf_cv and imm share: R, sigma_v0,
 #                                                      the NIS gate and restart, eq. 19's horizon
+#   forecast_limit                                     the check of a forecast's points against the
+#                                                      run's limits.max_forecast_samples
 #   dense_reference_kf                                 a test-only reference
 add_library(foresight_predictor_common STATIC cv_gaussian.cpp covariance_guard.cpp filter_settings.cpp)
 set_target_properties(foresight_predictor_common PROPERTIES

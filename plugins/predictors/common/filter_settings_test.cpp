@@ -11,14 +11,22 @@
 namespace foresight::predictors {
 namespace {
 
-ParamSchema settings_schema() {
-  ParamSchema schema;
-  for (ParamSpec spec : filter_settings_parameters()) schema.add(std::move(spec));
-  return schema;
+/// A plugin's options holding the settings as a member, as the IMM's do.
+struct WithSettings {
+  FilterSettings shared;
+};
+
+ParamBinding<WithSettings> settings_binding() {
+  ParamBinding<WithSettings> p;
+  add_filter_settings(p, &WithSettings::shared);
+  return p;
 }
 
 FilterSettings settings_with(const std::map<std::string, ParamValue>& given) {
-  return filter_settings(testing::resolved_params(settings_schema(), given), "some_filter");
+  const ParamBinding<WithSettings> p = settings_binding();
+  FilterSettings settings = p.read(testing::resolved_params(p.schema(), given)).shared;
+  complete_filter_settings(settings, "some_filter");
+  return settings;
 }
 
 std::string refusal(const std::map<std::string, ParamValue>& given) {
@@ -65,7 +73,7 @@ TEST(FilterSettings, MeasurementNoiseIsTheMeasurementsOwnUnlessConfiguredOrAbsen
   EXPECT_TRUE(measurement_noise(sensing, m)->isApprox(symmetric, 1e-15));
   const FilterSettings configured =
       settings_with({{"measurement_noise", std::string("configured")}});
-  EXPECT_EQ(*measurement_noise(configured, m), *configured.configured_noise);
+  EXPECT_EQ(*measurement_noise(configured, m), Mat3(configured.measurement_variance->asDiagonal()));
 
   const FilterSettings sensing_only =
       settings_with({{"measurement_variance", std::vector<double>{}}});
@@ -74,6 +82,18 @@ TEST(FilterSettings, MeasurementNoiseIsTheMeasurementsOwnUnlessConfiguredOrAbsen
   EXPECT_FALSE(measurement_noise(sensing_only, m)) << "no R anywhere";
   m.covariance = -Mat3::Identity();
   EXPECT_FALSE(measurement_noise(sensing_only, m)) << "an R that is not positive definite";
+}
+
+TEST(FilterSettings, EveryKeyIsDeclaredWithItsMembersDefault) {
+  const ParamSchema schema = settings_binding().schema();
+  EXPECT_EQ(schema.names(),
+            (std::vector<std::string>{"measurement_variance", "measurement_noise",
+                                      "initial_velocity_sigma", "gate_probability",
+                                      "max_consecutive_outliers", "forecast_step", "l_min", "l_max",
+                                      "t_plan", "d_step", "margin"}));
+  EXPECT_EQ(*schema.find("gate_probability")->default_value, ParamValue(0.9999));
+  EXPECT_EQ(*schema.find("measurement_variance")->default_value,
+            ParamValue(std::vector<double>{0.0197, 0.0215, 0.0034}));
 }
 
 TEST(FilterSettings, RefusesCombinationsTheSchemaCannotCatchInThePluginsName) {

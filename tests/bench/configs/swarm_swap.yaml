@@ -1,7 +1,7 @@
 # The multi-agent fixture of the thread-count test (tests/bench): 4 agents on a 4 m circle swap
 # to their antipodal points past 3 obstacles crossing the middle, with the POF, staggered replans
 # and a comm delay, logged by run_log. Small enough for the ThreadSanitizer pass of
-# scripts/test.sh; configs/bench/swarm.yaml is the same at up to MADER's 32 agents.
+# scripts/test.sh; configs/bench/swarm_scale.yaml flies MADER's setting with up to 32 agents.
 seed: 1
 clock: {mode: sim, step: 0.01, max_duration: 12}
 planning: {latency: fixed, fixed_latency: 0.05, budget: 60, replan_phase: staggered}

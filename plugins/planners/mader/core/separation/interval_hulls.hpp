@@ -27,6 +27,9 @@
 // and beyond its end a trajectory holds its end positions, which are curve points of its first
 // and last pieces; an interval wholly outside the span gets the one held position.
 //
+// Static boxes (the world's known boxes: walls, a forest's trees, as MADER treats static
+// obstacles): every interval gets the box's 8 corners grown by the own radius.
+//
 // The own candidate's hulls are its own enclosing simplices, without the cubes (trajectory_hulls).
 //
 // The functions throw std::invalid_argument, naming the obstacle or agent, for a grid with
@@ -38,6 +41,7 @@
 #include <vector>
 
 #include "foresight/forecast.hpp"
+#include "foresight/geometry.hpp"
 #include "foresight/planner.hpp"
 
 namespace foresight::mader {
@@ -63,6 +67,9 @@ IntervalHulls obstacle_hulls(const Forecast& forecast, const IntervalGrid& grid,
 
 IntervalHulls agent_hulls(const SharedTrajectory& other, const IntervalGrid& grid,
                           double own_radius);
+
+IntervalHulls static_box_hulls(const AxisAlignedBox& box, const IntervalGrid& grid,
+                               double own_radius);
 
 /// The vertices of the enclosing simplices of `trajectory` per interval, not inflated: the own
 /// candidate's hulls, as agent_hulls() takes another agent's before inflating them. Throws
