@@ -1,6 +1,7 @@
 #include "bench/bench_runner.hpp"
 
 #include <fmt/format.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <filesystem>
@@ -23,6 +24,16 @@
 
 namespace foresight {
 namespace {
+
+/// CPU time (user and system) this process has used so far, every thread of it.
+double process_cpu_seconds() {
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
 
 namespace fs = std::filesystem;
 
@@ -134,7 +145,7 @@ std::vector<BenchPlugin> bench_plugins(const BenchPlan& plan, const PluginRegist
 /// The child's work: one run, as a journal line. Every failure becomes a record; a plugin that
 /// crashes is recorded as crashed, naming the instance and the call (crash_guard.hpp).
 std::string run_one(const BenchPlan& plan, PluginRegistry& registry, const std::string& directory,
-                    std::uint64_t index, bool keep_log) {
+                    std::uint64_t index, bool keep_log, int threads) {
   install_crash_guard();
   const BenchRun run = bench_run_at(plan.axes(), index);
   RunRecord record = record_skeleton(plan.axes(), run);
@@ -154,6 +165,7 @@ std::string run_one(const BenchPlan& plan, PluginRegistry& registry, const std::
     std::uint64_t digest = 0;
     try {
       RunControls controls;
+      controls.threads = threads;
       controls.input_digest = &digest;
       metrics = run_pipeline(pipeline, controls);
     } catch (...) {
@@ -163,7 +175,7 @@ std::string run_one(const BenchPlan& plan, PluginRegistry& registry, const std::
     if (folder) folder->publish();
     record.outcome = fold_run_metrics(metrics);
     record.input_digest = fmt::format("{:016x}", digest);
-    record.timing = run_timing(metrics, elapsed());
+    record.timing = run_timing(metrics, elapsed(), process_cpu_seconds(), threads);
   } catch (const PluginCrash& crash) {
     record.status = RunStatus::crashed;
     record.detail = crash.what();
@@ -222,7 +234,7 @@ BenchRunSummary run_bench(const BenchPlan& plan, PluginRegistry& registry,
       to_run,
       [&](std::uint64_t index) {  // in the child, with the parent's budget as it forked
         return run_one(plan, registry, options.directory, index,
-                       options.keep_logs && budget.has_room());
+                       options.keep_logs && budget.has_room(), options.threads);
       },
       [&](const JobResult& result) {
         const RunRecord record = record_of(plan.axes(), result);

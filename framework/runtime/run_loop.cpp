@@ -19,6 +19,7 @@
 #include "runtime/cpu_time.hpp"
 #include "runtime/final_approach.hpp"
 #include "runtime/input_digest.hpp"
+#include "runtime/plan_workers.hpp"
 #include "runtime/seeds.hpp"
 #include "tracking/track_manager.hpp"
 
@@ -32,8 +33,9 @@ struct PendingPlan {
   double started = 0.0;
   double commit_time = 0.0;
   double charged_latency = 0.0;
-  double compute_seconds = 0.0;
-  double cpu_seconds = 0.0;
+  double compute_seconds = 0.0;  ///< wall time of plan()
+  double cpu_seconds = 0.0;      ///< CPU time of the thread that ran plan()
+  bool computed = false;         ///< `result` is in: taken back from the planning threads
   PlanResult result;
   std::vector<SharedTrajectory> arrived;  ///< received while the plan was in flight
   bool published = false;                 ///< broadcast as not committed; in its delay check
@@ -44,6 +46,13 @@ struct PendingPlan {
   double due() const { return published ? recheck_times[next_recheck] : commit_time; }
   /// When it is committed if nothing refuses it.
   double final_time() const { return recheck_times.empty() ? commit_time : recheck_times.back(); }
+};
+
+/// What a planning thread hands back for one plan() call.
+struct PlanOutput {
+  PlanResult result;
+  double wall_seconds = 0.0;
+  double cpu_seconds = 0.0;
 };
 
 struct AgentRun {
@@ -62,7 +71,8 @@ struct AgentRun {
   Trajectory flown;      ///< every committed piece as spliced together
   double next_replan = 0.0;
   std::optional<PendingPlan> pending;
-  PlanningProblem problem;  ///< reused across replans
+  PlanningProblem problem;  ///< reused across replans; the planning thread's while a plan runs
+  PlanOutput plan_output;   ///< written by the planning thread, read once its job has finished
   std::map<AgentIndex, SharedTrajectory> committed_of_others;
   std::map<AgentIndex, SharedTrajectory> candidates_of_others;
   double last_compute_seconds = 0.0;
@@ -122,7 +132,8 @@ class RunLoop {
         clock_(make_clock(spec_.clock)),
         comm_(spec_.agents.size(), comm_options(spec_.comm), derive_seed(pipeline.seed, "comm")),
         metrics_(metrics_setup(spec_), spec_.metrics.lookaheads, 0.0,
-                 StaticWorld{pipeline.static_boxes, flight_bounds(spec_)}) {
+                 StaticWorld{pipeline.static_boxes, flight_bounds(spec_)}),
+        workers_(controls.threads, spec_.agents.size()) {
     agents_.reserve(spec_.agents.size());
     for (std::size_t i = 0; i < spec_.agents.size(); ++i)
       agents_.emplace_back(spec_.agents[i], pipeline.agents[i]);
@@ -131,6 +142,30 @@ class RunLoop {
   }
 
   RunMetrics run() {
+    try {
+      return run_steps();
+    } catch (...) {
+      // Plans still running use the agents' planners: they end before the pipeline winds down.
+      workers_.finish_all_quietly();
+      throw;
+    }
+  }
+
+  /// The metrics up to the moment the run stopped, for the outputs' abort_run() (never a success).
+  RunMetrics metrics_so_far() const {
+    RunMetrics metrics = metrics_.finish(now_, false, tracking_counts(), pipeline_.seed);
+    metrics.success = false;
+    return metrics;
+  }
+
+  std::vector<ReplanTally> tallies() const {
+    std::vector<ReplanTally> tallies;
+    for (const AgentRun& agent : agents_) tallies.push_back(agent.tally);
+    return tallies;
+  }
+
+ private:
+  RunMetrics run_steps() {
     std::uint64_t* const input_digest = controls_.input_digest;
     digest_ = input_digest != nullptr ? &digest_storage_ : nullptr;
     if (digest_ != nullptr && pipeline_.world)
@@ -161,24 +196,12 @@ class RunLoop {
         throw;
       }
     }
+    // A plan still in flight is never committed, but a crash inside it is still the run's end.
+    for (std::size_t i = 0; i < agents_.size(); ++i) workers_.finish(i);
     if (input_digest != nullptr) *input_digest = digest_storage_.value();
     return finish(t, timed_out);
   }
 
-  /// The metrics up to the moment the run stopped, for the outputs' abort_run() (never a success).
-  RunMetrics metrics_so_far() const {
-    RunMetrics metrics = metrics_.finish(now_, false, tracking_counts(), pipeline_.seed);
-    metrics.success = false;
-    return metrics;
-  }
-
-  std::vector<ReplanTally> tallies() const {
-    std::vector<ReplanTally> tallies;
-    for (const AgentRun& agent : agents_) tallies.push_back(agent.tally);
-    return tallies;
-  }
-
- private:
   /// limits.max_measurements, for a sensing source that does not check it in configure().
   void check_measurement_count(double t) {
     measurements_delivered_ += static_cast<std::int64_t>(measurements_.size());
@@ -204,7 +227,6 @@ class RunLoop {
     return RunError(format_diagnostic(
         {obstacle_location(spec_, failure.index, failure.axis), describe_world_failure(failure)}));
   }
-
   void stop_if_asked(double t) const {
     if (controls_.stop_signal == nullptr) return;
     const int signal = controls_.stop_signal->load();
@@ -307,6 +329,7 @@ class RunLoop {
           t >= agent.next_approach - kTimeEpsilon)
         approach_goal(static_cast<AgentIndex>(i), agent, t);
     }
+    commit_measured_plans(t);
     emit_step(t);
   }
 
@@ -344,27 +367,68 @@ class RunLoop {
 
     PendingPlan pending;
     pending.started = t;
+    agent.pending = std::move(pending);
+    agent.next_replan = t + agent.spec.replan_period;
+    workers_.start(static_cast<std::size_t>(index), [this, &agent] { compute_plan(agent); });
+    if (!fixed) {
+      measured_plans_.push_back(index);  // its commit time is known once it has run
+      return;
+    }
+    agent.pending->charged_latency = spec_.planning.fixed_latency;
+    agent.pending->commit_time = on_grid(t + agent.pending->charged_latency);
+    if (agent.pending->commit_time <= t + kTimeEpsilon) advance(index, agent, t);
+  }
+
+  /// On a planning thread: plan() on the problem the loop prepared for the agent. It touches the
+  /// agent's problem, planner and plan_output only, which the loop leaves alone until it takes the
+  /// plan back (collect()).
+  void compute_plan(AgentRun& agent) const {
+    guard_this_thread();
+    PlanOutput& output = agent.plan_output;
     const auto wall_start = std::chrono::steady_clock::now();
     const double cpu_start = thread_cpu_seconds();
     try {
       const Deadline deadline = plan_deadline();
-      pending.result = call_plugin(agent.plugins.planner.who, "plan()", [&] {
-        return agent.plugins.planner.plugin->plan(problem, deadline);
+      output.result = call_plugin(agent.plugins.planner.who, "plan()", [&] {
+        return agent.plugins.planner.plugin->plan(agent.problem, deadline);
       });
     } catch (const PluginError& error) {
-      pending.result = PlanResult();
-      pending.result.status = PlanStatus::crash;
-      pending.result.message = error.what();
+      output.result = PlanResult();
+      output.result.status = PlanStatus::crash;
+      output.result.message = error.what();
     }
-    pending.compute_seconds =
+    output.cpu_seconds = std::max(0.0, thread_cpu_seconds() - cpu_start);
+    output.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    pending.cpu_seconds = std::max(0.0, thread_cpu_seconds() - cpu_start);
+  }
+
+  /// Takes the agent's pending plan back from the planning threads (waiting for it if it is still
+  /// running); a crash inside plan() is rethrown here. With measured latency, its commit time is
+  /// set now.
+  void collect(AgentIndex index, AgentRun& agent) {
+    PendingPlan& pending = *agent.pending;
+    if (pending.computed) return;
+    workers_.finish(static_cast<std::size_t>(index));
+    pending.computed = true;
+    pending.result = std::move(agent.plan_output.result);
+    pending.compute_seconds = agent.plan_output.wall_seconds;
+    pending.cpu_seconds = agent.plan_output.cpu_seconds;
     agent.last_compute_seconds = pending.compute_seconds;
-    pending.charged_latency = fixed ? spec_.planning.fixed_latency : pending.compute_seconds;
-    pending.commit_time = on_grid(t + pending.charged_latency);
-    agent.pending = std::move(pending);
-    agent.next_replan = t + agent.spec.replan_period;
-    if (agent.pending->commit_time <= t + kTimeEpsilon) advance(index, agent, t);
+    if (spec_.planning.latency == PlanningSpec::Latency::measured) {
+      pending.charged_latency = pending.compute_seconds;
+      pending.commit_time = on_grid(pending.started + pending.charged_latency);
+    }
+  }
+
+  /// With measured latency, the plans started at t, in the agents' order once all have run (they
+  /// run at once): their commit times, and the commit of those due at t already.
+  void commit_measured_plans(double t) {
+    for (const AgentIndex index : measured_plans_) {
+      AgentRun& agent = agents_[static_cast<std::size_t>(index)];
+      collect(index, agent);
+      if (agent.pending->commit_time <= t + kTimeEpsilon) advance(index, agent, t);
+    }
+    measured_plans_.clear();
   }
 
   /// What agent.problem holds of the agent's surroundings at t: forecasts of every track, the
@@ -385,7 +449,9 @@ class RunLoop {
   /// planning.final_approach (runtime/final_approach.hpp): the flight of an agent that has passed
   /// its goal test, with no plan pending, is ended at its goal at rest by an approach from its
   /// state now, committed and broadcast as a plan is; a refused approach is tried again a replan
-  /// period later. Each attempt reaches the outputs as a plan made and settled at t.
+  /// period later. Each attempt reaches the outputs as a plan made and settled at t. It runs on the
+  /// loop's thread: with no plan pending, no planning thread holds the agent's problem or planner
+  /// (a plan is pending from its start until settle(), which takes it back first).
   void approach_goal(AgentIndex index, AgentRun& agent, double t) {
     PlanningProblem& problem = agent.problem;
     problem.agent = index;
@@ -433,6 +499,7 @@ class RunLoop {
     // Commits of other agents earlier in this same instant have been broadcast by now: deliver
     // them first, so that two agents never both validate against each other's old trajectories.
     receive(index, agent, t);
+    collect(index, agent);
     PendingPlan& pending = *agent.pending;
     const PlanResult& result = pending.result;
     std::string refusal;
@@ -590,10 +657,13 @@ class RunLoop {
   std::vector<Trajectory> motions_;  ///< each agent's committed trajectory, for the metrics
   std::vector<Measurement> measurements_;
   std::int64_t measurements_delivered_ = 0;
-  std::vector<TrackUpdate> updates_;  ///< this step's, for the outputs
-  double now_ = 0.0;                  ///< the step being processed
+  std::vector<TrackUpdate> updates_;        ///< this step's, for the outputs
+  double now_ = 0.0;                        ///< the step being processed
+  std::vector<AgentIndex> measured_plans_;  ///< started at this step, with measured latency
   InputDigest digest_storage_;
   InputDigest* digest_ = nullptr;  ///< null when nobody asked for the digest
+  /// Last, so that it is destroyed first: its running jobs use the members above.
+  PlanWorkers workers_;
 };
 
 /// What stopped the run, from the exception in flight (for abort_run()).
