@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 #include <streambuf>
+#include <vector>
 
 #include "bench/bench_directory.hpp"
 #include "bench/bench_error.hpp"
@@ -226,29 +227,41 @@ std::map<std::string, std::string> machine_independent_files(const fs::path& dir
   return files;
 }
 
+// Under AddressSanitizer (10-20 times slower; there for memory errors on the same threaded paths)
+// MADER alone with 1 and 2 threads: all six runs took 128 s under it.
+#if defined(__SANITIZE_ADDRESS__)
+const std::string kThreadAlgorithms = "{MADER: {planner: mader}}";
+constexpr std::size_t kThreadAlgorithmCount = 1;
+const std::vector<int> kThreadCounts = {1, 2};
+#else
+const std::string kThreadAlgorithms = "{MADER: {planner: mader}, RMADER: {planner: rmader}}";
+constexpr std::size_t kThreadAlgorithmCount = 2;
+const std::vector<int> kThreadCounts = {1, 2, 4};
+#endif
+
 TEST_F(BenchCommand, RunsCsvAndRunLogsAreTheSameForOneTwoAndFourThreads) {
   const BenchPlan plan = plan_of("pipeline: " + kSwarmPipeline +
-                                 "\nalgorithms: {MADER: {planner: mader}, RMADER: {planner: "
-                                 "rmader}}\nseeds: 1\n");
+                                 "\nalgorithms: " + kThreadAlgorithms + "\nseeds: 1\n");
   std::map<int, std::map<std::string, std::string>> files;
-  for (const int threads : {1, 2, 4}) {
+  for (const int threads : kThreadCounts) {
     const std::string folder = "threads-" + std::to_string(threads);
     const BenchRunSummary summary = run(plan, folder, 1, {}, nullptr, nullptr, threads);
     EXPECT_EQ(summary.not_completed, 0U) << threads << " threads";
     files[threads] = machine_independent_files(root_ / folder);
     const auto timing = read_csv(root_ / folder / "timing.csv");
-    ASSERT_EQ(timing.size(), 2U);
+    ASSERT_EQ(timing.size(), kThreadAlgorithmCount);
     EXPECT_EQ(timing.front().at("threads"), std::to_string(threads));
   }
   const auto& one = files[1];
   ASSERT_EQ(one.count("runs.csv"), 1U);
   std::size_t logs = 0;
   for (const auto& [path, text] : one) logs += fs::path(path).filename() == "run.csv" ? 1 : 0;
-  EXPECT_EQ(logs, 2U) << "a run log per run";
+  EXPECT_EQ(logs, kThreadAlgorithmCount) << "a run log per run";
   const auto runs = read_csv(root_ / "threads-1" / "runs.csv");
-  ASSERT_EQ(runs.size(), 2U);
+  ASSERT_EQ(runs.size(), kThreadAlgorithmCount);
   for (const auto& row : runs) EXPECT_EQ(row.at("agents"), "4");
-  for (const int threads : {2, 4}) {
+  for (const int threads : kThreadCounts) {
+    if (threads == 1) continue;
     ASSERT_EQ(files[threads].size(), one.size()) << threads << " threads";
     for (const auto& [path, text] : one)
       EXPECT_TRUE(files[threads][path] == text)
