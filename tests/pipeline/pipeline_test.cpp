@@ -230,14 +230,13 @@ TEST_F(PipelineTest, RealTimeClockNeverRunsAheadOfTheWallClock) {
 }
 
 #if defined(__SANITIZE_ADDRESS__)
-// Under the sanitizers a swarm config flies its first 10 s only (swarm_32.yaml's 60 s took 346 s
-// of the pass): enough for every plugin's code paths, with tracks and replans; the whole flight is
-// the normal pass's.
-constexpr double kSwarmSecondsChecked = 10.0;
+// Under the sanitizers every config flies its first 10 s only (swarm_32.yaml's 60 s took 346 s of
+// the pass, and the test 75 s with every other config whole): enough for every plugin's code
+// paths, with tracks and replans; the whole flight is the normal pass's.
+constexpr double kSecondsFlown = 10.0;
 #else
-constexpr double kSwarmSecondsChecked = std::numeric_limits<double>::infinity();
+constexpr double kSecondsFlown = std::numeric_limits<double>::infinity();
 #endif
-constexpr std::size_t kSwarmAgents = 8;
 
 TEST_F(PipelineTest, EveryShippedConfigRuns) {
   std::vector<fs::path> configs;
@@ -248,8 +247,7 @@ TEST_F(PipelineTest, EveryShippedConfigRuns) {
   for (const fs::path& config : configs) {
     SCOPED_TRACE(config.string());
     PipelineSpec spec = load_pipeline(config.string());
-    if (spec.agents.size() > kSwarmAgents)
-      spec.clock.max_duration = std::min(spec.clock.max_duration, kSwarmSecondsChecked);
+    spec.clock.max_duration = std::min(spec.clock.max_duration, kSecondsFlown);
     const RunMetrics metrics = run(spec, 1, config.stem().string());
     EXPECT_FALSE(metrics.agents.empty());
     EXPECT_GT(metrics.tracking.tracks_created, 0u);
