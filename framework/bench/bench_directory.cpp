@@ -1,7 +1,6 @@
 #include "bench/bench_directory.hpp"
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -244,14 +243,14 @@ std::vector<RunRecord> BenchDirectory::records(std::vector<std::string>* warning
         line_of_run.emplace(std::make_tuple(record.algorithm, record.motion, record.speed,
                                             record.noise, record.seed, record.sweep),
                             number);
-    if (!inserted)
+    if (!inserted) {
+      const std::string point = sweep_label(axes_.sweep_keys, record.sweep);
       throw BenchError(fmt::format(
-          "{}:{}: run {} / {} / {} m/s / {}{} / seed {} is recorded twice (first on line {}); a "
+          "{}:{}: run {} / {} / {} m/s / {} / seed {}{} is recorded twice (first on line {}); a "
           "journal holds each run once: remove one of the two lines",
           journal_path, number, record.algorithm, record.motion, record.speed, record.noise,
-          record.sweep.empty() ? ""
-                               : " / sweep " + fmt::format("{}", fmt::join(record.sweep, ", ")),
-          record.seed, first->second));
+          record.seed, point.empty() ? "" : " / " + point, first->second));
+    }
     found.push_back(std::move(record));
   }
   return found;

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "config/pipeline_spec.hpp"
@@ -45,6 +46,18 @@ class PipelineTest : public ::testing::Test {
     Pipeline pipeline = build_pipeline(spec, registry_, options);
     if (observer) pipeline.outputs.push_back({"test observer", nullptr, observer});
     return run_pipeline(pipeline);
+  }
+
+  /// What building `spec` throws, or nothing when it builds (the test then fails on it).
+  std::optional<ConfigError> refusal(const PipelineSpec& spec) {
+    RunOptions options;
+    options.output_directory = (scratch_ / "refused").string();
+    try {
+      build_pipeline(spec, registry_, options);
+    } catch (const ConfigError& error) {
+      return error;
+    }
+    return std::nullopt;
   }
 
   std::string read(const std::string& relative) const {
@@ -279,20 +292,15 @@ PipelineSpec with_expression(const std::string& x, const std::string& sensing,
 
 // Issue 15: a world the run cannot evaluate is refused at validation, at the obstacle's key.
 TEST_F(PipelineTest, AWorldThatLeavesItsDomainDuringTheRunIsRefusedAtItsKey) {
-  RunOptions options;
-  options.output_directory = (scratch_ / "refused").string();
-  try {
-    build_pipeline(with_expression("40+sqrt(1-t)", "", scratch_.string()), registry_, options);
-    FAIL() << "the world was not checked over the run";
-  } catch (const ConfigError& error) {
-    ASSERT_EQ(error.diagnostics().size(), 1u) << error.what();
-    const Diagnostic& problem = error.diagnostics()[0];
-    EXPECT_EQ(problem.where.key, "world.obstacles[0].x");
-    EXPECT_EQ(problem.where.line, 6);
-    // At the step instant t = 1 the five-point derivative of sqrt(1 - t) reaches past t = 1.
-    EXPECT_THAT(problem.message,
-                HasSubstr("the world cannot be evaluated at t = 1 s of the run (obstacle 7)"));
-  }
+  const auto error = refusal(with_expression("40+sqrt(1-t)", "", scratch_.string()));
+  ASSERT_TRUE(error) << "the world was not checked over the run";
+  ASSERT_EQ(error->diagnostics().size(), 1u) << error->what();
+  const Diagnostic& problem = error->diagnostics()[0];
+  EXPECT_EQ(problem.where.key, "world.obstacles[0].x");
+  EXPECT_EQ(problem.where.line, 6);
+  // At the step instant t = 1 the five-point derivative of sqrt(1 - t) reaches past t = 1.
+  EXPECT_THAT(problem.message,
+              HasSubstr("the world cannot be evaluated at t = 1 s of the run (obstacle 7)"));
 }
 
 // Issue 15, point 3: `speed: 1e308` was "internal error: RunMetricsRecorder: ... non-finite
@@ -325,52 +333,35 @@ TEST_F(PipelineTest, AnObstacleAt1e200MetresASecondDoesNotStopTheRun) {
 
 // A motion far outside the coordinates the file may write made the forecast RMSE inf.
 TEST_F(PipelineTest, AWorldThatLeavesTheCoordinateRangeIsRefusedAtItsKey) {
-  RunOptions options;
-  options.output_directory = (scratch_ / "far").string();
-  try {
-    build_pipeline(with_expression("1e300*t*t*t", "", scratch_.string()), registry_, options);
-    FAIL() << "a motion reaching 1e300 m was not refused";
-  } catch (const ConfigError& error) {
-    ASSERT_EQ(error.diagnostics().size(), 1u) << error.what();
-    const Diagnostic& problem = error.diagnostics()[0];
-    EXPECT_EQ(problem.where.key, "world.obstacles[0].x");
-    EXPECT_EQ(problem.where.line, 6);
-    EXPECT_THAT(problem.message,
-                HasSubstr("(obstacle 7): the position's x = 1e+294 m at t = 0.01"));
-    EXPECT_THAT(problem.message,
-                HasSubstr("outside the world (each coordinate within +-1000000 m)"));
-  }
+  const auto error = refusal(with_expression("1e300*t*t*t", "", scratch_.string()));
+  ASSERT_TRUE(error) << "a motion reaching 1e300 m was not refused";
+  ASSERT_EQ(error->diagnostics().size(), 1u) << error->what();
+  const Diagnostic& problem = error->diagnostics()[0];
+  EXPECT_EQ(problem.where.key, "world.obstacles[0].x");
+  EXPECT_EQ(problem.where.line, 6);
+  EXPECT_THAT(problem.message, HasSubstr("(obstacle 7): the position's x = 1e+294 m at t = 0.01"));
+  EXPECT_THAT(problem.message, HasSubstr("outside the world (each coordinate within +-1000000 m)"));
 }
 
 // Issue 15, point 2: a sensing rate of 1e308 filled memory; it is refused at the sensing key.
 TEST_F(PipelineTest, ASensingRateBeyondItsRangeIsRefusedAtTheKey) {
-  RunOptions options;
-  options.output_directory = (scratch_ / "refused").string();
-  try {
-    build_pipeline(with_expression("t", ", rate: 1e308", scratch_.string()), registry_, options);
-    FAIL() << "the rate was not checked";
-  } catch (const ConfigError& error) {
-    EXPECT_THAT(error.what(), HasSubstr("inline.yaml:9:"));
-    EXPECT_THAT(error.what(), HasSubstr("sensing.rate"));
-    EXPECT_THAT(error.what(), HasSubstr("expected real in (0, 10000] (Hz)"));
-  }
+  const auto error = refusal(with_expression("t", ", rate: 1e308", scratch_.string()));
+  ASSERT_TRUE(error) << "the rate was not checked";
+  EXPECT_THAT(error->what(), HasSubstr("inline.yaml:9:"));
+  EXPECT_THAT(error->what(), HasSubstr("sensing.rate"));
+  EXPECT_THAT(error->what(), HasSubstr("expected real in (0, 10000] (Hz)"));
 }
 
 // Issue 15, point 4: the documented maximum layout.count validated, then wrote gigabytes.
 TEST_F(PipelineTest, TheDocumentedMostObstaclesAreRefusedForWhatTheyWouldCost) {
   PipelineSpec spec = load_pipeline(kConfigs + "/short_crossing.yaml");
   spec.world->layout->layout.count = 100000;
-  RunOptions options;
-  options.output_directory = (scratch_ / "crowded").string();
-  try {
-    build_pipeline(spec, registry_, options);
-    FAIL() << "100000 obstacles were not refused";
-  } catch (const ConfigError& error) {
-    EXPECT_THAT(error.what(), HasSubstr("short_crossing.yaml:7:"));
-    EXPECT_THAT(error.what(), HasSubstr("more than limits.max_measurements"));
-    EXPECT_THAT(error.what(), HasSubstr("short_crossing.yaml:13:"));
-    EXPECT_THAT(error.what(), HasSubstr("more than limits.max_output_bytes"));
-  }
+  const auto error = refusal(spec);
+  ASSERT_TRUE(error) << "100000 obstacles were not refused";
+  EXPECT_THAT(error->what(), HasSubstr("short_crossing.yaml:7:"));
+  EXPECT_THAT(error->what(), HasSubstr("more than limits.max_measurements"));
+  EXPECT_THAT(error->what(), HasSubstr("short_crossing.yaml:13:"));
+  EXPECT_THAT(error->what(), HasSubstr("more than limits.max_output_bytes"));
 }
 
 /// A one-agent run toward a far goal among `world` and with these plugins (sensing, predictor,

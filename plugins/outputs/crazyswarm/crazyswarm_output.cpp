@@ -185,8 +185,8 @@ void CrazyswarmOutput::configure(const Params& params, const PluginContext& cont
   world_ = options_.obstacle_drones ? context.world : nullptr;
   // setpoints.csv: a row of 14 numbers (at most 350 bytes) per Crazyflie (the agents and the
   // obstacle drones) at every 1 / stream_rate.
-  const std::size_t crazyflies =
-      context.run.agents + (world_ != nullptr ? world_->obstacle_count() : 0);
+  const std::size_t crazyflies = static_cast<std::size_t>(context.run.agents) +
+                                 (world_ != nullptr ? world_->obstacle_count() : 0);
   const double setpoint_bytes = (std::floor(context.run.duration * options_.stream_rate) + 1.0) *
                                 static_cast<double>(crazyflies) * 350.0;
   if (stream_ && setpoint_bytes > static_cast<double>(context.run.limits.max_output_bytes))

@@ -249,8 +249,9 @@ class ParamBinding {
                   "std::vector<double>, Vec3 or std::optional<Vec3>; other types need choices or "
                   "add_parsed()");
     using Value = detail::BoundValue<T>;
-    ParamSpec spec = make_spec(std::move(name), Value::type,
-                               Value::to_value(detail::member_of(defaults_, path)), std::move(doc));
+    ParamSpec spec =
+        ParamSpec::of_type(std::move(name), Value::type,
+                           Value::to_value(detail::member_of(defaults_, path)), std::move(doc));
     Value::prepare(spec);
     Entry entry;
     entry.spec = std::move(spec);
@@ -281,8 +282,8 @@ class ParamBinding {
     };
     std::vector<std::string> names;
     for (const auto& choice : *shared) names.push_back(choice.first);
-    ParamSpec spec = make_spec(name, ParamType::text, name_of(detail::member_of(defaults_, path)),
-                               std::move(doc));
+    ParamSpec spec = ParamSpec::of_type(
+        name, ParamType::text, name_of(detail::member_of(defaults_, path)), std::move(doc));
     spec.one_of(std::move(names));
     Entry entry;
     entry.spec = std::move(spec);
@@ -312,8 +313,8 @@ class ParamBinding {
     static_assert(std::is_convertible_v<std::invoke_result_t<Format, const T&>, std::string>,
                   "format must turn the member's type into a std::string");
     ParamSpec spec =
-        make_spec(std::move(name), ParamType::text,
-                  std::string(format(detail::member_of(defaults_, path))), std::move(doc));
+        ParamSpec::of_type(std::move(name), ParamType::text,
+                           std::string(format(detail::member_of(defaults_, path))), std::move(doc));
     Entry entry;
     entry.spec = std::move(spec);
     entry.read = [path, parse](const ParamValue& value, Options& options) {
@@ -418,15 +419,6 @@ class ParamBinding {
     std::ptrdiff_t offset = 0;  ///< of the member within Options: two entries may not share one
     std::type_index member_type = typeid(void);
   };
-
-  static ParamSpec make_spec(std::string name, ParamType type, ParamValue value, std::string doc) {
-    ParamSpec spec;
-    spec.name = std::move(name);
-    spec.type = type;
-    spec.default_value = std::move(value);
-    spec.doc = std::move(doc);
-    return spec;
-  }
 
   template <typename Path>
   std::ptrdiff_t offset_of(const Path& path) const {

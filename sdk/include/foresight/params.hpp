@@ -84,20 +84,31 @@ struct ParamSpec {
   std::string unit;
   std::string doc;
 
+  /// A spec of `type` defaulting to `value` (which must hold that type); the typed factories
+  /// below are the usual spelling, this one serves code that has the type as a value
+  /// (ParamBinding).
+  static ParamSpec of_type(std::string name, ParamType type, ParamValue value, std::string doc) {
+    ParamSpec spec;
+    spec.name = std::move(name);
+    spec.type = type;
+    spec.default_value = std::move(value);
+    spec.doc = std::move(doc);
+    return spec;
+  }
   static ParamSpec boolean(std::string name, bool value, std::string doc) {
-    return make(std::move(name), ParamType::boolean, value, std::move(doc));
+    return of_type(std::move(name), ParamType::boolean, value, std::move(doc));
   }
   static ParamSpec integer(std::string name, std::int64_t value, std::string doc) {
-    return make(std::move(name), ParamType::integer, value, std::move(doc));
+    return of_type(std::move(name), ParamType::integer, value, std::move(doc));
   }
   static ParamSpec real(std::string name, double value, std::string doc) {
-    return make(std::move(name), ParamType::real, value, std::move(doc));
+    return of_type(std::move(name), ParamType::real, value, std::move(doc));
   }
   static ParamSpec text(std::string name, std::string value, std::string doc) {
-    return make(std::move(name), ParamType::text, std::move(value), std::move(doc));
+    return of_type(std::move(name), ParamType::text, std::move(value), std::move(doc));
   }
   static ParamSpec real_list(std::string name, std::vector<double> value, std::string doc) {
-    return make(std::move(name), ParamType::real_list, std::move(value), std::move(doc));
+    return of_type(std::move(name), ParamType::real_list, std::move(value), std::move(doc));
   }
 
   ParamSpec& required() {
@@ -231,16 +242,6 @@ struct ParamSpec {
         break;
     }
     return {};
-  }
-
- private:
-  static ParamSpec make(std::string name, ParamType type, ParamValue value, std::string doc) {
-    ParamSpec spec;
-    spec.name = std::move(name);
-    spec.type = type;
-    spec.default_value = std::move(value);
-    spec.doc = std::move(doc);
-    return spec;
   }
 };
 
