@@ -26,6 +26,7 @@ foresight_add_test(sdk_test
           tests/geometry_test.cpp tests/manifest_test.cpp tests/commit_check_test.cpp
           tests/peak_norm_test.cpp tests/kinematic_limits_test.cpp tests/minimum_jerk_test.cpp
           tests/predictor_helpers_test.cpp tests/configured_test.cpp tests/septic_hermite_test.cpp
+          tests/world_bounds_test.cpp
   LIBS foresight_sdk)
 
 # The conformance suites must be able to fail: each runs against deliberately broken plugins.

@@ -8,10 +8,13 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "foresight/world_bounds.hpp"
+
 namespace foresight::detail {
 
-/// m: every coordinate of a point in the world (start, goal, anchor, box centre, samples).
-inline constexpr double kMaxCoordinate = 1e6;
+/// m: every coordinate of a point in the world (start, goal, anchor, box centre, samples): the
+/// SDK's, which planners' position bounds rely on.
+using foresight::kMaxCoordinate;
 /// m: body sizes and distances (obstacle and box edges, radii, ranges, jitter, amplitudes).
 inline constexpr double kMaxLength = 1e4;
 /// m/s: obstacle speeds (a path's retimed speed too) and the layout's nominal agent speed.

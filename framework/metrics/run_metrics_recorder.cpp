@@ -87,7 +87,7 @@ void check_static_world(const StaticWorld& world) {
         (box.half_extent.array() < 0.0).any())
       invalid("static box " + std::to_string(k) + " must have a finite centre and size >= 0");
   }
-  const FlightBounds& bounds = world.bounds;
+  const WorldBounds& bounds = world.bounds;
   for (int axis = 0; axis < 3; ++axis)
     if (std::isnan(bounds.min[axis]) || std::isnan(bounds.max[axis]) ||
         !(bounds.min[axis] < bounds.max[axis]))
@@ -235,7 +235,7 @@ void RunMetricsRecorder::record_obstacles(AgentRecord& agent, const Trajectory& 
 
 void RunMetricsRecorder::record_bounds(AgentRecord& agent, const Trajectory& motion, double t0,
                                        double t1) {
-  const FlightBounds& bounds = static_world_.bounds;
+  const WorldBounds& bounds = static_world_.bounds;
   std::vector<detail::TimeInterval> face_contacts;
   std::vector<detail::TimeInterval> outside;
   for (int axis = 0; axis < 3; ++axis)

@@ -18,7 +18,6 @@
 #pragma once
 
 #include <cstdint>
-#include <limits>
 #include <string>
 #include <vector>
 
@@ -27,20 +26,15 @@
 #include "foresight/ground_truth.hpp"
 #include "foresight/run_metrics.hpp"
 #include "foresight/trajectory.hpp"
+#include "foresight/world_bounds.hpp"
 
 namespace foresight {
 
-/// The region the agents' spheres must stay in: min and max per axis, infinite where unbounded.
-/// A sphere touching a bound has left it (as touching an obstacle is a collision).
-struct FlightBounds {
-  Vec3 min = Vec3::Constant(-std::numeric_limits<double>::infinity());
-  Vec3 max = Vec3::Constant(std::numeric_limits<double>::infinity());
-};
-
-/// What of the world does not move: static boxes and the bounds.
+/// What of the world does not move: static boxes and the bounds the agents' spheres must stay in
+/// (a sphere touching a bound has left it, as touching an obstacle is a collision).
 struct StaticWorld {
   std::vector<AxisAlignedBox> boxes;
-  FlightBounds bounds;
+  WorldBounds bounds;
 };
 
 struct AgentMetricsSetup {
@@ -78,6 +72,8 @@ class RunMetricsRecorder {
   bool reached_goal(AgentIndex agent) const;
   bool all_reached_goal() const;
   std::size_t unscored_forecasts() const { return unscored_forecasts_; }
+  /// The boxes and bounds the referee holds the agents to.
+  const StaticWorld& static_world() const { return static_world_; }
 
   RunMetrics finish(double end_time, bool timed_out, const TrackingCounts& tracking,
                     std::uint64_t seed) const;

@@ -8,6 +8,7 @@
 #include "foresight/commit_check.hpp"
 #include "foresight/geometry.hpp"
 #include "foresight/minimum_jerk.hpp"
+#include "foresight/world_bounds.hpp"
 
 namespace foresight {
 namespace {
@@ -33,6 +34,7 @@ std::string conflict_at(const Vec3& position, double t, const PlanningProblem& p
   for (std::size_t i = 0; i < problem.static_boxes.size(); ++i)
     if (sphere_intersects_box(position, problem.radius, problem.static_boxes[i]))
       return fmt::format("inside static box {}", i);
+  if (!sphere_inside(problem.bounds, position, problem.radius)) return "outside the world's bounds";
   return {};
 }
 

@@ -132,7 +132,7 @@ class RunLoop {
         clock_(make_clock(spec_.clock)),
         comm_(spec_.agents.size(), comm_options(spec_.comm), derive_seed(pipeline.seed, "comm")),
         metrics_(metrics_setup(spec_), spec_.metrics.lookaheads, 0.0,
-                 StaticWorld{pipeline.static_boxes, flight_bounds(spec_)}),
+                 StaticWorld{pipeline.static_boxes, world_bounds(spec_)}),
         workers_(controls.threads, spec_.agents.size()) {
     agents_.reserve(spec_.agents.size());
     for (std::size_t i = 0; i < spec_.agents.size(); ++i)
@@ -246,9 +246,10 @@ class RunLoop {
     return Deadline::in_seconds(spec_.planning.budget);
   }
 
-  /// The world's bounds as the referee reads them: the floor, and the box when there is one.
-  static FlightBounds flight_bounds(const PipelineSpec& spec) {
-    FlightBounds bounds;
+  /// The world's bounds as the referee reads them and the planners are told: the floor, and the
+  /// box when there is one.
+  static WorldBounds world_bounds(const PipelineSpec& spec) {
+    WorldBounds bounds;
     if (!spec.world) return bounds;
     const BoundsSpec& given = spec.world->bounds;
     if (given.floor) bounds.min.z() = *given.floor;
@@ -432,7 +433,7 @@ class RunLoop {
   }
 
   /// What agent.problem holds of the agent's surroundings at t: forecasts of every track, the
-  /// other agents' latest trajectories, the static boxes.
+  /// other agents' latest trajectories, the static boxes and the world's bounds.
   void gather_surroundings(AgentRun& agent, double t) {
     PlanningProblem& problem = agent.problem;
     call_plugin(agent.plugins.predictor.who, "forecast()",
@@ -444,6 +445,7 @@ class RunLoop {
     for (const auto& [sender, message] : agent.candidates_of_others)
       problem.others.push_back(message);
     problem.static_boxes = pipeline_.static_boxes;
+    problem.bounds = metrics_.static_world().bounds;
   }
 
   /// planning.final_approach (runtime/final_approach.hpp): the flight of an agent that has passed

@@ -51,6 +51,7 @@
 #include "foresight/geometry.hpp"
 #include "foresight/plugin.hpp"
 #include "foresight/trajectory.hpp"
+#include "foresight/world_bounds.hpp"
 
 namespace foresight {
 
@@ -108,6 +109,9 @@ struct PlanningProblem {
   std::vector<Forecast> obstacles;
   std::vector<SharedTrajectory> others;  ///< latest trajectory of each other agent
   std::vector<AxisAlignedBox> static_boxes;
+  /// Where the agent's sphere must stay (world.bounds: the floor, a box); a plan that leaves them
+  /// fails the run. centre_region() in world_bounds.hpp gives the box for the agent's centre.
+  WorldBounds bounds;
 };
 
 struct PlanStats {

@@ -63,6 +63,11 @@ ParamBinding<EgoOptions> ego_parameters() {
       .greater_than(0.0)
       .at_most(100.0)
       .in("m");
+  p.add("bounds_clearance", &EgoOptions::bounds_clearance,
+        "clearance kept to the world's bounds (the floor, an arena's sides), beyond the sphere")
+      .greater_than(0.0)
+      .at_most(100.0)
+      .in("m");
   p.add("samples_per_segment", &EgoOptions::samples_per_segment,
         "clearance samples on each segment, at their times on the forecasts")
       .at_least(1)

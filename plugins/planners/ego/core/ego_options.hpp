@@ -42,7 +42,11 @@ struct EgoOptions {
   CostWeights weights;
   double obstacle_clearance = 0.5;  ///< dist0 (m): EGO's gap kept to obstacles and boxes
   double swarm_clearance = 0.5;     ///< m: gap kept to other agents
-  int samples_per_segment = 3;      ///< clearance samples on each B-spline segment
+  /// m: gap kept to the world's bounds. Smaller than dist0: a floor or wall is where it is (no
+  /// forecast error), and an agent flying 1 m above the floor would otherwise be pushed up from
+  /// the start of every plan.
+  double bounds_clearance = 0.1;
+  int samples_per_segment = 3;  ///< clearance samples on each B-spline segment
   UncertaintyInflation uncertainty_inflation = UncertaintyInflation::axes;
   int max_iterations = 200;  ///< L-BFGS iterations per solve
   int lbfgs_memory = 16;

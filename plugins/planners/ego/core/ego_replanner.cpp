@@ -51,15 +51,15 @@ SplineCost spline_cost(const planners::SplineBasis& basis, double delta_t, doubl
   return cost;
 }
 
-/// The static boxes that get A* pairs (none when the options ask for sideways directions). A*
-/// cells are blocked within the agent's radius plus half a cell diagonal of a box, so the detour
-/// itself keeps the agent's sphere off every box (grid_astar.hpp).
+/// The static boxes and walls that get A* pairs (none when the options ask for sideways
+/// directions). A* cells are blocked within the agent's radius plus half a cell diagonal of a box,
+/// so the detour itself keeps the agent's sphere off every box (grid_astar.hpp).
 AstarRebound astar_rebound(const PlanningProblem& problem, const Surroundings& surroundings,
                            const EgoOptions& options) {
   AstarRebound astar;
   if (options.static_rebound != StaticRebound::astar) return astar;
   astar.bodies = surroundings.static_bodies();
-  astar.boxes = problem.static_boxes;
+  astar.boxes = surroundings.static_boxes();
   astar.search.resolution = options.astar_resolution;
   astar.search.margin = options.astar_margin;
   astar.search.inflation = problem.radius + std::sqrt(3.0) / 2.0 * options.astar_resolution;
@@ -126,6 +126,7 @@ PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& de
   surroundings.add_forecasts(problem.obstacles, options_.obstacle_clearance);
   surroundings.add_agents(problem.others, options_.swarm_clearance);
   surroundings.add_boxes(problem.static_boxes, options_.obstacle_clearance);
+  surroundings.add_bounds(problem.bounds, options_.bounds_clearance);
 
   const planners::SplineBasis& basis = basis_for(segments);
   ControlPoints q = initial_guess(from, target, segments, duration / segments);
@@ -137,7 +138,8 @@ PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& de
     return out;
   };
 
-  Rebound rebound(surroundings.size(), astar_rebound(problem, surroundings, options_));
+  Rebound rebound(surroundings.size(), astar_rebound(problem, surroundings, options_),
+                  centre_region(problem.bounds, problem.radius));
   // Doubled on each re-allocation: the stretched spline starts within its limits, but the
   // optimiser trades a small excess against the other terms again unless the excess costs more.
   double feasibility_weight = options_.weights.feasibility;

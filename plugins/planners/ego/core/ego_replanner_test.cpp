@@ -1,11 +1,13 @@
 #include "ego_replanner.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <limits>
 
 #include "clearance.hpp"
+#include "surroundings.hpp"
 
 namespace foresight::ego {
 namespace {
@@ -139,6 +141,66 @@ TEST(EgoReplanner, StartingFastAwayFromTheGoalStretchesTimeToKeepTheLimits) {
   EXPECT_LE(worst_axis_speed(result.trajectory),
             options.max_vel * (1.0 + options.feasibility_tolerance));
   EXPECT_TRUE(result.trajectory.derivative(problem.earliest_start, 1).isApprox(Vec3(-6, 0, 0)));
+}
+
+double lowest_sphere_point(const Trajectory& t) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (double time = t.start_time(); time <= t.end_time(); time += 0.005)
+    lowest = std::min(lowest, t.position(time).z() - kRadius);
+  return lowest;
+}
+
+/// An obstacle a little above the straight line: its nearest face is the bottom one, so EGO's
+/// clearance gradient pushes the plan under it (the sphere's lowest point to about 0.6 m).
+PlanningProblem under_an_obstacle() {
+  PlanningProblem problem = hover_problem(Vec3(0, 0, 1), Vec3(6, 0, 1));
+  problem.obstacles.push_back(moving_obstacle(1, Vec3(3, 0, 1.05), Vec3::Zero(), 0.0));
+  return problem;
+}
+
+TEST(EgoReplanner, UnboundedTheDodgeGoesUnderTheObstacle) {
+  EgoReplanner planner(paper_options());
+  const PlanResult result = planner.plan(under_an_obstacle(), Deadline::never());
+  ASSERT_TRUE(has_solution(result.status)) << result.message;
+  EXPECT_LT(lowest_sphere_point(result.trajectory), 0.75);
+}
+
+TEST(EgoReplanner, TheWorldsFloorKeepsTheDodgeAboveIt) {
+  EgoReplanner planner(paper_options());
+  PlanningProblem problem = under_an_obstacle();
+  problem.bounds.min.z() = 0.75;
+  const PlanResult result = planner.plan(problem, Deadline::never());
+  ASSERT_TRUE(has_solution(result.status)) << result.message;
+  EXPECT_GT(lowest_sphere_point(result.trajectory), 0.75);
+  EXPECT_GT(least_clearance(result.trajectory, problem.obstacles[0]), 0.0);
+}
+
+TEST(Surroundings, TheWorldsBoundsAreWallsThatACheckNames) {
+  Surroundings surroundings(kRadius, UncertaintyInflation::axes);
+  WorldBounds arena;
+  arena.min.z() = 0.0;
+  arena.max = Vec3(std::numeric_limits<double>::infinity(), 2.0, 3.0);
+  surroundings.add_bounds(arena, 0.1);
+  ASSERT_EQ(surroundings.size(), 3u);  // z min, y max, z max
+  EXPECT_EQ(surroundings.describe(0), "the world's bound y max");
+  EXPECT_EQ(surroundings.describe(1), "the world's bound z min");
+  EXPECT_EQ(surroundings.describe(2), "the world's bound z max");
+  // Each wall's face is where the bound is.
+  std::vector<ClearanceTarget> walls;
+  surroundings.append_at(0.0, walls);
+  EXPECT_NEAR(euclidean_clearance(Vec3(0, 0, 1), walls[1], nullptr), 1.0 - kRadius, 1e-9);
+  EXPECT_NEAR(euclidean_clearance(Vec3(0, 1.5, 1), walls[0], nullptr), 0.5 - kRadius, 1e-9);
+  // A flight down through the floor is found, and the floor named.
+  TrajectoryPiece descent;  // z = 1 - t over 2 s
+  descent.duration = 2.0;
+  descent.position.col(0) = Vec3(0, 0, 1);
+  descent.position.col(1) = Vec3(0, 0, -1);
+  const Trajectory down({descent});
+  const std::optional<std::string> hit = first_collision(down, surroundings, 0.01);
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_THAT(*hit, ::testing::StartsWith("the world's bound z min at t = 0.85"));
+  EXPECT_EQ(surroundings.static_bodies().size(), 3u);
+  EXPECT_EQ(surroundings.static_boxes().size(), 3u);
 }
 
 TEST(EgoReplanner, AnObstacleOnTheStartIsInfeasibleAndSaysWhy) {

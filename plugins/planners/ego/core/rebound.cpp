@@ -27,10 +27,23 @@ Vec3 sideways(const Vec3& offset, const Vec3& relative_motion) {
   return Vec3::UnitX().cross(along).normalized();
 }
 
-Rebound::Rebound(std::size_t body_count, AstarRebound astar)
+Vec3 with_room(const Vec3& direction, const Vec3& point, double reach,
+               const Eigen::AlignedBox3d& room, const Vec3& fallback) {
+  Vec3 kept = direction;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double to = point[axis] + reach * direction[axis];
+    if (to < room.min()[axis] || to > room.max()[axis]) kept[axis] = 0.0;
+  }
+  if (kept == direction) return direction;
+  return kept.norm() > kParallel ? kept.normalized().eval() : fallback;
+}
+
+Rebound::Rebound(std::size_t body_count, AstarRebound astar,
+                 std::optional<Eigen::AlignedBox3d> room)
     : directions_(body_count, Vec3::Zero()),
       by_astar_(body_count, false),
-      astar_(std::move(astar)) {
+      astar_(std::move(astar)),
+      room_(std::move(room)) {
   for (const std::size_t body : astar_.bodies) by_astar_[body] = true;
 }
 
@@ -90,7 +103,19 @@ int Rebound::add_sideways_directions(const ControlPoints& q, SplineCost& cost) {
               cost.targets[cost.samples[s].first_target + body].center)
           .eval();
     };
-    directions_[body] = sideways(offset(closest_sample), offset(after) - offset(before));
+    const Vec3 motion = offset(after) - offset(before);
+    directions_[body] = sideways(offset(closest_sample), motion);
+    if (room_) {
+      // Far enough along the direction to clear the body: past its centre, its half-width that
+      // way, both radii and the wanted clearance.
+      const Vec3& v = directions_[body];
+      const double reach = -offset(closest_sample).dot(v) +
+                           at_closest.half_widths.dot(v.cwiseAbs()) + at_closest.radius +
+                           at_closest.clearance;
+      const Vec3 horizontal = sideways(Vec3::Zero(), motion);
+      directions_[body] = with_room(v, position_at(q, cost.samples[closest_sample]),
+                                    std::max(reach, 0.0), *room_, horizontal);
+    }
     ++new_directions;
   }
   for (const ClearanceSample& sample : cost.samples) {

@@ -22,9 +22,13 @@
 // (sideways in the horizontal plane when the path meets the centre head-on). Every sample at which
 // the plan is within the wanted clearance of that body is then measured along v
 // (ClearanceTarget::push), and stays so on later restarts. Static boxes get the same sideways
-// directions when no A* is asked for (EgoOptions::static_rebound).
+// directions when no A* is asked for (EgoOptions::static_rebound). Where the world's bounds leave
+// no room on that side (a dodge under an obstacle flying low, into the floor), the direction loses
+// its component towards the bound, or becomes the horizontal way round: pushed into the floor by
+// the body and out of it by the wall, the plan would otherwise be stuck between the two.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <optional>
 #include <vector>
 
@@ -45,7 +49,9 @@ class Rebound {
  public:
   /// body_count: the number of bodies at every sample of the cost (Surroundings::size()); the
   /// bodies in `astar` get A* pairs, every other body a sideways direction.
-  explicit Rebound(std::size_t body_count, AstarRebound astar = {});
+  /// `room`: where the agent's centre may go (centre_region() of the world's bounds), if bounded.
+  explicit Rebound(std::size_t body_count, AstarRebound astar = {},
+                   std::optional<Eigen::AlignedBox3d> room = std::nullopt);
 
   /// Chooses a direction for each moving body q comes within the wanted clearance of and that has
   /// none yet, sets it on every sample within the wanted clearance of a body with a direction, and
@@ -65,7 +71,13 @@ class Rebound {
   std::vector<Vec3> directions_;
   std::vector<bool> by_astar_;  // per body: gets A* pairs instead of a direction
   AstarRebound astar_;
+  std::optional<Eigen::AlignedBox3d> room_;
 };
+
+/// `direction` (unit), kept where the point `reach` metres along it from `point` is inside
+/// `room`; else without its components that leave the room, renormalised; else `fallback`.
+Vec3 with_room(const Vec3& direction, const Vec3& point, double reach,
+               const Eigen::AlignedBox3d& room, const Vec3& fallback);
 
 /// A unit vector across `relative_motion` in the direction of `offset` (the offset's part
 /// perpendicular to the motion); when the offset has no such part, the horizontal perpendicular

@@ -121,4 +121,19 @@ TEST_F(ReboundTest, AStaticBoxOnThePathGetsPairsTowardsTheShorterDetour) {
 }
 
 }  // namespace
+TEST(Rebound, ADirectionWithRoomIsKept) {
+  const Eigen::AlignedBox3d room(Vec3(-10, -10, 0.5), Vec3(10, 10, 3));
+  const Vec3 down_and_forward(0.6, 0.0, -0.8);
+  EXPECT_EQ(with_room(down_and_forward, Vec3(0, 0, 2), 1.0, room, Vec3::UnitY()),
+            down_and_forward);  // reaches z = 1.2
+}
+
+TEST(Rebound, ADirectionIntoTheFloorLosesItsDownwardPart) {
+  const Eigen::AlignedBox3d room(Vec3(-10, -10, 0.5), Vec3(10, 10, 3));
+  EXPECT_TRUE(with_room(Vec3(0.6, 0.0, -0.8), Vec3(0, 0, 1), 1.0, room, Vec3::UnitY())
+                  .isApprox(Vec3::UnitX()));  // would reach z = 0.2
+  EXPECT_EQ(with_room(Vec3(0, 0, -1), Vec3(0, 0, 1), 1.0, room, Vec3::UnitY()), Vec3::UnitY())
+      << "straight down: the fallback";
+}
+
 }  // namespace foresight::ego

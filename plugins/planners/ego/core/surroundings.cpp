@@ -20,6 +20,23 @@ void Surroundings::add_boxes(const std::vector<AxisAlignedBox>& boxes, double cl
     bodies_.push_back({nullptr, nullptr, &boxes[i], i, clearance});
 }
 
+void Surroundings::add_bounds(const WorldBounds& bounds, double clearance) {
+  // Twice the largest coordinate: a wall's face is exact to 1e-9 m and it covers every position.
+  const double depth = 2.0 * kMaxCoordinate;
+  std::vector<std::size_t> sides;
+  for (int axis = 0; axis < 3; ++axis)
+    for (const bool upper : {false, true}) {
+      const double face = upper ? bounds.max[axis] : bounds.min[axis];
+      if (!std::isfinite(face)) continue;
+      AxisAlignedBox wall{Vec3::Zero(), Vec3::Constant(depth)};
+      wall.center[axis] = upper ? face + depth : face - depth;
+      walls_.push_back(wall);
+      sides.push_back(static_cast<std::size_t>(2 * axis + (upper ? 1 : 0)));
+    }
+  for (std::size_t i = 0; i < walls_.size(); ++i)
+    bodies_.push_back({nullptr, nullptr, &walls_[i], sides[i], clearance, true});
+}
+
 ClearanceTarget Surroundings::at(const Body& body, double t) const {
   ClearanceTarget target;
   target.clearance = body.clearance;
@@ -47,6 +64,13 @@ std::vector<std::size_t> Surroundings::static_bodies() const {
   return indices;
 }
 
+std::vector<AxisAlignedBox> Surroundings::static_boxes() const {
+  std::vector<AxisAlignedBox> boxes;
+  for (const Body& body : bodies_)
+    if (body.box != nullptr) boxes.push_back(*body.box);
+  return boxes;
+}
+
 void Surroundings::append_at(double t, std::vector<ClearanceTarget>& out) const {
   for (const Body& body : bodies_) out.push_back(at(body, t));
 }
@@ -55,6 +79,8 @@ std::string Surroundings::describe(std::size_t body) const {
   const Body& b = bodies_[body];
   if (b.forecast != nullptr) return "obstacle " + std::to_string(b.forecast->obstacle);
   if (b.agent != nullptr) return "agent " + std::to_string(b.agent->agent);
+  if (b.wall)
+    return std::string("the world's bound ") + "xyz"[b.index / 2] + (b.index % 2 ? " max" : " min");
   return "static box " + std::to_string(b.index);
 }
 

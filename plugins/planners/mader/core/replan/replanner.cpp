@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "foresight/geometry.hpp"
+#include "foresight/world_bounds.hpp"
 #include "spline/time_allocation.hpp"
 
 namespace foresight::mader {
@@ -195,21 +196,25 @@ std::string Replanner::check(const Trajectory& trajectory, const std::vector<For
 
 std::string Replanner::bound_positions(const PlanningProblem& problem, const Vec3& a) {
   spline_problem_.position_bounds.reset();
-  if (!options_.workspace) return {};
-  const Vec3 margin = Vec3::Constant(problem.radius);
-  const Eigen::AlignedBox3d bounds(options_.workspace->min() + margin,
-                                   options_.workspace->max() - margin);
-  if (bounds.isEmpty())
-    return "the workspace is narrower than the agent's diameter (radius " +
-           std::to_string(problem.radius) + " m)";
-  if (!inside(bounds, problem.goal))
-    return "the goal " + describe(problem.goal) +
-           " is outside the workspace shrunk by the agent's radius, " + describe(bounds.min()) +
-           " to " + describe(bounds.max());
-  if (!inside(bounds, a))
-    return "the start point " + describe(a) +
-           " is outside the workspace shrunk by the agent's radius, " + describe(bounds.min()) +
-           " to " + describe(bounds.max());
+  std::optional<Eigen::AlignedBox3d> bounds = centre_region(problem.bounds, problem.radius);
+  if (bounds && !bounds->isEmpty()) bounds->extend(a);  // already out: the plan may come back in
+  const std::string what = !options_.workspace ? "the world's bounds"
+                           : bounds            ? "the workspace and the world's bounds"
+                                               : "the workspace";
+  if (options_.workspace) {
+    const Vec3 margin = Vec3::Constant(problem.radius);
+    const Eigen::AlignedBox3d workspace(options_.workspace->min() + margin,
+                                        options_.workspace->max() - margin);
+    bounds = bounds ? bounds->intersection(workspace) : workspace;
+  }
+  if (!bounds) return {};
+  if (bounds->isEmpty())
+    return what + ": narrower than the agent's diameter (radius " + std::to_string(problem.radius) +
+           " m)";
+  const std::string shrunk = " is outside " + what + " shrunk by the agent's radius, " +
+                             describe(bounds->min()) + " to " + describe(bounds->max());
+  if (!inside(*bounds, problem.goal)) return "the goal " + describe(problem.goal) + shrunk;
+  if (!inside(*bounds, a)) return "the start point " + describe(a) + shrunk;
   spline_problem_.position_bounds = bounds;
   return {};
 }

@@ -9,7 +9,9 @@
 //      delay check) the latency counts the delay too, and A is never before earliest_start + it;
 //   2. if the committed trajectory already ends within goal_radius of the goal, keep it;
 //   3. the sub-goal G: the goal, or its projection onto the planning sphere of radius R_a around A;
-//      with a workspace, the box shrunk by the radius bounds every position control point, and
+//      with a workspace or world bounds (the problem's: the floor, the arena), the box they leave
+//      for the centre (each shrunk by the radius; the world's grown to hold A when the agent is
+//      already out, so that the plan can come back in) bounds every position control point, and
 //      both A and the goal must be inside it (else invalid_input: the goal and the radius come
 //      with each problem, so the configuration cannot check them); G, on the segment from A to
 //      the goal, is then inside it too (the box is convex) and needs no clamping;
@@ -102,8 +104,9 @@ class Replanner {
                                                   double cap);
   std::string check(const Trajectory& trajectory, const std::vector<Forecast>& obstacles,
                     const std::vector<AxisAlignedBox>& static_boxes, double radius) const;
-  /// The workspace shrunk by `radius` into spline_problem_.position_bounds; why A or the goal
-  /// cannot be planned for in it, or an empty string.
+  /// The workspace and the world's bounds (problem.bounds, grown to hold A when A is already out),
+  /// both shrunk by the radius, into spline_problem_.position_bounds; why A or the goal cannot be
+  /// planned for in them, or an empty string.
   std::string bound_positions(const PlanningProblem& problem, const Vec3& a);
 
   MaderOptions options_;

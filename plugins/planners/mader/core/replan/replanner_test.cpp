@@ -376,6 +376,55 @@ TEST(Workspace, NarrowerThanTheAgentIsInvalidInput) {
   EXPECT_THAT(result.message, HasSubstr("narrower than the agent's diameter"));
 }
 
+/// The problem's world bounds with a floor at z = 0.7 (the host's world.bounds), no workspace.
+PlanningProblem above_a_floor(PlanningProblem problem) {
+  problem.bounds.min.z() = 0.7;
+  return problem;
+}
+
+TEST(WorldBounds, TheProblemsFloorKeepsTheDodgeAboveIt) {
+  Replanner replanner(arriving_options(), 1);
+  PlanningProblem problem = above_a_floor(hovering_at(Vec3(0, 0, 1), Vec3(3, 0, 1)));
+  problem.obstacles.push_back(slab_across_the_route());
+  const PlanResult result = replanner.plan(problem, Deadline::in_seconds(1.0));
+  ASSERT_TRUE(has_solution(result.status)) << result.message;
+  EXPECT_GE(lowest_sphere_point(result.trajectory, problem.radius), 0.7 - 1e-6);
+  const Trajectory& t = result.trajectory;
+  EXPECT_GT(t.position(t.start_time() + 0.5 * (t.end_time() - t.start_time())).z(), 1.0)
+      << "the plan passes over the slab";
+}
+
+TEST(WorldBounds, AnAgentAlreadyBelowTheFloorPlansBackAboveIt) {
+  Replanner replanner(arriving_options(), 1);
+  const PlanningProblem problem = above_a_floor(hovering_at(Vec3(0, 0, 0.8), Vec3(3, 0, 1)));
+  const PlanResult result = replanner.plan(problem, Deadline::in_seconds(1.0));
+  ASSERT_TRUE(has_solution(result.status)) << result.message;
+  const Trajectory& t = result.trajectory;
+  EXPECT_GT(t.position(t.end_time()).z() - problem.radius, 0.7);
+  EXPECT_GE(lowest_sphere_point(t, problem.radius), 0.8 - problem.radius - 1e-6)
+      << "the plan never goes lower than where it started";
+}
+
+TEST(WorldBounds, AGoalBelowTheFloorIsInvalidInputNamingTheBounds) {
+  Replanner replanner(paper_options(), 1);
+  const PlanResult result = replanner.plan(
+      above_a_floor(hovering_at(Vec3(0, 0, 1), Vec3(3, 0, 0.75))), Deadline::in_seconds(1.0));
+  EXPECT_EQ(result.status, PlanStatus::invalid_input);
+  EXPECT_THAT(result.message, HasSubstr("the goal (3, 0, 0.75) is outside the world's bounds "
+                                        "shrunk by the agent's radius"));
+}
+
+TEST(WorldBounds, WithAWorkspaceBothHold) {
+  Replanner replanner(with_floor(paper_options()), 1);  // the workspace's floor: z = 0.7
+  PlanningProblem problem = hovering_at(Vec3(0, 0, 1), Vec3(3, 0, 2));
+  problem.bounds.max.z() = 1.5;  // the world's ceiling: the centre stays below 1.35
+  const PlanResult result = replanner.plan(problem, Deadline::in_seconds(1.0));
+  EXPECT_EQ(result.status, PlanStatus::invalid_input);
+  EXPECT_THAT(result.message, HasSubstr("the goal (3, 0, 2) is outside the workspace and the "
+                                        "world's bounds shrunk by the agent's radius, (-4.85, "
+                                        "-4.85, 0.85) to (9.85, 4.85, 1.35)"));
+}
+
 TEST(Replanner, RefusesAMalformedProblem) {
   Replanner replanner(paper_options(), 1);
   PlanningProblem problem = hovering_at(Vec3(0, 0, 1), Vec3(std::nan(""), 0, 1));
