@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <tuple>
 
@@ -30,6 +31,7 @@ struct Accumulator {
   int obstacle_collisions = 0, agent_collisions = 0, bounds_exits = 0;
   int with_obstacle_collision = 0, with_agent_collision = 0, with_bounds_exit = 0;
   int not_arrived = 0;
+  std::map<double, CoverageAt> coverage;  ///< sums of the runs' shares, by look-ahead
 
   void add(const RunRecord& record) {
     ++runs;
@@ -60,6 +62,26 @@ struct Accumulator {
     with_agent_collision += o.agent_collisions > 0 ? 1 : 0;
     with_bounds_exit += o.bounds_exits > 0 ? 1 : 0;
     not_arrived += o.reached_goal ? 0 : 1;
+    add_coverage(o);
+  }
+  void add_coverage(const RunOutcome& o) {
+    for (std::size_t k = 0; k < o.forecast_lookahead.size(); ++k) {
+      if (k >= o.forecast_coverage_1sigma.size() || k >= o.forecast_coverage_2sigma.size() ||
+          std::isnan(o.forecast_coverage_1sigma[k]) || std::isnan(o.forecast_coverage_2sigma[k]))
+        continue;
+      CoverageAt& at = coverage[o.forecast_lookahead[k]];
+      at.lookahead = o.forecast_lookahead[k];
+      at.one_sigma += o.forecast_coverage_1sigma[k];
+      at.two_sigma += o.forecast_coverage_2sigma[k];
+      ++at.runs;
+    }
+  }
+  std::vector<CoverageAt> coverage_means() const {
+    std::vector<CoverageAt> means;
+    for (const auto& [lookahead, sums] : coverage)
+      means.push_back(
+          {lookahead, sums.one_sigma / sums.runs, sums.two_sigma / sums.runs, sums.runs});
+    return means;
   }
   double navigation_mean() const { return mean_or_nan(navigation, reached); }
 };
@@ -213,7 +235,8 @@ BenchSummary summarise_bench(const BenchAxes& axes, const std::vector<RunRecord>
   for (std::size_t a = 0; a < axes.algorithms.size(); ++a) {
     const Accumulator& sums = per_algorithm[a];
     summary.totals.push_back({axes.algorithms[a], sums.runs, sums.successes,
-                              mean_or_nan(sums.successes, sums.runs), sums.navigation_mean()});
+                              mean_or_nan(sums.successes, sums.runs), sums.navigation_mean(),
+                              sums.coverage_means()});
   }
   for (const auto& [name_a, name_b] : axes.pairs) {
     const std::size_t ia =
@@ -371,6 +394,32 @@ std::string totals_section(const BenchSummary& summary) {
   return out;
 }
 
+std::string coverage_section(const BenchSummary& summary) {
+  std::set<double> lookaheads;
+  for (const AlgorithmTotal& t : summary.totals)
+    for (const CoverageAt& at : t.coverage) lookaheads.insert(at.lookahead);
+  if (lookaheads.empty()) return "No forecast was scored against truth.\n";
+  std::string out = "| Method |";
+  std::string rule = "|---|";
+  for (double lookahead : lookaheads) {
+    out += fmt::format(" {} s: 1 sigma / 2 sigma (%) |", lookahead);
+    rule += "---:|";
+  }
+  out += "\n" + rule + "\n";
+  for (const AlgorithmTotal& t : summary.totals) {
+    out += "| " + t.algorithm + " |";
+    for (double lookahead : lookaheads) {
+      const auto at = std::find_if(t.coverage.begin(), t.coverage.end(),
+                                   [&](const CoverageAt& c) { return c.lookahead == lookahead; });
+      out += at == t.coverage.end()
+                 ? " - |"
+                 : fmt::format(" {} / {} |", percent(at->one_sigma, 1), percent(at->two_sigma, 1));
+    }
+    out += "\n";
+  }
+  return out;
+}
+
 std::string pairs_section(const BenchSummary& summary) {
   if (summary.pairs.empty()) return "No pairs are named in the bench file.\n";
   std::string out =
@@ -441,6 +490,10 @@ std::string summary_markdown(const BenchSummary& summary) {
           table_for_noise(summary, p, n, causes);
     }
   out += "\n## Totals over the bench\n\n" + totals_section(summary);
+  out +=
+      "\n## Forecast coverage (truth inside the forecast's 1- and 2-sigma ellipsoids; calibrated: "
+      "19.9 / 73.9)\n\n" +
+      coverage_section(summary);
   out += "\n## Paired comparisons (same seeds)\n\n" + pairs_section(summary);
   out += "\n## Runs that did not complete\n\n" + unfinished_section(summary);
   return out;

@@ -61,11 +61,21 @@ struct PairComparison {
       0.0;  ///< mean navigation duration of A over B's, minus 1 (NaN if either has none)
 };
 
+/// How often the truth lay inside the forecasts' 1- and 2-sigma ellipsoids at one look-ahead: the
+/// mean of the completed runs' shares (ForecastAccuracy), over the runs that scored a forecast
+/// there. A calibrated forecast covers 19.9% and 73.9%.
+struct CoverageAt {
+  double lookahead = 0.0;  ///< s
+  double one_sigma = 0.0, two_sigma = 0.0;
+  int runs = 0;
+};
+
 struct AlgorithmTotal {
   std::string algorithm;
   int runs = 0, successes = 0;
   double success_rate = 0.0;
   double navigation_duration = 0.0;  ///< s, mean over runs that reached the goal
+  std::vector<CoverageAt> coverage;  ///< per look-ahead, ascending
 };
 
 struct BenchSummary {
@@ -90,7 +100,8 @@ std::string summary_csv(const BenchSummary& summary);
 /// pairs.csv: one row per pair comparison.
 std::string pairs_csv(const BenchSummary& summary);
 /// summary.md: the paper's Table 1 layout (motion x method rows, a column per speed for each
-/// metric) per noise setting, the Wilson intervals, the totals, the pairs, the unfinished runs.
+/// metric) per noise setting, the Wilson intervals, the totals, the forecasts' coverage, the
+/// pairs, the unfinished runs.
 std::string summary_markdown(const BenchSummary& summary);
 
 }  // namespace foresight

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "bench/bench_error.hpp"
 
 namespace foresight {
@@ -144,6 +146,33 @@ TEST(BenchSummary, TheTotalsGiveSuccessToATenthOfAPercentAsTheTerminalDoes) {
                                       100.0 * a.success_rate)),
             std::string::npos)
       << markdown;
+}
+
+TEST(BenchSummary, CoverageIsTheMeanOfTheRunsSharesPerLookaheadSkippingRunsWithoutSamples) {
+  std::vector<RunRecord> records;
+  const auto with_coverage = [](RunRecord r, std::vector<double> one, std::vector<double> two) {
+    r.outcome.forecast_lookahead = {0.5, 1.0};
+    r.outcome.forecast_coverage_1sigma = std::move(one);
+    r.outcome.forecast_coverage_2sigma = std::move(two);
+    return r;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  records.push_back(with_coverage(run("A", 1.0, 1, true), {0.1, 0.3}, {0.6, 0.9}));
+  records.push_back(with_coverage(run("A", 1.0, 2, true), {0.3, nan}, {0.8, nan}));
+  records.push_back(run("B", 1.0, 1, true));  // no forecasts scored
+  const BenchSummary summary = summarise_bench(two_by_two(), records);
+  const std::vector<CoverageAt>& a = summary.totals[0].coverage;
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_DOUBLE_EQ(a[0].lookahead, 0.5);
+  EXPECT_DOUBLE_EQ(a[0].one_sigma, 0.2);
+  EXPECT_DOUBLE_EQ(a[0].two_sigma, 0.7);
+  EXPECT_EQ(a[0].runs, 2);
+  EXPECT_DOUBLE_EQ(a[1].one_sigma, 0.3);
+  EXPECT_EQ(a[1].runs, 1);
+  EXPECT_TRUE(summary.totals[1].coverage.empty());
+  const std::string markdown = summary_markdown(summary);
+  EXPECT_NE(markdown.find("| A | 20.0 / 70.0 | 30.0 / 90.0 |"), std::string::npos) << markdown;
+  EXPECT_NE(markdown.find("| B | - | - |"), std::string::npos) << markdown;
 }
 
 TEST(BenchSummary, TheRefereesCausesAreCountedApart) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -71,6 +72,8 @@ void visit_outcome(RunOutcome& o, Visitor&& visit) {
   visit("replan_latency_p99", o.replan_latency_p99);
   visit("forecast_lookahead", o.forecast_lookahead);
   visit("forecast_rmse", o.forecast_rmse);
+  visit("forecast_coverage_1sigma", o.forecast_coverage_1sigma);
+  visit("forecast_coverage_2sigma", o.forecast_coverage_2sigma);
 }
 
 template <typename Visitor>
@@ -200,6 +203,8 @@ RunOutcome fold_run_metrics(const RunMetrics& metrics) {
   o.mean_velocity = mean_or_nan(velocity, reached);
   o.forecast_lookahead = metrics.forecast.lookahead;
   o.forecast_rmse = metrics.forecast.rmse;
+  o.forecast_coverage_1sigma = metrics.forecast.coverage_1sigma;
+  o.forecast_coverage_2sigma = metrics.forecast.coverage_2sigma;
   return o;
 }
 
@@ -284,12 +289,21 @@ std::string csv_number(double value) {
   return fmt::format("{}", value);
 }
 
+/// The per-look-ahead columns of runs.csv: a name prefix and the outcome's values.
+using LookaheadColumn = std::pair<const char*, std::vector<double> RunOutcome::*>;
+constexpr std::array<LookaheadColumn, 3> kLookaheadColumns = {{
+    {"forecast_rmse", &RunOutcome::forecast_rmse},
+    {"forecast_coverage_1sigma", &RunOutcome::forecast_coverage_1sigma},
+    {"forecast_coverage_2sigma", &RunOutcome::forecast_coverage_2sigma},
+}};
+
 std::string runs_csv_header(const std::vector<double>& lookaheads,
                             const std::vector<std::string>& sweep_keys) {
   std::string header = key_header(sweep_keys) + ",status,detail";
   RunOutcome names;
   visit_outcome(names, CsvHeader{header});
-  for (double lookahead : lookaheads) header += fmt::format(",forecast_rmse_{}s", lookahead);
+  for (const auto& [prefix, values] : kLookaheadColumns)
+    for (double lookahead : lookaheads) header += fmt::format(",{}_{}s", prefix, lookahead);
   return header + "\n";
 }
 
@@ -299,16 +313,16 @@ std::string runs_csv_row(const RunRecord& record, const std::vector<double>& loo
   RunOutcome o = record.outcome;
   // A run that did not complete has no metrics: its cells stay empty.
   visit_outcome(o, CsvCells{row, record.status == RunStatus::completed});
-  for (double lookahead : lookaheads) {
-    const auto found =
-        std::find(o.forecast_lookahead.begin(), o.forecast_lookahead.end(), lookahead);
-    const bool has = record.status == RunStatus::completed && found != o.forecast_lookahead.end();
-    row +=
-        "," +
-        (has ? csv_number(
-                   o.forecast_rmse[static_cast<std::size_t>(found - o.forecast_lookahead.begin())])
-             : "");
-  }
+  for (const auto& [prefix, values] : kLookaheadColumns)
+    for (double lookahead : lookaheads) {
+      const auto found =
+          std::find(o.forecast_lookahead.begin(), o.forecast_lookahead.end(), lookahead);
+      const auto k = static_cast<std::size_t>(found - o.forecast_lookahead.begin());
+      const std::vector<double>& column = o.*values;
+      const bool has = record.status == RunStatus::completed &&
+                       found != o.forecast_lookahead.end() && k < column.size();
+      row += "," + (has ? csv_number(column[k]) : "");
+    }
   return row + "\n";
 }
 

@@ -48,8 +48,10 @@ struct RunOutcome {
   int commits = 0;
   double replan_latency_median = 0.0;
   double replan_latency_p99 = 0.0;
-  std::vector<double> forecast_lookahead;  ///< s
-  std::vector<double> forecast_rmse;       ///< m, at each look-ahead
+  std::vector<double> forecast_lookahead;        ///< s
+  std::vector<double> forecast_rmse;             ///< m, at each look-ahead
+  std::vector<double> forecast_coverage_1sigma;  ///< share of truths within 1 sigma, at each
+  std::vector<double> forecast_coverage_2sigma;  ///< within 2 sigma
 };
 
 struct RunTiming {

@@ -27,6 +27,8 @@ RunRecord sample_record() {
   record.outcome.replan_latency_median = std::nan("");
   record.outcome.forecast_lookahead = {0.5, 1.0};
   record.outcome.forecast_rmse = {0.1, std::nan("")};
+  record.outcome.forecast_coverage_1sigma = {0.25, std::nan("")};
+  record.outcome.forecast_coverage_2sigma = {0.75, std::nan("")};
   record.timing.wall_seconds = 0.25;
   return record;
 }
@@ -99,8 +101,14 @@ TEST(RunRecord, ASweepPointHasAColumnPerKeyAndTheDigestStaysInTheJournal) {
 }
 
 TEST(RunRecord, ALookaheadTheRunDidNotScoreIsAnEmptyCell) {
+  // RMSE, then 1-sigma and 2-sigma coverage, each at 0.5, 1 and 2 s.
   const std::string row = runs_csv_row(sample_record(), {0.5, 1.0, 2.0});
-  EXPECT_EQ(row.substr(row.size() - 10), ",0.1,nan,\n");
+  EXPECT_EQ(row.substr(row.size() - 30), ",0.1,nan,,0.25,nan,,0.75,nan,\n");
+  const std::string header = runs_csv_header({0.5, 1.0, 2.0}, {});
+  EXPECT_NE(header.find(",forecast_rmse_2s,forecast_coverage_1sigma_0.5s,"), std::string::npos)
+      << header;
+  const std::string last = ",forecast_coverage_2sigma_2s\n";
+  EXPECT_EQ(header.substr(header.size() - last.size()), last);
 }
 
 TEST(CsvCell, QuotesOnlyWhatNeedsIt) {

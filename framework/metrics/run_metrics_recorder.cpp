@@ -1,5 +1,6 @@
 #include "metrics/run_metrics_recorder.hpp"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -30,6 +31,14 @@ constexpr double kHalfSpaceDepth = 1e6;
 }
 
 bool same_time(double a, double b) { return std::abs(a - b) <= kTimeSlack * (1.0 + std::abs(a)); }
+
+/// sqrt(e' P^-1 e); for a covariance that is not positive definite (hold_last's and the oracle's
+/// zero one), 0 where the error is zero and infinity elsewhere.
+double mahalanobis_distance(const Vec3& error, const Mat3& covariance) {
+  const Eigen::LLT<Mat3> factor(covariance);
+  if (factor.info() != Eigen::Success) return error.isZero(0.0) ? 0.0 : kInfinity;
+  return factor.matrixL().solve(error).norm();
+}
 
 void check_setup(const AgentMetricsSetup& agent, std::size_t index) {
   const std::string where = "agent " + std::to_string(index) + " ('" + agent.name + "'): ";
@@ -115,6 +124,8 @@ RunMetricsRecorder::RunMetricsRecorder(std::vector<AgentMetricsSetup> agents,
       lookaheads_(std::move(lookaheads)),
       squared_error_sums_(lookaheads_.size(), 0.0),
       error_samples_(lookaheads_.size(), 0),
+      inside_1sigma_(lookaheads_.size(), 0),
+      inside_2sigma_(lookaheads_.size(), 0),
       start_time_(start_time),
       recorded_until_(start_time) {
   if (agents.empty()) invalid("no agents");
@@ -294,9 +305,12 @@ void RunMetricsRecorder::record_forecasts(const std::vector<Forecast>& forecasts
     for (std::size_t k = 0; k < lookaheads_.size(); ++k) {
       const double t = forecast.start_time + lookaheads_[k];
       if (t > horizon_end + kTimeSlack * (1.0 + std::abs(horizon_end))) continue;
-      const Vec3 truth = world.obstacle(*index, t).position;
-      squared_error_sums_[k] += (forecast.mean_at(t) - truth).squaredNorm();
+      const Vec3 error = forecast.mean_at(t) - world.obstacle(*index, t).position;
+      squared_error_sums_[k] += error.squaredNorm();
       ++error_samples_[k];
+      const double distance = mahalanobis_distance(error, forecast.covariance_at(t));
+      inside_1sigma_[k] += distance <= 1.0 ? 1 : 0;
+      inside_2sigma_[k] += distance <= 2.0 ? 1 : 0;
     }
   }
 }
@@ -352,8 +366,12 @@ RunMetrics RunMetricsRecorder::finish(double end_time, bool timed_out,
   for (std::size_t k = 0; k < lookaheads_.size(); ++k) {
     const std::size_t n = error_samples_[k];
     run.forecast.samples.push_back(n);
-    run.forecast.rmse.push_back(
-        n == 0 ? kNaN : std::sqrt(squared_error_sums_[k] / static_cast<double>(n)));
+    const double count = static_cast<double>(n);
+    run.forecast.rmse.push_back(n == 0 ? kNaN : std::sqrt(squared_error_sums_[k] / count));
+    run.forecast.coverage_1sigma.push_back(n == 0 ? kNaN
+                                                  : static_cast<double>(inside_1sigma_[k]) / count);
+    run.forecast.coverage_2sigma.push_back(n == 0 ? kNaN
+                                                  : static_cast<double>(inside_2sigma_[k]) / count);
   }
   return run;
 }

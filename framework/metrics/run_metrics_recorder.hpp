@@ -113,6 +113,8 @@ class RunMetricsRecorder {
   std::vector<double> lookaheads_;
   std::vector<double> squared_error_sums_;
   std::vector<std::size_t> error_samples_;
+  std::vector<std::size_t> inside_1sigma_;  ///< per look-ahead: truths within 1 sigma
+  std::vector<std::size_t> inside_2sigma_;
   std::size_t unscored_forecasts_ = 0;
   double start_time_;
   double recorded_until_;

@@ -283,6 +283,39 @@ TEST(RunMetricsRecorder, ForecastRmsePerLookahead) {
   EXPECT_EQ(recorder.unscored_forecasts(), 1u);
 }
 
+TEST(RunMetricsRecorder, ForecastCoverageCountsTruthsInsideTheOneAndTwoSigmaEllipsoids) {
+  FakeWorld world;
+  world.add_straight(4, Vec3(1, 2, 3), Vec3(1, -1, 0.5));
+  RunMetricsRecorder recorder({agent_setup("a")}, {0.0}, 0.0);
+  // One point each: the error e and the covariance P, with the Mahalanobis distance sqrt(e'P^-1 e).
+  const auto one_point = [&](double start, const Vec3& error, const Mat3& covariance) {
+    Forecast f = forecast_of(world, 4, start, 1, [&](std::size_t) { return error; });
+    f.covariances[0] = covariance;
+    return f;
+  };
+  const Mat3 unit = Mat3::Identity();
+  recorder.record_forecasts(
+      {one_point(0.1, Vec3(0.5, 0, 0), unit),                               // 0.5: both
+       one_point(0.2, Vec3(0, 1.5, 0), unit),                               // 1.5: 2 sigma only
+       one_point(0.3, Vec3(0, 0, 0.9), 0.04 * unit),                        // 4.5: neither
+       one_point(0.4, Vec3(0.5, 0, 0), Vec3(0.01, 100, 100).asDiagonal()),  // 5: neither
+       one_point(0.5, Vec3(0.3, 0, 0), Mat3::Zero()),  // singular, off: neither
+       one_point(0.6, Vec3::Zero(), Mat3::Zero())},    // singular, exact: both
+      world);
+  const ForecastAccuracy acc = recorder.finish(1.0, false, {}, 1).forecast;
+  ASSERT_EQ(acc.coverage_1sigma.size(), 1u);
+  EXPECT_DOUBLE_EQ(acc.coverage_1sigma[0], 2.0 / 6.0);
+  EXPECT_DOUBLE_EQ(acc.coverage_2sigma[0], 3.0 / 6.0);
+}
+
+TEST(RunMetricsRecorder, ForecastCoverageWithoutSamplesIsNaN) {
+  RunMetricsRecorder recorder({agent_setup("a")}, {0.5}, 0.0);
+  const ForecastAccuracy acc = recorder.finish(1.0, false, {}, 1).forecast;
+  ASSERT_EQ(acc.coverage_1sigma.size(), 1u);
+  EXPECT_TRUE(std::isnan(acc.coverage_1sigma[0]));
+  EXPECT_TRUE(std::isnan(acc.coverage_2sigma[0]));
+}
+
 TEST(RunMetricsRecorder, LatencySummaryUsesNearestRank) {
   RunMetricsRecorder recorder({agent_setup("a"), agent_setup("b")}, {}, 0.0);
   std::vector<double> values;

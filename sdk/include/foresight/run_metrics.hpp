@@ -76,9 +76,15 @@ struct AgentMetrics {
 };
 
 /// Forecast error against truth at fixed look-ahead times, over every forecast made in the run.
+/// Coverage is the share of forecasts whose truth lies inside the forecast's 1- or 2-sigma
+/// ellipsoid (Mahalanobis distance of the error under the forecast covariance at most 1 or 2): a
+/// calibrated 3D Gaussian forecast covers 19.9% and 73.9% (chi-square with 3 degrees of freedom at
+/// 1 and 4). A forecast with a singular covariance covers the truth only where it is exact.
 struct ForecastAccuracy {
-  std::vector<double> lookahead;     ///< s after the forecast's start
-  std::vector<double> rmse;          ///< m, position RMSE at each look-ahead (NaN: no samples)
+  std::vector<double> lookahead;        ///< s after the forecast's start
+  std::vector<double> rmse;             ///< m, position RMSE at each look-ahead (NaN: no samples)
+  std::vector<double> coverage_1sigma;  ///< share in [0, 1] at each look-ahead (NaN: no samples)
+  std::vector<double> coverage_2sigma;
   std::vector<std::size_t> samples;  ///< forecasts whose horizon reached that look-ahead
   std::size_t unscored = 0;  ///< forecasts with no truth to compare to (unknown obstacle, empty)
 };
