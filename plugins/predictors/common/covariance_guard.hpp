@@ -9,11 +9,6 @@
 // filter counts every repair so that a test or a log shows it happened.
 #pragma once
 
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
-#include <algorithm>
-#include <limits>
-
 #include "cv_gaussian.hpp"
 
 namespace foresight::predictors {
@@ -21,22 +16,17 @@ namespace foresight::predictors {
 /// Relative floor on the eigenvalues of a repaired covariance.
 inline constexpr double kEigenvalueFloor = 1e-10;
 
-/// Repairs `covariance` if its Cholesky factorisation fails; returns whether it did. For any fixed
-/// size, so that every filter (the IMM's modes too) repairs its covariance by the same rule.
+/// Repairs `covariance` if its Cholesky factorisation fails; returns whether it did. One rule for
+/// every filter's covariance (kf_cv's 6 x 6, the IMM's owned blocks: 6, 7 and 9 components).
+/// Defined and instantiated for exactly those sizes in covariance_guard.cpp: the eigensolver it
+/// uses is among the costliest templates Eigen has to compile (seconds per size), and instantiated
+/// in every filter that includes this header it made the IMM's update most of that file's compile
+/// time. Another size is one more explicit instantiation there.
 template <int N>
-bool ensure_positive_definite(Eigen::Matrix<double, N, N>& covariance) {
-  using Matrix = Eigen::Matrix<double, N, N>;
-  if (Eigen::LLT<Matrix>(covariance).info() == Eigen::Success) return false;
-  const Eigen::SelfAdjointEigenSolver<Matrix> solver(0.5 * (covariance + covariance.transpose()));
-  const double largest =
-      std::max(solver.eigenvalues().maxCoeff(), std::numeric_limits<double>::min());
-  const Eigen::Matrix<double, N, 1> clipped =
-      solver.eigenvalues().cwiseMax(kEigenvalueFloor * largest);
-  const Matrix repaired =
-      solver.eigenvectors() * clipped.asDiagonal() * solver.eigenvectors().transpose();
-  covariance = 0.5 * (repaired + repaired.transpose());
-  return true;
-}
+bool ensure_positive_definite(Eigen::Matrix<double, N, N>& covariance);
+extern template bool ensure_positive_definite<6>(Eigen::Matrix<double, 6, 6>&);
+extern template bool ensure_positive_definite<7>(Eigen::Matrix<double, 7, 7>&);
+extern template bool ensure_positive_definite<9>(Eigen::Matrix<double, 9, 9>&);
 
 /// The 6 x 6 case, the POF's covariance.
 bool ensure_positive_definite(Mat6& covariance);
