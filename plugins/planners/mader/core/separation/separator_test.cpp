@@ -44,7 +44,9 @@ double distance_if_inside(const Eigen::Matrix<double, 3, K + 1>& s) {
     double scale = 1.0;
     for (int i = 0; i < K; ++i) scale *= gram(i, i);
     if (!(gram.determinant() > 1e-20 * scale)) return std::numeric_limits<double>::infinity();
-    const Eigen::Matrix<double, K, 1> weights = gram.ldlt().solve(-edges.transpose() * s.col(0));
+    // Dynamic size: one LDLT instantiation serves K = 1, 2 and 3 (one per K cost seconds each).
+    const Eigen::Matrix<double, K, 1> weights =
+        Eigen::MatrixXd(gram).ldlt().solve(Eigen::VectorXd(-edges.transpose() * s.col(0)));
     if ((weights.array() < -1e-12).any() || weights.sum() > 1.0 + 1e-12)
       return std::numeric_limits<double>::infinity();
     return (s.col(0) + edges * weights).norm();
@@ -110,8 +112,11 @@ DistanceBounds gradient_bounds(const Points& a_input, const Points& b_input, int
   const Eigen::Index m = b.cols();
   Eigen::MatrixXd matrix(3, n + m);
   matrix << a, -b;
-  const double lipschitz =
-      2.0 * (matrix * matrix.transpose()).eval().eigenvalues().real().maxCoeff();
+  // M M' is 3 x 3 and symmetric positive semi-definite: its largest eigenvalue in closed form
+  // (Eigen's general, non-symmetric eigensolver was half of this file's compile time).
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> gram_solver;
+  gram_solver.computeDirect(Eigen::Matrix3d(matrix * matrix.transpose()), Eigen::EigenvaluesOnly);
+  const double lipschitz = 2.0 * gram_solver.eigenvalues().maxCoeff();
   const double step = 1.0 / lipschitz;
   Eigen::VectorXd x = Eigen::VectorXd::Constant(n, 1.0 / static_cast<double>(n));
   Eigen::VectorXd y = Eigen::VectorXd::Constant(m, 1.0 / static_cast<double>(m));
