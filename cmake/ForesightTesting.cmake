@@ -2,6 +2,16 @@
 # Tests sit beside the code they test (name_test.cpp); integration suites live in tests/.
 # Every test reuses one precompiled header of GoogleTest, GoogleMock and Eigen: parsing them is a
 # large part of compiling a test, and CI compiles every test twice.
+#
+# In the sanitizer pass the tests' own code is compiled at -O0: the code under test (the framework,
+# the SDK's libraries, the plugins) keeps the pass's -O1 and its instrumentation, and a test file
+# is mostly GoogleTest's macros and Eigen expressions written out once, which GCC spends a fifth
+# less time on at -O0 (kf_cv_test's sources, ASan and UBSan: 94 s at -O1, 74 s at -O0). Both
+# sanitizers still instrument the test code.
+set(FORESIGHT_TEST_COMPILE_OPTIONS "")
+if(FORESIGHT_SANITIZE)
+  set(FORESIGHT_TEST_COMPILE_OPTIONS -O0)
+endif()
 if(FORESIGHT_BUILD_TESTS)
   add_library(foresight_test_pch OBJECT "${CMAKE_CURRENT_LIST_DIR}/test_pch.cpp")
   target_link_libraries(foresight_test_pch PRIVATE GTest::gtest GTest::gmock Eigen3::Eigen foresight_warnings)
@@ -12,9 +22,11 @@ if(FORESIGHT_BUILD_TESTS)
   # The header is compiled as the test executables are (-fPIE, not a library's -fPIC): GCC refuses a
   # precompiled header built with other code-generation flags.
   set_target_properties(foresight_test_pch PROPERTIES POSITION_INDEPENDENT_CODE OFF)
-  target_compile_options(foresight_test_pch PRIVATE -fPIE)
+  target_compile_options(foresight_test_pch PRIVATE -fPIE ${FORESIGHT_TEST_COMPILE_OPTIONS})
+  # <Eigen/Eigenvalues>: every SDK forecast includes it (Forecast's largest eigenvalue).
   target_precompile_headers(foresight_test_pch PRIVATE <gtest/gtest.h> <gmock/gmock.h> <Eigen/Dense>
-                            <vector> <string> <memory> <map> <functional> <random> <cmath>)
+                            <Eigen/Eigenvalues> <vector> <string> <memory> <map> <functional>
+                            <random> <cmath> <optional> <sstream> <algorithm> <limits>)
 endif()
 
 function(foresight_add_test name)
@@ -29,6 +41,7 @@ function(foresight_add_test name)
     FORESIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FORESIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}"
     FORESIGHT_PLUGIN_BUILD_DIR="${FORESIGHT_PLUGIN_BUILD_DIR}")
+  target_compile_options(${name} PRIVATE ${FORESIGHT_TEST_COMPILE_OPTIONS})
   target_precompile_headers(${name} REUSE_FROM foresight_test_pch)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
   gtest_discover_tests(${name} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
