@@ -3,15 +3,11 @@
 # Every test reuses one precompiled header of GoogleTest, GoogleMock and Eigen: parsing them is a
 # large part of compiling a test, and CI compiles every test twice.
 #
-# In the sanitizer pass the tests' own code is compiled at -O0: the code under test (the framework,
-# the SDK's libraries, the plugins) keeps the pass's -O1 and its instrumentation, and a test file
-# is mostly GoogleTest's macros and Eigen expressions written out once, which GCC spends a fifth
-# less time on at -O0 (kf_cv_test's sources, ASan and UBSan: 94 s at -O1, 74 s at -O0). Both
-# sanitizers still instrument the test code.
-set(FORESIGHT_TEST_COMPILE_OPTIONS "")
-if(FORESIGHT_SANITIZE)
-  set(FORESIGHT_TEST_COMPILE_OPTIONS -O0)
-endif()
+# The tests keep their pass's optimisation level. Compiling their own code at -O0 in the sanitizer
+# pass was measured on a fresh clone and dropped: it cut the test code's compile CPU by about 300
+# s, but its ctest took 525 s instead of about 390 (reference computations in test bodies, and
+# the -O0 copies of inline functions, which the linker gives the libraries too: the delayed
+# circle swap took 103 s instead of 38).
 if(FORESIGHT_BUILD_TESTS)
   add_library(foresight_test_pch OBJECT "${CMAKE_CURRENT_LIST_DIR}/test_pch.cpp")
   target_link_libraries(foresight_test_pch PRIVATE GTest::gtest GTest::gmock Eigen3::Eigen foresight_warnings)
@@ -22,7 +18,7 @@ if(FORESIGHT_BUILD_TESTS)
   # The header is compiled as the test executables are (-fPIE, not a library's -fPIC): GCC refuses a
   # precompiled header built with other code-generation flags.
   set_target_properties(foresight_test_pch PROPERTIES POSITION_INDEPENDENT_CODE OFF)
-  target_compile_options(foresight_test_pch PRIVATE -fPIE ${FORESIGHT_TEST_COMPILE_OPTIONS})
+  target_compile_options(foresight_test_pch PRIVATE -fPIE)
   # <Eigen/Eigenvalues>: every SDK forecast includes it (Forecast's largest eigenvalue).
   target_precompile_headers(foresight_test_pch PRIVATE <gtest/gtest.h> <gmock/gmock.h> <Eigen/Dense>
                             <Eigen/Eigenvalues> <vector> <string> <memory> <map> <functional>
@@ -41,7 +37,6 @@ function(foresight_add_test name)
     FORESIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FORESIGHT_BINARY_DIR="${PROJECT_BINARY_DIR}"
     FORESIGHT_PLUGIN_BUILD_DIR="${FORESIGHT_PLUGIN_BUILD_DIR}")
-  target_compile_options(${name} PRIVATE ${FORESIGHT_TEST_COMPILE_OPTIONS})
   target_precompile_headers(${name} REUSE_FROM foresight_test_pch)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
   gtest_discover_tests(${name} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
