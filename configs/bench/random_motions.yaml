@@ -3,8 +3,9 @@
 # random_fourier and stop_and_go: random Fourier series of three harmonics per axis with a random
 # time warp, which turns them, speeds them up and slows them down, or with stop_and_go halts them
 # two or three times a period), at 1, 3 and 5 m/s mean speed, under nominal and sigma 0.2 sensing:
-# every predictor with MADER, the oracle, EGO and POF+EGO, 30 seeds a cell (2880 runs). Each seed
-# is a sample: its layout, paths and noise are its own (the bench warns when two seeds are not).
+# every predictor with MADER, the oracle, EGO, POF+EGO and ORACLE+EGO, 30 seeds a cell (3240
+# runs). Each seed is a sample: its layout, paths and noise are its own (the bench warns when two
+# seeds are not).
 # `foresight bench configs/bench/random_motions.yaml` writes out/bench/random_motions/summary.md;
 # docs/benchmarks.md ("Random motions") has the figures.
 pipeline: ../scenarios/paper_crossing.yaml
@@ -17,6 +18,7 @@ algorithms:
   ORACLE+MADER: {predictor: oracle, planner: mader}
   EGO: {predictor: hold, planner: ego}
   POF+EGO: {predictor: pof, planner: ego}
+  ORACLE+EGO: {predictor: oracle, planner: ego}
 motions: [random_fourier, stop_and_go]
 speeds: [1, 3, 5]
 noise:
@@ -36,3 +38,4 @@ pairs:
   - [IMM(cv+ct)+MADER, POF+MADER]
   - [ORACLE+MADER, POF+MADER]
   - [POF+EGO, EGO]
+  - [ORACLE+EGO, POF+EGO]
