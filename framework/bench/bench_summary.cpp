@@ -31,7 +31,7 @@ struct Accumulator {
   int obstacle_collisions = 0, agent_collisions = 0, bounds_exits = 0;
   int with_obstacle_collision = 0, with_agent_collision = 0, with_bounds_exit = 0;
   int not_arrived = 0;
-  std::map<double, CoverageAt> coverage;  ///< sums of the runs' shares, by look-ahead
+  std::map<double, CoverageAt> coverage;  ///< sums of the runs' shares, keyed by look-ahead
 
   void add(const RunRecord& record) {
     ++runs;
@@ -70,7 +70,6 @@ struct Accumulator {
           std::isnan(o.forecast_coverage_1sigma[k]) || std::isnan(o.forecast_coverage_2sigma[k]))
         continue;
       CoverageAt& at = coverage[o.forecast_lookahead[k]];
-      at.lookahead = o.forecast_lookahead[k];
       at.one_sigma += o.forecast_coverage_1sigma[k];
       at.two_sigma += o.forecast_coverage_2sigma[k];
       ++at.runs;

@@ -23,18 +23,17 @@ void Surroundings::add_boxes(const std::vector<AxisAlignedBox>& boxes, double cl
 void Surroundings::add_bounds(const WorldBounds& bounds, double clearance) {
   // Twice the largest coordinate: a wall's face is exact to 1e-9 m and it covers every position.
   const double depth = 2.0 * kMaxCoordinate;
-  std::vector<std::size_t> sides;
+  walls_.reserve(6);  // bodies point at the walls: no reallocation after the first is added
   for (int axis = 0; axis < 3; ++axis)
     for (const bool upper : {false, true}) {
       const double face = upper ? bounds.max[axis] : bounds.min[axis];
       if (!std::isfinite(face)) continue;
-      AxisAlignedBox wall{Vec3::Zero(), Vec3::Constant(depth)};
+      AxisAlignedBox& wall =
+          walls_.emplace_back(AxisAlignedBox{Vec3::Zero(), Vec3::Constant(depth)});
       wall.center[axis] = upper ? face + depth : face - depth;
-      walls_.push_back(wall);
-      sides.push_back(static_cast<std::size_t>(2 * axis + (upper ? 1 : 0)));
+      const auto side = static_cast<std::size_t>(2 * axis + (upper ? 1 : 0));
+      bodies_.push_back({nullptr, nullptr, &wall, side, clearance, true});
     }
-  for (std::size_t i = 0; i < walls_.size(); ++i)
-    bodies_.push_back({nullptr, nullptr, &walls_[i], sides[i], clearance, true});
 }
 
 ClearanceTarget Surroundings::at(const Body& body, double t) const {

@@ -64,7 +64,7 @@ class Surroundings {
   double own_radius_;
   UncertaintyInflation inflation_;
   std::vector<Body> bodies_;  // points into the containers passed in: they outlive this object
-  std::vector<AxisAlignedBox> walls_;  // filled once, before bodies point at its elements
+  std::vector<AxisAlignedBox> walls_;  // room for all six sides up front: bodies point into it
 };
 
 /// The first sample, every `step` seconds from the trajectory's start to its end (both included),
