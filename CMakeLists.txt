@@ -35,13 +35,21 @@ set(FORESIGHT_PLUGIN_INSTALL_SUBDIR "${CMAKE_INSTALL_LIBDIR}/foresight/plugins")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(FORESIGHT_PLUGIN_BUILD_DIR "${CMAKE_BINARY_DIR}/${FORESIGHT_PLUGIN_INSTALL_SUBDIR}")
 
-# UBSan's vptr check is left out: it checks a polymorphic object's dynamic type at every downcast
-# and member call, the code has no downcast (no static_cast or dynamic_cast to a derived plugin,
-# motion or filter type), and it costs a quarter of the sanitizer build's compile time (measured
-# on kf_cv_filter_test.cpp at -O1: 75 s with it, 56 s without; ASan alone 30 s, UBSan alone 42 s).
+# Three of UBSan's checks are left out, each for its compile time against what it would add:
+# - vptr checks a polymorphic object's dynamic type at every downcast and member call. The code has
+#   no downcast (no static_cast or dynamic_cast to a derived plugin, motion or filter type), and it
+#   cost a quarter of the build (kf_cv_filter_test.cpp at -O1: 75 s with it, 56 s without).
+# - null and alignment instrument every reference binding and member access (one check site for
+#   both; Eigen's expression templates have thousands). With them the sanitizer pass compiled at
+#   twice the cost of the -O2 pass; without them imm's core compiles in 29 s instead of 61 and
+#   kf_cv_consistency_test.cpp in 15 s instead of 27. ASan still stops at a null dereference
+#   (SEGV at address 0) and at a misaligned vector load (Eigen's aligned SIMD types), naming the
+#   line. What goes unchecked: a member call through a null pointer that reads no member, and a
+#   misaligned scalar access, which x86-64 performs correctly; no code here reads typed values from
+#   byte buffers through casts (the mocap packet is decoded byte by byte, and copied with memcpy).
 if(FORESIGHT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
-                      -fno-sanitize-recover=all)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr,null,alignment
+                      -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

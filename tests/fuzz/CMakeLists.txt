@@ -15,4 +15,6 @@ add_test(NAME config_fuzz
                  --foresight "$<TARGET_FILE:foresight>" --source "${PROJECT_SOURCE_DIR}"
                  --seed 1 --mutants ${fuzz_mutants} --memory-mb ${fuzz_memory_mb}
                  --time-limit 120 --keep "${PROJECT_BINARY_DIR}/tests/config_fuzz")
-set_tests_properties(config_fuzz PROPERTIES TIMEOUT 1200)
+# The longest test of the normal pass: started first (CTest runs the costliest first, and a clean
+# clone has no measured costs yet), so that the short tests fill the other core around it.
+set_tests_properties(config_fuzz PROPERTIES TIMEOUT 1200 COST 1000)
