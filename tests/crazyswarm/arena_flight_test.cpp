@@ -7,6 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -142,8 +143,19 @@ TEST_F(ArenaFlight, TheObstacleDronesCsvsFollowTheWorldsTruthWithin1Micrometre) 
   }
 }
 
+/// How far the firmware's float32 evaluation may put a Crazyflie flying at up to `speed` per axis
+/// at `uptime`: its clock resolves one float32 step there (2^-14 s from 512 s of uptime, 2^-13 s
+/// from 1024 s), and t = now - t_begin is rounded to half a step twice; the pieces' float32
+/// coefficients add less than 1e-5 m.
+double float32_position_tolerance(double uptime, double speed) {
+  const auto at = static_cast<float>(uptime);
+  const double step = static_cast<double>(std::nextafter(at, 2.0f * at) - at);
+  return speed * step + 1e-5;
+}
+
 TEST_F(ArenaFlight, LateAndEarlyStartsWithinTheBoundFlyEveryCrazyfliesPlanInFloat32) {
-  constexpr double kPosition = 1e-4;  // float32 evaluation near 1000 s of uptime
+  constexpr double kUptime = 1000.0;  // s: the Crazyflies have been on for a while
+  constexpr double kFastest = 1.5;    // m/s: the arena's fastest obstacle (agents fly at 1)
   constexpr double kVelocity = 1e-3;
   constexpr double kAcceleration = 1e-2;
   const PipelineSpec spec = load_pipeline(kArena);
@@ -165,7 +177,7 @@ TEST_F(ArenaFlight, LateAndEarlyStartsWithinTheBoundFlyEveryCrazyfliesPlanInFloa
       for (std::size_t k = 0; k < flight.segments.size(); ++k)
         lateness.push_back(k % 2 == 0 ? offset(random) : (seed % 2 ? bound : -bound));
       const auto samples =
-          cs::fly_segments(entry, directory / "crazyswarm", lateness, 1000.0, flight.end + 0.3);
+          cs::fly_segments(entry, directory / "crazyswarm", lateness, kUptime, flight.end + 0.3);
       for (const cs::FlownSample& sample : samples) {
         const double planned = sample.time - sample.lateness;
         if (planned < flight.end - 1e-3) {
@@ -173,7 +185,7 @@ TEST_F(ArenaFlight, LateAndEarlyStartsWithinTheBoundFlyEveryCrazyfliesPlanInFloa
         }
         const std::size_t k = sample.segment;
         ASSERT_LT((sample.state.position - flight.at(planned, 0, k)).cwiseAbs().maxCoeff(),
-                  kPosition)
+                  float32_position_tolerance(kUptime + sample.time, kFastest))
             << "t " << sample.time;
         ASSERT_LT((sample.state.velocity - flight.at(planned, 1, k)).cwiseAbs().maxCoeff(),
                   kVelocity)

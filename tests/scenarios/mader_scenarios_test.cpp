@@ -31,7 +31,8 @@ const KinematicLimits kCircleLimits{Vec3::Constant(2.5), Vec3(30.0, 30.0, 9.6),
 // the planner's avoidance, and its dodges below an obstacle reach under 0.15 m of height (the
 // floor's effect is measured by the benches, docs/benchmarks.md "The floor").
 std::string single_agent_pipeline(const std::string& motion, double speed,
-                                  const std::string& predictor) {
+                                  const std::string& predictor,
+                                  const std::string& failed_replan = "evade") {
   return "clock: {mode: sim, step: 0.01, max_duration: 40}\n"
          "planning: {latency: fixed, fixed_latency: 0.05, budget: 0.5}\n"
          "world:\n"
@@ -45,7 +46,10 @@ std::string single_agent_pipeline(const std::string& motion, double speed,
          "}\n"
          "planners:\n  mader: {plugin: mader, v_max: [10, 10, 10], a_max: [20, 20, 20], j_max: "
          "[30, 30, 30], "
-         "planning_radius: 10, factor_alloc: 1.5, separation_pieces: 4, uncertainty_cap: 0.05}\n"
+         "planning_radius: 10, factor_alloc: 1.5, separation_pieces: 4, uncertainty_cap: 0.05, "
+         "failed_replan: " +
+         failed_replan +
+         "}\n"
          "agents:\n  - {name: uav0, start: [0, 0, 1], goal: [90, 0, 1], perception_range: 10.0, "
          "predictor: forecast, planner: mader}\n";
 }
@@ -102,14 +106,19 @@ INSTANTIATE_TEST_SUITE_P(
 // (separation_pieces 4) and the uncertainty retries down to 0.05 m. With MADER's one interval a
 // segment, the POF's swept and inflated boxes left no feasible first segment in most of its
 // replans before an encounter, and it lost this cell (16 against 18 of 20; docs/benchmarks.md,
-// "Collision intervals"). Under AddressSanitizer only the first seeds run
-// (seeds_to_run): too few to rank the two, so there the runs check memory and the limits only.
+// "Collision intervals"). Both keep their committed plan after a failed replan, as the paper's
+// MADER does: with the evasion (failed_replan: evade) MADER gains more in this cell than the POF
+// (19 and 18 of 20), which the benches' hundreds of runs a cell rank (docs/benchmarks.md). Under
+// AddressSanitizer only the first seeds run (seeds_to_run): too few to rank the two, so there the
+// runs check memory and the limits only.
 TEST_F(MaderScenarios, PofMaderBeatsMaderOnTheSinusoidAt5MetresPerSecond) {
   const Tally pof =
-      run_seeds(single_agent_pipeline("sinusoid", 5.0, "kf_cv, initialisation: single_point"),
+      run_seeds(single_agent_pipeline("sinusoid", 5.0, "kf_cv, initialisation: single_point",
+                                      "keep_committed"),
                 kRunsPerCell, kPaperLimits);
   const Tally mader =
-      run_seeds(single_agent_pipeline("sinusoid", 5.0, "hold_last"), kRunsPerCell, kPaperLimits);
+      run_seeds(single_agent_pipeline("sinusoid", 5.0, "hold_last", "keep_committed"), kRunsPerCell,
+                kPaperLimits);
   if (pof.runs == kRunsPerCell) {
     EXPECT_GT(pof.successes, mader.successes)
         << "POF+MADER " << pof.successes << "/20 (failed: " << pof.failed() << "), MADER "

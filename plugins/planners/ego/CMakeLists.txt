@@ -2,7 +2,7 @@
 #   core/   options, clearance geometry, the B-spline cost terms, the L-BFGS solve (Ceres), the
 #           bodies of a replan and the replanner; one static library with its tests beside it.
 # The B-spline maths is the planners' common library (plugins/planners/common/spline), shared
-# with mader rather than repeated.
+# with mader rather than repeated, and so is the evasion after a failed replan (common/evasion).
 find_package(Ceres 2.1 REQUIRED QUIET)
 
 add_library(foresight_ego_core STATIC
@@ -10,7 +10,7 @@ add_library(foresight_ego_core STATIC
   core/grid_astar.cpp core/rebound.cpp core/spline_cost.cpp
   core/surroundings.cpp ego_planner.cpp)
 target_include_directories(foresight_ego_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/core")
-target_link_libraries(foresight_ego_core PUBLIC Foresight::sdk foresight_planner_spline PRIVATE Ceres::ceres foresight_warnings)
+target_link_libraries(foresight_ego_core PUBLIC Foresight::sdk foresight_planner_spline foresight_planner_evasion PRIVATE Ceres::ceres foresight_warnings)
 set_target_properties(foresight_ego_core PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 

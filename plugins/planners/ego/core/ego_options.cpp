@@ -103,6 +103,11 @@ ParamBinding<EgoOptions> ego_parameters() {
         {{"astar", StaticRebound::astar}, {"sideways", StaticRebound::sideways}},
         "how static boxes get their push directions: astar = EGO's A* around each colliding run; "
         "sideways = as moving bodies, the side the path already passes on");
+  p.add("failed_replan", &EgoOptions::evade, {{"keep_committed", false}, {"evade", true}},
+        "what a failed replan leaves the agent flying: keep_committed = the committed trajectory; "
+        "evade = the committed trajectory while it keeps clear of the newest forecasts, else the "
+        "flight to rest, among a brake and brakes towards points beside, above, below, behind and "
+        "ahead of the stop, that keeps the most clearance from them");
   p.add("astar_resolution", &EgoOptions::astar_resolution,
         "cell size of the A* grid around colliding runs")
       .at_least(0.01)

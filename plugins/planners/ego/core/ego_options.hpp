@@ -55,6 +55,9 @@ struct EgoOptions {
   int max_reallocations = 3;         ///< re-solves with the duration stretched
   double check_step = 0.01;          ///< s between samples of the final collision check
   StaticRebound static_rebound = StaticRebound::astar;
+  /// failed_replan evade: after a failed replan, fly an evasion (evasion/evasion.hpp) instead of a
+  /// committed trajectory that touches the newest forecasts; keep_committed: always keep it.
+  bool evade = true;
   double astar_resolution = 0.1;  ///< m: A* cell size (EGO's step)
   double astar_margin = 1.5;      ///< m: the A* grid reaches this far beyond a run's two ends
 };

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 
+#include "evasion/evasion.hpp"
 #include "initial_guess.hpp"
 #include "lbfgs_solver.hpp"
 #include "rebound.hpp"
@@ -101,16 +103,25 @@ const planners::SplineBasis& EgoReplanner::basis_for(int segments) {
 PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& deadline) {
   if (const std::string problem_text = input_problem(problem); !problem_text.empty())
     return failure(PlanStatus::invalid_input, problem_text);
-  const double t0 = problem.earliest_start;
-  const TrajectoryPoint from = problem.committed.at(t0);
+  const TrajectoryPoint from = problem.committed.at(problem.earliest_start);
   const Vec3 to_goal = problem.goal - from.position;
-  PlanResult result;
   if (to_goal.norm() <= kAtRestTolerance && from.velocity.norm() <= kAtRestTolerance &&
       from.acceleration.norm() <= kAtRestTolerance) {
+    PlanResult result;
     result.status = PlanStatus::exact;
-    result.trajectory = Trajectory::hold(t0, from.position, from.yaw);
+    result.trajectory = Trajectory::hold(from.time, from.position, from.yaw);
     return result;
   }
+  PlanResult result = optimise(problem, from, deadline);
+  if (result.status != PlanStatus::infeasible || !options_.evade) return result;
+  return evade(problem, from, std::move(result), deadline);
+}
+
+PlanResult EgoReplanner::optimise(const PlanningProblem& problem, const TrajectoryPoint& from,
+                                  const Deadline& deadline) {
+  const double t0 = from.time;
+  const Vec3 to_goal = problem.goal - from.position;
+  PlanResult result;
 
   const double reach = std::min(to_goal.norm(), options_.planning_horizon);
   const Vec3 target = to_goal.norm() > 0.0
@@ -186,6 +197,48 @@ PlanResult EgoReplanner::plan(const PlanningProblem& problem, const Deadline& de
     duration *= ratios.stretch();
     feasibility_weight *= 2.0;
   }
+}
+
+PlanResult EgoReplanner::evade(const PlanningProblem& problem, const TrajectoryPoint& from,
+                               PlanResult failed, const Deadline& deadline) const {
+  double horizon = 0.0;
+  for (const Forecast& forecast : problem.obstacles)
+    horizon = std::max(horizon, forecast.end_time() - from.time);
+  if (!(horizon > 0.0)) return failed;  // no forecast reaches past the start: nothing to evade
+
+  planners::EvasionProblem evasion;
+  evasion.radius = problem.radius;
+  evasion.limits.max_axis_velocity = Vec3::Constant(options_.max_vel);
+  evasion.limits.max_axis_acceleration = Vec3::Constant(options_.max_acc);
+  const std::optional<Eigen::AlignedBox3d> room = centre_region(problem.bounds, problem.radius);
+  if (room && room->contains(from.position)) evasion.room = room;
+  evasion.obstacles = &problem.obstacles;
+  evasion.region = [inflation = options_.uncertainty_inflation](const Forecast& f, double t) {
+    return AxisAlignedBox{f.mean_at(t),
+                          f.half_extent + (inflation == UncertaintyInflation::axes
+                                               ? f.inflation_half_widths_at(t)
+                                               : Vec3::Constant(f.inflation_radius_at(t)))};
+  };
+  evasion.static_boxes = &problem.static_boxes;
+  for (const SharedTrajectory& other : problem.others) evasion.others.push_back(&other);
+  evasion.horizon = horizon;
+  evasion.step = std::max(options_.check_step, 0.02);
+
+  const std::optional<planners::Fallback> fallback =
+      planners::evasion_instead_of(problem.committed.after(from.time), from, evasion, deadline);
+  if (!fallback) return failed;
+
+  PlanResult result;
+  result.status = PlanStatus::approximate;
+  result.trajectory = with_yaw(fallback->evasion.trajectory, from.yaw);
+  result.stats = failed.stats;
+  std::ostringstream message;
+  message << failed.message << "; the committed trajectory meets " << fallback->committed.from
+          << " at t = " << fallback->committed.time << " (clearance " << fallback->committed.metres
+          << " m), so the agent evades: " << fallback->evasion.manoeuvre << " (clearance "
+          << fallback->evasion.clearance.metres << " m)";
+  result.message = message.str();
+  return result;
 }
 
 Validation EgoReplanner::validate(const PlanningProblem& problem, const Trajectory& candidate,

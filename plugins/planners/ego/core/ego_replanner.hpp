@@ -17,7 +17,11 @@
 //      double the collision weight and re-solve (EGO's rebound and collision restarts).
 //   5. A result that is within the limits and clear of every body (forecasts grown by their
 //      uncertainty, agents, static boxes) is the candidate; otherwise the status says why and the
-//      host keeps the committed trajectory.
+//      host keeps the committed trajectory,
+//   6. unless (failed_replan: evade) that trajectory meets one of the same bodies (forecasts grown
+//      by their uncertainty; evasion/evasion.hpp): then the evasion from the start that keeps the
+//      most clearance from them, if it keeps more than the committed trajectory, is the candidate
+//      (approximate).
 //
 // Departures from EGO: for moving bodies the push directions come from the side the path passes a
 // body on, not from an A* search around it (the bodies move, and there is no occupancy map);
@@ -48,6 +52,13 @@ class EgoReplanner {
 
  private:
   const planners::SplineBasis& basis_for(int segments);
+  /// Steps 1 to 5.
+  PlanResult optimise(const PlanningProblem& problem, const TrajectoryPoint& from,
+                      const Deadline& deadline);
+  /// Step 6: `failed`, or the evasion from `from` that keeps more clearance than the committed
+  /// trajectory when that one meets a body.
+  PlanResult evade(const PlanningProblem& problem, const TrajectoryPoint& from, PlanResult failed,
+                   const Deadline& deadline) const;
 
   EgoOptions options_;
   std::map<int, planners::SplineBasis> bases_;  // by segment count: built once, reused every replan

@@ -267,6 +267,52 @@ TEST(EgoReplanner, SidewaysPushAloneDoesNotGetRoundTheWall) {
   EXPECT_NE(result.message.find("static box"), std::string::npos) << result.message;
 }
 
+/// Cruising at 8 m/s along +x from (0, 0, 1), towards a goal far ahead, with an obstacle crossing
+/// the route at x = 8 along -y at 8 m/s just as the agent arrives there (t = 1 s).
+PlanningProblem cruising_into_a_crossing() {
+  PlanningProblem problem = hover_problem(Vec3(0, 0, 1), Vec3(90, 0, 1));
+  TrajectoryPiece cruise;
+  cruise.duration = 10.0;
+  cruise.position.col(0) = Vec3(0, 0, 1);
+  cruise.position.col(1) = Vec3(8, 0, 0);
+  problem.committed = Trajectory({cruise});
+  problem.state.velocity = Vec3(8, 0, 0);
+  problem.obstacles.push_back(moving_obstacle(6, Vec3(8, 8, 1), Vec3(0, -8, 0), 0.0));
+  return problem;
+}
+
+// One L-BFGS iteration and no repairs leave no usable plan; braking from 8 m/s within 20 m/s^2
+// stops the agent well short of the crossing.
+TEST(EgoReplanner, EvadesWhenTheReplanFailsAndTheCommittedTrajectoryMeetsTheNewestForecast) {
+  EgoOptions starved = paper_options();
+  starved.max_iterations = 1;
+  starved.max_collision_restarts = 0;
+  starved.max_reallocations = 0;
+  const PlanningProblem problem = cruising_into_a_crossing();
+
+  EgoOptions keeping = starved;
+  keeping.evade = false;
+  const PlanResult kept = EgoReplanner(keeping).plan(problem, Deadline::never());
+  ASSERT_EQ(kept.status, PlanStatus::infeasible)
+      << "the replan must fail for this test to mean much";
+
+  const PlanResult evaded = EgoReplanner(starved).plan(problem, Deadline::never());
+  ASSERT_EQ(evaded.status, PlanStatus::approximate) << evaded.message;
+  EXPECT_THAT(evaded.message, ::testing::HasSubstr(kept.message));
+  EXPECT_THAT(evaded.message, ::testing::HasSubstr("meets obstacle 6 at t = "));
+  const Trajectory& t = evaded.trajectory;
+  EXPECT_NEAR(t.start_time(), problem.earliest_start, 1e-12);
+  EXPECT_LT((t.at(t.start_time()).velocity - Vec3(8, 0, 0)).norm(), 1e-9);
+  EXPECT_LT(t.at(t.end_time()).velocity.norm(), 1e-9) << "it ends at rest";
+  EXPECT_LE(worst_axis_speed(t), 10.0 * (1.0 + 1e-9));
+  const Forecast& crosser = problem.obstacles[0];
+  for (double time = t.start_time(); time <= crosser.end_time(); time += 0.001)  // rests after
+    ASSERT_GT(
+        signed_box_distance(t.position(time), crosser.mean_at(time), crosser.half_extent, nullptr),
+        kRadius)
+        << "t = " << time;
+}
+
 TEST(EgoReplanner, WithoutACommittedTrajectoryTheInputIsInvalid) {
   EgoReplanner planner(paper_options());
   PlanningProblem problem = hover_problem(Vec3(0, 0, 1), Vec3(6, 0, 1));

@@ -169,6 +169,12 @@ ParamBinding<MaderOptions> mader_parameters() {
       .at_least(1e-3)
       .at_most(100.0)
       .in("m");
+  p.add("failed_replan", &MaderOptions::evade, {{"keep_committed", false}, {"evade", true}},
+        "what a replan that failed (its uncertainty retries too) leaves the agent flying: "
+        "keep_committed = the committed trajectory (MADER's rule); evade = the committed "
+        "trajectory while it keeps clear of the newest forecasts (at uncertainty_cap), else the "
+        "flight to rest, among a brake and brakes towards points beside, above, below, behind and "
+        "ahead of the stop, that keeps the most clearance from them");
   p.add("goal_radius", &MaderOptions::goal_radius,
         "a committed plan ending this close to the goal is kept")
       .greater_than(0.0)

@@ -59,6 +59,10 @@ struct MaderOptions {
   UncertaintyInflation uncertainty_inflation = UncertaintyInflation::axes;  ///< interval_hulls.hpp
   double uncertainty_cap = 0.3;  ///< m: sqrt(lambda_max(P)) of the last retry after a failed replan
   double goal_radius = 0.15;     ///< m: a committed plan ending this close to the goal is kept
+  /// failed_replan evade: after a failed replan (retries included), fly an evasion
+  /// (evasion/evasion.hpp) instead of a committed trajectory that collides with the newest
+  /// forecasts; keep_committed: MADER's rule, always keep it.
+  bool evade = true;
   OptimizerKind optimizer = OptimizerKind::fixed_planes;
   /// nlopt_local, xtol_rel, ftol_rel, epsilon_tol_constraints, nlopt_max_evaluations
   NloptJointOptions nlopt;

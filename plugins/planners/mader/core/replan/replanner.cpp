@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "evasion/evasion.hpp"
 #include "foresight/geometry.hpp"
 #include "foresight/world_bounds.hpp"
 #include "spline/time_allocation.hpp"
@@ -274,8 +275,60 @@ PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadl
                                std::to_string(cap) + " m, " + capped.message;
     result = std::move(capped);
   }
-  if (has_solution(result.status))
+  if (has_solution(result.status)) {
     result.status = goal_in_reach ? PlanStatus::exact : PlanStatus::approximate;
+    return result;
+  }
+  if (!options_.evade || result.status == PlanStatus::invalid_input) return result;
+  return evade(problem, a, request, std::move(result), deadline);
+}
+
+PlanResult Replanner::evade(const PlanningProblem& problem, const TrajectoryPoint& a,
+                            const ReplanRequest& request, PlanResult failed,
+                            const Deadline& deadline) const {
+  const std::vector<Forecast> newest =
+      capped_uncertainty(problem.obstacles, options_.uncertainty_cap);
+  double horizon = 0.0;
+  for (const Forecast& forecast : newest) horizon = std::max(horizon, forecast.end_time() - a.time);
+  if (!(horizon > 0.0)) return failed;  // no forecast reaches past A: nothing to evade
+
+  planners::EvasionProblem evasion;
+  evasion.radius = problem.radius;
+  evasion.limits.max_axis_velocity = options_.limits.v_max;
+  evasion.limits.max_axis_acceleration = options_.limits.a_max;
+  evasion.limits.max_axis_jerk = options_.limits.j_max;
+  evasion.room = spline_problem_.position_bounds;
+  evasion.obstacles = &newest;
+  evasion.region = [this](const Forecast& forecast, double t) {
+    return AxisAlignedBox{forecast.mean_at(t),
+                          forecast.half_extent +
+                              uncertainty_half_widths(forecast, t, options_.uncertainty_inflation) +
+                              Vec3::Constant(options_.inflation)};
+  };
+  evasion.static_boxes = &problem.static_boxes;
+  evasion.static_inflation = options_.inflation;
+  if (request.agents)
+    for (const SharedTrajectory& other : *request.agents) evasion.others.push_back(&other);
+  else
+    for (const SharedTrajectory& other : problem.others)
+      if (other.committed) evasion.others.push_back(&other);
+  evasion.horizon = horizon;
+  evasion.step = std::max(options_.check_step, 0.02);
+
+  const std::optional<planners::Fallback> fallback =
+      planners::evasion_instead_of(problem.committed.after(a.time), a, evasion, deadline);
+  if (!fallback) return failed;
+
+  PlanResult result;
+  result.status = PlanStatus::approximate;
+  result.trajectory = fallback->evasion.trajectory;
+  result.stats = failed.stats;
+  std::ostringstream message;
+  message << failed.message << "; the committed trajectory meets " << fallback->committed.from
+          << " at t = " << fallback->committed.time << " (clearance " << fallback->committed.metres
+          << " m), so the agent evades: " << fallback->evasion.manoeuvre << " (clearance "
+          << fallback->evasion.clearance.metres << " m)";
+  result.message = message.str();
   return result;
 }
 

@@ -33,7 +33,13 @@
 //      sqrt(lambda_max(P)) is at most half the largest one, then a quarter, ..., down to
 //      uncertainty_cap. MADER would keep the committed trajectory, which was planned against
 //      older forecasts and may now cross the obstacle; a plan that respects as much of the new
-//      forecasts' uncertainty as the obstacles leave room for is the safer of the two.
+//      forecasts' uncertainty as the obstacles leave room for is the safer of the two;
+//  10. if that fails too (failed_replan: evade), the committed trajectory from A is kept (MADER's
+//      rule) while it keeps clear of the newest forecasts (inflated as in step 7, at
+//      uncertainty_cap: the uncertainty of the last retry), the static boxes and the agents a
+//      replan avoids (evasion/evasion.hpp); else the evasion from A that keeps the most clearance
+//      from them, if it keeps more than the committed trajectory, is the candidate (approximate),
+//      validated as any other.
 // The budget is the time from now to A, clamped to [lower, upper]_bound_runtime, and never beyond
 // the host's deadline.
 #pragma once
@@ -45,6 +51,7 @@
 #include <vector>
 
 #include "foresight/planner.hpp"
+#include "foresight/trajectory.hpp"
 #include "replan/mader_options.hpp"
 
 namespace foresight::mader {
@@ -87,6 +94,10 @@ class Replanner {
 
  private:
   PlanResult keep_committed(const PlanningProblem& problem, double t_a);
+  /// Step 10: `failed` unless the committed trajectory from `a` meets a forecast, a static box or
+  /// an agent and an evasion from `a` keeps more clearance than it.
+  PlanResult evade(const PlanningProblem& problem, const TrajectoryPoint& a,
+                   const ReplanRequest& request, PlanResult failed, const Deadline& deadline) const;
   /// Whether `other` keeps clear of `candidate`'s rest point after its end; `delta_t` is the
   /// length of the intervals the other's motion is cut into (the candidate's segments).
   bool rest_clear_of(const Trajectory& candidate, const SharedTrajectory& other, double own_radius,

@@ -11,6 +11,7 @@ namespace foresight::mader {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 MaderOptions paper_options() {
   MaderOptions options;
@@ -114,9 +115,12 @@ TEST(Replanner, AvoidsAStaticBoxOnTheRouteAndChecksAgainstIt) {
   for (double t = result.trajectory.start_time(); t <= result.trajectory.end_time(); t += 0.001)
     EXPECT_FALSE(sphere_intersects_box(result.trajectory.position(t), problem.radius, tree))
         << "t = " << t;
-  // A box the agent's start is wrapped in leaves no plan the final check would accept.
+  // A box the agent's start is wrapped in leaves no plan the final check would accept (with
+  // MADER's rule for a failed replan: an evasion would fly the agent out of the box).
   problem.static_boxes = {{Vec3(0.5, 0.0, 1.0), Vec3(1.0, 1.0, 1.0)}};
-  const PlanResult boxed = replanner.plan(problem, Deadline::in_seconds(1.0));
+  MaderOptions keeping = paper_options();
+  keeping.evade = false;
+  const PlanResult boxed = Replanner(keeping, 1).plan(problem, Deadline::in_seconds(1.0));
   EXPECT_FALSE(has_solution(boxed.status));
 }
 
@@ -174,6 +178,63 @@ TEST(Replanner, PassesBehindAnObstacleThatCrossesTheRouteEarlyInASegmentOnlyWith
   }
   EXPECT_GT(t.position(t.end_time()).x(), 3.5) << "the plan goes on past the bar";
   expect_within_limits(t, paper_options().limits);
+}
+
+/// An obstacle 0.3 m wide crossing the route at x = 8 along -y at 8 m/s, at the moment the
+/// cruising agent (cruising_towards()) arrives there: t = 1 s.
+Forecast crossing_at_the_agents_arrival() {
+  Forecast crosser;
+  crosser.obstacle = 5;
+  crosser.step = 0.05;
+  crosser.half_extent = Vec3::Constant(0.15);
+  for (int k = 0; k <= 60; ++k) {
+    crosser.means.emplace_back(8.0, 8.0 * (1.0 - k * crosser.step), 1.0);
+    crosser.covariances.push_back(Mat3::Zero());
+  }
+  return crosser;
+}
+
+// A search allowed a single expansion finds no plan around the crossing obstacle. The committed
+// cruise meets it; braking from 8 m/s within j_max = 30 m/s^3 takes about 1.3 s and 5 m, and
+// stops the agent short of x = 8 - 0.3.
+TEST(Replanner, EvadesWhenTheReplanFailsAndTheCommittedTrajectoryMeetsTheNewestForecast) {
+  MaderOptions starved = paper_options();
+  starved.search.max_expansions = 1;
+  PlanningProblem problem = cruising_towards(Vec3(90, 0, 1));
+  problem.obstacles.push_back(crossing_at_the_agents_arrival());
+
+  MaderOptions keeping = starved;
+  keeping.evade = false;
+  const PlanResult kept = Replanner(keeping, 1).plan(problem, Deadline::in_seconds(1.0));
+  ASSERT_FALSE(has_solution(kept.status)) << "the search must fail for this test to mean much";
+
+  const PlanResult evaded = Replanner(starved, 1).plan(problem, Deadline::in_seconds(1.0));
+  ASSERT_EQ(evaded.status, PlanStatus::approximate) << evaded.message;
+  EXPECT_THAT(evaded.message, HasSubstr(kept.message));
+  EXPECT_THAT(evaded.message, HasSubstr("meets obstacle 5 at t = "));
+  EXPECT_THAT(evaded.message, HasSubstr("the agent evades"));
+  const Trajectory& t = evaded.trajectory;
+  EXPECT_NEAR(t.start_time(), 0.075, 1e-12) << "from A, on the committed trajectory";
+  EXPECT_LT((t.at(t.start_time()).velocity - problem.committed.at(0.075).velocity).norm(), 1e-9);
+  EXPECT_LT(t.at(t.end_time()).velocity.norm(), 1e-9) << "it ends at rest";
+  expect_within_limits(t, paper_options().limits);
+  const Forecast& crosser = problem.obstacles[0];
+  for (double time = t.start_time(); time <= 3.0; time += 0.001) {  // the forecast's horizon
+    const AxisAlignedBox box{crosser.mean_at(time), crosser.half_extent};
+    EXPECT_FALSE(sphere_intersects_box(t.position(time), problem.radius, box)) << "t = " << time;
+  }
+}
+
+TEST(Replanner, KeepsACommittedTrajectoryThatStaysClearWhenTheReplanFails) {
+  MaderOptions starved = paper_options();
+  starved.search.max_expansions = 1;
+  PlanningProblem problem = cruising_towards(Vec3(90, 0, 1));
+  Forecast late = crossing_at_the_agents_arrival();
+  for (Vec3& mean : late.means) mean.y() += 8.0;  // it crosses 1 s after the agent
+  problem.obstacles.push_back(late);
+  const PlanResult result = Replanner(starved, 1).plan(problem, Deadline::in_seconds(1.0));
+  EXPECT_FALSE(has_solution(result.status)) << result.message;
+  EXPECT_THAT(result.message, Not(HasSubstr("evades")));
 }
 
 TEST(Replanner, RetriesWithLessUncertaintyWhenAllOfItLeavesNoPlan) {

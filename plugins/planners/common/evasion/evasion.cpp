@@ -1,0 +1,163 @@
+#include "evasion/evasion.hpp"
+
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "foresight/minimum_jerk.hpp"
+
+namespace foresight::planners {
+namespace {
+
+/// Metres a sampled position may lie outside the room: round-off of the flights' end points.
+constexpr double kRoomSlack = 1e-6;
+/// How far beside, above, ... the shortest stop an evasion may aim: from a small sidestep to the
+/// width of a room's aisle. Farther points take longer to reach than an encounter lasts.
+constexpr std::array<double, 4> kOffsets = {0.5, 1.0, 2.0, 3.0};
+
+bool in_room(const std::optional<Eigen::AlignedBox3d>& room, const Vec3& p) {
+  if (!room) return true;
+  return (p.array() >= room->min().array() - kRoomSlack).all() &&
+         (p.array() <= room->max().array() + kRoomSlack).all();
+}
+
+bool stays_in_room(const Trajectory& trajectory, const EvasionProblem& problem) {
+  if (!problem.room) return true;
+  const double start = trajectory.start_time();
+  const double end = trajectory.end_time();
+  const auto samples = static_cast<int>(std::ceil((end - start) / problem.step));
+  for (int k = 0; k <= samples; ++k)
+    if (!in_room(problem.room, trajectory.position(std::min(end, start + k * problem.step))))
+      return false;
+  return true;
+}
+
+void lower(Clearance& best, double metres, double t, const char* what, std::size_t which) {
+  if (metres < best.metres) best = {metres, t, std::string(what) + " " + std::to_string(which)};
+}
+
+/// The clearance of the agent's sphere at p at time t.
+void lower_at(Clearance& best, const Vec3& p, double t, const EvasionProblem& problem) {
+  if (problem.obstacles)
+    for (const Forecast& forecast : *problem.obstacles)
+      lower(best, signed_distance(problem.region(forecast, t), p) - problem.radius, t, "obstacle",
+            forecast.obstacle);
+  if (problem.static_boxes)
+    for (std::size_t b = 0; b < problem.static_boxes->size(); ++b) {
+      const AxisAlignedBox& box = (*problem.static_boxes)[b];
+      const AxisAlignedBox inflated{box.center,
+                                    box.half_extent + Vec3::Constant(problem.static_inflation)};
+      lower(best, signed_distance(inflated, p) - problem.radius, t, "static box", b);
+    }
+  for (const SharedTrajectory* other : problem.others)
+    if (!other->trajectory.empty())
+      lower(best, (other->trajectory.position(t) - p).norm() - problem.radius - other->radius, t,
+            "agent", other->agent);
+}
+
+/// The unit vector from the obstacle that comes nearest to `rest` over the horizon towards it:
+/// the direction an agent stopped at `rest` would want to move. Zero when nothing threatens.
+Vec3 away_from_threat(const Vec3& rest, double start, const EvasionProblem& problem) {
+  if (!problem.obstacles) return Vec3::Zero();
+  double nearest = std::numeric_limits<double>::infinity();
+  Vec3 away = Vec3::Zero();
+  const auto samples = static_cast<int>(std::ceil(problem.horizon / problem.step));
+  for (const Forecast& forecast : *problem.obstacles)
+    for (int k = 0; k <= samples; ++k) {
+      const double t = start + k * problem.step;
+      const Vec3 mean = forecast.mean_at(t);
+      const double distance = (rest - mean).norm();
+      if (distance < nearest && distance > 0.0) {
+        nearest = distance;
+        away = (rest - mean) / distance;
+      }
+    }
+  return away;
+}
+
+struct Direction {
+  Vec3 unit;
+  const char* name;
+};
+
+/// Away from the threat, then left and right of the motion, up, down, back and ahead.
+std::vector<Direction> directions(const TrajectoryPoint& start, const Vec3& rest,
+                                  const EvasionProblem& problem) {
+  const double speed = start.velocity.norm();
+  const Vec3 ahead = speed > 1e-6 ? (start.velocity / speed).eval() : Vec3::UnitX();
+  Vec3 left = Vec3::UnitZ().cross(ahead);
+  left = left.norm() > 1e-6 ? left.normalized() : Vec3::UnitY();
+  std::vector<Direction> all;
+  const Vec3 away = away_from_threat(rest, start.time, problem);
+  if (!away.isZero(0.0)) all.push_back({away, "away from the threat"});
+  all.push_back({left, "left"});
+  all.push_back({-left, "right"});
+  all.push_back({Vec3::UnitZ(), "up"});
+  all.push_back({-Vec3::UnitZ(), "down"});
+  all.push_back({-ahead, "back"});
+  all.push_back({ahead, "ahead"});
+  return all;
+}
+
+std::string describe_offset(double metres, const char* direction) {
+  std::string number = std::to_string(metres);
+  number.erase(number.find_last_not_of('0') + 1);
+  if (number.back() == '.') number.pop_back();
+  return "brake towards " + number + " m " + direction;
+}
+
+}  // namespace
+
+double signed_distance(const AxisAlignedBox& box, const Vec3& p) {
+  const Vec3 outside = (p - box.center).cwiseAbs() - box.half_extent;
+  if ((outside.array() > 0.0).any()) return outside.cwiseMax(0.0).norm();
+  return outside.maxCoeff();
+}
+
+Clearance clearance(const Trajectory& trajectory, const EvasionProblem& problem) {
+  Clearance best{std::numeric_limits<double>::infinity(), trajectory.start_time(), {}};
+  const double start = trajectory.start_time();
+  const auto samples = static_cast<int>(std::ceil(problem.horizon / problem.step));
+  for (int k = 0; k <= samples; ++k) {
+    const double t = start + std::min(problem.horizon, k * problem.step);
+    lower_at(best, trajectory.position(t), t, problem);
+  }
+  return best;
+}
+
+std::optional<Evasion> best_evasion(const TrajectoryPoint& start, const EvasionProblem& problem,
+                                    const Deadline& deadline) {
+  const std::optional<Trajectory> stop = stop_at_rest(start, problem.limits, deadline);
+  if (!stop) return std::nullopt;
+  std::optional<Evasion> best;
+  const auto consider = [&](Trajectory trajectory, std::string manoeuvre) {
+    if (!stays_in_room(trajectory, problem)) return;
+    Clearance kept = clearance(trajectory, problem);
+    if (best && !(kept.metres > best->clearance.metres)) return;
+    best = Evasion{std::move(trajectory), std::move(kept), std::move(manoeuvre)};
+  };
+  consider(*stop, "brake");
+  const Vec3 rest = stop->position(stop->end_time());
+  for (const Direction& direction : directions(start, rest, problem))
+    for (const double offset : kOffsets) {
+      if (deadline.expired()) return best;
+      const Vec3 target = rest + offset * direction.unit;
+      if (!in_room(problem.room, target)) continue;
+      std::optional<Trajectory> flight = flight_to_rest(start, target, problem.limits, deadline);
+      if (flight) consider(std::move(*flight), describe_offset(offset, direction.name));
+    }
+  return best;
+}
+
+std::optional<Fallback> evasion_instead_of(const Trajectory& committed,
+                                           const TrajectoryPoint& start,
+                                           const EvasionProblem& problem,
+                                           const Deadline& deadline) {
+  const Clearance kept = clearance(committed, problem);
+  if (kept.metres > 0.0) return std::nullopt;
+  std::optional<Evasion> best = best_evasion(start, problem, deadline);
+  if (!best || !(best->clearance.metres > kept.metres)) return std::nullopt;
+  return Fallback{kept, std::move(*best)};
+}
+
+}  // namespace foresight::planners
