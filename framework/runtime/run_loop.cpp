@@ -568,6 +568,7 @@ class RunLoop {
     record.commit_time = commit_time;
     record.reason = refusal;
     record.trajectory = result.trajectory;
+    record.geometry = result.geometry;
     for (auto& output : pipeline_.outputs)
       call_plugin(output.who, "on_plan()", [&] { output.plugin->on_plan(record); });
   }

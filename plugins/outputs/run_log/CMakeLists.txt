@@ -1,7 +1,7 @@
 # plugins/outputs/run_log: a CSV per run of truth, measurements, forecasts and plans, and JSON
 # summaries of the run's metrics.
 add_library(foresight_run_log_core STATIC
-  run_log.cpp run_log_rows.cpp run_summary.cpp buffered_file.cpp candidate_rows.cpp run_info.cpp)
+  run_log.cpp run_log_rows.cpp run_summary.cpp buffered_file.cpp candidate_rows.cpp geometry_rows.cpp run_info.cpp)
 target_include_directories(foresight_run_log_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(foresight_run_log_core
   PUBLIC Foresight::sdk nlohmann_json::nlohmann_json

@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "candidate_rows.hpp"
+#include "geometry_rows.hpp"
 #include "foresight/errors.hpp"
 #include "foresight/ground_truth.hpp"
 #include "run_log_rows.hpp"
@@ -214,6 +215,7 @@ void RunLog::on_plan(const PlanRecord& plan) {
       (options_.candidates == CandidateRows::committed && plan.committed))
     detail::append_candidate_rows(plan, row.agent,
                                   static_cast<std::size_t>(options_.candidate_points), row_);
+  detail::append_geometry_rows(plan, row.agent, row_);
   csv_.append(row_);
 }
 

@@ -22,6 +22,16 @@
 //                the trajectory's start to its end), agent, k = sample index, x..z = position;
 //                on the k = 0 row extra = when the host decided on it (committed or refused;
 //                candidate_rows.hpp). Plans without a trajectory have none.
+//   hull         one vertex of the planner's hull of the candidate over one collision interval
+//                (PlanResult::geometry, recorded by planners asked for it, e.g. mader's
+//                record_geometry), after the candidate rows: t = the interval's start, agent,
+//                object = the hull's index (the interval's), k = vertex index, x..z = the vertex,
+//                extra = the interval's end (geometry_rows.hpp)
+//   plane        one separating plane the planner kept for the candidate, after its hulls: t =
+//                the interval's start, agent, object = the obstacle's id (the other agent's
+//                index, the static box's index), k = the hull's index, x..z = the unit normal n,
+//                vx = the offset d (n . x + d < 0 on the agent's side), extra = what it separates
+//                from and the interval's end ("obstacle:1.35", "agent:1.35", "static_box:1.35")
 // Fields that do not apply to a record are empty. Readers skip records they do not know, so new
 // kinds can be added without breaking them. Numbers are written as the shortest text that
 // reads back to the same double (fmt's "{}"; nan and inf as such), so identical runs give
@@ -52,6 +62,7 @@ struct RunLogRow {
   std::optional<std::size_t> k;
   const Vec3* position = nullptr;
   const Vec3* velocity = nullptr;
+  std::optional<double> vx;  ///< a number alone in the vx column (a plane's offset), no velocity
   const Mat3* covariance = nullptr;
   std::optional<double> extra_number;
   std::string_view extra_text;

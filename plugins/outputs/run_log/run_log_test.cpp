@@ -400,6 +400,77 @@ TEST_F(RunLogTest, CandidatesParameterSelectsThePlans) {
   }
 }
 
+/// The candidate of plan_with_candidate with two hulls (a triangle, a tetrahedron) and a plane
+/// from obstacle 4 for the second.
+PlanRecord plan_with_geometry() {
+  PlanRecord plan = plan_with_candidate(true);
+  plan.geometry.hulls.push_back({1.0, 1.125, {Vec3(1, 3, 0), Vec3(1.25, 3, 0), Vec3(1.5, 3, 0.1)}});
+  plan.geometry.hulls.push_back(
+      {1.125, 1.25, {Vec3(1.25, 3, 0), Vec3(1.5, 3, 0), Vec3(1.5, 3.1, 0), Vec3(1.5, 3, 0.1)}});
+  plan.geometry.planes.push_back({1, SeparatedFrom::obstacle, 4, Vec3(0, 1, 0), -3.5});
+  plan.geometry.planes.push_back({0, SeparatedFrom::agent, 2, Vec3(0, 0, 1), -0.5});
+  return plan;
+}
+
+TEST_F(RunLogTest, HullAndPlaneRowsFollowTheCandidateOfAPlanWithGeometry) {
+  const SyntheticRun run;
+  const auto log = configured(dir("out"), {{"candidate_points", std::int64_t{2}}});
+  log->begin_run(run.info);
+  log->on_plan(plan_with_geometry());
+  log->on_plan(plan_with_candidate(false));  // no geometry: no rows
+  log->end_run(run.metrics);
+  const Csv csv = read_csv(log->csv_path());
+  // plan, 2 candidate samples, 3 + 4 hull vertices, 2 planes; then the second plan's 3 rows.
+  ASSERT_EQ(csv.rows.size(), 1u + 2u + 7u + 2u + 3u);
+  EXPECT_EQ(csv.rows[2].at("record"), "candidate");
+  EXPECT_EQ(csv.rows[3].at("record"), "hull");
+  EXPECT_EQ(csv.rows[10].at("record"), "plane");
+  EXPECT_EQ(csv.rows[12].at("record"), "plan");
+  const std::vector<CsvRow> hulls = csv.of("hull");
+  ASSERT_EQ(hulls.size(), 7u);
+  EXPECT_EQ(hulls[0].at("t"), "1");
+  EXPECT_EQ(hulls[0].at("agent"), "alpha");
+  EXPECT_EQ(hulls[0].at("object"), "0");
+  EXPECT_EQ(hulls[0].at("k"), "0");
+  EXPECT_EQ(hulls[0].at("extra"), "1.125");
+  EXPECT_EQ(hulls[2].at("z"), "0.1");
+  EXPECT_EQ(hulls[5].at("t"), "1.125");
+  EXPECT_EQ(hulls[5].at("object"), "1");
+  EXPECT_EQ(hulls[5].at("k"), "2");
+  EXPECT_EQ(number(hulls[5], "y"), 3.1);
+  EXPECT_EQ(hulls[5].at("extra"), "1.25");
+  EXPECT_EQ(hulls[5].at("vx"), "");
+  const std::vector<CsvRow> planes = csv.of("plane");
+  ASSERT_EQ(planes.size(), 2u);
+  EXPECT_EQ(planes[0].at("t"), "1.125");
+  EXPECT_EQ(planes[0].at("object"), "4");
+  EXPECT_EQ(planes[0].at("k"), "1");
+  EXPECT_EQ(planes[0].at("x"), "0");
+  EXPECT_EQ(planes[0].at("y"), "1");
+  EXPECT_EQ(planes[0].at("vx"), "-3.5");
+  EXPECT_EQ(planes[0].at("vy"), "");
+  EXPECT_EQ(planes[0].at("vz"), "");
+  EXPECT_EQ(planes[0].at("cov_xx"), "");
+  EXPECT_EQ(planes[0].at("extra"), "obstacle:1.25");
+  EXPECT_EQ(planes[1].at("t"), "1");
+  EXPECT_EQ(planes[1].at("extra"), "agent:1.125");
+}
+
+TEST_F(RunLogTest, APlaneNamingNoHullIsWrittenWithItsIntervalUnknown) {
+  const SyntheticRun run;
+  const auto log = configured(dir("out"));
+  log->begin_run(run.info);
+  PlanRecord plan = plan_with_geometry();
+  plan.geometry.planes[0].hull = 5;
+  log->on_plan(plan);
+  log->end_run(run.metrics);
+  const std::vector<CsvRow> planes = read_csv(log->csv_path()).of("plane");
+  ASSERT_EQ(planes.size(), 2u);
+  EXPECT_EQ(planes[0].at("t"), "nan");
+  EXPECT_EQ(planes[0].at("k"), "");
+  EXPECT_EQ(planes[0].at("extra"), "obstacle:nan");
+}
+
 TEST_F(RunLogTest, AHoldIsOneSample) {
   const SyntheticRun run;
   const auto log = configured(dir("out"));

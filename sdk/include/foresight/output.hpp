@@ -68,6 +68,7 @@ struct PlanRecord {
   double commit_time = 0.0;
   std::string reason;     ///< why it was not committed
   Trajectory trajectory;  ///< the candidate (empty when there was none)
+  PlanGeometry geometry;  ///< the planner's hulls and planes for it, when it recorded them
 };
 
 class Output : public Plugin {

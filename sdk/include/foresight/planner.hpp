@@ -42,6 +42,7 @@
 // verdict on a candidate may not depend on which plan() came last. Threads: see plugin.hpp's end.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -129,12 +130,59 @@ struct DelayCheck {
   int rechecks = 0;       ///< >= 1 when duration > 0
 };
 
+/// The geometry a planner used to show its candidate safe, for the outputs (the run log, the
+/// viewer's hulls layer): optional, and empty unless the planner was asked to record it (mader's
+/// and rmader's record_geometry). Nothing in the host reads it; it is there so that a user can see
+/// why a plan passes where it does.
+///
+/// A hull is the set of points whose convex hull holds the candidate's positions over one
+/// collision interval [start, end] (for MADER's splines, the MINVO or Bezier vertices of the
+/// interval's piece). A separating plane is the one the planner kept between that hull and an
+/// obstacle's (or another agent's, or a static box's) inflated hull of the same interval, as a
+/// unit normal n and offset d: n . x + d < 0 on the agent's side, > 0 on the other's.
+struct PlanHull {
+  double start = 0.0;  ///< s: the interval's start
+  double end = 0.0;    ///< s: its end
+  std::vector<Vec3> vertices;
+};
+
+/// What a separating plane keeps the agent's hull from.
+enum class SeparatedFrom { obstacle, agent, static_box };
+
+inline const char* to_string(SeparatedFrom from) {
+  switch (from) {
+    case SeparatedFrom::obstacle:
+      return "obstacle";
+    case SeparatedFrom::agent:
+      return "agent";
+    case SeparatedFrom::static_box:
+      return "static_box";
+  }
+  return "?";
+}
+
+struct SeparatingPlane {
+  int hull = 0;  ///< index into PlanGeometry::hulls: the interval and the agent's side
+  SeparatedFrom from = SeparatedFrom::obstacle;
+  /// The obstacle's id, the other agent's index or the static box's index in the problem.
+  std::int64_t id = 0;
+  Vec3 normal = Vec3::UnitX();  ///< unit length
+  double offset = 0.0;          ///< d: normal . x + d < 0 on the agent's side
+};
+
+struct PlanGeometry {
+  std::vector<PlanHull> hulls;
+  std::vector<SeparatingPlane> planes;
+  bool empty() const { return hulls.empty() && planes.empty(); }
+};
+
 struct PlanResult {
   PlanStatus status = PlanStatus::infeasible;
   Trajectory trajectory;  ///< the candidate, when has_solution(status)
   PlanStats stats;
   std::string message;  ///< why, for failures
   DelayCheck delay_check;
+  PlanGeometry geometry;  ///< optional: empty unless the planner records it (see PlanGeometry)
 };
 
 struct Validation {

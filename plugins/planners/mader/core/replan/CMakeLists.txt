@@ -10,5 +10,5 @@ target_link_libraries(foresight_mader_replan PUBLIC Foresight::sdk foresight_mad
 set_target_properties(foresight_mader_replan PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
                       VISIBILITY_INLINES_HIDDEN ON)
 
-foresight_add_test(mader_replan_test SOURCES replanner_test.cpp mader_options_test.cpp rmader_options_test.cpp
+foresight_add_test(mader_replan_test SOURCES replanner_test.cpp plan_geometry_test.cpp mader_options_test.cpp rmader_options_test.cpp
                    trajectory_store_test.cpp delay_check_duration_test.cpp LIBS foresight_mader_replan)

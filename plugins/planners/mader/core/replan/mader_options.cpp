@@ -175,6 +175,10 @@ ParamBinding<MaderOptions> mader_parameters() {
         "trajectory while it keeps clear of the newest forecasts (at uncertainty_cap), else the "
         "flight to rest, among a brake and brakes towards points beside, above, below, behind and "
         "ahead of the stop, that keeps the most clearance from them");
+  p.add("record_geometry", &MaderOptions::record_geometry,
+        "each candidate from the optimisation carries the own hulls of its collision intervals "
+        "and the separating planes that keep them from the obstacles', agents' and static boxes' "
+        "hulls, for the run log (hull and plane rows) and the viewer; changes no plan");
   p.add("goal_radius", &MaderOptions::goal_radius,
         "a committed plan ending this close to the goal is kept")
       .greater_than(0.0)

@@ -63,6 +63,10 @@ struct MaderOptions {
   /// (evasion/evasion.hpp) instead of a committed trajectory that collides with the newest
   /// forecasts; keep_committed: MADER's rule, always keep it.
   bool evade = true;
+  /// record_geometry: each candidate from the spline optimisation carries its hulls per collision
+  /// interval and the separating planes that show it safe (PlanResult::geometry), for the run
+  /// log and the viewer; it changes no plan.
+  bool record_geometry = false;
   OptimizerKind optimizer = OptimizerKind::fixed_planes;
   /// nlopt_local, xtol_rel, ftol_rel, epsilon_tol_constraints, nlopt_max_evaluations
   NloptJointOptions nlopt;

@@ -149,13 +149,41 @@ std::optional<double> Replanner::interval_length(const TrajectoryPoint& a, const
   return delta_t;
 }
 
-void Replanner::add_relevant(IntervalHulls hulls, const Vec3& centre) {
+void Replanner::add_relevant(IntervalHulls hulls, const Vec3& centre, SeparatedFrom from,
+                             std::int64_t id) {
   // Every own vertex stays in the planning sphere around A, hence in this cube.
   const Eigen::Matrix<double, 3, 8> cube = cube_corners(centre, options_.planning_radius);
   const bool reaches = std::any_of(hulls.begin(), hulls.end(), [&](const Eigen::Matrix3Xd& hull) {
     return !separator_.separate(hull, cube).has_value();
   });
-  if (reaches) spline_problem_.obstacles.push_back(std::move(hulls));
+  if (!reaches) return;
+  spline_problem_.obstacles.push_back(std::move(hulls));
+  obstacle_sources_.emplace_back(from, id);
+}
+
+PlanGeometry Replanner::geometry_of(const SplineSolution& solution) const {
+  PlanGeometry geometry;
+  const IntervalGrid intervals = collision_grid(spline_problem_.grid, basis_.pieces_per_segment());
+  for (int c = 0; c < intervals.intervals; ++c) {
+    const Eigen::Matrix<double, 3, 4> vertices =
+        solution.control_points.middleCols<4>(basis_.segment_of_piece(c)) *
+        basis_.piece_vertices(c, spline_problem_.hull_basis);
+    PlanHull hull{intervals.start(c), intervals.end(c), {}};
+    for (int v = 0; v < 4; ++v) hull.vertices.push_back(vertices.col(v));
+    geometry.hulls.push_back(std::move(hull));
+  }
+  // MADER's planes have the obstacle's side at n . a + d >= 1 and the own at <= -1: normalised,
+  // the own side is negative, as SeparatingPlane has it.
+  for (std::size_t o = 0; o < solution.planes.size() && o < obstacle_sources_.size(); ++o)
+    for (std::size_t c = 0; c < solution.planes[o].size() && c < geometry.hulls.size(); ++c) {
+      const Plane& plane = solution.planes[o][c];
+      const double norm = plane.normal.norm();
+      if (!(norm > 0.0)) continue;
+      geometry.planes.push_back({static_cast<int>(c), obstacle_sources_[o].first,
+                                 obstacle_sources_[o].second, plane.normal / norm,
+                                 plane.offset / norm});
+    }
+  return geometry;
 }
 
 std::string Replanner::check(const Trajectory& trajectory, const std::vector<Forecast>& obstacles,
@@ -357,21 +385,26 @@ PlanResult Replanner::attempt(const PlanningProblem& problem,
                               const std::vector<Forecast>& obstacles, const Deadline& deadline,
                               const ReplanRequest& request) {
   spline_problem_.obstacles.clear();
+  obstacle_sources_.clear();
   const double own_radius = problem.radius + options_.inflation;
   const Vec3& a = spline_problem_.p0;
   const IntervalGrid intervals = collision_grid(spline_problem_.grid, basis_.pieces_per_segment());
   try {
     for (const Forecast& forecast : obstacles)
       add_relevant(obstacle_hulls(forecast, intervals, own_radius, options_.uncertainty_inflation),
-                   a);
-    for (const AxisAlignedBox& box : problem.static_boxes)
-      add_relevant(static_box_hulls(box, intervals, own_radius), a);
+                   a, SeparatedFrom::obstacle, forecast.obstacle);
+    for (std::size_t b = 0; b < problem.static_boxes.size(); ++b)
+      add_relevant(static_box_hulls(problem.static_boxes[b], intervals, own_radius), a,
+                   SeparatedFrom::static_box, static_cast<std::int64_t>(b));
     if (request.agents)
       for (const SharedTrajectory& other : *request.agents)
-        add_relevant(agent_hulls(other, intervals, own_radius), a);
+        add_relevant(agent_hulls(other, intervals, own_radius), a, SeparatedFrom::agent,
+                     other.agent);
     else
       for (const SharedTrajectory& other : problem.others)
-        if (other.committed) add_relevant(agent_hulls(other, intervals, own_radius), a);
+        if (other.committed)
+          add_relevant(agent_hulls(other, intervals, own_radius), a, SeparatedFrom::agent,
+                       other.agent);
   } catch (const std::invalid_argument& malformed) {
     // A forecast without grid points or with non-finite values, an agent without a trajectory, a
     // static box that is not finite.
@@ -419,6 +452,7 @@ PlanResult Replanner::attempt(const PlanningProblem& problem,
   }
   result.status = PlanStatus::approximate;
   result.trajectory = std::move(trajectory);
+  if (options_.record_geometry) result.geometry = geometry_of(*solution);
   return result;
 }
 

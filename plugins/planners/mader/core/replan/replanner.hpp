@@ -48,6 +48,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "foresight/planner.hpp"
@@ -104,7 +105,12 @@ class Replanner {
                      double delta_t);
   std::optional<double> interval_length(const TrajectoryPoint& a, const Vec3& sub_goal,
                                         double distance_to_goal, std::string* why) const;
-  void add_relevant(IntervalHulls hulls, const Vec3& centre);
+  /// Adds `hulls` (of `from` with `id`) to the problem unless they cannot reach the cube around
+  /// `centre` in any interval.
+  void add_relevant(IntervalHulls hulls, const Vec3& centre, SeparatedFrom from, std::int64_t id);
+  /// record_geometry: the own hulls of `solution` per collision interval and its planes, unit
+  /// normals, for spline_problem_ as it stands.
+  PlanGeometry geometry_of(const SplineSolution& solution) const;
   /// Steps 5 to 8 against `obstacles`, from the grid and start state already in spline_problem_;
   /// the status is `approximate` on success (plan() decides between exact and approximate).
   PlanResult attempt(const PlanningProblem& problem, const std::vector<Forecast>& obstacles,
@@ -128,6 +134,8 @@ class Replanner {
   std::unique_ptr<Optimizer> optimizer_;
   Separator separator_;
   SplineProblem spline_problem_;  ///< reused across replans
+  /// What each of spline_problem_.obstacles is, for the planes of a recorded geometry.
+  std::vector<std::pair<SeparatedFrom, std::int64_t>> obstacle_sources_;
 };
 
 }  // namespace foresight::mader
