@@ -93,21 +93,52 @@ Json forecast_json(const RecordedRun& run, const RecordedForecast& f, std::size_
           {"hypotheses", hypotheses}};
 }
 
-/// A plan; its candidate's samples only `with_samples`.
+/// The planner's hulls of a plan: each {t: [start, end], v: [x, y, z, ...]}.
+Json hulls_json(const RecordedPlan& plan) {
+  Json hulls = Json::array();
+  for (const RecordedHull& h : plan.hulls) {
+    Json vertices = Json::array();
+    for (const Vec3& v : h.vertices) append(vertices, v, kSampleScale);
+    hulls.push_back(
+        {{"t", {rounded(h.start, kTimeScale), rounded(h.end, kTimeScale)}}, {"v", vertices}});
+  }
+  return hulls;
+}
+
+/// The planner's separating planes of a plan: {hull, from, id, n: unit normal, p: a point}.
+Json planes_json(const RecordedPlan& plan) {
+  Json planes = Json::array();
+  for (const RecordedPlane& p : plan.planes) {
+    Json normal = Json::array(), point = Json::array();
+    append(normal, p.normal, kRotationScale);
+    append(point, p.point, kSampleScale);
+    planes.push_back({{"hull", p.hull ? Json(*p.hull) : Json(nullptr)},
+                      {"from", p.from},
+                      {"id", p.id},
+                      {"n", normal},
+                      {"p", point}});
+  }
+  return planes;
+}
+
+/// A plan; its candidate's samples (and the planner's geometry) only `with_samples`.
 Json plan_json(const RecordedPlan& plan, bool with_samples) {
   Json times = Json::array(), samples = Json::array();
   for (std::size_t i = 0; with_samples && i < plan.samples.size(); ++i) {
     times.push_back(rounded(plan.sample_times[i], kTimeScale));
     append(samples, plan.samples[i], kSampleScale);
   }
-  return {{"agent", plan.agent},
-          {"t", rounded(plan.time, kTimeScale)},
-          {"decided", plan.decided ? Json(rounded(*plan.decided, kTimeScale)) : Json(nullptr)},
-          {"status", plan.status},
-          {"committed", plan.committed},
-          {"reason", plan.reason},
-          {"st", times},
-          {"sp", samples}};
+  Json json = {{"agent", plan.agent},
+               {"t", rounded(plan.time, kTimeScale)},
+               {"decided", plan.decided ? Json(rounded(*plan.decided, kTimeScale)) : Json(nullptr)},
+               {"status", plan.status},
+               {"committed", plan.committed},
+               {"reason", plan.reason},
+               {"st", times},
+               {"sp", samples}};
+  if (with_samples && !plan.hulls.empty()) json["hulls"] = hulls_json(plan);
+  if (with_samples && !plan.planes.empty()) json["planes"] = planes_json(plan);
+  return json;
 }
 
 Json contact_json(const LoggedContact& c) {

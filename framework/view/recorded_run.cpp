@@ -94,6 +94,10 @@ class RowSorter {
       add_plan(row);
     else if (row.record == "candidate")
       add_candidate(row);
+    else if (row.record == "hull")
+      add_hull_vertex(row);
+    else if (row.record == "plane")
+      add_plane(row);
   }
 
  private:
@@ -217,6 +221,56 @@ class RowSorter {
     }
     plan.sample_times.push_back(row.time);
     plan.samples.push_back(*row.position);
+  }
+
+  RecordedPlan& plan_of(const RunCsvRow& row) {
+    const std::size_t a = agent(row);
+    if (last_plan_[a] == kNone)
+      fail(row, fmt::format("a {} row before any plan row of its agent", row.record));
+    return run_.plans[last_plan_[a]];
+  }
+
+  double number_in(const RunCsvRow& row, std::string_view text) const {
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || error != std::errc() || end != text.data() + text.size())
+      fail(row, fmt::format("a {} row's extra holds '{}', not a time", row.record, text));
+    return value;
+  }
+
+  /// object = the hull's index, k = the vertex's, extra = the interval's end.
+  void add_hull_vertex(const RunCsvRow& row) {
+    RecordedPlan& plan = plan_of(row);
+    if (!row.object || !row.k || !row.position) fail(row, "a hull row needs object, k and x..z");
+    const auto hull = static_cast<std::size_t>(*row.object);
+    if (*row.k == 0 && *row.object >= 0 && hull == plan.hulls.size())
+      plan.hulls.push_back({row.time, number_in(row, row.extra), {}});
+    else if (*row.object < 0 || hull + 1 != plan.hulls.size() ||
+             static_cast<std::size_t>(*row.k) != plan.hulls.back().vertices.size())
+      fail(row, fmt::format("hull {} vertex {} is out of order (the plan has {} hulls)",
+                            *row.object, *row.k, plan.hulls.size()));
+    plan.hulls.back().vertices.push_back(*row.position);
+  }
+
+  /// k = the hull's index, x..z = the normal, vx..vz = a point, extra = from:end.
+  void add_plane(const RunCsvRow& row) {
+    RecordedPlan& plan = plan_of(row);
+    if (!row.object || !row.position || !row.velocity)
+      fail(row, "a plane row needs object, x..z and vx..vz");
+    const std::size_t colon = row.extra.find(':');
+    if (colon == std::string_view::npos) fail(row, "a plane row's extra is not from:end");
+    RecordedPlane plane;
+    if (row.k) {
+      if (*row.k < 0 || static_cast<std::size_t>(*row.k) >= plan.hulls.size())
+        fail(row, fmt::format("a plane of hull {}, but the plan has {} hulls", *row.k,
+                              plan.hulls.size()));
+      plane.hull = static_cast<std::size_t>(*row.k);
+    }
+    plane.from = std::string(row.extra.substr(0, colon));
+    plane.id = *row.object;
+    plane.normal = *row.position;
+    plane.point = *row.velocity;
+    plan.planes.push_back(std::move(plane));
   }
 
   RecordedRun& run_;

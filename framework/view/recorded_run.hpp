@@ -3,10 +3,11 @@
 //
 // What it holds is what the log holds: the agents' and obstacles' true states at the logged steps,
 // the forecasts each agent was handed at each replan, and each plan() call with its status, why it
-// was not committed, and its candidate trajectory's samples. A forecast is a list of hypotheses
-// (means and covariances over the horizon, with a weight); today's predictors forecast one, which
-// is what run.csv records, and a log that records several reads into the same shape. Measurement
-// rows and records this reader does not know are skipped.
+// was not committed, its candidate trajectory's samples and, where the planner recorded them, its
+// hulls and separating planes. A forecast is a list of hypotheses (means and covariances over the
+// horizon, with a weight); today's predictors forecast one, which is what run.csv records, and a
+// log that records several reads into the same shape. Measurement rows and records this reader does
+// not know are skipped.
 #pragma once
 
 #include <cstdint>
@@ -58,6 +59,22 @@ struct RecordedForecast {
   std::vector<ForecastHypothesis> hypotheses;
 };
 
+/// A hull of a plan's candidate over one collision interval (run.csv's hull rows).
+struct RecordedHull {
+  double start = 0.0;
+  double end = 0.0;
+  std::vector<Vec3> vertices;
+};
+
+/// A separating plane of a plan (run.csv's plane rows): n . x + d < 0 on the agent's side.
+struct RecordedPlane {
+  std::optional<std::size_t> hull;  ///< index into the plan's hulls; none when the log names none
+  std::string from;                 ///< obstacle, agent or static_box
+  ObstacleId id = 0;
+  Vec3 normal = Vec3::UnitX();
+  Vec3 point = Vec3::Zero();  ///< the plane's point nearest its hull's centroid
+};
+
 struct RecordedPlan {
   std::size_t agent = 0;
   double time = 0.0;   ///< when planning started
@@ -66,7 +83,9 @@ struct RecordedPlan {
   std::string reason;             ///< why it was kept (not committed)
   std::optional<double> decided;  ///< when the host committed or refused it (with a candidate)
   std::vector<double> sample_times;
-  std::vector<Vec3> samples;  ///< the candidate's positions; empty without a candidate
+  std::vector<Vec3> samples;        ///< the candidate's positions; empty without a candidate
+  std::vector<RecordedHull> hulls;  ///< the planner's recorded geometry, when the log has it
+  std::vector<RecordedPlane> planes;
 };
 
 struct RecordedRun {

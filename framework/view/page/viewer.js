@@ -104,6 +104,28 @@
 
     /// A line whose vertices change with the clock: room for `capacity` vertices, drawn up to the
     /// count set().
+    /// LineSegments or a Mesh whose vertices change with the time (the hulls layer); grown as needed.
+    function dynamicSegments(material) { return dynamicObject(new THREE.LineSegments(new THREE.BufferGeometry(), material)); }
+    function dynamicMesh(material) { return dynamicObject(new THREE.Mesh(new THREE.BufferGeometry(), material)); }
+    function dynamicObject(object) {
+      object.frustumCulled = false;
+      object.visible = false;
+      return object;
+    }
+    function fillDynamic(object, values) {
+      const geometry = object.geometry;
+      let attribute = geometry.getAttribute('position');
+      if (!attribute || attribute.array.length < values.length) {
+        attribute = new THREE.BufferAttribute(new Float32Array(Math.max(values.length, 96)), 3);
+        attribute.setUsage(THREE.DynamicDrawUsage);
+        geometry.setAttribute('position', attribute);
+      }
+      attribute.array.set(values);
+      attribute.needsUpdate = true;
+      geometry.setDrawRange(0, values.length / 3);
+      object.visible = values.length > 0;
+    }
+
     function dynamicLine(capacity, material, segments) {
       const geometry = new THREE.BufferGeometry();
       const attribute = new THREE.BufferAttribute(new Float32Array(3 * Math.max(capacity, 2)), 3);
@@ -159,6 +181,9 @@
         available: anyRun((r) => r.agents.some((a) => a.perception_range !== null)) },
       { key: 'staticBoxes', name: 'static boxes', on: true,
         available: anyRun((r) => r.layers.static_boxes.length > 0) },
+      { key: 'hulls', name: 'hulls and planes', on: false,
+        available: anyRun((r) => r.plans.some((p) => p.hulls !== undefined)),
+        missing: 'nothing recorded: the run log has no hull rows (the planner\'s record_geometry is off)' },
       { key: 'bounds', name: anyRun((r) => r.layers.arenas.length > 0) ? 'arena' : 'world bounds', on: true },
       { key: 'grid', name: 'ground grid', on: true },
     ];
@@ -225,6 +250,12 @@
             view.perception.scale.setScalar(agent.perception_range);
             this.layers.perception.add(view.perception);
           }
+          view.hullEdges = dynamicSegments(new THREE.LineBasicMaterial({ color: colour, transparent: true, opacity: 0.7 }));
+          view.planes = dynamicMesh(new THREE.MeshBasicMaterial({ color: colour, transparent: true, opacity: 0.18, side: THREE.DoubleSide, depthWrite: false }));
+          view.geometryPlan = -1;  // the plan whose hulls and planes are drawn
+          view.hullsShown = 0;
+          view.planesShown = 0;
+          this.layers.hulls.add(view.hullEdges, view.planes);
           view.label = element('div', { class: 'label' }, agent.name);
           view.label.style.color = '#' + colour.getHexString();
           return view;
@@ -374,6 +405,7 @@
         this.agents.forEach((view, a) => {
           this.drawCommitted(view, a, t);
           this.drawCandidates(view, a, t);
+          this.drawGeometry(view, a, t);
         });
         this.drawForecasts(t, forecasters);
       }
@@ -411,6 +443,51 @@
         const plan = this.run.plans[list.index[k]];
         this.fillLine(view.committed, plan, t, view.position);
         view.committedTooltip = 'committed trajectory of ' + this.planText(plan);
+      }
+
+      /// The planner's hulls (every edge between two vertices of a hull: all six of MINVO's and
+      /// Bezier's tetrahedra) and separating planes (a square on each, centred where the plane is
+      /// nearest its hull's centroid) of the committed plan at t, when the log recorded them.
+      drawGeometry(view, a, t) {
+        const list = this.committedOf[a];
+        const k = lastAtOrBefore(list.decided, t);
+        const index = k < 0 ? -1 : list.index[k];
+        if (index === view.geometryPlan) return;
+        view.geometryPlan = index;
+        const plan = index < 0 ? null : this.run.plans[index];
+        const hulls = (plan && plan.hulls) || [];
+        const planes = (plan && plan.planes) || [];
+        const edges = [];
+        const radius = [];
+        for (const hull of hulls) {
+          const v = hull.v;
+          const n = v.length / 3;
+          for (let i = 0; i < n; ++i)
+            for (let j = i + 1; j < n; ++j) edges.push(v[3 * i], v[3 * i + 1], v[3 * i + 2], v[3 * j], v[3 * j + 1], v[3 * j + 2]);
+          let cx = 0, cy = 0, cz = 0;
+          for (let i = 0; i < n; ++i) { cx += v[3 * i] / n; cy += v[3 * i + 1] / n; cz += v[3 * i + 2] / n; }
+          let r = 0;
+          for (let i = 0; i < n; ++i) r = Math.max(r, Math.hypot(v[3 * i] - cx, v[3 * i + 1] - cy, v[3 * i + 2] - cz));
+          radius.push(r);
+        }
+        const triangles = [];
+        const normal = new THREE.Vector3(), u = new THREE.Vector3(), w = new THREE.Vector3(), centre = new THREE.Vector3();
+        for (const plane of planes) {
+          normal.fromArray(plane.n).normalize();
+          centre.fromArray(plane.p);
+          u.set(1, 0, 0);
+          if (Math.abs(normal.x) > 0.9) u.set(0, 1, 0);
+          u.cross(normal).normalize();
+          w.crossVectors(normal, u);
+          const half = Math.max(0.15, plane.hull === null ? 0 : radius[plane.hull] || 0);
+          const corner = (su, sw) => centre.clone().addScaledVector(u, su * half).addScaledVector(w, sw * half).toArray();
+          const [c0, c1, c2, c3] = [corner(-1, -1), corner(1, -1), corner(1, 1), corner(-1, 1)];
+          triangles.push(...c0, ...c1, ...c2, ...c0, ...c2, ...c3);
+        }
+        fillDynamic(view.hullEdges, edges);
+        fillDynamic(view.planes, triangles);
+        view.hullsShown = hulls.length;
+        view.planesShown = planes.length;
       }
 
       drawCandidates(view, a, t) {
@@ -509,6 +586,10 @@
           forecastsShown: this.forecastsShown,
           committedShown: this.agents.filter((view) => view.committed.visible).length,
           candidatesShown: this.agents.reduce((sum, view) => sum + view.candidates.filter((l) => l.visible).length, 0),
+          // The hulls and planes layer: per agent, what the committed plan at this time recorded
+          // (drawn whether or not the layer is shown; hullsLayerShown says whether it is).
+          hulls: this.agents.map((view) => ({ plan: view.geometryPlan, hulls: view.hullsShown, planes: view.planesShown })),
+          hullsLayerShown: this.layers.hulls.visible,
         };
       }
     }
@@ -792,7 +873,7 @@
         const label = element('label');
         const input = element('input', { type: 'checkbox' });
         input.checked = layerOn[layer.key];
-        if (layer.available === false) { input.disabled = true; label.className = 'disabled'; label.title = 'not in the run log or its pipeline'; }
+        if (layer.available === false) { input.disabled = true; label.className = 'disabled'; label.title = layer.missing || 'not in the run log or its pipeline'; }
         input.addEventListener('change', () => { layerOn[layer.key] = input.checked; applyLayers(); requestRender(); });
         label.append(input, ' ' + layer.name);
         box.appendChild(label);

@@ -9,9 +9,9 @@
 #include <system_error>
 
 #include "candidate_rows.hpp"
-#include "geometry_rows.hpp"
 #include "foresight/errors.hpp"
 #include "foresight/ground_truth.hpp"
+#include "geometry_rows.hpp"
 #include "run_log_rows.hpp"
 #include "run_summary.hpp"
 

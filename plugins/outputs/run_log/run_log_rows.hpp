@@ -29,9 +29,10 @@
 //                extra = the interval's end (geometry_rows.hpp)
 //   plane        one separating plane the planner kept for the candidate, after its hulls: t =
 //                the interval's start, agent, object = the obstacle's id (the other agent's
-//                index, the static box's index), k = the hull's index, x..z = the unit normal n,
-//                vx = the offset d (n . x + d < 0 on the agent's side), extra = what it separates
-//                from and the interval's end ("obstacle:1.35", "agent:1.35", "static_box:1.35")
+//                index, the static box's index), k = the hull's index, x..z = the unit normal n
+//                (n . x + d < 0 on the agent's side), vx..vz = the plane's point p nearest the
+//                hull's centroid (d = -n . p), extra = what it separates from and the interval's
+//                end ("obstacle:1.35", "agent:1.35", "static_box:1.35")
 // Fields that do not apply to a record are empty. Readers skip records they do not know, so new
 // kinds can be added without breaking them. Numbers are written as the shortest text that
 // reads back to the same double (fmt's "{}"; nan and inf as such), so identical runs give
@@ -62,7 +63,6 @@ struct RunLogRow {
   std::optional<std::size_t> k;
   const Vec3* position = nullptr;
   const Vec3* velocity = nullptr;
-  std::optional<double> vx;  ///< a number alone in the vx column (a plane's offset), no velocity
   const Mat3* covariance = nullptr;
   std::optional<double> extra_number;
   std::string_view extra_text;

@@ -447,9 +447,10 @@ TEST_F(RunLogTest, HullAndPlaneRowsFollowTheCandidateOfAPlanWithGeometry) {
   EXPECT_EQ(planes[0].at("k"), "1");
   EXPECT_EQ(planes[0].at("x"), "0");
   EXPECT_EQ(planes[0].at("y"), "1");
-  EXPECT_EQ(planes[0].at("vx"), "-3.5");
-  EXPECT_EQ(planes[0].at("vy"), "");
-  EXPECT_EQ(planes[0].at("vz"), "");
+  // The point on the plane (y = 3.5) nearest the centroid of hull 1, (1.4375, 3.025, 0.025).
+  EXPECT_EQ(number(planes[0], "vx"), 1.4375);
+  EXPECT_NEAR(number(planes[0], "vy"), 3.5, 1e-12);
+  EXPECT_EQ(number(planes[0], "vz"), 0.025);
   EXPECT_EQ(planes[0].at("cov_xx"), "");
   EXPECT_EQ(planes[0].at("extra"), "obstacle:1.25");
   EXPECT_EQ(planes[1].at("t"), "1");
@@ -469,6 +470,8 @@ TEST_F(RunLogTest, APlaneNamingNoHullIsWrittenWithItsIntervalUnknown) {
   EXPECT_EQ(planes[0].at("t"), "nan");
   EXPECT_EQ(planes[0].at("k"), "");
   EXPECT_EQ(planes[0].at("extra"), "obstacle:nan");
+  EXPECT_EQ(number(planes[0], "vy"), 3.5);  // the plane's point nearest the origin
+  EXPECT_EQ(number(planes[0], "vx"), 0.0);
 }
 
 TEST_F(RunLogTest, AHoldIsOneSample) {

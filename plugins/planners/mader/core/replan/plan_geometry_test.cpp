@@ -63,7 +63,8 @@ IntervalGrid grid_of(const PlanGeometry& geometry) {
 
 Eigen::Matrix3Xd columns(const std::vector<Vec3>& vertices) {
   Eigen::Matrix3Xd m(3, static_cast<Eigen::Index>(vertices.size()));
-  for (std::size_t i = 0; i < vertices.size(); ++i) m.col(static_cast<Eigen::Index>(i)) = vertices[i];
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    m.col(static_cast<Eigen::Index>(i)) = vertices[i];
   return m;
 }
 
