@@ -58,12 +58,7 @@ void append_row(const RunLogRow& row, std::string& out) {
   append_optional(row.object, out);
   append_optional(row.k, out);
   append_vector(row.position, out);
-  if (row.velocity == nullptr && row.vx) {
-    append_optional(row.vx, out);
-    out.append(",,");
-  } else {
-    append_vector(row.velocity, out);
-  }
+  append_vector(row.velocity, out);
   append_covariance(row.covariance, out);
   out.push_back(',');
   if (row.extra_number)

@@ -149,9 +149,9 @@ TEST_P(RecordedGeometry, IsEmptyUnlessAskedForAndChangesNoPlan) {
 
 INSTANTIATE_TEST_SUITE_P(Optimizers, RecordedGeometry,
                          ::testing::Values(OptimizerKind::fixed_planes, OptimizerKind::nlopt_joint),
-                         [](const auto& info) {
-                           return info.param == OptimizerKind::fixed_planes ? "fixed_planes"
-                                                                            : "nlopt_joint";
+                         [](const auto& param_info) {
+                           return param_info.param == OptimizerKind::fixed_planes ? "fixed_planes"
+                                                                                  : "nlopt_joint";
                          });
 
 }  // namespace
