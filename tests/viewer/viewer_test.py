@@ -6,7 +6,9 @@ network:
   2. an A/B pair from a bench folder: `foresight bench tests/viewer/configs/ab_pair.yaml
      --keep-logs`, then `foresight view BENCH_DIR --cell sinusoid/5 --seed 4 --algorithms MADER
      POF+MADER`.
-For each page it checks that no console error, uncaught exception or failed load occurs and that
+A third page is the main job's with its planner's record_geometry on: the hulls and planes layer,
+switched on, shows for every agent the hulls and planes the run log recorded for the committed
+plan at the slider's time. For each page it checks that no console error, uncaught exception or failed load occurs and that
 the page requests nothing but itself; that the scene holds the run's agents and obstacles (the
 page exposes them as data: window.foresightView.scene()); that moving the time slider puts every
 agent and obstacle at the run log's position for that time within 1 mm, at logged times between
@@ -265,6 +267,62 @@ def check_page(browser, page, run_dirs, screenshot_path=None, follow=None):
           f"{100 * drawn:.0f}% of the 3D view drawn")
 
 
+def with_recorded_geometry(source, work):
+    """configs/default.yaml with its mader planner's record_geometry on, written into work."""
+    with open(os.path.join(source, "configs", "default.yaml")) as file:
+        text = file.read()
+    anchor = "    plugin: mader\n"
+    check(text.count(anchor) == 1, "configs/default.yaml no longer has one mader planner block")
+    path = os.path.join(work, "default_with_geometry.yaml")
+    with open(path, "w") as file:
+        file.write(text.replace(anchor, anchor + "    record_geometry: true\n"))
+    return path
+
+
+def logged_geometry(run_dir):
+    """Per plan time of the run log: the number of hull rows and of plane rows after it."""
+    counts = {}
+    with open(os.path.join(run_dir, "run.csv")) as file:
+        plan_time = None
+        for row in csv.DictReader(file):
+            if row["record"] == "plan":
+                plan_time = float(row["t"])
+            elif row["record"] in ("hull", "plane"):
+                hulls, planes = counts.get(plan_time, (set(), 0))
+                if row["record"] == "hull":
+                    hulls.add(row["object"])
+                else:
+                    planes += 1
+                counts[plan_time] = (hulls, planes)
+    return {t: (len(h), p) for t, (h, p) in counts.items()}
+
+
+def check_geometry_layer(browser, page, run_dir):
+    """The hulls and planes layer of a run logged with record_geometry: off at first; switched on,
+    it shows at mid-run the hulls and planes the log recorded for the plan it names (the committed
+    one)."""
+    logged = logged_geometry(run_dir)
+    check(logged, f"{run_dir}/run.csv has no hull rows although record_geometry is on")
+    check_ = PageCheck(browser, page, [run_dir])
+    check_.load()
+    check(not browser.evaluate("window.foresightView.scene().runs[0].hullsLayerShown"),
+          "the hulls and planes layer is on before it is asked for")
+    check(browser.evaluate("window.foresightView.setLayer('hulls', true)"), "the hulls and planes layer is disabled")
+    times = sorted(check_.logs[0])
+    browser.evaluate(f"window.foresightView.setTime({times[len(times) // 2]})")
+    scene = browser.evaluate("window.foresightView.scene()")["runs"][0]
+    check(scene["hullsLayerShown"], "the hulls and planes layer did not switch on")
+    shown = scene["hulls"][0]
+    check(shown["hulls"] > 0, f"no hull is drawn at mid-run: {shown}")
+    recorded = [counts for t, counts in logged.items() if abs(t - shown["planTime"]) < 1e-4]
+    check(recorded == [(shown["hulls"], shown["planes"])],
+          f"the page draws {shown['hulls']} hulls and {shown['planes']} planes of the plan at t = "
+          f"{shown['planTime']}; the log recorded {recorded or 'none'} for it")
+    check_.check_console_and_network()
+    print(f"  {os.path.basename(page)}: the hulls and planes layer draws {shown['hulls']} hulls and "
+          f"{shown['planes']} planes at mid-run, as the log recorded them")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--foresight", required=True, help="the foresight program")
@@ -300,6 +358,10 @@ def main():
              "MADER", "POF+MADER", "--out", ab_page], source)
         ab_runs = [os.path.join(bench, "logs", name, "sinusoid", "5ms", "configured", "seed-4")
                    for name in ("MADER", "POF+MADER")]
+        geometry_run = os.path.join(work, "geometry")
+        run([foresight, "run", with_recorded_geometry(source, work), "--out", geometry_run, "--quiet"], source)
+        geometry_page = os.path.join(work, "geometry.html")
+        run([foresight, "view", geometry_run, "--out", geometry_page], source)
         check_refusals(foresight, work, source)
         started = time.monotonic()
         with Chromium(args.chromium) as browser:
@@ -308,6 +370,7 @@ def main():
             check_page(browser, main_page, [main_run],
                        shots and os.path.join(shots, "viewer-default.png"), follow=0)
             check_page(browser, ab_page, ab_runs, shots and os.path.join(shots, "viewer-ab.png"), follow=0)
+            check_geometry_layer(browser, geometry_page, geometry_run)
     except Failure as failure:
         print(f"FAILED: {failure}", file=sys.stderr)
         return 1

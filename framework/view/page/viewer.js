@@ -588,7 +588,7 @@
           candidatesShown: this.agents.reduce((sum, view) => sum + view.candidates.filter((l) => l.visible).length, 0),
           // The hulls and planes layer: per agent, what the committed plan at this time recorded
           // (drawn whether or not the layer is shown; hullsLayerShown says whether it is).
-          hulls: this.agents.map((view) => ({ plan: view.geometryPlan, hulls: view.hullsShown, planes: view.planesShown })),
+          hulls: this.agents.map((view) => ({ plan: view.geometryPlan, planTime: view.geometryPlan < 0 ? null : this.run.plans[view.geometryPlan].t, hulls: view.hullsShown, planes: view.planesShown })),
           hullsLayerShown: this.layers.hulls.visible,
         };
       }
@@ -867,11 +867,13 @@
       }
     }
 
+    const layerInputs = {};  // by layer key: the checkboxes (the test interface's setLayer)
     function buildLayers() {
       const box = document.getElementById('layers');
       for (const layer of LAYERS) {
         const label = element('label');
         const input = element('input', { type: 'checkbox' });
+        layerInputs[layer.key] = input;
         input.checked = layerOn[layer.key];
         if (layer.available === false) { input.disabled = true; label.className = 'disabled'; label.title = layer.missing || 'not in the run log or its pipeline'; }
         input.addEventListener('change', () => { layerOn[layer.key] = input.checked; applyLayers(); requestRender(); });
@@ -1068,6 +1070,7 @@
       setTime: (t) => { slider.value = t; slider.dispatchEvent(new Event('input')); return state.time; },
       setMode: (mode) => { const input = document.querySelector(`#mode input[value="${mode}"]`); input.checked = true; input.dispatchEvent(new Event('change')); },
       follow: (run, agent) => { const select = document.getElementById('follow'); select.value = `${run}:${agent}`; select.dispatchEvent(new Event('change')); },
+      setLayer: (key, on) => { const input = layerInputs[key]; if (input.disabled) return false; input.checked = on; input.dispatchEvent(new Event('change')); return true; },
       time: () => state.time,
       scene: () => ({ time: state.time, mode: runs.length === 2 ? state.mode : 'single', runs: views.map((v) => v.snapshot()) }),
       canvasRect: () => { const r = renderer.domElement.getBoundingClientRect(); return [r.left, r.top, r.width, r.height]; },
