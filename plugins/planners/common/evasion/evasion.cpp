@@ -153,11 +153,17 @@ std::optional<Fallback> evasion_instead_of(const Trajectory& committed,
                                            const TrajectoryPoint& start,
                                            const EvasionProblem& problem,
                                            const Deadline& deadline) {
-  const Clearance kept = clearance(committed, problem);
-  if (kept.metres > 0.0) return std::nullopt;
+  // Other agents plan too: a conflict with one is theirs to resolve as well (MADER's commitments,
+  // RMADER's delay check, EGO-Swarm's shared trajectories). They count in the score, not in the
+  // trigger: EGO's swarms, braking whenever a crowd left a replan no room, deadlocked.
+  EvasionProblem uncooperative = problem;
+  uncooperative.others.clear();
+  const Clearance meets = clearance(committed, uncooperative);
+  if (meets.metres > 0.0) return std::nullopt;
   std::optional<Evasion> best = best_evasion(start, problem, deadline);
-  if (!best || !(best->clearance.metres > kept.metres)) return std::nullopt;
-  return Fallback{kept, std::move(*best)};
+  if (!best || !(best->clearance.metres > clearance(committed, problem).metres))
+    return std::nullopt;
+  return Fallback{meets, std::move(*best)};
 }
 
 }  // namespace foresight::planners

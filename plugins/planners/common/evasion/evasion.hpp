@@ -9,10 +9,13 @@
 // behind or ahead of it, away from the threatening obstacle), each within the planner's kinematic
 // limits and its room, scored by the smallest clearance it keeps from every obstacle's inflated
 // forecast, static box and other agent over the scoring horizon. evasion_instead_of() decides:
-// a committed trajectory that keeps clear of every region (the forecasts inflated as the planner
-// inflates them) is kept; one that does not is given up for the best evasion when that keeps more
-// clearance. The evasion is then a candidate like any other, validated by the host's two-phase
-// commit before it is flown.
+// a committed trajectory that keeps clear of every forecast (inflated as the planner inflates
+// them) and static box is kept; one that does not is given up for the best evasion when that
+// keeps more clearance, from the other agents too. A conflict with another agent alone does not
+// trigger it: the agents deconflict among themselves, and in the swarm bench EGO's agents,
+// braking whenever the crowd left a replan no room, deadlocked (7 of 40 swarms arrived, 17
+// without the evasion). The evasion is then a candidate like any other, validated by the host's
+// two-phase commit before it is flown.
 //
 // What the trigger costs: braking is slower than flying on. In the Crazyflie arena (obstacles at
 // up to 1.5 m/s, the agent at 1 m/s) POF+MADER passed 144 of 150 runs instead of 103, and its
@@ -84,16 +87,16 @@ struct Evasion {
 std::optional<Evasion> best_evasion(const TrajectoryPoint& start, const EvasionProblem& problem,
                                     const Deadline& deadline);
 
-/// Why the committed trajectory is given up (its clearance: zero or below), and the evasion that
-/// replaces it.
+/// Why the committed trajectory is given up (its clearance from the forecasts and static boxes:
+/// zero or below), and the evasion that replaces it.
 struct Fallback {
   Clearance committed;
   Evasion evasion;
 };
 
 /// The evasion to fly instead of `committed` from `start` (a state on it), or none: none while
-/// `committed` keeps clear of everything the problem lists, and none when no evasion keeps more
-/// clearance than `committed` does.
+/// `committed` keeps clear of the forecasts and the static boxes, and none when no evasion keeps
+/// more clearance (from the other agents too) than `committed` does.
 std::optional<Fallback> evasion_instead_of(const Trajectory& committed,
                                            const TrajectoryPoint& start,
                                            const EvasionProblem& problem, const Deadline& deadline);

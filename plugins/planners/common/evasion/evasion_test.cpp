@@ -190,6 +190,16 @@ TEST(EvasionInsteadOf, KeepsTheCommittedTrajectoryWhenNoEvasionDoesBetter) {
   EXPECT_FALSE(evasion_instead_of(cruise(), cruising(), problem, Deadline::never()));
 }
 
+TEST(EvasionInsteadOf, KeepsACommittedTrajectoryThatMeetsOnlyAnotherAgent) {
+  // Another agent hovers on the route 6 m ahead: its own planner deconflicts too.
+  SharedTrajectory other{2, 0.15, Trajectory::hold(0.0, Vec3(6.0, 0.0, 1.0)), true, 0.0, 0.0};
+  const std::vector<Forecast> none;
+  EvasionProblem problem = problem_with(none);
+  problem.others = {&other};
+  EXPECT_LT(clearance(cruise(), problem).metres, 0.0);
+  EXPECT_FALSE(evasion_instead_of(cruise(), cruising(), problem, Deadline::never()));
+}
+
 TEST(BestEvasion, FindsNothingFromAStartThatIsNotFinite) {
   const std::vector<Forecast> none;
   TrajectoryPoint start = cruising();
