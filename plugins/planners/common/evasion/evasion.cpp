@@ -155,7 +155,7 @@ std::optional<Fallback> evasion_instead_of(const Trajectory& committed,
                                            const Deadline& deadline) {
   // Other agents plan too: a conflict with one is theirs to resolve as well (MADER's commitments,
   // RMADER's delay check, EGO-Swarm's shared trajectories). They count in the score, not in the
-  // trigger: EGO's swarms, braking whenever a crowd left a replan no room, deadlocked.
+  // trigger.
   EvasionProblem uncooperative = problem;
   uncooperative.others.clear();
   const Clearance meets = clearance(committed, uncooperative);

@@ -12,10 +12,9 @@
 // a committed trajectory that keeps clear of every forecast (inflated as the planner inflates
 // them) and static box is kept; one that does not is given up for the best evasion when that
 // keeps more clearance, from the other agents too. A conflict with another agent alone does not
-// trigger it: the agents deconflict among themselves, and in the swarm bench EGO's agents,
-// braking whenever the crowd left a replan no room, deadlocked (7 of 40 swarms arrived, 17
-// without the evasion). The evasion is then a candidate like any other, validated by the host's
-// two-phase commit before it is flown.
+// trigger it: the agents deconflict among themselves (MADER's commitments, RMADER's delay check,
+// EGO-Swarm's shared trajectories). The evasion is then a candidate like any other, validated by
+// the host's two-phase commit before it is flown.
 //
 // What the trigger costs: braking is slower than flying on. In the Crazyflie arena (obstacles at
 // up to 1.5 m/s, the agent at 1 m/s) POF+MADER passed 144 of 150 runs instead of 103, and its

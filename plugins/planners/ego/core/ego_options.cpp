@@ -104,7 +104,8 @@ ParamBinding<EgoOptions> ego_parameters() {
         "how static boxes get their push directions: astar = EGO's A* around each colliding run; "
         "sideways = as moving bodies, the side the path already passes on");
   p.add("failed_replan", &EgoOptions::evade, {{"keep_committed", false}, {"evade", true}},
-        "what a failed replan leaves the agent flying: keep_committed = the committed trajectory; "
+        "what a failed replan leaves the agent flying: keep_committed = the committed trajectory "
+        "(the default); "
         "evade = the committed trajectory while it keeps clear of the newest forecasts, else the "
         "flight to rest, among a brake and brakes towards points beside, above, below, behind and "
         "ahead of the stop, that keeps the most clearance from them");

@@ -56,8 +56,11 @@ struct EgoOptions {
   double check_step = 0.01;          ///< s between samples of the final collision check
   StaticRebound static_rebound = StaticRebound::astar;
   /// failed_replan evade: after a failed replan, fly an evasion (evasion/evasion.hpp) instead of a
-  /// committed trajectory that touches the newest forecasts; keep_committed: always keep it.
-  bool evade = true;
+  /// committed trajectory that touches the newest forecasts; keep_committed (the default): always
+  /// keep it. Off by default: on the single-agent benches it lifts POF+EGO (random motions 88.6%
+  /// -> 94.7%, Table 1 80.6% -> 89.4%), but scored against ego's uncapped forecast uncertainty it
+  /// deadlocked the swarm bench's agents among 25 obstacles (7 of 40 swarms arrived, 17 without).
+  bool evade = false;
   double astar_resolution = 0.1;  ///< m: A* cell size (EGO's step)
   double astar_margin = 1.5;      ///< m: the A* grid reaches this far beyond a run's two ends
 };

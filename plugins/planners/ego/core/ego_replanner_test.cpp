@@ -288,6 +288,7 @@ TEST(EgoReplanner, EvadesWhenTheReplanFailsAndTheCommittedTrajectoryMeetsTheNewe
   starved.max_iterations = 1;
   starved.max_collision_restarts = 0;
   starved.max_reallocations = 0;
+  starved.evade = true;
   const PlanningProblem problem = cruising_into_a_crossing();
 
   EgoOptions keeping = starved;
