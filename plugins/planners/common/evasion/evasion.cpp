@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "foresight/minimum_jerk.hpp"
 
@@ -164,6 +165,27 @@ std::optional<Fallback> evasion_instead_of(const Trajectory& committed,
   if (!best || !(best->clearance.metres > clearance(committed, problem).metres))
     return std::nullopt;
   return Fallback{meets, std::move(*best)};
+}
+
+double forecast_horizon(const std::vector<Forecast>& forecasts, double from) {
+  double horizon = 0.0;
+  for (const Forecast& forecast : forecasts)
+    horizon = std::max(horizon, forecast.end_time() - from);
+  return horizon;
+}
+
+PlanResult evasion_plan(const PlanResult& failed, const Fallback& fallback) {
+  PlanResult result;
+  result.status = PlanStatus::approximate;
+  result.trajectory = fallback.evasion.trajectory;
+  result.stats = failed.stats;
+  std::ostringstream message;
+  message << failed.message << "; the committed trajectory meets " << fallback.committed.from
+          << " at t = " << fallback.committed.time << " (clearance " << fallback.committed.metres
+          << " m), so the agent evades: " << fallback.evasion.manoeuvre << " (clearance "
+          << fallback.evasion.clearance.metres << " m)";
+  result.message = message.str();
+  return result;
 }
 
 }  // namespace foresight::planners

@@ -100,4 +100,12 @@ std::optional<Fallback> evasion_instead_of(const Trajectory& committed,
                                            const TrajectoryPoint& start,
                                            const EvasionProblem& problem, const Deadline& deadline);
 
+/// How far past `from` the latest forecast reaches: the span an evasion is scored over (zero or
+/// less: no forecast to evade).
+double forecast_horizon(const std::vector<Forecast>& forecasts, double from);
+
+/// `failed` replaced by the fallback's evasion: an approximate candidate with `failed`'s stats,
+/// whose message says why the committed trajectory was given up and what the agent flies.
+PlanResult evasion_plan(const PlanResult& failed, const Fallback& fallback);
+
 }  // namespace foresight::planners

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
 
 #include "evasion/evasion.hpp"
@@ -201,9 +200,7 @@ PlanResult EgoReplanner::optimise(const PlanningProblem& problem, const Trajecto
 
 PlanResult EgoReplanner::evade(const PlanningProblem& problem, const TrajectoryPoint& from,
                                PlanResult failed, const Deadline& deadline) const {
-  double horizon = 0.0;
-  for (const Forecast& forecast : problem.obstacles)
-    horizon = std::max(horizon, forecast.end_time() - from.time);
+  const double horizon = planners::forecast_horizon(problem.obstacles, from.time);
   if (!(horizon > 0.0)) return failed;  // no forecast reaches past the start: nothing to evade
 
   planners::EvasionProblem evasion;
@@ -227,18 +224,7 @@ PlanResult EgoReplanner::evade(const PlanningProblem& problem, const TrajectoryP
   const std::optional<planners::Fallback> fallback =
       planners::evasion_instead_of(problem.committed.after(from.time), from, evasion, deadline);
   if (!fallback) return failed;
-
-  PlanResult result;
-  result.status = PlanStatus::approximate;
-  result.trajectory = with_yaw(fallback->evasion.trajectory, from.yaw);
-  result.stats = failed.stats;
-  std::ostringstream message;
-  message << failed.message << "; the committed trajectory meets " << fallback->committed.from
-          << " at t = " << fallback->committed.time << " (clearance " << fallback->committed.metres
-          << " m), so the agent evades: " << fallback->evasion.manoeuvre << " (clearance "
-          << fallback->evasion.clearance.metres << " m)";
-  result.message = message.str();
-  return result;
+  return planners::evasion_plan(failed, *fallback);
 }
 
 Validation EgoReplanner::validate(const PlanningProblem& problem, const Trajectory& candidate,

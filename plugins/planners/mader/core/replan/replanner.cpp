@@ -316,8 +316,7 @@ PlanResult Replanner::evade(const PlanningProblem& problem, const TrajectoryPoin
                             const Deadline& deadline) const {
   const std::vector<Forecast> newest =
       capped_uncertainty(problem.obstacles, options_.uncertainty_cap);
-  double horizon = 0.0;
-  for (const Forecast& forecast : newest) horizon = std::max(horizon, forecast.end_time() - a.time);
+  const double horizon = planners::forecast_horizon(newest, a.time);
   if (!(horizon > 0.0)) return failed;  // no forecast reaches past A: nothing to evade
 
   planners::EvasionProblem evasion;
@@ -346,18 +345,7 @@ PlanResult Replanner::evade(const PlanningProblem& problem, const TrajectoryPoin
   const std::optional<planners::Fallback> fallback =
       planners::evasion_instead_of(problem.committed.after(a.time), a, evasion, deadline);
   if (!fallback) return failed;
-
-  PlanResult result;
-  result.status = PlanStatus::approximate;
-  result.trajectory = fallback->evasion.trajectory;
-  result.stats = failed.stats;
-  std::ostringstream message;
-  message << failed.message << "; the committed trajectory meets " << fallback->committed.from
-          << " at t = " << fallback->committed.time << " (clearance " << fallback->committed.metres
-          << " m), so the agent evades: " << fallback->evasion.manoeuvre << " (clearance "
-          << fallback->evasion.clearance.metres << " m)";
-  result.message = message.str();
-  return result;
+  return planners::evasion_plan(failed, *fallback);
 }
 
 double Replanner::largest_uncertainty(const std::vector<Forecast>& obstacles) {
