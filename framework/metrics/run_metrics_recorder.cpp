@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "metrics/agent_pairs.hpp"
 #include "metrics/contact_scan.hpp"
 
 namespace foresight {
@@ -117,6 +118,54 @@ detail::RelativeMotion beyond_face(const Trajectory& motion, int axis, double fa
 
 }  // namespace
 
+/// The agents' and the moving obstacles' states at the two ends of one interval. The contact scan
+/// samples every pair at both ends, so each body is evaluated there once rather than once per pair
+/// it is in (an obstacle's motion may be an expression, costly to evaluate); inside the interval,
+/// where only the pairs being refined are sampled, the motions are evaluated as asked.
+struct RunMetricsRecorder::IntervalEnds {
+  struct AgentState {
+    Vec3 position = Vec3::Zero();
+    Vec3 velocity = Vec3::Zero();
+  };
+
+  IntervalEnds(double begin, double end, const std::vector<Trajectory>& agent_motions,
+               const GroundTruth* obstacles)
+      : t0(begin), t1(end), motions(agent_motions), world(obstacles) {
+    for (const Trajectory& motion : motions) {
+      agents_at_t0.push_back({motion.position(t0), motion.derivative(t0, 1)});
+      agents_at_t1.push_back({motion.position(t1), motion.derivative(t1, 1)});
+    }
+    const std::size_t count = world != nullptr ? world->obstacle_count() : 0;
+    for (std::size_t j = 0; j < count; ++j) {
+      obstacles_at_t0.push_back(world->obstacle(j, t0));
+      obstacles_at_t1.push_back(world->obstacle(j, t1));
+    }
+  }
+
+  AgentState agent(std::size_t i, double t) const {
+    if (t == t0) return agents_at_t0[i];
+    if (t == t1) return agents_at_t1[i];
+    return {motions[i].position(t), motions[i].derivative(t, 1)};
+  }
+
+  ObstacleTruth obstacle(std::size_t j, double t) const {
+    if (t == t0) return obstacles_at_t0[j];
+    if (t == t1) return obstacles_at_t1[j];
+    return world->obstacle(j, t);
+  }
+
+  std::size_t obstacle_count() const { return obstacles_at_t0.size(); }
+
+  const double t0;
+  const double t1;
+  const std::vector<Trajectory>& motions;
+  const GroundTruth* const world;
+  std::vector<AgentState> agents_at_t0;
+  std::vector<AgentState> agents_at_t1;
+  std::vector<ObstacleTruth> obstacles_at_t0;
+  std::vector<ObstacleTruth> obstacles_at_t1;
+};
+
 RunMetricsRecorder::RunMetricsRecorder(std::vector<AgentMetricsSetup> agents,
                                        std::vector<double> lookaheads, double start_time,
                                        StaticWorld static_world)
@@ -142,9 +191,6 @@ RunMetricsRecorder::RunMetricsRecorder(std::vector<AgentMetricsSetup> agents,
     record.setup = std::move(agents[i]);
     agents_.push_back(std::move(record));
   }
-  for (std::size_t i = 0; i < agents_.size(); ++i)
-    for (std::size_t j = i + 1; j < agents_.size(); ++j)
-      pairs_.push_back(AgentPairRecord{i, j, false, kInfinity});
 }
 
 std::size_t RunMetricsRecorder::checked_agent(AgentIndex agent) const {
@@ -169,13 +215,13 @@ void RunMetricsRecorder::record_interval(double t0, double t1,
   for (std::size_t i = 0; i < motions.size(); ++i)
     if (motions[i].empty()) invalid("the motion of agent " + std::to_string(i) + " is empty");
 
+  const IntervalEnds ends(t0, t1, motions, world);
   for (std::size_t i = 0; i < agents_.size(); ++i) {
     record_goal_and_path(agents_[i], motions[i], t0, t1);
-    if (world != nullptr || !static_world_.boxes.empty())
-      record_obstacles(agents_[i], motions[i], t0, t1, world);
+    if (world != nullptr || !static_world_.boxes.empty()) record_obstacles(i, ends);
     record_bounds(agents_[i], motions[i], t0, t1);
   }
-  for (AgentPairRecord& pair : pairs_) record_agent_pair(pair, motions, t0, t1);
+  record_agent_pairs(ends);
   recorded_until_ = t1;
 }
 
@@ -202,25 +248,28 @@ void RunMetricsRecorder::record_goal_and_path(AgentRecord& agent, const Trajecto
                                     : kNaN;
 }
 
-void RunMetricsRecorder::record_obstacles(AgentRecord& agent, const Trajectory& motion, double t0,
-                                          double t1, const GroundTruth* world) {
-  const std::size_t count = world != nullptr ? world->obstacle_count() : 0;
+void RunMetricsRecorder::record_obstacles(std::size_t index, const IntervalEnds& ends) {
+  AgentRecord& agent = agents_[index];
+  const Trajectory& motion = ends.motions[index];
+  const double t0 = ends.t0;
+  const double t1 = ends.t1;
+  const std::size_t count = ends.obstacle_count();
   agent.touching.resize(count, 0);
   agent.touching_box.resize(static_world_.boxes.size(), 0);
   std::vector<detail::TimeInterval> pair_contacts;
   std::vector<detail::TimeInterval> all_contacts;
   for (std::size_t j = 0; j < count; ++j) {
-    const detail::RelativeMotion relative = [&motion, world, j](double t) {
-      const ObstacleTruth truth = world->obstacle(j, t);
-      return detail::RelativeState{motion.position(t) - truth.position,
-                                   motion.derivative(t, 1) - truth.velocity};
+    const detail::RelativeMotion relative = [&ends, index, j](double t) {
+      const IntervalEnds::AgentState self = ends.agent(index, t);
+      const ObstacleTruth truth = ends.obstacle(j, t);
+      return detail::RelativeState{self.position - truth.position, self.velocity - truth.velocity};
     };
-    const detail::ContactShape shape{world->obstacle(j, t0).half_extent, agent.setup.radius};
+    const ObstacleTruth& at_start = ends.obstacles_at_t0[j];
+    const detail::ContactShape shape{at_start.half_extent, agent.setup.radius};
     const detail::ScanMinima minima{&agent.metrics.min_obstacle_separation,
                                     &agent.metrics.min_obstacle_clearance};
     scan_pair(relative, shape, t0, t1, minima, pair_contacts, [&] {
-      return "agent '" + agent.setup.name + "' and obstacle " +
-             std::to_string(world->obstacle(j, t0).id);
+      return "agent '" + agent.setup.name + "' and obstacle " + std::to_string(at_start.id);
     });
     agent.metrics.obstacle_collisions +=
         detail::new_contacts(pair_contacts, t0, agent.touching[j] != 0);
@@ -267,28 +316,49 @@ void RunMetricsRecorder::record_bounds(AgentRecord& agent, const Trajectory& mot
   agent.outside = !exits.empty() && exits.back().end >= t1;
 }
 
-void RunMetricsRecorder::record_agent_pair(AgentPairRecord& pair,
-                                           const std::vector<Trajectory>& motions, double t0,
-                                           double t1) {
-  const Trajectory& a = motions[pair.first];
-  const Trajectory& b = motions[pair.second];
-  const detail::RelativeMotion relative = [&a, &b](double t) {
-    return detail::RelativeState{a.position(t) - b.position(t),
-                                 a.derivative(t, 1) - b.derivative(t, 1)};
+void RunMetricsRecorder::record_agent_pairs(const IntervalEnds& ends) {
+  std::vector<detail::SweptAgent> swept;
+  for (std::size_t i = 0; i < agents_.size(); ++i) {
+    const IntervalEnds::AgentState& start = ends.agents_at_t0[i];
+    const IntervalEnds::AgentState& end = ends.agents_at_t1[i];
+    swept.push_back({start.position,
+                     detail::motion_reach(start.position, start.velocity, end.position,
+                                          end.velocity, ends.t1 - ends.t0),
+                     agents_[i].setup.radius, agents_[i].metrics.min_agent_separation});
+  }
+  for (const auto& [first, second] : detail::near_agent_pairs(swept))
+    record_agent_pair(first, second, ends);
+}
+
+void RunMetricsRecorder::record_agent_pair(std::size_t first, std::size_t second,
+                                           const IntervalEnds& ends) {
+  const detail::RelativeMotion relative = [&ends, first, second](double t) {
+    const IntervalEnds::AgentState a = ends.agent(first, t);
+    const IntervalEnds::AgentState b = ends.agent(second, t);
+    return detail::RelativeState{a.position - b.position, a.velocity - b.velocity};
   };
-  AgentRecord& first = agents_[pair.first];
-  AgentRecord& second = agents_[pair.second];
-  const double contact_distance = first.setup.radius + second.setup.radius;
+  AgentRecord& a = agents_[first];
+  AgentRecord& b = agents_[second];
+  const double contact_distance = a.setup.radius + b.setup.radius;
+  // The scan refines where the pair could set a new closest approach for either agent; what it
+  // samples below that bound is the pair's own separation, which then lowers both agents' minima.
+  const double could_lower =
+      std::max(a.metrics.min_agent_separation, b.metrics.min_agent_separation);
+  double closest = could_lower;
   std::vector<detail::TimeInterval> contacts;
-  scan_pair(relative, {Vec3::Zero(), contact_distance}, t0, t1, {&pair.min_separation, nullptr},
-            contacts,
-            [&] { return "agents '" + first.setup.name + "' and '" + second.setup.name + "'"; });
-  const int fresh = detail::new_contacts(contacts, t0, pair.touching);
-  pair.touching = !contacts.empty() && contacts.back().end >= t1;
-  for (AgentRecord* agent : {&first, &second}) {
+  scan_pair(relative, {Vec3::Zero(), contact_distance}, ends.t0, ends.t1, {&closest, nullptr},
+            contacts, [&] { return "agents '" + a.setup.name + "' and '" + b.setup.name + "'"; });
+  const std::pair<std::size_t, std::size_t> key{first, second};
+  const bool was_touching = touching_pairs_.count(key) != 0;
+  const int fresh = detail::new_contacts(contacts, ends.t0, was_touching);
+  if (!contacts.empty() && contacts.back().end >= ends.t1)
+    touching_pairs_.insert(key);
+  else
+    touching_pairs_.erase(key);
+  for (AgentRecord* agent : {&a, &b}) {
     agent->metrics.agent_collisions += fresh;
-    agent->metrics.min_agent_separation =
-        std::min(agent->metrics.min_agent_separation, pair.min_separation);
+    if (closest < could_lower)
+      agent->metrics.min_agent_separation = std::min(agent->metrics.min_agent_separation, closest);
   }
 }
 

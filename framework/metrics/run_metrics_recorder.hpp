@@ -15,10 +15,17 @@
 // The recorder is fed contiguous intervals [t0, t1] from start_time on; collisions and separations
 // count over everything recorded (also after an agent reached its goal and hovers there), the path
 // length only until the goal.
+//
+// Cost per interval: every body (agent or moving obstacle) is evaluated once at each end of the
+// interval, whatever the number of pairs it is in, and only the pairs that could touch or set a
+// new closest approach are refined. Agent pairs are found by a sweep along x (agent_pairs.hpp),
+// so a swarm of N agents costs O(N log N) plus its near pairs, not N^2 / 2 scans.
 #pragma once
 
 #include <cstdint>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "foresight/forecast.hpp"
@@ -91,24 +98,20 @@ class RunMetricsRecorder {
     std::vector<double> cpu_latency;
   };
 
-  struct AgentPairRecord {
-    std::size_t first = 0;
-    std::size_t second = 0;
-    bool touching = false;
-    double min_separation = 0.0;
-  };
+  struct IntervalEnds;
 
   void record_goal_and_path(AgentRecord& agent, const Trajectory& motion, double t0, double t1);
-  /// Contacts with the moving obstacles (`world`, may be null) and the static boxes.
-  void record_obstacles(AgentRecord& agent, const Trajectory& motion, double t0, double t1,
-                        const GroundTruth* world);
+  /// Contacts of agent `index` with the moving obstacles (those of `ends`) and the static boxes.
+  void record_obstacles(std::size_t index, const IntervalEnds& ends);
   void record_bounds(AgentRecord& agent, const Trajectory& motion, double t0, double t1);
-  void record_agent_pair(AgentPairRecord& pair, const std::vector<Trajectory>& motions, double t0,
-                         double t1);
+  /// Contacts and closest approaches between agents, over the pairs the sweep finds near.
+  void record_agent_pairs(const IntervalEnds& ends);
+  void record_agent_pair(std::size_t first, std::size_t second, const IntervalEnds& ends);
   std::size_t checked_agent(AgentIndex agent) const;
 
   std::vector<AgentRecord> agents_;
-  std::vector<AgentPairRecord> pairs_;
+  /// Agent pairs (first < second) touching at the end of the last interval.
+  std::set<std::pair<std::size_t, std::size_t>> touching_pairs_;
   StaticWorld static_world_;
   std::vector<double> lookaheads_;
   std::vector<double> squared_error_sums_;

@@ -184,6 +184,56 @@ TEST(RunMetricsRecorder, AgentsPassingCloserThanTheirRadiiCollideOnce) {
   }
 }
 
+/// Closest approach over [0, duration] of two bodies whose offset is d0 + dv t.
+double closest_straight_approach(const Vec3& d0, const Vec3& dv, double duration) {
+  const double speed_squared = dv.squaredNorm();
+  const double t =
+      speed_squared > 0.0 ? std::clamp(-d0.dot(dv) / speed_squared, 0.0, duration) : 0.0;
+  return (d0 + dv * t).norm();
+}
+
+TEST(RunMetricsRecorder, SwarmMinimaAndContactsAreEveryPairsClosedForm) {
+  // 40 agents on straight lines through a 12 m cube: the sweep scans only the near pairs, yet each
+  // agent's closest approach is the closed-form minimum over all 39 others, and each pair closer
+  // than 2 radii is one collision of both.
+  constexpr int kAgents = 40;
+  constexpr double kRadius = 0.4;
+  constexpr double kDuration = 4.0;
+  std::mt19937_64 generator(7);
+  std::uniform_real_distribution<double> place(-6.0, 6.0);
+  std::uniform_real_distribution<double> speed(-2.5, 2.5);
+  std::vector<Vec3> starts;
+  std::vector<Vec3> velocities;
+  std::vector<Trajectory> motions;
+  std::vector<AgentMetricsSetup> setups;
+  for (int i = 0; i < kAgents; ++i) {
+    starts.emplace_back(place(generator), place(generator), place(generator));
+    velocities.emplace_back(speed(generator), speed(generator), speed(generator));
+    motions.push_back(polynomial(0.0, kDuration, starts.back(), velocities.back()));
+    setups.push_back(agent_setup("a" + std::to_string(i), kRadius));
+  }
+  RunMetricsRecorder recorder(setups, {}, 0.0);
+  record_span(recorder, 0.0, kDuration, 0.01, motions, nullptr);
+  const RunMetrics run = recorder.finish(kDuration, false, {}, 1);
+
+  int colliding_pairs = 0;
+  for (int i = 0; i < kAgents; ++i) {
+    double closest = std::numeric_limits<double>::infinity();
+    int collisions = 0;
+    for (int j = 0; j < kAgents; ++j) {
+      if (j == i) continue;
+      const double approach = closest_straight_approach(starts[i] - starts[j],
+                                                        velocities[i] - velocities[j], kDuration);
+      closest = std::min(closest, approach);
+      collisions += approach < 2.0 * kRadius ? 1 : 0;
+    }
+    colliding_pairs += collisions;
+    EXPECT_NEAR(run.agents[i].min_agent_separation, closest, kTolerance) << "agent " << i;
+    EXPECT_EQ(run.agents[i].agent_collisions, collisions) << "agent " << i;
+  }
+  EXPECT_GT(colliding_pairs, 0) << "the draw should hold collisions to count";
+}
+
 TEST(RunMetricsRecorder, GoalTimeIsFoundInsideTheStep) {
   // From x = 0 at 2 m/s towards x = 10 with tolerance 0.15: reached at x = 9.85, 4.925 s after
   // the start at 1 s, inside the step [5.9, 6.0].
