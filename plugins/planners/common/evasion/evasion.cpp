@@ -167,6 +167,16 @@ std::optional<Fallback> evasion_instead_of(const Trajectory& committed,
   return Fallback{meets, std::move(*best)};
 }
 
+std::vector<Forecast> capped_uncertainty(const std::vector<Forecast>& forecasts, double cap) {
+  std::vector<Forecast> capped = forecasts;
+  for (Forecast& forecast : capped)
+    for (Mat3& p : forecast.covariances) {
+      const double largest = Forecast::largest_eigenvalue(p);
+      if (largest > cap * cap) p *= cap * cap / largest;
+    }
+  return capped;
+}
+
 double forecast_horizon(const std::vector<Forecast>& forecasts, double from) {
   double horizon = 0.0;
   for (const Forecast& forecast : forecasts)

@@ -100,6 +100,13 @@ std::optional<Fallback> evasion_instead_of(const Trajectory& committed,
                                            const TrajectoryPoint& start,
                                            const EvasionProblem& problem, const Deadline& deadline);
 
+/// The forecasts with each covariance scaled, where its largest axis exceeds `cap` (m, one
+/// sigma), down to that axis: the ellipsoid keeps its shape, and the linear interpolation between
+/// grid points stays below the cap (lambda_max is convex). How a planner scores an evasion, or
+/// retries a replan, against forecasts whose far look-aheads have grown more uncertain than its
+/// room.
+std::vector<Forecast> capped_uncertainty(const std::vector<Forecast>& forecasts, double cap);
+
 /// How far past `from` the latest forecast reaches: the span an evasion is scored over (zero or
 /// less: no forecast to evade).
 double forecast_horizon(const std::vector<Forecast>& forecasts, double from);

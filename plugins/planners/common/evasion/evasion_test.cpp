@@ -207,5 +207,23 @@ TEST(BestEvasion, FindsNothingFromAStartThatIsNotFinite) {
   EXPECT_FALSE(best_evasion(start, problem_with(none), Deadline::never()));
 }
 
+TEST(CappedUncertainty, ScalesOnlyTheCovariancesWhoseLargestAxisExceedsTheCap) {
+  Forecast forecast;
+  forecast.obstacle = 3;
+  forecast.step = 0.1;
+  forecast.means = {Vec3::Zero(), Vec3::Ones()};
+  Mat3 wide = Mat3::Zero();
+  wide.diagonal() << 0.16, 0.04, 0.01;  // axes 0.4, 0.2 and 0.1 m
+  const Mat3 narrow = 0.01 * Mat3::Identity();
+  forecast.covariances = {narrow, wide};
+  const std::vector<Forecast> capped = capped_uncertainty({forecast}, 0.2);
+  ASSERT_EQ(capped.size(), 1U);
+  EXPECT_EQ(capped[0].means, forecast.means);
+  EXPECT_EQ(capped[0].covariances[0], narrow) << "0.1 m is under the cap: untouched";
+  // Scaled by 0.2^2 / 0.16: the largest axis becomes the cap, the shape stays.
+  EXPECT_NEAR(std::sqrt(Forecast::largest_eigenvalue(capped[0].covariances[1])), 0.2, 1e-12);
+  EXPECT_TRUE(capped[0].covariances[1].isApprox(wide * (0.04 / 0.16), 1e-12));
+}
+
 }  // namespace
 }  // namespace foresight::planners

@@ -104,11 +104,17 @@ ParamBinding<EgoOptions> ego_parameters() {
         "how static boxes get their push directions: astar = EGO's A* around each colliding run; "
         "sideways = as moving bodies, the side the path already passes on");
   p.add("failed_replan", &EgoOptions::evade, {{"keep_committed", false}, {"evade", true}},
-        "what a failed replan leaves the agent flying: keep_committed = the committed trajectory "
-        "(the default); "
-        "evade = the committed trajectory while it keeps clear of the newest forecasts, else the "
+        "what a failed replan leaves the agent flying: keep_committed = the committed trajectory; "
+        "evade (the default) = the committed trajectory while it keeps clear of the newest "
+        "forecasts (at evasion_uncertainty_cap), else the "
         "flight to rest, among a brake and brakes towards points beside, above, below, behind and "
         "ahead of the stop, that keeps the most clearance from them");
+  p.add("evasion_uncertainty_cap", &EgoOptions::evasion_uncertainty_cap,
+        "with failed_replan evade: the evasion keeps clear of the newest forecasts with every "
+        "sqrt(lambda_max(P)) capped at this")
+      .at_least(1e-3)
+      .at_most(100.0)
+      .in("m");
   p.add("astar_resolution", &EgoOptions::astar_resolution,
         "cell size of the A* grid around colliding runs")
       .at_least(0.01)

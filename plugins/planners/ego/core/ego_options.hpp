@@ -55,12 +55,18 @@ struct EgoOptions {
   int max_reallocations = 3;         ///< re-solves with the duration stretched
   double check_step = 0.01;          ///< s between samples of the final collision check
   StaticRebound static_rebound = StaticRebound::astar;
-  /// failed_replan evade: after a failed replan, fly an evasion (evasion/evasion.hpp) instead of a
-  /// committed trajectory that touches the newest forecasts; keep_committed (the default): always
-  /// keep it. Off by default: on the single-agent benches it lifts POF+EGO (random motions 88.6%
-  /// -> 94.7%, Table 1 80.6% -> 89.4%), but scored against ego's uncapped forecast uncertainty it
-  /// deadlocked the swarm bench's agents among 25 obstacles (7 of 40 swarms arrived, 17 without).
-  bool evade = false;
+  /// failed_replan evade (the default): after a failed replan, fly an evasion (evasion/evasion.hpp)
+  /// instead of a committed trajectory that touches the newest forecasts (their uncertainty capped
+  /// at evasion_uncertainty_cap); keep_committed: always keep it. On the swarm bench 31 of 40
+  /// swarms arrive whole with it against 17 (every agent that hit an obstacle had failed every
+  /// replan of the second before and flown its stale plan into it); POF+EGO random motions 88.6%
+  /// -> 92.8%, Table 1 80.6% -> 86.2%.
+  bool evade = true;
+  /// m: the evasion is scored against the newest forecasts with each sqrt(lambda_max(P)) capped at
+  /// this (planners::capped_uncertainty), as mader scores its own at uncertainty_cap: the far
+  /// look-aheads' uncertainty, never capped in ego's plans, would otherwise fill the room to evade
+  /// in.
+  double evasion_uncertainty_cap = 0.3;
   double astar_resolution = 0.1;  ///< m: A* cell size (EGO's step)
   double astar_margin = 1.5;      ///< m: the A* grid reaches this far beyond a run's two ends
 };

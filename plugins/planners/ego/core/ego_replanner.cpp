@@ -200,7 +200,9 @@ PlanResult EgoReplanner::optimise(const PlanningProblem& problem, const Trajecto
 
 PlanResult EgoReplanner::evade(const PlanningProblem& problem, const TrajectoryPoint& from,
                                PlanResult failed, const Deadline& deadline) const {
-  const double horizon = planners::forecast_horizon(problem.obstacles, from.time);
+  const std::vector<Forecast> newest =
+      planners::capped_uncertainty(problem.obstacles, options_.evasion_uncertainty_cap);
+  const double horizon = planners::forecast_horizon(newest, from.time);
   if (!(horizon > 0.0)) return failed;  // no forecast reaches past the start: nothing to evade
 
   planners::EvasionProblem evasion;
@@ -209,7 +211,7 @@ PlanResult EgoReplanner::evade(const PlanningProblem& problem, const TrajectoryP
   evasion.limits.max_axis_acceleration = Vec3::Constant(options_.max_acc);
   const std::optional<Eigen::AlignedBox3d> room = centre_region(problem.bounds, problem.radius);
   if (room && room->contains(from.position)) evasion.room = room;
-  evasion.obstacles = &problem.obstacles;
+  evasion.obstacles = &newest;
   evasion.region = [inflation = options_.uncertainty_inflation](const Forecast& f, double t) {
     return AxisAlignedBox{f.mean_at(t),
                           f.half_extent + (inflation == UncertaintyInflation::axes

@@ -314,6 +314,31 @@ TEST(EgoReplanner, EvadesWhenTheReplanFailsAndTheCommittedTrajectoryMeetsTheNewe
         << "t = " << time;
 }
 
+// An obstacle that stops 1.5 m beside the agent's route with a 2 m sigma: its mean never comes
+// near the committed cruise, its uncapped 1-sigma box does. Scored at evasion_uncertainty_cap
+// (0.3 m) the cruise keeps clear, so a failed replan keeps it; with the cap above 2 m the evasion
+// takes the whole uncertainty and gives the cruise up.
+TEST(EgoReplanner, ScoresTheEvasionAgainstTheCappedUncertainty) {
+  EgoOptions starved = paper_options();
+  starved.max_iterations = 1;
+  starved.max_collision_restarts = 0;
+  starved.max_reallocations = 0;
+  starved.evade = true;
+  PlanningProblem problem = cruising_into_a_crossing();
+  problem.obstacles = {moving_obstacle(6, Vec3(8, 9.5, 1), Vec3(0, -8, 0), 2.0)};
+  problem.obstacles[0].means.resize(11);  // the forecast ends at y = 1.5, at t = 1 s
+  problem.obstacles[0].covariances.resize(11);
+
+  const PlanResult capped = EgoReplanner(starved).plan(problem, Deadline::never());
+  EXPECT_EQ(capped.status, PlanStatus::infeasible) << capped.message;
+
+  EgoOptions uncapped = starved;
+  uncapped.evasion_uncertainty_cap = 100.0;
+  const PlanResult evaded = EgoReplanner(uncapped).plan(problem, Deadline::never());
+  EXPECT_EQ(evaded.status, PlanStatus::approximate) << evaded.message;
+  EXPECT_THAT(evaded.message, ::testing::HasSubstr("meets obstacle 6 at t = "));
+}
+
 TEST(EgoReplanner, WithoutACommittedTrajectoryTheInputIsInvalid) {
   EgoReplanner planner(paper_options());
   PlanningProblem problem = hover_problem(Vec3(0, 0, 1), Vec3(6, 0, 1));

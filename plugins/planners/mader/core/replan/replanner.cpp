@@ -293,8 +293,8 @@ PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadl
   while (!has_solution(result.status) && result.status != PlanStatus::timeout &&
          result.status != PlanStatus::invalid_input && cap > options_.uncertainty_cap) {
     cap = std::max(cap / 2.0, options_.uncertainty_cap);
-    PlanResult capped =
-        attempt(problem, capped_uncertainty(problem.obstacles, cap), replan_deadline, request);
+    PlanResult capped = attempt(problem, planners::capped_uncertainty(problem.obstacles, cap),
+                                replan_deadline, request);
     capped.stats.iterations += result.stats.iterations;
     capped.message = has_solution(capped.status)
                          ? "planned with the forecast uncertainty capped at " +
@@ -315,7 +315,7 @@ PlanResult Replanner::evade(const PlanningProblem& problem, const TrajectoryPoin
                             const ReplanRequest& request, PlanResult failed,
                             const Deadline& deadline) const {
   const std::vector<Forecast> newest =
-      capped_uncertainty(problem.obstacles, options_.uncertainty_cap);
+      planners::capped_uncertainty(problem.obstacles, options_.uncertainty_cap);
   const double horizon = planners::forecast_horizon(newest, a.time);
   if (!(horizon > 0.0)) return failed;  // no forecast reaches past A: nothing to evade
 
@@ -354,19 +354,6 @@ double Replanner::largest_uncertainty(const std::vector<Forecast>& obstacles) {
     for (const Mat3& p : forecast.covariances)
       largest = std::max(largest, Forecast::largest_eigenvalue(p));
   return std::sqrt(largest);
-}
-
-std::vector<Forecast> Replanner::capped_uncertainty(const std::vector<Forecast>& obstacles,
-                                                    double cap) {
-  // Scaling P keeps the ellipsoid's shape (and the linear interpolation between grid points
-  // stays below the cap, lambda_max being convex) while its largest axis is at most the cap.
-  std::vector<Forecast> capped = obstacles;
-  for (Forecast& forecast : capped)
-    for (Mat3& p : forecast.covariances) {
-      const double largest = Forecast::largest_eigenvalue(p);
-      if (largest > cap * cap) p *= cap * cap / largest;
-    }
-  return capped;
 }
 
 PlanResult Replanner::attempt(const PlanningProblem& problem,

@@ -117,8 +117,6 @@ class Replanner {
                      const Deadline& deadline, const ReplanRequest& request);
   /// The largest sqrt(lambda_max(P)) over every forecast point.
   static double largest_uncertainty(const std::vector<Forecast>& obstacles);
-  static std::vector<Forecast> capped_uncertainty(const std::vector<Forecast>& obstacles,
-                                                  double cap);
   std::string check(const Trajectory& trajectory, const std::vector<Forecast>& obstacles,
                     const std::vector<AxisAlignedBox>& static_boxes, double radius) const;
   /// The workspace and the world's bounds (problem.bounds, grown to hold A when A is already out),
