@@ -55,6 +55,12 @@ void PlanWorkers::finish(std::size_t slot) {
   if (s.error) std::rethrow_exception(std::exchange(s.error, nullptr));
 }
 
+bool PlanWorkers::has_run(std::size_t slot) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const State state = slots_.at(slot).state;
+  return state == State::done || state == State::idle;
+}
+
 void PlanWorkers::finish_all_quietly() {
   for (std::size_t slot = 0; slot < slots_.size(); ++slot) {
     try {

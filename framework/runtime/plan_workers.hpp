@@ -50,6 +50,9 @@ class PlanWorkers {
   /// what the job threw.
   void finish(std::size_t slot);
 
+  /// Whether the job of `slot` has run (or none is in flight): finish() would then not wait.
+  bool has_run(std::size_t slot);
+
   /// finish() for every slot, dropping what the jobs threw (for a run that is stopping anyway).
   void finish_all_quietly();
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <optional>
 
@@ -372,7 +373,9 @@ class RunLoop {
     agent.next_replan = t + agent.spec.replan_period;
     workers_.start(static_cast<std::size_t>(index), [this, &agent] { compute_plan(agent); });
     if (!fixed) {
-      measured_plans_.push_back(index);  // its commit time is known once it has run
+      // Its commit time is known once it has run; until then nothing is due.
+      agent.pending->commit_time = std::numeric_limits<double>::infinity();
+      measured_plans_.push_back(index);
       return;
     }
     agent.pending->charged_latency = spec_.planning.fixed_latency;
@@ -421,15 +424,28 @@ class RunLoop {
     }
   }
 
-  /// With measured latency, the plans started at t, in the agents' order once all have run (they
-  /// run at once): their commit times, and the commit of those due at t already.
+  /// With measured latency, the plans in flight, in the agents' order: each that has run gets its
+  /// commit time (its start plus its wall time, on the grid) and is committed at t if that is due.
+  /// On the simulated clock the loop waits here for every plan started at t (they run at once), so
+  /// a run is the same with any thread count. On the real-time clock it never waits: a plan still
+  /// running is taken back at the first step after it returns, and meanwhile the loop keeps the
+  /// other agents' replans and the outputs' streams going (with one planning thread a plan runs
+  /// inside replan(), so a slow one still holds the loop up).
   void commit_measured_plans(double t) {
+    const bool wait = spec_.clock.mode == ClockSpec::Mode::sim;
+    std::vector<AgentIndex> running;
     for (const AgentIndex index : measured_plans_) {
       AgentRun& agent = agents_[static_cast<std::size_t>(index)];
+      if (!wait && !workers_.has_run(static_cast<std::size_t>(index))) {
+        running.push_back(index);
+        continue;
+      }
       collect(index, agent);
+      // Taken back late (the loop polls once a step), it commits now, never in the past.
+      if (!wait) agent.pending->commit_time = std::max(agent.pending->commit_time, t);
       if (agent.pending->commit_time <= t + kTimeEpsilon) advance(index, agent, t);
     }
-    measured_plans_.clear();
+    measured_plans_ = std::move(running);
   }
 
   /// What agent.problem holds of the agent's surroundings at t: forecasts of every track, the
@@ -662,7 +678,7 @@ class RunLoop {
   std::int64_t measurements_delivered_ = 0;
   std::vector<TrackUpdate> updates_;        ///< this step's, for the outputs
   double now_ = 0.0;                        ///< the step being processed
-  std::vector<AgentIndex> measured_plans_;  ///< started at this step, with measured latency
+  std::vector<AgentIndex> measured_plans_;  ///< in flight, with measured latency, in start order
   InputDigest digest_storage_;
   InputDigest* digest_ = nullptr;  ///< null when nobody asked for the digest
   /// Last, so that it is destroyed first: its running jobs use the members above.

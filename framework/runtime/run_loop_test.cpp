@@ -10,12 +10,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "config/pipeline_spec.hpp"
@@ -244,6 +247,95 @@ TEST(RunLoopThreads, EveryAgentSeesAndDoesTheSameWhateverTheThreadCount) {
         EXPECT_EQ(many.recorder->steps[k].agents[i].position,
                   one.recorder->steps[k].agents[i].position);
   }
+}
+
+/// Its first plan flies the metre above, taking `first_plan_seconds` of wall time; each later one
+/// keeps the committed trajectory from the earliest start on (so that it is always accepted).
+class SlowFirstPlanner final : public Planner {
+ public:
+  explicit SlowFirstPlanner(double first_plan_seconds) : first_plan_seconds_(first_plan_seconds) {}
+  ParamSchema parameters() const override { return {}; }
+  void configure(const Params&, const PluginContext&) override {}
+  PlanResult plan(const PlanningProblem& problem, const Deadline&) override {
+    PlanResult result;
+    result.status = PlanStatus::exact;
+    if (plans_++ > 0) {
+      result.trajectory = problem.committed.after(problem.earliest_start);
+      return result;
+    }
+    std::this_thread::sleep_for(std::chrono::duration<double>(first_plan_seconds_));
+    result.trajectory = rest_to_rest_metre(problem.earliest_start, problem.state.position);
+    return result;
+  }
+
+ private:
+  double first_plan_seconds_;
+  int plans_ = 0;
+};
+
+/// Keeps every plan record, and how late each step reached the outputs on the wall clock: its wall
+/// time minus the run's start plus the step's time.
+class WallClockRecorder final : public Output {
+ public:
+  ParamSchema parameters() const override { return {}; }
+  void configure(const Params&, const PluginContext&) override {}
+  void begin_run(const RunInfo&) override { start_ = std::chrono::steady_clock::now(); }
+  void on_plan(const PlanRecord& plan) override { plans.push_back(plan); }
+  void on_step(const StepRecord& step) override {
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    lateness.push_back(wall - step.time);
+  }
+  std::vector<PlanRecord> plans;
+  std::vector<double> lateness;
+
+ private:
+  std::chrono::steady_clock::time_point start_;
+};
+
+// On the real-time clock with measured latency, one agent's plan that takes 1 s must neither stall
+// the loop (the outputs' stream) nor the other agent's replans: the loop takes each plan back at
+// the first step after it returns. The bound on how late a step reaches the outputs, 0.5 s, is
+// half the slow plan: a loop that waited for it would be 1 s late, one that does not is late by
+// far less even on a loaded machine (the live-loop tests measure it).
+TEST(RunLoopThreads, OnTheRealTimeClockASlowPlanHoldsUpNeitherTheLoopNorTheOtherAgents) {
+  const std::string yaml =
+      "clock: {mode: realtime, step: 0.01, max_duration: 1.6}\n"
+      "planning: {latency: measured, budget: 5.0}\n"
+      "sensing: {plugin: none}\n"
+      "predictors: {none: {plugin: none}}\n"
+      "planners: {slow: {plugin: slow}}\n"
+      "agents:\n"
+      "  - {name: uav0, start: [0, 0, 1], goal: [50, 0, 1], replan_period: 10, predictor: none, "
+      "planner: slow}\n"
+      "  - {name: uav1, start: [0, 5, 1], goal: [50, 5, 1], replan_period: 0.1, predictor: none, "
+      "planner: slow}\n";
+  Pipeline pipeline;
+  pipeline.spec = parse_pipeline(yaml, "slow_plan.yaml", ".");
+  pipeline.seed = 1;
+  pipeline.sensing = {"sensing", nullptr, std::make_shared<NoSensing>()};
+  for (const double first_plan : {1.0, 0.0})
+    pipeline.agents.push_back(
+        {{"predictor", nullptr, std::make_shared<NoPredictor>()},
+         {"planner", nullptr, std::make_shared<SlowFirstPlanner>(first_plan)}});
+  const auto recorder = std::make_shared<WallClockRecorder>();
+  pipeline.outputs.push_back({"recorder", nullptr, recorder});
+  RunControls controls;
+  controls.threads = 3;  // the loop's and two workers: the slow plan holds one
+  run_pipeline(pipeline, controls);
+
+  ASSERT_GT(recorder->lateness.size(), 100U);
+  EXPECT_LT(*std::max_element(recorder->lateness.begin(), recorder->lateness.end()), 0.5)
+      << "the loop waited for the slow plan";
+  double slow_commit = -1.0;
+  int quick_commits_meanwhile = 0;
+  for (const PlanRecord& plan : recorder->plans)
+    if (plan.agent == 0) slow_commit = plan.commit_time;
+  ASSERT_GE(slow_commit, 1.0) << "the slow plan is settled after it returns";
+  for (const PlanRecord& plan : recorder->plans)
+    if (plan.agent == 1 && plan.committed && plan.commit_time < slow_commit)
+      ++quick_commits_meanwhile;
+  EXPECT_GE(quick_commits_meanwhile, 5) << "uav1 kept replanning every 0.1 s meanwhile";
 }
 
 TEST(RunLoopThreads, AThreadCountOutsideItsRangeStopsTheRunNamingIt) {
