@@ -11,6 +11,7 @@ project(foresight VERSION 0.1.0 LANGUAGES CXX)
 option(FORESIGHT_BUILD_TESTS "Build the GoogleTest suites and register them with CTest" ON)
 option(FORESIGHT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(FORESIGHT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FORESIGHT_SANITIZE_THREAD "Build everything with ThreadSanitizer" OFF)
 
 # Unity builds: each target's sources compile in batches of 8 files, so the headers and template
 # instantiations they share (Eigen, GoogleTest) are compiled once per batch rather than once per
@@ -52,6 +53,19 @@ if(FORESIGHT_SANITIZE)
                       -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# ThreadSanitizer cannot share a process with AddressSanitizer (each lays out the address space's
+# shadow memory its own way). scripts/test.sh builds it in a directory of its own, and only the
+# tests that plan on several threads (CTest label `threads`, the target `thread_tests`): the rest
+# of the program runs on one thread and has nothing for it to find.
+if(FORESIGHT_SANITIZE_THREAD)
+  if(FORESIGHT_SANITIZE)
+    message(FATAL_ERROR "FORESIGHT_SANITIZE_THREAD and FORESIGHT_SANITIZE cannot both be ON: "
+                        "ThreadSanitizer and AddressSanitizer cannot be linked into one program; "
+                        "configure one build directory for each")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp 0.7 REQUIRED)
@@ -87,6 +101,11 @@ add_subdirectory(framework)
 add_subdirectory(plugins)
 if(FORESIGHT_BUILD_TESTS)
   add_subdirectory(tests)
+  # The executables of the tests labelled `threads` (foresight_add_test's THREAD_TESTS) and, through
+  # their dependencies, the plugins they load: all that the ThreadSanitizer pass builds.
+  get_property(thread_test_targets GLOBAL PROPERTY FORESIGHT_THREAD_TEST_TARGETS)
+  add_custom_target(thread_tests)
+  add_dependencies(thread_tests ${thread_test_targets})
 endif()
 
 include(cmake/ForesightInstall.cmake)

@@ -25,11 +25,14 @@ if(FORESIGHT_BUILD_TESTS)
                             <random> <cmath> <optional> <sstream> <algorithm> <limits>)
 endif()
 
+# THREAD_TESTS filter: the tests that plan on several threads, as a GoogleTest filter ("*" for
+# all of the executable's): they get the CTest label `threads`, which is what the ThreadSanitizer
+# pass of scripts/test.sh builds (the target `thread_tests`) and runs (`ctest -L threads`).
 function(foresight_add_test name)
   if(NOT FORESIGHT_BUILD_TESTS)
     return()
   endif()
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "THREAD_TESTS" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock
                         foresight_warnings)
@@ -39,8 +42,18 @@ function(foresight_add_test name)
     FORESIGHT_PLUGIN_BUILD_DIR="${FORESIGHT_PLUGIN_BUILD_DIR}")
   target_precompile_headers(${name} REUSE_FROM foresight_test_pch)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
-  gtest_discover_tests(${name} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
-                       DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  set(discovery WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" DISCOVERY_TIMEOUT 60)
+  if(NOT ARG_THREAD_TESTS)
+    gtest_discover_tests(${name} ${discovery} PROPERTIES TIMEOUT 600)
+    return()
+  endif()
+  gtest_discover_tests(${name} ${discovery} TEST_FILTER "${ARG_THREAD_TESTS}"
+                       PROPERTIES TIMEOUT 600 LABELS threads)
+  if(NOT ARG_THREAD_TESTS STREQUAL "*")
+    gtest_discover_tests(${name} ${discovery} TEST_FILTER "-${ARG_THREAD_TESTS}"
+                         PROPERTIES TIMEOUT 600)
+  endif()
+  set_property(GLOBAL APPEND PROPERTY FORESIGHT_THREAD_TEST_TARGETS ${name})
 endfunction()
 
 # foresight_add_benchmark(NAME SOURCES... LIBS...): a Google Benchmark program (not a test).

@@ -13,4 +13,5 @@ target_link_libraries(foresight_runtime
 foresight_add_test(runtime_test
   SOURCES seeds_test.cpp run_loop_test.cpp run_limits_test.cpp output_folder_test.cpp
           final_approach_test.cpp plan_workers_test.cpp
-  LIBS foresight_runtime)
+  LIBS foresight_runtime
+  THREAD_TESTS "RunLoopThreads.*:PlanWorkers.*")

@@ -1,8 +1,8 @@
 // The bench command end to end, with the real plugins: what CI checks of configs/bench/smoke.yaml,
-// that results do not depend on --jobs or on sharding, that a bench resumes and stops cleanly,
-// and that runs which crash, hang or fail are recorded as such.
+// that results do not depend on --jobs or on sharding (nor on --threads: thread_count_test.cpp),
+// that a bench resumes and stops cleanly, and that runs which crash, hang or fail are recorded as
+// such.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -16,6 +16,7 @@
 #include "bench/bench_error.hpp"
 #include "bench/bench_runner.hpp"
 #include "bench/bench_summary.hpp"
+#include "bench_test_support.hpp"
 #include "config/bench_spec.hpp"
 
 namespace foresight {
@@ -29,10 +30,6 @@ const std::string kPaperPipeline =
 const std::string kShortPipeline =
     std::string(FORESIGHT_SOURCE_DIR) + "/tests/bench/configs/short_route.yaml";
 
-/// Four agents swapping past obstacles, logged by run_log: the thread-count test's pipeline.
-const std::string kSwarmPipeline =
-    std::string(FORESIGHT_SOURCE_DIR) + "/tests/bench/configs/swarm_swap.yaml";
-
 /// 6 runs: two algorithms, one motion, one speed, three seeds.
 const std::string kTinyBench =
     "pipeline: " + kShortPipeline +
@@ -43,74 +40,12 @@ const std::string kTinyBench =
     "seeds: 3\n"
     "pairs: [[POF+MADER, MADER]]\n";
 
-std::string read_file(const fs::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
+using bench_testing::read_csv;
+using bench_testing::read_file;
 
-/// A CSV file as rows of cells by column name; the test's own reader (no quoted cells expected).
-std::vector<std::map<std::string, std::string>> read_csv(const fs::path& path) {
-  std::ifstream file(path);
-  std::string line;
-  std::getline(file, line);
-  const auto split = [](const std::string& text) {
-    std::vector<std::string> cells;
-    std::stringstream stream(text);
-    for (std::string cell; std::getline(stream, cell, ',');) cells.push_back(cell);
-    if (!text.empty() && text.back() == ',') cells.emplace_back();
-    return cells;
-  };
-  const std::vector<std::string> header = split(line);
-  std::vector<std::map<std::string, std::string>> rows;
-  while (std::getline(file, line)) {
-    const std::vector<std::string> cells = split(line);
-    EXPECT_EQ(cells.size(), header.size()) << path << ": " << line;
-    std::map<std::string, std::string> row;
-    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) row[header[i]] = cells[i];
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-class BenchCommand : public ::testing::Test {
+class BenchCommand : public bench_testing::BenchFolder {
  protected:
-  BenchCommand() {
-    root_ = fs::temp_directory_path() /
-            ("foresight_bench_" +
-             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-             std::to_string(::getpid()));
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-    registry_.scan(plugin_search_path({FORESIGHT_BENCH_FIXTURES}));
-  }
-  ~BenchCommand() override {
-    std::error_code ignored;
-    fs::remove_all(root_, ignored);
-  }
-
-  BenchPlan plan_of(const std::string& text, const std::string& name = "bench.yaml") {
-    const fs::path file = root_ / name;
-    std::ofstream(file) << text;
-    return BenchPlan(load_bench(file.string()));
-  }
-
-  BenchRunSummary run(const BenchPlan& plan, const std::string& directory, int jobs,
-                      Shard shard = {}, std::ostream* progress = nullptr,
-                      const std::atomic<bool>* stop = nullptr, int threads = 1) {
-    BenchRunOptions options;
-    options.directory = (root_ / directory).string();
-    options.jobs = jobs;
-    options.threads = threads;
-    options.shard = shard;
-    options.progress = progress;
-    options.stop = stop;
-    return run_bench(plan, registry_, options);
-  }
-
-  fs::path root_;
-  PluginRegistry registry_;
+  BenchCommand() : BenchFolder({FORESIGHT_BENCH_FIXTURES}) {}
 };
 
 TEST_F(BenchCommand, SmokeBenchTablesAgreeWithItsRuns) {
@@ -211,62 +146,6 @@ TEST_F(BenchCommand, RunsCsvIsTheSameWithOneOrTwoJobs) {
   EXPECT_EQ(one, read_file(root_ / "two" / "runs.csv"));
   EXPECT_EQ(read_file(root_ / "one" / "summary.csv"), read_file(root_ / "two" / "summary.csv"));
   EXPECT_EQ(std::count(one.begin(), one.end(), '\n'), 7);
-}
-
-/// Every file of a results directory that must not depend on the machine, by relative path: the
-/// tables and each run's log, but not the journal, timing.csv or the runs' timing.json.
-std::map<std::string, std::string> machine_independent_files(const fs::path& directory) {
-  std::map<std::string, std::string> files;
-  for (const auto& entry : fs::recursive_directory_iterator(directory)) {
-    const std::string name = entry.path().filename().string();
-    if (!entry.is_regular_file() || name == "journal.jsonl" || name == "timing.csv" ||
-        name == "timing.json" || name == "bench.json")
-      continue;
-    files[fs::relative(entry.path(), directory).string()] = read_file(entry.path());
-  }
-  return files;
-}
-
-// Under AddressSanitizer (10-20 times slower; there for memory errors on the same threaded paths)
-// MADER alone with 1 and 2 threads: all six runs took 128 s under it.
-#if defined(__SANITIZE_ADDRESS__)
-const std::string kThreadAlgorithms = "{MADER: {planner: mader}}";
-constexpr std::size_t kThreadAlgorithmCount = 1;
-const std::vector<int> kThreadCounts = {1, 2};
-#else
-const std::string kThreadAlgorithms = "{MADER: {planner: mader}, RMADER: {planner: rmader}}";
-constexpr std::size_t kThreadAlgorithmCount = 2;
-const std::vector<int> kThreadCounts = {1, 2, 4};
-#endif
-
-TEST_F(BenchCommand, RunsCsvAndRunLogsAreTheSameForOneTwoAndFourThreads) {
-  const BenchPlan plan = plan_of("pipeline: " + kSwarmPipeline +
-                                 "\nalgorithms: " + kThreadAlgorithms + "\nseeds: 1\n");
-  std::map<int, std::map<std::string, std::string>> files;
-  for (const int threads : kThreadCounts) {
-    const std::string folder = "threads-" + std::to_string(threads);
-    const BenchRunSummary summary = run(plan, folder, 1, {}, nullptr, nullptr, threads);
-    EXPECT_EQ(summary.not_completed, 0U) << threads << " threads";
-    files[threads] = machine_independent_files(root_ / folder);
-    const auto timing = read_csv(root_ / folder / "timing.csv");
-    ASSERT_EQ(timing.size(), kThreadAlgorithmCount);
-    EXPECT_EQ(timing.front().at("threads"), std::to_string(threads));
-  }
-  const auto& one = files[1];
-  ASSERT_EQ(one.count("runs.csv"), 1U);
-  std::size_t logs = 0;
-  for (const auto& [path, text] : one) logs += fs::path(path).filename() == "run.csv" ? 1 : 0;
-  EXPECT_EQ(logs, kThreadAlgorithmCount) << "a run log per run";
-  const auto runs = read_csv(root_ / "threads-1" / "runs.csv");
-  ASSERT_EQ(runs.size(), kThreadAlgorithmCount);
-  for (const auto& row : runs) EXPECT_EQ(row.at("agents"), "4");
-  for (const int threads : kThreadCounts) {
-    if (threads == 1) continue;
-    ASSERT_EQ(files[threads].size(), one.size()) << threads << " threads";
-    for (const auto& [path, text] : one)
-      EXPECT_TRUE(files[threads][path] == text)
-          << path << " differs with " << threads << " threads";
-  }
 }
 
 TEST_F(BenchCommand, TwoNamesForOneAlgorithmSeeTheSameWorldAndNoiseOnEachSeed) {
