@@ -44,7 +44,7 @@ std::map<std::string, std::string> machine_independent_files(const fs::path& dir
 // MADER alone with 1 and 2 threads: all six runs took 128 s under it. The normal pass and the
 // ThreadSanitizer pass fly MADER and RMADER (whose delay check validates candidates on the loop's
 // thread while other agents plan) with 1, 2 and 4 threads: under ThreadSanitizer the six runs take
-// about 50 s of CPU.
+// about 48 s of CPU (5 s in the normal pass).
 #if defined(__SANITIZE_ADDRESS__)
 const std::string kThreadAlgorithms = "{MADER: {planner: mader}}";
 constexpr std::size_t kThreadAlgorithmCount = 1;
@@ -66,7 +66,9 @@ TEST_F(BenchThreads, RunsCsvAndRunLogsAreTheSameForOneTwoAndFourThreads) {
   std::map<int, std::map<std::string, std::string>> files;
   for (const int threads : kThreadCounts) {
     const std::string folder = "threads-" + std::to_string(threads);
-    run(plan, folder, 1, {}, nullptr, nullptr, threads);
+    // Two run processes at once: the algorithms' runs overlap on CI's two cores (--jobs changes
+    // no result; bench_command_test checks that).
+    run(plan, folder, 2, {}, nullptr, nullptr, threads);
     // A run whose process died (a sanitizer report ends it) says why, with its stderr's tail.
     const std::vector<RunRecord> records =
         BenchDirectory::existing((root_ / folder).string()).records(nullptr);
