@@ -49,6 +49,14 @@ void PlanWorkers::finish(std::size_t slot) {
     queue_.erase(std::find(queue_.begin(), queue_.end(), slot));
     run_taken(lock, slot);
   }
+  // While a worker runs it, run the jobs queued behind it instead of waiting idle: the caller is
+  // one of the pool's N threads (jobs compute from what they were handed, so who runs one changes
+  // nothing but the time).
+  while (s.state == State::running && !queue_.empty()) {
+    const std::size_t next = queue_.front();
+    queue_.pop_front();
+    run_taken(lock, next);
+  }
   job_done_.wait(lock, [&s] { return s.state != State::running; });
   if (s.state == State::idle) return;
   s.state = State::idle;

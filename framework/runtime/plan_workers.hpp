@@ -8,9 +8,12 @@
 // a run takes, nothing else.
 //
 // With one thread there are no workers: start() runs the job at once, on the caller's thread.
-// With N > 1 there are N - 1 workers, which take jobs in the order they were started, and
-// finish() on a job that no worker has taken yet runs it on the caller's thread: at most N
-// threads compute at once, the caller's among them.
+// With N > 1 there are N - 1 workers, which take jobs in the order they were started; finish() on
+// a job that no worker has taken yet runs it on the caller's thread, and finish() on a job a
+// worker is running runs the jobs queued behind it meanwhile: at most N threads compute at once,
+// the caller's among them, and the caller never waits idle while a job is queued. (The run loop
+// takes plans back oldest first, which the workers took first: without the help, its thread
+// waited on the worker and two threads planned 1.1 times as fast as one at 32 agents.)
 //
 // The pool is written over std::thread, std::mutex and std::condition_variable rather than on
 // TBB: Debian's TBB is not built for ThreadSanitizer, which then takes every hand-over of a task
@@ -46,8 +49,9 @@ class PlanWorkers {
   /// thread the job runs before start() returns.
   void start(std::size_t slot, std::function<void()> job);
 
-  /// Returns once the job of `slot` has run (at once when the slot has none in flight); rethrows
-  /// what the job threw.
+  /// Returns once the job of `slot` has run (at once when the slot has none in flight), running
+  /// queued jobs of other slots while a worker runs it; rethrows what the job threw (what the
+  /// other jobs threw stays with their slots).
   void finish(std::size_t slot);
 
   /// Whether the job of `slot` has run (or none is in flight): finish() would then not wait.

@@ -1,12 +1,13 @@
 // PlanWorkers: jobs run (on the caller's thread with one thread, on workers otherwise), finish()
-// waits for its slot's job only and rethrows what it threw, and a job nobody has taken yet runs on
-// the thread that asks for it.
+// waits for its slot's job only and rethrows what it threw, a job nobody has taken yet runs on
+// the thread that asks for it, and that thread runs queued jobs while it waits for a worker.
 #include "runtime/plan_workers.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -78,6 +79,31 @@ TEST(PlanWorkers, AJobNoWorkerHasTakenRunsOnTheThreadThatFinishesIt) {
   EXPECT_EQ(ran_on, std::this_thread::get_id());
   release = true;
   workers.finish(0);
+}
+
+// The only worker runs job 0, which waits (at most 10 s) for job 1 to have run: finish(0) must
+// run job 1, queued behind it, on the caller's thread rather than wait for the worker.
+TEST(PlanWorkers, WhileAWorkerRunsTheAwaitedJobTheCallerRunsTheQueuedOnes) {
+  PlanWorkers workers(2, 2);
+  std::atomic<bool> blocking{false};
+  std::atomic<bool> second_ran{false};
+  bool saw_second = false;
+  workers.start(0, [&] {
+    blocking = true;
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (!second_ran && std::chrono::steady_clock::now() < give_up) std::this_thread::yield();
+    saw_second = second_ran;
+  });
+  while (!blocking) std::this_thread::yield();
+  std::thread::id ran_on;
+  workers.start(1, [&] {
+    ran_on = std::this_thread::get_id();
+    second_ran = true;
+  });
+  workers.finish(0);
+  EXPECT_TRUE(saw_second) << "job 1 waited for the worker";
+  EXPECT_EQ(ran_on, std::this_thread::get_id());
+  workers.finish(1);
 }
 
 TEST(PlanWorkers, AThreadCountOutsideItsRangeIsRefusedNamingIt) {
