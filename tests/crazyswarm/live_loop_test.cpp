@@ -268,6 +268,18 @@ std::filesystem::path fresh_scratch(const std::string& name) {
   return scratch;
 }
 
+/// The pipeline of `text` (named `name` in messages), seed 1, its plugins from the build's plugin
+/// folder loaded into `registry` (which must outlive it), its outputs written to `scratch`.
+Pipeline live_pipeline(const std::string& text, const std::string& name, const std::string& scratch,
+                       PluginRegistry& registry) {
+  const PipelineSpec spec = parse_pipeline(text, name, scratch);
+  registry.scan(plugin_search_path({}));
+  RunOptions options;
+  options.seed = 1;
+  options.output_directory = scratch;
+  return build_pipeline(spec, registry, options);
+}
+
 TEST(LiveLoop, MocapOverUdpReachesThePlannerAndTheStreamReachesTheBridge) {
   const auto scratch = fresh_scratch("foresight-live-loop");
   boost::asio::io_context io;
@@ -289,13 +301,8 @@ TEST(LiveLoop, MocapOverUdpReachesThePlannerAndTheStreamReachesTheBridge) {
       "agents:\n  - {name: cf1, start: [0, 0, 1], goal: [4, 0, 1], radius: 0.05, perception_range: "
       "5.0, "
       "grace_period: 0.5, predictor: pof, planner: straight}\n";
-  const PipelineSpec spec = parse_pipeline(text, "live_loop.yaml", scratch.string());
   PluginRegistry registry;
-  registry.scan(plugin_search_path({}));
-  RunOptions options;
-  options.seed = 1;
-  options.output_directory = scratch.string();
-  Pipeline pipeline = build_pipeline(spec, registry, options);
+  Pipeline pipeline = live_pipeline(text, "live_loop.yaml", scratch.string(), registry);
   auto recorder = std::make_shared<ForecastRecorder>();
   pipeline.outputs.push_back({"test observer", nullptr, recorder});
 
@@ -405,13 +412,8 @@ TEST(LiveLoop, EightAgentsKeepTheirReplanPeriodsAndTheStreamHasNoGap) {
          << ", 2], radius: 0.05, perception_range: 5.0, grace_period: 0.5, replan_period: "
          << periods[i] << ", predictor: pof, planner: planner}\n";
   }
-  const PipelineSpec spec = parse_pipeline(text.str(), "live_loop_8.yaml", scratch.string());
   PluginRegistry registry;
-  registry.scan(plugin_search_path({}));
-  RunOptions options;
-  options.seed = 1;
-  options.output_directory = scratch.string();
-  Pipeline pipeline = build_pipeline(spec, registry, options);
+  Pipeline pipeline = live_pipeline(text.str(), "live_loop_8.yaml", scratch.string(), registry);
 
   // The test's own threads (the mocap sender and the receiver) are no part of the loop.
   std::vector<pid_t> helpers(2, 0);

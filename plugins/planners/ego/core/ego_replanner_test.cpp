@@ -281,14 +281,20 @@ PlanningProblem cruising_into_a_crossing() {
   return problem;
 }
 
-// One L-BFGS iteration and no repairs leave no usable plan; braking from 8 m/s within 20 m/s^2
-// stops the agent well short of the crossing.
-TEST(EgoReplanner, EvadesWhenTheReplanFailsAndTheCommittedTrajectoryMeetsTheNewestForecast) {
+/// One L-BFGS iteration and no repairs, so that a replan fails; failed_replan evade.
+EgoOptions starved_evading_options() {
   EgoOptions starved = paper_options();
   starved.max_iterations = 1;
   starved.max_collision_restarts = 0;
   starved.max_reallocations = 0;
   starved.evade = true;
+  return starved;
+}
+
+// One L-BFGS iteration and no repairs leave no usable plan; braking from 8 m/s within 20 m/s^2
+// stops the agent well short of the crossing.
+TEST(EgoReplanner, EvadesWhenTheReplanFailsAndTheCommittedTrajectoryMeetsTheNewestForecast) {
+  const EgoOptions starved = starved_evading_options();
   const PlanningProblem problem = cruising_into_a_crossing();
 
   EgoOptions keeping = starved;
@@ -319,11 +325,7 @@ TEST(EgoReplanner, EvadesWhenTheReplanFailsAndTheCommittedTrajectoryMeetsTheNewe
 // (0.3 m) the cruise keeps clear, so a failed replan keeps it; with the cap above 2 m the evasion
 // takes the whole uncertainty and gives the cruise up.
 TEST(EgoReplanner, ScoresTheEvasionAgainstTheCappedUncertainty) {
-  EgoOptions starved = paper_options();
-  starved.max_iterations = 1;
-  starved.max_collision_restarts = 0;
-  starved.max_reallocations = 0;
-  starved.evade = true;
+  const EgoOptions starved = starved_evading_options();
   PlanningProblem problem = cruising_into_a_crossing();
   problem.obstacles = {moving_obstacle(6, Vec3(8, 9.5, 1), Vec3(0, -8, 0), 2.0)};
   problem.obstacles[0].means.resize(11);  // the forecast ends at y = 1.5, at t = 1 s
