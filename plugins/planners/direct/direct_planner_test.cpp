@@ -171,6 +171,7 @@ TEST(DirectPlanner, ConformsToThePlannerContract) {
   options.params = {{"v_max", 4.0}, {"a_max", 5.0}};
   options.limits.max_speed = 4.0;
   options.limits.max_acceleration = 5.0;
+  options.another_instance = [] { return std::make_unique<DirectPlanner>(); };
   testing::expect_planner_conforms(planner, options);
 }
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "foresight/testing/planner_conformance.hpp"
 
 namespace foresight {
@@ -15,6 +17,7 @@ TEST(EgoPlanner, ConformsToThePlannerContract) {
   options.params = {{"max_vel", 3.0}, {"max_acc", 4.0}, {"feasibility_tolerance", 0.05}};
   options.limits.max_axis_velocity = Vec3::Constant(3.0 * 1.05);
   options.limits.max_axis_acceleration = Vec3::Constant(4.0 * 1.05);
+  options.another_instance = [] { return std::make_unique<EgoPlanner>(); };
   testing::expect_planner_conforms(planner, options);
 }
 

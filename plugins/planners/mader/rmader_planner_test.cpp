@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -197,12 +198,16 @@ testing::PlannerConformanceOptions conformance_options() {
 
 TEST(MaderPlanner, ConformsToThePlannerContract) {
   mader::MaderPlanner planner;
-  testing::expect_planner_conforms(planner, conformance_options());
+  testing::PlannerConformanceOptions options = conformance_options();
+  options.another_instance = [] { return std::make_unique<mader::MaderPlanner>(); };
+  testing::expect_planner_conforms(planner, options);
 }
 
 TEST(RmaderPlanner, ConformsToThePlannerContract) {
   mader::RmaderPlanner planner;
-  testing::expect_planner_conforms(planner, conformance_options());
+  testing::PlannerConformanceOptions options = conformance_options();
+  options.another_instance = [] { return std::make_unique<mader::RmaderPlanner>(); };
+  testing::expect_planner_conforms(planner, options);
 }
 
 }  // namespace

@@ -5,8 +5,12 @@
 #include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "foresight/minimum_jerk.hpp"
 
@@ -25,6 +29,7 @@ enum class PlannerFlaw {
   remembers_cycles,     ///< a counter that survives cleanup() changes its plans
   no_input_checks,      ///< plans for a NaN goal as for any other goal
   silent_failure,       ///< fails in free space without saying why
+  shares_scratch,       ///< keeps what it plans for in a scratch shared by every instance
 };
 
 KinematicLimits limits_of(PlannerFlaw flaw) {
@@ -49,6 +54,15 @@ class FlawedPlanner final : public Planner {
   }
   void cleanup() override { cycle_offset_ += 0.1; }
 
+  /// A start delay of 0.01 s per body in the problem, passed through a scratch all instances
+  /// share: alone, always the problem's own; with instances planning at once, another's.
+  static double scratch_delay(const PlanningProblem& problem) {
+    static std::atomic<std::size_t> shared_scratch{0};
+    shared_scratch = problem.obstacles.size() + problem.others.size();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    return 0.01 * static_cast<double>(shared_scratch.load());
+  }
+
   PlanResult plan(const PlanningProblem& problem, const Deadline&) override {
     if (flaw_ == PlannerFlaw::throws) throw std::runtime_error("the planner broke");
     PlanResult result;
@@ -60,7 +74,8 @@ class FlawedPlanner final : public Planner {
     }
     if (flaw_ == PlannerFlaw::silent_failure) return result;  // infeasible, no message
     const double start = (flaw_ == PlannerFlaw::starts_now ? problem.now : problem.earliest_start) +
-                         (flaw_ == PlannerFlaw::remembers_cycles ? cycle_offset_ : 0.0);
+                         (flaw_ == PlannerFlaw::remembers_cycles ? cycle_offset_ : 0.0) +
+                         (flaw_ == PlannerFlaw::shares_scratch ? scratch_delay(problem) : 0.0);
     TrajectoryPoint from = problem.committed.at(start);
     if (flaw_ == PlannerFlaw::ignores_velocity) from.velocity = from.acceleration = Vec3::Zero();
     const std::optional<Trajectory> flight = flight_to_rest(from, problem.goal, limits_of(flaw_));
@@ -105,6 +120,7 @@ std::string failures_of_planner(PlannerFlaw flaw) {
         ::testing::ScopedFakeTestPartResultReporter::INTERCEPT_ONLY_CURRENT_THREAD, &results);
     FlawedPlanner planner(flaw);
     testing::PlannerConformanceOptions options;
+    options.another_instance = [flaw] { return std::make_unique<FlawedPlanner>(flaw); };
     options.limits.max_speed = 3.0;
     options.limits.max_acceleration = 3.0;
     testing::expect_planner_conforms(planner, options);
@@ -139,6 +155,7 @@ TEST(PlannerConformance, CatchesEachKindOfBrokenPlanner) {
       {PlannerFlaw::no_input_checks,
        "a problem with a NaN goal: plan() returned infeasible, expected invalid_input"},
       {PlannerFlaw::silent_failure, "free space: plan() returned infeasible without a message"},
+      {PlannerFlaw::shares_scratch, "does the planner share state between instances?"},
   };
   for (const auto& c : cases) {
     const std::string failures = failures_of_planner(c.flaw);

@@ -23,6 +23,8 @@
 //   - validate() judges the candidate it is given: its verdicts on a candidate with an agent
 //     hovering on its path are the same before and after another plan();
 //   - the same configuration, seed and problem give the same candidate in both rounds;
+//   - given `another_instance`, instances planning at once on their own threads give the
+//     candidates one instance gives alone (plugin.hpp, "Threads");
 // that free space and every replan of the flight have a solution; that an expired deadline gives a
 // status (timeout, or a solution that keeps the contract); and that malformed problems (a goal
 // that is not finite, no committed trajectory, an earliest_start that is not finite) give
@@ -38,8 +40,10 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "foresight/commit_check.hpp"
@@ -70,6 +74,12 @@ struct PlannerConformanceOptions {
   double replan_period = 0.5;
   /// Wall-clock budget of each plan(); the candidates must not depend on it (determinism).
   double budget = 10.0;
+  /// Makes another unconfigured instance of the planner under test. Given, the suite also checks
+  /// plugin.hpp's "Threads" contract: kInstancesAtOnce instances, configured alike, each on its
+  /// own thread and each taking the problems in its own order, plan them at the same time, and
+  /// each must give the candidates one instance gives alone. A planner that keeps state outside
+  /// its instance (a static scratch buffer, say) fails it.
+  std::function<std::unique_ptr<Planner>()> another_instance;
 };
 
 namespace detail::planner_conformance {
@@ -371,6 +381,78 @@ inline std::vector<std::function<std::vector<std::optional<Trajectory>>(Planner&
   return list;
 }
 
+inline constexpr int kInstancesAtOnce = 4;
+
+/// What one instance made of the scenarios: each one's candidate (none without a solution), in
+/// the scenarios' order, or what went wrong.
+struct ScenarioPlans {
+  std::vector<std::optional<Trajectory>> candidates;
+  std::string failure;
+};
+
+/// `planner` configured with `params` plans every scenario, starting at scenario `first` and
+/// wrapping round.
+inline ScenarioPlans plan_every_scenario(Planner& planner, const Params& params,
+                                         const PlannerConformanceOptions& o, std::size_t first) {
+  const std::vector<Scenario> list = scenarios(o);
+  ScenarioPlans plans;
+  plans.candidates.resize(list.size());
+  try {
+    planner.configure(params, o.context);
+  } catch (const std::exception& e) {
+    plans.failure = std::string("configure() threw: ") + e.what();
+    return plans;
+  }
+  planner.activate();
+  for (std::size_t k = 0; k < list.size() && plans.failure.empty(); ++k) {
+    const Scenario& s = list[(first + k) % list.size()];
+    const Call call = plan(planner, s.problem, Deadline::in_seconds(o.budget));
+    if (!call.thrown.empty()) plans.failure = s.name + ": plan() threw: " + call.thrown;
+    if (has_solution(call.result.status))
+      plans.candidates[(first + k) % list.size()] = call.result.trajectory;
+  }
+  planner.deactivate();
+  planner.cleanup();
+  return plans;
+}
+
+/// The check `another_instance` asks for (PlannerConformanceOptions).
+inline void expect_instances_plan_at_once(const Params& params,
+                                          const PlannerConformanceOptions& o) {
+  std::vector<std::unique_ptr<Planner>> instances;
+  for (int i = 0; i <= kInstancesAtOnce; ++i) {
+    instances.push_back(o.another_instance());
+    if (instances.back() == nullptr) {
+      ADD_FAILURE() << "another_instance() gave no planner";
+      return;
+    }
+  }
+  const ScenarioPlans alone = plan_every_scenario(*instances[0], params, o, 0);
+  if (!alone.failure.empty()) return;  // the other checks report it
+  std::vector<ScenarioPlans> together(kInstancesAtOnce);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < kInstancesAtOnce; ++i)
+    threads.emplace_back([&, i] {
+      const auto index = static_cast<std::size_t>(i);
+      together[index] = plan_every_scenario(*instances[index + 1], params, o, index);
+    });
+  for (std::thread& thread : threads) thread.join();
+  const std::vector<Scenario> list = scenarios(o);
+  for (int i = 0; i < kInstancesAtOnce; ++i) {
+    const ScenarioPlans& plans = together[static_cast<std::size_t>(i)];
+    EXPECT_EQ(plans.failure, "") << "instance " << i + 1 << " of " << kInstancesAtOnce
+                                 << " planning at once";
+    for (std::size_t k = 0; plans.failure.empty() && k < list.size(); ++k) {
+      const std::optional<Trajectory>& a = alone.candidates[k];
+      const std::optional<Trajectory>& b = plans.candidates[k];
+      EXPECT_TRUE(a.has_value() == b.has_value() && (!a || identical(*a, *b)))
+          << list[k].name << ": instance " << i + 1 << " of " << kInstancesAtOnce
+          << ", planning at the same time as the others (plugin.hpp, \"Threads\"), gave another "
+             "candidate than one instance alone: does the planner share state between instances?";
+    }
+  }
+}
+
 }  // namespace detail::planner_conformance
 
 /// Runs every check on `planner` (a freshly constructed, unconfigured instance).
@@ -408,6 +490,7 @@ inline void expect_planner_conforms(Planner& planner, PlannerConformanceOptions 
           << ": plan() gave another candidate after configure() with the same parameters and "
              "seed; plans must be a function of the configuration, the seed and the problem";
   }
+  if (options.another_instance) check::expect_instances_plan_at_once(*params, options);
 }
 
 }  // namespace foresight::testing
