@@ -4,8 +4,6 @@
 #include <cmath>
 #include <numeric>
 
-#include "metrics/contact_scan.hpp"
-
 namespace foresight::detail {
 
 namespace {
@@ -24,13 +22,6 @@ std::vector<std::pair<std::size_t, std::size_t>> every_pair(std::size_t count) {
 }
 
 }  // namespace
-
-double motion_reach(const Vec3& p0, const Vec3& v0, const Vec3& p1, const Vec3& v1,
-                    double duration) {
-  if (!(duration > 0.0)) return 0.0;
-  const double chord_speed = (p1 - p0).norm() / duration;
-  return kDisplacementSafety * duration * std::max({v0.norm(), v1.norm(), chord_speed});
-}
 
 bool must_scan(const SweptAgent& a, const SweptAgent& b) {
   const double gap = (a.start - b.start).norm() - a.reach - b.reach;

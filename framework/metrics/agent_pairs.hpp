@@ -4,9 +4,9 @@
 //
 // The contact scan (contact_scan.hpp) bounds how far a relative offset moves within [t0, t1] by
 // D = kDisplacementSafety * (t1 - t0) * max(|rate(t0)|, |rate(t1)|, chord speed). Each agent gets
-// the same bound on its own motion, its reach R (motion_reach()); a pair's D is at most
-// R_a + R_b, and its separation at either end is at least gap = |start_a - start_b| - R_a - R_b.
-// A pair whose gap exceeds both its contact distance (r_a + r_b) and both agents' closest
+// the same bound on its own motion, its reach R (contact_scan.hpp's motion_reach()); a pair's D is
+// at most R_a + R_b, and its separation at either end is at least gap = |start_a - start_b| - R_a -
+// R_b. A pair whose gap exceeds both its contact distance (r_a + r_b) and both agents' closest
 // approaches so far is one the scan would find contact-free at once (its end-point clearances
 // already exceed D), would not refine (its lower bound on separation beats neither running
 // minimum), and whose two samples lower no minimum: skipping it changes no result.
@@ -34,12 +34,6 @@ struct SweptAgent {
   /// Its closest approach to any other agent recorded so far (infinity before any).
   double closest_approach = std::numeric_limits<double>::infinity();
 };
-
-/// The contact scan's bound on how far a body moves within an interval of `duration` s from
-/// (p0, v0) to (p1, v1): kDisplacementSafety * duration * max(|v0|, |v1|, |p1 - p0| / duration);
-/// 0 for an empty interval.
-double motion_reach(const Vec3& p0, const Vec3& v0, const Vec3& p1, const Vec3& v1,
-                    double duration);
 
 /// The pairs (first < second) that cannot be skipped (the header comment says when one can), in
 /// lexicographic order. With any start or reach not finite, every pair (the scan then reports the

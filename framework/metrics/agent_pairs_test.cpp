@@ -23,15 +23,6 @@ Pairs brute_force(const std::vector<SweptAgent>& agents) {
   return pairs;
 }
 
-TEST(MotionReach, IsTheScansBoundOnOneBodysMotion) {
-  // 1.5 x 0.1 s x the largest of 2 m/s, 3 m/s and the chord's 0.5 m / 0.1 s = 5 m/s.
-  EXPECT_DOUBLE_EQ(motion_reach(Vec3::Zero(), Vec3(2, 0, 0), Vec3(0, 0.5, 0), Vec3(0, 3, 0), 0.1),
-                   1.5 * 0.1 * 5.0);
-  EXPECT_DOUBLE_EQ(motion_reach(Vec3::Zero(), Vec3(2, 0, 0), Vec3(0.1, 0, 0), Vec3(3, 0, 0), 0.1),
-                   1.5 * 0.1 * 3.0);
-  EXPECT_EQ(motion_reach(Vec3::Zero(), Vec3(2, 0, 0), Vec3::Zero(), Vec3(2, 0, 0), 0.0), 0.0);
-}
-
 TEST(MustScan, SkipsAPairOnlyWhenItsGapBeatsContactAndBothClosestApproaches) {
   // 5 m apart, each within 0.1 m of its start: gap 4.8 m.
   const SweptAgent a{Vec3::Zero(), 0.1, 0.15, kInfinity};

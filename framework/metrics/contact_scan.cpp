@@ -59,10 +59,8 @@ class ContactScan {
   }
 
   static double displacement_bound(const Sample& a, const Sample& b) {
-    const double duration = b.time - a.time;
-    const double chord_speed = (b.state.offset - a.state.offset).norm() / duration;
-    const double speed = std::max({a.state.velocity.norm(), b.state.velocity.norm(), chord_speed});
-    return kDisplacementSafety * speed * duration;
+    return motion_reach(a.state.offset, a.state.velocity, b.state.offset, b.state.velocity,
+                        b.time - a.time);
   }
 
   /// Whether a running minimum could drop by more than the tolerance inside [a, b].
@@ -124,6 +122,14 @@ class ContactScan {
 };
 
 }  // namespace
+
+double motion_reach(const Vec3& p0, const Vec3& v0, const Vec3& p1, const Vec3& v1,
+                    double duration) {
+  if (!(duration > 0.0)) return 0.0;
+  const double chord_speed = (p1 - p0).norm() / duration;
+  const double speed = std::max({v0.norm(), v1.norm(), chord_speed});
+  return kDisplacementSafety * speed * duration;
+}
 
 void scan_contacts(const RelativeMotion& motion, const ContactShape& shape, double t0, double t1,
                    ScanMinima minima, std::vector<TimeInterval>& contacts) {

@@ -65,6 +65,13 @@ struct ScanMinima {
   double* clearance = nullptr;
 };
 
+/// D of the header comment: how far a motion from (p0, v0) to (p1, v1) in `duration` s moves at
+/// most, kDisplacementSafety * max(|v0|, |v1|, |p1 - p0| / duration) * duration; 0 for an empty
+/// interval. The scan bounds each sub-interval's relative motion by it, and the sweep of agent
+/// pairs (agent_pairs.hpp) each agent's own.
+double motion_reach(const Vec3& p0, const Vec3& v0, const Vec3& p1, const Vec3& v1,
+                    double duration);
+
 /// Appends the contact intervals inside [t0, t1] to `contacts` in time order, merged where they
 /// touch, and lowers the minima. Throws std::invalid_argument on a non-finite offset or rate.
 void scan_contacts(const RelativeMotion& motion, const ContactShape& shape, double t0, double t1,

@@ -106,5 +106,14 @@ TEST(ContactScan, NewContactsSkipOnlyAContinuedOne) {
   EXPECT_EQ(new_contacts({}, 1.0, true), 0);
 }
 
+TEST(MotionReach, IsTheScansBoundOnOneBodysMotion) {
+  // 1.5 x 0.1 s x the largest of 2 m/s, 3 m/s and the chord's 0.5 m / 0.1 s = 5 m/s.
+  EXPECT_DOUBLE_EQ(motion_reach(Vec3::Zero(), Vec3(2, 0, 0), Vec3(0, 0.5, 0), Vec3(0, 3, 0), 0.1),
+                   1.5 * 0.1 * 5.0);
+  EXPECT_DOUBLE_EQ(motion_reach(Vec3::Zero(), Vec3(2, 0, 0), Vec3(0.1, 0, 0), Vec3(3, 0, 0), 0.1),
+                   1.5 * 0.1 * 3.0);
+  EXPECT_EQ(motion_reach(Vec3::Zero(), Vec3(2, 0, 0), Vec3::Zero(), Vec3(2, 0, 0), 0.0), 0.0);
+}
+
 }  // namespace
 }  // namespace foresight::detail
