@@ -290,8 +290,15 @@ PlanResult Replanner::plan(const PlanningProblem& problem, const Deadline& deadl
   // of the forecast's uncertainty as the obstacles leave room for.
   const std::string full_failure = result.message;
   double cap = largest_uncertainty(problem.obstacles);
-  while (!has_solution(result.status) && result.status != PlanStatus::timeout &&
-         result.status != PlanStatus::invalid_input && cap > options_.uncertainty_cap) {
+  const auto retry = [&] {
+    return !has_solution(result.status) && result.status != PlanStatus::timeout &&
+           result.status != PlanStatus::invalid_input && cap > options_.uncertainty_cap;
+  };
+  if (retry() && !uncertainty_may_matter_)
+    result.message +=
+        "; no forecast stopped the search, so it was not retried with their "
+        "uncertainty capped";
+  while (retry() && uncertainty_may_matter_) {
     cap = std::max(cap / 2.0, options_.uncertainty_cap);
     PlanResult capped = attempt(problem, planners::capped_uncertainty(problem.obstacles, cap),
                                 replan_deadline, request);
@@ -393,7 +400,9 @@ PlanResult Replanner::attempt(const PlanningProblem& problem,
                   mix(seed_ ^ mix(replans_)));
   PlanResult result;
   result.stats.iterations = static_cast<int>(search_.stats().expansions);
+  uncertainty_may_matter_ = true;
   if (!guess || (!guess->collision_free && options_.optimizer == OptimizerKind::fixed_planes)) {
+    uncertainty_may_matter_ = search_refused_by_forecast();
     result.status = search_.stats().timed_out ? PlanStatus::timeout : PlanStatus::infeasible;
     result.message = (guess ? "the search found no collision-free guess"
                             : "the search found no feasible first segment") +
@@ -429,6 +438,12 @@ PlanResult Replanner::attempt(const PlanningProblem& problem,
   result.trajectory = std::move(trajectory);
   if (options_.record_geometry) result.geometry = geometry_of(*solution);
   return result;
+}
+
+bool Replanner::search_refused_by_forecast() const {
+  for (std::size_t o = 0; o < obstacle_sources_.size(); ++o)
+    if (obstacle_sources_[o].first == SeparatedFrom::obstacle && search_.blocked_by(o)) return true;
+  return false;
 }
 
 std::string Replanner::conflict(const PlanningProblem& problem, const Trajectory& candidate,

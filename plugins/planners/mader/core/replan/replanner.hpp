@@ -33,7 +33,9 @@
 //      sqrt(lambda_max(P)) is at most half the largest one, then a quarter, ..., down to
 //      uncertainty_cap. MADER would keep the committed trajectory, which was planned against
 //      older forecasts and may now cross the obstacle; a plan that respects as much of the new
-//      forecasts' uncertainty as the obstacles leave room for is the safer of the two;
+//      forecasts' uncertainty as the obstacles leave room for is the safer of the two. The
+//      retries are skipped when the search failed and no forecast refused any of its nodes (other
+//      agents or static boxes did): capping cannot change that search;
 //  10. if that fails too (failed_replan: evade), the committed trajectory from A is kept (MADER's
 //      rule) while it keeps clear of the newest forecasts (inflated as in step 7, at
 //      uncertainty_cap: the uncertainty of the last retry), the static boxes and the agents a
@@ -115,6 +117,8 @@ class Replanner {
   /// the status is `approximate` on success (plan() decides between exact and approximate).
   PlanResult attempt(const PlanningProblem& problem, const std::vector<Forecast>& obstacles,
                      const Deadline& deadline, const ReplanRequest& request);
+  /// Whether a forecast obstacle refused a node of the last search (OctopusSearch::blocked_by).
+  bool search_refused_by_forecast() const;
   /// The largest sqrt(lambda_max(P)) over every forecast point.
   static double largest_uncertainty(const std::vector<Forecast>& obstacles);
   std::string check(const Trajectory& trajectory, const std::vector<Forecast>& obstacles,
@@ -134,6 +138,10 @@ class Replanner {
   SplineProblem spline_problem_;  ///< reused across replans
   /// What each of spline_problem_.obstacles is, for the planes of a recorded geometry.
   std::vector<std::pair<SeparatedFrom, std::int64_t>> obstacle_sources_;
+  /// False when the last attempt failed in its search and no forecast refused any of its nodes:
+  /// the forecasts' hulls only shrink when their uncertainty is capped, and the others stay as
+  /// they are, so a capped retry would search the same nodes to the same failure.
+  bool uncertainty_may_matter_ = true;
 };
 
 }  // namespace foresight::mader

@@ -324,6 +324,34 @@ TEST(Replanner, ACommitDelayMovesTheStartByFactorAlphaTimesTheLongerLatency) {
   EXPECT_NEAR(result.trajectory.start_time(), 0.225, 1e-12);
 }
 
+TEST(Replanner, DoesNotRetryWithLessUncertaintyWhenNoForecastStoppedTheSearch) {
+  // Another agent stands 0.1 m from the start, so no plan is possible; a forecast 3.5 m to the
+  // side, 0.5 m uncertain (more than uncertainty_cap), is in reach but refuses nothing.
+  PlanningProblem problem = hovering_at(Vec3(0, 0, 1), Vec3(90, 0, 1));
+  SharedTrajectory neighbour;
+  neighbour.agent = 4;
+  neighbour.radius = 0.15;
+  neighbour.committed = true;
+  neighbour.trajectory = Trajectory::hold(0.0, Vec3(0.1, 0, 1));
+  problem.others = {neighbour};
+  Forecast aside = standing_obstacle(7, Vec3(0, 3.5, 1));
+  aside.covariances.assign(aside.means.size(), 0.25 * Mat3::Identity());
+  problem.obstacles.push_back(aside);
+  MaderOptions options = arriving_options();
+  options.evade = false;
+  const PlanResult result = Replanner(options, 1).plan(problem, Deadline::in_seconds(1.0));
+  ASSERT_FALSE(has_solution(result.status)) << result.message;
+  EXPECT_THAT(result.message, HasSubstr("no forecast stopped the search, so it was not retried"));
+  EXPECT_THAT(result.message, Not(HasSubstr("capped at")));
+
+  // Moved onto the route, the same forecast stops it, and the retry runs.
+  problem.others.clear();
+  problem.obstacles[0] = standing_obstacle(7, Vec3(1.0, 0, 1));
+  problem.obstacles[0].covariances.assign(aside.means.size(), 36.0 * Mat3::Identity());
+  const PlanResult retried = Replanner(options, 1).plan(problem, Deadline::in_seconds(1.0));
+  EXPECT_THAT(retried.message, HasSubstr("capped at"));
+}
+
 TEST(Replanner, ARequestsAgentsAreAvoidedCommittedOrNot) {
   // A candidate of agent 3 standing 2 m down the route: MADER ignores it, a request listing it
   // plans around it, and the check of every trajectory reports the conflict of MADER's plan.

@@ -13,6 +13,7 @@
 #include "search/sample_order.hpp"
 #include "search/sampling_window.hpp"
 #include "search/voxel_set.hpp"
+#include "separation/hull_cores.hpp"
 
 namespace foresight::mader {
 namespace {
@@ -163,6 +164,7 @@ struct OctopusSearch::Workspace {
   double bias = 1.0;
   std::vector<SegmentMap> segment_maps;
   std::vector<Eigen::AlignedBox3d> obstacle_boxes;  ///< [o * num_pieces + piece]
+  HullCores cores;                                  ///< the same indices
   Eigen::Vector3i samples = Eigen::Vector3i::Ones();
   std::vector<std::uint32_t> order;
   Vec3 v_limit, a_limit, j_limit;  ///< the limits with kLimitTolerance
@@ -174,6 +176,11 @@ struct OctopusSearch::Workspace {
   std::vector<std::uint32_t> open;  ///< binary heap over node indices, best on top
   detail::VoxelSet closed;
   std::vector<Candidate> candidates;
+  /// Per interval, the obstacle whose hull last refused a segment there. It is asked first: the
+  /// nodes of a failing search keep failing on the same obstacle, and whether a segment is
+  /// separable from every obstacle does not depend on the order they are asked in.
+  std::vector<std::size_t> culprits;
+  std::vector<char> blocking;  ///< per obstacle: its hull refused a node or candidate
   Separator separator;
   std::int32_t best_complete = kNoParent;
   std::int32_t best_partial = kNoParent;
@@ -202,6 +209,8 @@ struct OctopusSearch::Workspace {
   bool within_limits(int segment, const Window4& window) const;
   /// Every piece of `segment` apart from every obstacle's hull of that piece.
   bool separable(int segment, const Window4& window);
+  /// Whether every complete child of `node` in the box `children` certainly meets an obstacle.
+  bool no_complete_child(std::int32_t node, const Eigen::AlignedBox3d& children);
   bool evaluate_popped(std::int32_t node);
   void expand_intermediate(std::int32_t node, const detail::VelocityWindow& window);
   Outcome expand_last(std::int32_t node, const detail::VelocityWindow& window,
@@ -227,9 +236,13 @@ void OctopusSearch::Workspace::prepare(const SplineProblem& p, const OctopusOpti
     map.col(5) = basis.jerk(j) / (dt * dt * dt);
   }
 
+  culprits.assign(static_cast<std::size_t>(basis.num_pieces()), 0);
+  blocking.assign(p.obstacles.size(), 0);
   obstacle_boxes.clear();
+  cores.clear();
   for (const IntervalHulls& hulls : p.obstacles) {
     for (const Eigen::Matrix3Xd& hull : hulls) {
+      cores.add(hull);
       obstacle_boxes.emplace_back();  // an empty hull stays an empty box: nothing to avoid
       if (hull.cols() > 0) {
         obstacle_boxes.back() =
@@ -384,13 +397,57 @@ bool OctopusSearch::Workspace::separable(int segment, const Window4& window) {
     const Window4 vertices = piece_vertices(piece, window);
     const Eigen::AlignedBox3d own(vertices.rowwise().minCoeff(), vertices.rowwise().maxCoeff());
     const auto c = static_cast<std::size_t>(piece);
-    for (std::size_t o = 0; o < problem->obstacles.size(); ++o) {
+    std::size_t& culprit = culprits[c];
+    const std::size_t count = problem->obstacles.size();
+    for (std::size_t k = 0; k < count; ++k) {
+      // The culprit first, then the others in their order.
+      const std::size_t o = k == 0 ? culprit : (k <= culprit ? k - 1 : k);
       const Eigen::Matrix3Xd& hull = problem->obstacles[o][c];
-      if (hull.cols() == 0 || boxes_apart(obstacle_boxes[o * pieces + c], own)) continue;
-      if (!separator.separate(hull, vertices)) return false;
+      const std::size_t h = o * pieces + c;
+      if (hull.cols() == 0 || boxes_apart(obstacle_boxes[h], own)) continue;
+      if (cores.certainly_meets(h, vertices) || !separator.separate(hull, vertices)) {
+        culprit = o;
+        blocking[o] = 1;
+        return false;
+      }
     }
   }
   return true;
+}
+
+bool OctopusSearch::Workspace::no_complete_child(std::int32_t node,
+                                                 const Eigen::AlignedBox3d& children) {
+  // A complete child q fills the last 1 + k columns of the windows of segments i - 2 + k, so each
+  // own vertex of those segments is fixed + weight * q: over the children's box it stays in a box.
+  // If that box lies inside a core of an obstacle's hull, every child meets that obstacle.
+  const int i = nodes[static_cast<std::size_t>(node)].index;
+  const planners::SplineBasis& basis = *problem->basis;
+  const auto pieces = static_cast<std::size_t>(basis.num_pieces());
+  const int per_segment = basis.pieces_per_segment();
+  for (int k = 0; k < 3; ++k) {
+    Window4 window;
+    fill_back(window, 2 - k, node);
+    window.rightCols(1 + k).setZero();
+    const int segment = i - 2 + k;
+    for (int piece = segment * per_segment; piece < (segment + 1) * per_segment; ++piece) {
+      const Eigen::Matrix4d& to_vertices = basis.piece_vertices(piece, problem->hull_basis);
+      const Window4 fixed = window * to_vertices;
+      const Eigen::RowVector4d weight = to_vertices.bottomRows(1 + k).colwise().sum();
+      for (int v = 0; v < 4; ++v) {
+        const Vec3 at_min = fixed.col(v) + weight[v] * children.min();
+        const Vec3 at_max = fixed.col(v) + weight[v] * children.max();
+        const Vec3 lo = at_min.cwiseMin(at_max);
+        const Vec3 hi = at_min.cwiseMax(at_max);
+        for (std::size_t o = 0; o < problem->obstacles.size(); ++o) {
+          if (cores.box_inside(o * pieces + static_cast<std::size_t>(piece), lo, hi)) {
+            blocking[o] = 1;
+            return true;
+          }
+        }
+      }
+    }
+  }
+  return false;
 }
 
 bool OctopusSearch::Workspace::evaluate_popped(std::int32_t node) {
@@ -474,6 +531,11 @@ Outcome OctopusSearch::Workspace::expand_last(std::int32_t node,
   }
   const double nearest_distance = (q_nearest - goal).norm();
   if (nearest_distance >= best_distance) return Outcome::searching;
+  if (no_complete_child(
+          node, Eigen::AlignedBox3d(parent.q + span * window.lo, parent.q + span * window.hi))) {
+    ++stats.pruned;
+    return Outcome::searching;
+  }
 
   candidates.clear();
   Vec3 v;
@@ -587,6 +649,10 @@ std::optional<SplineSolution> OctopusSearch::Workspace::solution(const OctopusOp
   }
   result.collision_free = true;
   return result;
+}
+
+bool OctopusSearch::blocked_by(std::size_t obstacle) const {
+  return obstacle < workspace_->blocking.size() && workspace_->blocking[obstacle] != 0;
 }
 
 OctopusSearch::OctopusSearch(OctopusOptions options)

@@ -13,8 +13,11 @@
 // cruise speed). Every piece of a node's segment (one, or
 // separation_pieces) must be separable from every obstacle hull of that piece's interval
 // (Separator); that test runs when the node is taken from the open list, so the voxel keeps the
-// best node that passes it. Priority g + bias * h: g = summed control-point distances,
-// h = distance to the goal.
+// best node that passes it. Before the Separator, the obstacle that last refused a segment of that
+// interval is asked first, and HullCores may certify an intersection outright (a vertex or edge
+// deep inside one of the hull's boxes): in a failing search nearly every segment is refused by the
+// same obstacle, and GJK is slowest at proving an intersection. Neither changes an answer. Priority
+// g + bias * h: g = summed control-point distances, h = distance to the goal.
 //
 // The last free point q_{N-2} completes the path (q_{N-1} = q_N = q_{N-2}, so the two final
 // segments are checked too). Its candidates are not queued: the result is the complete path
@@ -22,7 +25,11 @@
 // beat the best complete path so far (which also stands in for voxel pruning at that level).
 // Besides the samples, the window's point nearest the goal (within the bounds) is a candidate
 // (MADER only samples): with it a search can meet goal_tolerance instead of spending its whole
-// budget.
+// budget. A node none of whose complete children can pass is not tried child by child: each own
+// vertex of the last three segments is affine in the child, so over the children's box it stays
+// in a box, and if that box lies inside a core of an obstacle's hull (HullCores) every child
+// fails. In a search that fails this is most of its work (125 x 126 complete children at the
+// default samples).
 //
 // The search stops when a complete path reaches the goal within goal_tolerance, at the deadline,
 // at max_expansions, or when the open list is empty; it then returns the complete path closest
@@ -59,6 +66,7 @@ struct OctopusOptions {
 struct SearchStats {
   std::size_t expansions = 0;   ///< nodes taken from the open list and evaluated (q_2 included)
   std::size_t separations = 0;  ///< Separator calls
+  std::size_t pruned = 0;       ///< nodes whose complete children were all refused at once
   bool timed_out = false;
   bool exhausted = false;  ///< the open list emptied
 };
@@ -83,6 +91,13 @@ class OctopusSearch {
   std::optional<SplineSolution> run(const SplineProblem& problem, const Deadline& deadline,
                                     std::uint64_t seed);
   const SearchStats& stats() const { return stats_; }
+  /// Whether obstacle `obstacle` (an index into the last run's problem.obstacles) refused a node
+  /// or a complete child in the last run. Each refused segment is charged to one obstacle whose
+  /// hull it meets. So a problem in which every charged obstacle keeps its hulls and each other
+  /// obstacle's hulls only shrink (a subset of their old hulls) leads the search to the same
+  /// nodes, the same stats and the same answer: the replanner uses this to skip retries with
+  /// capped forecast uncertainty that cannot succeed.
+  bool blocked_by(std::size_t obstacle) const;
   const OctopusOptions& options() const { return options_; }
 
  private:

@@ -342,7 +342,9 @@ TEST(ImpossibleStart, InsideAnObstacleGivesNoGuess) {
   scenario.problem.obstacles.push_back(static_box(Vec3::Zero(), Vec3::Constant(0.5), 4));
   OctopusSearch search({});
   EXPECT_FALSE(search.run(scenario.problem, Deadline::never(), 1).has_value());
-  EXPECT_GT(search.stats().separations, 0u);
+  EXPECT_TRUE(search.blocked_by(0));
+  EXPECT_EQ(search.stats().separations, 0u)
+      << "every child of q_2 starts deep inside the box: HullCores certifies it, no GJK needed";
   EXPECT_TRUE(search.stats().exhausted);
 }
 
@@ -364,6 +366,70 @@ TEST(PartialPath, NoRoomToStopGivesThePaddedPartialPath) {
     EXPECT_EQ(s->control_points.col(k), s->control_points.col(3));
   }
   EXPECT_TRUE(search.stats().exhausted);
+}
+
+// HullCores and the pruning of nodes without a passing child only save Separator calls: the same
+// hulls with one more vertex inside them (9 columns: no cores found) give the same search.
+IntervalHulls without_cores(IntervalHulls hulls) {
+  for (Eigen::Matrix3Xd& hull : hulls) {
+    const Vec3 inside = hull.rowwise().mean();
+    hull.conservativeResize(Eigen::NoChange, hull.cols() + 1);
+    hull.col(hull.cols() - 1) = inside;
+  }
+  return hulls;
+}
+
+void expect_same_search_without_cores(const SplineProblem& problem, std::uint64_t seed) {
+  SplineProblem plain = problem;
+  for (IntervalHulls& hulls : plain.obstacles) hulls = without_cores(hulls);
+  OctopusSearch with({});
+  OctopusSearch without({});
+  const std::optional<SplineSolution> a = with.run(problem, Deadline::never(), seed);
+  const std::optional<SplineSolution> b = without.run(plain, Deadline::never(), seed);
+  ASSERT_EQ(a.has_value(), b.has_value());
+  EXPECT_EQ(with.stats().expansions, without.stats().expansions);
+  EXPECT_EQ(without.stats().pruned, 0u);
+  EXPECT_LT(with.stats().separations, without.stats().separations);
+  if (!a) return;
+  EXPECT_EQ(a->control_points, b->control_points);
+  EXPECT_EQ(a->collision_free, b->collision_free);
+  ASSERT_EQ(a->planes.size(), b->planes.size());
+  for (std::size_t o = 0; o < a->planes.size(); ++o)
+    for (std::size_t c = 0; c < a->planes[o].size(); ++c) {
+      EXPECT_EQ(a->planes[o][c].normal, b->planes[o][c].normal);
+      EXPECT_EQ(a->planes[o][c].offset, b->planes[o][c].offset);
+    }
+}
+
+TEST(HullCores, TheWallGivesTheSameSearchWithoutThem) {
+  std::vector<std::pair<Vec3, Vec3>> boxes;
+  for (const int num_pol : {4, 5, 6}) {
+    SCOPED_TRACE(num_pol);
+    expect_same_search_without_cores(wall_scenario(num_pol, boxes).problem, 11);
+  }
+}
+
+TEST(HullCores, AFailingSearchGivesTheSameAnswerWithFarFewerSeparations) {
+  // The route is clear in interval 0; from interval 1 on, a wide uncertain forecast covers every
+  // way forward, as the first retry of a failed replan sees it.
+  Scenario scenario(4, Vec3(3.0, 0.0, 0.0));
+  IntervalHulls hulls = static_box(Vec3(1.5, 0.0, 0.0), Vec3(1.8, 6.0, 6.0), 4);
+  hulls[0] = static_box(Vec3(0.0, 0.0, 50.0), Vec3::Constant(0.5), 1)[0];
+  scenario.problem.obstacles.push_back(hulls);
+  scenario.problem.obstacles.push_back(static_box(Vec3(0.0, 30.0, 0.0), Vec3::Ones(), 4));
+  expect_same_search_without_cores(scenario.problem, 3);
+
+  OctopusSearch search({});
+  const std::optional<SplineSolution> s = search.run(scenario.problem, Deadline::never(), 3);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_FALSE(s->collision_free);
+  EXPECT_TRUE(search.stats().exhausted);
+  EXPECT_TRUE(search.blocked_by(0));
+  EXPECT_FALSE(search.blocked_by(1)) << "30 m away, it refused nothing";
+  // q_1 and q_2 are inside the box: every complete child of every q_3 meets it in interval 1, and
+  // each q_3's 126 complete children are refused together.
+  EXPECT_EQ(search.stats().pruned, search.stats().expansions - 1);
+  EXPECT_EQ(search.stats().separations, 0u);
 }
 
 TEST(Determinism, SameSeedSameResultOnAFreshOrAReusedSearch) {

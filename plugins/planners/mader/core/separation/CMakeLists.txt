@@ -1,7 +1,7 @@
-# core/separation: separating planes between point sets (GJK), and the obstacle and agent hulls
-# per planning interval. Depends on: the planners' common spline library (the MINVO and Bernstein
-# bases).
-add_library(foresight_mader_separation STATIC separator.cpp interval_hulls.cpp)
+# core/separation: separating planes between point sets (GJK), the obstacle and agent hulls
+# per planning interval, and the boxes inside them (HullCores). Depends on: the planners' common
+# spline library (the MINVO and Bernstein bases).
+add_library(foresight_mader_separation STATIC separator.cpp interval_hulls.cpp hull_cores.cpp)
 set_target_properties(foresight_mader_separation PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(foresight_mader_separation PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
@@ -10,7 +10,7 @@ target_link_libraries(foresight_mader_separation
   PRIVATE foresight_planner_spline foresight_warnings)
 
 foresight_add_test(mader_separation_test
-  SOURCES separator_test.cpp interval_hulls_test.cpp
+  SOURCES separator_test.cpp interval_hulls_test.cpp hull_cores_test.cpp
   LIBS foresight_mader_separation foresight_planner_spline)
 
 # The separator compiled again with Eigen's allocation guard on (and NDEBUG off, since the guard
