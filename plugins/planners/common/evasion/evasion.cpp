@@ -33,29 +33,6 @@ bool stays_in_room(const Trajectory& trajectory, const EvasionProblem& problem) 
   return true;
 }
 
-void lower(Clearance& best, double metres, double t, const char* what, std::size_t which) {
-  if (metres < best.metres) best = {metres, t, std::string(what) + " " + std::to_string(which)};
-}
-
-/// The clearance of the agent's sphere at p at time t.
-void lower_at(Clearance& best, const Vec3& p, double t, const EvasionProblem& problem) {
-  if (problem.obstacles)
-    for (const Forecast& forecast : *problem.obstacles)
-      lower(best, signed_distance(problem.region(forecast, t), p) - problem.radius, t, "obstacle",
-            forecast.obstacle);
-  if (problem.static_boxes)
-    for (std::size_t b = 0; b < problem.static_boxes->size(); ++b) {
-      const AxisAlignedBox& box = (*problem.static_boxes)[b];
-      const AxisAlignedBox inflated{box.center,
-                                    box.half_extent + Vec3::Constant(problem.static_inflation)};
-      lower(best, signed_distance(inflated, p) - problem.radius, t, "static box", b);
-    }
-  for (const SharedTrajectory* other : problem.others)
-    if (!other->trajectory.empty())
-      lower(best, (other->trajectory.position(t) - p).norm() - problem.radius - other->radius, t,
-            "agent", other->agent);
-}
-
 /// The unit vector from the obstacle that comes nearest to `rest` over the horizon towards it:
 /// the direction an agent stopped at `rest` would want to move. Zero when nothing threatens.
 Vec3 away_from_threat(const Vec3& rest, double start, const EvasionProblem& problem) {
@@ -115,25 +92,77 @@ double signed_distance(const AxisAlignedBox& box, const Vec3& p) {
   return outside.maxCoeff();
 }
 
-Clearance clearance(const Trajectory& trajectory, const EvasionProblem& problem) {
-  Clearance best{std::numeric_limits<double>::infinity(), trajectory.start_time(), {}};
-  const double start = trajectory.start_time();
+ClearanceField::ClearanceField(const EvasionProblem& problem, double start)
+    : problem_(&problem), start_(start) {
   const auto samples = static_cast<int>(std::ceil(problem.horizon / problem.step));
   for (int k = 0; k <= samples; ++k) {
     const double t = start + std::min(problem.horizon, k * problem.step);
-    lower_at(best, trajectory.position(t), t, problem);
+    times_.push_back(t);
+    if (problem.obstacles)
+      for (const Forecast& forecast : *problem.obstacles)
+        regions_.push_back(problem.region(forecast, t));
+    for (const SharedTrajectory* other : problem.others)
+      if (!other->trajectory.empty()) others_.push_back(other->trajectory.position(t));
   }
+  if (problem.static_boxes)
+    for (const AxisAlignedBox& box : *problem.static_boxes)
+      static_boxes_.push_back(
+          {box.center, box.half_extent + Vec3::Constant(problem.static_inflation)});
+}
+
+Clearance ClearanceField::of(const Trajectory& trajectory) const {
+  if (trajectory.start_time() != start_)
+    return ClearanceField(*problem_, trajectory.start_time()).of(trajectory);
+  const EvasionProblem& problem = *problem_;
+  const std::size_t obstacles = problem.obstacles ? problem.obstacles->size() : 0;
+  const std::size_t others = others_.size() / times_.size();
+  // What sets the minimum, as (kind, index); the name is built once, at the end.
+  double metres = std::numeric_limits<double>::infinity();
+  double when = start_;
+  const char* what = nullptr;
+  std::size_t which = 0;
+  const auto lower = [&](double candidate, double t, const char* kind, std::size_t index) {
+    if (!(candidate < metres)) return;
+    metres = candidate;
+    when = t;
+    what = kind;
+    which = index;
+  };
+  for (std::size_t k = 0; k < times_.size(); ++k) {
+    const double t = times_[k];
+    const Vec3 p = trajectory.position(t);
+    for (std::size_t o = 0; o < obstacles; ++o)
+      lower(signed_distance(regions_[k * obstacles + o], p) - problem.radius, t, "obstacle",
+            static_cast<std::size_t>((*problem.obstacles)[o].obstacle));
+    for (std::size_t b = 0; b < static_boxes_.size(); ++b)
+      lower(signed_distance(static_boxes_[b], p) - problem.radius, t, "static box", b);
+    std::size_t a = 0;
+    for (const SharedTrajectory* other : problem.others) {
+      if (other->trajectory.empty()) continue;
+      lower((others_[k * others + a++] - p).norm() - problem.radius - other->radius, t, "agent",
+            static_cast<std::size_t>(other->agent));
+    }
+  }
+  Clearance best{metres, when, {}};
+  if (what) best.from = std::string(what) + " " + std::to_string(which);
   return best;
 }
 
-std::optional<Evasion> best_evasion(const TrajectoryPoint& start, const EvasionProblem& problem,
-                                    const Deadline& deadline) {
+Clearance clearance(const Trajectory& trajectory, const EvasionProblem& problem) {
+  return ClearanceField(problem, trajectory.start_time()).of(trajectory);
+}
+
+namespace {
+
+/// best_evasion(), scored against `field` (the problem's, from start.time).
+std::optional<Evasion> best_flight(const TrajectoryPoint& start, const EvasionProblem& problem,
+                                   const ClearanceField& field, const Deadline& deadline) {
   const std::optional<Trajectory> stop = stop_at_rest(start, problem.limits, deadline);
   if (!stop) return std::nullopt;
   std::optional<Evasion> best;
   const auto consider = [&](Trajectory trajectory, std::string manoeuvre) {
     if (!stays_in_room(trajectory, problem)) return;
-    Clearance kept = clearance(trajectory, problem);
+    Clearance kept = field.of(trajectory);
     if (best && !(kept.metres > best->clearance.metres)) return;
     best = Evasion{std::move(trajectory), std::move(kept), std::move(manoeuvre)};
   };
@@ -150,20 +179,27 @@ std::optional<Evasion> best_evasion(const TrajectoryPoint& start, const EvasionP
   return best;
 }
 
+}  // namespace
+
+std::optional<Evasion> best_evasion(const TrajectoryPoint& start, const EvasionProblem& problem,
+                                    const Deadline& deadline) {
+  return best_flight(start, problem, ClearanceField(problem, start.time), deadline);
+}
+
 std::optional<Fallback> evasion_instead_of(const Trajectory& committed,
                                            const TrajectoryPoint& start,
                                            const EvasionProblem& problem,
                                            const Deadline& deadline) {
   // Other agents plan too: a conflict with one is theirs to resolve as well (MADER's commitments,
   // RMADER's delay check, EGO-Swarm's shared trajectories). They count in the score, not in the
-  // trigger.
+  // trigger. Most committed trajectories keep clear: the trigger alone leaves the agents out.
   EvasionProblem uncooperative = problem;
   uncooperative.others.clear();
   const Clearance meets = clearance(committed, uncooperative);
   if (meets.metres > 0.0) return std::nullopt;
-  std::optional<Evasion> best = best_evasion(start, problem, deadline);
-  if (!best || !(best->clearance.metres > clearance(committed, problem).metres))
-    return std::nullopt;
+  const ClearanceField field(problem, start.time);
+  std::optional<Evasion> best = best_flight(start, problem, field, deadline);
+  if (!best || !(best->clearance.metres > field.of(committed).metres)) return std::nullopt;
   return Fallback{meets, std::move(*best)};
 }
 

@@ -74,6 +74,28 @@ struct Clearance {
 };
 Clearance clearance(const Trajectory& trajectory, const EvasionProblem& problem);
 
+/// What clearance() scores against, at its sample times from one start: every obstacle's region,
+/// the inflated static boxes and the other agents' positions. The candidate flights of one
+/// evasion all start where the committed trajectory is left, so their 30 scores share one field
+/// instead of each evaluating every forecast and trajectory again (a replan's evasion among 25
+/// obstacles and 31 agents went from about 15 ms to a fraction of that).
+class ClearanceField {
+ public:
+  /// `problem` must outlive the field.
+  ClearanceField(const EvasionProblem& problem, double start);
+  /// clearance(trajectory, problem); for a trajectory that does not start at the field's start,
+  /// a field of its own is computed.
+  Clearance of(const Trajectory& trajectory) const;
+
+ private:
+  const EvasionProblem* problem_;
+  double start_;
+  std::vector<double> times_;
+  std::vector<AxisAlignedBox> regions_;  ///< [sample * obstacles + obstacle]
+  std::vector<AxisAlignedBox> static_boxes_;
+  std::vector<Vec3> others_;  ///< [sample * agents + agent], agents with a trajectory only
+};
+
 struct Evasion {
   Trajectory trajectory;
   Clearance clearance;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "foresight/kinematic_limits.hpp"
 #include "foresight/minimum_jerk.hpp"
@@ -88,6 +89,71 @@ TEST(Clearance, FindsTheClosestApproachOfAnotherAgent) {
   EXPECT_NEAR(kept.metres, 1.0 - 0.25, 1e-12);
   EXPECT_NEAR(kept.time, 1.0, 1e-12);
   EXPECT_EQ(kept.from, "agent 4");
+}
+
+/// The clearance of `trajectory` sample by sample, every obstacle, box and agent evaluated there.
+Clearance sampled_clearance(const Trajectory& trajectory, const EvasionProblem& problem) {
+  Clearance best{std::numeric_limits<double>::infinity(), trajectory.start_time(), {}};
+  const auto lower = [&best](double metres, double t, const std::string& from) {
+    if (metres < best.metres) best = {metres, t, from};
+  };
+  const auto samples = static_cast<int>(std::ceil(problem.horizon / problem.step));
+  for (int k = 0; k <= samples; ++k) {
+    const double t = trajectory.start_time() + std::min(problem.horizon, k * problem.step);
+    const Vec3 p = trajectory.position(t);
+    for (const Forecast& f : *problem.obstacles)
+      lower(signed_distance(problem.region(f, t), p) - problem.radius, t,
+            "obstacle " + std::to_string(f.obstacle));
+    for (std::size_t b = 0; b < problem.static_boxes->size(); ++b) {
+      const AxisAlignedBox& box = (*problem.static_boxes)[b];
+      lower(signed_distance(
+                {box.center, box.half_extent + Vec3::Constant(problem.static_inflation)}, p) -
+                problem.radius,
+            t, "static box " + std::to_string(b));
+    }
+    for (const SharedTrajectory* other : problem.others)
+      if (!other->trajectory.empty())
+        lower((other->trajectory.position(t) - p).norm() - problem.radius - other->radius, t,
+              "agent " + std::to_string(other->agent));
+  }
+  return best;
+}
+
+// One field, computed once from the flights' start, scores each of them as sampling does; a
+// trajectory from another start gets a field of its own.
+TEST(ClearanceField, ScoresEveryFlightAsSamplingDoes) {
+  const std::vector<Forecast> obstacles = {moving_obstacle(3, Vec3(3, -2, 1), Vec3(0, 2, 0)),
+                                           moving_obstacle(5, Vec3(1, 2, 1), Vec3(0.5, -1, 0))};
+  const std::vector<AxisAlignedBox> boxes = {{Vec3(2, 0, 3), Vec3::Constant(0.4)}};
+  TrajectoryPiece pass;
+  pass.duration = 2.0;
+  pass.position.col(0) = Vec3(-2.0, 1.0, 1.0);
+  pass.position.col(1) = Vec3(2.0, 0.0, 0.0);
+  const SharedTrajectory other{4, 0.1, Trajectory({pass}), true, 0.0, 0.0};
+  const SharedTrajectory silent{6, 0.1, Trajectory(), true, 0.0, 0.0};
+  EvasionProblem problem = problem_with(obstacles);
+  problem.static_boxes = &boxes;
+  problem.static_inflation = 0.2;
+  problem.others = {&silent, &other};
+  const ClearanceField field(problem, 0.0);
+  TrajectoryPoint start;
+  start.position = Vec3(0, 0, 1);
+  start.velocity = Vec3(3, 0, 0);
+  int compared = 0;
+  for (const Vec3& target : {Vec3(2, 0, 1), Vec3(2, 1, 1), Vec3(1, -1, 2), Vec3(3, 0, 3)}) {
+    const std::optional<Trajectory> flight = flight_to_rest(start, target, problem.limits);
+    ASSERT_TRUE(flight);
+    const Clearance expected = sampled_clearance(*flight, problem);
+    const Clearance scored = field.of(*flight);
+    EXPECT_EQ(scored.metres, expected.metres);
+    EXPECT_EQ(scored.time, expected.time);
+    EXPECT_EQ(scored.from, expected.from);
+    ++compared;
+  }
+  const Trajectory later = Trajectory::hold(0.7, Vec3(2.0, 0.5, 1.0));
+  EXPECT_EQ(field.of(later).metres, sampled_clearance(later, problem).metres);
+  EXPECT_EQ(field.of(later).time, sampled_clearance(later, problem).time);
+  EXPECT_EQ(compared, 4);
 }
 
 /// Flying along +x at 4 m/s from the origin.
