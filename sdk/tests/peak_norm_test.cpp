@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
 
 namespace foresight::detail {
@@ -69,6 +70,50 @@ TEST(PeakNorm, MatchesDenseSamplingOnRandomPolynomials) {
     EXPECT_GE(peak, dense - 1e-12) << "seed " << seed << " trial " << trial;
     EXPECT_LE(peak, dense + 1e-6 * (1.0 + dense)) << "seed " << seed << " trial " << trial;
   }
+}
+
+// One component's peak, by the roots of its own derivative, is the peak norm of that component
+// alone (by the squared norm's cascade), and the within-test agrees with it on both sides.
+TEST(PeakComponent, MatchesThePeakNormOfTheComponentAlone) {
+  const std::uint64_t seed = 20261221;
+  std::mt19937_64 rng(seed);
+  auto uniform = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53 * 2.0 - 1.0; };
+  for (int trial = 0; trial < 300; ++trial) {
+    VectorPolynomial p(3, 1 + trial % 7);
+    for (Eigen::Index k = 0; k < p.size(); ++k) p.data()[k] = 10.0 * uniform();
+    for (int row = 0; row < 3; ++row) {
+      VectorPolynomial alone = VectorPolynomial::Zero(3, p.cols());
+      alone.row(row) = p.row(row);
+      const double expected = peak_norm_on_unit_interval(alone);
+      const double peak = peak_component_on_unit_interval(p, row);
+      EXPECT_NEAR(peak, expected, 1e-12 * (1.0 + expected)) << "trial " << trial << " row " << row;
+      EXPECT_TRUE(component_within_on_unit_interval(p, row, peak * (1.0 + 1e-12)));
+      EXPECT_FALSE(component_within_on_unit_interval(p, row, peak * (1.0 - 1e-9)))
+          << "trial " << trial << " row " << row;
+    }
+  }
+}
+
+// The minimum-jerk speed profile again, as one axis: 1.875 at s = 1/2; and -2 + s peaks at 2.
+TEST(PeakComponent, ClosedForms) {
+  const VectorPolynomial v =
+      from_columns({{0, -2.0, 0}, {0, 1.0, 0}, {30.0, 0, 0}, {-60.0, 0, 0}, {30.0, 0, 0}});
+  EXPECT_NEAR(peak_component_on_unit_interval(v, 0), 1.875, 1e-14);
+  EXPECT_DOUBLE_EQ(peak_component_on_unit_interval(v, 1), 2.0);
+  EXPECT_EQ(peak_component_on_unit_interval(v, 2), 0.0);
+  VectorPolynomial bad = v;
+  bad(1, 2) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(std::isnan(peak_component_on_unit_interval(bad, 1)));
+  EXPECT_FALSE(component_within_on_unit_interval(bad, 1, 1e9));
+  EXPECT_NEAR(peak_component_on_unit_interval(bad, 0), 1.875, 1e-14) << "another row's NaN";
+}
+
+TEST(PeakNorm, AnInfiniteBoundHoldsForFiniteCoefficientsOnly) {
+  const double infinity = std::numeric_limits<double>::infinity();
+  VectorPolynomial v = from_columns({{1e300, 0, 0}, {0, 1e300, 0}});
+  EXPECT_TRUE(norm_within_on_unit_interval(v, infinity));
+  v(2, 1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(norm_within_on_unit_interval(v, infinity));
 }
 
 }  // namespace

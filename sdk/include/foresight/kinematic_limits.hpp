@@ -66,11 +66,7 @@ inline VectorPolynomial piece_derivative(const TrajectoryPiece& piece, int order
 inline DerivativePeak peak_of(const VectorPolynomial& v) {
   DerivativePeak peak;
   peak.norm = peak_norm_on_unit_interval(v);
-  for (int axis = 0; axis < 3; ++axis) {
-    VectorPolynomial component = VectorPolynomial::Zero(3, v.cols());
-    component.row(axis) = v.row(axis);
-    peak.axis(axis) = peak_norm_on_unit_interval(component);
-  }
+  for (int axis = 0; axis < 3; ++axis) peak.axis(axis) = peak_component_on_unit_interval(v, axis);
   return peak;
 }
 

@@ -121,9 +121,7 @@ inline double first_guess(const FlightStart& start, const Vec3& goal,
 inline bool axes_within(const VectorPolynomial& v, const Vec3& limit, double scale) {
   for (int axis = 0; axis < 3; ++axis) {
     if (!std::isfinite(limit(axis))) continue;
-    VectorPolynomial component = VectorPolynomial::Zero(3, v.cols());
-    component.row(axis) = v.row(axis);
-    if (!norm_within_on_unit_interval(component, scale * limit(axis))) return false;
+    if (!component_within_on_unit_interval(v, axis, scale * limit(axis))) return false;
   }
   return true;
 }

@@ -150,10 +150,50 @@ inline double peak_norm_on_unit_interval(const VectorPolynomial& coefficients) {
   return std::sqrt(std::max(0.0, peak));
 }
 
+namespace peak_norm {
+
+/// Row `row` of `v` as a scalar polynomial.
+inline Polynomial component(const VectorPolynomial& v, int row) {
+  Polynomial p;
+  p.degree = std::max(0, static_cast<int>(v.cols()) - 1);
+  for (Eigen::Index k = 0; k < v.cols(); ++k) p.c[static_cast<std::size_t>(k)] = v(row, k);
+  return p;
+}
+
+}  // namespace peak_norm
+
+/// max over s in [0, 1] of |V_row(s)|, one component of V; NaN when a coefficient of it is not
+/// finite. Its extrema are at the roots of its own derivative: a cascade of degree d - 1 instead of
+/// the squared norm's 2d - 1.
+inline double peak_component_on_unit_interval(const VectorPolynomial& coefficients, int row) {
+  if (coefficients.cols() == 0) return 0.0;
+  if (!coefficients.row(row).allFinite()) return std::numeric_limits<double>::quiet_NaN();
+  const peak_norm::Polynomial p = peak_norm::component(coefficients, row);
+  double peak = std::max(std::abs(p(0.0)), std::abs(p(1.0)));
+  const peak_norm::Roots extrema = peak_norm::sign_changes_on_unit_interval(p.derivative());
+  for (int i = 0; i < extrema.count; ++i)
+    peak = std::max(peak, std::abs(p(extrema.at[static_cast<std::size_t>(i)])));
+  return peak;
+}
+
+/// Whether |V_row(s)| <= bound for every s in [0, 1] (false when a coefficient of it is not
+/// finite): the samples of norm_within_on_unit_interval() first, then the exact peak.
+inline bool component_within_on_unit_interval(const VectorPolynomial& coefficients, int row,
+                                              double bound) {
+  const peak_norm::Polynomial p = peak_norm::component(coefficients, row);
+  const double squared_bound = bound * bound;
+  for (int i = 0; i <= peak_norm::kSamples; ++i) {
+    const double value = p(static_cast<double>(i) / peak_norm::kSamples);
+    if (value * value > squared_bound) return false;
+  }
+  return peak_component_on_unit_interval(coefficients, row) <= bound;
+}
+
 /// Whether |V(s)| <= bound for every s in [0, 1] (false for coefficients that are not finite).
 /// Cheaper than peak_norm_on_unit_interval() when the answer is no: evenly spaced samples are
-/// checked before the exact peak is computed.
+/// checked before the exact peak is computed; an infinite bound needs no peak.
 inline bool norm_within_on_unit_interval(const VectorPolynomial& coefficients, double bound) {
+  if (bound == std::numeric_limits<double>::infinity()) return coefficients.allFinite();
   const double squared_bound = bound * bound;
   for (int i = 0; i <= peak_norm::kSamples; ++i)
     if (peak_norm::squared_norm_at(coefficients, static_cast<double>(i) / peak_norm::kSamples) >
