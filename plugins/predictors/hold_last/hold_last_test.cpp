@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include <limits>
 #include <vector>
 
@@ -32,7 +34,9 @@ HoldLastFilter make_filter(bool measurement_covariance) {
 
 TEST(HoldLast, Conforms) {
   HoldLastPredictor predictor;
-  testing::expect_predictor_conforms(predictor);
+  testing::PredictorConformanceOptions threads;
+  threads.another_instance = [] { return std::make_unique<HoldLastPredictor>(); };
+  testing::expect_predictor_conforms(predictor, threads);
   HoldLastPredictor with_covariance;
   testing::PredictorConformanceOptions options;
   options.params["covariance"] = std::string("measurement");

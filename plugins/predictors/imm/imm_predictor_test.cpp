@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "foresight/errors.hpp"
 #include "foresight/testing/predictor_conformance.hpp"
 #include "imm_test_support.hpp"
@@ -14,7 +16,9 @@ namespace {
 
 TEST(ImmPredictor, Conforms) {
   ImmPredictor predictor;
-  testing::expect_predictor_conforms(predictor);
+  testing::PredictorConformanceOptions options;
+  options.another_instance = [] { return std::make_unique<ImmPredictor>(); };
+  testing::expect_predictor_conforms(predictor, options);
 }
 
 TEST(ImmPredictor, ConformsWithTwoModelsAnExplicitMatrixAndConfiguredNoise) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "foresight/errors.hpp"
 #include "foresight/testing/predictor_conformance.hpp"
 #include "kf_cv_test_options.hpp"
@@ -11,7 +13,9 @@ namespace {
 
 TEST(KfCvPredictor, Conforms) {
   KfCvPredictor predictor;
-  testing::expect_predictor_conforms(predictor);
+  testing::PredictorConformanceOptions options;
+  options.another_instance = [] { return std::make_unique<KfCvPredictor>(); };
+  testing::expect_predictor_conforms(predictor, options);
 }
 
 TEST(KfCvPredictor, ConformsWithSinglePointInitialisationAndConfiguredNoise) {

@@ -5,7 +5,11 @@
 #include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 
 #include "foresight/measurement_screen.hpp"
 
@@ -24,6 +28,33 @@ enum class PredictorFlaw {
   undocumented_parameter,  ///< a parameter without a doc line
   takes_any_obstacle,      ///< takes another obstacle's measurements
   refuses_same_time,       ///< refuses a measurement at the time of the last one
+  shares_state,            ///< forecasts from a position every instance writes (a static)
+};
+
+/// The flaw shares_state: the last position any filter of any instance took, behind a lock (no
+/// data race: the flaw is the order effect).
+class SharedPosition {
+ public:
+  static void write(const Vec3& p) {
+    const std::lock_guard<std::mutex> lock(guard());
+    value() = p;
+  }
+  static Vec3 read() {
+    // A pause, as real work would take, so that instances running at once interleave here.
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+    const std::lock_guard<std::mutex> lock(guard());
+    return value();
+  }
+
+ private:
+  static std::mutex& guard() {
+    static std::mutex m;
+    return m;
+  }
+  static Vec3& value() {
+    static Vec3 v = Vec3::Zero();
+    return v;
+  }
 };
 
 class FlawedFilter final : public TrackFilter {
@@ -43,6 +74,7 @@ class FlawedFilter final : public TrackFilter {
         (*rejection == UpdateResult::rejected_out_of_order && flaw_ == PredictorFlaw::accepts_late);
     if (!take) return {*rejection};
     last_ = m;
+    if (flaw_ == PredictorFlaw::shares_state) SharedPosition::write(m.position);
     return {UpdateResult::accepted};
   }
 
@@ -51,7 +83,8 @@ class FlawedFilter final : public TrackFilter {
     out.start_time = flaw_ == PredictorFlaw::shifted_start ? last_.time : now;
     out.step = 0.1;
     if (flaw_ != PredictorFlaw::keeps_old_grid || out.means.empty()) {
-      out.means.assign(5, last_.position);
+      out.means.assign(5, flaw_ == PredictorFlaw::shares_state ? SharedPosition::read()
+                                                               : last_.position);
       out.covariances.assign(5, Mat3::Identity());
     }
     if (flaw_ == PredictorFlaw::asymmetric_covariance) out.covariances[2](0, 1) = 0.5;
@@ -102,7 +135,9 @@ std::string failures_of_predictor(PredictorFlaw flaw) {
     ::testing::ScopedFakeTestPartResultReporter reporter(
         ::testing::ScopedFakeTestPartResultReporter::INTERCEPT_ONLY_CURRENT_THREAD, &results);
     FlawedPredictor predictor(flaw);
-    testing::expect_predictor_conforms(predictor);
+    testing::PredictorConformanceOptions options;
+    options.another_instance = [flaw] { return std::make_unique<FlawedPredictor>(flaw); };
+    testing::expect_predictor_conforms(predictor, options);
   }
   std::string messages;
   for (int i = 0; i < results.size(); ++i)
@@ -130,6 +165,8 @@ TEST(PredictorConformance, CatchesEachKindOfBrokenPredictor) {
       {PredictorFlaw::undocumented_parameter, "parameter 'gain' has no doc line"},
       {PredictorFlaw::takes_any_obstacle, "a measurement with another obstacle's id was accepted"},
       {PredictorFlaw::refuses_same_time, "a measurement at the time of the last one was refused"},
+      {PredictorFlaw::shares_state,
+       "forecast otherwise than one instance alone: does the predictor share state"},
   };
   for (const auto& c : cases) {
     const std::string failures = failures_of_predictor(c.flaw);

@@ -14,20 +14,24 @@
 // unusable (NaN, infinite, implausible, another obstacle's) and out-of-order measurements are
 // rejected with the right UpdateResult (measurement_screen.hpp) and change neither the forecast nor
 // the estimate; and that a measurement at the time of the last one is not refused as out of order.
-// Failures are reported through GoogleTest (EXPECT/ADD_FAILURE) with the lifecycle cycle and the
-// measurement concerned.
+// Given `another_instance`, it also checks plugin.hpp's "Threads" contract: instances following
+// their tracks at once on their own threads forecast what one instance alone does. Failures are
+// reported through GoogleTest (EXPECT/ADD_FAILURE) with the lifecycle cycle and the measurement
+// concerned.
 #pragma once
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
 #include <optional>
 #include <ostream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "foresight/forecast.hpp"
@@ -62,6 +66,14 @@ struct PredictorConformanceOptions {
   int measurements = 50;
   Mat3 noise = 0.01 * Mat3::Identity();
   Vec3 half_extent = Vec3::Constant(0.15);
+
+  /// Makes another unconfigured instance of the predictor under test. Given, the suite also
+  /// checks plugin.hpp's "Threads" contract: kInstancesAtOnce instances, configured alike, each on
+  /// its own thread and each taking kThreadTracks tracks (the track above, shifted and sped up) in
+  /// its own order, follow them at the same time, and each must forecast after every measurement
+  /// what one instance alone does. A predictor that keeps state outside its instance and its
+  /// filters (a static cache, say) fails it.
+  std::function<std::unique_ptr<Predictor>()> another_instance;
 };
 
 /// The track's true position at time t.
@@ -234,6 +246,98 @@ inline void exercise_filter(Predictor& predictor, const PredictorConformanceOpti
       << "a clean measurement at the time of the last one was refused as invalid";
 }
 
+inline constexpr int kInstancesAtOnce = 4;
+inline constexpr int kThreadTracks = 4;
+
+/// Track `variant` of the threads check: the options' track shifted and sped up, its own obstacle.
+inline PredictorConformanceOptions thread_track(const PredictorConformanceOptions& o,
+                                                int variant) {
+  PredictorConformanceOptions track = o;
+  track.obstacle = o.obstacle + 1 + variant;
+  track.start = o.start + Vec3(1.0, -0.5, 0.25) * variant;
+  track.velocity = o.velocity * (1.0 + 0.25 * variant);
+  return track;
+}
+
+/// What one instance forecasts for each thread track, after each of its measurements; `first`
+/// is the track it starts with (the others follow in order). A throw or a missing filter is a
+/// failure, reported by the caller.
+struct TrackForecasts {
+  std::vector<std::vector<Forecast>> per_track;
+  std::string failure;
+};
+
+inline TrackForecasts follow_thread_tracks(Predictor& predictor, const Params& params,
+                                           const PredictorConformanceOptions& o, int first) {
+  TrackForecasts out;
+  out.per_track.resize(kThreadTracks);
+  try {
+    predictor.configure(params, o.context);
+    predictor.activate();
+    for (int k = 0; k < kThreadTracks; ++k) {
+      const int variant = (first + k) % kThreadTracks;
+      const PredictorConformanceOptions track = thread_track(o, variant);
+      std::unique_ptr<TrackFilter> filter = predictor.create_filter(track_measurement(track, 0));
+      if (filter == nullptr) {
+        out.failure = "create_filter() returned nullptr";
+        break;
+      }
+      std::vector<Forecast>& forecasts = out.per_track[static_cast<std::size_t>(variant)];
+      for (int m = 1; m < track.measurements; ++m) {
+        const Measurement measurement = track_measurement(track, m);
+        filter->update(measurement);
+        forecasts.emplace_back();
+        filter->forecast(measurement.time + 0.5 * track.period, forecasts.back());
+      }
+    }
+    predictor.deactivate();
+    predictor.cleanup();
+  } catch (const std::exception& e) {
+    out.failure = std::string("threw: ") + e.what();
+  }
+  return out;
+}
+
+/// The check `another_instance` asks for (PredictorConformanceOptions).
+inline void expect_instances_forecast_at_once(const Params& params,
+                                              const PredictorConformanceOptions& o) {
+  std::vector<std::unique_ptr<Predictor>> instances;
+  for (int i = 0; i <= kInstancesAtOnce; ++i) {
+    instances.push_back(o.another_instance());
+    if (instances.back() == nullptr) {
+      ADD_FAILURE() << "another_instance() gave no predictor";
+      return;
+    }
+  }
+  const TrackForecasts alone = follow_thread_tracks(*instances[0], params, o, 0);
+  if (!alone.failure.empty()) {
+    ADD_FAILURE() << "one instance following the thread tracks: " << alone.failure;
+    return;
+  }
+  std::vector<TrackForecasts> together(kInstancesAtOnce);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < kInstancesAtOnce; ++i)
+    threads.emplace_back([&, i] {
+      const auto index = static_cast<std::size_t>(i);
+      together[index] = follow_thread_tracks(*instances[index + 1], params, o, i);
+    });
+  for (std::thread& thread : threads) thread.join();
+  for (int i = 0; i < kInstancesAtOnce; ++i) {
+    const TrackForecasts& mine = together[static_cast<std::size_t>(i)];
+    EXPECT_EQ(mine.failure, "") << "instance " << i + 1 << " of " << kInstancesAtOnce
+                                << " following its tracks at once with the others";
+    for (std::size_t t = 0; mine.failure.empty() && t < alone.per_track.size(); ++t) {
+      bool same = mine.per_track[t].size() == alone.per_track[t].size();
+      for (std::size_t k = 0; same && k < alone.per_track[t].size(); ++k)
+        same = identical(mine.per_track[t][k], alone.per_track[t][k]);
+      EXPECT_TRUE(same) << "track " << t << ": instance " << i + 1 << " of " << kInstancesAtOnce
+                        << ", following it at the same time as the others (plugin.hpp, "
+                           "\"Threads\"), forecast otherwise than one instance alone: does the "
+                           "predictor share state between instances?";
+    }
+  }
+}
+
 }  // namespace detail
 
 /// Runs every check on `predictor` (a freshly constructed, unconfigured instance).
@@ -258,6 +362,7 @@ inline void expect_predictor_conforms(Predictor& predictor,
     predictor.deactivate();
     predictor.cleanup();
   }
+  if (options.another_instance) detail::expect_instances_forecast_at_once(*params, options);
 }
 
 }  // namespace foresight::testing
