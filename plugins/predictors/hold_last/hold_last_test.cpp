@@ -2,9 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include <memory>
-
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "foresight/errors.hpp"

@@ -83,8 +83,8 @@ class FlawedFilter final : public TrackFilter {
     out.start_time = flaw_ == PredictorFlaw::shifted_start ? last_.time : now;
     out.step = 0.1;
     if (flaw_ != PredictorFlaw::keeps_old_grid || out.means.empty()) {
-      out.means.assign(5, flaw_ == PredictorFlaw::shares_state ? SharedPosition::read()
-                                                               : last_.position);
+      out.means.assign(
+          5, flaw_ == PredictorFlaw::shares_state ? SharedPosition::read() : last_.position);
       out.covariances.assign(5, Mat3::Identity());
     }
     if (flaw_ == PredictorFlaw::asymmetric_covariance) out.covariances[2](0, 1) = 0.5;

@@ -250,8 +250,7 @@ inline constexpr int kInstancesAtOnce = 4;
 inline constexpr int kThreadTracks = 4;
 
 /// Track `variant` of the threads check: the options' track shifted and sped up, its own obstacle.
-inline PredictorConformanceOptions thread_track(const PredictorConformanceOptions& o,
-                                                int variant) {
+inline PredictorConformanceOptions thread_track(const PredictorConformanceOptions& o, int variant) {
   PredictorConformanceOptions track = o;
   track.obstacle = o.obstacle + 1 + variant;
   track.start = o.start + Vec3(1.0, -0.5, 0.25) * variant;
