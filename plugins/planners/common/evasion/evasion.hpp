@@ -77,8 +77,7 @@ Clearance clearance(const Trajectory& trajectory, const EvasionProblem& problem)
 /// What clearance() scores against, at its sample times from one start: every obstacle's region,
 /// the inflated static boxes and the other agents' positions. The candidate flights of one
 /// evasion all start where the committed trajectory is left, so their 30 scores share one field
-/// instead of each evaluating every forecast and trajectory again (a replan's evasion among 25
-/// obstacles and 31 agents went from about 15 ms to a fraction of that).
+/// instead of each evaluating every forecast's region and every agent's trajectory again.
 class ClearanceField {
  public:
   /// `problem` must outlive the field.

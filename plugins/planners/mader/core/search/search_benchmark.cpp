@@ -2,6 +2,7 @@
 // a_max 20, j_max 30; agent radius 0.15 m, 0.3 m obstacle boxes) with 0 to 20 obstacles whose
 // constant-velocity forecasts cross the route, at MADER's and RMADER's voxel fractions.
 // Counters: expansions and Separator calls per search, and whether the guess is collision-free.
+// BM_FailingSearch: a search that fails, with and without the boxes HullCores finds in its hulls.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -88,6 +89,34 @@ BENCHMARK(BM_OctopusSearch)
     ->Unit(benchmark::kMicrosecond)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);
+
+/// The search of a replan that fails (a forecast whose uncertainty covers the route from the second
+/// interval on, as a failed replan's first attempt sees it), with range(0) = 1 the obstacle's
+/// hulls as the replanner builds them (runs of boxes: HullCores certifies the intersections and
+/// the pruning refuses nodes at once) and range(0) = 0 the same hulls with an interior vertex
+/// added (no cores found: every refusal is a GJK run), so the two show what the certificates save.
+void BM_FailingSearch(benchmark::State& state) {
+  Replan replan(0);
+  Forecast covering = crossing_forecast(0, 1);
+  for (Mat3& p : covering.covariances) p = Mat3::Identity() * 4.0;  // 2 m, one sigma
+  for (Vec3& mean : covering.means) mean = Vec3(2.5, 0.0, 0.0);
+  IntervalHulls hulls = obstacle_hulls(covering, replan.problem.grid, kOwnRadius);
+  hulls[0] = hulls[0].colwise() + Vec3(0.0, 0.0, 50.0);  // the first interval is clear
+  if (state.range(0) == 0)
+    for (Eigen::Matrix3Xd& hull : hulls) {
+      const Vec3 inside = hull.rowwise().mean();
+      hull.conservativeResize(Eigen::NoChange, hull.cols() + 1);
+      hull.col(hull.cols() - 1) = inside;
+    }
+  replan.problem.obstacles.push_back(hulls);
+  OctopusSearch search({});
+  for (auto _ : state) benchmark::DoNotOptimize(search.run(replan.problem, Deadline::never(), 42));
+  state.counters["expansions"] = static_cast<double>(search.stats().expansions);
+  state.counters["separations"] = static_cast<double>(search.stats().separations);
+  state.counters["pruned"] = static_cast<double>(search.stats().pruned);
+}
+
+BENCHMARK(BM_FailingSearch)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace foresight::mader
