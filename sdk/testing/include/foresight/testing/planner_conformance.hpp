@@ -43,7 +43,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "foresight/commit_check.hpp"
@@ -381,8 +380,6 @@ inline std::vector<std::function<std::vector<std::optional<Trajectory>>(Planner&
   return list;
 }
 
-inline constexpr int kInstancesAtOnce = 4;
-
 /// What one instance made of the scenarios: each one's candidate (none without a solution), in
 /// the scenarios' order, or what went wrong.
 struct ScenarioPlans {
@@ -419,31 +416,17 @@ inline ScenarioPlans plan_every_scenario(Planner& planner, const Params& params,
 /// The check `another_instance` asks for (PlannerConformanceOptions).
 inline void expect_instances_plan_at_once(const Params& params,
                                           const PlannerConformanceOptions& o) {
-  std::vector<std::unique_ptr<Planner>> instances;
-  for (int i = 0; i <= kInstancesAtOnce; ++i) {
-    instances.push_back(o.another_instance());
-    if (instances.back() == nullptr) {
-      ADD_FAILURE() << "another_instance() gave no planner";
-      return;
-    }
-  }
-  const ScenarioPlans alone = plan_every_scenario(*instances[0], params, o, 0);
-  if (!alone.failure.empty()) return;  // the other checks report it
-  std::vector<ScenarioPlans> together(kInstancesAtOnce);
-  std::vector<std::thread> threads;
-  for (int i = 0; i < kInstancesAtOnce; ++i)
-    threads.emplace_back([&, i] {
-      const auto index = static_cast<std::size_t>(i);
-      together[index] = plan_every_scenario(*instances[index + 1], params, o, index);
-    });
-  for (std::thread& thread : threads) thread.join();
+  const auto seen = alone_then_at_once<Planner>(o.another_instance, [&](Planner& planner, int i) {
+    return plan_every_scenario(planner, params, o, static_cast<std::size_t>(i));
+  });
+  if (!seen || !seen->alone.failure.empty()) return;  // the other checks report a failure alone
   const std::vector<Scenario> list = scenarios(o);
   for (int i = 0; i < kInstancesAtOnce; ++i) {
-    const ScenarioPlans& plans = together[static_cast<std::size_t>(i)];
+    const ScenarioPlans& plans = seen->together[static_cast<std::size_t>(i)];
     EXPECT_EQ(plans.failure, "") << "instance " << i + 1 << " of " << kInstancesAtOnce
                                  << " planning at once";
     for (std::size_t k = 0; plans.failure.empty() && k < list.size(); ++k) {
-      const std::optional<Trajectory>& a = alone.candidates[k];
+      const std::optional<Trajectory>& a = seen->alone.candidates[k];
       const std::optional<Trajectory>& b = plans.candidates[k];
       EXPECT_TRUE(a.has_value() == b.has_value() && (!a || identical(*a, *b)))
           << list[k].name << ": instance " << i + 1 << " of " << kInstancesAtOnce

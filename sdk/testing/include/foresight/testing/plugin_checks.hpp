@@ -1,14 +1,19 @@
 // The checks every conformance suite starts with (predictor, planner, sensing and output
 // conformance): the plugin's parameter schema is well formed, and the parameters a test gives
-// resolve against it as the host would resolve them; plus a logger for plugins under test.
-// Failures are reported through GoogleTest.
+// resolve against it as the host would resolve them; plus a logger for plugins under test, and
+// the frame of the threads checks (plugin.hpp, "Threads"): instances working at once. Failures
+// are reported through GoogleTest.
 #pragma once
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include "foresight/params.hpp"
@@ -46,6 +51,44 @@ inline std::optional<Params> conformance_params(const Plugin& plugin,
     for (const ParamIssue& issue : issues)
       ADD_FAILURE() << "parameters do not resolve: " << issue.message;
   return params;
+}
+
+/// How many instances the suites' threads checks run at the same time.
+inline constexpr int kInstancesAtOnce = 4;
+
+/// What a threads check saw: the work of one instance alone, and of kInstancesAtOnce other
+/// instances doing it at the same time, each on its own thread.
+template <typename Result>
+struct AtOnce {
+  Result alone;
+  std::vector<Result> together;
+};
+
+/// The frame of the suites' threads checks: kInstancesAtOnce + 1 instances from `make`;
+/// `work(instance, 0)` on the first alone, then `work(instance, i)` on the others at once, i = 0
+/// .. kInstancesAtOnce - 1 (i chooses the order an instance takes its problems in). Nothing,
+/// after a failure, when `make` gives no instance.
+template <typename Plugin, typename Work>
+auto alone_then_at_once(const std::function<std::unique_ptr<Plugin>()>& make, Work work)
+    -> std::optional<AtOnce<decltype(work(std::declval<Plugin&>(), 0))>> {
+  using Result = decltype(work(std::declval<Plugin&>(), 0));
+  std::vector<std::unique_ptr<Plugin>> instances;
+  for (int i = 0; i <= kInstancesAtOnce; ++i) {
+    instances.push_back(make());
+    if (instances.back() == nullptr) {
+      ADD_FAILURE() << "another_instance() gave no instance";
+      return std::nullopt;
+    }
+  }
+  AtOnce<Result> seen{work(*instances.front(), 0), std::vector<Result>(kInstancesAtOnce)};
+  std::vector<std::thread> threads;
+  for (int i = 0; i < kInstancesAtOnce; ++i)
+    threads.emplace_back([&seen, &instances, &work, i] {
+      const auto index = static_cast<std::size_t>(i);
+      seen.together[index] = work(*instances[index + 1], i);
+    });
+  for (std::thread& thread : threads) thread.join();
+  return seen;
 }
 
 }  // namespace foresight::testing

@@ -31,7 +31,6 @@
 #include <optional>
 #include <ostream>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "foresight/forecast.hpp"
@@ -246,7 +245,6 @@ inline void exercise_filter(Predictor& predictor, const PredictorConformanceOpti
       << "a clean measurement at the time of the last one was refused as invalid";
 }
 
-inline constexpr int kInstancesAtOnce = 4;
 inline constexpr int kThreadTracks = 4;
 
 /// Track `variant` of the threads check: the options' track shifted and sped up, its own obstacle.
@@ -300,29 +298,17 @@ inline TrackForecasts follow_thread_tracks(Predictor& predictor, const Params& p
 /// The check `another_instance` asks for (PredictorConformanceOptions).
 inline void expect_instances_forecast_at_once(const Params& params,
                                               const PredictorConformanceOptions& o) {
-  std::vector<std::unique_ptr<Predictor>> instances;
-  for (int i = 0; i <= kInstancesAtOnce; ++i) {
-    instances.push_back(o.another_instance());
-    if (instances.back() == nullptr) {
-      ADD_FAILURE() << "another_instance() gave no predictor";
-      return;
-    }
-  }
-  const TrackForecasts alone = follow_thread_tracks(*instances[0], params, o, 0);
-  if (!alone.failure.empty()) {
-    ADD_FAILURE() << "one instance following the thread tracks: " << alone.failure;
+  const auto seen = alone_then_at_once<Predictor>(
+      o.another_instance,
+      [&](Predictor& predictor, int i) { return follow_thread_tracks(predictor, params, o, i); });
+  if (!seen) return;
+  if (!seen->alone.failure.empty()) {
+    ADD_FAILURE() << "one instance following the thread tracks: " << seen->alone.failure;
     return;
   }
-  std::vector<TrackForecasts> together(kInstancesAtOnce);
-  std::vector<std::thread> threads;
-  for (int i = 0; i < kInstancesAtOnce; ++i)
-    threads.emplace_back([&, i] {
-      const auto index = static_cast<std::size_t>(i);
-      together[index] = follow_thread_tracks(*instances[index + 1], params, o, i);
-    });
-  for (std::thread& thread : threads) thread.join();
+  const TrackForecasts& alone = seen->alone;
   for (int i = 0; i < kInstancesAtOnce; ++i) {
-    const TrackForecasts& mine = together[static_cast<std::size_t>(i)];
+    const TrackForecasts& mine = seen->together[static_cast<std::size_t>(i)];
     EXPECT_EQ(mine.failure, "") << "instance " << i + 1 << " of " << kInstancesAtOnce
                                 << " following its tracks at once with the others";
     for (std::size_t t = 0; mine.failure.empty() && t < alone.per_track.size(); ++t) {
