@@ -28,11 +28,14 @@ endif()
 # THREAD_TESTS filter: the tests that plan on several threads, as a GoogleTest filter ("*" for
 # all of the executable's): they get the CTest label `threads`, which is what the ThreadSanitizer
 # pass of scripts/test.sh builds (the target `thread_tests`) and runs (`ctest -L threads`).
+# WALL_CLOCK: the executable's tests run loops on the real-time clock (a 100 Hz stream, mocap
+# datagrams read as they come), so CTest runs each alone (RUN_SERIAL): a test beside it on a
+# 2-core machine starves the loop, and packets then count as late (seen under ctest -j2).
 function(foresight_add_test name)
   if(NOT FORESIGHT_BUILD_TESTS)
     return()
   endif()
-  cmake_parse_arguments(ARG "" "THREAD_TESTS" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "WALL_CLOCK" "THREAD_TESTS" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock
                         foresight_warnings)
@@ -43,6 +46,10 @@ function(foresight_add_test name)
   target_precompile_headers(${name} REUSE_FROM foresight_test_pch)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
   set(discovery WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}" DISCOVERY_TIMEOUT 60)
+  if(ARG_WALL_CLOCK)
+    gtest_discover_tests(${name} ${discovery} PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+    return()
+  endif()
   if(NOT ARG_THREAD_TESTS)
     gtest_discover_tests(${name} ${discovery} PROPERTIES TIMEOUT 600)
     return()

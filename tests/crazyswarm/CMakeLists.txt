@@ -1,7 +1,8 @@
 # The live loop of a Crazyflie flight on loopback: fake mocap -> udp_mocap -> POF -> planner ->
 # crazyswarm stream -> a receiver, with the realtime clock; one agent, then eight on two planning
 # threads keeping their replan periods and a stream without gaps on the wall clock.
-foresight_add_test(live_loop_test SOURCES live_loop_test.cpp LIBS foresight_runtime Boost::headers Threads::Threads)
+foresight_add_test(live_loop_test WALL_CLOCK SOURCES live_loop_test.cpp
+  LIBS foresight_runtime Boost::headers Threads::Threads)
 add_dependencies(live_loop_test foresight_udp_mocap foresight_crazyswarm foresight_kf_cv foresight_direct
                  foresight_mader)
 

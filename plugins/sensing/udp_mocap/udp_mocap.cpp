@@ -7,6 +7,7 @@
 #include <boost/asio/buffer.hpp>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -168,6 +169,13 @@ bool UdpMocap::take(const MocapPacket& packet, double run_time, double now,
     return true;
   }
   if (run_time > now) return false;
+  // A packet the bridge sent while the previous poll read the socket reaches only this poll, yet
+  // its run time may fall just before the previous poll's: with a bridge as fast as the loop,
+  // that phase can hold for a whole flight. It is stamped just after the previous poll, an error
+  // of less than one poll interval; a packet older than that was delivered late and is dropped.
+  if (previous_poll_ && run_time <= *previous_poll_ &&
+      *previous_poll_ - run_time <= now - *previous_poll_)
+    run_time = std::nextafter(*previous_poll_, std::numeric_limits<double>::infinity());
   const auto last = last_time_.find(id);
   const bool already_delivered = previous_poll_ && run_time <= *previous_poll_;
   const bool stale = now - run_time > options_.max_age ||

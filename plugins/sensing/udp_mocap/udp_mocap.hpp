@@ -19,8 +19,11 @@
 //                 diag(variance), half_extent)
 //   agent         an id in agent_ids: the own Crazyflie, tracked by mocap but not an obstacle
 //                 (the host flies the agents on their committed trajectories)
-//   late          at or before the previous poll (that interval was delivered already), older
-//                 than max_age, or not newer than the last accepted packet of its id
+//   late          before the previous poll by more than one poll interval (that interval was
+//                 delivered already), older than max_age, or not newer than the last accepted
+//                 packet of its id. One before the previous poll by less (the bridge sent it as
+//                 that poll read the socket, so only this poll sees it) is accepted at a time
+//                 just after the previous poll.
 //   malformed     not a packet (mocap_packet.hpp)
 // `missing` counts gaps in the sequence numbers: datagrams the network lost, and malformed ones
 // (whose sequence cannot be read). The counts are logged at deactivate() and readable through

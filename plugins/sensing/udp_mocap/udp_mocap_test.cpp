@@ -111,9 +111,9 @@ TEST_F(UdpMocapTest, MalformedLateAgentAndMissingPacketsAreCountedAndDropped) {
   send(packet_bytes(2, 10.01, 5, Vec3(1, 2, 1), "XXXX"));     // malformed: magic
   send(packet_bytes(3, 10.01, 5, Vec3(std::nan(""), 2, 1)));  // malformed: not finite
   send(packet_bytes(4, 10.02, 1, Vec3(0, 0, 1)));             // the agent's own Crazyflie
-  send(packet_bytes(5, 9.99, 5, Vec3(1, 2, 1)));              // late: run time 0.99 <= 1.0 (polled)
-  send(packet_bytes(9, 10.03, 5, Vec3(1, 2, 1.2)));           // accepted; 6-8 lost on the way
-  send(packet_bytes(10, 10.03, 5, Vec3(1, 2, 1.2)));          // late: not newer than its id's last
+  send(packet_bytes(5, 9.94, 5, Vec3(1, 2, 1)));  // late: run time 0.94, a poll interval before 1.0
+  send(packet_bytes(9, 10.03, 5, Vec3(1, 2, 1.2)));   // accepted; 6-8 lost on the way
+  send(packet_bytes(10, 10.03, 5, Vec3(1, 2, 1.2)));  // late: not newer than its id's last
   const std::vector<Measurement> out = poll_until_received(1.05, 8);
   ASSERT_EQ(out.size(), 1u);
   EXPECT_NEAR(out[0].time, 1.03, 1e-12);
@@ -124,6 +124,26 @@ TEST_F(UdpMocapTest, MalformedLateAgentAndMissingPacketsAreCountedAndDropped) {
   EXPECT_EQ(counts.late, 2u);
   EXPECT_EQ(counts.accepted, 2u);
   EXPECT_EQ(counts.missing, 6u) << "1-3 (malformed: their sequence is unreadable) and 6-8";
+}
+
+// The bridge sends as fast as the loop polls, and a packet leaves it as the poll of 1.0 reads the
+// socket: it reaches the poll of 1.01, mapped just before 1.0. It is delivered then, stamped just
+// after 1.0, not dropped as late; one mapped a whole poll interval before 1.0 is late.
+TEST_F(UdpMocapTest, APacketSentAsThePreviousPollReadIsStampedJustAfterIt) {
+  wall_ = 1.0;
+  send(packet_bytes(0, 10.0, 5, Vec3(1, 2, 1)));
+  ASSERT_EQ(poll_until_received(1.0, 1).size(), 1u);  // run time = bridge time - 9
+  wall_ = 1.01;
+  send(packet_bytes(1, 9.9999, 6, Vec3(1, 2, 1.1)));  // run time 0.9999
+  send(packet_bytes(2, 9.98, 7, Vec3(1, 2, 1.2)));    // run time 0.98: 0.02 before 1.0
+  // Both in the socket before the poll of 1.01 reads it: that poll is the first to see them.
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const std::vector<Measurement> out = poll_until_received(1.01, 3);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].obstacle, 6);
+  EXPECT_GT(out[0].time, 1.0) << "inside the poll's interval (1.0, 1.01]";
+  EXPECT_LT(out[0].time, 1.0 + 1e-12);
+  EXPECT_EQ(mocap_.counts().late, 1u) << "obstacle 7's packet, 0.02 s before the last poll";
 }
 
 TEST_F(UdpMocapTest, APacketOlderThanMaxAgeIsLate) {
