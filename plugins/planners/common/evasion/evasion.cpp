@@ -94,6 +94,8 @@ double signed_distance(const AxisAlignedBox& box, const Vec3& p) {
 
 ClearanceField::ClearanceField(const EvasionProblem& problem, double start)
     : problem_(&problem), start_(start) {
+  for (const SharedTrajectory* other : problem.others)
+    if (!other->trajectory.empty()) agents_.push_back(other);
   const auto samples = static_cast<int>(std::ceil(problem.horizon / problem.step));
   for (int k = 0; k <= samples; ++k) {
     const double t = start + std::min(problem.horizon, k * problem.step);
@@ -101,8 +103,7 @@ ClearanceField::ClearanceField(const EvasionProblem& problem, double start)
     if (problem.obstacles)
       for (const Forecast& forecast : *problem.obstacles)
         regions_.push_back(problem.region(forecast, t));
-    for (const SharedTrajectory* other : problem.others)
-      if (!other->trajectory.empty()) others_.push_back(other->trajectory.position(t));
+    for (const SharedTrajectory* other : agents_) others_.push_back(other->trajectory.position(t));
   }
   if (problem.static_boxes)
     for (const AxisAlignedBox& box : *problem.static_boxes)
@@ -115,7 +116,6 @@ Clearance ClearanceField::of(const Trajectory& trajectory) const {
     return ClearanceField(*problem_, trajectory.start_time()).of(trajectory);
   const EvasionProblem& problem = *problem_;
   const std::size_t obstacles = problem.obstacles ? problem.obstacles->size() : 0;
-  const std::size_t others = others_.size() / times_.size();
   // What sets the minimum, as (kind, index); the name is built once, at the end.
   double metres = std::numeric_limits<double>::infinity();
   double when = start_;
@@ -136,12 +136,9 @@ Clearance ClearanceField::of(const Trajectory& trajectory) const {
             static_cast<std::size_t>((*problem.obstacles)[o].obstacle));
     for (std::size_t b = 0; b < static_boxes_.size(); ++b)
       lower(signed_distance(static_boxes_[b], p) - problem.radius, t, "static box", b);
-    std::size_t a = 0;
-    for (const SharedTrajectory* other : problem.others) {
-      if (other->trajectory.empty()) continue;
-      lower((others_[k * others + a++] - p).norm() - problem.radius - other->radius, t, "agent",
-            static_cast<std::size_t>(other->agent));
-    }
+    for (std::size_t a = 0; a < agents_.size(); ++a)
+      lower((others_[k * agents_.size() + a] - p).norm() - problem.radius - agents_[a]->radius, t,
+            "agent", static_cast<std::size_t>(agents_[a]->agent));
   }
   Clearance best{metres, when, {}};
   if (what) best.from = std::string(what) + " " + std::to_string(which);

@@ -92,7 +92,8 @@ class ClearanceField {
   std::vector<double> times_;
   std::vector<AxisAlignedBox> regions_;  ///< [sample * obstacles + obstacle]
   std::vector<AxisAlignedBox> static_boxes_;
-  std::vector<Vec3> others_;  ///< [sample * agents + agent], agents with a trajectory only
+  std::vector<const SharedTrajectory*> agents_;  ///< the problem's others with a trajectory
+  std::vector<Vec3> others_;                     ///< [sample * agents_.size() + agent]
 };
 
 struct Evasion {
