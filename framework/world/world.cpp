@@ -20,9 +20,13 @@ void check_obstacle(const World::Obstacle& obstacle) {
   }
 }
 
+/// The same instant, bit for bit: -0 is not 0 to a motion that divides by t.
+bool same_instant(double a, double b) { return a == b && std::signbit(a) == std::signbit(b); }
+
 }  // namespace
 
-World::World(std::vector<Obstacle> obstacles) : obstacles_(std::move(obstacles)) {
+World::World(std::vector<Obstacle> obstacles)
+    : obstacles_(std::move(obstacles)), recent_(obstacles_.size()) {
   for (std::size_t index = 0; index < obstacles_.size(); ++index) {
     check_obstacle(obstacles_[index]);
     const auto [existing, inserted] = index_by_id_.emplace(obstacles_[index].id, index);
@@ -36,25 +40,52 @@ World::World(std::vector<Obstacle> obstacles) : obstacles_(std::move(obstacles))
 
 std::size_t World::obstacle_count() const { return obstacles_.size(); }
 
-ObstacleTruth World::obstacle(std::size_t index, double t) const {
+const World::Obstacle& World::checked(std::size_t index) const {
   if (index >= obstacles_.size()) {
     throw std::out_of_range("World::obstacle: index " + std::to_string(index) + " is not below " +
                             std::to_string(obstacles_.size()));
   }
+  return obstacles_[index];
+}
+
+ObstacleTruth World::obstacle(std::size_t index, double t) const {
+  checked(index);
+  RecentAnswers& recent = recent_[index];
+  for (const int k : {recent.newer, 1 - recent.newer})
+    if (recent.truth[k] && same_instant(recent.time[k], t)) return *recent.truth[k];
+  ObstacleTruth truth = evaluate(index, t);
+  recent.newer = 1 - recent.newer;
+  recent.truth[recent.newer] = truth;
+  recent.time[recent.newer] = t;
+  return truth;
+}
+
+ObstacleTruth World::evaluate(std::size_t index, double t) const {
   const Obstacle& obstacle = obstacles_[index];
-  ObstacleTruth truth{obstacle.id, Vec3::Zero(), Vec3::Zero(), obstacle.half_extent};
+  return {obstacle.id, position(index, t),
+          motion_value(index, t, "velocity", [&] { return obstacle.motion->velocity(t); }),
+          obstacle.half_extent};
+}
+
+Vec3 World::position(std::size_t index, double t) const {
+  const Obstacle& obstacle = checked(index);
+  return motion_value(index, t, "position", [&] { return obstacle.motion->position(t); });
+}
+
+template <typename Evaluate>
+Vec3 World::motion_value(std::size_t index, double t, const char* what,
+                         const Evaluate& evaluate) const {
+  Vec3 value = Vec3::Zero();
   try {
-    truth.position = obstacle.motion->position(t);
-    truth.velocity = obstacle.motion->velocity(t);
+    value = evaluate();
   } catch (const MotionUndefinedError& error) {
     fail(index, t, error.axis(), error.what());
   }
-  if (!truth.position.allFinite() || !truth.velocity.allFinite())
+  if (!value.allFinite())
     fail(index, t, -1,
-         "position " + detail::number_text(truth.position) + ", velocity " +
-             detail::number_text(truth.velocity) + " at t = " + detail::number_text(t) +
-             " are not finite (the motion's numbers overflow)");
-  return truth;
+         std::string(what) + " " + detail::number_text(value) + " at t = " +
+             detail::number_text(t) + " is not finite (the motion's numbers overflow)");
+  return value;
 }
 
 void World::fail(std::size_t index, double t, int axis, const std::string& what) const {
@@ -75,17 +106,17 @@ std::optional<WorldFailure> first_failure_at(const World& world,
                                              double max_coordinate) {
   for (const double t : times) {
     for (const std::size_t index : indices) {
-      ObstacleTruth truth;
+      Vec3 position;
       try {
-        truth = world.obstacle(index, t);
+        position = world.position(index, t);
       } catch (const WorldEvaluationError& error) {
         return error.failure();
       }
       for (int axis = 0; axis < 3; ++axis) {
-        const double coordinate = truth.position[axis];
+        const double coordinate = position[axis];
         if (std::abs(coordinate) <= max_coordinate) continue;
         return WorldFailure{
-            index, truth.id, t, axis,
+            index, world.id_of(index), t, axis,
             std::string("the position's ") + "xyz"[axis] + " = " + detail::number_text(coordinate) +
                 " m at t = " + detail::number_text(t) + " is outside the world (each coordinate " +
                 "within +-" + detail::number_text(max_coordinate) + " m)"};

@@ -7,8 +7,15 @@
 // axis, and the world keeps the first such failure: a plugin that asked (sim_mocap measuring it)
 // reports its own failure, and the host then learns from first_failure() that the world was the
 // cause, to name the key of the obstacle in the pipeline file instead of the plugin.
+//
+// A run asks for each obstacle at the same instant several times in a step (sim_mocap measures
+// it, the referee reads it at both ends of the step, the run log records it), and an expression's
+// velocity costs four evaluations of its formulas. The world keeps each obstacle's last two
+// answers and gives them again for the same instant (bit for bit the same t): a motion is a pure
+// function of t, so the answer is the one evaluating again would give.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -59,22 +66,42 @@ class World final : public GroundTruth {
   /// Throws std::out_of_range for an index >= obstacle_count(), and WorldEvaluationError when the
   /// position or velocity is not finite (recorded as first_failure() if it is the first).
   ObstacleTruth obstacle(std::size_t index, double t) const override;
+  /// The position alone (a fifth of an expression's cost); throws as obstacle() does.
+  Vec3 position(std::size_t index, double t) const;
   std::optional<std::size_t> index_of(ObstacleId id) const override;
+  /// Throws std::out_of_range for an index >= obstacle_count().
+  ObstacleId id_of(std::size_t index) const { return checked(index).id; }
 
   /// The first evaluation that failed, if any did.
   const std::optional<WorldFailure>& first_failure() const { return first_failure_; }
 
  private:
+  /// An obstacle's last two answers; `newer` is the index of the later one.
+  struct RecentAnswers {
+    std::array<std::optional<ObstacleTruth>, 2> truth;
+    std::array<double, 2> time{};
+    int newer = 0;
+  };
+
+  const Obstacle& checked(std::size_t index) const;
+  ObstacleTruth evaluate(std::size_t index, double t) const;
+  /// evaluate() of the motion's `what` ("position", "velocity") at t, its failures as fail()'s.
+  template <typename Evaluate>
+  Vec3 motion_value(std::size_t index, double t, const char* what, const Evaluate& evaluate) const;
   [[noreturn]] void fail(std::size_t index, double t, int axis, const std::string& what) const;
 
   std::vector<Obstacle> obstacles_;
   std::unordered_map<ObstacleId, std::size_t> index_by_id_;
-  mutable std::optional<WorldFailure> first_failure_;  // calls come from one thread
+  // Calls come from one thread (the run loop's).
+  mutable std::optional<WorldFailure> first_failure_;
+  mutable std::vector<RecentAnswers> recent_;
 };
 
-/// Evaluates obstacles `indices` at each of `times` and returns the first failure (the earliest
-/// time, then the lowest index): a value that is not finite, or a coordinate of the position
-/// beyond +-max_coordinate (its axis is the failure's), or nothing when there is none.
+/// Evaluates the positions of obstacles `indices` at each of `times` and returns the first failure
+/// (the earliest time, then the lowest index): a position that is not finite, or a coordinate
+/// beyond +-max_coordinate (its axis is the failure's), or nothing when there is none. Velocities
+/// are not evaluated: at five times the cost, they would make this check most of a short run's
+/// work; a velocity undefined where the positions around it are not is met by the run.
 std::optional<WorldFailure> first_failure_at(
     const World& world, const std::vector<std::size_t>& indices, const std::vector<double>& times,
     double max_coordinate = std::numeric_limits<double>::infinity());

@@ -52,6 +52,40 @@ TEST(World, MovesWithItsObstacles) {
   EXPECT_EQ(owned->obstacle(0, 1.0).position, Vec3(0.0, 2.0, 0.0));
 }
 
+/// A motion at 1 m/s along x that counts its evaluations.
+class CountingMotion final : public Motion {
+ public:
+  explicit CountingMotion(int& evaluations) : evaluations_(evaluations) {}
+  Vec3 position(double t) const override {
+    ++evaluations_;
+    return Vec3(t, 0.0, 0.0);
+  }
+  Vec3 velocity(double) const override { return Vec3::UnitX(); }
+
+ private:
+  int& evaluations_;
+};
+
+TEST(World, GivesAnInstantsAnswerAgainWithoutEvaluatingTheMotion) {
+  int evaluations = 0;
+  std::vector<World::Obstacle> obstacles;
+  obstacles.push_back({5, Vec3::Zero(), std::make_unique<CountingMotion>(evaluations)});
+  const World world(std::move(obstacles));
+  EXPECT_EQ(world.obstacle(0, 1.0).position.x(), 1.0);
+  EXPECT_EQ(world.obstacle(0, 2.0).position.x(), 2.0);
+  EXPECT_EQ(world.obstacle(0, 1.0).position.x(), 1.0);
+  EXPECT_EQ(world.obstacle(0, 2.0).position.x(), 2.0);
+  EXPECT_EQ(evaluations, 2) << "the last two instants are kept";
+  EXPECT_EQ(world.obstacle(0, 3.0).position.x(), 3.0);
+  EXPECT_EQ(world.obstacle(0, 1.0).position.x(), 1.0);
+  EXPECT_EQ(evaluations, 4) << "only the last two";
+  EXPECT_EQ(world.obstacle(0, -0.0).position.x(), 0.0);
+  EXPECT_EQ(world.obstacle(0, 0.0).position.x(), 0.0);
+  EXPECT_EQ(evaluations, 6) << "-0 and 0 are two instants to a motion";
+  EXPECT_EQ(world.position(0, 0.0).x(), 0.0);
+  EXPECT_EQ(evaluations, 7) << "position() always evaluates";
+}
+
 TEST(World, FindsIndicesById) {
   const World world = build_world({straight(7, Vec3::Zero()), straight(3, Vec3::Zero())}, "");
   EXPECT_EQ(world.index_of(7), std::optional<std::size_t>(0));
@@ -136,7 +170,8 @@ TEST(World, AnAnalyticMotionOutsideTheConfigRangesFailsAsAWhole) {
     FAIL() << "no WorldEvaluationError";
   } catch (const WorldEvaluationError& error) {
     EXPECT_EQ(error.failure().axis, -1);
-    EXPECT_THAT(error.what(), HasSubstr("are not finite (the motion's numbers overflow)"));
+    EXPECT_THAT(error.what(), HasSubstr("position ["));
+    EXPECT_THAT(error.what(), HasSubstr("is not finite (the motion's numbers overflow)"));
   }
 }
 

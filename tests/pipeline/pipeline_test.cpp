@@ -298,9 +298,10 @@ TEST_F(PipelineTest, AWorldThatLeavesItsDomainDuringTheRunIsRefusedAtItsKey) {
   const Diagnostic& problem = error->diagnostics()[0];
   EXPECT_EQ(problem.where.key, "world.obstacles[0].x");
   EXPECT_EQ(problem.where.line, 6);
-  // At the step instant t = 1 the five-point derivative of sqrt(1 - t) reaches past t = 1.
+  // The check evaluates positions: sqrt(1 - t) is 0 at t = 1 and undefined from the next step on.
   EXPECT_THAT(problem.message,
-              HasSubstr("the world cannot be evaluated at t = 1 s of the run (obstacle 7)"));
+              HasSubstr("the world cannot be evaluated at t = 1.01 s of the run (obstacle 7)"));
+  EXPECT_THAT(problem.message, HasSubstr("position"));
 }
 
 // Issue 15, point 3: `speed: 1e308` was "internal error: RunMetricsRecorder: ... non-finite
