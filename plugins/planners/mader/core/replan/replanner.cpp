@@ -153,8 +153,13 @@ void Replanner::add_relevant(IntervalHulls hulls, const Vec3& centre, SeparatedF
                              std::int64_t id) {
   // Every own vertex stays in the planning sphere around A, hence in this cube.
   const Eigen::Matrix<double, 3, 8> cube = cube_corners(centre, options_.planning_radius);
+  // A vertex this far inside the cube certifies that the hull meets it, as GJK would find.
+  const Vec3 inner_half = Vec3::Constant(options_.planning_radius - kBoxGap);
+  const Eigen::AlignedBox3d inner(centre - inner_half, centre + inner_half);
   const bool reaches = std::any_of(hulls.begin(), hulls.end(), [&](const Eigen::Matrix3Xd& hull) {
-    return !separator_.separate(hull, cube).has_value();
+    for (Eigen::Index v = 0; v < hull.cols(); ++v)
+      if (inner.contains(hull.col(v))) return true;
+    return !separator_.apart(hull, cube);
   });
   if (!reaches) return;
   spline_problem_.obstacles.push_back(std::move(hulls));
@@ -466,8 +471,7 @@ std::string Replanner::conflict(const PlanningProblem& problem, const Trajectory
                               " trajectory of agent " + std::to_string(other.agent);
     const IntervalHulls hulls = agent_hulls(other, intervals, problem.radius + options_.inflation);
     for (int c = 0; c < intervals.intervals; ++c)
-      if (!separator_.separate(hulls[static_cast<std::size_t>(c)],
-                               own[static_cast<std::size_t>(c)]))
+      if (!separator_.apart(hulls[static_cast<std::size_t>(c)], own[static_cast<std::size_t>(c)]))
         return "conflicts in interval " + std::to_string(c) + " with the " + whose;
     if (!rest_clear_of(candidate, other, problem.radius, segments.delta_t))
       return "conflicts, at rest after its end, with the " + whose;
@@ -486,7 +490,7 @@ bool Replanner::rest_clear_of(const Trajectory& candidate, const SharedTrajector
                           static_cast<int>(std::ceil((other_end - own_end) / delta_t))};
   const Eigen::Matrix<double, 3, 4> rest = candidate.position(own_end).replicate<1, 4>();
   for (const Eigen::Matrix3Xd& hull : agent_hulls(other, tail, own_radius + options_.inflation))
-    if (!separator_.separate(hull, rest)) return false;
+    if (!separator_.apart(hull, rest)) return false;
   return true;
 }
 

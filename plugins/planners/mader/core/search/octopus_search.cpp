@@ -29,8 +29,6 @@ constexpr std::int32_t kNoParent = -1;
 constexpr int kRootIndex = 2;  // q_2, the last fixed control point, is the search's root
 /// A window narrower than this (m/s) on an axis is one sample, not samples_axis copies of it.
 constexpr double kCollapsedWidth = 1e-12;
-/// Obstacle and own boxes this far apart (m) are separable without asking the Separator.
-constexpr double kBoxGap = 1e-6;
 /// The voxel never gets smaller than this fraction of the sphere radius (keeps cells in int32).
 constexpr double kMinimumVoxelFraction = 1e-6;
 constexpr double kMaximumCell = 1 << 30;
@@ -147,12 +145,6 @@ void validate(const SplineProblem& p) {
   }
 }
 
-bool boxes_apart(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
-  return ((a.min().array() > b.max().array() + kBoxGap) ||
-          (b.min().array() > a.max().array() + kBoxGap))
-      .any();
-}
-
 }  // namespace
 
 /// Everything one run needs, kept between runs so that its storage is reused.
@@ -245,8 +237,7 @@ void OctopusSearch::Workspace::prepare(const SplineProblem& p, const OctopusOpti
       cores.add(hull);
       obstacle_boxes.emplace_back();  // an empty hull stays an empty box: nothing to avoid
       if (hull.cols() > 0) {
-        obstacle_boxes.back() =
-            Eigen::AlignedBox3d(hull.rowwise().minCoeff(), hull.rowwise().maxCoeff());
+        obstacle_boxes.back() = bounding_box(hull);
       }
     }
   }
@@ -395,7 +386,7 @@ bool OctopusSearch::Workspace::separable(int segment, const Window4& window) {
   const int per_segment = basis.pieces_per_segment();
   for (int piece = segment * per_segment; piece < (segment + 1) * per_segment; ++piece) {
     const Window4 vertices = piece_vertices(piece, window);
-    const Eigen::AlignedBox3d own(vertices.rowwise().minCoeff(), vertices.rowwise().maxCoeff());
+    const Eigen::AlignedBox3d own = bounding_box(vertices);
     const auto c = static_cast<std::size_t>(piece);
     std::size_t& culprit = culprits[c];
     const std::size_t count = problem->obstacles.size();

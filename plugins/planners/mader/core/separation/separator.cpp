@@ -304,6 +304,13 @@ std::optional<Plane> Separator::separate(const Points& obstacle, const Points& o
   return max_margin_plane(obstacle, own, result.direction);
 }
 
+bool Separator::apart(const Points& obstacle, const Points& own) {
+  if (obstacle.cols() > 0 && own.cols() > 0 && obstacle.allFinite() && own.allFinite() &&
+      boxes_apart(bounding_box(obstacle), bounding_box(own)))
+    return true;
+  return separate(obstacle, own).has_value();
+}
+
 double Separator::distance(const Points& obstacle, const Points& own) {
   ++calls_;
   const GjkResult result = gjk(obstacle, own);

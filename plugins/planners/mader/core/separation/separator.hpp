@@ -24,6 +24,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstddef>
 #include <optional>
 
@@ -37,6 +38,23 @@ struct Plane {
   double value(const Vec3& x) const { return normal.dot(x) + offset; }
 };
 
+/// m: bounding boxes further apart than this on an axis hold hulls that separate() separates
+/// (their gap is at least this, far above kMinimumGap), so a caller that needs only the verdict
+/// may skip GJK. It never changes an answer.
+inline constexpr double kBoxGap = 1e-6;
+
+/// The bounding box of a point set (columns).
+inline Eigen::AlignedBox3d bounding_box(const Eigen::Ref<const Eigen::Matrix3Xd>& points) {
+  return {points.rowwise().minCoeff(), points.rowwise().maxCoeff()};
+}
+
+/// True when boxes `a` and `b` are more than kBoxGap apart on some axis.
+inline bool boxes_apart(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+  return ((a.min().array() > b.max().array() + kBoxGap) ||
+          (b.min().array() > a.max().array() + kBoxGap))
+      .any();
+}
+
 class Separator {
  public:
   using Points = Eigen::Ref<const Eigen::Matrix3Xd>;
@@ -45,6 +63,9 @@ class Separator {
   /// intersect or touch (closer than `kMinimumGap`), or when a point is not finite. Throws
   /// std::invalid_argument when a set has no points.
   std::optional<Plane> separate(const Points& obstacle, const Points& own);
+
+  /// Whether separate() finds a plane, without running GJK when the bounding boxes are apart.
+  bool apart(const Points& obstacle, const Points& own);
 
   /// Distance between the hulls (0 when they intersect); the same computation as separate().
   /// Meaningless for points that are not finite.
