@@ -60,6 +60,58 @@ CommBus::CommBus(std::size_t agent_count, CommOptions options, std::uint64_t see
     if (!std::isfinite(options.clock_offsets[i]))
       throw std::invalid_argument("CommBus: clock_offsets[" + std::to_string(i) +
                                   "] is not finite");
+  if (!(options.range > 0.0))
+    throw std::invalid_argument("CommBus: range must be > 0 m (infinity: every agent), got " +
+                                std::to_string(options.range));
+}
+
+void CommBus::place_agents(const std::vector<Vec3>& positions) {
+  if (positions.size() != agent_count_)
+    throw std::invalid_argument("CommBus::place_agents: " + std::to_string(positions.size()) +
+                                " positions for " + std::to_string(agent_count_) + " agents");
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    if (!positions[i].allFinite())
+      throw std::invalid_argument("CommBus::place_agents: agent " + std::to_string(i) +
+                                  "'s position is not finite");
+  positions_ = positions;
+  if (!range_limited()) return;
+  grid_.clear();
+  for (std::size_t i = 0; i < positions_.size(); ++i) grid_.push_back({cell_of(positions_[i]), i});
+  std::sort(grid_.begin(), grid_.end());
+}
+
+CommBus::Cell CommBus::cell_of(const Vec3& position) const {
+  // Clamped so that a tiny range far out stays an integer; clamping only merges far cells, and
+  // two agents within range stay in neighbouring cells.
+  constexpr double kLargestCell = 0x1.0p62;
+  Cell cell{};
+  for (int axis = 0; axis < 3; ++axis)
+    cell[static_cast<std::size_t>(axis)] = static_cast<std::int64_t>(
+        std::clamp(std::floor(position[axis] / options_.range), -kLargestCell, kLargestCell));
+  return cell;
+}
+
+const std::vector<std::size_t>& CommBus::receivers_of(std::size_t sender) {
+  receivers_.clear();
+  if (!range_limited() || positions_.empty()) {
+    for (std::size_t receiver = 0; receiver < agent_count_; ++receiver)
+      if (receiver != sender) receivers_.push_back(receiver);
+    return receivers_;
+  }
+  const Vec3& from = positions_[sender];
+  const Cell centre = cell_of(from);
+  for (std::int64_t dx = -1; dx <= 1; ++dx)
+    for (std::int64_t dy = -1; dy <= 1; ++dy)
+      for (std::int64_t dz = -1; dz <= 1; ++dz) {
+        const Cell cell{centre[0] + dx, centre[1] + dy, centre[2] + dz};
+        auto placed = std::lower_bound(grid_.begin(), grid_.end(), Placed{cell, 0});
+        for (; placed != grid_.end() && placed->cell == cell; ++placed)
+          if (placed->agent != sender &&
+              (positions_[placed->agent] - from).norm() <= options_.range)
+            receivers_.push_back(placed->agent);
+      }
+  std::sort(receivers_.begin(), receivers_.end());
+  return receivers_;
 }
 
 double CommBus::clock_offset(std::size_t agent) const {
@@ -92,21 +144,25 @@ void CommBus::broadcast(const SharedTrajectory& message) {
   stamped->sent_time = message.sent_time + clock_offset(sender);
   const std::shared_ptr<const SharedTrajectory> shared = std::move(stamped);
   const std::uint64_t sequence = next_sequence_++;
-  for (std::size_t receiver = 0; receiver < agent_count_; ++receiver) {
-    if (receiver == sender) continue;
-    ++counts_.sent;
-    std::mt19937_64& generator = channel(sender, receiver);
-    const double drop_draw = uniform01(generator);
-    const double jitter_draw = uniform01(generator);
-    if (drop_draw < options_.drop_rate) {
-      ++counts_.dropped;
-      continue;
-    }
-    const double arrival = message.sent_time + options_.delay + jitter_draw * options_.delay_jitter;
-    std::vector<InFlight>& queue = in_flight_[receiver];
-    queue.push_back(InFlight{arrival, sequence, shared});
-    std::push_heap(queue.begin(), queue.end(), ArrivesLater{});
+  for (const std::size_t receiver : receivers_of(sender))
+    send_copy(sender, receiver, message.sent_time, sequence, shared);
+}
+
+void CommBus::send_copy(std::size_t sender, std::size_t receiver, double sent_time,
+                        std::uint64_t sequence,
+                        const std::shared_ptr<const SharedTrajectory>& message) {
+  ++counts_.sent;
+  std::mt19937_64& generator = channel(sender, receiver);
+  const double drop_draw = uniform01(generator);
+  const double jitter_draw = uniform01(generator);
+  if (drop_draw < options_.drop_rate) {
+    ++counts_.dropped;
+    return;
   }
+  const double arrival = sent_time + options_.delay + jitter_draw * options_.delay_jitter;
+  std::vector<InFlight>& queue = in_flight_[receiver];
+  queue.push_back(InFlight{arrival, sequence, message});
+  std::push_heap(queue.begin(), queue.end(), ArrivesLater{});
 }
 
 std::vector<SharedTrajectory> CommBus::deliver(AgentIndex receiver, double now) {

@@ -12,6 +12,14 @@
 // exactly two draws (drop, then jitter) whether or not it is dropped, so the k-th message of a
 // pair sees the same draws under any drop rate or delay: A/B runs share their channel noise.
 //
+// Range: with a finite `range`, a broadcast reaches only the agents within that distance of the
+// sender (centre to centre, at the positions last given to place_agents()), as a radio of that
+// reach would; the others get no copy and no draw. The receivers are found in a grid of cells of
+// side `range`, so a broadcast costs the agents near the sender, not the swarm: the bus's work
+// grows with the agents times their neighbours instead of with the square of the swarm. Each pair
+// keeps its own generator, so the copies a pair does exchange see the same draws as they would
+// with an infinite range. The default, infinite, is MADER's all-to-all channel.
+//
 // Clock offsets: agent i's clock reads the run's time plus clock_offsets[i]. They change the time
 // stamps only: a delivered copy's sent_time is in the sender's clock and its received_time in the
 // receiver's, so the age a receiver measures (received_time - sent_time) is the true delay plus
@@ -20,12 +28,16 @@
 // fly (as with a motion-capture time service), only their message stamps are off.
 #pragma once
 
+#include <array>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <random>
 #include <vector>
 
 #include "foresight/planner.hpp"
+#include "foresight/types.hpp"
 
 namespace foresight {
 
@@ -35,10 +47,12 @@ struct CommOptions {
   double drop_rate = 0.0;     ///< probability that one copy of a message is lost, in [0, 1]
   /// s, agent i's clock minus the run's clock, one per agent; empty: every clock is the run's.
   std::vector<double> clock_offsets;
+  /// m, how far a broadcast reaches (> 0); infinity: every agent.
+  double range = std::numeric_limits<double>::infinity();
 };
 
 struct CommCounts {
-  std::size_t sent = 0;  ///< copies (one per receiver)
+  std::size_t sent = 0;  ///< copies (one per receiver in range)
   std::size_t dropped = 0;
   std::size_t delivered = 0;
 };
@@ -49,7 +63,15 @@ class CommBus {
   /// empty nor one finite value per agent (naming the field).
   CommBus(std::size_t agent_count, CommOptions options, std::uint64_t seed);
 
-  /// Sends `message` (sender, trajectory, commit flag, sent_time filled in) to every other agent.
+  /// Where the agents are, one finite position per agent: a finite range applies to these until
+  /// the next call (the run gives them at every step). Throws std::invalid_argument for a wrong
+  /// count or a position that is not finite.
+  void place_agents(const std::vector<Vec3>& positions);
+  /// Whether the range limits who hears a broadcast (so that place_agents() matters).
+  bool range_limited() const { return std::isfinite(options_.range); }
+
+  /// Sends `message` (sender, trajectory, commit flag, sent_time filled in) to every other agent
+  /// in range (every other agent before the first place_agents()).
   /// sent_time is the run's time of sending; the copies carry it in the sender's clock. Throws
   /// std::invalid_argument when the sender is not an agent or sent_time is not finite.
   void broadcast(const SharedTrajectory& message);
@@ -68,7 +90,22 @@ class CommBus {
     std::shared_ptr<const SharedTrajectory> message;
   };
 
+  using Cell = std::array<std::int64_t, 3>;
+  struct Placed {
+    Cell cell;
+    std::size_t agent;
+    bool operator<(const Placed& other) const {
+      return cell != other.cell ? cell < other.cell : agent < other.agent;
+    }
+  };
+
   std::size_t checked_agent(AgentIndex agent, const char* role) const;
+  Cell cell_of(const Vec3& position) const;
+  /// The agents other than `sender` that its broadcast reaches, in index order.
+  const std::vector<std::size_t>& receivers_of(std::size_t sender);
+  /// One copy, sent at `sent_time` on the run's clock (the message carries the sender's).
+  void send_copy(std::size_t sender, std::size_t receiver, double sent_time, std::uint64_t sequence,
+                 const std::shared_ptr<const SharedTrajectory>& message);
   std::mt19937_64& channel(std::size_t sender, std::size_t receiver);
   double clock_offset(std::size_t agent) const;
 
@@ -80,6 +117,9 @@ class CommBus {
   /// first use.
   std::vector<std::unique_ptr<std::mt19937_64>> channels_;
   std::vector<std::vector<InFlight>> in_flight_;  ///< per receiver, a min-heap on arrival
+  std::vector<Vec3> positions_;                   ///< empty until place_agents()
+  std::vector<Placed> grid_;                      ///< the placed agents, sorted by cell
+  std::vector<std::size_t> receivers_;            ///< receivers_of()'s answer
   CommCounts counts_;
 };
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -235,6 +236,86 @@ TEST(CommBus, RejectsBadOptionsAndIndices) {
   undated.sent_time = std::nan("");
   EXPECT_INVALID(bus.broadcast(undated), "sent_time");
   EXPECT_INVALID(bus.deliver(5, 0.0), "receiver 5");
+}
+
+CommOptions with_range(double range) {
+  CommOptions options = channel(0.0, 0.5, 0.3);
+  options.range = range;
+  return options;
+}
+
+/// Who got agent `sender`'s message sent at t, in index order.
+std::vector<std::size_t> receivers(CommBus& bus, std::size_t agents, AgentIndex sender, double t) {
+  bus.broadcast(message_from(sender, t));
+  std::vector<std::size_t> got;
+  for (std::size_t receiver = 0; receiver < agents; ++receiver)
+    for (const SharedTrajectory& m : bus.deliver(static_cast<AgentIndex>(receiver), t + 100.0))
+      if (m.agent == sender) got.push_back(receiver);
+  return got;
+}
+
+TEST(CommBus, ARangeReachesTheAgentsWithinItInclusively) {
+  CommOptions reliable;
+  reliable.range = 2.0;
+  CommBus bus(4, reliable, kSeed);
+  bus.place_agents({Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(0, 2.001, 0), Vec3(-1, -1, -1)});
+  EXPECT_EQ(receivers(bus, 4, 0, 0.0), (std::vector<std::size_t>{1, 3}));
+  EXPECT_EQ(bus.counts().sent, 2u) << "no copy for an agent out of range";
+  bus.place_agents({Vec3(0, 0, 0), Vec3(50, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)});
+  EXPECT_EQ(receivers(bus, 4, 0, 1.0), (std::vector<std::size_t>{2, 3})) << "the latest places";
+}
+
+TEST(CommBus, WithoutPlacesOrRangeEveryAgentHears) {
+  CommOptions reliable;
+  reliable.range = 1.0;
+  CommBus unplaced(3, reliable, kSeed);
+  EXPECT_EQ(receivers(unplaced, 3, 1, 0.0), (std::vector<std::size_t>{0, 2}));
+  CommBus unlimited(3, {}, kSeed);
+  unlimited.place_agents({Vec3(0, 0, 0), Vec3(1e5, 0, 0), Vec3(0, -1e5, 0)});
+  EXPECT_FALSE(unlimited.range_limited());
+  EXPECT_EQ(receivers(unlimited, 3, 1, 0.0), (std::vector<std::size_t>{0, 2}));
+}
+
+// The grid must find exactly the agents a scan of every pair finds, wherever the cells fall.
+TEST(CommBus, TheGridFindsWhatAScanOfEveryPairFinds) {
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> coordinate(-20.0, 20.0);
+  constexpr std::size_t kAgents = 60;
+  for (const double range : {0.5, 3.0, 7.3, 100.0}) {
+    CommOptions reliable;
+    reliable.range = range;
+    CommBus bus(kAgents, reliable, kSeed);
+    std::vector<Vec3> places;
+    for (std::size_t i = 0; i < kAgents; ++i)
+      places.emplace_back(coordinate(random), coordinate(random), coordinate(random));
+    places[1] = places[0] + Vec3(range, 0, 0);  // exactly at the range, across a cell's face
+    bus.place_agents(places);
+    for (std::size_t sender = 0; sender < kAgents; ++sender) {
+      std::vector<std::size_t> expected;
+      for (std::size_t other = 0; other < kAgents; ++other)
+        if (other != sender && (places[other] - places[sender]).norm() <= range)
+          expected.push_back(other);
+      EXPECT_EQ(receivers(bus, kAgents, static_cast<AgentIndex>(sender), 0.0), expected)
+          << "range " << range << ", sender " << sender;
+    }
+  }
+}
+
+TEST(CommBus, APairInRangeSeesTheDrawsItSeesWithoutARange) {
+  CommBus limited(3, with_range(1.0), kSeed);
+  CommBus unlimited(3, with_range(std::numeric_limits<double>::infinity()), kSeed);
+  limited.place_agents({Vec3(0, 0, 0), Vec3(0.5, 0, 0), Vec3(9, 0, 0)});
+  EXPECT_EQ(latencies_of_pair_0_to_1(limited, 200, true),
+            latencies_of_pair_0_to_1(unlimited, 200, true));
+}
+
+TEST(CommBus, RejectsABadRangeOrPlaces) {
+  EXPECT_INVALID(CommBus(2, with_range(0.0), kSeed), "range must be > 0 m");
+  EXPECT_INVALID(CommBus(2, with_range(std::nan("")), kSeed), "range");
+  CommBus bus(2, with_range(1.0), kSeed);
+  EXPECT_INVALID(bus.place_agents({Vec3::Zero()}), "1 positions for 2 agents");
+  EXPECT_INVALID(bus.place_agents({Vec3::Zero(), Vec3(std::nan(""), 0, 0)}),
+                 "agent 1's position is not finite");
 }
 
 }  // namespace

@@ -229,6 +229,11 @@ TEST(OutOfRange, DropRateAboveOne) {
                          kAfterMinimal, {"out of range: expected real in [0, 1], got 1.5"});
 }
 
+TEST(OutOfRange, CommRangeNotPositive) {
+  expect_only_diagnostic(kMinimalPipeline + "comm: {range: 0}\n", "comm.range", kAfterMinimal,
+                         {"out of range: expected real in (0, 10000] (m), got 0"});
+}
+
 TEST(OutOfRange, ClockOffsetsNotOnePerAgent) {
   // kMinimalPipeline has one agent.
   expect_only_diagnostic(

@@ -109,7 +109,8 @@ PlanningSpec read_planning(Diagnostics& diagnostics, const Field& field) {
 }
 
 CommSpec read_comm(Diagnostics& diagnostics, const Field& field) {
-  MapReader mapping(diagnostics, field, {"delay", "delay_jitter", "drop_rate", "clock_offsets"});
+  MapReader mapping(diagnostics, field,
+                    {"delay", "delay_jitter", "drop_rate", "clock_offsets", "range"});
   CommSpec comm;
   mapping.read("delay", time_rule(), comm.delay);
   mapping.read("delay_jitter", time_rule(), comm.delay_jitter);
@@ -118,6 +119,8 @@ CommSpec read_comm(Diagnostics& diagnostics, const Field& field) {
                real_list_rule("s").at_least(-detail::kMaxTime).at_most(detail::kMaxTime),
                comm.clock_offsets);
   comm.clock_offsets_at = mapping.field("clock_offsets").where;
+  double range = 0.0;
+  if (mapping.read("range", positive_length_rule(), range)) comm.range = range;
   return comm;
 }
 

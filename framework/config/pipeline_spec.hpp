@@ -123,6 +123,8 @@ struct CommSpec {
   /// (comm/comm_bus.hpp says what they shift).
   std::vector<double> clock_offsets;
   SourceLocation clock_offsets_at;
+  /// m, how far a broadcast reaches; none: every agent (comm/comm_bus.hpp).
+  std::optional<double> range;
 };
 
 struct AgentSpec {

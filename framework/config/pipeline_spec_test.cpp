@@ -52,7 +52,7 @@ planners:
   straight: {plugin: direct, v_max: 10.0}
 outputs:
   log: {plugin: run_log, directory: out}
-comm: {delay: 0.05, delay_jitter: 0.01, drop_rate: 0.1, clock_offsets: [0.02, -0.01]}
+comm: {delay: 0.05, delay_jitter: 0.01, drop_rate: 0.1, clock_offsets: [0.02, -0.01], range: 25}
 agents:
   - name: uav0
     start: [0, 0, 1]
@@ -108,6 +108,7 @@ TEST_F(CompletePipeline, ClockPlanningCommMetrics) {
   EXPECT_DOUBLE_EQ(spec_.comm.delay_jitter, 0.01);
   EXPECT_DOUBLE_EQ(spec_.comm.drop_rate, 0.1);
   EXPECT_EQ(spec_.comm.clock_offsets, (std::vector<double>{0.02, -0.01}));
+  EXPECT_EQ(spec_.comm.range, std::optional<double>(25.0));
   EXPECT_EQ(spec_.metrics.lookaheads, (std::vector<double>{0.25, 1.5}));
 }
 
@@ -233,6 +234,7 @@ TEST(MinimalPipeline, DefaultsApply) {
   EXPECT_TRUE(spec.outputs.empty());
   EXPECT_DOUBLE_EQ(spec.comm.drop_rate, 0.0);
   EXPECT_TRUE(spec.comm.clock_offsets.empty());
+  EXPECT_FALSE(spec.comm.range) << "every agent hears every broadcast";
   EXPECT_EQ(spec.metrics.lookaheads, defaults.metrics.lookaheads);
   ASSERT_EQ(spec.agents.size(), 1u);
   const AgentSpec agent_defaults;

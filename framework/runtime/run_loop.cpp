@@ -267,6 +267,7 @@ class RunLoop {
     options.delay_jitter = comm.delay_jitter;
     options.drop_rate = comm.drop_rate;
     options.clock_offsets = comm.clock_offsets;
+    if (comm.range) options.range = *comm.range;
     return options;
   }
 
@@ -295,11 +296,21 @@ class RunLoop {
           {agent.name, agent.radius, agent.start, agent.goal, agent.predictor, agent.planner});
     for (auto& output : pipeline_.outputs)
       call_plugin(output.who, "begin_run()", [&] { output.plugin->begin_run(info); });
+    place_agents(0.0);
     for (std::size_t i = 0; i < agents_.size(); ++i)
       broadcast(static_cast<AgentIndex>(i), agents_[i].committed, true, 0.0);
   }
 
+  /// Tells a range-limited comm bus where the agents are at t.
+  void place_agents(double t) {
+    if (!comm_.range_limited()) return;
+    agent_positions_.clear();
+    for (const AgentRun& agent : agents_) agent_positions_.push_back(agent.committed.position(t));
+    comm_.place_agents(agent_positions_);
+  }
+
   void process_instant(double t) {
+    place_agents(t);
     measurements_.clear();
     updates_.clear();
     // Outputs get every track update with its estimate; without outputs nobody reads them.
@@ -671,6 +682,7 @@ class RunLoop {
   const double step_;
   std::unique_ptr<Clock> clock_;
   CommBus comm_;
+  std::vector<Vec3> agent_positions_;  ///< place_agents()'s, kept for its storage
   RunMetricsRecorder metrics_;
   std::vector<AgentRun> agents_;
   std::vector<Trajectory> motions_;  ///< each agent's committed trajectory, for the metrics

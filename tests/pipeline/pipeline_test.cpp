@@ -122,6 +122,36 @@ TEST_F(PipelineTest, DefaultScenarioFliesToTheGoalWithForecasts) {
   EXPECT_THAT(read("default/summary.json"), HasSubstr("\"seed\": 1"));
 }
 
+/// Two MADER agents swapping ends of a 10 m line head-on, with `comm` as given.
+PipelineSpec head_on_swap(const std::string& comm, const std::string& directory) {
+  const std::string text =
+      "clock: {step: 0.01, max_duration: 20}\n"
+      "world: {obstacles: [{id: 9, motion: expression, x: \"50\", y: \"50\", z: \"1\"}]}\n"
+      "sensing: {plugin: sim_mocap}\n"
+      "predictors: {pof: {plugin: kf_cv}}\n"
+      "planners: {m: {plugin: mader}}\n"
+      "comm: " +
+      comm +
+      "\n"
+      "agents:\n"
+      "  - {name: uav0, start: [0, 0, 1], goal: [10, 0, 1], predictor: pof, planner: m}\n"
+      "  - {name: uav1, start: [10, 0, 1], goal: [0, 0, 1], predictor: pof, planner: m}\n";
+  return parse_pipeline(text, "inline.yaml", directory);
+}
+
+// Issue 20: a broadcast reaches the agents within comm.range only; what an agent does not hear
+// of, it does not avoid.
+TEST_F(PipelineTest, AgentsOutOfCommRangeDoNotKnowEachOthersPlans) {
+  const RunMetrics all_to_all = run(head_on_swap("{}", scratch_.string()), 1, "all");
+  const RunMetrics within_reach = run(head_on_swap("{range: 50}", scratch_.string()), 1, "50");
+  const RunMetrics deaf = run(head_on_swap("{range: 0.2}", scratch_.string()), 1, "deaf");
+  EXPECT_TRUE(all_to_all.agents[0].reached_goal && all_to_all.agents[1].reached_goal);
+  EXPECT_EQ(all_to_all.agents[0].agent_collisions, 0);
+  EXPECT_EQ(read("all/run.csv"), read("50/run.csv")) << "every agent within range: all-to-all";
+  EXPECT_GT(deaf.agents[0].agent_collisions, 0) << "they fly into each other unawares";
+  EXPECT_LT(deaf.agents[0].min_agent_separation, 0.3);
+}
+
 TEST_F(PipelineTest, SameSeedGivesByteIdenticalRunLogAndAnotherSeedDiffers) {
   const PipelineSpec spec = load_pipeline(kConfigs + "/short_crossing.yaml");
   run(spec, 5, "first");
