@@ -18,9 +18,11 @@ std::uint64_t splitmix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-/// Uniform in [0, 1) from the top 53 bits: identical on every standard library.
-double uniform01(std::mt19937_64& generator) {
-  return static_cast<double>(generator() >> 11) * 0x1.0p-53;
+/// Output `index` of the SplitMix64 stream seeded with `seed`, as uniform in [0, 1) from its top
+/// 53 bits: identical on every standard library.
+double uniform01(std::uint64_t seed, std::uint64_t index) {
+  constexpr std::uint64_t kGamma = 0x9e3779b97f4a7c15ULL;  // the stream's increment
+  return static_cast<double>(splitmix64(seed + index * kGamma) >> 11) * 0x1.0p-53;
 }
 
 void check_non_negative(double value, const char* field) {
@@ -44,7 +46,7 @@ CommBus::CommBus(std::size_t agent_count, CommOptions options, std::uint64_t see
     : agent_count_(agent_count),
       options_(options),
       seed_(seed),
-      channels_(agent_count * agent_count),
+      broadcasts_(agent_count, 0),
       in_flight_(agent_count) {
   if (agent_count == 0) throw std::invalid_argument("CommBus: agent_count must be at least 1");
   check_non_negative(options.delay, "delay");
@@ -126,15 +128,6 @@ std::size_t CommBus::checked_agent(AgentIndex agent, const char* role) const {
   return static_cast<std::size_t>(agent);
 }
 
-std::mt19937_64& CommBus::channel(std::size_t sender, std::size_t receiver) {
-  std::unique_ptr<std::mt19937_64>& generator = channels_[sender * agent_count_ + receiver];
-  if (generator == nullptr) {
-    const std::uint64_t mixed = splitmix64(splitmix64(splitmix64(seed_) ^ sender) ^ receiver);
-    generator = std::make_unique<std::mt19937_64>(mixed);
-  }
-  return *generator;
-}
-
 void CommBus::broadcast(const SharedTrajectory& message) {
   const std::size_t sender = checked_agent(message.agent, "sender");
   if (!std::isfinite(message.sent_time))
@@ -144,17 +137,18 @@ void CommBus::broadcast(const SharedTrajectory& message) {
   stamped->sent_time = message.sent_time + clock_offset(sender);
   const std::shared_ptr<const SharedTrajectory> shared = std::move(stamped);
   const std::uint64_t sequence = next_sequence_++;
+  const std::uint64_t nth = broadcasts_[sender]++;
   for (const std::size_t receiver : receivers_of(sender))
-    send_copy(sender, receiver, message.sent_time, sequence, shared);
+    send_copy(sender, receiver, nth, message.sent_time, sequence, shared);
 }
 
-void CommBus::send_copy(std::size_t sender, std::size_t receiver, double sent_time,
-                        std::uint64_t sequence,
+void CommBus::send_copy(std::size_t sender, std::size_t receiver, std::uint64_t nth,
+                        double sent_time, std::uint64_t sequence,
                         const std::shared_ptr<const SharedTrajectory>& message) {
   ++counts_.sent;
-  std::mt19937_64& generator = channel(sender, receiver);
-  const double drop_draw = uniform01(generator);
-  const double jitter_draw = uniform01(generator);
+  const std::uint64_t pair_seed = splitmix64(splitmix64(splitmix64(seed_) ^ sender) ^ receiver);
+  const double drop_draw = uniform01(pair_seed, 2 * nth);
+  const double jitter_draw = uniform01(pair_seed, 2 * nth + 1);
   if (drop_draw < options_.drop_rate) {
     ++counts_.dropped;
     return;

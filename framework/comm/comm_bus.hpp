@@ -6,19 +6,22 @@
 // (sender, receiver) pair only, so a run is reproducible and two pipelines with the same seed see
 // the same channel.
 //
-// Each (sender, receiver) pair has its own std::mt19937_64, seeded by a splitmix64 mix of (seed,
-// sender, receiver); a draw in [0, 1) is (x >> 11) * 2^-53, which, unlike
-// std::uniform_real_distribution, is the same with every standard library. Every copy consumes
-// exactly two draws (drop, then jitter) whether or not it is dropped, so the k-th message of a
-// pair sees the same draws under any drop rate or delay: A/B runs share their channel noise.
+// The draws of the k-th broadcast of a sender to one receiver are outputs 2k and 2k + 1 of a
+// SplitMix64 stream seeded by a splitmix64 mix of (seed, sender, receiver), read by position, so
+// the bus keeps a count per sender and nothing per pair (a std::mt19937_64 per pair, as before,
+// held 2.5 KB for each: 655 MB for 512 agents all-to-all). A draw in [0, 1) is (x >> 11) * 2^-53,
+// which, unlike std::uniform_real_distribution, is the same with every standard library. Every
+// copy has its two draws (drop, then jitter) whether or not it is dropped, and they depend on
+// nothing but the pair and the sender's own count, so the k-th message of a pair sees the same
+// draws under any drop rate, delay or other traffic: A/B runs share their channel noise.
 //
 // Range: with a finite `range`, a broadcast reaches only the agents within that distance of the
 // sender (centre to centre, at the positions last given to place_agents()), as a radio of that
 // reach would; the others get no copy and no draw. The receivers are found in a grid of cells of
 // side `range`, so a broadcast costs the agents near the sender, not the swarm: the bus's work
-// grows with the agents times their neighbours instead of with the square of the swarm. Each pair
-// keeps its own generator, so the copies a pair does exchange see the same draws as they would
-// with an infinite range. The default, infinite, is MADER's all-to-all channel.
+// grows with the agents times their neighbours instead of with the square of the swarm. The copies
+// a pair does exchange see the same draws as they would with an infinite range. The default,
+// infinite, is MADER's all-to-all channel.
 //
 // Clock offsets: agent i's clock reads the run's time plus clock_offsets[i]. They change the time
 // stamps only: a delivered copy's sent_time is in the sender's clock and its received_time in the
@@ -33,7 +36,6 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
-#include <random>
 #include <vector>
 
 #include "foresight/planner.hpp"
@@ -103,19 +105,17 @@ class CommBus {
   Cell cell_of(const Vec3& position) const;
   /// The agents other than `sender` that its broadcast reaches, in index order.
   const std::vector<std::size_t>& receivers_of(std::size_t sender);
-  /// One copy, sent at `sent_time` on the run's clock (the message carries the sender's).
-  void send_copy(std::size_t sender, std::size_t receiver, double sent_time, std::uint64_t sequence,
-                 const std::shared_ptr<const SharedTrajectory>& message);
-  std::mt19937_64& channel(std::size_t sender, std::size_t receiver);
+  /// The copy of the sender's broadcast number `nth`, sent at `sent_time` on the run's clock (the
+  /// message carries the sender's).
+  void send_copy(std::size_t sender, std::size_t receiver, std::uint64_t nth, double sent_time,
+                 std::uint64_t sequence, const std::shared_ptr<const SharedTrajectory>& message);
   double clock_offset(std::size_t agent) const;
 
   std::size_t agent_count_;
   CommOptions options_;
   std::uint64_t seed_;
   std::uint64_t next_sequence_ = 0;
-  /// The generator of each (sender, receiver) pair at [sender * agent_count + receiver], made on
-  /// first use.
-  std::vector<std::unique_ptr<std::mt19937_64>> channels_;
+  std::vector<std::uint64_t> broadcasts_;         ///< per sender, its broadcasts so far
   std::vector<std::vector<InFlight>> in_flight_;  ///< per receiver, a min-heap on arrival
   std::vector<Vec3> positions_;                   ///< empty until place_agents()
   std::vector<Placed> grid_;                      ///< the placed agents, sorted by cell
