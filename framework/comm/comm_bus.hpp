@@ -2,14 +2,14 @@
 // protocol), with a configurable delay and drop rate per message, and a clock offset per agent.
 //
 // Every broadcast is delivered to every other agent independently: each copy gets its own delay
-// (fixed plus a uniform random part) and its own drop draw. Draws come from the seed and the
-// (sender, receiver) pair only, so a run is reproducible and two pipelines with the same seed see
-// the same channel.
+// (fixed plus a uniform random part) and its own drop draw. Draws come from the seed, the
+// (sender, receiver) pair and the sender's count of broadcasts only, so a run is reproducible and
+// two pipelines with the same seed see the same channel.
 //
 // The draws of the k-th broadcast of a sender to one receiver are outputs 2k and 2k + 1 of a
 // SplitMix64 stream seeded by a splitmix64 mix of (seed, sender, receiver), read by position, so
-// the bus keeps a count per sender and nothing per pair (a std::mt19937_64 per pair, as before,
-// held 2.5 KB for each: 655 MB for 512 agents all-to-all). A draw in [0, 1) is (x >> 11) * 2^-53,
+// the bus keeps a count per sender and nothing per pair (a generator per pair, a std::mt19937_64,
+// would hold 2.5 KB each: 655 MB for 512 agents all-to-all). A draw in [0, 1) is (x >> 11) * 2^-53,
 // which, unlike std::uniform_real_distribution, is the same with every standard library. Every
 // copy has its two draws (drop, then jitter) whether or not it is dropped, and they depend on
 // nothing but the pair and the sender's own count, so the k-th message of a pair sees the same

@@ -395,6 +395,30 @@ TEST(Separator, CountsCalls) {
   EXPECT_EQ(separator.calls(), 3u);
 }
 
+// apart() is separate()'s verdict: the box shortcut may skip GJK, never change the answer.
+TEST(Separator, ApartIsSeparatesVerdict) {
+  std::mt19937_64 rng(kSeparatorSeed + 2);
+  Separator separator;
+  int shortcuts = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const Case c = random_case(rng, 6);
+    SCOPED_TRACE("trial " + std::to_string(trial) + ": " + c.description);
+    const std::size_t calls = separator.calls();
+    EXPECT_EQ(separator.apart(c.obstacle, c.own),
+              separator.separate(c.obstacle, c.own).has_value());
+    shortcuts += separator.calls() == calls + 1 ? 1 : 0;
+  }
+  EXPECT_GT(shortcuts, 20) << "the bounding boxes of some cases are apart";
+  const Points cube = box(Eigen::Vector3d::Zero());
+  EXPECT_FALSE(separator.apart(cube, cube));
+  // Boxes a gap of kBoxGap / 2 apart: GJK decides (they are apart by more than kMinimumGap).
+  EXPECT_TRUE(separator.apart(cube, box(Eigen::Vector3d(1.0 + 0.5 * kBoxGap, 0.0, 0.0))));
+  Points far_but_not_finite = box(Eigen::Vector3d(5.0, 0.0, 0.0));
+  far_but_not_finite(0, 0) = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(separator.apart(far_but_not_finite, cube)) << "as separate() refuses it";
+  EXPECT_THROW(separator.apart(Points(3, 0), cube), std::invalid_argument);
+}
+
 // ---- Against the references ------------------------------------------------------------------
 
 TEST(Separator, AgreesWithEnumerationOnSmallSets) {
