@@ -4,7 +4,8 @@
 #   2. the same suite built with AddressSanitizer and UndefinedBehaviorSanitizer (build-sanitize/);
 #   3. ThreadSanitizer (build-tsan/): only the tests that plan on several threads (CTest label
 #      `threads`: the 1, 2 and 4 thread runs of a multi-agent bench, the run loop's thread-count
-#      test, the planning pool's tests) and only what they need (the target `thread_tests`).
+#      test, the planning pool's tests, the plugins' conformance threads checks) and only what
+#      they need (the target `thread_tests`).
 #   scripts/test.sh                 all three passes
 #   scripts/test.sh --no-sanitize   the normal pass only
 set -euo pipefail

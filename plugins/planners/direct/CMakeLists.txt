@@ -8,8 +8,10 @@ set_target_properties(foresight_direct_core PROPERTIES
 
 foresight_add_plugin(foresight_direct SOURCES plugin.cpp LIBS foresight_direct_core)
 
+# The conformance suite's threads check also runs under ThreadSanitizer.
 foresight_add_test(direct_planner_test SOURCES direct_planner_test.cpp
-  LIBS foresight_direct_core Foresight::sdk_testing)
+  LIBS foresight_direct_core Foresight::sdk_testing
+  THREAD_TESTS "DirectPlanner.ConformsToThePlannerContract")
 foresight_add_benchmark(direct_planner_benchmark
   SOURCES direct_planner_benchmark.cpp
   LIBS foresight_direct_core)

@@ -18,8 +18,11 @@ foresight_add_plugin(foresight_ego SOURCES plugin.cpp LIBS foresight_ego_core)
 
 foresight_add_test(ego_core_test
   SOURCES core/clearance_test.cpp core/grid_astar_test.cpp core/initial_guess_test.cpp core/lbfgs_solver_test.cpp core/rebound_test.cpp core/spline_cost_test.cpp core/ego_replanner_test.cpp core/ego_options_test.cpp
-          ego_planner_test.cpp
   LIBS foresight_ego_core Foresight::sdk_testing)
+# Its own executable: the conformance suite's threads check also runs under ThreadSanitizer.
+foresight_add_test(ego_planner_test SOURCES ego_planner_test.cpp
+  LIBS foresight_ego_core Foresight::sdk_testing
+  THREAD_TESTS "EgoPlanner.ConformsToThePlannerContract")
 foresight_add_benchmark(ego_benchmark SOURCES ego_benchmark.cpp LIBS foresight_ego_core foresight_planner_common)
 # Ceres brings glog and gflags, whose static initialisers allocate a flag registry that is never
 # freed: once dlclose unmapped them, LeakSanitizer reported that registry as leaked by every test

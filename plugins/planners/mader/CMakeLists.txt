@@ -20,7 +20,9 @@ target_link_libraries(foresight_mader_core PUBLIC foresight_mader_replan PRIVATE
 set_target_properties(foresight_mader_core PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
                       VISIBILITY_INLINES_HIDDEN ON)
 foresight_add_plugin(foresight_mader SOURCES plugin.cpp LIBS foresight_mader_core)
+# The conformance suite's threads checks also run under ThreadSanitizer.
 foresight_add_test(rmader_planner_test SOURCES rmader_planner_test.cpp
-  LIBS foresight_mader_core Foresight::sdk_testing)
+  LIBS foresight_mader_core Foresight::sdk_testing
+  THREAD_TESTS "MaderPlanner.ConformsToThePlannerContract:RmaderPlanner.ConformsToThePlannerContract")
 
 foresight_add_benchmark(mader_benchmark SOURCES mader_benchmark.cpp LIBS foresight_mader_replan foresight_planner_common)

@@ -9,5 +9,7 @@ target_link_libraries(foresight_hold_last_core
 
 foresight_add_plugin(foresight_hold_last SOURCES plugin.cpp LIBS foresight_hold_last_core)
 
+# The conformance suite's threads check also runs under ThreadSanitizer.
 foresight_add_test(hold_last_test SOURCES hold_last_test.cpp
-                   LIBS foresight_hold_last_core Foresight::sdk_testing)
+                   LIBS foresight_hold_last_core Foresight::sdk_testing
+                   THREAD_TESTS "HoldLast.Conforms")

@@ -15,7 +15,10 @@ foresight_add_plugin(foresight_imm SOURCES plugin.cpp LIBS foresight_imm_core)
 
 foresight_add_test(imm_test
   SOURCES motion_models_test.cpp mode_forecast_test.cpp mode_probabilities_test.cpp imm_filter_test.cpp
-          imm_consistency_test.cpp imm_predictor_test.cpp
+          imm_consistency_test.cpp
   LIBS foresight_imm_core Foresight::sdk_testing Boost::headers)
+# Its own executable: the conformance suite's threads check also runs under ThreadSanitizer.
+foresight_add_test(imm_predictor_test SOURCES imm_predictor_test.cpp
+  LIBS foresight_imm_core Foresight::sdk_testing THREAD_TESTS "ImmPredictor.Conforms")
 
 foresight_add_benchmark(imm_benchmark SOURCES imm_benchmark.cpp LIBS foresight_imm_core)

@@ -13,8 +13,11 @@ target_link_libraries(foresight_kf_cv_core
 foresight_add_plugin(foresight_kf_cv SOURCES plugin.cpp LIBS foresight_kf_cv_core)
 
 foresight_add_test(kf_cv_test
-  SOURCES cv_update_test.cpp kf_cv_filter_test.cpp kf_cv_consistency_test.cpp kf_cv_predictor_test.cpp
+  SOURCES cv_update_test.cpp kf_cv_filter_test.cpp kf_cv_consistency_test.cpp
           process_noise_adapter_test.cpp velocity_reversion_test.cpp
   LIBS foresight_kf_cv_core Foresight::sdk_testing Boost::headers)
+# Its own executable: the conformance suite's threads check also runs under ThreadSanitizer.
+foresight_add_test(kf_cv_predictor_test SOURCES kf_cv_predictor_test.cpp
+  LIBS foresight_kf_cv_core Foresight::sdk_testing THREAD_TESTS "KfCvPredictor.Conforms")
 
 foresight_add_benchmark(kf_cv_benchmark SOURCES kf_cv_benchmark.cpp LIBS foresight_kf_cv_core)
