@@ -31,6 +31,12 @@ void check_non_negative(double value, const char* field) {
                                 " must be a finite value >= 0 s, got " + std::to_string(value));
 }
 
+/// The grid's cells are this much (relative) wider than the range.
+constexpr double kCellSlack = 1e-9;
+/// Coordinates beyond this many cells from the origin make the receivers a scan of every pair:
+/// there the rounding of position / side nears kCellSlack.
+constexpr double kMaxCells = 1e6;
+
 /// Heap order for std::push_heap/pop_heap: the earliest arrival (then the earliest send) on top.
 struct ArrivesLater {
   template <typename InFlight>
@@ -76,21 +82,34 @@ void CommBus::place_agents(const std::vector<Vec3>& positions) {
       throw std::invalid_argument("CommBus::place_agents: agent " + std::to_string(i) +
                                   "'s position is not finite");
   positions_ = positions;
-  if (!range_limited()) return;
   grid_.clear();
+  if (!range_limited()) return;
+  double farthest = 0.0;
+  for (const Vec3& position : positions_)
+    farthest = std::max(farthest, position.cwiseAbs().maxCoeff());
+  // Far out in cells, one cell's worth of rounding could part two neighbours: scan every pair.
+  if (farthest / cell_side() > kMaxCells) return;
   for (std::size_t i = 0; i < positions_.size(); ++i) grid_.push_back({cell_of(positions_[i]), i});
   std::sort(grid_.begin(), grid_.end());
 }
 
+double CommBus::cell_side() const {
+  // A hair above the range: two agents a rounded distance of `range` apart (one at -1e-17, one at
+  // the range) stay in neighbouring cells.
+  return options_.range * (1.0 + kCellSlack);
+}
+
 CommBus::Cell CommBus::cell_of(const Vec3& position) const {
-  // Clamped so that a tiny range far out stays an integer; clamping only merges far cells, and
-  // two agents within range stay in neighbouring cells.
-  constexpr double kLargestCell = 0x1.0p62;
   Cell cell{};
   for (int axis = 0; axis < 3; ++axis)
-    cell[static_cast<std::size_t>(axis)] = static_cast<std::int64_t>(
-        std::clamp(std::floor(position[axis] / options_.range), -kLargestCell, kLargestCell));
+    cell[static_cast<std::size_t>(axis)] =
+        static_cast<std::int64_t>(std::floor(position[axis] / cell_side()));
   return cell;
+}
+
+void CommBus::add_if_in_range(std::size_t sender, std::size_t other) {
+  if (other != sender && (positions_[other] - positions_[sender]).norm() <= options_.range)
+    receivers_.push_back(other);
 }
 
 const std::vector<std::size_t>& CommBus::receivers_of(std::size_t sender) {
@@ -100,17 +119,18 @@ const std::vector<std::size_t>& CommBus::receivers_of(std::size_t sender) {
       if (receiver != sender) receivers_.push_back(receiver);
     return receivers_;
   }
-  const Vec3& from = positions_[sender];
-  const Cell centre = cell_of(from);
+  if (grid_.empty()) {
+    for (std::size_t other = 0; other < agent_count_; ++other) add_if_in_range(sender, other);
+    return receivers_;
+  }
+  const Cell centre = cell_of(positions_[sender]);
   for (std::int64_t dx = -1; dx <= 1; ++dx)
     for (std::int64_t dy = -1; dy <= 1; ++dy)
       for (std::int64_t dz = -1; dz <= 1; ++dz) {
         const Cell cell{centre[0] + dx, centre[1] + dy, centre[2] + dz};
         auto placed = std::lower_bound(grid_.begin(), grid_.end(), Placed{cell, 0});
         for (; placed != grid_.end() && placed->cell == cell; ++placed)
-          if (placed->agent != sender &&
-              (positions_[placed->agent] - from).norm() <= options_.range)
-            receivers_.push_back(placed->agent);
+          add_if_in_range(sender, placed->agent);
       }
   std::sort(receivers_.begin(), receivers_.end());
   return receivers_;

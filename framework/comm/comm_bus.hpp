@@ -18,10 +18,11 @@
 // Range: with a finite `range`, a broadcast reaches only the agents within that distance of the
 // sender (centre to centre, at the positions last given to place_agents()), as a radio of that
 // reach would; the others get no copy and no draw. The receivers are found in a grid of cells of
-// side `range`, so a broadcast costs the agents near the sender, not the swarm: the bus's work
-// grows with the agents times their neighbours instead of with the square of the swarm. The copies
-// a pair does exchange see the same draws as they would with an infinite range. The default,
-// infinite, is MADER's all-to-all channel.
+// side `range` (a hair more, for rounding; a scan of every agent when they are more than a
+// million cells from the origin), so a broadcast costs the agents near the sender, not the swarm:
+// the bus's work grows with the agents times their neighbours instead of with the square of the
+// swarm. The copies a pair does exchange see the same draws as they would with an infinite range.
+// The default, infinite, is MADER's all-to-all channel.
 //
 // Clock offsets: agent i's clock reads the run's time plus clock_offsets[i]. They change the time
 // stamps only: a delivered copy's sent_time is in the sender's clock and its received_time in the
@@ -102,7 +103,10 @@ class CommBus {
   };
 
   std::size_t checked_agent(AgentIndex agent, const char* role) const;
+  double cell_side() const;
   Cell cell_of(const Vec3& position) const;
+  /// Adds `other` to receivers_ when it is not the sender and is within range of it.
+  void add_if_in_range(std::size_t sender, std::size_t other);
   /// The agents other than `sender` that its broadcast reaches, in index order.
   const std::vector<std::size_t>& receivers_of(std::size_t sender);
   /// The copy of the sender's broadcast number `nth`, sent at `sent_time` on the run's clock (the
@@ -118,8 +122,10 @@ class CommBus {
   std::vector<std::uint64_t> broadcasts_;         ///< per sender, its broadcasts so far
   std::vector<std::vector<InFlight>> in_flight_;  ///< per receiver, a min-heap on arrival
   std::vector<Vec3> positions_;                   ///< empty until place_agents()
-  std::vector<Placed> grid_;                      ///< the placed agents, sorted by cell
-  std::vector<std::size_t> receivers_;            ///< receivers_of()'s answer
+  /// The placed agents, sorted by cell; empty when the range is infinite or the agents are too
+  /// far out in cells (receivers_of() then scans every agent).
+  std::vector<Placed> grid_;
+  std::vector<std::size_t> receivers_;  ///< receivers_of()'s answer
   CommCounts counts_;
 };
 

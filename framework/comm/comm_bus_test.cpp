@@ -276,37 +276,62 @@ TEST(CommBus, WithoutPlacesOrRangeEveryAgentHears) {
   EXPECT_EQ(receivers(unlimited, 3, 1, 0.0), (std::vector<std::size_t>{0, 2}));
 }
 
+/// Checks that every agent's broadcast reaches exactly the agents a scan of every pair finds.
+void expect_receivers_as_a_scan_finds(const std::vector<Vec3>& places, double range) {
+  CommOptions reliable;
+  reliable.range = range;
+  CommBus bus(places.size(), reliable, kSeed);
+  bus.place_agents(places);
+  for (std::size_t sender = 0; sender < places.size(); ++sender) {
+    std::vector<std::size_t> expected;
+    for (std::size_t other = 0; other < places.size(); ++other)
+      if (other != sender && (places[other] - places[sender]).norm() <= range)
+        expected.push_back(other);
+    EXPECT_EQ(receivers(bus, places.size(), static_cast<AgentIndex>(sender), 0.0), expected)
+        << "range " << range << ", sender " << sender;
+  }
+}
+
 // The grid must find exactly the agents a scan of every pair finds, wherever the cells fall.
 TEST(CommBus, TheGridFindsWhatAScanOfEveryPairFinds) {
   std::mt19937_64 random(7);
   std::uniform_real_distribution<double> coordinate(-20.0, 20.0);
-  constexpr std::size_t kAgents = 60;
   for (const double range : {0.5, 3.0, 7.3, 100.0}) {
-    CommOptions reliable;
-    reliable.range = range;
-    CommBus bus(kAgents, reliable, kSeed);
     std::vector<Vec3> places;
-    for (std::size_t i = 0; i < kAgents; ++i)
+    for (int i = 0; i < 60; ++i)
       places.emplace_back(coordinate(random), coordinate(random), coordinate(random));
     places[1] = places[0] + Vec3(range, 0, 0);  // exactly at the range, across a cell's face
-    bus.place_agents(places);
-    for (std::size_t sender = 0; sender < kAgents; ++sender) {
-      std::vector<std::size_t> expected;
-      for (std::size_t other = 0; other < kAgents; ++other)
-        if (other != sender && (places[other] - places[sender]).norm() <= range)
-          expected.push_back(other);
-      EXPECT_EQ(receivers(bus, kAgents, static_cast<AgentIndex>(sender), 0.0), expected)
-          << "range " << range << ", sender " << sender;
-    }
+    expect_receivers_as_a_scan_finds(places, range);
   }
+  // A rounded distance of exactly the range from just below a cell's face to the next-but-one
+  // face (cells of side exactly `range` would part them).
+  for (const double range : {1.0, 10.0})
+    expect_receivers_as_a_scan_finds({Vec3(-1e-17, 0, 0), Vec3(range, 0, 0)}, range);
+  // 1e7 cells out, where the grid gives way to a scan of every pair.
+  expect_receivers_as_a_scan_finds(
+      {Vec3(1e5, 0, 0), Vec3(1e5 + 0.01, 0, 0), Vec3(1e5, 0.02, 0), Vec3(-1e5, 0, 0)}, 0.01);
 }
 
+// The draws follow the sender's own broadcasts: a pair out of range for a while sees, once back,
+// the draws it sees without a range.
 TEST(CommBus, APairInRangeSeesTheDrawsItSeesWithoutARange) {
-  CommBus limited(3, with_range(1.0), kSeed);
-  CommBus unlimited(3, with_range(std::numeric_limits<double>::infinity()), kSeed);
-  limited.place_agents({Vec3(0, 0, 0), Vec3(0.5, 0, 0), Vec3(9, 0, 0)});
-  EXPECT_EQ(latencies_of_pair_0_to_1(limited, 200, true),
-            latencies_of_pair_0_to_1(unlimited, 200, true));
+  CommBus limited(2, with_range(1.0), kSeed);
+  CommBus unlimited(2, with_range(std::numeric_limits<double>::infinity()), kSeed);
+  std::vector<double> with_range_latencies;
+  std::vector<double> without_range_latencies;
+  for (int k = 0; k < 60; ++k) {
+    const double t = 0.1 * k;
+    const bool apart = k >= 20 && k < 40;
+    limited.place_agents({Vec3::Zero(), Vec3(apart ? 5.0 : 0.5, 0, 0)});
+    limited.broadcast(message_from(0, t));
+    unlimited.broadcast(message_from(0, t));
+    for (const SharedTrajectory& m : limited.deliver(1, t + 100.0))
+      with_range_latencies.push_back(m.received_time - m.sent_time);
+    for (const SharedTrajectory& m : unlimited.deliver(1, t + 100.0))
+      if (!apart) without_range_latencies.push_back(m.received_time - m.sent_time);
+  }
+  ASSERT_FALSE(with_range_latencies.empty());
+  EXPECT_EQ(with_range_latencies, without_range_latencies);
 }
 
 TEST(CommBus, RejectsABadRangeOrPlaces) {

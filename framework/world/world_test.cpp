@@ -175,6 +175,16 @@ TEST(World, AnAnalyticMotionOutsideTheConfigRangesFailsAsAWhole) {
   }
 }
 
+TEST(World, KeepsNoAnswerFromAFailedEvaluation) {
+  const World world = build_world({expression(1, "sqrt(3 - t)")}, "");
+  EXPECT_THROW(world.obstacle(0, 5.0), WorldEvaluationError);
+  EXPECT_THROW(world.obstacle(0, 5.0), WorldEvaluationError) << "asked again, it fails again";
+  EXPECT_THROW(world.obstacle(0, 4.0), WorldEvaluationError);
+  ASSERT_TRUE(world.first_failure());
+  EXPECT_EQ(world.first_failure()->time, 5.0) << "the first failure stays the first";
+  EXPECT_NO_THROW(world.obstacle(0, 1.0));
+}
+
 TEST(World, FirstFailureAtFindsTheEarliestTime) {
   const World world = build_world(
       {expression(1, "sqrt(5 - t)"), straight(2, Vec3::Zero()), expression(3, "sqrt(3 - t)")}, "");

@@ -305,9 +305,14 @@ std::optional<Plane> Separator::separate(const Points& obstacle, const Points& o
 }
 
 bool Separator::apart(const Points& obstacle, const Points& own) {
-  if (obstacle.cols() > 0 && own.cols() > 0 && obstacle.allFinite() && own.allFinite() &&
-      boxes_apart(bounding_box(obstacle), bounding_box(own)))
-    return true;
+  if (obstacle.cols() > 0 && own.cols() > 0 && obstacle.allFinite() && own.allFinite()) {
+    const Eigen::AlignedBox3d a = bounding_box(obstacle);
+    const Eigen::AlignedBox3d b = bounding_box(own);
+    const double farthest =
+        std::max({a.min().cwiseAbs().maxCoeff(), a.max().cwiseAbs().maxCoeff(),
+                  b.min().cwiseAbs().maxCoeff(), b.max().cwiseAbs().maxCoeff()});
+    if (farthest <= kBoxGapCoordinates && boxes_apart(a, b)) return true;
+  }
   return separate(obstacle, own).has_value();
 }
 

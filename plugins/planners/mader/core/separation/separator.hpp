@@ -39,9 +39,12 @@ struct Plane {
 };
 
 /// m: bounding boxes further apart than this on an axis hold hulls that separate() separates
-/// (their gap is at least this, far above kMinimumGap), so a caller that needs only the verdict
-/// may skip GJK. It never changes an answer.
+/// (their gap is at least this, far above kMinimumGap and the plane's rounding allowance, about
+/// 2e-8 m at 1e6 m), so a caller that needs only the verdict may skip GJK.
 inline constexpr double kBoxGap = 1e-6;
+/// m: apart() takes the box shortcut only for points within this of the origin (the world's
+/// coordinates); beyond it the plane's rounding allowance nears kBoxGap.
+inline constexpr double kBoxGapCoordinates = 1e6;
 
 /// The bounding box of a point set (columns).
 inline Eigen::AlignedBox3d bounding_box(const Eigen::Ref<const Eigen::Matrix3Xd>& points) {
@@ -64,7 +67,8 @@ class Separator {
   /// std::invalid_argument when a set has no points.
   std::optional<Plane> separate(const Points& obstacle, const Points& own);
 
-  /// Whether separate() finds a plane, without running GJK when the bounding boxes are apart.
+  /// Whether separate() finds a plane, without running GJK when the bounding boxes are apart
+  /// (within kBoxGapCoordinates of the origin): it never gives another answer.
   bool apart(const Points& obstacle, const Points& own);
 
   /// Distance between the hulls (0 when they intersect); the same computation as separate().

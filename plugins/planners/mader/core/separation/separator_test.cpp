@@ -412,7 +412,21 @@ TEST(Separator, ApartIsSeparatesVerdict) {
   const Points cube = box(Eigen::Vector3d::Zero());
   EXPECT_FALSE(separator.apart(cube, cube));
   // Boxes a gap of kBoxGap / 2 apart: GJK decides (they are apart by more than kMinimumGap).
+  std::size_t calls = separator.calls();
   EXPECT_TRUE(separator.apart(cube, box(Eigen::Vector3d(1.0 + 0.5 * kBoxGap, 0.0, 0.0))));
+  EXPECT_EQ(separator.calls(), calls + 1) << "GJK ran";
+  // Just over kBoxGap apart near kBoxGapCoordinates: the shortcut, and GJK agrees.
+  const Points far = box(Eigen::Vector3d(kBoxGapCoordinates - 3.0, 0.0, 0.0));
+  const Points beside = box(Eigen::Vector3d(kBoxGapCoordinates - 2.0 + 1.01e-6, 0.0, 0.0));
+  calls = separator.calls();
+  EXPECT_TRUE(separator.apart(far, beside));
+  EXPECT_EQ(separator.calls(), calls) << "no GJK";
+  EXPECT_TRUE(separator.separate(far, beside).has_value());
+  // Beyond kBoxGapCoordinates GJK decides.
+  const Points farther = box(Eigen::Vector3d(1e8, 0.0, 0.0));
+  calls = separator.calls();
+  separator.apart(farther, box(Eigen::Vector3d(1e8 + 1.0 + 1e-5, 0.0, 0.0)));
+  EXPECT_EQ(separator.calls(), calls + 1) << "GJK ran";
   Points far_but_not_finite = box(Eigen::Vector3d(5.0, 0.0, 0.0));
   far_but_not_finite(0, 0) = std::numeric_limits<double>::infinity();
   EXPECT_FALSE(separator.apart(far_but_not_finite, cube)) << "as separate() refuses it";
