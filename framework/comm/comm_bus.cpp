@@ -108,18 +108,16 @@ CommBus::Cell CommBus::cell_of(const Vec3& position) const {
 }
 
 void CommBus::add_if_in_range(std::size_t sender, std::size_t other) {
-  if (other != sender && (positions_[other] - positions_[sender]).norm() <= options_.range)
-    receivers_.push_back(other);
+  if (other == sender) return;
+  if (range_limited() && !positions_.empty() &&
+      (positions_[other] - positions_[sender]).norm() > options_.range)
+    return;
+  receivers_.push_back(other);
 }
 
 const std::vector<std::size_t>& CommBus::receivers_of(std::size_t sender) {
   receivers_.clear();
-  if (!range_limited() || positions_.empty()) {
-    for (std::size_t receiver = 0; receiver < agent_count_; ++receiver)
-      if (receiver != sender) receivers_.push_back(receiver);
-    return receivers_;
-  }
-  if (grid_.empty()) {
+  if (grid_.empty()) {  // no range, no places yet, or agents too far out in cells
     for (std::size_t other = 0; other < agent_count_; ++other) add_if_in_range(sender, other);
     return receivers_;
   }

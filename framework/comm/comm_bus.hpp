@@ -105,7 +105,8 @@ class CommBus {
   std::size_t checked_agent(AgentIndex agent, const char* role) const;
   double cell_side() const;
   Cell cell_of(const Vec3& position) const;
-  /// Adds `other` to receivers_ when it is not the sender and is within range of it.
+  /// Adds `other` to receivers_ when it is not the sender and is within range of it (every other
+  /// agent is, without a range or before the first place_agents()).
   void add_if_in_range(std::size_t sender, std::size_t other);
   /// The agents other than `sender` that its broadcast reaches, in index order.
   const std::vector<std::size_t>& receivers_of(std::size_t sender);
