@@ -38,6 +38,29 @@ void KfCvFilter::start_from(const Measurement& m, const Mat3& noise) {
   awaiting_second_fix_ = options_.initialisation == Initialisation::two_point;
   process_noise_.reset();
   gate_.reset();
+  history_.clear();
+  remember(time_);
+}
+
+void KfCvFilter::remember(double time) {
+  const double window = options_.adaptation.window;
+  if (!options_.adaptation.enabled || !(window > 0.0)) return;
+  if (history_.empty() || time - history_.back().time >= window / 8.0)
+    history_.push_back({time, belief_, process_noise_.density()});
+  while (history_.size() >= 2 && history_[1].time <= time - window) history_.pop_front();
+}
+
+void KfCvFilter::observe_residual(const Measurement& m, const Mat3& noise,
+                                  const predictors::CvGaussian& prior, const Innovation& innovation,
+                                  double dt) {
+  const double window = options_.adaptation.window;
+  if (window > 0.0 && !history_.empty() && history_.front().time <= m.time - window) {
+    predictors::CvGaussian past = history_.front().belief;
+    predictors::predict(past, m.time - history_.front().time, history_.front().density);
+    process_noise_.observe(m.position - past.position, past.pp.diagonal(), noise.diagonal(), dt);
+    return;
+  }
+  process_noise_.observe(innovation.residual, prior.pp.diagonal(), noise.diagonal(), dt);
 }
 
 void KfCvFilter::take_second_fix(const Measurement& m, const Mat3& noise) {
@@ -75,12 +98,13 @@ UpdateOutcome KfCvFilter::update(const Measurement& measurement) {
   if (awaiting_second_fix_ && dt > 0.0) {
     take_second_fix(measurement, *noise);
   } else {
-    process_noise_.observe(innovation.residual, prior.pp.diagonal(), noise->diagonal(), dt);
+    observe_residual(measurement, *noise, prior, innovation, dt);
     joseph_update(prior, innovation, *noise);
     belief_ = prior;
   }
   if (predictors::ensure_positive_definite(belief_)) ++covariance_repairs_;
   time_ = measurement.time;
+  remember(time_);
   half_extent_ = measurement.half_extent;
   return counts_.record({UpdateResult::accepted, innovation.nis});
 }

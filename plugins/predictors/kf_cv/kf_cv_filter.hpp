@@ -18,7 +18,10 @@
 // position and the filter keeps waiting for one that is later.
 //
 // Process noise: q per axis from ProcessNoiseAdapter (process_noise_adapter.hpp), the configured q
-// on every axis unless process_noise is adaptive.
+// on every axis unless process_noise is adaptive. With an adaptation_window w, the filter keeps a
+// few past beliefs (at most one per w/8, none older than needed: about ten) and gives the adapter
+// the residual of each measurement against the newest of them that is at least w old, predicted
+// open loop with the q it had then.
 //
 // forecast(now): the open-loop prediction of eqs. 17-18 from the last update to now + k step,
 // k = 0..L, L = clamp(max(L_min, ceil(|v| T_plan / d_step)), L_min, L_max) (eq. 19); the
@@ -28,8 +31,10 @@
 #pragma once
 
 #include <cstddef>
+#include <deque>
 
 #include "cv_gaussian.hpp"
+#include "cv_update.hpp"
 #include "foresight/nis_gate.hpp"
 #include "foresight/predictor.hpp"
 #include "foresight/update_counts.hpp"
@@ -59,7 +64,23 @@ class KfCvFilter final : public TrackFilter {
   void start_from(const Measurement& m, const Mat3& noise);
   void take_second_fix(const Measurement& m, const Mat3& noise);
 
+  /// A past belief, for the adaptation window's open-loop residuals.
+  struct Snapshot {
+    double time = 0.0;
+    predictors::CvGaussian belief;
+    Vec3 density = Vec3::Zero();  ///< q then
+  };
+  /// Gives the adapter the evidence of accepted measurement m: its residual over the adaptation
+  /// window when the track is that old, else its innovation against `prior`.
+  void observe_residual(const Measurement& m, const Mat3& noise,
+                        const predictors::CvGaussian& prior, const Innovation& innovation,
+                        double dt);
+  /// Keeps the belief at `time` as a snapshot (with an adaptation window) and drops those the
+  /// window no longer needs.
+  void remember(double time);
+
   KfCvOptions options_;
+  std::deque<Snapshot> history_;  ///< oldest first; front: the newest one at least w old
   ObstacleId obstacle_;
   predictors::CvGaussian belief_;
   ProcessNoiseAdapter process_noise_;

@@ -30,6 +30,13 @@ ParamBinding<KfCvOptions> kf_cv_parameters() {
         "adaptive: the largest q per axis, as a multiple of accel_noise_density")
       .at_least(1.0)
       .at_most(1e9);
+  p.add("adaptation_window", member(&KfCvOptions::adaptation, &ProcessNoiseAdaptation::window),
+        "adaptive: 0 = the evidence is each update's innovation; > 0 = the residual of the "
+        "open-loop prediction made this long before, which shows a sustained acceleration that "
+        "the innovations of a fast sensor hide")
+      .at_least(0.0)
+      .at_most(10.0)
+      .in("s");
   p.add("initialisation", &KfCvOptions::initialisation,
         {{"two_point", Initialisation::two_point}, {"single_point", Initialisation::single_point}},
         "two_point: velocity from the first two fixes with their exact covariance; single_point: "

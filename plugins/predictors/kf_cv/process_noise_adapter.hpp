@@ -12,7 +12,16 @@
 // covariance that grows fast along the axes the obstacle manoeuvres on, and stays tight along
 // the others.
 //
-// This is covariance matching on the innovations (Mehra 1970; Myers and Tapley 1976), reduced to
+// The evidence e_i is, with window 0, each update's innovation. A fast sensor hides a manoeuvre
+// from its innovations: over 0.01 s an obstacle that starts a 12 m/s^2 dash leaves its
+// constant-velocity prediction by 0.6 mm, against a measurement noise of centimetres. With a
+// window w > 0 the filter (kf_cv_filter.hpp) gives instead the residual of the open-loop
+// prediction it made about w earlier, z - x_pred(t | t - w), with S_ii its predicted variance plus
+// R_ii: over 0.2 s the same dash is 0.24 m off, the size of the predicted spread, so q rises within
+// the first tenths of a second of it, where the innovations need far longer. Until a track is w
+// old, its innovations are the evidence.
+//
+// This is covariance matching on the residuals (Mehra 1970; Myers and Tapley 1976), reduced to
 // one scale per axis so that it costs a few flops per update. Each track adapts on its own; a new
 // track starts at the configured q.
 #pragma once
@@ -26,6 +35,7 @@ struct ProcessNoiseAdaptation {
   double time_constant = 0.05;  ///< s, of the mean of e_i
   double gain = 5.0;            ///< rate of log q per unit of (m_i - 1) per time constant
   double max_scale = 1000.0;    ///< q_i <= q max_scale
+  double window = 0.0;  ///< s; 0: each update's innovation is e_i; > 0: the residual over it
 };
 
 class ProcessNoiseAdapter {

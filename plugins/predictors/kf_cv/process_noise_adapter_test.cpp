@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "kf_cv_filter.hpp"
 #include "kf_cv_test_options.hpp"
@@ -101,6 +103,64 @@ TEST(ProcessNoiseAdapter, AnAdaptiveFilterForecastsAVerticalManoeuvreAsUncertain
   EXPECT_LT(fixed, 1.0);  // R_z is the smallest, so z is the best known axis
   EXPECT_GT(adapted, 50.0);
   EXPECT_DOUBLE_EQ(adapted_x, fixed_x);
+}
+
+/// The forecast 0.5 s ahead of a filter that has followed an obstacle at rest until t = 1 s, then
+/// accelerating along x at 12 m/s^2 (the start of a stop-and-go obstacle's dash), measured at
+/// 100 Hz with the configured R, up to t = 1.3 s: its normalised error (z-score) on x at 1.8 s.
+double forecast_z_score_after_a_dash(double window) {
+  const KfCvOptions options = test::options_with({{"initialisation", std::string("single_point")},
+                                                  {"process_noise", std::string("adaptive")},
+                                                  {"adaptation_window", window}});
+  const Mat3 r = Vec3(0.0197, 0.0215, 0.0034).asDiagonal();
+  const auto truth = [](double t) {
+    const double run = std::max(t - 1.0, 0.0);
+    return Vec3(6.0 * run * run, 0.0, 1.0);
+  };
+  KfCvFilter filter(options, test::position_fix(0.0, truth(0.0), r));
+  for (int k = 1; k <= 130; ++k) {
+    const double t = 0.01 * k;
+    EXPECT_EQ(filter.update(test::position_fix(t, truth(t), r)).result, UpdateResult::accepted);
+  }
+  Forecast forecast;
+  filter.forecast(1.3, forecast);
+  const double error = forecast.mean_at(1.8).x() - truth(1.8).x();
+  return error / std::sqrt(forecast.covariance_at(1.8)(0, 0));
+}
+
+TEST(ProcessNoiseAdapter, TheOpenLoopResidualShowsADashThatTheInnovationsHide) {
+  // Over 0.01 s the dash moves an obstacle 0.6 mm off its constant-velocity prediction, against
+  // R's 14 cm: the innovations barely tell it from noise, so q hardly moves and the forecast is
+  // confidently wrong. Over a 0.2 s window the same dash puts the obstacle 0.24 m off, against
+  // about 0.2 m of predicted spread, and q rises until the forecast holds the truth within
+  // 2 sigma (here 1.1 sigma; the innovations leave it 3.7 sigma off).
+  EXPECT_LT(forecast_z_score_after_a_dash(0.0), -3.0);
+  EXPECT_LT(std::abs(forecast_z_score_after_a_dash(0.2)), 2.0);
+}
+
+TEST(ProcessNoiseAdapter, TheOpenLoopResidualOfAnObstacleTheModelFitsLeavesQAlone) {
+  // A constant-velocity obstacle measured exactly: every residual, one step or a window long, is
+  // far inside what the filter predicts, so q stays the configured one and the forecast equals
+  // that of the fixed filter, bit for bit.
+  const auto forecast_of = [](const std::string& mode) {
+    const KfCvOptions options = test::options_with({{"initialisation", std::string("single_point")},
+                                                    {"process_noise", mode},
+                                                    {"adaptation_window", 0.2}});
+    const Mat3 r = 0.02 * Mat3::Identity();
+    const auto truth = [](double t) { return Vec3(3.0 * t, -1.0 * t, 1.0); };
+    KfCvFilter filter(options, test::position_fix(0.0, truth(0.0), r));
+    for (int k = 1; k <= 300; ++k) filter.update(test::position_fix(0.01 * k, truth(0.01 * k), r));
+    Forecast forecast;
+    filter.forecast(3.0, forecast);
+    return forecast;
+  };
+  const Forecast adapted = forecast_of("adaptive");
+  const Forecast fixed = forecast_of("fixed");
+  ASSERT_EQ(adapted.size(), fixed.size());
+  for (std::size_t k = 0; k < adapted.size(); ++k) {
+    EXPECT_EQ(adapted.means[k], fixed.means[k]) << k;
+    EXPECT_EQ(adapted.covariances[k], fixed.covariances[k]) << k;
+  }
 }
 
 }  // namespace
