@@ -3,7 +3,9 @@
 // obstacle before each replan. Target: <= 1 microsecond in an optimised build.
 #include <benchmark/benchmark.h>
 
+#include <map>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "foresight/params.hpp"
@@ -12,10 +14,17 @@
 namespace foresight::kf_cv {
 namespace {
 
-KfCvOptions benchmark_options() {
+/// The process noise the update benchmark runs with: the paper's fixed q, q adapted on the
+/// innovations, or on the residual over a 0.2 s adaptation window.
+enum class Noise : std::int64_t { fixed, adaptive, adaptive_window };
+
+KfCvOptions benchmark_options(Noise noise = Noise::fixed) {
+  std::map<std::string, ParamValue> given = {{"l_min", std::int64_t{20}},
+                                             {"l_max", std::int64_t{20}}};
+  if (noise != Noise::fixed) given["process_noise"] = std::string("adaptive");
+  if (noise == Noise::adaptive_window) given["adaptation_window"] = 0.2;
   std::vector<ParamIssue> issues;
-  const auto params = resolve(kf_cv_parameters().schema(),
-                              {{"l_min", std::int64_t{20}}, {"l_max", std::int64_t{20}}}, &issues);
+  const auto params = resolve(kf_cv_parameters().schema(), given, &issues);
   return kf_cv_options(*params);
 }
 
@@ -56,10 +65,14 @@ void BM_UpdateAndForecast20Steps(benchmark::State& state) {
 BENCHMARK(BM_UpdateAndForecast20Steps);
 
 void BM_UpdateOnly(benchmark::State& state) {
+  const auto noise = static_cast<Noise>(state.range(0));
+  state.SetLabel(noise == Noise::fixed      ? "fixed q"
+                 : noise == Noise::adaptive ? "adaptive, innovations"
+                                            : "adaptive, 0.2 s window");
   std::mt19937_64 rng(7);
   std::vector<Measurement> fixes;
   for (int k = 0; k < 4096; ++k) fixes.push_back(noisy_fix(0.01 * k, rng));
-  KfCvFilter filter(benchmark_options(), fixes.front());
+  KfCvFilter filter(benchmark_options(noise), fixes.front());
   std::size_t k = 1;
   double time_offset = 0.0;
   for (auto _ : state) {
@@ -72,7 +85,7 @@ void BM_UpdateOnly(benchmark::State& state) {
     }
   }
 }
-BENCHMARK(BM_UpdateOnly);
+BENCHMARK(BM_UpdateOnly)->Arg(0)->Arg(1)->Arg(2);
 
 void BM_Forecast20Steps(benchmark::State& state) {
   std::mt19937_64 rng(7);
