@@ -9,9 +9,13 @@
 
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "bridge_test_support.hpp"
 #include "config/pipeline_spec.hpp"
@@ -227,6 +231,42 @@ TEST_F(ArenaFlight, TheBridgeFliesTheObstacleDronesOfTheGeneratedSwarmFileInStep
   EXPECT_EQ(run.of("takeoff").size(), 3u);
   EXPECT_EQ(run.of("land").size(), 3u);
   EXPECT_THAT(run.output, HasSubstr("obstacle 2: segment 0 started"));
+}
+
+/// The lowest |y| - y_max of the agent's run-log positions: how close it flew to a side wall.
+double closest_to_a_side_wall(const std::filesystem::path& run_csv, double y_max) {
+  std::istringstream lines(cs::read_text(run_csv));
+  double closest = std::numeric_limits<double>::infinity();
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("agent,", 0) != 0) continue;
+    std::vector<std::string> fields;
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) fields.push_back(cell);
+    closest = std::min(closest, y_max - std::abs(std::stod(fields.at(6))));
+  }
+  return closest;
+}
+
+TEST_F(ArenaFlight, AFlightAlongASideWallIsNotRefusedByTheArenaCheck) {
+  // The arena with a sinusoid at 1 m/s and kf_cv's default q and sigma_v0, seed 9: the agent
+  // dodges along the wall at y = -1.75 (the arena shrunk by its radius). Its planner kept the
+  // plan inside at its check's samples, yet between them the plan went 1.8 micrometres out, and
+  // the crazyswarm output refused the run. The planner now keeps a millimetre inside and bounds
+  // the plan between its samples.
+  std::string text = cs::read_text(kArena);
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    ASSERT_NE(text.find(from), std::string::npos) << from;
+    text.replace(text.find(from), from.size(), to);
+  };
+  replace("motion: trefoil\n    speed: 1.5", "motion: sinusoid\n    speed: 1.0");
+  replace("initial_velocity_sigma: 2.0, accel_noise_density: 1.0", "initial_velocity_sigma: 10.0");
+  const PipelineSpec along_the_wall =
+      parse_pipeline(text, "along_the_wall.yaml", FORESIGHT_SOURCE_DIR "/configs");
+  cs::ScratchDirectory scratch;
+  EXPECT_NO_THROW(run(along_the_wall, 9, scratch.path()));
+  EXPECT_TRUE(std::filesystem::exists(scratch.path() / "crazyswarm/upload_plan.json"));
+  EXPECT_LT(closest_to_a_side_wall(scratch.path() / "run.csv", 1.75), 0.005)
+      << "the flight no longer passes along the wall: the test needs another seed";
 }
 
 TEST_F(ArenaFlight, ARefusedRunLeavesNoUploadPlanWhereAnEarlierRunLeftOne) {

@@ -330,9 +330,9 @@ void CrazyswarmOutput::check_inside_arena(const AgentFlight& flight, const Vec3&
     const double high = arena_->max(axis) - radius;
     if (position(axis) < low || position(axis) > high)
       throw std::runtime_error(fmt::format(
-          "crazyswarm: {} leaves the arena at t = {:.3f} s: {} = {:.3f} m is outside [{:.3f}, "
-          "{:.3f}] (the arena "
-          "shrunk by the agent's radius {} m)",
+          // The position in full: an excursion of micrometres must not print as the bound.
+          "crazyswarm: {} leaves the arena at t = {:.3f} s: {} = {} m is outside [{}, {}] (the "
+          "arena shrunk by the agent's radius {} m)",
           flight.description.name, time, "xyz"[axis], position(axis), low, high, radius));
   }
 }

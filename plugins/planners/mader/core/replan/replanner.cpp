@@ -19,9 +19,15 @@ constexpr double kMinimumDeltaT = 0.02;
 /// Relative slack of the post-optimisation check on the kinematic limits (the optimisers' own
 /// constraint tolerance is 1e-6 of the constraint's scale).
 constexpr double kLimitSlack = 1e-5;
-/// Metres a position may lie outside the workspace in the check: the optimisers keep their bounds
-/// to 1e-9 m; the slack only absorbs that round-off.
+/// Metres a position may lie outside the workspace in the check: round-off, no more.
 constexpr double kBoundsSlack = 1e-6;
+/// Metres the optimiser's position bounds keep inside the workspace and the world's bounds (at
+/// most a quarter of the box's width). An approximate optimum may end a little outside its bounds
+/// (0.1-0.2 mm at the Crazyflie arena's limits), and the check must show the curve inside between
+/// its samples too (up to a quarter of a millimetre at the paper's a_max and a 10 ms check step);
+/// the margin leaves room for both, so that a plan along a wall is neither refused by the check
+/// nor, a few micrometres out, by an output's own arena check.
+constexpr double kWorkspaceMargin = 1e-3;
 
 std::uint64_t mix(std::uint64_t x) {
   x += 0x9E3779B97F4A7C15ULL;
@@ -51,6 +57,37 @@ std::string describe(const Vec3& v) {
   std::ostringstream out;
   out << '(' << v.x() << ", " << v.y() << ", " << v.z() << ')';
   return out.str();
+}
+
+/// Halvings of a check interval where the sag bound alone cannot show the curve inside: at the
+/// paper's a_max and a 10 ms step, eight bring the sag under kBoundsSlack.
+constexpr int kRoomRefinements = 8;
+
+/// Whether `trajectory` stays in `box` (with kBoundsSlack) between its samples `from` at t0 and
+/// `to` at t1: each axis lies within the samples' range widened by the sag a (t1 - t0)^2 / 8 a
+/// curve can have under its chord, with a the largest acceleration the interval can reach from
+/// its ends under j_max. Where that bound leaves the box, the interval is halved (up to
+/// `refinements` times) and each half shown inside on its own; a sample outside the box refuses.
+bool interval_inside(const Eigen::AlignedBox3d& box, const Trajectory& trajectory, double t0,
+                     const TrajectoryPoint& from, double t1, const TrajectoryPoint& to,
+                     const Vec3& j_max, int refinements = kRoomRefinements) {
+  const auto within = [&](const Vec3& low, const Vec3& high) {
+    return (low.array() >= box.min().array() - kBoundsSlack).all() &&
+           (high.array() <= box.max().array() + kBoundsSlack).all();
+  };
+  const Vec3 low = from.position.cwiseMin(to.position);
+  const Vec3 high = from.position.cwiseMax(to.position);
+  if (!within(low, high)) return false;
+  const double dt = t1 - t0;
+  const Vec3 acceleration =
+      from.acceleration.cwiseAbs().cwiseMax(to.acceleration.cwiseAbs()) + 0.5 * dt * j_max;
+  const Vec3 sag = acceleration * (dt * dt / 8.0);
+  if (within(low - sag, high + sag)) return true;
+  if (refinements == 0) return false;
+  const double middle = 0.5 * (t0 + t1);
+  const TrajectoryPoint centre = trajectory.at(middle);
+  return interval_inside(box, trajectory, t0, from, middle, centre, j_max, refinements - 1) &&
+         interval_inside(box, trajectory, middle, centre, t1, to, j_max, refinements - 1);
 }
 
 bool within_limits(const Vec3& value, const Vec3& limit) {
@@ -196,9 +233,18 @@ std::string Replanner::check(const Trajectory& trajectory, const std::vector<For
   const double start = trajectory.start_time();
   const double end = trajectory.end_time();
   const auto samples = static_cast<int>(std::ceil((end - start) / options_.check_step));
+  TrajectoryPoint previous;
+  double previous_t = start;
   for (int k = 0; k <= samples; ++k) {
     const double t = std::min(end, start + k * options_.check_step);
     const TrajectoryPoint point = trajectory.at(t);
+    if (room_ && !interval_inside(*room_, trajectory, previous_t, k == 0 ? point : previous, t,
+                                  point, options_.limits.j_max))
+      return "the check found the plan leaving the workspace between t = " +
+             std::to_string(previous_t) + " and " + std::to_string(t) + ", near " +
+             describe(point.position);
+    previous = point;
+    previous_t = t;
     if (!within_limits(point.velocity, options_.limits.v_max) ||
         !within_limits(point.acceleration, options_.limits.a_max) ||
         !within_limits(point.jerk, options_.limits.j_max))
@@ -220,16 +266,13 @@ std::string Replanner::check(const Trajectory& trajectory, const std::vector<For
         return "the check found the plan inside static box " + std::to_string(b) +
                " at t = " + std::to_string(t);
     }
-    if (spline_problem_.position_bounds &&
-        !inside(*spline_problem_.position_bounds, point.position))
-      return "the check found the plan leaving the workspace at t = " + std::to_string(t) +
-             ", at " + describe(point.position);
   }
   return {};
 }
 
 std::string Replanner::bound_positions(const PlanningProblem& problem, const Vec3& a) {
   spline_problem_.position_bounds.reset();
+  room_.reset();
   std::optional<Eigen::AlignedBox3d> bounds = centre_region(problem.bounds, problem.radius);
   if (bounds && !bounds->isEmpty()) bounds->extend(a);  // already out: the plan may come back in
   const std::string what = !options_.workspace ? "the world's bounds"
@@ -249,7 +292,12 @@ std::string Replanner::bound_positions(const PlanningProblem& problem, const Vec
                              describe(bounds->min()) + " to " + describe(bounds->max());
   if (!inside(*bounds, problem.goal)) return "the goal " + describe(problem.goal) + shrunk;
   if (!inside(*bounds, a)) return "the start point " + describe(a) + shrunk;
-  spline_problem_.position_bounds = bounds;
+  room_ = bounds;
+  const Vec3 inset = (bounds->sizes() / 4.0).cwiseMin(Vec3::Constant(kWorkspaceMargin));
+  Eigen::AlignedBox3d optimised(bounds->min() + inset, bounds->max() - inset);
+  optimised.extend(a);  // A and the goal are where they are, even within the margin
+  optimised.extend(problem.goal);
+  spline_problem_.position_bounds = optimised;
   return {};
 }
 

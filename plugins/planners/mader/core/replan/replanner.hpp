@@ -124,8 +124,9 @@ class Replanner {
   std::string check(const Trajectory& trajectory, const std::vector<Forecast>& obstacles,
                     const std::vector<AxisAlignedBox>& static_boxes, double radius) const;
   /// The workspace and the world's bounds (problem.bounds, grown to hold A when A is already out),
-  /// both shrunk by the radius, into spline_problem_.position_bounds; why A or the goal cannot be
-  /// planned for in them, or an empty string.
+  /// both shrunk by the radius, into room_, and kWorkspaceMargin inside that (holding A and the
+  /// goal) into spline_problem_.position_bounds; why A or the goal cannot be planned for in them,
+  /// or an empty string.
   std::string bound_positions(const PlanningProblem& problem, const Vec3& a);
 
   MaderOptions options_;
@@ -136,6 +137,9 @@ class Replanner {
   std::unique_ptr<Optimizer> optimizer_;
   Separator separator_;
   SplineProblem spline_problem_;  ///< reused across replans
+  /// Where the check keeps the agent's centre: the workspace and the world's bounds shrunk by the
+  /// radius (the optimiser's bounds lie kWorkspaceMargin inside); none when unbounded.
+  std::optional<Eigen::AlignedBox3d> room_;
   /// What each of spline_problem_.obstacles is, for the planes of a recorded geometry.
   std::vector<std::pair<SeparatedFrom, std::int64_t>> obstacle_sources_;
   /// False when the last attempt failed in its search and no forecast refused any of its nodes:
