@@ -39,24 +39,36 @@ void KfCvFilter::start_from(const Measurement& m, const Mat3& noise) {
   process_noise_.reset();
   gate_.reset();
   history_.clear();
-  remember(time_);
+  remember();
 }
 
-void KfCvFilter::remember(double time) {
-  const double window = options_.adaptation.window;
-  if (!options_.adaptation.enabled || !(window > 0.0)) return;
-  if (history_.empty() || time - history_.back().time >= window / 8.0)
-    history_.push_back({time, belief_, process_noise_.density()});
-  while (history_.size() >= 2 && history_[1].time <= time - window) history_.pop_front();
+bool KfCvFilter::windowed() const {
+  return options_.adaptation.enabled && options_.adaptation.window > 0.0;
+}
+
+void KfCvFilter::forget_before(double now) {
+  while (history_.size() >= 2 && history_[1].time <= now - options_.adaptation.window)
+    history_.pop_front();
+}
+
+void KfCvFilter::remember() {
+  if (!windowed()) return;
+  if (history_.empty() || time_ - history_.back().time >= options_.adaptation.window / 8.0)
+    history_.push_back({time_, belief_});
+  forget_before(time_);
 }
 
 void KfCvFilter::observe_residual(const Measurement& m, const Mat3& noise,
                                   const predictors::CvGaussian& prior, const Innovation& innovation,
                                   double dt) {
-  const double window = options_.adaptation.window;
-  if (window > 0.0 && !history_.empty() && history_.front().time <= m.time - window) {
+  if (windowed()) forget_before(m.time);
+  if (windowed() && !history_.empty() &&
+      history_.front().time <= m.time - options_.adaptation.window) {
+    // Predicted with today's q: the evidence asks whether the q in use now explains the window's
+    // error, so q stops rising as soon as it does (with the q of then, it would keep rising for a
+    // whole window after that).
     predictors::CvGaussian past = history_.front().belief;
-    predictors::predict(past, m.time - history_.front().time, history_.front().density);
+    predictors::predict(past, m.time - history_.front().time, process_noise_.density());
     process_noise_.observe(m.position - past.position, past.pp.diagonal(), noise.diagonal(), dt);
     return;
   }
@@ -74,6 +86,7 @@ void KfCvFilter::take_second_fix(const Measurement& m, const Mat3& noise) {
   two_point.vv.diagonal() += process_noise_.density() * (dt / 3.0);
   belief_ = two_point;
   awaiting_second_fix_ = false;
+  history_.clear();  // the single-point stand-in is no prediction to judge q by
 }
 
 UpdateOutcome KfCvFilter::update(const Measurement& measurement) {
@@ -104,7 +117,7 @@ UpdateOutcome KfCvFilter::update(const Measurement& measurement) {
   }
   if (predictors::ensure_positive_definite(belief_)) ++covariance_repairs_;
   time_ = measurement.time;
-  remember(time_);
+  remember();
   half_extent_ = measurement.half_extent;
   return counts_.record({UpdateResult::accepted, innovation.nis});
 }

@@ -21,7 +21,7 @@
 // on every axis unless process_noise is adaptive. With an adaptation_window w, the filter keeps a
 // few past beliefs (at most one per w/8, none older than needed: about ten) and gives the adapter
 // the residual of each measurement against the newest of them that is at least w old, predicted
-// open loop with the q it had then.
+// open loop with the q in use now. After a gap in the measurements the window is the gap.
 //
 // forecast(now): the open-loop prediction of eqs. 17-18 from the last update to now + k step,
 // k = 0..L, L = clamp(max(L_min, ceil(|v| T_plan / d_step)), L_min, L_max) (eq. 19); the
@@ -68,16 +68,19 @@ class KfCvFilter final : public TrackFilter {
   struct Snapshot {
     double time = 0.0;
     predictors::CvGaussian belief;
-    Vec3 density = Vec3::Zero();  ///< q then
   };
+  /// Whether q adapts on the residual over an adaptation window.
+  bool windowed() const;
   /// Gives the adapter the evidence of accepted measurement m: its residual over the adaptation
   /// window when the track is that old, else its innovation against `prior`.
   void observe_residual(const Measurement& m, const Mat3& noise,
                         const predictors::CvGaussian& prior, const Innovation& innovation,
                         double dt);
-  /// Keeps the belief at `time` as a snapshot (with an adaptation window) and drops those the
-  /// window no longer needs.
-  void remember(double time);
+  /// Keeps the belief at the last update as a snapshot (at most one per window / 8).
+  void remember();
+  /// Drops the snapshots the window no longer needs at `now`: the front is the newest at least a
+  /// window old.
+  void forget_before(double now);
 
   KfCvOptions options_;
   std::deque<Snapshot> history_;  ///< oldest first; front: the newest one at least w old

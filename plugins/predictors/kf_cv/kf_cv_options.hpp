@@ -33,8 +33,8 @@ enum class ForecastVelocity {
 /// two differ), then what kf_cv_options() derives from them.
 struct KfCvOptions : predictors::FilterSettings {
   double accel_noise_density = 5.0;  ///< q, white-noise acceleration PSD (m^2/s^3)
-  /// process_noise (enabled), adaptation_time, adaptation_gain, max_process_noise_scale; off: q
-  /// fixed, as in the paper
+  /// process_noise (enabled), adaptation_time, adaptation_gain, max_process_noise_scale,
+  /// adaptation_window; off: q fixed, as in the paper
   ProcessNoiseAdaptation adaptation;
   Initialisation initialisation = Initialisation::two_point;
   ForecastVelocity forecast_velocity = ForecastVelocity::constant;

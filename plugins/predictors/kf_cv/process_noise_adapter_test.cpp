@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <string>
 
 #include "kf_cv_filter.hpp"
@@ -133,34 +134,55 @@ TEST(ProcessNoiseAdapter, TheOpenLoopResidualShowsADashThatTheInnovationsHide) {
   // R's 14 cm: the innovations barely tell it from noise, so q hardly moves and the forecast is
   // confidently wrong. Over a 0.2 s window the same dash puts the obstacle 0.24 m off, against
   // about 0.2 m of predicted spread, and q rises until the forecast holds the truth within
-  // 2 sigma (here 1.1 sigma; the innovations leave it 3.7 sigma off).
+  // 2 sigma (the innovations leave it 3.7 sigma off).
   EXPECT_LT(forecast_z_score_after_a_dash(0.0), -3.0);
   EXPECT_LT(std::abs(forecast_z_score_after_a_dash(0.2)), 2.0);
 }
 
-TEST(ProcessNoiseAdapter, TheOpenLoopResidualOfAnObstacleTheModelFitsLeavesQAlone) {
-  // A constant-velocity obstacle measured exactly: every residual, one step or a window long, is
-  // far inside what the filter predicts, so q stays the configured one and the forecast equals
-  // that of the fixed filter, bit for bit.
-  const auto forecast_of = [](const std::string& mode) {
-    const KfCvOptions options = test::options_with({{"initialisation", std::string("single_point")},
-                                                    {"process_noise", mode},
-                                                    {"adaptation_window", 0.2}});
-    const Mat3 r = 0.02 * Mat3::Identity();
-    const auto truth = [](double t) { return Vec3(3.0 * t, -1.0 * t, 1.0); };
-    KfCvFilter filter(options, test::position_fix(0.0, truth(0.0), r));
-    for (int k = 1; k <= 300; ++k) filter.update(test::position_fix(0.01 * k, truth(0.01 * k), r));
-    Forecast forecast;
-    filter.forecast(3.0, forecast);
-    return forecast;
+/// The largest ratio, over 20 s of a constant-velocity obstacle measured at 100 Hz with noise
+/// drawn from R, of the adaptive filter's forecast variance 1 s ahead to the fixed filter's.
+double widest_noise_driven_ratio(const std::string& initialisation, double window,
+                                 double time_constant) {
+  const auto filter_of = [&](const std::string& mode) {
+    return KfCvFilter(test::options_with({{"initialisation", initialisation},
+                                          {"process_noise", mode},
+                                          {"adaptation_time", time_constant},
+                                          {"adaptation_window", mode == "fixed" ? 0.0 : window}}),
+                      test::position_fix(0.0, Vec3(0.0, 0.0, 1.0), 0.02 * Mat3::Identity()));
   };
-  const Forecast adapted = forecast_of("adaptive");
-  const Forecast fixed = forecast_of("fixed");
-  ASSERT_EQ(adapted.size(), fixed.size());
-  for (std::size_t k = 0; k < adapted.size(); ++k) {
-    EXPECT_EQ(adapted.means[k], fixed.means[k]) << k;
-    EXPECT_EQ(adapted.covariances[k], fixed.covariances[k]) << k;
+  KfCvFilter adapted = filter_of("adaptive");
+  KfCvFilter fixed = filter_of("fixed");
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> noise(0.0, std::sqrt(0.02));
+  double widest = 0.0;
+  for (int k = 1; k <= 2000; ++k) {
+    const double t = 0.01 * k;
+    const Vec3 z = Vec3(3.0 * t, -1.0 * t, 1.0) + Vec3(noise(rng), noise(rng), noise(rng));
+    const Measurement m = test::position_fix(t, z, 0.02 * Mat3::Identity());
+    adapted.update(m);
+    fixed.update(m);
+    if (t < 1.0) continue;  // past the start-up transient
+    Forecast a;
+    Forecast f;
+    adapted.forecast(t, a);
+    fixed.forecast(t, f);
+    widest = std::max(widest, a.covariance_at(t + 1.0).trace() / f.covariance_at(t + 1.0).trace());
   }
+  return widest;
+}
+
+TEST(ProcessNoiseAdapter, NoiseAloneRaisesQLittleWhenTheMeanSpansTheWindow) {
+  // A constant-velocity obstacle measured with the noise the filter expects. Each residual is
+  // consistent, but log q follows their running mean with a floor under it, so the mean's
+  // fluctuations ratchet q up. Over a window the residuals of successive updates overlap: a mean
+  // over 0.05 s holds about one independent one, a mean over the window several. With the time
+  // constant as long as the window the forecast stays within a small factor of the fixed
+  // filter's, with either initialisation (two_point restarts the window from its two-point
+  // belief); on a 0.05 s mean it reaches 8.6 times (measured on this seed), and on each update's
+  // innovation, the window 0, 760 times.
+  EXPECT_LT(widest_noise_driven_ratio("single_point", 0.2, 0.2), 2.0);
+  EXPECT_LT(widest_noise_driven_ratio("two_point", 0.2, 0.2), 2.0);
+  EXPECT_GT(widest_noise_driven_ratio("single_point", 0.0, 0.05), 100.0);
 }
 
 }  // namespace

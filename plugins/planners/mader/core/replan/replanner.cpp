@@ -60,7 +60,9 @@ std::string describe(const Vec3& v) {
 }
 
 /// Halvings of a check interval where the sag bound alone cannot show the curve inside: at the
-/// paper's a_max and a 10 ms step, eight bring the sag under kBoundsSlack.
+/// paper's a_max (20 m/s^2) and the default 10 ms step, four bring the sag under kBoundsSlack;
+/// eight leave room for larger limits and steps (at a_max 1000 and a 0.1 s step a sag of 19
+/// micrometres remains, and such a plan is refused).
 constexpr int kRoomRefinements = 8;
 
 /// Whether `trajectory` stays in `box` (with kBoundsSlack) between its samples `from` at t0 and
@@ -72,8 +74,7 @@ bool interval_inside(const Eigen::AlignedBox3d& box, const Trajectory& trajector
                      const TrajectoryPoint& from, double t1, const TrajectoryPoint& to,
                      const Vec3& j_max, int refinements = kRoomRefinements) {
   const auto within = [&](const Vec3& low, const Vec3& high) {
-    return (low.array() >= box.min().array() - kBoundsSlack).all() &&
-           (high.array() <= box.max().array() + kBoundsSlack).all();
+    return inside(box, low) && inside(box, high);
   };
   const Vec3 low = from.position.cwiseMin(to.position);
   const Vec3 high = from.position.cwiseMax(to.position);
@@ -293,11 +294,11 @@ std::string Replanner::bound_positions(const PlanningProblem& problem, const Vec
   if (!inside(*bounds, problem.goal)) return "the goal " + describe(problem.goal) + shrunk;
   if (!inside(*bounds, a)) return "the start point " + describe(a) + shrunk;
   room_ = bounds;
+  // Only the free control points are bounded (A's three come from its state, the goal is a cost),
+  // so the inset box need not hold A or the goal: a plan from A within the margin heads inside it.
   const Vec3 inset = (bounds->sizes() / 4.0).cwiseMin(Vec3::Constant(kWorkspaceMargin));
-  Eigen::AlignedBox3d optimised(bounds->min() + inset, bounds->max() - inset);
-  optimised.extend(a);  // A and the goal are where they are, even within the margin
-  optimised.extend(problem.goal);
-  spline_problem_.position_bounds = optimised;
+  spline_problem_.position_bounds =
+      Eigen::AlignedBox3d(bounds->min() + inset, bounds->max() - inset);
   return {};
 }
 

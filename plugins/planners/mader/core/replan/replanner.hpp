@@ -124,9 +124,9 @@ class Replanner {
   std::string check(const Trajectory& trajectory, const std::vector<Forecast>& obstacles,
                     const std::vector<AxisAlignedBox>& static_boxes, double radius) const;
   /// The workspace and the world's bounds (problem.bounds, grown to hold A when A is already out),
-  /// both shrunk by the radius, into room_, and kWorkspaceMargin inside that (holding A and the
-  /// goal) into spline_problem_.position_bounds; why A or the goal cannot be planned for in them,
-  /// or an empty string.
+  /// both shrunk by the radius, into room_, and kWorkspaceMargin inside that into
+  /// spline_problem_.position_bounds; why A or the goal cannot be planned for in them, or an empty
+  /// string.
   std::string bound_positions(const PlanningProblem& problem, const Vec3& a);
 
   MaderOptions options_;
