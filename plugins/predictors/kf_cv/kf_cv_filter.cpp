@@ -46,29 +46,28 @@ bool KfCvFilter::windowed() const {
   return options_.adaptation.enabled && options_.adaptation.window > 0.0;
 }
 
-void KfCvFilter::forget_before(double now) {
-  while (history_.size() >= 2 && history_[1].time <= now - options_.adaptation.window)
-    history_.pop_front();
+const KfCvFilter::Snapshot* KfCvFilter::window_start(double now) {
+  if (!windowed()) return nullptr;
+  const double start = now - options_.adaptation.window;
+  while (history_.size() >= 2 && history_[1].time <= start) history_.pop_front();
+  return !history_.empty() && history_.front().time <= start ? &history_.front() : nullptr;
 }
 
 void KfCvFilter::remember() {
   if (!windowed()) return;
   if (history_.empty() || time_ - history_.back().time >= options_.adaptation.window / 8.0)
     history_.push_back({time_, belief_});
-  forget_before(time_);
 }
 
 void KfCvFilter::observe_residual(const Measurement& m, const Mat3& noise,
                                   const predictors::CvGaussian& prior, const Innovation& innovation,
                                   double dt) {
-  if (windowed()) forget_before(m.time);
-  if (windowed() && !history_.empty() &&
-      history_.front().time <= m.time - options_.adaptation.window) {
+  if (const Snapshot* start = window_start(m.time)) {
     // Predicted with today's q: the evidence asks whether the q in use now explains the window's
     // error, so q stops rising as soon as it does (with the q of then, it would keep rising for a
     // whole window after that).
-    predictors::CvGaussian past = history_.front().belief;
-    predictors::predict(past, m.time - history_.front().time, process_noise_.density());
+    predictors::CvGaussian past = start->belief;
+    predictors::predict(past, m.time - start->time, process_noise_.density());
     process_noise_.observe(m.position - past.position, past.pp.diagonal(), noise.diagonal(), dt);
     return;
   }

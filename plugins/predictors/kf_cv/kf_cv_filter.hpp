@@ -78,9 +78,9 @@ class KfCvFilter final : public TrackFilter {
                         double dt);
   /// Keeps the belief at the last update as a snapshot (at most one per window / 8).
   void remember();
-  /// Drops the snapshots the window no longer needs at `now`: the front is the newest at least a
-  /// window old.
-  void forget_before(double now);
+  /// The newest snapshot at least a window before `now` (none without a window, or on a track
+  /// younger than it), after dropping the older ones, which no later measurement needs.
+  const Snapshot* window_start(double now);
 
   KfCvOptions options_;
   std::deque<Snapshot> history_;  ///< oldest first; front: the newest one at least w old
